@@ -1,0 +1,53 @@
+AC_PREREQ([2.69])
+AC_INIT([zmptui], [0.1.0], [], [zmptui])
+AC_CONFIG_SRCDIR([src/main.c])
+AC_CONFIG_AUX_DIR([build-aux])
+AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
+AM_SILENT_RULES([yes])
+
+AC_PROG_CC
+AS_IF([test "x$ac_cv_prog_cc_c11" = "xno"], [AC_MSG_ERROR([a C11 compiler is required])])
+AM_PROG_AR
+AC_PROG_RANLIB
+PKG_PROG_PKG_CONFIG
+
+AC_SEARCH_LIBS([pthread_create], [pthread], [],
+  [AC_MSG_ERROR([POSIX threads are required])])
+AC_SEARCH_LIBS([sqrt], [m])
+
+PKG_CHECK_MODULES([GSL], [gsl >= 2.0], [],
+  [AC_MSG_ERROR([GSL (GNU Scientific Library) >= 2.0 not found.
+On Debian/Ubuntu: apt-get install libgsl-dev])])
+
+PKG_CHECK_MODULES([NCURSESW], [ncursesw >= 6.0], [],
+  [AC_MSG_ERROR([ncursesw (wide-character ncurses) not found.
+On Debian/Ubuntu: apt-get install libncurses-dev])])
+
+dnl readline often ships no .pc file: fall back to a link test.
+PKG_CHECK_MODULES([READLINE], [readline >= 7.0], [],
+  [AC_CHECK_HEADER([readline/readline.h], [],
+     [AC_MSG_ERROR([GNU Readline headers not found.
+On Debian/Ubuntu: apt-get install libreadline-dev])])
+   save_LIBS=$LIBS
+   AC_SEARCH_LIBS([rl_callback_handler_install], [readline], [],
+     [AC_MSG_ERROR([GNU Readline library not found.
+On Debian/Ubuntu: apt-get install libreadline-dev])])
+   READLINE_LIBS=$ac_cv_search_rl_callback_handler_install
+   AS_IF([test "x$READLINE_LIBS" = "xnone required"], [READLINE_LIBS=])
+   LIBS=$save_LIBS
+   AC_SUBST([READLINE_CFLAGS], [])
+   AC_SUBST([READLINE_LIBS])])
+
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with AddressSanitizer and UBSan])],
+  [], [enable_sanitizers=no])
+AS_IF([test "x$enable_sanitizers" = "xyes"],
+  [SAN_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer"],
+  [SAN_CFLAGS=])
+AC_SUBST([SAN_CFLAGS])
+
+WARN_CFLAGS="-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes"
+AC_SUBST([WARN_CFLAGS])
+
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT

@@ -1,0 +1,107 @@
+#include "atomicfile.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+struct atomic_file {
+	char *path, *tmp;
+	FILE *fp;
+	mode_t mode;
+};
+
+atomic_file *
+atomic_open(const char *path, zmp_err *err)
+{
+	atomic_file *af = calloc(1, sizeof *af);
+	struct stat st;
+	int fd;
+
+	if (af == NULL) {
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
+		return NULL;
+	}
+	af->path = strdup(path);
+	af->tmp = malloc(strlen(path) + 16);
+	if (af->path == NULL || af->tmp == NULL) {
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
+		goto fail;
+	}
+	if (stat(path, &st) == 0) {
+		if (S_ISDIR(st.st_mode)) {
+			zmp_err_set(err, ZMP_ESYSTEM, "%s: is a directory", path);
+			goto fail;
+		}
+		af->mode = st.st_mode & 07777;
+	} else {
+		mode_t um = umask(0);
+		umask(um);
+		af->mode = 0666 & ~um;
+	}
+	/* Same folder as the target, so rename() cannot cross file systems. */
+	sprintf(af->tmp, "%s.tmpXXXXXX", path);
+	fd = mkstemp(af->tmp);
+	if (fd < 0) {
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot create a temporary file: %s",
+		            path, strerror(errno));
+		goto fail;
+	}
+	af->fp = fdopen(fd, "w");
+	if (af->fp == NULL) {
+		close(fd);
+		unlink(af->tmp);
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: %s", path, strerror(errno));
+		goto fail;
+	}
+	return af;
+fail:
+	free(af->path);
+	free(af->tmp);
+	free(af);
+	return NULL;
+}
+
+FILE *
+atomic_stream(atomic_file *af)
+{
+	return af->fp;
+}
+
+int
+atomic_commit(atomic_file *af, zmp_err *err)
+{
+	int rc = 0, e = 0;
+
+	if (fflush(af->fp) != 0 || ferror(af->fp))
+		e = errno ? errno : EIO;
+	else if (fchmod(fileno(af->fp), af->mode) != 0 || fsync(fileno(af->fp)) != 0)
+		e = errno;
+	if (fclose(af->fp) != 0 && e == 0)
+		e = errno ? errno : EIO;
+	af->fp = NULL;
+	if (e == 0 && rename(af->tmp, af->path) != 0)
+		e = errno;
+	if (e != 0) {
+		unlink(af->tmp);
+		rc = zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot write: %s", af->path, strerror(e));
+	}
+	free(af->path);
+	free(af->tmp);
+	free(af);
+	return rc;
+}
+
+void
+atomic_abort(atomic_file *af)
+{
+	if (af == NULL)
+		return;
+	if (af->fp)
+		fclose(af->fp);
+	unlink(af->tmp);
+	free(af->path);
+	free(af->tmp);
+	free(af);
+}

@@ -1,0 +1,99 @@
+/* config.h - .cfg files: parse, validate, edit, save (SPEC section 6).
+ *
+ * Owns: a zmp_config holds the parsed file(s) - this file's lines kept
+ * verbatim for saving, the included file's layer, every key's value, unit as
+ * written, and file:line origin.  config_load() returns a new object the
+ * caller frees with config_free(); everything returned by accessors points
+ * into it and lives until the next edit or config_free().
+ *
+ * Errors: every failure returns NULL/-1 and fills a zmp_err with
+ * "FILE:LINE: KEY: message" (class ZMP_EINPUT; ZMP_ESYSTEM for I/O).  Nothing
+ * is ever half-loaded or half-applied: a failed config_set() leaves the
+ * config exactly as it was.
+ *
+ * Keys: "[vehicle]" and "[test]" keys by their bare name ("mass", "speed"),
+ * payload keys as "payload.NAME.KEY".  "vehicle.mass" and "test.speed" are
+ * accepted too.
+ */
+#ifndef ZMP_CONFIG_H
+#define ZMP_CONFIG_H
+
+#include "err.h"
+#include "params.h"
+#include "units.h"
+
+typedef struct zmp_config zmp_config;
+
+/* Limits of SPEC section 6. */
+#define ZMP_CFG_LINE_MAX (64 * 1024)
+#define ZMP_CFG_INCLUDE_DEPTH 16
+
+/* Read and validate PATH (and what it includes). */
+zmp_config *config_load(const char *path, zmp_err *err);
+/* Parse from memory; NAME is used in messages and as the default vehicle name;
+ * DIR is where relative includes are looked up (NULL: current directory). */
+zmp_config *config_load_string(const char *text, size_t len, const char *name,
+                               const char *dir, zmp_err *err);
+zmp_config *config_dup(const zmp_config *c);
+void config_free(zmp_config *c);
+
+/* Effective (merged, validated) values. */
+const zmp_vehicle *config_vehicle(const zmp_config *c);
+const zmp_test *config_test(const zmp_config *c);
+const char *config_path(const zmp_config *c);       /* as given to config_load */
+const char *config_include_path(const zmp_config *c); /* resolved, or NULL */
+
+/* One editable key, for editors and listings. */
+typedef struct zmp_keyinfo {
+	char key[ZMP_NAME_MAX + 32]; /* "mass", "payload.rack.height" */
+	const char *section;         /* "vehicle", "payload", "test" */
+	zmp_quantity quantity;
+	const char *unit;            /* unit shown: as written in the file, else SI/default */
+	int is_text;                 /* name, spacing */
+	int is_integer;              /* points, settle, cycles */
+	int is_set;                  /* given in this file or its include (else default) */
+	int from_include;            /* the value comes from the included file */
+	const char *origin_file;     /* where it was set, or NULL */
+	int origin_line;
+	int edited;                  /* changed since load/save */
+} zmp_keyinfo;
+
+int config_nkeys(const zmp_config *c);   /* vehicle, then payloads, then test */
+int config_key_at(const zmp_config *c, int i, zmp_keyinfo *out);
+int config_key_info(const zmp_config *c, const char *key, zmp_keyinfo *out);
+/* The value of KEY as it would be written ("2553 kg", "log", "1 deg"). */
+int config_get_text(const zmp_config *c, const char *key, char *buf, size_t len);
+/* Numeric SI value of KEY (radians for angles). */
+int config_get(const zmp_config *c, const char *key, double *si);
+
+/* Set KEY from TEXT ("2600", "2600 kg", "50 mph"; a unit keeps or changes the
+ * unit the file will show).  The whole configuration is re-validated; on any
+ * error the config is unchanged and ERR says "KEY: message". */
+int config_set(zmp_config *c, const char *key, const char *text, zmp_err *err);
+/* Add payload NAME with ASSIGNMENTS "mass=784kg x=-1.524m height=1.6m ...". */
+int config_payload_add(zmp_config *c, const char *name, const char *assignments,
+                       zmp_err *err);
+int config_payload_remove(zmp_config *c, const char *name, zmp_err *err);
+
+/* In the designer a variant that includes the baseline's file sees the
+ * baseline's current (possibly unsaved) values for keys it does not set
+ * itself.  Re-merge C's own layer over BASE's current values; a no-op if C
+ * does not include BASE's file.  Returns 1 if rebased, 0 if not related,
+ * -1 if the merge is invalid (C unchanged). */
+int config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err);
+
+int config_dirty(const zmp_config *c);
+
+/* Write to PATH (NULL: the file it was loaded from) as SPEC section 6 says:
+ * layout and comments kept, edited values rewritten in place in their line's
+ * unit, edits of included keys added as overrides, new payloads appended,
+ * removed ones deleted; atomic (temp file in the same folder, fsync, rename),
+ * permissions kept.  Saving elsewhere rewrites a relative include so it still
+ * names the same file.  Clears the dirty state when PATH is the own file. */
+int config_save(zmp_config *c, const char *path, zmp_err *err);
+
+/* Validate a parameter set (bounds and non-physical values); used by the
+ * loader and by config_set, exposed for tests.  Messages name the key. */
+int config_validate(const zmp_vehicle *v, const zmp_test *t, zmp_err *err);
+
+#endif

@@ -1,0 +1,71 @@
+/* fra.h - correlation frequency-response analysis at one frequency (SPEC 5).
+ *
+ * Generic over the system: anything with a state, an input u(t) =
+ * u0 + u_amp sin(2 pi f t) and a scalar output y.  The sweep plugs the
+ * vehicle model and eq. 3 in; the tests plug in a damped oscillator.
+ *
+ * The integrator works on scaled deviations z = (x - x0) / scale, so one
+ * absolute tolerance means "tolerance times this state's response amplitude"
+ * for every state, and cost does not depend on the input amplitude.  The two
+ * correlation integrals are extra ODE states, integrated to the same
+ * tolerance.
+ *
+ * Owns: a zmp_fra_ws (GSL stepper, controller, evolver and buffers for one
+ * state dimension) is made by fra_ws_new() and freed by fra_ws_free(); one
+ * per worker thread, reused across frequencies.
+ */
+#ifndef ZMP_FRA_H
+#define ZMP_FRA_H
+
+#include <stdatomic.h>
+
+#include "err.h"
+
+/* dx/dt at (t, x) with input u; *y (when Y is non-NULL) the output.
+ * Returns 0, or -1 with the reason in ERR. */
+typedef int (*zmp_fra_eval)(void *ctx, double t, const double *x, double u,
+                            double *dxdt, double *y, zmp_err *err);
+
+typedef struct zmp_fra_system {
+	int n;                 /* states (at most ZMP_FRA_MAX_STATE) */
+	const double *x0;      /* state at t = 0 (the trim) */
+	const double *scale;   /* per-state response amplitude, > 0 */
+	double y_scale;        /* output response amplitude, > 0 */
+	double u0, u_amp;      /* input trim and amplitude */
+	zmp_fra_eval eval;
+	void *ctx;
+} zmp_fra_system;
+
+#define ZMP_FRA_MAX_STATE 16
+
+typedef struct zmp_fra_opts {
+	double tolerance;      /* relative */
+	int settle;            /* at least this many periods discarded */
+	int cycles;            /* periods correlated */
+	double settle_time;    /* s: the slowest mode's decay to tolerance */
+	const atomic_int *cancel; /* checked between steps; may be NULL */
+	long max_steps;        /* 0: a generous default */
+} zmp_fra_opts;
+
+typedef struct zmp_fra_result {
+	double re, im;         /* G = R + jI, output per unit input amplitude */
+	double peak;           /* max |y(t)| over the correlated cycles */
+	double t_start, t_end; /* correlation window, s */
+	long steps, evals;     /* integrator work, for benchmarks */
+} zmp_fra_result;
+
+typedef struct zmp_fra_ws zmp_fra_ws;
+
+zmp_fra_ws *fra_ws_new(int n);
+void fra_ws_free(zmp_fra_ws *ws);
+
+/* Simulate SYS from t = 0 at frequency F (Hz), settle, correlate.
+ * Returns 0; -1 with ERR (class ZMP_ECOMPUTE, or ZMP_ECANCEL) otherwise.
+ * The message does not name the frequency: the caller prefixes it. */
+int fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
+            const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err);
+
+/* The settling rule of SPEC 5: start of the correlation window for F. */
+double fra_settle_start(double f, int settle, double settle_time);
+
+#endif

@@ -1,0 +1,87 @@
+/* model.h - the vehicle-model interface (SPEC section 3).
+ *
+ * A model is a parameter set, a state vector, a trim and a right-hand side
+ * that also returns the kinematic quantities the ZMP formula needs.  The FRA
+ * and the sweep only see this interface, so a second model (the planned
+ * nonlinear-tyre yaw-roll model) plugs in beside "yawroll" without touching
+ * them.
+ *
+ * Owns: a zmp_model is a plain value (fixed-size arrays, no heap); the caller
+ * keeps it, model_init() fills it, nothing to free.  It is read-only after
+ * init, so worker threads share one.
+ */
+#ifndef ZMP_MODEL_H
+#define ZMP_MODEL_H
+
+#include "err.h"
+#include "params.h"
+#include "vehicle.h"
+
+#define ZMP_MAX_STATE 8
+
+/* What the ZMP formula needs, in ISO axes (x forward, y left, z up).
+ * phi_r is the absolute roll (suspension roll + bank). */
+typedef struct zmp_kin {
+	double phi_r, phi_t;   /* rad */
+	double p, pdot;        /* roll rate, roll acceleration */
+	double q;              /* pitch rate */
+	double theta;          /* pitch angle */
+	double r, rdot;        /* yaw rate, yaw acceleration */
+	double a_Gy, a_Gz;     /* CG kinematic accelerations */
+} zmp_kin;
+
+/* The components of zmp_kin that vary, in this order, for linearisations. */
+enum { ZMP_KIN_PHI, ZMP_KIN_P, ZMP_KIN_PDOT, ZMP_KIN_R, ZMP_KIN_RDOT, ZMP_KIN_AGY,
+       ZMP_KIN_N };
+
+typedef struct zmp_model zmp_model;
+
+typedef struct zmp_model_ops {
+	const char *name;
+	/* Fill M->n, the trim, the linearisation; refuse unusable parameters. */
+	int (*init)(zmp_model *m, zmp_err *err);
+	/* dx/dt at state X and road-wheel steer DELTA (rad); when KIN is non-NULL
+	 * also the ZMP inputs.  Pure function of its arguments: thread-safe. */
+	void (*rhs)(const zmp_model *m, const double *x, double delta,
+	            double *dxdt, zmp_kin *kin);
+	/* Human names of the states, for messages ("v", "r", "phi", "p"). */
+	const char *const *state_names;
+} zmp_model_ops;
+
+struct zmp_model {
+	const zmp_model_ops *ops;
+	zmp_derived d;
+	double U;              /* forward speed, m/s */
+	double phi_t;          /* bank, rad */
+	int n;                 /* number of states */
+	int phi_index;         /* which state is the roll angle */
+	double x_trim[ZMP_MAX_STATE];
+	double delta_trim;     /* rad */
+	/* Linearisation at the trim in descriptor form M dx/dt = A x + B delta,
+	 * row-major n x n, and the kinematics as kin = Kx x + Kd dx/dt + Ku delta
+	 * (rows ZMP_KIN_*), so analytic responses need no model-specific code. */
+	double M[ZMP_MAX_STATE * ZMP_MAX_STATE];
+	double A[ZMP_MAX_STATE * ZMP_MAX_STATE];
+	double B[ZMP_MAX_STATE];
+	double Kx[ZMP_KIN_N * ZMP_MAX_STATE];
+	double Kd[ZMP_KIN_N * ZMP_MAX_STATE];
+	/* Model-private precomputations (yawroll: M^-1 A, M^-1 B, M^-1 E). */
+	double priv[64];
+};
+
+/* Look a model up by name ("yawroll"); NULL if unknown. */
+const zmp_model_ops *model_find(const char *name);
+
+/* Initialise M as model OPS for derived vehicle D under test T. */
+int model_init(zmp_model *m, const zmp_model_ops *ops, const zmp_derived *d,
+               const zmp_test *t, zmp_err *err);
+
+/* Eigenvalues of M^-1 A, sorted by real part descending then imaginary part
+ * descending, and for each the share |x_phi| / ||x|| of its eigenvector.
+ * Returns the count (m->n) or -1. */
+int model_eigen(const zmp_model *m, double *re, double *im, double *phi_share,
+                zmp_err *err);
+
+extern const zmp_model_ops zmp_model_yawroll;
+
+#endif

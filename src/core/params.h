@@ -1,0 +1,64 @@
+/* params.h - the plain parameter sets a configuration describes, in SI units.
+ *
+ * Owns: nothing; these are value types, copied freely.  The config module
+ * fills them from .cfg files, the vehicle module folds payloads and derives
+ * the model's quantities from them, the sweep runs them.  Angles are radians
+ * here (the config file's "degrees without a unit" rule is the parser's job).
+ */
+#ifndef ZMP_PARAMS_H
+#define ZMP_PARAMS_H
+
+#define ZMP_MAX_PAYLOADS 64
+#define ZMP_NAME_MAX 256
+
+typedef struct zmp_payload {
+	char name[ZMP_NAME_MAX];     /* from "[payload NAME]" */
+	double mass;                 /* kg */
+	double x;                    /* m, ahead (+) of the unladen vehicle's CG */
+	double height;               /* m, CG above ground */
+	double roll_inertia;         /* kg m^2, about its own CG */
+	double pitch_inertia;
+	double yaw_inertia;
+} zmp_payload;
+
+typedef struct zmp_vehicle {
+	char name[ZMP_NAME_MAX];
+	double mass;                 /* m, total (unladen) */
+	double sprung_mass;          /* m_s */
+	double cg_to_front_axle;     /* a */
+	double cg_to_rear_axle;      /* b */
+	double track_width;          /* T */
+	double cg_height;            /* h, whole vehicle */
+	double roll_axis_height;     /* h_R */
+	double unsprung_cg_height;   /* h_u */
+	double roll_inertia;         /* I_xx, sprung mass about its CG */
+	double pitch_inertia;        /* I_yy, whole vehicle */
+	double yaw_inertia;          /* I_zz, whole vehicle */
+	double product_inertia_xz;   /* I_xz, ISO axes */
+	double product_inertia_yz;   /* I_yz */
+	double cornering_stiffness_front; /* C_f, N/rad, axle */
+	double cornering_stiffness_rear;  /* C_r */
+	double roll_stiffness;       /* K_phi, N m/rad */
+	double roll_damping;         /* C_phi, N m s/rad */
+	int npayloads;
+	zmp_payload payloads[ZMP_MAX_PAYLOADS];
+} zmp_vehicle;
+
+typedef enum { ZMP_SPACING_LOG = 0, ZMP_SPACING_LINEAR = 1 } zmp_spacing;
+
+typedef struct zmp_test {
+	double speed;            /* U, m/s */
+	double steer_amplitude;  /* delta0, rad */
+	double bank_angle;       /* phi_t, rad */
+	double f_min, f_max;     /* Hz */
+	int points;
+	zmp_spacing spacing;
+	int settle;              /* periods discarded at least */
+	int cycles;              /* periods correlated */
+	double tolerance;        /* relative */
+} zmp_test;
+
+/* The [test] defaults of SPEC section 6. */
+void zmp_test_defaults(zmp_test *t);
+
+#endif

@@ -1,0 +1,215 @@
+#include "results.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *const zmp_metric_names[ZMP_NMETRICS] = {
+	"dc_gain_db", "peak_gain_db", "peak_freq_hz", "notch_gain_db", "notch_freq_hz",
+	"roll_freq_hz", "roll_damping_ratio", "static_y_zmp_m",
+	"critical_steer_deg", "critical_freq_hz"
+};
+
+double *
+zmp_metric_ptr(zmp_metrics *m, int i)
+{
+	double *p[ZMP_NMETRICS] = {
+		&m->dc_gain_db, &m->peak_gain_db, &m->peak_freq_hz, &m->notch_gain_db,
+		&m->notch_freq_hz, &m->roll_freq_hz, &m->roll_damping_ratio,
+		&m->static_y_zmp_m, &m->critical_steer_deg, &m->critical_freq_hz
+	};
+	return i >= 0 && i < ZMP_NMETRICS ? p[i] : NULL;
+}
+
+double
+zmp_metric_get(const zmp_metrics *m, int i)
+{
+	return *zmp_metric_ptr((zmp_metrics *)m, i);
+}
+
+double
+zmp_wrap_deg(double deg)
+{
+	double w = fmod(deg, 360.0);
+
+	if (w <= -180)
+		w += 360;
+	else if (w > 180)
+		w -= 360;
+	return w;
+}
+
+int
+results_vehicle_copy(zmp_vehicle_result *dst, const zmp_vehicle_result *src)
+{
+	zmp_point *pts = NULL;
+
+	if (src->npoints > 0) {
+		pts = malloc(src->npoints * sizeof *pts);
+		if (pts == NULL)
+			return -1;
+		memcpy(pts, src->points, src->npoints * sizeof *pts);
+	}
+	*dst = *src;
+	dst->points = pts;
+	return 0;
+}
+
+void
+results_vehicle_free(zmp_vehicle_result *r)
+{
+	free(r->points);
+	r->points = NULL;
+	r->npoints = 0;
+}
+
+/* Make each phase continuous with the previous one, the first in (-180, 180]. */
+static double
+unwrap_next(double prev, double cur, int first)
+{
+	if (first)
+		return zmp_wrap_deg(cur);
+	return cur + 360.0 * round((prev - cur) / 360.0);
+}
+
+void
+results_finish(zmp_vehicle_result *r)
+{
+	zmp_metrics *m = &r->metrics;
+	double prev = 0, prevl = 0, half = r->derived.T / 2;
+	int i, first = 1, firstl = 1, best = -1;
+	double gmax = -HUGE_VAL, gmin = HUGE_VAL, crit = HUGE_VAL;
+
+	r->nsimulated = r->nfailed = 0;
+	for (i = 0; i < r->npoints; i++) {
+		zmp_point *p = &r->points[i];
+		double lmag = hypot(p->lin_re, p->lin_im);
+		p->lin_gain_db = 20 * log10(lmag);
+		p->lin_phase_deg = unwrap_next(prevl, atan2(p->lin_im, p->lin_re) * 180 / M_PI, firstl);
+		prevl = p->lin_phase_deg;
+		firstl = 0;
+		if (p->state == ZMP_PT_SIMULATED) {
+			double mag = hypot(p->re, p->im);
+			p->gain_db = 20 * log10(mag);
+			p->phase_deg = unwrap_next(prev, atan2(p->im, p->re) * 180 / M_PI, first);
+			p->margin = 2 * mag * r->test.steer_amplitude / r->derived.T;
+			prev = p->phase_deg;
+			first = 0;
+			r->nsimulated++;
+		} else {
+			/* The preview stands in until the simulation arrives. */
+			p->gain_db = p->lin_gain_db;
+			p->phase_deg = p->lin_phase_deg;
+			p->margin = 2 * lmag * r->test.steer_amplitude / r->derived.T;
+			if (p->state == ZMP_PT_FAILED)
+				r->nfailed++;
+		}
+		if (p->state != ZMP_PT_FAILED) {
+			if (p->gain_db > gmax) {
+				gmax = p->gain_db;
+				m->peak_gain_db = p->gain_db;
+				m->peak_freq_hz = p->freq_hz;
+			}
+			if (p->gain_db < gmin) {
+				gmin = p->gain_db;
+				m->notch_gain_db = p->gain_db;
+				m->notch_freq_hz = p->freq_hz;
+			}
+		}
+		if (lmag > 0 && (half - fabs(r->y0)) / lmag < crit) {
+			crit = (half - fabs(r->y0)) / lmag;
+			best = i;
+		}
+	}
+	m->dc_gain_db = r->npoints > 0 ? r->points[0].gain_db : 0;
+	m->static_y_zmp_m = r->y0;
+	if (best >= 0) {
+		m->critical_steer_deg = crit * 180 / M_PI;
+		m->critical_freq_hz = r->points[best].freq_hz;
+	}
+	if (r->roll_mode >= 0 && r->roll_mode < r->neig) {
+		double re = r->eig_re[r->roll_mode], im = r->eig_im[r->roll_mode];
+		double mag = hypot(re, im);
+		m->roll_freq_hz = mag / (2 * M_PI);
+		m->roll_damping_ratio = mag > 0 ? -re / mag : 0;
+	}
+}
+
+/* Linear interpolation of the variant in log-frequency at F (inside its band). */
+static void
+interp_log(const zmp_vehicle_result *v, double f, double *gain, double *phase)
+{
+	int lo = 0, hi = v->npoints - 1;
+	double u;
+
+	if (f <= v->points[0].freq_hz) {
+		*gain = v->points[0].gain_db;
+		*phase = v->points[0].phase_deg;
+		return;
+	}
+	if (f >= v->points[hi].freq_hz) {
+		*gain = v->points[hi].gain_db;
+		*phase = v->points[hi].phase_deg;
+		return;
+	}
+	while (hi - lo > 1) {
+		int mid = (lo + hi) / 2;
+		if (v->points[mid].freq_hz <= f)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	u = log(f / v->points[lo].freq_hz) / log(v->points[hi].freq_hz / v->points[lo].freq_hz);
+	*gain = v->points[lo].gain_db + u * (v->points[hi].gain_db - v->points[lo].gain_db);
+	*phase = v->points[lo].phase_deg + u * (v->points[hi].phase_deg - v->points[lo].phase_deg);
+}
+
+int
+results_delta(const zmp_vehicle_result *b, const zmp_vehicle_result *v, zmp_delta *d)
+{
+	double lo, hi, eps;
+	int i, n = 0;
+
+	memset(d, 0, sizeof *d);
+	if (b->npoints == 0 || v->npoints == 0)
+		return 0;
+	lo = fmax(b->points[0].freq_hz, v->points[0].freq_hz);
+	hi = fmin(b->points[b->npoints - 1].freq_hz, v->points[v->npoints - 1].freq_hz);
+	eps = 1e-9 * hi;   /* grids computed two ways meet within rounding */
+	d->points = malloc(b->npoints * sizeof *d->points);
+	if (d->points == NULL)
+		return -1;
+	for (i = 0; i < b->npoints; i++) {
+		const zmp_point *p = &b->points[i];
+		double g, ph;
+		if (p->freq_hz < lo - eps || p->freq_hz > hi + eps)
+			continue;
+		interp_log(v, p->freq_hz, &g, &ph);
+		d->points[n].freq_hz = p->freq_hz;
+		d->points[n].delta_gain_db = g - p->gain_db;
+		d->points[n].delta_phase_deg = zmp_wrap_deg(ph - p->phase_deg);
+		n++;
+	}
+	d->npoints = n;
+	for (i = 0; i < ZMP_NMETRICS; i++)
+		*zmp_metric_ptr(&d->metrics, i) =
+		    zmp_metric_get(&v->metrics, i) - zmp_metric_get(&b->metrics, i);
+	return 0;
+}
+
+void
+results_delta_free(zmp_delta *d)
+{
+	free(d->points);
+	d->points = NULL;
+	d->npoints = 0;
+}
+
+void
+results_free(zmp_results *r)
+{
+	results_vehicle_free(&r->baseline);
+	if (r->has_variant)
+		results_vehicle_free(&r->variant);
+	results_delta_free(&r->delta);
+}

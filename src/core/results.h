@@ -1,0 +1,104 @@
+/* results.h - the one results structure every front end reads (SPEC 7).
+ *
+ * The TUI plots it, batch prints it, the exporter writes it; none of them
+ * computes anything from the physics beyond what is here.
+ *
+ * Owns: a zmp_vehicle_result owns its points array (results_vehicle_free);
+ * a zmp_delta owns its points (results_delta_free); zmp_results owns both
+ * vehicles and the delta (results_free).  The structs themselves are the
+ * caller's (stack or embedded).
+ */
+#ifndef ZMP_RESULTS_H
+#define ZMP_RESULTS_H
+
+#include "model.h"
+#include "params.h"
+#include "vehicle.h"
+
+typedef enum {
+	ZMP_PT_ANALYTIC = 0,   /* only the linear preview is known yet */
+	ZMP_PT_SIMULATED = 1,  /* simulated and correlated */
+	ZMP_PT_FAILED = 2      /* the simulation failed (see the result's error) */
+} zmp_point_state;
+
+typedef struct zmp_point {
+	double freq_hz;
+	double gain_db, phase_deg;         /* simulated (= analytic until then) */
+	double lin_gain_db, lin_phase_deg; /* analytic linear response */
+	double margin;        /* 2 |G| delta0 / T */
+	double peak_margin;   /* 2 max|y_zmp(t)| / T (analytic estimate until simulated) */
+	double re, im;        /* G, m/rad */
+	double lin_re, lin_im;
+	zmp_point_state state;
+	long steps, evals;    /* integrator work */
+} zmp_point;
+
+typedef struct zmp_metrics {
+	double dc_gain_db;
+	double peak_gain_db, peak_freq_hz;
+	double notch_gain_db, notch_freq_hz;
+	double roll_freq_hz, roll_damping_ratio;
+	double static_y_zmp_m;
+	double critical_steer_deg, critical_freq_hz;
+} zmp_metrics;
+
+/* Metric keys in output order, with accessors, so every writer lists the
+ * same keys in the same order. */
+#define ZMP_NMETRICS 10
+extern const char *const zmp_metric_names[ZMP_NMETRICS];
+double *zmp_metric_ptr(zmp_metrics *m, int i);
+double zmp_metric_get(const zmp_metrics *m, int i);
+
+typedef struct zmp_vehicle_result {
+	char name[ZMP_NAME_MAX];
+	char file[4096];
+	zmp_test test;
+	zmp_derived derived;
+	int neig;
+	double eig_re[ZMP_MAX_STATE], eig_im[ZMP_MAX_STATE];
+	int roll_mode;             /* index into eig_* */
+	double delta_trim;         /* rad */
+	double y0;                 /* static ZMP offset at the trim, m */
+	zmp_metrics metrics;
+	int npoints, nsimulated, nfailed;
+	zmp_point *points;
+	char error[1024];          /* first failure, "" if none */
+} zmp_vehicle_result;
+
+typedef struct zmp_delta_point {
+	double freq_hz, delta_gain_db, delta_phase_deg;
+} zmp_delta_point;
+
+typedef struct zmp_delta {
+	int npoints;
+	zmp_delta_point *points;
+	zmp_metrics metrics;
+} zmp_delta;
+
+typedef struct zmp_results {
+	zmp_vehicle_result baseline, variant;
+	int has_variant;
+	zmp_delta delta;
+} zmp_results;
+
+/* Deep copy (points array duplicated); -1 on no memory. */
+int results_vehicle_copy(zmp_vehicle_result *dst, const zmp_vehicle_result *src);
+void results_vehicle_free(zmp_vehicle_result *r);
+
+/* Unwrap the phases over the grid (starting in (-180, 180] at the lowest
+ * frequency) and compute the metrics from the points as they stand. */
+void results_finish(zmp_vehicle_result *r);
+
+/* Baseline vs variant (SPEC 7): at the baseline's frequencies within the
+ * overlap of the two bands, the variant interpolated linearly in
+ * log-frequency.  Returns 0 or -1 (no memory). */
+int results_delta(const zmp_vehicle_result *base, const zmp_vehicle_result *var,
+                  zmp_delta *d);
+void results_delta_free(zmp_delta *d);
+
+void results_free(zmp_results *r);
+
+/* Wrap an angle in degrees to (-180, 180]. */
+double zmp_wrap_deg(double deg);
+
+#endif

@@ -1,0 +1,596 @@
+#include "sweep.h"
+
+#include <complex.h>
+#include <errno.h>
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "fra.h"
+#include "model.h"
+#include "vehicle.h"
+#include "zmp.h"
+
+/* Simulated time beyond which a parameter set is refused (SPEC 5). */
+#define SETTLE_LIMIT_S 3600.0
+
+struct zmp_sweep {
+	zmp_model model;
+	zmp_body body;
+	double settle_time;
+	double grad[ZMP_KIN_N];
+	/* per point, from the analytic response: response amplitudes */
+	double (*xscale)[ZMP_MAX_STATE];
+	double *yscale;
+	int *order;                 /* queue order: most expensive first */
+
+	pthread_mutex_t lock;       /* guards res.points and errors */
+	zmp_vehicle_result res;
+	int fail_index;             /* lowest failing point, or -1 */
+	char fail_msg[ZMP_ERR_MAX];
+	zmp_errclass fail_cls;
+
+	atomic_int next;            /* the shared queue: next index into order */
+	atomic_int ndone;
+	atomic_int cancel;
+	int nthreads;
+	pthread_t *threads;
+	int running;                /* started and not yet waited for */
+
+	zmp_progress_fn progress;
+	void *progress_ctx;
+	int notify_fd;
+};
+
+void
+zmp_core_init(void)
+{
+	gsl_set_error_handler_off();
+}
+
+int
+zmp_ncpus(void)
+{
+	long n = sysconf(_SC_NPROCESSORS_ONLN);
+
+	return n >= 1 ? (int)n : 1;
+}
+
+/* Solve the complex n x n system (jw M - A) X = B by Gaussian elimination
+ * with partial pivoting; tiny and allocation-free, used once per point. */
+static int
+solve_freq(const zmp_model *m, double w, double complex X[ZMP_MAX_STATE])
+{
+	int n = m->n, i, j, k;
+	double complex Z[ZMP_MAX_STATE][ZMP_MAX_STATE + 1];
+
+	for (i = 0; i < n; i++) {
+		for (j = 0; j < n; j++)
+			Z[i][j] = I * w * m->M[i * ZMP_MAX_STATE + j] - m->A[i * ZMP_MAX_STATE + j];
+		Z[i][n] = m->B[i];
+	}
+	for (k = 0; k < n; k++) {
+		int piv = k;
+		for (i = k + 1; i < n; i++)
+			if (cabs(Z[i][k]) > cabs(Z[piv][k]))
+				piv = i;
+		if (cabs(Z[piv][k]) == 0)
+			return -1;
+		if (piv != k)
+			for (j = k; j <= n; j++) {
+				double complex t = Z[k][j];
+				Z[k][j] = Z[piv][j];
+				Z[piv][j] = t;
+			}
+		for (i = k + 1; i < n; i++) {
+			double complex f = Z[i][k] / Z[k][k];
+			for (j = k; j <= n; j++)
+				Z[i][j] -= f * Z[k][j];
+		}
+	}
+	for (i = n - 1; i >= 0; i--) {
+		double complex s = Z[i][n];
+		for (j = i + 1; j < n; j++)
+			s -= Z[i][j] * X[j];
+		X[i] = s / Z[i][i];
+	}
+	return 0;
+}
+
+/* The analytic response at w: states X (per rad of steer) and y_zmp. */
+static int
+analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
+         double complex *Y)
+{
+	const zmp_model *m = &s->model;
+	double complex y = 0;
+	int k, j;
+
+	if (solve_freq(m, w, X) != 0)
+		return -1;
+	for (k = 0; k < ZMP_KIN_N; k++) {
+		double complex kin = 0;
+		for (j = 0; j < m->n; j++)
+			kin += (m->Kx[k * ZMP_MAX_STATE + j]
+			        + I * w * m->Kd[k * ZMP_MAX_STATE + j]) * X[j];
+		y += s->grad[k] * kin;
+	}
+	*Y = y;
+	return 0;
+}
+
+static void
+fmt_eig(char *buf, size_t len, double re, double im)
+{
+	if (im == 0)
+		snprintf(buf, len, "%.4g 1/s", re);
+	else
+		snprintf(buf, len, "%.4g %c %.4gi 1/s", re, im < 0 ? '-' : '+', fabs(im));
+}
+
+/* Refuse parameter sets the FRA cannot settle, saying which mode and why. */
+static int
+check_modes(zmp_sweep *s, const double *phi_share, zmp_err *err)
+{
+	const zmp_derived *d = &s->model.d;
+	zmp_vehicle_result *r = &s->res;
+	double sigma_min = HUGE_VAL, shmax = -1, g = ZMP_G;
+	int i, imin = 0;
+	char eb[96];
+
+	for (i = 0; i < r->neig; i++)
+		if (phi_share[i] > shmax)
+			shmax = phi_share[i];
+	/* The two members of a pair share |phi|/||x|| up to rounding: take the
+	 * first (positive imaginary part) so the choice is deterministic. */
+	r->roll_mode = 0;
+	for (i = r->neig - 1; i >= 0; i--)
+		if (phi_share[i] >= shmax * (1 - 1e-9))
+			r->roll_mode = i;
+	for (i = 0; i < r->neig; i++) {
+		int roll = phi_share[i] >= shmax * (1 - 1e-9);
+		if (r->eig_re[i] >= 0) {
+			fmt_eig(eb, sizeof eb, r->eig_re[i], r->eig_im[i]);
+			if (roll && d->Kphi <= d->ms * g * d->hs)
+				return zmp_err_set(err, ZMP_EINPUT,
+				    "unstable roll mode (eigenvalue %s): roll_stiffness "
+				    "K_phi = %.6g N*m/rad does not exceed m_s g h_s = %.6g N*m/rad",
+				    eb, d->Kphi, d->ms * g * d->hs);
+			if (roll)
+				return zmp_err_set(err, ZMP_EINPUT,
+				    "unstable roll mode (eigenvalue %s): check roll_damping "
+				    "and roll_stiffness", eb);
+			{
+				/* understeer gradient, rad/(m/s^2) */
+				double Kus = d->m / d->L * (d->b / d->Cf - d->a / d->Cr);
+				if (Kus < 0)
+					return zmp_err_set(err, ZMP_EINPUT,
+					    "unstable yaw/lateral mode (eigenvalue %s): the vehicle "
+					    "oversteers (K_us = %.4g deg/g) and speed %.4g m/s is above "
+					    "its critical speed %.4g m/s",
+					    eb, Kus * 180 / M_PI * g, s->model.U, sqrt(-d->L / Kus));
+				return zmp_err_set(err, ZMP_EINPUT,
+				    "unstable yaw/lateral mode (eigenvalue %s)", eb);
+			}
+		}
+		if (-r->eig_re[i] < sigma_min) {
+			sigma_min = -r->eig_re[i];
+			imin = i;
+		}
+	}
+	s->settle_time = log(1 / r->test.tolerance) / sigma_min;
+	if (s->settle_time > SETTLE_LIMIT_S) {
+		fmt_eig(eb, sizeof eb, r->eig_re[imin], r->eig_im[imin]);
+		return zmp_err_set(err, ZMP_EINPUT,
+		    "too lightly damped: the slowest mode (eigenvalue %s) needs %.4g s "
+		    "of simulated time to settle to tolerance %g (limit %g s)",
+		    eb, s->settle_time, r->test.tolerance, SETTLE_LIMIT_S);
+	}
+	return 0;
+}
+
+static int
+build_grid(zmp_sweep *s)
+{
+	const zmp_test *t = &s->res.test;
+	int n = t->points, i;
+
+	s->res.points = calloc(n, sizeof *s->res.points);
+	s->xscale = calloc(n, sizeof *s->xscale);
+	s->yscale = calloc(n, sizeof *s->yscale);
+	s->order = calloc(n, sizeof *s->order);
+	if (!s->res.points || !s->xscale || !s->yscale || !s->order)
+		return -1;
+	s->res.npoints = n;
+	for (i = 0; i < n; i++) {
+		double u = (double)i / (n - 1), f;
+		if (t->spacing == ZMP_SPACING_LINEAR)
+			f = t->f_min + u * (t->f_max - t->f_min);
+		else
+			f = t->f_min * pow(t->f_max / t->f_min, u);
+		if (i == 0)
+			f = t->f_min;
+		if (i == n - 1)
+			f = t->f_max;
+		s->res.points[i].freq_hz = f;
+	}
+	return 0;
+}
+
+static int
+cost_cmp(const void *a, const void *b, void *ctx)
+{
+	const double *c = ctx;
+	int i = *(const int *)a, j = *(const int *)b;
+
+	if (c[i] != c[j])
+		return c[i] > c[j] ? -1 : 1;
+	return i - j;
+}
+
+/* insertion sort with context: n is small, and qsort_r is not C11 */
+static void
+sort_order(int *order, int n, const double *cost)
+{
+	int i, j;
+
+	for (i = 1; i < n; i++) {
+		int v = order[i];
+		for (j = i; j > 0 && cost_cmp(&order[j - 1], &v, (void *)cost) > 0; j--)
+			order[j] = order[j - 1];
+		order[j] = v;
+	}
+}
+
+zmp_sweep *
+sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *err)
+{
+	zmp_sweep *s;
+	zmp_derived d;
+	zmp_kin kin;
+	double dx[ZMP_MAX_STATE], share[ZMP_MAX_STATE], *cost = NULL;
+	double floor_x[ZMP_MAX_STATE] = { 0 }, floor_y = 0;
+	int i, j, n;
+
+	zmp_core_init();
+	if (vehicle_derive(v, &d, err) != 0)
+		return NULL;
+	if (t->points < 2 || !(t->f_min > 0) || !(t->f_max > t->f_min) ||
+	    !(t->tolerance > 0) || t->cycles < 1 || t->settle < 0 ||
+	    !(t->steer_amplitude > 0)) {
+		zmp_err_set(err, ZMP_EINPUT, "test: invalid test conditions");
+		return NULL;
+	}
+	s = calloc(1, sizeof *s);
+	if (s == NULL) {
+		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+		return NULL;
+	}
+	pthread_mutex_init(&s->lock, NULL);
+	s->notify_fd = -1;
+	s->fail_index = -1;
+	snprintf(s->res.name, sizeof s->res.name, "%s", v->name);
+	snprintf(s->res.file, sizeof s->res.file, "%s", file ? file : "");
+	s->res.test = *t;
+	s->res.derived = d;
+	if (model_init(&s->model, &zmp_model_yawroll, &d, t, err) != 0)
+		goto fail;
+	zmp_body_from_derived(&s->body, &d);
+	zmp_eq3_gradient(&s->body, s->grad);
+	s->res.delta_trim = s->model.delta_trim;
+	n = model_eigen(&s->model, s->res.eig_re, s->res.eig_im, share, err);
+	if (n < 0)
+		goto fail;
+	s->res.neig = n;
+	if (check_modes(s, share, err) != 0)
+		goto fail;
+
+	/* the static ZMP offset at the trim (zero on a flat road) */
+	s->model.ops->rhs(&s->model, s->model.x_trim, s->model.delta_trim, dx, &kin);
+	if (zmp_eq3_checked(&s->body, &kin, &s->res.y0, err) != 0) {
+		zmp_err_prefix(err, "trim");
+		goto fail;
+	}
+
+	if (build_grid(s) != 0 || (cost = malloc(t->points * sizeof *cost)) == NULL) {
+		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+		goto fail;
+	}
+	for (i = 0; i < t->points; i++) {
+		zmp_point *p = &s->res.points[i];
+		double w = 2 * M_PI * p->freq_hz, ts;
+		double complex X[ZMP_MAX_STATE], Y;
+		if (analytic(s, w, X, &Y) != 0) {
+			zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: singular frequency response",
+			            p->freq_hz);
+			goto fail;
+		}
+		p->lin_re = creal(Y);
+		p->lin_im = cimag(Y);
+		p->state = ZMP_PT_ANALYTIC;
+		p->peak_margin = 2 * (cabs(Y) * t->steer_amplitude + fabs(s->res.y0)) / d.T;
+		for (j = 0; j < n; j++) {
+			s->xscale[i][j] = cabs(X[j]) * t->steer_amplitude;
+			if (s->xscale[i][j] > floor_x[j])
+				floor_x[j] = s->xscale[i][j];
+		}
+		s->yscale[i] = cabs(Y) * t->steer_amplitude;
+		if (s->yscale[i] > floor_y)
+			floor_y = s->yscale[i];
+		/* Cost model for the queue: simulated time over a step length set
+		 * by the slower of the forcing and the fastest mode. */
+		ts = fra_settle_start(p->freq_hz, t->settle, s->settle_time)
+		     + t->cycles / p->freq_hz;
+		cost[i] = ts * (1 + p->freq_hz);
+		s->order[i] = i;
+	}
+	/* A state the input barely moves at some frequency still needs an
+	 * absolute tolerance: a millionth of its largest amplitude. */
+	for (i = 0; i < t->points; i++) {
+		for (j = 0; j < n; j++)
+			if (s->xscale[i][j] < 1e-6 * floor_x[j] || s->xscale[i][j] == 0)
+				s->xscale[i][j] = floor_x[j] > 0 ? 1e-6 * floor_x[j] : 1e-12;
+		if (s->yscale[i] < 1e-6 * floor_y || s->yscale[i] == 0)
+			s->yscale[i] = floor_y > 0 ? 1e-6 * floor_y : 1e-12;
+	}
+	sort_order(s->order, t->points, cost);
+	free(cost);
+	results_finish(&s->res);
+	return s;
+fail:
+	free(cost);
+	sweep_free(s);
+	return NULL;
+}
+
+void
+sweep_set_progress(zmp_sweep *s, zmp_progress_fn fn, void *ctx)
+{
+	s->progress = fn;
+	s->progress_ctx = ctx;
+}
+
+void
+sweep_set_notify_fd(zmp_sweep *s, int fd)
+{
+	s->notify_fd = fd;
+}
+
+struct eval_ctx {
+	const zmp_model *m;
+	const zmp_body *body;
+};
+
+static int
+vehicle_eval(void *ctx, double t, const double *x, double u, double *dxdt,
+             double *y, zmp_err *err)
+{
+	const struct eval_ctx *c = ctx;
+	zmp_kin kin;
+
+	(void)t;
+	if (y == NULL) {
+		c->m->ops->rhs(c->m, x, u, dxdt, NULL);
+		return 0;
+	}
+	c->m->ops->rhs(c->m, x, u, dxdt, &kin);
+	return zmp_eq3_checked(c->body, &kin, y, err);
+}
+
+static void
+run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
+{
+	const zmp_test *t = &s->res.test;
+	struct eval_ctx ec = { &s->model, &s->body };
+	zmp_fra_system sys;
+	zmp_fra_opts o;
+	zmp_fra_result fr;
+	zmp_err err;
+	double f = s->res.points[i].freq_hz;
+	int rc;
+	char one = 1;
+
+	zmp_err_clear(&err);
+	memset(&sys, 0, sizeof sys);
+	sys.n = s->model.n;
+	sys.x0 = s->model.x_trim;
+	sys.scale = s->xscale[i];
+	sys.y_scale = s->yscale[i];
+	sys.u0 = s->model.delta_trim;
+	sys.u_amp = t->steer_amplitude;
+	sys.eval = vehicle_eval;
+	sys.ctx = &ec;
+	memset(&o, 0, sizeof o);
+	o.tolerance = t->tolerance;
+	o.settle = t->settle;
+	o.cycles = t->cycles;
+	o.settle_time = s->settle_time;
+	o.cancel = &s->cancel;
+
+	rc = fra_run(ws, &sys, f, &o, &fr, &err);
+
+	pthread_mutex_lock(&s->lock);
+	if (rc == 0) {
+		zmp_point *p = &s->res.points[i];
+		p->re = fr.re;
+		p->im = fr.im;
+		p->peak_margin = 2 * fr.peak / s->res.derived.T;
+		p->steps = fr.steps;
+		p->evals = fr.evals;
+		p->state = ZMP_PT_SIMULATED;
+	} else if (err.cls != ZMP_ECANCEL) {
+		s->res.points[i].state = ZMP_PT_FAILED;
+		if (s->fail_index < 0 || i < s->fail_index) {
+			s->fail_index = i;
+			s->fail_cls = err.cls;
+			if (snprintf(s->fail_msg, sizeof s->fail_msg, "f = %.6g Hz: %s", f,
+			             err.msg) >= (int)sizeof s->fail_msg)
+				s->fail_msg[sizeof s->fail_msg - 1] = '\0'; /* cut, not overrun */
+		}
+	}
+	pthread_mutex_unlock(&s->lock);
+	if (rc != 0 && err.cls == ZMP_ECANCEL)
+		return;
+	{
+		int done = atomic_fetch_add(&s->ndone, 1) + 1;
+		if (s->progress)
+			s->progress(s->progress_ctx, i, done, s->res.npoints);
+		if (s->notify_fd >= 0) {
+			ssize_t wr;
+			do
+				wr = write(s->notify_fd, &one, 1);
+			while (wr < 0 && errno == EINTR);
+			(void)wr; /* a full pipe already says "something finished" */
+		}
+	}
+}
+
+static void *
+worker(void *arg)
+{
+	zmp_sweep *s = arg;
+	zmp_fra_ws *ws = fra_ws_new(s->model.n);
+	int k;
+
+	if (ws == NULL) {
+		pthread_mutex_lock(&s->lock);
+		if (s->fail_index < 0 || 0 < s->fail_index) {
+			s->fail_index = 0;
+			s->fail_cls = ZMP_ESYSTEM;
+			snprintf(s->fail_msg, sizeof s->fail_msg, "out of memory");
+		}
+		pthread_mutex_unlock(&s->lock);
+		return NULL;
+	}
+	while (!atomic_load(&s->cancel) &&
+	       (k = atomic_fetch_add(&s->next, 1)) < s->res.npoints)
+		run_point(s, ws, s->order[k]);
+	fra_ws_free(ws);
+	return NULL;
+}
+
+int
+sweep_start(zmp_sweep *s, int nthreads, zmp_err *err)
+{
+	int i;
+
+	if (s->running)
+		return zmp_err_set(err, ZMP_ESYSTEM, "sweep already running");
+	if (nthreads <= 0)
+		nthreads = zmp_ncpus();
+	if (nthreads > s->res.npoints)
+		nthreads = s->res.npoints;
+	s->threads = calloc(nthreads, sizeof *s->threads);
+	if (s->threads == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	atomic_store(&s->cancel, 0);
+	for (i = 0; i < nthreads; i++)
+		if (pthread_create(&s->threads[i], NULL, worker, s) != 0)
+			break;
+	s->nthreads = i;
+	s->running = 1;
+	if (i == 0) {
+		/* no thread could be made: still do the work, here */
+		worker(s);
+	}
+	return 0;
+}
+
+void
+sweep_cancel(zmp_sweep *s)
+{
+	atomic_store(&s->cancel, 1);
+}
+
+int
+sweep_wait(zmp_sweep *s, zmp_err *err)
+{
+	int i;
+
+	if (!s->running)
+		return zmp_err_set(err, ZMP_ESYSTEM, "sweep not started");
+	for (i = 0; i < s->nthreads; i++)
+		pthread_join(s->threads[i], NULL);
+	free(s->threads);
+	s->threads = NULL;
+	s->nthreads = 0;
+	s->running = 0;
+	if (s->fail_index >= 0)
+		return zmp_err_set(err, s->fail_cls, "%s", s->fail_msg);
+	if (atomic_load(&s->cancel) || atomic_load(&s->ndone) < s->res.npoints)
+		return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
+	return 0;
+}
+
+int
+sweep_run(zmp_sweep *s, int nthreads, zmp_err *err)
+{
+	if (nthreads <= 0)
+		nthreads = zmp_ncpus();
+	if (nthreads == 1) {
+		/* no thread for a serial run: the benchmark's baseline */
+		s->running = 1;
+		s->nthreads = 0;
+		worker(s);
+		return sweep_wait(s, err);
+	}
+	if (sweep_start(s, nthreads, err) != 0)
+		return -1;
+	return sweep_wait(s, err);
+}
+
+int
+sweep_npoints(const zmp_sweep *s)
+{
+	return s->res.npoints;
+}
+
+int
+sweep_ndone(zmp_sweep *s)
+{
+	return atomic_load(&s->ndone);
+}
+
+int
+sweep_running(zmp_sweep *s)
+{
+	return s->running && atomic_load(&s->ndone) < s->res.npoints &&
+	       !atomic_load(&s->cancel);
+}
+
+int
+sweep_snapshot(zmp_sweep *s, zmp_vehicle_result *out)
+{
+	int rc;
+
+	pthread_mutex_lock(&s->lock);
+	rc = results_vehicle_copy(out, &s->res);
+	if (rc == 0 && s->fail_index >= 0)
+		snprintf(out->error, sizeof out->error, "%s", s->fail_msg);
+	pthread_mutex_unlock(&s->lock);
+	if (rc == 0)
+		results_finish(out);
+	return rc;
+}
+
+void
+sweep_free(zmp_sweep *s)
+{
+	if (s == NULL)
+		return;
+	if (s->running) {
+		sweep_cancel(s);
+		sweep_wait(s, NULL);
+	}
+	pthread_mutex_destroy(&s->lock);
+	results_vehicle_free(&s->res);
+	free(s->xscale);
+	free(s->yscale);
+	free(s->order);
+	free(s);
+}

@@ -1,0 +1,62 @@
+/* sweep.h - a frequency sweep of one vehicle: the engine's entry point.
+ *
+ * sweep_new() derives the vehicle, builds the model, refuses unstable or
+ * unsettleable parameter sets, lays out the frequency grid and computes the
+ * analytic preview for every point - all at once, in well under a
+ * millisecond, so a front end can draw the preview immediately.
+ * sweep_run() (blocking) or sweep_start()/sweep_wait() (background) then
+ * simulate every point on worker threads taking frequencies from a shared
+ * queue, most expensive first.
+ *
+ * Progress reaches a front end two ways, both optional, both from worker
+ * threads: a callback (keep it short and thread-safe) and a file descriptor
+ * (one byte is written per finished point, so a UI can poll() it beside the
+ * keyboard).  sweep_cancel() raises a flag the integrator checks between
+ * steps.  The engine never touches a terminal.
+ *
+ * Owns: the zmp_sweep (sweep_free: cancels and joins a running sweep first);
+ * sweep_snapshot() fills a caller's zmp_vehicle_result with its own copy of
+ * the points (free it with results_vehicle_free).
+ */
+#ifndef ZMP_SWEEP_H
+#define ZMP_SWEEP_H
+
+#include "err.h"
+#include "params.h"
+#include "results.h"
+
+typedef struct zmp_sweep zmp_sweep;
+
+typedef void (*zmp_progress_fn)(void *ctx, int index, int done, int total);
+
+/* Turn GSL's aborting error handler off (idempotent; call at start-up). */
+void zmp_core_init(void);
+
+/* FILE is recorded in the results only (may be NULL). */
+zmp_sweep *sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file,
+                     zmp_err *err);
+void sweep_free(zmp_sweep *s);
+
+void sweep_set_progress(zmp_sweep *s, zmp_progress_fn fn, void *ctx);
+void sweep_set_notify_fd(zmp_sweep *s, int fd);
+
+/* NTHREADS <= 0: the number of online processors.  Returns 0 when every
+ * point was simulated; -1 otherwise with ERR naming the lowest failing
+ * frequency and why (ZMP_ECOMPUTE), or ZMP_ECANCEL. */
+int sweep_run(zmp_sweep *s, int nthreads, zmp_err *err);
+int sweep_start(zmp_sweep *s, int nthreads, zmp_err *err);
+void sweep_cancel(zmp_sweep *s);
+int sweep_wait(zmp_sweep *s, zmp_err *err);
+
+int sweep_npoints(const zmp_sweep *s);
+int sweep_ndone(zmp_sweep *s);      /* simulated or failed so far */
+int sweep_running(zmp_sweep *s);
+
+/* A consistent copy of the results as they stand (phases unwrapped, metrics
+ * computed; unfinished points carry the analytic preview).  0 or -1. */
+int sweep_snapshot(zmp_sweep *s, zmp_vehicle_result *out);
+
+/* The number of online processors (at least 1). */
+int zmp_ncpus(void);
+
+#endif

@@ -1,0 +1,82 @@
+#include "vehicle.h"
+
+#include <math.h>
+
+int
+vehicle_derive(const zmp_vehicle *v, zmp_derived *d, zmp_err *err)
+{
+	double m = v->mass, ms = v->sprung_mass, h = v->cg_height;
+	double mu = m - ms;
+	double zs, ML = 0, Mx = 0, Mz = 0, mp, msp, s, hp, xsp, zsp;
+	int k;
+
+	if (!(ms > 0))
+		return zmp_err_set(err, ZMP_EINPUT, "sprung_mass: must be > 0");
+	/* Sprung CG from the whole-vehicle CG and the unsprung CG (SPEC 3). */
+	zs = (m * h - mu * v->unsprung_cg_height) / ms;
+
+	for (k = 0; k < v->npayloads; k++) {
+		ML += v->payloads[k].mass;
+		Mx += v->payloads[k].mass * v->payloads[k].x;
+		Mz += v->payloads[k].mass * v->payloads[k].height;
+	}
+	mp = m + ML;
+	msp = ms + ML;
+	s = Mx / mp;            /* whole-vehicle CG shift forward */
+	hp = (m * h + Mz) / mp;
+	xsp = Mx / msp;         /* sprung CG, from the unladen CG */
+	zsp = (ms * zs + Mz) / msp;
+
+	d->m = mp;
+	d->ms = msp;
+	d->mu = mp - msp;
+	d->a = v->cg_to_front_axle - s;
+	d->b = v->cg_to_rear_axle + s;
+	d->L = d->a + d->b;
+	d->T = v->track_width;
+	d->h = hp;
+	d->hR = v->roll_axis_height;
+	d->hu = v->unsprung_cg_height;
+	d->zs = zsp;
+	d->hs = zsp - d->hR;
+
+	/* Parallel-axis sums, every term about the new CGs (SPEC 6). */
+	d->Ixx = v->roll_inertia + ms * (zsp - zs) * (zsp - zs);
+	d->Ixz = v->product_inertia_xz + ms * (0 - xsp) * (zs - zsp);
+	d->Iyy = v->pitch_inertia + m * (s * s + (hp - h) * (hp - h));
+	d->Izz = v->yaw_inertia + m * s * s;
+	for (k = 0; k < v->npayloads; k++) {
+		const zmp_payload *p = &v->payloads[k];
+		double dz = p->height - zsp;
+		d->Ixx += p->mass * dz * dz + p->roll_inertia;
+		d->Ixz += p->mass * (p->x - xsp) * dz;
+		d->Iyy += p->mass * ((p->x - s) * (p->x - s)
+		                     + (p->height - hp) * (p->height - hp))
+		          + p->pitch_inertia;
+		d->Izz += p->mass * (p->x - s) * (p->x - s) + p->yaw_inertia;
+	}
+	d->Iyz = v->product_inertia_yz;
+	d->IxxR = d->Ixx + d->ms * d->hs * d->hs;
+	d->Cf = v->cornering_stiffness_front;
+	d->Cr = v->cornering_stiffness_rear;
+	d->Kphi = v->roll_stiffness;
+	d->Cphi = v->roll_damping;
+	d->ssf = d->T / (2 * d->h);
+
+	if (!(d->hs > 0))
+		return zmp_err_set(err, ZMP_EINPUT,
+		    "cg_height: the sprung CG (%.4g m above ground) must lie above "
+		    "roll_axis_height (%.4g m): h_s = %.4g m <= 0",
+		    d->zs, d->hR, d->hs);
+	if (!(d->a > 0) || !(d->b > 0))
+		return zmp_err_set(err, ZMP_EINPUT,
+		    "payload x: the laden CG must lie between the axles "
+		    "(a' = %.4g m, b' = %.4g m)", d->a, d->b);
+	if (!(d->h > 0))
+		return zmp_err_set(err, ZMP_EINPUT, "cg_height: the laden CG height must be > 0");
+	if (!(d->Ixx > 0))
+		return zmp_err_set(err, ZMP_EINPUT, "roll_inertia: must be > 0");
+	if (!(d->Izz > 0))
+		return zmp_err_set(err, ZMP_EINPUT, "yaw_inertia: must be > 0");
+	return 0;
+}
