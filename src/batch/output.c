@@ -9,6 +9,13 @@
 
 #define NUM "%.12g"
 
+/* -0 prints as "-0", which reads as a sign where there is none. */
+static double
+nz(double v)
+{
+	return v == 0 ? 0.0 : v;
+}
+
 static const char *const point_keys[] = {
 	"freq_hz", "gain_db", "phase_deg", "lin_gain_db", "lin_phase_deg",
 	"margin", "peak_margin"
@@ -74,7 +81,7 @@ json_object(FILE *fp, const struct kv *kv, int n)
 
 	fputc('{', fp);
 	for (i = 0; i < n; i++)
-		fprintf(fp, "%s\"%s\": " NUM, i ? ", " : "", kv[i].k, kv[i].v);
+		fprintf(fp, "%s\"%s\": " NUM, i ? ", " : "", kv[i].k, nz(kv[i].v));
 	fputc('}', fp);
 }
 
@@ -136,13 +143,13 @@ json_vehicle(FILE *fp, const zmp_vehicle_result *r, int full)
 	/* spacing is the one text value of [test] */
 	fputc('{', fp);
 	for (i = 0; i < n; i++)
-		fprintf(fp, "\"%s\": " NUM ", ", kv[i].k, kv[i].v);
+		fprintf(fp, "\"%s\": " NUM ", ", kv[i].k, nz(kv[i].v));
 	fprintf(fp, "\"spacing\": \"%s\"}", r->test.spacing == ZMP_SPACING_LINEAR ? "linear" : "log");
 	fputs(", \"derived\": ", fp);
 	json_object(fp, kv, derived_kv(r, kv));
 	fputs(", \"eigenvalues\": [", fp);
 	for (i = 0; i < r->neig; i++)
-		fprintf(fp, "%s[" NUM ", " NUM "]", i ? ", " : "", r->eig_re[i], r->eig_im[i]);
+		fprintf(fp, "%s[" NUM ", " NUM "]", i ? ", " : "", nz(r->eig_re[i]), nz(r->eig_im[i]));
 	fputc(']', fp);
 	if (full) {
 		fputs(", \"metrics\": ", fp);
@@ -178,7 +185,7 @@ json_results(FILE *fp, const zmp_results *r, int full)
 				const zmp_delta_point *p = &r->delta.points[i];
 				fprintf(fp, "%s{\"freq_hz\": " NUM ", \"delta_gain_db\": " NUM
 				        ", \"delta_phase_deg\": " NUM "}", i ? ",\n    " : "\n    ",
-				        p->freq_hz, p->delta_gain_db, p->delta_phase_deg);
+				        p->freq_hz, nz(p->delta_gain_db), nz(p->delta_phase_deg));
 			}
 			fputs("], \"metrics\": ", fp);
 			for (i = 0; i < ZMP_NMETRICS; i++)
@@ -223,21 +230,21 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 		for (k = 0; k < NPOINTKEYS; k++) {
 			if (k)
 				fputc(sep, fp);
-			fprintf(fp, NUM, point_val(p, k));
+			fprintf(fp, NUM, nz(point_val(p, k)));
 		}
 		if (r->has_variant) {
 			const zmp_delta_point *dp = delta_at(&r->delta, p->freq_hz);
 			for (k = 0; k < NPOINTKEYS; k++) {
 				fputc(sep, fp);
 				if (i < r->variant.npoints)
-					fprintf(fp, NUM, point_val(&r->variant.points[i], k));
+					fprintf(fp, NUM, nz(point_val(&r->variant.points[i], k)));
 			}
 			fputc(sep, fp);
 			if (dp)
-				fprintf(fp, NUM, dp->delta_gain_db);
+				fprintf(fp, NUM, nz(dp->delta_gain_db));
 			fputc(sep, fp);
 			if (dp)
-				fprintf(fp, NUM, dp->delta_phase_deg);
+				fprintf(fp, NUM, nz(dp->delta_phase_deg));
 		}
 		fputc('\n', fp);
 	}
@@ -254,18 +261,18 @@ table_check(FILE *fp, char sep, const zmp_results *r)
 	if (r->has_variant)
 		nv = derived_kv(&r->variant, kvv);
 	for (i = 0; i < n; i++) {
-		fprintf(fp, "%s%c" NUM, kb[i].k, sep, kb[i].v);
+		fprintf(fp, "%s%c" NUM, kb[i].k, sep, nz(kb[i].v));
 		if (r->has_variant && i < nv)
-			fprintf(fp, "%c" NUM, sep, kvv[i].v);
+			fprintf(fp, "%c" NUM, sep, nz(kvv[i].v));
 		fputc('\n', fp);
 	}
 	for (i = 0; i < r->baseline.neig; i++) {
-		fprintf(fp, "eigenvalue_%d_re%c" NUM, i + 1, sep, r->baseline.eig_re[i]);
+		fprintf(fp, "eigenvalue_%d_re%c" NUM, i + 1, sep, nz(r->baseline.eig_re[i]));
 		if (r->has_variant && i < r->variant.neig)
-			fprintf(fp, "%c" NUM, sep, r->variant.eig_re[i]);
-		fprintf(fp, "\neigenvalue_%d_im%c" NUM, i + 1, sep, r->baseline.eig_im[i]);
+			fprintf(fp, "%c" NUM, sep, nz(r->variant.eig_re[i]));
+		fprintf(fp, "\neigenvalue_%d_im%c" NUM, i + 1, sep, nz(r->baseline.eig_im[i]));
 		if (r->has_variant && i < r->variant.neig)
-			fprintf(fp, "%c" NUM, sep, r->variant.eig_im[i]);
+			fprintf(fp, "%c" NUM, sep, nz(r->variant.eig_im[i]));
 		fputc('\n', fp);
 	}
 }
