@@ -142,6 +142,7 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 	long steps = 0, max_steps = o->max_steps > 0 ? o->max_steps : 50000000L;
 	double ts[3], ys[3];   /* the last three samples of |y| */
 	int nsamp = 0;
+	long steps_corr = 0;
 	double peak = 0;
 
 	if (n != ws->n)
@@ -188,7 +189,17 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 		}
 		while (t < t_phase) {
 			double t1 = t + hmax < t_phase ? t + hmax : t_phase;
-			double tprev = t;
+			if (k == 0 && o->decay_rate > 0) {
+				/* An error made while settling decays with the system's
+				 * slowest mode before the window opens: only the state at
+				 * t_start must meet the tolerance.  Half the decay rate
+				 * leaves margin for non-normal growth. */
+				double tl = o->tolerance * exp(0.5 * o->decay_rate * (t_start - t));
+				gsl_odeiv2_control_init(ws->ctl, tl < 1e-4 ? tl : 1e-4,
+				                        tl < 1e-4 ? tl : 1e-4, 1, 0);
+			} else if (k == 1 && steps_corr++ == 0) {
+				gsl_odeiv2_control_init(ws->ctl, o->tolerance, o->tolerance, 1, 0);
+			}
 			if (o->cancel && atomic_load_explicit(o->cancel, memory_order_relaxed))
 				return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
 			if (++steps > max_steps)
@@ -254,7 +265,6 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 				}
 				memcpy(ws->zprev2, ws->zprev, dim * sizeof(double));
 				memcpy(ws->zprev, ws->z, dim * sizeof(double));
-				(void)tprev;
 			}
 		}
 	}

@@ -43,6 +43,9 @@ typedef struct zmp_fra_opts {
 	int settle;            /* at least this many periods discarded */
 	int cycles;            /* periods correlated */
 	double settle_time;    /* s: the slowest mode's decay to tolerance */
+	double decay_rate;     /* 1/s: the slowest mode's |Re lambda|; > 0 lets
+	                        * the settling run at a looser tolerance early
+	                        * on (0: the tolerance throughout) */
 	const atomic_int *cancel; /* checked between steps; may be NULL */
 	long max_steps;        /* 0: a generous default */
 } zmp_fra_opts;

@@ -23,6 +23,7 @@ struct zmp_sweep {
 	zmp_model model;
 	zmp_body body;
 	double settle_time;
+	double decay_rate;          /* the slowest mode's |Re lambda| */
 	double grad[ZMP_KIN_N];
 	/* per point, from the analytic response: response amplitudes */
 	double (*xscale)[ZMP_MAX_STATE];
@@ -183,6 +184,7 @@ check_modes(zmp_sweep *s, const double *phi_share, zmp_err *err)
 			imin = i;
 		}
 	}
+	s->decay_rate = sigma_min;
 	s->settle_time = log(1 / r->test.tolerance) / sigma_min;
 	if (s->settle_time > SETTLE_LIMIT_S) {
 		fmt_eig(eb, sizeof eb, r->eig_re[imin], r->eig_im[imin]);
@@ -410,6 +412,7 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 	o.settle = t->settle;
 	o.cycles = t->cycles;
 	o.settle_time = s->settle_time;
+	o.decay_rate = s->decay_rate;
 	o.cancel = &s->cancel;
 
 	rc = fra_run(ws, &sys, f, &o, &fr, &err);
