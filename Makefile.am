@@ -28,7 +28,11 @@ CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 bin_PROGRAMS = zmptui
 zmptui_SOURCES = src/main.c \
 	src/batch/batch.c src/batch/batch.h \
-	src/batch/output.c src/batch/output.h
+	src/batch/output.c src/batch/output.h \
+	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
+	src/tui/draw.c src/tui/cmdline.c src/tui/commands.c \
+	src/tui/session.c src/tui/session.h \
+	src/tui/plot.c src/tui/plot.h
 zmptui_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
 
@@ -46,7 +50,8 @@ TESTS_ENVIRONMENT = ZMPTUI='$(abs_top_builddir)/zmptui' \
 	top_srcdir='$(abs_top_srcdir)' top_builddir='$(abs_top_builddir)'
 check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
-	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep
+	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
+	tests/test_plot
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -62,8 +67,11 @@ tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
+# the plot canvas is curses-free: the test links nothing else
+tests_test_plot_SOURCES = tests/test_plot.c src/tui/plot.c src/tui/plot.h tests/check.h
+tests_test_plot_LDADD = $(LIBS)
 
-SH_TESTS = tests/batch.sh tests/config_errors.sh
+SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 

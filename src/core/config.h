@@ -13,7 +13,26 @@
  *
  * Keys: "[vehicle]" and "[test]" keys by their bare name ("mass", "speed"),
  * payload keys as "payload.NAME.KEY".  "vehicle.mass" and "test.speed" are
- * accepted too.
+ * accepted too.  Payload names are letters, digits, '_' and '-'.
+ *
+ * File rules where SPEC section 6 is silent (keep the man page in step):
+ *  - names of keys, sections and units are case-sensitive;
+ *  - a section may appear once per file ([vehicle], [test], each [payload
+ *    NAME]); repeating one is an error, even if the keys differ;
+ *  - integers (points, settle, cycles) are plain digits: no unit, no "3.0";
+ *  - the vehicle name defaults to the top file's base name without ".cfg",
+ *    even when an included file would have had another default;
+ *  - a UTF-8 byte-order mark on line 1 and CRLF line ends are accepted;
+ *  - a missing required key is reported at the header of the [vehicle] (or
+ *    [payload NAME]) section in force, or at line 1 of the top file;
+ *  - an error in an included file is reported with that file's name and line;
+ *    an include that cannot be read, with the including file's line;
+ *  - errors of the text itself (NUL byte, bad UTF-8, over-long line, a line
+ *    that is no key, section or comment) are "FILE:LINE: message";
+ *  - physical checks besides SPEC's: track, CG heights, roll and yaw inertia,
+ *    cornering and roll stiffness > 0; pitch inertia, roll damping and
+ *    payload inertias >= 0; payload height > 0; the laden CG between the axles;
+ *    roll_axis_height may be any value as long as h_s > 0.
  */
 #ifndef ZMP_CONFIG_H
 #define ZMP_CONFIG_H
@@ -66,11 +85,24 @@ int config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 /* Numeric SI value of KEY (radians for angles). */
 int config_get(const zmp_config *c, const char *key, double *si);
 
-/* Set KEY from TEXT ("2600", "2600 kg", "50 mph"; a unit keeps or changes the
- * unit the file will show).  The whole configuration is re-validated; on any
- * error the config is unchanged and ERR says "KEY: message". */
+/* Set KEY from TEXT ("2600", "2600 kg", "50 mph").  A number without a unit
+ * is in the unit the key currently shows (config_key_info's unit): so on a
+ * line that says "5628 lb", "5700" means 5700 lb; the TUI's +/- and
+ * ":set mass 2600" rely on this.  A unit changes the unit the file will show,
+ * except that the key's display unit on a line written without one (e.g.
+ * "2 deg" on "steer_amplitude = 1") keeps the line bare.  The whole
+ * configuration is re-validated; on any error the config is unchanged and
+ * ERR says "KEY: message" (e.g. "mass: sprung_mass: must not exceed mass"). */
 int config_set(zmp_config *c, const char *key, const char *text, zmp_err *err);
-/* Add payload NAME with ASSIGNMENTS "mass=784kg x=-1.524m height=1.6m ...". */
+/* Several edits at once, validated together (so raising f_min above the old
+ * f_max along with f_max works): all applied or none. */
+int config_set_many(zmp_config *c, const char *const *keys, const char *const *texts,
+                    int n, zmp_err *err);
+/* Add payload NAME with ASSIGNMENTS "mass=784kg x=-1.524 m height=1.6m ...":
+ * KEY=VALUE words separated by white space or commas (a word without '='
+ * continues the value before it, so "x=-1.524 m" works).  mass, x and height
+ * are required.  Removing a payload that the included file defines is
+ * refused (an override here cannot delete it): remove it in that file. */
 int config_payload_add(zmp_config *c, const char *name, const char *assignments,
                        zmp_err *err);
 int config_payload_remove(zmp_config *c, const char *name, zmp_err *err);
@@ -86,10 +118,17 @@ int config_dirty(const zmp_config *c);
 
 /* Write to PATH (NULL: the file it was loaded from) as SPEC section 6 says:
  * layout and comments kept, edited values rewritten in place in their line's
- * unit, edits of included keys added as overrides, new payloads appended,
- * removed ones deleted; atomic (temp file in the same folder, fsync, rename),
- * permissions kept.  Saving elsewhere rewrites a relative include so it still
- * names the same file.  Clears the dirty state when PATH is the own file. */
+ * unit (a trailing comment keeps its column while there is room), edits of
+ * included keys added as "key = value" after the last key of their section
+ * here (sections this file lacks are appended), new payloads appended as
+ * "[payload NAME]" sections, removed ones deleted with the comment lines
+ * right above their header.  Before writing, the new text is parsed again and
+ * must give exactly the session's values.  Atomic (atomicfile.h: temp file in
+ * the same folder, fsync, rename; through a symlink the target is replaced),
+ * permissions kept; on failure the file is untouched.  Saving elsewhere
+ * rewrites a relative include so it still names the same file and leaves C
+ * bound to (and dirty against) its own file; saving to its own file clears
+ * the dirty state.  A config from config_load_string() needs a PATH. */
 int config_save(zmp_config *c, const char *path, zmp_err *err);
 
 /* Validate a parameter set (bounds and non-physical values); used by the

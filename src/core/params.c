@@ -1,0 +1,19 @@
+#include "params.h"
+
+#include "units.h"
+
+void
+zmp_test_defaults(zmp_test *t)
+{
+	/* SPEC section 6, [test]: a 50 mph sine steer of 1 deg over 0.1-3 Hz. */
+	t->speed = 22.35;
+	t->steer_amplitude = 1.0 * ZMP_DEG;
+	t->bank_angle = 0.0;
+	t->f_min = 0.1;
+	t->f_max = 3.0;
+	t->points = 30;
+	t->spacing = ZMP_SPACING_LOG;
+	t->settle = 3;
+	t->cycles = 4;
+	t->tolerance = 1e-8;
+}
