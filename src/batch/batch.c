@@ -16,24 +16,36 @@ fail(const zmp_err *e)
 	return e->cls == ZMP_ECOMPUTE ? 1 : 2;
 }
 
-/* --set KEY=VALUE: the value may carry a unit ("mass=2600 kg"). */
+/* --set KEY=VALUE...: the value may carry a unit ("mass=2600 kg").  All
+ * edits are validated together, as if they had been written in the file. */
 static int
-apply_set(zmp_config *c, const char *arg, zmp_err *err)
+apply_sets(zmp_config *c, const char *const *args, int n, zmp_err *err)
 {
-	const char *eq = strchr(arg, '=');
-	char key[512];
-	size_t kl;
+	char **keys = calloc(n > 0 ? n : 1, sizeof *keys);
+	const char **vals = calloc(n > 0 ? n : 1, sizeof *vals);
+	int i, rc = 0;
 
-	if (eq == NULL || eq == arg)
-		return zmp_err_set(err, ZMP_EINPUT, "--set %s: expected KEY=VALUE", arg);
-	kl = (size_t)(eq - arg);
-	if (kl >= sizeof key)
-		return zmp_err_set(err, ZMP_EINPUT, "--set: key too long");
-	memcpy(key, arg, kl);
-	key[kl] = '\0';
-	if (config_set(c, key, eq + 1, err) != 0)
-		return zmp_err_prefix(err, "--set %s", arg);
-	return 0;
+	if (keys == NULL || vals == NULL)
+		rc = zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	for (i = 0; rc == 0 && i < n; i++) {
+		const char *eq = strchr(args[i], '=');
+		if (eq == NULL || eq == args[i]) {
+			rc = zmp_err_set(err, ZMP_EINPUT, "--set %s: expected KEY=VALUE", args[i]);
+			break;
+		}
+		keys[i] = strndup(args[i], (size_t)(eq - args[i]));
+		vals[i] = eq + 1;
+		if (keys[i] == NULL)
+			rc = zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	}
+	if (rc == 0 && n > 0 &&
+	    config_set_many(c, (const char *const *)keys, vals, n, err) != 0)
+		rc = zmp_err_prefix(err, "--set");
+	for (i = 0; keys && i < n; i++)
+		free(keys[i]);
+	free(keys);
+	free(vals);
+	return rc;
 }
 
 /* Build (and with RUN, simulate) one vehicle's results. */
@@ -62,7 +74,7 @@ batch_run(const zmp_batch_options *o)
 	zmp_config *base = NULL, *var = NULL;
 	zmp_results res;
 	zmp_err err;
-	int i, status = 0;
+	int status = 0;
 	char what[256];
 
 	memset(&res, 0, sizeof res);
@@ -72,11 +84,10 @@ batch_run(const zmp_batch_options *o)
 	base = config_load(o->load, &err);
 	if (base == NULL)
 		return fail(&err);
-	for (i = 0; i < o->nsets; i++)
-		if (apply_set(base, o->sets[i], &err) != 0) {
-			status = fail(&err);
-			goto out;
-		}
+	if (apply_sets(base, o->sets, o->nsets, &err) != 0) {
+		status = fail(&err);
+		goto out;
+	}
 	if (o->variant) {
 		var = config_load(o->variant, &err);
 		if (var == NULL) {
