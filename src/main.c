@@ -152,14 +152,18 @@ main(int argc, char **argv)
 			fputs("Try 'zmptui --help' for more information.\n", stderr);
 			free(sets);
 			return 2;
-		default:
-			if (optopt)
-				fprintf(stderr, "zmptui: unknown option '-%c'\n", optopt);
+		default: {
+			/* For a long option getopt leaves optopt at its value, not
+			 * a character: name the argument as the user typed it. */
+			const char *arg = argv[optind - 1];
+			if (arg && strncmp(arg, "--", 2) == 0)
+				fprintf(stderr, "zmptui: unknown, ambiguous or malformed option '%s'\n", arg);
 			else
-				fprintf(stderr, "zmptui: unknown option '%s'\n", argv[optind - 1]);
+				fprintf(stderr, "zmptui: unknown option '-%c'\n", optopt);
 			fputs("Try 'zmptui --help' for more information.\n", stderr);
 			free(sets);
 			return 2;
+		}
 		}
 	}
 	if (optind < argc) {

@@ -50,14 +50,15 @@ apply_sets(zmp_config *c, const char *const *args, int n, zmp_err *err)
 
 /* Build (and with RUN, simulate) one vehicle's results. */
 static int
-sweep_vehicle(const zmp_config *c, const zmp_batch_options *o, int run,
+sweep_vehicle(const zmp_config *c, int c_is_base, const zmp_batch_options *o, int run,
               zmp_vehicle_result *out, zmp_err *err)
 {
 	zmp_sweep *s = sweep_new(config_vehicle(c), config_test(c), config_path(c), err);
 	int rc = 0;
 
 	if (s == NULL)
-		return zmp_err_prefix(err, "%s", config_path(c));
+		return zmp_err_prefix(err, "%s%s", config_path(c),
+		                      c_is_base && o->nsets ? " with --set" : "");
 	if (run)
 		rc = sweep_run(s, o->nthreads, err);
 	if (rc == 0 && sweep_snapshot(s, out) != 0)
@@ -95,13 +96,13 @@ batch_run(const zmp_batch_options *o)
 			goto out;
 		}
 	}
-	if (sweep_vehicle(base, o, !o->check, &res.baseline, &err) != 0) {
+	if (sweep_vehicle(base, 1, o, !o->check, &res.baseline, &err) != 0) {
 		status = fail(&err);
 		goto out;
 	}
 	if (var) {
 		res.has_variant = 1;
-		if (sweep_vehicle(var, o, !o->check, &res.variant, &err) != 0) {
+		if (sweep_vehicle(var, 0, o, !o->check, &res.variant, &err) != 0) {
 			res.has_variant = 0;
 			status = fail(&err);
 			goto out;

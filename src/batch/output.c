@@ -233,11 +233,15 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 			fprintf(fp, NUM, nz(point_val(p, k)));
 		}
 		if (r->has_variant) {
+			/* the variant at this baseline frequency (interpolated in
+			 * log f where the grids differ); empty outside its band */
 			const zmp_delta_point *dp = delta_at(&r->delta, p->freq_hz);
+			zmp_point q;
+			int have = results_point_at(&r->variant, p->freq_hz, &q) == 0;
 			for (k = 0; k < NPOINTKEYS; k++) {
 				fputc(sep, fp);
-				if (i < r->variant.npoints)
-					fprintf(fp, NUM, nz(point_val(&r->variant.points[i], k)));
+				if (have)
+					fprintf(fp, NUM, nz(point_val(&q, k)));
 			}
 			fputc(sep, fp);
 			if (dp)

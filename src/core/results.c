@@ -135,23 +135,18 @@ results_finish(zmp_vehicle_result *r)
 	}
 }
 
-/* Linear interpolation of the variant in log-frequency at F (inside its band). */
-static void
-interp_log(const zmp_vehicle_result *v, double f, double *gain, double *phase)
+int
+results_point_at(const zmp_vehicle_result *v, double f, zmp_point *out)
 {
-	int lo = 0, hi = v->npoints - 1;
-	double u;
+	int lo = 0, hi = v->npoints - 1, k;
+	double u, eps;
+	const zmp_point *a, *b;
 
-	if (f <= v->points[0].freq_hz) {
-		*gain = v->points[0].gain_db;
-		*phase = v->points[0].phase_deg;
-		return;
-	}
-	if (f >= v->points[hi].freq_hz) {
-		*gain = v->points[hi].gain_db;
-		*phase = v->points[hi].phase_deg;
-		return;
-	}
+	if (v->npoints == 0)
+		return -1;
+	eps = 1e-9 * v->points[hi].freq_hz;
+	if (f < v->points[0].freq_hz - eps || f > v->points[hi].freq_hz + eps)
+		return -1;
 	while (hi - lo > 1) {
 		int mid = (lo + hi) / 2;
 		if (v->points[mid].freq_hz <= f)
@@ -159,9 +154,33 @@ interp_log(const zmp_vehicle_result *v, double f, double *gain, double *phase)
 		else
 			hi = mid;
 	}
-	u = log(f / v->points[lo].freq_hz) / log(v->points[hi].freq_hz / v->points[lo].freq_hz);
-	*gain = v->points[lo].gain_db + u * (v->points[hi].gain_db - v->points[lo].gain_db);
-	*phase = v->points[lo].phase_deg + u * (v->points[hi].phase_deg - v->points[lo].phase_deg);
+	a = &v->points[lo];
+	b = &v->points[hi];
+	if (fabs(f - a->freq_hz) <= eps || hi == lo) {
+		*out = *a;
+		return 0;
+	}
+	if (fabs(f - b->freq_hz) <= eps) {
+		*out = *b;
+		return 0;
+	}
+	u = log(f / a->freq_hz) / log(b->freq_hz / a->freq_hz);
+	*out = *a;
+	out->freq_hz = f;
+	{
+		/* every plotted/printed quantity, linearly in log f */
+		double *o[] = { &out->gain_db, &out->phase_deg, &out->lin_gain_db,
+		                &out->lin_phase_deg, &out->margin, &out->peak_margin };
+		const double av[] = { a->gain_db, a->phase_deg, a->lin_gain_db,
+		                      a->lin_phase_deg, a->margin, a->peak_margin };
+		const double bv[] = { b->gain_db, b->phase_deg, b->lin_gain_db,
+		                      b->lin_phase_deg, b->margin, b->peak_margin };
+		for (k = 0; k < 6; k++)
+			*o[k] = av[k] + u * (bv[k] - av[k]);
+	}
+	if (b->state != ZMP_PT_SIMULATED)
+		out->state = b->state;
+	return 0;
 }
 
 int
@@ -181,13 +200,13 @@ results_delta(const zmp_vehicle_result *b, const zmp_vehicle_result *v, zmp_delt
 		return -1;
 	for (i = 0; i < b->npoints; i++) {
 		const zmp_point *p = &b->points[i];
-		double g, ph;
-		if (p->freq_hz < lo - eps || p->freq_hz > hi + eps)
+		zmp_point q;
+		if (p->freq_hz < lo - eps || p->freq_hz > hi + eps ||
+		    results_point_at(v, p->freq_hz, &q) != 0)
 			continue;
-		interp_log(v, p->freq_hz, &g, &ph);
 		d->points[n].freq_hz = p->freq_hz;
-		d->points[n].delta_gain_db = g - p->gain_db;
-		d->points[n].delta_phase_deg = zmp_wrap_deg(ph - p->phase_deg);
+		d->points[n].delta_gain_db = q.gain_db - p->gain_db;
+		d->points[n].delta_phase_deg = zmp_wrap_deg(q.phase_deg - p->phase_deg);
 		n++;
 	}
 	d->npoints = n;
