@@ -2,6 +2,7 @@
  * response at small amplitude (SPEC 5: 0.001 dB and 0.01 deg over the
  * default band), threads against serial, progress, cancel, metrics, and the
  * paper's qualitative finding for the loaded truck (SPEC 8). */
+#include <complex.h>
 #include <fcntl.h>
 #include <stdatomic.h>
 #include <unistd.h>
@@ -253,6 +254,55 @@ main(void)
 		CHECK_STR_CONTAINS(err.msg, "f = 1 Hz");
 		CHECK_STR_CONTAINS(err.msg, "denominator");
 		sweep_free(s);
+	}
+
+	/* A time trace: in the window, y_zmp is the analytic sinusoid at
+	 * small amplitude, and the steer is the test input. */
+	{
+		zmp_test ts = t;
+		zmp_trace tr;
+		double complex G;
+		double f = 1.3, maxerr = 0, amp;
+		int k, nwin = 0;
+		ts.steer_amplitude = 1e-5;
+		s = sweep_new(&v, &ts, "test", &err);
+		CHECK(s != NULL);
+		CHECK(sweep_trace(s, f, 64, &tr, &err) == 0);
+		sweep_free(s);
+		/* G_lin at 1.3 Hz: the preview of a grid that starts there */
+		ts.f_min = f;
+		ts.f_max = f * 1.5;
+		ts.points = 2;
+		s = sweep_new(&v, &ts, "test", &err);
+		{
+			zmp_vehicle_result snap;
+			sweep_snapshot(s, &snap);
+			G = snap.points[0].lin_re + I * snap.points[0].lin_im;
+			results_vehicle_free(&snap);
+		}
+		sweep_free(s);
+		amp = cabs(G) * 1e-5;
+		CHECK(tr.n > 64 * 4);
+		CHECK(tr.t[0] == 0);
+		CHECK_NEAR(tr.t[1], 1 / (f * 64), 1e-12, 0);
+		CHECK_NEAR(tr.t[tr.n - 1], tr.t_end, 1e-9, 0);
+		CHECK_NEAR(tr.half_track, 0.85, 1e-15, 0);
+		for (k = 0; k < tr.n; k++) {
+			CHECK_NEAR(tr.steer[k], 1e-5 * sin(2 * M_PI * f * tr.t[k]), 0, 1e-15);
+			if (tr.t[k] >= tr.t_start) {
+				double want = cimag(G * 1e-5 * cexp(I * 2 * M_PI * f * tr.t[k]));
+				double e = fabs(tr.y_zmp[k] - want) / amp;
+				if (e > maxerr)
+					maxerr = e;
+				nwin++;
+			}
+		}
+		CHECK(nwin >= 64 * 4);
+		CHECK(maxerr < 1e-4);   /* eq. 3's |tan| term is ~1e-5 here */
+		printf("trace at %.2g Hz: %d samples, y_zmp within %.1e of the analytic sinusoid\n",
+		       f, tr.n, maxerr);
+		results_trace_free(&tr);
+		CHECK(tr.n == 0 && tr.t == NULL);
 	}
 
 	results_vehicle_free(&a);

@@ -119,6 +119,19 @@ fra_output(struct fra_ctx *c, double t, const double *z, double *y)
 	               c->err);
 }
 
+/* Hand the caller the unscaled state at T. */
+static void
+fra_sample(struct fra_ctx *c, const zmp_fra_opts *o, double t, const double *z)
+{
+	const zmp_fra_system *s = c->sys;
+	double x[ZMP_FRA_MAX_STATE];
+	int i;
+
+	for (i = 0; i < s->n; i++)
+		x[i] = s->x0[i] + s->scale[i] * z[i];
+	o->sample(o->sample_ctx, t, x, s->u0 + s->u_amp * sin(c->w * t));
+}
+
 double
 fra_settle_start(double f, int settle, double settle_time)
 {
@@ -142,7 +155,8 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 	long steps = 0, max_steps = o->max_steps > 0 ? o->max_steps : 50000000L;
 	double ts[3], ys[3];   /* the last three samples of |y| */
 	int nsamp = 0;
-	long steps_corr = 0;
+	long steps_corr = 0, nsample = 0;
+	double ts_next = HUGE_VAL;
 	double peak = 0;
 
 	if (n != ws->n)
@@ -169,6 +183,12 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 	gsl_odeiv2_evolve_reset(ws->evo);
 	gsl_odeiv2_step_reset(ws->step);
 	h = T / 64;
+	if (o->sample) {
+		if (!(o->sample_dt > 0))
+			return zmp_err_set(err, ZMP_ECOMPUTE, "internal: sample_dt must be > 0");
+		fra_sample(&c, o, 0, ws->z);
+		ts_next = ++nsample * o->sample_dt;
+	}
 
 	for (k = 0; k < 2; k++) {
 		double t_phase = k == 0 ? t_start : t_end;
@@ -189,6 +209,8 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 		}
 		while (t < t_phase) {
 			double t1 = t + hmax < t_phase ? t + hmax : t_phase;
+			if (o->sample && ts_next < t1)
+				t1 = ts_next;
 			if (k == 0 && o->decay_rate > 0) {
 				/* An error made while settling decays with the system's
 				 * slowest mode before the window opens: only the state at
@@ -219,6 +241,10 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 				if (!isfinite(ws->z[i]))
 					return zmp_err_set(err, ZMP_ECOMPUTE,
 					    "state %d diverged at t = %.6g s", i, t);
+			if (o->sample && t >= ts_next) {
+				fra_sample(&c, o, t, ws->z);
+				ts_next = ++nsample * o->sample_dt;
+			}
 			if (k == 0)
 				continue;
 			/* Peak search: a local maximum of the sampled |y| is refined at

@@ -48,6 +48,13 @@ typedef struct zmp_fra_opts {
 	                        * on (0: the tolerance throughout) */
 	const atomic_int *cancel; /* checked between steps; may be NULL */
 	long max_steps;        /* 0: a generous default */
+	/* Optional time history: SAMPLE is called at t = 0, sample_dt, 2 sample_dt,
+	 * ... up to the end of the window (the integrator stops exactly there,
+	 * so the samples are as accurate as the steps; sampling changes the
+	 * steps, so it is for traces, not for the sweep's numbers). */
+	double sample_dt;
+	void (*sample)(void *ctx, double t, const double *x, double u);
+	void *sample_ctx;
 } zmp_fra_opts;
 
 typedef struct zmp_fra_result {

@@ -232,3 +232,14 @@ results_free(zmp_results *r)
 		results_vehicle_free(&r->variant);
 	results_delta_free(&r->delta);
 }
+
+void
+results_trace_free(zmp_trace *tr)
+{
+	free(tr->t);
+	free(tr->steer);
+	free(tr->y_zmp);
+	free(tr->roll);
+	free(tr->a_y);
+	memset(tr, 0, sizeof *tr);
+}

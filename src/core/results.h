@@ -81,6 +81,23 @@ typedef struct zmp_results {
 	zmp_delta delta;
 } zmp_results;
 
+/* A time history at one frequency (the trace view and export): how close
+ * the ZMP comes to the wheels.  Arrays of n samples, owned by the trace
+ * (results_trace_free). */
+typedef struct zmp_trace {
+	double freq_hz;
+	double half_track;       /* T/2, m: |y_zmp| there is wheel lift */
+	double t_start, t_end;   /* the correlation window, s */
+	int n;
+	double *t;               /* s, from the trim */
+	double *steer;           /* road-wheel steer, rad */
+	double *y_zmp;           /* m, ISO (left positive) */
+	double *roll;            /* suspension roll angle phi, rad */
+	double *a_y;             /* whole-vehicle CG lateral acceleration a_Gy, m/s^2 */
+} zmp_trace;
+
+void results_trace_free(zmp_trace *tr);
+
 /* Deep copy (points array duplicated); -1 on no memory. */
 int results_vehicle_copy(zmp_vehicle_result *dst, const zmp_vehicle_result *src);
 void results_vehicle_free(zmp_vehicle_result *r);

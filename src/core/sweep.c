@@ -597,3 +597,122 @@ sweep_free(zmp_sweep *s)
 	free(s->order);
 	free(s);
 }
+
+/* Collects (t, x, u) samples for sweep_trace; y and the kinematics are
+ * computed afterwards from the model, the same way the sweep does. */
+struct trace_buf {
+	const zmp_sweep *s;
+	zmp_trace *tr;
+	int cap;
+	int failed;
+	zmp_err err;
+};
+
+static void
+trace_sample(void *ctx, double t, const double *x, double u)
+{
+	struct trace_buf *b = ctx;
+	zmp_trace *tr = b->tr;
+	double dx[ZMP_MAX_STATE], y;
+	zmp_kin kin;
+
+	if (b->failed)
+		return;
+	if (tr->n == b->cap) {
+		int cap = b->cap ? 2 * b->cap : 1024;
+		double **arr[] = { &tr->t, &tr->steer, &tr->y_zmp, &tr->roll, &tr->a_y };
+		size_t i;
+		for (i = 0; i < sizeof arr / sizeof arr[0]; i++) {
+			double *p = realloc(*arr[i], cap * sizeof(double));
+			if (p == NULL) {
+				b->failed = 1;
+				zmp_err_set(&b->err, ZMP_ESYSTEM, "out of memory");
+				return;
+			}
+			*arr[i] = p;
+		}
+		b->cap = cap;
+	}
+	b->s->model.ops->rhs(&b->s->model, x, u, dx, &kin);
+	if (zmp_eq3_checked(&b->s->body, &kin, &y, &b->err) != 0) {
+		b->failed = 1;
+		return;
+	}
+	tr->t[tr->n] = t;
+	tr->steer[tr->n] = u;
+	tr->y_zmp[tr->n] = y;
+	tr->roll[tr->n] = x[b->s->model.phi_index];
+	tr->a_y[tr->n] = kin.a_Gy;
+	tr->n++;
+}
+
+int
+sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
+            zmp_err *err)
+{
+	const zmp_test *t = &s->res.test;
+	struct eval_ctx ec = { &s->model, &s->body };
+	struct trace_buf b;
+	zmp_fra_system sys;
+	zmp_fra_opts o;
+	zmp_fra_result fr;
+	zmp_fra_ws *ws;
+	double xs[ZMP_MAX_STATE], ys, w = 2 * M_PI * f;
+	double complex X[ZMP_MAX_STATE], Y;
+	int j, rc;
+
+	memset(out, 0, sizeof *out);
+	if (!(f > 0) || !(f <= 1000))
+		return zmp_err_set(err, ZMP_EINPUT, "trace: frequency %g Hz is not in (0, 1000] Hz", f);
+	if (samples_per_period < 8 || samples_per_period > 1024)
+		return zmp_err_set(err, ZMP_EINPUT, "trace: %d samples a period is not in 8..1024",
+		                   samples_per_period);
+	/* scales from the analytic response at F, as for a sweep point */
+	if (analytic(s, w, X, &Y) != 0)
+		return zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: singular frequency response", f);
+	for (j = 0; j < s->model.n; j++)
+		xs[j] = fmax(cabs(X[j]) * t->steer_amplitude, 1e-12);
+	ys = fmax(cabs(Y) * t->steer_amplitude, 1e-12);
+	ws = fra_ws_new(s->model.n);
+	if (ws == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+
+	memset(&sys, 0, sizeof sys);
+	sys.n = s->model.n;
+	sys.x0 = s->model.x_trim;
+	sys.scale = xs;
+	sys.y_scale = ys;
+	sys.u0 = s->model.delta_trim;
+	sys.u_amp = t->steer_amplitude;
+	sys.eval = vehicle_eval;
+	sys.ctx = &ec;
+	memset(&o, 0, sizeof o);
+	o.tolerance = t->tolerance;
+	o.settle = t->settle;
+	o.cycles = t->cycles;
+	o.settle_time = s->settle_time;
+	o.decay_rate = s->decay_rate;
+	o.sample_dt = 1.0 / (f * samples_per_period);
+	o.sample = trace_sample;
+	memset(&b, 0, sizeof b);
+	b.s = s;
+	b.tr = out;
+	o.sample_ctx = &b;
+
+	rc = fra_run(ws, &sys, f, &o, &fr, err);
+	fra_ws_free(ws);
+	if (rc == 0 && b.failed) {
+		if (err)
+			*err = b.err;
+		rc = -1;
+	}
+	if (rc != 0) {
+		results_trace_free(out);
+		return zmp_err_prefix(err, "f = %.6g Hz", f);
+	}
+	out->freq_hz = f;
+	out->half_track = s->res.derived.T / 2;
+	out->t_start = fr.t_start;
+	out->t_end = fr.t_end;
+	return 0;
+}

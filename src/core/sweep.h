@@ -56,6 +56,15 @@ int sweep_running(zmp_sweep *s);
  * computed; unfinished points carry the analytic preview).  0 or -1. */
 int sweep_snapshot(zmp_sweep *s, zmp_vehicle_result *out);
 
+/* Simulate one frequency F (Hz, any positive value up to 1 kHz) of S's
+ * vehicle and test and record its time history, SAMPLES_PER_PERIOD samples
+ * a period (8..1024), from the trim to the end of the correlation window.
+ * Blocking, independent of any sweep in flight (its own workspace).
+ * Returns 0, or -1 with ERR naming the frequency; OUT is the caller's to
+ * free with results_trace_free. */
+int sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
+                zmp_err *err);
+
 /* The number of online processors (at least 1). */
 int zmp_ncpus(void);
 
