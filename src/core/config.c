@@ -1088,8 +1088,10 @@ slurp(const char *path, char **data, size_t *len)
 	return 0;
 }
 
-static char *
-dir_of(const char *path)
+/* The folder part of PATH ("." when none), malloc'ed; also used by the
+ * writer to place its temporary file. */
+char *
+cfg_dir_of(const char *path)
 {
 	const char *slash = strrchr(path, '/');
 	char *d;
@@ -1203,7 +1205,7 @@ load_chain(loadctx *lc, const char *path, valset *out, zmp_err *err)
 	idx = add_file(lc->c, path);
 	layer = malloc(sizeof *layer);
 	base = calloc(1, sizeof *base);
-	dir = dir_of(path);
+	dir = cfg_dir_of(path);
 	if (idx < 0 || layer == NULL || base == NULL || dir == NULL) {
 		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
 		goto out;
@@ -1260,7 +1262,7 @@ load_common(const char *text, size_t len, const char *path, const char *dir,
 	memset(&lc, 0, sizeof lc);
 	lc.c = c;
 	c->path = xstrdup(path);
-	c->dir = dir ? xstrdup(dir) : dir_of(path);
+	c->dir = dir ? xstrdup(dir) : cfg_dir_of(path);
 	c->real = real ? xstrdup(real) : NULL;
 	if (c->path == NULL || c->dir == NULL || (real && c->real == NULL)
 	    || add_file(c, path) != 0) {

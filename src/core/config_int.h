@@ -111,4 +111,7 @@ int cfg_write_atomic(const char *path, const char *text, size_t len, zmp_err *er
 
 void cfg_free_lines(char **lines, int n);
 
+/* The folder part of PATH, malloc'ed (NULL: no memory). */
+char *cfg_dir_of(const char *path);
+
 #endif

@@ -141,24 +141,6 @@ rewrite_line(const char *line, int vstart, int vend, int cstart, const char *val
 
 /* ---- paths ------------------------------------------------------------------ */
 
-static char *
-dir_part(const char *path)
-{
-	const char *slash = strrchr(path, '/');
-	char *d;
-
-	if (slash == NULL)
-		return strdup(".");
-	if (slash == path)
-		return strdup("/");
-	d = malloc((size_t)(slash - path) + 1);
-	if (d != NULL) {
-		memcpy(d, path, (size_t)(slash - path));
-		d[slash - path] = '\0';
-	}
-	return d;
-}
-
 /* TO (absolute, resolved) relative to the folder FROM (absolute, resolved). */
 static char *
 relative_path(const char *from, const char *to)
@@ -396,7 +378,7 @@ config_save(zmp_config *c, const char *path, zmp_err *err)
 
 	/* Elsewhere, a relative include must still name the same file. */
 	if (!same && c->inc.present && c->inc.value[0] != '/' && c->inc_real != NULL) {
-		char *tdir = dir_part(treal ? treal : target), *rdir;
+		char *tdir = cfg_dir_of(treal ? treal : target), *rdir;
 		if (tdir == NULL)
 			goto nomem;
 		rdir = realpath(tdir, NULL);

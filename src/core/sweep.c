@@ -384,10 +384,34 @@ vehicle_eval(void *ctx, double t, const double *x, double u, double *dxdt,
 	return zmp_eq3_checked(c->body, &kin, y, err);
 }
 
+/* The vehicle as an FRA system, and the test's FRA options: shared by the
+ * sweep's points and the traces so both simulate exactly the same thing. */
+static void
+fra_setup(const zmp_sweep *s, struct eval_ctx *ec, const double *xscale, double yscale,
+          zmp_fra_system *sys, zmp_fra_opts *o)
+{
+	const zmp_test *t = &s->res.test;
+
+	memset(sys, 0, sizeof *sys);
+	sys->n = s->model.n;
+	sys->x0 = s->model.x_trim;
+	sys->scale = xscale;
+	sys->y_scale = yscale;
+	sys->u0 = s->model.delta_trim;
+	sys->u_amp = t->steer_amplitude;
+	sys->eval = vehicle_eval;
+	sys->ctx = ec;
+	memset(o, 0, sizeof *o);
+	o->tolerance = t->tolerance;
+	o->settle = t->settle;
+	o->cycles = t->cycles;
+	o->settle_time = s->settle_time;
+	o->decay_rate = s->decay_rate;
+}
+
 static void
 run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 {
-	const zmp_test *t = &s->res.test;
 	struct eval_ctx ec = { &s->model, &s->body };
 	zmp_fra_system sys;
 	zmp_fra_opts o;
@@ -398,21 +422,7 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 	char one = 1;
 
 	zmp_err_clear(&err);
-	memset(&sys, 0, sizeof sys);
-	sys.n = s->model.n;
-	sys.x0 = s->model.x_trim;
-	sys.scale = s->xscale[i];
-	sys.y_scale = s->yscale[i];
-	sys.u0 = s->model.delta_trim;
-	sys.u_amp = t->steer_amplitude;
-	sys.eval = vehicle_eval;
-	sys.ctx = &ec;
-	memset(&o, 0, sizeof o);
-	o.tolerance = t->tolerance;
-	o.settle = t->settle;
-	o.cycles = t->cycles;
-	o.settle_time = s->settle_time;
-	o.decay_rate = s->decay_rate;
+	fra_setup(s, &ec, s->xscale[i], s->yscale[i], &sys, &o);
 	o.cancel = &s->cancel;
 
 	rc = fra_run(ws, &sys, f, &o, &fr, &err);
@@ -677,21 +687,7 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
 	if (ws == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 
-	memset(&sys, 0, sizeof sys);
-	sys.n = s->model.n;
-	sys.x0 = s->model.x_trim;
-	sys.scale = xs;
-	sys.y_scale = ys;
-	sys.u0 = s->model.delta_trim;
-	sys.u_amp = t->steer_amplitude;
-	sys.eval = vehicle_eval;
-	sys.ctx = &ec;
-	memset(&o, 0, sizeof o);
-	o.tolerance = t->tolerance;
-	o.settle = t->settle;
-	o.cycles = t->cycles;
-	o.settle_time = s->settle_time;
-	o.decay_rate = s->decay_rate;
+	fra_setup(s, &ec, xs, ys, &sys, &o);
 	o.sample_dt = 1.0 / (f * samples_per_period);
 	o.sample = trace_sample;
 	memset(&b, 0, sizeof b);
