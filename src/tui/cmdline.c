@@ -1,0 +1,392 @@
+/* cmdline.c - GNU Readline inside curses, through readline's callback
+ * interface.
+ *
+ * Curses owns the terminal: readline gets no terminal setup of its own (no-op
+ * prep/deprep), no signal handlers, no environment changes, and no output
+ * stream worth the name (/dev/null).  Keys reach it one byte at a time from
+ * the designer's getch loop through rl_getc_function; it shows nothing
+ * itself - rl_redisplay_function only asks for a redraw, and draw.c paints
+ * rl_line_buffer and rl_point into the command line or the edit field.
+ */
+#include "tui/tui_int.h"
+
+#include <curses.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <wchar.h>
+
+#include <readline/history.h>
+#include <readline/readline.h>
+
+/* Readline's callbacks carry no context pointer, so the designer's state
+ * reaches them through this one static; it is set for the duration of
+ * tui_run() only. */
+static tui *rl_tui;
+
+static int pending_key = -1;   /* the byte rl_getc_function hands over next */
+static char history_path[PATH_MAX];
+static FILE *devnull;
+
+static int
+rl_getc_cb(FILE *f)
+{
+	(void)f;
+	int c = pending_key;
+	pending_key = -1;
+	return c < 0 ? EOF : c;
+}
+
+static int
+rl_avail_cb(void)
+{
+	return pending_key >= 0;
+}
+
+static void
+rl_redisplay_cb(void)
+{
+	if (rl_tui)
+		rl_tui->dirty_screen = 1;
+}
+
+static void
+rl_prep_cb(int meta)
+{
+	(void)meta;   /* curses has set the terminal up already */
+}
+
+static void
+rl_deprep_cb(void)
+{
+}
+
+/* Matches go to the message line instead of being printed below the
+ * prompt, which would scribble over the curses screen. */
+static void
+rl_matches_cb(char **matches, int num, int max_len)
+{
+	(void)max_len;
+	if (rl_tui == NULL)
+		return;
+	char *m = rl_tui->msg;
+	size_t n = 0, cap = sizeof rl_tui->msg;
+	m[0] = '\0';
+	for (int i = 1; i <= num && n + 8 < cap; i++) {
+		int k = snprintf(m + n, cap - n, "%s%s", i > 1 ? "  " : "", matches[i]);
+		if (k < 0 || (size_t)k >= cap - n) {
+			snprintf(m + cap - 5, 5, "...");
+			break;
+		}
+		n += (size_t)k;
+	}
+	rl_tui->msg_err = 0;
+	rl_tui->dirty_screen = 1;
+}
+
+static void
+line_cb(char *line)
+{
+	tui *t = rl_tui;
+	tui_mode mode = t->mode;
+
+	/* Leave the mode first: the command may open another (help, confirm). */
+	rl_callback_handler_remove();
+	t->mode = MODE_NORMAL;
+	t->dirty_screen = 1;
+	if (line == NULL)   /* Ctrl-D on an empty line */
+		return;
+	if (mode == MODE_COMMAND) {
+		if (*line)
+			cmdline_history_add(line);
+		cmd_execute(t, line);
+	} else if (mode == MODE_EDIT) {
+		zmp_err e;
+		/* history gets the equivalent command, so an edit can be
+		 * repeated or adapted from the ':' line */
+		char hist[1200];
+		snprintf(hist, sizeof hist, "set %s %s", t->edit_key, line);
+		cmdline_history_add(hist);
+		if (session_set(&t->ses, t->shown, t->edit_key, line, &e) < 0)
+			tui_message(t, 1, "%s", e.msg);
+		else {
+			char now[256] = "";
+			config_get_text(t->ses.c[t->shown].cfg, t->edit_key, now, sizeof now);
+			tui_message(t, 0, "%s = %s", t->edit_key, now);
+			tui_after_edit(t);
+		}
+	}
+	free(line);
+}
+
+/* ---- completion ------------------------------------------------------- */
+
+static char **comp_list;
+static int comp_n;
+
+static void
+comp_reset(void)
+{
+	for (int i = 0; i < comp_n; i++)
+		free(comp_list[i]);
+	free(comp_list);
+	comp_list = NULL;
+	comp_n = 0;
+}
+
+static void
+comp_add(const char *s)
+{
+	char **p = realloc(comp_list, (size_t)(comp_n + 1) * sizeof *p);
+	if (p == NULL)
+		return;
+	comp_list = p;
+	if ((comp_list[comp_n] = strdup(s)) != NULL)
+		comp_n++;
+}
+
+static char *
+comp_gen(const char *text, int state)
+{
+	static int i;
+	size_t len = strlen(text);
+	if (state == 0)
+		i = 0;
+	while (i < comp_n) {
+		const char *s = comp_list[i++];
+		if (strncmp(s, text, len) == 0)
+			return strdup(s);
+	}
+	return NULL;
+}
+
+static char **
+complete_cb(const char *text, int start, int end)
+{
+	(void)end;
+	rl_attempted_completion_over = 1;   /* no file names unless asked for */
+	if (rl_tui == NULL || rl_tui->mode != MODE_COMMAND)
+		return NULL;
+
+	/* The words before the one being completed. */
+	char before[1024];
+	int n = start < (int)sizeof before - 1 ? start : (int)sizeof before - 1;
+	memcpy(before, rl_line_buffer, (size_t)n);
+	before[n] = '\0';
+	char *words[4] = { NULL, NULL, NULL, NULL };
+	int nw = 0;
+	for (char *tok = strtok(before, " \t"); tok; tok = strtok(NULL, " \t"))
+		if (nw < 4)
+			words[nw++] = tok;
+		else
+			nw++;
+	if (nw > 0)
+		while (*words[0] == ':')
+			words[0]++;
+
+	comp_reset();
+	const zmp_config *c = tui_shown_config(rl_tui);
+	if (nw == 0) {
+		for (int i = 0; cmd_name(i); i++)
+			comp_add(cmd_name(i));
+	} else if (strcmp(words[0], "load") == 0 || strcmp(words[0], "variant") == 0 ||
+	           strcmp(words[0], "save") == 0 || strcmp(words[0], "w") == 0) {
+		rl_attempted_completion_over = 0;
+		return rl_completion_matches(text, rl_filename_completion_function);
+	} else if (strcmp(words[0], "set") == 0 && nw == 1 && c) {
+		int nk = config_nkeys(c);
+		for (int i = 0; i < nk; i++) {
+			zmp_keyinfo ki;
+			if (config_key_at(c, i, &ki) == 0)
+				comp_add(ki.key);
+		}
+	} else if (strcmp(words[0], "payload") == 0) {
+		if (nw == 1) {
+			comp_add("add");
+			comp_add("rm");
+		} else if (nw == 2 && strcmp(words[1], "rm") == 0 && c) {
+			const zmp_vehicle *v = config_vehicle(c);
+			for (int i = 0; i < v->npayloads; i++)
+				comp_add(v->payloads[i].name);
+		} else if (nw >= 3 && strcmp(words[1], "add") == 0) {
+			static const char *const k[] = { "mass=", "x=", "height=", "roll_inertia=",
+			                                 "pitch_inertia=", "yaw_inertia=" };
+			for (size_t i = 0; i < sizeof k / sizeof k[0]; i++)
+				comp_add(k[i]);
+			rl_completion_append_character = '\0';
+		}
+	}
+	if (comp_n == 0)
+		return NULL;
+	return rl_completion_matches(text, comp_gen);
+}
+
+/* ---- history ---------------------------------------------------------- */
+
+void
+cmdline_history_add(const char *line)
+{
+	HIST_ENTRY *last = history_length > 0 ? history_get(history_base + history_length - 1)
+	                                      : NULL;
+	if (last && strcmp(last->line, line) == 0)
+		return;   /* no runs of the same line */
+	add_history(line);
+	/* Appended at once, so a dropped SSH link keeps the history too. */
+	if (history_path[0])
+		append_history(1, history_path);
+}
+
+void
+cmdline_init(tui *t)
+{
+	rl_tui = t;
+	rl_readline_name = "zmptui";
+	rl_catch_signals = 0;
+	rl_catch_sigwinch = 0;
+	rl_change_environment = 0;
+	rl_prep_term_function = rl_prep_cb;
+	rl_deprep_term_function = rl_deprep_cb;
+	rl_getc_function = rl_getc_cb;
+	rl_input_available_hook = rl_avail_cb;
+	rl_redisplay_function = rl_redisplay_cb;
+	rl_completion_display_matches_hook = rl_matches_cb;
+	rl_attempted_completion_function = complete_cb;
+	devnull = fopen("/dev/null", "w");
+	rl_outstream = devnull ? devnull : stderr;
+	rl_instream = stdin;
+	rl_variable_bind("bell-style", "none");
+	rl_variable_bind("enable-bracketed-paste", "off");
+	rl_variable_bind("completion-query-items", "10000");
+	rl_variable_bind("page-completions", "off");
+
+	using_history();
+	stifle_history(1000);
+	char dir[PATH_MAX];
+	history_path[0] = '\0';
+	if (session_state_dir(dir, sizeof dir) == 0 &&
+	    (size_t)snprintf(history_path, sizeof history_path, "%s/history", dir) <
+	        sizeof history_path) {
+		int fd = open(history_path, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0600);
+		if (fd >= 0)
+			close(fd);
+		read_history(history_path);
+	} else
+		history_path[0] = '\0';
+}
+
+void
+cmdline_fini(tui *t)
+{
+	(void)t;
+	if (t->mode == MODE_EDIT || t->mode == MODE_COMMAND)
+		rl_callback_handler_remove();
+	if (history_path[0])
+		history_truncate_file(history_path, 1000);
+	comp_reset();
+	rl_outstream = stdout;
+	if (devnull)
+		fclose(devnull);
+	devnull = NULL;
+	rl_tui = NULL;
+}
+
+void
+cmdline_begin(tui *t, tui_mode mode, const char *prefill)
+{
+	t->mode = mode;
+	rl_callback_handler_install(mode == MODE_COMMAND ? ":" : "", line_cb);
+	if (prefill && *prefill) {
+		rl_insert_text(prefill);
+		rl_point = rl_end;
+	}
+	t->dirty_screen = 1;
+}
+
+void
+cmdline_abort(tui *t)
+{
+	/* Clear readline's half-done state (an isearch, a numeric argument)
+	 * before dropping the line. */
+	rl_callback_sigcleanup();
+	rl_replace_line("", 0);
+	rl_point = rl_end = 0;
+	rl_callback_handler_remove();
+	t->mode = MODE_NORMAL;
+	t->dirty_screen = 1;
+}
+
+static void
+feed(int byte)
+{
+	pending_key = byte;
+	rl_callback_read_char();
+}
+
+void
+cmdline_key(tui *t, int ch)
+{
+	/* Curses decodes the special keys (keypad mode); readline has no
+	 * terminfo of ours, so map them onto its commands directly. */
+	switch (ch) {
+	case KEY_LEFT: rl_backward_char(1, 0); break;
+	case KEY_RIGHT: rl_forward_char(1, 0); break;
+	case KEY_HOME: rl_beg_of_line(1, 0); break;
+	case KEY_END: rl_end_of_line(1, 0); break;
+	case KEY_UP:
+		if (t->mode == MODE_COMMAND)
+			rl_get_previous_history(1, 0);
+		break;
+	case KEY_DOWN:
+		if (t->mode == MODE_COMMAND)
+			rl_get_next_history(1, 0);
+		break;
+	case KEY_DC: rl_delete(1, 0); break;
+	case KEY_BACKSPACE: feed(127); break;
+	case KEY_ENTER: feed('\r'); break;
+	default:
+		if (ch >= 0 && ch < 256)
+			feed(ch);
+		break;
+	}
+	t->dirty_screen = 1;
+}
+
+const char *
+cmdline_prompt(void)
+{
+	return rl_display_prompt ? rl_display_prompt : "";
+}
+
+const char *
+cmdline_buffer(void)
+{
+	return rl_line_buffer ? rl_line_buffer : "";
+}
+
+int
+cmdline_point(void)
+{
+	/* columns, not bytes: the buffer may hold UTF-8 */
+	if (rl_line_buffer == NULL)
+		return 0;
+	mbstate_t st;
+	memset(&st, 0, sizeof st);
+	int col = 0;
+	for (int i = 0; i < rl_point && rl_line_buffer[i];) {
+		wchar_t wc;
+		size_t k = mbrtowc(&wc, rl_line_buffer + i, (size_t)(rl_point - i), &st);
+		if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
+			memset(&st, 0, sizeof st);
+			k = 1;
+			col++;
+		} else {
+			int w = wcwidth(wc);
+			col += w > 0 ? w : 0;
+		}
+		i += (int)k;
+	}
+	return col;
+}

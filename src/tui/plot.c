@@ -1,0 +1,450 @@
+/* plot.c - curses-free plot rendering (see plot.h). */
+#include "tui/plot.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <stdio.h>
+#include <string.h>
+
+/* Unicode glyphs of the braille/UTF-8 mode; ASCII mode never uses these. */
+#define U_HLINE   0x2500u
+#define U_VLINE   0x2502u
+#define U_CORNER  0x2514u
+#define U_YTICK   0x2524u
+#define U_XMAJOR  0x253cu
+#define U_XMINOR  0x2534u
+#define U_DASH    0x2504u   /* zero line */
+#define U_CURSOR  0x250au
+#define U_BRAILLE 0x2800u
+
+/* Dot bits of a braille cell, indexed [dx][dy] (dx 0..1, dy 0..3). */
+static const uint8_t braille_bit[2][4] = {
+	{ 0x01, 0x02, 0x04, 0x40 },
+	{ 0x08, 0x10, 0x20, 0x80 },
+};
+
+int
+plot_log_ticks(double lo, double hi, plot_tick *ticks, int max)
+{
+	int n = 0, nmajor = 0;
+
+	if (!(lo > 0) || !(hi > lo) || max <= 0)
+		return 0;
+	int d0 = (int)floor(log10(lo)), d1 = (int)ceil(log10(hi));
+	/* A relative slack, so that an end exactly on a decade (0.1, 1000)
+	 * counts as inside despite rounding in log10/pow. */
+	double elo = lo * (1 - 1e-9), ehi = hi * (1 + 1e-9);
+	for (int d = d0; d <= d1; d++) {
+		double dec = pow(10.0, d);
+		for (int m = 1; m <= 9; m++) {
+			double v = m * dec;
+			if (v < elo || v > ehi || n >= max)
+				continue;
+			plot_tick *t = &ticks[n++];
+			t->v = v;
+			t->major = (m == 1);
+			t->labelled = t->major;
+			snprintf(t->label, sizeof t->label, "%g", v);
+			nmajor += t->major;
+		}
+	}
+	/* A band of two decades or less (the default 0.1-3 Hz) would get two
+	 * labels or fewer: add the 2 and 5 multiples so it can still be read. */
+	if (nmajor < 3)
+		for (int i = 0; i < n; i++) {
+			double m = ticks[i].v / pow(10.0, floor(log10(ticks[i].v) + 1e-9));
+			if (fabs(m - 2) < 1e-6 || fabs(m - 5) < 1e-6)
+				ticks[i].labelled = 1;
+		}
+	return n;
+}
+
+double
+plot_nice_range(double *lo, double *hi, int target, int degrees)
+{
+	double a = *lo, b = *hi;
+
+	if (!isfinite(a) || !isfinite(b)) {
+		a = -1;
+		b = 1;
+	}
+	if (a > b) {
+		double t = a;
+		a = b;
+		b = t;
+	}
+	/* A flat curve (variant == baseline gives delta 0 to the last bit)
+	 * still gets a readable axis around its value. */
+	if (b - a < 1e-9 * (1 + fabs(a) + fabs(b))) {
+		a -= 1;
+		b += 1;
+	}
+	if (target < 1)
+		target = 1;
+	double raw = (b - a) / target;
+	double step = 0;
+	if (degrees) {
+		static const double deg[] = { 15, 30, 45, 90, 180, 360 };
+		for (size_t i = 0; i < sizeof deg / sizeof deg[0]; i++)
+			if (raw >= 7.5 && deg[i] >= raw * 0.999) {
+				step = deg[i];
+				break;
+			}
+	}
+	if (step == 0) {
+		double p = pow(10.0, floor(log10(raw)));
+		static const double mant[] = { 1, 2, 5, 10 };
+		for (size_t i = 0; i < 4; i++)
+			if (mant[i] * p >= raw * 0.999) {
+				step = mant[i] * p;
+				break;
+			}
+	}
+	*lo = floor(a / step + 1e-9) * step;
+	*hi = ceil(b / step - 1e-9) * step;
+	if (*hi <= *lo)
+		*hi = *lo + step;
+	return step;
+}
+
+char *
+plot_ylabel(double v, double step, char *buf, size_t len)
+{
+	int dec = 0;
+
+	if (step > 0 && step < 1)
+		dec = (int)ceil(-log10(step) - 1e-9);
+	if (dec > 3)
+		dec = 3;
+	if (fabs(v) < step * 1e-6)
+		v = 0;   /* no "-0" */
+	snprintf(buf, len, "%*.*f", PLOT_YLABEL_W, dec, v);
+	if (strlen(buf) > PLOT_YLABEL_W)
+		snprintf(buf, len, "%*.2g", PLOT_YLABEL_W, v);
+	if (strlen(buf) > PLOT_YLABEL_W)
+		buf[PLOT_YLABEL_W] = '\0';
+	return buf;
+}
+
+int
+plot_data_range(const plot_spec *spec, double *lo, double *hi)
+{
+	int any = 0;
+	double a = INFINITY, b = -INFINITY;
+
+	for (int s = 0; s < spec->nseries; s++) {
+		const plot_series *ps = &spec->series[s];
+		for (int i = 0; i < ps->n; i++) {
+			double x = ps->x[i], y = ps->y[i];
+			if (!isfinite(y) || x < spec->xmin * (1 - 1e-9) ||
+			    x > spec->xmax * (1 + 1e-9))
+				continue;
+			if (y < a)
+				a = y;
+			if (y > b)
+				b = y;
+			any = 1;
+		}
+	}
+	if (!any)
+		return -1;
+	*lo = a;
+	*hi = b;
+	return 0;
+}
+
+static void
+put(plot_cell *cells, int w, int h, int x, int y, uint32_t ch, int style)
+{
+	if (x < 0 || y < 0 || x >= w || y >= h)
+		return;
+	cells[y * w + x].ch = ch;
+	cells[y * w + x].style = (uint8_t)style;
+}
+
+static void
+put_text(plot_cell *cells, int w, int h, int x, int y, const char *s, int style)
+{
+	for (; *s; s++, x++)
+		put(cells, w, h, x, y, (unsigned char)*s, style);
+}
+
+/* The pixel geometry of one render. */
+typedef struct geom {
+	int x0, ncols, nrows;   /* canvas origin column, size in cells */
+	int dx, dy;             /* pixels per cell */
+	int px, py;             /* pixels */
+	double lx0, lx1, ylo, yhi;
+} geom;
+
+static int
+px_of_x(const geom *g, double f)
+{
+	double t = (log10(f) - g->lx0) / (g->lx1 - g->lx0);
+	double p = floor(t * (g->px - 1) + 0.5);
+	if (p < -g->px) p = -g->px;       /* keep Bresenham loops bounded */
+	if (p > 2 * g->px) p = 2 * g->px;
+	return (int)p;
+}
+
+static int
+py_of_y(const geom *g, double y)
+{
+	double t = (g->yhi - y) / (g->yhi - g->ylo);
+	double p = floor(t * (g->py - 1) + 0.5);
+	if (p < -g->py) p = -g->py;
+	if (p > 2 * g->py) p = 2 * g->py;
+	return (int)p;
+}
+
+/* Canvas accumulation: while drawing, a canvas cell's ch holds its dot mask
+ * (braille) and style holds which series touch it (bit 0, bit 1). */
+static void
+dot(plot_cell *cells, int w, const geom *g, int px, int py, int series)
+{
+	if (px < 0 || py < 0 || px >= g->px || py >= g->py)
+		return;
+	int cx = px / g->dx, cy = py / g->dy;
+	plot_cell *c = &cells[cy * w + g->x0 + cx];
+	if (g->dx == 2)
+		c->ch |= braille_bit[px % 2][py % 4];
+	else
+		c->ch = 1;
+	c->style |= (uint8_t)(1u << series);
+}
+
+static void
+line(plot_cell *cells, int w, const geom *g, int x0, int y0, int x1, int y1,
+     int series, int dashed, int *phase)
+{
+	int ddx = abs(x1 - x0), sx = x0 < x1 ? 1 : -1;
+	int ddy = -abs(y1 - y0), sy = y0 < y1 ? 1 : -1;
+	int e = ddx + ddy;
+
+	for (;;) {
+		/* Dashes run along the curve (4 dots on, 3 off), so the
+		 * variant reads as dashed whatever its slope. */
+		if (!dashed || *phase % 7 < 4)
+			dot(cells, w, g, x0, y0, series);
+		(*phase)++;
+		if (x0 == x1 && y0 == y1)
+			break;
+		int e2 = 2 * e;
+		if (e2 >= ddy) {
+			e += ddy;
+			x0 += sx;
+		}
+		if (e2 <= ddx) {
+			e += ddx;
+			y0 += sy;
+		}
+	}
+}
+
+int
+plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
+{
+	const int asc = spec->ascii;
+	const int lw = PLOT_YLABEL_W;
+
+	for (int i = 0; i < w * h; i++) {
+		cells[i].ch = ' ';
+		cells[i].style = PLOT_S_NONE;
+		cells[i].cursor = 0;
+	}
+	if (w < lw + 4 || h < 4 || !(spec->xmin > 0) || !(spec->xmax > spec->xmin))
+		return -1;
+
+	geom g;
+	g.x0 = lw + 1;
+	g.ncols = w - g.x0;
+	g.nrows = h - 2;
+	g.dx = asc ? 1 : 2;
+	g.dy = asc ? 1 : 4;
+	g.px = g.ncols * g.dx;
+	g.py = g.nrows * g.dy;
+	g.lx0 = log10(spec->xmin);
+	g.lx1 = log10(spec->xmax);
+
+	double lo = spec->ymin, hi = spec->ymax;
+	if (!(isfinite(lo) && isfinite(hi) && hi > lo)) {
+		if (plot_data_range(spec, &lo, &hi) < 0) {
+			lo = -1;
+			hi = 1;
+		}
+	}
+	/* about one labelled tick every other row: tight enough to read
+	 * a dB off, loose enough that labels never touch */
+	int target = g.nrows / 2;
+	if (target < 1)
+		target = 1;
+	double step = plot_nice_range(&lo, &hi, target, spec->degrees);
+	g.ylo = lo;
+	g.yhi = hi;
+
+	/* Axes. */
+	for (int r = 0; r < g.nrows; r++)
+		put(cells, w, h, lw, r, asc ? '|' : U_VLINE, PLOT_S_AXIS);
+	put(cells, w, h, lw, g.nrows, asc ? '+' : U_CORNER, PLOT_S_AXIS);
+	for (int c = g.x0; c < w; c++)
+		put(cells, w, h, c, g.nrows, asc ? '-' : U_HLINE, PLOT_S_AXIS);
+
+	/* y ticks and labels, one label per row at most. */
+	int last_row = -1;
+	for (double v = lo; v <= hi + step * 1e-6; v += step) {
+		int r = py_of_y(&g, v) / g.dy;
+		if (r < 0 || r >= g.nrows || r == last_row)
+			continue;
+		char lab[32];
+		plot_ylabel(v, step, lab, sizeof lab);
+		put_text(cells, w, h, 0, r, lab, PLOT_S_LABEL);
+		put(cells, w, h, lw, r, asc ? '+' : U_YTICK, PLOT_S_AXIS);
+		last_row = r;
+	}
+
+	/* x ticks and labels: decades first, so a 2 or 5 label never
+	 * crowds out a decade's. */
+	plot_tick ticks[PLOT_MAX_TICKS];
+	int nt = plot_log_ticks(spec->xmin, spec->xmax, ticks, PLOT_MAX_TICKS);
+	for (int i = 0; i < nt; i++) {
+		int c = g.x0 + px_of_x(&g, ticks[i].v) / g.dx;
+		if (c >= g.x0 && c < w)
+			put(cells, w, h, c, g.nrows,
+			    ticks[i].major ? (asc ? '+' : U_XMAJOR) : (asc ? '\'' : U_XMINOR),
+			    PLOT_S_AXIS);
+	}
+	for (int pass = 0; pass < 2; pass++)
+		for (int i = 0; i < nt; i++) {
+			if (!ticks[i].labelled || ticks[i].major != (pass == 0))
+				continue;
+			int c = g.x0 + px_of_x(&g, ticks[i].v) / g.dx;
+			int len = (int)strlen(ticks[i].label);
+			int start = c - len / 2;
+			if (start < g.x0 - 1)
+				start = g.x0 - 1;
+			if (start + len > w)
+				start = w - len;
+			int ok = 1;
+			/* one blank column between labels */
+			for (int k = start - 1; k <= start + len; k++)
+				if (k >= 0 && k < w && cells[(h - 1) * w + k].ch != ' ')
+					ok = 0;
+			if (ok)
+				put_text(cells, w, h, start, h - 1, ticks[i].label,
+				         PLOT_S_LABEL);
+		}
+
+	/* Curves into the accumulation state. */
+	for (int r = 0; r < g.nrows; r++)
+		for (int c = g.x0; c < w; c++) {
+			cells[r * w + c].ch = 0;
+			cells[r * w + c].style = 0;
+		}
+	for (int s = 0; s < spec->nseries && s < PLOT_MAX_SERIES; s++) {
+		const plot_series *ps = &spec->series[s];
+		int have = 0, lx = 0, ly = 0, phase = 0;
+		for (int i = 0; i < ps->n; i++) {
+			if (!(ps->x[i] > 0) || !isfinite(ps->y[i])) {
+				have = 0;
+				continue;
+			}
+			int x = px_of_x(&g, ps->x[i]), y = py_of_y(&g, ps->y[i]);
+			if (have)
+				line(cells, w, &g, lx, ly, x, y, s, !asc && s == 1, &phase);
+			else if (ps->n == 1 || i + 1 >= ps->n || !isfinite(ps->y[i + 1]))
+				dot(cells, w, &g, x, y, s);
+			lx = x;
+			ly = y;
+			have = 1;
+		}
+	}
+	int zrow = -1;
+	if (spec->zero_line && lo < 0 && hi > 0)
+		zrow = py_of_y(&g, 0) / g.dy;
+	for (int r = 0; r < g.nrows; r++)
+		for (int c = g.x0; c < w; c++) {
+			plot_cell *cell = &cells[r * w + c];
+			unsigned bits = cell->style, mask = cell->ch;
+			if (bits == 0) {
+				cell->ch = ' ';
+				cell->style = PLOT_S_NONE;
+				if (r == zrow) {
+					cell->ch = asc ? '-' : U_DASH;
+					cell->style = PLOT_S_AXIS;
+				}
+				continue;
+			}
+			cell->style = bits == 3 ? PLOT_S_BOTH :
+			              bits == 1 ? PLOT_S_SERIES0 : PLOT_S_SERIES1;
+			if (asc)
+				cell->ch = bits == 3 ? '#' : bits == 1 ? '*' : 'o';
+			else
+				cell->ch = U_BRAILLE + mask;
+		}
+
+	/* Cursor column. */
+	int ccol = -1;
+	if (spec->cursor_x > 0 && spec->cursor_x >= spec->xmin * (1 - 1e-9) &&
+	    spec->cursor_x <= spec->xmax * (1 + 1e-9)) {
+		ccol = g.x0 + px_of_x(&g, spec->cursor_x) / g.dx;
+		if (ccol >= w)
+			ccol = w - 1;
+		for (int r = 0; r < g.nrows; r++) {
+			plot_cell *cell = &cells[r * w + ccol];
+			cell->cursor = 1;
+			if (cell->style == PLOT_S_NONE || cell->style == PLOT_S_AXIS) {
+				cell->ch = asc ? ':' : U_CURSOR;
+				cell->style = PLOT_S_CURSOR;
+			}
+		}
+	}
+	return ccol;
+}
+
+int
+plot_utf8(uint32_t cp, char *buf)
+{
+	if (cp < 0x80) {
+		buf[0] = (char)cp;
+		return 1;
+	}
+	if (cp < 0x800) {
+		buf[0] = (char)(0xc0 | (cp >> 6));
+		buf[1] = (char)(0x80 | (cp & 0x3f));
+		return 2;
+	}
+	if (cp < 0x10000) {
+		buf[0] = (char)(0xe0 | (cp >> 12));
+		buf[1] = (char)(0x80 | ((cp >> 6) & 0x3f));
+		buf[2] = (char)(0x80 | (cp & 0x3f));
+		return 3;
+	}
+	buf[0] = (char)(0xf0 | (cp >> 18));
+	buf[1] = (char)(0x80 | ((cp >> 12) & 0x3f));
+	buf[2] = (char)(0x80 | ((cp >> 6) & 0x3f));
+	buf[3] = (char)(0x80 | (cp & 0x3f));
+	return 4;
+}
+
+size_t
+plot_to_text(const plot_cell *cells, int w, int h, char *buf, size_t len)
+{
+	size_t n = 0;
+
+	if (len == 0)
+		return 0;
+	for (int r = 0; r < h; r++) {
+		for (int c = 0; c < w; c++) {
+			char u[5];
+			int k = plot_utf8(cells[r * w + c].ch, u);
+			if (n + (size_t)k + 2 > len)
+				goto out;
+			memcpy(buf + n, u, (size_t)k);
+			n += (size_t)k;
+		}
+		buf[n++] = '\n';
+	}
+out:
+	buf[n] = '\0';
+	return n;
+}

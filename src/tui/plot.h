@@ -1,0 +1,100 @@
+/* plot.h - the designer's plot canvas: Bode-style plots rendered into a grid
+ * of character cells, with no curses (so the unit test links with nothing).
+ *
+ * A plot is a log-frequency x axis with decade ticks, a linear y axis with
+ * fixed-width labels, and up to PLOT_MAX_SERIES curves.  In braille mode each
+ * cell carries a 2x4 dot matrix (U+2800 block); in ASCII mode a cell is one
+ * dot and every glyph is 7-bit ASCII, so a non-UTF-8 console never sees a
+ * byte >= 0x80 from us.  Curves differ in glyph as well as in colour (the
+ * style each cell carries): baseline solid, variant dashed in braille; '*'
+ * and 'o' in ASCII - colour is never the only difference.
+ *
+ * Owns: nothing on the heap.  plot_render() writes into a caller's array of
+ * w*h plot_cell; series data stay the caller's.
+ */
+#ifndef ZMP_TUI_PLOT_H
+#define ZMP_TUI_PLOT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define PLOT_MAX_SERIES 2
+#define PLOT_MAX_TICKS 64
+#define PLOT_YLABEL_W 6     /* fixed width of the y labels ("-180.0") */
+
+/* What a cell shows, so the front end can pick colours and attributes. */
+typedef enum {
+	PLOT_S_NONE = 0,   /* blank */
+	PLOT_S_AXIS,       /* axis lines, ticks, zero line */
+	PLOT_S_LABEL,      /* tick labels */
+	PLOT_S_SERIES0,    /* baseline */
+	PLOT_S_SERIES1,    /* variant */
+	PLOT_S_BOTH,       /* both curves share the cell */
+	PLOT_S_CURSOR      /* the frequency cursor's column */
+} plot_style;
+
+typedef struct plot_cell {
+	uint32_t ch;       /* Unicode code point (ASCII only in ASCII mode) */
+	uint8_t style;     /* plot_style */
+	uint8_t cursor;    /* 1 in the cursor's column (draw reversed) */
+} plot_cell;
+
+typedef struct plot_series {
+	const double *x;   /* frequencies, Hz, > 0 */
+	const double *y;
+	int n;
+} plot_series;
+
+typedef struct plot_spec {
+	double xmin, xmax;         /* Hz, xmin > 0 */
+	double ymin, ymax;         /* NAN (or ymin >= ymax): autoscale */
+	int ascii;                 /* 1: 7-bit glyphs only */
+	int nseries;
+	plot_series series[PLOT_MAX_SERIES];
+	double cursor_x;           /* Hz; <= 0: no cursor */
+	int zero_line;             /* draw y = 0 when in range (delta plots) */
+	int degrees;               /* y ticks at multiples of 15/30/45/90/180 */
+} plot_spec;
+
+typedef struct plot_tick {
+	double v;
+	int major;                 /* x: a decade; y: labelled */
+	int labelled;
+	char label[16];
+} plot_tick;
+
+/* Ticks of a log axis over [lo, hi] (lo > 0): a major tick at every decade,
+ * minor ticks at 2..9 times a decade; the decades are labelled, and when
+ * fewer than three decades fall inside, 2 and 5 times a decade as well.
+ * Labels are "%g"-style ("0.1", "1", "10").  Returns the count. */
+int plot_log_ticks(double lo, double hi, plot_tick *ticks, int max);
+
+/* A "nice" linear axis covering [*lo, *hi] with about TARGET intervals:
+ * widens *lo and *hi to multiples of the step (1, 2, 5 x 10^k; with DEGREES
+ * 15, 30, 45, 90, 180 as well) and returns the step.  An empty or
+ * degenerate range is widened around its value. */
+double plot_nice_range(double *lo, double *hi, int target, int degrees);
+
+/* Format V into a label of exactly PLOT_YLABEL_W characters, right-aligned,
+ * with as many decimals as STEP needs.  Returns BUF. */
+char *plot_ylabel(double v, double step, char *buf, size_t len);
+
+/* Autoscale: the y range of the finite data of SPEC's series within
+ * [xmin, xmax]; 0, or -1 when there is none. */
+int plot_data_range(const plot_spec *spec, double *lo, double *hi);
+
+/* Render SPEC into W x H cells (row-major): y labels, axes, ticks, x labels
+ * on the last row, curves, cursor.  The canvas starts at column
+ * PLOT_YLABEL_W + 1 and covers rows 0 .. H-3.  Needs W >= PLOT_YLABEL_W + 4
+ * and H >= 4; smaller sizes are filled blank and -1 is returned.  Otherwise
+ * returns the cursor's cell column (-1 without a cursor). */
+int plot_render(const plot_spec *spec, plot_cell *cells, int w, int h);
+
+/* UTF-8 encode CP into BUF (>= 5 bytes); returns the length. */
+int plot_utf8(uint32_t cp, char *buf);
+
+/* Rows of CELLS as text (UTF-8), one line per row, for tests and debugging;
+ * returns the length written (truncated to LEN - 1). */
+size_t plot_to_text(const plot_cell *cells, int w, int h, char *buf, size_t len);
+
+#endif

@@ -1,0 +1,119 @@
+/* session.h - what the designer is editing: the baseline and variant
+ * configurations, their sweeps and latest results, undo/redo, recovery.
+ *
+ * Owns: a session owns both zmp_configs, both zmp_sweeps, their result
+ * snapshots, the delta, the undo/redo snapshots (config_dup copies) and the
+ * notify pipe the sweeps' worker threads write to.  session_fini() frees
+ * everything (cancelling and joining running sweeps first).  Nothing here
+ * touches the terminal: the TUI calls in, redraws from ses->c[...].res and
+ * ses->delta, and polls session_notify_fd() beside the keyboard.
+ *
+ * Every edit is all-or-nothing: the configuration is changed, the variant
+ * rebased on the baseline (config_rebase) and the new parameter set swept
+ * (sweep_new: the analytic preview) - if any step fails the session is left
+ * exactly as it was and the engine's message comes back in ERR.
+ */
+#ifndef ZMP_TUI_SESSION_H
+#define ZMP_TUI_SESSION_H
+
+#include <stdio.h>
+
+#include "config.h"
+#include "err.h"
+#include "results.h"
+#include "sweep.h"
+
+enum { SES_BASE = 0, SES_VAR = 1 };
+
+typedef struct ses_curve {
+	zmp_config *cfg;          /* NULL: none (only the variant may be absent) */
+	zmp_sweep *sweep;         /* NULL when the set could not be swept */
+	zmp_vehicle_result res;   /* latest snapshot, valid when have_res */
+	int have_res;
+	int finished;             /* the sweep was waited for (done/cancelled/failed) */
+	int cancelled;
+	int pending_start;        /* made, preview taken, simulation not yet started */
+	char error[ZMP_ERR_MAX];  /* why there is no sweep, or its failure */
+	double t_start;           /* when the sweep started (monotonic s) */
+	double t_done;            /* when it finished */
+} ses_curve;
+
+typedef struct ses_snap {
+	zmp_config *cfg[2];
+	char what[128];
+} ses_snap;
+
+#define SES_UNDO_MAX 200
+
+typedef struct session {
+	ses_curve c[2];
+	zmp_delta delta;
+	int have_delta;
+	ses_snap undo[SES_UNDO_MAX], redo[SES_UNDO_MAX];
+	int nundo, nredo;
+	int nthreads;
+	int notify[2];            /* [0] non-blocking read end, [1] for the sweeps */
+	char last_edit[128];      /* "mass" - for the status line */
+	/* ZMPTUI_DEBUG_LOG timing: edit -> preview drawn -> all simulated. */
+	FILE *log;
+	double t0;                /* session start */
+	double t_edit;
+	int pending_preview, pending_full;
+} session;
+
+int session_init(session *s, int nthreads, zmp_err *err);
+void session_fini(session *s);
+
+/* Open BASE (and VAR, may be NULL) as the starting point: no undo entry.
+ * A file that loads but cannot be swept (unstable...) still opens; its
+ * curve carries the message in error[]. */
+int session_open(session *s, const char *base, const char *var, zmp_err *err);
+
+/* Replace the baseline or variant by FILE (VAR: NULL path drops it). */
+int session_load(session *s, int which, const char *path, zmp_err *err);
+int session_set(session *s, int which, const char *key, const char *text,
+                zmp_err *err);
+int session_payload_add(session *s, int which, const char *name,
+                        const char *assignments, zmp_err *err);
+int session_payload_rm(session *s, int which, const char *name, zmp_err *err);
+int session_swap(session *s, zmp_err *err);
+/* Undo/redo the last edit; WHAT (if non-NULL) receives its description.
+ * -1 when there is nothing to undo/redo. */
+int session_undo(session *s, char *what, size_t len);
+int session_redo(session *s, char *what, size_t len);
+
+/* Save WHICH to PATH (NULL: its own file). */
+int session_save(session *s, int which, const char *path, zmp_err *err);
+int session_dirty(const session *s);   /* either config has unsaved edits */
+
+/* Drain the notify pipe and take new snapshots; 1 if anything changed. */
+int session_poll(session *s);
+int session_notify_fd(const session *s);
+int session_busy(const session *s);    /* a sweep is unfinished */
+int session_cancel(session *s);        /* 1 if a running sweep was cancelled */
+void session_progress(const session *s, int *done, int *total);
+
+/* The TUI calls this after each redraw: it logs the preview's timing
+ * (ZMPTUI_DEBUG_LOG) and starts the simulations the last edit made, so the
+ * preview is drawn before worker threads compete for the CPUs. */
+void session_drawn(session *s);
+void session_start_pending(session *s);
+void session_log(session *s, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+
+/* ---- recovery (SIGHUP/SIGTERM) ---------------------------------------- */
+
+/* $XDG_STATE_HOME/zmptui (default ~/.local/state/zmptui), created. */
+int session_state_dir(char *buf, size_t len);
+/* The recovery file of the config at PATH: recover-<hash of realpath>.cfg. */
+int session_recovery_path(const char *path, char *buf, size_t len);
+/* Write every config with unsaved edits to its recovery file; returns how
+ * many were written, -1 if one failed. */
+int session_write_recovery(session *s);
+/* Apply the recovery file REC to WHICH (as an edit that can be undone);
+ * the file itself is left for the caller to remove. */
+int session_recover(session *s, int which, const char *rec, zmp_err *err);
+
+double session_now(void);
+
+#endif

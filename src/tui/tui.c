@@ -1,0 +1,643 @@
+/* tui.c - the designer's main loop: signals, modes and keys.
+ *
+ * One thread draws and reads keys; the engine's worker threads reach it only
+ * through the session's notify pipe, which poll() watches beside the
+ * keyboard and a self-pipe for signals.  Modes form a small state machine:
+ *
+ *   NORMAL --Enter--> EDIT --Enter/Esc/^C--> NORMAL
+ *   NORMAL --':'----> COMMAND --Enter/Esc/^C--> NORMAL (or HELP, CONFIRM)
+ *   NORMAL --q/:q---> CONFIRM (unsaved edits) --y--> quit, else NORMAL
+ *   start  ---------> CONFIRM (recovery file found) --y/n--> NORMAL
+ *   NORMAL --?------> HELP --any key--> NORMAL
+ */
+#ifndef _XOPEN_SOURCE_EXTENDED
+#define _XOPEN_SOURCE_EXTENDED 1
+#endif
+#ifndef NCURSES_WIDECHAR
+#define NCURSES_WIDECHAR 1
+#endif
+#include "tui/tui_int.h"
+
+#include <curses.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <langinfo.h>
+#include <locale.h>
+#include <math.h>
+#include <poll.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "datadir.h"
+#include "units.h"
+
+/* Signal handlers cannot take a context argument: they only raise these
+ * flags and poke the self-pipe whose write end is kept here.  Everything
+ * else (saving the recovery file, redrawing) happens in the main loop. */
+static volatile sig_atomic_t sig_winch, sig_hup, sig_term;
+static int sig_pipe_wr = -1;
+/* For the atexit() terminal restore, so that any exit path leaves a usable
+ * terminal before its message. */
+static int curses_active;
+
+static void
+on_signal(int sig)
+{
+	int saved = errno;
+	if (sig == SIGWINCH)
+		sig_winch = 1;
+	else if (sig == SIGHUP)
+		sig_hup = 1;
+	else
+		sig_term = sig;
+	if (sig_pipe_wr >= 0) {
+		char c = 1;
+		ssize_t r = write(sig_pipe_wr, &c, 1);
+		(void)r;
+	}
+	errno = saved;
+}
+
+static void
+restore_terminal(void)
+{
+	if (curses_active) {
+		curses_active = 0;
+		endwin();
+	}
+}
+
+void
+tui_message(tui *t, int is_error, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(t->msg, sizeof t->msg, fmt, ap);
+	va_end(ap);
+	t->msg_err = is_error;
+	t->dirty_screen = 1;
+}
+
+const zmp_config *
+tui_shown_config(const tui *t)
+{
+	const zmp_config *c = t->ses.c[t->shown].cfg;
+	return c ? c : t->ses.c[SES_BASE].cfg;
+}
+
+void
+tui_after_edit(tui *t)
+{
+	if (t->ses.c[SES_VAR].cfg == NULL)
+		t->shown = SES_BASE;
+	t->dirty_screen = 1;
+}
+
+static void
+ask(tui *t, tui_confirm what, const char *q)
+{
+	t->mode = MODE_CONFIRM;
+	t->confirm = what;
+	snprintf(t->question, sizeof t->question, "%s", q);
+	t->dirty_screen = 1;
+}
+
+void
+tui_request_quit(tui *t, int force)
+{
+	if (force || !session_dirty(&t->ses)) {
+		t->quit = 1;
+		return;
+	}
+	char q[1024], names[600] = "";
+	for (int i = 0; i < 2; i++) {
+		const zmp_config *c = t->ses.c[i].cfg;
+		if (c && config_dirty(c)) {
+			const char *p = strrchr(config_path(c), '/');
+			size_t n = strlen(names);
+			snprintf(names + n, sizeof names - n, "%s%s", n ? ", " : "",
+			         p ? p + 1 : config_path(c));
+		}
+	}
+	snprintf(q, sizeof q, "Unsaved edits in %s. Quit without saving? (y/n) ", names);
+	ask(t, CONFIRM_QUIT, q);
+}
+
+/* ---- recovery --------------------------------------------------------- */
+
+static void
+offer_next_recovery(tui *t)
+{
+	if (t->nrecover == 0)
+		return;
+	const tui_recovery *r = &t->recover[0];
+	struct stat st;
+	char when[64] = "";
+	if (stat(r->path, &st) == 0) {
+		struct tm tm;
+		localtime_r(&st.st_mtime, &tm);
+		strftime(when, sizeof when, " from %Y-%m-%d %H:%M", &tm);
+	}
+	const char *p = strrchr(r->of, '/');
+	char q[1024];
+	snprintf(q, sizeof q, "Unsaved edits of %.400s%s were recovered. Restore them? (y/n) ",
+	         p ? p + 1 : r->of, when);
+	ask(t, CONFIRM_RECOVER, q);
+}
+
+static void
+find_recoveries(tui *t)
+{
+	t->nrecover = 0;
+	for (int i = 0; i < 2; i++) {
+		const zmp_config *c = t->ses.c[i].cfg;
+		tui_recovery *r = &t->recover[t->nrecover];
+		if (c == NULL || session_recovery_path(config_path(c), r->path, sizeof r->path) < 0)
+			continue;
+		if (access(r->path, R_OK) != 0)
+			continue;
+		r->which = i;
+		snprintf(r->of, sizeof r->of, "%s", config_path(c));
+		t->nrecover++;
+	}
+	offer_next_recovery(t);
+}
+
+static void
+answer_recovery(tui *t, int yes)
+{
+	tui_recovery r = t->recover[0];
+	zmp_err e;
+	memmove(&t->recover[0], &t->recover[1], sizeof t->recover[0]);
+	t->nrecover--;
+	t->mode = MODE_NORMAL;
+	if (yes) {
+		if (session_recover(&t->ses, r.which, r.path, &e) < 0)
+			tui_message(t, 1, "recovery failed (kept in %s): %s", r.path, e.msg);
+		else {
+			unlink(r.path);
+			tui_message(t, 0, "edits restored (unsaved; :w saves, u undoes)");
+			tui_after_edit(t);
+		}
+	} else {
+		unlink(r.path);
+		tui_message(t, 0, "recovered edits discarded");
+	}
+	offer_next_recovery(t);
+}
+
+/* SIGHUP/SIGTERM: the link dropped or someone wants us gone.  Runs in the
+ * main loop (not in the handler), so config_save may allocate and do I/O. */
+static void
+hangup(tui *t, int sig)
+{
+	int n = session_write_recovery(&t->ses);
+	restore_terminal();
+	if (n > 0)
+		fprintf(stderr, "zmptui: unsaved edits written to the recovery folder; "
+		        "the next start offers them\n");
+	else if (n < 0)
+		fprintf(stderr, "zmptui: could not write the recovery file\n");
+	t->quit = 1;
+	t->status = 128 + sig;
+}
+
+/* ---- keys ------------------------------------------------------------- */
+
+static int
+key_count(const tui *t)
+{
+	const zmp_config *c = tui_shown_config(t);
+	return c ? config_nkeys(c) : 0;
+}
+
+static void
+begin_edit(tui *t)
+{
+	const zmp_config *c = tui_shown_config(t);
+	zmp_keyinfo ki;
+	char val[512];
+	if (c == NULL || config_key_at(c, t->sel, &ki) < 0)
+		return;
+	if (config_get_text(c, ki.key, val, sizeof val) < 0)
+		val[0] = '\0';
+	snprintf(t->edit_key, sizeof t->edit_key, "%s", ki.key);
+	t->msg[0] = '\0';
+	tui_message(t, 0, "%s: Enter sets, Esc cancels", ki.key);
+	cmdline_begin(t, MODE_EDIT, val);
+}
+
+/* +/-: about 1 % of the value, rounded to a power of ten so the numbers
+ * stay readable (2553 kg -> 2563 kg, 0.747 m -> 0.757 m); integers by 1;
+ * "spacing" flips. */
+static void
+nudge(tui *t, int dir)
+{
+	const zmp_config *c = tui_shown_config(t);
+	zmp_keyinfo ki;
+	char val[512], num[128], text[600];
+	zmp_err e;
+	if (c == NULL || config_key_at(c, t->sel, &ki) < 0 ||
+	    config_get_text(c, ki.key, val, sizeof val) < 0)
+		return;
+	if (ki.is_text) {
+		if (strcmp(ki.key, "spacing") == 0 || strcmp(ki.key, "test.spacing") == 0)
+			snprintf(text, sizeof text, "%s", strcmp(val, "log") == 0 ? "linear" : "log");
+		else {
+			tui_message(t, 1, "%s: not a number (Enter edits it)", ki.key);
+			return;
+		}
+	} else {
+		const char *sp = strchr(val, ' ');
+		size_t nl = sp ? (size_t)(sp - val) : strlen(val);
+		double v;
+		snprintf(num, sizeof num, "%.*s", (int)nl, val);
+		if (units_strtod(num, &v) < 0) {
+			tui_message(t, 1, "%s: cannot nudge \"%s\"", ki.key, val);
+			return;
+		}
+		double step = ki.is_integer ? 1 :
+		              v != 0 ? pow(10.0, floor(log10(fabs(v) * 0.01) + 0.5)) : 1;
+		double nv = v + dir * step;
+		if (!ki.is_integer)
+			nv = floor(nv / step + 0.5) * step;
+		snprintf(text, sizeof text, "%.12g%s", nv, sp ? sp : "");
+	}
+	if (session_set(&t->ses, t->shown, ki.key, text, &e) < 0) {
+		tui_message(t, 1, "%s", e.msg);
+		return;
+	}
+	char now[256] = "";
+	config_get_text(tui_shown_config(t), ki.key, now, sizeof now);
+	tui_message(t, 0, "%s = %s", ki.key, now);
+	tui_after_edit(t);
+}
+
+static void
+move_cursor(tui *t, int d)
+{
+	const ses_curve *b = &t->ses.c[SES_BASE];
+	int n = b->have_res ? b->res.npoints : 0;
+	t->fcur += d;
+	if (t->fcur >= n)
+		t->fcur = n - 1;
+	if (t->fcur < 0)
+		t->fcur = 0;
+}
+
+static void
+key_normal(tui *t, int ch)
+{
+	char what[128];
+	int page = LINES / 2 > 1 ? LINES / 2 : 1;
+
+	if (t->too_small && ch != 'q' && ch != 3)
+		return;
+	switch (ch) {
+	case 'q':
+		tui_request_quit(t, 0);
+		return;
+	case ':':
+		t->msg[0] = '\0';
+		cmdline_begin(t, MODE_COMMAND, NULL);
+		return;
+	case '?':
+		t->mode = MODE_HELP;
+		t->help_top = 0;
+		return;
+	case '\t':
+		t->panel = t->panel == PANEL_EDITOR ? PANEL_PLOT : PANEL_EDITOR;
+		return;
+	case 'v':
+		if (t->ses.c[SES_VAR].cfg == NULL) {
+			tui_message(t, 1, "no variant loaded (:variant FILE)");
+			return;
+		}
+		t->shown = !t->shown;
+		tui_message(t, 0, "showing the %s's parameters",
+		            t->shown == SES_BASE ? "baseline" : "variant");
+		return;
+	case 'p':
+		t->lower = !t->lower;
+		t->lower_set = 1;
+		return;
+	case 'u':
+		if (session_undo(&t->ses, what, sizeof what) < 0)
+			tui_message(t, 1, "nothing to undo");
+		else
+			tui_message(t, 0, "undone: %s", what);
+		tui_after_edit(t);
+		return;
+	case 18: /* Ctrl-R */
+		if (session_redo(&t->ses, what, sizeof what) < 0)
+			tui_message(t, 1, "nothing to redo");
+		else
+			tui_message(t, 0, "redone: %s", what);
+		tui_after_edit(t);
+		return;
+	case 3: /* Ctrl-C: raw mode, so it is a key, not SIGINT */
+		if (session_cancel(&t->ses))
+			tui_message(t, 0, "sweep cancelled: unfinished points show the analytic "
+			            "preview (edit to restart)");
+		else
+			tui_message(t, 0, "nothing running (q quits)");
+		return;
+	case 12: /* Ctrl-L */
+		clearok(curscr, TRUE);
+		return;
+	case KEY_LEFT: case 'h':
+		move_cursor(t, -1);
+		return;
+	case KEY_RIGHT: case 'l':
+		move_cursor(t, 1);
+		return;
+	case KEY_HOME: case '0':
+		move_cursor(t, -100000);
+		return;
+	case KEY_END: case '$':
+		move_cursor(t, 100000);
+		return;
+	default:
+		break;
+	}
+	if (t->panel == PANEL_PLOT) {
+		if (ch == KEY_UP || ch == KEY_DOWN || ch == 'j' || ch == 'k') {
+			t->lower = !t->lower;
+			t->lower_set = 1;
+		}
+		return;
+	}
+	switch (ch) {
+	case KEY_UP: case 'k': t->sel--; break;
+	case KEY_DOWN: case 'j': t->sel++; break;
+	case KEY_PPAGE: t->sel -= page; break;
+	case KEY_NPAGE: t->sel += page; break;
+	case 'g': t->sel = 0; break;
+	case 'G': t->sel = key_count(t) - 1; break;
+	case '\r': case '\n': case KEY_ENTER:
+		begin_edit(t);
+		break;
+	case '+': case '=':
+		nudge(t, 1);
+		break;
+	case '-': case '_':
+		nudge(t, -1);
+		break;
+	default:
+		break;
+	}
+	if (t->sel >= key_count(t))
+		t->sel = key_count(t) - 1;
+	if (t->sel < 0)
+		t->sel = 0;
+}
+
+static void
+handle_key(tui *t, int ch)
+{
+	if (ch == KEY_RESIZE)
+		return;   /* our SIGWINCH handling has done the resize */
+	t->dirty_screen = 1;
+	switch (t->mode) {
+	case MODE_EDIT:
+	case MODE_COMMAND:
+		if (ch == 3 || ch == 27) {   /* Ctrl-C or Esc: drop the line */
+			int was_edit = t->mode == MODE_EDIT;
+			cmdline_abort(t);
+			if (was_edit)
+				tui_message(t, 0, "%s: unchanged", t->edit_key);
+			else
+				t->msg[0] = '\0';
+			return;
+		}
+		cmdline_key(t, ch);
+		return;
+	case MODE_CONFIRM:
+		if (t->confirm == CONFIRM_QUIT) {
+			t->mode = MODE_NORMAL;
+			if (ch == 'y' || ch == 'Y')
+				t->quit = 1;
+			else
+				tui_message(t, 0, "not quitting");
+		} else if (t->confirm == CONFIRM_RECOVER) {
+			if (ch == 'y' || ch == 'Y')
+				answer_recovery(t, 1);
+			else if (ch == 'n' || ch == 'N')
+				answer_recovery(t, 0);
+		}
+		return;
+	case MODE_HELP:
+		if (ch == 'j' || ch == KEY_DOWN)
+			t->help_top++;
+		else if (ch == 'k' || ch == KEY_UP)
+			t->help_top--;
+		else
+			t->mode = MODE_NORMAL;
+		return;
+	case MODE_NORMAL:
+		key_normal(t, ch);
+		return;
+	}
+}
+
+/* ---- set-up and the loop ---------------------------------------------- */
+
+static void
+resize(void)
+{
+	struct winsize ws;
+	if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_row > 0 && ws.ws_col > 0)
+		resizeterm(ws.ws_row, ws.ws_col);
+	clearok(curscr, TRUE);
+}
+
+static int
+install_signals(tui *t)
+{
+	if (pipe(t->selfpipe) < 0)
+		return -1;
+	for (int i = 0; i < 2; i++) {
+		fcntl(t->selfpipe[i], F_SETFL, fcntl(t->selfpipe[i], F_GETFL) | O_NONBLOCK);
+		fcntl(t->selfpipe[i], F_SETFD, FD_CLOEXEC);
+	}
+	sig_pipe_wr = t->selfpipe[1];
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_signal;
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESTART;
+	/* installed before initscr(), so curses keeps its hands off them */
+	sigaction(SIGWINCH, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
+	sa.sa_handler = SIG_IGN;
+	sigaction(SIGPIPE, &sa, NULL);
+	sigaction(SIGINT, &sa, NULL);   /* Ctrl-C is a key here; kill -INT is ignored */
+	return 0;
+}
+
+static void
+uninstall_signals(tui *t)
+{
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = SIG_DFL;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGWINCH, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGINT, &sa, NULL);
+	sig_pipe_wr = -1;
+	close(t->selfpipe[0]);
+	close(t->selfpipe[1]);
+}
+
+static int
+start_curses(tui *t)
+{
+	if (newterm(NULL, stdout, stdin) == NULL)
+		return -1;
+	curses_active = 1;
+	raw();       /* Ctrl-C and Ctrl-Z arrive as keys */
+	noecho();
+	nonl();
+	keypad(stdscr, TRUE);
+	nodelay(stdscr, TRUE);
+	set_escdelay(25);
+	draw_init_colors(t);
+	curs_set(0);
+	return 0;
+}
+
+static void
+loop(tui *t)
+{
+	t->dirty_screen = 1;
+	while (!t->quit) {
+		if (sig_hup || sig_term) {
+			hangup(t, sig_hup ? SIGHUP : (int)sig_term);
+			break;
+		}
+		if (sig_winch) {
+			sig_winch = 0;
+			resize();
+			t->dirty_screen = 1;
+		}
+		if (t->dirty_screen) {
+			t->dirty_screen = 0;
+			draw_screen(t);
+			session_drawn(&t->ses);
+		}
+		struct pollfd fds[3] = {
+			{ .fd = STDIN_FILENO, .events = POLLIN },
+			{ .fd = t->selfpipe[0], .events = POLLIN },
+			{ .fd = session_notify_fd(&t->ses), .events = POLLIN },
+		};
+		/* While a sweep runs, wake now and then even without a byte: the
+		 * last point's byte can come before the workers are done. */
+		int timeout = session_busy(&t->ses) ? 100 : -1;
+		int n = poll(fds, 3, timeout);
+		if (n < 0) {
+			if (errno == EINTR)
+				continue;
+			break;
+		}
+		if (fds[1].revents & POLLIN) {
+			char buf[64];
+			while (read(t->selfpipe[0], buf, sizeof buf) > 0)
+				;
+		}
+		if (session_busy(&t->ses) || (fds[2].revents & POLLIN))
+			if (session_poll(&t->ses))
+				t->dirty_screen = 1;
+		if (fds[0].revents & (POLLHUP | POLLERR | POLLNVAL)) {
+			hangup(t, SIGHUP);   /* the terminal went away */
+			break;
+		}
+		if (fds[0].revents & POLLIN) {
+			int ch, got = 0;
+			while (!t->quit && (ch = getch()) != ERR) {
+				got = 1;
+				handle_key(t, ch);
+			}
+			/* readable yet nothing to read, again and again: end of file */
+			t->eof_count = got ? 0 : t->eof_count + 1;
+			if (t->eof_count > 50) {
+				hangup(t, SIGHUP);
+				break;
+			}
+		}
+	}
+}
+
+int
+tui_run(const zmp_tui_options *o)
+{
+	tui t;
+	zmp_err e;
+	char base[4096], var[4096];
+	const char *bp = o->load, *vp = o->variant;
+
+	memset(&t, 0, sizeof t);
+	t.opt = o;
+	t.selfpipe[0] = t.selfpipe[1] = -1;
+	setlocale(LC_ALL, "");
+	/* numbers are formatted and parsed C-style whatever the locale;
+	 * curses needs only LC_CTYPE */
+	setlocale(LC_NUMERIC, "C");
+	t.ascii = o->ascii || strcmp(nl_langinfo(CODESET), "UTF-8") != 0;
+	zmp_core_init();
+
+	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
+		fprintf(stderr, "zmptui: the designer needs a terminal (use --batch for scripts)\n");
+		return 2;
+	}
+	if (bp == NULL) {
+		if (zmp_example_path("gmc2500-unladen.cfg", base, sizeof base) < 0) {
+			fprintf(stderr, "zmptui: the bundled example is not installed "
+			        "(give --load FILE)\n");
+			return 2;
+		}
+		bp = base;
+		if (vp == NULL && !o->no_variant_default &&
+		    zmp_example_path("gmc2500-loaded.cfg", var, sizeof var) == 0)
+			vp = var;
+	}
+	if (session_init(&t.ses, o->nthreads, &e) < 0 || session_open(&t.ses, bp, vp, &e) < 0) {
+		fprintf(stderr, "zmptui: %s\n", e.msg);
+		session_fini(&t.ses);
+		return 2;
+	}
+	t.shown = SES_BASE;
+	t.lower = t.ses.c[SES_VAR].cfg ? LOWER_DELTA : LOWER_PHASE;
+	if (t.ses.c[SES_BASE].have_res)
+		t.fcur = t.ses.c[SES_BASE].res.npoints / 2;
+	if (install_signals(&t) < 0) {
+		fprintf(stderr, "zmptui: pipe: %s\n", strerror(errno));
+		session_fini(&t.ses);
+		return 2;
+	}
+	atexit(restore_terminal);
+	if (start_curses(&t) < 0) {
+		fprintf(stderr, "zmptui: cannot initialise the terminal (TERM=%s)\n",
+		        getenv("TERM") ? getenv("TERM") : "");
+		uninstall_signals(&t);
+		session_fini(&t.ses);
+		return 2;
+	}
+	cmdline_init(&t);
+	session_log(&t.ses, "designer started: %s%s%s", bp, vp ? " vs " : "", vp ? vp : "");
+	find_recoveries(&t);
+	loop(&t);
+	cmdline_fini(&t);
+	restore_terminal();
+	uninstall_signals(&t);
+	session_fini(&t.ses);
+	return t.status;
+}

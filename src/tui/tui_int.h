@@ -1,0 +1,109 @@
+/* tui_int.h - the designer's own state, shared by its modules.
+ *
+ *   tui.c       main loop, signals, modes (normal/edit/command/confirm/help), keys
+ *   draw.c      panels: title, parameter editor, plots, status and command line
+ *   cmdline.c   GNU Readline glue (callback interface), completion, history
+ *   commands.c  the ':' commands
+ *   session.c   configs, sweeps, undo/redo, recovery (no terminal code)
+ *   plot.c      curses-free plot canvas
+ *
+ * Owns: one struct tui per tui_run(), on its stack; it owns the session and
+ * the self-pipe.  Only curses and readline are process-global; the single
+ * static pointer to the struct lives in tui.c (see there for why).
+ */
+#ifndef ZMP_TUI_INT_H
+#define ZMP_TUI_INT_H
+
+#include <limits.h>
+#include <signal.h>
+
+#include "tui/session.h"
+#include "tui/tui.h"
+
+typedef enum {
+	MODE_NORMAL = 0,
+	MODE_EDIT,      /* a value edited in place, via readline */
+	MODE_COMMAND,   /* the ':' line, via readline */
+	MODE_CONFIRM,   /* a y/n question on the command line */
+	MODE_HELP
+} tui_mode;
+
+typedef enum {
+	CONFIRM_NONE = 0,
+	CONFIRM_QUIT,
+	CONFIRM_RECOVER
+} tui_confirm;
+
+enum { PANEL_EDITOR = 0, PANEL_PLOT = 1 };
+enum { LOWER_PHASE = 0, LOWER_DELTA = 1 };
+
+typedef struct tui_recovery {
+	int which;                 /* SES_BASE / SES_VAR */
+	char path[PATH_MAX + 64];  /* the recovery file */
+	char of[PATH_MAX];         /* the file it recovers */
+} tui_recovery;
+
+typedef struct tui {
+	session ses;
+	const zmp_tui_options *opt;
+	tui_mode mode;
+	tui_confirm confirm;
+	char question[1024];
+	tui_recovery recover[2];
+	int nrecover;
+
+	int panel;                 /* PANEL_* with the focus */
+	int shown;                 /* whose parameters the editor shows */
+	int sel;                   /* selected key (index of config_key_at) */
+	int top;                   /* first editor row shown */
+	int fcur;                  /* frequency cursor: baseline point index */
+	int lower;                 /* LOWER_*: the second plot when only two fit */
+	int lower_set;             /* the user chose it (else it follows the variant) */
+	int help_top;
+
+	int ascii;                 /* 7-bit glyphs only */
+	int color;
+	int too_small;
+
+	char msg[ZMP_ERR_MAX + 256];
+	int msg_err;
+	char edit_key[ZMP_NAME_MAX + 32];
+	int edit_y, edit_x, edit_w;  /* where draw.c put the edit field */
+	int cur_y, cur_x;            /* where the terminal cursor goes (-1: hidden) */
+
+	int quit;
+	int status;
+	int selfpipe[2];
+	int eof_count;
+	int dirty_screen;
+} tui;
+
+/* draw.c */
+void draw_init_colors(tui *t);
+void draw_screen(tui *t);
+int draw_min_ok(int rows, int cols);
+
+/* cmdline.c */
+void cmdline_init(tui *t);
+void cmdline_fini(tui *t);
+void cmdline_begin(tui *t, tui_mode mode, const char *prefill);
+void cmdline_key(tui *t, int ch);
+void cmdline_abort(tui *t);
+const char *cmdline_prompt(void);
+const char *cmdline_buffer(void);
+int cmdline_point(void);        /* display column of the cursor in the buffer */
+void cmdline_history_add(const char *line);
+
+/* commands.c */
+void cmd_execute(tui *t, const char *line);
+const char *cmd_name(int i);    /* NULL past the end */
+const char *const *help_lines(int *n);
+
+/* tui.c */
+void tui_message(tui *t, int is_error, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+void tui_request_quit(tui *t, int force);
+void tui_after_edit(tui *t);
+const zmp_config *tui_shown_config(const tui *t);
+
+#endif

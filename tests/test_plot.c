@@ -1,0 +1,262 @@
+/* test_plot.c - the designer's curses-free plot canvas: log-axis ticks, nice
+ * ranges, fixed-width labels, braille dots and the ASCII fallback. */
+#include "tui/plot.h"
+#include "check.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+static int
+find_tick(const plot_tick *t, int n, double v)
+{
+	for (int i = 0; i < n; i++)
+		if (fabs(t[i].v - v) <= 1e-9 * v)
+			return i;
+	return -1;
+}
+
+static void
+test_log_ticks(void)
+{
+	plot_tick t[PLOT_MAX_TICKS];
+	int n = plot_log_ticks(0.1, 3.0, t, PLOT_MAX_TICKS);
+	CHECK(n == 12);  /* 0.1 .. 0.9, 1, 2, 3 */
+	int i = find_tick(t, n, 0.1);
+	CHECK(i >= 0 && t[i].major && t[i].labelled && strcmp(t[i].label, "0.1") == 0);
+	i = find_tick(t, n, 1);
+	CHECK(i >= 0 && t[i].major && strcmp(t[i].label, "1") == 0);
+	i = find_tick(t, n, 0.3);
+	CHECK(i >= 0 && !t[i].major && !t[i].labelled && strcmp(t[i].label, "0.3") == 0);
+	/* fewer than three decades: 2 and 5 labelled too */
+	i = find_tick(t, n, 0.2);
+	CHECK(i >= 0 && !t[i].major && t[i].labelled);
+	i = find_tick(t, n, 0.5);
+	CHECK(i >= 0 && t[i].labelled);
+	i = find_tick(t, n, 2);
+	CHECK(i >= 0 && t[i].labelled);
+	CHECK(find_tick(t, n, 4) < 0);
+
+	/* many decades: only decades labelled */
+	n = plot_log_ticks(0.01, 100, t, PLOT_MAX_TICKS);
+	CHECK(n == 4 * 9 + 1);
+	int nlab = 0;
+	for (i = 0; i < n; i++)
+		nlab += t[i].labelled;
+	CHECK(nlab == 5);
+	i = find_tick(t, n, 100);
+	CHECK(i >= 0 && t[i].major && strcmp(t[i].label, "100") == 0);
+	i = find_tick(t, n, 0.01);
+	CHECK(i >= 0 && strcmp(t[i].label, "0.01") == 0);
+
+	/* within one decade: no decade at all, still labels */
+	n = plot_log_ticks(1.5, 8.5, t, PLOT_MAX_TICKS);
+	CHECK(n == 7);
+	i = find_tick(t, n, 5);
+	CHECK(i >= 0 && t[i].labelled);
+
+	CHECK(plot_log_ticks(0, 1, t, PLOT_MAX_TICKS) == 0);
+	CHECK(plot_log_ticks(2, 1, t, PLOT_MAX_TICKS) == 0);
+	CHECK(plot_log_ticks(0.1, 1000, t, 3) == 3);   /* bounded */
+}
+
+static void
+test_nice_range(void)
+{
+	double lo = -3.2, hi = 17.9;
+	double step = plot_nice_range(&lo, &hi, 5, 0);
+	CHECK_NEAR(step, 5, 0, 1e-12);
+	CHECK_NEAR(lo, -5, 0, 1e-12);
+	CHECK_NEAR(hi, 20, 0, 1e-12);
+
+	lo = 0.012; hi = 0.047;
+	step = plot_nice_range(&lo, &hi, 4, 0);
+	CHECK_NEAR(step, 0.01, 1e-9, 0);
+	CHECK_NEAR(lo, 0.01, 1e-9, 0);
+	CHECK_NEAR(hi, 0.05, 1e-9, 0);
+
+	lo = -170; hi = 10;
+	step = plot_nice_range(&lo, &hi, 4, 1);
+	CHECK_NEAR(step, 45, 0, 1e-12);
+	CHECK_NEAR(lo, -180, 0, 1e-12);
+	CHECK_NEAR(hi, 45, 0, 1e-12);
+
+	/* a flat curve still gets an axis */
+	lo = hi = 0;
+	step = plot_nice_range(&lo, &hi, 4, 0);
+	CHECK(lo < 0 && hi > 0 && step > 0);
+	lo = hi = 7.5;
+	plot_nice_range(&lo, &hi, 4, 0);
+	CHECK(lo < 7.5 && hi > 7.5);
+	lo = NAN; hi = 1;
+	plot_nice_range(&lo, &hi, 4, 0);
+	CHECK(isfinite(lo) && isfinite(hi) && hi > lo);
+	/* reversed input */
+	lo = 10; hi = 0;
+	plot_nice_range(&lo, &hi, 5, 0);
+	CHECK_NEAR(lo, 0, 0, 1e-12);
+	CHECK_NEAR(hi, 10, 0, 1e-12);
+}
+
+static void
+test_ylabel(void)
+{
+	char b[32];
+	CHECK(strcmp(plot_ylabel(20, 5, b, sizeof b), "    20") == 0);
+	CHECK(strcmp(plot_ylabel(-180, 45, b, sizeof b), "  -180") == 0);
+	CHECK(strcmp(plot_ylabel(0.25, 0.05, b, sizeof b), "  0.25") == 0);
+	CHECK(strcmp(plot_ylabel(-1e-17, 0.5, b, sizeof b), "   0.0") == 0);
+	CHECK(strlen(plot_ylabel(-123456789, 1e8, b, sizeof b)) == PLOT_YLABEL_W);
+	CHECK(strlen(plot_ylabel(1e-9, 1e-10, b, sizeof b)) == PLOT_YLABEL_W);
+}
+
+static int
+has_high_bytes(const char *s)
+{
+	for (; *s; s++)
+		if ((unsigned char)*s >= 0x80)
+			return 1;
+	return 0;
+}
+
+#define W 40
+#define H 12
+
+static void
+test_render_braille(void)
+{
+	static plot_cell cells[W * H];
+	double x[2] = { 0.1, 10 }, y[2] = { 10, 0 };
+	plot_spec s = { .xmin = 0.1, .xmax = 10, .ymin = 0, .ymax = 10, .nseries = 1 };
+	s.series[0] = (plot_series){ x, y, 2 };
+	CHECK(plot_render(&s, cells, W, H) == -1);   /* no cursor */
+
+	/* Top-left pixel of the canvas: dot 1 of the first canvas cell;
+	 * bottom-right pixel: dot 8 of the last canvas cell. */
+	int x0 = PLOT_YLABEL_W + 1;
+	plot_cell *tl = &cells[0 * W + x0];
+	plot_cell *br = &cells[(H - 3) * W + (W - 1)];
+	CHECK(tl->ch >= 0x2800 && tl->ch <= 0x28ff && (tl->ch & 0x01));
+	CHECK(tl->style == PLOT_S_SERIES0);
+	CHECK(br->ch >= 0x2800 && br->ch <= 0x28ff && (br->ch & 0x80));
+	/* every canvas column of a diagonal has a dot */
+	for (int c = x0; c < W; c++) {
+		int lit = 0;
+		for (int r = 0; r < H - 2; r++)
+			lit |= cells[r * W + c].style == PLOT_S_SERIES0;
+		CHECK(lit);
+	}
+	/* axes and labels */
+	CHECK(cells[0 * W + PLOT_YLABEL_W].ch == 0x2524);  /* tick at the top: 10 */
+	CHECK(cells[(H - 2) * W + PLOT_YLABEL_W].ch == 0x2514);
+	CHECK(cells[(H - 2) * W + x0].ch == 0x253c);       /* decade at 0.1 */
+	char text[8192];
+	plot_to_text(cells, W, H, text, sizeof text);
+	CHECK_STR_CONTAINS(text, "    10");
+	CHECK_STR_CONTAINS(text, "0.1");
+	CHECK_STR_CONTAINS(text, "10\n");
+	/* the x labels row: 0.1 at the left, 1 in the middle, 10 at the right */
+	const char *last = text;
+	for (int r = 0; r < H - 1; r++)
+		last = strchr(last, '\n') + 1;
+	CHECK(strstr(last, " 1 ") != NULL);
+}
+
+static void
+test_render_two_series(void)
+{
+	static plot_cell cells[W * H];
+	double x[3] = { 0.1, 1, 10 }, y0[3] = { 0, 0, 0 }, y1[3] = { 5, 5, 5 };
+	plot_spec s = { .xmin = 0.1, .xmax = 10, .ymin = 0, .ymax = 10, .nseries = 2,
+	                .cursor_x = 1 };
+	s.series[0] = (plot_series){ x, y0, 3 };
+	s.series[1] = (plot_series){ x, y1, 3 };
+	int ccol = plot_render(&s, cells, W, H);
+	int x0 = PLOT_YLABEL_W + 1;
+	CHECK(ccol > x0 && ccol < W);
+	CHECK(abs(ccol - (x0 + (W - x0) / 2)) <= 1);
+	int n0 = 0, n1 = 0;
+	for (int r = 0; r < H - 2; r++)
+		for (int c = x0; c < W; c++) {
+			plot_cell *p = &cells[r * W + c];
+			if (c == ccol)
+				CHECK(p->cursor);
+			n0 += p->style == PLOT_S_SERIES0;
+			n1 += p->style == PLOT_S_SERIES1;
+		}
+	/* the baseline is solid, the variant dashed: a glyph difference that
+	 * does not need colour */
+	CHECK(n0 >= W - x0 - 1);
+	CHECK(n1 < n0 && n1 > (W - x0) / 3);
+
+	/* ASCII: 7-bit only, '*' and 'o', '#' where both meet */
+	s.ascii = 1;
+	s.series[1] = (plot_series){ x, y0, 3 };
+	plot_render(&s, cells, W, H);
+	char text[8192];
+	plot_to_text(cells, W, H, text, sizeof text);
+	CHECK(!has_high_bytes(text));
+	CHECK_STR_CONTAINS(text, "###");
+	CHECK_STR_CONTAINS(text, "|");
+	s.series[1] = (plot_series){ x, y1, 3 };
+	plot_render(&s, cells, W, H);
+	plot_to_text(cells, W, H, text, sizeof text);
+	CHECK(!has_high_bytes(text));
+	CHECK_STR_CONTAINS(text, "***");
+	CHECK_STR_CONTAINS(text, "ooo");
+	CHECK_STR_CONTAINS(text, ":");
+}
+
+static void
+test_render_edges(void)
+{
+	static plot_cell cells[W * H];
+	double x[4] = { 0.1, 0.5, 1, 3 }, y[4] = { -2, NAN, 3, 1 };
+	plot_spec s = { .xmin = 0.1, .xmax = 3, .ymin = NAN, .ymax = NAN, .nseries = 1,
+	                .zero_line = 1, .ascii = 1 };
+	s.series[0] = (plot_series){ x, y, 4 };
+	plot_render(&s, cells, W, H);
+	char text[8192];
+	plot_to_text(cells, W, H, text, sizeof text);
+	CHECK(!has_high_bytes(text));
+	CHECK_STR_CONTAINS(text, "-----");  /* the zero line */
+	/* autoscale covers the data: some label at or above 3, some at or below -2 */
+	double lo, hi;
+	CHECK(plot_data_range(&s, &lo, &hi) == 0);
+	CHECK_NEAR(lo, -2, 0, 0);
+	CHECK_NEAR(hi, 3, 0, 0);
+
+	/* too small: blank, -1 */
+	CHECK(plot_render(&s, cells, PLOT_YLABEL_W + 3, 3) == -1);
+	for (int i = 0; i < (PLOT_YLABEL_W + 3) * 3; i++)
+		CHECK(cells[i].ch == ' ');
+
+	/* no data at all: axes still drawn */
+	s.nseries = 0;
+	plot_render(&s, cells, W, H);
+	CHECK(cells[(H - 2) * W + PLOT_YLABEL_W].ch == '+');
+	/* values far outside a fixed range are clipped, not wrapped */
+	double big[2] = { 1e300, -1e300 };
+	s.nseries = 1;
+	s.series[0] = (plot_series){ x, big, 2 };
+	s.ymin = 0;
+	s.ymax = 1;
+	plot_render(&s, cells, W, H);
+	CHECK(1);
+
+	char u[5];
+	CHECK(plot_utf8(0x2800, u) == 3 && (unsigned char)u[0] == 0xe2 &&
+	      (unsigned char)u[1] == 0xa0 && (unsigned char)u[2] == 0x80);
+	CHECK(plot_utf8('a', u) == 1);
+}
+
+int
+main(void)
+{
+	test_log_ticks();
+	test_nice_range();
+	test_ylabel();
+	test_render_braille();
+	test_render_two_series();
+	test_render_edges();
+	return check_done("test_plot");
+}

@@ -1,0 +1,388 @@
+#!/bin/sh
+# tui.sh - drive the real designer in tmux (DESIGN "The TUI"; issue 3): type
+# keys with send-keys, read the screen with capture-pane, compare.
+#
+# A private tmux server (socket in the test's own folder, no config file),
+# fixed window sizes, a temporary HOME and XDG_STATE_HOME (lib.sh).  Every
+# wait polls the screen against a deadline instead of sleeping a fixed time.
+# Needs tmux (else skipped, exit 77).
+
+. "${top_srcdir:-$(dirname "$0")/..}/tests/lib.sh"
+
+if ! have tmux; then
+	echo "$me: SKIP: tmux not found"
+	exit 77
+fi
+
+TM() {
+	tmux -S "$T/tmux.sock" -f /dev/null "$@"
+}
+trap 'TM kill-server >/dev/null 2>&1; rm -rf "$T"' EXIT
+
+W=$T/work
+mkdir "$W"
+cp "$EXAMPLES/gmc2500-unladen.cfg" "$EXAMPLES/gmc2500-loaded.cfg" "$W/"
+cp "$W/gmc2500-unladen.cfg" "$T/pristine.cfg"
+A=$W/gmc2500-unladen.cfg
+B=$W/gmc2500-loaded.cfg
+STATE=$XDG_STATE_HOME/zmptui
+DEADLINE=${ZMPTUI_TEST_DEADLINE:-15}
+
+# A server that outlives the designers (a sleeping keeper session), with
+# dead panes kept so a crash still shows its last screen and exit status.
+TM new-session -d -s keeper -x 80 -y 24 'sleep 100000' || {
+	echo "$me: SKIP: cannot start a tmux server"
+	exit 77
+}
+TM set-option -g remain-on-exit on >/dev/null
+
+# The designer runs under a launcher that records its pid (for kill -HUP)
+# and its exit status in files: tmux here sometimes leaves an exited pane's
+# process unreaped, so #{pane_dead_status} cannot be relied on.
+cat >"$T/launch" <<'EOF'
+#!/bin/sh
+st=$1
+shift
+sh -c 'echo $$ >"$0"; exec "$@"' "$st.pid" "$@"
+echo $? >"$st.status"
+EOF
+
+# start NAME COLSxROWS LOCALE ARGS...: the designer in a new session.
+start() {
+	_n=$1
+	_w=${2%x*}
+	_h=${2#*x}
+	_loc=$3
+	shift 3
+	_a=
+	for _x in "$@"; do
+		_a="$_a '$_x'"
+	done
+	TM kill-session -t "$_n" >/dev/null 2>&1
+	rm -f "$T/st.$_n.pid" "$T/st.$_n.status"
+	TM new-session -d -s "$_n" -x "$_w" -y "$_h" \
+		"exec env HOME='$HOME' XDG_STATE_HOME='$XDG_STATE_HOME' LC_ALL=$_loc \
+		LANG=$_loc TERM=screen ZMPTUI_DATADIR='$top_srcdir/share/zmptui' \
+		${EXTRA_ENV:-} sh '$T/launch' '$T/st.$_n' '$ZMPTUI' $_a"
+}
+
+pid_of() {
+	cat "$T/st.$1.pid" 2>/dev/null
+}
+
+grab() {
+	TM capture-pane -p -t "$1" >"$T/screen" 2>/dev/null
+}
+
+# wait_for NAME TEXT [DESC]: until the screen shows TEXT (fixed string).
+wait_for() {
+	_end=$(($(date +%s) + DEADLINE))
+	while :; do
+		grab "$1"
+		if grep -F -q -- "$2" "$T/screen"; then
+			pass
+			return 0
+		fi
+		if [ "$(date +%s)" -ge "$_end" ]; then
+			fail "${3:-screen shows '$2'}" "(waited ${DEADLINE}s; the screen:)"
+			sed 's/^/        |/' "$T/screen"
+			return 1
+		fi
+		sleep 0.1
+	done
+}
+
+# wait_re NAME ERE [DESC]: the same with an extended regular expression.
+wait_re() {
+	_end=$(($(date +%s) + DEADLINE))
+	while :; do
+		grab "$1"
+		if grep -E -q -- "$2" "$T/screen"; then
+			pass
+			return 0
+		fi
+		if [ "$(date +%s)" -ge "$_end" ]; then
+			fail "${3:-screen matches /$2/}" "(waited ${DEADLINE}s; the screen:)"
+			sed 's/^/        |/' "$T/screen"
+			return 1
+		fi
+		sleep 0.1
+	done
+}
+
+# wait_dead NAME: until the designer has exited; its status in $dead_status.
+wait_dead() {
+	_end=$(($(date +%s) + DEADLINE))
+	while :; do
+		if [ -s "$T/st.$1.status" ]; then
+			dead_status=$(cat "$T/st.$1.status")
+			pass
+			return 0
+		fi
+		if [ "$(date +%s)" -ge "$_end" ]; then
+			grab "$1"
+			fail "${2:-the designer exits}" "(still running; the screen:)"
+			sed 's/^/        |/' "$T/screen"
+			return 1
+		fi
+		sleep 0.1
+	done
+}
+
+alive() {
+	[ ! -e "$T/st.$1.status" ] && kill -0 "$(pid_of "$1")" 2>/dev/null
+}
+
+# text NAME STRING: type STRING literally; key NAME KEY...: named keys.
+text() {
+	TM send-keys -t "$1" -l -- "$2"
+}
+key() {
+	_n=$1
+	shift
+	TM send-keys -t "$_n" "$@"
+}
+
+# The plots' part of a screen: right of the editor's separator.
+plots() {
+	sed -n '2,27p' "$1" | sed 's/^[^|]*|//; s/^.*│//'
+}
+
+# The whole simulated sweep is done (both curves when there is a variant).
+sweep_done() {
+	wait_re "$1" 'sweep \[#+\] ([0-9]+)/\1 ' "${2:-the sweep completes}"
+}
+
+no_high_bytes() {
+	[ "$(LC_ALL=C tr -d '\000-\177' <"$1" | wc -c)" -eq 0 ]
+}
+
+has_braille() {
+	# U+2800..U+28FF is e2 a0 80 .. e2 a3 bf in UTF-8
+	LC_ALL=C grep -q "$(printf '\342[\240-\243]')" "$1"
+}
+
+# ---- 1. plain zmptui opens on the bundled example, plot drawn -------------
+start ex 100x30 C.UTF-8
+wait_for ex "baseline: gmc2500-unladen.cfg" "opens on the example baseline"
+wait_for ex "variant: gmc2500-loaded.cfg" "with the loaded example as variant"
+wait_for ex "gain dB re 1 m/rad" "the gain plot is drawn"
+sweep_done ex
+check "the plot uses braille in a UTF-8 locale" has_braille "$T/screen"
+wait_for ex "delta gain dB" "the delta plot is shown with a variant"
+wait_for ex "[vehicle]" "the editor lists [vehicle]"
+wait_for ex "roll mode" "derived values and metrics below the editor"
+key ex q
+wait_dead ex "q quits at once without unsaved edits"
+[ "$dead_status" = 0 ] && pass || fail "exit status after q is $dead_status, not 0"
+
+# ---- 2. an edit in the editor, one via :set ----------------------------------
+start ed 100x30 C.UTF-8 --load "$A"
+wait_for ed "baseline: gmc2500-unladen.cfg"
+sweep_done ed
+cp "$T/screen" "$T/before"
+# cg_height is the 7th key: name mass sprung_mass a b track cg_height
+key ed j j j j j j
+wait_re ed '^>cg_height +0\.747 m' "j moves the selection to cg_height"
+key ed Enter
+wait_for ed "Enter sets, Esc cancels" "Enter opens the in-place editor"
+key ed C-u
+text ed "0.9 m"
+key ed Enter
+wait_re ed 'cg_height +\* *0\.9 m|cg_height +0\.9 m' "the edited value is shown"
+wait_for ed "h 0.900 m" "derived values follow the edit"
+wait_for ed "(unsaved)" "the status line shows unsaved edits"
+sweep_done ed "the new sweep completes"
+plots "$T/before" >"$T/p1"
+plots "$T/screen" >"$T/p2"
+if cmp -s "$T/p1" "$T/p2"; then fail "the plot changes after an editor edit"; else pass; fi
+cp "$T/screen" "$T/before"
+text ed ":set roll_stiffness 60000 N*m/rad"
+key ed Enter
+wait_re ed 'roll_stiffness +\*? *60000 N\*m/rad' ":set changes the value"
+sweep_done ed
+plots "$T/before" >"$T/p1"
+plots "$T/screen" >"$T/p2"
+if cmp -s "$T/p1" "$T/p2"; then fail "the plot changes after :set"; else pass; fi
+
+# +/- nudges (about 1 %, on a power of ten), u undoes, Ctrl-R redoes
+key ed +
+wait_re ed '^>cg_height +\*? *0\.91 m' "+ nudges the selected value"
+key ed - -
+wait_re ed '^>cg_height +\*? *0\.89 m' "- nudges it down"
+key ed u u u
+wait_re ed '^>cg_height +\*? *0\.9 m' "u undoes the nudges"
+wait_re ed 'roll_stiffness +\*? *60000 N\*m/rad'
+key ed u
+wait_re ed 'roll_stiffness +70450 N\*m/rad' "u undoes the :set"
+key ed u
+wait_re ed '^>cg_height +0\.747 m' "u undoes the editor edit"
+key ed C-r
+wait_re ed '^>cg_height +\*? *0\.9 m' "Ctrl-R redoes"
+
+# ---- 3. a bad value is refused with the engine's message ----------------------
+text ed ":set mass -5"
+key ed Enter
+wait_for ed "mass: must be > 0" "a bad :set value is refused with its message"
+wait_re ed 'mass +2553 kg' "the old value stays"
+key ed g j Enter C-u
+text ed "abc"
+key ed Enter
+wait_for ed "mass: bad number" "a bad value typed in the editor is refused"
+wait_re ed '^>mass +2553 kg' "... and the old value stays"
+text ed ":set roll_stiffness 1000"
+key ed Enter
+wait_for ed "unstable" "an unstable set is refused with the engine's reason"
+text ed ":frobnicate"
+key ed Enter
+wait_for ed "frobnicate: unknown command" "an unknown command is refused"
+# Ctrl-C clears the command line, it does not quit
+text ed ":set mass 1"
+key ed C-c
+sleep 0.3
+check "Ctrl-C does not quit" alive ed
+wait_re ed 'mass +2553 kg' "Ctrl-C dropped the command line unapplied"
+
+# ---- 4. :q with unsaved edits asks -----------------------------------------
+text ed ":q"
+key ed Enter
+wait_for ed "Quit without saving? (y/n)" ":q with unsaved edits asks"
+key ed n
+wait_for ed "not quitting"
+check "n keeps the designer running" alive ed
+key ed q
+wait_for ed "Quit without saving? (y/n)" "q with unsaved edits asks too"
+key ed y
+wait_dead ed "y quits"
+check "the file is untouched by quitting without saving" cmp -s "$A" "$T/pristine.cfg"
+
+# ---- 5. a variant overlays; baseline edits move an including variant ----------
+start va 100x30 C.UTF-8 --load "$A"
+wait_for va "baseline: gmc2500-unladen.cfg"
+sweep_done va
+if grep -F -q "delta gain" "$T/screen"; then fail "no delta plot without a variant"; else pass; fi
+text va ":variant $B"
+key va Enter
+wait_for va "variant: gmc2500-loaded.cfg" ":variant loads the variant"
+wait_for va "delta gain dB" "the delta plot appears"
+wait_for va "variant simulated" "the variant is swept"
+wait_re va 'var -?[0-9.]+ dB' "the cursor reads the variant off"
+grep -E -o 'var -?[0-9.]+ dB' "$T/screen" >"$T/var1"
+text va ":set cg_height 0.9 m"
+key va Enter
+sweep_done va
+grep -E -o 'var -?[0-9.]+ dB' "$T/screen" >"$T/var2"
+if cmp -s "$T/var1" "$T/var2"; then
+	fail "a baseline edit moves the including variant's curve" "$(cat "$T/var1")"
+else
+	pass
+fi
+key va v
+wait_for va "[Variant]" "v shows the variant's parameters"
+wait_re va 'cg_height +0\.9 m' "the variant inherits the baseline's unsaved value"
+key va G k k k k k k k k k k k k k k k
+wait_for va "[payload rack]" "the variant's payload is listed"
+wait_re va '^> +mass +784 kg' "with its values"
+key va v
+wait_for va "[Baseline]" "v toggles back"
+key va Tab Right Right
+wait_re va '(0\.[0-9]+|[0-9.]+) Hz +base' "the frequency cursor reads gain and phase"
+key va q y
+wait_dead va
+
+# ---- 6. LANG=C: no braille, no byte >= 0x80 ------------------------------------
+start asc 100x30 C
+wait_for asc "gain dB re 1 m/rad" "the plot is drawn in the C locale"
+sweep_done asc
+check "no byte >= 0x80 on the screen in the C locale" no_high_bytes "$T/screen"
+wait_for asc "* baseline" "ASCII legend: * baseline"
+wait_for asc "o variant" "ASCII legend: o variant"
+key asc q
+wait_dead asc
+# --ascii in a UTF-8 locale
+start asc2 100x30 C.UTF-8 --ascii
+wait_for asc2 "gain dB re 1 m/rad"
+sweep_done asc2
+check "--ascii: no byte >= 0x80" no_high_bytes "$T/screen"
+key asc2 q
+wait_dead asc2
+
+# ---- 7. 80x24 works; resizing redraws -----------------------------------------
+start small 80x24 C.UTF-8
+wait_for small "gain dB re 1 m/rad" "80x24 shows the plot"
+sweep_done small "80x24 shows the status line"
+wait_for small "[vehicle]" "80x24 shows the editor"
+if grep -F -q "too small" "$T/screen"; then fail "80x24 is not too small"; else pass; fi
+TM resize-window -t small -x 70 -y 20
+wait_for small "terminal too small" "below 80x24: a clear message"
+TM resize-window -t small -x 120 -y 40
+wait_for small "phase deg" "a bigger window redraws (three plots fit)"
+wait_for small "delta gain dB"
+if grep -F -q "too small" "$T/screen"; then fail "the message goes after the resize"; else pass; fi
+key small "?"
+wait_for small "zmptui - keys" "? shows the help"
+key small x
+wait_re small 'sweep \[' "any key closes the help"
+key small q
+wait_dead small
+
+# ---- 8. SIGHUP writes a recovery file; the next start offers it -----------------
+start hup 100x30 C.UTF-8 --load "$A"
+wait_for hup "baseline: gmc2500-unladen.cfg"
+text hup ":set mass 2600 kg"
+key hup Enter
+wait_re hup 'mass +\*? *2600 kg' "the edit before the hang-up"
+kill -HUP "$(pid_of hup)"
+wait_dead hup "SIGHUP ends the designer"
+[ "$dead_status" = 129 ] && pass || fail "exit status after SIGHUP is $dead_status, not 129"
+set -- "$STATE"/recover-*.cfg
+if [ -f "$1" ]; then
+	pass
+	check "the recovery file holds the edit" grep -q '^mass = 2600 kg' "$1"
+else
+	fail "SIGHUP leaves a recovery file in $STATE" "$(ls -la "$STATE" 2>&1)"
+fi
+check "the original file is untouched" cmp -s "$A" "$T/pristine.cfg"
+
+start rec 100x30 C.UTF-8 --load "$A"
+wait_for rec "Restore them? (y/n)" "the next start offers the recovery"
+key rec y
+wait_re rec 'mass +\*? *2600 kg' "y restores the edit"
+wait_for rec "(unsaved)" "restored edits are unsaved"
+set -- "$STATE"/recover-*.cfg
+if [ -f "$1" ]; then fail "an accepted recovery file is removed"; else pass; fi
+
+# ---- 9. :w keeps the file's comments ----------------------------------------------
+text rec ":w"
+key rec Enter
+wait_for rec "saved gmc2500-unladen.cfg" ":w saves"
+check "the saved file has the new value" grep -q '^mass = 2600 kg' "$A"
+check "the saved file keeps the comment on the edited line" \
+	grep -q '^mass = 2600 kg .*# m: NHTSA measured curb mass' "$A"
+check "the saved file keeps the header comments" grep -q '^# A STAND-IN, NOT THE PAPER' "$A"
+n1=$(grep -c '#' "$T/pristine.cfg")
+n2=$(grep -c '#' "$A")
+[ "$n1" = "$n2" ] && pass || fail "comment lines kept ($n1 before, $n2 after)"
+key rec q
+wait_dead rec "q quits without asking after a save"
+check "the command history is kept in XDG_STATE_HOME" grep -q 'set mass 2600 kg' "$STATE/history"
+
+# ---- 10. SIGTERM too; declining a recovery discards it -------------------------
+start term 100x30 C.UTF-8 --load "$A"
+wait_for term "baseline: gmc2500-unladen.cfg"
+text term ":set cg_height 0.8 m"
+key term Enter
+wait_re term 'cg_height +\*? *0\.8 m'
+kill -TERM "$(pid_of term)"
+wait_dead term "SIGTERM ends the designer"
+set -- "$STATE"/recover-*.cfg
+[ -f "$1" ] && pass || fail "SIGTERM leaves a recovery file"
+start rec2 100x30 C.UTF-8 --load "$A"
+wait_for rec2 "Restore them? (y/n)"
+key rec2 n
+wait_for rec2 "recovered edits discarded" "n discards the recovery"
+wait_re rec2 'cg_height +0\.747 m' "the file's own value is shown"
+key rec2 q
+wait_dead rec2
+
+finish
