@@ -29,6 +29,9 @@ bin_PROGRAMS = zmptui
 zmptui_SOURCES = src/main.c \
 	src/batch/batch.c src/batch/batch.h \
 	src/batch/output.c src/batch/output.h \
+	src/batch/traceout.c src/batch/traceout.h \
+	src/export/export.c src/export/export.h \
+	src/export/gnuplot.c src/export/gnuplot.h \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/cmdline.c src/tui/commands.c \
 	src/tui/session.c src/tui/session.h \
@@ -44,6 +47,7 @@ dist_examples_DATA = \
 
 EXTRA_DIST = README.md LICENSE .ci/run tests/lib.sh tests/bench.sh
 dist_noinst_DATA =
+dist_man_MANS = man/zmptui.1 man/zmptui.cfg.5
 
 # ---- tests (automake's parallel harness; exit 77 = skipped) -----------------
 TESTS_ENVIRONMENT = ZMPTUI='$(abs_top_builddir)/zmptui' \
@@ -71,7 +75,8 @@ tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_plot_SOURCES = tests/test_plot.c src/tui/plot.c src/tui/plot.h tests/check.h
 tests_test_plot_LDADD = $(LIBS)
 
-SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh
+SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
+	tests/man.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 

@@ -9,6 +9,7 @@
 
 #include "batch/batch.h"
 #include "core/datadir.h"
+#include "core/units.h"
 #include "core/sweep.h"
 #include "tui/tui.h"
 
@@ -23,6 +24,7 @@ usage(FILE *fp)
 "Usage: zmptui [--load FILE] [--variant FILE] [--ascii] [-j N]\n"
 "       zmptui --batch --load FILE [--variant FILE] [--set KEY=VALUE]...\n"
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
+"              [--trace FREQ] [--export DIR [--force]]\n"
 "Evaluate vehicle rollover propensity with the Zero-Moment Point in the\n"
 "frequency domain: the Bode response steer -> y_zmp of a yaw-roll model.\n"
 "\n"
@@ -39,12 +41,21 @@ usage(FILE *fp)
 "  -f, --format FMT       tsv (default), csv or json\n"
 "  -o, --output FILE      write the results to FILE (atomically)\n"
 "  -j, --jobs N           worker threads (default: one per online processor)\n"
+"      --trace FREQ       print the time history at FREQ (Hz, or with a unit:\n"
+"                         1.2Hz, 7.5rad/s) instead of the sweep: t, steer,\n"
+"                         y_zmp, roll, a_y in SI\n"
+"      --export DIR       also write a design-review export to the new folder\n"
+"                         DIR: gnuplot scripts and data, plots rendered when\n"
+"                         gnuplot is found, summaries; its time trace is at\n"
+"                         --trace FREQ, else at the baseline's critical_freq_hz\n"
+"      --force            let --export replace a DIR that is not empty\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "  -h, --help             show this help and exit\n"
 "      --version          show the version and exit\n"
 "\n"
-"Exit status: 0 done; 1 a computation failed; 2 bad usage, bad input, or an\n"
-"unstable or unsettleable parameter set.\n", fp);
+"Exit status: 0 done; 1 a computation failed (or gnuplot failed to render an\n"
+"export); 2 bad usage, bad input, an unstable or unsettleable parameter set,\n"
+"or an export refused.\n", fp);
 }
 
 /* A --load/--variant argument that is not a file but names a bundled
@@ -60,7 +71,7 @@ resolve(const char *arg, char *buf, size_t len)
 	return arg;
 }
 
-enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION };
+enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE };
 
 int
 main(int argc, char **argv)
@@ -77,6 +88,9 @@ main(int argc, char **argv)
 		{ "ascii", no_argument, NULL, OPT_ASCII },
 		{ "help", no_argument, NULL, 'h' },
 		{ "version", no_argument, NULL, OPT_VERSION },
+		{ "trace", required_argument, NULL, OPT_TRACE },
+		{ "export", required_argument, NULL, OPT_EXPORT },
+		{ "force", no_argument, NULL, OPT_FORCE },
 		{ NULL, 0, NULL, 0 }
 	};
 	zmp_batch_options bo;
@@ -139,6 +153,28 @@ main(int argc, char **argv)
 		case OPT_ASCII:
 			ascii = 1;
 			break;
+		case OPT_TRACE: {
+			/* a frequency, Hz without a unit; the unit table is the
+			 * config files' (Hz, rad/s) */
+			char unit[ZMP_UNIT_MAX], msg[256];
+			double hz;
+			if (units_parse(optarg, ZMP_Q_FREQUENCY, 1.0, &hz, unit, sizeof unit,
+			                msg, sizeof msg) != 0 || !(hz > 0) || !(hz <= 1000)) {
+				fprintf(stderr, "zmptui: --trace: '%s' is not a frequency in (0, 1000] Hz\n",
+				        optarg);
+				free(sets);
+				return 2;
+			}
+			bo.trace = 1;
+			bo.trace_hz = hz;
+			break;
+		}
+		case OPT_EXPORT:
+			bo.export_dir = optarg;
+			break;
+		case OPT_FORCE:
+			bo.force = 1;
+			break;
 		case 'h':
 			usage(stdout);
 			free(sets);
@@ -174,8 +210,20 @@ main(int argc, char **argv)
 	}
 	if (bo.check)
 		batch = 1;
-	if (!batch && (bo.nsets || format_given || bo.output)) {
-		fputs("zmptui: --set, --format and --output go with --batch\n", stderr);
+	if (!batch && (bo.nsets || format_given || bo.output || bo.trace || bo.export_dir ||
+	               bo.force)) {
+		fputs("zmptui: --set, --format, --output, --trace, --export and --force go with "
+		      "--batch (in the designer: the trace view and :export DIR)\n", stderr);
+		free(sets);
+		return 2;
+	}
+	if (bo.check && (bo.trace || bo.export_dir)) {
+		fputs("zmptui: --check does not go with --trace or --export\n", stderr);
+		free(sets);
+		return 2;
+	}
+	if (bo.force && !bo.export_dir) {
+		fputs("zmptui: --force goes with --export DIR\n", stderr);
 		free(sets);
 		return 2;
 	}

@@ -2,8 +2,14 @@
  *
  * Owns: nothing beyond the call; reads the options, prints results to stdout
  * or --output (atomically), messages to stderr.  Returns the exit status:
- * 0 done, 1 a computation failed, 2 bad usage/input or an unusable
- * parameter set.
+ * 0 done, 1 a computation failed (or gnuplot failed to render an export),
+ * 2 bad usage/input, an unusable parameter set, or an export refused.
+ *
+ * --trace F prints the time history at F (traceout.h) instead of the sweep,
+ * which then is not run unless --export needs it.  --export DIR writes the
+ * export (export.h) with a trace at F, or by default at the baseline's
+ * critical_freq_hz; the export comes before the printing, so a failed
+ * export leaves stdout empty.
  */
 #ifndef ZMP_BATCH_H
 #define ZMP_BATCH_H
@@ -19,6 +25,10 @@ typedef struct zmp_batch_options {
 	zmp_format format;
 	int check;               /* validate and print derived values only */
 	int nthreads;            /* <= 0: one per online processor */
+	const char *export_dir;  /* --export DIR: also write a design-review export */
+	int force;               /* --force: replace a non-empty export folder */
+	int trace;               /* --trace given: print the time history instead */
+	double trace_hz;         /* its frequency (Hz, > 0) */
 } zmp_batch_options;
 
 int batch_run(const zmp_batch_options *o);

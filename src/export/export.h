@@ -1,0 +1,107 @@
+/* export.h - design-review exports: a folder with gnuplot scripts and their
+ * data, rendered plots, plain-text and Markdown summaries, and the results
+ * in CSV and JSON (DESIGN "Exports for design reviews").
+ *
+ * What goes into DIR (names fixed, so reviews and tools can rely on them):
+ *   gain.gp phase.gp          |y_zmp/delta| gain and phase over frequency,
+ *                             baseline and variant, simulated (lines and
+ *                             points) and linear analytic (dotted); notch and
+ *                             peak marked; the band is the x range
+ *   delta.gp                  variant - baseline gain, both notches marked
+ *                             (only with a variant whose band overlaps)
+ *   trace.gp                  time histories at one frequency: steer, y_zmp
+ *                             against +-T/2, roll angle, lateral acceleration
+ *                             (only when a trace is given)
+ *   baseline.dat variant.dat delta.dat trace.dat    the scripts' data (TSV
+ *                             with '#' headers naming the columns, SI units)
+ *   summary.txt summary.md    test conditions, derived values, eigenvalues,
+ *                             metrics of both vehicles and their deltas, the
+ *                             trace's closest approach to wheel lift, version
+ *   results.csv results.json  exactly what --batch --format csv/json prints
+ *   *.png *.svg (*.pdf)       when gnuplot is found: each script rendered
+ *
+ * Scripts: "cd DIR && gnuplot gain.gp" writes gain.png; a terminal is chosen
+ * with  gnuplot -e "term='svg'" gain.gp  ('png', 'svg', 'pdf' write
+ * NAME.EXT; any other gnuplot terminal name, e.g. 'qt' or 'dumb', draws
+ * there).  Scripts refer to their data by relative path only.  Every string
+ * from a config (vehicle names, file names) goes into a script through
+ * gp_put_string() (gnuplot.h), so a config from someone else cannot run
+ * commands through gnuplot.
+ *
+ * Atomic: everything is written (and rendered) in DIR.tmpXXXXXX beside DIR
+ * and renamed into place, so a failure never leaves half an export.  A DIR
+ * that exists and is not empty is refused unless FORCE; then the old folder
+ * is renamed aside, the new one renamed in, and the old one removed.  DIR
+ * must not be a file; if it is a symbolic link to a folder, the folder it
+ * names is the one replaced.
+ *
+ * Numbers are written in the C locale whatever the caller's locale (the
+ * designer runs under setlocale(LC_ALL, "")): export_write() switches its
+ * own thread to "C" with uselocale() for the duration.
+ *
+ * Owns: nothing beyond the call; the results and traces stay the caller's.
+ * export_write() blocks (rendering takes a few hundred milliseconds; each
+ * gnuplot run is killed after TIMEOUT_S).
+ *
+ * Calling it from the designer (':export DIR', ':export! DIR'):
+ *     zmp_trace bt, vt;        // sweep_trace(sweep, f, EXPORT_TRACE_SAMPLES, ...)
+ *     export_options o = { .dir = dir, .force = bang, .render = 1 };
+ *     export_report rep;
+ *     zmp_err e;
+ *     if (export_write(&o, &results, &bt, has_var ? &vt : NULL, &rep, &e) < 0)
+ *             show e.msg (nothing was written)
+ *     else
+ *             show rep.note if non-empty (rep.render_failed: as an error),
+ *             else "exported to DIR (png svg pdf)"
+ * with RESULTS a snapshot of both sweeps and their delta (results_delta), and
+ * the trace at the frequency the trace view shows (default: the baseline's
+ * metrics.critical_freq_hz).  Points still at the analytic preview are
+ * exported as such (state column 0) and the summary says so.
+ */
+#ifndef ZMP_EXPORT_H
+#define ZMP_EXPORT_H
+
+#include "err.h"
+#include "results.h"
+
+/* Samples a period for sweep_trace() in exports and --trace. */
+#define EXPORT_TRACE_SAMPLES 128
+/* Seconds each gnuplot run may take before it is killed. */
+#define EXPORT_TIMEOUT_S 30
+
+typedef struct export_options {
+	const char *dir;         /* the folder to create */
+	int force;               /* replace a DIR that exists and is not empty */
+	int render;              /* 1: run gnuplot when found; 0: scripts and data only */
+	const char *gnuplot;     /* NULL: $ZMPTUI_GNUPLOT, else "gnuplot" in $PATH;
+	                            ZMPTUI_GNUPLOT="" switches rendering off */
+	int timeout_s;           /* <= 0: EXPORT_TIMEOUT_S */
+} export_options;
+
+typedef struct export_report {
+	char dir[4096];          /* the folder written */
+	int nfiles;              /* files in it */
+	int rendered;            /* images written by gnuplot */
+	int render_failed;       /* gnuplot ran and failed: NOTE has its words */
+	int gnuplot_missing;     /* not found (or switched off): NOTE says how to render */
+	char formats[32];        /* the image formats written: "png svg pdf" */
+	char note[4096];         /* for a person, "" when there is nothing to say */
+} export_report;
+
+/* Would an export to DIR be allowed (not a file, empty or absent unless
+ * FORCE, parent folder exists)?  Front ends call it before a long sweep so
+ * a refusal comes at once; export_write() checks again.  0 or -1 (ERR:
+ * ZMP_EINPUT for a refusal, ZMP_ESYSTEM for I/O). */
+int export_check_target(const char *dir, int force, zmp_err *err);
+
+/* Write the export of R (baseline, variant if R->has_variant, delta) and
+ * the traces (BASE_TRACE may be NULL: no trace.gp; VAR_TRACE NULL: the
+ * baseline's only) to O->dir.  Returns 0 when the folder is in place (REP
+ * says what was rendered; a gnuplot failure is REP->render_failed, the
+ * scripts and data being written all the same), -1 when nothing was written
+ * (ERR says why; an existing DIR is untouched). */
+int export_write(const export_options *o, const zmp_results *r,
+                 const zmp_trace *base_trace, const zmp_trace *var_trace,
+                 export_report *rep, zmp_err *err);
+
+#endif
