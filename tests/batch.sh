@@ -296,10 +296,9 @@ END {
 	else printf "FAIL loaded notch at %s Hz not below unladen notch at %s Hz\n", vnotch, bnotch
 }' -F '	'
 
-# Small amplitude: simulated = analytic (SPEC 5).  1e-5 rad in degrees.
-expect_exit 0 Z --batch --load "$U" --set steer_amplitude=0.00057295779513 && cp "$T/out" "$T/small.tsv"
-tablecheck "TSV at 1e-5 rad" "$T/small.tsv" "	" "$HDR" 30
-awkcheck "simulated vs analytic at 1e-5 rad" "$T/small.tsv" '
+# Small amplitude: simulated = analytic (SPEC 5), for both examples.
+# 1e-5 rad in degrees.
+SMALL_PROG='
 NR > 1 {
 	d = $2 - $4; if (d < 0) d = -d
 	if (d > 0.001) { printf "FAIL f = %s Hz: gain %s vs analytic %s dB\n", $1, $2, $4; bad++ }
@@ -311,7 +310,12 @@ NR > 1 {
 	r = ($7 - $6) / $6; if (r < 0) r = -r
 	if (r > 1e-3) { printf "FAIL f = %s Hz: peak_margin %s vs margin %s (pure sine)\n", $1, $7, $6; bad++ }
 }
-END { if (!bad) print "ok small amplitude" }' -F '	'
+END { if (!bad) print "ok small amplitude" }'
+expect_exit 0 Z --batch --load "$U" --set steer_amplitude=0.00057295779513 && cp "$T/out" "$T/small.tsv"
+tablecheck "TSV at 1e-5 rad" "$T/small.tsv" "	" "$HDR" 30
+awkcheck "simulated vs analytic at 1e-5 rad" "$T/small.tsv" "$SMALL_PROG" -F '	'
+expect_exit 0 Z --batch --load "$L" --set steer_amplitude=0.00057295779513 && cp "$T/out" "$T/small-l.tsv"
+awkcheck "simulated vs analytic at 1e-5 rad, loaded" "$T/small-l.tsv" "$SMALL_PROG" -F '	'
 # ... and the analytic columns do not depend on the amplitude.
 cut -f1,4,5 "$T/u.tsv" >"$T/u.tsv.lin"
 cut -f1,4,5 "$T/small.tsv" >"$T/small.tsv.lin"
