@@ -80,6 +80,56 @@ SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 
+# ---- hardening (issue 5): faults, fuzzing, sanitizers, valgrind -------------
+# Sanitizer builds (./configure --enable-sanitizers) run the same make check;
+# LeakSanitizer may ignore only what ncurses and readline keep by design.
+AM_TESTS_ENVIRONMENT = \
+	ZMP_SANITIZED='$(ZMP_SANITIZED)'; export ZMP_SANITIZED; \
+	LSAN_OPTIONS='suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0'; \
+	export LSAN_OPTIONS; \
+	ASAN_OPTIONS='detect_leaks=1:check_initialization_order=1'; export ASAN_OPTIONS; \
+	UBSAN_OPTIONS='print_stacktrace=1:halt_on_error=1'; export UBSAN_OPTIONS;
+check_PROGRAMS += tests/test_faults tests/test_fuzz_regress
+tests_test_faults_SOURCES = tests/test_faults.c $(TEST_CORE)
+tests_test_faults_LDADD = $(CORE_LIBS)
+# the fuzz harness itself, over tests/fuzz/regress and the seed corpus
+tests_test_fuzz_regress_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_config.c
+tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
+SH_TESTS += tests/hardening.sh tests/valgrind.sh
+EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
+
+# make fuzz: the libFuzzer harness, built by clang straight from the core's
+# sources (the normal build does not need clang).  make fuzz-run FUZZ_TIME=S
+# runs it for S seconds from the seed corpus; a crash lands in fuzz-artifacts/
+# and belongs in tests/fuzz/regress/ (test_fuzz_regress replays it).
+FUZZ_CC = clang
+FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+FUZZ_TIME = 60
+FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=8192
+FUZZ_CORE = \
+	$(top_srcdir)/src/core/err.c $(top_srcdir)/src/core/params.c \
+	$(top_srcdir)/src/core/units.c $(top_srcdir)/src/core/config.c \
+	$(top_srcdir)/src/core/config_save.c $(top_srcdir)/src/core/vehicle.c \
+	$(top_srcdir)/src/core/model.c $(top_srcdir)/src/core/yawroll.c \
+	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
+	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/results.c \
+	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c
+tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+fuzz: tests/fuzz/fuzz-config
+fuzz-run: fuzz
+	@$(MKDIR_P) fuzz-corpus fuzz-artifacts
+	./tests/fuzz/fuzz-config -max_total_time=$(FUZZ_TIME) $(FUZZ_FLAGS) \
+		-dict=$(top_srcdir)/tests/fuzz/config.dict -artifact_prefix=fuzz-artifacts/ \
+		fuzz-corpus $(top_srcdir)/tests/fuzz/seeds $(top_srcdir)/tests/fuzz/regress \
+		$(top_srcdir)/tests/data/bad $(top_srcdir)/share/zmptui/examples
+clean-local: clean-fuzz
+clean-fuzz:
+	rm -rf tests/fuzz/fuzz-config fuzz-corpus fuzz-artifacts
+.PHONY: fuzz fuzz-run clean-fuzz
+
 bench: all
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'
 .PHONY: bench

@@ -41,10 +41,29 @@ On Debian/Ubuntu: apt-get install libreadline-dev])])
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers], [build with AddressSanitizer and UBSan])],
   [], [enable_sanitizers=no])
+dnl -fno-sanitize-recover: a UBSan finding aborts, so it fails the test that
+dnl met it instead of scrolling past in a log.  Checked by linking, since a
+dnl compiler without the runtime (libasan, libubsan) accepts the flags but
+dnl cannot link.
 AS_IF([test "x$enable_sanitizers" = "xyes"],
-  [SAN_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer"],
-  [SAN_CFLAGS=])
+  [SAN_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+   AC_MSG_CHECKING([whether $CC links with $SAN_CFLAGS])
+   save_CFLAGS=$CFLAGS
+   save_LDFLAGS=$LDFLAGS
+   CFLAGS="$CFLAGS $SAN_CFLAGS"
+   LDFLAGS="$LDFLAGS $SAN_CFLAGS"
+   AC_LINK_IFELSE([AC_LANG_PROGRAM([[#include <stdlib.h>]], [[return abs(1) - 1;]])],
+     [AC_MSG_RESULT([yes])],
+     [AC_MSG_RESULT([no])
+      AC_MSG_ERROR([--enable-sanitizers: $CC cannot link with $SAN_CFLAGS.
+On Debian/Ubuntu with gcc: apt-get install libasan8 libubsan1 (or the gcc package that ships them)])])
+   CFLAGS=$save_CFLAGS
+   LDFLAGS=$save_LDFLAGS
+   ZMP_SANITIZED=yes],
+  [SAN_CFLAGS=
+   ZMP_SANITIZED=no])
 AC_SUBST([SAN_CFLAGS])
+AC_SUBST([ZMP_SANITIZED])
 
 WARN_CFLAGS="-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes"
 AC_SUBST([WARN_CFLAGS])

@@ -72,5 +72,5 @@ for f in "$dir"/*.cfg; do
 	fi
 done
 
-echo "config_errors.sh: $n bad configs, $fail failed"
+echo "config_errors.sh: $n bad configs: $((n - fail)) passed, $fail failed"
 [ "$fail" -eq 0 ]

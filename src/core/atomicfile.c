@@ -1,6 +1,7 @@
 #include "atomicfile.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -63,6 +64,34 @@ fail:
 	return NULL;
 }
 
+/* After the rename, the folder's entry must reach the disk too, or a crash
+ * may bring back the old file (or none) although the new one was synced.
+ * Best effort: the file is in place already, and some file systems refuse
+ * fsync on a folder (EINVAL), so a failure here is not reported. */
+static void
+sync_folder(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	char *dir;
+	int fd;
+
+	if (slash == NULL)
+		dir = strdup(".");
+	else if (slash == path)
+		dir = strdup("/");
+	else
+		dir = strndup(path, (size_t)(slash - path));
+	if (dir == NULL)
+		return;
+	fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+	free(dir);
+	if (fd < 0)
+		return;
+	while (fsync(fd) != 0 && errno == EINTR)
+		;
+	close(fd);
+}
+
 FILE *
 atomic_stream(atomic_file *af)
 {
@@ -83,6 +112,8 @@ atomic_commit(atomic_file *af, zmp_err *err)
 	af->fp = NULL;
 	if (e == 0 && rename(af->tmp, af->path) != 0)
 		e = errno;
+	if (e == 0)
+		sync_folder(af->path);
 	if (e != 0) {
 		unlink(af->tmp);
 		rc = zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot write: %s", af->path, strerror(e));

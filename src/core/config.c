@@ -330,9 +330,20 @@ parse_value(const keydef *k, const char *text, slot *s, char *textval,
 	notint:
 		snprintf(msg, msglen, "must be a whole number without a unit, not '%s'", text);
 		return -1;
-	case KT_NUM:
-		return units_parse_number(text, k->q, &s->val, s->unit, sizeof s->unit,
-		                          msg, msglen);
+	case KT_NUM: {
+		double f = k->default_factor;
+		if (units_parse_number(text, k->q, &s->val, s->unit, sizeof s->unit,
+		                       msg, msglen) != 0)
+			return -1;
+		/* "1e308 t" is a finite number in a unit whose SI value is not. */
+		if (s->unit[0] != '\0')
+			units_factor(k->q, s->unit, &f, NULL);
+		if (!isfinite(s->val * f)) {
+			snprintf(msg, msglen, "number out of range '%s'", text);
+			return -1;
+		}
+		return 0;
+	}
 	}
 	return -1;
 }
@@ -788,6 +799,43 @@ config_validate(const zmp_vehicle *v, const zmp_test *t, zmp_err *err)
 	int k;
 
 #define NEED(cond, ...) do { if (!(cond)) return zmp_err_set(err, ZMP_EINPUT, __VA_ARGS__); } while (0)
+	/* Every number finite and within ZMP_CFG_MAGNITUDE_MAX first: the
+	 * physical checks below and the model's products (m U, a^2 C_f / U,
+	 * ...) then cannot overflow.  Callers may pass values that never went
+	 * through the parser, so NaN is checked here too. */
+	{
+		const double vv[] = {
+			v->mass, v->sprung_mass, v->cg_to_front_axle, v->cg_to_rear_axle,
+			v->track_width, v->cg_height, v->roll_axis_height, v->unsprung_cg_height,
+			v->roll_inertia, v->pitch_inertia, v->yaw_inertia, v->product_inertia_xz,
+			v->product_inertia_yz, v->cornering_stiffness_front,
+			v->cornering_stiffness_rear, v->roll_stiffness, v->roll_damping,
+		};
+		const double tv[] = { t->speed, t->steer_amplitude, t->bank_angle, t->f_min,
+		                      t->f_max, 0, 0, 0, 0, t->tolerance };
+		for (k = 0; k < NVKEYS - 1; k++)
+			NEED(isfinite(vv[k]) && fabs(vv[k]) <= ZMP_CFG_MAGNITUDE_MAX,
+			     "%s: out of range: at most %g %s in magnitude (is %.6g %s)",
+			     cfg_vkeys[k + 1].name, ZMP_CFG_MAGNITUDE_MAX,
+			     units_si_name(cfg_vkeys[k + 1].q), vv[k],
+			     units_si_name(cfg_vkeys[k + 1].q));
+		for (k = 0; k < NTKEYS; k++)
+			NEED(isfinite(tv[k]) && fabs(tv[k]) <= ZMP_CFG_MAGNITUDE_MAX,
+			     "%s: out of range: at most %g %s in magnitude (is %.6g %s)",
+			     cfg_tkeys[k].name, ZMP_CFG_MAGNITUDE_MAX,
+			     units_si_name(cfg_tkeys[k].q), tv[k], units_si_name(cfg_tkeys[k].q));
+		for (k = 0; k >= 0 && k < v->npayloads && k < ZMP_MAX_PAYLOADS; k++) {
+			const zmp_payload *p = &v->payloads[k];
+			const double pv[NPKEYS] = { p->mass, p->x, p->height, p->roll_inertia,
+			                            p->pitch_inertia, p->yaw_inertia };
+			int i;
+			for (i = 0; i < NPKEYS; i++)
+				NEED(isfinite(pv[i]) && fabs(pv[i]) <= ZMP_CFG_MAGNITUDE_MAX,
+				     "payload.%s.%s: out of range: at most %g %s in magnitude "
+				     "(is %.6g %s)", p->name, cfg_pkeys[i].name, ZMP_CFG_MAGNITUDE_MAX,
+				     units_si_name(cfg_pkeys[i].q), pv[i], units_si_name(cfg_pkeys[i].q));
+		}
+	}
 #define POSITIVE(key, val, unit) NEED((val) > 0, "%s: must be > 0 (is %.6g %s)", key, (double)(val), unit)
 #define NONNEG(key, val, unit) NEED((val) >= 0, "%s: must be >= 0 (is %.6g %s)", key, (double)(val), unit)
 	POSITIVE("mass", v->mass, "kg");
@@ -1050,13 +1098,29 @@ slurp(const char *path, char **data, size_t *len)
 
 	if (fd < 0)
 		return errno;
-	if (fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
-		e = S_ISDIR(st.st_mode) ? EISDIR : errno;
+	if (fstat(fd, &st) != 0) {
+		e = errno;
 		close(fd);
 		return e;
 	}
+	/* A folder, or a device: /dev/zero or /dev/urandom would be read until
+	 * memory runs out, a terminal would wait for typing.  Pipes are fine
+	 * ("--load <(generate)"): the size limit stops an endless one. */
+	if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
+		close(fd);
+		return S_ISDIR(st.st_mode) ? EISDIR : ENODEV;
+	}
+	if (S_ISREG(st.st_mode) && st.st_size > ZMP_CFG_FILE_MAX) {
+		close(fd);
+		return EFBIG;
+	}
 	for (;;) {
 		ssize_t r;
+		if (n > (size_t)ZMP_CFG_FILE_MAX) {
+			free(buf);
+			close(fd);
+			return EFBIG;
+		}
 		if (n == cap) {
 			size_t ncap = cap ? 2 * cap : 8192;
 			char *nb = realloc(buf, ncap + 1);
@@ -1090,6 +1154,24 @@ slurp(const char *path, char **data, size_t *len)
 
 /* The folder part of PATH ("." when none), malloc'ed; also used by the
  * writer to place its temporary file. */
+/* "PATH: cannot ...": load_include relies on the ": cannot" after PATH. */
+static int
+slurp_error(zmp_err *err, const char *path, int e)
+{
+	switch (e) {
+	case EISDIR:
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: it is a directory", path);
+	case ENODEV:
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: not a regular file "
+		                   "(a device?)", path);
+	case EFBIG:
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: larger than %ld MiB "
+		                   "(not a configuration file?)", path, ZMP_CFG_FILE_MAX >> 20);
+	default:
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot open it: %s", path, strerror(e));
+	}
+}
+
 char *
 cfg_dir_of(const char *path)
 {
@@ -1199,9 +1281,7 @@ load_chain(loadctx *lc, const char *path, valset *out, zmp_err *err)
 	memset(&inc, 0, sizeof inc);
 	e = slurp(path, &data, &len);
 	if (e != 0)
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot %s: %s", path,
-		                   e == EISDIR ? "read it" : "open it",
-		                   e == EISDIR ? "it is a directory" : strerror(e));
+		return slurp_error(err, path, e);
 	idx = add_file(lc->c, path);
 	layer = malloc(sizeof *layer);
 	base = calloc(1, sizeof *base);
@@ -1303,9 +1383,7 @@ config_load(const char *path, zmp_err *err)
 
 	e = slurp(path, &data, &len);
 	if (e != 0) {
-		zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot %s: %s", path,
-		            e == EISDIR ? "read it" : "open it",
-		            e == EISDIR ? "it is a directory" : strerror(e));
+		slurp_error(err, path, e);
 		return NULL;
 	}
 	real = realpath(path, NULL);
@@ -1669,6 +1747,23 @@ edit_slot(const keydef *k, const slot *cur, const char *text, slot *s, char *tex
 	}
 	memcpy(buf, t, n);
 	buf[n] = '\0';
+	/* What a file could not hold, an edit must not bring in either: the
+	 * save would write a file that does not load. */
+	{
+		size_t j;
+		for (j = 0; j < n; ) {
+			int l = utf8_len((const unsigned char *)buf + j, n - j);
+			if (l == 0) {
+				snprintf(msg, msglen, "invalid UTF-8 (byte %zu of the value)", j + 1);
+				return -1;
+			}
+			if (l == 1 && ((unsigned char)buf[j] < 0x20 || buf[j] == 0x7f) && buf[j] != '\t') {
+				snprintf(msg, msglen, "control character (byte %zu of the value)", j + 1);
+				return -1;
+			}
+			j += (size_t)l;
+		}
+	}
 	if (parse_value(k, buf, &tmp, textval, msg, msglen) != 0)
 		return -1;
 	if (k->type == KT_NUM) {

@@ -29,6 +29,8 @@
  *    an include that cannot be read, with the including file's line;
  *  - errors of the text itself (NUL byte, bad UTF-8, over-long line, a line
  *    that is no key, section or comment) are "FILE:LINE: message";
+ *  - an include (or a file given to config_load) must be a regular file or
+ *    a pipe ("--load <(generate)"); devices, sockets and folders are refused;
  *  - physical checks besides SPEC's: track, CG heights, roll and yaw inertia,
  *    cornering and roll stiffness > 0; pitch inertia, roll damping and
  *    payload inertias >= 0; payload height > 0; the laden CG between the axles;
@@ -46,6 +48,12 @@ typedef struct zmp_config zmp_config;
 /* Limits of SPEC section 6. */
 #define ZMP_CFG_LINE_MAX (64 * 1024)
 #define ZMP_CFG_INCLUDE_DEPTH 16
+/* Not SPEC's, so that no file can make a load slow or a number overflow:
+ * a file (with what it includes, each) at most 16 MiB; every number, in SI
+ * units, at most 1e12 in magnitude (a million tonnes is 1e9 kg).  Numbers
+ * too small for a double's normal range (1e-310) are out of range too. */
+#define ZMP_CFG_FILE_MAX (16L * 1024 * 1024)
+#define ZMP_CFG_MAGNITUDE_MAX 1e12
 
 /* Read and validate PATH (and what it includes). */
 zmp_config *config_load(const char *path, zmp_err *err);

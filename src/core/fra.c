@@ -226,7 +226,9 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 				return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
 			if (++steps > max_steps)
 				return zmp_err_set(err, ZMP_ECOMPUTE,
-				    "step limit (%ld) reached at t = %.6g s", max_steps, t);
+				    "step limit (%ld steps) reached at t = %.6g s of %.6g s: "
+				    "the integrator needs far more steps than the parameter set "
+				    "suggests (stiff or nearly unstable?)", max_steps, t, t_end);
 			status = gsl_odeiv2_evolve_apply(ws->evo, ws->ctl, ws->step, &gs,
 			                                 &t, t1, &h, ws->z);
 			if (c.failed)

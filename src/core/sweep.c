@@ -5,6 +5,7 @@
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,11 +20,27 @@
 /* Simulated time beyond which a parameter set is refused (SPEC 5). */
 #define SETTLE_LIMIT_S 3600.0
 
+/* Bounds on the work, in integrator steps rather than seconds so that a run
+ * is reproducible whatever the machine's load (see sweep_work()).  A sweep
+ * estimated above SWEEP_STEP_BUDGET is refused before it starts (about two
+ * minutes of one core); a point that needs POINT_STEP_FACTOR times its own
+ * estimate (plus POINT_STEP_SLACK) fails with "step limit" instead of
+ * running on: the estimate is within a factor of about three of the real
+ * count over the whole valid range (tests/hardening.sh), so that only
+ * happens when the integrator is in real trouble. */
+#define SWEEP_STEP_BUDGET 1e8
+#define POINT_STEP_FACTOR 20
+#define POINT_STEP_SLACK 10000
+/* Traces keep every sample: 5 arrays of this many doubles at most. */
+#define TRACE_MAX_SAMPLES (1L << 21)
+
 struct zmp_sweep {
 	zmp_model model;
 	zmp_body body;
 	double settle_time;
 	double decay_rate;          /* the slowest mode's |Re lambda| */
+	double lambda_max;          /* the fastest mode's |lambda| */
+	int fast_index;             /* which eigenvalue that is */
 	double grad[ZMP_KIN_N];
 	/* per point, from the analytic response: response amplitudes */
 	double (*xscale)[ZMP_MAX_STATE];
@@ -52,6 +69,10 @@ void
 zmp_core_init(void)
 {
 	gsl_set_error_handler_off();
+	/* Past a file-size limit (ulimit -f) write() fails with EFBIG, which
+	 * the atomic writer reports, leaving the target intact and no temporary
+	 * file behind; the default action would kill the process mid-write. */
+	signal(SIGXFSZ, SIG_IGN);
 }
 
 int
@@ -114,6 +135,9 @@ analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
 
 	if (solve_freq(m, w, X) != 0)
 		return -1;
+	for (j = 0; j < m->n; j++)
+		if (!isfinite(creal(X[j])) || !isfinite(cimag(X[j])))
+			return -1;
 	for (k = 0; k < ZMP_KIN_N; k++) {
 		double complex kin = 0;
 		for (j = 0; j < m->n; j++)
@@ -121,6 +145,8 @@ analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
 			        + I * w * m->Kd[k * ZMP_MAX_STATE + j]) * X[j];
 		y += s->grad[k] * kin;
 	}
+	if (!isfinite(creal(y)) || !isfinite(cimag(y)))
+		return -1;
 	*Y = y;
 	return 0;
 }
@@ -144,9 +170,22 @@ check_modes(zmp_sweep *s, const double *phi_share, zmp_err *err)
 	int i, imin = 0;
 	char eb[96];
 
-	for (i = 0; i < r->neig; i++)
+	for (i = 0; i < r->neig; i++) {
+		if (!isfinite(r->eig_re[i]) || !isfinite(r->eig_im[i]))
+			return zmp_err_set(err, ZMP_EINPUT,
+			    "the parameter set is numerically out of range: an eigenvalue "
+			    "of the model is not finite (check the inertias, stiffnesses "
+			    "and speed for extreme values)");
 		if (phi_share[i] > shmax)
 			shmax = phi_share[i];
+	}
+	s->lambda_max = 0;
+	s->fast_index = 0;
+	for (i = 0; i < r->neig; i++)
+		if (hypot(r->eig_re[i], r->eig_im[i]) > s->lambda_max) {
+			s->lambda_max = hypot(r->eig_re[i], r->eig_im[i]);
+			s->fast_index = i;
+		}
 	/* The two members of a pair share |phi|/||x|| up to rounding: take the
 	 * first (positive imaginary part) so the choice is deterministic. */
 	r->roll_mode = 0;
@@ -194,6 +233,72 @@ check_modes(zmp_sweep *s, const double *phi_share, zmp_err *err)
 		    eb, s->settle_time, r->test.tolerance, SETTLE_LIMIT_S);
 	}
 	return 0;
+}
+
+/* Integrator steps one point at F takes, estimated from the grid and the
+ * eigenvalues (rk8pd, measured over the valid range): an explicit method
+ * needs h |lambda_max| < ~5 whatever the accuracy (the stiffness term), and
+ * per period of the forcing a count that grows as tolerance^(-1/9) (8th
+ * order), about 60 in the correlated cycles at 1e-8, 8 in the settling
+ * (run at a looser tolerance while the window is far), and a start-up
+ * transient.  *STIFF (may be NULL) receives the stiffness term. */
+static double
+point_work(const zmp_sweep *s, double f, double *stiff)
+{
+	const zmp_test *t = &s->res.test;
+	double ts = fra_settle_start(f, t->settle, s->settle_time);
+	double tt = ts + t->cycles / f;
+	double g = pow(1e-8 / t->tolerance, 1.0 / 9);
+	double st = tt * s->lambda_max / 5, modes = 0;
+	int k;
+
+	/* each mode's oscillation, resolved while it lives (decays to tolerance) */
+	for (k = 0; k < s->res.neig; k++) {
+		double sig = -s->res.eig_re[k];
+		double life = sig > 0 ? fmin(tt, log(1 / t->tolerance) / sig) : tt;
+		modes += 0.5 * hypot(s->res.eig_re[k], s->res.eig_im[k]) / (2 * M_PI) * 30 * g * life;
+	}
+	if (stiff)
+		*stiff = st;
+	return st + modes + ts * f * 8 * g * g + t->cycles * fmax(60 * g, 16) + 150 * g;
+}
+
+/* The step limit of one point (see SWEEP_STEP_BUDGET). */
+static long
+point_step_limit(const zmp_sweep *s, double f)
+{
+	double lim = POINT_STEP_FACTOR * point_work(s, f, NULL) + POINT_STEP_SLACK;
+
+	return lim < 4e9 ? (long)lim : 4000000000L;
+}
+
+/* Refuse a sweep whose estimated work exceeds the budget, saying why. */
+static int
+check_work(const zmp_sweep *s, zmp_err *err)
+{
+	const zmp_vehicle_result *r = &s->res;
+	double total = 0, stiff = 0, st;
+	char eb[96];
+	int i;
+
+	for (i = 0; i < r->npoints; i++) {
+		total += point_work(s, r->points[i].freq_hz, &st);
+		stiff += st;
+	}
+	if (total <= SWEEP_STEP_BUDGET)
+		return 0;
+	fmt_eig(eb, sizeof eb, r->eig_re[s->fast_index], r->eig_im[s->fast_index]);
+	if (stiff > total / 2)
+		return zmp_err_set(err, ZMP_EINPUT,
+		    "too stiff: the fastest mode (eigenvalue %s) allows integrator steps "
+		    "of about %.3g s only, about %.3g steps for the sweep (limit %g); check "
+		    "yaw_inertia, roll_inertia, mass, the cornering stiffnesses, "
+		    "roll_stiffness, roll_damping and speed for extreme values",
+		    eb, 5 / s->lambda_max, total, SWEEP_STEP_BUDGET);
+	return zmp_err_set(err, ZMP_EINPUT,
+	    "points: too much work: about %.3g integrator steps for %d points "
+	    "(limit %g); lower points, settle, cycles or f_max, or loosen tolerance",
+	    total, r->npoints, SWEEP_STEP_BUDGET);
 }
 
 static int
@@ -308,7 +413,7 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 		double w = 2 * M_PI * p->freq_hz, ts;
 		double complex X[ZMP_MAX_STATE], Y;
 		if (analytic(s, w, X, &Y) != 0) {
-			zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: singular frequency response",
+			zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the analytic response is singular or not finite",
 			            p->freq_hz);
 			goto fail;
 		}
@@ -340,8 +445,11 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 		if (s->yscale[i] < 1e-6 * floor_y || s->yscale[i] == 0)
 			s->yscale[i] = floor_y > 0 ? 1e-6 * floor_y : 1e-12;
 	}
+	if (check_work(s, err) != 0)
+		goto fail;
 	sort_order(s->order, t->points, cost);
 	free(cost);
+	cost = NULL;
 	results_finish(&s->res);
 	return s;
 fail:
@@ -387,8 +495,8 @@ vehicle_eval(void *ctx, double t, const double *x, double u, double *dxdt,
 /* The vehicle as an FRA system, and the test's FRA options: shared by the
  * sweep's points and the traces so both simulate exactly the same thing. */
 static void
-fra_setup(const zmp_sweep *s, struct eval_ctx *ec, const double *xscale, double yscale,
-          zmp_fra_system *sys, zmp_fra_opts *o)
+fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscale,
+          double yscale, zmp_fra_system *sys, zmp_fra_opts *o)
 {
 	const zmp_test *t = &s->res.test;
 
@@ -407,6 +515,7 @@ fra_setup(const zmp_sweep *s, struct eval_ctx *ec, const double *xscale, double 
 	o->cycles = t->cycles;
 	o->settle_time = s->settle_time;
 	o->decay_rate = s->decay_rate;
+	o->max_steps = point_step_limit(s, f);
 }
 
 static void
@@ -422,11 +531,18 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 	char one = 1;
 
 	zmp_err_clear(&err);
-	fra_setup(s, &ec, s->xscale[i], s->yscale[i], &sys, &o);
+	fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], &sys, &o);
 	o.cancel = &s->cancel;
 
 	rc = fra_run(ws, &sys, f, &o, &fr, &err);
 
+	if (rc == 0 && (!isfinite(fr.re) || !isfinite(fr.im) || !isfinite(fr.peak)
+	                || (fr.re == 0 && fr.im == 0))) {
+		/* never a NaN or a log of zero in a plot or a file */
+		zmp_err_set(&err, ZMP_ECOMPUTE, "the correlated response is %s",
+		            fr.re == 0 && fr.im == 0 ? "zero" : "not finite");
+		rc = -1;
+	}
 	pthread_mutex_lock(&s->lock);
 	if (rc == 0) {
 		zmp_point *p = &s->res.points[i];
@@ -667,7 +783,7 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
 	zmp_fra_opts o;
 	zmp_fra_result fr;
 	zmp_fra_ws *ws;
-	double xs[ZMP_MAX_STATE], ys, w = 2 * M_PI * f;
+	double xs[ZMP_MAX_STATE], ys, w = 2 * M_PI * f, nsamples;
 	double complex X[ZMP_MAX_STATE], Y;
 	int j, rc;
 
@@ -677,9 +793,21 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
 	if (samples_per_period < 8 || samples_per_period > 1024)
 		return zmp_err_set(err, ZMP_EINPUT, "trace: %d samples a period is not in 8..1024",
 		                   samples_per_period);
+	/* Every sample is kept, and one point's work must stay in the budget
+	 * a sweep has (the frequency need not be on the grid). */
+	nsamples = (fra_settle_start(f, t->settle, s->settle_time) + t->cycles / f)
+	           * f * samples_per_period;
+	if (nsamples > TRACE_MAX_SAMPLES)
+		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: %.3g samples "
+		                   "(limit %ld): use fewer samples a period", f, nsamples,
+		                   TRACE_MAX_SAMPLES);
+	if (point_work(s, f, NULL) > SWEEP_STEP_BUDGET)
+		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: too much work "
+		                   "(about %.3g integrator steps, limit %g)", f,
+		                   point_work(s, f, NULL), SWEEP_STEP_BUDGET);
 	/* scales from the analytic response at F, as for a sweep point */
 	if (analytic(s, w, X, &Y) != 0)
-		return zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: singular frequency response", f);
+		return zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the analytic response is singular or not finite", f);
 	for (j = 0; j < s->model.n; j++)
 		xs[j] = fmax(cabs(X[j]) * t->steer_amplitude, 1e-12);
 	ys = fmax(cabs(Y) * t->steer_amplitude, 1e-12);
@@ -687,8 +815,9 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
 	if (ws == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 
-	fra_setup(s, &ec, xs, ys, &sys, &o);
+	fra_setup(s, &ec, f, xs, ys, &sys, &o);
 	o.sample_dt = 1.0 / (f * samples_per_period);
+	o.max_steps += (long)nsamples;   /* every sample ends a step */
 	o.sample = trace_sample;
 	memset(&b, 0, sizeof b);
 	b.s = s;

@@ -29,7 +29,9 @@ typedef struct zmp_sweep zmp_sweep;
 
 typedef void (*zmp_progress_fn)(void *ctx, int index, int done, int total);
 
-/* Turn GSL's aborting error handler off (idempotent; call at start-up). */
+/* Turn GSL's aborting error handler off and ignore SIGXFSZ, so that a
+ * file-size limit is a write error rather than a kill (idempotent; call at
+ * start-up). */
 void zmp_core_init(void);
 
 /* FILE is recorded in the results only (may be NULL). */
