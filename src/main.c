@@ -2,6 +2,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <limits.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -230,6 +231,10 @@ main(int argc, char **argv)
 	bo.load = resolve(bo.load, lbuf, sizeof lbuf);
 	bo.variant = resolve(bo.variant, vbuf, sizeof vbuf);
 	zmp_core_init();
+	/* Past a file-size limit (ulimit -f) write() then fails with EFBIG,
+	 * which the atomic writers report, leaving the target intact and no
+	 * temporary file behind; the default action would kill us mid-write. */
+	signal(SIGXFSZ, SIG_IGN);
 	if (batch) {
 		if (bo.load == NULL) {
 			fputs("zmptui: --batch needs --load FILE\n", stderr);

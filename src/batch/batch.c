@@ -1,5 +1,6 @@
 #include "batch.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -196,16 +197,20 @@ batch_run(const zmp_batch_options *o)
 			status = fail(&err);
 			goto out;
 		}
+		errno = 0;
 		if (print_to(atomic_stream(af), o, &res, &bt, var ? &vt : NULL) != 0) {
+			int e = errno ? errno : EIO;   /* before abort's calls change it */
 			atomic_abort(af);
-			zmp_err_set(&err, ZMP_ESYSTEM, "%s: write error", o->output);
+			zmp_err_set(&err, ZMP_ESYSTEM, "%s: cannot write: %s", o->output, strerror(e));
 			status = fail(&err);
 		} else if (atomic_commit(af, &err) != 0) {
 			status = fail(&err);
 		}
 	} else {
+		errno = 0;
 		if (print_to(stdout, o, &res, &bt, var ? &vt : NULL) != 0 || fflush(stdout) != 0) {
-			zmp_err_set(&err, ZMP_ESYSTEM, "standard output: write error");
+			zmp_err_set(&err, ZMP_ESYSTEM, "standard output: cannot write: %s",
+			            strerror(errno ? errno : EIO));
 			status = fail(&err);
 		}
 	}

@@ -5,7 +5,6 @@
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <pthread.h>
-#include <signal.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -69,10 +68,6 @@ void
 zmp_core_init(void)
 {
 	gsl_set_error_handler_off();
-	/* Past a file-size limit (ulimit -f) write() fails with EFBIG, which
-	 * the atomic writer reports, leaving the target intact and no temporary
-	 * file behind; the default action would kill the process mid-write. */
-	signal(SIGXFSZ, SIG_IGN);
 }
 
 int

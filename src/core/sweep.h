@@ -29,9 +29,10 @@ typedef struct zmp_sweep zmp_sweep;
 
 typedef void (*zmp_progress_fn)(void *ctx, int index, int done, int total);
 
-/* Turn GSL's aborting error handler off and ignore SIGXFSZ, so that a
- * file-size limit is a write error rather than a kill (idempotent; call at
- * start-up). */
+/* Turn GSL's aborting error handler off, so every GSL failure comes back as
+ * a status the engine reports (idempotent; sweep_new calls it too).  Signal
+ * policy, such as ignoring SIGXFSZ, is the program's (main.c), not the
+ * library's. */
 void zmp_core_init(void);
 
 /* FILE is recorded in the results only (may be NULL). */
