@@ -34,7 +34,7 @@ zmptui_SOURCES = src/main.c \
 	src/export/gnuplot.c src/export/gnuplot.h \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/cmdline.c src/tui/commands.c \
-	src/tui/session.c src/tui/session.h \
+	src/tui/session.c src/tui/session.h src/tui/jobs.c \
 	src/tui/plot.c src/tui/plot.h
 zmptui_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)

@@ -385,4 +385,111 @@ wait_re rec2 'cg_height +0\.747 m' "the file's own value is shown"
 key rec2 q
 wait_dead rec2
 
+# ---- 11. :export runs in the background; refusals; :export! ---------------------
+# A gnuplot that takes a second per run, so the export is still running when
+# the next key arrives: the designer must answer it meanwhile.  Without
+# gnuplot the stand-in only sleeps (rendering then fails, scripts and data
+# are written all the same).
+{
+	echo '#!/bin/sh'
+	echo 'sleep 1'
+	if have gnuplot; then echo 'exec gnuplot "$@"'; else echo 'exit 1'; fi
+} >"$T/slowgp"
+chmod +x "$T/slowgp"
+EXTRA_ENV="ZMPTUI_GNUPLOT='$T/slowgp'" start exp 120x30 C.UTF-8
+wait_for exp "variant: gmc2500-loaded.cfg"
+sweep_done exp
+text exp ":export $T/exp1"
+key exp Enter
+wait_for exp "exporting..." ":export shows that it is exporting"
+key exp v
+wait_for exp "[Variant]" "a key is answered while the export runs"
+if grep -F -q "exporting..." "$T/screen"; then pass; else
+	fail "the export was still running when the key was answered" "$(tail -2 "$T/screen")"
+fi
+text exp ":export $T/exp2"
+key exp Enter
+wait_for exp "is running: wait for it" "a second :export while one runs is refused"
+wait_for exp "exported to $T/exp1" "the export reports its folder when done"
+check ":export writes gain.gp" test -s "$T/exp1/gain.gp"
+check ":export writes the summary" test -s "$T/exp1/summary.txt"
+check ":export writes the trace script" test -s "$T/exp1/trace.gp"
+if have gnuplot; then
+	check ":export renders gain.png (gnuplot installed)" test -s "$T/exp1/gain.png"
+	wait_for exp "(png svg" "the message names the formats rendered"
+fi
+[ -e "$T/exp2" ] && fail "the refused second export wrote nothing" || pass
+mkdir "$T/full"
+echo keep >"$T/full/keep.txt"
+text exp ":export $T/full"
+key exp Enter
+wait_for exp "exists and is not empty" ":export to a non-empty folder is refused"
+if grep -F -q "exporting..." "$T/screen"; then
+	fail "the refusal comes before any work"
+else
+	pass
+fi
+check "the refused folder is untouched" test "$(ls "$T/full")" = keep.txt
+text exp ":export! $T/full"
+key exp Enter
+wait_for exp "exported to $T/full" ":export! replaces a non-empty folder"
+check ":export! wrote gain.gp" test -s "$T/full/gain.gp"
+[ -e "$T/full/keep.txt" ] && fail ":export! replaced the old folder's content" || pass
+set -- "$T"/full.tmp* "$T"/exp1.tmp*
+[ -e "$1" ] && fail "no temporary export folders are left" "$*" || pass
+key exp q
+wait_dead exp "q quits after exports"
+
+# ---- 12. the trace view: time histories at the cursor's frequency ---------------
+start tv 100x30 C
+wait_for tv "variant: gmc2500-loaded.cfg"
+sweep_done tv
+key tv t
+wait_re tv 'time history at [0-9.]+ Hz' "t shows the trace view"
+wait_for tv "steer deg" "with the steer"
+wait_for tv "y_zmp m" "y_zmp"
+wait_for tv "+-T/2 = 0.85 m" "against +-T/2 (ASCII)"
+wait_for tv "roll deg" "roll"
+wait_for tv "a_y m/s^2" "lateral acceleration"
+wait_re tv 't s +0 ' "a time axis from the trim"
+wait_for tv "* : baseline" "the legend names glyph and window marker"
+wait_for tv "base peak" "the readout gives the peak against T/2"
+check "the trace view in the C locale: no byte >= 0x80" no_high_bytes "$T/screen"
+if grep -F -q "gain dB re 1 m/rad" "$T/screen"; then
+	fail "the trace view replaces the Bode plots"
+else
+	pass
+fi
+key tv Home
+wait_for tv "time history at 0.1 Hz" "Home moves the trace to the lowest frequency"
+wait_re tv 't s +0 +20 +40 +60' "0.1 Hz: about 70 s from the trim"
+plots "$T/screen" >"$T/t1"
+text tv ":set cg_height 0.9 m"
+key tv Enter
+sweep_done tv
+wait_for tv "time history at 0.1 Hz  (t: Bode"
+plots "$T/screen" >"$T/t2"
+if cmp -s "$T/t1" "$T/t2"; then fail "an edit recomputes the trace"; else pass; fi
+key tv Right
+wait_re tv 'time history at 0\.1[0-9]+ Hz' "Right moves the trace's frequency up"
+key tv t
+wait_for tv "gain dB re 1 m/rad" "t again returns to the Bode plots"
+if grep -F -q "time history" "$T/screen"; then fail "the trace view is gone"; else pass; fi
+key tv q y
+wait_dead tv
+start tv2 100x30 C.UTF-8
+sweep_done tv2
+key tv2 t
+wait_for tv2 "y_zmp m" "the trace view in UTF-8"
+check "the trace view draws braille in a UTF-8 locale" has_braille "$T/screen"
+key tv2 q
+wait_dead tv2
+start tv3 80x24 C.UTF-8 --ascii
+sweep_done tv3
+key tv3 t
+wait_for tv3 "a_y m/s^2" "the trace view fits 80x24"
+check "the trace view with --ascii: no byte >= 0x80" no_high_bytes "$T/screen"
+key tv3 q
+wait_dead tv3
+
 finish

@@ -19,8 +19,11 @@
 #include <unistd.h>
 #include <wchar.h>
 
+#include <sys/stat.h>
+
 #include <readline/history.h>
 #include <readline/readline.h>
+#include <readline/tilde.h>
 
 /* Readline's callbacks carry no context pointer, so the designer's state
  * reaches them through this one static; it is set for the duration of
@@ -163,6 +166,24 @@ comp_gen(const char *text, int state)
 	return NULL;
 }
 
+/* Readline's file name completion, folders only (':export DIR'). */
+static char *
+dir_gen(const char *text, int state)
+{
+	char *m;
+	while ((m = rl_filename_completion_function(text, state)) != NULL) {
+		struct stat st;
+		char *path = tilde_expand(m);
+		int isdir = stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+		free(path);
+		if (isdir)
+			return m;
+		free(m);
+		state = 1;   /* go on with the same listing */
+	}
+	return NULL;
+}
+
 static char **
 complete_cb(const char *text, int start, int end)
 {
@@ -196,6 +217,11 @@ complete_cb(const char *text, int start, int end)
 	           strcmp(words[0], "save") == 0 || strcmp(words[0], "w") == 0) {
 		rl_attempted_completion_over = 0;
 		return rl_completion_matches(text, rl_filename_completion_function);
+	} else if (strcmp(words[0], "export") == 0 || strcmp(words[0], "export!") == 0) {
+		/* folders only, and no fall-back to readline's files when none
+		 * match; treated as file names (a '/' appended, quoting) */
+		rl_filename_completion_desired = 1;
+		return rl_completion_matches(text, dir_gen);
 	} else if (strcmp(words[0], "set") == 0 && nw == 1 && c) {
 		int nk = config_nkeys(c);
 		for (int i = 0; i < nk; i++) {

@@ -193,6 +193,37 @@ cmd_save(tui *t, char *args)
 	tui_message(t, 0, "saved %s", done);
 }
 
+/* ':export DIR' / ':export! DIR': a design-review folder of what the screen
+ * shows, the trace at the cursor's frequency (the trace view's).  The work
+ * runs on a thread (jobs.c); a refusal (DIR not empty without '!', a file,
+ * no parent) comes at once with export's own message. */
+static void
+export_to(tui *t, char *args, int force)
+{
+	char *arg = skip_ws(args);
+
+	trim_end(arg);
+	if (*arg == '\0') {
+		tui_message(t, 1, "usage: :export DIR  (:export! DIR replaces a folder that is not empty)");
+		return;
+	}
+	char *dir = tilde_expand(arg);
+	jobs_export(t, dir, force);
+	free(dir);
+}
+
+static void
+cmd_export(tui *t, char *args)
+{
+	export_to(t, args, 0);
+}
+
+static void
+cmd_export_force(tui *t, char *args)
+{
+	export_to(t, args, 1);
+}
+
 static void
 cmd_help(tui *t, char *args)
 {
@@ -223,6 +254,8 @@ static const cmd_entry cmd_table[] = {
 	{ "swap", cmd_swap },
 	{ "save", cmd_save },
 	{ "w", cmd_save },
+	{ "export", cmd_export },
+	{ "export!", cmd_export_force },
 	{ "help", cmd_help },
 	{ "q", cmd_quit },
 	{ "q!", cmd_quit_force },
@@ -272,6 +305,8 @@ static const char *const help_text[] = {
 	"  Tab              switch between the editor and the plots",
 	"  v                show the baseline's or the variant's parameters",
 	"  p                second plot: phase or delta gain (when two fit)",
+	"  t                trace view: time histories at the cursor's frequency",
+	"                   (steer, y_zmp against +-T/2, roll, a_y); t again: Bode",
 	"  u / Ctrl-R       undo / redo",
 	"  Ctrl-C           cancel the running sweep (does not quit)",
 	"  Ctrl-L           redraw      ?  this help      q  quit",
@@ -286,6 +321,9 @@ static const char *const help_text[] = {
 	"  :swap            exchange baseline and variant",
 	"  :save [FILE]     (:w) save the files with unsaved edits,",
 	"                   or write the shown parameters to FILE",
+	"  :export DIR      write a design-review folder (gnuplot scripts, data,",
+	"                   PNG/SVG/PDF, summaries; trace at the cursor's frequency)",
+	"  :export! DIR     the same, replacing a DIR that is not empty",
 	"  :q               quit (asks when there are unsaved edits);  :q!  anyway",
 	"  :help            this help",
 	"",

@@ -350,6 +350,9 @@ cell_attr(const tui *t, const plot_cell *c, int *pair)
 	case PLOT_S_BOTH: *pair = PAIR_BOTH; a = A_BOLD; break;
 	case PLOT_S_AXIS: a = A_DIM; break;
 	case PLOT_S_CURSOR: a = A_DIM; break;
+	case PLOT_S_LIMIT: *pair = PAIR_ERR; a = A_BOLD; break;
+	case PLOT_S_MARK0: *pair = PAIR_BASE; break;
+	case PLOT_S_MARK1: *pair = PAIR_VAR; break;
 	default: break;
 	}
 	if (c->cursor && (c->style == PLOT_S_SERIES0 || c->style == PLOT_S_SERIES1 ||
@@ -558,6 +561,212 @@ draw_plots(tui *t, int y0, int x0, int h, int w)
 	draw_readout(t, y0 + ph, x0, w, nread);
 }
 
+/* ---- the trace view ---------------------------------------------------- */
+
+/* The time histories at the cursor's frequency, as sweep_trace() returned
+ * them (jobs.c computes them off this thread); only units change here. */
+typedef enum { TQ_STEER, TQ_YZMP, TQ_ROLL, TQ_AY } trace_qty;
+
+static double
+trace_value(const zmp_trace *tr, trace_qty q, int i)
+{
+	switch (q) {
+	case TQ_STEER: return tr->steer[i] * (180 / M_PI);
+	case TQ_YZMP: return tr->y_zmp[i];
+	case TQ_ROLL: return tr->roll[i] * (180 / M_PI);
+	default: return tr->a_y[i];
+	}
+}
+
+/* One of the four stacked plots: a title row, then the canvas; only the
+ * LAST has the time axis and its labels. */
+static void
+draw_trace_plot(tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax)
+{
+	const zmp_trace *tr = t->trace.tr;
+	const char *pm = t->ascii ? "+-" : "\xc2\xb1";
+	char title[160];
+	double t2 = 0;
+	int ntr = 0;
+
+	for (int k = 0; k < 2; k++)
+		if (tr[k].n > 0) {
+			ntr++;
+			if (tr[k].half_track > t2)
+				t2 = tr[k].half_track;
+		}
+	switch (q) {
+	case TQ_STEER: snprintf(title, sizeof title, "steer deg"); break;
+	case TQ_YZMP:
+		if (ntr == 2 && fabs(tr[0].half_track - tr[1].half_track) > 1e-9)
+			snprintf(title, sizeof title, "y_zmp m  %s%s %sT/2 = %.3g / %.3g m: wheel lift",
+			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm,
+			         tr[0].half_track, tr[1].half_track);
+		else
+			snprintf(title, sizeof title, "y_zmp m  %s%s %sT/2 = %.3g m: wheel lift",
+			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm, t2);
+		break;
+	case TQ_ROLL: snprintf(title, sizeof title, "roll deg"); break;
+	default: snprintf(title, sizeof title, "a_y m/s^2"); break;
+	}
+	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
+	if (q == TQ_STEER && ntr > 0) {
+		/* the legend on the shortest title's row: glyph, colour and window
+		 * marker, so any one of them tells the vehicles apart */
+		const char *lb = t->ascii ? "* : baseline" : "\xe2\xa0\x92\xe2\xa0\x92\xe2\x94\x8a baseline";
+		const char *lv = t->ascii ? "o ! variant" : "\xe2\xa0\x92 \xe2\xa0\x82\xe2\x95\x8f variant";
+		int nb = 12, nv = tr[1].n > 0 ? 12 : 0;
+		int lx = x0 + w - nb - (nv ? nv + 1 : 0) - 1;
+		if (lx > x0 + 12) {
+			put_str(t, y0, lx, nb, lb, pair_attr(t, PAIR_BASE));
+			if (nv)
+				put_str(t, y0, lx + nb + 1, nv, lv, A_BOLD | pair_attr(t, PAIR_VAR));
+		}
+	}
+
+	int ph = h - 1;
+	plot_spec spec;
+	memset(&spec, 0, sizeof spec);
+	spec.ymin = spec.ymax = NAN;
+	spec.ascii = t->ascii;
+	spec.xlinear = 1;
+	spec.no_xaxis = !last;
+	spec.xmin = 0;
+	spec.xmax = tmax;
+	/* a zero line helps a tall plot only; in two rows it hides the curve */
+	spec.zero_line = ph - (last ? 2 : 0) >= 4;
+	double *ys[2] = { NULL, NULL };
+	/* the variant first: where the two windows coincide (they often do),
+	 * the baseline's markers, drawn later, stay visible */
+	for (int k = 1; k >= 0; k--) {
+		if (tr[k].n <= 0 || (ys[k] = malloc((size_t)tr[k].n * sizeof(double))) == NULL)
+			continue;
+		for (int i = 0; i < tr[k].n; i++)
+			ys[k][i] = trace_value(&tr[k], q, i);
+		/* series slot = curve: glyph and colour follow the vehicle */
+		spec.series[k] = (plot_series){ tr[k].t, ys[k], tr[k].n };
+		/* the correlation window, in the vehicle's colour and glyph */
+		if (spec.nvlines + 2 <= PLOT_MAX_LINES) {
+			uint32_t ch = k == 0 ? 0x250a : 0x254f;   /* dashed light / heavy */
+			char ach = k == 0 ? ':' : '!';
+			uint8_t st = k == 0 ? PLOT_S_MARK0 : PLOT_S_MARK1;
+			spec.vline[spec.nvlines++] = (plot_vline){ tr[k].t_start, ch, ach, st };
+			spec.vline[spec.nvlines++] = (plot_vline){ tr[k].t_end, ch, ach, st };
+		}
+	}
+	spec.nseries = spec.series[1].n > 0 ? 2 : spec.series[0].n > 0 ? 1 : 0;
+	if (q == TQ_YZMP) {
+		/* +-T/2 always in range: the distance to the lines is the point */
+		double lo, hi;
+		if (plot_data_range(&spec, &lo, &hi) < 0)
+			lo = hi = 0;
+		for (int k = 0; k < 2 && spec.nhlines + 2 <= PLOT_MAX_LINES; k++) {
+			if (tr[k].n <= 0 || (k == 1 && tr[0].n > 0 &&
+			                     fabs(tr[0].half_track - tr[1].half_track) <= 1e-9))
+				continue;
+			double h2 = tr[k].half_track;
+			spec.hline[spec.nhlines++] = (plot_hline){ h2, PLOT_S_LIMIT };
+			spec.hline[spec.nhlines++] = (plot_hline){ -h2, PLOT_S_LIMIT };
+			if (-h2 < lo) lo = -h2;
+			if (h2 > hi) hi = h2;
+		}
+		spec.ymin = lo;
+		spec.ymax = hi;
+		spec.zero_line = 0;   /* the lines are the reference; 0 would clutter */
+	}
+	plot_cell *cells = ph > 0 ? malloc((size_t)(w * ph) * sizeof *cells) : NULL;
+	if (cells) {
+		plot_render(&spec, cells, w, ph);
+		blit(t, cells, y0 + 1, x0, w, ph);
+		free(cells);
+		if (last)
+			put_str(t, y0 + ph, x0, PLOT_YLABEL_W - 1, "  t s", A_DIM);
+	}
+	free(ys[0]);
+	free(ys[1]);
+}
+
+static void
+draw_trace_readout(tui *t, int y, int x0, int w, int nlines)
+{
+	const session *s = &t->ses;
+	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
+	char l[256];
+	double f = tui_cursor_freq(t);
+	zmp_point p;
+
+	/* "peak" is the engine's peak_margin, 2 max|y_zmp| / T over the
+	 * correlation window (1: wheel lift) */
+	if (f <= 0 || results_point_at(&b->res, f, &p) != 0)
+		return;
+	snprintf(l, sizeof l, "%s %.3g Hz  base peak %.0f%% of T/2  %.2f dB%s",
+	         t->ascii ? "@" : "\xe2\x96\xb8", f, p.peak_margin * 100, p.gain_db,
+	         p.state == ZMP_PT_SIMULATED ? "" : p.state == ZMP_PT_FAILED ?
+	         " (failed)" : " (analytic)");
+	put_str(t, y, x0 + 1, w - 1, l, pair_attr(t, PAIR_BASE));
+	if (nlines < 2 || !v->have_res)
+		return;
+	if (results_point_at(&v->res, f, &p) != 0)
+		snprintf(l, sizeof l, "  var: %.3g Hz is outside its band", f);
+	else
+		snprintf(l, sizeof l, "  var  peak %.0f%% of T/2  %.2f dB%s",
+		         p.peak_margin * 100, p.gain_db,
+		         p.state == ZMP_PT_SIMULATED ? "" : " (analytic)");
+	put_str(t, y + 1, x0 + 1, w - 1, l, A_BOLD | pair_attr(t, PAIR_VAR));
+}
+
+static void
+draw_trace_view(tui *t, int y0, int x0, int h, int w)
+{
+	const session *s = &t->ses;
+	const tui_trace *tv = &t->trace;
+	int has_var = s->c[SES_VAR].cfg != NULL && s->c[SES_VAR].have_res;
+	int nread = has_var ? 2 : 1;
+	char hdr[256];
+	int n;
+
+	n = snprintf(hdr, sizeof hdr, "time history");
+	if (tv->have && n > 0)
+		n += snprintf(hdr + n, sizeof hdr - (size_t)n, " at %.4g Hz", tv->freq_hz);
+	if (!trace_current(t) && n > 0)
+		n += snprintf(hdr + n, sizeof hdr - (size_t)n, "%scomputing %.4g Hz...",
+		              tv->have ? "  " : " ", tui_cursor_freq(t));
+	else if (tv->have && n > 0)
+		n += snprintf(hdr + n, sizeof hdr - (size_t)n, "  (t: Bode plots)");
+	put_str(t, y0, x0 + 1, w - 1, hdr, A_BOLD);
+	draw_trace_readout(t, y0 + h - nread, x0, w, nread);
+	if (!tv->have) {
+		if (tv->error[0] && trace_current(t)) {
+			put_str(t, y0 + 2, x0 + 1, w - 1, "no trace:", A_BOLD);
+			put_str(t, y0 + 3, x0 + 1, w - 1, tv->error, A_BOLD | pair_attr(t, PAIR_ERR));
+		}
+		return;
+	}
+	/* rows: the header, four titles, the shared time axis and its labels;
+	 * y_zmp, the one the view is for, gets the rest after the others' share */
+	int canvas = h - 1 - nread - 4 - 2;
+	int other = canvas * 2 / 9 > 2 ? canvas * 2 / 9 : 2;
+	int yz = canvas - 3 * other;
+	if (yz < 2) {
+		put_str(t, y0 + 2, x0 + 1, w - 1, "(window too small for the trace view)", A_DIM);
+		return;
+	}
+	double tmax = 0;
+	for (int k = 0; k < 2; k++)
+		if (tv->tr[k].n > 0 && tv->tr[k].t[tv->tr[k].n - 1] > tmax)
+			tmax = tv->tr[k].t[tv->tr[k].n - 1];
+	if (!(tmax > 0))
+		tmax = 1;
+	int y = y0 + 1;
+	draw_trace_plot(t, TQ_STEER, y, x0, 1 + other, w, 0, tmax);
+	y += 1 + other;
+	draw_trace_plot(t, TQ_YZMP, y, x0, 1 + yz, w, 0, tmax);
+	y += 1 + yz;
+	draw_trace_plot(t, TQ_ROLL, y, x0, 1 + other, w, 0, tmax);
+	y += 1 + other;
+	draw_trace_plot(t, TQ_AY, y, x0, 1 + other + 2, w, 1, tmax);
+}
+
 /* ---- status and command line ------------------------------------------ */
 
 static void
@@ -596,7 +805,10 @@ draw_status(tui *t, int y, int w)
 		         done, total, sb, sv);
 	else
 		snprintf(left, sizeof left, " sweep [%s] %d/%d  baseline %s", bar, done, total, sb);
-	if (session_dirty(s))
+	if (jobs_exporting(t))
+		/* the export's own words: it is what the user waits for */
+		snprintf(right, sizeof right, "exporting... ");
+	else if (session_dirty(s))
 		snprintf(right, sizeof right, "edited: %s (unsaved) ", s->last_edit);
 	fill(y, 0, w, A_REVERSE);
 	if (t->mode == MODE_COMMAND && t->msg[0]) {
@@ -734,7 +946,10 @@ draw_screen(tui *t)
 	draw_editor(t, 1, 0, mh, ew);
 	for (int y = 1; y <= mh; y++)
 		put_cp(t, y, ew, box_glyph(t, 0x2502, '|'), A_DIM, 0);
-	draw_plots(t, 1, ew + 1, mh, cols - ew - 1);
+	if (t->trace_view && t->ses.c[SES_BASE].have_res)
+		draw_trace_view(t, 1, ew + 1, mh, cols - ew - 1);
+	else
+		draw_plots(t, 1, ew + 1, mh, cols - ew - 1);
 	draw_status(t, rows - 2, cols);
 	draw_cmdline(t, rows - 1, cols);
 	if (t->mode == MODE_EDIT && t->edit_w > 0) {

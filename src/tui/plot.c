@@ -16,6 +16,7 @@
 #define U_DASH    0x2504u   /* zero line */
 #define U_CURSOR  0x250au
 #define U_BRAILLE 0x2800u
+#define U_LIMIT   0x254cu   /* reference line: a longer dash than the zero line */
 
 /* Dot bits of a braille cell, indexed [dx][dy] (dx 0..1, dy 0..3). */
 static const uint8_t braille_bit[2][4] = {
@@ -56,6 +57,26 @@ plot_log_ticks(double lo, double hi, plot_tick *ticks, int max)
 			if (fabs(m - 2) < 1e-6 || fabs(m - 5) < 1e-6)
 				ticks[i].labelled = 1;
 		}
+	return n;
+}
+
+int
+plot_lin_ticks(double lo, double hi, int target, plot_tick *ticks, int max)
+{
+	int n = 0;
+
+	if (!isfinite(lo) || !isfinite(hi) || !(hi > lo) || max <= 0)
+		return 0;
+	double a = lo, b = hi;
+	double step = plot_nice_range(&a, &b, target, 0);
+	for (double v = a; v <= hi + step * 1e-6 && n < max; v += step) {
+		if (v < lo - step * 1e-6)
+			continue;
+		plot_tick *t = &ticks[n++];
+		t->v = fabs(v) < step * 1e-6 ? 0 : v;   /* no "-0" */
+		t->major = t->labelled = 1;
+		snprintf(t->label, sizeof t->label, "%g", t->v);
+	}
 	return n;
 }
 
@@ -174,13 +195,14 @@ typedef struct geom {
 	int x0, ncols, nrows;   /* canvas origin column, size in cells */
 	int dx, dy;             /* pixels per cell */
 	int px, py;             /* pixels */
+	int lin;                /* linear x: lx0, lx1 are the values themselves */
 	double lx0, lx1, ylo, yhi;
 } geom;
 
 static int
 px_of_x(const geom *g, double f)
 {
-	double t = (log10(f) - g->lx0) / (g->lx1 - g->lx0);
+	double t = ((g->lin ? f : log10(f)) - g->lx0) / (g->lx1 - g->lx0);
 	double p = floor(t * (g->px - 1) + 0.5);
 	if (p < -g->px) p = -g->px;       /* keep Bresenham loops bounded */
 	if (p > 2 * g->px) p = 2 * g->px;
@@ -252,19 +274,22 @@ plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 		cells[i].style = PLOT_S_NONE;
 		cells[i].cursor = 0;
 	}
-	if (w < lw + 4 || h < 4 || !(spec->xmin > 0) || !(spec->xmax > spec->xmin))
+	const int lin = spec->xlinear, noax = spec->no_xaxis;
+	if (w < lw + 4 || h < (noax ? 2 : 4) || !(lin || spec->xmin > 0) ||
+	    !(spec->xmax > spec->xmin) || !isfinite(spec->xmin) || !isfinite(spec->xmax))
 		return -1;
 
 	geom g;
 	g.x0 = lw + 1;
 	g.ncols = w - g.x0;
-	g.nrows = h - 2;
+	g.nrows = noax ? h : h - 2;
 	g.dx = asc ? 1 : 2;
 	g.dy = asc ? 1 : 4;
 	g.px = g.ncols * g.dx;
 	g.py = g.nrows * g.dy;
-	g.lx0 = log10(spec->xmin);
-	g.lx1 = log10(spec->xmax);
+	g.lin = lin;
+	g.lx0 = lin ? spec->xmin : log10(spec->xmin);
+	g.lx1 = lin ? spec->xmax : log10(spec->xmax);
 
 	double lo = spec->ymin, hi = spec->ymax;
 	if (!(isfinite(lo) && isfinite(hi) && hi > lo)) {
@@ -282,7 +307,7 @@ plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 	g.ylo = lo;
 	g.yhi = hi;
 
-	/* Axes. */
+	/* Axes (put() drops the x axis row when there is none). */
 	for (int r = 0; r < g.nrows; r++)
 		put(cells, w, h, lw, r, asc ? '|' : U_VLINE, PLOT_S_AXIS);
 	put(cells, w, h, lw, g.nrows, asc ? '+' : U_CORNER, PLOT_S_AXIS);
@@ -305,7 +330,10 @@ plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 	/* x ticks and labels: decades first, so a 2 or 5 label never
 	 * crowds out a decade's. */
 	plot_tick ticks[PLOT_MAX_TICKS];
-	int nt = plot_log_ticks(spec->xmin, spec->xmax, ticks, PLOT_MAX_TICKS);
+	/* a linear label every 10 columns or so: "52.5" needs room */
+	int nt = noax ? 0 : lin ? plot_lin_ticks(spec->xmin, spec->xmax, g.ncols / 10 > 1 ?
+	                                          g.ncols / 10 : 1, ticks, PLOT_MAX_TICKS)
+	                        : plot_log_ticks(spec->xmin, spec->xmax, ticks, PLOT_MAX_TICKS);
 	for (int i = 0; i < nt; i++) {
 		int c = g.x0 + px_of_x(&g, ticks[i].v) / g.dx;
 		if (c >= g.x0 && c < w)
@@ -344,7 +372,7 @@ plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 		const plot_series *ps = &spec->series[s];
 		int have = 0, lx = 0, ly = 0, phase = 0;
 		for (int i = 0; i < ps->n; i++) {
-			if (!(ps->x[i] > 0) || !isfinite(ps->y[i])) {
+			if (!(lin || ps->x[i] > 0) || !isfinite(ps->x[i]) || !isfinite(ps->y[i])) {
 				have = 0;
 				continue;
 			}
@@ -361,6 +389,20 @@ plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 	int zrow = -1;
 	if (spec->zero_line && lo < 0 && hi > 0)
 		zrow = py_of_y(&g, 0) / g.dy;
+	/* Reference lines and markers go where no curve is: a curve crossing
+	 * the +-T/2 line must stay visible (that is what the line is for). */
+	int hrow[PLOT_MAX_LINES], vcol[PLOT_MAX_LINES];
+	int nh = spec->nhlines < PLOT_MAX_LINES ? spec->nhlines : PLOT_MAX_LINES;
+	int nv = spec->nvlines < PLOT_MAX_LINES ? spec->nvlines : PLOT_MAX_LINES;
+	for (int i = 0; i < nh; i++) {
+		double y = spec->hline[i].y;
+		hrow[i] = isfinite(y) && y >= lo && y <= hi ? py_of_y(&g, y) / g.dy : -1;
+	}
+	for (int i = 0; i < nv; i++) {
+		double x = spec->vline[i].x;
+		vcol[i] = isfinite(x) && x >= spec->xmin && x <= spec->xmax &&
+		          (lin || x > 0) ? g.x0 + px_of_x(&g, x) / g.dx : -1;
+	}
 	for (int r = 0; r < g.nrows; r++)
 		for (int c = g.x0; c < w; c++) {
 			plot_cell *cell = &cells[r * w + c];
@@ -372,6 +414,19 @@ plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 					cell->ch = asc ? '-' : U_DASH;
 					cell->style = PLOT_S_AXIS;
 				}
+				for (int i = 0; i < nh; i++)
+					if (r == hrow[i]) {
+						cell->ch = asc ? '-' : U_LIMIT;
+						cell->style = spec->hline[i].style;
+					}
+				for (int i = 0; i < nv; i++)
+					if (c == vcol[i]) {
+						unsigned char a = (unsigned char)spec->vline[i].ach;
+						/* ASCII mode stays 7-bit whatever the caller says */
+						cell->ch = !asc ? spec->vline[i].ch :
+						           a > ' ' && a < 0x7f ? a : ':';
+						cell->style = spec->vline[i].style;
+					}
 				continue;
 			}
 			cell->style = bits == 3 ? PLOT_S_BOTH :
@@ -384,7 +439,7 @@ plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 
 	/* Cursor column. */
 	int ccol = -1;
-	if (spec->cursor_x > 0 && spec->cursor_x >= spec->xmin * (1 - 1e-9) &&
+	if (!lin && spec->cursor_x > 0 && spec->cursor_x >= spec->xmin * (1 - 1e-9) &&
 	    spec->cursor_x <= spec->xmax * (1 + 1e-9)) {
 		ccol = g.x0 + px_of_x(&g, spec->cursor_x) / g.dx;
 		if (ccol >= w)

@@ -9,6 +9,10 @@
  * style each cell carries): baseline solid, variant dashed in braille; '*'
  * and 'o' in ASCII - colour is never the only difference.
  *
+ * With xlinear the x axis is linear (the trace view's time axis, "nice"
+ * ticks labelled "%g"), and reference lines (+-T/2) and markers (the
+ * correlation window) can be laid under the curves.
+ *
  * Owns: nothing on the heap.  plot_render() writes into a caller's array of
  * w*h plot_cell; series data stay the caller's.
  */
@@ -20,6 +24,7 @@
 
 #define PLOT_MAX_SERIES 2
 #define PLOT_MAX_TICKS 64
+#define PLOT_MAX_LINES 4     /* reference lines and markers of each kind */
 #define PLOT_YLABEL_W 6     /* fixed width of the y labels ("-180.0") */
 
 /* What a cell shows, so the front end can pick colours and attributes. */
@@ -30,7 +35,10 @@ typedef enum {
 	PLOT_S_SERIES0,    /* baseline */
 	PLOT_S_SERIES1,    /* variant */
 	PLOT_S_BOTH,       /* both curves share the cell */
-	PLOT_S_CURSOR      /* the frequency cursor's column */
+	PLOT_S_CURSOR,     /* the frequency cursor's column */
+	PLOT_S_LIMIT,      /* a reference line (the trace view's +-T/2) */
+	PLOT_S_MARK0,      /* a baseline marker (its correlation window) */
+	PLOT_S_MARK1       /* a variant marker */
 } plot_style;
 
 typedef struct plot_cell {
@@ -40,10 +48,25 @@ typedef struct plot_cell {
 } plot_cell;
 
 typedef struct plot_series {
-	const double *x;   /* frequencies, Hz, > 0 */
+	const double *x;   /* frequencies, Hz, > 0 (times, s, with xlinear) */
 	const double *y;
 	int n;
 } plot_series;
+
+/* A dashed horizontal reference line at Y (drawn where no curve is). */
+typedef struct plot_hline {
+	double y;
+	uint8_t style;             /* plot_style, e.g. PLOT_S_LIMIT */
+} plot_hline;
+
+/* A vertical marker at X in the cells no curve occupies; CH in braille
+ * mode, ACH (7-bit) in ASCII mode, so markers differ in glyph too. */
+typedef struct plot_vline {
+	double x;
+	uint32_t ch;
+	char ach;
+	uint8_t style;             /* PLOT_S_MARK0 / PLOT_S_MARK1 */
+} plot_vline;
 
 typedef struct plot_spec {
 	double xmin, xmax;         /* Hz, xmin > 0 */
@@ -54,6 +77,15 @@ typedef struct plot_spec {
 	double cursor_x;           /* Hz; <= 0: no cursor */
 	int zero_line;             /* draw y = 0 when in range (delta plots) */
 	int degrees;               /* y ticks at multiples of 15/30/45/90/180 */
+	/* The trace view's additions; all zero for a Bode plot. */
+	int xlinear;               /* linear x axis (time, s; any xmin < xmax) */
+	int no_xaxis;              /* no axis row or x labels: the canvas takes
+	                              every row (stacked plots share the last
+	                              one's time axis) */
+	int nhlines;
+	plot_hline hline[PLOT_MAX_LINES];
+	int nvlines;
+	plot_vline vline[PLOT_MAX_LINES];
 } plot_spec;
 
 typedef struct plot_tick {
@@ -68,6 +100,11 @@ typedef struct plot_tick {
  * fewer than three decades fall inside, 2 and 5 times a decade as well.
  * Labels are "%g"-style ("0.1", "1", "10").  Returns the count. */
 int plot_log_ticks(double lo, double hi, plot_tick *ticks, int max);
+
+/* Ticks of a linear axis over [lo, hi] about TARGET intervals apart
+ * (steps 1, 2, 5 x 10^k; all major and labelled "%g"), without widening
+ * the range.  Returns the count. */
+int plot_lin_ticks(double lo, double hi, int target, plot_tick *ticks, int max);
 
 /* A "nice" linear axis covering [*lo, *hi] with about TARGET intervals:
  * widens *lo and *hi to multiples of the step (1, 2, 5 x 10^k; with DEGREES
@@ -85,8 +122,9 @@ int plot_data_range(const plot_spec *spec, double *lo, double *hi);
 
 /* Render SPEC into W x H cells (row-major): y labels, axes, ticks, x labels
  * on the last row, curves, cursor.  The canvas starts at column
- * PLOT_YLABEL_W + 1 and covers rows 0 .. H-3.  Needs W >= PLOT_YLABEL_W + 4
- * and H >= 4; smaller sizes are filled blank and -1 is returned.  Otherwise
+ * PLOT_YLABEL_W + 1 and covers rows 0 .. H-3 (every row with no_xaxis).
+ * Needs W >= PLOT_YLABEL_W + 4 and H >= 4 (2 with no_xaxis); smaller sizes
+ * are filled blank and -1 is returned.  Otherwise
  * returns the cursor's cell column (-1 without a cursor). */
 int plot_render(const plot_spec *spec, plot_cell *cells, int w, int h);
 

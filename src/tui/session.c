@@ -132,6 +132,7 @@ static void
 curve_install(session *s, ses_curve *c, zmp_sweep *sw, const char *errmsg)
 {
 	curve_stop(c);
+	s->gen++;
 	c->finished = 1;
 	c->cancelled = 0;
 	c->error[0] = '\0';

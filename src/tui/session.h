@@ -54,6 +54,8 @@ typedef struct session {
 	int nthreads;
 	int notify[2];            /* [0] non-blocking read end, [1] for the sweeps */
 	char last_edit[128];      /* "mass" - for the status line */
+	unsigned gen;             /* counts parameter changes (new sweeps), so
+	                             the trace view knows when to recompute */
 	/* ZMPTUI_DEBUG_LOG timing: edit -> preview drawn -> all simulated. */
 	FILE *log;
 	double t0;                /* session start */

@@ -9,6 +9,10 @@
  *   NORMAL --q/:q---> CONFIRM (unsaved edits) --y--> quit, else NORMAL
  *   start  ---------> CONFIRM (recovery file found) --y/n--> NORMAL
  *   NORMAL --?------> HELP --any key--> NORMAL
+ *
+ * The trace view ('t') is not a mode: it only changes what the plot area
+ * shows, and every key works the same in it.  Traces and exports run on
+ * threads of their own (jobs.c) whose pipe poll() watches as well.
  */
 #ifndef _XOPEN_SOURCE_EXTENDED
 #define _XOPEN_SOURCE_EXTENDED 1
@@ -327,6 +331,14 @@ key_normal(tui *t, int ch)
 		t->lower = !t->lower;
 		t->lower_set = 1;
 		return;
+	case 't':
+		t->trace_view = !t->trace_view;
+		if (t->trace_view)
+			tui_message(t, 0, "trace view: Left/Right change the frequency, "
+			            "t returns to the Bode plots");
+		else
+			t->msg[0] = '\0';
+		return;
 	case 'u':
 		if (session_undo(&t->ses, what, sizeof what) < 0)
 			tui_message(t, 1, "nothing to undo");
@@ -534,15 +546,20 @@ loop(tui *t)
 			draw_screen(t);
 			session_drawn(&t->ses);
 		}
-		struct pollfd fds[3] = {
+		struct pollfd fds[4] = {
 			{ .fd = STDIN_FILENO, .events = POLLIN },
 			{ .fd = t->selfpipe[0], .events = POLLIN },
 			{ .fd = session_notify_fd(&t->ses), .events = POLLIN },
+			{ .fd = jobs_fd(t), .events = POLLIN },
 		};
 		/* While a sweep runs, wake now and then even without a byte: the
-		 * last point's byte can come before the workers are done. */
+		 * last point's byte can come before the workers are done.  A
+		 * debounced trace wakes the loop when it is due. */
 		int timeout = session_busy(&t->ses) ? 100 : -1;
-		int n = poll(fds, 3, timeout);
+		int jt = jobs_timeout_ms(t);
+		if (jt >= 0 && (timeout < 0 || jt < timeout))
+			timeout = jt;
+		int n = poll(fds, 4, timeout);
 		if (n < 0) {
 			if (errno == EINTR)
 				continue;
@@ -573,6 +590,8 @@ loop(tui *t)
 				break;
 			}
 		}
+		/* after the keys: a cursor move or an edit asks for a new trace */
+		jobs_poll(t);
 	}
 }
 
@@ -631,10 +650,24 @@ tui_run(const zmp_tui_options *o)
 		session_fini(&t.ses);
 		return 2;
 	}
+	if (jobs_init(&t) < 0) {
+		restore_terminal();
+		fprintf(stderr, "zmptui: pipe: %s\n", strerror(errno));
+		uninstall_signals(&t);
+		session_fini(&t.ses);
+		return 2;
+	}
 	cmdline_init(&t);
 	session_log(&t.ses, "designer started: %s%s%s", bp, vp ? " vs " : "", vp ? vp : "");
 	find_recoveries(&t);
 	loop(&t);
+	if (jobs_exporting(&t) && curses_active) {
+		/* jobs_fini() waits for it; say why quitting takes a moment */
+		tui_message(&t, 0, "finishing the export to %s ...", jobs_exporting(&t));
+		t.mode = MODE_NORMAL;
+		draw_screen(&t);
+	}
+	jobs_fini(&t);
 	cmdline_fini(&t);
 	restore_terminal();
 	uninstall_signals(&t);

@@ -5,6 +5,7 @@
  *   cmdline.c   GNU Readline glue (callback interface), completion, history
  *   commands.c  the ':' commands
  *   session.c   configs, sweeps, undo/redo, recovery (no terminal code)
+ *   jobs.c      background threads: the trace view's traces, ':export'
  *   plot.c      curses-free plot canvas
  *
  * Owns: one struct tui per tui_run(), on its stack; it owns the session and
@@ -43,6 +44,21 @@ typedef struct tui_recovery {
 	char of[PATH_MAX];         /* the file it recovers */
 } tui_recovery;
 
+/* The time histories the trace view shows (jobs.c fills it, draw.c reads
+ * it).  Kept while the next one is computed, so the view never blanks;
+ * trace_current() says whether it is of the cursor's frequency and the
+ * current parameters. */
+typedef struct tui_trace {
+	zmp_trace tr[2];          /* baseline, variant (n == 0: none) */
+	int have;                 /* tr[] hold the traces of FREQ_HZ, GEN */
+	char error[ZMP_ERR_MAX];  /* or why they could not be computed */
+	double freq_hz;           /* the frequency of tr[] or of the error */
+	unsigned gen;             /* the session generation (ses.gen) */
+	double ms;                /* how long the trace took */
+} tui_trace;
+
+struct tui_jobs;
+
 typedef struct tui {
 	session ses;
 	const zmp_tui_options *opt;
@@ -60,6 +76,10 @@ typedef struct tui {
 	int lower;                 /* LOWER_*: the second plot when only two fit */
 	int lower_set;             /* the user chose it (else it follows the variant) */
 	int help_top;
+
+	int trace_view;            /* 't': time histories instead of the Bode plots */
+	tui_trace trace;
+	struct tui_jobs *jobs;     /* jobs.c's own state */
 
 	int ascii;                 /* 7-bit glyphs only */
 	int color;
@@ -98,6 +118,19 @@ void cmdline_history_add(const char *line);
 void cmd_execute(tui *t, const char *line);
 const char *cmd_name(int i);    /* NULL past the end */
 const char *const *help_lines(int *n);
+
+/* jobs.c: traces and exports on threads of their own, reporting through a
+ * pipe the main loop polls (jobs_fd).  jobs_fini() waits for running jobs. */
+int jobs_init(tui *t);          /* 0, or -1 with errno */
+void jobs_fini(tui *t);
+int jobs_fd(const tui *t);
+void jobs_poll(tui *t);         /* collect finished jobs, start the trace wanted */
+int jobs_timeout_ms(const tui *t);   /* poll() timeout the debounce needs; -1 none */
+void jobs_export(tui *t, const char *dir, int force);   /* reports in t->msg */
+const char *jobs_exporting(const tui *t);   /* the DIR being exported, or NULL */
+int jobs_tracing(const tui *t);
+int trace_current(const tui *t);
+double tui_cursor_freq(const tui *t);   /* Hz; 0 without results */
 
 /* tui.c */
 void tui_message(tui *t, int is_error, const char *fmt, ...)

@@ -1,0 +1,424 @@
+/* jobs.c - the designer's background work: the trace view's time histories
+ * and ':export', each on a thread of its own.
+ *
+ * Why threads: a trace simulates from the trim to the end of the correlation
+ * window - about 70 s of vehicle time at 0.1 Hz, and up to the engine's
+ * settling limit for a lightly damped edit - and an export runs gnuplot for
+ * about half a second.  Neither may freeze the keyboard or the redraws.
+ *
+ * Why fresh sweeps: every edit frees the session's zmp_sweeps (and undo may
+ * free configs), so a job never borrows them.  The UI thread makes the job
+ * its own sweeps with sweep_new() from the current configs (it copies the
+ * vehicle and test, and takes well under a millisecond) and, for an export,
+ * deep copies of the result snapshots; the worker thread then touches
+ * nothing the UI thread owns.  When it is done it raises its flag and writes
+ * one byte to the jobs pipe, which the main loop poll()s beside the keyboard
+ * and the sweeps' pipe; jobs_poll() joins it and takes its outputs.
+ *
+ * One trace and one export at most run at a time.  A trace asked for while
+ * one runs waits for it (the newest request wins; older ones are dropped),
+ * and new traces start at most every TRACE_DEBOUNCE_S, so holding an arrow
+ * key does not queue dozens of them.
+ *
+ * No terminal code here: results are left in t->trace and t->msg for draw.c.
+ */
+#include "tui/tui_int.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "export/export.h"
+
+/* Samples a period in the trace view: the plot is at most a few hundred
+ * braille dots wide, and fewer samples mean fewer integrator steps. */
+#define TRACE_VIEW_SAMPLES 32
+#define TRACE_DEBOUNCE_S 0.05
+
+typedef enum { JOB_TRACE, JOB_EXPORT } job_kind;
+
+typedef struct job {
+	job_kind kind;
+	/* inputs: the job's own (see the top) */
+	zmp_sweep *sw[2];          /* [1] NULL without a variant */
+	double freq_hz;
+	unsigned gen;              /* the session generation the sweeps were made from */
+	zmp_results res;           /* export: snapshot copies and their delta */
+	int nanalytic;             /* export: points still at the analytic preview */
+	char dir[PATH_MAX];
+	int force;
+	int wfd;                   /* the jobs pipe's write end */
+	/* outputs, read after the join */
+	int rc;
+	zmp_err err;
+	zmp_trace tr[2];
+	export_report rep;
+	double t0, seconds;
+	atomic_int done;
+	pthread_t th;
+} job;
+
+typedef struct tui_jobs {
+	int pipe[2];
+	job *trace, *export;       /* running (or finished, not yet joined) */
+	double last_start;         /* when the last trace started */
+} tui_jobs;
+
+/* ---- the worker side ---------------------------------------------------- */
+
+static void
+job_free(job *j)
+{
+	if (j == NULL)
+		return;
+	for (int i = 0; i < 2; i++) {
+		sweep_free(j->sw[i]);
+		results_trace_free(&j->tr[i]);
+	}
+	results_free(&j->res);
+	free(j);
+}
+
+static int
+trace_both(job *j, int samples)
+{
+	for (int i = 0; i < 2; i++)
+		if (j->sw[i] && sweep_trace(j->sw[i], j->freq_hz, samples, &j->tr[i], &j->err) != 0) {
+			zmp_err_prefix(&j->err, "%s trace", i == 0 ? "baseline" : "variant");
+			return -1;
+		}
+	return 0;
+}
+
+static void *
+job_main(void *arg)
+{
+	job *j = arg;
+	if (j->kind == JOB_TRACE)
+		j->rc = trace_both(j, TRACE_VIEW_SAMPLES);
+	else {
+		j->rc = trace_both(j, EXPORT_TRACE_SAMPLES);
+		if (j->rc == 0) {
+			export_options o;
+			memset(&o, 0, sizeof o);
+			o.dir = j->dir;
+			o.force = j->force;
+			o.render = 1;
+			j->rc = export_write(&o, &j->res, &j->tr[0], j->sw[1] ? &j->tr[1] : NULL,
+			                     &j->rep, &j->err);
+		}
+	}
+	j->seconds = session_now() - j->t0;
+	atomic_store(&j->done, 1);
+	/* the flag first: the byte may wake the UI before this thread ends,
+	 * and the UI joins only jobs whose flag is up */
+	char c = 1;
+	ssize_t r = write(j->wfd, &c, 1);
+	(void)r;   /* a full pipe already says "something finished" */
+	return NULL;
+}
+
+/* Start J's thread with every signal blocked in it, so SIGWINCH, SIGHUP and
+ * SIGTERM keep going to the main thread's handlers and poll(). */
+static int
+job_start(tui *t, job *j, zmp_err *err)
+{
+	sigset_t all, old;
+	sigfillset(&all);
+	j->wfd = t->jobs->pipe[1];
+	j->t0 = session_now();
+	atomic_init(&j->done, 0);
+	pthread_sigmask(SIG_SETMASK, &all, &old);
+	int rc = pthread_create(&j->th, NULL, job_main, j);
+	pthread_sigmask(SIG_SETMASK, &old, NULL);
+	if (rc != 0)
+		return zmp_err_set(err, ZMP_ESYSTEM, "cannot start a thread: %s", strerror(rc));
+	return 0;
+}
+
+/* ---- the UI side ------------------------------------------------------ */
+
+double
+tui_cursor_freq(const tui *t)
+{
+	const ses_curve *b = &t->ses.c[SES_BASE];
+	if (!b->have_res || b->res.npoints == 0)
+		return 0;
+	int i = t->fcur < 0 ? 0 : t->fcur >= b->res.npoints ? b->res.npoints - 1 : t->fcur;
+	return b->res.points[i].freq_hz;
+}
+
+/* Fresh sweeps of the current parameters for a job (see the top).  A curve
+ * the session could not sweep (a loaded file that is unstable: its error is
+ * on the screen already) gets none, so the other one is still traced. */
+static int
+job_sweeps(tui *t, job *j, zmp_err *err)
+{
+	for (int i = 0; i < 2; i++) {
+		const zmp_config *c = t->ses.c[i].cfg;
+		if (c == NULL || !t->ses.c[i].have_res)
+			continue;
+		j->sw[i] = sweep_new(config_vehicle(c), config_test(c), config_path(c), err);
+		if (j->sw[i] == NULL)
+			return zmp_err_prefix(err, "%s", i == 0 ? "baseline" : "variant");
+	}
+	j->gen = t->ses.gen;
+	return 0;
+}
+
+int
+jobs_init(tui *t)
+{
+	tui_jobs *js = calloc(1, sizeof *js);
+	if (js == NULL)
+		return -1;
+	if (pipe(js->pipe) < 0) {
+		free(js);
+		return -1;
+	}
+	/* non-blocking both ways (drained until EAGAIN; a worker never waits
+	 * on a full pipe), and closed in gnuplot's children */
+	for (int i = 0; i < 2; i++) {
+		fcntl(js->pipe[i], F_SETFL, fcntl(js->pipe[i], F_GETFL) | O_NONBLOCK);
+		fcntl(js->pipe[i], F_SETFD, FD_CLOEXEC);
+	}
+	t->jobs = js;
+	return 0;
+}
+
+void
+jobs_fini(tui *t)
+{
+	tui_jobs *js = t->jobs;
+	if (js == NULL)
+		return;
+	/* Wait, do not abandon: an export being renamed into place must not
+	 * be cut short and leave its DIR.tmpXXXXXX behind. */
+	job *jj[2] = { js->trace, js->export };
+	for (int i = 0; i < 2; i++)
+		if (jj[i]) {
+			pthread_join(jj[i]->th, NULL);
+			job_free(jj[i]);
+		}
+	close(js->pipe[0]);
+	close(js->pipe[1]);
+	free(js);
+	t->jobs = NULL;
+	for (int i = 0; i < 2; i++)
+		results_trace_free(&t->trace.tr[i]);
+	t->trace.have = 0;
+}
+
+int
+jobs_fd(const tui *t)
+{
+	return t->jobs ? t->jobs->pipe[0] : -1;
+}
+
+const char *
+jobs_exporting(const tui *t)
+{
+	return t->jobs && t->jobs->export ? t->jobs->export->dir : NULL;
+}
+
+int
+jobs_tracing(const tui *t)
+{
+	return t->jobs && t->jobs->trace != NULL;
+}
+
+/* Messages are one line: the export's notes may hold gnuplot's output over
+ * several. */
+static void
+one_line(char *s)
+{
+	for (; *s; s++)
+		if (*s == '\n' || *s == '\t')
+			*s = ' ';
+}
+
+static void
+export_done(tui *t, job *j)
+{
+	char f[64] = "";
+	if (j->rc != 0) {
+		tui_message(t, 1, "export: %s (nothing written)", j->err.msg);
+		return;
+	}
+	export_report *r = &j->rep;
+	one_line(r->note);
+	snprintf(f, sizeof f, ", trace at %.4g Hz", j->freq_hz);
+	if (r->render_failed)
+		tui_message(t, 1, "exported to %s (scripts and data), rendering failed: %s",
+		            r->dir, r->note);
+	else if (r->note[0])
+		tui_message(t, 0, "exported to %s (scripts and data%s): %s", r->dir, f, r->note);
+	else if (j->nanalytic)
+		tui_message(t, 0, "exported to %s (%s)%s; %d points were still analytic",
+		            r->dir, r->formats, f, j->nanalytic);
+	else
+		tui_message(t, 0, "exported to %s (%s)%s", r->dir, r->formats, f);
+	session_log(&t->ses, "export to %s: %.1f ms", r->dir, j->seconds * 1e3);
+}
+
+static void
+trace_done(tui *t, job *j)
+{
+	tui_trace *tv = &t->trace;
+	for (int i = 0; i < 2; i++) {
+		results_trace_free(&tv->tr[i]);
+		tv->tr[i] = j->tr[i];
+		memset(&j->tr[i], 0, sizeof j->tr[i]);   /* moved: the job frees none */
+	}
+	tv->have = j->rc == 0;
+	tv->freq_hz = j->freq_hz;
+	tv->gen = j->gen;
+	tv->ms = j->seconds * 1e3;
+	snprintf(tv->error, sizeof tv->error, "%s", j->rc == 0 ? "" : j->err.msg);
+	t->dirty_screen = 1;
+	session_log(&t->ses, "trace at %g Hz: %.2f ms", j->freq_hz, tv->ms);
+}
+
+/* The trace the view needs now, if it is not the one shown (and not on
+ * its way): started unless one runs or the last started too recently. */
+static void
+trace_want(tui *t)
+{
+	tui_jobs *js = t->jobs;
+	tui_trace *tv = &t->trace;
+	double f = tui_cursor_freq(t);
+	zmp_err e;
+
+	if (!t->trace_view || f <= 0 || js->trace || trace_current(t) ||
+	    session_now() < js->last_start + TRACE_DEBOUNCE_S)
+		return;
+	job *j = calloc(1, sizeof *j);
+	if (j == NULL)
+		return;
+	j->kind = JOB_TRACE;
+	j->freq_hz = f;
+	if (job_sweeps(t, j, &e) != 0 || job_start(t, j, &e) != 0) {
+		/* shown as the view's error for this frequency and these
+		 * parameters (so it is not retried until they change) */
+		for (int i = 0; i < 2; i++)
+			results_trace_free(&tv->tr[i]);
+		snprintf(tv->error, sizeof tv->error, "%s", e.msg);
+		tv->freq_hz = f;
+		tv->gen = t->ses.gen;
+		tv->have = 0;
+		job_free(j);
+		t->dirty_screen = 1;
+		return;
+	}
+	js->trace = j;
+	js->last_start = session_now();
+}
+
+void
+jobs_poll(tui *t)
+{
+	tui_jobs *js = t->jobs;
+	char buf[64];
+	if (js == NULL)
+		return;
+	while (read(js->pipe[0], buf, sizeof buf) > 0)
+		;
+	if (js->trace && atomic_load(&js->trace->done)) {
+		pthread_join(js->trace->th, NULL);
+		trace_done(t, js->trace);
+		job_free(js->trace);
+		js->trace = NULL;
+	}
+	if (js->export && atomic_load(&js->export->done)) {
+		pthread_join(js->export->th, NULL);
+		export_done(t, js->export);
+		job_free(js->export);
+		js->export = NULL;
+		t->dirty_screen = 1;
+	}
+	trace_want(t);
+}
+
+int
+trace_current(const tui *t)
+{
+	const tui_trace *tv = &t->trace;
+	double f = tui_cursor_freq(t);
+	return (tv->have || tv->error[0]) && f > 0 && tv->freq_hz == f && tv->gen == t->ses.gen;
+}
+
+int
+jobs_timeout_ms(const tui *t)
+{
+	const tui_jobs *js = t->jobs;
+	if (js == NULL || !t->trace_view || js->trace || trace_current(t) ||
+	    tui_cursor_freq(t) <= 0)
+		return -1;
+	double left = js->last_start + TRACE_DEBOUNCE_S - session_now();
+	return left <= 0 ? 0 : (int)ceil(left * 1e3);
+}
+
+void
+jobs_export(tui *t, const char *dir, int force)
+{
+	tui_jobs *js = t->jobs;
+	const session *s = &t->ses;
+	zmp_err e;
+
+	if (js->export) {
+		tui_message(t, 1, "an export to %s is running: wait for it to finish", js->export->dir);
+		return;
+	}
+	/* refused at once, before any work, with export's own words */
+	if (export_check_target(dir, force, &e) != 0) {
+		tui_message(t, 1, "%s", e.msg);
+		return;
+	}
+	for (int i = 0; i < 2; i++)
+		if (s->c[i].cfg && !s->c[i].have_res) {
+			tui_message(t, 1, "cannot export: the %s has no results: %s",
+			            i == 0 ? "baseline" : "variant", s->c[i].error);
+			return;
+		}
+	double f = tui_cursor_freq(t);
+	job *j = calloc(1, sizeof *j);
+	if (j == NULL || f <= 0) {
+		free(j);
+		tui_message(t, 1, "cannot export: no results");
+		return;
+	}
+	j->kind = JOB_EXPORT;
+	j->freq_hz = f;
+	j->force = force;
+	snprintf(j->dir, sizeof j->dir, "%s", dir);
+	/* what the screen shows: the snapshots as they stand, and their delta */
+	int bad = results_vehicle_copy(&j->res.baseline, &s->c[SES_BASE].res) != 0;
+	if (!bad && s->c[SES_VAR].cfg) {
+		j->res.has_variant = 1;
+		bad = results_vehicle_copy(&j->res.variant, &s->c[SES_VAR].res) != 0 ||
+		      results_delta(&j->res.baseline, &j->res.variant, &j->res.delta) != 0;
+	}
+	if (bad) {
+		job_free(j);
+		tui_message(t, 1, "export: out of memory");
+		return;
+	}
+	for (int i = 0; i < 2; i++)
+		if (s->c[i].cfg)
+			j->nanalytic += s->c[i].res.npoints - s->c[i].res.nsimulated -
+			                s->c[i].res.nfailed;
+	if (job_sweeps(t, j, &e) != 0 || job_start(t, j, &e) != 0) {
+		tui_message(t, 1, "export: %s", e.msg);
+		job_free(j);
+		return;
+	}
+	js->export = j;
+	tui_message(t, 0, "exporting to %s ...", dir);
+}
