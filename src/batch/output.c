@@ -9,9 +9,8 @@
 
 #define NUM "%.12g"
 
-/* -0 prints as "-0", which reads as a sign where there is none. */
-static double
-nz(double v)
+double
+output_nz(double v)
 {
 	return v == 0 ? 0.0 : v;
 }
@@ -50,8 +49,8 @@ output_parse_format(const char *s, zmp_format *f)
 	return 0;
 }
 
-static void
-json_string(FILE *fp, const char *s)
+void
+output_json_string(FILE *fp, const char *s)
 {
 	const unsigned char *p = (const unsigned char *)s;
 
@@ -81,7 +80,7 @@ json_object(FILE *fp, const struct kv *kv, int n)
 
 	fputc('{', fp);
 	for (i = 0; i < n; i++)
-		fprintf(fp, "%s\"%s\": " NUM, i ? ", " : "", kv[i].k, nz(kv[i].v));
+		fprintf(fp, "%s\"%s\": " NUM, i ? ", " : "", kv[i].k, output_nz(kv[i].v));
 	fputc('}', fp);
 }
 
@@ -135,21 +134,21 @@ json_vehicle(FILE *fp, const zmp_vehicle_result *r, int full)
 	int i, k, n;
 
 	fputs("{\"name\": ", fp);
-	json_string(fp, r->name);
+	output_json_string(fp, r->name);
 	fputs(", \"file\": ", fp);
-	json_string(fp, r->file);
+	output_json_string(fp, r->file);
 	fputs(", \"test\": ", fp);
 	n = test_kv(&r->test, kv);
 	/* spacing is the one text value of [test] */
 	fputc('{', fp);
 	for (i = 0; i < n; i++)
-		fprintf(fp, "\"%s\": " NUM ", ", kv[i].k, nz(kv[i].v));
+		fprintf(fp, "\"%s\": " NUM ", ", kv[i].k, output_nz(kv[i].v));
 	fprintf(fp, "\"spacing\": \"%s\"}", r->test.spacing == ZMP_SPACING_LINEAR ? "linear" : "log");
 	fputs(", \"derived\": ", fp);
 	json_object(fp, kv, derived_kv(r, kv));
 	fputs(", \"eigenvalues\": [", fp);
 	for (i = 0; i < r->neig; i++)
-		fprintf(fp, "%s[" NUM ", " NUM "]", i ? ", " : "", nz(r->eig_re[i]), nz(r->eig_im[i]));
+		fprintf(fp, "%s[" NUM ", " NUM "]", i ? ", " : "", output_nz(r->eig_re[i]), output_nz(r->eig_im[i]));
 	fputc(']', fp);
 	if (full) {
 		fputs(", \"metrics\": ", fp);
@@ -185,7 +184,7 @@ json_results(FILE *fp, const zmp_results *r, int full)
 				const zmp_delta_point *p = &r->delta.points[i];
 				fprintf(fp, "%s{\"freq_hz\": " NUM ", \"delta_gain_db\": " NUM
 				        ", \"delta_phase_deg\": " NUM "}", i ? ",\n    " : "\n    ",
-				        p->freq_hz, nz(p->delta_gain_db), nz(p->delta_phase_deg));
+				        p->freq_hz, output_nz(p->delta_gain_db), output_nz(p->delta_phase_deg));
 			}
 			fputs("], \"metrics\": ", fp);
 			for (i = 0; i < ZMP_NMETRICS; i++)
@@ -230,7 +229,7 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 		for (k = 0; k < NPOINTKEYS; k++) {
 			if (k)
 				fputc(sep, fp);
-			fprintf(fp, NUM, nz(point_val(p, k)));
+			fprintf(fp, NUM, output_nz(point_val(p, k)));
 		}
 		if (r->has_variant) {
 			/* the variant at this baseline frequency (interpolated in
@@ -241,14 +240,14 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 			for (k = 0; k < NPOINTKEYS; k++) {
 				fputc(sep, fp);
 				if (have)
-					fprintf(fp, NUM, nz(point_val(&q, k)));
+					fprintf(fp, NUM, output_nz(point_val(&q, k)));
 			}
 			fputc(sep, fp);
 			if (dp)
-				fprintf(fp, NUM, nz(dp->delta_gain_db));
+				fprintf(fp, NUM, output_nz(dp->delta_gain_db));
 			fputc(sep, fp);
 			if (dp)
-				fprintf(fp, NUM, nz(dp->delta_phase_deg));
+				fprintf(fp, NUM, output_nz(dp->delta_phase_deg));
 		}
 		fputc('\n', fp);
 	}
@@ -265,18 +264,18 @@ table_check(FILE *fp, char sep, const zmp_results *r)
 	if (r->has_variant)
 		nv = derived_kv(&r->variant, kvv);
 	for (i = 0; i < n; i++) {
-		fprintf(fp, "%s%c" NUM, kb[i].k, sep, nz(kb[i].v));
+		fprintf(fp, "%s%c" NUM, kb[i].k, sep, output_nz(kb[i].v));
 		if (r->has_variant && i < nv)
-			fprintf(fp, "%c" NUM, sep, nz(kvv[i].v));
+			fprintf(fp, "%c" NUM, sep, output_nz(kvv[i].v));
 		fputc('\n', fp);
 	}
 	for (i = 0; i < r->baseline.neig; i++) {
-		fprintf(fp, "eigenvalue_%d_re%c" NUM, i + 1, sep, nz(r->baseline.eig_re[i]));
+		fprintf(fp, "eigenvalue_%d_re%c" NUM, i + 1, sep, output_nz(r->baseline.eig_re[i]));
 		if (r->has_variant && i < r->variant.neig)
-			fprintf(fp, "%c" NUM, sep, nz(r->variant.eig_re[i]));
-		fprintf(fp, "\neigenvalue_%d_im%c" NUM, i + 1, sep, nz(r->baseline.eig_im[i]));
+			fprintf(fp, "%c" NUM, sep, output_nz(r->variant.eig_re[i]));
+		fprintf(fp, "\neigenvalue_%d_im%c" NUM, i + 1, sep, output_nz(r->baseline.eig_im[i]));
 		if (r->has_variant && i < r->variant.neig)
-			fprintf(fp, "%c" NUM, sep, nz(r->variant.eig_im[i]));
+			fprintf(fp, "%c" NUM, sep, output_nz(r->variant.eig_im[i]));
 		fputc('\n', fp);
 	}
 }

@@ -26,4 +26,11 @@ int output_check(FILE *fp, zmp_format fmt, const zmp_results *r);
  * WHAT names the first offender ("baseline f = 1.2 Hz gain_db"). */
 int output_results_finite(const zmp_results *r, char *what, size_t len);
 
+/* V, with -0 turned into 0: "-0" reads as a sign where there is none. */
+double output_nz(double v);
+
+/* S as a JSON string literal (quotes, backslash and control characters
+ * escaped; UTF-8 passed through). */
+void output_json_string(FILE *fp, const char *s);
+
 #endif

@@ -10,11 +10,6 @@
 
 #define NUM "%.12g"
 
-static double
-nz(double v)
-{
-	return v == 0 ? 0.0 : v;
-}
 
 static const char *const cols[] = { "t", "steer", "y_zmp", "roll", "a_y" };
 
@@ -38,38 +33,21 @@ finite_trace(const zmp_trace *tr)
 }
 
 static void
-json_string(FILE *fp, const char *s)
-{
-	const unsigned char *p = (const unsigned char *)s;
-
-	fputc('"', fp);
-	for (; *p; p++) {
-		if (*p == '"' || *p == '\\')
-			fprintf(fp, "\\%c", *p);
-		else if (*p < 0x20 || *p == 0x7f)
-			fprintf(fp, "\\u%04x", *p);
-		else
-			fputc(*p, fp);
-	}
-	fputc('"', fp);
-}
-
-static void
 json_trace(FILE *fp, const zmp_vehicle_result *v, const zmp_trace *tr)
 {
 	int i, k;
 
 	fputs("{\"name\": ", fp);
-	json_string(fp, v->name);
+	output_json_string(fp, v->name);
 	fputs(", \"file\": ", fp);
-	json_string(fp, v->file);
+	output_json_string(fp, v->file);
 	fprintf(fp, ", \"half_track\": " NUM ", \"t_start\": " NUM ", \"t_end\": " NUM
 	        ", \"samples\": %d", tr->half_track, tr->t_start, tr->t_end, tr->n);
 	for (k = 0; k < 5; k++) {
 		const double *a = col(tr, k);
 		fprintf(fp, ",\n    \"%s\": [", cols[k]);
 		for (i = 0; i < tr->n; i++)
-			fprintf(fp, "%s" NUM, i ? (i % 8 ? ", " : ",\n      ") : "", nz(a[i]));
+			fprintf(fp, "%s" NUM, i ? (i % 8 ? ", " : ",\n      ") : "", output_nz(a[i]));
 		fputc(']', fp);
 	}
 	fputc('}', fp);
@@ -107,17 +85,17 @@ traceout_write(FILE *fp, zmp_format fmt, const zmp_results *r, const zmp_trace *
 	for (i = 0; i < n; i++) {
 		/* the same instants k dt from the trim in both: t from either */
 		const zmp_trace *tt = i < base->n ? base : var;
-		fprintf(fp, NUM, nz(tt->t[i]));
+		fprintf(fp, NUM, output_nz(tt->t[i]));
 		for (k = 1; k < 5; k++) {
 			fputc(sep, fp);
 			if (i < base->n)
-				fprintf(fp, NUM, nz(col(base, k)[i]));
+				fprintf(fp, NUM, output_nz(col(base, k)[i]));
 		}
 		if (var)
 			for (k = 1; k < 5; k++) {
 				fputc(sep, fp);
 				if (i < var->n)
-					fprintf(fp, NUM, nz(col(var, k)[i]));
+					fprintf(fp, NUM, output_nz(col(var, k)[i]));
 			}
 		fputc('\n', fp);
 	}

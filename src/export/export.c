@@ -40,17 +40,11 @@ typedef struct ex {
 	zmp_err err;
 } ex;
 
-static double
-nz(double v)
-{
-	return v == 0 ? 0.0 : v;
-}
-
 static void
 put_num(FILE *fp, double v)
 {
 	if (isfinite(v))
-		fprintf(fp, NUM, nz(v));
+		fprintf(fp, NUM, output_nz(v));
 	else
 		fputs("NaN", fp);   /* gnuplot skips it; only a partial result has one */
 }
@@ -469,9 +463,9 @@ gp_mark(FILE *fp, int tag, const char *text, double f, double g, const char *col
 {
 	char at[96];
 
-	snprintf(at, sizeof at, NUM "," NUM, nz(f), nz(g));
+	snprintf(at, sizeof at, NUM "," NUM, output_nz(f), output_nz(g));
 	fprintf(fp, "set object %d circle at " NUM "," NUM " size screen 0.008 front fillstyle "
-	        "empty border lc rgb %s lw 1.5\n", tag, nz(f), nz(g), col);
+	        "empty border lc rgb %s lw 1.5\n", tag, output_nz(f), output_nz(g), col);
 	gp_label_at(fp, tag, text, at, pos, dy, col, "");
 }
 
@@ -807,7 +801,7 @@ static void
 fmt_num(char *buf, size_t len, double v)
 {
 	if (isfinite(v))
-		snprintf(buf, len, "%.6g", nz(v));
+		snprintf(buf, len, "%.6g", output_nz(v));
 	else
 		snprintf(buf, len, "-");
 }
@@ -882,7 +876,7 @@ eigen_lines(FILE *fp, int md, const char *who, const zmp_vehicle_result *v)
 
 	fprintf(fp, md ? "- %s:" : "  %-10s", who);
 	for (i = 0; i < v->neig; i++) {
-		fprintf(fp, "%s%.6g", i ? ", " : " ", nz(v->eig_re[i]));
+		fprintf(fp, "%s%.6g", i ? ", " : " ", output_nz(v->eig_re[i]));
 		if (v->eig_im[i] != 0)
 			fprintf(fp, " %c %.6gj", v->eig_im[i] < 0 ? '-' : '+', fabs(v->eig_im[i]));
 		if (i == v->roll_mode)
