@@ -1,12 +1,14 @@
 /* test_config - the .cfg layer: the examples against hand values, every error
  * path with its FILE:LINE: key, includes, edits, saving and rebasing. */
 #include <dirent.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "check.h"
 #include "core/config.h"
+#include "core/err.h"
 #include "core/vehicle.h"
 
 #ifndef ZMP_SRCDIR
@@ -1234,6 +1236,194 @@ out:
 	config_free(other);
 }
 
+/* ---- the file changed on disk behind the config's back ---------------------- */
+
+/* TEXT into NAME through a new file renamed over it: a new inode, as
+ * editors and "git checkout" do. */
+static void
+replace_file(const char *name, const char *text)
+{
+	char tmp[8192];
+
+	snprintf(tmp, sizeof tmp, "%s.new", name);
+	write_file(tmp, text);
+	snprintf(tmp, sizeof tmp, "%s/%s.new", tmpdir, name);
+	if (rename(tmp, tpath(name)) != 0) {
+		perror("rename");
+		exit(99);
+	}
+}
+
+/* mtime of NAME set to TS (utimensat: to the nanosecond). */
+static void
+set_mtime(const char *name, struct timespec ts)
+{
+	struct timespec t[2] = { ts, ts };
+
+	if (utimensat(AT_FDCWD, tpath(name), t, 0) != 0) {
+		perror("utimensat");
+		exit(99);
+	}
+}
+
+static int
+file_is(const char *name, const char *want)
+{
+	char *got = read_all(tpath(name));
+	int ok = got != NULL && strcmp(got, want) == 0;
+
+	free(got);
+	return ok;
+}
+
+static void
+test_changed_on_disk(void)
+{
+	zmp_err err;
+	zmp_config *c, *old;
+	struct stat st;
+	struct timespec long_ago = { 1000000000, 0 };
+	char *a, *b;
+
+	write_file("disk.cfg", VEH);
+	c = config_load(tpath("disk.cfg"), &err);
+	CHECK(c != NULL);
+	if (c == NULL)
+		return;
+	/* An untouched file is not flagged, saved or not. */
+	CHECK(config_changed_on_disk(c, &err) == 0);
+	CHECK(config_set(c, "mass", "2600", &err) == 0);
+	CHECK(config_save(c, NULL, &err) == 0);
+	/* Our own save is the new reference. */
+	CHECK(config_changed_on_disk(c, &err) == 0);
+	/* A touch, or the same bytes put back by a rename, is no change. */
+	set_mtime("disk.cfg", long_ago);
+	CHECK(config_changed_on_disk(c, &err) == 0);
+	a = read_all(tpath("disk.cfg"));
+	CHECK(a != NULL);
+	if (a == NULL)
+		goto out;
+	replace_file("disk.cfg", a);
+	CHECK(config_changed_on_disk(c, &err) == 0);
+
+	/* 1. Rewritten in place with other content. */
+	b = malloc(strlen(a) + 64);
+	CHECK(b != NULL);
+	if (b == NULL)
+		goto out_a;
+	sprintf(b, "%s# added by someone else\n", a);
+	write_file("disk.cfg", b);
+	zmp_err_clear(&err);
+	CHECK(config_changed_on_disk(c, &err) == 1);
+	CHECK(err.cls == ZMP_ECHANGED);
+	CHECK_STR_CONTAINS(err.msg, "disk.cfg: not saved: the file changed on disk");
+	/* config_save refuses: the file and the edits stay as they were. */
+	CHECK(config_set(c, "mass", "2700", &err) == 0);
+	zmp_err_clear(&err);
+	CHECK(config_save(c, NULL, &err) == -1);
+	CHECK(err.cls == ZMP_ECHANGED);
+	CHECK(file_is("disk.cfg", b));
+	CHECK(config_dirty(c));
+	/* ... also when the own file is named. */
+	zmp_err_clear(&err);
+	CHECK(config_save(c, tpath("disk.cfg"), &err) == -1 && err.cls == ZMP_ECHANGED);
+	CHECK(file_is("disk.cfg", b));
+	/* Saving elsewhere is not checked, and moves no reference. */
+	CHECK(config_save(c, tpath("elsewhere.cfg"), &err) == 0);
+	CHECK(config_changed_on_disk(c, &err) == 1);
+	/* Forced: written, and the new text is the reference. */
+	CHECK(config_save_force(c, NULL, &err) == 0);
+	CHECK(!config_dirty(c));
+	CHECK(config_changed_on_disk(c, &err) == 0);
+	free(a);
+	a = read_all(tpath("disk.cfg"));
+	CHECK(a != NULL && strstr(a, "mass = 2700 kg") != NULL);
+	CHECK(a != NULL && strstr(a, "# added by someone else") == NULL);
+	if (a == NULL)
+		goto out_b;
+
+	/* 2. Same size, mtime put back: first to an old time, then to the very
+	 * nanosecond it had (a coarse-mtime filesystem does that on its own):
+	 * only the bytes can tell. */
+	CHECK(stat(tpath("disk.cfg"), &st) == 0);
+	strcpy(b, a);
+	{
+		char *m = strstr(b, "2700 kg");
+		CHECK(m != NULL);
+		if (m != NULL)
+			m[1] = '8';   /* 2800 kg, same length */
+	}
+	write_file("disk.cfg", b);
+	set_mtime("disk.cfg", long_ago);
+	CHECK(config_changed_on_disk(c, &err) == 1);
+	set_mtime("disk.cfg", st.st_mtim);
+	{
+		struct stat now;
+		CHECK(stat(tpath("disk.cfg"), &now) == 0 && now.st_size == st.st_size
+		      && now.st_mtim.tv_sec == st.st_mtim.tv_sec
+		      && now.st_mtim.tv_nsec == st.st_mtim.tv_nsec);
+	}
+	CHECK(config_changed_on_disk(c, &err) == 1);
+	CHECK(config_set(c, "cg_height", "0.8", &err) == 0);
+	CHECK(config_save(c, NULL, &err) == -1 && err.cls == ZMP_ECHANGED);
+	CHECK(file_is("disk.cfg", b));
+	CHECK(config_save_force(c, NULL, &err) == 0);
+	CHECK(config_changed_on_disk(c, &err) == 0);
+
+	/* 3. Replaced by a rename (new inode) with other content. */
+	replace_file("disk.cfg", VEH);
+	CHECK(config_changed_on_disk(c, &err) == 1);
+	CHECK(config_save(c, NULL, &err) == -1 && err.cls == ZMP_ECHANGED);
+	CHECK(file_is("disk.cfg", VEH));
+
+	/* An undo copy taken before a save learns what the save wrote. */
+	CHECK(config_save_force(c, NULL, &err) == 0);
+	old = config_dup(c);
+	CHECK(old != NULL);
+	if (old != NULL) {
+		CHECK(config_set(c, "mass", "2900", &err) == 0);
+		CHECK(config_save(c, NULL, &err) == 0);
+		CHECK(config_changed_on_disk(old, &err) == 1);   /* by itself it would not know */
+		config_take_disk_state(old, c);
+		CHECK(config_changed_on_disk(old, &err) == 0);
+		CHECK(config_save(old, NULL, &err) == 0);         /* an undo, then :w */
+		config_free(old);
+	}
+	CHECK(config_save_force(c, NULL, &err) == 0);   /* c's text again */
+
+	/* Unreadable now: the metadata decides (root reads everything). */
+	if (geteuid() != 0) {
+		CHECK(chmod(tpath("disk.cfg"), 0) == 0);
+		CHECK(config_changed_on_disk(c, &err) == 0);      /* chmod: same mtime, size */
+		CHECK(chmod(tpath("disk.cfg"), 0644) == 0);
+		replace_file("disk.cfg", b);
+		CHECK(chmod(tpath("disk.cfg"), 0) == 0);
+		CHECK(config_changed_on_disk(c, &err) == 1);
+		CHECK(chmod(tpath("disk.cfg"), 0644) == 0);
+		CHECK(config_save_force(c, NULL, &err) == 0);
+	}
+
+	/* Removed: writing it back loses nothing. */
+	CHECK(unlink(tpath("disk.cfg")) == 0);
+	CHECK(config_changed_on_disk(c, &err) == 0);
+	CHECK(config_set(c, "mass", "3000", &err) == 0);
+	CHECK(config_save(c, NULL, &err) == 0);
+	CHECK(config_changed_on_disk(c, &err) == 0);
+
+	/* From a string: no file of its own to compare with. */
+	{
+		zmp_config *m = config_load_string(VEH, strlen(VEH), "mem", tmpdir, &err);
+		CHECK(m != NULL && config_changed_on_disk(m, &err) == 0);
+		config_free(m);
+	}
+out_b:
+	free(b);
+out_a:
+	free(a);
+out:
+	config_free(c);
+}
+
 int
 main(void)
 {
@@ -1252,6 +1442,7 @@ main(void)
 	test_edits();
 	test_save();
 	test_rebase();
+	test_changed_on_disk();
 	if (check_failures == 0) {
 		snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
 		if (system(cmd) != 0)

@@ -492,4 +492,199 @@ check "the trace view with --ascii: no byte >= 0x80" no_high_bytes "$T/screen"
 key tv3 q
 wait_dead tv3
 
+# ---- 13. :w over a file changed on disk asks first -----------------------------
+cp "$T/pristine.cfg" "$A"
+rm -f "$STATE"/recover-*.cfg
+start chg 100x30 C.UTF-8 --load "$A"
+wait_for chg "baseline: gmc2500-unladen.cfg"
+text chg ":set mass 2700 kg"
+key chg Enter
+wait_re chg 'mass +\*? *2700 kg' "the edit before the file changes"
+# another editor saves the file meanwhile (new file renamed over it)
+sed 's/^cg_height = 0\.747 m/cg_height = 0.750 m/' "$A" >"$A.other"
+mv "$A.other" "$A"
+cp "$A" "$T/outside.cfg"
+text chg ":w"
+key chg Enter
+wait_for chg "gmc2500-unladen.cfg changed on disk since it was loaded: overwrite? (y/n)" \
+	":w over a file changed on disk asks"
+key chg n
+wait_for chg "not saved (changed on disk; your edits are kept)" "n: not saved"
+check "n leaves the file as the other editor wrote it" cmp -s "$A" "$T/outside.cfg"
+wait_for chg "(unsaved)" "n keeps the edits, unsaved"
+wait_re chg 'mass +\*? *2700 kg' "n keeps the edited value"
+text chg ":w"
+key chg Enter
+wait_for chg "changed on disk since it was loaded: overwrite? (y/n)" ":w asks again"
+key chg y
+wait_for chg "saved gmc2500-unladen.cfg" "y overwrites"
+check "y wrote the edit" grep -q '^mass = 2700 kg .*# m: NHTSA measured curb mass' "$A"
+check "y kept the header comments" grep -q '^# A STAND-IN, NOT THE PAPER' "$A"
+check "the designer's values win over the other editor's" grep -q '^cg_height = 0\.747 m' "$A"
+n1=$(grep -c '#' "$T/pristine.cfg")
+n2=$(grep -c '#' "$A")
+[ "$n1" = "$n2" ] && pass || fail "comment lines kept after y ($n1 before, $n2 after)"
+# a file saved by the designer itself is not "changed": :w asks nothing
+text chg ":set mass 2710 kg"
+key chg Enter
+wait_re chg 'mass +\*? *2710 kg'
+text chg ":w"
+key chg Enter
+wait_for chg "saved gmc2500-unladen.cfg" "a second :w after our own save asks nothing"
+if grep -F -q "overwrite?" "$T/screen"; then fail "no question after our own save"; else pass; fi
+# :wq asks too, and quits after y
+text chg ":set mass 2750 kg"
+key chg Enter
+wait_re chg 'mass +\*? *2750 kg'
+echo '# appended by someone else' >>"$A"
+text chg ":wq"
+key chg Enter
+wait_for chg "changed on disk since it was loaded: overwrite? (y/n)" ":wq asks too"
+key chg y
+wait_dead chg ":wq quits after y"
+check ":wq wrote the edit" grep -q '^mass = 2750 kg' "$A"
+if grep -F -q "appended by someone else" "$A"; then fail "y overwrote the outside edit"; else pass; fi
+# a recovery offered for a file changed since the recovery was written says so
+start chg2 100x30 C.UTF-8 --load "$A"
+wait_for chg2 "baseline: gmc2500-unladen.cfg"
+text chg2 ":set mass 2800 kg"
+key chg2 Enter
+wait_re chg2 'mass +\*? *2800 kg'
+kill -HUP "$(pid_of chg2)"
+wait_dead chg2
+echo '# changed after the hang-up' >>"$A"
+touch -d "@$(($(date +%s) + 60))" "$A"   # later than the recovery file, whatever the clock's grain
+start chg3 100x30 C.UTF-8 --load "$A"
+wait_for chg3 "(the file changed on disk since). Restore them? (y/n)" \
+	"the recovery question says the file changed since"
+key chg3 n
+wait_for chg3 "recovered edits discarded"
+key chg3 q
+wait_dead chg3
+cp "$T/pristine.cfg" "$A"
+
+# ---- 14. every way of ending gives the terminal back -----------------------------
+# The designer runs from an interactive dash, which has no line editor of its
+# own and leaves the terminal exactly as the program left it (bash would reset
+# it after a death by signal and hide a broken restore).  After each ending
+# the shell must work: canonical mode, echo, normal (not alternate) screen.
+if have dash; then
+	SH=dash
+else
+	SH="sh"
+fi
+TM kill-session -t sh >/dev/null 2>&1
+TM new-session -d -s sh -x 100 -y 30 \
+	"exec env -i PATH='$PATH' HOME='$HOME' XDG_STATE_HOME='$XDG_STATE_HOME' \
+	LC_ALL=C.UTF-8 TERM=screen ZMPTUI_DATADIR='$top_srcdir/share/zmptui' \
+	PS1='PROMPT\$ ' $SH -i"
+wait_for sh 'PROMPT$' "an interactive shell in a pane"
+text sh "ulimit -c 0; cd '$W'"
+key sh Enter
+
+alt_screen() {
+	TM display-message -p -t sh '#{alternate_on}' 2>/dev/null
+}
+
+# shell_round NAME ENV WANT: start the designer from the shell (ENV before
+# it), end it as the caller does, then check the status and the terminal.
+launch_in_shell() {
+	rm -f "$T/sh.pid"
+	text sh "clear; $2 sh -c 'echo \$\$ >\"\$0\"; exec \"\$@\"' '$T/sh.pid' '$ZMPTUI' --load '$A'; echo \"exit-$1=\$?\""
+	key sh Enter
+}
+
+shell_works() {
+	_sn=$1
+	_want=$2
+	wait_for sh "exit-$_sn=$_want" "$_sn: exit status $_want" || return 0
+	_alt=$(alt_screen)
+	[ "$_alt" = 0 ] && pass || fail "$_sn: back on the normal screen (alternate_on=$_alt)"
+	text sh "echo \"$_sn-mode: \$(stty -a | grep -o -- '-\\?icanon')\"; echo ok-\$((40+2))-$_sn"
+	key sh Enter
+	wait_for sh "ok-42-$_sn" "$_sn: the shell runs a command afterwards" || return 0
+	if grep -x -q "$_sn-mode: icanon" "$T/screen"; then
+		pass
+	else
+		fail "$_sn: the terminal is back in canonical mode" "$(grep -- "-mode:" "$T/screen")"
+	fi
+	# what was typed is shown (echo on), lines start at column 0 (output
+	# processing on), and a new prompt follows
+	check "$_sn: typed text is echoed" grep -F -q "echo ok-\$((40+2))-$_sn" "$T/screen"
+	check "$_sn: output starts at the left margin" grep -x -q "ok-42-$_sn" "$T/screen"
+	_end=$(($(date +%s) + DEADLINE))
+	while :; do
+		_last=$(grep -v '^ *$' "$T/screen" | tail -1)
+		case $_last in
+		'PROMPT$'*) pass; break ;;
+		esac
+		if [ "$(date +%s)" -ge "$_end" ]; then
+			fail "$_sn: a prompt follows" "$_last"
+			break
+		fi
+		sleep 0.1
+		grab sh
+	done
+}
+
+# wait_running: the designer is up (its screen drawn) and in the alternate screen
+wait_running() {
+	wait_for sh "baseline: gmc2500-unladen.cfg" "$1: the designer starts from the shell" || return 1
+	_alt=$(alt_screen)
+	[ "$_alt" = 1 ] && pass || fail "$1: the designer uses the alternate screen (alternate_on=$_alt)"
+	[ -s "$T/sh.pid" ]
+}
+
+rm -f "$STATE"/recover-*.cfg
+for sig in INT TERM HUP QUIT; do
+	case $sig in
+	INT) want=130 ;;
+	TERM) want=143 ;;
+	HUP) want=129 ;;
+	QUIT) want=131 ;;
+	esac
+	launch_in_shell "$sig" ""
+	wait_running "$sig" || continue
+	if [ "$sig" = INT ]; then
+		# kill -INT (not the Ctrl-C key) keeps unsaved edits like SIGTERM
+		text sh ":set mass 2600 kg"
+		key sh Enter
+		wait_re sh 'mass +\*? *2600 kg' "INT: the edit before the signal"
+	fi
+	kill -"$sig" "$(cat "$T/sh.pid")"
+	shell_works "$sig" "$want"
+	if [ "$sig" = INT ]; then
+		wait_for sh "unsaved edits written to the recovery folder" \
+			"INT: says where the edits went, on the normal screen"
+		set -- "$STATE"/recover-*.cfg
+		if [ -f "$1" ]; then
+			pass
+			check "INT: the recovery file holds the edit" grep -q '^mass = 2600 kg' "$1"
+		else
+			fail "kill -INT with unsaved edits leaves a recovery file" "$(ls -la "$STATE" 2>&1)"
+		fi
+		rm -f "$STATE"/recover-*.cfg
+	fi
+	if [ "$sig" = QUIT ]; then
+		wait_for sh "zmptui: SIGQUIT: quitting at once" "QUIT: says so on the normal screen"
+	fi
+done
+
+# fatal errors: a crash (the test hook ZMPTUI_TEST_CRASH fires after the
+# first screen is drawn) and an error the program reports itself
+for how in segv abort fatal; do
+	case $how in
+	segv) want=139 msg="zmptui: SIGSEGV: crashed" ;;
+	abort) want=134 msg="zmptui: SIGABRT: crashed" ;;
+	fatal) want=2 msg="zmptui: fatal: ZMPTUI_TEST_CRASH=fatal (test hook)" ;;
+	esac
+	launch_in_shell "$how" "ZMPTUI_TEST_CRASH=$how"
+	shell_works "$how" "$want"
+	wait_for sh "$msg" "$how: the message is on the normal screen"
+done
+check "no recovery file is left by the endings without edits" \
+	test -z "$(ls "$STATE" | grep '^recover-')"
+check "the file is untouched by every ending" cmp -s "$A" "$T/pristine.cfg"
+TM kill-session -t sh >/dev/null 2>&1
+
 finish

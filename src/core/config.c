@@ -1086,9 +1086,11 @@ add_file(zmp_config *c, const char *name)
 	return c->nfiles++;
 }
 
-/* Read PATH whole; returns 0 or an errno value (EISDIR for folders). */
+/* Read PATH whole; returns 0 or an errno value (EISDIR for folders).  STP
+ * (may be NULL) receives the fstat of what was read, so the metadata and
+ * the bytes are of the same file even if PATH is replaced meanwhile. */
 static int
-slurp(const char *path, char **data, size_t *len)
+slurp(const char *path, char **data, size_t *len, struct stat *stp)
 {
 	int fd = open(path, O_RDONLY);
 	struct stat st;
@@ -1149,7 +1151,93 @@ slurp(const char *path, char **data, size_t *len)
 	buf[n] = '\0';
 	*data = buf;
 	*len = n;
+	if (stp != NULL)
+		*stp = st;
 	return 0;
+}
+
+/* ---- what is on disk ---------------------------------------------------------- */
+
+uint64_t
+cfg_hash(const char *p, size_t len)
+{
+	uint64_t h = 1469598103934665603ull;
+	size_t i;
+
+	for (i = 0; i < len; i++) {
+		h ^= (unsigned char)p[i];
+		h *= 1099511628211ull;
+	}
+	return h;
+}
+
+static void
+disk_record(cfg_diskstate *ds, const struct stat *st, const char *text, size_t len)
+{
+	memset(ds, 0, sizeof *ds);
+	ds->valid = S_ISREG(st->st_mode);   /* a pipe cannot be read again */
+	ds->dev = st->st_dev;
+	ds->ino = st->st_ino;
+	ds->size = st->st_size;
+	ds->mtim = st->st_mtim;
+	ds->hash = cfg_hash(text, len);
+}
+
+void
+cfg_disk_written(cfg_diskstate *ds, const char *path, const char *text, size_t len)
+{
+	struct stat st;
+
+	if (stat(path, &st) == 0) {
+		disk_record(ds, &st, text, len);
+	} else {
+		/* Written, yet gone already: no reference (nothing to compare). */
+		memset(ds, 0, sizeof *ds);
+	}
+}
+
+int
+cfg_disk_changed(const cfg_diskstate *ds, const char *path, zmp_err *err)
+{
+	struct stat st;
+	char *data = NULL;
+	size_t len = 0;
+	int e, changed;
+
+	if (!ds->valid)
+		return 0;
+	if (stat(path, &st) != 0) {
+		if (errno == ENOENT)
+			return 0;   /* removed: writing it back loses nothing */
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot examine it: %s", path,
+		                   strerror(errno));
+	}
+	e = slurp(path, &data, &len, &st);
+	if (e == 0) {
+		/* The bytes decide: a touch, or a copy of the same text, is no change;
+		 * a rewrite within the mtime's granularity is. */
+		changed = (off_t)len != ds->size || cfg_hash(data, len) != ds->hash;
+		free(data);
+	} else if (e == ENOENT) {
+		return 0;
+	} else {
+		/* Unreadable now (permissions?): the metadata is all there is. */
+		changed = st.st_dev != ds->dev || st.st_ino != ds->ino || st.st_size != ds->size
+		    || st.st_mtim.tv_sec != ds->mtim.tv_sec
+		    || st.st_mtim.tv_nsec != ds->mtim.tv_nsec;
+	}
+	if (changed)
+		zmp_err_set(err, ZMP_ECHANGED, "%s: not saved: the file changed on disk since "
+		            "it was loaded", path);
+	return changed;
+}
+
+int
+config_changed_on_disk(const zmp_config *c, zmp_err *err)
+{
+	if (c->real == NULL)
+		return 0;   /* from a string: no file of its own */
+	return cfg_disk_changed(&c->disk, c->path, err);
 }
 
 /* The folder part of PATH ("." when none), malloc'ed; also used by the
@@ -1279,7 +1367,7 @@ load_chain(loadctx *lc, const char *path, valset *out, zmp_err *err)
 	int e, idx, bad = 0, rc = -1;
 
 	memset(&inc, 0, sizeof inc);
-	e = slurp(path, &data, &len);
+	e = slurp(path, &data, &len, NULL);
 	if (e != 0)
 		return slurp_error(err, path, e);
 	idx = add_file(lc->c, path);
@@ -1381,13 +1469,17 @@ config_load(const char *path, zmp_err *err)
 	zmp_config *c;
 	int e;
 
-	e = slurp(path, &data, &len);
+	struct stat st;
+
+	e = slurp(path, &data, &len, &st);
 	if (e != 0) {
 		slurp_error(err, path, e);
 		return NULL;
 	}
 	real = realpath(path, NULL);
 	c = load_common(data, len, path, NULL, real, err);
+	if (c != NULL)
+		disk_record(&c->disk, &st, data, len);
 	free(real);
 	free(data);
 	return c;

@@ -136,8 +136,33 @@ int config_dirty(const zmp_config *c);
  * permissions kept; on failure the file is untouched.  Saving elsewhere
  * rewrites a relative include so it still names the same file and leaves C
  * bound to (and dirty against) its own file; saving to its own file clears
- * the dirty state.  A config from config_load_string() needs a PATH. */
+ * the dirty state.  A config from config_load_string() needs a PATH.
+ *
+ * Over its own file (PATH NULL or naming the same file) config_save refuses,
+ * with class ZMP_ECHANGED and "FILE: not saved: the file changed on disk
+ * since it was loaded", when the file no longer holds the bytes it held when
+ * C read or last wrote it (config_changed_on_disk); the file and C are left
+ * as they were.  config_save_force() is config_save without that check (the
+ * user said "overwrite").  Saving elsewhere is never checked. */
 int config_save(zmp_config *c, const char *path, zmp_err *err);
+int config_save_force(zmp_config *c, const char *path, zmp_err *err);
+
+/* Has C's own file changed on disk since C read or last wrote it?  The
+ * bytes decide (compared by size and a 64-bit hash, so a rewrite within
+ * one tick of a coarse mtime is seen, and a touch or an identical copy is no
+ * change); the recorded st_dev/st_ino/st_size/st_mtim decide only when the
+ * file can no longer be read.  1: changed (ERR, class ZMP_ECHANGED, says
+ * so); 0: unchanged, or nothing to compare (loaded from a string or a pipe,
+ * or the file has been removed - writing it back loses nothing); -1: it
+ * cannot be examined (ERR, ZMP_ESYSTEM).  Re-reads the file: call it when
+ * about to save, not in a loop. */
+int config_changed_on_disk(const zmp_config *c, zmp_err *err);
+
+/* TO and FROM are copies of one file's config (an undo snapshot and the
+ * current state): let TO know what FROM last saw on disk, so going back to
+ * an older copy after a save does not look like an outside change.  A no-op
+ * unless both are bound to the same file. */
+void config_take_disk_state(zmp_config *to, const zmp_config *from);
 
 /* Validate a parameter set (bounds and non-physical values); used by the
  * loader and by config_set, exposed for tests.  Messages name the key. */

@@ -12,6 +12,10 @@
 #ifndef ZMP_CONFIG_INT_H
 #define ZMP_CONFIG_INT_H
 
+#include <stdint.h>
+#include <sys/types.h>
+#include <time.h>
+
 #include "config.h"
 
 enum { NVKEYS = 18, NPKEYS = 6, NTKEYS = 10 };
@@ -67,6 +71,19 @@ typedef struct incinfo {
 	int line, vstart, vend;
 } incinfo;
 
+/* What this file was on disk when it was last read or written (for
+ * config_changed_on_disk).  The bytes decide; the metadata is kept for the
+ * case the file can no longer be read, and says nothing on its own (a
+ * filesystem's mtime may be coarser than two writes). */
+typedef struct cfg_diskstate {
+	int valid;                /* a regular file was read or written */
+	dev_t dev;
+	ino_t ino;
+	off_t size;
+	struct timespec mtim;
+	uint64_t hash;            /* cfg_hash of its bytes */
+} cfg_diskstate;
+
 struct zmp_config {
 	char *path;               /* as given */
 	char *real;               /* realpath(path); NULL for string loads */
@@ -84,6 +101,7 @@ struct zmp_config {
 	valset own, mine, base, eff;
 	zmp_vehicle veh;
 	zmp_test test;
+	cfg_diskstate disk;       /* this file as last read or written */
 };
 
 /* Parse TEXT as one file's layer (no include is followed).  LINES (may be
@@ -110,6 +128,18 @@ int cfg_value_text(const keydef *k, const slot *s, const char *text_value,
 int cfg_write_atomic(const char *path, const char *text, size_t len, zmp_err *err);
 
 void cfg_free_lines(char **lines, int n);
+
+/* 64-bit FNV-1a of LEN bytes: change detection, not security. */
+uint64_t cfg_hash(const char *p, size_t len);
+
+/* Record in DS that PATH (just written with TEXT, LEN bytes) is what is on
+ * disk now. */
+void cfg_disk_written(cfg_diskstate *ds, const char *path, const char *text, size_t len);
+
+/* 1 if the file at PATH no longer holds what DS recorded (ERR, class
+ * ZMP_ECHANGED, says so), 0 if it does or cannot be compared (no record, the
+ * file is gone), -1 if it cannot be examined (ERR). */
+int cfg_disk_changed(const cfg_diskstate *ds, const char *path, zmp_err *err);
 
 /* The folder part of PATH, malloc'ed (NULL: no memory). */
 char *cfg_dir_of(const char *path);

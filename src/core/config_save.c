@@ -240,8 +240,8 @@ is_comment_line(const char *s)
 	return *s == '#' || *s == ';';
 }
 
-int
-config_save(zmp_config *c, const char *path, zmp_err *err)
+static int
+save(zmp_config *c, const char *path, int force, zmp_err *err)
 {
 	const char *target = path ? path : c->path;
 	char *treal = NULL, *newinc = NULL;
@@ -449,6 +449,10 @@ config_save(zmp_config *c, const char *path, zmp_err *err)
 		            "would not read back to the same values", target);
 		goto out;
 	}
+	/* Over its own file: not over someone else's changes unless told to.
+	 * Checked last, to keep the window before the rename small. */
+	if (same && !force && cfg_disk_changed(&c->disk, target, err) != 0)
+		goto out;
 	if (cfg_write_atomic(target, out.s ? out.s : "", out.n, err) != 0)
 		goto out;
 
@@ -466,6 +470,8 @@ config_save(zmp_config *c, const char *path, zmp_err *err)
 		c->own = *nown;
 		c->mine = *nown;
 		cfg_overlay(&c->eff, &c->base, &c->mine, &bad);
+		/* What we wrote is the new reference for the next save. */
+		cfg_disk_written(&c->disk, target, out.s ? out.s : "", out.n);
 	}
 	rc = 0;
 	goto out;
@@ -480,6 +486,25 @@ out:
 	free(out.s);
 	plan_free(&p);
 	return rc;
+}
+
+int
+config_save(zmp_config *c, const char *path, zmp_err *err)
+{
+	return save(c, path, 0, err);
+}
+
+int
+config_save_force(zmp_config *c, const char *path, zmp_err *err)
+{
+	return save(c, path, 1, err);
+}
+
+void
+config_take_disk_state(zmp_config *to, const zmp_config *from)
+{
+	if (to->real != NULL && from->real != NULL && strcmp(to->real, from->real) == 0)
+		to->disk = from->disk;
 }
 
 /* ---- atomic write --------------------------------------------------------------- */

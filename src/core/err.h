@@ -16,7 +16,9 @@ typedef enum {
 	ZMP_ECOMPUTE = 1,  /* a computation failed (batch exit 1) */
 	ZMP_EINPUT = 2,    /* bad input, unstable or unsettleable parameters (exit 2) */
 	ZMP_ESYSTEM = 3,   /* I/O or memory: reported like input errors (exit 2) */
-	ZMP_ECANCEL = 4    /* the caller's cancel flag was raised */
+	ZMP_ECANCEL = 4,   /* the caller's cancel flag was raised */
+	ZMP_ECHANGED = 5   /* config_save: the file changed on disk since it was
+	                      read (config.h); reported like input errors (exit 2) */
 } zmp_errclass;
 
 #define ZMP_ERR_MAX 1024

@@ -159,38 +159,102 @@ cmd_swap(tui *t, char *args)
 	tui_after_edit(t);
 }
 
+/* Saving: every file with unsaved edits (else the shown one), or the shown
+ * parameters to FILE.  A save over a file that changed on disk since it was
+ * loaded stops to ask (CONFIRM_OVERWRITE); cmd_save_answer() carries on.
+ * 'n' leaves that file and the edits as they are, and drops the rest of
+ * the ':w' (and the quit of ':wq'). */
+static void
+save_run(tui *t)
+{
+	tui_saving *sv = &t->saving;
+	const char *path = sv->path[0] ? sv->path : NULL;
+	zmp_err e;
+
+	for (int i = 0; i < 2; i++) {
+		if (!sv->todo[i])
+			continue;
+		zmp_config *c = t->ses.c[i].cfg;
+		if (session_save(&t->ses, i, path, sv->force[i], &e) < 0) {
+			if (e.cls == ZMP_ECHANGED) {
+				char q[1024];
+				snprintf(q, sizeof q, "%.600s changed on disk since it was loaded: "
+				         "overwrite? (y/n) ", short_name(path ? path : config_path(c)));
+				sv->asking = i;
+				tui_ask(t, CONFIRM_OVERWRITE, q);
+				return;
+			}
+			if (sv->done[0])
+				tui_message(t, 1, "%s (saved %s)", e.msg, sv->done);
+			else
+				tui_message(t, 1, "%s", e.msg);
+			memset(sv, 0, sizeof *sv);
+			return;
+		}
+		sv->todo[i] = 0;
+		size_t k = strlen(sv->done);
+		snprintf(sv->done + k, sizeof sv->done - k, "%s%s", k ? ", " : "",
+		         path ? path : short_name(config_path(c)));
+	}
+	tui_message(t, 0, "%s %s", path ? "wrote" : "saved", sv->done);
+	int quit = sv->then_quit;
+	memset(sv, 0, sizeof *sv);
+	if (quit)
+		tui_request_quit(t, 0);
+}
+
+static void
+save_begin(tui *t, char *args, int then_quit)
+{
+	tui_saving *sv = &t->saving;
+	char *arg = skip_ws(args);
+
+	trim_end(arg);
+	memset(sv, 0, sizeof *sv);
+	sv->then_quit = then_quit;
+	if (*arg) {
+		char *path = tilde_expand(arg);
+		snprintf(sv->path, sizeof sv->path, "%s", path);
+		free(path);
+		sv->todo[t->shown] = 1;
+	} else {
+		for (int i = 0; i < 2; i++) {
+			const zmp_config *c = t->ses.c[i].cfg;
+			if (c && (config_dirty(c) || (!session_dirty(&t->ses) && i == t->shown)))
+				sv->todo[i] = 1;
+		}
+	}
+	save_run(t);
+}
+
+void
+cmd_save_answer(tui *t, int yes)
+{
+	tui_saving *sv = &t->saving;
+	const zmp_config *c = t->ses.c[sv->asking].cfg;
+
+	t->mode = MODE_NORMAL;
+	if (yes) {
+		sv->force[sv->asking] = 1;
+		save_run(t);
+		return;
+	}
+	tui_message(t, 0, "%s not saved (changed on disk; your edits are kept)%s%s",
+	            short_name(sv->path[0] ? sv->path : c ? config_path(c) : ""),
+	            sv->done[0] ? "; saved " : "", sv->done);
+	memset(sv, 0, sizeof *sv);
+}
+
 static void
 cmd_save(tui *t, char *args)
 {
-	char *arg = skip_ws(args);
-	zmp_err e;
+	save_begin(t, args, 0);
+}
 
-	trim_end(arg);
-	if (*arg) {
-		char *path = tilde_expand(arg);
-		if (session_save(&t->ses, t->shown, path, &e) < 0)
-			tui_message(t, 1, "%s", e.msg);
-		else
-			tui_message(t, 0, "wrote %s", path);
-		free(path);
-		return;
-	}
-	/* No FILE: write every file with unsaved edits, else the shown one. */
-	char done[600] = "";
-	int n = 0;
-	for (int i = 0; i < 2; i++) {
-		zmp_config *c = t->ses.c[i].cfg;
-		if (c == NULL || !(config_dirty(c) || (!session_dirty(&t->ses) && i == t->shown)))
-			continue;
-		if (session_save(&t->ses, i, NULL, &e) < 0) {
-			tui_message(t, 1, "%s", e.msg);
-			return;
-		}
-		size_t k = strlen(done);
-		snprintf(done + k, sizeof done - k, "%s%s", n++ ? ", " : "",
-		         short_name(config_path(c)));
-	}
-	tui_message(t, 0, "saved %s", done);
+static void
+cmd_save_quit(tui *t, char *args)
+{
+	save_begin(t, args, 1);
 }
 
 /* ':export DIR' / ':export! DIR': a design-review folder of what the screen
@@ -260,7 +324,7 @@ static const cmd_entry cmd_table[] = {
 	{ "q", cmd_quit },
 	{ "q!", cmd_quit_force },
 	{ "quit", cmd_quit },
-	{ "wq", NULL },   /* handled below: save, then quit */
+	{ "wq", cmd_save_quit },
 };
 
 #define NCMDS (sizeof cmd_table / sizeof cmd_table[0])
@@ -284,13 +348,7 @@ cmd_execute(tui *t, const char *line)
 		return;
 	for (size_t i = 0; i < NCMDS; i++)
 		if (strcmp(cmd_table[i].name, name) == 0) {
-			if (cmd_table[i].fn)
-				cmd_table[i].fn(t, p);
-			else {
-				cmd_save(t, p);
-				if (!t->msg_err)
-					tui_request_quit(t, 0);
-			}
+			cmd_table[i].fn(t, p);
 			return;
 		}
 	tui_message(t, 1, "%s: unknown command (:help lists them)", name);
@@ -320,7 +378,8 @@ static const char *const help_text[] = {
 	"  :variant FILE    compare FILE against the baseline",
 	"  :swap            exchange baseline and variant",
 	"  :save [FILE]     (:w) save the files with unsaved edits,",
-	"                   or write the shown parameters to FILE",
+	"                   or write the shown parameters to FILE; a file changed",
+	"                   on disk since it was loaded: asks before overwriting",
 	"  :export DIR      write a design-review folder (gnuplot scripts, data,",
 	"                   PNG/SVG/PDF, summaries; trace at the cursor's frequency)",
 	"  :export! DIR     the same, replacing a DIR that is not empty",

@@ -865,11 +865,24 @@ draw_cmdline(tui *t, int y, int w)
 		t->cur_y = y;
 		t->cur_x = draw_field(t, y, 0, w, cmdline_prompt(), A_NORMAL);
 		break;
-	case MODE_CONFIRM:
-		put_str(t, y, 0, w, t->question, A_BOLD);
+	case MODE_CONFIRM: {
+		/* Too long for the line (a long file name, a narrow terminal): keep
+		 * the end, where the "(y/n)" is, rather than the start. */
+		const char *q = t->question;
+		size_t n = strlen(q);
+		char buf[sizeof t->question + 8];
+		if (w > 8 && n > (size_t)w - 1) {
+			const char *tail = q + n - ((size_t)w - 4);
+			while ((*tail & 0xC0) == 0x80)   /* not inside a UTF-8 character */
+				tail++;
+			snprintf(buf, sizeof buf, "...%s", tail);
+			q = buf;
+		}
+		put_str(t, y, 0, w, q, A_BOLD);
 		t->cur_y = y;
-		t->cur_x = (int)strlen(t->question) < w ? (int)strlen(t->question) : w - 1;
+		t->cur_x = (int)strlen(q) < w ? (int)strlen(q) : w - 1;
 		break;
+	}
 	default:
 		if (t->msg[0])
 			put_str(t, y, 0, w, t->msg,

@@ -245,6 +245,13 @@ snap_push(ses_snap *stack, int *n, ses_snap *p)
 static void
 snap_exchange(session *s, ses_snap *p)
 {
+	/* A copy taken before a save still remembers the file as it was then:
+	 * it learns what the current state last saw on disk, or its next save
+	 * would take our own save for an outside change. */
+	for (int i = 0; i < 2; i++)
+		for (int j = 0; j < 2; j++)
+			if (p->cfg[i] && s->c[j].cfg)
+				config_take_disk_state(p->cfg[i], s->c[j].cfg);
 	for (int i = 0; i < 2; i++) {
 		zmp_config *t = s->c[i].cfg;
 		s->c[i].cfg = p->cfg[i];
@@ -456,12 +463,12 @@ session_redo(session *s, char *what, size_t len)
 }
 
 int
-session_save(session *s, int which, const char *path, zmp_err *err)
+session_save(session *s, int which, const char *path, int force, zmp_err *err)
 {
 	zmp_config *c = s->c[which].cfg;
 	if (c == NULL)
 		return no_variant(err);
-	if (config_save(c, path, err) < 0)
+	if ((force ? config_save_force(c, path, err) : config_save(c, path, err)) < 0)
 		return -1;
 	/* A saved own file makes its recovery copy stale. */
 	char rec[PATH_MAX + 64];

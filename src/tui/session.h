@@ -84,8 +84,10 @@ int session_swap(session *s, zmp_err *err);
 int session_undo(session *s, char *what, size_t len);
 int session_redo(session *s, char *what, size_t len);
 
-/* Save WHICH to PATH (NULL: its own file). */
-int session_save(session *s, int which, const char *path, zmp_err *err);
+/* Save WHICH to PATH (NULL: its own file).  Over its own file, a file that
+ * changed on disk since it was loaded or saved is refused with class
+ * ZMP_ECHANGED (config_save) unless FORCE. */
+int session_save(session *s, int which, const char *path, int force, zmp_err *err);
 int session_dirty(const session *s);   /* either config has unsaved edits */
 
 /* Drain the notify pipe and take new snapshots; 1 if anything changed. */
@@ -103,7 +105,7 @@ void session_start_pending(session *s);
 void session_log(session *s, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 
-/* ---- recovery (SIGHUP/SIGTERM) ---------------------------------------- */
+/* ---- recovery (SIGHUP/SIGTERM/SIGINT, tui_fatal) ------------------------- */
 
 /* $XDG_STATE_HOME/zmptui (default ~/.local/state/zmptui), created. */
 int session_state_dir(char *buf, size_t len);

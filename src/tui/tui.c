@@ -7,12 +7,28 @@
  *   NORMAL --Enter--> EDIT --Enter/Esc/^C--> NORMAL
  *   NORMAL --':'----> COMMAND --Enter/Esc/^C--> NORMAL (or HELP, CONFIRM)
  *   NORMAL --q/:q---> CONFIRM (unsaved edits) --y--> quit, else NORMAL
+ *   NORMAL --:w-----> CONFIRM (file changed on disk) --y--> saved, else NORMAL
  *   start  ---------> CONFIRM (recovery file found) --y/n--> NORMAL
  *   NORMAL --?------> HELP --any key--> NORMAL
  *
  * The trace view ('t') is not a mode: it only changes what the plot area
  * shows, and every key works the same in it.  Traces and exports run on
  * threads of their own (jobs.c) whose pipe poll() watches as well.
+ *
+ * Signals (keep README "Files" and zmptui.1 SIGNALS in step).  In raw mode
+ * Ctrl-C, Ctrl-\ and Ctrl-Z are keys, so these come from kill or a hang-up:
+ *   SIGHUP, SIGTERM, SIGINT  the handler raises a flag; the main loop writes
+ *            the recovery file (unsaved edits), restores the terminal with
+ *            endwin() and tui_run returns 128+N (129, 143, 130);
+ *   SIGQUIT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT  the handler itself
+ *            puts the terminal back (async-signal-safe: write() of strings
+ *            captured at start-up, tcsetattr() of the modes saved before
+ *            curses started) and dies of the signal with its default action
+ *            (a core dump where enabled); no recovery file - that would need
+ *            malloc and stdio in a process in an unknown state;
+ *   SIGWINCH  a flag: resize and redraw;  SIGPIPE  ignored.
+ * Fatal errors the program itself finds go through tui_fatal(): recovery
+ * file, endwin(), then the message, status 2.
  */
 #ifndef _XOPEN_SOURCE_EXTENDED
 #define _XOPEN_SOURCE_EXTENDED 1
@@ -35,6 +51,7 @@
 #include <string.h>
 #include <sys/ioctl.h>
 #include <sys/stat.h>
+#include <termios.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -49,6 +66,24 @@ static int sig_pipe_wr = -1;
 /* For the atexit() terminal restore, so that any exit path leaves a usable
  * terminal before its message. */
 static int curses_active;
+
+/* What a fatal-signal handler needs to give the terminal back without
+ * curses (endwin() allocates and writes through curses' own buffers, which
+ * may be what broke): the modes the shell left, read before curses started,
+ * and the bytes that leave the alternate screen, show the cursor, reset
+ * attributes and the keypad, taken from terminfo once curses is up.  Only
+ * read by the handler; crash_armed says they are valid and wanted (set while
+ * curses owns the terminal). */
+static struct termios crash_tty;
+static int crash_tty_ok;
+static char crash_seq[512];
+static size_t crash_len;
+static volatile sig_atomic_t crash_armed;
+/* A stack of its own, so a stack overflow's SIGSEGV still runs the handler
+ * (main thread only; sigaltstack is per thread). */
+static char crash_stack[64 * 1024];
+
+static const int fatal_signals[] = { SIGQUIT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT };
 
 static void
 on_signal(int sig)
@@ -69,8 +104,89 @@ on_signal(int sig)
 }
 
 static void
+put_raw(const char *s, size_t n)
+{
+	while (n > 0) {
+		ssize_t r = write(STDERR_FILENO, s, n);
+		if (r <= 0)
+			return;
+		s += r;
+		n -= (size_t)r;
+	}
+}
+
+/* SIGQUIT and the crashes.  Async-signal-safe calls only: write(),
+ * tcsetattr(), sigaction(), raise().  Installed with SA_RESETHAND and
+ * SA_NODEFER, so the raise() at the end meets the default action at once
+ * (and a crash inside this handler cannot loop). */
+static void
+on_fatal(int sig)
+{
+	if (crash_armed) {
+		crash_armed = 0;
+		ssize_t r = write(STDOUT_FILENO, crash_seq, crash_len);
+		(void)r;
+		if (crash_tty_ok)
+			tcsetattr(STDIN_FILENO, TCSANOW, &crash_tty);   /* TCSA*DRAIN could block */
+		const char *name = sig == SIGQUIT ? "SIGQUIT" : sig == SIGSEGV ? "SIGSEGV" :
+		                   sig == SIGBUS ? "SIGBUS" : sig == SIGFPE ? "SIGFPE" :
+		                   sig == SIGILL ? "SIGILL" : sig == SIGABRT ? "SIGABRT" : "a signal";
+		static const char pre[] = "zmptui: ", quit[] = ": quitting at once "
+		    "(unsaved edits are not kept)\n", crash[] = ": crashed (unsaved edits are lost)\n";
+		put_raw(pre, sizeof pre - 1);
+		put_raw(name, strlen(name));   /* strlen is async-signal-safe */
+		if (sig == SIGQUIT)
+			put_raw(quit, sizeof quit - 1);
+		else
+			put_raw(crash, sizeof crash - 1);
+	}
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = SIG_DFL;
+	sigemptyset(&sa.sa_mask);
+	sigaction(sig, &sa, NULL);
+	raise(sig);
+}
+
+/* Append terminfo capability CAP to crash_seq, without its padding
+ * ("$<5>"), which only a tputs() would honour. */
+static void
+crash_add_cap(const char *cap)
+{
+	const char *v = tigetstr(cap);
+	if (v == NULL || v == (char *)-1)
+		return;
+	for (; *v && crash_len + 1 < sizeof crash_seq; v++) {
+		if (v[0] == '$' && v[1] == '<') {
+			const char *e = strchr(v, '>');
+			if (e != NULL) {
+				v = e;
+				continue;
+			}
+		}
+		crash_seq[crash_len++] = *v;
+	}
+}
+
+/* Once curses is up: what on_fatal() writes. */
+static void
+crash_arm(void)
+{
+	crash_len = 0;
+	crash_add_cap("sgr0");
+	crash_add_cap("rmkx");
+	crash_add_cap("cnorm");
+	crash_add_cap("rmcup");
+	/* without an alternate screen the cursor may be mid-screen */
+	if (tigetstr("rmcup") == NULL || tigetstr("rmcup") == (char *)-1)
+		crash_add_cap("nel");
+	crash_armed = 1;
+}
+
+static void
 restore_terminal(void)
 {
+	crash_armed = 0;
 	if (curses_active) {
 		curses_active = 0;
 		endwin();
@@ -103,8 +219,8 @@ tui_after_edit(tui *t)
 	t->dirty_screen = 1;
 }
 
-static void
-ask(tui *t, tui_confirm what, const char *q)
+void
+tui_ask(tui *t, tui_confirm what, const char *q)
 {
 	t->mode = MODE_CONFIRM;
 	t->confirm = what;
@@ -130,7 +246,7 @@ tui_request_quit(tui *t, int force)
 		}
 	}
 	snprintf(q, sizeof q, "Unsaved edits in %s. Quit without saving? (y/n) ", names);
-	ask(t, CONFIRM_QUIT, q);
+	tui_ask(t, CONFIRM_QUIT, q);
 }
 
 /* ---- recovery --------------------------------------------------------- */
@@ -141,18 +257,27 @@ offer_next_recovery(tui *t)
 	if (t->nrecover == 0)
 		return;
 	const tui_recovery *r = &t->recover[0];
-	struct stat st;
+	struct stat st, of;
 	char when[64] = "";
+	const char *p = strrchr(r->of, '/');
+	const char *name = p ? p + 1 : r->of;
+	const char *since = "";
 	if (stat(r->path, &st) == 0) {
 		struct tm tm;
 		localtime_r(&st.st_mtime, &tm);
 		strftime(when, sizeof when, " from %Y-%m-%d %H:%M", &tm);
+		/* The recovery file holds every value, not only the edits: restoring
+		 * it over a file changed since would undo those changes.  Say so
+		 * (cheap: two stats) and let the user choose. */
+		if (stat(r->of, &of) == 0 &&
+		    (of.st_mtim.tv_sec > st.st_mtim.tv_sec ||
+		     (of.st_mtim.tv_sec == st.st_mtim.tv_sec && of.st_mtim.tv_nsec > st.st_mtim.tv_nsec)))
+			since = " (the file changed on disk since)";
 	}
-	const char *p = strrchr(r->of, '/');
 	char q[1024];
-	snprintf(q, sizeof q, "Unsaved edits of %.400s%s were recovered. Restore them? (y/n) ",
-	         p ? p + 1 : r->of, when);
-	ask(t, CONFIRM_RECOVER, q);
+	snprintf(q, sizeof q, "Unsaved edits of %.400s%s were recovered%s. Restore them? (y/n) ",
+	         name, when, since);
+	tui_ask(t, CONFIRM_RECOVER, q);
 }
 
 static void
@@ -196,10 +321,10 @@ answer_recovery(tui *t, int yes)
 	offer_next_recovery(t);
 }
 
-/* SIGHUP/SIGTERM: the link dropped or someone wants us gone.  Runs in the
- * main loop (not in the handler), so config_save may allocate and do I/O. */
+/* The recovery file, then the terminal, then the words: a message printed
+ * while curses still owns the screen would vanish with it. */
 static void
-hangup(tui *t, int sig)
+save_and_restore(tui *t)
 {
 	int n = session_write_recovery(&t->ses);
 	restore_terminal();
@@ -208,8 +333,52 @@ hangup(tui *t, int sig)
 		        "the next start offers them\n");
 	else if (n < 0)
 		fprintf(stderr, "zmptui: could not write the recovery file\n");
+}
+
+/* SIGHUP/SIGTERM/SIGINT: the link dropped or someone wants us gone.  Runs
+ * in the main loop (not in the handler), so config_save may allocate and do
+ * I/O. */
+static void
+hangup(tui *t, int sig)
+{
+	save_and_restore(t);
 	t->quit = 1;
 	t->status = 128 + sig;
+}
+
+void
+tui_fatal(tui *t, const char *fmt, ...)
+{
+	char msg[ZMP_ERR_MAX];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	save_and_restore(t);
+	fprintf(stderr, "zmptui: fatal: %s\n", msg);
+	t->quit = 1;
+	t->status = 2;
+}
+
+/* ZMPTUI_TEST_CRASH=segv|abort|fatal: a test hook (tests/tui.sh), not a
+ * feature.  Fires once, after the first screen is drawn, to show that each
+ * way of dying gives the terminal back. */
+static void
+test_crash_hook(tui *t)
+{
+	const char *how = getenv("ZMPTUI_TEST_CRASH");
+	if (how == NULL || *how == '\0')
+		return;
+	if (strcmp(how, "segv") == 0) {
+		/* A real fault: volatile both ways, or the compiler may drop the
+		 * store (undefined behaviour) or turn it into a trap (SIGILL). */
+		volatile int *volatile p = NULL;
+		*p = 1;
+	} else if (strcmp(how, "abort") == 0) {
+		abort();
+	} else if (strcmp(how, "fatal") == 0) {
+		tui_fatal(t, "ZMPTUI_TEST_CRASH=fatal (test hook)");
+	}
 }
 
 /* ---- keys ------------------------------------------------------------- */
@@ -437,6 +606,9 @@ handle_key(tui *t, int ch)
 				t->quit = 1;
 			else
 				tui_message(t, 0, "not quitting");
+		} else if (t->confirm == CONFIRM_OVERWRITE) {
+			/* anything but y keeps the file on disk (the safe answer) */
+			cmd_save_answer(t, ch == 'y' || ch == 'Y');
 		} else if (t->confirm == CONFIRM_RECOVER) {
 			if (ch == 'y' || ch == 'Y')
 				answer_recovery(t, 1);
@@ -488,9 +660,19 @@ install_signals(tui *t)
 	sigaction(SIGWINCH, &sa, NULL);
 	sigaction(SIGHUP, &sa, NULL);
 	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGINT, &sa, NULL);   /* Ctrl-C is a key here: this is kill -INT */
 	sa.sa_handler = SIG_IGN;
 	sigaction(SIGPIPE, &sa, NULL);
-	sigaction(SIGINT, &sa, NULL);   /* Ctrl-C is a key here; kill -INT is ignored */
+
+	stack_t ss;
+	memset(&ss, 0, sizeof ss);
+	ss.ss_sp = crash_stack;
+	ss.ss_size = sizeof crash_stack;
+	int alt = sigaltstack(&ss, NULL) == 0;
+	sa.sa_handler = on_fatal;
+	sa.sa_flags = SA_RESETHAND | SA_NODEFER | (alt ? SA_ONSTACK : 0);
+	for (size_t i = 0; i < sizeof fatal_signals / sizeof fatal_signals[0]; i++)
+		sigaction(fatal_signals[i], &sa, NULL);
 	return 0;
 }
 
@@ -505,6 +687,12 @@ uninstall_signals(tui *t)
 	sigaction(SIGHUP, &sa, NULL);
 	sigaction(SIGTERM, &sa, NULL);
 	sigaction(SIGINT, &sa, NULL);
+	for (size_t i = 0; i < sizeof fatal_signals / sizeof fatal_signals[0]; i++)
+		sigaction(fatal_signals[i], &sa, NULL);
+	stack_t ss;
+	memset(&ss, 0, sizeof ss);
+	ss.ss_flags = SS_DISABLE;
+	sigaltstack(&ss, NULL);
 	sig_pipe_wr = -1;
 	close(t->selfpipe[0]);
 	close(t->selfpipe[1]);
@@ -513,6 +701,7 @@ uninstall_signals(tui *t)
 static int
 start_curses(tui *t)
 {
+	crash_tty_ok = tcgetattr(STDIN_FILENO, &crash_tty) == 0;
 	if (newterm(NULL, stdout, stdin) == NULL)
 		return -1;
 	curses_active = 1;
@@ -524,12 +713,14 @@ start_curses(tui *t)
 	set_escdelay(25);
 	draw_init_colors(t);
 	curs_set(0);
+	crash_arm();
 	return 0;
 }
 
 static void
 loop(tui *t)
 {
+	int drawn = 0;
 	t->dirty_screen = 1;
 	while (!t->quit) {
 		if (sig_hup || sig_term) {
@@ -545,6 +736,11 @@ loop(tui *t)
 			t->dirty_screen = 0;
 			draw_screen(t);
 			session_drawn(&t->ses);
+			if (!drawn++) {
+				test_crash_hook(t);
+				if (t->quit)
+					break;
+			}
 		}
 		struct pollfd fds[4] = {
 			{ .fd = STDIN_FILENO, .events = POLLIN },
@@ -563,6 +759,7 @@ loop(tui *t)
 		if (n < 0) {
 			if (errno == EINTR)
 				continue;
+			tui_fatal(t, "poll: %s", strerror(errno));
 			break;
 		}
 		if (fds[1].revents & POLLIN) {

@@ -10,7 +10,9 @@
  *
  * Owns: one struct tui per tui_run(), on its stack; it owns the session and
  * the self-pipe.  Only curses and readline are process-global; the single
- * static pointer to the struct lives in tui.c (see there for why).
+ * static pointer to the struct lives in cmdline.c (readline's callbacks
+ * take no context), and what the signal handlers need (flags, the saved
+ * terminal modes and restore strings) in tui.c (see there for why).
  */
 #ifndef ZMP_TUI_INT_H
 #define ZMP_TUI_INT_H
@@ -32,7 +34,8 @@ typedef enum {
 typedef enum {
 	CONFIRM_NONE = 0,
 	CONFIRM_QUIT,
-	CONFIRM_RECOVER
+	CONFIRM_RECOVER,
+	CONFIRM_OVERWRITE   /* ':w' over a file changed on disk (commands.c) */
 } tui_confirm;
 
 enum { PANEL_EDITOR = 0, PANEL_PLOT = 1 };
@@ -59,6 +62,17 @@ typedef struct tui_trace {
 
 struct tui_jobs;
 
+/* A ':w' / ':wq' under way (commands.c).  It stops at a file that changed
+ * on disk to ask, and carries on from the answer. */
+typedef struct tui_saving {
+	int todo[2];               /* SES_BASE / SES_VAR still to write */
+	int force[2];              /* the user said "overwrite" for it */
+	int asking;                /* the file the question is about */
+	int then_quit;             /* ':wq' */
+	char path[PATH_MAX];       /* ':w FILE', else "" (own files) */
+	char done[600];            /* names written so far, for the message */
+} tui_saving;
+
 typedef struct tui {
 	session ses;
 	const zmp_tui_options *opt;
@@ -67,6 +81,7 @@ typedef struct tui {
 	char question[1024];
 	tui_recovery recover[2];
 	int nrecover;
+	tui_saving saving;
 
 	int panel;                 /* PANEL_* with the focus */
 	int shown;                 /* whose parameters the editor shows */
@@ -116,6 +131,7 @@ void cmdline_history_add(const char *line);
 
 /* commands.c */
 void cmd_execute(tui *t, const char *line);
+void cmd_save_answer(tui *t, int yes);   /* the CONFIRM_OVERWRITE answer */
 const char *cmd_name(int i);    /* NULL past the end */
 const char *const *help_lines(int *n);
 
@@ -136,6 +152,10 @@ double tui_cursor_freq(const tui *t);   /* Hz; 0 without results */
 void tui_message(tui *t, int is_error, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 void tui_request_quit(tui *t, int force);
+void tui_ask(tui *t, tui_confirm what, const char *question);   /* MODE_CONFIRM */
+/* A fatal error found by the program: recovery file, endwin(), then
+ * "zmptui: fatal: MESSAGE" on stderr; the loop ends and tui_run returns 2. */
+void tui_fatal(tui *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void tui_after_edit(tui *t);
 const zmp_config *tui_shown_config(const tui *t);
 
