@@ -1384,9 +1384,25 @@ test_changed_on_disk(void)
 		CHECK(config_set(c, "mass", "2900", &err) == 0);
 		CHECK(config_save(c, NULL, &err) == 0);
 		CHECK(config_changed_on_disk(old, &err) == 1);   /* by itself it would not know */
+		CHECK(!config_dirty(old));   /* its stale picture of the file says clean */
 		config_take_disk_state(old, c);
 		CHECK(config_changed_on_disk(old, &err) == 0);
+		/* the file now says 2900, the undo copy 2600-or-whatever it had:
+		 * that difference is unsaved work */
+		CHECK(config_dirty(old));
 		CHECK(config_save(old, NULL, &err) == 0);         /* an undo, then :w */
+		CHECK(!config_dirty(old));
+		{
+			zmp_config *re = config_load(tpath("disk.cfg"), &err);
+			double m1 = 0, m2 = -1;
+			CHECK(re != NULL);
+			if (re != NULL) {
+				config_get(re, "mass", &m1);
+				config_get(old, "mass", &m2);
+				CHECK(m1 == m2 && m1 != 2900);
+				config_free(re);
+			}
+		}
 		config_free(old);
 	}
 	CHECK(config_save_force(c, NULL, &err) == 0);   /* c's text again */

@@ -1557,6 +1557,48 @@ config_dup(const zmp_config *c)
 	return d;
 }
 
+void
+config_take_disk_state(zmp_config *to, const zmp_config *from)
+{
+	char **lines = NULL, *incv = NULL;
+	int i, n = 0, bad = 0;
+
+	if (to == from || to->real == NULL || from->real == NULL ||
+	    strcmp(to->real, from->real) != 0)
+		return;
+	/* The file as FROM last read or wrote it: its bytes' fingerprint, its
+	 * lines, the own layer that indexes them, and the include line.  TO
+	 * keeps its own values (mine), so config_dirty(TO) compares them with
+	 * what is really on disk and a save rewrites FROM's lines. */
+	if (from->nlines > 0) {
+		lines = calloc((size_t)from->nlines, sizeof *lines);
+		bad |= lines == NULL;
+		for (i = 0; lines && i < from->nlines; i++, n++)
+			bad |= dup_str(&lines[i], from->lines[i]);
+	}
+	bad |= dup_str(&incv, from->inc.value);
+	if (bad) {
+		/* Out of memory: keep TO whole; it only misjudges its dirtiness. */
+		for (i = 0; i < n; i++)
+			free(lines[i]);
+		free(lines);
+		free(incv);
+		return;
+	}
+	for (i = 0; i < to->nlines; i++)
+		free(to->lines[i]);
+	free(to->lines);
+	to->lines = lines;
+	to->nlines = n;
+	to->final_nl = from->final_nl;
+	to->crlf = from->crlf;
+	free(to->inc.value);
+	to->inc = from->inc;
+	to->inc.value = incv;
+	to->own = from->own;
+	to->disk = from->disk;
+}
+
 /* ---- accessors ------------------------------------------------------------ */
 
 const zmp_vehicle *

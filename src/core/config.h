@@ -159,9 +159,12 @@ int config_save_force(zmp_config *c, const char *path, zmp_err *err);
 int config_changed_on_disk(const zmp_config *c, zmp_err *err);
 
 /* TO and FROM are copies of one file's config (an undo snapshot and the
- * current state): let TO know what FROM last saw on disk, so going back to
- * an older copy after a save does not look like an outside change.  A no-op
- * unless both are bound to the same file. */
+ * current state): let TO know what FROM last saw on disk - the file's
+ * fingerprint and its content as read or saved - so that going back to an
+ * older copy after a save is neither taken for an outside change nor for a
+ * clean state (TO's values differ from the saved file: it is dirty, and its
+ * save rewrites the saved file's lines).  A no-op unless both are bound to
+ * the same file. */
 void config_take_disk_state(zmp_config *to, const zmp_config *from);
 
 /* Validate a parameter set (bounds and non-physical values); used by the

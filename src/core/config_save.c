@@ -500,13 +500,6 @@ config_save_force(zmp_config *c, const char *path, zmp_err *err)
 	return save(c, path, 1, err);
 }
 
-void
-config_take_disk_state(zmp_config *to, const zmp_config *from)
-{
-	if (to->real != NULL && from->real != NULL && strcmp(to->real, from->real) == 0)
-		to->disk = from->disk;
-}
-
 /* ---- atomic write --------------------------------------------------------------- */
 
 int
