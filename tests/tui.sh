@@ -563,6 +563,28 @@ key chg3 q
 wait_dead chg3
 cp "$T/pristine.cfg" "$A"
 
+# ---- 13b. undo past a save is unsaved work again -----------------------------------
+cp "$T/pristine.cfg" "$A"
+start un 100x30 C.UTF-8 --load "$A"
+sweep_done un
+text un ":set mass 2600 kg"
+key un Enter
+wait_for un "(unsaved)" "an edit is unsaved"
+text un ":w"
+key un Enter
+wait_re un 'saved|wrote' ":w saves"
+check "the file holds the edit" grep -q '^mass = 2600 kg' "$A"
+if grep -F -q "(unsaved)" "$T/screen"; then fail "clean after :w"; else pass; fi
+key un u
+wait_re un 'mass +\*? *2553 kg' "u undoes the edit past the save"
+wait_for un "(unsaved)" "the undone state differs from the saved file: unsaved"
+key un q
+wait_for un "Quit without saving? (y/n)" "q asks after an undo past a save"
+key un y
+wait_dead un "y quits"
+check "the file still holds the saved edit" grep -q '^mass = 2600 kg' "$A"
+cp "$T/pristine.cfg" "$A"
+
 # ---- 14. every way of ending gives the terminal back -----------------------------
 # The designer runs from an interactive dash, which has no line editor of its
 # own and leaves the terminal exactly as the program left it (bash would reset
