@@ -45,7 +45,7 @@ dist_examples_DATA = \
 	share/zmptui/examples/gmc2500-unladen.cfg \
 	share/zmptui/examples/gmc2500-loaded.cfg
 
-EXTRA_DIST = README.md LICENSE .ci/run tests/lib.sh tests/bench.sh
+EXTRA_DIST = README.md LICENSE .ci/run tools/setup-debian.sh tests/lib.sh tests/bench.sh
 dist_noinst_DATA =
 dist_man_MANS = man/zmptui.1 man/zmptui.cfg.5
 
