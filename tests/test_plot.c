@@ -249,6 +249,78 @@ test_render_edges(void)
 	CHECK(plot_utf8('a', u) == 1);
 }
 
+/* The trace view's additions: a linear time axis, a reference line, two
+ * markers of different glyphs, and a plot with no x axis of its own. */
+static void
+test_render_trace(void)
+{
+	static plot_cell cells[W * H];
+	plot_tick t[PLOT_MAX_TICKS];
+	double x[2] = { 0, 10 }, y[2] = { 0, 0 };
+	int n, r, c, x0 = PLOT_YLABEL_W + 1, lim = 0, m0 = 0, m1 = 0, axisrow = 0;
+
+	/* 0..10 s in about 5 intervals: 0, 2, 4, ... 10, all labelled */
+	n = plot_lin_ticks(0, 10, 5, t, PLOT_MAX_TICKS);
+	CHECK(n == 6);
+	CHECK(find_tick(t, n, 4) >= 0 && strcmp(t[find_tick(t, n, 4)].label, "4") == 0);
+	CHECK(t[0].v == 0 && t[n - 1].v == 10);
+	/* the range is not widened: 0.5..9.5 keeps 2, 4, 6, 8 inside only */
+	n = plot_lin_ticks(0.5, 9.5, 5, t, PLOT_MAX_TICKS);
+	CHECK(n == 4 && t[0].v == 2 && t[n - 1].v == 8);
+
+	plot_spec s = { .xmin = 0, .xmax = 10, .ymin = -1, .ymax = 1, .nseries = 1,
+	                .xlinear = 1, .nhlines = 1, .nvlines = 2 };
+	s.series[0] = (plot_series){ x, y, 2 };
+	s.hline[0] = (plot_hline){ 0.85, PLOT_S_LIMIT };
+	s.vline[0] = (plot_vline){ 3, 0x250a, ':', PLOT_S_MARK0 };
+	s.vline[1] = (plot_vline){ 7, 0x254f, '!', PLOT_S_MARK1 };
+	plot_render(&s, cells, W, H);
+	for (r = 0; r < H - 2; r++)
+		for (c = x0; c < W; c++) {
+			const plot_cell *p = &cells[r * W + c];
+			lim += p->style == PLOT_S_LIMIT;
+			m0 += p->style == PLOT_S_MARK0 && p->ch == 0x250a;
+			m1 += p->style == PLOT_S_MARK1 && p->ch == 0x254f;
+		}
+	CHECK(lim > 5);            /* a dashed line across the canvas */
+	CHECK(m0 > 2 && m1 > 2);   /* both markers, each in its own glyph */
+	/* the line is above the curve (y = 0.85 of 1): in the upper half */
+	for (c = x0; c < W; c++)
+		for (r = (H - 2) / 2; r < H - 2; r++)
+			CHECK(cells[r * W + c].style != PLOT_S_LIMIT);
+	/* the markers sit 3/10 and 7/10 along the canvas */
+	for (c = x0; c < W; c++)
+		if (cells[1 * W + c].style == PLOT_S_MARK0)
+			CHECK(abs(c - (x0 + (int)(0.3 * (W - 1 - x0) + 0.5))) <= 1);
+
+	/* ASCII: the markers' 7-bit glyphs, nothing above 0x7f */
+	s.ascii = 1;
+	plot_render(&s, cells, W, H);
+	m0 = m1 = 0;
+	for (r = 0; r < H; r++)
+		for (c = 0; c < W; c++) {
+			CHECK(cells[r * W + c].ch < 0x80);
+			m0 += cells[r * W + c].ch == ':';
+			m1 += cells[r * W + c].ch == '!';
+		}
+	CHECK(m0 > 2 && m1 > 2);
+
+	/* no_xaxis: the canvas takes every row, no axis row at the bottom
+	 * (with an axis, row H-2 of a 4-row plot is the axis line) */
+	s.ascii = 0;
+	plot_render(&s, cells, W, 4);
+	for (c = x0; c < W; c++)
+		axisrow += cells[2 * W + c].ch == 0x2500;
+	CHECK(axisrow > 0);
+	s.no_xaxis = 1;
+	CHECK(plot_render(&s, cells, W, 4) == -1);
+	axisrow = 0;
+	for (r = 0; r < 4; r++)
+		for (c = x0; c < W; c++)
+			axisrow += cells[r * W + c].ch == 0x2500;
+	CHECK(axisrow == 0);
+}
+
 int
 main(void)
 {
@@ -258,5 +330,6 @@ main(void)
 	test_render_braille();
 	test_render_two_series();
 	test_render_edges();
+	test_render_trace();
 	return check_done("test_plot");
 }
