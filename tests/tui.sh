@@ -694,7 +694,16 @@ done
 
 # fatal errors: a crash (the test hook ZMPTUI_TEST_CRASH fires after the
 # first screen is drawn) and an error the program reports itself
-for how in segv abort fatal; do
+# Under ASan/UBSan the sanitizers own these endings (UBSan stops at the null
+# store, ASan takes SIGSEGV and SIGABRT, LeakSanitizer reports at exit), so
+# the sanitized build checks the signals above and leaves these to the plain
+# build.
+crashes="segv abort fatal"
+if [ "${ZMP_SANITIZED:-no}" = yes ]; then
+	echo "note: sanitizer build: the crash and fatal-error endings are checked by the plain build only"
+	crashes=
+fi
+for how in $crashes; do
 	case $how in
 	segv) want=139 msg="zmptui: SIGSEGV: crashed" ;;
 	abort) want=134 msg="zmptui: SIGABRT: crashed" ;;
