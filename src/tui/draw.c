@@ -5,12 +5,6 @@
  * path.  Nothing here computes physics: gains, phases, deltas and metrics
  * are read from the zmp_vehicle_result snapshots and the zmp_delta.
  */
-#ifndef _XOPEN_SOURCE_EXTENDED
-#define _XOPEN_SOURCE_EXTENDED 1
-#endif
-#ifndef NCURSES_WIDECHAR
-#define NCURSES_WIDECHAR 1
-#endif
 #include "tui/tui_int.h"
 
 #include <curses.h>

@@ -30,12 +30,6 @@
  * Fatal errors the program itself finds go through tui_fatal(): recovery
  * file, endwin(), then the message, status 2.
  */
-#ifndef _XOPEN_SOURCE_EXTENDED
-#define _XOPEN_SOURCE_EXTENDED 1
-#endif
-#ifndef NCURSES_WIDECHAR
-#define NCURSES_WIDECHAR 1
-#endif
 #include "tui/tui_int.h"
 
 #include <curses.h>

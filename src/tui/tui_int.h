@@ -17,6 +17,16 @@
 #ifndef ZMP_TUI_INT_H
 #define ZMP_TUI_INT_H
 
+/* ncursesw's wide-character API (add_wch, cchar_t) is declared only when
+ * these are defined before <curses.h>: every file that draws includes this
+ * header first. */
+#ifndef _XOPEN_SOURCE_EXTENDED
+#define _XOPEN_SOURCE_EXTENDED 1
+#endif
+#ifndef NCURSES_WIDECHAR
+#define NCURSES_WIDECHAR 1
+#endif
+
 #include <limits.h>
 #include <signal.h>
 
