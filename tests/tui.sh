@@ -233,6 +233,13 @@ wait_re ed '^>mass +2553 kg' "... and the old value stays"
 text ed ":set roll_stiffness 1000"
 key ed Enter
 wait_for ed "unstable" "an unstable set is refused with the engine's reason"
+# ... whole, though longer than the line: it takes the status row too, and
+# the next key gives the row back to the sweep status
+wait_re ed "exceed m_s g h_s = [0-9.]+ N\\*m/rad" "a long message is shown whole, over two lines"
+if grep -q 'sweep \[' "$T/screen"; then fail "the long message has the status row"; else pass; fi
+key ed j
+wait_re ed 'sweep \[' "a key gives the status row back"
+key ed k
 text ed ":frobnicate"
 key ed Enter
 wait_for ed "frobnicate: unknown command" "an unknown command is refused"

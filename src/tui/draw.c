@@ -761,6 +761,35 @@ draw_trace_view(tui *t, int y0, int x0, int h, int w)
 	draw_trace_plot(t, TQ_AY, y, x0, 1 + other + 2, w, 1, tmax);
 }
 
+/* A message too long for the bottom line (the engine's explanations often
+ * are, at 80 columns) takes the status row too: the byte offset where its
+ * second line starts - at a space in the second half of the first W bytes,
+ * never inside a UTF-8 character - or 0 when it fits on one line. */
+static size_t
+msg_split(const char *msg, int w)
+{
+	size_t n = strlen(msg), cut;
+
+	if (w < 20 || n <= (size_t)w - 1)
+		return 0;
+	cut = (size_t)w - 1;
+	while (cut > (size_t)w / 2 && msg[cut] != ' ')
+		cut--;
+	if (msg[cut] != ' ') {
+		cut = (size_t)w - 1;
+		while (cut > 0 && (msg[cut] & 0xC0) == 0x80)
+			cut--;
+	}
+	return cut;
+}
+
+int
+draw_msg_two_lines(const tui *t, int w)
+{
+	return t->mode != MODE_COMMAND && t->mode != MODE_CONFIRM && t->msg[0] &&
+	       msg_split(t->msg, w) > 0;
+}
+
 /* ---- status and command line ------------------------------------------ */
 
 static void
@@ -804,6 +833,16 @@ draw_status(tui *t, int y, int w)
 		snprintf(right, sizeof right, "exporting... ");
 	else if (session_dirty(s))
 		snprintf(right, sizeof right, "edited: %s (unsaved) ", s->last_edit);
+	if (draw_msg_two_lines(t, w)) {
+		char head[sizeof t->msg];
+		size_t cut = msg_split(t->msg, w);
+		memcpy(head, t->msg, cut);
+		head[cut] = '\0';
+		fill(y, 0, w, A_NORMAL);
+		put_str(t, y, 0, w, head,
+		        t->msg_err ? A_BOLD | pair_attr(t, PAIR_ERR) : A_NORMAL);
+		return;
+	}
 	fill(y, 0, w, A_REVERSE);
 	if (t->mode == MODE_COMMAND && t->msg[0]) {
 		/* completions and hints while the command line is in use */
@@ -878,9 +917,23 @@ draw_cmdline(tui *t, int y, int w)
 		break;
 	}
 	default:
-		if (t->msg[0])
-			put_str(t, y, 0, w, t->msg,
+		if (t->msg[0]) {
+			/* the rest of a two-line message (see msg_split), cut with
+			 * "..." if even two lines are not enough */
+			const char *rest = t->msg + msg_split(t->msg, w);
+			char buf[sizeof t->msg + 4];
+			while (*rest == ' ')
+				rest++;
+			if (strlen(rest) > (size_t)w - 1 && w > 8) {
+				size_t k = (size_t)w - 4;
+				while (k > 0 && (rest[k] & 0xC0) == 0x80)
+					k--;
+				snprintf(buf, sizeof buf, "%.*s...", (int)k, rest);
+				rest = buf;
+			}
+			put_str(t, y, 0, w, rest,
 			        t->msg_err ? A_BOLD | pair_attr(t, PAIR_ERR) : A_NORMAL);
+		}
 		else
 			put_str(t, y, 0, w, "? help  : command  Enter edit  +/- nudge  "
 			        "v baseline/variant  u undo  q quit", A_DIM);

@@ -466,6 +466,8 @@ key_normal(tui *t, int ch)
 
 	if (t->too_small && ch != 'q' && ch != 3)
 		return;
+	if (draw_msg_two_lines(t, COLS))
+		t->msg[0] = '\0';   /* read: the status row is the sweep's again */
 	switch (ch) {
 	case 'q':
 		tui_request_quit(t, 0);

@@ -124,6 +124,9 @@ typedef struct tui {
 } tui;
 
 /* draw.c */
+/* The message takes the status row too (too long for one line at width W);
+ * the next key in normal mode gives the row back to the sweep status. */
+int draw_msg_two_lines(const tui *t, int w);
 void draw_init_colors(tui *t);
 void draw_screen(tui *t);
 int draw_min_ok(int rows, int cols);
