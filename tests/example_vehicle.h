@@ -27,19 +27,8 @@ example_vehicle(zmp_vehicle *v, zmp_test *t)
 	v->cornering_stiffness_rear = 150000;
 	v->roll_stiffness = 70450;
 	v->roll_damping = 6440;
-	if (t) {
-		memset(t, 0, sizeof *t);
-		t->speed = 22.35;
-		t->steer_amplitude = 1 * 3.14159265358979323846 / 180;
-		t->bank_angle = 0;
-		t->f_min = 0.1;
-		t->f_max = 3.0;
-		t->points = 30;
-		t->spacing = ZMP_SPACING_LOG;
-		t->settle = 3;
-		t->cycles = 4;
-		t->tolerance = 1e-8;
-	}
+	if (t)
+		zmp_test_defaults(t);   /* SPEC 6 [test] defaults, as the example file */
 }
 
 static inline void

@@ -155,7 +155,7 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 	long steps = 0, max_steps = o->max_steps > 0 ? o->max_steps : 50000000L;
 	double ts[3], ys[3];   /* the last three samples of |y| */
 	int nsamp = 0;
-	long steps_corr = 0, nsample = 0;
+	long nsample = 0;
 	double ts_next = HUGE_VAL;
 	double peak = 0;
 
@@ -197,6 +197,7 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 			/* The integrands switch on here: restart the step history. */
 			c.correlating = 1;
 			ws->z[n] = ws->z[n + 1] = 0;
+			gsl_odeiv2_control_init(ws->ctl, o->tolerance, o->tolerance, 1, 0);
 			gsl_odeiv2_evolve_reset(ws->evo);
 			gsl_odeiv2_step_reset(ws->step);
 			if (fra_output(&c, t, ws->z, &ys[0]) != 0)
@@ -219,8 +220,6 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 				double tl = o->tolerance * exp(0.5 * o->decay_rate * (t_start - t));
 				gsl_odeiv2_control_init(ws->ctl, tl < 1e-4 ? tl : 1e-4,
 				                        tl < 1e-4 ? tl : 1e-4, 1, 0);
-			} else if (k == 1 && steps_corr++ == 0) {
-				gsl_odeiv2_control_init(ws->ctl, o->tolerance, o->tolerance, 1, 0);
 			}
 			if (o->cancel && atomic_load_explicit(o->cancel, memory_order_relaxed))
 				return zmp_err_set(err, ZMP_ECANCEL, "cancelled");

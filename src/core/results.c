@@ -186,23 +186,20 @@ results_point_at(const zmp_vehicle_result *v, double f, zmp_point *out)
 int
 results_delta(const zmp_vehicle_result *b, const zmp_vehicle_result *v, zmp_delta *d)
 {
-	double lo, hi, eps;
 	int i, n = 0;
 
 	memset(d, 0, sizeof *d);
 	if (b->npoints == 0 || v->npoints == 0)
 		return 0;
-	lo = fmax(b->points[0].freq_hz, v->points[0].freq_hz);
-	hi = fmin(b->points[b->npoints - 1].freq_hz, v->points[v->npoints - 1].freq_hz);
-	eps = 1e-9 * hi;   /* grids computed two ways meet within rounding */
 	d->points = malloc(b->npoints * sizeof *d->points);
 	if (d->points == NULL)
 		return -1;
 	for (i = 0; i < b->npoints; i++) {
 		const zmp_point *p = &b->points[i];
 		zmp_point q;
-		if (p->freq_hz < lo - eps || p->freq_hz > hi + eps ||
-		    results_point_at(v, p->freq_hz, &q) != 0)
+		/* every baseline point is in its own band: the overlap is where
+		 * the variant has a value */
+		if (results_point_at(v, p->freq_hz, &q) != 0)
 			continue;
 		d->points[n].freq_hz = p->freq_hz;
 		d->points[n].delta_gain_db = q.gain_db - p->gain_db;

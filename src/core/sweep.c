@@ -583,7 +583,7 @@ worker(void *arg)
 
 	if (ws == NULL) {
 		pthread_mutex_lock(&s->lock);
-		if (s->fail_index < 0 || 0 < s->fail_index) {
+		if (s->fail_index != 0) {   /* reported as the lowest failure */
 			s->fail_index = 0;
 			s->fail_cls = ZMP_ESYSTEM;
 			snprintf(s->fail_msg, sizeof s->fail_msg, "out of memory");
