@@ -130,8 +130,8 @@ main(int argc, char **argv)
 		case 'f':
 			if (output_parse_format(optarg, &bo.format) != 0) {
 				fprintf(stderr, "zmptui: --format: '%s' is not one of tsv, csv, json\n", optarg);
-				free(sets);
-				return 2;
+				rc = 2;
+				goto out;
 			}
 			format_given = 1;
 			break;
@@ -145,8 +145,8 @@ main(int argc, char **argv)
 			n = strtol(optarg, &end, 10);
 			if (errno || *end || end == optarg || n < 1 || n > 1024) {
 				fprintf(stderr, "zmptui: -j: '%s' is not a thread count from 1 to 1024\n", optarg);
-				free(sets);
-				return 2;
+				rc = 2;
+				goto out;
 			}
 			nthreads = (int)n;
 			break;
@@ -163,8 +163,8 @@ main(int argc, char **argv)
 			                msg, sizeof msg) != 0 || !(hz > 0) || !(hz <= 1000)) {
 				fprintf(stderr, "zmptui: --trace: '%s' is not a frequency in (0, 1000] Hz\n",
 				        optarg);
-				free(sets);
-				return 2;
+				rc = 2;
+				goto out;
 			}
 			bo.trace = 1;
 			bo.trace_hz = hz;
@@ -178,17 +178,17 @@ main(int argc, char **argv)
 			break;
 		case 'h':
 			usage(stdout);
-			free(sets);
-			return 0;
+			rc = 0;
+			goto out;
 		case OPT_VERSION:
 			printf("zmptui %s\n", PACKAGE_VERSION);
-			free(sets);
-			return 0;
+			rc = 0;
+			goto out;
 		case ':':
 			fprintf(stderr, "zmptui: option '%s' needs an argument\n", argv[optind - 1]);
 			fputs("Try 'zmptui --help' for more information.\n", stderr);
-			free(sets);
-			return 2;
+			rc = 2;
+			goto out;
 		default: {
 			/* For a long option getopt leaves optopt at its value, not
 			 * a character: name the argument as the user typed it. */
@@ -198,16 +198,16 @@ main(int argc, char **argv)
 			else
 				fprintf(stderr, "zmptui: unknown option '-%c'\n", optopt);
 			fputs("Try 'zmptui --help' for more information.\n", stderr);
-			free(sets);
-			return 2;
+			rc = 2;
+			goto out;
 		}
 		}
 	}
 	if (optind < argc) {
 		fprintf(stderr, "zmptui: unexpected argument '%s'\n", argv[optind]);
 		fputs("Try 'zmptui --help' for more information.\n", stderr);
-		free(sets);
-		return 2;
+		rc = 2;
+		goto out;
 	}
 	if (bo.check)
 		batch = 1;
@@ -215,18 +215,18 @@ main(int argc, char **argv)
 	               bo.force)) {
 		fputs("zmptui: --set, --format, --output, --trace, --export and --force go with "
 		      "--batch (in the designer: the trace view and :export DIR)\n", stderr);
-		free(sets);
-		return 2;
+		rc = 2;
+		goto out;
 	}
 	if (bo.check && (bo.trace || bo.export_dir)) {
 		fputs("zmptui: --check does not go with --trace or --export\n", stderr);
-		free(sets);
-		return 2;
+		rc = 2;
+		goto out;
 	}
 	if (bo.force && !bo.export_dir) {
 		fputs("zmptui: --force goes with --export DIR\n", stderr);
-		free(sets);
-		return 2;
+		rc = 2;
+		goto out;
 	}
 	bo.load = resolve(bo.load, lbuf, sizeof lbuf);
 	bo.variant = resolve(bo.variant, vbuf, sizeof vbuf);
@@ -238,8 +238,8 @@ main(int argc, char **argv)
 	if (batch) {
 		if (bo.load == NULL) {
 			fputs("zmptui: --batch needs --load FILE\n", stderr);
-			free(sets);
-			return 2;
+			rc = 2;
+			goto out;
 		}
 		bo.nthreads = nthreads;
 		rc = batch_run(&bo);
@@ -251,6 +251,7 @@ main(int argc, char **argv)
 		to.no_variant_default = bo.load != NULL;
 		rc = tui_run(&to);
 	}
+out:
 	free(sets);
 	return rc;
 }
