@@ -1,7 +1,7 @@
 # zmptui - one non-recursive Makefile (DESIGN: build, layout and tests).
 ACLOCAL_AMFLAGS = -I m4
 
-AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src -I$(top_srcdir)/src/core \
+AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src \
 	-DZMP_PKGDATADIR='"$(pkgdatadir)"' -DZMP_SRCDIR='"$(abs_top_srcdir)"' -DZMP_BUILDDIR='"$(abs_top_builddir)"'
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS) $(GSL_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)

@@ -15,9 +15,9 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "atomicfile.h"
-#include "config.h"
-#include "sweep.h"
+#include "core/atomicfile.h"
+#include "core/config.h"
+#include "core/sweep.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."

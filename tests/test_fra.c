@@ -3,7 +3,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "fra.h"
+#include "core/fra.h"
 
 /* x'' + 2 zeta wn x' + wn^2 x = wn^2 u,  y = x (+ a constant offset). */
 struct osc { double wn, zeta, yoff; int fail_after; long calls; };

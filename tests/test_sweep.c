@@ -9,7 +9,7 @@
 
 #include "check.h"
 #include "example_vehicle.h"
-#include "sweep.h"
+#include "core/sweep.h"
 
 static atomic_int progress_calls;
 

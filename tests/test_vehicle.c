@@ -2,7 +2,7 @@
  * were worked out in exact rational arithmetic from the SPEC formulas with
  * the small round numbers below, so they are written as fractions. */
 #include "check.h"
-#include "vehicle.h"
+#include "core/vehicle.h"
 
 static void
 base_vehicle(zmp_vehicle *v)

@@ -1,16 +1,16 @@
-#include "batch.h"
+#include "batch/batch.h"
 
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "atomicfile.h"
+#include "core/atomicfile.h"
 #include "batch/traceout.h"
 #include "export/export.h"
-#include "config.h"
-#include "results.h"
-#include "sweep.h"
+#include "core/config.h"
+#include "core/results.h"
+#include "core/sweep.h"
 
 static int
 fail(const zmp_err *e)

@@ -14,7 +14,7 @@
 #ifndef ZMP_BATCH_H
 #define ZMP_BATCH_H
 
-#include "output.h"
+#include "batch/output.h"
 
 typedef struct zmp_batch_options {
 	const char *load;

@@ -1,4 +1,4 @@
-#include "output.h"
+#include "batch/output.h"
 
 #include <math.h>
 #include <string.h>

@@ -10,7 +10,7 @@
 
 #include <stdio.h>
 
-#include "results.h"
+#include "core/results.h"
 
 typedef enum { ZMP_FMT_TSV, ZMP_FMT_CSV, ZMP_FMT_JSON } zmp_format;
 

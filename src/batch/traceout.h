@@ -18,7 +18,7 @@
 #include <stdio.h>
 
 #include "batch/output.h"
-#include "results.h"
+#include "core/results.h"
 
 int traceout_write(FILE *fp, zmp_format fmt, const zmp_results *r,
                    const zmp_trace *base, const zmp_trace *var);

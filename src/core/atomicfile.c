@@ -1,4 +1,4 @@
-#include "atomicfile.h"
+#include "core/atomicfile.h"
 
 #include <errno.h>
 #include <fcntl.h>

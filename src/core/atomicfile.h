@@ -16,7 +16,7 @@
 
 #include <stdio.h>
 
-#include "err.h"
+#include "core/err.h"
 
 typedef struct atomic_file atomic_file;
 

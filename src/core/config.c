@@ -2,8 +2,8 @@
  * Saving is in config_save.c; the layer model is described in config_int.h. */
 #define _XOPEN_SOURCE 700
 
-#include "config_int.h"
-#include "vehicle.h"
+#include "core/config_int.h"
+#include "core/vehicle.h"
 
 #include <errno.h>
 #include <fcntl.h>

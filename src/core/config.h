@@ -39,9 +39,9 @@
 #ifndef ZMP_CONFIG_H
 #define ZMP_CONFIG_H
 
-#include "err.h"
-#include "params.h"
-#include "units.h"
+#include "core/err.h"
+#include "core/params.h"
+#include "core/units.h"
 
 typedef struct zmp_config zmp_config;
 

@@ -16,7 +16,7 @@
 #include <sys/types.h>
 #include <time.h>
 
-#include "config.h"
+#include "core/config.h"
 
 enum { NVKEYS = 18, NPKEYS = 6, NTKEYS = 10 };
 

@@ -8,8 +8,8 @@
  */
 #define _XOPEN_SOURCE 700
 
-#include "atomicfile.h"
-#include "config_int.h"
+#include "core/atomicfile.h"
+#include "core/config_int.h"
 
 #include <errno.h>
 #include <stdio.h>

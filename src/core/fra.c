@@ -1,4 +1,4 @@
-#include "fra.h"
+#include "core/fra.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>

@@ -19,7 +19,7 @@
 
 #include <stdatomic.h>
 
-#include "err.h"
+#include "core/err.h"
 
 /* dx/dt at (t, x) with input u; *y (when Y is non-NULL) the output.
  * Returns 0, or -1 with the reason in ERR. */

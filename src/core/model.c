@@ -1,4 +1,4 @@
-#include "model.h"
+#include "core/model.h"
 
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>

@@ -13,9 +13,9 @@
 #ifndef ZMP_MODEL_H
 #define ZMP_MODEL_H
 
-#include "err.h"
-#include "params.h"
-#include "vehicle.h"
+#include "core/err.h"
+#include "core/params.h"
+#include "core/vehicle.h"
 
 #define ZMP_MAX_STATE 8
 

@@ -1,6 +1,6 @@
-#include "params.h"
+#include "core/params.h"
 
-#include "units.h"
+#include "core/units.h"
 
 void
 zmp_test_defaults(zmp_test *t)

@@ -1,4 +1,4 @@
-#include "results.h"
+#include "core/results.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -11,9 +11,9 @@
 #ifndef ZMP_RESULTS_H
 #define ZMP_RESULTS_H
 
-#include "model.h"
-#include "params.h"
-#include "vehicle.h"
+#include "core/model.h"
+#include "core/params.h"
+#include "core/vehicle.h"
 
 typedef enum {
 	ZMP_PT_ANALYTIC = 0,   /* only the linear preview is known yet */

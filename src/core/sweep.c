@@ -1,4 +1,4 @@
-#include "sweep.h"
+#include "core/sweep.h"
 
 #include <complex.h>
 #include <errno.h>
@@ -11,10 +11,10 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "fra.h"
-#include "model.h"
-#include "vehicle.h"
-#include "zmp.h"
+#include "core/fra.h"
+#include "core/model.h"
+#include "core/vehicle.h"
+#include "core/zmp.h"
 
 /* Simulated time beyond which a parameter set is refused (SPEC 5). */
 #define SETTLE_LIMIT_S 3600.0

@@ -21,9 +21,9 @@
 #ifndef ZMP_SWEEP_H
 #define ZMP_SWEEP_H
 
-#include "err.h"
-#include "params.h"
-#include "results.h"
+#include "core/err.h"
+#include "core/params.h"
+#include "core/results.h"
 
 typedef struct zmp_sweep zmp_sweep;
 

@@ -8,7 +8,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#include "units.h"
+#include "core/units.h"
 
 #include <errno.h>
 #include <locale.h>

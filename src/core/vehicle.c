@@ -1,4 +1,4 @@
-#include "vehicle.h"
+#include "core/vehicle.h"
 
 #include <math.h>
 

@@ -7,8 +7,8 @@
 #ifndef ZMP_VEHICLE_H
 #define ZMP_VEHICLE_H
 
-#include "err.h"
-#include "params.h"
+#include "core/err.h"
+#include "core/params.h"
 
 #define ZMP_G 9.80665   /* m/s^2 */
 

@@ -5,7 +5,7 @@
  * the right-hand side the integrator calls thousands of times per frequency
  * is a 4x4 product and nothing else.
  */
-#include "model.h"
+#include "core/model.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>

@@ -1,4 +1,4 @@
-#include "zmp.h"
+#include "core/zmp.h"
 
 #include <math.h>
 

@@ -8,9 +8,9 @@
 #ifndef ZMP_ZMP_H
 #define ZMP_ZMP_H
 
-#include "err.h"
-#include "model.h"
-#include "vehicle.h"
+#include "core/err.h"
+#include "core/model.h"
+#include "core/vehicle.h"
 
 typedef struct zmp_body {
 	double m, h, T;          /* whole-vehicle mass, CG height; track */

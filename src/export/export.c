@@ -18,7 +18,7 @@
 
 #include "batch/output.h"
 #include "export/gnuplot.h"
-#include "units.h"
+#include "core/units.h"
 
 #ifndef PACKAGE_VERSION
 #define PACKAGE_VERSION "unknown"

@@ -61,8 +61,8 @@
 #ifndef ZMP_EXPORT_H
 #define ZMP_EXPORT_H
 
-#include "err.h"
-#include "results.h"
+#include "core/err.h"
+#include "core/results.h"
 
 /* Samples a period for sweep_trace() in exports and --trace. */
 #define EXPORT_TRACE_SAMPLES 128

@@ -18,10 +18,10 @@
 
 #include <stdio.h>
 
-#include "config.h"
-#include "err.h"
-#include "results.h"
-#include "sweep.h"
+#include "core/config.h"
+#include "core/err.h"
+#include "core/results.h"
+#include "core/sweep.h"
 
 enum { SES_BASE = 0, SES_VAR = 1 };
 

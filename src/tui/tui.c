@@ -49,8 +49,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "datadir.h"
-#include "units.h"
+#include "core/datadir.h"
+#include "core/units.h"
 
 /* Signal handlers cannot take a context argument: they only raise these
  * flags and poke the self-pipe whose write end is kept here.  Everything

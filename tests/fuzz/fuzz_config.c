@@ -26,8 +26,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "config.h"
-#include "sweep.h"
+#include "core/config.h"
+#include "core/sweep.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."
