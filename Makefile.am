@@ -96,6 +96,7 @@ tests_test_faults_LDADD = $(CORE_LIBS)
 tests_test_fuzz_regress_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_config.c
 tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
+SH_TESTS += tests/docs.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 
 # make fuzz: the libFuzzer harness, built by clang straight from the core's
@@ -129,6 +130,8 @@ clean-local: clean-fuzz
 clean-fuzz:
 	rm -rf tests/fuzz/fuzz-config fuzz-corpus fuzz-artifacts
 .PHONY: fuzz fuzz-run clean-fuzz
+
+EXTRA_DIST += doc
 
 bench: all
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'
