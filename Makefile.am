@@ -24,20 +24,33 @@ src_core_libzmp_a_SOURCES = \
 	src/core/atomicfile.c src/core/atomicfile.h
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
+# ---- report library: what is written for people and programs ---------------
+# above the core (may include it), below batch, export and tui
+noinst_LIBRARIES += src/report/libreport.a
+src_report_libreport_a_SOURCES = \
+	src/report/number.c src/report/number.h \
+	src/report/version.c src/report/version.h \
+	src/report/json.c src/report/json.h \
+	src/report/table.c src/report/table.h \
+	src/report/columns.c src/report/columns.h \
+	src/report/results_out.c src/report/results_out.h
+REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
+
 # ---- the program ------------------------------------------------------------
 bin_PROGRAMS = zmptui
 zmptui_SOURCES = src/main.c \
 	src/batch/batch.c src/batch/batch.h \
-	src/batch/output.c src/batch/output.h \
 	src/batch/traceout.c src/batch/traceout.h \
-	src/export/export.c src/export/export.h \
+	src/export/export.c src/export/export.h src/export/export_int.h \
+	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
+	src/export/summary.c src/export/render.c \
 	src/export/gnuplot.c src/export/gnuplot.h \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/cmdline.c src/tui/commands.c \
 	src/tui/session.c src/tui/session.h src/tui/jobs.c \
 	src/tui/plot.c src/tui/plot.h
 zmptui_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
-zmptui_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
+zmptui_LDADD = $(REPORT_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
 
 # ---- data -------------------------------------------------------------------
 examplesdir = $(pkgdatadir)/examples
@@ -55,7 +68,7 @@ TESTS_ENVIRONMENT = ZMPTUI='$(abs_top_builddir)/zmptui' \
 check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
-	tests/test_plot
+	tests/test_plot tests/test_report
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -74,9 +87,11 @@ tests_test_sweep_LDADD = $(CORE_LIBS)
 # the plot canvas is curses-free: the test links nothing else
 tests_test_plot_SOURCES = tests/test_plot.c src/tui/plot.c src/tui/plot.h tests/check.h
 tests_test_plot_LDADD = $(LIBS)
+tests_test_report_SOURCES = tests/test_report.c tests/check.h
+tests_test_report_LDADD = $(REPORT_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
-	tests/man.sh
+	tests/man.sh tests/layers.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 

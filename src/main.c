@@ -12,11 +12,10 @@
 #include "core/datadir.h"
 #include "core/units.h"
 #include "core/sweep.h"
+#include "report/results_out.h"
+#include "report/version.h"
 #include "tui/tui.h"
 
-#ifndef PACKAGE_VERSION
-#define PACKAGE_VERSION "unknown"
-#endif
 
 static void
 usage(FILE *fp)
@@ -74,184 +73,220 @@ resolve(const char *arg, char *buf, size_t len)
 
 enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE };
 
-int
-main(int argc, char **argv)
-{
-	static const struct option longopts[] = {
-		{ "load", required_argument, NULL, 'l' },
-		{ "variant", required_argument, NULL, OPT_VARIANT },
-		{ "batch", no_argument, NULL, 'b' },
-		{ "check", no_argument, NULL, OPT_CHECK },
-		{ "set", required_argument, NULL, 's' },
-		{ "format", required_argument, NULL, 'f' },
-		{ "output", required_argument, NULL, 'o' },
-		{ "jobs", required_argument, NULL, 'j' },
-		{ "ascii", no_argument, NULL, OPT_ASCII },
-		{ "help", no_argument, NULL, 'h' },
-		{ "version", no_argument, NULL, OPT_VERSION },
-		{ "trace", required_argument, NULL, OPT_TRACE },
-		{ "export", required_argument, NULL, OPT_EXPORT },
-		{ "force", no_argument, NULL, OPT_FORCE },
-		{ NULL, 0, NULL, 0 }
-	};
-	zmp_batch_options bo;
-	zmp_tui_options to;
-	const char **sets;
-	char lbuf[PATH_MAX], vbuf[PATH_MAX];
-	int c, batch = 0, ascii = 0, nthreads = 0, format_given = 0, rc;
+static const struct option longopts[] = {
+	{ "load", required_argument, NULL, 'l' },
+	{ "variant", required_argument, NULL, OPT_VARIANT },
+	{ "batch", no_argument, NULL, 'b' },
+	{ "check", no_argument, NULL, OPT_CHECK },
+	{ "set", required_argument, NULL, 's' },
+	{ "format", required_argument, NULL, 'f' },
+	{ "output", required_argument, NULL, 'o' },
+	{ "jobs", required_argument, NULL, 'j' },
+	{ "ascii", no_argument, NULL, OPT_ASCII },
+	{ "help", no_argument, NULL, 'h' },
+	{ "version", no_argument, NULL, OPT_VERSION },
+	{ "trace", required_argument, NULL, OPT_TRACE },
+	{ "export", required_argument, NULL, OPT_EXPORT },
+	{ "force", no_argument, NULL, OPT_FORCE },
+	{ NULL, 0, NULL, 0 }
+};
 
-	memset(&bo, 0, sizeof bo);
-	memset(&to, 0, sizeof to);
-	sets = calloc(argc > 0 ? argc : 1, sizeof *sets);
-	if (sets == NULL) {
-		fputs("zmptui: out of memory\n", stderr);
+/* The command line as parsed: the batch options, and what only the
+ * designer or both use. */
+typedef struct cmdline {
+	zmp_batch_options bo;
+	int batch, ascii, nthreads, format_given;
+} cmdline;
+
+/* Exit status of a bad command line, after saying where help is. */
+static int
+usage_error(void)
+{
+	fputs("Try 'zmptui --help' for more information.\n", stderr);
+	return 2;
+}
+
+/* -j N: 0, or the exit status of a bad N. */
+static int
+parse_jobs(cmdline *c, const char *arg)
+{
+	char *end;
+	long n;
+
+	errno = 0;
+	n = strtol(arg, &end, 10);
+	if (errno || *end || end == arg || n < 1 || n > 1024) {
+		fprintf(stderr, "zmptui: -j: '%s' is not a thread count from 1 to 1024\n", arg);
 		return 2;
 	}
-	bo.sets = sets;
-	bo.format = ZMP_FMT_TSV;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":l:bs:f:o:j:h", longopts, NULL)) != -1) {
-		switch (c) {
-		case 'l':
-			bo.load = optarg;
-			break;
-		case OPT_VARIANT:
-			bo.variant = optarg;
-			break;
-		case 'b':
-			batch = 1;
-			break;
-		case OPT_CHECK:
-			bo.check = 1;
-			break;
-		case 's':
-			sets[bo.nsets++] = optarg;
-			break;
-		case 'f':
-			if (output_parse_format(optarg, &bo.format) != 0) {
-				fprintf(stderr, "zmptui: --format: '%s' is not one of tsv, csv, json\n", optarg);
-				rc = 2;
-				goto out;
-			}
-			format_given = 1;
-			break;
-		case 'o':
-			bo.output = optarg;
-			break;
-		case 'j': {
-			char *end;
-			long n;
-			errno = 0;
-			n = strtol(optarg, &end, 10);
-			if (errno || *end || end == optarg || n < 1 || n > 1024) {
-				fprintf(stderr, "zmptui: -j: '%s' is not a thread count from 1 to 1024\n", optarg);
-				rc = 2;
-				goto out;
-			}
-			nthreads = (int)n;
-			break;
-		}
-		case OPT_ASCII:
-			ascii = 1;
-			break;
-		case OPT_TRACE: {
-			/* a frequency, Hz without a unit; the unit table is the
-			 * config files' (Hz, rad/s) */
-			char unit[ZMP_UNIT_MAX], msg[256];
-			double hz;
-			if (units_parse(optarg, ZMP_Q_FREQUENCY, 1.0, &hz, unit, sizeof unit,
-			                msg, sizeof msg) != 0 || !(hz > 0) || !(hz <= 1000)) {
-				fprintf(stderr, "zmptui: --trace: '%s' is not a frequency in (0, 1000] Hz\n",
-				        optarg);
-				rc = 2;
-				goto out;
-			}
-			bo.trace = 1;
-			bo.trace_hz = hz;
-			break;
-		}
-		case OPT_EXPORT:
-			bo.export_dir = optarg;
-			break;
-		case OPT_FORCE:
-			bo.force = 1;
-			break;
-		case 'h':
-			usage(stdout);
-			rc = 0;
-			goto out;
-		case OPT_VERSION:
-			printf("zmptui %s\n", PACKAGE_VERSION);
-			rc = 0;
-			goto out;
-		case ':':
-			fprintf(stderr, "zmptui: option '%s' needs an argument\n", argv[optind - 1]);
-			fputs("Try 'zmptui --help' for more information.\n", stderr);
-			rc = 2;
-			goto out;
-		default: {
-			/* For a long option getopt leaves optopt at its value, not
-			 * a character: name the argument as the user typed it. */
-			const char *arg = argv[optind - 1];
-			if (arg && strncmp(arg, "--", 2) == 0)
-				fprintf(stderr, "zmptui: unknown, ambiguous or malformed option '%s'\n", arg);
-			else
-				fprintf(stderr, "zmptui: unknown option '-%c'\n", optopt);
-			fputs("Try 'zmptui --help' for more information.\n", stderr);
-			rc = 2;
-			goto out;
-		}
-		}
+	c->nthreads = (int)n;
+	return 0;
+}
+
+/* --trace FREQ: a frequency, Hz without a unit; the unit table is the
+ * config files' (Hz, rad/s).  0, or the exit status of a bad FREQ. */
+static int
+parse_trace(cmdline *c, const char *arg)
+{
+	char unit[ZMP_UNIT_MAX], msg[256];
+	double hz;
+
+	if (units_parse(arg, ZMP_Q_FREQUENCY, 1.0, &hz, unit, sizeof unit, msg, sizeof msg) != 0 ||
+	    !(hz > 0) || !(hz <= 1000)) {
+		fprintf(stderr, "zmptui: --trace: '%s' is not a frequency in (0, 1000] Hz\n", arg);
+		return 2;
 	}
+	c->bo.trace = 1;
+	c->bo.trace_hz = hz;
+	return 0;
+}
+
+/* An option getopt did not take: missing argument, or unknown. */
+static int
+bad_option(int opt, char **argv)
+{
+	/* For a long option getopt leaves optopt at its value, not a
+	 * character: name the argument as the user typed it. */
+	const char *arg = argv[optind - 1];
+
+	if (opt == ':')
+		fprintf(stderr, "zmptui: option '%s' needs an argument\n", arg);
+	else if (arg && strncmp(arg, "--", 2) == 0)
+		fprintf(stderr, "zmptui: unknown, ambiguous or malformed option '%s'\n", arg);
+	else
+		fprintf(stderr, "zmptui: unknown option '-%c'\n", optopt);
+	return usage_error();
+}
+
+/* One option OPT with ARG.  Returns -1 to go on, else the exit status
+ * (0 after --help and --version). */
+static int
+take_option(cmdline *c, int opt, const char *arg, char **argv)
+{
+	zmp_batch_options *bo = &c->bo;
+
+	switch (opt) {
+	case 'l': bo->load = arg; break;
+	case OPT_VARIANT: bo->variant = arg; break;
+	case 'b': c->batch = 1; break;
+	case OPT_CHECK: bo->check = 1; break;
+	case 's': bo->sets[bo->nsets++] = arg; break;
+	case 'f':
+		if (report_parse_format(arg, &bo->format) != 0) {
+			fprintf(stderr, "zmptui: --format: '%s' is not one of tsv, csv, json\n", arg);
+			return 2;
+		}
+		c->format_given = 1;
+		break;
+	case 'o': bo->output = arg; break;
+	case 'j': return parse_jobs(c, arg) ? 2 : -1;
+	case OPT_ASCII: c->ascii = 1; break;
+	case OPT_TRACE: return parse_trace(c, arg) ? 2 : -1;
+	case OPT_EXPORT: bo->export_dir = arg; break;
+	case OPT_FORCE: bo->force = 1; break;
+	case 'h':
+		usage(stdout);
+		return 0;
+	case OPT_VERSION:
+		printf("zmptui %s\n", report_version());
+		return 0;
+	default:
+		return bad_option(opt, argv);
+	}
+	return -1;
+}
+
+/* Every option, then no operands.  -1 to go on, else the exit status. */
+static int
+parse_args(cmdline *c, int argc, char **argv)
+{
+	int opt, rc;
+
+	opterr = 0;
+	while ((opt = getopt_long(argc, argv, ":l:bs:f:o:j:h", longopts, NULL)) != -1)
+		if ((rc = take_option(c, opt, optarg, argv)) >= 0)
+			return rc;
 	if (optind < argc) {
 		fprintf(stderr, "zmptui: unexpected argument '%s'\n", argv[optind]);
-		fputs("Try 'zmptui --help' for more information.\n", stderr);
-		rc = 2;
-		goto out;
+		return usage_error();
 	}
-	if (bo.check)
-		batch = 1;
-	if (!batch && (bo.nsets || format_given || bo.output || bo.trace || bo.export_dir ||
-	               bo.force)) {
+	return -1;
+}
+
+/* Options that do not go together.  -1 when they do, else 2. */
+static int
+check_combinations(cmdline *c)
+{
+	const zmp_batch_options *bo = &c->bo;
+
+	if (bo->check)
+		c->batch = 1;
+	if (!c->batch && (bo->nsets || c->format_given || bo->output || bo->trace ||
+	                  bo->export_dir || bo->force)) {
 		fputs("zmptui: --set, --format, --output, --trace, --export and --force go with "
 		      "--batch (in the designer: the trace view and :export DIR)\n", stderr);
-		rc = 2;
-		goto out;
+		return 2;
 	}
-	if (bo.check && (bo.trace || bo.export_dir)) {
+	if (bo->check && (bo->trace || bo->export_dir)) {
 		fputs("zmptui: --check does not go with --trace or --export\n", stderr);
-		rc = 2;
-		goto out;
+		return 2;
 	}
-	if (bo.force && !bo.export_dir) {
+	if (bo->force && !bo->export_dir) {
 		fputs("zmptui: --force goes with --export DIR\n", stderr);
-		rc = 2;
-		goto out;
+		return 2;
 	}
-	bo.load = resolve(bo.load, lbuf, sizeof lbuf);
-	bo.variant = resolve(bo.variant, vbuf, sizeof vbuf);
+	if (c->batch && bo->load == NULL) {
+		fputs("zmptui: --batch needs --load FILE\n", stderr);
+		return 2;
+	}
+	return -1;
+}
+
+/* The front end the command line asked for; its exit status. */
+static int
+run_front_end(cmdline *c)
+{
+	char lbuf[PATH_MAX], vbuf[PATH_MAX];
+	zmp_tui_options to;
+
+	c->bo.load = resolve(c->bo.load, lbuf, sizeof lbuf);
+	c->bo.variant = resolve(c->bo.variant, vbuf, sizeof vbuf);
 	zmp_core_init();
 	/* Past a file-size limit (ulimit -f) write() then fails with EFBIG,
 	 * which the atomic writers report, leaving the target intact and no
 	 * temporary file behind; the default action would kill us mid-write. */
 	signal(SIGXFSZ, SIG_IGN);
-	if (batch) {
-		if (bo.load == NULL) {
-			fputs("zmptui: --batch needs --load FILE\n", stderr);
-			rc = 2;
-			goto out;
-		}
-		bo.nthreads = nthreads;
-		rc = batch_run(&bo);
-	} else {
-		to.load = bo.load;
-		to.variant = bo.variant;
-		to.ascii = ascii;
-		to.nthreads = nthreads;
-		to.no_variant_default = bo.load != NULL;
-		rc = tui_run(&to);
+	if (c->batch) {
+		c->bo.nthreads = c->nthreads;
+		return batch_run(&c->bo);
 	}
-out:
-	free(sets);
+	memset(&to, 0, sizeof to);
+	to.load = c->bo.load;
+	to.variant = c->bo.variant;
+	to.ascii = c->ascii;
+	to.nthreads = c->nthreads;
+	to.no_variant_default = c->bo.load != NULL;
+	return tui_run(&to);
+}
+
+int
+main(int argc, char **argv)
+{
+	cmdline c;
+	int rc;
+
+	memset(&c, 0, sizeof c);
+	c.bo.sets = calloc(argc > 0 ? argc : 1, sizeof *c.bo.sets);
+	if (c.bo.sets == NULL) {
+		fputs("zmptui: out of memory\n", stderr);
+		return 2;
+	}
+	c.bo.format = ZMP_FMT_TSV;
+	rc = parse_args(&c, argc, argv);
+	if (rc < 0)
+		rc = check_combinations(&c);
+	if (rc < 0)
+		rc = run_front_end(&c);
+	free((void *)c.bo.sets);
 	return rc;
 }

@@ -5,12 +5,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/atomicfile.h"
 #include "batch/traceout.h"
-#include "export/export.h"
+#include "core/atomicfile.h"
 #include "core/config.h"
 #include "core/results.h"
 #include "core/sweep.h"
+#include "export/export.h"
+#include "report/results_out.h"
 
 static int
 fail(const zmp_err *e)
@@ -101,126 +102,151 @@ print_to(FILE *fp, const zmp_batch_options *o, const zmp_results *res,
          const zmp_trace *bt, const zmp_trace *vt)
 {
 	if (o->check)
-		return output_check(fp, o->format, res);
+		return report_check(fp, o->format, res);
 	if (o->trace)
 		return traceout_write(fp, o->format, res, bt, vt);
-	return output_results(fp, o->format, res);
+	return report_results(fp, o->format, res);
+}
+
+/* What one batch run holds; batch_run frees it all. */
+typedef struct run {
+	zmp_config *base, *var;
+	zmp_sweep *bs, *vs;
+	zmp_results res;
+	zmp_trace bt, vt;
+} run;
+
+/* The configs, --set applied to the baseline.  0 or -1 (ERR). */
+static int
+load_configs(run *b, const zmp_batch_options *o, zmp_err *err)
+{
+	b->base = config_load(o->load, err);
+	if (b->base == NULL)
+		return -1;
+	if (apply_sets(b->base, o->sets, o->nsets, err) != 0)
+		return -1;
+	if (o->variant) {
+		b->var = config_load(o->variant, err);
+		if (b->var == NULL)
+			return -1;
+	}
+	return 0;
+}
+
+/* Both sweeps (simulated with SIMULATE) and their delta, all finite.
+ * 0 or -1 (ERR). */
+static int
+sweep_both(run *b, const zmp_batch_options *o, int simulate, zmp_err *err)
+{
+	char what[256];
+
+	if (sweep_vehicle(b->base, 1, o, simulate, &b->res.baseline, &b->bs, err) != 0)
+		return -1;
+	if (b->var) {
+		b->res.has_variant = 1;
+		if (sweep_vehicle(b->var, 0, o, simulate, &b->res.variant, &b->vs, err) != 0) {
+			b->res.has_variant = 0;
+			return -1;
+		}
+		if (simulate && results_delta(&b->res.baseline, &b->res.variant, &b->res.delta) != 0)
+			return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	}
+	if (simulate && !report_results_finite(&b->res, what, sizeof what))
+		return zmp_err_set(err, ZMP_ECOMPUTE, "%s", what);
+	return 0;
+}
+
+/* The export; returns the exit status (ERR set when it is from a failure
+ * that wrote nothing). */
+static int
+write_export(run *b, const zmp_batch_options *o, zmp_err *err)
+{
+	export_options eo;
+	export_report rep;
+
+	memset(&eo, 0, sizeof eo);
+	eo.dir = o->export_dir;
+	eo.force = o->force;
+	eo.render = 1;
+	if (export_write(&eo, &b->res, &b->bt, b->var ? &b->vt : NULL, &rep, err) != 0)
+		return fail(err);
+	return report_export(&rep);
+}
+
+/* What was asked for, to --output (atomically) or stdout; the exit status. */
+static int
+print_results(run *b, const zmp_batch_options *o, zmp_err *err)
+{
+	const zmp_trace *vt = b->var ? &b->vt : NULL;
+
+	if (o->output) {
+		atomic_file *af = atomic_open(o->output, err);
+		if (af == NULL)
+			return fail(err);
+		errno = 0;
+		if (print_to(atomic_stream(af), o, &b->res, &b->bt, vt) != 0) {
+			int e = errno ? errno : EIO;   /* before abort's calls change it */
+			atomic_abort(af);
+			zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot write: %s", o->output, strerror(e));
+			return fail(err);
+		}
+		return atomic_commit(af, err) != 0 ? fail(err) : 0;
+	}
+	errno = 0;
+	if (print_to(stdout, o, &b->res, &b->bt, vt) != 0 || fflush(stdout) != 0) {
+		zmp_err_set(err, ZMP_ESYSTEM, "standard output: cannot write: %s",
+		            strerror(errno ? errno : EIO));
+		return fail(err);
+	}
+	return 0;
+}
+
+/* Load, sweep, trace, export, print: each step's failure ends the run. */
+static int
+run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
+{
+	/* --trace alone needs no sweep; an export does */
+	int simulate = !o->check && (!o->trace || o->export_dir);
+	int want_trace = !o->check && (o->trace || o->export_dir);
+	int status;
+
+	if (load_configs(b, o, err) != 0 || sweep_both(b, o, simulate, err) != 0)
+		return fail(err);
+	if (want_trace) {
+		/* by default where the wheel comes closest to lifting */
+		double f = o->trace ? o->trace_hz : b->res.baseline.metrics.critical_freq_hz;
+		if (trace_vehicle(b->bs, b->base, f, &b->bt, err) != 0 ||
+		    (b->var && trace_vehicle(b->vs, b->var, f, &b->vt, err) != 0))
+			return fail(err);
+	}
+	if (o->export_dir) {
+		status = write_export(b, o, err);
+		if (status != 0)
+			return status;   /* exit 1 prints nothing (doc/output.md §2) */
+	}
+	return print_results(b, o, err);
 }
 
 int
 batch_run(const zmp_batch_options *o)
 {
-	zmp_config *base = NULL, *var = NULL;
-	zmp_sweep *bs = NULL, *vs = NULL;
-	zmp_results res;
-	zmp_trace bt, vt;
+	run b;
 	zmp_err err;
-	int status = 0, run, want_trace;
-	char what[256];
+	int status;
 
-	memset(&res, 0, sizeof res);
-	memset(&bt, 0, sizeof bt);
-	memset(&vt, 0, sizeof vt);
+	memset(&b, 0, sizeof b);
 	zmp_err_clear(&err);
 	zmp_core_init();
-	/* --trace alone needs no sweep; an export does */
-	run = !o->check && (!o->trace || o->export_dir);
-	want_trace = !o->check && (o->trace || o->export_dir);
-
 	/* refuse a full export folder now, not after the sweep */
 	if (o->export_dir && export_check_target(o->export_dir, o->force, &err) != 0)
 		return fail(&err);
-	base = config_load(o->load, &err);
-	if (base == NULL)
-		return fail(&err);
-	if (apply_sets(base, o->sets, o->nsets, &err) != 0) {
-		status = fail(&err);
-		goto out;
-	}
-	if (o->variant) {
-		var = config_load(o->variant, &err);
-		if (var == NULL) {
-			status = fail(&err);
-			goto out;
-		}
-	}
-	if (sweep_vehicle(base, 1, o, run, &res.baseline, &bs, &err) != 0) {
-		status = fail(&err);
-		goto out;
-	}
-	if (var) {
-		res.has_variant = 1;
-		if (sweep_vehicle(var, 0, o, run, &res.variant, &vs, &err) != 0) {
-			res.has_variant = 0;
-			status = fail(&err);
-			goto out;
-		}
-		if (run && results_delta(&res.baseline, &res.variant, &res.delta) != 0) {
-			zmp_err_set(&err, ZMP_ESYSTEM, "out of memory");
-			status = fail(&err);
-			goto out;
-		}
-	}
-	if (run && !output_results_finite(&res, what, sizeof what)) {
-		zmp_err_set(&err, ZMP_ECOMPUTE, "%s", what);
-		status = fail(&err);
-		goto out;
-	}
-	if (want_trace) {
-		/* by default where the wheel comes closest to lifting */
-		double f = o->trace ? o->trace_hz : res.baseline.metrics.critical_freq_hz;
-		if (trace_vehicle(bs, base, f, &bt, &err) != 0 ||
-		    (var && trace_vehicle(vs, var, f, &vt, &err) != 0)) {
-			status = fail(&err);
-			goto out;
-		}
-	}
-	if (o->export_dir) {
-		export_options eo;
-		export_report rep;
-		memset(&eo, 0, sizeof eo);
-		eo.dir = o->export_dir;
-		eo.force = o->force;
-		eo.render = 1;
-		if (export_write(&eo, &res, &bt, var ? &vt : NULL, &rep, &err) != 0) {
-			status = fail(&err);
-			goto out;
-		}
-		status = report_export(&rep);
-		if (status != 0)
-			goto out;   /* exit 1 prints nothing (SPEC 7) */
-	}
-
-	if (o->output) {
-		atomic_file *af = atomic_open(o->output, &err);
-		if (af == NULL) {
-			status = fail(&err);
-			goto out;
-		}
-		errno = 0;
-		if (print_to(atomic_stream(af), o, &res, &bt, var ? &vt : NULL) != 0) {
-			int e = errno ? errno : EIO;   /* before abort's calls change it */
-			atomic_abort(af);
-			zmp_err_set(&err, ZMP_ESYSTEM, "%s: cannot write: %s", o->output, strerror(e));
-			status = fail(&err);
-		} else if (atomic_commit(af, &err) != 0) {
-			status = fail(&err);
-		}
-	} else {
-		errno = 0;
-		if (print_to(stdout, o, &res, &bt, var ? &vt : NULL) != 0 || fflush(stdout) != 0) {
-			zmp_err_set(&err, ZMP_ESYSTEM, "standard output: cannot write: %s",
-			            strerror(errno ? errno : EIO));
-			status = fail(&err);
-		}
-	}
-out:
-	results_trace_free(&bt);
-	results_trace_free(&vt);
-	sweep_free(vs);
-	sweep_free(bs);
-	results_free(&res);
-	config_free(var);
-	config_free(base);
+	status = run_steps(&b, o, &err);
+	results_trace_free(&b.bt);
+	results_trace_free(&b.vt);
+	sweep_free(b.vs);
+	sweep_free(b.bs);
+	results_free(&b.res);
+	config_free(b.var);
+	config_free(b.base);
 	return status;
 }

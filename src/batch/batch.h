@@ -14,7 +14,7 @@
 #ifndef ZMP_BATCH_H
 #define ZMP_BATCH_H
 
-#include "batch/output.h"
+#include "report/results_out.h"
 
 typedef struct zmp_batch_options {
 	const char *load;

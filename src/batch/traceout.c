@@ -2,32 +2,21 @@
 #include "batch/traceout.h"
 
 #include <math.h>
-#include <string.h>
 
-#ifndef PACKAGE_VERSION
-#define PACKAGE_VERSION "unknown"
-#endif
-
-#define NUM "%.12g"
-
-
-static const char *const cols[] = { "t", "steer", "y_zmp", "roll", "a_y" };
-
-static double *
-col(const zmp_trace *tr, int k)
-{
-	double *a[] = { tr->t, tr->steer, tr->y_zmp, tr->roll, tr->a_y };
-	return a[k];
-}
+#include "report/columns.h"
+#include "report/json.h"
+#include "report/number.h"
+#include "report/table.h"
+#include "report/version.h"
 
 static int
 finite_trace(const zmp_trace *tr)
 {
 	int i, k;
 
-	for (k = 0; k < 5; k++)
+	for (k = 0; k < REPORT_NTRACE; k++)
 		for (i = 0; i < tr->n; i++)
-			if (!isfinite(col(tr, k)[i]))
+			if (!isfinite(report_trace_column(tr, k)[i]))
 				return 0;
 	return isfinite(tr->half_track) && isfinite(tr->t_start) && isfinite(tr->t_end);
 }
@@ -38,46 +27,58 @@ json_trace(FILE *fp, const zmp_vehicle_result *v, const zmp_trace *tr)
 	int i, k;
 
 	fputs("{\"name\": ", fp);
-	output_json_string(fp, v->name);
+	report_json_string(fp, v->name);
 	fputs(", \"file\": ", fp);
-	output_json_string(fp, v->file);
-	fprintf(fp, ", \"half_track\": " NUM ", \"t_start\": " NUM ", \"t_end\": " NUM
-	        ", \"samples\": %d", tr->half_track, tr->t_start, tr->t_end, tr->n);
-	for (k = 0; k < 5; k++) {
-		const double *a = col(tr, k);
-		fprintf(fp, ",\n    \"%s\": [", cols[k]);
-		for (i = 0; i < tr->n; i++)
-			fprintf(fp, "%s" NUM, i ? (i % 8 ? ", " : ",\n      ") : "", output_nz(a[i]));
+	report_json_string(fp, v->file);
+	fprintf(fp, ", \"half_track\": %s, \"t_start\": %s, \"t_end\": %s, \"samples\": %d",
+	        report_n(tr->half_track).s, report_n(tr->t_start).s, report_n(tr->t_end).s, tr->n);
+	for (k = 0; k < REPORT_NTRACE; k++) {
+		const double *a = report_trace_column(tr, k);
+		fprintf(fp, ",\n    \"%s\": [", report_trace_name(k));
+		for (i = 0; i < tr->n; i++) {
+			fputs(i ? (i % 8 ? ", " : ",\n      ") : "", fp);
+			report_num(fp, a[i]);
+		}
 		fputc(']', fp);
 	}
 	fputc('}', fp);
 }
 
-int
-traceout_write(FILE *fp, zmp_format fmt, const zmp_results *r, const zmp_trace *base,
-               const zmp_trace *var)
+static void
+json_write(FILE *fp, const zmp_results *r, const zmp_trace *base, const zmp_trace *var)
 {
-	int i, k, n;
-
-	if (!finite_trace(base) || (var && !finite_trace(var)))
-		return -1;
-	if (fmt == ZMP_FMT_JSON) {
-		fprintf(fp, "{\"zmptui\": {\"version\": \"%s\"},\n \"trace\": {\"freq_hz\": " NUM
-		        ",\n  \"baseline\": ", PACKAGE_VERSION, base->freq_hz);
-		json_trace(fp, &r->baseline, base);
-		if (var) {
-			fputs(",\n  \"variant\": ", fp);
-			json_trace(fp, &r->variant, var);
-		}
-		fputs("}}\n", fp);
-		return ferror(fp) ? -1 : 0;
+	fprintf(fp, "{\"zmptui\": {\"version\": \"%s\"},\n \"trace\": {\"freq_hz\": %s"
+	        ",\n  \"baseline\": ", report_version(), report_n(base->freq_hz).s);
+	json_trace(fp, &r->baseline, base);
+	if (var) {
+		fputs(",\n  \"variant\": ", fp);
+		json_trace(fp, &r->variant, var);
 	}
-	char sep = fmt == ZMP_FMT_CSV ? ',' : '\t';
-	for (k = 0; k < 5; k++)
-		fprintf(fp, "%s%s", k ? (sep == ',' ? "," : "\t") : "", cols[k]);
+	fputs("}}\n", fp);
+}
+
+/* Columns 1.. of TR at sample I, each after a separator; empty past its end. */
+static void
+row_cells(FILE *fp, char sep, const zmp_trace *tr, int i)
+{
+	int k;
+
+	for (k = 1; k < REPORT_NTRACE; k++) {
+		if (i < tr->n)
+			report_table_cell(fp, sep, 0, report_trace_column(tr, k)[i]);
+		else
+			report_table_empty(fp, sep);
+	}
+}
+
+static void
+table_write(FILE *fp, char sep, const zmp_trace *base, const zmp_trace *var)
+{
+	int i, n;
+
+	report_table_header(fp, sep, NULL, report_trace_name, 0, REPORT_NTRACE, 0);
 	if (var)
-		for (k = 1; k < 5; k++)
-			fprintf(fp, "%cvariant_%s", sep, cols[k]);
+		report_table_header(fp, sep, "variant_", report_trace_name, 1, REPORT_NTRACE, 1);
 	fputc('\n', fp);
 	n = base->n;
 	if (var && var->n > n)
@@ -85,19 +86,23 @@ traceout_write(FILE *fp, zmp_format fmt, const zmp_results *r, const zmp_trace *
 	for (i = 0; i < n; i++) {
 		/* the same instants k dt from the trim in both: t from either */
 		const zmp_trace *tt = i < base->n ? base : var;
-		fprintf(fp, NUM, output_nz(tt->t[i]));
-		for (k = 1; k < 5; k++) {
-			fputc(sep, fp);
-			if (i < base->n)
-				fprintf(fp, NUM, output_nz(col(base, k)[i]));
-		}
+		report_num(fp, tt->t[i]);
+		row_cells(fp, sep, base, i);
 		if (var)
-			for (k = 1; k < 5; k++) {
-				fputc(sep, fp);
-				if (i < var->n)
-					fprintf(fp, NUM, output_nz(col(var, k)[i]));
-			}
+			row_cells(fp, sep, var, i);
 		fputc('\n', fp);
 	}
+}
+
+int
+traceout_write(FILE *fp, zmp_format fmt, const zmp_results *r, const zmp_trace *base,
+               const zmp_trace *var)
+{
+	if (!finite_trace(base) || (var && !finite_trace(var)))
+		return -1;
+	if (fmt == ZMP_FMT_JSON)
+		json_write(fp, r, base, var);
+	else
+		table_write(fp, REPORT_SEP(fmt == ZMP_FMT_CSV), base, var);
 	return ferror(fp) ? -1 : 0;
 }

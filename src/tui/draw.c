@@ -14,6 +14,7 @@
 #include <string.h>
 #include <wchar.h>
 
+#include "report/columns.h"
 #include "tui/plot.h"
 
 #define MIN_COLS 80
@@ -558,18 +559,14 @@ draw_plots(tui *t, int y0, int x0, int h, int w)
 /* ---- the trace view ---------------------------------------------------- */
 
 /* The time histories at the cursor's frequency, as sweep_trace() returned
- * them (jobs.c computes them off this thread); only units change here. */
-typedef enum { TQ_STEER, TQ_YZMP, TQ_ROLL, TQ_AY } trace_qty;
+ * them (jobs.c computes them off this thread); only units change here, to
+ * the trace columns' shown units (report/columns.h; column 0 is t). */
+typedef enum { TQ_STEER = 1, TQ_YZMP, TQ_ROLL, TQ_AY } trace_qty;
 
 static double
 trace_value(const zmp_trace *tr, trace_qty q, int i)
 {
-	switch (q) {
-	case TQ_STEER: return tr->steer[i] * (180 / M_PI);
-	case TQ_YZMP: return tr->y_zmp[i];
-	case TQ_ROLL: return tr->roll[i] * (180 / M_PI);
-	default: return tr->a_y[i];
-	}
+	return report_trace_column(tr, q)[i] * report_trace_cols[q].shown_scale;
 }
 
 /* One of the four stacked plots: a title row, then the canvas; only the
@@ -589,19 +586,16 @@ draw_trace_plot(tui *t, trace_qty q, int y0, int x0, int h, int w, int last, dou
 			if (tr[k].half_track > t2)
 				t2 = tr[k].half_track;
 		}
-	switch (q) {
-	case TQ_STEER: snprintf(title, sizeof title, "steer deg"); break;
-	case TQ_YZMP:
+	int tn = snprintf(title, sizeof title, "%s %s", report_trace_cols[q].name,
+	                  report_trace_cols[q].shown_unit);
+	if (q == TQ_YZMP) {
 		if (ntr == 2 && fabs(tr[0].half_track - tr[1].half_track) > 1e-9)
-			snprintf(title, sizeof title, "y_zmp m  %s%s %sT/2 = %.3g / %.3g m: wheel lift",
+			snprintf(title + tn, sizeof title - (size_t)tn, "  %s%s %sT/2 = %.3g / %.3g m: wheel lift",
 			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm,
 			         tr[0].half_track, tr[1].half_track);
 		else
-			snprintf(title, sizeof title, "y_zmp m  %s%s %sT/2 = %.3g m: wheel lift",
+			snprintf(title + tn, sizeof title - (size_t)tn, "  %s%s %sT/2 = %.3g m: wheel lift",
 			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm, t2);
-		break;
-	case TQ_ROLL: snprintf(title, sizeof title, "roll deg"); break;
-	default: snprintf(title, sizeof title, "a_y m/s^2"); break;
 	}
 	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
 	if (q == TQ_STEER && ntr > 0) {

@@ -1,0 +1,89 @@
+/* export_int.h - the pieces of the exporter, shared between its files and
+ * with no one else (export.h is the interface).
+ *
+ *   export.c     export_write(): the order of the files, locale, commit
+ *   folder.c     the target folder: checks, the temporary folder's rename
+ *                into place (atomic), removal
+ *   datafiles.c  opening and closing files in the export, the .dat data,
+ *                results.csv and results.json (through report/results_out.h)
+ *   scripts.c    the gnuplot scripts
+ *   summary.c    summary.txt and summary.md
+ *   render.c     running gnuplot over the scripts
+ *
+ * Owns: an ex is the caller's (export_write's stack); it points at the
+ * caller's results and traces and owns nothing on the heap.
+ */
+#ifndef ZMP_EXPORT_INT_H
+#define ZMP_EXPORT_INT_H
+
+#include <limits.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "core/err.h"
+#include "core/results.h"
+#include "export/export.h"
+#include "report/results_out.h"
+
+/* One export in the making. */
+typedef struct ex {
+	char tmp[PATH_MAX + 16]; /* the temporary folder everything goes into */
+	const zmp_results *r;
+	const zmp_trace *bt, *vt;
+	int nfiles;
+	int failed;
+	zmp_err err;
+} ex;
+
+/* ---- folder.c ---------------------------------------------------------- */
+
+/* DIR without trailing slashes, a symbolic link to a folder resolved, into
+ * PATH, and its parent folder into PARENT.  0 or -1 (ERR). */
+int ex_target_paths(const char *dir, char *path, size_t len, char *parent, size_t plen,
+                    zmp_err *err);
+/* 0: absent or empty; 1: non-empty and FORCE; -1 refused (ERR). */
+int ex_check_paths(const char *dir, const char *path, const char *parent, int force,
+                   zmp_err *err);
+/* Remove a folder this module made (or renamed aside), without following
+ * symbolic links in it. */
+void ex_rm_tree(const char *path);
+/* Rename X->tmp into place as PATH (checked again: the folder may have
+ * changed while we wrote).  0 or -1 (ERR; X->tmp is left to the caller). */
+int ex_commit(ex *x, const char *dir, const char *path, const char *parent, int force,
+              zmp_err *err);
+
+/* ---- datafiles.c ------------------------------------------------------- */
+
+/* NAME in the temporary folder, for writing; NULL (X->failed set) on error
+ * or when the export already failed. */
+FILE *ex_open(ex *x, const char *name);
+/* Flush, sync and close FP (NULL: nothing); a failure sets X->failed. */
+void ex_close(ex *x, FILE *fp, const char *name);
+void ex_write_points(ex *x, const char *file, const char *what, const zmp_vehicle_result *v);
+void ex_write_delta(ex *x);
+void ex_write_trace_data(ex *x);
+void ex_write_results(ex *x, const char *file, zmp_format fmt);
+/* Largest |y_zmp| inside the correlation window (a reading of the data
+ * the core produced, no physics). */
+double ex_trace_peak(const zmp_trace *tr);
+
+/* ---- scripts.c --------------------------------------------------------- */
+
+void ex_write_bode(ex *x, int phase);
+void ex_write_delta_plot(ex *x);
+void ex_write_trace_plot(ex *x);
+
+/* ---- summary.c --------------------------------------------------------- */
+
+void ex_write_summary(ex *x, int md);
+
+/* ---- render.c ---------------------------------------------------------- */
+
+void ex_note_add(export_report *rep, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+void ex_how_to_render(export_report *rep, const char *dir);
+/* Run gnuplot over STEMS (each STEM.gp) in X->tmp; REP says what came of it. */
+void ex_render(const export_options *o, ex *x, const char *const *stems, int nstems,
+               export_report *rep);
+
+#endif

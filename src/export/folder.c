@@ -1,0 +1,166 @@
+/* folder.c - the export's target folder: what is allowed, and putting the
+ * finished temporary folder in its place (see export.h, "Atomic"). */
+#include "export/export_int.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <ftw.h>
+#include <libgen.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* ---- the target folder ------------------------------------------------ */
+
+int
+ex_target_paths(const char *dir, char *path, size_t len, char *parent, size_t plen,
+             zmp_err *err)
+{
+	struct stat st;
+	size_t n;
+	char tmp[PATH_MAX];
+
+	if (dir == NULL || *dir == '\0')
+		return zmp_err_set(err, ZMP_EINPUT, "export: no folder given");
+	if (strlen(dir) >= len - 32)
+		return zmp_err_set(err, ZMP_EINPUT, "export: folder name too long");
+	snprintf(path, len, "%s", dir);
+	n = strlen(path);
+	while (n > 1 && path[n - 1] == '/')
+		path[--n] = '\0';
+	if (strcmp(path, "/") == 0 || strcmp(path, ".") == 0 || strcmp(path, "..") == 0 ||
+	    (n >= 2 && strcmp(path + n - 2, "/.") == 0) ||
+	    (n >= 3 && strcmp(path + n - 3, "/..") == 0))
+		return zmp_err_set(err, ZMP_EINPUT, "%s: give the export folder by its own name", dir);
+	if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode) && stat(path, &st) == 0 &&
+	    S_ISDIR(st.st_mode)) {
+		if (realpath(path, tmp) == NULL || strlen(tmp) >= len - 32)
+			return zmp_err_set(err, ZMP_ESYSTEM, "%s: %s", dir, strerror(errno));
+		snprintf(path, len, "%s", tmp);
+	}
+	snprintf(tmp, sizeof tmp, "%s", path);
+	snprintf(parent, plen, "%s", dirname(tmp));
+	return 0;
+}
+
+/* 1 if folder PATH holds anything, 0 if empty, -1 on error. */
+static int
+dir_nonempty(const char *path)
+{
+	DIR *d = opendir(path);
+	struct dirent *e;
+	int any = 0;
+
+	if (d == NULL)
+		return -1;
+	while ((e = readdir(d)) != NULL)
+		if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0) {
+			any = 1;
+			break;
+		}
+	closedir(d);
+	return any;
+}
+
+int
+ex_check_paths(const char *dir, const char *path, const char *parent, int force, zmp_err *err)
+{
+	struct stat st;
+	int ne;
+
+	if (lstat(path, &st) != 0) {
+		if (errno != ENOENT)
+			return zmp_err_set(err, ZMP_ESYSTEM, "%s: %s", dir, strerror(errno));
+		if (stat(parent, &st) != 0 || !S_ISDIR(st.st_mode))
+			return zmp_err_set(err, ZMP_ESYSTEM, "%s: the folder %s does not exist",
+			                   dir, parent);
+		return 0;
+	}
+	if (!S_ISDIR(st.st_mode))
+		return zmp_err_set(err, ZMP_EINPUT, "%s exists and is not a folder", dir);
+	ne = dir_nonempty(path);
+	if (ne < 0)
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: %s", dir, strerror(errno));
+	if (ne && !force)
+		return zmp_err_set(err, ZMP_EINPUT,
+		    "%s exists and is not empty; force to replace it (--force, or :export! in "
+		    "the designer)", dir);
+	return ne;
+}
+
+int
+export_check_target(const char *dir, int force, zmp_err *err)
+{
+	char path[PATH_MAX], parent[PATH_MAX];
+
+	if (ex_target_paths(dir, path, sizeof path, parent, sizeof parent, err) != 0)
+		return -1;
+	return ex_check_paths(dir, path, parent, force, err) < 0 ? -1 : 0;
+}
+
+static int
+rm_one(const char *p, const struct stat *st, int flag, struct FTW *ftw)
+{
+	(void)st;
+	(void)flag;
+	(void)ftw;
+	return remove(p);
+}
+
+void
+ex_rm_tree(const char *path)
+{
+	nftw(path, rm_one, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+static void
+fsync_dir(const char *path)
+{
+	int fd = open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+	if (fd >= 0) {
+		fsync(fd);   /* best effort: the rename is what makes it atomic */
+		close(fd);
+	}
+}
+
+/* ---- putting it in place ---------------------------------------------- */
+
+int
+ex_commit(ex *x, const char *dir, const char *path, const char *parent, int force, zmp_err *err)
+{
+	char old[PATH_MAX + 16];
+	int st = ex_check_paths(dir, path, parent, force, err);
+
+	if (st < 0)
+		return -1;
+	if (st == 0) {
+		/* absent, or an empty folder: rename() replaces an empty folder */
+		if (rename(x->tmp, path) != 0)
+			return zmp_err_set(err, ZMP_ESYSTEM, "%s: %s", dir, strerror(errno));
+	} else {
+		/* forced over a full folder: old aside, new in, old removed */
+		snprintf(old, sizeof old, "%s.oldXXXXXX", path);
+		if (mkdtemp(old) == NULL)
+			return zmp_err_set(err, ZMP_ESYSTEM, "%s: %s", old, strerror(errno));
+		if (rename(path, old) != 0) {
+			int e = errno;
+			rmdir(old);
+			return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot move it aside: %s", dir,
+			                   strerror(e));
+		}
+		if (rename(x->tmp, path) != 0) {
+			int e = errno;
+			if (rename(old, path) != 0)
+				return zmp_err_set(err, ZMP_ESYSTEM, "%s: %s; the old export is in %s",
+				                   dir, strerror(e), old);
+			return zmp_err_set(err, ZMP_ESYSTEM, "%s: %s", dir, strerror(e));
+		}
+		ex_rm_tree(old);
+	}
+	fsync_dir(parent);
+	return 0;
+}
+

@@ -1,0 +1,223 @@
+/* render.c - running gnuplot over the export's scripts (see export.h). */
+#include "export/export_int.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "export/gnuplot.h"
+
+/* ---- rendering -------------------------------------------------------- */
+
+/* Is WORD one of the white-space separated words of LIST? */
+static int
+has_word(const char *list, const char *word)
+{
+	size_t n = strlen(word);
+	const char *p = list;
+
+	while ((p = strstr(p, word)) != NULL) {
+		if ((p == list || p[-1] == ' ' || p[-1] == '\n' || p[-1] == '\t') &&
+		    (p[n] == '\0' || p[n] == ' ' || p[n] == '\n' || p[n] == '\t'))
+			return 1;
+		p += n;
+	}
+	return 0;
+}
+
+void
+ex_note_add(export_report *rep, const char *fmt, ...)
+{
+	size_t n = strlen(rep->note);
+	va_list ap;
+
+	if (n + 1 >= sizeof rep->note)
+		return;
+	va_start(ap, fmt);
+	vsnprintf(rep->note + n, sizeof rep->note - n, fmt, ap);
+	va_end(ap);
+}
+
+/* gnuplot's output, trimmed, each line indented, for a message. */
+static void
+note_output(export_report *rep, const gp_child *c)
+{
+	const char *p = c->out;
+
+	while (*p == '\n' || *p == ' ')
+		p++;
+	while (*p) {
+		const char *e = strchr(p, '\n');
+		size_t n = e ? (size_t)(e - p) : strlen(p);
+		if (n > 0)
+			ex_note_add(rep, "\n    %.*s", (int)n, p);
+		p += n;
+		if (*p)
+			p++;
+	}
+	if (c->truncated)
+		ex_note_add(rep, "\n    ...");
+}
+
+void
+ex_how_to_render(export_report *rep, const char *dir)
+{
+	ex_note_add(rep, "to render them: cd %s && gnuplot gain.gp (PNG); "
+	         "gnuplot -e \"term='svg'\" gain.gp (or 'pdf'); likewise the other .gp files", dir);
+}
+
+/* Find gnuplot and ask it which of png, svg and pdf it can write (PNG and
+ * SVG are expected, PDF is optional: pdfcairo, or the old pdf terminal).
+ * Returns how many went into FMTS, 0 when there is nothing to render with
+ * (REP says why). */
+static int
+probe_formats(const export_options *o, ex *x, char *gp, size_t gplen, const char **fmts,
+              int timeout_ms, export_report *rep)
+{
+	int found = gp_find(o->gnuplot, gp, gplen);
+	char *probe_argv[] = { gp, "-e", "print GPVAL_TERMINALS", NULL };
+	gp_child probe;
+	zmp_err e;
+	int nf = 0;
+
+	if (found != 0) {
+		rep->gnuplot_missing = 1;
+		if (found > 0)
+			ex_note_add(rep, "rendering is off (ZMPTUI_GNUPLOT is empty): scripts and data "
+			            "written; ");
+		else
+			ex_note_add(rep, "gnuplot not found (%s): scripts and data written; ",
+			            strchr(gp, '/') ? gp : "looked for it in PATH; install gnuplot-nox");
+		ex_how_to_render(rep, o->dir);
+		return 0;
+	}
+	if (gp_spawn(&probe, gp, probe_argv, x->tmp, &e) != 0) {
+		rep->render_failed = 1;
+		ex_note_add(rep, "%s; ", e.msg);
+		ex_how_to_render(rep, o->dir);
+		return 0;
+	}
+	gp_wait(&probe, 1, timeout_ms);
+	if (!gp_succeeded(&probe)) {
+		rep->render_failed = 1;
+		if (probe.timed_out)
+			ex_note_add(rep, "%s timed out after %d s (killed)", gp, timeout_ms / 1000);
+		else
+			ex_note_add(rep, "%s failed:", gp);
+		note_output(rep, &probe);
+		return 0;
+	}
+	if (has_word(probe.out, "png") || has_word(probe.out, "pngcairo"))
+		fmts[nf++] = "png";
+	if (has_word(probe.out, "svg"))
+		fmts[nf++] = "svg";
+	if (has_word(probe.out, "pdfcairo") || has_word(probe.out, "pdf"))
+		fmts[nf++] = "pdf";
+	if (nf == 0) {
+		rep->render_failed = 1;
+		ex_note_add(rep, "%s has none of the png, svg and pdf terminals; ", gp);
+		ex_how_to_render(rep, o->dir);
+	}
+	return nf;
+}
+
+/* One gnuplot per script, all at once; each renders every format in turn
+ * ("-e term='png' gain.gp -e term='svg' gain.gp ..."); their failures and
+ * warnings go into REP. */
+static void
+run_scripts(ex *x, const char *gp, const char *const *stems, int nstems, const char **fmts,
+            int nf, int timeout_ms, export_report *rep)
+{
+	gp_child kids[8];
+	int kid_stem[8];
+	char args[8][16][32];
+	char *argv[8][16];
+	int i, k, nk = 0;
+	zmp_err e;
+
+	for (i = 0; i < nstems && i < 8; i++) {
+		int a = 0;
+		argv[i][a++] = (char *)gp;
+		for (k = 0; k < nf; k++) {
+			snprintf(args[i][2 * k], sizeof args[i][0], "term='%s'", fmts[k]);
+			snprintf(args[i][2 * k + 1], sizeof args[i][0], "%s.gp", stems[i]);
+			argv[i][a++] = "-e";
+			argv[i][a++] = args[i][2 * k];
+			argv[i][a++] = args[i][2 * k + 1];
+		}
+		argv[i][a] = NULL;
+		if (gp_spawn(&kids[nk], gp, argv[i], x->tmp, &e) != 0) {
+			rep->render_failed = 1;
+			ex_note_add(rep, "%s%s.gp: %s", rep->note[0] ? "\n" : "", stems[i], e.msg);
+			continue;
+		}
+		kid_stem[nk++] = i;
+	}
+	gp_wait(kids, nk, timeout_ms);
+	for (k = 0; k < nk; k++) {
+		i = kid_stem[k];
+		if (!gp_succeeded(&kids[k])) {
+			rep->render_failed = 1;
+			if (kids[k].timed_out)
+				ex_note_add(rep, "%sgnuplot timed out on %s.gp after %d s (killed)",
+				            rep->note[0] ? "\n" : "", stems[i], timeout_ms / 1000);
+			else
+				ex_note_add(rep, "%sgnuplot failed on %s.gp:", rep->note[0] ? "\n" : "",
+				            stems[i]);
+			note_output(rep, &kids[k]);
+		} else if (kids[k].len > 0) {
+			ex_note_add(rep, "%sgnuplot warned on %s.gp:", rep->note[0] ? "\n" : "",
+			            stems[i]);
+			note_output(rep, &kids[k]);
+		}
+	}
+}
+
+/* What is there is what was rendered: count the images, list the formats
+ * every script was rendered in. */
+static void
+count_images(ex *x, const char *const *stems, int nstems, const char **fmts, int nf,
+             export_report *rep)
+{
+	int i, k;
+
+	rep->formats[0] = '\0';
+	for (k = 0; k < nf; k++) {
+		int all = 1;
+		for (i = 0; i < nstems; i++) {
+			char p[PATH_MAX + 64];
+			struct stat st;
+			snprintf(p, sizeof p, "%s/%s.%s", x->tmp, stems[i], fmts[k]);
+			if (stat(p, &st) == 0 && st.st_size > 0) {
+				rep->rendered++;
+				x->nfiles++;
+			} else {
+				all = 0;
+			}
+		}
+		if (all) {
+			size_t n = strlen(rep->formats);
+			snprintf(rep->formats + n, sizeof rep->formats - n, "%s%s", n ? " " : "", fmts[k]);
+		} else if (!rep->render_failed) {
+			rep->render_failed = 1;
+			ex_note_add(rep, "%sgnuplot wrote no %s for some scripts",
+			            rep->note[0] ? "\n" : "", fmts[k]);
+		}
+	}
+}
+
+void
+ex_render(const export_options *o, ex *x, const char *const *stems, int nstems,
+          export_report *rep)
+{
+	char gp[PATH_MAX];
+	int timeout_ms = (o->timeout_s > 0 ? o->timeout_s : EXPORT_TIMEOUT_S) * 1000;
+	const char *fmts[3];
+	int nf = probe_formats(o, x, gp, sizeof gp, fmts, timeout_ms, rep);
+
+	if (nf == 0)
+		return;
+	run_scripts(x, gp, stems, nstems, fmts, nf, timeout_ms, rep);
+	count_images(x, stems, nstems, fmts, nf, rep);
+}

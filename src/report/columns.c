@@ -1,0 +1,213 @@
+/* columns.c - the column and key lists (see columns.h). */
+#include "report/columns.h"
+
+#include <stdio.h>
+
+#include <math.h>
+
+#include "core/units.h"
+
+static const char *const point_keys[REPORT_NPOINT] = {
+	"freq_hz", "gain_db", "phase_deg", "lin_gain_db", "lin_phase_deg",
+	"margin", "peak_margin"
+};
+/* margin 2|G|delta0/T and peak_margin 2max|y_zmp|/T: 1 is wheel lift */
+static const char *const point_units[REPORT_NPOINT] = {
+	"Hz", "dB", "deg", "dB", "deg", "-", "-"
+};
+
+const char *
+report_point_key(int k)
+{
+	return point_keys[k];
+}
+
+const char *
+report_point_unit(int k)
+{
+	return point_units[k];
+}
+
+double
+report_point_value(const zmp_point *p, int k)
+{
+	switch (k) {
+	case 0: return p->freq_hz;
+	case 1: return p->gain_db;
+	case 2: return p->phase_deg;
+	case 3: return p->lin_gain_db;
+	case 4: return p->lin_phase_deg;
+	case 5: return p->margin;
+	default: return p->peak_margin;
+	}
+}
+
+static const char *const delta_keys[REPORT_NDELTA] = {
+	"freq_hz", "delta_gain_db", "delta_phase_deg"
+};
+
+const char *
+report_delta_key(int k)
+{
+	return delta_keys[k];
+}
+
+double
+report_delta_value(const zmp_delta_point *p, int k)
+{
+	return k == 0 ? p->freq_hz : k == 1 ? p->delta_gain_db : p->delta_phase_deg;
+}
+
+/* in the order of zmp_metric_names */
+static const char *const metric_units[ZMP_NMETRICS] = {
+	"dB", "dB", "Hz", "dB", "Hz", "Hz", "-", "m", "deg", "Hz"
+};
+
+const char *
+report_metric_key(int i)
+{
+	return zmp_metric_names[i];
+}
+
+const char *
+report_metric_unit(int i)
+{
+	return metric_units[i];
+}
+
+static const struct { const char *key, *unit; int summary; } derived[REPORT_NDERIVED] = {
+	{ "mass", "kg", 1 },
+	{ "sprung_mass", "kg", 1 },
+	{ "cg_height", "m", 1 },
+	{ "h_s", "m", 1 },
+	{ "roll_inertia", "kg*m^2", 1 },
+	{ "roll_inertia_axis", "kg*m^2", 1 },
+	{ "pitch_inertia", "kg*m^2", 1 },
+	{ "yaw_inertia", "kg*m^2", 1 },
+	{ "product_inertia_xz", "kg*m^2", 1 },
+	{ "cg_to_front_axle", "m", 1 },
+	{ "cg_to_rear_axle", "m", 1 },
+	{ "ssf", "-", 1 },
+	/* beyond the batch contract's list: useful and harmless */
+	{ "track_width", "m", 1 },
+	{ "product_inertia_yz", "kg*m^2", 0 },
+	{ "sprung_cg_height", "m", 1 },
+	{ "trim_steer", "rad", 0 },
+};
+
+const char *
+report_derived_key(int k)
+{
+	return derived[k].key;
+}
+
+const char *
+report_derived_unit(int k)
+{
+	return derived[k].unit;
+}
+
+int
+report_derived_in_summary(int k)
+{
+	return derived[k].summary;
+}
+
+double
+report_derived_value(const zmp_vehicle_result *r, int k)
+{
+	const zmp_derived *d = &r->derived;
+	const double v[REPORT_NDERIVED] = {
+		d->m, d->ms, d->h, d->hs, d->Ixx, d->IxxR, d->Iyy, d->Izz, d->Ixz,
+		d->a, d->b, d->ssf, d->T, d->Iyz, d->zs, r->delta_trim
+	};
+	return v[k];
+}
+
+/* divisor 1 leaves the value exactly as stored */
+static const struct { const char *key, *unit, *shown; double div; } tests[REPORT_NTEST] = {
+	{ "speed", "m/s", "m/s", 1 },
+	{ "steer_amplitude", "rad", "deg", ZMP_DEG },
+	{ "bank_angle", "rad", "deg", ZMP_DEG },
+	{ "f_min", "Hz", "Hz", 1 },
+	{ "f_max", "Hz", "Hz", 1 },
+	{ "points", "-", "-", 1 },
+	{ "settle", "periods", "periods", 1 },
+	{ "cycles", "periods", "periods", 1 },
+	{ "tolerance", "-", "-", 1 },
+};
+
+const char *
+report_test_key(int k)
+{
+	return tests[k].key;
+}
+
+const char *
+report_test_unit(int k)
+{
+	return tests[k].unit;
+}
+
+const char *
+report_test_shown_unit(int k)
+{
+	return tests[k].shown;
+}
+
+double
+report_test_value(const zmp_test *t, int k)
+{
+	const double v[REPORT_NTEST] = {
+		t->speed, t->steer_amplitude, t->bank_angle, t->f_min, t->f_max,
+		t->points, t->settle, t->cycles, t->tolerance
+	};
+	return v[k];
+}
+
+double
+report_test_shown(const zmp_test *t, int k)
+{
+	return report_test_value(t, k) / tests[k].div;
+}
+
+const char *
+report_spacing_name(zmp_spacing s)
+{
+	return s == ZMP_SPACING_LINEAR ? "linear" : "log";
+}
+
+const report_trace_col report_trace_cols[REPORT_NTRACE] = {
+	{ "t", "s", "from the trim", "s", 1 },
+	{ "steer", "rad", "road wheel", "deg", 180 / M_PI },
+	{ "y_zmp", "m", "ISO, left +", "m", 1 },
+	{ "roll", "rad", "suspension roll phi", "deg", 180 / M_PI },
+	{ "a_y", "m/s^2", "CG lateral acceleration", "m/s^2", 1 },
+};
+
+const char *
+report_trace_name(int k)
+{
+	return report_trace_cols[k].name;
+}
+
+const double *
+report_trace_column(const zmp_trace *tr, int k)
+{
+	const double *a[REPORT_NTRACE] = { tr->t, tr->steer, tr->y_zmp, tr->roll, tr->a_y };
+	return a[k];
+}
+
+void
+report_trace_label(char *buf, size_t len, int k)
+{
+	const char *u = report_trace_cols[k].unit;
+	size_t n;
+
+	n = (size_t)snprintf(buf, len, "%s_", report_trace_cols[k].name);
+	for (; *u && n + 1 < len; u++)
+		if (*u != '^')
+			buf[n++] = *u == '/' ? '_' : *u;
+	if (n < len)
+		buf[n] = '\0';
+}

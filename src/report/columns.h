@@ -1,0 +1,69 @@
+/* columns.h - what the outputs are made of: the names, units and order of
+ * every column and key that batch, the export and the designer write or
+ * show, with the accessor that reads each from the results (doc/output.md
+ * §1-§3).  One list each, so a header line and its rows cannot disagree.
+ *
+ * Units are SI as stored in the results, except where a list says what it
+ * shows instead ("shown" unit and the divisor or factor that gets there).
+ *
+ * Owns: nothing; the tables are static and the accessors read the caller's
+ * results.
+ */
+#ifndef ZMP_REPORT_COLUMNS_H
+#define ZMP_REPORT_COLUMNS_H
+
+#include "core/results.h"
+
+/* Name of column K of a list, for report_table_header(). */
+typedef const char *(*report_name_fn)(int k);
+
+/* ---- a sweep point: freq_hz gain_db ... peak_margin ------------------- */
+#define REPORT_NPOINT 7
+const char *report_point_key(int k);
+const char *report_point_unit(int k);
+double report_point_value(const zmp_point *p, int k);
+
+/* ---- the variant - baseline difference at one frequency --------------- */
+#define REPORT_NDELTA 3
+const char *report_delta_key(int k);   /* freq_hz delta_gain_db delta_phase_deg */
+double report_delta_value(const zmp_delta_point *p, int k);
+
+/* ---- metrics (the core's keys and order: zmp_metric_names) ------------ */
+const char *report_metric_key(int i);
+const char *report_metric_unit(int i);
+
+/* ---- derived values of a vehicle (payloads folded in) ----------------- */
+#define REPORT_NDERIVED 16
+const char *report_derived_key(int k);
+const char *report_derived_unit(int k);
+/* 1 if the export's summaries list it (the batch output lists all). */
+int report_derived_in_summary(int k);
+double report_derived_value(const zmp_vehicle_result *r, int k);
+
+/* ---- test conditions (the numbers of [test]; spacing is text) --------- */
+#define REPORT_NTEST 9
+const char *report_test_key(int k);
+const char *report_test_unit(int k);         /* SI, as in JSON */
+const char *report_test_shown_unit(int k);   /* as the summaries show it */
+double report_test_value(const zmp_test *t, int k);
+double report_test_shown(const zmp_test *t, int k);
+const char *report_spacing_name(zmp_spacing s);   /* "linear" or "log" */
+
+/* ---- a time trace: t steer y_zmp roll a_y ----------------------------- */
+#define REPORT_NTRACE 5
+typedef struct report_trace_col {
+	const char *name;        /* batch header and JSON key: "a_y" */
+	const char *unit;        /* SI, as written: "m/s^2" */
+	const char *note;        /* what it is, for data headers: "CG lateral acceleration" */
+	const char *shown_unit;  /* as the designer plots it: "deg" for radians */
+	double shown_scale;      /* value * shown_scale is in shown_unit */
+} report_trace_col;
+extern const report_trace_col report_trace_cols[REPORT_NTRACE];
+const char *report_trace_name(int k);
+/* The samples of column K (tr->n of them). */
+const double *report_trace_column(const zmp_trace *tr, int k);
+/* "NAME_UNIT" with the unit's '/' as '_' and '^' dropped: "a_y_m_s2", the
+ * column label of the export's trace.dat.  BUF of LEN bytes. */
+void report_trace_label(char *buf, size_t len, int k);
+
+#endif

@@ -1,0 +1,280 @@
+/* results_out.c - TSV, CSV and JSON of the results (see results_out.h). */
+#include "report/results_out.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "report/columns.h"
+#include "report/json.h"
+#include "report/number.h"
+#include "report/table.h"
+#include "report/version.h"
+
+int
+report_parse_format(const char *s, zmp_format *f)
+{
+	if (strcmp(s, "tsv") == 0)
+		*f = ZMP_FMT_TSV;
+	else if (strcmp(s, "csv") == 0)
+		*f = ZMP_FMT_CSV;
+	else if (strcmp(s, "json") == 0)
+		*f = ZMP_FMT_JSON;
+	else
+		return -1;
+	return 0;
+}
+
+static void
+json_metrics(FILE *fp, const zmp_metrics *m)
+{
+	report_kv kv[ZMP_NMETRICS];
+	int i;
+
+	for (i = 0; i < ZMP_NMETRICS; i++)
+		kv[i] = (report_kv){ report_metric_key(i), zmp_metric_get(m, i) };
+	report_json_object(fp, kv, ZMP_NMETRICS);
+}
+
+/* "test": every number, then spacing (the one text value of [test]) */
+static void
+json_test(FILE *fp, const zmp_test *t)
+{
+	int k;
+
+	fputc('{', fp);
+	for (k = 0; k < REPORT_NTEST; k++) {
+		report_json_pair(fp, report_test_key(k), report_test_value(t, k));
+		fputs(", ", fp);
+	}
+	fprintf(fp, "\"spacing\": \"%s\"}", report_spacing_name(t->spacing));
+}
+
+static void
+json_points(FILE *fp, const zmp_vehicle_result *r)
+{
+	report_kv kv[REPORT_NPOINT];
+	int i, k;
+
+	fputs(", \"points\": [", fp);
+	for (i = 0; i < r->npoints; i++) {
+		for (k = 0; k < REPORT_NPOINT; k++)
+			kv[k] = (report_kv){ report_point_key(k), report_point_value(&r->points[i], k) };
+		fputs(i ? ",\n    " : "\n    ", fp);
+		report_json_object(fp, kv, REPORT_NPOINT);
+	}
+	fputc(']', fp);
+}
+
+static void
+json_vehicle(FILE *fp, const zmp_vehicle_result *r, int full)
+{
+	report_kv kv[REPORT_NDERIVED];
+	int i;
+
+	fputs("{\"name\": ", fp);
+	report_json_string(fp, r->name);
+	fputs(", \"file\": ", fp);
+	report_json_string(fp, r->file);
+	fputs(", \"test\": ", fp);
+	json_test(fp, &r->test);
+	fputs(", \"derived\": ", fp);
+	for (i = 0; i < REPORT_NDERIVED; i++)
+		kv[i] = (report_kv){ report_derived_key(i), report_derived_value(r, i) };
+	report_json_object(fp, kv, REPORT_NDERIVED);
+	fputs(", \"eigenvalues\": [", fp);
+	for (i = 0; i < r->neig; i++)
+		fprintf(fp, "%s[%s, %s]", i ? ", " : "", report_n(r->eig_re[i]).s,
+		        report_n(r->eig_im[i]).s);
+	fputc(']', fp);
+	if (full) {
+		fputs(", \"metrics\": ", fp);
+		json_metrics(fp, &r->metrics);
+		json_points(fp, r);
+	}
+	fputc('}', fp);
+}
+
+static void
+json_delta(FILE *fp, const zmp_delta *d)
+{
+	report_kv kv[REPORT_NDELTA];
+	int i, k;
+
+	fputs(",\n \"delta\": {\"points\": [", fp);
+	for (i = 0; i < d->npoints; i++) {
+		for (k = 0; k < REPORT_NDELTA; k++)
+			kv[k] = (report_kv){ report_delta_key(k), report_delta_value(&d->points[i], k) };
+		fputs(i ? ",\n    " : "\n    ", fp);
+		report_json_object(fp, kv, REPORT_NDELTA);
+	}
+	fputs("], \"metrics\": ", fp);
+	json_metrics(fp, &d->metrics);
+	fputc('}', fp);
+}
+
+static void
+json_results(FILE *fp, const zmp_results *r, int full)
+{
+	fprintf(fp, "{\"zmptui\": {\"version\": \"%s\"},\n \"baseline\": ", report_version());
+	json_vehicle(fp, &r->baseline, full);
+	if (r->has_variant) {
+		fputs(",\n \"variant\": ", fp);
+		json_vehicle(fp, &r->variant, full);
+		if (full)
+			json_delta(fp, &r->delta);
+	}
+	fputs("}\n", fp);
+}
+
+/* The delta point at baseline frequency F, or NULL outside the overlap. */
+static const zmp_delta_point *
+delta_at(const zmp_delta *d, double f)
+{
+	int i;
+
+	for (i = 0; i < d->npoints; i++)
+		if (d->points[i].freq_hz == f)
+			return &d->points[i];
+	return NULL;
+}
+
+/* The variant's cells of a row at baseline frequency F: the variant there
+ * (interpolated in log f where the grids differ), empty outside its band;
+ * then the delta, empty outside the overlap. */
+static void
+variant_cells(FILE *fp, char sep, const zmp_results *r, double f)
+{
+	const zmp_delta_point *dp = delta_at(&r->delta, f);
+	zmp_point q;
+	int have = results_point_at(&r->variant, f, &q) == 0;
+	int k;
+
+	for (k = 0; k < REPORT_NPOINT; k++) {
+		if (have)
+			report_table_cell(fp, sep, 0, report_point_value(&q, k));
+		else
+			report_table_empty(fp, sep);
+	}
+	for (k = 1; k < REPORT_NDELTA; k++) {
+		if (dp)
+			report_table_cell(fp, sep, 0, report_delta_value(dp, k));
+		else
+			report_table_empty(fp, sep);
+	}
+}
+
+static void
+table_results(FILE *fp, char sep, const zmp_results *r)
+{
+	int i, k;
+
+	report_table_header(fp, sep, NULL, report_point_key, 0, REPORT_NPOINT, 0);
+	if (r->has_variant) {
+		report_table_header(fp, sep, "variant_", report_point_key, 0, REPORT_NPOINT, 1);
+		report_table_header(fp, sep, NULL, report_delta_key, 1, REPORT_NDELTA, 1);
+	}
+	fputc('\n', fp);
+	for (i = 0; i < r->baseline.npoints; i++) {
+		const zmp_point *p = &r->baseline.points[i];
+		for (k = 0; k < REPORT_NPOINT; k++)
+			report_table_cell(fp, sep, k == 0, report_point_value(p, k));
+		if (r->has_variant)
+			variant_cells(fp, sep, r, p->freq_hz);
+		fputc('\n', fp);
+	}
+}
+
+/* KEY, then the baseline's V and, with a variant that has it, the variant's. */
+static void
+check_row(FILE *fp, char sep, const char *key, double b, int has_v, double v)
+{
+	fputs(key, fp);
+	report_table_cell(fp, sep, 0, b);
+	if (has_v)
+		report_table_cell(fp, sep, 0, v);
+	fputc('\n', fp);
+}
+
+static void
+table_check(FILE *fp, char sep, const zmp_results *r)
+{
+	const zmp_vehicle_result *b = &r->baseline, *v = &r->variant;
+	char key[64];
+	int i, hv = r->has_variant;
+
+	fprintf(fp, "key%cbaseline", sep);
+	if (hv)
+		fprintf(fp, "%cvariant", sep);
+	fputc('\n', fp);
+	for (i = 0; i < REPORT_NDERIVED; i++)
+		check_row(fp, sep, report_derived_key(i), report_derived_value(b, i), hv,
+		          hv ? report_derived_value(v, i) : 0);
+	for (i = 0; i < b->neig; i++) {
+		int vh = hv && i < v->neig;
+		snprintf(key, sizeof key, "eigenvalue_%d_re", i + 1);
+		check_row(fp, sep, key, b->eig_re[i], vh, vh ? v->eig_re[i] : 0);
+		snprintf(key, sizeof key, "eigenvalue_%d_im", i + 1);
+		check_row(fp, sep, key, b->eig_im[i], vh, vh ? v->eig_im[i] : 0);
+	}
+}
+
+int
+report_results(FILE *fp, zmp_format fmt, const zmp_results *r)
+{
+	if (fmt == ZMP_FMT_JSON)
+		json_results(fp, r, 1);
+	else
+		table_results(fp, REPORT_SEP(fmt == ZMP_FMT_CSV), r);
+	return ferror(fp) ? -1 : 0;
+}
+
+int
+report_check(FILE *fp, zmp_format fmt, const zmp_results *r)
+{
+	if (fmt == ZMP_FMT_JSON)
+		json_results(fp, r, 0);
+	else
+		table_check(fp, REPORT_SEP(fmt == ZMP_FMT_CSV), r);
+	return ferror(fp) ? -1 : 0;
+}
+
+static int
+vehicle_finite(const zmp_vehicle_result *v, const char *who, char *what, size_t len)
+{
+	int i, k;
+
+	for (i = 0; i < v->npoints; i++)
+		for (k = 0; k < REPORT_NPOINT; k++)
+			if (!isfinite(report_point_value(&v->points[i], k))) {
+				snprintf(what, len, "%s f = %.6g Hz: %s is not finite", who,
+				         v->points[i].freq_hz, report_point_key(k));
+				return 0;
+			}
+	for (i = 0; i < ZMP_NMETRICS; i++)
+		if (!isfinite(zmp_metric_get(&v->metrics, i))) {
+			snprintf(what, len, "%s: metric %s is not finite", who, report_metric_key(i));
+			return 0;
+		}
+	return 1;
+}
+
+int
+report_results_finite(const zmp_results *r, char *what, size_t len)
+{
+	int i;
+
+	if (!vehicle_finite(&r->baseline, "baseline", what, len))
+		return 0;
+	if (r->has_variant) {
+		if (!vehicle_finite(&r->variant, "variant", what, len))
+			return 0;
+		for (i = 0; i < r->delta.npoints; i++)
+			if (!isfinite(r->delta.points[i].delta_gain_db) ||
+			    !isfinite(r->delta.points[i].delta_phase_deg)) {
+				snprintf(what, len, "delta f = %.6g Hz is not finite",
+				         r->delta.points[i].freq_hz);
+				return 0;
+			}
+	}
+	return 1;
+}
