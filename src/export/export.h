@@ -37,7 +37,9 @@
  *
  * Numbers are written in the C locale whatever the caller's locale (the
  * designer runs under setlocale(LC_ALL, "")): export_write() switches its
- * own thread to "C" with uselocale() for the duration.
+ * own thread to "C" with uselocale() for the duration.  Data numbers, column
+ * names and results.csv/results.json come from src/report (the same writers
+ * as --batch); the exporter's own files are listed in export_int.h.
  *
  * Owns: nothing beyond the call; the results and traces stay the caller's.
  * export_write() blocks (rendering takes a few hundred milliseconds; each
