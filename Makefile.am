@@ -12,8 +12,9 @@ src_core_libzmp_a_SOURCES = \
 	src/core/err.c src/core/err.h \
 	src/core/params.h src/core/params.c \
 	src/core/units.c src/core/units.h \
-	src/core/config.c src/core/config.h \
-	src/core/config_save.c src/core/config_int.h \
+	src/core/config.c src/core/config.h src/core/config_int.h \
+	src/core/config_parse.c src/core/config_disk.c src/core/config_keys.c \
+	src/core/config_edit.c src/core/config_save.c \
 	src/core/vehicle.c src/core/vehicle.h \
 	src/core/model.h src/core/model.c src/core/yawroll.c \
 	src/core/zmp.c src/core/zmp.h \
@@ -109,6 +110,8 @@ FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=8192
 FUZZ_CORE = \
 	$(top_srcdir)/src/core/err.c $(top_srcdir)/src/core/params.c \
 	$(top_srcdir)/src/core/units.c $(top_srcdir)/src/core/config.c \
+	$(top_srcdir)/src/core/config_parse.c $(top_srcdir)/src/core/config_disk.c \
+	$(top_srcdir)/src/core/config_keys.c $(top_srcdir)/src/core/config_edit.c \
 	$(top_srcdir)/src/core/config_save.c $(top_srcdir)/src/core/vehicle.c \
 	$(top_srcdir)/src/core/model.c $(top_srcdir)/src/core/yawroll.c \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \

@@ -1,5 +1,15 @@
-/* config_int.h - what config.c (parse, merge, validate, edit) and
- * config_save.c (write back) share.  Not part of the library's API.
+/* config_int.h - what the config module's files share.  Not part of the
+ * library's API.
+ *
+ * The module, by seam:
+ *   config.c        loading, copies, accessors, whole-set checks with origins
+ *   config_parse.c  one file's text: lines, sections, quoting, numbers with units
+ *   config_disk.c   reading files, includes (resolution, depth, cycles), what
+ *                   is on disk (changed-on-disk detection), atomic writes
+ *   config_keys.c   the key tables, slots to parameters, validation
+ *   config_edit.c   edits the designer makes (set, payloads), rebase
+ *   config_save.c   writing the session's edits back into the file's lines
+ * File syntax, keys and bounds: doc/config.md sections 1-5.
  *
  * A configuration is kept as layers of "slots", one per key:
  *   own   what this file says, with each key's line and value span (for saving);
@@ -12,7 +22,9 @@
 #ifndef ZMP_CONFIG_INT_H
 #define ZMP_CONFIG_INT_H
 
+#include <stddef.h>
 #include <stdint.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 #include <time.h>
 
@@ -22,12 +34,40 @@ enum { NVKEYS = 18, NPKEYS = 6, NTKEYS = 10 };
 
 typedef enum { KT_NUM, KT_INT, KT_TEXT, KT_SPACING } keytype;
 
+/* What validation asks of a value besides, for a number, being finite and at
+ * most ZMP_CFG_MAGNITUDE_MAX in magnitude (doc/config.md section 4).  Each
+ * kind has its own message; LO and HI of the key's entry are its limits. */
+typedef enum {
+	BD_NONE,
+	BD_POSITIVE,      /* > 0 */
+	BD_NONNEG,        /* >= 0 */
+	BD_NONNEG_TERSE,  /* >= 0, the message without the value (payload inertias) */
+	BD_ANGLE_OPEN,    /* LO < value < HI, shown in degrees */
+	BD_ANGLE_ABS,     /* -HI < value < HI, shown in degrees */
+	BD_AT_MOST,       /* value <= HI */
+	BD_INT_RANGE,     /* LO <= value <= HI, a whole number */
+	BD_SPACING,       /* log or linear */
+	BD_TOLERANCE,     /* LO <= value <= HI, the limits written as 1e-14 and 1e-2 */
+} boundkind;
+
+/* One key: its name, how it is written, the field it fills and what its
+ * value must satisfy.  Validation, building parameters and reading values
+ * back all walk these entries, so a key's name cannot come apart from its
+ * field. */
 typedef struct keydef {
 	const char *name;
 	zmp_quantity q;
 	keytype type;
 	int required;
 	double default_factor;   /* meaning of a number written without a unit */
+	size_t off;              /* offsetof the field in zmp_vehicle, zmp_test or
+	                          * zmp_payload (by table): double for KT_NUM, int
+	                          * for KT_INT, zmp_spacing, char[] for KT_TEXT */
+	boundkind bound;
+	double lo, hi;
+	/* A check against another key of the same record, made right after
+	 * this key's own; NULL: none.  Returns 0 or -1 with ERR filled. */
+	int (*relation)(const void *rec, zmp_err *err);
 } keydef;
 
 extern const keydef cfg_vkeys[NVKEYS];
@@ -143,5 +183,68 @@ int cfg_disk_changed(const cfg_diskstate *ds, const char *path, zmp_err *err);
 
 /* The folder part of PATH, malloc'ed (NULL: no memory). */
 char *cfg_dir_of(const char *path);
+
+/* ---- shared helpers (config_keys.c unless said otherwise) ---------------- */
+
+/* Index of NAME in TAB (N entries), -1 if absent. */
+int cfg_keyindex(const keydef *tab, int n, const char *name);
+
+/* A key's number (or whole number, or spacing) in its record, as a double. */
+double cfg_field_get(const keydef *k, const void *rec);
+
+/* The SI value of slot S of key K; a slot's number clamped to int. */
+double cfg_slot_si(const keydef *k, const slot *s);
+int cfg_slot_int(const slot *s);
+
+/* The unit a key shows when its line has none ("" for plain numbers). */
+const char *cfg_display_unit(const keydef *k, const slot *s);
+
+/* The parameters VS describes (DEFNAME when it names no vehicle). */
+void cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test *t);
+
+/* A key name resolved: "mass", "vehicle.mass", "payload.rack.x". */
+typedef struct keyref {
+	int kind;          /* 'v', 't', 'p' */
+	int idx;           /* in the key table */
+	char pname[ZMP_NAME_MAX];
+} keyref;
+
+int cfg_parse_key(const char *key, keyref *r);
+const keydef *cfg_ref_def(const keyref *r);
+/* The slot (and section) for R in VS; NULL if the payload does not exist. */
+slot *cfg_ref_slot(valset *vs, const keyref *r, section **sec);
+
+/* config_parse.c: white space within a line; UTF-8 sequence length at S (N
+ * bytes left), 0 if invalid; payload names; one value as written, quotes
+ * removed, into slot S (TEXTVAL receives a text key's value). */
+int cfg_is_ws(char c);
+int cfg_utf8_len(const unsigned char *s, size_t n);
+int cfg_valid_payload_name(const char *s);
+int cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
+                    char *msg, size_t msglen);
+
+/* config.c: strdup that may fail; 1 if two slots hold the same value; the
+ * origin file name of index IDX; the whole-set check of EFF (required keys,
+ * validation, parameters into V and T), with FILE:LINE when WITH_ORIGIN. */
+char *cfg_strdup(const char *s);
+int cfg_slot_equal(const slot *a, const slot *b);
+const char *cfg_file_name(const zmp_config *c, int idx);
+int cfg_check_set(const zmp_config *c, valset *eff, int with_origin,
+                  zmp_vehicle *v, zmp_test *t, zmp_err *err);
+
+/* config_disk.c: read PATH whole (0 or an errno value; STP, may be NULL,
+ * receives its fstat); the "PATH: cannot ..." message for such an errno;
+ * record ST and the bytes read in DS; add an origin name; follow the include INC of file FNAME
+ * (its folder DIR) into BASE, PATH_OUT/REAL_OUT (may be NULL) receiving the
+ * include's opened and real path.  STACK0 is the including file's realpath
+ * (NULL for a string), for cycle detection. */
+int cfg_slurp(const char *path, char **data, size_t *len, struct stat *stp);
+int cfg_slurp_error(zmp_err *err, const char *path, int e);
+void cfg_disk_record(cfg_diskstate *ds, const struct stat *st, const char *text, size_t len);
+/* Add NAME to C's origin names: its index, -1 if out of memory. */
+int cfg_add_file(zmp_config *c, const char *name);
+int cfg_load_include(zmp_config *c, const char *stack0, const incinfo *inc,
+                     const char *fname, const char *dir, valset *base,
+                     char **path_out, char **real_out, zmp_err *err);
 
 #endif

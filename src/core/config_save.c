@@ -8,7 +8,6 @@
  */
 #define _XOPEN_SOURCE 700
 
-#include "core/atomicfile.h"
 #include "core/config_int.h"
 
 #include <errno.h>
@@ -498,25 +497,4 @@ int
 config_save_force(zmp_config *c, const char *path, zmp_err *err)
 {
 	return save(c, path, 1, err);
-}
-
-/* ---- atomic write --------------------------------------------------------------- */
-
-int
-cfg_write_atomic(const char *path, const char *text, size_t len, zmp_err *err)
-{
-	/* Through a symlink: replace the file it points at, not the link. */
-	char *real = realpath(path, NULL);
-	atomic_file *af = atomic_open(real ? real : path, err);
-	int rc;
-
-	free(real);
-	if (af == NULL)
-		return -1;
-	if (len > 0 && fwrite(text, 1, len, atomic_stream(af)) != len) {
-		atomic_abort(af);
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot write: %s", path, strerror(errno));
-	}
-	rc = atomic_commit(af, err);
-	return rc;
 }

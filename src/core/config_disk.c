@@ -1,0 +1,385 @@
+/* config_disk.c - a configuration's files on disk.
+ *
+ * Reading a file whole (regular files and pipes only, at most
+ * ZMP_CFG_FILE_MAX), following includes (resolution against the including
+ * file's folder, depth, cycles: doc/config.md section 3), recording what a
+ * file held so that a save over someone else's changes is refused, and the
+ * atomic write a save ends with (doc/config.md section 5).
+ */
+#define _XOPEN_SOURCE 700
+
+#include "core/atomicfile.h"
+#include "core/config_int.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+typedef struct loadctx {
+	zmp_config *c;
+	char *stack[ZMP_CFG_INCLUDE_DEPTH + 2];  /* realpaths of the include chain */
+	int depth;
+} loadctx;
+
+int
+cfg_add_file(zmp_config *c, const char *name)
+{
+	char **nf = realloc(c->files, (size_t)(c->nfiles + 1) * sizeof *nf);
+
+	if (nf == NULL)
+		return -1;
+	c->files = nf;
+	if ((c->files[c->nfiles] = cfg_strdup(name)) == NULL)
+		return -1;
+	return c->nfiles++;
+}
+
+/* Read PATH whole; returns 0 or an errno value (EISDIR for folders, ENODEV
+ * for devices, EFBIG past ZMP_CFG_FILE_MAX).  STP
+ * (may be NULL) receives the fstat of what was read, so the metadata and
+ * the bytes are of the same file even if PATH is replaced meanwhile. */
+int
+cfg_slurp(const char *path, char **data, size_t *len, struct stat *stp)
+{
+	int fd = open(path, O_RDONLY);
+	struct stat st;
+	char *buf = NULL;
+	size_t n = 0, cap = 0;
+	int e;
+
+	if (fd < 0)
+		return errno;
+	if (fstat(fd, &st) != 0) {
+		e = errno;
+		close(fd);
+		return e;
+	}
+	/* A folder, or a device: /dev/zero or /dev/urandom would be read until
+	 * memory runs out, a terminal would wait for typing.  Pipes are fine
+	 * ("--load <(generate)"): the size limit stops an endless one. */
+	if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
+		close(fd);
+		return S_ISDIR(st.st_mode) ? EISDIR : ENODEV;
+	}
+	if (S_ISREG(st.st_mode) && st.st_size > ZMP_CFG_FILE_MAX) {
+		close(fd);
+		return EFBIG;
+	}
+	for (;;) {
+		ssize_t r;
+		if (n > (size_t)ZMP_CFG_FILE_MAX) {
+			free(buf);
+			close(fd);
+			return EFBIG;
+		}
+		if (n == cap) {
+			size_t ncap = cap ? 2 * cap : 8192;
+			char *nb = realloc(buf, ncap + 1);
+			if (nb == NULL) {
+				free(buf);
+				close(fd);
+				return ENOMEM;
+			}
+			buf = nb;
+			cap = ncap;
+		}
+		r = read(fd, buf + n, cap - n);
+		if (r < 0) {
+			if (errno == EINTR)
+				continue;
+			e = errno;
+			free(buf);
+			close(fd);
+			return e;
+		}
+		if (r == 0)
+			break;
+		n += (size_t)r;
+	}
+	close(fd);
+	buf[n] = '\0';
+	*data = buf;
+	*len = n;
+	if (stp != NULL)
+		*stp = st;
+	return 0;
+}
+
+/* ---- what is on disk ---------------------------------------------------------- */
+
+uint64_t
+cfg_hash(const char *p, size_t len)
+{
+	uint64_t h = 1469598103934665603ull;
+	size_t i;
+
+	for (i = 0; i < len; i++) {
+		h ^= (unsigned char)p[i];
+		h *= 1099511628211ull;
+	}
+	return h;
+}
+
+void
+cfg_disk_record(cfg_diskstate *ds, const struct stat *st, const char *text, size_t len)
+{
+	memset(ds, 0, sizeof *ds);
+	ds->valid = S_ISREG(st->st_mode);   /* a pipe cannot be read again */
+	ds->dev = st->st_dev;
+	ds->ino = st->st_ino;
+	ds->size = st->st_size;
+	ds->mtim = st->st_mtim;
+	ds->hash = cfg_hash(text, len);
+}
+
+void
+cfg_disk_written(cfg_diskstate *ds, const char *path, const char *text, size_t len)
+{
+	struct stat st;
+
+	if (stat(path, &st) == 0) {
+		cfg_disk_record(ds, &st, text, len);
+	} else {
+		/* Written, yet gone already: no reference (nothing to compare). */
+		memset(ds, 0, sizeof *ds);
+	}
+}
+
+int
+cfg_disk_changed(const cfg_diskstate *ds, const char *path, zmp_err *err)
+{
+	struct stat st;
+	char *data = NULL;
+	size_t len = 0;
+	int e, changed;
+
+	if (!ds->valid)
+		return 0;
+	if (stat(path, &st) != 0) {
+		if (errno == ENOENT)
+			return 0;   /* removed: writing it back loses nothing */
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot examine it: %s", path,
+		                   strerror(errno));
+	}
+	e = cfg_slurp(path, &data, &len, &st);
+	if (e == 0) {
+		/* The bytes decide: a touch, or a copy of the same text, is no change;
+		 * a rewrite within the mtime's granularity is. */
+		changed = (off_t)len != ds->size || cfg_hash(data, len) != ds->hash;
+		free(data);
+	} else if (e == ENOENT) {
+		return 0;
+	} else {
+		/* Unreadable now (permissions?): the metadata is all there is. */
+		changed = st.st_dev != ds->dev || st.st_ino != ds->ino || st.st_size != ds->size
+		    || st.st_mtim.tv_sec != ds->mtim.tv_sec
+		    || st.st_mtim.tv_nsec != ds->mtim.tv_nsec;
+	}
+	if (changed)
+		zmp_err_set(err, ZMP_ECHANGED, "%s: not saved: the file changed on disk since "
+		            "it was loaded", path);
+	return changed;
+}
+
+int
+config_changed_on_disk(const zmp_config *c, zmp_err *err)
+{
+	if (c->real == NULL)
+		return 0;   /* from a string: no file of its own */
+	return cfg_disk_changed(&c->disk, c->path, err);
+}
+
+/* "PATH: cannot ...": load_include relies on the ": cannot" after PATH. */
+int
+cfg_slurp_error(zmp_err *err, const char *path, int e)
+{
+	switch (e) {
+	case EISDIR:
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: it is a directory", path);
+	case ENODEV:
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: not a regular file "
+		                   "(a device?)", path);
+	case EFBIG:
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: larger than %ld MiB "
+		                   "(not a configuration file?)", path, ZMP_CFG_FILE_MAX >> 20);
+	default:
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot open it: %s", path, strerror(e));
+	}
+}
+
+char *
+cfg_dir_of(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	char *d;
+
+	if (slash == NULL)
+		return cfg_strdup(".");
+	if (slash == path)
+		return cfg_strdup("/");
+	d = malloc((size_t)(slash - path) + 1);
+	if (d != NULL) {
+		memcpy(d, path, (size_t)(slash - path));
+		d[slash - path] = '\0';
+	}
+	return d;
+}
+
+static char *
+join_path(const char *dir, const char *rel)
+{
+	size_t a, b;
+	char *p;
+
+	if (rel[0] == '/' || dir == NULL || dir[0] == '\0' || strcmp(dir, ".") == 0)
+		return cfg_strdup(rel);
+	a = strlen(dir);
+	b = strlen(rel);
+	p = malloc(a + b + 2);
+	if (p != NULL) {
+		memcpy(p, dir, a);
+		p[a] = '/';
+		memcpy(p + a + 1, rel, b + 1);
+	}
+	return p;
+}
+
+static int load_chain(loadctx *lc, const char *path, valset *out, zmp_err *err);
+
+/* Follow INC of file FNAME (folder DIR) into BASE.  PATH_OUT/REAL_OUT, when
+ * non-NULL, receive the opened and the real path. */
+static int
+load_include(loadctx *lc, const incinfo *inc, const char *fname, const char *dir,
+             valset *base, char **path_out, char **real_out, zmp_err *err)
+{
+	char *path, *real;
+	int i, rc;
+
+	if (lc->depth + 1 > ZMP_CFG_INCLUDE_DEPTH)
+		return zmp_err_set(err, ZMP_EINPUT,
+		    "%s:%d: include: includes nested deeper than %d files",
+		    fname, inc->line, ZMP_CFG_INCLUDE_DEPTH);
+	path = join_path(dir, inc->value);
+	if (path == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s:%d: include: out of memory",
+		                   fname, inc->line);
+	real = realpath(path, NULL);
+	if (real == NULL) {
+		rc = zmp_err_set(err, ZMP_ESYSTEM, "%s:%d: include: cannot open '%s': %s",
+		                 fname, inc->line, path, strerror(errno));
+		free(path);
+		return rc;
+	}
+	for (i = 0; i <= lc->depth; i++) {
+		if (lc->stack[i] != NULL && strcmp(lc->stack[i], real) == 0) {
+			rc = zmp_err_set(err, ZMP_EINPUT,
+			    "%s:%d: include: include cycle: '%s' is already being read",
+			    fname, inc->line, path);
+			free(path);
+			free(real);
+			return rc;
+		}
+	}
+	lc->depth++;
+	lc->stack[lc->depth] = real;
+	rc = load_chain(lc, path, base, err);
+	if (rc != 0 && err != NULL && err->cls == ZMP_ESYSTEM
+	    && strncmp(err->msg, path, strlen(path)) == 0
+	    && strncmp(err->msg + strlen(path), ": cannot", 8) == 0) {
+		/* The included file itself could not be read: blame the include line. */
+		char old[ZMP_ERR_MAX];
+		memcpy(old, err->msg, sizeof old);
+		zmp_err_set(err, ZMP_ESYSTEM, "%s:%d: include: %s", fname, inc->line, old);
+	}
+	lc->stack[lc->depth] = NULL;
+	lc->depth--;
+	if (rc == 0 && path_out != NULL) {
+		*path_out = path;
+		*real_out = real;
+	} else {
+		free(path);
+		free(real);
+	}
+	return rc;
+}
+
+/* Read PATH and what it includes, merged, into OUT (an included file). */
+static int
+load_chain(loadctx *lc, const char *path, valset *out, zmp_err *err)
+{
+	char *data = NULL, *dir = NULL;
+	size_t len;
+	valset *layer = NULL, *base = NULL;
+	incinfo inc;
+	int e, idx, bad = 0, rc = -1;
+
+	memset(&inc, 0, sizeof inc);
+	e = cfg_slurp(path, &data, &len, NULL);
+	if (e != 0)
+		return cfg_slurp_error(err, path, e);
+	idx = cfg_add_file(lc->c, path);
+	layer = malloc(sizeof *layer);
+	base = calloc(1, sizeof *base);
+	dir = cfg_dir_of(path);
+	if (idx < 0 || layer == NULL || base == NULL || dir == NULL) {
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
+		goto out;
+	}
+	if (cfg_parse_text(data, len, path, idx, layer, &inc, NULL, NULL, NULL, NULL, err) != 0)
+		goto out;
+	if (inc.present && load_include(lc, &inc, path, dir, base, NULL, NULL, err) != 0)
+		goto out;
+	if (cfg_overlay(out, base, layer, &bad) != 0) {
+		zmp_err_set(err, ZMP_EINPUT, "%s:%d: [payload %s]: more than %d payloads",
+		            path, layer->pay[bad].sec.line, layer->pay[bad].name,
+		            ZMP_MAX_PAYLOADS);
+		goto out;
+	}
+	rc = 0;
+out:
+	free(inc.value);
+	free(data);
+	free(dir);
+	free(layer);
+	free(base);
+	return rc;
+}
+
+int
+cfg_load_include(zmp_config *c, const char *stack0, const incinfo *inc,
+                 const char *fname, const char *dir, valset *base,
+                 char **path_out, char **real_out, zmp_err *err)
+{
+	loadctx lc;
+
+	memset(&lc, 0, sizeof lc);
+	lc.c = c;
+	lc.stack[0] = (char *)stack0;   /* only compared, never freed here */
+	return load_include(&lc, inc, fname, dir, base, path_out, real_out, err);
+}
+
+/* ---- atomic write --------------------------------------------------------------- */
+
+int
+cfg_write_atomic(const char *path, const char *text, size_t len, zmp_err *err)
+{
+	/* Through a symlink: replace the file it points at, not the link. */
+	char *real = realpath(path, NULL);
+	atomic_file *af = atomic_open(real ? real : path, err);
+	int rc;
+
+	free(real);
+	if (af == NULL)
+		return -1;
+	if (len > 0 && fwrite(text, 1, len, atomic_stream(af)) != len) {
+		atomic_abort(af);
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot write: %s", path, strerror(errno));
+	}
+	rc = atomic_commit(af, err);
+	return rc;
+}

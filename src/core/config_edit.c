@@ -1,0 +1,360 @@
+/* config_edit.c - the edits the designer makes to a configuration.
+ *
+ * Every edit builds a new "mine" layer, merges it over the base and checks
+ * the whole set before anything changes, so a failed edit leaves the config
+ * exactly as it was (config.h).  config_rebase lets a variant that includes
+ * the baseline see the baseline's unsaved values (doc/designer.md section 4).
+ */
+#define _XOPEN_SOURCE 700
+
+#include "core/config_int.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Make NEWMINE the layer in force if the merged set is valid. */
+static int
+commit_mine(zmp_config *c, valset *newmine, zmp_err *err)
+{
+	valset *eff = malloc(sizeof *eff);
+	zmp_vehicle v;
+	zmp_test t;
+	int bad = 0;
+
+	if (eff == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	if (cfg_overlay(eff, &c->base, newmine, &bad) != 0) {
+		free(eff);
+		return zmp_err_set(err, ZMP_EINPUT, "payload: at most %d payloads",
+		                   ZMP_MAX_PAYLOADS);
+	}
+	if (cfg_check_set(c, eff, 0, &v, &t, err) != 0) {
+		free(eff);
+		return -1;
+	}
+	c->mine = *newmine;
+	c->eff = *eff;
+	c->veh = v;
+	c->test = t;
+	free(eff);
+	return 0;
+}
+
+/* Parse TEXT into slot S of key K, as an edit of a slot whose current
+ * (effective) state is CUR.  A number without a unit is in CUR's unit. */
+static int
+edit_slot(const keydef *k, const slot *cur, const char *text, slot *s, char *textval,
+          char *msg, size_t msglen)
+{
+	char buf[ZMP_NAME_MAX + 64];
+	size_t n;
+	slot tmp = *s;
+	const char *t = text;
+
+	while (cfg_is_ws(*t) || *t == '\n')
+		t++;
+	n = strlen(t);
+	while (n > 0 && (cfg_is_ws(t[n - 1]) || t[n - 1] == '\n'))
+		n--;
+	if (n >= sizeof buf) {
+		snprintf(msg, msglen, "value too long");
+		return -1;
+	}
+	memcpy(buf, t, n);
+	buf[n] = '\0';
+	/* What a file could not hold, an edit must not bring in either: the
+	 * save would write a file that does not load. */
+	{
+		size_t j;
+		for (j = 0; j < n; ) {
+			int l = cfg_utf8_len((const unsigned char *)buf + j, n - j);
+			if (l == 0) {
+				snprintf(msg, msglen, "invalid UTF-8 (byte %zu of the value)", j + 1);
+				return -1;
+			}
+			if (l == 1 && ((unsigned char)buf[j] < 0x20 || buf[j] == 0x7f) && buf[j] != '\t') {
+				snprintf(msg, msglen, "control character (byte %zu of the value)", j + 1);
+				return -1;
+			}
+			j += (size_t)l;
+		}
+	}
+	if (cfg_parse_value(k, buf, &tmp, textval, msg, msglen) != 0)
+		return -1;
+	if (k->type == KT_NUM) {
+		if (tmp.unit[0] == '\0')
+			strcpy(tmp.unit, cur->set ? cur->unit : "");
+		else if (cur->set && cur->unit[0] == '\0'
+		         && strcmp(tmp.unit, cfg_display_unit(k, cur)) == 0)
+			tmp.unit[0] = '\0';   /* "2600 kg" on a line that says "2553": keep it bare */
+	}
+	tmp.set = 1;
+	if (!s->set) {
+		tmp.file = -1;
+		tmp.line = 0;
+	}
+	*s = tmp;
+	return 0;
+}
+
+/* "KEY: message", unless the message already starts with KEY. */
+static int
+blame(zmp_err *err, const char *key)
+{
+	size_t n = strlen(key);
+
+	if (err == NULL)
+		return -1;
+	if (strncmp(err->msg, key, n) == 0 && err->msg[n] == ':')
+		return -1;
+	return zmp_err_prefix(err, "%s", key);
+}
+
+/* Apply one KEY = TEXT edit to the layer NM (not yet validated as a whole). */
+static int
+edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *err)
+{
+	keyref r;
+	slot *cur, *s;
+	char msg[ZMP_ERR_MAX], namebuf[ZMP_NAME_MAX];
+
+	if (cfg_parse_key(key, &r) != 0)
+		return zmp_err_set(err, ZMP_EINPUT, "%s: unknown key", key);
+	cur = cfg_ref_slot(&c->eff, &r, NULL);
+	if (cur == NULL)
+		return zmp_err_set(err, ZMP_EINPUT, "%s: no payload named '%s'", key, r.pname);
+	s = cfg_ref_slot(nm, &r, NULL);
+	if (s == NULL) {
+		/* An included payload edited here: an override entry in this layer. */
+		payload_l *p;
+		if (nm->npay >= ZMP_MAX_PAYLOADS)
+			return zmp_err_set(err, ZMP_EINPUT, "%s: at most %d payloads", key,
+			                   ZMP_MAX_PAYLOADS);
+		p = &nm->pay[nm->npay++];
+		memset(p, 0, sizeof *p);
+		strcpy(p->name, r.pname);
+		s = &p->k[r.idx];
+	} else if (s->set) {
+		cur = s;   /* an earlier edit of the same batch decides the unit */
+	}
+	namebuf[0] = '\0';
+	if (edit_slot(cfg_ref_def(&r), cur, text, s, namebuf, msg, sizeof msg) != 0)
+		return zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
+	if (r.kind == 'v' && r.idx == 0)
+		strcpy(nm->name, namebuf);
+	return 0;
+}
+
+int
+config_set_many(zmp_config *c, const char *const *keys, const char *const *texts,
+                int n, zmp_err *err)
+{
+	valset *nm;
+	int i, rc;
+
+	nm = malloc(sizeof *nm);
+	if (nm == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	*nm = c->mine;
+	for (i = 0; i < n; i++)
+		if (edit_key(c, nm, keys[i], texts[i], err) != 0) {
+			free(nm);
+			return -1;
+		}
+	rc = commit_mine(c, nm, err);
+	free(nm);
+	/* one key edited: blame it; several: the message names the key at fault */
+	return rc == 0 ? 0 : (n == 1 ? blame(err, keys[0]) : -1);
+}
+
+int
+config_set(zmp_config *c, const char *key, const char *text, zmp_err *err)
+{
+	return config_set_many(c, &key, &text, 1, err);
+}
+
+int
+config_payload_add(zmp_config *c, const char *name, const char *assignments,
+                   zmp_err *err)
+{
+	valset *nm;
+	payload_l *p;
+	char *buf, *tok, *save = NULL, *eq;
+	char key[ZMP_NAME_MAX + 64], msg[ZMP_ERR_MAX];
+	int idx, rc = -1;
+	slot none;
+
+	if (!cfg_valid_payload_name(name) || strlen(name) >= ZMP_NAME_MAX)
+		return zmp_err_set(err, ZMP_EINPUT,
+		    "payload %s: bad payload name (letters, digits, '_' and '-' only)", name);
+	if (cfg_find_payload(&c->eff, name) >= 0)
+		return zmp_err_set(err, ZMP_EINPUT, "payload %s: already exists", name);
+	if (c->eff.npay >= ZMP_MAX_PAYLOADS)
+		return zmp_err_set(err, ZMP_EINPUT, "payload %s: at most %d payloads",
+		                   name, ZMP_MAX_PAYLOADS);
+	nm = malloc(sizeof *nm);
+	buf = cfg_strdup(assignments ? assignments : "");
+	if (nm == NULL || buf == NULL) {
+		zmp_err_set(err, ZMP_ESYSTEM, "payload %s: out of memory", name);
+		goto out;
+	}
+	*nm = c->mine;
+	if (cfg_find_payload(nm, name) >= 0) {
+		/* Only possible for a name this file lists but the merge dropped. */
+		zmp_err_set(err, ZMP_EINPUT, "payload %s: already exists", name);
+		goto out;
+	}
+	p = &nm->pay[nm->npay++];
+	memset(p, 0, sizeof *p);
+	strcpy(p->name, name);
+	memset(&none, 0, sizeof none);
+
+	/* "mass=784kg x=-1.524 m": a word without '=' continues the value before. */
+	{
+		char *vals[NPKEYS] = { NULL };
+		char *lastv = NULL;
+		int lastk = -1;
+		for (tok = strtok_r(buf, " \t,", &save); tok; tok = strtok_r(NULL, " \t,", &save)) {
+			eq = strchr(tok, '=');
+			if (eq == NULL) {
+				if (lastv == NULL) {
+					zmp_err_set(err, ZMP_EINPUT, "payload %s: expected KEY=VALUE, not '%s'",
+					            name, tok);
+					goto out;
+				}
+				/* Rejoin: tokens are in BUF, so the gap is just NULs. */
+				memset(lastv + strlen(lastv), ' ', (size_t)(tok - (lastv + strlen(lastv))));
+				continue;
+			}
+			*eq = '\0';
+			lastk = cfg_keyindex(cfg_pkeys, NPKEYS, tok);
+			if (lastk < 0) {
+				zmp_err_set(err, ZMP_EINPUT, "payload.%s.%s: unknown payload key", name, tok);
+				goto out;
+			}
+			if (vals[lastk] != NULL) {
+				zmp_err_set(err, ZMP_EINPUT, "payload.%s.%s: given twice", name, tok);
+				goto out;
+			}
+			vals[lastk] = lastv = eq + 1;
+		}
+		for (idx = 0; idx < NPKEYS; idx++) {
+			if (vals[idx] == NULL)
+				continue;
+			snprintf(key, sizeof key, "payload.%s.%s", name, cfg_pkeys[idx].name);
+			if (edit_slot(&cfg_pkeys[idx], &none, vals[idx], &p->k[idx], NULL,
+			              msg, sizeof msg) != 0) {
+				zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
+				goto out;
+			}
+		}
+		(void)lastk;
+	}
+	rc = commit_mine(c, nm, err);
+out:
+	free(nm);
+	free(buf);
+	return rc;
+}
+
+int
+config_payload_remove(zmp_config *c, const char *name, zmp_err *err)
+{
+	valset *nm;
+	int j, rc;
+
+	if (cfg_find_payload(&c->eff, name) < 0)
+		return zmp_err_set(err, ZMP_EINPUT, "payload %s: no such payload", name);
+	if (cfg_find_payload(&c->base, name) >= 0)
+		return zmp_err_set(err, ZMP_EINPUT,
+		    "payload %s: it comes from the included file %s and cannot be removed "
+		    "here; remove it there", name, c->inc_path ? c->inc_path : "(included)");
+	nm = malloc(sizeof *nm);
+	if (nm == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "payload %s: out of memory", name);
+	*nm = c->mine;
+	j = cfg_find_payload(nm, name);
+	if (j >= 0) {
+		memmove(&nm->pay[j], &nm->pay[j + 1], (size_t)(nm->npay - j - 1) * sizeof nm->pay[0]);
+		nm->npay--;
+	}
+	rc = commit_mine(c, nm, err);
+	free(nm);
+	return rc;
+}
+
+static void
+shift_files(slot *s, int n, int by)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (s[i].set && s[i].file >= 0)
+			s[i].file += by;
+}
+
+int
+config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err)
+{
+	valset *nb, *eff;
+	char **files;
+	zmp_vehicle v;
+	zmp_test t;
+	int i, bad = 0, n;
+
+	if (c->inc_real == NULL || base->real == NULL || strcmp(c->inc_real, base->real) != 0)
+		return 0;
+	nb = malloc(sizeof *nb);
+	eff = malloc(sizeof *eff);
+	files = calloc((size_t)base->nfiles + 1, sizeof *files);
+	if (nb == NULL || eff == NULL || files == NULL)
+		goto nomem;
+	/* The baseline's origins keep their names: files[0] stays ours. */
+	*nb = base->eff;
+	shift_files(nb->v, NVKEYS, 1);
+	shift_files(nb->t, NTKEYS, 1);
+	for (i = 0; i < nb->npay; i++) {
+		shift_files(nb->pay[i].k, NPKEYS, 1);
+		nb->pay[i].sec.file++;
+	}
+	nb->vsec.file++;
+	nb->tsec.file++;
+	if (cfg_overlay(eff, nb, &c->mine, &bad) != 0) {
+		zmp_err_set(err, ZMP_EINPUT, "payload: at most %d payloads", ZMP_MAX_PAYLOADS);
+		goto fail;
+	}
+	if (cfg_check_set(c, eff, 0, &v, &t, err) != 0)
+		goto fail;
+	n = 1;
+	files[0] = cfg_strdup(c->files[0]);
+	for (i = 0; i < base->nfiles; i++, n++)
+		files[n] = cfg_strdup(base->files[i]);
+	for (i = 0; i < n; i++)
+		if (files[i] == NULL) {
+			for (i = 0; i < n; i++)
+				free(files[i]);
+			free(files);
+			files = NULL;
+			goto nomem;
+		}
+	for (i = 0; i < c->nfiles; i++)
+		free(c->files[i]);
+	free(c->files);
+	c->files = files;
+	c->nfiles = n;
+	c->base = *nb;
+	c->eff = *eff;
+	c->veh = v;
+	c->test = t;
+	free(nb);
+	free(eff);
+	return 1;
+nomem:
+	zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+fail:
+	free(nb);
+	free(eff);
+	free(files);
+	return -1;
+}

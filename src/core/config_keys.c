@@ -1,0 +1,434 @@
+/* config_keys.c - the keys of a .cfg file and what their values must be.
+ *
+ * One table per section; each entry names its field in the parameter record
+ * (doc/config.md section 2 for the keys and units, section 4 for the bounds).
+ * Building parameters, reading values back and validation all walk these
+ * tables, so no list elsewhere has to stay in step with them.
+ */
+#include "core/config_int.h"
+#include "core/vehicle.h"
+
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define DEG(x) ((x) / ZMP_DEG)
+
+static int sprung_within_mass(const void *rec, zmp_err *err);
+static int band_in_order(const void *rec, zmp_err *err);
+
+#define VNUM(n, q, req, field, bd) \
+	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_vehicle, field), bd, 0, 0, NULL }
+
+const keydef cfg_vkeys[NVKEYS] = {
+	{ "name", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, name), BD_NONE, 0, 0, NULL },
+	VNUM("mass", ZMP_Q_MASS, 1, mass, BD_POSITIVE),
+	{ "sprung_mass", ZMP_Q_MASS, KT_NUM, 1, 1.0, offsetof(zmp_vehicle, sprung_mass),
+	  BD_POSITIVE, 0, 0, sprung_within_mass },
+	VNUM("cg_to_front_axle", ZMP_Q_LENGTH, 1, cg_to_front_axle, BD_POSITIVE),
+	VNUM("cg_to_rear_axle", ZMP_Q_LENGTH, 1, cg_to_rear_axle, BD_POSITIVE),
+	VNUM("track_width", ZMP_Q_LENGTH, 1, track_width, BD_POSITIVE),
+	VNUM("cg_height", ZMP_Q_LENGTH, 1, cg_height, BD_POSITIVE),
+	/* any value: vehicle_derive insists on h_s > 0 */
+	VNUM("roll_axis_height", ZMP_Q_LENGTH, 1, roll_axis_height, BD_NONE),
+	VNUM("unsprung_cg_height", ZMP_Q_LENGTH, 1, unsprung_cg_height, BD_POSITIVE),
+	VNUM("roll_inertia", ZMP_Q_INERTIA, 1, roll_inertia, BD_POSITIVE),
+	VNUM("pitch_inertia", ZMP_Q_INERTIA, 0, pitch_inertia, BD_NONNEG),
+	VNUM("yaw_inertia", ZMP_Q_INERTIA, 1, yaw_inertia, BD_POSITIVE),
+	VNUM("product_inertia_xz", ZMP_Q_INERTIA, 0, product_inertia_xz, BD_NONE),
+	VNUM("product_inertia_yz", ZMP_Q_INERTIA, 0, product_inertia_yz, BD_NONE),
+	VNUM("cornering_stiffness_front", ZMP_Q_CORNERING, 1, cornering_stiffness_front,
+	     BD_POSITIVE),
+	VNUM("cornering_stiffness_rear", ZMP_Q_CORNERING, 1, cornering_stiffness_rear,
+	     BD_POSITIVE),
+	VNUM("roll_stiffness", ZMP_Q_ROLL_STIFFNESS, 1, roll_stiffness, BD_POSITIVE),
+	VNUM("roll_damping", ZMP_Q_ROLL_DAMPING, 1, roll_damping, BD_NONNEG),
+};
+
+#define PNUM(n, q, req, field, bd) \
+	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_payload, field), bd, 0, 0, NULL }
+
+const keydef cfg_pkeys[NPKEYS] = {
+	PNUM("mass", ZMP_Q_MASS, 1, mass, BD_POSITIVE),
+	/* any value: vehicle_derive keeps the laden CG between the axles */
+	PNUM("x", ZMP_Q_LENGTH, 1, x, BD_NONE),
+	PNUM("height", ZMP_Q_LENGTH, 1, height, BD_POSITIVE),
+	PNUM("roll_inertia", ZMP_Q_INERTIA, 0, roll_inertia, BD_NONNEG_TERSE),
+	PNUM("pitch_inertia", ZMP_Q_INERTIA, 0, pitch_inertia, BD_NONNEG_TERSE),
+	PNUM("yaw_inertia", ZMP_Q_INERTIA, 0, yaw_inertia, BD_NONNEG_TERSE),
+};
+
+#define TKEY(n, q, type, factor, field, bd, lo, hi, rel) \
+	{ n, q, type, 0, factor, offsetof(zmp_test, field), bd, lo, hi, rel }
+
+const keydef cfg_tkeys[NTKEYS] = {
+	TKEY("speed", ZMP_Q_SPEED, KT_NUM, 1.0, speed, BD_POSITIVE, 0, 0, NULL),
+	TKEY("steer_amplitude", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, steer_amplitude,
+	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
+	TKEY("bank_angle", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, bank_angle,
+	     BD_ANGLE_ABS, 0, 90 * ZMP_DEG, NULL),
+	TKEY("f_min", ZMP_Q_FREQUENCY, KT_NUM, 1.0, f_min, BD_POSITIVE, 0, 0, NULL),
+	TKEY("f_max", ZMP_Q_FREQUENCY, KT_NUM, 1.0, f_max, BD_AT_MOST, 0, 1000,
+	     band_in_order),
+	TKEY("points", ZMP_Q_NONE, KT_INT, 1.0, points, BD_INT_RANGE, 2, 10000, NULL),
+	TKEY("spacing", ZMP_Q_NONE, KT_SPACING, 1.0, spacing, BD_SPACING, 0, 0, NULL),
+	TKEY("settle", ZMP_Q_NONE, KT_INT, 1.0, settle, BD_INT_RANGE, 0, 1000, NULL),
+	TKEY("cycles", ZMP_Q_NONE, KT_INT, 1.0, cycles, BD_INT_RANGE, 1, 1000, NULL),
+	TKEY("tolerance", ZMP_Q_NONE, KT_NUM, 1.0, tolerance, BD_TOLERANCE, 1e-14, 1e-2,
+	     NULL),
+};
+
+/* ---- relations between keys ------------------------------------------------ */
+
+static int
+sprung_within_mass(const void *rec, zmp_err *err)
+{
+	const zmp_vehicle *v = rec;
+
+	if (v->sprung_mass <= v->mass)
+		return 0;
+	return zmp_err_set(err, ZMP_EINPUT, "sprung_mass: must not exceed mass (%.6g kg > %.6g kg)",
+	                   v->sprung_mass, v->mass);
+}
+
+static int
+band_in_order(const void *rec, zmp_err *err)
+{
+	const zmp_test *t = rec;
+
+	if (t->f_min < t->f_max)
+		return 0;
+	return zmp_err_set(err, ZMP_EINPUT, "f_min: must be below f_max (%.6g Hz >= %.6g Hz)",
+	                   t->f_min, t->f_max);
+}
+
+/* ---- fields ------------------------------------------------------------------ */
+
+int
+cfg_keyindex(const keydef *tab, int n, const char *name)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (strcmp(tab[i].name, name) == 0)
+			return i;
+	return -1;
+}
+
+static void *
+field(const keydef *k, void *rec)
+{
+	return (char *)rec + k->off;
+}
+
+double
+cfg_field_get(const keydef *k, const void *rec)
+{
+	const char *f = (const char *)rec + k->off;
+
+	switch (k->type) {
+	case KT_INT:
+		return *(const int *)(const void *)f;
+	case KT_SPACING:
+		return *(const zmp_spacing *)(const void *)f;
+	case KT_NUM:
+		return *(const double *)(const void *)f;
+	default:
+		return 0;
+	}
+}
+
+double
+cfg_slot_si(const keydef *k, const slot *s)
+{
+	double f = k->default_factor;
+
+	if (s->unit[0] != '\0')
+		units_factor(k->q, s->unit, &f, NULL);
+	return s->val * f;
+}
+
+int
+cfg_slot_int(const slot *s)
+{
+	if (s->val > INT_MAX)
+		return INT_MAX;
+	if (s->val < INT_MIN)
+		return INT_MIN;
+	return (int)s->val;
+}
+
+const char *
+cfg_display_unit(const keydef *k, const slot *s)
+{
+	if (s->unit[0] != '\0')
+		return s->unit;
+	if (k->type != KT_NUM || k->q == ZMP_Q_NONE)
+		return "";
+	if (k->default_factor == ZMP_DEG)
+		return "deg";
+	return units_si_name(k->q);
+}
+
+/* The fields of REC that slots S (N keys of TAB) set; text keys aside. */
+static void
+fill_record(const keydef *tab, int n, const slot *s, void *rec)
+{
+	int i;
+
+	for (i = 0; i < n; i++) {
+		if (!s[i].set)
+			continue;
+		switch (tab[i].type) {
+		case KT_NUM:
+			*(double *)field(&tab[i], rec) = cfg_slot_si(&tab[i], &s[i]);
+			break;
+		case KT_INT:
+			*(int *)field(&tab[i], rec) = cfg_slot_int(&s[i]);
+			break;
+		case KT_SPACING:
+			*(zmp_spacing *)field(&tab[i], rec) = s[i].val == ZMP_SPACING_LINEAR
+			                                      ? ZMP_SPACING_LINEAR : ZMP_SPACING_LOG;
+			break;
+		case KT_TEXT:
+			break;
+		}
+	}
+}
+
+void
+cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test *t)
+{
+	int j;
+
+	memset(v, 0, sizeof *v);
+	snprintf(v->name, sizeof v->name, "%s", vs->v[0].set ? vs->name : defname);
+	fill_record(cfg_vkeys, NVKEYS, vs->v, v);
+	v->npayloads = vs->npay;
+	for (j = 0; j < vs->npay; j++) {
+		strcpy(v->payloads[j].name, vs->pay[j].name);
+		fill_record(cfg_pkeys, NPKEYS, vs->pay[j].k, &v->payloads[j]);
+	}
+	zmp_test_defaults(t);
+	fill_record(cfg_tkeys, NTKEYS, vs->t, t);
+}
+
+/* ---- validation ----------------------------------------------------------------- */
+
+/* Every number finite and within ZMP_CFG_MAGNITUDE_MAX first: the bounds
+ * and the model's products (m U, a^2 C_f / U, ...) then cannot overflow.
+ * Callers may pass values that never went through the parser, so NaN is
+ * checked here too.  KEY is the name for messages. */
+static int
+check_magnitude(const keydef *k, const char *key, const void *rec, zmp_err *err)
+{
+	double x;
+
+	if (k->type != KT_NUM)
+		return 0;
+	x = cfg_field_get(k, rec);
+	if (isfinite(x) && fabs(x) <= ZMP_CFG_MAGNITUDE_MAX)
+		return 0;
+	return zmp_err_set(err, ZMP_EINPUT, "%s: out of range: at most %g %s in magnitude (is %.6g %s)",
+	                   key, ZMP_CFG_MAGNITUDE_MAX, units_si_name(k->q), x,
+	                   units_si_name(k->q));
+}
+
+/* K's own bound, then its relation to other keys. */
+static int
+check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err)
+{
+	double x = cfg_field_get(k, rec);
+	int ok = 1;
+
+	switch (k->bound) {
+	case BD_NONE:
+		break;
+	case BD_POSITIVE:
+		if (!(x > 0))
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be > 0 (is %.6g %s)", key, x,
+			                   units_si_name(k->q));
+		break;
+	case BD_NONNEG:
+		if (!(x >= 0))
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be >= 0 (is %.6g %s)", key, x,
+			                   units_si_name(k->q));
+		break;
+	case BD_NONNEG_TERSE:
+		if (!(x >= 0))
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be >= 0", key);
+		break;
+	case BD_ANGLE_OPEN:
+		if (!(x > k->lo && x < k->hi))
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be > %g and < %g deg (is %.6g deg)",
+			                   key, DEG(k->lo), DEG(k->hi), DEG(x));
+		break;
+	case BD_ANGLE_ABS:
+		if (!(fabs(x) < k->hi))
+			return zmp_err_set(err, ZMP_EINPUT,
+			                   "%s: must lie between %g and %g deg (is %.6g deg)",
+			                   key, -DEG(k->hi), DEG(k->hi), DEG(x));
+		break;
+	case BD_AT_MOST:
+		if (!(x <= k->hi))
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be at most %g %s (is %.6g %s)",
+			                   key, k->hi, units_si_name(k->q), x, units_si_name(k->q));
+		break;
+	case BD_INT_RANGE:
+		if (!(x >= k->lo && x <= k->hi))
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be between %d and %d (is %d)",
+			                   key, (int)k->lo, (int)k->hi, (int)x);
+		break;
+	case BD_SPACING:
+		ok = x == ZMP_SPACING_LOG || x == ZMP_SPACING_LINEAR;
+		if (!ok)
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be log or linear", key);
+		break;
+	case BD_TOLERANCE:
+		/* The limits as the man page writes them, not as %g would. */
+		if (!(x >= k->lo && x <= k->hi))
+			return zmp_err_set(err, ZMP_EINPUT,
+			                   "%s: must be between 1e-14 and 1e-2 (is %.3g)", key, x);
+		break;
+	}
+	return k->relation != NULL ? k->relation(rec, err) : 0;
+}
+
+/* Checker for one table over one record; PNAME: the payload's name, or NULL. */
+typedef int (*keycheck)(const keydef *k, const char *key, const void *rec, zmp_err *err);
+
+static int
+walk(const keydef *tab, int n, const char *pname, const void *rec, keycheck check,
+     zmp_err *err)
+{
+	char key[ZMP_NAME_MAX + 64];
+	int i;
+
+	for (i = 0; i < n; i++) {
+		if (pname != NULL)
+			snprintf(key, sizeof key, "payload.%s.%s", pname, tab[i].name);
+		else
+			snprintf(key, sizeof key, "%s", tab[i].name);
+		if (check(&tab[i], key, rec, err) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* vehicle_derive blames "payload x" collectively; name the payload that moves
+ * the CG most, so the message leads to a key. */
+static int
+derive(const zmp_vehicle *v, zmp_err *err)
+{
+	zmp_derived d;
+	zmp_err e2;
+	int k, worst = 0;
+
+	if (vehicle_derive(v, &d, &e2) == 0)
+		return 0;
+	if (strncmp(e2.msg, "payload x:", 10) == 0 && v->npayloads > 0) {
+		for (k = 1; k < v->npayloads; k++)
+			if (fabs(v->payloads[k].mass * v->payloads[k].x)
+			    > fabs(v->payloads[worst].mass * v->payloads[worst].x))
+				worst = k;
+		return zmp_err_set(err, ZMP_EINPUT, "payload.%s.x:%s",
+		                   v->payloads[worst].name, e2.msg + 10);
+	}
+	return zmp_err_set(err, e2.cls, "%s", e2.msg);
+}
+
+int
+config_validate(const zmp_vehicle *v, const zmp_test *t, zmp_err *err)
+{
+	int k;
+
+	if (walk(cfg_vkeys, NVKEYS, NULL, v, check_magnitude, err) != 0
+	    || walk(cfg_tkeys, NTKEYS, NULL, t, check_magnitude, err) != 0)
+		return -1;
+	for (k = 0; k >= 0 && k < v->npayloads && k < ZMP_MAX_PAYLOADS; k++)
+		if (walk(cfg_pkeys, NPKEYS, v->payloads[k].name, &v->payloads[k],
+		         check_magnitude, err) != 0)
+			return -1;
+
+	if (walk(cfg_vkeys, NVKEYS, NULL, v, check_bound, err) != 0)
+		return -1;
+	if (!(v->npayloads >= 0 && v->npayloads <= ZMP_MAX_PAYLOADS))
+		return zmp_err_set(err, ZMP_EINPUT, "payload: at most %d payloads", ZMP_MAX_PAYLOADS);
+	for (k = 0; k < v->npayloads; k++)
+		if (walk(cfg_pkeys, NPKEYS, v->payloads[k].name, &v->payloads[k],
+		         check_bound, err) != 0)
+			return -1;
+	if (walk(cfg_tkeys, NTKEYS, NULL, t, check_bound, err) != 0)
+		return -1;
+	return derive(v, err);
+}
+
+/* ---- key names ------------------------------------------------------------------ */
+
+int
+cfg_parse_key(const char *key, keyref *r)
+{
+	const char *dot;
+
+	memset(r, 0, sizeof *r);
+	if (strncmp(key, "payload.", 8) == 0) {
+		dot = strrchr(key + 8, '.');
+		if (dot == NULL || dot == key + 8 || (size_t)(dot - (key + 8)) >= ZMP_NAME_MAX)
+			return -1;
+		memcpy(r->pname, key + 8, (size_t)(dot - (key + 8)));
+		r->pname[dot - (key + 8)] = '\0';
+		r->kind = 'p';
+		r->idx = cfg_keyindex(cfg_pkeys, NPKEYS, dot + 1);
+		return r->idx < 0 ? -1 : 0;
+	}
+	if (strncmp(key, "vehicle.", 8) == 0) {
+		r->kind = 'v';
+		r->idx = cfg_keyindex(cfg_vkeys, NVKEYS, key + 8);
+		return r->idx < 0 ? -1 : 0;
+	}
+	if (strncmp(key, "test.", 5) == 0) {
+		r->kind = 't';
+		r->idx = cfg_keyindex(cfg_tkeys, NTKEYS, key + 5);
+		return r->idx < 0 ? -1 : 0;
+	}
+	if ((r->idx = cfg_keyindex(cfg_vkeys, NVKEYS, key)) >= 0) {
+		r->kind = 'v';
+		return 0;
+	}
+	if ((r->idx = cfg_keyindex(cfg_tkeys, NTKEYS, key)) >= 0) {
+		r->kind = 't';
+		return 0;
+	}
+	return -1;
+}
+
+const keydef *
+cfg_ref_def(const keyref *r)
+{
+	return r->kind == 'v' ? &cfg_vkeys[r->idx]
+	     : r->kind == 't' ? &cfg_tkeys[r->idx] : &cfg_pkeys[r->idx];
+}
+
+slot *
+cfg_ref_slot(valset *vs, const keyref *r, section **sec)
+{
+	int j;
+
+	if (r->kind == 'v') {
+		if (sec)
+			*sec = &vs->vsec;
+		return &vs->v[r->idx];
+	}
+	if (r->kind == 't') {
+		if (sec)
+			*sec = &vs->tsec;
+		return &vs->t[r->idx];
+	}
+	j = cfg_find_payload(vs, r->pname);
+	if (j < 0)
+		return NULL;
+	if (sec)
+		*sec = &vs->pay[j].sec;
+	return &vs->pay[j].k[r->idx];
+}

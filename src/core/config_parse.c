@@ -1,0 +1,596 @@
+/* config_parse.c - one .cfg file's text into a layer of slots.
+ *
+ * Lines, sections, quoting and numbers with units (doc/config.md section 1);
+ * no include is followed here (config_disk.c does that).  Every value keeps
+ * its line and byte span so that a save can rewrite it in place.
+ */
+#include "core/config_int.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- small helpers ------------------------------------------------------ */
+
+int
+cfg_is_ws(char c)
+{
+	return c == ' ' || c == '\t' || c == '\r';
+}
+
+int
+cfg_valid_payload_name(const char *s)
+{
+	if (*s == '\0')
+		return 0;
+	for (; *s; s++)
+		if (!((*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z')
+		      || (*s >= '0' && *s <= '9') || *s == '_' || *s == '-'))
+			return 0;
+	return 1;
+}
+
+/* Length of a valid UTF-8 sequence at S (N bytes left), 0 if invalid:
+ * overlongs, surrogates and code points past U+10FFFF are refused too. */
+int
+cfg_utf8_len(const unsigned char *s, size_t n)
+{
+	unsigned c = s[0];
+	int len, i;
+	unsigned cp;
+
+	if (c < 0x80)
+		return 1;
+	if (c >= 0xC2 && c <= 0xDF)
+		len = 2, cp = c & 0x1F;
+	else if (c >= 0xE0 && c <= 0xEF)
+		len = 3, cp = c & 0x0F;
+	else if (c >= 0xF0 && c <= 0xF4)
+		len = 4, cp = c & 0x07;
+	else
+		return 0;
+	if ((size_t)len > n)
+		return 0;
+	for (i = 1; i < len; i++) {
+		if ((s[i] & 0xC0) != 0x80)
+			return 0;
+		cp = (cp << 6) | (s[i] & 0x3F);
+	}
+	if ((len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF
+	    || (cp >= 0xD800 && cp <= 0xDFFF))
+		return 0;
+	return len;
+}
+
+/* ---- parsing one file --------------------------------------------------- */
+
+typedef enum { SEC_NONE, SEC_VEHICLE, SEC_TEST, SEC_PAYLOAD } seckind;
+
+typedef struct parser {
+	const char *fname;
+	int fileidx;
+	int lineno;
+	valset *vs;
+	incinfo *inc;
+	seckind sec;
+	int pay;          /* current payload index in vs */
+	section *cursec;
+	int seen_section;
+	zmp_err *err;
+} parser;
+
+static int perr(parser *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* "FILE:LINE: " + the message: every parse error names where it is. */
+static int
+perr(parser *p, const char *fmt, ...)
+{
+	va_list ap;
+	int n;
+
+	if (p->err == NULL)
+		return -1;
+	p->err->cls = ZMP_EINPUT;
+	n = snprintf(p->err->msg, sizeof p->err->msg, "%s:%d: ", p->fname, p->lineno);
+	if (n > 0 && (size_t)n < sizeof p->err->msg) {
+		va_start(ap, fmt);
+		vsnprintf(p->err->msg + n, sizeof p->err->msg - (size_t)n, fmt, ap);
+		va_end(ap);
+	}
+	return -1;
+}
+
+static void
+close_section(parser *p, int lastline)
+{
+	if (p->cursec != NULL)
+		p->cursec->end = lastline;
+	p->cursec = NULL;
+}
+
+static int
+open_section(parser *p, char *s)
+{
+	char label[ZMP_NAME_MAX + 16], first[32];
+	char *name;
+	size_t n = strlen(s);
+	section *sec;
+	int i;
+
+	while (n > 0 && cfg_is_ws(s[n - 1]))
+		s[--n] = '\0';
+	while (cfg_is_ws(*s))
+		s++;
+	snprintf(label, sizeof label, "[%.*s]", ZMP_NAME_MAX, s);
+	i = 0;
+	while (s[i] && !cfg_is_ws(s[i]) && i < (int)sizeof first - 1) {
+		first[i] = s[i];
+		i++;
+	}
+	first[i] = '\0';
+	name = s + i;
+	while (cfg_is_ws(*name))
+		name++;
+	close_section(p, p->lineno - 1);
+
+	if (strcmp(s, "vehicle") == 0) {
+		p->sec = SEC_VEHICLE;
+		sec = &p->vs->vsec;
+	} else if (strcmp(s, "test") == 0) {
+		p->sec = SEC_TEST;
+		sec = &p->vs->tsec;
+	} else if (strcmp(first, "payload") == 0 && s[i] == '\0') {
+		return perr(p, "%s: a payload section needs a name: [payload NAME]", label);
+	} else if (strcmp(first, "payload") == 0 && cfg_is_ws(s[i])) {
+		if (!cfg_valid_payload_name(name))
+			return perr(p, "%s: bad payload name '%s' (letters, digits, '_' and '-' only)",
+			            label, name);
+		if (strlen(name) >= ZMP_NAME_MAX)
+			return perr(p, "%s: payload name too long", label);
+		i = cfg_find_payload(p->vs, name);
+		if (i >= 0) {
+			char first_at[32];
+			snprintf(first_at, sizeof first_at, "%d", p->vs->pay[i].sec.line);
+			return perr(p, "%s: duplicate section (first at line %s)", label, first_at);
+		}
+		if (p->vs->npay >= ZMP_MAX_PAYLOADS)
+			return perr(p, "%s: more than 64 payloads", label);
+		i = p->vs->npay++;
+		memset(&p->vs->pay[i], 0, sizeof p->vs->pay[i]);
+		strcpy(p->vs->pay[i].name, name);
+		p->sec = SEC_PAYLOAD;
+		p->pay = i;
+		sec = &p->vs->pay[i].sec;
+	} else {
+		return perr(p, "%s: unknown section (expected [vehicle], [test] or [payload NAME])",
+		            label);
+	}
+	if (sec->present) {
+		char first_at[32];
+		snprintf(first_at, sizeof first_at, "%d", sec->line);
+		return perr(p, "%s: duplicate section (first at line %s)", label, first_at);
+	}
+	sec->present = 1;
+	sec->file = p->fileidx;
+	sec->line = p->lineno;
+	sec->last = p->lineno;
+	sec->end = p->lineno;
+	p->cursec = sec;
+	p->seen_section = 1;
+	return 0;
+}
+
+/* Full key name for messages: payload keys as payload.NAME.KEY. */
+static void
+full_key(parser *p, const char *key, char *buf, size_t len)
+{
+	if (p->sec == SEC_PAYLOAD)
+		snprintf(buf, len, "payload.%s.%s", p->vs->pay[p->pay].name, key);
+	else
+		snprintf(buf, len, "%s", key);
+}
+
+/* Parse TEXT (a value as written, quotes removed) for key K into slot S. */
+int
+cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
+                char *msg, size_t msglen)
+{
+	const char *t;
+
+	switch (k->type) {
+	case KT_TEXT:
+		if (text[0] == '\0') {
+			snprintf(msg, msglen, "empty value");
+			return -1;
+		}
+		if (strlen(text) >= ZMP_NAME_MAX) {
+			snprintf(msg, msglen, "longer than %d bytes", ZMP_NAME_MAX - 1);
+			return -1;
+		}
+		strcpy(textval, text);
+		s->val = 0;
+		s->unit[0] = '\0';
+		return 0;
+	case KT_SPACING:
+		if (strcmp(text, "log") == 0)
+			s->val = ZMP_SPACING_LOG;
+		else if (strcmp(text, "linear") == 0)
+			s->val = ZMP_SPACING_LINEAR;
+		else {
+			snprintf(msg, msglen, "must be log or linear, not '%s'", text);
+			return -1;
+		}
+		s->unit[0] = '\0';
+		return 0;
+	case KT_INT:
+		t = text;
+		if (*t == '+' || *t == '-')
+			t++;
+		if (*t == '\0')
+			goto notint;
+		for (; *t; t++)
+			if (*t < '0' || *t > '9')
+				goto notint;
+		errno = 0;
+		{
+			long v = strtol(text, NULL, 10);
+			if (errno == ERANGE || v > INT_MAX || v < INT_MIN)
+				v = v < 0 ? INT_MIN : INT_MAX;
+			s->val = (double)v;
+		}
+		s->unit[0] = '\0';
+		return 0;
+	notint:
+		snprintf(msg, msglen, "must be a whole number without a unit, not '%s'", text);
+		return -1;
+	case KT_NUM: {
+		double f = k->default_factor;
+		if (units_parse_number(text, k->q, &s->val, s->unit, sizeof s->unit,
+		                       msg, msglen) != 0)
+			return -1;
+		/* "1e308 t" is a finite number in a unit whose SI value is not. */
+		if (s->unit[0] != '\0')
+			units_factor(k->q, s->unit, &f, NULL);
+		if (!isfinite(s->val * f)) {
+			snprintf(msg, msglen, "number out of range '%s'", text);
+			return -1;
+		}
+		return 0;
+	}
+	}
+	return -1;
+}
+
+/* The value of a key line, starting at byte VSTART of LINE: unquoted in place
+ * (never longer than written) and cut at a trailing comment.  *VEND receives
+ * the end of the value as written, *CSTART the comment's start or -1. */
+static int
+read_value(parser *p, char *line, const char *key, int vstart, int *vend, int *cstart)
+{
+	char *v = line + vstart, *out = v, *r;
+
+	*cstart = -1;
+	if (*v != '"') {
+		r = v;
+		while (*r) {
+			if ((*r == '#' || *r == ';') && r > line && cfg_is_ws(r[-1])) {
+				*cstart = (int)(r - line);
+				break;
+			}
+			r++;
+		}
+		while (r > v && cfg_is_ws(r[-1]))
+			r--;
+		*vend = (int)(r - line);
+		*r = '\0';
+		if (*v == '\0')
+			return perr(p, "%s: missing value", key);
+		return 0;
+	}
+	r = v + 1;
+	for (;;) {
+		if (*r == '\0' || *r == '\r')
+			return perr(p, "%s: missing closing '\"'", key);
+		if (*r == '"')
+			break;
+		if (*r == '\\') {
+			if (r[1] == '"' || r[1] == '\\') {
+				*out++ = r[1];
+				r += 2;
+				continue;
+			}
+			return perr(p, "%s: unknown escape in quotes (only \\\" and \\\\)", key);
+		}
+		*out++ = *r++;
+	}
+	r++;
+	*vend = (int)(r - line);
+	while (cfg_is_ws(*r))
+		r++;
+	if (*r != '\0' && *r != '#' && *r != ';')
+		return perr(p, "%s: text after the closing '\"'", key);
+	if (*r != '\0')
+		*cstart = (int)(r - line);
+	*out = '\0';
+	return 0;
+}
+
+/* "include = FILE" (doc/config.md section 3): one, before any section. */
+static int
+include_line(parser *p, const char *v, int vstart, int vend)
+{
+	if (p->seen_section)
+		return perr(p, "include: must come before any section");
+	if (p->inc->present) {
+		char first_at[32];
+		snprintf(first_at, sizeof first_at, "%d", p->inc->line);
+		return perr(p, "include: only one include per file (first at line %s)",
+		            first_at);
+	}
+	if (*v == '\0')
+		return perr(p, "include: empty file name");
+	p->inc->value = cfg_strdup(v);
+	if (p->inc->value == NULL)
+		return zmp_err_set(p->err, ZMP_ESYSTEM, "%s:%d: out of memory",
+		                   p->fname, p->lineno);
+	p->inc->present = 1;
+	p->inc->line = p->lineno;
+	p->inc->vstart = vstart;
+	p->inc->vend = vend;
+	return 0;
+}
+
+/* KEY = V in the current section: its slot gets the value and where it is. */
+static int
+assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int cstart)
+{
+	char fk[ZMP_NAME_MAX + 96], msg[ZMP_ERR_MAX], namebuf[ZMP_NAME_MAX];
+	const keydef *tab;
+	char *textval = NULL;
+	slot *sl, tmp;
+	int idx, n;
+
+	switch (p->sec) {
+	case SEC_NONE:
+		return perr(p, "%s: outside any section (put it under [vehicle], [test] "
+		            "or [payload NAME])", key);
+	case SEC_VEHICLE:
+		tab = cfg_vkeys, n = NVKEYS;
+		break;
+	case SEC_TEST:
+		tab = cfg_tkeys, n = NTKEYS;
+		break;
+	default:
+		tab = cfg_pkeys, n = NPKEYS;
+		break;
+	}
+	full_key(p, key, fk, sizeof fk);
+	idx = cfg_keyindex(tab, n, key);
+	if (idx < 0) {
+		const char *secname = p->sec == SEC_VEHICLE ? "[vehicle]"
+		                     : p->sec == SEC_TEST ? "[test]" : "[payload]";
+		return perr(p, "%s: unknown key in %s", fk, secname);
+	}
+	if (p->sec == SEC_VEHICLE) {
+		sl = &p->vs->v[idx];
+		if (tab[idx].type == KT_TEXT)
+			textval = p->vs->name;
+	} else if (p->sec == SEC_TEST) {
+		sl = &p->vs->t[idx];
+	} else {
+		sl = &p->vs->pay[p->pay].k[idx];
+	}
+	if (sl->set) {
+		char first_at[32];
+		snprintf(first_at, sizeof first_at, "%d", sl->line);
+		return perr(p, "%s: duplicate key (first set at line %s)", fk, first_at);
+	}
+	memset(&tmp, 0, sizeof tmp);
+	if (cfg_parse_value(&tab[idx], v, &tmp, namebuf, msg, sizeof msg) != 0)
+		return perr(p, "%s: %s", fk, msg);
+	if (textval != NULL)
+		strcpy(textval, namebuf);
+	*sl = tmp;
+	sl->set = 1;
+	sl->file = p->fileidx;
+	sl->line = p->lineno;
+	sl->vstart = vstart;
+	sl->vend = vend;
+	sl->cstart = cstart;
+	p->cursec->last = p->lineno;
+	return 0;
+}
+
+/* A line that is not blank, a comment or a section header: KEY = VALUE. */
+static int
+key_line(parser *p, char *line, int off)
+{
+	char *s = line + off;
+	char key[64];
+	int klen = 0, vstart, vend = 0, cstart = -1, i;
+
+	while ((s[klen] >= 'a' && s[klen] <= 'z') || (s[klen] >= 'A' && s[klen] <= 'Z')
+	       || (s[klen] >= '0' && s[klen] <= '9') || s[klen] == '_')
+		klen++;
+	i = klen;
+	while (cfg_is_ws(s[i]))
+		i++;
+	if (klen == 0 || s[i] != '=' || klen >= (int)sizeof key)
+		return zmp_err_set(p->err, ZMP_EINPUT,
+		    "%s:%d: expected 'key = value', '[section]' or a comment",
+		    p->fname, p->lineno);
+	memcpy(key, s, (size_t)klen);
+	key[klen] = '\0';
+	i++;
+	while (cfg_is_ws(s[i]))
+		i++;
+	vstart = off + i;
+	if (read_value(p, line, key, vstart, &vend, &cstart) != 0)
+		return -1;
+	if (strcmp(key, "include") == 0)
+		return include_line(p, line + vstart, vstart, vend);
+	return assign_key(p, key, line + vstart, vstart, vend, cstart);
+}
+
+void
+cfg_free_lines(char **lines, int n)
+{
+	int i;
+
+	if (lines == NULL)
+		return;
+	for (i = 0; i < n; i++)
+		free(lines[i]);
+	free(lines);
+}
+
+/* The text of line P->lineno (N bytes at U) may be stored: not too long, no
+ * NUL byte, valid UTF-8. */
+static int
+check_line_text(parser *p, const unsigned char *u, size_t n)
+{
+	size_t j;
+	int l;
+
+	if (n > ZMP_CFG_LINE_MAX)
+		return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: line longer than 64 KiB",
+		                   p->fname, p->lineno);
+	for (j = 0; j < n; j += (size_t)l) {
+		if (u[j] == 0)
+			return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: NUL byte in the file "
+			                   "(not a text file?)", p->fname, p->lineno);
+		l = cfg_utf8_len(u + j, n - j);
+		if (l == 0)
+			return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: invalid UTF-8 (byte %zu "
+			                   "of the line)", p->fname, p->lineno, j + 1);
+	}
+	return 0;
+}
+
+/* The verbatim lines a save rewrites. */
+typedef struct linevec {
+	char **v;
+	int n, cap;
+} linevec;
+
+static int
+keep_line(parser *p, linevec *lv, const char *text)
+{
+	if (lv->n == lv->cap) {
+		int ncap = lv->cap ? 2 * lv->cap : 64;
+		char **nv = realloc(lv->v, (size_t)ncap * sizeof *nv);
+		if (nv == NULL)
+			return zmp_err_set(p->err, ZMP_ESYSTEM, "%s: out of memory", p->fname);
+		lv->v = nv;
+		lv->cap = ncap;
+	}
+	lv->v[lv->n] = cfg_strdup(text);
+	if (lv->v[lv->n] == NULL)
+		return zmp_err_set(p->err, ZMP_ESYSTEM, "%s: out of memory", p->fname);
+	lv->n++;
+	return 0;
+}
+
+/* "[NAME]" at S, with only a comment after it. */
+static int
+header_line(parser *p, char *s)
+{
+	char *close = strchr(s, ']'), *r;
+
+	if (close == NULL)
+		return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: section header without ']'",
+		                   p->fname, p->lineno);
+	r = close + 1;
+	while (cfg_is_ws(*r))
+		r++;
+	if (*r != '\0' && *r != '#' && *r != ';')
+		return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: text after the section header",
+		                   p->fname, p->lineno);
+	*close = '\0';
+	return open_section(p, s + 1);
+}
+
+/* One line's content (BUF, N bytes, a copy the parser may cut up). */
+static int
+parse_line(parser *p, char *buf, size_t n)
+{
+	int off = 0;
+
+	/* A byte-order mark from Windows editors: not content. */
+	if (p->lineno == 1 && n >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
+		off = 3;
+	while (cfg_is_ws(buf[off]))
+		off++;
+	if (buf[off] == '\0' || buf[off] == '#' || buf[off] == ';')
+		return 0;
+	if (buf[off] == '[')
+		return header_line(p, buf + off);
+	return key_line(p, buf, off);
+}
+
+int
+cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
+               valset *layer, incinfo *inc, char ***lines_out, int *nlines_out,
+               int *final_nl, int *crlf, zmp_err *err)
+{
+	parser p;
+	linevec lv = { NULL, 0, 0 };
+	char *buf;
+	size_t pos = 0;
+	int rc = 0;
+
+	memset(layer, 0, sizeof *layer);
+	memset(inc, 0, sizeof *inc);
+	memset(&p, 0, sizeof p);
+	p.fname = fname;
+	p.fileidx = fileidx;
+	p.vs = layer;
+	p.inc = inc;
+	p.err = err;
+	if (crlf)
+		*crlf = 0;
+	buf = malloc(ZMP_CFG_LINE_MAX + 1);
+	if (buf == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", fname);
+
+	while (rc == 0 && pos < len) {
+		const char *nl = memchr(text + pos, '\n', len - pos);
+		size_t n = nl ? (size_t)(nl - (text + pos)) : len - pos;
+
+		p.lineno++;
+		if (check_line_text(&p, (const unsigned char *)text + pos, n) != 0) {
+			rc = -1;
+			break;
+		}
+		memcpy(buf, text + pos, n);
+		buf[n] = '\0';
+		if (lines_out != NULL && keep_line(&p, &lv, buf) != 0) {
+			rc = -1;
+			break;
+		}
+		if (crlf && p.lineno == 1 && n > 0 && buf[n - 1] == '\r')
+			*crlf = 1;
+		pos += n + (nl ? 1 : 0);
+		if (final_nl)
+			*final_nl = nl != NULL;
+		rc = parse_line(&p, buf, n);
+	}
+	if (rc == 0)
+		close_section(&p, p.lineno);
+	free(buf);
+	if (rc != 0) {
+		cfg_free_lines(lv.v, lv.n);
+		free(inc->value);
+		inc->value = NULL;
+		return -1;
+	}
+	if (lines_out != NULL) {
+		*lines_out = lv.v;
+		*nlines_out = lv.n;
+	}
+	return 0;
+}
