@@ -239,79 +239,85 @@ is_comment_line(const char *s)
 	return *s == '#' || *s == ';';
 }
 
+/* ---- the steps of a save ---------------------------------------------------- */
+
 static int
-save(zmp_config *c, const char *path, int force, zmp_err *err)
+nomem(zmp_err *err, const char *target)
 {
-	const char *target = path ? path : c->path;
-	char *treal = NULL, *newinc = NULL;
-	plan p;
-	sbuf out = { 0 };
-	valset *nown = NULL;
-	incinfo ninc;
-	char **nlines = NULL;
-	int nn = 0, nfinal = 0, ncrlf = 0;
-	int same, i, j, rc = -1, last_emitted_blank = 1;
-	zmp_err perr;
+	return zmp_err_set(err, ZMP_ESYSTEM, "%s: not saved: out of memory", target);
+}
 
-	memset(&p, 0, sizeof p);
-	memset(&ninc, 0, sizeof ninc);
-	if (path == NULL && c->real == NULL)
-		return zmp_err_set(err, ZMP_EINPUT, "%s: not loaded from a file; give a path "
-		                   "to save to", c->path);
-	treal = realpath(target, NULL);
-	same = path == NULL || (treal != NULL && c->real != NULL && strcmp(treal, c->real) == 0);
+/* An empty plan over C's lines. */
+static int
+plan_init(plan *p, const zmp_config *c)
+{
+	memset(p, 0, sizeof *p);
+	p->n = c->nlines;
+	p->crlf = c->crlf;
+	p->repl = calloc((size_t)p->n + 1, sizeof *p->repl);
+	p->del = calloc((size_t)p->n + 1, 1);
+	p->after = calloc((size_t)p->n + 1, sizeof *p->after);
+	return p->repl == NULL || p->del == NULL || p->after == NULL ? -1 : 0;
+}
 
-	p.n = c->nlines;
-	p.crlf = c->crlf;
-	p.repl = calloc((size_t)p.n + 1, sizeof *p.repl);
-	p.del = calloc((size_t)p.n + 1, 1);
-	p.after = calloc((size_t)p.n + 1, sizeof *p.after);
-	nown = malloc(sizeof *nown);
-	if (p.repl == NULL || p.del == NULL || p.after == NULL || nown == NULL)
-		goto nomem;
+/* Line LINE of C holds slot OS; give it the value of MS instead. */
+static void
+plan_rewrite(plan *p, const zmp_config *c, const keydef *k, const slot *os,
+             const slot *ms, const char *name)
+{
+	char *val = value_for_file(k, ms, name);
 
-	/* Vehicle and test keys. */
-	{
-		const valset *o = &c->own, *m = &c->mine;
-		int k;
-		for (k = 0; k < 2; k++) {
-			const keydef *tab = k == 0 ? cfg_vkeys : cfg_tkeys;
-			int nkeys = k == 0 ? NVKEYS : NTKEYS;
-			const slot *os = k == 0 ? o->v : o->t, *ms = k == 0 ? m->v : m->t;
-			const section *sec = k == 0 ? &o->vsec : &o->tsec;
-			sbuf *ns = k == 0 ? &p.vsec : &p.tsec;
-			for (i = 0; i < nkeys; i++) {
-				int differs = os[i].set != ms[i].set
-				    || (ms[i].set && (os[i].val != ms[i].val
-				                      || strcmp(os[i].unit, ms[i].unit) != 0))
-				    || (tab[i].type == KT_TEXT && ms[i].set
-				        && strcmp(o->name, m->name) != 0);
-				char *val;
-				if (!differs || !ms[i].set)
-					continue;
-				if (os[i].set) {
-					val = value_for_file(&tab[i], &ms[i], m->name);
-					if (val == NULL)
-						goto nomem;
-					plan_replace(&p, os[i].line,
-					    rewrite_line(c->lines[os[i].line - 1], os[i].vstart,
-					                 os[i].vend, os[i].cstart, val));
-					free(val);
-				} else if (sec->present) {
-					plan_add_key(&p, &p.after[sec->last - 1], &tab[i], &ms[i], m->name);
-				} else {
-					if (ns->n == 0)
-						sb_line(ns, k == 0 ? "[vehicle]" : "[test]", p.crlf);
-					plan_add_key(&p, ns, &tab[i], &ms[i], m->name);
-				}
-			}
+	if (val == NULL) {
+		p->oom = 1;
+		return;
+	}
+	plan_replace(p, os->line, rewrite_line(c->lines[os->line - 1], os->vstart,
+	                                       os->vend, os->cstart, val));
+	free(val);
+}
+
+/* The [vehicle] (VEHICLE) or [test] keys the session set differently from
+ * the file: rewritten in place, added after the section's last key (keys of
+ * the included file overridden here), or in a new section at the end. */
+static void
+plan_section_keys(plan *p, const zmp_config *c, int vehicle)
+{
+	const valset *o = &c->own, *m = &c->mine;
+	const keydef *tab = vehicle ? cfg_vkeys : cfg_tkeys;
+	int i, nkeys = vehicle ? NVKEYS : NTKEYS;
+	const slot *os = vehicle ? o->v : o->t, *ms = vehicle ? m->v : m->t;
+	const section *sec = vehicle ? &o->vsec : &o->tsec;
+	sbuf *ns = vehicle ? &p->vsec : &p->tsec;
+
+	for (i = 0; i < nkeys; i++) {
+		int differs = os[i].set != ms[i].set
+		    || (ms[i].set && (os[i].val != ms[i].val
+		                      || strcmp(os[i].unit, ms[i].unit) != 0))
+		    || (tab[i].type == KT_TEXT && ms[i].set
+		        && strcmp(o->name, m->name) != 0);
+		if (!differs || !ms[i].set)
+			continue;
+		if (os[i].set) {
+			plan_rewrite(p, c, &tab[i], &os[i], &ms[i], m->name);
+		} else if (sec->present) {
+			plan_add_key(p, &p->after[sec->last - 1], &tab[i], &ms[i], m->name);
+		} else {
+			if (ns->n == 0)
+				sb_line(ns, vehicle ? "[vehicle]" : "[test]", p->crlf);
+			plan_add_key(p, ns, &tab[i], &ms[i], m->name);
 		}
 	}
+}
 
-	/* Payloads this file had and the session removed: drop their section
-	 * with the comment block right above its header (it describes it), but
-	 * not the block that introduces the next section, nor the file's own
-	 * leading comment. */
+/* Payloads this file had and the session removed: drop their section with
+ * the comment block right above its header (it describes it), but not the
+ * block that introduces the next section, nor the file's own leading
+ * comment. */
+static void
+plan_removed_payloads(plan *p, const zmp_config *c)
+{
+	int i, j;
+
 	for (j = 0; j < c->own.npay; j++) {
 		const section *s = &c->own.pay[j].sec;
 		int start = s->line, end = s->end;
@@ -325,165 +331,263 @@ save(zmp_config *c, const char *path, int force, zmp_err *err)
 		if (start == 1)
 			start = s->line;
 		for (i = start; i <= end; i++)
-			p.del[i - 1] = 1;
+			p->del[i - 1] = 1;
 	}
-	/* Payloads of the session: edited in place, overridden or new. */
+}
+
+/* A payload of the file (OP) as the session has it (MP): keys rewritten,
+ * deleted or added after the section's last key. */
+static void
+plan_payload_edits(plan *p, const zmp_config *c, const payload_l *op, const payload_l *mp)
+{
+	int i;
+
+	for (i = 0; i < NPKEYS; i++) {
+		const slot *os = &op->k[i], *ms = &mp->k[i];
+		if (os->set == ms->set && (!ms->set || (os->val == ms->val
+		    && strcmp(os->unit, ms->unit) == 0)))
+			continue;
+		if (os->set && !ms->set)
+			p->del[os->line - 1] = 1;
+		else if (os->set)
+			plan_rewrite(p, c, &cfg_pkeys[i], os, ms, NULL);
+		else
+			plan_add_key(p, &p->after[op->sec.last - 1], &cfg_pkeys[i], ms, NULL);
+	}
+}
+
+/* A payload the file lacks (new, or an override of an included one): a
+ * "[payload NAME]" section at the end, if it sets anything. */
+static void
+plan_new_payload(plan *p, const payload_l *mp)
+{
+	sbuf hdr = { 0 };
+	int i, any = 0;
+
+	for (i = 0; i < NPKEYS; i++)
+		any |= mp->k[i].set;
+	if (!any)
+		return;
+	if (p->psec.n > 0)
+		sb_line(&p->psec, "", p->crlf);
+	sb_add(&hdr, "[payload ");
+	sb_add(&hdr, mp->name);
+	sb_add(&hdr, "]");
+	if (hdr.oom) {
+		p->oom = 1;
+		return;
+	}
+	sb_line(&p->psec, hdr.s, p->crlf);
+	free(hdr.s);
+	for (i = 0; i < NPKEYS; i++)
+		if (mp->k[i].set)
+			plan_add_key(p, &p->psec, &cfg_pkeys[i], &mp->k[i], NULL);
+}
+
+static void
+plan_payloads(plan *p, const zmp_config *c)
+{
+	int j, oj;
+
+	plan_removed_payloads(p, c);
 	for (j = 0; j < c->mine.npay; j++) {
-		const payload_l *mp = &c->mine.pay[j];
-		int oj = cfg_find_payload(&c->own, mp->name);
-		if (oj >= 0) {
-			const payload_l *op = &c->own.pay[oj];
-			for (i = 0; i < NPKEYS; i++) {
-				const slot *os = &op->k[i], *ms = &mp->k[i];
-				char *val;
-				if (os->set == ms->set && (!ms->set || (os->val == ms->val
-				    && strcmp(os->unit, ms->unit) == 0)))
-					continue;
-				if (os->set && !ms->set) {
-					p.del[os->line - 1] = 1;
-				} else if (os->set) {
-					val = value_for_file(&cfg_pkeys[i], ms, NULL);
-					if (val == NULL)
-						goto nomem;
-					plan_replace(&p, os->line,
-					    rewrite_line(c->lines[os->line - 1], os->vstart, os->vend,
-					                 os->cstart, val));
-					free(val);
-				} else {
-					plan_add_key(&p, &p.after[op->sec.last - 1], &cfg_pkeys[i], ms, NULL);
-				}
-			}
-		} else {
-			sbuf hdr = { 0 };
-			int any = 0;
-			for (i = 0; i < NPKEYS; i++)
-				any |= mp->k[i].set;
-			if (!any)
-				continue;
-			if (p.psec.n > 0)
-				sb_line(&p.psec, "", p.crlf);
-			sb_add(&hdr, "[payload ");
-			sb_add(&hdr, mp->name);
-			sb_add(&hdr, "]");
-			if (hdr.oom)
-				goto nomem;
-			sb_line(&p.psec, hdr.s, p.crlf);
-			free(hdr.s);
-			for (i = 0; i < NPKEYS; i++)
-				if (mp->k[i].set)
-					plan_add_key(&p, &p.psec, &cfg_pkeys[i], &mp->k[i], NULL);
-		}
+		oj = cfg_find_payload(&c->own, c->mine.pay[j].name);
+		if (oj >= 0)
+			plan_payload_edits(p, c, &c->own.pay[oj], &c->mine.pay[j]);
+		else
+			plan_new_payload(p, &c->mine.pay[j]);
 	}
+}
 
-	/* Elsewhere, a relative include must still name the same file. */
-	if (!same && c->inc.present && c->inc.value[0] != '/' && c->inc_real != NULL) {
-		char *tdir = cfg_dir_of(treal ? treal : target), *rdir;
-		if (tdir == NULL)
-			goto nomem;
-		rdir = realpath(tdir, NULL);
-		if (rdir == NULL) {
-			zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot save: folder '%s': %s",
-			            target, tdir, strerror(errno));
-			free(tdir);
-			goto out;
-		}
+/* Saved elsewhere (TARGET, resolved TREAL or NULL), a relative include must
+ * still name the same file. */
+static int
+plan_include(plan *p, const zmp_config *c, const char *target, const char *treal,
+             zmp_err *err)
+{
+	char *tdir, *rdir, *newinc;
+	sbuf q = { 0 };
+
+	if (!c->inc.present || c->inc.value[0] == '/' || c->inc_real == NULL)
+		return 0;
+	tdir = cfg_dir_of(treal ? treal : target);
+	if (tdir == NULL)
+		return nomem(err, target);
+	rdir = realpath(tdir, NULL);
+	if (rdir == NULL) {
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot save: folder '%s': %s",
+		            target, tdir, strerror(errno));
 		free(tdir);
-		newinc = relative_path(rdir, c->inc_real);
-		free(rdir);
-		if (newinc == NULL)
-			goto nomem;
-		if (strcmp(newinc, c->inc.value) != 0) {
-			sbuf q = { 0 };
-			if (needs_quotes(newinc))
-				quote_into(&q, newinc);
-			else
-				sb_add(&q, newinc);
-			if (q.oom)
-				goto nomem;
-			plan_replace(&p, c->inc.line, rewrite_line(c->lines[c->inc.line - 1],
-			             c->inc.vstart, c->inc.vend, -1, q.s));
-			free(q.s);
-		}
+		return -1;
 	}
-	if (p.oom || p.vsec.oom || p.psec.oom || p.tsec.oom)
-		goto nomem;
+	free(tdir);
+	newinc = relative_path(rdir, c->inc_real);
+	free(rdir);
+	if (newinc == NULL)
+		return nomem(err, target);
+	if (strcmp(newinc, c->inc.value) != 0) {
+		if (needs_quotes(newinc))
+			quote_into(&q, newinc);
+		else
+			sb_add(&q, newinc);
+		if (q.oom) {
+			free(q.s);
+			free(newinc);
+			return nomem(err, target);
+		}
+		plan_replace(p, c->inc.line, rewrite_line(c->lines[c->inc.line - 1],
+		             c->inc.vstart, c->inc.vend, -1, q.s));
+		free(q.s);
+	}
+	free(newinc);
+	return 0;
+}
 
-	/* Assemble. */
+/* The new text: C's lines with the plan applied, then the sections the file
+ * lacked, each after a blank line. */
+static void
+assemble(const plan *p, const zmp_config *c, sbuf *out)
+{
+	const sbuf *blocks[3] = { &p->vsec, &p->psec, &p->tsec };
+	int i, last_emitted_blank = 1;
+
 	for (i = 0; i < c->nlines; i++) {
-		const char *l = p.repl[i] ? p.repl[i] : c->lines[i];
-		if (!p.del[i]) {
-			sb_add(&out, l);
+		const char *l = p->repl[i] ? p->repl[i] : c->lines[i];
+		if (!p->del[i]) {
+			sb_add(out, l);
 			if (i + 1 < c->nlines || c->final_nl)
-				sb_add(&out, "\n");
-			else if (p.after[i].n > 0 || p.vsec.n || p.psec.n || p.tsec.n)
-				sb_add(&out, p.crlf ? "\r\n" : "\n");  /* the last line gets one */
+				sb_add(out, "\n");
+			else if (p->after[i].n > 0 || p->vsec.n || p->psec.n || p->tsec.n)
+				sb_add(out, p->crlf ? "\r\n" : "\n");  /* the last line gets one */
 			last_emitted_blank = l[strspn(l, " \t\r")] == '\0';
 		}
-		if (p.after[i].n > 0) {
-			sb_addn(&out, p.after[i].s, p.after[i].n);
+		if (p->after[i].n > 0) {
+			sb_addn(out, p->after[i].s, p->after[i].n);
 			last_emitted_blank = 0;
 		}
 	}
-	{
-		sbuf *blocks[3] = { &p.vsec, &p.psec, &p.tsec };
-		for (i = 0; i < 3; i++) {
-			if (blocks[i]->n == 0)
-				continue;
-			if (!last_emitted_blank)
-				sb_line(&out, "", p.crlf);
-			sb_addn(&out, blocks[i]->s, blocks[i]->n);
-			last_emitted_blank = 0;
-		}
+	for (i = 0; i < 3; i++) {
+		if (blocks[i]->n == 0)
+			continue;
+		if (!last_emitted_blank)
+			sb_line(out, "", p->crlf);
+		sb_addn(out, blocks[i]->s, blocks[i]->n);
+		last_emitted_blank = 0;
 	}
-	if (out.oom)
-		goto nomem;
+}
 
-	/* The new text must read back to exactly the session's values. */
-	if (cfg_parse_text(out.s ? out.s : "", out.n, target, 0, nown, &ninc, &nlines, &nn,
-	                   &nfinal, &ncrlf, &perr) != 0
-	    || !cfg_layer_equal(nown, &c->mine)
-	    || nown->v[0].set != c->mine.v[0].set
-	    || (nown->v[0].set && strcmp(nown->name, c->mine.name) != 0)) {
-		zmp_err_set(err, ZMP_ESYSTEM, "%s: not saved: internal error, the new text "
-		            "would not read back to the same values", target);
+/* The new text parsed again, to check it and to become C's file if saved
+ * over its own. */
+typedef struct readback {
+	valset *own;
+	incinfo inc;
+	char **lines;
+	int n, final_nl, crlf;
+} readback;
+
+/* The new text must read back to exactly the session's values. */
+static int
+read_back(const zmp_config *c, const sbuf *out, const char *target, readback *rb,
+          zmp_err *err)
+{
+	zmp_err perr;
+
+	if (cfg_parse_text(out->s ? out->s : "", out->n, target, 0, rb->own, &rb->inc,
+	                   &rb->lines, &rb->n, &rb->final_nl, &rb->crlf, &perr) != 0
+	    || !cfg_layer_equal(rb->own, &c->mine)
+	    || rb->own->v[0].set != c->mine.v[0].set
+	    || (rb->own->v[0].set && strcmp(rb->own->name, c->mine.name) != 0))
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: not saved: internal error, the new "
+		                   "text would not read back to the same values", target);
+	return 0;
+}
+
+/* Saved over its own file: what was written is C's file now, and the
+ * reference for the next save. */
+static void
+adopt(zmp_config *c, readback *rb, const char *target, const sbuf *out)
+{
+	int bad = 0;
+
+	cfg_free_lines(c->lines, c->nlines);
+	c->lines = rb->lines;
+	c->nlines = rb->n;
+	c->final_nl = rb->final_nl;
+	c->crlf = rb->crlf;
+	rb->lines = NULL;
+	free(c->inc.value);
+	c->inc = rb->inc;
+	rb->inc.value = NULL;
+	c->own = *rb->own;
+	c->mine = *rb->own;
+	cfg_overlay(&c->eff, &c->base, &c->mine, &bad);
+	cfg_disk_written(&c->disk, target, out->s ? out->s : "", out->n);
+}
+
+/* Plan the edits, build the text, read it back, write it atomically. */
+static int
+write_plan(zmp_config *c, const char *target, const char *treal, int same, int force,
+           zmp_err *err)
+{
+	plan p;
+	sbuf out = { 0 };
+	readback rb;
+	int rc = -1;
+
+	memset(&rb, 0, sizeof rb);
+	rb.own = malloc(sizeof *rb.own);
+	if (plan_init(&p, c) != 0 || rb.own == NULL) {
+		nomem(err, target);
 		goto out;
 	}
+	plan_section_keys(&p, c, 1);
+	plan_section_keys(&p, c, 0);
+	plan_payloads(&p, c);
+	if (!same && plan_include(&p, c, target, treal, err) != 0)
+		goto out;
+	if (p.oom || p.vsec.oom || p.psec.oom || p.tsec.oom) {
+		nomem(err, target);
+		goto out;
+	}
+	assemble(&p, c, &out);
+	if (out.oom) {
+		nomem(err, target);
+		goto out;
+	}
+	if (read_back(c, &out, target, &rb, err) != 0)
+		goto out;
 	/* Over its own file: not over someone else's changes unless told to.
 	 * Checked last, to keep the window before the rename small. */
 	if (same && !force && cfg_disk_changed(&c->disk, target, err) != 0)
 		goto out;
 	if (cfg_write_atomic(target, out.s ? out.s : "", out.n, err) != 0)
 		goto out;
-
-	if (same) {
-		int bad = 0;
-		cfg_free_lines(c->lines, c->nlines);
-		c->lines = nlines;
-		c->nlines = nn;
-		c->final_nl = nfinal;
-		c->crlf = ncrlf;
-		nlines = NULL;
-		free(c->inc.value);
-		c->inc = ninc;
-		ninc.value = NULL;
-		c->own = *nown;
-		c->mine = *nown;
-		cfg_overlay(&c->eff, &c->base, &c->mine, &bad);
-		/* What we wrote is the new reference for the next save. */
-		cfg_disk_written(&c->disk, target, out.s ? out.s : "", out.n);
-	}
+	if (same)
+		adopt(c, &rb, target, &out);
 	rc = 0;
-	goto out;
-nomem:
-	zmp_err_set(err, ZMP_ESYSTEM, "%s: not saved: out of memory", target);
 out:
-	cfg_free_lines(nlines, nn);
-	free(ninc.value);
-	free(nown);
-	free(newinc);
-	free(treal);
+	cfg_free_lines(rb.lines, rb.n);
+	free(rb.inc.value);
+	free(rb.own);
 	free(out.s);
 	plan_free(&p);
+	return rc;
+}
+
+static int
+save(zmp_config *c, const char *path, int force, zmp_err *err)
+{
+	const char *target = path ? path : c->path;
+	char *treal;
+	int same, rc;
+
+	if (path == NULL && c->real == NULL)
+		return zmp_err_set(err, ZMP_EINPUT, "%s: not loaded from a file; give a path "
+		                   "to save to", c->path);
+	treal = realpath(target, NULL);
+	same = path == NULL || (treal != NULL && c->real != NULL && strcmp(treal, c->real) == 0);
+	rc = write_plan(c, target, treal, same, force, err);
+	free(treal);
 	return rc;
 }
 
