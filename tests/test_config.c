@@ -8,8 +8,10 @@
 
 #include "check.h"
 #include "core/config.h"
+#include "core/config_int.h"   /* the key tables, walked by test_key_table */
 #include "core/err.h"
 #include "core/vehicle.h"
+#include "example_vehicle.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."
@@ -1440,6 +1442,202 @@ out:
 	config_free(c);
 }
 
+/* ---- the key tables ------------------------------------------------------------ */
+
+/* MSG is "KEY: ..." and what follows is not another key's "NAME:": the
+ * message blames KEY itself, not some key a wrong table entry pointed to. */
+static int
+blames(const char *msg, const char *key)
+{
+	const keydef *tabs[3] = { cfg_vkeys, cfg_pkeys, cfg_tkeys };
+	const int ns[3] = { NVKEYS, NPKEYS, NTKEYS };
+	size_t n = strlen(key);
+	const char *rest = msg + n + 2;
+	int i, j;
+
+	if (strncmp(msg, key, n) != 0 || msg[n] != ':' || msg[n + 1] != ' ')
+		return 0;
+	if (strncmp(rest, "payload.", 8) == 0)
+		return 0;
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < ns[i]; j++) {
+			size_t m = strlen(tabs[i][j].name);
+			if (strncmp(rest, tabs[i][j].name, m) == 0 && rest[m] == ':')
+				return 0;
+		}
+	return 1;
+}
+
+/* Values outside entry K's bounds, from its own limits; N of them in OUT. */
+static int
+bad_values(const keydef *k, double *out)
+{
+	int n = 0;
+
+	if (k->type == KT_NUM) {
+		out[n++] = NAN;
+		out[n++] = -INFINITY;
+		out[n++] = 2 * ZMP_CFG_MAGNITUDE_MAX;
+		out[n++] = -2 * ZMP_CFG_MAGNITUDE_MAX;
+	}
+	switch (k->bound) {
+	case BD_NONE:
+		break;
+	case BD_POSITIVE:
+		out[n++] = 0;
+		out[n++] = -1;
+		break;
+	case BD_NONNEG:
+	case BD_NONNEG_TERSE:
+		out[n++] = -1e-9;
+		break;
+	case BD_ANGLE_OPEN:
+	case BD_INT_RANGE:
+	case BD_TOLERANCE:
+		out[n++] = k->lo - (k->type == KT_INT ? 1 : fabs(k->lo) / 2 + 1e-300);
+		out[n++] = k->hi + (k->type == KT_INT ? 1 : k->hi);
+		if (k->bound == BD_ANGLE_OPEN) {
+			out[n++] = k->lo;   /* open at both ends */
+			out[n++] = k->hi;
+		}
+		break;
+	case BD_ANGLE_ABS:
+		out[n++] = k->hi;
+		out[n++] = -k->hi;
+		break;
+	case BD_AT_MOST:
+		out[n++] = k->hi * 1.5;
+		break;
+	case BD_SPACING:
+		out[n++] = 2;
+		out[n++] = -1;
+		break;
+	}
+	return n;
+}
+
+static void
+set_field(const keydef *k, void *rec, double x)
+{
+	char *f = (char *)rec + k->off;
+
+	if (k->type == KT_NUM)
+		memcpy(f, &x, sizeof x);
+	else if (k->type == KT_INT)
+		*(int *)(void *)f = (int)x;
+	else if (k->type == KT_SPACING)
+		*(zmp_spacing *)(void *)f = (zmp_spacing)(int)x;
+}
+
+/* Every entry of TAB over a valid vehicle and test: each bad value of it,
+ * alone, must make config_validate blame that entry's key.  Walking the
+ * table itself means a reordered or added key is covered as it is. */
+static void
+check_table_blames(const keydef *tab, int n, char which)
+{
+	zmp_vehicle v0, v;
+	zmp_test t0, t;
+	zmp_err err;
+	char key[ZMP_NAME_MAX + 64];
+	double bad[8];
+	int i, j, nb, tested = 0;
+
+	example_vehicle(&v0, &t0);
+	example_rack(&v0);
+	CHECK(config_validate(&v0, &t0, &err) == 0);
+	for (i = 0; i < n; i++) {
+		nb = bad_values(&tab[i], bad);
+		if (tab[i].type == KT_TEXT)
+			continue;   /* names: any text; config_set below covers them */
+		CHECK(nb > 0);  /* every number can be out of range */
+		for (j = 0; j < nb; j++) {
+			void *rec;
+			v = v0;
+			t = t0;
+			rec = which == 'v' ? (void *)&v : which == 't' ? (void *)&t
+			                                               : (void *)&v.payloads[0];
+			set_field(&tab[i], rec, bad[j]);
+			snprintf(key, sizeof key, which == 'p' ? "payload.rack.%s" : "%s", tab[i].name);
+			err.msg[0] = '\0';
+			CHECK(config_validate(&v, &t, &err) != 0);
+			if (!blames(err.msg, key)) {
+				check_failures++;
+				fprintf(stderr, "test_config.c: %s = %g: message \"%s\" does not "
+				        "blame %s\n", key, bad[j], err.msg, key);
+			}
+			tested++;
+		}
+	}
+	CHECK(tested > n / 2);
+}
+
+/* Every key, edited to a value it cannot take, must be named by the error. */
+static void
+check_table_edits(zmp_config *c, const keydef *tab, int n, const char *prefix)
+{
+	char key[ZMP_NAME_MAX + 64];
+	const char *texts[3] = { "bogus", "2e12", "-2e12" };
+	zmp_err err;
+	int i, j;
+
+	for (i = 0; i < n; i++) {
+		snprintf(key, sizeof key, "%s%s", prefix, tab[i].name);
+		for (j = 0; j < 3; j++) {
+			const char *text = texts[j];
+			if (tab[i].type == KT_TEXT)
+				text = j == 0 ? "" : "\x01";   /* empty; a control character */
+			else if (tab[i].type == KT_SPACING)
+				text = j == 0 ? "bogus" : j == 1 ? "2" : "logarithmic";
+			else if (tab[i].type == KT_INT)
+				text = j == 0 ? "bogus" : j == 1 ? "3.5" : "20000";
+			err.msg[0] = '\0';
+			CHECK(config_set(c, key, text, &err) != 0);
+			if (!blames(err.msg, key)) {
+				check_failures++;
+				fprintf(stderr, "test_config.c: set %s = \"%s\": message \"%s\" does "
+				        "not blame %s\n", key, text, err.msg, key);
+			}
+		}
+	}
+}
+
+static void
+test_key_table(void)
+{
+	const keydef *tabs[3] = { cfg_vkeys, cfg_pkeys, cfg_tkeys };
+	const int ns[3] = { NVKEYS, NPKEYS, NTKEYS };
+	const size_t sizes[3] = { offsetof(zmp_vehicle, npayloads), sizeof(zmp_payload),
+	                          sizeof(zmp_test) };
+	zmp_config *c;
+	zmp_err err;
+	int i, j, k;
+
+	/* Within a table every key has its own field, inside its record. */
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < ns[i]; j++) {
+			CHECK(tabs[i][j].off < sizes[i]);
+			for (k = j + 1; k < ns[i]; k++) {
+				CHECK(tabs[i][j].off != tabs[i][k].off);
+				CHECK(strcmp(tabs[i][j].name, tabs[i][k].name) != 0);
+			}
+		}
+	CHECK(cfg_vkeys[0].off == offsetof(zmp_vehicle, name));   /* the one text key */
+
+	check_table_blames(cfg_vkeys, NVKEYS, 'v');
+	check_table_blames(cfg_pkeys, NPKEYS, 'p');
+	check_table_blames(cfg_tkeys, NTKEYS, 't');
+
+	c = config_load(EXAMPLES "gmc2500-loaded.cfg", &err);
+	CHECK(c != NULL);
+	if (c == NULL)
+		return;
+	check_table_edits(c, cfg_vkeys, NVKEYS, "");
+	check_table_edits(c, cfg_pkeys, NPKEYS, "payload.rack.");
+	check_table_edits(c, cfg_tkeys, NTKEYS, "");
+	CHECK(!config_dirty(c));   /* every failed edit left it as it was */
+	config_free(c);
+}
+
 int
 main(void)
 {
@@ -1459,6 +1657,7 @@ main(void)
 	test_save();
 	test_rebase();
 	test_changed_on_disk();
+	test_key_table();
 	if (check_failures == 0) {
 		snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
 		if (system(cmd) != 0)
