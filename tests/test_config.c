@@ -1621,7 +1621,13 @@ test_key_table(void)
 				CHECK(strcmp(tabs[i][j].name, tabs[i][k].name) != 0);
 			}
 		}
-	CHECK(cfg_vkeys[0].off == offsetof(zmp_vehicle, name));   /* the one text key */
+	CHECK(cfg_vkeys[CFG_VNAME].off == offsetof(zmp_vehicle, name));
+	for (j = 0; j < NVKEYS; j++)   /* the one text key */
+		CHECK((cfg_vkeys[j].type == KT_TEXT) == (j == CFG_VNAME));
+	for (j = 0; j < NPKEYS; j++)
+		CHECK(cfg_pkeys[j].type == KT_NUM);
+	for (j = 0; j < NTKEYS; j++)
+		CHECK(cfg_tkeys[j].type != KT_TEXT);
 
 	check_table_blames(cfg_vkeys, NVKEYS, 'v');
 	check_table_blames(cfg_pkeys, NPKEYS, 'p');

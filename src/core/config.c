@@ -61,7 +61,7 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 
 	if (out != base)
 		memcpy(out, base, sizeof *out);
-	if (top->v[0].set)
+	if (top->v[CFG_VNAME].set)
 		strcpy(out->name, top->name);
 	overlay_slots(out->v, top->v, NVKEYS);
 	overlay_slots(out->t, top->t, NTKEYS);
@@ -101,10 +101,10 @@ cfg_layer_equal(const valset *a, const valset *b)
 {
 	int i, j, k;
 
-	if (a->v[0].set != b->v[0].set || (a->v[0].set && strcmp(a->name, b->name) != 0))
+	if (a->v[CFG_VNAME].set != b->v[CFG_VNAME].set || (a->v[CFG_VNAME].set && strcmp(a->name, b->name) != 0))
 		return 0;
-	for (i = 1; i < NVKEYS; i++)
-		if (!cfg_slot_equal(&a->v[i], &b->v[i]))
+	for (i = 0; i < NVKEYS; i++)
+		if (i != CFG_VNAME && !cfg_slot_equal(&a->v[i], &b->v[i]))
 			return 0;
 	for (i = 0; i < NTKEYS; i++)
 		if (!cfg_slot_equal(&a->t[i], &b->t[i]))
@@ -458,7 +458,7 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 		out->edited = m != NULL && m->set;
 	else
 		out->edited = !cfg_slot_equal(m, o)
-		              || (r->kind == 'v' && r->idx == 0 && m->set
+		              || (r->kind == 'v' && r->idx == CFG_VNAME && m->set
 		                  && strcmp(c->mine.name, c->own.name) != 0);
 }
 
@@ -595,6 +595,6 @@ int
 config_dirty(const zmp_config *c)
 {
 	return !cfg_layer_equal(&c->mine, &c->own)
-	    || (c->mine.v[0].set && strcmp(c->mine.name, c->own.name) != 0);
+	    || (c->mine.v[CFG_VNAME].set && strcmp(c->mine.name, c->own.name) != 0);
 }
 

@@ -141,7 +141,7 @@ edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *
 	namebuf[0] = '\0';
 	if (edit_slot(cfg_ref_def(&r), cur, text, s, namebuf, msg, sizeof msg) != 0)
 		return zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
-	if (r.kind == 'v' && r.idx == 0)
+	if (r.kind == 'v' && r.idx == CFG_VNAME)
 		strcpy(nm->name, namebuf);
 	return 0;
 }

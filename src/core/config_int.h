@@ -71,6 +71,9 @@ typedef struct keydef {
 } keydef;
 
 extern const keydef cfg_vkeys[NVKEYS];
+/* cfg_vkeys' "name", the one text key: its slot says whether it is set, its
+ * value is in valset.name. */
+#define CFG_VNAME 0
 extern const keydef cfg_pkeys[NPKEYS];
 extern const keydef cfg_tkeys[NTKEYS];
 

@@ -203,7 +203,7 @@ cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test
 	int j;
 
 	memset(v, 0, sizeof *v);
-	snprintf(v->name, sizeof v->name, "%s", vs->v[0].set ? vs->name : defname);
+	snprintf(v->name, sizeof v->name, "%s", vs->v[CFG_VNAME].set ? vs->name : defname);
 	fill_record(cfg_vkeys, NVKEYS, vs->v, v);
 	v->npayloads = vs->npay;
 	for (j = 0; j < vs->npay; j++) {

@@ -495,8 +495,8 @@ read_back(const zmp_config *c, const sbuf *out, const char *target, readback *rb
 	if (cfg_parse_text(out->s ? out->s : "", out->n, target, 0, rb->own, &rb->inc,
 	                   &rb->lines, &rb->n, &rb->final_nl, &rb->crlf, &perr) != 0
 	    || !cfg_layer_equal(rb->own, &c->mine)
-	    || rb->own->v[0].set != c->mine.v[0].set
-	    || (rb->own->v[0].set && strcmp(rb->own->name, c->mine.name) != 0))
+	    || rb->own->v[CFG_VNAME].set != c->mine.v[CFG_VNAME].set
+	    || (rb->own->v[CFG_VNAME].set && strcmp(rb->own->name, c->mine.name) != 0))
 		return zmp_err_set(err, ZMP_ESYSTEM, "%s: not saved: internal error, the new "
 		                   "text would not read back to the same values", target);
 	return 0;
