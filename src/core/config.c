@@ -206,6 +206,8 @@ cfg_check_set(const zmp_config *c, valset *eff, int with_origin,
 	return 0;
 }
 
+/* ---- loading and copies ------------------------------------------------- */
+
 /* "dir/gmc2500-loaded.cfg" -> "gmc2500-loaded" */
 static void
 default_name(const char *path, char *buf, size_t len)

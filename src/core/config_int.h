@@ -99,7 +99,7 @@ typedef struct payload_l {
 } payload_l;
 
 typedef struct valset {
-	char name[ZMP_NAME_MAX];  /* vehicle name when v[0].set */
+	char name[ZMP_NAME_MAX];  /* vehicle name when v[CFG_VNAME].set */
 	section vsec, tsec;
 	slot v[NVKEYS];
 	slot t[NTKEYS];
@@ -147,62 +147,84 @@ struct zmp_config {
 	cfg_diskstate disk;       /* this file as last read or written */
 };
 
+/* ---- config_parse.c: one file's text ----------------------------------------- */
+
 /* Parse TEXT as one file's layer (no include is followed).  LINES (may be
- * NULL) receives the verbatim lines. */
+ * NULL) receives the verbatim lines, malloc'ed (free with cfg_free_lines);
+ * INC->value is malloc'ed when INC->present (the caller frees it).  On error
+ * nothing is left allocated. */
 int cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
                    valset *layer, incinfo *inc, char ***lines, int *nlines,
                    int *final_nl, int *crlf, zmp_err *err);
-
-/* 1 if A and B set the same keys to the same values and units. */
-int cfg_layer_equal(const valset *a, const valset *b);
-
-/* OUT = BASE with TOP's keys over it (OUT may be BASE).  Returns -1 with
- * *BAD set to TOP's payload index when the payload limit would be passed. */
-int cfg_overlay(valset *out, const valset *base, const valset *top, int *bad);
-
-int cfg_find_payload(const valset *vs, const char *name);
-
-/* The value of slot S of key K as it would be written in a file. */
-int cfg_value_text(const keydef *k, const slot *s, const char *text_value,
-                   char *buf, size_t len);
-
-/* Write TEXT to PATH (or the file a symlink PATH points at) with
- * atomicfile.h: temp file in the same folder, fsync, rename, mode kept. */
-int cfg_write_atomic(const char *path, const char *text, size_t len, zmp_err *err);
-
 void cfg_free_lines(char **lines, int n);
+
+/* One value as written, quotes removed, into slot S of key K (TEXTVAL, of
+ * ZMP_NAME_MAX bytes, receives a text key's value); -1 with MSG filled. */
+int cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
+                    char *msg, size_t msglen);
+/* White space within a line (' ', '\t', '\r'). */
+int cfg_is_ws(char c);
+/* Length of a valid UTF-8 sequence at S (N bytes left), 0 if invalid. */
+int cfg_utf8_len(const unsigned char *s, size_t n);
+/* Letters, digits, '_' and '-', at least one. */
+int cfg_valid_payload_name(const char *s);
+
+/* ---- config_disk.c: files, includes, what is on disk ----------------------------- */
+
+/* Read PATH whole into *DATA (malloc'ed, NUL-terminated; the caller frees
+ * it): 0 or an errno value (EISDIR, ENODEV for devices, EFBIG past
+ * ZMP_CFG_FILE_MAX).  STP (may be NULL) receives the fstat of what was read. */
+int cfg_slurp(const char *path, char **data, size_t *len, struct stat *stp);
+/* "PATH: cannot ..." for such an errno value; returns -1. */
+int cfg_slurp_error(zmp_err *err, const char *path, int e);
+
+/* Add NAME to C's origin names (a copy): its index, -1 if out of memory. */
+int cfg_add_file(zmp_config *c, const char *name);
+/* Follow the include INC of file FNAME (its folder DIR) and what that
+ * includes, merged, into BASE.  STACK0 is FNAME's realpath (NULL for a
+ * string), for cycle detection.  PATH_OUT/REAL_OUT (may be NULL) receive
+ * the include's opened and real path, malloc'ed, for the caller to free. */
+int cfg_load_include(zmp_config *c, const char *stack0, const incinfo *inc,
+                     const char *fname, const char *dir, valset *base,
+                     char **path_out, char **real_out, zmp_err *err);
+/* The folder part of PATH ("." when none), malloc'ed (NULL: no memory). */
+char *cfg_dir_of(const char *path);
 
 /* 64-bit FNV-1a of LEN bytes: change detection, not security. */
 uint64_t cfg_hash(const char *p, size_t len);
-
+/* Record in DS the file ST describes, whose bytes TEXT (LEN) were read. */
+void cfg_disk_record(cfg_diskstate *ds, const struct stat *st, const char *text, size_t len);
 /* Record in DS that PATH (just written with TEXT, LEN bytes) is what is on
  * disk now. */
 void cfg_disk_written(cfg_diskstate *ds, const char *path, const char *text, size_t len);
-
 /* 1 if the file at PATH no longer holds what DS recorded (ERR, class
  * ZMP_ECHANGED, says so), 0 if it does or cannot be compared (no record, the
  * file is gone), -1 if it cannot be examined (ERR). */
 int cfg_disk_changed(const cfg_diskstate *ds, const char *path, zmp_err *err);
 
-/* The folder part of PATH, malloc'ed (NULL: no memory). */
-char *cfg_dir_of(const char *path);
+/* Write TEXT to PATH (or the file a symlink PATH points at) with
+ * atomicfile.h: temp file in the same folder, fsync, rename, mode kept. */
+int cfg_write_atomic(const char *path, const char *text, size_t len, zmp_err *err);
 
-/* ---- shared helpers (config_keys.c unless said otherwise) ---------------- */
+/* ---- config_keys.c: the key tables and validation ------------------------------ */
 
 /* Index of NAME in TAB (N entries), -1 if absent. */
 int cfg_keyindex(const keydef *tab, int n, const char *name);
 
-/* A key's number (or whole number, or spacing) in its record, as a double. */
+/* A key's number (or whole number, or spacing) in its record REC, as a
+ * double; 0 for the text key. */
 double cfg_field_get(const keydef *k, const void *rec);
 
 /* The SI value of slot S of key K; a slot's number clamped to int. */
 double cfg_slot_si(const keydef *k, const slot *s);
 int cfg_slot_int(const slot *s);
 
-/* The unit a key shows when its line has none ("" for plain numbers). */
+/* The unit a key shows: S's own, else "deg" for angles, the SI unit, or ""
+ * for plain numbers. */
 const char *cfg_display_unit(const keydef *k, const slot *s);
 
-/* The parameters VS describes (DEFNAME when it names no vehicle). */
+/* The parameters VS describes (DEFNAME when it names no vehicle); not
+ * validated. */
 void cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test *t);
 
 /* A key name resolved: "mass", "vehicle.mass", "payload.rack.x". */
@@ -217,37 +239,33 @@ const keydef *cfg_ref_def(const keyref *r);
 /* The slot (and section) for R in VS; NULL if the payload does not exist. */
 slot *cfg_ref_slot(valset *vs, const keyref *r, section **sec);
 
-/* config_parse.c: white space within a line; UTF-8 sequence length at S (N
- * bytes left), 0 if invalid; payload names; one value as written, quotes
- * removed, into slot S (TEXTVAL receives a text key's value). */
-int cfg_is_ws(char c);
-int cfg_utf8_len(const unsigned char *s, size_t n);
-int cfg_valid_payload_name(const char *s);
-int cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
-                    char *msg, size_t msglen);
+/* ---- config.c: layers and whole-set checks -------------------------------------- */
 
-/* config.c: strdup that may fail; 1 if two slots hold the same value; the
- * origin file name of index IDX; the whole-set check of EFF (required keys,
- * validation, parameters into V and T), with FILE:LINE when WITH_ORIGIN. */
+/* strdup that may fail (NULL). */
 char *cfg_strdup(const char *s);
+
+int cfg_find_payload(const valset *vs, const char *name);
+
+/* 1 if two slots are both unset or hold the same number and unit. */
 int cfg_slot_equal(const slot *a, const slot *b);
+/* 1 if A and B set the same keys (the vehicle name too) to the same values
+ * and units. */
+int cfg_layer_equal(const valset *a, const valset *b);
+
+/* OUT = BASE with TOP's keys over it (OUT may be BASE).  Returns -1 with
+ * *BAD set to TOP's payload index when the payload limit would be passed. */
+int cfg_overlay(valset *out, const valset *base, const valset *top, int *bad);
+
+/* The name of origin file IDX (files[0] when out of range). */
 const char *cfg_file_name(const zmp_config *c, int idx);
+/* Check EFF fully (required keys, config_validate) and build its parameters
+ * into V and T; messages with FILE:LINE when WITH_ORIGIN (loading), bare
+ * "KEY: message" otherwise (edits). */
 int cfg_check_set(const zmp_config *c, valset *eff, int with_origin,
                   zmp_vehicle *v, zmp_test *t, zmp_err *err);
 
-/* config_disk.c: read PATH whole (0 or an errno value; STP, may be NULL,
- * receives its fstat); the "PATH: cannot ..." message for such an errno;
- * record ST and the bytes read in DS; add an origin name; follow the include INC of file FNAME
- * (its folder DIR) into BASE, PATH_OUT/REAL_OUT (may be NULL) receiving the
- * include's opened and real path.  STACK0 is the including file's realpath
- * (NULL for a string), for cycle detection. */
-int cfg_slurp(const char *path, char **data, size_t *len, struct stat *stp);
-int cfg_slurp_error(zmp_err *err, const char *path, int e);
-void cfg_disk_record(cfg_diskstate *ds, const struct stat *st, const char *text, size_t len);
-/* Add NAME to C's origin names: its index, -1 if out of memory. */
-int cfg_add_file(zmp_config *c, const char *name);
-int cfg_load_include(zmp_config *c, const char *stack0, const incinfo *inc,
-                     const char *fname, const char *dir, valset *base,
-                     char **path_out, char **real_out, zmp_err *err);
+/* The value of slot S of key K as it would be written in a file. */
+int cfg_value_text(const keydef *k, const slot *s, const char *text_value,
+                   char *buf, size_t len);
 
 #endif

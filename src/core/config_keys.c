@@ -240,7 +240,6 @@ static int
 check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err)
 {
 	double x = cfg_field_get(k, rec);
-	int ok = 1;
 
 	switch (k->bound) {
 	case BD_NONE:
@@ -281,8 +280,7 @@ check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err)
 			                   key, (int)k->lo, (int)k->hi, (int)x);
 		break;
 	case BD_SPACING:
-		ok = x == ZMP_SPACING_LOG || x == ZMP_SPACING_LINEAR;
-		if (!ok)
+		if (x != ZMP_SPACING_LOG && x != ZMP_SPACING_LINEAR)
 			return zmp_err_set(err, ZMP_EINPUT, "%s: must be log or linear", key);
 		break;
 	case BD_TOLERANCE:
