@@ -17,7 +17,8 @@ src_core_libzmp_a_SOURCES = \
 	src/core/vehicle.c src/core/vehicle.h \
 	src/core/model.h src/core/model.c src/core/yawroll.c \
 	src/core/zmp.c src/core/zmp.h \
-	src/core/fra.c src/core/fra.h \
+	src/core/fra.c src/core/fra.h src/core/fra_exact.c \
+	src/core/exact.c src/core/exact.h \
 	src/core/sweep.c src/core/sweep.h \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
@@ -55,7 +56,7 @@ TESTS_ENVIRONMENT = ZMPTUI='$(abs_top_builddir)/zmptui' \
 check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
-	tests/test_plot
+	tests/test_plot tests/test_exact
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -71,6 +72,8 @@ tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
+tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
+tests_test_exact_LDADD = $(CORE_LIBS)
 # the plot canvas is curses-free: the test links nothing else
 tests_test_plot_SOURCES = tests/test_plot.c src/tui/plot.c src/tui/plot.h tests/check.h
 tests_test_plot_LDADD = $(LIBS)
@@ -112,6 +115,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/config_save.c $(top_srcdir)/src/core/vehicle.c \
 	$(top_srcdir)/src/core/model.c $(top_srcdir)/src/core/yawroll.c \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
+	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/results.c \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
@@ -130,6 +134,14 @@ clean-fuzz:
 	rm -rf tests/fuzz/fuzz-config fuzz-corpus fuzz-artifacts
 .PHONY: fuzz fuzz-run clean-fuzz
 
-bench: all
+# make bench: figures, not tests (tests/bench.sh).  The yardstick is a bare
+# C + GSL rk8pd sweep of the example that shares no code with zmptui.
+EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench
+tests_bench_yardstick_SOURCES = tests/bench/yardstick.c
+tests_bench_yardstick_LDADD = $(GSL_LIBS) $(LIBS)
+tests_bench_sweep_bench_SOURCES = tests/bench/sweep_bench.c
+tests_bench_sweep_bench_LDADD = $(CORE_LIBS)
+CLEANFILES = $(EXTRA_PROGRAMS)
+bench: all tests/bench/yardstick$(EXEEXT) tests/bench/sweep_bench$(EXEEXT)
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'
 .PHONY: bench

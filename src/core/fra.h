@@ -34,6 +34,13 @@ typedef struct zmp_fra_system {
 	double u0, u_amp;      /* input trim and amplitude */
 	zmp_fra_eval eval;
 	void *ctx;
+	/* Where y is not smooth: y has a kink where state KINK_STATE crosses
+	 * KINK_LEVEL (eq. 3's |tan(phi_r - phi_t)| at phi = 0).  The exact path
+	 * integrates piecewise between those crossings; the integrator path
+	 * ignores it (its step control copes). */
+	int has_kink;
+	int kink_state;
+	double kink_level;
 } zmp_fra_system;
 
 #define ZMP_FRA_MAX_STATE 16
@@ -77,5 +84,17 @@ int fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 
 /* The settling rule of SPEC 5: start of the correlation window for F. */
 double fra_settle_start(double f, int settle, double settle_time);
+
+/* The same analysis (same window, same integrals, same peak) for a linear
+ * system whose states come from the closed form E (exact.h) instead of an
+ * integrator: SYS->eval gives y from the exact state, the correlation
+ * integrals are Gauss-Legendre quadrature between quarter periods and the
+ * kinks of y, the peak a bracketed refinement (doc/physics.md §7).  SYS's
+ * linear part must be the one E was made from.  out->steps is 0, out->evals
+ * counts the evaluations of y.  Returns as fra_run does. */
+struct zmp_exact;
+int fra_run_exact(zmp_fra_ws *ws, const struct zmp_exact *e,
+                  const zmp_fra_system *sys, double f, const zmp_fra_opts *o,
+                  zmp_fra_result *out, zmp_err *err);
 
 #endif

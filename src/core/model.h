@@ -46,6 +46,9 @@ typedef struct zmp_model_ops {
 	            double *dxdt, zmp_kin *kin);
 	/* Human names of the states, for messages ("v", "r", "phi", "p"). */
 	const char *const *state_names;
+	/* Nonzero when RHS is exactly its linearisation M dx/dt = A x + B delta
+	 * + const: then the FRA may use the closed-form state (exact.h). */
+	int linear;
 } zmp_model_ops;
 
 struct zmp_model {

@@ -16,4 +16,5 @@ zmp_test_defaults(zmp_test *t)
 	t->settle = 3;
 	t->cycles = 4;
 	t->tolerance = 1e-8;
+	t->propagation = ZMP_PROP_EXACT;
 }

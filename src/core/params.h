@@ -46,6 +46,10 @@ typedef struct zmp_vehicle {
 
 typedef enum { ZMP_SPACING_LOG = 0, ZMP_SPACING_LINEAR = 1 } zmp_spacing;
 
+/* How a linear model's states are obtained (doc/physics.md §7): in closed
+ * form (the default where the model allows it) or by the integrator. */
+typedef enum { ZMP_PROP_EXACT = 0, ZMP_PROP_INTEGRATE = 1 } zmp_propagation;
+
 typedef struct zmp_test {
 	double speed;            /* U, m/s */
 	double steer_amplitude;  /* delta0, rad */
@@ -56,6 +60,7 @@ typedef struct zmp_test {
 	int settle;              /* periods discarded at least */
 	int cycles;              /* periods correlated */
 	double tolerance;        /* relative */
+	zmp_propagation propagation;
 } zmp_test;
 
 /* The [test] defaults of SPEC section 6. */

@@ -60,6 +60,8 @@ typedef struct zmp_vehicle_result {
 	double delta_trim;         /* rad */
 	double y0;                 /* static ZMP offset at the trim, m */
 	zmp_metrics metrics;
+	zmp_propagation propagation;  /* what the sweep used (doc/physics.md §7) */
+	char propagation_note[1024];  /* why not exact, when asked for: "" else */
 	int npoints, nsimulated, nfailed;
 	zmp_point *points;
 	char error[1024];          /* first failure, "" if none */

@@ -11,6 +11,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "core/exact.h"
 #include "core/fra.h"
 #include "core/model.h"
 #include "core/vehicle.h"
@@ -35,6 +36,7 @@
 
 struct zmp_sweep {
 	zmp_model model;
+	zmp_exact *exact;           /* closed-form propagation, or NULL: integrate */
 	zmp_body body;
 	double settle_time;
 	double decay_rate;          /* the slowest mode's |Re lambda| */
@@ -144,6 +146,83 @@ analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
 		return -1;
 	*Y = y;
 	return 0;
+}
+
+/* The model's linearisation solved for dx/dt: F = M^-1 A, G = M^-1 B
+ * (n x n row-major, n), by Gaussian elimination with partial pivoting. */
+static int
+linear_part(const zmp_model *m, double *F, double *G)
+{
+	int n = m->n, i, j, k;
+	double Z[ZMP_MAX_STATE][2 * ZMP_MAX_STATE + 1];
+
+	for (i = 0; i < n; i++) {
+		for (j = 0; j < n; j++) {
+			Z[i][j] = m->M[i * ZMP_MAX_STATE + j];
+			Z[i][n + j] = m->A[i * ZMP_MAX_STATE + j];
+		}
+		Z[i][2 * n] = m->B[i];
+	}
+	for (k = 0; k < n; k++) {
+		int piv = k;
+		for (i = k + 1; i < n; i++)
+			if (fabs(Z[i][k]) > fabs(Z[piv][k]))
+				piv = i;
+		if (Z[piv][k] == 0)
+			return -1;
+		for (j = 0; j <= 2 * n && piv != k; j++) {
+			double t = Z[k][j];
+			Z[k][j] = Z[piv][j];
+			Z[piv][j] = t;
+		}
+		for (j = 2 * n; j >= k; j--)
+			Z[k][j] /= Z[k][k];
+		for (i = 0; i < n; i++)
+			if (i != k && Z[i][k] != 0) {
+				double f = Z[i][k];
+				for (j = k; j <= 2 * n; j++)
+					Z[i][j] -= f * Z[k][j];
+			}
+	}
+	for (i = 0; i < n; i++) {
+		for (j = 0; j < n; j++)
+			F[i * n + j] = Z[i][n + j];
+		G[i] = Z[i][2 * n];
+	}
+	return 0;
+}
+
+/* Choose the propagation (doc/physics.md §7): closed form for a linear
+ * model when the test asks for it and the eigenbasis allows it; else the
+ * integrator, with the reason kept in the results. */
+static void
+choose_propagation(zmp_sweep *s)
+{
+	zmp_vehicle_result *r = &s->res;
+	double F[ZMP_MAX_STATE * ZMP_MAX_STATE], G[ZMP_MAX_STATE];
+	zmp_err e;
+
+	r->propagation = ZMP_PROP_INTEGRATE;
+	r->propagation_note[0] = '\0';
+	if (r->test.propagation != ZMP_PROP_EXACT)
+		return;
+	if (!s->model.ops->linear) {
+		snprintf(r->propagation_note, sizeof r->propagation_note,
+		         "model %s is not linear", s->model.ops->name);
+		return;
+	}
+	zmp_err_clear(&e);
+	if (linear_part(&s->model, F, G) != 0) {
+		snprintf(r->propagation_note, sizeof r->propagation_note,
+		         "the mass matrix is singular");
+		return;
+	}
+	s->exact = exact_new(s->model.n, F, G, &e);
+	if (s->exact == NULL) {
+		snprintf(r->propagation_note, sizeof r->propagation_note, "%s", e.msg);
+		return;
+	}
+	r->propagation = ZMP_PROP_EXACT;
 }
 
 static void
@@ -391,6 +470,7 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 	s->res.neig = n;
 	if (check_modes(s, share, err) != 0)
 		goto fail;
+	choose_propagation(s);
 
 	/* the static ZMP offset at the trim (zero on a flat road) */
 	s->model.ops->rhs(&s->model, s->model.x_trim, s->model.delta_trim, dx, &kin);
@@ -440,7 +520,7 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 		if (s->yscale[i] < 1e-6 * floor_y || s->yscale[i] == 0)
 			s->yscale[i] = floor_y > 0 ? 1e-6 * floor_y : 1e-12;
 	}
-	if (check_work(s, err) != 0)
+	if (s->exact == NULL && check_work(s, err) != 0)
 		goto fail;
 	sort_order(s->order, t->points, cost);
 	free(cost);
@@ -511,6 +591,20 @@ fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscal
 	o->settle_time = s->settle_time;
 	o->decay_rate = s->decay_rate;
 	o->max_steps = point_step_limit(s, f);
+	/* eq. 3's |tan(phi_r - phi_t)|: phi_r - phi_t is the suspension roll */
+	sys->has_kink = 1;
+	sys->kink_state = s->model.phi_index;
+	sys->kink_level = 0;
+}
+
+/* One point or trace by the chosen propagation. */
+static int
+fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
+        const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err)
+{
+	if (s->exact)
+		return fra_run_exact(ws, s->exact, sys, f, o, out, err);
+	return fra_run(ws, sys, f, o, out, err);
 }
 
 static void
@@ -529,7 +623,7 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 	fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], &sys, &o);
 	o.cancel = &s->cancel;
 
-	rc = fra_run(ws, &sys, f, &o, &fr, &err);
+	rc = fra_any(s, ws, &sys, f, &o, &fr, &err);
 
 	if (rc == 0 && (!isfinite(fr.re) || !isfinite(fr.im) || !isfinite(fr.peak)
 	                || (fr.re == 0 && fr.im == 0))) {
@@ -712,6 +806,7 @@ sweep_free(zmp_sweep *s)
 		sweep_wait(s, NULL);
 	}
 	pthread_mutex_destroy(&s->lock);
+	exact_free(s->exact);
 	results_vehicle_free(&s->res);
 	free(s->xscale);
 	free(s->yscale);
@@ -819,7 +914,7 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
 	b.tr = out;
 	o.sample_ctx = &b;
 
-	rc = fra_run(ws, &sys, f, &o, &fr, err);
+	rc = fra_any(s, ws, &sys, f, &o, &fr, err);
 	fra_ws_free(ws);
 	if (rc == 0 && b.failed) {
 		if (err)

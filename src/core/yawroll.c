@@ -154,5 +154,5 @@ yawroll_rhs(const zmp_model *mo, const double *x, double delta, double *dxdt,
 }
 
 const zmp_model_ops zmp_model_yawroll = {
-	"yawroll", yawroll_init, yawroll_rhs, yawroll_state_names
+	"yawroll", yawroll_init, yawroll_rhs, yawroll_state_names, 1
 };

@@ -32,15 +32,22 @@ zmp_eq3(const zmp_body *b, const zmp_kin *k, double *y)
 	double ay = -k->a_Gy, az = -k->a_Gz;
 	double Ixz = -b->Ixz, Iyz = b->Iyz;
 	double m = b->m, h = b->h;
-	double dphi = phr - pht;
-	double sd = sin(dphi), cd = cos(dphi), tn = sd / cd;
-	double gc = g * cos(th), sphr = sin(phr);
+	double dphi = phr - pht, sd, cd, tn, gc, sphr, cpt;
 	double num, den;
+
+	/* The FRA evaluates this hundreds of times a point: one sincos, and
+	 * on a flat road, pitch-free, no more trigonometry (the same values:
+	 * phi_r = dphi exactly there). */
+	sincos(dphi, &sd, &cd);
+	tn = sd / cd;
+	gc = th == 0 ? g : g * cos(th);
+	sphr = pht == 0 ? sd : sin(phr);
+	cpt = pht == 0 ? 1 : cos(pht);
 
 	num = m * b->T * fabs(tn) * (gc * sphr - ay)
 	    + 2 * (-b->Ixx * pd + Ixz * p * q + Iyz * q * q + (b->Iyy - b->Izz) * q * r
 	           - Iyz * r * r + Ixz * rd + m * gc * h * sphr - m * h * ay);
-	den = 2 * m * (gc * cos(pht) / cd - az - ay * tn);
+	den = 2 * m * (gc * cpt / cd - az - ay * tn);
 	if (!(den > DEN_MIN * 2 * m * g) || !(cd != 0))
 		return -1;
 	*y = -num / den;

@@ -1,0 +1,100 @@
+/* sweep_bench CFG [RUNS] - the in-process cost of one sweep (make bench).
+ *
+ * Loads CFG, then times sweep_new + sweep_run (serial: -j 1) RUNS times for
+ * each propagation (doc/physics.md §7) and prints the medians, with the
+ * work per point (evaluations of the model, integrator steps).  Figures
+ * only, no pass/fail: the benchmark is for ratios on one machine. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "core/config.h"
+#include "core/sweep.h"
+
+static double
+now_ms(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+static int
+cmp(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return x < y ? -1 : x > y;
+}
+
+static int
+one(const zmp_vehicle *v, zmp_test t, int runs, const char *label)
+{
+	double *ms = calloc(runs, sizeof *ms);
+	long evals = 0, steps = 0;
+	int k, i, n = 0;
+
+	if (ms == NULL)
+		return 1;
+	for (k = 0; k < runs; k++) {
+		zmp_err err;
+		zmp_vehicle_result r;
+		double t0 = now_ms();
+		zmp_sweep *s = sweep_new(v, &t, NULL, &err);
+		if (s == NULL || sweep_run(s, 1, &err) != 0) {
+			fprintf(stderr, "sweep_bench: %s\n", err.msg);
+			sweep_free(s);
+			free(ms);
+			return 1;
+		}
+		ms[k] = now_ms() - t0;
+		if (k == 0 && sweep_snapshot(s, &r) == 0) {
+			n = r.npoints;
+			for (i = 0; i < r.npoints; i++) {
+				evals += r.points[i].evals;
+				steps += r.points[i].steps;
+			}
+			results_vehicle_free(&r);
+		}
+		sweep_free(s);
+	}
+	qsort(ms, runs, sizeof *ms, cmp);
+	printf("  %-34s %9.3f ms median  %8.1f evals/point  %8.1f steps/point\n", label,
+	       ms[runs / 2], n ? (double)evals / n : 0, n ? (double)steps / n : 0);
+	free(ms);
+	return 0;
+}
+
+int
+main(int argc, char **argv)
+{
+	zmp_err err;
+	zmp_config *c;
+	zmp_test t;
+	int runs = argc > 2 ? atoi(argv[2]) : 101, rc = 0;
+
+	if (argc < 2) {
+		fprintf(stderr, "usage: sweep_bench CFG [RUNS]\n");
+		return 2;
+	}
+	if (runs < 1)
+		runs = 1;
+	zmp_core_init();
+	c = config_load(argv[1], &err);
+	if (c == NULL) {
+		fprintf(stderr, "sweep_bench: %s\n", err.msg);
+		return 2;
+	}
+	t = *config_test(c);
+	printf("  in-process sweep (sweep_new + sweep_run, -j 1, %d runs):\n", runs);
+	t.propagation = ZMP_PROP_EXACT;
+	rc |= one(config_vehicle(c), t, runs, "30 points, exact");
+	t.propagation = ZMP_PROP_INTEGRATE;
+	rc |= one(config_vehicle(c), t, runs > 21 ? 21 : runs, "30 points, integrate");
+	t.propagation = ZMP_PROP_EXACT;
+	t.points = 300;
+	rc |= one(config_vehicle(c), t, runs > 21 ? 21 : runs, "300 points, exact");
+	config_free(c);
+	return rc;
+}
