@@ -11,7 +11,7 @@ struct zmp_fra_ws {
 	gsl_odeiv2_step *step, *step2;  /* step2: peak refinement, off the path */
 	gsl_odeiv2_control *ctl;
 	gsl_odeiv2_evolve *evo;
-	double *z, *zprev, *zprev2, *ztmp, *zerr, *x, *dx;
+	double *z, *zprev, *zprev2, *zcur, *ztmp, *zerr, *x, *dx;
 };
 
 /* What the GSL right-hand side needs; lives on fra_run's stack. */
@@ -21,6 +21,9 @@ struct fra_ctx {
 	double inv_scale[ZMP_FRA_MAX_STATE];
 	double inv_yc;          /* 1 / (y_scale T_N / 2): correlation states ~ 1 */
 	int correlating;
+	int capture;            /* hand the next evaluation's y over (fra_correlate) */
+	double y_captured;
+	double t_last, y_last;  /* the last evaluation of y while correlating */
 	int failed;
 	long evals;
 	zmp_err *err;
@@ -46,14 +49,15 @@ fra_ws_new(int n)
 	ws->step2 = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, dim);
 	ws->ctl = gsl_odeiv2_control_y_new(1e-8, 1e-8);
 	ws->evo = gsl_odeiv2_evolve_alloc(dim);
-	ws->z = calloc(7 * (size_t)dim, sizeof(double));
+	ws->z = calloc(8 * (size_t)dim, sizeof(double));
 	if (!ws->step || !ws->step2 || !ws->ctl || !ws->evo || !ws->z) {
 		fra_ws_free(ws);
 		return NULL;
 	}
 	ws->zprev = ws->z + dim;
 	ws->zprev2 = ws->zprev + dim;
-	ws->ztmp = ws->zprev2 + dim;
+	ws->zcur = ws->zprev2 + dim;
+	ws->ztmp = ws->zcur + dim;
 	ws->zerr = ws->ztmp + dim;
 	ws->x = ws->zerr + dim;
 	ws->dx = ws->x + dim;
@@ -97,6 +101,12 @@ fra_func(double t, const double z[], double dz[], void *params)
 	for (i = 0; i < n; i++)
 		dz[i] = c->dx[i] * c->inv_scale[i];
 	if (c->correlating) {
+		if (c->capture) {
+			c->y_captured = y;
+			c->capture = 0;
+		}
+		c->t_last = t;
+		c->y_last = y;
 		dz[n] = y * sn * c->inv_yc;
 		dz[n + 1] = y * cs * c->inv_yc;
 	} else {
@@ -143,169 +153,263 @@ fra_settle_start(double f, int settle, double settle_time)
 	return ceil(t / T - 1e-9) * T;
 }
 
-int
-fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
-        const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err)
-{
+/* One run's moving parts, so its phases can be named steps. */
+struct fra_run {
+	zmp_fra_ws *ws;
+	const zmp_fra_system *sys;
+	const zmp_fra_opts *o;
 	struct fra_ctx c;
 	gsl_odeiv2_system gs;
-	int n = sys->n, dim = n + 2, i, k, status;
-	double T = 1 / f, TN = o->cycles * T;
-	double t = 0, h, t_start, t_end, hmax;
-	long steps = 0, max_steps = o->max_steps > 0 ? o->max_steps : 50000000L;
+	double T, t, h, t_start, t_end;
+	long steps, max_steps;
+	long nsample;          /* trace samples taken */
+	double ts_next;        /* next trace sample time */
 	double ts[3], ys[3];   /* the last three samples of |y| */
-	int nsamp = 0;
-	long nsample = 0;
-	double ts_next = HUGE_VAL;
-	double peak = 0;
+	int nsamp;
+	double peak;
+	zmp_err *err;
+};
+
+/* One step of the evolver towards T1, with every check a step needs. */
+static int
+fra_step(struct fra_run *r, double t1, double t_phase)
+{
+	zmp_fra_ws *ws = r->ws;
+	const zmp_fra_opts *o = r->o;
+	int i, status, dim = r->sys->n + 2;
+
+	if (o->cancel && atomic_load_explicit(o->cancel, memory_order_relaxed))
+		return zmp_err_set(r->err, ZMP_ECANCEL, "cancelled");
+	if (++r->steps > r->max_steps)
+		return zmp_err_set(r->err, ZMP_ECOMPUTE,
+		    "step limit (%ld steps) reached at t = %.6g s of %.6g s: "
+		    "the integrator needs far more steps than the parameter set "
+		    "suggests (stiff or nearly unstable?)", r->max_steps, r->t, r->t_end);
+	status = gsl_odeiv2_evolve_apply(ws->evo, ws->ctl, ws->step, &r->gs,
+	                                 &r->t, t1, &r->h, ws->z);
+	if (r->c.failed)
+		return -1;
+	if (status != GSL_SUCCESS)
+		return zmp_err_set(r->err, ZMP_ECOMPUTE,
+		    "integrator failed at t = %.6g s: %s", r->t, gsl_strerror(status));
+	if (!(r->h > 1e-12 * r->T) && r->t < t_phase)
+		return zmp_err_set(r->err, ZMP_ECOMPUTE,
+		    "step size underflow at t = %.6g s (stiff or diverging parameter set)", r->t);
+	for (i = 0; i < dim; i++)
+		if (!isfinite(ws->z[i]))
+			return zmp_err_set(r->err, ZMP_ECOMPUTE,
+			    "state %d diverged at t = %.6g s", i, r->t);
+	if (o->sample && r->t >= r->ts_next) {
+		fra_sample(&r->c, o, r->t, ws->z);
+		r->ts_next = ++r->nsample * o->sample_dt;
+	}
+	return 0;
+}
+
+/* The end of the next step: the phase's end, the step cap, a trace sample. */
+static double
+fra_next_stop(const struct fra_run *r, double hmax, double t_phase)
+{
+	double t1 = r->t + hmax < t_phase ? r->t + hmax : t_phase;
+
+	if (r->o->sample && r->ts_next < t1)
+		t1 = r->ts_next;
+	return t1;
+}
+
+/* Settle: from the trim to the window, at a tolerance that tightens as the
+ * window nears (doc/physics.md §4). */
+static int
+fra_settle(struct fra_run *r)
+{
+	const zmp_fra_opts *o = r->o;
+
+	while (r->t < r->t_start) {
+		double t1 = fra_next_stop(r, HUGE_VAL, r->t_start);
+		if (o->decay_rate > 0) {
+			/* An error made while settling decays with the system's
+			 * slowest mode before the window opens: only the state at
+			 * t_start must meet the tolerance.  Half the decay rate
+			 * leaves margin for non-normal growth. */
+			double tl = o->tolerance * exp(0.5 * o->decay_rate * (r->t_start - r->t));
+			gsl_odeiv2_control_init(r->ws->ctl, tl < 1e-4 ? tl : 1e-4,
+			                        tl < 1e-4 ? tl : 1e-4, 1, 0);
+		}
+		if (fra_step(r, t1, r->t_start) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* Peak search: sample (T, |Y|) with the state ZS there.  A local maximum of
+ * the sampled |y| is refined at the parabola's vertex by one short step from
+ * the sample before it, so the peak is as accurate as the states. */
+static int
+fra_peak_sample(struct fra_run *r, double t, double y, const double *zs)
+{
+	zmp_fra_ws *ws = r->ws;
+	double *ts = r->ts, *ys = r->ys;
+	int dim = r->sys->n + 2;
+
+	y = fabs(y);
+	if (y > r->peak)
+		r->peak = y;
+	if (r->nsamp == 3) {
+		ts[0] = ts[1]; ys[0] = ys[1];
+		ts[1] = ts[2]; ys[1] = ys[2];
+		r->nsamp = 2;
+	}
+	ts[r->nsamp] = t;
+	ys[r->nsamp] = y;
+	r->nsamp++;
+	if (r->nsamp == 3 && ys[1] >= ys[0] && ys[1] >= ys[2]) {
+		double d1 = ts[1] - ts[0], d2 = ts[2] - ts[1];
+		double s1 = (ys[1] - ys[0]) / d1, s2 = (ys[2] - ys[1]) / d2;
+		double curv = (s2 - s1) / (d1 + d2);
+		if (curv < 0) {
+			/* vertex of the parabola through the 3 samples */
+			double tv = 0.5 * (ts[0] + ts[1]) - s1 / (2 * curv);
+			const double *zb = tv < ts[1] ? ws->zprev2 : ws->zprev;
+			double tb = tv < ts[1] ? ts[0] : ts[1];
+			if (tv > ts[0] && tv < ts[2] && tv != tb) {
+				memcpy(ws->ztmp, zb, dim * sizeof(double));
+				gsl_odeiv2_step_reset(ws->step2);
+				if (gsl_odeiv2_step_apply(ws->step2, tb, tv - tb, ws->ztmp,
+				        ws->zerr, NULL, NULL, &r->gs) == GSL_SUCCESS) {
+					if (fra_output(&r->c, tv, ws->ztmp, &y) != 0)
+						return -1;
+					if (fabs(y) > r->peak)
+						r->peak = fabs(y);
+				} else if (r->c.failed) {
+					return -1;
+				}
+			}
+		}
+	}
+	memcpy(ws->zprev2, ws->zprev, dim * sizeof(double));
+	memcpy(ws->zprev, zs, dim * sizeof(double));
+	return 0;
+}
+
+/* Correlate over the window.  The output at each step's end comes free:
+ * rk8pd gives an exact dydt_out, which the evolver evaluates at the end of
+ * each attempt and reuses as the next step's dydt_in, and fra_func
+ * computes y there for the integrands; it keeps the last (t, y) it saw.
+ * Likewise the window's first evaluation (after the reset) is at its start.
+ * Only a step whose last evaluation is not at the time the evolver reports
+ * (it never is, but never guess) costs an evaluation of its own. */
+static int
+fra_correlate(struct fra_run *r)
+{
+	zmp_fra_ws *ws = r->ws;
+	const zmp_fra_opts *o = r->o;
+	int n = r->sys->n, dim = n + 2, first = 1;
+
+	/* The integrands switch on here: restart the step history. */
+	r->c.correlating = 1;
+	ws->z[n] = ws->z[n + 1] = 0;
+	gsl_odeiv2_control_init(ws->ctl, o->tolerance, o->tolerance, 1, 0);
+	gsl_odeiv2_evolve_reset(ws->evo);
+	gsl_odeiv2_step_reset(ws->step);
+	r->nsamp = 0;
+	r->peak = 0;
+	while (r->t < r->t_end) {
+		double t1 = fra_next_stop(r, r->T / 16, r->t_end), ta = r->t, y;
+		if (first)
+			memcpy(ws->zcur, ws->z, dim * sizeof(double));
+		r->c.capture = first;
+		r->c.t_last = NAN;
+		if (fra_step(r, t1, r->t_end) != 0)
+			return -1;
+		if (first) {
+			if (r->c.capture)   /* no evaluation: cannot be */
+				return zmp_err_set(r->err, ZMP_ECOMPUTE, "internal: no evaluation in a step");
+			if (fra_peak_sample(r, ta, r->c.y_captured, ws->zcur) != 0)
+				return -1;
+			first = 0;
+		}
+		if (r->c.t_last == r->t)
+			y = r->c.y_last;
+		else if (fra_output(&r->c, r->t, ws->z, &y) != 0)
+			return -1;
+		if (fra_peak_sample(r, r->t, y, ws->z) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* Fill R for a run of SYS at F; 0, or -1 with ERR. */
+static int
+fra_begin(struct fra_run *r, zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
+          const zmp_fra_opts *o, zmp_err *err)
+{
+	int n = sys->n, i;
+	double TN = o->cycles / f;
 
 	if (n != ws->n)
 		return zmp_err_set(err, ZMP_ECOMPUTE, "internal: workspace for %d states, system has %d",
 		                   ws->n, n);
-	memset(&c, 0, sizeof c);
-	c.sys = sys;
-	c.w = 2 * M_PI * f;
+	memset(r, 0, sizeof *r);
+	r->ws = ws;
+	r->sys = sys;
+	r->o = o;
+	r->err = err;
+	r->T = 1 / f;
+	r->max_steps = o->max_steps > 0 ? o->max_steps : 50000000L;
+	r->ts_next = HUGE_VAL;
+	r->c.sys = sys;
+	r->c.w = 2 * M_PI * f;
 	for (i = 0; i < n; i++)
-		c.inv_scale[i] = 1 / sys->scale[i];
-	c.inv_yc = 1 / (sys->y_scale * TN / 2);
-	c.err = err;
-	c.x = ws->x;
-	c.dx = ws->dx;
-	gs.function = fra_func;
-	gs.jacobian = NULL;
-	gs.dimension = dim;
-	gs.params = &c;
-
-	t_start = fra_settle_start(f, o->settle, o->settle_time);
-	t_end = t_start + TN;
-	memset(ws->z, 0, dim * sizeof(double));
+		r->c.inv_scale[i] = 1 / sys->scale[i];
+	r->c.inv_yc = 1 / (sys->y_scale * TN / 2);
+	r->c.err = err;
+	r->c.x = ws->x;
+	r->c.dx = ws->dx;
+	r->gs.function = fra_func;
+	r->gs.jacobian = NULL;
+	r->gs.dimension = n + 2;
+	r->gs.params = &r->c;
+	r->t_start = fra_settle_start(f, o->settle, o->settle_time);
+	r->t_end = r->t_start + TN;
+	memset(ws->z, 0, (n + 2) * sizeof(double));
 	gsl_odeiv2_control_init(ws->ctl, o->tolerance, o->tolerance, 1, 0);
 	gsl_odeiv2_evolve_reset(ws->evo);
 	gsl_odeiv2_step_reset(ws->step);
-	h = T / 64;
+	r->h = r->T / 64;
 	if (o->sample) {
 		if (!(o->sample_dt > 0))
 			return zmp_err_set(err, ZMP_ECOMPUTE, "internal: sample_dt must be > 0");
-		fra_sample(&c, o, 0, ws->z);
-		ts_next = ++nsample * o->sample_dt;
+		fra_sample(&r->c, o, 0, ws->z);
+		r->ts_next = ++r->nsample * o->sample_dt;
 	}
+	return 0;
+}
 
-	for (k = 0; k < 2; k++) {
-		double t_phase = k == 0 ? t_start : t_end;
-		hmax = k == 0 ? HUGE_VAL : T / 16;
-		if (k == 1) {
-			/* The integrands switch on here: restart the step history. */
-			c.correlating = 1;
-			ws->z[n] = ws->z[n + 1] = 0;
-			gsl_odeiv2_control_init(ws->ctl, o->tolerance, o->tolerance, 1, 0);
-			gsl_odeiv2_evolve_reset(ws->evo);
-			gsl_odeiv2_step_reset(ws->step);
-			if (fra_output(&c, t, ws->z, &ys[0]) != 0)
-				goto fail;
-			ys[0] = fabs(ys[0]);
-			ts[0] = t;
-			peak = ys[0];
-			nsamp = 1;
-			memcpy(ws->zprev, ws->z, dim * sizeof(double));
-		}
-		while (t < t_phase) {
-			double t1 = t + hmax < t_phase ? t + hmax : t_phase;
-			if (o->sample && ts_next < t1)
-				t1 = ts_next;
-			if (k == 0 && o->decay_rate > 0) {
-				/* An error made while settling decays with the system's
-				 * slowest mode before the window opens: only the state at
-				 * t_start must meet the tolerance.  Half the decay rate
-				 * leaves margin for non-normal growth. */
-				double tl = o->tolerance * exp(0.5 * o->decay_rate * (t_start - t));
-				gsl_odeiv2_control_init(ws->ctl, tl < 1e-4 ? tl : 1e-4,
-				                        tl < 1e-4 ? tl : 1e-4, 1, 0);
-			}
-			if (o->cancel && atomic_load_explicit(o->cancel, memory_order_relaxed))
-				return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
-			if (++steps > max_steps)
-				return zmp_err_set(err, ZMP_ECOMPUTE,
-				    "step limit (%ld steps) reached at t = %.6g s of %.6g s: "
-				    "the integrator needs far more steps than the parameter set "
-				    "suggests (stiff or nearly unstable?)", max_steps, t, t_end);
-			status = gsl_odeiv2_evolve_apply(ws->evo, ws->ctl, ws->step, &gs,
-			                                 &t, t1, &h, ws->z);
-			if (c.failed)
-				goto fail;
-			if (status != GSL_SUCCESS)
-				return zmp_err_set(err, ZMP_ECOMPUTE,
-				    "integrator failed at t = %.6g s: %s", t, gsl_strerror(status));
-			if (!(h > 1e-12 * T) && t < t_phase)
-				return zmp_err_set(err, ZMP_ECOMPUTE,
-				    "step size underflow at t = %.6g s (stiff or diverging parameter set)", t);
-			for (i = 0; i < dim; i++)
-				if (!isfinite(ws->z[i]))
-					return zmp_err_set(err, ZMP_ECOMPUTE,
-					    "state %d diverged at t = %.6g s", i, t);
-			if (o->sample && t >= ts_next) {
-				fra_sample(&c, o, t, ws->z);
-				ts_next = ++nsample * o->sample_dt;
-			}
-			if (k == 0)
-				continue;
-			/* Peak search: a local maximum of the sampled |y| is refined at
-			 * the parabola's vertex by one short step from the sample
-			 * before it, so the peak is as accurate as the states. */
-			{
-				double y;
-				if (fra_output(&c, t, ws->z, &y) != 0)
-					goto fail;
-				y = fabs(y);
-				if (y > peak)
-					peak = y;
-				if (nsamp == 3) {
-					ts[0] = ts[1]; ys[0] = ys[1];
-					ts[1] = ts[2]; ys[1] = ys[2];
-					nsamp = 2;
-				}
-				ts[nsamp] = t;
-				ys[nsamp] = y;
-				nsamp++;
-				if (nsamp == 3 && ys[1] >= ys[0] && ys[1] >= ys[2]) {
-					double d1 = ts[1] - ts[0], d2 = ts[2] - ts[1];
-					double s1 = (ys[1] - ys[0]) / d1, s2 = (ys[2] - ys[1]) / d2;
-					double curv = (s2 - s1) / (d1 + d2);
-					if (curv < 0) {
-						/* vertex of the parabola through the 3 samples */
-						double tv = 0.5 * (ts[0] + ts[1]) - s1 / (2 * curv);
-						const double *zb = tv < ts[1] ? ws->zprev2 : ws->zprev;
-						double tb = tv < ts[1] ? ts[0] : ts[1];
-						if (tv > ts[0] && tv < ts[2] && tv != tb) {
-							memcpy(ws->ztmp, zb, dim * sizeof(double));
-							gsl_odeiv2_step_reset(ws->step2);
-							if (gsl_odeiv2_step_apply(ws->step2, tb, tv - tb, ws->ztmp,
-							        ws->zerr, NULL, NULL, &gs) == GSL_SUCCESS) {
-								if (fra_output(&c, tv, ws->ztmp, &y) != 0)
-									goto fail;
-								if (fabs(y) > peak)
-									peak = fabs(y);
-							} else if (c.failed) {
-								goto fail;
-							}
-						}
-					}
-				}
-				memcpy(ws->zprev2, ws->zprev, dim * sizeof(double));
-				memcpy(ws->zprev, ws->z, dim * sizeof(double));
-			}
-		}
+int
+fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
+        const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err)
+{
+	struct fra_run r;
+	int n = sys->n;
+	double TN = o->cycles / f;
+
+	if (fra_begin(&r, ws, sys, f, o, err) != 0)
+		return -1;
+	if (fra_settle(&r) != 0 || fra_correlate(&r) != 0) {
+		if (r.c.failed && err && err->cls == ZMP_OK)
+			zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated at t = %.6g s",
+			            r.t);
+		else if (err && err->cls == ZMP_OK)
+			zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated at t = %.6g s",
+			            r.t);
+		return -1;
 	}
-
 	out->re = 2.0 / (sys->u_amp * TN) * ws->z[n] * (sys->y_scale * TN / 2);
 	out->im = 2.0 / (sys->u_amp * TN) * ws->z[n + 1] * (sys->y_scale * TN / 2);
-	out->peak = peak;
-	out->t_start = t_start;
-	out->t_end = t_end;
-	out->steps = steps;
-	out->evals = c.evals;
+	out->peak = r.peak;
+	out->t_start = r.t_start;
+	out->t_end = r.t_end;
+	out->steps = r.steps;
+	out->evals = r.c.evals;
 	return 0;
-fail:
-	if (err && err->cls == ZMP_OK)
-		zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated at t = %.6g s", t);
-	return -1;
 }
