@@ -24,6 +24,16 @@ src_core_libzmp_a_SOURCES = \
 	src/core/atomicfile.c src/core/atomicfile.h
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
+# ---- the designer's logic: no curses, no readline (tests/designer_lib.sh) ---
+# session (edits, undo/redo, rebase, recovery), the plot canvas and the ':'
+# command line's parsing; the unit tests link it without a terminal.
+noinst_LIBRARIES += src/tui/libdesigner.a
+src_tui_libdesigner_a_SOURCES = \
+	src/tui/session.c src/tui/session.h \
+	src/tui/plot.c src/tui/plot.h \
+	src/tui/cmdparse.c src/tui/cmdparse.h
+DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)
+
 # ---- the program ------------------------------------------------------------
 bin_PROGRAMS = zmptui
 zmptui_SOURCES = src/main.c \
@@ -33,11 +43,9 @@ zmptui_SOURCES = src/main.c \
 	src/export/export.c src/export/export.h \
 	src/export/gnuplot.c src/export/gnuplot.h \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
-	src/tui/draw.c src/tui/cmdline.c src/tui/commands.c \
-	src/tui/session.c src/tui/session.h src/tui/jobs.c \
-	src/tui/plot.c src/tui/plot.h
+	src/tui/draw.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c
 zmptui_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
-zmptui_LDADD = $(CORE_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
+zmptui_LDADD = $(DESIGNER_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
 
 # ---- data -------------------------------------------------------------------
 examplesdir = $(pkgdatadir)/examples
@@ -55,7 +63,7 @@ TESTS_ENVIRONMENT = ZMPTUI='$(abs_top_builddir)/zmptui' \
 check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
-	tests/test_plot
+	tests/test_plot tests/test_session tests/test_cmdparse
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -71,12 +79,16 @@ tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
-# the plot canvas is curses-free: the test links nothing else
-tests_test_plot_SOURCES = tests/test_plot.c src/tui/plot.c src/tui/plot.h tests/check.h
-tests_test_plot_LDADD = $(LIBS)
+# the designer's logic is curses-free: its tests link no terminal library
+tests_test_plot_SOURCES = tests/test_plot.c tests/check.h
+tests_test_plot_LDADD = $(DESIGNER_LIBS)
+tests_test_session_SOURCES = tests/test_session.c $(TEST_CORE)
+tests_test_session_LDADD = $(DESIGNER_LIBS)
+tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
+tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
-	tests/man.sh
+	tests/man.sh tests/designer_lib.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 

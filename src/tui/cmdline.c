@@ -9,6 +9,7 @@
  * rl_line_buffer and rl_point into the command line or the edit field.
  */
 #include "tui/tui_int.h"
+#include "tui/cmdparse.h"
 
 #include <curses.h>
 #include <errno.h>
@@ -192,58 +193,43 @@ complete_cb(const char *text, int start, int end)
 	if (rl_tui == NULL || rl_tui->mode != MODE_COMMAND)
 		return NULL;
 
-	/* The words before the one being completed. */
-	char before[1024];
-	int n = start < (int)sizeof before - 1 ? start : (int)sizeof before - 1;
-	memcpy(before, rl_line_buffer, (size_t)n);
-	before[n] = '\0';
-	char *words[4] = { NULL, NULL, NULL, NULL };
-	int nw = 0;
-	for (char *tok = strtok(before, " \t"); tok; tok = strtok(NULL, " \t"))
-		if (nw < 4)
-			words[nw++] = tok;
-		else
-			nw++;
-	if (nw > 0)
-		while (*words[0] == ':')
-			words[0]++;
-
 	comp_reset();
 	const zmp_config *c = tui_shown_config(rl_tui);
-	if (nw == 0) {
+	switch (cmdparse_complete(rl_line_buffer, start > 0 ? (size_t)start : 0)) {
+	case COMP_COMMAND:
 		for (int i = 0; cmd_name(i); i++)
 			comp_add(cmd_name(i));
-	} else if (strcmp(words[0], "load") == 0 || strcmp(words[0], "variant") == 0 ||
-	           strcmp(words[0], "save") == 0 || strcmp(words[0], "w") == 0) {
+		break;
+	case COMP_FILE:
 		rl_attempted_completion_over = 0;
 		return rl_completion_matches(text, rl_filename_completion_function);
-	} else if (strcmp(words[0], "export") == 0 || strcmp(words[0], "export!") == 0) {
+	case COMP_DIR:
 		/* folders only, and no fall-back to readline's files when none
 		 * match; treated as file names (a '/' appended, quoting) */
 		rl_filename_completion_desired = 1;
 		return rl_completion_matches(text, dir_gen);
-	} else if (strcmp(words[0], "set") == 0 && nw == 1 && c) {
-		int nk = config_nkeys(c);
-		for (int i = 0; i < nk; i++) {
+	case COMP_KEY:
+		for (int i = 0; c && i < config_nkeys(c); i++) {
 			zmp_keyinfo ki;
 			if (config_key_at(c, i, &ki) == 0)
 				comp_add(ki.key);
 		}
-	} else if (strcmp(words[0], "payload") == 0) {
-		if (nw == 1) {
-			comp_add("add");
-			comp_add("rm");
-		} else if (nw == 2 && strcmp(words[1], "rm") == 0 && c) {
-			const zmp_vehicle *v = config_vehicle(c);
-			for (int i = 0; i < v->npayloads; i++)
-				comp_add(v->payloads[i].name);
-		} else if (nw >= 3 && strcmp(words[1], "add") == 0) {
-			static const char *const k[] = { "mass=", "x=", "height=", "roll_inertia=",
-			                                 "pitch_inertia=", "yaw_inertia=" };
-			for (size_t i = 0; i < sizeof k / sizeof k[0]; i++)
-				comp_add(k[i]);
-			rl_completion_append_character = '\0';
-		}
+		break;
+	case COMP_PAYLOAD_VERB:
+		comp_add("add");
+		comp_add("rm");
+		break;
+	case COMP_PAYLOAD_NAME:
+		for (int i = 0; c && i < config_vehicle(c)->npayloads; i++)
+			comp_add(config_vehicle(c)->payloads[i].name);
+		break;
+	case COMP_PAYLOAD_ASSIGN:
+		for (int i = 0; cmdparse_payload_key(i); i++)
+			comp_add(cmdparse_payload_key(i));
+		rl_completion_append_character = '\0';
+		break;
+	case COMP_NONE:
+		break;
 	}
 	if (comp_n == 0)
 		return NULL;
@@ -395,24 +381,5 @@ cmdline_buffer(void)
 int
 cmdline_point(void)
 {
-	/* columns, not bytes: the buffer may hold UTF-8 */
-	if (rl_line_buffer == NULL)
-		return 0;
-	mbstate_t st;
-	memset(&st, 0, sizeof st);
-	int col = 0;
-	for (int i = 0; i < rl_point && rl_line_buffer[i];) {
-		wchar_t wc;
-		size_t k = mbrtowc(&wc, rl_line_buffer + i, (size_t)(rl_point - i), &st);
-		if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
-			memset(&st, 0, sizeof st);
-			k = 1;
-			col++;
-		} else {
-			int w = wcwidth(wc);
-			col += w > 0 ? w : 0;
-		}
-		i += (int)k;
-	}
-	return col;
+	return rl_line_buffer ? cmdparse_columns(rl_line_buffer, rl_point) : 0;
 }

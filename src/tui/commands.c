@@ -1,6 +1,8 @@
-/* commands.c - the designer's ':' commands.  One table; each entry names its
- * function, so help, completion and dispatch cannot drift apart. */
+/* commands.c - the designer's ':' commands: what each does to the session
+ * and the screen.  The words are cut by cmdparse.c (no terminal code); the
+ * table here maps its cmd_id onto the functions. */
 #include "tui/tui_int.h"
+#include "tui/cmdparse.h"
 
 #include <ctype.h>
 #include <stdio.h>
@@ -10,42 +12,6 @@
 #include <readline/tilde.h>
 
 typedef void (*cmd_fn)(tui *t, char *args);
-
-typedef struct cmd_entry {
-	const char *name;
-	cmd_fn fn;
-} cmd_entry;
-
-static char *
-skip_ws(char *s)
-{
-	while (*s && isspace((unsigned char)*s))
-		s++;
-	return s;
-}
-
-static void
-trim_end(char *s)
-{
-	size_t n = strlen(s);
-	while (n > 0 && isspace((unsigned char)s[n - 1]))
-		s[--n] = '\0';
-}
-
-/* Cut the first word off *S (returns it, NUL-terminated, or NULL). */
-static char *
-next_word(char **s)
-{
-	char *p = skip_ws(*s), *w = p;
-	if (*p == '\0')
-		return NULL;
-	while (*p && !isspace((unsigned char)*p))
-		p++;
-	if (*p)
-		*p++ = '\0';
-	*s = p;
-	return w;
-}
 
 static const char *
 short_name(const char *path)
@@ -57,12 +23,10 @@ short_name(const char *path)
 static void
 cmd_set(tui *t, char *args)
 {
-	char *key = next_word(&args);
-	char *val = skip_ws(args);
+	char *key, *val;
 	zmp_err e;
 
-	trim_end(val);
-	if (key == NULL || *val == '\0') {
+	if (cmdparse_set(args, &key, &val) < 0) {
 		tui_message(t, 1, "usage: :set KEY VALUE [UNIT]");
 		return;
 	}
@@ -79,19 +43,17 @@ cmd_set(tui *t, char *args)
 static void
 cmd_payload(tui *t, char *args)
 {
-	char *verb = next_word(&args);
-	char *name = next_word(&args);
+	char *name, *assign;
 	zmp_err e;
+	payload_verb verb = cmdparse_payload(args, &name, &assign);
 
-	if (verb && name && strcmp(verb, "add") == 0) {
-		char *assign = skip_ws(args);
-		trim_end(assign);
+	if (verb == PAYLOAD_ADD) {
 		if (session_payload_add(&t->ses, t->shown, name, assign, &e) < 0) {
 			tui_message(t, 1, "%s", e.msg);
 			return;
 		}
 		tui_message(t, 0, "payload %s added", name);
-	} else if (verb && name && (strcmp(verb, "rm") == 0 || strcmp(verb, "remove") == 0)) {
+	} else if (verb == PAYLOAD_RM) {
 		if (session_payload_rm(&t->ses, t->shown, name, &e) < 0) {
 			tui_message(t, 1, "%s", e.msg);
 			return;
@@ -106,18 +68,9 @@ cmd_payload(tui *t, char *args)
 }
 
 static void
-load_file(tui *t, char *args, int which)
+load_now(tui *t, int which, const char *path)
 {
-	char *arg = skip_ws(args);
 	zmp_err e;
-
-	trim_end(arg);
-	if (*arg == '\0') {
-		tui_message(t, 1, "usage: :%s FILE", which == SES_BASE ? "load" : "variant");
-		return;
-	}
-	/* readline completes "~/..." names; expand them like a shell would */
-	char *path = tilde_expand(arg);
 	int rc = session_load(&t->ses, which, path, &e);
 	if (rc < 0)
 		tui_message(t, 1, "%s", e.msg);
@@ -126,12 +79,50 @@ load_file(tui *t, char *args, int which)
 	else
 		tui_message(t, 0, "%s %s (u undoes)", which == SES_BASE ? "baseline" : "variant",
 		            short_name(path));
-	free(path);
 	if (rc == 0) {
 		if (which == SES_VAR && !t->lower_set)
 			t->lower = LOWER_DELTA;
 		tui_after_edit(t);
 	}
+}
+
+/* ':load FILE' / ':variant FILE'.  Over a config with unsaved edits it asks
+ * first (CONFIRM_LOAD; cmd_load_answer() carries on): the edits would be
+ * left only in the undo history, and ':q' would then quit without a word. */
+static void
+load_file(tui *t, char *args, int which)
+{
+	char *arg = cmdparse_arg(args);
+
+	if (*arg == '\0') {
+		tui_message(t, 1, "usage: :%s FILE", which == SES_BASE ? "load" : "variant");
+		return;
+	}
+	/* readline completes "~/..." names; expand them like a shell would */
+	char *path = tilde_expand(arg);
+	if (session_load_drops(&t->ses, which)) {
+		char q[1024];
+		const zmp_config *c = t->ses.c[which].cfg;
+		t->load_which = which;
+		snprintf(t->load_path, sizeof t->load_path, "%s", path);
+		snprintf(q, sizeof q, "Unsaved edits in %.300s. Drop them and load %.300s? (y/n) ",
+		         short_name(config_path(c)), short_name(path));
+		tui_ask(t, CONFIRM_LOAD, q);
+	} else
+		load_now(t, which, path);
+	free(path);
+}
+
+void
+cmd_load_answer(tui *t, int yes)
+{
+	t->mode = MODE_NORMAL;
+	if (yes)
+		load_now(t, t->load_which, t->load_path);
+	else
+		tui_message(t, 0, "%s not loaded (your edits are kept)",
+		            short_name(t->load_path));
+	t->load_path[0] = '\0';
 }
 
 static void
@@ -207,9 +198,8 @@ static void
 save_begin(tui *t, char *args, int then_quit)
 {
 	tui_saving *sv = &t->saving;
-	char *arg = skip_ws(args);
+	char *arg = cmdparse_arg(args);
 
-	trim_end(arg);
 	memset(sv, 0, sizeof *sv);
 	sv->then_quit = then_quit;
 	if (*arg) {
@@ -264,9 +254,8 @@ cmd_save_quit(tui *t, char *args)
 static void
 export_to(tui *t, char *args, int force)
 {
-	char *arg = skip_ws(args);
+	char *arg = cmdparse_arg(args);
 
-	trim_end(arg);
 	if (*arg == '\0') {
 		tui_message(t, 1, "usage: :export DIR  (:export! DIR replaces a folder that is not empty)");
 		return;
@@ -310,47 +299,43 @@ cmd_quit_force(tui *t, char *args)
 	tui_request_quit(t, 1);
 }
 
-static const cmd_entry cmd_table[] = {
-	{ "set", cmd_set },
-	{ "payload", cmd_payload },
-	{ "load", cmd_load },
-	{ "variant", cmd_variant },
-	{ "swap", cmd_swap },
-	{ "save", cmd_save },
-	{ "w", cmd_save },
-	{ "export", cmd_export },
-	{ "export!", cmd_export_force },
-	{ "help", cmd_help },
-	{ "q", cmd_quit },
-	{ "q!", cmd_quit_force },
-	{ "quit", cmd_quit },
-	{ "wq", cmd_save_quit },
+/* indexed by cmd_id (cmdparse.h), which names them */
+static const cmd_fn cmd_table[CMD_COUNT] = {
+	[CMD_SET] = cmd_set,
+	[CMD_PAYLOAD] = cmd_payload,
+	[CMD_LOAD] = cmd_load,
+	[CMD_VARIANT] = cmd_variant,
+	[CMD_SWAP] = cmd_swap,
+	[CMD_SAVE] = cmd_save,
+	[CMD_W] = cmd_save,
+	[CMD_EXPORT] = cmd_export,
+	[CMD_EXPORT_FORCE] = cmd_export_force,
+	[CMD_HELP] = cmd_help,
+	[CMD_Q] = cmd_quit,
+	[CMD_Q_FORCE] = cmd_quit_force,
+	[CMD_QUIT] = cmd_quit,
+	[CMD_WQ] = cmd_save_quit,
 };
-
-#define NCMDS (sizeof cmd_table / sizeof cmd_table[0])
 
 const char *
 cmd_name(int i)
 {
-	return i >= 0 && (size_t)i < NCMDS ? cmd_table[i].name : NULL;
+	return cmdparse_name(i);
 }
 
 void
 cmd_execute(tui *t, const char *line)
 {
-	char buf[4096];
+	char buf[4096], *name, *args;
 	snprintf(buf, sizeof buf, "%s", line);
-	char *p = skip_ws(buf);
-	while (*p == ':')   /* ":set" typed after the ':' prompt */
-		p++;
-	char *name = next_word(&p);
+	cmdparse_split(buf, &name, &args);
 	if (name == NULL)
 		return;
-	for (size_t i = 0; i < NCMDS; i++)
-		if (strcmp(cmd_table[i].name, name) == 0) {
-			cmd_table[i].fn(t, p);
-			return;
-		}
+	int id = cmdparse_lookup(name);
+	if (id >= 0) {
+		cmd_table[id](t, args);
+		return;
+	}
 	tui_message(t, 1, "%s: unknown command (:help lists them)", name);
 }
 

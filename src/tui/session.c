@@ -478,6 +478,13 @@ session_save(session *s, int which, const char *path, int force, zmp_err *err)
 }
 
 int
+session_load_drops(const session *s, int which)
+{
+	const zmp_config *c = s->c[which].cfg;
+	return c != NULL && config_dirty(c);
+}
+
+int
 session_dirty(const session *s)
 {
 	for (int i = 0; i < 2; i++)
@@ -675,6 +682,20 @@ has_payload(const zmp_config *c, const char *name)
 	return 0;
 }
 
+/* Does the recovery file give KI's value itself?  A value it takes from its
+ * include (or a default) is what that file says on disk, not an edit: the
+ * config being recovered has it from the same place - or, for a variant
+ * that includes the baseline, from the baseline's current, possibly
+ * recovered, values (config_rebase) - and setting it here would turn an
+ * inherited key into the variant's own edit of the old value.  An edit of
+ * an inherited key is written into the file's own layer (config_save), so
+ * it is still applied. */
+static int
+own_value(const zmp_keyinfo *ki)
+{
+	return ki->is_set && !ki->from_include;
+}
+
 /* Bring cfg to the recovered values key by key through the public editing
  * API, so the result is the user's own file with the edits pending (saved
  * to its own path, dirty), not the recovery file. */
@@ -724,7 +745,7 @@ do_recover(session *s, int which, void *ctx, zmp_err *err)
 		for (int i = 0; i < nk; i++) {
 			zmp_keyinfo ki;
 			char a[512], b[512];
-			if (config_key_at(r, i, &ki) < 0 ||
+			if (config_key_at(r, i, &ki) < 0 || !own_value(&ki) ||
 			    config_get_text(r, ki.key, a, sizeof a) < 0)
 				continue;
 			if (config_get_text(c, ki.key, b, sizeof b) == 0 && strcmp(a, b) == 0)

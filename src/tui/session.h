@@ -73,6 +73,9 @@ int session_open(session *s, const char *base, const char *var, zmp_err *err);
 
 /* Replace the baseline or variant by FILE (VAR: NULL path drops it). */
 int session_load(session *s, int which, const char *path, zmp_err *err);
+/* Would session_load(WHICH) drop unsaved edits?  The designer asks first
+ * (the edits would survive only in the undo history). */
+int session_load_drops(const session *s, int which);
 int session_set(session *s, int which, const char *key, const char *text,
                 zmp_err *err);
 int session_payload_add(session *s, int which, const char *name,

@@ -8,6 +8,7 @@
  *   NORMAL --':'----> COMMAND --Enter/Esc/^C--> NORMAL (or HELP, CONFIRM)
  *   NORMAL --q/:q---> CONFIRM (unsaved edits) --y--> quit, else NORMAL
  *   NORMAL --:w-----> CONFIRM (file changed on disk) --y--> saved, else NORMAL
+ *   NORMAL --:load--> CONFIRM (unsaved edits) --y--> loaded, else NORMAL
  *   start  ---------> CONFIRM (recovery file found) --y/n--> NORMAL
  *   NORMAL --?------> HELP --any key--> NORMAL
  *
@@ -605,6 +606,9 @@ handle_key(tui *t, int ch)
 		} else if (t->confirm == CONFIRM_OVERWRITE) {
 			/* anything but y keeps the file on disk (the safe answer) */
 			cmd_save_answer(t, ch == 'y' || ch == 'Y');
+		} else if (t->confirm == CONFIRM_LOAD) {
+			/* anything but y keeps the edits (the safe answer) */
+			cmd_load_answer(t, ch == 'y' || ch == 'Y');
 		} else if (t->confirm == CONFIRM_RECOVER) {
 			if (ch == 'y' || ch == 'Y')
 				answer_recovery(t, 1);

@@ -45,7 +45,8 @@ typedef enum {
 	CONFIRM_NONE = 0,
 	CONFIRM_QUIT,
 	CONFIRM_RECOVER,
-	CONFIRM_OVERWRITE   /* ':w' over a file changed on disk (commands.c) */
+	CONFIRM_OVERWRITE,  /* ':w' over a file changed on disk (commands.c) */
+	CONFIRM_LOAD        /* ':load'/':variant' over unsaved edits (commands.c) */
 } tui_confirm;
 
 enum { PANEL_EDITOR = 0, PANEL_PLOT = 1 };
@@ -92,6 +93,8 @@ typedef struct tui {
 	tui_recovery recover[2];
 	int nrecover;
 	tui_saving saving;
+	int load_which;            /* CONFIRM_LOAD: SES_BASE / SES_VAR ... */
+	char load_path[PATH_MAX];  /* ... and the file (tilde-expanded) */
 
 	int panel;                 /* PANEL_* with the focus */
 	int shown;                 /* whose parameters the editor shows */
@@ -145,6 +148,7 @@ void cmdline_history_add(const char *line);
 /* commands.c */
 void cmd_execute(tui *t, const char *line);
 void cmd_save_answer(tui *t, int yes);   /* the CONFIRM_OVERWRITE answer */
+void cmd_load_answer(tui *t, int yes);   /* the CONFIRM_LOAD answer */
 const char *cmd_name(int i);    /* NULL past the end */
 const char *const *help_lines(int *n);
 

@@ -1,0 +1,176 @@
+/* cmdparse.c - the ':' command line as words (see cmdparse.h). */
+#include "tui/cmdparse.h"
+
+#include <ctype.h>
+#include <string.h>
+#include <wchar.h>
+
+/* One table: help, completion and dispatch (commands.c indexes its
+ * functions by cmd_id) cannot drift apart. */
+static const char *const cmd_names[CMD_COUNT] = {
+	[CMD_SET] = "set", [CMD_PAYLOAD] = "payload", [CMD_LOAD] = "load",
+	[CMD_VARIANT] = "variant", [CMD_SWAP] = "swap", [CMD_SAVE] = "save",
+	[CMD_W] = "w", [CMD_EXPORT] = "export", [CMD_EXPORT_FORCE] = "export!",
+	[CMD_HELP] = "help", [CMD_Q] = "q", [CMD_Q_FORCE] = "q!",
+	[CMD_QUIT] = "quit", [CMD_WQ] = "wq",
+};
+
+const char *
+cmdparse_name(int i)
+{
+	return i >= 0 && i < CMD_COUNT ? cmd_names[i] : NULL;
+}
+
+int
+cmdparse_lookup(const char *name)
+{
+	for (int i = 0; i < CMD_COUNT; i++)
+		if (strcmp(cmd_names[i], name) == 0)
+			return i;
+	return -1;
+}
+
+char *
+cmdparse_skip_ws(char *s)
+{
+	while (*s && isspace((unsigned char)*s))
+		s++;
+	return s;
+}
+
+void
+cmdparse_trim_end(char *s)
+{
+	size_t n = strlen(s);
+	while (n > 0 && isspace((unsigned char)s[n - 1]))
+		s[--n] = '\0';
+}
+
+char *
+cmdparse_next_word(char **s)
+{
+	char *p = cmdparse_skip_ws(*s), *w = p;
+	if (*p == '\0')
+		return NULL;
+	while (*p && !isspace((unsigned char)*p))
+		p++;
+	if (*p)
+		*p++ = '\0';
+	*s = p;
+	return w;
+}
+
+void
+cmdparse_split(char *line, char **name, char **args)
+{
+	char *p = cmdparse_skip_ws(line);
+	while (*p == ':')   /* ":set" typed after the ':' prompt */
+		p++;
+	*name = cmdparse_next_word(&p);
+	*args = p;
+}
+
+int
+cmdparse_set(char *args, char **key, char **value)
+{
+	*key = cmdparse_next_word(&args);
+	*value = cmdparse_skip_ws(args);
+	cmdparse_trim_end(*value);
+	return *key == NULL || **value == '\0' ? -1 : 0;
+}
+
+payload_verb
+cmdparse_payload(char *args, char **name, char **assign)
+{
+	char *verb = cmdparse_next_word(&args);
+	*name = cmdparse_next_word(&args);
+	*assign = NULL;
+	if (verb == NULL || *name == NULL)
+		return PAYLOAD_BAD;
+	if (strcmp(verb, "add") == 0) {
+		*assign = cmdparse_skip_ws(args);
+		cmdparse_trim_end(*assign);
+		return PAYLOAD_ADD;
+	}
+	if (strcmp(verb, "rm") == 0 || strcmp(verb, "remove") == 0)
+		return PAYLOAD_RM;
+	return PAYLOAD_BAD;
+}
+
+char *
+cmdparse_arg(char *args)
+{
+	char *a = cmdparse_skip_ws(args);
+	cmdparse_trim_end(a);
+	return a;
+}
+
+comp_kind
+cmdparse_complete(const char *line, size_t start)
+{
+	/* The words before the one being completed. */
+	char before[1024];
+	size_t n = start < sizeof before - 1 ? start : sizeof before - 1;
+	memcpy(before, line, n);
+	before[n] = '\0';
+	char *words[4] = { NULL, NULL, NULL, NULL }, *p = before, *w;
+	int nw = 0;
+	while ((w = cmdparse_next_word(&p)) != NULL)
+		if (nw < 4)
+			words[nw++] = w;
+		else
+			nw++;
+	if (nw == 0)
+		return COMP_COMMAND;
+	while (*words[0] == ':')
+		words[0]++;
+	switch (cmdparse_lookup(words[0])) {
+	case CMD_LOAD: case CMD_VARIANT: case CMD_SAVE: case CMD_W:
+		return COMP_FILE;
+	case CMD_EXPORT: case CMD_EXPORT_FORCE:
+		return COMP_DIR;
+	case CMD_SET:
+		return nw == 1 ? COMP_KEY : COMP_NONE;
+	case CMD_PAYLOAD:
+		if (nw == 1)
+			return COMP_PAYLOAD_VERB;
+		if (nw == 2 && strcmp(words[1], "rm") == 0)
+			return COMP_PAYLOAD_NAME;
+		if (nw >= 3 && strcmp(words[1], "add") == 0)
+			return COMP_PAYLOAD_ASSIGN;
+		return COMP_NONE;
+	default:
+		return COMP_NONE;
+	}
+}
+
+const char *
+cmdparse_payload_key(int i)
+{
+	static const char *const k[] = { "mass=", "x=", "height=", "roll_inertia=",
+	                                 "pitch_inertia=", "yaw_inertia=" };
+	return i >= 0 && (size_t)i < sizeof k / sizeof k[0] ? k[i] : NULL;
+}
+
+int
+cmdparse_columns(const char *buf, int point)
+{
+	/* columns, not bytes: the buffer may hold UTF-8 */
+	mbstate_t st;
+	memset(&st, 0, sizeof st);
+	int col = 0;
+	for (int i = 0; i < point && buf[i];) {
+		wchar_t wc;
+		size_t k = mbrtowc(&wc, buf + i, (size_t)(point - i), &st);
+		if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
+			memset(&st, 0, sizeof st);
+			k = 1;
+			col++;
+		} else {
+			int w = wcwidth(wc);
+			col += w > 0 ? w : 0;
+		}
+		i += (int)k;
+	}
+	return col;
+}

@@ -1,0 +1,66 @@
+/* cmdparse.h - the designer's ':' command line as words: which command,
+ * its arguments, and what the word under the cursor completes to.
+ *
+ * Owns nothing: every function works in the caller's buffer (cutting words
+ * in place with NULs) or fills the caller's structures; the returned
+ * pointers point into that buffer.  No terminal code, no readline: the
+ * designer's commands.c and cmdline.c act on what these return, and
+ * tests/test_cmdparse.c checks them on their own (doc/designer.md §3).
+ */
+#ifndef ZMP_TUI_CMDPARSE_H
+#define ZMP_TUI_CMDPARSE_H
+
+#include <stddef.h>
+
+/* The ':' commands, in the order help and completion list them. */
+typedef enum {
+	CMD_SET = 0, CMD_PAYLOAD, CMD_LOAD, CMD_VARIANT, CMD_SWAP, CMD_SAVE, CMD_W,
+	CMD_EXPORT, CMD_EXPORT_FORCE, CMD_HELP, CMD_Q, CMD_Q_FORCE, CMD_QUIT, CMD_WQ,
+	CMD_COUNT
+} cmd_id;
+
+const char *cmdparse_name(int i);          /* NULL past the end */
+int cmdparse_lookup(const char *name);     /* cmd_id, or -1 */
+
+char *cmdparse_skip_ws(char *s);
+void cmdparse_trim_end(char *s);
+/* Cut the first word off *S (returns it, NUL-terminated, or NULL). */
+char *cmdparse_next_word(char **s);
+
+/* LINE (modified): leading blanks and ':'s dropped, the command word cut
+ * off into *NAME (NULL: an empty line) and *ARGS left at the rest. */
+void cmdparse_split(char *line, char **name, char **args);
+
+/* ':set KEY VALUE [UNIT]': 0 with KEY and VALUE (trimmed), -1: usage. */
+int cmdparse_set(char *args, char **key, char **value);
+
+/* ':payload add NAME ASSIGNMENTS' / ':payload rm|remove NAME'. */
+typedef enum { PAYLOAD_BAD = 0, PAYLOAD_ADD, PAYLOAD_RM } payload_verb;
+payload_verb cmdparse_payload(char *args, char **name, char **assign);
+
+/* The single argument of ':load FILE', ':w FILE', ':export DIR' (trimmed,
+ * may hold blanks); "" when none was given. */
+char *cmdparse_arg(char *args);
+
+/* What the word being completed is: LINE's first START bytes are the
+ * words before it. */
+typedef enum {
+	COMP_NONE = 0,
+	COMP_COMMAND,          /* a command name */
+	COMP_FILE,             /* a file name (:load, :variant, :save, :w) */
+	COMP_DIR,              /* a folder (:export, :export!) */
+	COMP_KEY,              /* a parameter key (:set KEY) */
+	COMP_PAYLOAD_VERB,     /* add / rm */
+	COMP_PAYLOAD_NAME,     /* a payload of the shown config (:payload rm) */
+	COMP_PAYLOAD_ASSIGN    /* mass= x= ... (:payload add NAME ...) */
+} comp_kind;
+comp_kind cmdparse_complete(const char *line, size_t start);
+
+/* The six assignments ':payload add' takes, for completion. */
+const char *cmdparse_payload_key(int i);   /* NULL past the end */
+
+/* The display column of byte offset POINT in BUF (UTF-8 in the current
+ * locale; a byte that does not decode counts one column). */
+int cmdparse_columns(const char *buf, int point);
+
+#endif

@@ -1,0 +1,136 @@
+/* test_cmdparse.c - the ':' command line cut into words without a
+ * terminal: command names, :set and :payload arguments, file arguments,
+ * what a word completes to, and display columns of UTF-8 text. */
+#include "tui/cmdparse.h"
+#include "check.h"
+
+#include <locale.h>
+#include <stdio.h>
+
+static void
+test_split(void)
+{
+	char line[128], *name, *args;
+	snprintf(line, sizeof line, "  ::set  cg_height  0.8 m  ");
+	cmdparse_split(line, &name, &args);
+	CHECK(name && strcmp(name, "set") == 0);
+	CHECK(cmdparse_lookup(name) == CMD_SET);
+	char *key, *val;
+	CHECK(cmdparse_set(args, &key, &val) == 0);
+	CHECK(strcmp(key, "cg_height") == 0);
+	CHECK(strcmp(val, "0.8 m") == 0);   /* inner blank kept, ends trimmed */
+
+	snprintf(line, sizeof line, "   ");
+	cmdparse_split(line, &name, &args);
+	CHECK(name == NULL);
+	snprintf(line, sizeof line, ":q!");
+	cmdparse_split(line, &name, &args);
+	CHECK(cmdparse_lookup(name) == CMD_Q_FORCE);
+	CHECK(cmdparse_lookup("Set") == -1 && cmdparse_lookup("") == -1);
+	CHECK(cmdparse_lookup("export!") == CMD_EXPORT_FORCE);
+
+	snprintf(line, sizeof line, "mass");
+	CHECK(cmdparse_set(line, &key, &val) < 0);   /* no value */
+	snprintf(line, sizeof line, "  ");
+	CHECK(cmdparse_set(line, &key, &val) < 0);
+}
+
+static void
+test_names(void)
+{
+	int n = 0;
+	while (cmdparse_name(n))
+		n++;
+	CHECK(n == CMD_COUNT && n == 14);
+	CHECK(strcmp(cmdparse_name(0), "set") == 0);
+	CHECK(strcmp(cmdparse_name(CMD_WQ), "wq") == 0);
+	CHECK(cmdparse_name(-1) == NULL);
+	for (int i = 0; i < n; i++)
+		CHECK(cmdparse_lookup(cmdparse_name(i)) == i);
+}
+
+static void
+test_payload(void)
+{
+	char a[128], *name, *assign;
+	snprintf(a, sizeof a, " add  box  mass=10kg x=-1 m height=1.2m ");
+	CHECK(cmdparse_payload(a, &name, &assign) == PAYLOAD_ADD);
+	CHECK(strcmp(name, "box") == 0);
+	CHECK(strcmp(assign, "mass=10kg x=-1 m height=1.2m") == 0);
+	snprintf(a, sizeof a, "remove rack");
+	CHECK(cmdparse_payload(a, &name, &assign) == PAYLOAD_RM);
+	CHECK(strcmp(name, "rack") == 0);
+	snprintf(a, sizeof a, "rm");
+	CHECK(cmdparse_payload(a, &name, &assign) == PAYLOAD_BAD);
+	snprintf(a, sizeof a, "drop rack");
+	CHECK(cmdparse_payload(a, &name, &assign) == PAYLOAD_BAD);
+}
+
+static void
+test_arg(void)
+{
+	char a[128];
+	snprintf(a, sizeof a, "   my file.cfg \t");
+	CHECK(strcmp(cmdparse_arg(a), "my file.cfg") == 0);
+	snprintf(a, sizeof a, "  ");
+	CHECK(strcmp(cmdparse_arg(a), "") == 0);
+}
+
+#define COMPLETES(line, kind) CHECK(cmdparse_complete(line, strlen(line)) == (kind))
+
+static void
+test_complete(void)
+{
+	COMPLETES("", COMP_COMMAND);
+	COMPLETES("  ", COMP_COMMAND);
+	COMPLETES("set ", COMP_KEY);
+	COMPLETES(":set ", COMP_KEY);
+	COMPLETES("set mass ", COMP_NONE);
+	COMPLETES("load ", COMP_FILE);
+	COMPLETES("variant ", COMP_FILE);
+	COMPLETES("w ", COMP_FILE);
+	COMPLETES("export ", COMP_DIR);
+	COMPLETES("export! ", COMP_DIR);
+	COMPLETES("payload ", COMP_PAYLOAD_VERB);
+	COMPLETES("payload rm ", COMP_PAYLOAD_NAME);
+	COMPLETES("payload add box ", COMP_PAYLOAD_ASSIGN);
+	COMPLETES("payload add box mass=1kg ", COMP_PAYLOAD_ASSIGN);
+	COMPLETES("payload add ", COMP_NONE);
+	COMPLETES("swap ", COMP_NONE);
+	COMPLETES("bogus ", COMP_NONE);
+	/* only the first START bytes count: the word under the cursor is not */
+	CHECK(cmdparse_complete("set mass", 4) == COMP_KEY);
+	CHECK(cmdparse_complete("se", 0) == COMP_COMMAND);
+	int n = 0;
+	while (cmdparse_payload_key(n))
+		n++;
+	CHECK(n == 6 && strcmp(cmdparse_payload_key(0), "mass=") == 0);
+}
+
+static void
+test_columns(void)
+{
+	CHECK(cmdparse_columns("abc", 2) == 2);
+	CHECK(cmdparse_columns("abc", 0) == 0);
+	if (setlocale(LC_CTYPE, "C.UTF-8") == NULL)
+		return;
+	/* "h", "é" (2 bytes), "l": byte 3 is column 2 */
+	CHECK(cmdparse_columns("h\xc3\xa9llo", 3) == 2);
+	CHECK(cmdparse_columns("h\xc3\xa9llo", 4) == 3);
+	/* a stray byte counts one column */
+	CHECK(cmdparse_columns("a\xff" "b", 3) == 3);
+	/* a wide CJK character takes two */
+	CHECK(cmdparse_columns("\xe6\xbc\xa2x", 4) == 3);
+}
+
+int
+main(void)
+{
+	test_split();
+	test_names();
+	test_payload();
+	test_arg();
+	test_complete();
+	test_columns();
+	return check_done("test_cmdparse");
+}

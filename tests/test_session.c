@@ -1,0 +1,295 @@
+/* test_session.c - the designer's session without a terminal: all-or-
+ * nothing edits, undo/redo against saves, a variant that includes the
+ * baseline, the recovery file and the question before ':load' drops edits
+ * (doc/designer.md §4).  The expectations are the example files' values as
+ * written in share/zmptui/examples (cg_height = 0.747 m, the rack's
+ * mass = 784 kg) and the edits made here, not the program's output. */
+#include "tui/session.h"
+#include "check.h"
+
+#include <limits.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#ifndef ZMP_SRCDIR
+#define ZMP_SRCDIR "."
+#endif
+#define EXAMPLES ZMP_SRCDIR "/share/zmptui/examples/"
+
+static char dir[256], base_path[300], var_path[300];
+
+static int
+copy_file(const char *from, const char *to)
+{
+	FILE *in = fopen(from, "rb"), *out = fopen(to, "wb");
+	char buf[4096];
+	size_t n;
+	int rc = in && out ? 0 : -1;
+	while (rc == 0 && (n = fread(buf, 1, sizeof buf, in)) > 0)
+		if (fwrite(buf, 1, n, out) != n)
+			rc = -1;
+	if (in)
+		fclose(in);
+	if (out && fclose(out) != 0)
+		rc = -1;
+	return rc;
+}
+
+/* Fresh copies of both examples (the variant includes the baseline by its
+ * relative name, so they share a folder) and a private recovery folder. */
+static void
+setup(void)
+{
+	const char *tmp = getenv("TMPDIR");
+	snprintf(dir, sizeof dir, "%s/zmp-session-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+	if (mkdtemp(dir) == NULL) {
+		perror("mkdtemp");
+		exit(99);
+	}
+	snprintf(base_path, sizeof base_path, "%s/gmc2500-unladen.cfg", dir);
+	snprintf(var_path, sizeof var_path, "%s/gmc2500-loaded.cfg", dir);
+	if (copy_file(EXAMPLES "gmc2500-unladen.cfg", base_path) < 0 ||
+	    copy_file(EXAMPLES "gmc2500-loaded.cfg", var_path) < 0) {
+		perror("copy examples");
+		exit(99);
+	}
+	char state[300];
+	snprintf(state, sizeof state, "%s/state", dir);
+	setenv("XDG_STATE_HOME", state, 1);
+}
+
+static void
+teardown(void)
+{
+	char cmd[600];
+	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+	if (system(cmd) != 0)
+		fprintf(stderr, "could not remove %s\n", dir);
+}
+
+static const char *
+text(const session *s, int which, const char *key)
+{
+	static char buf[4][256];
+	static int k;
+	char *b = buf[k++ % 4];
+	if (s->c[which].cfg == NULL || config_get_text(s->c[which].cfg, key, b, 256) < 0)
+		snprintf(b, 256, "(no %s)", key);
+	return b;
+}
+
+static int
+edited(const session *s, int which, const char *key)
+{
+	zmp_keyinfo ki;
+	return config_key_info(s->c[which].cfg, key, &ki) == 0 ? ki.edited : -1;
+}
+
+/* Every key's text, one line each: the whole visible state of a config. */
+static char *
+dump(const zmp_config *c)
+{
+	size_t cap = 1 << 16, n = 0;
+	char *out = calloc(1, cap);
+	for (int i = 0; out && i < config_nkeys(c); i++) {
+		zmp_keyinfo ki;
+		char v[256];
+		if (config_key_at(c, i, &ki) == 0 && config_get_text(c, ki.key, v, sizeof v) == 0)
+			n += (size_t)snprintf(out + n, cap - n, "%s=%s%s\n", ki.key, v,
+			                      ki.edited ? " *" : "");
+	}
+	return out;
+}
+
+static int
+count_edited(const zmp_config *c)
+{
+	int n = 0;
+	for (int i = 0; i < config_nkeys(c); i++) {
+		zmp_keyinfo ki;
+		if (config_key_at(c, i, &ki) == 0 && ki.edited)
+			n++;
+	}
+	return n;
+}
+
+static void
+open_both(session *s)
+{
+	zmp_err e;
+	CHECK(session_init(s, 1, &e) == 0);
+	CHECK(session_open(s, base_path, var_path, &e) == 0);
+}
+
+/* A refused edit leaves everything as it was: values, dirty state, undo. */
+static void
+test_refused_edit(void)
+{
+	session s;
+	zmp_err e;
+	open_both(&s);
+	char *before[2] = { dump(s.c[0].cfg), dump(s.c[1].cfg) };
+
+	/* the engine refuses it: sprung mass above the total mass */
+	CHECK(session_set(&s, SES_BASE, "sprung_mass", "99999 kg", &e) < 0);
+	CHECK_STR_CONTAINS(e.msg, "sprung_mass");
+	/* unknown key */
+	CHECK(session_set(&s, SES_VAR, "no_such_key", "1", &e) < 0);
+	CHECK_STR_CONTAINS(e.msg, "no_such_key");
+	/* a payload without its required height */
+	CHECK(session_payload_add(&s, SES_BASE, "box", "mass=10kg x=0m", &e) < 0);
+	for (int i = 0; i < 2; i++) {
+		char *now = dump(s.c[i].cfg);
+		CHECK(before[i] && now && strcmp(before[i], now) == 0);
+		free(now);
+		free(before[i]);
+	}
+	CHECK(!session_dirty(&s));
+	CHECK(s.nundo == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "cg_height"), "0.747 m") == 0);
+	CHECK(session_undo(&s, NULL, 0) == -1);
+	session_fini(&s);
+}
+
+/* After a save the state is clean; undoing the saved edit is unsaved work
+ * again (the file holds the edit, the session does not). */
+static void
+test_undo_past_save(void)
+{
+	session s;
+	zmp_err e;
+	char what[128];
+	CHECK(session_init(&s, 1, &e) == 0);
+	CHECK(session_open(&s, base_path, NULL, &e) == 0);
+	CHECK(session_set(&s, SES_BASE, "cg_height", "0.85 m", &e) == 0);
+	CHECK(session_dirty(&s));
+	CHECK(session_save(&s, SES_BASE, NULL, 0, &e) == 0);
+	CHECK(!session_dirty(&s));
+	CHECK(session_undo(&s, what, sizeof what) == 0);
+	CHECK(strcmp(what, "cg_height") == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "cg_height"), "0.747 m") == 0);
+	CHECK(session_dirty(&s));
+	CHECK(session_load_drops(&s, SES_BASE));
+	/* saving it again writes the old value back, over our own save (no
+	 * "changed on disk" refusal: the session knows it wrote the file) */
+	CHECK(session_save(&s, SES_BASE, NULL, 0, &e) == 0);
+	CHECK(!session_dirty(&s));
+	zmp_config *disk = config_load(base_path, &e);
+	char v[64] = "";
+	CHECK(disk && config_get_text(disk, "cg_height", v, sizeof v) == 0 &&
+	      strcmp(v, "0.747 m") == 0);
+	config_free(disk);
+	session_fini(&s);
+}
+
+/* An including variant shows the baseline's new value as inherited. */
+static void
+test_variant_follows(void)
+{
+	session s;
+	zmp_err e;
+	zmp_keyinfo ki;
+	open_both(&s);
+	CHECK(strcmp(text(&s, SES_VAR, "cg_height"), "0.747 m") == 0);
+	CHECK(session_set(&s, SES_BASE, "cg_height", "0.85 m", &e) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "cg_height"), "0.85 m") == 0);
+	CHECK(config_key_info(s.c[SES_VAR].cfg, "cg_height", &ki) == 0);
+	CHECK(ki.from_include && !ki.edited);
+	CHECK(!config_dirty(s.c[SES_VAR].cfg));
+	CHECK(!session_load_drops(&s, SES_VAR));
+	CHECK(session_load_drops(&s, SES_BASE));
+	/* its own key stays its own */
+	CHECK(strcmp(text(&s, SES_VAR, "payload.rack.mass"), "784 kg") == 0);
+	/* undo takes the variant back with the baseline */
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "cg_height"), "0.747 m") == 0);
+	session_fini(&s);
+}
+
+/* The recovery file brings back exactly what was there: the baseline's
+ * edit, the variant's own edit, and the variant's inheritance. */
+static void
+test_recovery(void)
+{
+	session s;
+	zmp_err e;
+	char rec[2][PATH_MAX + 64];
+	open_both(&s);
+	CHECK(session_set(&s, SES_BASE, "cg_height", "0.85 m", &e) == 0);
+	CHECK(session_set(&s, SES_VAR, "payload.rack.mass", "800 kg", &e) == 0);
+	CHECK(session_write_recovery(&s) == 2);
+	session_fini(&s);
+	CHECK(session_recovery_path(base_path, rec[0], sizeof rec[0]) == 0);
+	CHECK(session_recovery_path(var_path, rec[1], sizeof rec[1]) == 0);
+	CHECK(strcmp(rec[0], rec[1]) != 0);
+	CHECK(access(rec[0], R_OK) == 0 && access(rec[1], R_OK) == 0);
+
+	/* the next start: the files as they are on disk, then the recovery */
+	open_both(&s);
+	CHECK(!session_dirty(&s));
+	CHECK(session_recover(&s, SES_BASE, rec[0], &e) == 0);
+	CHECK(session_recover(&s, SES_VAR, rec[1], &e) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "cg_height"), "0.85 m") == 0);
+	CHECK(edited(&s, SES_BASE, "cg_height") == 1);
+	CHECK(count_edited(s.c[SES_BASE].cfg) == 1);
+	CHECK(strcmp(text(&s, SES_VAR, "cg_height"), "0.85 m") == 0);
+	CHECK(edited(&s, SES_VAR, "cg_height") == 0);   /* inherited, not "*0.747 m" */
+	CHECK(strcmp(text(&s, SES_VAR, "payload.rack.mass"), "800 kg") == 0);
+	CHECK(edited(&s, SES_VAR, "payload.rack.mass") == 1);
+	CHECK(count_edited(s.c[SES_VAR].cfg) == 1);
+	/* and the variant still follows the baseline afterwards */
+	CHECK(session_set(&s, SES_BASE, "cg_height", "0.9 m", &e) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "cg_height"), "0.9 m") == 0);
+	/* the recovered state is not saved: the files are as they were */
+	CHECK(session_dirty(&s));
+	session_fini(&s);
+
+	/* recovering only the variant: it inherits the baseline's disk value */
+	open_both(&s);
+	CHECK(session_recover(&s, SES_VAR, rec[1], &e) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "cg_height"), "0.747 m") == 0);
+	CHECK(edited(&s, SES_VAR, "cg_height") == 0);
+	CHECK(count_edited(s.c[SES_VAR].cfg) == 1);
+	CHECK(!config_dirty(s.c[SES_BASE].cfg));
+	/* one undo takes the whole recovery back */
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "payload.rack.mass"), "784 kg") == 0);
+	CHECK(!session_dirty(&s));
+	session_fini(&s);
+	unlink(rec[0]);
+	unlink(rec[1]);
+}
+
+/* ':load' / ':variant' over unsaved edits: the session says so. */
+static void
+test_load_drops(void)
+{
+	session s;
+	zmp_err e;
+	open_both(&s);
+	CHECK(!session_load_drops(&s, SES_BASE) && !session_load_drops(&s, SES_VAR));
+	CHECK(session_set(&s, SES_VAR, "payload.rack.mass", "800 kg", &e) == 0);
+	CHECK(!session_load_drops(&s, SES_BASE));
+	CHECK(session_load_drops(&s, SES_VAR));
+	CHECK(session_load(&s, SES_VAR, NULL, &e) == 0);   /* drop the variant */
+	CHECK(s.c[SES_VAR].cfg == NULL && !session_load_drops(&s, SES_VAR));
+	CHECK(!session_dirty(&s));
+	/* the edits live on in the undo history */
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "payload.rack.mass"), "800 kg") == 0);
+	session_fini(&s);
+}
+
+int
+main(void)
+{
+	setup();
+	test_refused_edit();
+	test_undo_past_save();
+	test_variant_follows();
+	test_recovery();
+	test_load_drops();
+	teardown();
+	return check_done("test_session");
+}
