@@ -297,6 +297,47 @@ wait_re va '(0\.[0-9]+|[0-9.]+) Hz +base' "the frequency cursor reads gain and p
 key va q y
 wait_dead va
 
+# ---- 5b. :load and :variant over unsaved edits ask first -----------------------
+start ld 100x30 C.UTF-8 --load "$A"
+wait_for ld "baseline: gmc2500-unladen.cfg"
+text ld ":set mass 2600 kg"
+key ld Enter
+wait_re ld 'mass +\*? *2600 kg'
+text ld ":load $B"
+key ld Enter
+wait_for ld "Unsaved edits in gmc2500-unladen.cfg. Drop them and load gmc2500-loaded.cfg? (y/n)" \
+	":load over unsaved edits asks"
+key ld n
+wait_for ld "gmc2500-loaded.cfg not loaded (your edits are kept)" "n keeps the edits"
+wait_re ld 'mass +\*? *2600 kg' "the edited baseline is still shown"
+text ld ":variant $B"
+key ld Enter
+wait_for ld "variant gmc2500-loaded.cfg (u undoes)" ":variant without unsaved variant edits does not ask"
+key ld v
+wait_for ld "[Variant]"
+text ld ":set payload.rack.mass 800 kg"
+key ld Enter
+wait_for ld "payload.rack.mass = 800 kg"
+text ld ":variant $B"
+key ld Enter
+wait_for ld "Unsaved edits in gmc2500-loaded.cfg. Drop them and load gmc2500-loaded.cfg? (y/n)" \
+	":variant over unsaved variant edits asks"
+key ld y
+wait_for ld "variant gmc2500-loaded.cfg (u undoes)" "y loads the variant"
+text ld ":q"
+key ld Enter
+wait_for ld "Quit without saving? (y/n)" "the baseline's edits still hold :q"
+key ld n
+text ld ":load $B"
+key ld Enter
+wait_for ld "Drop them and load gmc2500-loaded.cfg? (y/n)" ":load asks while the baseline has edits"
+key ld y
+wait_for ld "baseline gmc2500-loaded.cfg (u undoes)" "y loads the baseline"
+text ld ":q"
+key ld Enter
+wait_dead ld ":q quits once the edits were dropped on purpose"
+check "loading writes no file" cmp -s "$A" "$T/pristine.cfg"
+
 # ---- 6. LANG=C: no braille, no byte >= 0x80 ------------------------------------
 start asc 100x30 C
 wait_for asc "gain dB re 1 m/rad" "the plot is drawn in the C locale"
@@ -391,6 +432,35 @@ wait_for rec2 "recovered edits discarded" "n discards the recovery"
 wait_re rec2 'cg_height +0\.747 m' "the file's own value is shown"
 key rec2 q
 wait_dead rec2
+
+# ---- 10b. a recovered variant still inherits the recovered baseline ------------
+RV=$T/rv
+mkdir "$RV"
+cp "$EXAMPLES/gmc2500-unladen.cfg" "$EXAMPLES/gmc2500-loaded.cfg" "$RV/"
+start rv 100x30 C.UTF-8 --load "$RV/gmc2500-unladen.cfg" --variant "$RV/gmc2500-loaded.cfg"
+wait_for rv "variant: gmc2500-loaded.cfg"
+text rv ":set cg_height 0.85 m"
+key rv Enter
+wait_for rv "cg_height = 0.85 m"
+key rv v
+wait_for rv "[Variant]"
+text rv ":set payload.rack.mass 800 kg"
+key rv Enter
+wait_for rv "payload.rack.mass = 800 kg"
+kill -HUP "$(pid_of rv)"
+wait_dead rv
+start rv2 100x30 C.UTF-8 --load "$RV/gmc2500-unladen.cfg" --variant "$RV/gmc2500-loaded.cfg"
+wait_for rv2 "Unsaved edits of gmc2500-unladen.cfg" "the baseline's recovery is offered"
+key rv2 y
+wait_for rv2 "Unsaved edits of gmc2500-loaded.cfg" "then the variant's"
+key rv2 y
+wait_for rv2 "edits restored"
+key rv2 v
+wait_for rv2 "[Variant]"
+wait_re rv2 '^ *cg_height +0\.85 m' "the variant's cg_height is inherited, not its own edit"
+key rv2 q y
+wait_dead rv2
+rm -f "$STATE"/recover-*.cfg
 
 # ---- 11. :export runs in the background; refusals; :export! ---------------------
 # A gnuplot that takes a second per run, so the export is still running when

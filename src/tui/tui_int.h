@@ -4,9 +4,11 @@
  *   draw.c      panels: title, parameter editor, plots, status and command line
  *   cmdline.c   GNU Readline glue (callback interface), completion, history
  *   commands.c  the ':' commands
- *   session.c   configs, sweeps, undo/redo, recovery (no terminal code)
  *   jobs.c      background threads: the trace view's traces, ':export'
- *   plot.c      curses-free plot canvas
+ * and, in libdesigner.a (no terminal code; unit-tested on their own):
+ *   session.c   configs, sweeps, undo/redo, recovery
+ *   plot.c      the plot canvas
+ *   cmdparse.c  the ':' line cut into words, what a word completes to
  *
  * Owns: one struct tui per tui_run(), on its stack; it owns the session and
  * the self-pipe.  Only curses and readline are process-global; the single
