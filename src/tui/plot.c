@@ -263,33 +263,35 @@ line(plot_cell *cells, int w, const geom *g, int x0, int y0, int x1, int y1,
 	}
 }
 
-int
-plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
-{
-	const int asc = spec->ascii;
-	const int lw = PLOT_YLABEL_W;
-
-	for (int i = 0; i < w * h; i++) {
-		cells[i].ch = ' ';
-		cells[i].style = PLOT_S_NONE;
-		cells[i].cursor = 0;
-	}
-	const int lin = spec->xlinear, noax = spec->no_xaxis;
-	if (w < lw + 4 || h < (noax ? 2 : 4) || !(lin || spec->xmin > 0) ||
-	    !(spec->xmax > spec->xmin) || !isfinite(spec->xmin) || !isfinite(spec->xmax))
-		return -1;
-
+/* One render: the caller's cells, the spec and the geometry worked out
+ * from them, shared by the steps plot_render() takes in turn. */
+typedef struct canvas {
+	const plot_spec *spec;
+	plot_cell *cells;
+	int w, h;
+	int asc;                /* 7-bit glyphs */
 	geom g;
-	g.x0 = lw + 1;
-	g.ncols = w - g.x0;
-	g.nrows = noax ? h : h - 2;
-	g.dx = asc ? 1 : 2;
-	g.dy = asc ? 1 : 4;
-	g.px = g.ncols * g.dx;
-	g.py = g.nrows * g.dy;
-	g.lin = lin;
-	g.lx0 = lin ? spec->xmin : log10(spec->xmin);
-	g.lx1 = lin ? spec->xmax : log10(spec->xmax);
+	double step;            /* y tick step */
+} canvas;
+
+/* The geometry and the y range (autoscaled when the spec gives none). */
+static void
+setup_geom(canvas *k)
+{
+	const plot_spec *spec = k->spec;
+	geom *g = &k->g;
+	const int lin = spec->xlinear;
+
+	g->x0 = PLOT_YLABEL_W + 1;
+	g->ncols = k->w - g->x0;
+	g->nrows = spec->no_xaxis ? k->h : k->h - 2;
+	g->dx = k->asc ? 1 : 2;
+	g->dy = k->asc ? 1 : 4;
+	g->px = g->ncols * g->dx;
+	g->py = g->nrows * g->dy;
+	g->lin = lin;
+	g->lx0 = lin ? spec->xmin : log10(spec->xmin);
+	g->lx1 = lin ? spec->xmax : log10(spec->xmax);
 
 	double lo = spec->ymin, hi = spec->ymax;
 	if (!(isfinite(lo) && isfinite(hi) && hi > lo)) {
@@ -300,160 +302,248 @@ plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 	}
 	/* about one labelled tick every other row: tight enough to read
 	 * a dB off, loose enough that labels never touch */
-	int target = g.nrows / 2;
+	int target = g->nrows / 2;
 	if (target < 1)
 		target = 1;
-	double step = plot_nice_range(&lo, &hi, target, spec->degrees);
-	g.ylo = lo;
-	g.yhi = hi;
+	k->step = plot_nice_range(&lo, &hi, target, spec->degrees);
+	g->ylo = lo;
+	g->yhi = hi;
+}
 
-	/* Axes (put() drops the x axis row when there is none). */
-	for (int r = 0; r < g.nrows; r++)
-		put(cells, w, h, lw, r, asc ? '|' : U_VLINE, PLOT_S_AXIS);
-	put(cells, w, h, lw, g.nrows, asc ? '+' : U_CORNER, PLOT_S_AXIS);
-	for (int c = g.x0; c < w; c++)
-		put(cells, w, h, c, g.nrows, asc ? '-' : U_HLINE, PLOT_S_AXIS);
+/* Axes (put() drops the x axis row when there is none). */
+static void
+draw_axes(canvas *k)
+{
+	const int asc = k->asc, lw = PLOT_YLABEL_W;
+	for (int r = 0; r < k->g.nrows; r++)
+		put(k->cells, k->w, k->h, lw, r, asc ? '|' : U_VLINE, PLOT_S_AXIS);
+	put(k->cells, k->w, k->h, lw, k->g.nrows, asc ? '+' : U_CORNER, PLOT_S_AXIS);
+	for (int c = k->g.x0; c < k->w; c++)
+		put(k->cells, k->w, k->h, c, k->g.nrows, asc ? '-' : U_HLINE, PLOT_S_AXIS);
+}
 
-	/* y ticks and labels, one label per row at most. */
+/* y ticks and labels, one label per row at most. */
+static void
+draw_yticks(canvas *k)
+{
+	const double lo = k->g.ylo, hi = k->g.yhi, step = k->step;
 	int last_row = -1;
 	for (double v = lo; v <= hi + step * 1e-6; v += step) {
-		int r = py_of_y(&g, v) / g.dy;
-		if (r < 0 || r >= g.nrows || r == last_row)
+		int r = py_of_y(&k->g, v) / k->g.dy;
+		if (r < 0 || r >= k->g.nrows || r == last_row)
 			continue;
 		char lab[32];
 		plot_ylabel(v, step, lab, sizeof lab);
-		put_text(cells, w, h, 0, r, lab, PLOT_S_LABEL);
-		put(cells, w, h, lw, r, asc ? '+' : U_YTICK, PLOT_S_AXIS);
+		put_text(k->cells, k->w, k->h, 0, r, lab, PLOT_S_LABEL);
+		put(k->cells, k->w, k->h, PLOT_YLABEL_W, r, k->asc ? '+' : U_YTICK, PLOT_S_AXIS);
 		last_row = r;
 	}
+}
 
-	/* x ticks and labels: decades first, so a 2 or 5 label never
-	 * crowds out a decade's. */
-	plot_tick ticks[PLOT_MAX_TICKS];
-	/* a linear label every 10 columns or so: "52.5" needs room */
-	int nt = noax ? 0 : lin ? plot_lin_ticks(spec->xmin, spec->xmax, g.ncols / 10 > 1 ?
-	                                          g.ncols / 10 : 1, ticks, PLOT_MAX_TICKS)
-	                        : plot_log_ticks(spec->xmin, spec->xmax, ticks, PLOT_MAX_TICKS);
-	for (int i = 0; i < nt; i++) {
-		int c = g.x0 + px_of_x(&g, ticks[i].v) / g.dx;
-		if (c >= g.x0 && c < w)
-			put(cells, w, h, c, g.nrows,
-			    ticks[i].major ? (asc ? '+' : U_XMAJOR) : (asc ? '\'' : U_XMINOR),
-			    PLOT_S_AXIS);
-	}
+/* x labels on the last row: decades first, so a 2 or 5 label never crowds
+ * out a decade's; one blank column between labels. */
+static void
+draw_xlabels(canvas *k, const plot_tick *ticks, int nt)
+{
+	const int w = k->w, h = k->h;
 	for (int pass = 0; pass < 2; pass++)
 		for (int i = 0; i < nt; i++) {
 			if (!ticks[i].labelled || ticks[i].major != (pass == 0))
 				continue;
-			int c = g.x0 + px_of_x(&g, ticks[i].v) / g.dx;
+			int c = k->g.x0 + px_of_x(&k->g, ticks[i].v) / k->g.dx;
 			int len = (int)strlen(ticks[i].label);
 			int start = c - len / 2;
-			if (start < g.x0 - 1)
-				start = g.x0 - 1;
+			if (start < k->g.x0 - 1)
+				start = k->g.x0 - 1;
 			if (start + len > w)
 				start = w - len;
 			int ok = 1;
-			/* one blank column between labels */
-			for (int k = start - 1; k <= start + len; k++)
-				if (k >= 0 && k < w && cells[(h - 1) * w + k].ch != ' ')
+			for (int j = start - 1; j <= start + len; j++)
+				if (j >= 0 && j < w && k->cells[(h - 1) * w + j].ch != ' ')
 					ok = 0;
 			if (ok)
-				put_text(cells, w, h, start, h - 1, ticks[i].label,
-				         PLOT_S_LABEL);
+				put_text(k->cells, w, h, start, h - 1, ticks[i].label, PLOT_S_LABEL);
 		}
+}
 
-	/* Curves into the accumulation state. */
-	for (int r = 0; r < g.nrows; r++)
-		for (int c = g.x0; c < w; c++) {
-			cells[r * w + c].ch = 0;
-			cells[r * w + c].style = 0;
+/* x ticks on the axis row, then their labels. */
+static void
+draw_xticks(canvas *k)
+{
+	const plot_spec *spec = k->spec;
+	const int asc = k->asc;
+	plot_tick ticks[PLOT_MAX_TICKS];
+	/* a linear label every 10 columns or so: "52.5" needs room */
+	int nt = spec->no_xaxis ? 0
+	         : spec->xlinear ? plot_lin_ticks(spec->xmin, spec->xmax, k->g.ncols / 10 > 1 ?
+	                                          k->g.ncols / 10 : 1, ticks, PLOT_MAX_TICKS)
+	                         : plot_log_ticks(spec->xmin, spec->xmax, ticks, PLOT_MAX_TICKS);
+	for (int i = 0; i < nt; i++) {
+		int c = k->g.x0 + px_of_x(&k->g, ticks[i].v) / k->g.dx;
+		if (c >= k->g.x0 && c < k->w)
+			put(k->cells, k->w, k->h, c, k->g.nrows,
+			    ticks[i].major ? (asc ? '+' : U_XMAJOR) : (asc ? '\'' : U_XMINOR),
+			    PLOT_S_AXIS);
+	}
+	draw_xlabels(k, ticks, nt);
+}
+
+/* Curves into the accumulation state (see dot()). */
+static void
+draw_series(canvas *k)
+{
+	const plot_spec *spec = k->spec;
+	for (int r = 0; r < k->g.nrows; r++)
+		for (int c = k->g.x0; c < k->w; c++) {
+			k->cells[r * k->w + c].ch = 0;
+			k->cells[r * k->w + c].style = 0;
 		}
 	for (int s = 0; s < spec->nseries && s < PLOT_MAX_SERIES; s++) {
 		const plot_series *ps = &spec->series[s];
 		int have = 0, lx = 0, ly = 0, phase = 0;
 		for (int i = 0; i < ps->n; i++) {
-			if (!(lin || ps->x[i] > 0) || !isfinite(ps->x[i]) || !isfinite(ps->y[i])) {
+			if (!(spec->xlinear || ps->x[i] > 0) || !isfinite(ps->x[i]) ||
+			    !isfinite(ps->y[i])) {
 				have = 0;
 				continue;
 			}
-			int x = px_of_x(&g, ps->x[i]), y = py_of_y(&g, ps->y[i]);
+			int x = px_of_x(&k->g, ps->x[i]), y = py_of_y(&k->g, ps->y[i]);
 			if (have)
-				line(cells, w, &g, lx, ly, x, y, s, !asc && s == 1, &phase);
+				line(k->cells, k->w, &k->g, lx, ly, x, y, s, !k->asc && s == 1, &phase);
 			else if (ps->n == 1 || i + 1 >= ps->n || !isfinite(ps->y[i + 1]))
-				dot(cells, w, &g, x, y, s);
+				dot(k->cells, k->w, &k->g, x, y, s);
 			lx = x;
 			ly = y;
 			have = 1;
 		}
 	}
-	int zrow = -1;
-	if (spec->zero_line && lo < 0 && hi > 0)
-		zrow = py_of_y(&g, 0) / g.dy;
-	/* Reference lines and markers go where no curve is: a curve crossing
-	 * the +-T/2 line must stay visible (that is what the line is for). */
+}
+
+/* Where the zero line, the reference lines and the markers fall (-1: out of
+ * range). */
+typedef struct guides {
+	int zrow;
+	int nh, nv;
 	int hrow[PLOT_MAX_LINES], vcol[PLOT_MAX_LINES];
-	int nh = spec->nhlines < PLOT_MAX_LINES ? spec->nhlines : PLOT_MAX_LINES;
-	int nv = spec->nvlines < PLOT_MAX_LINES ? spec->nvlines : PLOT_MAX_LINES;
-	for (int i = 0; i < nh; i++) {
+} guides;
+
+static void
+place_guides(const canvas *k, guides *gd)
+{
+	const plot_spec *spec = k->spec;
+	const double lo = k->g.ylo, hi = k->g.yhi;
+	gd->zrow = -1;
+	if (spec->zero_line && lo < 0 && hi > 0)
+		gd->zrow = py_of_y(&k->g, 0) / k->g.dy;
+	gd->nh = spec->nhlines < PLOT_MAX_LINES ? spec->nhlines : PLOT_MAX_LINES;
+	gd->nv = spec->nvlines < PLOT_MAX_LINES ? spec->nvlines : PLOT_MAX_LINES;
+	for (int i = 0; i < gd->nh; i++) {
 		double y = spec->hline[i].y;
-		hrow[i] = isfinite(y) && y >= lo && y <= hi ? py_of_y(&g, y) / g.dy : -1;
+		gd->hrow[i] = isfinite(y) && y >= lo && y <= hi ? py_of_y(&k->g, y) / k->g.dy : -1;
 	}
-	for (int i = 0; i < nv; i++) {
+	for (int i = 0; i < gd->nv; i++) {
 		double x = spec->vline[i].x;
-		vcol[i] = isfinite(x) && x >= spec->xmin && x <= spec->xmax &&
-		          (lin || x > 0) ? g.x0 + px_of_x(&g, x) / g.dx : -1;
+		gd->vcol[i] = isfinite(x) && x >= spec->xmin && x <= spec->xmax &&
+		              (spec->xlinear || x > 0) ? k->g.x0 + px_of_x(&k->g, x) / k->g.dx : -1;
 	}
-	for (int r = 0; r < g.nrows; r++)
-		for (int c = g.x0; c < w; c++) {
-			plot_cell *cell = &cells[r * w + c];
+}
+
+/* A canvas cell no curve touched: blank, or the zero line, a reference
+ * line or a marker.  Reference lines and markers go only where no curve
+ * is: a curve crossing the +-T/2 line must stay visible (that is what the
+ * line is for). */
+static void
+guide_cell(const canvas *k, const guides *gd, plot_cell *cell, int r, int c)
+{
+	const plot_spec *spec = k->spec;
+	const int asc = k->asc;
+	cell->ch = ' ';
+	cell->style = PLOT_S_NONE;
+	if (r == gd->zrow) {
+		cell->ch = asc ? '-' : U_DASH;
+		cell->style = PLOT_S_AXIS;
+	}
+	for (int i = 0; i < gd->nh; i++)
+		if (r == gd->hrow[i]) {
+			cell->ch = asc ? '-' : U_LIMIT;
+			cell->style = spec->hline[i].style;
+		}
+	for (int i = 0; i < gd->nv; i++)
+		if (c == gd->vcol[i]) {
+			unsigned char a = (unsigned char)spec->vline[i].ach;
+			/* ASCII mode stays 7-bit whatever the caller says */
+			cell->ch = !asc ? spec->vline[i].ch : a > ' ' && a < 0x7f ? a : ':';
+			cell->style = spec->vline[i].style;
+		}
+}
+
+/* The accumulated dots become glyphs: braille, or '*' / 'o' / '#'. */
+static void
+finish_canvas(canvas *k)
+{
+	guides gd;
+	place_guides(k, &gd);
+	for (int r = 0; r < k->g.nrows; r++)
+		for (int c = k->g.x0; c < k->w; c++) {
+			plot_cell *cell = &k->cells[r * k->w + c];
 			unsigned bits = cell->style, mask = cell->ch;
 			if (bits == 0) {
-				cell->ch = ' ';
-				cell->style = PLOT_S_NONE;
-				if (r == zrow) {
-					cell->ch = asc ? '-' : U_DASH;
-					cell->style = PLOT_S_AXIS;
-				}
-				for (int i = 0; i < nh; i++)
-					if (r == hrow[i]) {
-						cell->ch = asc ? '-' : U_LIMIT;
-						cell->style = spec->hline[i].style;
-					}
-				for (int i = 0; i < nv; i++)
-					if (c == vcol[i]) {
-						unsigned char a = (unsigned char)spec->vline[i].ach;
-						/* ASCII mode stays 7-bit whatever the caller says */
-						cell->ch = !asc ? spec->vline[i].ch :
-						           a > ' ' && a < 0x7f ? a : ':';
-						cell->style = spec->vline[i].style;
-					}
+				guide_cell(k, &gd, cell, r, c);
 				continue;
 			}
 			cell->style = bits == 3 ? PLOT_S_BOTH :
 			              bits == 1 ? PLOT_S_SERIES0 : PLOT_S_SERIES1;
-			if (asc)
+			if (k->asc)
 				cell->ch = bits == 3 ? '#' : bits == 1 ? '*' : 'o';
 			else
 				cell->ch = U_BRAILLE + mask;
 		}
+}
 
-	/* Cursor column. */
-	int ccol = -1;
-	if (!lin && spec->cursor_x > 0 && spec->cursor_x >= spec->xmin * (1 - 1e-9) &&
-	    spec->cursor_x <= spec->xmax * (1 + 1e-9)) {
-		ccol = g.x0 + px_of_x(&g, spec->cursor_x) / g.dx;
-		if (ccol >= w)
-			ccol = w - 1;
-		for (int r = 0; r < g.nrows; r++) {
-			plot_cell *cell = &cells[r * w + ccol];
-			cell->cursor = 1;
-			if (cell->style == PLOT_S_NONE || cell->style == PLOT_S_AXIS) {
-				cell->ch = asc ? ':' : U_CURSOR;
-				cell->style = PLOT_S_CURSOR;
-			}
+/* The cursor's column (log axis only); returns it, or -1. */
+static int
+draw_cursor(canvas *k)
+{
+	const plot_spec *spec = k->spec;
+	if (spec->xlinear || !(spec->cursor_x > 0) ||
+	    !(spec->cursor_x >= spec->xmin * (1 - 1e-9) &&
+	      spec->cursor_x <= spec->xmax * (1 + 1e-9)))
+		return -1;
+	int ccol = k->g.x0 + px_of_x(&k->g, spec->cursor_x) / k->g.dx;
+	if (ccol >= k->w)
+		ccol = k->w - 1;
+	for (int r = 0; r < k->g.nrows; r++) {
+		plot_cell *cell = &k->cells[r * k->w + ccol];
+		cell->cursor = 1;
+		if (cell->style == PLOT_S_NONE || cell->style == PLOT_S_AXIS) {
+			cell->ch = k->asc ? ':' : U_CURSOR;
+			cell->style = PLOT_S_CURSOR;
 		}
 	}
 	return ccol;
+}
+
+int
+plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
+{
+	for (int i = 0; i < w * h; i++) {
+		cells[i].ch = ' ';
+		cells[i].style = PLOT_S_NONE;
+		cells[i].cursor = 0;
+	}
+	if (w < PLOT_YLABEL_W + 4 || h < (spec->no_xaxis ? 2 : 4) ||
+	    !(spec->xlinear || spec->xmin > 0) || !(spec->xmax > spec->xmin) ||
+	    !isfinite(spec->xmin) || !isfinite(spec->xmax))
+		return -1;
+
+	canvas k = { .spec = spec, .cells = cells, .w = w, .h = h, .asc = spec->ascii };
+	setup_geom(&k);
+	draw_axes(&k);
+	draw_yticks(&k);
+	draw_xticks(&k);
+	draw_series(&k);
+	finish_canvas(&k);
+	return draw_cursor(&k);
 }
 
 int
