@@ -43,7 +43,9 @@ zmptui_SOURCES = src/main.c \
 	src/export/export.c src/export/export.h \
 	src/export/gnuplot.c src/export/gnuplot.h \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
-	src/tui/draw.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c
+	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
+	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
+	src/tui/keys.c
 zmptui_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_LDADD = $(DESIGNER_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
 

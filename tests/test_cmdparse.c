@@ -123,6 +123,35 @@ test_columns(void)
 	CHECK(cmdparse_columns("\xe6\xbc\xa2x", 4) == 3);
 }
 
+#define NUDGES(val, integer, dir, want) do { char o_[64] = ""; \
+	CHECK(cmdparse_nudge(val, integer, dir, o_, sizeof o_) == 0); \
+	if (strcmp(o_, want) != 0) { check_failures++; \
+		fprintf(stderr, "%s:%d: nudge %s -> \"%s\", want \"%s\"\n", \
+		        __FILE__, __LINE__, val, o_, want); } } while (0)
+
+/* Steps worked out by hand: 1 % of 2553 is 25.5, whose nearest power of
+ * ten (10^round(log10 25.5) = 10^1) is 10; 1 % of 0.747 is 0.00747 -> 0.01;
+ * 1 % of 60000 is 600 -> 1000 (log10 600 = 2.78 rounds up).  The result is
+ * snapped to a multiple of the step: 2553 + 10 = 2563 -> 2560. */
+static void
+test_nudge(void)
+{
+	NUDGES("2553 kg", 0, 1, "2560 kg");
+	NUDGES("2553 kg", 0, -1, "2540 kg");
+	NUDGES("2560 kg", 0, 1, "2570 kg");
+	NUDGES("0.747 m", 0, 1, "0.76 m");
+	NUDGES("0.747 m", 0, -1, "0.74 m");
+	NUDGES("0.9 m", 0, 1, "0.91 m");
+	NUDGES("60000 N*m/rad", 0, 1, "61000 N*m/rad");
+	NUDGES("0 deg", 0, 1, "1 deg");     /* zero: a step of 1 */
+	NUDGES("20", 1, 1, "21");          /* integers by one */
+	NUDGES("20", 1, -1, "19");
+	NUDGES("-1.524 m", 0, 1, "-1.51 m");
+	char o[64];
+	CHECK(cmdparse_nudge("log", 0, 1, o, sizeof o) < 0);
+	CHECK(cmdparse_nudge("", 0, 1, o, sizeof o) < 0);
+}
+
 int
 main(void)
 {
@@ -132,5 +161,6 @@ main(void)
 	test_arg();
 	test_complete();
 	test_columns();
+	test_nudge();
 	return check_done("test_cmdparse");
 }

@@ -2,8 +2,12 @@
 #include "tui/cmdparse.h"
 
 #include <ctype.h>
+#include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include <wchar.h>
+
+#include "core/units.h"
 
 /* One table: help, completion and dispatch (commands.c indexes its
  * functions by cmd_id) cannot drift apart. */
@@ -173,4 +177,23 @@ cmdparse_columns(const char *buf, int point)
 		i += (int)k;
 	}
 	return col;
+}
+
+int
+cmdparse_nudge(const char *val, int is_integer, int dir, char *out, size_t len)
+{
+	const char *sp = strchr(val, ' ');
+	size_t nl = sp ? (size_t)(sp - val) : strlen(val);
+	char num[128];
+	double v;
+	snprintf(num, sizeof num, "%.*s", (int)nl, val);
+	if (units_strtod(num, &v) < 0)
+		return -1;
+	double step = is_integer ? 1 :
+	              v != 0 ? pow(10.0, floor(log10(fabs(v) * 0.01) + 0.5)) : 1;
+	double nv = v + dir * step;
+	if (!is_integer)
+		nv = floor(nv / step + 0.5) * step;
+	snprintf(out, len, "%.12g%s", nv, sp ? sp : "");
+	return 0;
 }

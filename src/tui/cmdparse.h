@@ -3,7 +3,8 @@
  *
  * Owns nothing: every function works in the caller's buffer (cutting words
  * in place with NULs) or fills the caller's structures; the returned
- * pointers point into that buffer.  No terminal code, no readline: the
+ * pointers point into that buffer (cmdparse_nudge writes the caller's
+ * OUT).  No terminal code, no readline: the
  * designer's commands.c and cmdline.c act on what these return, and
  * tests/test_cmdparse.c checks them on their own (doc/designer.md §3).
  */
@@ -62,5 +63,13 @@ const char *cmdparse_payload_key(int i);   /* NULL past the end */
 /* The display column of byte offset POINT in BUF (UTF-8 in the current
  * locale; a byte that does not decode counts one column). */
 int cmdparse_columns(const char *buf, int point);
+
+/* The +/- nudge of a numeric value VAL as config_get_text() writes it
+ * ("2553 kg"): DIR (+1/-1) times about 1 % of it rounded to a power of
+ * ten, the result snapped to a multiple of that step so the numbers stay
+ * readable (2553 kg -> 2560 kg, 0.747 m -> 0.76 m); integers by 1; the unit
+ * is kept.  The text to set goes to OUT; -1 when
+ * VAL does not start with a number. */
+int cmdparse_nudge(const char *val, int is_integer, int dir, char *out, size_t len);
 
 #endif

@@ -1,4 +1,7 @@
-/* draw.c - the designer's panels, drawn from the session's results.
+/* draw.c - the designer's screen: the drawing primitives the panels share
+ * (draw_int.h), the title, the trace view and draw_screen(), which lays the
+ * panels out (editor: draw_editor.c, Bode plots: draw_plots.c, status and
+ * command line, help: draw_status.c).
  *
  * Every frame is drawn whole from the state (erase, draw, refresh: curses
  * sends only what changed), so a resize or a new snapshot needs no special
@@ -14,12 +17,11 @@
 #include <string.h>
 #include <wchar.h>
 
+#include "tui/draw_int.h"
 #include "tui/plot.h"
 
 #define MIN_COLS 80
 #define MIN_ROWS 24
-
-enum { PAIR_BASE = 1, PAIR_VAR, PAIR_BOTH, PAIR_ERR, PAIR_DIM };
 
 void
 draw_init_colors(tui *t)
@@ -44,14 +46,14 @@ draw_min_ok(int rows, int cols)
 	return rows >= MIN_ROWS && cols >= MIN_COLS;
 }
 
-static attr_t
+attr_t
 pair_attr(const tui *t, int pair)
 {
 	return t->color && pair ? COLOR_PAIR(pair) : 0;
 }
 
 /* One cell: a Unicode glyph in UTF-8 mode, its ASCII stand-in otherwise. */
-static void
+void
 put_cp(const tui *t, int y, int x, uint32_t cp, attr_t attr, int pair)
 {
 	cchar_t cc;
@@ -62,7 +64,7 @@ put_cp(const tui *t, int y, int x, uint32_t cp, attr_t attr, int pair)
 	mvadd_wch(y, x, &cc);
 }
 
-static uint32_t
+uint32_t
 box_glyph(const tui *t, uint32_t u, char a)
 {
 	return t->ascii ? (uint32_t)a : u;
@@ -71,7 +73,7 @@ box_glyph(const tui *t, uint32_t u, char a)
 /* UTF-8 text at (y, x), cut to W columns; returns the columns used.  In
  * ASCII mode anything outside 7-bit shows as '?', so no byte >= 0x80 of
  * ours (or of a file's text) reaches a non-UTF-8 terminal. */
-static int
+int
 put_str(const tui *t, int y, int x, int w, const char *s, attr_t attr)
 {
 	wchar_t buf[1024];
@@ -112,7 +114,7 @@ put_str(const tui *t, int y, int x, int w, const char *s, attr_t attr)
 	return col;
 }
 
-static void
+void
 fill(int y, int x, int w, attr_t attr)
 {
 	attrset(attr);
@@ -120,7 +122,7 @@ fill(int y, int x, int w, attr_t attr)
 	attrset(A_NORMAL);
 }
 
-static const char *
+const char *
 base_name(const char *path)
 {
 	const char *s = path ? strrchr(path, '/') : NULL;
@@ -142,193 +144,6 @@ draw_title(tui *t, int w)
 		         base_name(config_path(v)), config_dirty(v) ? " [+]" : "");
 	fill(0, 0, w, A_REVERSE);
 	put_str(t, 0, 0, w, buf, A_REVERSE);
-}
-
-/* ---- parameter editor ------------------------------------------------- */
-
-typedef struct erow {
-	int key;                   /* index for config_key_at, -1 for a header */
-	char label[ZMP_NAME_MAX + 48];
-} erow;
-
-static int
-editor_rows(const zmp_config *c, erow **out)
-{
-	int nk = config_nkeys(c), n = 0;
-	erow *r = calloc((size_t)(2 * nk + 4), sizeof *r);
-	char group[ZMP_NAME_MAX + 48] = "";
-	if (r == NULL)
-		return 0;
-	for (int i = 0; i < nk; i++) {
-		zmp_keyinfo ki;
-		char g[ZMP_NAME_MAX + 48];
-		if (config_key_at(c, i, &ki) < 0)
-			continue;
-		const char *label = ki.key;
-		if (strcmp(ki.section, "payload") == 0) {
-			/* "payload.rack.mass": group "[payload rack]", label "mass" */
-			const char *name = ki.key + strlen("payload.");
-			const char *dot = strrchr(name, '.');
-			int len = dot ? (int)(dot - name) : (int)strlen(name);
-			snprintf(g, sizeof g, "[payload %.*s]", len, name);
-			label = dot ? dot + 1 : name;
-		} else
-			snprintf(g, sizeof g, "[%s]", ki.section);
-		if (strcmp(g, group) != 0) {
-			snprintf(group, sizeof group, "%s", g);
-			r[n].key = -1;
-			snprintf(r[n].label, sizeof r[n].label, "%s", g);
-			n++;
-		}
-		r[n].key = i;
-		snprintf(r[n].label, sizeof r[n].label, "%.*s", (int)sizeof r[n].label - 1, label);
-		n++;
-	}
-	*out = r;
-	return n;
-}
-
-static int
-editor_info_lines(const tui *t, char lines[][128], int max)
-{
-	const session *s = &t->ses;
-	const ses_curve *c = &s->c[t->shown];
-	int n = 0;
-
-	if (c->cfg == NULL)
-		return 0;
-	if (!c->have_res) {
-		if (c->error[0]) {
-			/* wrap the engine's message over the lines we have */
-			const char *m = c->error;
-			while (*m && n < max) {
-				snprintf(lines[n++], 128, "%.34s", m);
-				m += strlen(m) < 34 ? strlen(m) : 34;
-			}
-		}
-		return n;
-	}
-	const zmp_vehicle_result *r = &c->res;
-	const zmp_derived *d = &r->derived;
-	const zmp_metrics *m = &r->metrics;
-	const char *deg = t->ascii ? " deg" : "\xc2\xb0";
-	snprintf(lines[n++], 128, "m %.0f kg  m_s %.0f kg  h %.3f m", d->m, d->ms, d->h);
-	snprintf(lines[n++], 128, "h_s %.3f m  SSF %.3f  a %.3f m", d->hs, d->ssf, d->a);
-	snprintf(lines[n++], 128, "roll mode %.2f Hz  zeta %.2f", m->roll_freq_hz,
-	         m->roll_damping_ratio);
-	snprintf(lines[n++], 128, "dc %.1f dB  peak %.1f dB @%.2g Hz", m->dc_gain_db,
-	         m->peak_gain_db, m->peak_freq_hz);
-	snprintf(lines[n++], 128, "notch %.1f dB @%.3g Hz", m->notch_gain_db, m->notch_freq_hz);
-	snprintf(lines[n++], 128, "critical steer %.2f%s @%.3g Hz", m->critical_steer_deg,
-	         deg, m->critical_freq_hz);
-	if (s->have_delta && n < max && s->c[SES_BASE].have_res && s->c[SES_VAR].have_res) {
-		const zmp_metrics *mb = &s->c[SES_BASE].res.metrics, *mv = &s->c[SES_VAR].res.metrics;
-		snprintf(lines[n++], 128, "delta dc %+.1f dB, notch %.3g%s%.3g Hz",
-		         s->delta.metrics.dc_gain_db, mb->notch_freq_hz,
-		         t->ascii ? "->" : "\xe2\x86\x92", mv->notch_freq_hz);
-	}
-	if (c->error[0] && n < max)
-		snprintf(lines[n++], 128, "! %.120s", c->error);
-	return n < max ? n : max;
-}
-
-static void
-draw_editor(tui *t, int y0, int x0, int h, int w)
-{
-	session *s = &t->ses;
-	const zmp_config *c = tui_shown_config(t);
-	int focus = t->panel == PANEL_EDITOR && t->mode != MODE_HELP;
-
-	/* header: whose parameters; brackets, not only reverse video, say which */
-	char hdr[128];
-	int has_var = s->c[SES_VAR].cfg != NULL;
-	snprintf(hdr, sizeof hdr, " %s  %s", t->shown == SES_BASE ? "[Baseline]" : "Baseline",
-	         has_var ? (t->shown == SES_VAR ? "[Variant]" : "Variant") : "(no variant)");
-	put_str(t, y0, x0, w, hdr, focus ? A_BOLD : A_NORMAL);
-	if (has_var)
-		put_str(t, y0, x0 + w - 4, 4, " (v)", A_DIM);
-
-	char info[10][128];
-	int ninfo = editor_info_lines(t, info, 8);
-	int list_h = h - 1 - (ninfo + 1);
-	if (list_h < 3) {
-		ninfo = 0;
-		list_h = h - 1;
-	}
-
-	erow *rows = NULL;
-	int nrows = c ? editor_rows(c, &rows) : 0;
-	int nk = c ? config_nkeys(c) : 0;
-	if (t->sel >= nk)
-		t->sel = nk - 1;
-	if (t->sel < 0)
-		t->sel = 0;
-	int selrow = 0;
-	for (int i = 0; i < nrows; i++)
-		if (rows[i].key == t->sel)
-			selrow = i;
-	/* keep the selection visible, with its group header when it fits */
-	if (selrow - 1 < t->top)
-		t->top = selrow > 0 && rows[selrow - 1].key < 0 ? selrow - 1 : selrow;
-	if (selrow >= t->top + list_h)
-		t->top = selrow - list_h + 1;
-	if (t->top > nrows - list_h)
-		t->top = nrows - list_h;
-	if (t->top < 0)
-		t->top = 0;
-
-	int vw = 15;                         /* value column */
-	int kw = w - vw - 3;                 /* marker, key, edited mark */
-	for (int i = 0; i < list_h && t->top + i < nrows; i++) {
-		const erow *r = &rows[t->top + i];
-		int y = y0 + 1 + i;
-		if (r->key < 0) {
-			put_str(t, y, x0 + 1, w - 1, r->label, A_BOLD);
-			continue;
-		}
-		zmp_keyinfo ki;
-		char val[256] = "";
-		if (config_key_at(c, r->key, &ki) < 0)
-			continue;
-		config_get_text(c, ki.key, val, sizeof val);
-		int sel = r->key == t->sel;
-		attr_t a = sel && focus ? A_REVERSE : A_NORMAL;
-		if (sel)
-			fill(y, x0, w, a);
-		put_str(t, y, x0, 1, sel ? ">" : " ", a);
-		char label[ZMP_NAME_MAX + 64];
-		size_t ll = strlen(r->label);
-		if ((int)ll > kw - 1 && kw > 8) {
-			/* cut in the middle, visibly: the ends tell keys apart
-			 * (cornering_stiffness_front / _rear) */
-			int head = (kw - 2) / 2, tail = kw - 2 - head;
-			snprintf(label, sizeof label, "%.*s~%s", head, r->label,
-			         r->label + ll - tail);
-		} else
-			snprintf(label, sizeof label, "%s", r->label);
-		put_str(t, y, x0 + 1 + (strncmp(ki.key, "payload.", 8) == 0), kw, label, a);
-		if (ki.edited)
-			put_str(t, y, x0 + w - vw - 2, 1, "*", a | A_BOLD);
-		if (sel && t->mode == MODE_EDIT) {
-			t->edit_y = y;
-			t->edit_x = x0 + w - vw - 1;
-			t->edit_w = vw + 1;
-		} else
-			put_str(t, y, x0 + w - vw - 1, vw + 1, val,
-			        a | (ki.from_include && !ki.edited ? A_DIM : 0));
-	}
-	free(rows);
-
-	if (ninfo > 0) {
-		int y = y0 + h - ninfo - 1;
-		for (int x = x0; x < x0 + w; x++)
-			put_cp(t, y, x, box_glyph(t, 0x2500, '-'), A_DIM, 0);
-		put_str(t, y, x0 + 1, w - 2, t->ses.c[t->shown].have_res ? " derived, metrics " : " ",
-		        A_DIM);
-		for (int i = 0; i < ninfo; i++)
-			put_str(t, y + 1 + i, x0 + 1, w - 1, info[i],
-			        info[i][0] == '!' ? A_BOLD | pair_attr(t, PAIR_ERR) : A_NORMAL);
-	}
 }
 
 /* ---- plots ------------------------------------------------------------ */
@@ -356,7 +171,7 @@ cell_attr(const tui *t, const plot_cell *c, int *pair)
 	return a;
 }
 
-static void
+void
 blit(const tui *t, const plot_cell *cells, int y0, int x0, int w, int h)
 {
 	for (int r = 0; r < h; r++)
@@ -366,193 +181,6 @@ blit(const tui *t, const plot_cell *cells, int y0, int x0, int w, int h)
 			attr_t a = cell_attr(t, p, &pair);
 			put_cp(t, y0 + r, x0 + c, p->ch, a | pair_attr(t, pair), pair);
 		}
-}
-
-typedef enum { PLOT_GAIN, PLOT_PHASE, PLOT_DELTA } plot_kind;
-
-static void
-draw_one_plot(tui *t, plot_kind kind, int y0, int x0, int h, int w)
-{
-	const session *s = &t->ses;
-	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
-	static const char *const titles[] = {
-		"gain dB re 1 m/rad", "phase deg", "delta gain dB (variant - baseline)"
-	};
-	put_str(t, y0, x0 + 1, w - 1, titles[kind], A_BOLD);
-	if (kind == PLOT_GAIN) {
-		/* legend: glyph and colour, so either alone tells them apart */
-		const char *lb = t->ascii ? "* baseline" : "\xe2\xa0\x92\xe2\xa0\x92 baseline";
-		const char *lv = t->ascii ? "o variant" : "\xe2\xa0\x92 \xe2\xa0\x82variant";
-		int lx = x0 + w - 11 - (v->have_res ? 12 : 0);
-		if (lx > x0 + 20) {
-			put_str(t, y0, lx, 11, lb, pair_attr(t, PAIR_BASE));
-			if (v->have_res)
-				put_str(t, y0, lx + 12, 11, lv, A_BOLD | pair_attr(t, PAIR_VAR));
-		}
-	}
-	int ph = h - 1;
-	if (ph < 4 || w < PLOT_YLABEL_W + 4)
-		return;
-
-	plot_spec spec;
-	memset(&spec, 0, sizeof spec);
-	spec.ymin = spec.ymax = NAN;
-	spec.ascii = t->ascii;
-	double *xs[2] = { NULL, NULL }, *ys[2] = { NULL, NULL };
-	double lo = INFINITY, hi = -INFINITY;
-
-	if (kind == PLOT_DELTA) {
-		if (!s->have_delta || s->delta.npoints == 0) {
-			put_str(t, y0 + ph / 2, x0 + 2, w - 2, "(no overlap between the two bands)", A_DIM);
-			return;
-		}
-		int n = s->delta.npoints;
-		xs[0] = malloc((size_t)n * sizeof(double));
-		ys[0] = malloc((size_t)n * sizeof(double));
-		if (xs[0] && ys[0]) {
-			for (int i = 0; i < n; i++) {
-				xs[0][i] = s->delta.points[i].freq_hz;
-				ys[0][i] = s->delta.points[i].delta_gain_db;
-			}
-			spec.series[0] = (plot_series){ xs[0], ys[0], n };
-			spec.nseries = 1;
-		}
-		lo = xs[0] ? xs[0][0] : 0.1;
-		hi = xs[0] ? xs[0][n - 1] : 1;
-		spec.zero_line = 1;
-	} else {
-		const ses_curve *cv[2] = { b, v };
-		for (int k = 0; k < 2; k++) {
-			const ses_curve *c = cv[k];
-			if (!c->cfg || !c->have_res || c->res.npoints == 0)
-				continue;
-			int n = c->res.npoints;
-			xs[k] = malloc((size_t)n * sizeof(double));
-			ys[k] = malloc((size_t)n * sizeof(double));
-			if (!xs[k] || !ys[k])
-				continue;
-			for (int i = 0; i < n; i++) {
-				const zmp_point *p = &c->res.points[i];
-				xs[k][i] = p->freq_hz;
-				ys[k][i] = kind == PLOT_GAIN ? p->gain_db : p->phase_deg;
-				if (p->state == ZMP_PT_FAILED)
-					ys[k][i] = NAN;   /* a gap, not a made-up value */
-			}
-			if (xs[k][0] < lo) lo = xs[k][0];
-			if (xs[k][n - 1] > hi) hi = xs[k][n - 1];
-			/* series slot = curve, so glyph and colour follow the curve */
-			spec.series[k] = (plot_series){ xs[k], ys[k], n };
-		}
-		spec.nseries = spec.series[1].n > 0 ? 2 : spec.series[0].n > 0 ? 1 : 0;
-		spec.degrees = kind == PLOT_PHASE;
-	}
-	if (!(lo > 0 && hi > lo)) {
-		lo = 0.1;
-		hi = 3;
-	}
-	spec.xmin = lo;
-	spec.xmax = hi;
-	if (b->have_res && t->fcur >= 0 && t->fcur < b->res.npoints)
-		spec.cursor_x = b->res.points[t->fcur].freq_hz;
-
-	plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
-	if (cells) {
-		plot_render(&spec, cells, w, ph);
-		blit(t, cells, y0 + 1, x0, w, ph);
-		free(cells);
-	}
-	for (int k = 0; k < 2; k++) {
-		free(xs[k]);
-		free(ys[k]);
-	}
-}
-
-static int
-nearest_point(const zmp_vehicle_result *r, double f)
-{
-	int best = -1;
-	double bd = INFINITY;
-	for (int i = 0; i < r->npoints; i++) {
-		double d = fabs(log(r->points[i].freq_hz / f));
-		if (d < bd) {
-			bd = d;
-			best = i;
-		}
-	}
-	return best;
-}
-
-static void
-draw_readout(tui *t, int y, int x0, int w, int nlines)
-{
-	const session *s = &t->ses;
-	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
-	const char *deg = t->ascii ? " deg" : "\xc2\xb0";
-	char l1[256], l2[256];
-
-	if (!b->have_res || b->res.npoints == 0) {
-		put_str(t, y, x0 + 1, w - 1, b->error[0] ? b->error : "(no results)",
-		        A_BOLD | pair_attr(t, PAIR_ERR));
-		return;
-	}
-	if (t->fcur >= b->res.npoints)
-		t->fcur = b->res.npoints - 1;
-	if (t->fcur < 0)
-		t->fcur = 0;
-	const zmp_point *p = &b->res.points[t->fcur];
-	snprintf(l1, sizeof l1, "%s %.3g Hz  base %.2f dB %.1f%s %s", t->ascii ? "@" : "\xe2\x96\xb8",
-	         p->freq_hz, p->gain_db, p->phase_deg, deg,
-	         p->state == ZMP_PT_SIMULATED ? "(sim)" : p->state == ZMP_PT_FAILED ?
-	         "(failed)" : "(analytic)");
-	put_str(t, y, x0 + 1, w - 1, l1, pair_attr(t, PAIR_BASE));
-	if (nlines < 2 || !v->have_res)
-		return;
-	int j = nearest_point(&v->res, p->freq_hz);
-	if (j < 0)
-		return;
-	const zmp_point *q = &v->res.points[j];
-	int n = snprintf(l2, sizeof l2, "  var %.2f dB %.1f%s", q->gain_db, q->phase_deg, deg);
-	if (fabs(log(q->freq_hz / p->freq_hz)) > 1e-6 && n > 0)
-		n += snprintf(l2 + n, sizeof l2 - (size_t)n, " (%.3g Hz)", q->freq_hz);
-	if (s->have_delta) {
-		for (int i = 0; i < s->delta.npoints; i++)
-			if (fabs(s->delta.points[i].freq_hz - p->freq_hz) <= 1e-9 * p->freq_hz) {
-				snprintf(l2 + n, sizeof l2 - (size_t)n, "  delta %+.2f dB",
-				         s->delta.points[i].delta_gain_db);
-				break;
-			}
-	}
-	put_str(t, y + 1, x0 + 1, w - 1, l2, A_BOLD | pair_attr(t, PAIR_VAR));
-}
-
-static void
-draw_plots(tui *t, int y0, int x0, int h, int w)
-{
-	const session *s = &t->ses;
-	int has_var = s->c[SES_VAR].cfg != NULL && s->c[SES_VAR].have_res;
-	int nread = has_var ? 2 : 1;
-	int ph = h - nread;
-
-	if (t->panel == PANEL_PLOT && t->mode != MODE_HELP)
-		put_str(t, y0, x0 + w - 1, 1, "*", A_BOLD);
-	if (!s->c[SES_BASE].have_res) {
-		put_str(t, y0 + 1, x0 + 1, w - 1, "no plot:", A_BOLD);
-		put_str(t, y0 + 2, x0 + 1, w - 1, s->c[SES_BASE].error,
-		        A_BOLD | pair_attr(t, PAIR_ERR));
-		return;
-	}
-	if (has_var && ph >= 3 * 9) {
-		int h1 = ph / 3 + ph % 3, h2 = ph / 3;
-		draw_one_plot(t, PLOT_GAIN, y0, x0, h1, w);
-		draw_one_plot(t, PLOT_PHASE, y0 + h1, x0, h2, w);
-		draw_one_plot(t, PLOT_DELTA, y0 + h1 + h2, x0, h2, w);
-	} else {
-		int h1 = ph * 11 / 20;
-		plot_kind lower = has_var && t->lower == LOWER_DELTA ? PLOT_DELTA : PLOT_PHASE;
-		draw_one_plot(t, PLOT_GAIN, y0, x0, h1, w);
-		draw_one_plot(t, lower, y0 + h1, x0, ph - h1, w);
-	}
-	draw_readout(t, y0 + ph, x0, w, nread);
 }
 
 /* ---- the trace view ---------------------------------------------------- */
@@ -759,219 +387,6 @@ draw_trace_view(tui *t, int y0, int x0, int h, int w)
 	draw_trace_plot(t, TQ_ROLL, y, x0, 1 + other, w, 0, tmax);
 	y += 1 + other;
 	draw_trace_plot(t, TQ_AY, y, x0, 1 + other + 2, w, 1, tmax);
-}
-
-/* A message too long for the bottom line (the engine's explanations often
- * are, at 80 columns) takes the status row too: the byte offset where its
- * second line starts - at a space in the second half of the first W bytes,
- * never inside a UTF-8 character - or 0 when it fits on one line. */
-static size_t
-msg_split(const char *msg, int w)
-{
-	size_t n = strlen(msg), cut;
-
-	if (w < 20 || n <= (size_t)w - 1)
-		return 0;
-	cut = (size_t)w - 1;
-	while (cut > (size_t)w / 2 && msg[cut] != ' ')
-		cut--;
-	if (msg[cut] != ' ') {
-		cut = (size_t)w - 1;
-		while (cut > 0 && (msg[cut] & 0xC0) == 0x80)
-			cut--;
-	}
-	return cut;
-}
-
-int
-draw_msg_two_lines(const tui *t, int w)
-{
-	return t->mode != MODE_COMMAND && t->mode != MODE_CONFIRM && t->msg[0] &&
-	       msg_split(t->msg, w) > 0;
-}
-
-/* ---- status and command line ------------------------------------------ */
-
-static void
-curve_state(const ses_curve *c, char *buf, size_t len)
-{
-	if (c->cfg == NULL)
-		snprintf(buf, len, "-");
-	else if (!c->have_res)
-		snprintf(buf, len, "error");
-	else if (c->error[0] && c->res.nfailed)
-		snprintf(buf, len, "%d failed", c->res.nfailed);
-	else if (c->res.nsimulated == c->res.npoints)
-		snprintf(buf, len, "simulated");
-	else if (c->cancelled)
-		snprintf(buf, len, "analytic (cancelled %d/%d)", c->res.nsimulated, c->res.npoints);
-	else
-		snprintf(buf, len, "analytic %d/%d", c->res.nsimulated, c->res.npoints);
-}
-
-static void
-draw_status(tui *t, int y, int w)
-{
-	const session *s = &t->ses;
-	char left[512], sb[64], sv[64], right[256] = "";
-	int done, total;
-	session_progress(s, &done, &total);
-	char bar[32];
-	int bw = 16, k = total ? done * bw / total : 0;
-	for (int i = 0; i < bw; i++)
-		bar[i] = i < k ? '#' : '.';
-	bar[bw] = '\0';
-	curve_state(&s->c[SES_BASE], sb, sizeof sb);
-	curve_state(&s->c[SES_VAR], sv, sizeof sv);
-	if (s->c[SES_VAR].cfg)
-		snprintf(left, sizeof left, " sweep [%s] %d/%d  baseline %s, variant %s", bar,
-		         done, total, sb, sv);
-	else
-		snprintf(left, sizeof left, " sweep [%s] %d/%d  baseline %s", bar, done, total, sb);
-	if (jobs_exporting(t))
-		/* the export's own words: it is what the user waits for */
-		snprintf(right, sizeof right, "exporting... ");
-	else if (session_dirty(s))
-		snprintf(right, sizeof right, "edited: %s (unsaved) ", s->last_edit);
-	if (draw_msg_two_lines(t, w)) {
-		char head[sizeof t->msg];
-		size_t cut = msg_split(t->msg, w);
-		memcpy(head, t->msg, cut);
-		head[cut] = '\0';
-		fill(y, 0, w, A_NORMAL);
-		put_str(t, y, 0, w, head,
-		        t->msg_err ? A_BOLD | pair_attr(t, PAIR_ERR) : A_NORMAL);
-		return;
-	}
-	fill(y, 0, w, A_REVERSE);
-	if (t->mode == MODE_COMMAND && t->msg[0]) {
-		/* completions and hints while the command line is in use */
-		put_str(t, y, 0, w, t->msg, A_REVERSE | (t->msg_err ? A_BOLD : 0));
-		return;
-	}
-	int used = put_str(t, y, 0, w, left, A_REVERSE);
-	int rl = (int)strlen(right);
-	if (rl && used + 2 + rl <= w)
-		put_str(t, y, w - rl, rl, right, A_REVERSE | A_BOLD);
-	else if (rl)
-		put_str(t, y, w - 10, 10, " unsaved ", A_REVERSE | A_BOLD);
-}
-
-/* Draw PROMPT + the readline buffer in W columns at (y, x), scrolled so the
- * cursor stays visible; returns the cursor's column. */
-static int
-draw_field(tui *t, int y, int x, int w, const char *prompt, attr_t attr)
-{
-	const char *buf = cmdline_buffer();
-	int pl = put_str(t, y, x, w, prompt, attr);
-	int room = w - pl - 1, pc = cmdline_point();
-	if (room < 1)
-		return x + pl;
-	fill(y, x + pl, w - pl, attr);
-	/* skip whole characters until the cursor fits */
-	int skip = pc > room ? pc - room : 0, col = 0;
-	const char *p = buf;
-	mbstate_t st;
-	memset(&st, 0, sizeof st);
-	while (*p && col < skip) {
-		wchar_t wc;
-		size_t k = mbrtowc(&wc, p, strlen(p), &st);
-		if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
-			memset(&st, 0, sizeof st);
-			k = 1;
-			wc = '?';
-		}
-		int cw = wcwidth(wc);
-		col += cw > 0 ? cw : 1;
-		p += k;
-	}
-	put_str(t, y, x + pl, room + 1, p, attr);
-	return x + pl + (pc - col);
-}
-
-static void
-draw_cmdline(tui *t, int y, int w)
-{
-	fill(y, 0, w, A_NORMAL);
-	switch (t->mode) {
-	case MODE_COMMAND:
-		t->cur_y = y;
-		t->cur_x = draw_field(t, y, 0, w, cmdline_prompt(), A_NORMAL);
-		break;
-	case MODE_CONFIRM: {
-		/* Too long for the line (a long file name, a narrow terminal): keep
-		 * the end, where the "(y/n)" is, rather than the start. */
-		const char *q = t->question;
-		size_t n = strlen(q);
-		char buf[sizeof t->question + 8];
-		if (w > 8 && n > (size_t)w - 1) {
-			const char *tail = q + n - ((size_t)w - 4);
-			while ((*tail & 0xC0) == 0x80)   /* not inside a UTF-8 character */
-				tail++;
-			snprintf(buf, sizeof buf, "...%s", tail);
-			q = buf;
-		}
-		put_str(t, y, 0, w, q, A_BOLD);
-		t->cur_y = y;
-		t->cur_x = (int)strlen(q) < w ? (int)strlen(q) : w - 1;
-		break;
-	}
-	default:
-		if (t->msg[0]) {
-			/* the rest of a two-line message (see msg_split), cut with
-			 * "..." if even two lines are not enough */
-			const char *rest = t->msg + msg_split(t->msg, w);
-			char buf[sizeof t->msg + 4];
-			while (*rest == ' ')
-				rest++;
-			if (strlen(rest) > (size_t)w - 1 && w > 8) {
-				size_t k = (size_t)w - 4;
-				while (k > 0 && (rest[k] & 0xC0) == 0x80)
-					k--;
-				snprintf(buf, sizeof buf, "%.*s...", (int)k, rest);
-				rest = buf;
-			}
-			put_str(t, y, 0, w, rest,
-			        t->msg_err ? A_BOLD | pair_attr(t, PAIR_ERR) : A_NORMAL);
-		}
-		else
-			put_str(t, y, 0, w, "? help  : command  Enter edit  +/- nudge  "
-			        "v baseline/variant  u undo  q quit", A_DIM);
-		break;
-	}
-}
-
-static void
-draw_help(tui *t, int rows, int cols)
-{
-	int n;
-	const char *const *lines = help_lines(&n);
-	int w = cols - 4 < 82 ? cols - 4 : 82, h = rows - 2 < n + 3 ? rows - 2 : n + 3;
-	int x0 = (cols - w) / 2, y0 = (rows - h) / 2;
-	int body = h - 3;
-	if (t->help_top > n - body)
-		t->help_top = n - body;
-	if (t->help_top < 0)
-		t->help_top = 0;
-	for (int y = y0; y < y0 + h; y++)
-		fill(y, x0, w, A_NORMAL);
-	for (int x = x0; x < x0 + w; x++) {
-		put_cp(t, y0, x, box_glyph(t, 0x2500, '-'), A_NORMAL, 0);
-		put_cp(t, y0 + h - 1, x, box_glyph(t, 0x2500, '-'), A_NORMAL, 0);
-	}
-	for (int y = y0; y < y0 + h; y++) {
-		put_cp(t, y, x0, box_glyph(t, 0x2502, '|'), A_NORMAL, 0);
-		put_cp(t, y, x0 + w - 1, box_glyph(t, 0x2502, '|'), A_NORMAL, 0);
-	}
-	put_cp(t, y0, x0, box_glyph(t, 0x250c, '+'), A_NORMAL, 0);
-	put_cp(t, y0, x0 + w - 1, box_glyph(t, 0x2510, '+'), A_NORMAL, 0);
-	put_cp(t, y0 + h - 1, x0, box_glyph(t, 0x2514, '+'), A_NORMAL, 0);
-	put_cp(t, y0 + h - 1, x0 + w - 1, box_glyph(t, 0x2518, '+'), A_NORMAL, 0);
-	for (int i = 0; i < body && t->help_top + i < n; i++)
-		put_str(t, y0 + 1 + i, x0 + 2, w - 4, lines[t->help_top + i],
-		        t->help_top + i == 0 ? A_BOLD : A_NORMAL);
-	put_str(t, y0 + h - 2, x0 + 2, w - 4,
-	        n > body ? "j/k scroll, any other key closes" : "any key closes", A_DIM);
 }
 
 void

@@ -38,7 +38,6 @@
 #include <fcntl.h>
 #include <langinfo.h>
 #include <locale.h>
-#include <math.h>
 #include <poll.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -51,7 +50,6 @@
 #include <unistd.h>
 
 #include "core/datadir.h"
-#include "core/units.h"
 
 /* Signal handlers cannot take a context argument: they only raise these
  * flags and poke the self-pipe whose write end is kept here.  Everything
@@ -376,206 +374,6 @@ test_crash_hook(tui *t)
 	}
 }
 
-/* ---- keys ------------------------------------------------------------- */
-
-static int
-key_count(const tui *t)
-{
-	const zmp_config *c = tui_shown_config(t);
-	return c ? config_nkeys(c) : 0;
-}
-
-static void
-begin_edit(tui *t)
-{
-	const zmp_config *c = tui_shown_config(t);
-	zmp_keyinfo ki;
-	char val[512];
-	if (c == NULL || config_key_at(c, t->sel, &ki) < 0)
-		return;
-	if (config_get_text(c, ki.key, val, sizeof val) < 0)
-		val[0] = '\0';
-	snprintf(t->edit_key, sizeof t->edit_key, "%s", ki.key);
-	t->msg[0] = '\0';
-	tui_message(t, 0, "%s: Enter sets, Esc cancels", ki.key);
-	cmdline_begin(t, MODE_EDIT, val);
-}
-
-/* +/-: about 1 % of the value, rounded to a power of ten so the numbers
- * stay readable (2553 kg -> 2563 kg, 0.747 m -> 0.757 m); integers by 1;
- * "spacing" flips. */
-static void
-nudge(tui *t, int dir)
-{
-	const zmp_config *c = tui_shown_config(t);
-	zmp_keyinfo ki;
-	char val[512], num[128], text[600];
-	zmp_err e;
-	if (c == NULL || config_key_at(c, t->sel, &ki) < 0 ||
-	    config_get_text(c, ki.key, val, sizeof val) < 0)
-		return;
-	if (ki.is_text) {
-		if (strcmp(ki.key, "spacing") == 0 || strcmp(ki.key, "test.spacing") == 0)
-			snprintf(text, sizeof text, "%s", strcmp(val, "log") == 0 ? "linear" : "log");
-		else {
-			tui_message(t, 1, "%s: not a number (Enter edits it)", ki.key);
-			return;
-		}
-	} else {
-		const char *sp = strchr(val, ' ');
-		size_t nl = sp ? (size_t)(sp - val) : strlen(val);
-		double v;
-		snprintf(num, sizeof num, "%.*s", (int)nl, val);
-		if (units_strtod(num, &v) < 0) {
-			tui_message(t, 1, "%s: cannot nudge \"%s\"", ki.key, val);
-			return;
-		}
-		double step = ki.is_integer ? 1 :
-		              v != 0 ? pow(10.0, floor(log10(fabs(v) * 0.01) + 0.5)) : 1;
-		double nv = v + dir * step;
-		if (!ki.is_integer)
-			nv = floor(nv / step + 0.5) * step;
-		snprintf(text, sizeof text, "%.12g%s", nv, sp ? sp : "");
-	}
-	if (session_set(&t->ses, t->shown, ki.key, text, &e) < 0) {
-		tui_message(t, 1, "%s", e.msg);
-		return;
-	}
-	char now[256] = "";
-	config_get_text(tui_shown_config(t), ki.key, now, sizeof now);
-	tui_message(t, 0, "%s = %s", ki.key, now);
-	tui_after_edit(t);
-}
-
-static void
-move_cursor(tui *t, int d)
-{
-	const ses_curve *b = &t->ses.c[SES_BASE];
-	int n = b->have_res ? b->res.npoints : 0;
-	t->fcur += d;
-	if (t->fcur >= n)
-		t->fcur = n - 1;
-	if (t->fcur < 0)
-		t->fcur = 0;
-}
-
-static void
-key_normal(tui *t, int ch)
-{
-	char what[128];
-	int page = LINES / 2 > 1 ? LINES / 2 : 1;
-
-	if (t->too_small && ch != 'q' && ch != 3)
-		return;
-	if (draw_msg_two_lines(t, COLS))
-		t->msg[0] = '\0';   /* read: the status row is the sweep's again */
-	switch (ch) {
-	case 'q':
-		tui_request_quit(t, 0);
-		return;
-	case ':':
-		t->msg[0] = '\0';
-		cmdline_begin(t, MODE_COMMAND, NULL);
-		return;
-	case '?':
-		t->mode = MODE_HELP;
-		t->help_top = 0;
-		return;
-	case '\t':
-		t->panel = t->panel == PANEL_EDITOR ? PANEL_PLOT : PANEL_EDITOR;
-		return;
-	case 'v':
-		if (t->ses.c[SES_VAR].cfg == NULL) {
-			tui_message(t, 1, "no variant loaded (:variant FILE)");
-			return;
-		}
-		t->shown = !t->shown;
-		tui_message(t, 0, "showing the %s's parameters",
-		            t->shown == SES_BASE ? "baseline" : "variant");
-		return;
-	case 'p':
-		t->lower = !t->lower;
-		t->lower_set = 1;
-		return;
-	case 't':
-		t->trace_view = !t->trace_view;
-		if (t->trace_view)
-			tui_message(t, 0, "trace view: Left/Right change the frequency, "
-			            "t returns to the Bode plots");
-		else
-			t->msg[0] = '\0';
-		return;
-	case 'u':
-		if (session_undo(&t->ses, what, sizeof what) < 0)
-			tui_message(t, 1, "nothing to undo");
-		else
-			tui_message(t, 0, "undone: %s", what);
-		tui_after_edit(t);
-		return;
-	case 18: /* Ctrl-R */
-		if (session_redo(&t->ses, what, sizeof what) < 0)
-			tui_message(t, 1, "nothing to redo");
-		else
-			tui_message(t, 0, "redone: %s", what);
-		tui_after_edit(t);
-		return;
-	case 3: /* Ctrl-C: raw mode, so it is a key, not SIGINT */
-		if (session_cancel(&t->ses))
-			tui_message(t, 0, "sweep cancelled: unfinished points show the analytic "
-			            "preview (edit to restart)");
-		else
-			tui_message(t, 0, "nothing running (q quits)");
-		return;
-	case 12: /* Ctrl-L */
-		clearok(curscr, TRUE);
-		return;
-	case KEY_LEFT: case 'h':
-		move_cursor(t, -1);
-		return;
-	case KEY_RIGHT: case 'l':
-		move_cursor(t, 1);
-		return;
-	case KEY_HOME: case '0':
-		move_cursor(t, -100000);
-		return;
-	case KEY_END: case '$':
-		move_cursor(t, 100000);
-		return;
-	default:
-		break;
-	}
-	if (t->panel == PANEL_PLOT) {
-		if (ch == KEY_UP || ch == KEY_DOWN || ch == 'j' || ch == 'k') {
-			t->lower = !t->lower;
-			t->lower_set = 1;
-		}
-		return;
-	}
-	switch (ch) {
-	case KEY_UP: case 'k': t->sel--; break;
-	case KEY_DOWN: case 'j': t->sel++; break;
-	case KEY_PPAGE: t->sel -= page; break;
-	case KEY_NPAGE: t->sel += page; break;
-	case 'g': t->sel = 0; break;
-	case 'G': t->sel = key_count(t) - 1; break;
-	case '\r': case '\n': case KEY_ENTER:
-		begin_edit(t);
-		break;
-	case '+': case '=':
-		nudge(t, 1);
-		break;
-	case '-': case '_':
-		nudge(t, -1);
-		break;
-	default:
-		break;
-	}
-	if (t->sel >= key_count(t))
-		t->sel = key_count(t) - 1;
-	if (t->sel < 0)
-		t->sel = 0;
-}
-
 static void
 handle_key(tui *t, int ch)
 {
@@ -625,7 +423,7 @@ handle_key(tui *t, int ch)
 			t->mode = MODE_NORMAL;
 		return;
 	case MODE_NORMAL:
-		key_normal(t, ch);
+		keys_normal(t, ch);
 		return;
 	}
 }

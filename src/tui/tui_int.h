@@ -1,7 +1,9 @@
 /* tui_int.h - the designer's own state, shared by its modules.
  *
- *   tui.c       main loop, signals, modes (normal/edit/command/confirm/help), keys
- *   draw.c      panels: title, parameter editor, plots, status and command line
+ *   tui.c       main loop, signals, modes (normal/edit/command/confirm/help)
+ *   keys.c      the keys of normal mode
+ *   draw*.c     panels: title, parameter editor, plots, status and command line
+ *               (draw_int.h)
  *   cmdline.c   GNU Readline glue (callback interface), completion, history
  *   commands.c  the ':' commands
  *   jobs.c      background threads: the trace view's traces, ':export'
@@ -166,6 +168,9 @@ const char *jobs_exporting(const tui *t);   /* the DIR being exported, or NULL *
 int jobs_tracing(const tui *t);
 int trace_current(const tui *t);
 double tui_cursor_freq(const tui *t);   /* Hz; 0 without results */
+
+/* keys.c */
+void keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
 
 /* tui.c */
 void tui_message(tui *t, int is_error, const char *fmt, ...)

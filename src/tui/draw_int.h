@@ -1,0 +1,47 @@
+/* draw_int.h - what the designer's drawing files share: colour pairs and
+ * the primitives (draw.c) and each panel's entry point.
+ *
+ *   draw.c         primitives, title, trace view, draw_screen() (the layout)
+ *   draw_editor.c  the parameter editor panel
+ *   draw_plots.c   the Bode plots and the cursor's readout
+ *   draw_status.c  status line, command line / question, help overlay
+ *
+ * Owns nothing: everything is drawn into curses' screen from struct tui
+ * (tui_int.h), which every file includes first for the wide-character API.
+ */
+#ifndef ZMP_TUI_DRAW_INT_H
+#define ZMP_TUI_DRAW_INT_H
+
+#include <curses.h>
+#include <stdint.h>
+
+#include "tui/plot.h"
+#include "tui/tui_int.h"
+
+enum { PAIR_BASE = 1, PAIR_VAR, PAIR_BOTH, PAIR_ERR, PAIR_DIM };
+
+/* draw.c */
+attr_t pair_attr(const tui *t, int pair);
+/* One cell: a Unicode glyph in UTF-8 mode, '?' for it in ASCII mode. */
+void put_cp(const tui *t, int y, int x, uint32_t cp, attr_t attr, int pair);
+uint32_t box_glyph(const tui *t, uint32_t u, char a);   /* U, or A in ASCII mode */
+/* UTF-8 text at (y, x), cut to W columns; returns the columns used. */
+int put_str(const tui *t, int y, int x, int w, const char *s, attr_t attr);
+void fill(int y, int x, int w, attr_t attr);
+const char *base_name(const char *path);
+/* W x H plot cells at (y0, x0), in the colours and attributes of their style. */
+void blit(const tui *t, const plot_cell *cells, int y0, int x0, int w, int h);
+
+/* draw_editor.c */
+void draw_editor(tui *t, int y0, int x0, int h, int w);
+/* draw_plots.c */
+void draw_plots(tui *t, int y0, int x0, int h, int w);
+/* draw_status.c */
+void draw_status(tui *t, int y, int w);
+void draw_cmdline(tui *t, int y, int w);
+/* An input field of W columns at (y, x): PROMPT then readline's buffer;
+ * returns the terminal cursor's column. */
+int draw_field(tui *t, int y, int x, int w, const char *prompt, attr_t attr);
+void draw_help(tui *t, int rows, int cols);
+
+#endif

@@ -1,0 +1,200 @@
+/* draw_plots.c - the Bode plots (gain, and phase or delta gain) and the
+ * frequency cursor's readout, from the session's result snapshots.
+ */
+#include "tui/tui_int.h"
+
+#include <curses.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tui/draw_int.h"
+#include "tui/plot.h"
+
+typedef enum { PLOT_GAIN, PLOT_PHASE, PLOT_DELTA } plot_kind;
+
+static void
+draw_one_plot(tui *t, plot_kind kind, int y0, int x0, int h, int w)
+{
+	const session *s = &t->ses;
+	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
+	static const char *const titles[] = {
+		"gain dB re 1 m/rad", "phase deg", "delta gain dB (variant - baseline)"
+	};
+	put_str(t, y0, x0 + 1, w - 1, titles[kind], A_BOLD);
+	if (kind == PLOT_GAIN) {
+		/* legend: glyph and colour, so either alone tells them apart */
+		const char *lb = t->ascii ? "* baseline" : "\xe2\xa0\x92\xe2\xa0\x92 baseline";
+		const char *lv = t->ascii ? "o variant" : "\xe2\xa0\x92 \xe2\xa0\x82variant";
+		int lx = x0 + w - 11 - (v->have_res ? 12 : 0);
+		if (lx > x0 + 20) {
+			put_str(t, y0, lx, 11, lb, pair_attr(t, PAIR_BASE));
+			if (v->have_res)
+				put_str(t, y0, lx + 12, 11, lv, A_BOLD | pair_attr(t, PAIR_VAR));
+		}
+	}
+	int ph = h - 1;
+	if (ph < 4 || w < PLOT_YLABEL_W + 4)
+		return;
+
+	plot_spec spec;
+	memset(&spec, 0, sizeof spec);
+	spec.ymin = spec.ymax = NAN;
+	spec.ascii = t->ascii;
+	double *xs[2] = { NULL, NULL }, *ys[2] = { NULL, NULL };
+	double lo = INFINITY, hi = -INFINITY;
+
+	if (kind == PLOT_DELTA) {
+		if (!s->have_delta || s->delta.npoints == 0) {
+			put_str(t, y0 + ph / 2, x0 + 2, w - 2, "(no overlap between the two bands)", A_DIM);
+			return;
+		}
+		int n = s->delta.npoints;
+		xs[0] = malloc((size_t)n * sizeof(double));
+		ys[0] = malloc((size_t)n * sizeof(double));
+		if (xs[0] && ys[0]) {
+			for (int i = 0; i < n; i++) {
+				xs[0][i] = s->delta.points[i].freq_hz;
+				ys[0][i] = s->delta.points[i].delta_gain_db;
+			}
+			spec.series[0] = (plot_series){ xs[0], ys[0], n };
+			spec.nseries = 1;
+		}
+		lo = xs[0] ? xs[0][0] : 0.1;
+		hi = xs[0] ? xs[0][n - 1] : 1;
+		spec.zero_line = 1;
+	} else {
+		const ses_curve *cv[2] = { b, v };
+		for (int k = 0; k < 2; k++) {
+			const ses_curve *c = cv[k];
+			if (!c->cfg || !c->have_res || c->res.npoints == 0)
+				continue;
+			int n = c->res.npoints;
+			xs[k] = malloc((size_t)n * sizeof(double));
+			ys[k] = malloc((size_t)n * sizeof(double));
+			if (!xs[k] || !ys[k])
+				continue;
+			for (int i = 0; i < n; i++) {
+				const zmp_point *p = &c->res.points[i];
+				xs[k][i] = p->freq_hz;
+				ys[k][i] = kind == PLOT_GAIN ? p->gain_db : p->phase_deg;
+				if (p->state == ZMP_PT_FAILED)
+					ys[k][i] = NAN;   /* a gap, not a made-up value */
+			}
+			if (xs[k][0] < lo) lo = xs[k][0];
+			if (xs[k][n - 1] > hi) hi = xs[k][n - 1];
+			/* series slot = curve, so glyph and colour follow the curve */
+			spec.series[k] = (plot_series){ xs[k], ys[k], n };
+		}
+		spec.nseries = spec.series[1].n > 0 ? 2 : spec.series[0].n > 0 ? 1 : 0;
+		spec.degrees = kind == PLOT_PHASE;
+	}
+	if (!(lo > 0 && hi > lo)) {
+		lo = 0.1;
+		hi = 3;
+	}
+	spec.xmin = lo;
+	spec.xmax = hi;
+	if (b->have_res && t->fcur >= 0 && t->fcur < b->res.npoints)
+		spec.cursor_x = b->res.points[t->fcur].freq_hz;
+
+	plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
+	if (cells) {
+		plot_render(&spec, cells, w, ph);
+		blit(t, cells, y0 + 1, x0, w, ph);
+		free(cells);
+	}
+	for (int k = 0; k < 2; k++) {
+		free(xs[k]);
+		free(ys[k]);
+	}
+}
+
+static int
+nearest_point(const zmp_vehicle_result *r, double f)
+{
+	int best = -1;
+	double bd = INFINITY;
+	for (int i = 0; i < r->npoints; i++) {
+		double d = fabs(log(r->points[i].freq_hz / f));
+		if (d < bd) {
+			bd = d;
+			best = i;
+		}
+	}
+	return best;
+}
+
+static void
+draw_readout(tui *t, int y, int x0, int w, int nlines)
+{
+	const session *s = &t->ses;
+	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
+	const char *deg = t->ascii ? " deg" : "\xc2\xb0";
+	char l1[256], l2[256];
+
+	if (!b->have_res || b->res.npoints == 0) {
+		put_str(t, y, x0 + 1, w - 1, b->error[0] ? b->error : "(no results)",
+		        A_BOLD | pair_attr(t, PAIR_ERR));
+		return;
+	}
+	if (t->fcur >= b->res.npoints)
+		t->fcur = b->res.npoints - 1;
+	if (t->fcur < 0)
+		t->fcur = 0;
+	const zmp_point *p = &b->res.points[t->fcur];
+	snprintf(l1, sizeof l1, "%s %.3g Hz  base %.2f dB %.1f%s %s", t->ascii ? "@" : "\xe2\x96\xb8",
+	         p->freq_hz, p->gain_db, p->phase_deg, deg,
+	         p->state == ZMP_PT_SIMULATED ? "(sim)" : p->state == ZMP_PT_FAILED ?
+	         "(failed)" : "(analytic)");
+	put_str(t, y, x0 + 1, w - 1, l1, pair_attr(t, PAIR_BASE));
+	if (nlines < 2 || !v->have_res)
+		return;
+	int j = nearest_point(&v->res, p->freq_hz);
+	if (j < 0)
+		return;
+	const zmp_point *q = &v->res.points[j];
+	int n = snprintf(l2, sizeof l2, "  var %.2f dB %.1f%s", q->gain_db, q->phase_deg, deg);
+	if (fabs(log(q->freq_hz / p->freq_hz)) > 1e-6 && n > 0)
+		n += snprintf(l2 + n, sizeof l2 - (size_t)n, " (%.3g Hz)", q->freq_hz);
+	if (s->have_delta) {
+		for (int i = 0; i < s->delta.npoints; i++)
+			if (fabs(s->delta.points[i].freq_hz - p->freq_hz) <= 1e-9 * p->freq_hz) {
+				snprintf(l2 + n, sizeof l2 - (size_t)n, "  delta %+.2f dB",
+				         s->delta.points[i].delta_gain_db);
+				break;
+			}
+	}
+	put_str(t, y + 1, x0 + 1, w - 1, l2, A_BOLD | pair_attr(t, PAIR_VAR));
+}
+
+void
+draw_plots(tui *t, int y0, int x0, int h, int w)
+{
+	const session *s = &t->ses;
+	int has_var = s->c[SES_VAR].cfg != NULL && s->c[SES_VAR].have_res;
+	int nread = has_var ? 2 : 1;
+	int ph = h - nread;
+
+	if (t->panel == PANEL_PLOT && t->mode != MODE_HELP)
+		put_str(t, y0, x0 + w - 1, 1, "*", A_BOLD);
+	if (!s->c[SES_BASE].have_res) {
+		put_str(t, y0 + 1, x0 + 1, w - 1, "no plot:", A_BOLD);
+		put_str(t, y0 + 2, x0 + 1, w - 1, s->c[SES_BASE].error,
+		        A_BOLD | pair_attr(t, PAIR_ERR));
+		return;
+	}
+	if (has_var && ph >= 3 * 9) {
+		int h1 = ph / 3 + ph % 3, h2 = ph / 3;
+		draw_one_plot(t, PLOT_GAIN, y0, x0, h1, w);
+		draw_one_plot(t, PLOT_PHASE, y0 + h1, x0, h2, w);
+		draw_one_plot(t, PLOT_DELTA, y0 + h1 + h2, x0, h2, w);
+	} else {
+		int h1 = ph * 11 / 20;
+		plot_kind lower = has_var && t->lower == LOWER_DELTA ? PLOT_DELTA : PLOT_PHASE;
+		draw_one_plot(t, PLOT_GAIN, y0, x0, h1, w);
+		draw_one_plot(t, lower, y0 + h1, x0, ph - h1, w);
+	}
+	draw_readout(t, y0 + ph, x0, w, nread);
+}
