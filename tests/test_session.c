@@ -281,6 +281,96 @@ test_load_drops(void)
 	session_fini(&s);
 }
 
+/* Wait for the sweeps the way the designer's loop does: draw (which starts
+ * them), then poll until nothing is running. */
+static int
+run_sweeps(session *s)
+{
+	session_drawn(s);
+	double t0 = session_now();
+	while (session_busy(s)) {
+		if (session_now() - t0 > 120)
+			return -1;
+		usleep(2000);
+		session_poll(s);
+	}
+	session_poll(s);
+	return 0;
+}
+
+/* Sweeps run to the end; a swap, payload edits and a cancel. */
+static void
+test_sweeps_and_edits(void)
+{
+	session s;
+	zmp_err e;
+	int done, total;
+	open_both(&s);
+	/* before the draw: the analytic preview only, nothing simulated */
+	CHECK(s.c[SES_BASE].have_res && s.c[SES_BASE].res.nsimulated == 0);
+	CHECK(s.c[SES_BASE].res.npoints == 30);   /* points = 30 in the file */
+	CHECK(run_sweeps(&s) == 0);
+	for (int i = 0; i < 2; i++) {
+		CHECK(s.c[i].finished && !s.c[i].cancelled && s.c[i].error[0] == '\0');
+		CHECK(s.c[i].res.nsimulated + s.c[i].res.nfailed == 30);
+	}
+	session_progress(&s, &done, &total);
+	CHECK(done == 60 && total == 60);
+	CHECK(s.have_delta);
+
+	/* swap: the names follow the configs */
+	CHECK(session_swap(&s, &e) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "name"), "1989 GMC 2500 pickup, 784 kg rack") == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "name"), "1989 GMC 2500 pickup, unladen") == 0);
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "name"), "1989 GMC 2500 pickup, unladen") == 0);
+
+	/* a payload added and removed, each one undo step */
+	CHECK(session_payload_add(&s, SES_BASE, "box", "mass=100kg x=-1 m height=1.2m", &e) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "payload.box.mass"), "100 kg") == 0);
+	CHECK(session_dirty(&s));
+	CHECK(session_payload_rm(&s, SES_BASE, "box", &e) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "payload.box.mass"), "(no payload.box.mass)") == 0);
+	/* the variant's rack comes from its own file: removable there */
+	CHECK(session_payload_rm(&s, SES_VAR, "rack", &e) == 0);
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(!session_dirty(&s));
+	CHECK(session_redo(&s, NULL, 0) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "payload.box.mass"), "100 kg") == 0);
+	/* a new edit drops what could be redone */
+	CHECK(session_set(&s, SES_BASE, "mass", "2600 kg", &e) == 0);
+	CHECK(session_redo(&s, NULL, 0) == -1);
+
+	/* Ctrl-C: the sweeps the edit started stop, the preview stays */
+	session_drawn(&s);
+	CHECK(session_busy(&s));
+	CHECK(session_cancel(&s) == 1);
+	CHECK(!session_busy(&s));
+	CHECK(s.c[SES_BASE].have_res && s.c[SES_BASE].res.npoints == 30);
+	CHECK(session_cancel(&s) == 0);
+	session_fini(&s);
+}
+
+/* Edits to a variant-less session's variant are refused with the hint. */
+static void
+test_no_variant(void)
+{
+	session s;
+	zmp_err e;
+	CHECK(session_init(&s, 1, &e) == 0);
+	CHECK(session_open(&s, base_path, NULL, &e) == 0);
+	CHECK(session_set(&s, SES_VAR, "mass", "2600 kg", &e) < 0);
+	CHECK_STR_CONTAINS(e.msg, "no variant loaded");
+	CHECK(session_swap(&s, &e) < 0);
+	CHECK(session_save(&s, SES_VAR, NULL, 0, &e) < 0);
+	CHECK(s.nundo == 0 && !session_dirty(&s));
+	CHECK(session_load(&s, SES_VAR, var_path, &e) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "payload.rack.mass"), "784 kg") == 0);
+	session_fini(&s);
+}
+
 int
 main(void)
 {
@@ -290,6 +380,8 @@ main(void)
 	test_variant_follows();
 	test_recovery();
 	test_load_drops();
+	test_sweeps_and_edits();
+	test_no_variant();
 	teardown();
 	return check_done("test_session");
 }
