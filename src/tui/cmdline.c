@@ -197,8 +197,8 @@ complete_cb(const char *text, int start, int end)
 	const zmp_config *c = tui_shown_config(rl_tui);
 	switch (cmdparse_complete(rl_line_buffer, start > 0 ? (size_t)start : 0)) {
 	case COMP_COMMAND:
-		for (int i = 0; cmd_name(i); i++)
-			comp_add(cmd_name(i));
+		for (int i = 0; cmdparse_name(i); i++)
+			comp_add(cmdparse_name(i));
 		break;
 	case COMP_FILE:
 		rl_attempted_completion_over = 0;

@@ -4,7 +4,6 @@
 #include "tui/tui_int.h"
 #include "tui/cmdparse.h"
 
-#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -316,12 +315,6 @@ static const cmd_fn cmd_table[CMD_COUNT] = {
 	[CMD_QUIT] = cmd_quit,
 	[CMD_WQ] = cmd_save_quit,
 };
-
-const char *
-cmd_name(int i)
-{
-	return cmdparse_name(i);
-}
 
 void
 cmd_execute(tui *t, const char *line)

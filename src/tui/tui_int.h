@@ -153,7 +153,6 @@ void cmdline_history_add(const char *line);
 void cmd_execute(tui *t, const char *line);
 void cmd_save_answer(tui *t, int yes);   /* the CONFIRM_OVERWRITE answer */
 void cmd_load_answer(tui *t, int yes);   /* the CONFIRM_LOAD answer */
-const char *cmd_name(int i);    /* NULL past the end */
 const char *const *help_lines(int *n);
 
 /* jobs.c: traces and exports on threads of their own, reporting through a
