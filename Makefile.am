@@ -38,6 +38,16 @@ src_report_libreport_a_SOURCES = \
 	src/report/results_out.c src/report/results_out.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
+# ---- the designer's logic: no curses, no readline (tests/designer_lib.sh) ---
+# session (edits, undo/redo, rebase, recovery), the plot canvas and the ':'
+# command line's parsing; the unit tests link it without a terminal.
+noinst_LIBRARIES += src/tui/libdesigner.a
+src_tui_libdesigner_a_SOURCES = \
+	src/tui/session.c src/tui/session.h \
+	src/tui/plot.c src/tui/plot.h \
+	src/tui/cmdparse.c src/tui/cmdparse.h
+DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)
+
 # ---- the program ------------------------------------------------------------
 bin_PROGRAMS = zmptui
 zmptui_SOURCES = src/main.c \
@@ -48,11 +58,11 @@ zmptui_SOURCES = src/main.c \
 	src/export/summary.c src/export/render.c \
 	src/export/gnuplot.c src/export/gnuplot.h \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
-	src/tui/draw.c src/tui/cmdline.c src/tui/commands.c \
-	src/tui/session.c src/tui/session.h src/tui/jobs.c \
-	src/tui/plot.c src/tui/plot.h
+	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
+	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
+	src/tui/keys.c
 zmptui_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
-zmptui_LDADD = $(REPORT_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
+zmptui_LDADD = src/tui/libdesigner.a $(REPORT_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
 
 # ---- data -------------------------------------------------------------------
 examplesdir = $(pkgdatadir)/examples
@@ -70,7 +80,8 @@ TESTS_ENVIRONMENT = ZMPTUI='$(abs_top_builddir)/zmptui' \
 check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
-	tests/test_plot tests/test_report tests/test_exact
+	tests/test_plot tests/test_report tests/test_exact tests/test_session \
+	tests/test_cmdparse
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -88,14 +99,18 @@ tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
 tests_test_exact_LDADD = $(CORE_LIBS)
-# the plot canvas is curses-free: the test links nothing else
-tests_test_plot_SOURCES = tests/test_plot.c src/tui/plot.c src/tui/plot.h tests/check.h
-tests_test_plot_LDADD = $(LIBS)
 tests_test_report_SOURCES = tests/test_report.c tests/check.h
 tests_test_report_LDADD = $(REPORT_LIBS)
+# the designer's logic is curses-free: its tests link no terminal library
+tests_test_plot_SOURCES = tests/test_plot.c tests/check.h
+tests_test_plot_LDADD = $(DESIGNER_LIBS)
+tests_test_session_SOURCES = tests/test_session.c $(TEST_CORE)
+tests_test_session_LDADD = $(DESIGNER_LIBS)
+tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
+tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
-	tests/man.sh tests/layers.sh
+	tests/man.sh tests/layers.sh tests/designer_lib.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 

@@ -1,12 +1,16 @@
 /* tui_int.h - the designer's own state, shared by its modules.
  *
- *   tui.c       main loop, signals, modes (normal/edit/command/confirm/help), keys
- *   draw.c      panels: title, parameter editor, plots, status and command line
+ *   tui.c       main loop, signals, modes (normal/edit/command/confirm/help)
+ *   keys.c      the keys of normal mode
+ *   draw*.c     panels: title, parameter editor, plots, status and command line
+ *               (draw_int.h)
  *   cmdline.c   GNU Readline glue (callback interface), completion, history
  *   commands.c  the ':' commands
- *   session.c   configs, sweeps, undo/redo, recovery (no terminal code)
  *   jobs.c      background threads: the trace view's traces, ':export'
- *   plot.c      curses-free plot canvas
+ * and, in libdesigner.a (no terminal code; unit-tested on their own):
+ *   session.c   configs, sweeps, undo/redo, recovery
+ *   plot.c      the plot canvas
+ *   cmdparse.c  the ':' line cut into words, what a word completes to
  *
  * Owns: one struct tui per tui_run(), on its stack; it owns the session and
  * the self-pipe.  Only curses and readline are process-global; the single
@@ -45,7 +49,8 @@ typedef enum {
 	CONFIRM_NONE = 0,
 	CONFIRM_QUIT,
 	CONFIRM_RECOVER,
-	CONFIRM_OVERWRITE   /* ':w' over a file changed on disk (commands.c) */
+	CONFIRM_OVERWRITE,  /* ':w' over a file changed on disk (commands.c) */
+	CONFIRM_LOAD        /* ':load'/':variant' over unsaved edits (commands.c) */
 } tui_confirm;
 
 enum { PANEL_EDITOR = 0, PANEL_PLOT = 1 };
@@ -92,6 +97,8 @@ typedef struct tui {
 	tui_recovery recover[2];
 	int nrecover;
 	tui_saving saving;
+	int load_which;            /* CONFIRM_LOAD: SES_BASE / SES_VAR ... */
+	char load_path[PATH_MAX];  /* ... and the file (tilde-expanded) */
 
 	int panel;                 /* PANEL_* with the focus */
 	int shown;                 /* whose parameters the editor shows */
@@ -145,7 +152,7 @@ void cmdline_history_add(const char *line);
 /* commands.c */
 void cmd_execute(tui *t, const char *line);
 void cmd_save_answer(tui *t, int yes);   /* the CONFIRM_OVERWRITE answer */
-const char *cmd_name(int i);    /* NULL past the end */
+void cmd_load_answer(tui *t, int yes);   /* the CONFIRM_LOAD answer */
 const char *const *help_lines(int *n);
 
 /* jobs.c: traces and exports on threads of their own, reporting through a
@@ -160,6 +167,9 @@ const char *jobs_exporting(const tui *t);   /* the DIR being exported, or NULL *
 int jobs_tracing(const tui *t);
 int trace_current(const tui *t);
 double tui_cursor_freq(const tui *t);   /* Hz; 0 without results */
+
+/* keys.c */
+void keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
 
 /* tui.c */
 void tui_message(tui *t, int is_error, const char *fmt, ...)
