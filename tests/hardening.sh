@@ -41,8 +41,8 @@ nasty() {
 	_desc=$1
 	shift
 	_t0=$(date +%s)
-	timeout "$limit" "$ZMPTUI" --batch --load "$BASE" --format json -j 2 "$@" \
-		>"$T/out" 2>"$T/err" </dev/null
+	timeout "$limit" "$ZMPTUI" --batch --load "$BASE" --format json -j 2 \
+		--set propagation="$PROP" "$@" >"$T/out" 2>"$T/err" </dev/null
 	rc=$?
 	_dt=$(($(date +%s) - _t0))
 	case $rc in
@@ -92,7 +92,11 @@ must_refuse() {
 	fi
 }
 
-echo "# nasty but valid-looking parameter sets (timeout $limit s each)"
+# Every set twice: by the closed form and by the integrator (doc/physics.md
+# §7): they fail differently (the integrator on stiffness and settle work,
+# the closed form only on its own work bound and eq. 3's denominator).
+nasty_sets() {
+echo "# nasty but valid-looking parameter sets, propagation $PROP (timeout $limit s each)"
 nasty "very stiff tyres" --set cornering_stiffness_front=1e9 --set cornering_stiffness_rear=1e9
 nasty "soft tyres" --set cornering_stiffness_front=1 --set cornering_stiffness_rear=1
 nasty "very stiff roll" --set roll_stiffness=1e9
@@ -136,11 +140,17 @@ nasty "a payload 10 km up" --variant "$T/tower.cfg"
 	done
 } >"$T/p64.cfg"
 nasty "64 payloads" --variant "$T/p64.cfg"
+}
+PROP=exact nasty_sets
+PROP=integrate nasty_sets
 
 echo "# refused with a reason"
-must_refuse "tiny yaw inertia" "too stiff" --set yaw_inertia=1e-6
+must_refuse "tiny yaw inertia, integrated" "too stiff" --set yaw_inertia=1e-6 \
+	--set propagation=integrate
 must_refuse "endless grid" "points: too much work" --set points=10000 --set settle=1000 \
 	--set cycles=1000
+must_refuse "endless grid, integrated" "points: too much work" --set points=10000 \
+	--set settle=1000 --set cycles=1000 --set propagation=integrate
 must_refuse "mass 1e308" "mass: out of range" --set mass=1e308
 must_refuse "unit overflow" "mass: number out of range" --set "mass=1e308 t"
 must_refuse "denormal" "number out of range" --set mass=1e-310

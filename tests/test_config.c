@@ -688,11 +688,11 @@ test_includes(void)
 	CHECK(config_key_info(c, "cycles", &ki) == 0 && !ki.is_set && ki.is_integer);
 	CHECK(config_key_info(c, "payload.nope.x", &ki) == -1);
 	CHECK(config_key_info(c, "nope", &ki) == -1);
-	CHECK(config_nkeys(c) == 18 + 3 * 6 + 10);
+	CHECK(config_nkeys(c) == 18 + 3 * 6 + 11);
 	CHECK(config_key_at(c, 0, &ki) == 0 && strcmp(ki.key, "name") == 0 && ki.is_text);
 	CHECK(config_key_at(c, 18, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
 	CHECK(config_key_at(c, 18 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "tolerance") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
 	CHECK(config_key_at(c, config_nkeys(c), &ki) == -1);
 	for (i = 0; i < config_nkeys(c); i++) {
 		char buf[300];
@@ -1508,7 +1508,7 @@ bad_values(const keydef *k, double *out)
 	case BD_AT_MOST:
 		out[n++] = k->hi * 1.5;
 		break;
-	case BD_SPACING:
+	case BD_CHOICE:
 		out[n++] = 2;
 		out[n++] = -1;
 		break;
@@ -1525,8 +1525,8 @@ set_field(const keydef *k, void *rec, double x)
 		memcpy(f, &x, sizeof x);
 	else if (k->type == KT_INT)
 		*(int *)(void *)f = (int)x;
-	else if (k->type == KT_SPACING)
-		*(zmp_spacing *)(void *)f = (zmp_spacing)(int)x;
+	else if (k->type == KT_CHOICE)
+		*(int *)(void *)f = (int)x;
 }
 
 /* Every entry of TAB over a valid vehicle and test: each bad value of it,
@@ -1586,7 +1586,7 @@ check_table_edits(zmp_config *c, const keydef *tab, int n, const char *prefix)
 			const char *text = texts[j];
 			if (tab[i].type == KT_TEXT)
 				text = j == 0 ? "" : "\x01";   /* empty; a control character */
-			else if (tab[i].type == KT_SPACING)
+			else if (tab[i].type == KT_CHOICE)
 				text = j == 0 ? "bogus" : j == 1 ? "2" : "logarithmic";
 			else if (tab[i].type == KT_INT)
 				text = j == 0 ? "bogus" : j == 1 ? "3.5" : "20000";

@@ -299,13 +299,22 @@ test_work_bounds(void)
 
 	if (c == NULL)
 		return;
+	/* stiffness bounds the integrator's steps, not the closed form's work */
 	CHECK(config_set(c, "yaw_inertia", "1e-6", &err) == 0);
+	CHECK(config_set(c, "propagation", "integrate", &err) == 0);
 	s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
 	CHECK(s == NULL);
 	CHECK_MSG(s == NULL && strstr(err.msg, "too stiff") != NULL && err.cls == ZMP_EINPUT,
 	          "%s", err.msg);
 	sweep_free(s);
+	CHECK(config_set(c, "propagation", "exact", &err) == 0);
+	s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
+	CHECK_MSG(s != NULL, "%s", err.msg);
+	CHECK(s != NULL && sweep_run(s, 1, &err) == 0);
+	sweep_free(s);
 	CHECK(config_set(c, "yaw_inertia", "6400", &err) == 0);
+	/* the integrator's grid bound */
+	CHECK(config_set(c, "propagation", "integrate", &err) == 0);
 	{
 		const char *k[] = { "points", "settle", "cycles", "tolerance" };
 		const char *v[] = { "10000", "1000", "1000", "1e-14" };
@@ -314,6 +323,13 @@ test_work_bounds(void)
 	s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
 	CHECK(s == NULL);
 	CHECK_MSG(s == NULL && strstr(err.msg, "points: too much work") != NULL, "%s", err.msg);
+	sweep_free(s);
+	/* and the closed form's: 10000 points of 1000 cycles */
+	CHECK(config_set(c, "propagation", "exact", &err) == 0);
+	s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
+	CHECK(s == NULL);
+	CHECK_MSG(s == NULL && strstr(err.msg, "points: too much work: about 6.4e+08 "
+	                              "evaluations") != NULL, "%s", err.msg);
 	sweep_free(s);
 	config_free(c);
 }
@@ -357,9 +373,10 @@ test_cancel(void)
 	if (c == NULL)
 		return;
 	{
-		const char *k[] = { "points", "tolerance" };
-		const char *v[] = { "3000", "1e-13" };
-		CHECK(config_set_many(c, k, v, 2, &err) == 0);
+		/* the integrator: the flag is checked every step */
+		const char *k[] = { "points", "tolerance", "propagation" };
+		const char *v[] = { "3000", "1e-13", "integrate" };
+		CHECK(config_set_many(c, k, v, 3, &err) == 0);
 	}
 	s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
 	CHECK_MSG(s != NULL, "%s", err.msg);
@@ -381,6 +398,26 @@ test_cancel(void)
 		t0 = now();
 		sweep_free(s);
 		CHECK(now() - t0 < 1);
+	}
+	/* the closed form checks the flag every 16 quarter periods: 3000 points
+	 * of 1000 cycles (about a minute of work) stop at once too */
+	{
+		const char *k[] = { "cycles", "propagation" };
+		const char *v[] = { "1000", "exact" };
+		CHECK(config_set_many(c, k, v, 2, &err) == 0);
+	}
+	s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
+	CHECK_MSG(s != NULL, "%s", err.msg);
+	if (s) {
+		CHECK(sweep_start(s, 2, &err) == 0);
+		usleep(100000);
+		t0 = now();
+		sweep_cancel(s);
+		CHECK(sweep_wait(s, &err) != 0);
+		CHECK(err.cls == ZMP_ECANCEL);
+		CHECK(now() - t0 < 1);
+		CHECK(sweep_ndone(s) < 3000);
+		sweep_free(s);
 	}
 	config_free(c);
 }

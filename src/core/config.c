@@ -450,7 +450,8 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 	out->section = r->kind == 'v' ? "vehicle" : r->kind == 't' ? "test" : "payload";
 	out->quantity = k->q;
 	out->unit = cfg_display_unit(k, s);
-	out->is_text = k->type == KT_TEXT || k->type == KT_SPACING;
+	out->is_text = k->type == KT_TEXT || k->type == KT_CHOICE;
+	out->choices = k->type == KT_CHOICE ? k->choices : NULL;
 	out->is_integer = k->type == KT_INT;
 	out->is_set = s->set;
 	out->from_include = s->set && s->file > 0;
@@ -515,8 +516,8 @@ cfg_value_text(const keydef *k, const slot *s, const char *text_value,
 	case KT_TEXT:
 		n = snprintf(buf, len, "%s", text_value);
 		break;
-	case KT_SPACING:
-		n = snprintf(buf, len, "%s", s->val == ZMP_SPACING_LINEAR ? "linear" : "log");
+	case KT_CHOICE:
+		n = snprintf(buf, len, "%s", cfg_choice_word(k, (int)s->val));
 		break;
 	case KT_INT:
 		n = snprintf(buf, len, "%d", cfg_slot_int(s));
@@ -552,8 +553,8 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 		config_get(c, key, &si);
 		tmp.set = 1;
 		tmp.val = si / k->default_factor;
-		if (k->type == KT_SPACING)
-			tmp.val = c->test.spacing;
+		if (k->type == KT_CHOICE)
+			tmp.val = cfg_field_get(k, &c->test);
 		s = &tmp;
 	}
 	if (k->type != KT_NUM)

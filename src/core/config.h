@@ -76,7 +76,8 @@ typedef struct zmp_keyinfo {
 	const char *section;         /* "vehicle", "payload", "test" */
 	zmp_quantity quantity;
 	const char *unit;            /* unit shown: as written in the file, else SI/default */
-	int is_text;                 /* name, spacing */
+	int is_text;                 /* name, and the word keys (spacing, propagation) */
+	const char *const *choices;  /* a word key's words, NULL-terminated; else NULL */
 	int is_integer;              /* points, settle, cycles */
 	int is_set;                  /* given in this file or its include (else default) */
 	int from_include;            /* the value comes from the included file */

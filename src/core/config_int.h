@@ -30,9 +30,11 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 18, NPKEYS = 6, NTKEYS = 10 };
+enum { NVKEYS = 18, NPKEYS = 6, NTKEYS = 11 };
 
-typedef enum { KT_NUM, KT_INT, KT_TEXT, KT_SPACING } keytype;
+/* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
+ * is an enum whose values are those indexes: spacing, propagation). */
+typedef enum { KT_NUM, KT_INT, KT_TEXT, KT_CHOICE } keytype;
 
 /* What validation asks of a value besides, for a number, being finite and at
  * most ZMP_CFG_MAGNITUDE_MAX in magnitude (doc/config.md section 4).  Each
@@ -46,7 +48,7 @@ typedef enum {
 	BD_ANGLE_ABS,     /* -HI < value < HI, shown in degrees */
 	BD_AT_MOST,       /* value <= HI */
 	BD_INT_RANGE,     /* LO <= value <= HI, a whole number */
-	BD_SPACING,       /* log or linear */
+	BD_CHOICE,        /* an index into the entry's CHOICES */
 	BD_TOLERANCE,     /* LO <= value <= HI, the limits written as 1e-14 and 1e-2 */
 } boundkind;
 
@@ -62,13 +64,22 @@ typedef struct keydef {
 	double default_factor;   /* meaning of a number written without a unit */
 	size_t off;              /* offsetof the field in zmp_vehicle, zmp_test or
 	                          * zmp_payload (by table): double for KT_NUM, int
-	                          * for KT_INT, zmp_spacing, char[] for KT_TEXT */
+	                          * for KT_INT, an enum for KT_CHOICE, char[] for
+	                          * KT_TEXT */
 	boundkind bound;
 	double lo, hi;
 	/* A check against another key of the same record, made right after
 	 * this key's own; NULL: none.  Returns 0 or -1 with ERR filled. */
 	int (*relation)(const void *rec, zmp_err *err);
+	const char *const *choices; /* KT_CHOICE: the words, NULL-terminated */
 } keydef;
+
+/* KT_CHOICE helpers: the word for index I ("" if out of range), the index of
+ * WORD (-1 if none), and "log or linear" / "exact, integrate or ..." for
+ * messages. */
+const char *cfg_choice_word(const keydef *k, int i);
+int cfg_choice_index(const keydef *k, const char *word);
+void cfg_choice_list(const keydef *k, char *buf, size_t len);
 
 extern const keydef cfg_vkeys[NVKEYS];
 /* cfg_vkeys' "name", the one text key: its slot says whether it is set, its
@@ -79,7 +90,7 @@ extern const keydef cfg_tkeys[NTKEYS];
 
 typedef struct slot {
 	int set;
-	double val;               /* the number as written, in UNIT (spacing: 0/1) */
+	double val;               /* the number as written, in UNIT (a choice: its index) */
 	char unit[ZMP_UNIT_MAX];  /* as written; "" = none (SI, or deg for angles) */
 	int file, line;           /* origin: index into files[] and 1-based line; -1/0 none */
 	int vstart, vend, cstart; /* own layer: value bytes [vstart, vend), comment at cstart or -1 */

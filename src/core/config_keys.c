@@ -19,13 +19,13 @@ static int sprung_within_mass(const void *rec, zmp_err *err);
 static int band_in_order(const void *rec, zmp_err *err);
 
 #define VNUM(n, q, req, field, bd) \
-	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_vehicle, field), bd, 0, 0, NULL }
+	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_vehicle, field), bd, 0, 0, NULL, NULL }
 
 const keydef cfg_vkeys[NVKEYS] = {
-	{ "name", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, name), BD_NONE, 0, 0, NULL },
+	{ "name", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, name), BD_NONE, 0, 0, NULL, NULL },
 	VNUM("mass", ZMP_Q_MASS, 1, mass, BD_POSITIVE),
 	{ "sprung_mass", ZMP_Q_MASS, KT_NUM, 1, 1.0, offsetof(zmp_vehicle, sprung_mass),
-	  BD_POSITIVE, 0, 0, sprung_within_mass },
+	  BD_POSITIVE, 0, 0, sprung_within_mass, NULL },
 	VNUM("cg_to_front_axle", ZMP_Q_LENGTH, 1, cg_to_front_axle, BD_POSITIVE),
 	VNUM("cg_to_rear_axle", ZMP_Q_LENGTH, 1, cg_to_rear_axle, BD_POSITIVE),
 	VNUM("track_width", ZMP_Q_LENGTH, 1, track_width, BD_POSITIVE),
@@ -47,7 +47,7 @@ const keydef cfg_vkeys[NVKEYS] = {
 };
 
 #define PNUM(n, q, req, field, bd) \
-	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_payload, field), bd, 0, 0, NULL }
+	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_payload, field), bd, 0, 0, NULL, NULL }
 
 const keydef cfg_pkeys[NPKEYS] = {
 	PNUM("mass", ZMP_Q_MASS, 1, mass, BD_POSITIVE),
@@ -60,7 +60,12 @@ const keydef cfg_pkeys[NPKEYS] = {
 };
 
 #define TKEY(n, q, type, factor, field, bd, lo, hi, rel) \
-	{ n, q, type, 0, factor, offsetof(zmp_test, field), bd, lo, hi, rel }
+	{ n, q, type, 0, factor, offsetof(zmp_test, field), bd, lo, hi, rel, NULL }
+
+#define TCHOICE(n, field, words) \
+	{ n, ZMP_Q_NONE, KT_CHOICE, 0, 1.0, offsetof(zmp_test, field), BD_CHOICE, 0, 0, NULL, \
+	  words }
+
 
 const keydef cfg_tkeys[NTKEYS] = {
 	TKEY("speed", ZMP_Q_SPEED, KT_NUM, 1.0, speed, BD_POSITIVE, 0, 0, NULL),
@@ -72,12 +77,53 @@ const keydef cfg_tkeys[NTKEYS] = {
 	TKEY("f_max", ZMP_Q_FREQUENCY, KT_NUM, 1.0, f_max, BD_AT_MOST, 0, 1000,
 	     band_in_order),
 	TKEY("points", ZMP_Q_NONE, KT_INT, 1.0, points, BD_INT_RANGE, 2, 10000, NULL),
-	TKEY("spacing", ZMP_Q_NONE, KT_SPACING, 1.0, spacing, BD_SPACING, 0, 0, NULL),
+	TCHOICE("spacing", spacing, zmp_spacing_words),
 	TKEY("settle", ZMP_Q_NONE, KT_INT, 1.0, settle, BD_INT_RANGE, 0, 1000, NULL),
 	TKEY("cycles", ZMP_Q_NONE, KT_INT, 1.0, cycles, BD_INT_RANGE, 1, 1000, NULL),
 	TKEY("tolerance", ZMP_Q_NONE, KT_NUM, 1.0, tolerance, BD_TOLERANCE, 1e-14, 1e-2,
 	     NULL),
+	TCHOICE("propagation", propagation, zmp_propagation_words),
 };
+
+const char *
+cfg_choice_word(const keydef *k, int i)
+{
+	int n;
+
+	for (n = 0; k->choices && k->choices[n]; n++)
+		if (n == i)
+			return k->choices[n];
+	return "";
+}
+
+int
+cfg_choice_index(const keydef *k, const char *word)
+{
+	int i;
+
+	for (i = 0; k->choices && k->choices[i]; i++)
+		if (strcmp(k->choices[i], word) == 0)
+			return i;
+	return -1;
+}
+
+void
+cfg_choice_list(const keydef *k, char *buf, size_t len)
+{
+	size_t used = 0;
+	int i, n = 0;
+
+	while (k->choices && k->choices[n])
+		n++;
+	buf[0] = '\0';
+	for (i = 0; i < n && used < len; i++) {
+		int w = snprintf(buf + used, len - used, "%s%s",
+		                 i == 0 ? "" : i == n - 1 ? " or " : ", ", k->choices[i]);
+		if (w < 0)
+			break;
+		used += (size_t)w;
+	}
+}
 
 /* ---- relations between keys ------------------------------------------------ */
 
@@ -130,8 +176,8 @@ cfg_field_get(const keydef *k, const void *rec)
 	switch (k->type) {
 	case KT_INT:
 		return *(const int *)(const void *)f;
-	case KT_SPACING:
-		return *(const zmp_spacing *)(const void *)f;
+	case KT_CHOICE:
+		return *(const int *)(const void *)f;
 	case KT_NUM:
 		return *(const double *)(const void *)f;
 	default:
@@ -187,9 +233,8 @@ fill_record(const keydef *tab, int n, const slot *s, void *rec)
 		case KT_INT:
 			*(int *)field(&tab[i], rec) = cfg_slot_int(&s[i]);
 			break;
-		case KT_SPACING:
-			*(zmp_spacing *)field(&tab[i], rec) = s[i].val == ZMP_SPACING_LINEAR
-			                                      ? ZMP_SPACING_LINEAR : ZMP_SPACING_LOG;
+		case KT_CHOICE:
+			*(int *)field(&tab[i], rec) = (int)s[i].val;
 			break;
 		case KT_TEXT:
 			break;
@@ -279,9 +324,12 @@ check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err)
 			return zmp_err_set(err, ZMP_EINPUT, "%s: must be between %d and %d (is %d)",
 			                   key, (int)k->lo, (int)k->hi, (int)x);
 		break;
-	case BD_SPACING:
-		if (x != ZMP_SPACING_LOG && x != ZMP_SPACING_LINEAR)
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be log or linear", key);
+	case BD_CHOICE:
+		if (cfg_choice_word(k, (int)x)[0] == '\0' || x != (int)x) {
+			char words[256];
+			cfg_choice_list(k, words, sizeof words);
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be %s", key, words);
+		}
 		break;
 	case BD_TOLERANCE:
 		/* The limits as the man page writes them, not as %g would. */

@@ -215,15 +215,14 @@ cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
 		s->val = 0;
 		s->unit[0] = '\0';
 		return 0;
-	case KT_SPACING:
-		if (strcmp(text, "log") == 0)
-			s->val = ZMP_SPACING_LOG;
-		else if (strcmp(text, "linear") == 0)
-			s->val = ZMP_SPACING_LINEAR;
-		else {
-			snprintf(msg, msglen, "must be log or linear, not '%s'", text);
+	case KT_CHOICE:
+		if (cfg_choice_index(k, text) < 0) {
+			char words[256];
+			cfg_choice_list(k, words, sizeof words);
+			snprintf(msg, msglen, "must be %s, not '%s'", words, text);
 			return -1;
 		}
+		s->val = cfg_choice_index(k, text);
 		s->unit[0] = '\0';
 		return 0;
 	case KT_INT:

@@ -2,6 +2,9 @@
 
 #include "core/units.h"
 
+const char *const zmp_spacing_words[] = { "log", "linear", NULL };
+const char *const zmp_propagation_words[] = { "exact", "integrate", NULL };
+
 void
 zmp_test_defaults(zmp_test *t)
 {

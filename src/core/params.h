@@ -63,6 +63,12 @@ typedef struct zmp_test {
 	zmp_propagation propagation;
 } zmp_test;
 
+/* The words a config file and the outputs use for the enums above, indexed
+ * by value and NULL-terminated: one spelling for the parser, the writers
+ * and the designer (doc/config.md §2). */
+extern const char *const zmp_spacing_words[];
+extern const char *const zmp_propagation_words[];
+
 /* The [test] defaults of SPEC section 6. */
 void zmp_test_defaults(zmp_test *t);
 

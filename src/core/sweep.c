@@ -29,6 +29,12 @@
  * count over the whole valid range (tests/hardening.sh), so that only
  * happens when the integrator is in real trouble. */
 #define SWEEP_STEP_BUDGET 1e8
+/* The same bound for exact propagation (doc/physics.md §7), in evaluations
+ * of the model and eq. 3 (about 0.1 us each): a point costs about
+ * EXACT_EVALS_PER_CYCLE a correlated cycle, whatever its frequency, settle
+ * time or stiffness.  2e8 is about a minute of one core. */
+#define EXACT_EVAL_BUDGET 2e8
+#define EXACT_EVALS_PER_CYCLE 64
 #define POINT_STEP_FACTOR 20
 #define POINT_STEP_SLACK 10000
 /* Traces keep every sample: 5 arrays of this many doubles at most. */
@@ -355,6 +361,15 @@ check_work(const zmp_sweep *s, zmp_err *err)
 	char eb[96];
 	int i;
 
+	if (s->exact) {
+		double evals = (double)r->npoints * r->test.cycles * EXACT_EVALS_PER_CYCLE;
+		if (evals <= EXACT_EVAL_BUDGET)
+			return 0;
+		return zmp_err_set(err, ZMP_EINPUT,
+		    "points: too much work: about %.3g evaluations for %d points of %d "
+		    "cycles (limit %g); lower points or cycles", evals, r->npoints,
+		    r->test.cycles, EXACT_EVAL_BUDGET);
+	}
 	for (i = 0; i < r->npoints; i++) {
 		total += point_work(s, r->points[i].freq_hz, &st);
 		stiff += st;
@@ -520,7 +535,7 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 		if (s->yscale[i] < 1e-6 * floor_y || s->yscale[i] == 0)
 			s->yscale[i] = floor_y > 0 ? 1e-6 * floor_y : 1e-12;
 	}
-	if (s->exact == NULL && check_work(s, err) != 0)
+	if (check_work(s, err) != 0)
 		goto fail;
 	sort_order(s->order, t->points, cost);
 	free(cost);

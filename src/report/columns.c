@@ -174,7 +174,13 @@ report_test_shown(const zmp_test *t, int k)
 const char *
 report_spacing_name(zmp_spacing s)
 {
-	return s == ZMP_SPACING_LINEAR ? "linear" : "log";
+	return zmp_spacing_words[s == ZMP_SPACING_LINEAR];
+}
+
+const char *
+report_propagation_name(zmp_propagation p)
+{
+	return zmp_propagation_words[p == ZMP_PROP_INTEGRATE];
 }
 
 const report_trace_col report_trace_cols[REPORT_NTRACE] = {

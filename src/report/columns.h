@@ -48,6 +48,7 @@ const char *report_test_shown_unit(int k);   /* as the summaries show it */
 double report_test_value(const zmp_test *t, int k);
 double report_test_shown(const zmp_test *t, int k);
 const char *report_spacing_name(zmp_spacing s);   /* "linear" or "log" */
+const char *report_propagation_name(zmp_propagation p);  /* "exact" or "integrate" */
 
 /* ---- a time trace: t steer y_zmp roll a_y ----------------------------- */
 #define REPORT_NTRACE 5

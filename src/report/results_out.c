@@ -35,7 +35,7 @@ json_metrics(FILE *fp, const zmp_metrics *m)
 	report_json_object(fp, kv, ZMP_NMETRICS);
 }
 
-/* "test": every number, then spacing (the one text value of [test]) */
+/* "test": every number, then the words: spacing, propagation (as asked) */
 static void
 json_test(FILE *fp, const zmp_test *t)
 {
@@ -46,7 +46,8 @@ json_test(FILE *fp, const zmp_test *t)
 		report_json_pair(fp, report_test_key(k), report_test_value(t, k));
 		fputs(", ", fp);
 	}
-	fprintf(fp, "\"spacing\": \"%s\"}", report_spacing_name(t->spacing));
+	fprintf(fp, "\"spacing\": \"%s\", \"propagation\": \"%s\"}",
+	        report_spacing_name(t->spacing), report_propagation_name(t->propagation));
 }
 
 static void
@@ -77,6 +78,13 @@ json_vehicle(FILE *fp, const zmp_vehicle_result *r, int full)
 	report_json_string(fp, r->file);
 	fputs(", \"test\": ", fp);
 	json_test(fp, &r->test);
+	/* what the sweep used, and why not exact when exact was asked for
+	 * (doc/output.md §2) */
+	fprintf(fp, ", \"propagation\": \"%s\"", report_propagation_name(r->propagation));
+	if (r->propagation_note[0]) {
+		fputs(", \"propagation_note\": ", fp);
+		report_json_string(fp, r->propagation_note);
+	}
 	fputs(", \"derived\": ", fp);
 	for (i = 0; i < REPORT_NDERIVED; i++)
 		kv[i] = (report_kv){ report_derived_key(i), report_derived_value(r, i) };

@@ -31,7 +31,7 @@ begin_edit(tui *t)
 	cmdline_begin(t, MODE_EDIT, val);
 }
 
-/* +/-: cmdparse_nudge() for numbers; "spacing" flips. */
+/* +/-: cmdparse_nudge() for numbers; a word key steps through its words. */
 static void
 nudge(tui *t, int dir)
 {
@@ -43,9 +43,15 @@ nudge(tui *t, int dir)
 	    config_get_text(c, ki.key, val, sizeof val) < 0)
 		return;
 	if (ki.is_text) {
-		if (strcmp(ki.key, "spacing") == 0 || strcmp(ki.key, "test.spacing") == 0)
-			snprintf(text, sizeof text, "%s", strcmp(val, "log") == 0 ? "linear" : "log");
-		else {
+		if (ki.choices != NULL) {
+			int i = 0, n = 0;
+			while (ki.choices[n])
+				n++;
+			while (i < n && strcmp(ki.choices[i], val) != 0)
+				i++;
+			i = n > 0 ? ((i < n ? i : 0) + dir + n) % n : 0;
+			snprintf(text, sizeof text, "%s", n > 0 ? ki.choices[i] : val);
+		} else {
 			tui_message(t, 1, "%s: not a number (Enter edits it)", ki.key);
 			return;
 		}
