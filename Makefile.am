@@ -48,21 +48,36 @@ src_tui_libdesigner_a_SOURCES = \
 	src/tui/cmdparse.c src/tui/cmdparse.h
 DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)
 
-# ---- the program ------------------------------------------------------------
-bin_PROGRAMS = zmptui
-zmptui_SOURCES = src/main.c \
+# ---- the programs -----------------------------------------------------------
+# zmptui (batch, exports, --check, --trace) links no terminal library; without
+# --batch it hands over to zmptui-designer, a helper in $(pkglibexecdir)
+# (src/tui/launch.c), so a scripted run loads only what it uses.  Both are
+# built from the same main.c; the front ends' code is in two libraries.
+noinst_LIBRARIES += src/batch/libbatch.a src/export/libexport.a
+src_batch_libbatch_a_SOURCES = \
 	src/batch/batch.c src/batch/batch.h \
-	src/batch/traceout.c src/batch/traceout.h \
+	src/batch/traceout.c src/batch/traceout.h
+src_export_libexport_a_SOURCES = \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
 	src/export/summary.c src/export/render.c \
-	src/export/gnuplot.c src/export/gnuplot.h \
+	src/export/gnuplot.c src/export/gnuplot.h
+FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
+
+bin_PROGRAMS = zmptui
+zmptui_SOURCES = src/main.c src/tui/launch.c src/tui/tui.h
+zmptui_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_PKGLIBEXECDIR='"$(pkglibexecdir)"'
+zmptui_LDADD = $(FRONT_LIBS)
+
+pkglibexec_PROGRAMS = zmptui-designer
+zmptui_designer_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
 	src/tui/keys.c
-zmptui_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
-zmptui_LDADD = src/tui/libdesigner.a $(REPORT_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
+zmptui_designer_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
+zmptui_designer_LDADD = src/tui/libdesigner.a $(FRONT_LIBS) $(NCURSESW_LIBS) \
+	$(READLINE_LIBS)
 
 # ---- data -------------------------------------------------------------------
 examplesdir = $(pkgdatadir)/examples
@@ -110,7 +125,7 @@ tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
-	tests/man.sh tests/layers.sh tests/designer_lib.sh
+	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 
