@@ -18,7 +18,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/vehicle.c src/core/vehicle.h \
 	src/core/model.h src/core/model.c src/core/yawroll.c \
 	src/core/zmp.c src/core/zmp.h \
-	src/core/fra.c src/core/fra.h src/core/fra_exact.c \
+	src/core/fra.c src/core/fra.h src/core/fra_int.h src/core/fra_exact.c \
 	src/core/exact.c src/core/exact.h \
 	src/core/sweep.c src/core/sweep.h \
 	src/core/results.c src/core/results.h \
@@ -187,12 +187,13 @@ EXTRA_DIST += doc
 
 # make bench: figures, not tests (tests/bench.sh).  The yardstick is a bare
 # C + GSL rk8pd sweep of the example that shares no code with zmptui.
-EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench
+EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner
+tests_bench_runner_SOURCES = tests/bench/runner.c
 tests_bench_yardstick_SOURCES = tests/bench/yardstick.c
 tests_bench_yardstick_LDADD = $(GSL_LIBS) $(LIBS)
 tests_bench_sweep_bench_SOURCES = tests/bench/sweep_bench.c
 tests_bench_sweep_bench_LDADD = $(CORE_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS)
-bench: all tests/bench/yardstick$(EXEEXT) tests/bench/sweep_bench$(EXEEXT)
+bench: all $(EXTRA_PROGRAMS)
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'
 .PHONY: bench

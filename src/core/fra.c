@@ -6,13 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-struct zmp_fra_ws {
-	int n, dim;
-	gsl_odeiv2_step *step, *step2;  /* step2: peak refinement, off the path */
-	gsl_odeiv2_control *ctl;
-	gsl_odeiv2_evolve *evo;
-	double *z, *zprev, *zprev2, *zcur, *ztmp, *zerr, *x, *dx;
-};
+#include "core/fra_int.h"
 
 /* What the GSL right-hand side needs; lives on fra_run's stack. */
 struct fra_ctx {
@@ -50,7 +44,8 @@ fra_ws_new(int n)
 	ws->ctl = gsl_odeiv2_control_y_new(1e-8, 1e-8);
 	ws->evo = gsl_odeiv2_evolve_alloc(dim);
 	ws->z = calloc(8 * (size_t)dim, sizeof(double));
-	if (!ws->step || !ws->step2 || !ws->ctl || !ws->evo || !ws->z) {
+	ws->mn = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+	if (!ws->step || !ws->step2 || !ws->ctl || !ws->evo || !ws->z || !ws->mn) {
 		fra_ws_free(ws);
 		return NULL;
 	}
@@ -77,6 +72,9 @@ fra_ws_free(zmp_fra_ws *ws)
 		gsl_odeiv2_control_free(ws->ctl);
 	if (ws->evo)
 		gsl_odeiv2_evolve_free(ws->evo);
+	if (ws->mn)
+		gsl_min_fminimizer_free(ws->mn);
+	free(ws->kt);
 	free(ws->z);
 	free(ws);
 }

@@ -24,6 +24,7 @@
 #include <string.h>
 
 #include "core/exact.h"
+#include "core/fra_int.h"
 
 /* A sampled local maximum of |y| within this share of the largest so far
  * may hide the true peak: refine it. */
@@ -240,12 +241,10 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 {
 	struct exc c;
 	struct peak pk;
-	double *kt = NULL;
 	int nk = 0, ki = 0;
 	double T = 1 / f, TN = o->cycles * T, t_s, t_e, R = 0, Im = 0, y;
-	int q, nq = 4 * o->cycles, rc = -1;
+	int q, nq = 4 * o->cycles;
 
-	(void)ws;
 	memset(&c, 0, sizeof c);
 	memset(&pk, 0, sizeof pk);
 	c.e = e;
@@ -264,17 +263,18 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
 
 	pk.T = T;
-	pk.mn = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+	pk.mn = ws->mn;
 	if (sys->has_kink) {
 		/* two a period, and one more at each end */
 		int max = 2 * o->cycles + 4;
-		kt = malloc(max * sizeof *kt);
-		if (kt != NULL)
-			nk = kinks(&c, t_s, t_e, kt, max);
-	}
-	if (pk.mn == NULL || (sys->has_kink && kt == NULL)) {
-		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
-		goto done;
+		if (max > ws->ktcap) {
+			double *p = realloc(ws->kt, max * sizeof *p);
+			if (p == NULL)
+				return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+			ws->kt = p;
+			ws->ktcap = max;
+		}
+		nk = kinks(&c, t_s, t_e, ws->kt, max);
 	}
 	if (ex_y(&c, t_s, NULL, NULL, &y) != 0)
 		goto fail;
@@ -283,13 +283,11 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 	 * quarter holds a lobe of sin or cos, which the rule resolves. */
 	for (q = 0; q < nq; q++) {
 		double a = t_s + q * (T / 4), b = q + 1 == nq ? t_e : t_s + (q + 1) * (T / 4);
-		if (quarter(&c, &pk, a, b, kt, nk, &ki, &R, &Im) != 0)
+		if (quarter(&c, &pk, a, b, ws->kt, nk, &ki, &R, &Im) != 0)
 			goto fail;
 		if ((q & 15) == 15 && o->cancel &&
-		    atomic_load_explicit(o->cancel, memory_order_relaxed)) {
-			zmp_err_set(err, ZMP_ECANCEL, "cancelled");
-			goto done;
-		}
+		    atomic_load_explicit(o->cancel, memory_order_relaxed))
+			return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
 	}
 	if (ex_y(&c, t_e, NULL, NULL, &y) != 0)
 		goto fail;
@@ -304,14 +302,9 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 	out->t_end = t_e;
 	out->steps = 0;
 	out->evals = c.evals;
-	rc = 0;
-	goto done;
+	return 0;
 fail:
 	if (err && err->cls == ZMP_OK)
 		zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated");
-done:
-	if (pk.mn)
-		gsl_min_fminimizer_free(pk.mn);
-	free(kt);
-	return rc;
+	return -1;
 }

@@ -35,6 +35,10 @@
  * time or stiffness.  2e8 is about a minute of one core. */
 #define EXACT_EVAL_BUDGET 2e8
 #define EXACT_EVALS_PER_CYCLE 64
+/* A worker thread costs ~0.1 ms to make and join (and a malloc arena); one
+ * per this many evaluations at most, so the default 30-point exact sweep
+ * (~8000, about 1 ms) runs on one. */
+#define EXACT_EVALS_PER_THREAD 2e4
 #define POINT_STEP_FACTOR 20
 #define POINT_STEP_SLACK 10000
 /* Traces keep every sample: 5 arrays of this many doubles at most. */
@@ -707,6 +711,24 @@ worker(void *arg)
 	return NULL;
 }
 
+/* NTHREADS as asked (<= 0: one per processor), no more than there are
+ * points, nor, for the closed form, than its work pays for. */
+static int
+thread_count(const zmp_sweep *s, int nthreads)
+{
+	if (nthreads <= 0)
+		nthreads = zmp_ncpus();
+	if (nthreads > s->res.npoints)
+		nthreads = s->res.npoints;
+	if (s->exact) {
+		double evals = (double)s->res.npoints * s->res.test.cycles * EXACT_EVALS_PER_CYCLE;
+		int worth = (int)(evals / EXACT_EVALS_PER_THREAD) + 1;
+		if (nthreads > worth)
+			nthreads = worth;
+	}
+	return nthreads > 0 ? nthreads : 1;
+}
+
 int
 sweep_start(zmp_sweep *s, int nthreads, zmp_err *err)
 {
@@ -714,10 +736,7 @@ sweep_start(zmp_sweep *s, int nthreads, zmp_err *err)
 
 	if (s->running)
 		return zmp_err_set(err, ZMP_ESYSTEM, "sweep already running");
-	if (nthreads <= 0)
-		nthreads = zmp_ncpus();
-	if (nthreads > s->res.npoints)
-		nthreads = s->res.npoints;
+	nthreads = thread_count(s, nthreads);
 	s->threads = calloc(nthreads, sizeof *s->threads);
 	if (s->threads == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
@@ -763,8 +782,7 @@ sweep_wait(zmp_sweep *s, zmp_err *err)
 int
 sweep_run(zmp_sweep *s, int nthreads, zmp_err *err)
 {
-	if (nthreads <= 0)
-		nthreads = zmp_ncpus();
+	nthreads = thread_count(s, nthreads);
 	if (nthreads == 1) {
 		/* no thread for a serial run: the benchmark's baseline */
 		s->running = 1;
