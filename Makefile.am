@@ -1,4 +1,4 @@
-# zmptui - one non-recursive Makefile (DESIGN: build, layout and tests).
+# zmptui - one non-recursive Makefile (layout and tests: doc/architecture.md).
 ACLOCAL_AMFLAGS = -I m4
 
 AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src \
@@ -114,7 +114,7 @@ SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 
-# ---- hardening (issue 5): faults, fuzzing, sanitizers, valgrind -------------
+# ---- hardening: faults, fuzzing, sanitizers, valgrind -----------------------
 # Sanitizer builds (./configure --enable-sanitizers) run the same make check;
 # LeakSanitizer may ignore only what ncurses and readline keep by design.
 AM_TESTS_ENVIRONMENT = \

@@ -1,9 +1,10 @@
 #!/bin/sh
-# batch.sh - drive the real zmptui binary in --batch mode end to end (SPEC 7,
-# "Batch output contract").  Expected values are derived here, independently
-# of the program: the SPEC 6 folding formulas worked by hand in awk, the
-# characteristic polynomial of M^-1 A from SPEC 3, margins and metrics
-# recomputed from the points.  Nothing is compared against pasted output.
+# batch.sh - drive the real zmptui binary in --batch mode end to end
+# (doc/output.md §2).  Expected values are derived here, independently of
+# the program: the folding formulas (doc/physics.md §5) worked by hand in
+# awk, the characteristic polynomial of M^-1 A (doc/physics.md §2), margins
+# and metrics recomputed from the points.  Nothing is compared against
+# pasted output.
 #
 # Needs: POSIX sh, awk.  python3 (for the JSON checks) is optional: without it
 # those checks are skipped and said so.
@@ -192,12 +193,13 @@ check "-j 1 and the default give identical TSV" cmp -s "$T/out" "$T/u.tsv"
 # ---------------------------------------------------------------------------
 # 3. Values, against independent computation.
 
-# SPEC 6 folding, worked by hand for the loaded example (the example's own
-# numbers, copied from the SPEC 6 listing, not from the program).
+# Payload folding (doc/physics.md §5), worked by hand for the loaded example
+# (the example's own numbers, copied from the example file's listing,
+# doc/physics.md §6, not from the program).
 run Z --batch --check --load "$L"
 check "--check on the loaded example exits 0" test "$rc" -eq 0
 cp "$T/out" "$T/l.check"
-awkcheck "derived, loaded example (SPEC 6 folding)" "$T/l.check" '
+awkcheck "derived, loaded example (doc/physics.md §5)" "$T/l.check" '
 BEGIN {
 	m = 2553; ms = 2050; a = 1.416; b = 1.924; T = 1.70; h = 0.747
 	hR = 0.50; hu = 0.387; Ixx = 1100; Iyy = 4800; Izz = 6400; Ixz = 0
@@ -272,7 +274,7 @@ NR > 1 {
 }
 END { if (!bad) print "ok grid" }' -F '	'
 
-# Variant minus baseline at equal grids; the loaded truck vs SPEC 8.
+# Variant minus baseline at equal grids; the loaded truck vs doc/physics.md §6.
 awkcheck "delta columns" "$T/ul.tsv" '
 NR > 1 {
 	if ($8 != $1) { print "FAIL row " NR - 1 ": variant_freq_hz " $8 " != freq_hz " $1; bad++ }
@@ -296,7 +298,8 @@ END {
 	else printf "FAIL loaded notch at %s Hz not below unladen notch at %s Hz\n", vnotch, bnotch
 }' -F '	'
 
-# Small amplitude: simulated = analytic (SPEC 5), for both examples.
+# Small amplitude: simulated = analytic (doc/physics.md §4.6), for both
+# examples.
 # 1e-5 rad in degrees.
 SMALL_PROG='
 NR > 1 {
@@ -459,7 +462,7 @@ METRICS = ["dc_gain_db", "peak_gain_db", "peak_freq_hz", "notch_gain_db",
 TEST = ["speed", "steer_amplitude", "bank_angle", "f_min", "f_max", "points",
         "settle", "cycles", "tolerance"]
 G = 9.80665
-# The example's own values that the folding leaves alone (SPEC 6 listing).
+# The example's own values that the folding leaves alone (doc/physics.md §6).
 EX = dict(T=1.70, Cf=130000.0, Cr=150000.0, Kphi=70450.0, Cphi=6440.0, U=22.35)
 
 def close(a, b, rel=1e-9, ab=1e-12):
@@ -558,7 +561,7 @@ def vehicle(v, who, version_file, expect_npoints, check_physics):
                 q[i] -= a * l
             p = q
         ok = all(abs(p[k] - c[k]) <= 1e-7 * abs(c[k]) + 1e-12 for k in range(5))
-        say(ok, "%s eigenvalues are the roots of det(sI - M^-1 A) (SPEC 3): poly %s vs %s"
+        say(ok, "%s eigenvalues are the roots of det(sI - M^-1 A) (doc/physics.md §2): poly %s vs %s"
             % (who, [round(x.real, 6) for x in p], [round(x, 6) for x in c]))
         # roll mode: largest |phi|/||x|| of the eigenvector
         share = []
@@ -653,9 +656,9 @@ elif mode == "variant":
                         v["metrics"][k] - b["metrics"][k], 0, 1e-9)
                 say(ok, "delta.metrics.%s = variant - baseline" % k)
             say(v["metrics"]["dc_gain_db"] - b["metrics"]["dc_gain_db"] > 3,
-                "loaded dc gain > 3 dB above unladen (SPEC 8)")
+                "loaded dc gain > 3 dB above unladen (doc/physics.md §6)")
             say(v["metrics"]["notch_freq_hz"] < b["metrics"]["notch_freq_hz"],
-                "loaded notch at a lower frequency (SPEC 8)")
+                "loaded notch at a lower frequency (doc/physics.md §6)")
             say(b["test"] == v["test"], "variant inherits the baseline's [test]")
 elif mode == "band":
     path = sys.argv[2]

@@ -168,7 +168,7 @@ if acc --set steer_amplitude=0.00057295779513 >"$W/small.tsv"; then
 		if (p < 0) p = -p; if (p > ph) { ph = p; fp = $1 }
 	} END {
 		printf "    simulated vs analytic at 1e-5 rad: max |gain - lin_gain| %.3g dB (at %.4g Hz), max |phase - lin_phase| %.3g deg (at %.4g Hz)\n", g, fg, ph, fp
-		printf "      (SPEC 5 asks for 0.001 dB and 0.01 deg)\n"
+		printf "      (doc/physics.md §4.6 asks for 0.001 dB and 0.01 deg)\n"
 	}' "$W/small.tsv"
 else
 	echo "    simulated vs analytic at 1e-5 rad: run failed: $(head -c 200 "$W/acc.err")"
@@ -185,6 +185,6 @@ else
 fi
 
 echo
-echo "  reference, not measured here (the figures quoted in the issue, same 30-point sweep):"
+echo "  reference, not measured here (figures reported for the same 30-point sweep):"
 echo "    SciPy ~3 s    Octave lsim ~1 s    bare C + GSL ~9 ms"
 exit 0

@@ -1,4 +1,4 @@
-/* The SPEC section 6 stand-in GMC 2500 written out in C, so model tests do
+/* The stand-in GMC 2500 (doc/physics.md §6) written out in C, so model tests do
  * not depend on the config parser. */
 #ifndef ZMP_TEST_EXAMPLE_VEHICLE_H
 #define ZMP_TEST_EXAMPLE_VEHICLE_H
@@ -28,7 +28,8 @@ example_vehicle(zmp_vehicle *v, zmp_test *t)
 	v->roll_stiffness = 70450;
 	v->roll_damping = 6440;
 	if (t)
-		zmp_test_defaults(t);   /* SPEC 6 [test] defaults, as the example file */
+		/* [test] defaults (doc/config.md §2), as the example file */
+		zmp_test_defaults(t);
 }
 
 static inline void

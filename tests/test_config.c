@@ -234,7 +234,8 @@ test_examples(void)
 	CHECK(config_include_path(u) == NULL);
 	CHECK(strcmp(config_path(u), EXAMPLES "gmc2500-unladen.cfg") == 0);
 
-	/* SPEC 8: SSF 1.138, 57.6 % front, roll gradient ~6 deg/g, zeta ~0.35. */
+	/* doc/physics.md §6: SSF 1.138, 57.6 % front, roll gradient ~6 deg/g,
+	 * zeta ~0.35. */
 	CHECK(vehicle_derive(v, &du, &err) == 0);
 	CHECK_NEAR(du.ssf, 1.138, 0, 5e-4);
 	CHECK_NEAR(v->cg_to_rear_axle / (v->cg_to_front_axle + v->cg_to_rear_axle), 0.576, 0, 5e-4);
@@ -269,7 +270,7 @@ test_examples(void)
 	CHECK_NEAR(p->pitch_inertia, 0, 0, 0);
 	CHECK_NEAR(p->yaw_inertia, 300, 0, 0);
 
-	/* The SPEC 6 folding by hand, numbers written out. */
+	/* The folding (doc/physics.md §5) by hand, numbers written out. */
 	CHECK(vehicle_derive(v, &d, &err) == 0);
 	zs = (2553 * 0.747 - 503 * 0.387) / 2050;
 	mp = 3337;

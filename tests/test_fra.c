@@ -1,4 +1,5 @@
-/* The correlation FRA (SPEC 5) on systems with closed-form responses. */
+/* The correlation FRA (doc/physics.md §4) on systems with closed-form
+ * responses. */
 #include <complex.h>
 #include <stdlib.h>
 

@@ -1,7 +1,7 @@
-/* The yaw-roll model (SPEC 3) against closed forms: steady-state yaw-rate
- * gain U/(L + K_us U^2), steady roll gradient m_s h_s/(K_phi - m_s g h_s),
- * the trim on a bank, and eigenvalues that really are roots of
- * det(lambda M - A). */
+/* The yaw-roll model (doc/physics.md §2) against closed forms: steady-state
+ * yaw-rate gain U/(L + K_us U^2), steady roll gradient
+ * m_s h_s/(K_phi - m_s g h_s), the trim on a bank, and eigenvalues that
+ * really are roots of det(lambda M - A). */
 #include <complex.h>
 #include <stdlib.h>
 #include <gsl/gsl_linalg.h>
@@ -105,7 +105,7 @@ main(void)
 		/* a left steer rolls the body to the right: phi > 0 */
 		CHECK(x[1] > 0 && x[2] > 0);
 	}
-	/* The stand-in's roll gradient is about 6 deg/g (SPEC 8). */
+	/* The stand-in's roll gradient is about 6 deg/g (doc/physics.md §6). */
 	CHECK_NEAR(d.ms * d.hs / (d.Kphi - d.ms * g * d.hs) * g * 180 / M_PI, 6.0, 0.05, 0);
 
 	/* Trim on a bank of 5 degrees: a true equilibrium with r = p = 0 and

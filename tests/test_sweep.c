@@ -1,7 +1,8 @@
 /* The whole engine: simulated (eq. 3, GSL) against the analytic linear
- * response at small amplitude (SPEC 5: 0.001 dB and 0.01 deg over the
- * default band), threads against serial, progress, cancel, metrics, and the
- * paper's qualitative finding for the loaded truck (SPEC 8). */
+ * response at small amplitude (doc/physics.md §4.6: 0.001 dB and 0.01 deg
+ * over the default band), threads against serial, progress, cancel,
+ * metrics, and the paper's qualitative finding for the loaded truck
+ * (doc/physics.md §6). */
 #include <complex.h>
 #include <fcntl.h>
 #include <stdatomic.h>
@@ -104,7 +105,7 @@ main(void)
 	CHECK(a.points[0].freq_hz == 0.1 && a.points[29].freq_hz == 3.0);
 	CHECK_NEAR(a.points[1].freq_hz / a.points[0].freq_hz,
 	           a.points[29].freq_hz / a.points[28].freq_hz, 1e-12, 0);
-	/* Metrics from the points as SPEC 7 defines them. */
+	/* Metrics from the points as doc/output.md §1 defines them. */
 	CHECK(a.metrics.dc_gain_db == a.points[0].gain_db);
 	{
 		double gmax = -1e9, gmin = 1e9, fmax = 0, fmin = 0, glin = 0, fcrit = 0;
@@ -135,8 +136,8 @@ main(void)
 	for (i = 1; i < a.npoints; i++)
 		CHECK(fabs(a.points[i].phase_deg - a.points[i - 1].phase_deg) < 180);
 
-	/* SPEC 8: the loaded truck's gain is several dB higher and its notch
-	 * sits at a lower frequency. */
+	/* doc/physics.md §6: the loaded truck's gain is several dB higher and
+	 * its notch sits at a lower frequency. */
 	run(&loaded, &t, 0, &rl);
 	{
 		zmp_delta d;

@@ -1,6 +1,7 @@
-/* Payload folding (SPEC 6) against hand computation.  The expected values
- * were worked out in exact rational arithmetic from the SPEC formulas with
- * the small round numbers below, so they are written as fractions. */
+/* Payload folding (doc/physics.md §5) against hand computation.  The
+ * expected values were worked out in exact rational arithmetic from the
+ * folding formulas with the small round numbers below, so they are written
+ * as fractions. */
 #include "check.h"
 #include "core/vehicle.h"
 

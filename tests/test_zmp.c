@@ -1,8 +1,8 @@
-/* eq. 3 (SPEC 4) against hand-derived closed forms.  Each case keeps only a
- * few terms of the paper's formula alive, so the expected value can be
- * written down from the formula in SAE axes with the ISO -> SAE mapping
- * done by hand: r, rdot, q, theta, a_Gy, a_Gz and I_xz flip sign; phi, p,
- * pdot and I_yz keep it; y(ISO) = -y(SAE). */
+/* eq. 3 (doc/physics.md §3) against hand-derived closed forms.  Each case
+ * keeps only a few terms of the paper's formula alive, so the expected
+ * value can be written down from the formula in SAE axes with the ISO ->
+ * SAE mapping done by hand: r, rdot, q, theta, a_Gy, a_Gz and I_xz flip
+ * sign; phi, p, pdot and I_yz keep it; y(ISO) = -y(SAE). */
 #include "check.h"
 #include "core/zmp.h"
 

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tui.sh - drive the real designer in tmux (DESIGN "The TUI"; issue 3): type
+# tui.sh - drive the real designer in tmux (doc/designer.md): type
 # keys with send-keys, read the screen with capture-pane, compare.
 #
 # A private tmux server (socket in the test's own folder, no config file),

@@ -1,4 +1,4 @@
-/* batch.h - the headless front end: load, sweep, print (SPEC 7 contract).
+/* batch.h - the headless front end: load, sweep, print (doc/output.md §2).
  *
  * Owns: nothing beyond the call; reads the options, prints results to stdout
  * or --output (atomically), messages to stderr.  Returns the exit status:

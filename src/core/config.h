@@ -1,4 +1,4 @@
-/* config.h - .cfg files: parse, validate, edit, save (SPEC section 6).
+/* config.h - .cfg files: parse, validate, edit, save (doc/config.md).
  *
  * Owns: a zmp_config holds the parsed file(s) - this file's lines kept
  * verbatim for saving, the included file's layer, every key's value, unit as
@@ -15,7 +15,8 @@
  * payload keys as "payload.NAME.KEY".  "vehicle.mass" and "test.speed" are
  * accepted too.  Payload names are letters, digits, '_' and '-'.
  *
- * File rules where SPEC section 6 is silent (keep the man page in step):
+ * File rules beyond the plain syntax (doc/config.md §1, §2, §3, §4; keep
+ * the man page in step):
  *  - names of keys, sections and units are case-sensitive;
  *  - a section may appear once per file ([vehicle], [test], each [payload
  *    NAME]); repeating one is an error, even if the keys differ;
@@ -31,10 +32,11 @@
  *    that is no key, section or comment) are "FILE:LINE: message";
  *  - an include (or a file given to config_load) must be a regular file or
  *    a pipe ("--load <(generate)"); devices, sockets and folders are refused;
- *  - physical checks besides SPEC's: track, CG heights, roll and yaw inertia,
- *    cornering and roll stiffness > 0; pitch inertia, roll damping and
- *    payload inertias >= 0; payload height > 0; the laden CG between the axles;
- *    roll_axis_height may be any value as long as h_s > 0.
+ *  - physical checks beyond the obvious (doc/config.md §2): track, CG
+ *    heights, roll and yaw inertia, cornering and roll stiffness > 0; pitch
+ *    inertia, roll damping and payload inertias >= 0; payload height > 0;
+ *    the laden CG between the axles; roll_axis_height may be any value as
+ *    long as h_s > 0.
  */
 #ifndef ZMP_CONFIG_H
 #define ZMP_CONFIG_H
@@ -45,13 +47,14 @@
 
 typedef struct zmp_config zmp_config;
 
-/* Limits of SPEC section 6. */
+/* Limits (doc/config.md §4). */
 #define ZMP_CFG_LINE_MAX (64 * 1024)
 #define ZMP_CFG_INCLUDE_DEPTH 16
-/* Not SPEC's, so that no file can make a load slow or a number overflow:
- * a file (with what it includes, each) at most 16 MiB; every number, in SI
- * units, at most 1e12 in magnitude (a million tonnes is 1e9 kg).  Numbers
- * too small for a double's normal range (1e-310) are out of range too. */
+/* Also limits (doc/config.md §4), so that no file can make a load slow or
+ * a number overflow: a file (with what it includes, each) at most 16 MiB;
+ * every number, in SI units, at most 1e12 in magnitude (a million tonnes is
+ * 1e9 kg).  Numbers too small for a double's normal range (1e-310) are out
+ * of range too. */
 #define ZMP_CFG_FILE_MAX (16L * 1024 * 1024)
 #define ZMP_CFG_MAGNITUDE_MAX 1e12
 
@@ -125,7 +128,7 @@ int config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err);
 
 int config_dirty(const zmp_config *c);
 
-/* Write to PATH (NULL: the file it was loaded from) as SPEC section 6 says:
+/* Write to PATH (NULL: the file it was loaded from) as doc/config.md §5 says:
  * layout and comments kept, edited values rewritten in place in their line's
  * unit (a trailing comment keeps its column while there is room), edits of
  * included keys added as "key = value" after the last key of their section

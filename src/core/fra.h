@@ -1,4 +1,5 @@
-/* fra.h - correlation frequency-response analysis at one frequency (SPEC 5).
+/* fra.h - correlation frequency-response analysis at one frequency
+ * (doc/physics.md §4).
  *
  * Generic over the system: anything with a state, an input u(t) =
  * u0 + u_amp sin(2 pi f t) and a scalar output y.  The sweep plugs the
@@ -82,7 +83,8 @@ void fra_ws_free(zmp_fra_ws *ws);
 int fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
             const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err);
 
-/* The settling rule of SPEC 5: start of the correlation window for F. */
+/* The settle rule of doc/physics.md §4.2: start of the correlation window
+ * for F. */
 double fra_settle_start(double f, int settle, double settle_time);
 
 /* The same analysis (same window, same integrals, same peak) for a linear

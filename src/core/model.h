@@ -1,4 +1,4 @@
-/* model.h - the vehicle-model interface (SPEC section 3).
+/* model.h - the vehicle-model interface (doc/physics.md §2).
  *
  * A model is a parameter set, a state vector, a trim and a right-hand side
  * that also returns the kinematic quantities the ZMP formula needs.  The FRA

@@ -8,7 +8,8 @@ const char *const zmp_propagation_words[] = { "exact", "integrate", NULL };
 void
 zmp_test_defaults(zmp_test *t)
 {
-	/* SPEC section 6, [test]: a 50 mph sine steer of 1 deg over 0.1-3 Hz. */
+	/* [test] defaults (doc/config.md §2): a 50 mph sine steer of 1 deg over
+	 * 0.1-3 Hz. */
 	t->speed = 22.35;
 	t->steer_amplitude = 1.0 * ZMP_DEG;
 	t->bank_angle = 0.0;

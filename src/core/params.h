@@ -69,7 +69,7 @@ typedef struct zmp_test {
 extern const char *const zmp_spacing_words[];
 extern const char *const zmp_propagation_words[];
 
-/* The [test] defaults of SPEC section 6. */
+/* The [test] defaults (doc/config.md §2). */
 void zmp_test_defaults(zmp_test *t);
 
 #endif

@@ -1,4 +1,5 @@
-/* results.h - the one results structure every front end reads (SPEC 7).
+/* results.h - the one results structure every front end reads
+ * (doc/output.md §1).
  *
  * The TUI plots it, batch prints it, the exporter writes it; none of them
  * computes anything from the physics beyond what is here.
@@ -108,8 +109,8 @@ void results_vehicle_free(zmp_vehicle_result *r);
  * frequency) and compute the metrics from the points as they stand. */
 void results_finish(zmp_vehicle_result *r);
 
-/* Baseline vs variant (SPEC 7): at the baseline's frequencies within the
- * overlap of the two bands, the variant interpolated linearly in
+/* Baseline vs variant (doc/output.md §1): at the baseline's frequencies
+ * within the overlap of the two bands, the variant interpolated linearly in
  * log-frequency.  Returns 0 or -1 (no memory). */
 /* V's response at frequency F inside its band: a grid point, or every
  * quantity interpolated linearly in log-frequency between the two around F.

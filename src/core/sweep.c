@@ -17,7 +17,8 @@
 #include "core/vehicle.h"
 #include "core/zmp.h"
 
-/* Simulated time beyond which a parameter set is refused (SPEC 5). */
+/* Simulated time beyond which a parameter set is refused
+ * (doc/physics.md §4.2). */
 #define SETTLE_LIMIT_S 3600.0
 
 /* Bounds on the work, in integrator steps rather than seconds so that a run

@@ -1,4 +1,5 @@
-/* units.h - numbers with units, as the .cfg format writes them (SPEC section 6).
+/* units.h - numbers with units, as the .cfg format writes them
+ * (doc/config.md §1).
  *
  * Owns: a static unit table; no heap.  Parsing is locale-independent (C
  * locale rules whatever setlocale() says) and refuses NaN, inf, hex floats,

@@ -12,7 +12,8 @@ vehicle_derive(const zmp_vehicle *v, zmp_derived *d, zmp_err *err)
 
 	if (!(ms > 0))
 		return zmp_err_set(err, ZMP_EINPUT, "sprung_mass: must be > 0");
-	/* Sprung CG from the whole-vehicle CG and the unsprung CG (SPEC 3). */
+	/* Sprung CG from the whole-vehicle CG and the unsprung CG
+	 * (doc/physics.md §2). */
 	zs = (m * h - mu * v->unsprung_cg_height) / ms;
 
 	for (k = 0; k < v->npayloads; k++) {
@@ -40,7 +41,8 @@ vehicle_derive(const zmp_vehicle *v, zmp_derived *d, zmp_err *err)
 	d->zs = zsp;
 	d->hs = zsp - d->hR;
 
-	/* Parallel-axis sums, every term about the new CGs (SPEC 6). */
+	/* Parallel-axis sums, every term about the new CGs
+	 * (doc/physics.md §5). */
 	d->Ixx = v->roll_inertia + ms * (zsp - zs) * (zsp - zs);
 	d->Ixz = v->product_inertia_xz + ms * (0 - xsp) * (zs - zsp);
 	d->Iyy = v->pitch_inertia + m * (s * s + (hp - h) * (hp - h));

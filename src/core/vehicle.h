@@ -1,4 +1,4 @@
-/* vehicle.h - payload folding and derived quantities (SPEC sections 3 and 6).
+/* vehicle.h - payload folding and derived quantities (doc/physics.md §2, §5).
  *
  * Owns: nothing; zmp_derived is a value type.  This is the one place where
  * payloads are folded into the vehicle; the model, the ZMP formula and every

@@ -1,4 +1,4 @@
-/* yawroll.c - the linear yaw-roll model of SPEC section 3.
+/* yawroll.c - the linear yaw-roll model of doc/physics.md §2.
  *
  * States x = [v, r, phi, p].  The descriptor form M dx/dt = A x + B delta + E
  * is solved for dx/dt once at init (M^-1 A, M^-1 B, M^-1 E kept in priv), so

@@ -1,4 +1,4 @@
-/* zmp.h - the lateral Zero-Moment Point, the paper's eq. 3 (SPEC section 4).
+/* zmp.h - the lateral Zero-Moment Point, the paper's eq. 3 (doc/physics.md §3).
  *
  * Owns: nothing.  Pure functions of a body description and the model's
  * kinematics; thread-safe.  The formula is evaluated literally in SAE axes
@@ -30,7 +30,7 @@ int zmp_eq3(const zmp_body *b, const zmp_kin *k, double *y);
 int zmp_eq3_checked(const zmp_body *b, const zmp_kin *k, double *y, zmp_err *err);
 
 /* Gradient of eq. 3 at rest on a flat road with respect to the zmp_kin
- * components ZMP_KIN_* (the small-angle form of SPEC section 4:
+ * components ZMP_KIN_* (the small-angle form of doc/physics.md §3:
  * y = (I_xx pdot - I_xz rdot - m g h phi - m h a_Gy) / (m g)). */
 void zmp_eq3_gradient(const zmp_body *b, double grad[ZMP_KIN_N]);
 

@@ -1,6 +1,6 @@
 /* export.h - design-review exports: a folder with gnuplot scripts and their
  * data, rendered plots, plain-text and Markdown summaries, and the results
- * in CSV and JSON (DESIGN "Exports for design reviews").
+ * in CSV and JSON (doc/output.md §4).
  *
  * What goes into DIR (names fixed, so reviews and tools can rely on them):
  *   gain.gp phase.gp          |y_zmp/delta| gain and phase over frequency,

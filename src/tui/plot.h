@@ -116,11 +116,11 @@ double plot_nice_range(double *lo, double *hi, int target, int degrees);
  * with as many decimals as STEP needs.  Returns BUF. */
 char *plot_ylabel(double v, double step, char *buf, size_t len);
 
-/* Autoscale: the y range of the finite data of SPEC's series within
+/* Autoscale: the y range of the finite data of the series of *spec within
  * [xmin, xmax]; 0, or -1 when there is none. */
 int plot_data_range(const plot_spec *spec, double *lo, double *hi);
 
-/* Render SPEC into W x H cells (row-major): y labels, axes, ticks, x labels
+/* Render *spec into W x H cells (row-major): y labels, axes, ticks, x labels
  * on the last row, curves, cursor.  The canvas starts at column
  * PLOT_YLABEL_W + 1 and covers rows 0 .. H-3 (every row with no_xaxis).
  * Needs W >= PLOT_YLABEL_W + 4 and H >= 4 (2 with no_xaxis); smaller sizes
