@@ -1,18 +1,20 @@
 #!/bin/sh
-# no_outside_refs.sh - no comment in src/ or tests/ cites the product brief.
+# no_outside_refs.sh - nothing in the tree cites the product brief.
 #
 # The brief (its spec and design notes, and the issue tracker's numbers)
-# does not ship with the program; doc/ does.  A comment that needs a
-# reference cites a page of doc/ and a section (doc/README.md, "How to cite").
+# does not ship with the program; doc/ does.  A comment, message or page
+# that needs a reference cites a page of doc/ and a section (doc/README.md,
+# "How to cite"); tests/docs.sh checks that the section exists.
 # Refused: the spec's upper-case name as a word (its file name, "section
 # 6", a bare number, the possessive, "the ... formulas"), the design notes'
-# upper-case name, and "issue" followed by a number.  The plot canvas's
-# plot_spec parameter, upper-cased in its comments as C comments name
-# parameters, is not a citation and is allowed (the two phrases in $allow).
+# upper-case name, and "issue" followed by a number.  Lower-case "spec" (the
+# plot canvas's plot_spec parameter) is not a citation.
+# Scanned: src/, tests/, doc/, man/, README.md, Makefile.am, configure.ac,
+# .ci/run and tools/ (build products and binaries skipped; a path that is
+# absent, as in a tree without .ci/, is skipped too).
 #
-# Not in make check yet: the comments are being rewritten in one pass
-# (doc/.spec-map, kept out of git, maps each phrase to its citation).
-# Run it by hand:  sh tests/no_outside_refs.sh   (exit 1 lists each line).
+# The scanner is first run on a small tree made here, with one clean and
+# three citing files, so that a scanner that can no longer fail fails.
 : "${top_srcdir:=$(cd "$(dirname "$0")/.." && pwd)}"
 me=no_outside_refs.sh
 LC_ALL=C
@@ -23,14 +25,41 @@ export LC_ALL
 S=SPE; S=${S}C
 D=DESI; D=${D}GN
 pat="\\b$S\\b|\\b$D\\b|\\b[Ii]ssue [0-9]"
-allow="$S's series|Render $S into"
 
-out=$(cd "$top_srcdir" &&
-	find src tests -type f ! -name '*.o' ! -name '*.a' ! -name '*.log' ! -name '*.trs' |
+# scan ROOT: print "FILE:LINE:text" for every line under ROOT that cites
+# the brief.
+scan() {
+	(cd "$1" &&
+	for p in src tests doc man README.md Makefile.am configure.ac .ci/run \
+		tools; do
+		[ -e "$p" ] && find "$p" -type f
+	done |
 	sort | while IFS= read -r f; do
+		case "$f" in *.o|*.a|*.log|*.trs) continue ;; esac
 		grep -Iq . "$f" 2>/dev/null || continue
-		grep -nE "$pat" "$f" | grep -vE "$allow" | sed "s|^|$f:|"
+		grep -nE "$pat" "$f" | sed "s|^|$f:|"
 	done)
+}
+
+# ---- the scanner on a tree of its own ----------------------------------------
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/zmp-refs.XXXXXX") || exit 99
+trap 'rm -rf "$tmp"' EXIT INT TERM HUP
+d=doc
+mkdir -p "$tmp/src" "$tmp/$d" "$tmp/.ci"
+printf '/* plot_spec *spec: see doc/physics.md; tissue 3 */\n' >"$tmp/src/ok.c"
+printf '/* as %s 5 says */\n' "$S" >"$tmp/src/bad1.c"
+printf 'see %s notes\n' "$D" >"$tmp/$d/bad2.md"
+printf '# ---- hardening (%s 5)\n' issue >"$tmp/.ci/run"
+got=$(scan "$tmp")
+n=$(printf '%s\n' "$got" | grep -c 'bad[12]\|\.ci/run')
+if [ "$n" -ne 3 ] || printf '%s\n' "$got" | grep -q ok.c; then
+	echo "$me: FAIL: the scanner found $n of 3 citing files, or the clean one:" >&2
+	printf '%s\n' "$got" >&2
+	exit 1
+fi
+
+# ---- the real tree -----------------------------------------------------------
+out=$(scan "$top_srcdir")
 if [ -n "$out" ]; then
 	n=$(printf '%s\n' "$out" | wc -l)
 	echo "$me: FAIL: $n lines cite the brief instead of doc/:" >&2
