@@ -890,6 +890,16 @@ test_edits(void)
 	CHECK(config_payload_remove(c, "extra", &err) == 0);
 	CHECK(config_payload_remove(c, "crate", &err) == 0);
 	CHECK(config_vehicle(c)->npayloads == 2);
+	{
+		/* the entries removals leave behind are zero again: callers may
+		 * compare vehicles whole */
+		static const zmp_payload zero;
+		const zmp_vehicle *v = config_vehicle(c);
+		int k, clean = 1;
+		for (k = v->npayloads; k < ZMP_MAX_PAYLOADS; k++)
+			clean &= memcmp(&v->payloads[k], &zero, sizeof zero) == 0;
+		CHECK(clean);
+	}
 
 	/* A copy is independent. */
 	d = config_dup(c);

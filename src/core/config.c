@@ -60,7 +60,7 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 	int i, j;
 
 	if (out != base)
-		memcpy(out, base, sizeof *out);
+		cfg_valset_copy(out, base);
 	if (top->v[CFG_VNAME].set)
 		strcpy(out->name, top->name);
 	overlay_slots(out->v, top->v, NVKEYS);
@@ -252,7 +252,7 @@ load_common(const char *text, size_t len, const char *path, const char *dir,
 	    && cfg_load_include(c, c->real, &c->inc, path, c->dir, &c->base, &c->inc_path,
 	                        &c->inc_real, err) != 0)
 		goto fail;
-	c->mine = c->own;
+	cfg_valset_copy(&c->mine, &c->own);
 	if (cfg_overlay(&c->eff, &c->base, &c->mine, &bad) != 0) {
 		zmp_err_set(err, ZMP_EINPUT, "%s:%d: [payload %s]: more than %d payloads",
 		            path, c->own.pay[bad].sec.line, c->own.pay[bad].name,
@@ -401,7 +401,7 @@ config_take_disk_state(zmp_config *to, const zmp_config *from)
 	free(to->inc.value);
 	to->inc = from->inc;
 	to->inc.value = incv;
-	to->own = from->own;
+	cfg_valset_copy(&to->own, &from->own);
 	to->disk = from->disk;
 }
 

@@ -33,9 +33,9 @@ commit_mine(zmp_config *c, valset *newmine, zmp_err *err)
 		free(eff);
 		return -1;
 	}
-	c->mine = *newmine;
-	c->eff = *eff;
-	c->veh = v;
+	cfg_valset_copy(&c->mine, newmine);
+	cfg_valset_copy(&c->eff, eff);
+	cfg_vehicle_copy(&c->veh, &v);
 	c->test = t;
 	free(eff);
 	return 0;
@@ -343,9 +343,9 @@ config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err)
 	free(c->files);
 	c->files = files;
 	c->nfiles = n;
-	c->base = *nb;
-	c->eff = *eff;
-	c->veh = v;
+	cfg_valset_copy(&c->base, nb);
+	cfg_valset_copy(&c->eff, eff);
+	cfg_vehicle_copy(&c->veh, &v);
 	c->test = t;
 	free(nb);
 	free(eff);

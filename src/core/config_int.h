@@ -24,6 +24,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <time.h>
@@ -117,6 +118,32 @@ typedef struct valset {
 	int npay;
 	payload_l pay[ZMP_MAX_PAYLOADS];
 } valset;
+
+/* Copies of a layer and of a vehicle that stop at their last payload in
+ * use.  A layer or vehicle is sized for ZMP_MAX_PAYLOADS (about 45 KB and
+ * 20 KB); copying it whole touched every page of a config on each edit and
+ * load: a third of a batch run's page faults.  A layer's entries past npay
+ * are never read (every new one is cleared where it is added).  The
+ * vehicle a config hands out (config_vehicle) keeps its unused entries
+ * zero, as callers may compare it whole: D must be initialised (it is the
+ * config's own, calloc'ed), and entries a shorter S leaves are cleared. */
+static inline void
+cfg_valset_copy(valset *d, const valset *s)
+{
+	memmove(d, s, offsetof(valset, pay) + (size_t)s->npay * sizeof s->pay[0]);
+}
+
+static inline void
+cfg_vehicle_copy(zmp_vehicle *d, const zmp_vehicle *s)
+{
+	int old = d->npayloads;
+
+	memmove(d, s, offsetof(zmp_vehicle, payloads)
+	              + (size_t)s->npayloads * sizeof s->payloads[0]);
+	if (old > s->npayloads && old <= ZMP_MAX_PAYLOADS)
+		memset(&d->payloads[s->npayloads], 0,
+		       (size_t)(old - s->npayloads) * sizeof d->payloads[0]);
+}
 
 /* The include line of a file. */
 typedef struct incinfo {

@@ -247,14 +247,16 @@ cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test
 {
 	int j;
 
-	memset(v, 0, sizeof *v);
+	memset(v, 0, offsetof(zmp_vehicle, payloads));   /* the used payloads below */
 	snprintf(v->name, sizeof v->name, "%s", vs->v[CFG_VNAME].set ? vs->name : defname);
 	fill_record(cfg_vkeys, NVKEYS, vs->v, v);
 	v->npayloads = vs->npay;
 	for (j = 0; j < vs->npay; j++) {
+		memset(&v->payloads[j], 0, sizeof v->payloads[j]);
 		strcpy(v->payloads[j].name, vs->pay[j].name);
 		fill_record(cfg_pkeys, NPKEYS, vs->pay[j].k, &v->payloads[j]);
 	}
+	memset(t, 0, sizeof *t);   /* padding too: callers compare records whole */
 	zmp_test_defaults(t);
 	fill_record(cfg_tkeys, NTKEYS, vs->t, t);
 }

@@ -542,7 +542,7 @@ cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
 	size_t pos = 0;
 	int rc = 0;
 
-	memset(layer, 0, sizeof *layer);
+	memset(layer, 0, offsetof(valset, pay));   /* npay = 0: the rest is unused */
 	memset(inc, 0, sizeof *inc);
 	memset(&p, 0, sizeof p);
 	p.fname = fname;

@@ -518,8 +518,8 @@ adopt(zmp_config *c, readback *rb, const char *target, const sbuf *out)
 	free(c->inc.value);
 	c->inc = rb->inc;
 	rb->inc.value = NULL;
-	c->own = *rb->own;
-	c->mine = *rb->own;
+	cfg_valset_copy(&c->own, rb->own);
+	cfg_valset_copy(&c->mine, rb->own);
 	cfg_overlay(&c->eff, &c->base, &c->mine, &bad);
 	cfg_disk_written(&c->disk, target, out->s ? out->s : "", out->n);
 }
