@@ -360,6 +360,29 @@ test_trace_bound(void)
 	config_free(c);
 }
 
+/* C's sweep (3000 points) started on two threads and cancelled after
+ * 0.1 s: it stops within a second, unfinished, saying it was cancelled. */
+static void
+cancel_soon(const zmp_config *c)
+{
+	zmp_err err;
+	zmp_sweep *s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
+	double t0;
+
+	CHECK_MSG(s != NULL, "%s", err.msg);
+	if (s == NULL)
+		return;
+	CHECK(sweep_start(s, 2, &err) == 0);
+	usleep(100000);
+	t0 = now();
+	sweep_cancel(s);
+	CHECK(sweep_wait(s, &err) != 0);
+	CHECK(err.cls == ZMP_ECANCEL);
+	CHECK(now() - t0 < 1);
+	CHECK(sweep_ndone(s) < 3000);
+	sweep_free(s);
+}
+
 /* A long sweep cancelled at once stops at once: the flag is checked every
  * step, and sweep_free joins the workers. */
 static void
@@ -378,19 +401,7 @@ test_cancel(void)
 		const char *v[] = { "3000", "1e-13", "integrate" };
 		CHECK(config_set_many(c, k, v, 3, &err) == 0);
 	}
-	s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
-	CHECK_MSG(s != NULL, "%s", err.msg);
-	if (s) {
-		CHECK(sweep_start(s, 2, &err) == 0);
-		usleep(100000);
-		t0 = now();
-		sweep_cancel(s);
-		CHECK(sweep_wait(s, &err) != 0);
-		CHECK(err.cls == ZMP_ECANCEL);
-		CHECK(now() - t0 < 1);
-		CHECK(sweep_ndone(s) < 3000);
-		sweep_free(s);
-	}
+	cancel_soon(c);
 	/* freeing a running sweep cancels and joins it */
 	s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
 	if (s) {
@@ -406,19 +417,7 @@ test_cancel(void)
 		const char *v[] = { "1000", "exact" };
 		CHECK(config_set_many(c, k, v, 2, &err) == 0);
 	}
-	s = sweep_new(config_vehicle(c), config_test(c), "x", &err);
-	CHECK_MSG(s != NULL, "%s", err.msg);
-	if (s) {
-		CHECK(sweep_start(s, 2, &err) == 0);
-		usleep(100000);
-		t0 = now();
-		sweep_cancel(s);
-		CHECK(sweep_wait(s, &err) != 0);
-		CHECK(err.cls == ZMP_ECANCEL);
-		CHECK(now() - t0 < 1);
-		CHECK(sweep_ndone(s) < 3000);
-		sweep_free(s);
-	}
+	cancel_soon(c);
 	config_free(c);
 }
 
