@@ -52,7 +52,7 @@ done
 # in zmptui.cfg.5
 groff -man -t -Tascii -rHY=0 -rLL=300n -P-c -P-b -P-u "$top_srcdir/man/zmptui.cfg.5" 2>/dev/null >"$T/c5.txt"
 for k in $(sed -n 's/^\([a-z_]*\) *=.*/\1/p' "$EXAMPLES"/*.cfg | sort -u) \
-	speed steer_amplitude bank_angle f_min f_max points spacing settle cycles tolerance \
+	speed steer_amplitude bank_angle f_min f_max points spacing settle cycles tolerance propagation \
 	product_inertia_xz product_inertia_yz; do
 	check "zmptui.cfg.5 documents $k" grep -q -e "$k" "$T/c5.txt"
 done

@@ -925,7 +925,7 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
 		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: %.3g samples "
 		                   "(limit %ld): use fewer samples a period", f, nsamples,
 		                   TRACE_MAX_SAMPLES);
-	if (point_work(s, f, NULL) > SWEEP_STEP_BUDGET)
+	if (s->exact == NULL && point_work(s, f, NULL) > SWEEP_STEP_BUDGET)
 		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: too much work "
 		                   "(about %.3g integrator steps, limit %g)", f,
 		                   point_work(s, f, NULL), SWEEP_STEP_BUDGET);
