@@ -423,29 +423,43 @@ build_grid(zmp_sweep *s)
 	return 0;
 }
 
-static int
-cost_cmp(const void *a, const void *b, void *ctx)
-{
-	const double *c = ctx;
-	int i = *(const int *)a, j = *(const int *)b;
+struct qitem {
+	double cost;
+	int i;
+};
 
-	if (c[i] != c[j])
-		return c[i] > c[j] ? -1 : 1;
-	return i - j;
+/* most expensive first, then by index (a total order: the same queue on
+ * every run) */
+static int
+qitem_cmp(const void *a, const void *b)
+{
+	const struct qitem *x = a, *y = b;
+
+	if (x->cost != y->cost)
+		return x->cost > y->cost ? -1 : 1;
+	return x->i - y->i;
 }
 
-/* insertion sort with context: n is small, and qsort_r is not C11 */
+/* ORDER = the indexes by COST.  qsort on (cost, index) pairs: up to 10000
+ * points, so no quadratic sort (an insertion sort took 7 ms of sweep_new
+ * at 3000 points).  Without memory the grid order stays: slower, not
+ * wrong. */
 static void
 sort_order(int *order, int n, const double *cost)
 {
-	int i, j;
+	struct qitem *q = malloc((size_t)n * sizeof *q);
+	int i;
 
-	for (i = 1; i < n; i++) {
-		int v = order[i];
-		for (j = i; j > 0 && cost_cmp(&order[j - 1], &v, (void *)cost) > 0; j--)
-			order[j] = order[j - 1];
-		order[j] = v;
+	if (q == NULL)
+		return;
+	for (i = 0; i < n; i++) {
+		q[i].cost = cost[order[i]];
+		q[i].i = order[i];
 	}
+	qsort(q, (size_t)n, sizeof *q, qitem_cmp);
+	for (i = 0; i < n; i++)
+		order[i] = q[i].i;
+	free(q);
 }
 
 zmp_sweep *
