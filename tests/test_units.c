@@ -103,6 +103,149 @@ test_table(void)
 	}
 }
 
+/* Every other spelling (doc/config.md §1), each against its hand factor:
+ * the same SI value as the table's spelling, and the same canonical name. */
+static void
+test_spellings(void)
+{
+	static const struct {
+		const char *text;
+		zmp_quantity q;
+		double si;
+		const char *canonical;
+	} cases[] = {
+		{ "100 lbs", ZMP_Q_MASS, 100 * 0.45359237, "lb" },
+		{ "90 kph", ZMP_Q_SPEED, 25, "km/h" },
+		{ "90 kmh", ZMP_Q_SPEED, 25, "km/h" },
+		{ "90 km/hr", ZMP_Q_SPEED, 25, "km/h" },
+		{ "90km/hr", ZMP_Q_SPEED, 25, "km/h" },
+		{ "50 mi/h", ZMP_Q_SPEED, 22.352, "mph" },
+		{ "50 mi/hr", ZMP_Q_SPEED, 22.352, "mph" },
+		{ "180 \302\260", ZMP_Q_ANGLE, PI, "deg" },            /* degree sign */
+		{ "180\302\260", ZMP_Q_ANGLE, PI, "deg" },
+		{ "1100 kgm^2", ZMP_Q_INERTIA, 1100, "kg*m^2" },
+		{ "1100 kg m^2", ZMP_Q_INERTIA, 1100, "kg*m^2" },
+		{ "1100 kg.m^2", ZMP_Q_INERTIA, 1100, "kg*m^2" },
+		{ "1100 kg\302\267m\302\262", ZMP_Q_INERTIA, 1100, "kg*m^2" },  /* kg·m² */
+		{ "1100 kg*m\302\262", ZMP_Q_INERTIA, 1100, "kg*m^2" },
+		{ "1 lbft^2", ZMP_Q_INERTIA, 0.45359237 * 0.3048 * 0.3048, "lb*ft^2" },
+		{ "1 lb ft^2", ZMP_Q_INERTIA, 0.45359237 * 0.3048 * 0.3048, "lb*ft^2" },
+		{ "1 N/\302\260", ZMP_Q_CORNERING, 180 / PI, "N/deg" },
+		{ "70450 Nm/rad", ZMP_Q_ROLL_STIFFNESS, 70450, "N*m/rad" },
+		{ "70450 N m/rad", ZMP_Q_ROLL_STIFFNESS, 70450, "N*m/rad" },
+		{ "1 Nm/deg", ZMP_Q_ROLL_STIFFNESS, 180 / PI, "N*m/deg" },
+		{ "1 N.m/deg", ZMP_Q_ROLL_STIFFNESS, 180 / PI, "N*m/deg" },
+		{ "1 N-m/deg", ZMP_Q_ROLL_STIFFNESS, 180 / PI, "N*m/deg" },
+		{ "1 N\302\267m/deg", ZMP_Q_ROLL_STIFFNESS, 180 / PI, "N*m/deg" },    /* N·m */
+		{ "1 N\342\213\205m/deg", ZMP_Q_ROLL_STIFFNESS, 180 / PI, "N*m/deg" }, /* N⋅m */
+		{ "1 N * m/deg", ZMP_Q_ROLL_STIFFNESS, 180 / PI, "N*m/deg" },
+		{ "1 Nm/\302\260", ZMP_Q_ROLL_STIFFNESS, 180 / PI, "N*m/deg" },
+		{ "6440 Nms/rad", ZMP_Q_ROLL_DAMPING, 6440, "N*m*s/rad" },
+		{ "6440 N m s/rad", ZMP_Q_ROLL_DAMPING, 6440, "N*m*s/rad" },
+		{ "6440 N.m.s/rad", ZMP_Q_ROLL_DAMPING, 6440, "N*m*s/rad" },
+		{ "6440 Nm/(rad/s)", ZMP_Q_ROLL_DAMPING, 6440, "N*m*s/rad" },
+		{ "6440 N*m/(rad/s)", ZMP_Q_ROLL_DAMPING, 6440, "N*m*s/rad" },
+		{ "1 Nms/deg", ZMP_Q_ROLL_DAMPING, 180 / PI, "N*m*s/deg" },
+		{ "1 Nm/(deg/s)", ZMP_Q_ROLL_DAMPING, 180 / PI, "N*m*s/deg" },
+		{ "1 N\302\267m/(\302\260/s)", ZMP_Q_ROLL_DAMPING, 180 / PI, "N*m*s/deg" },
+	};
+	size_t i;
+
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		const char *u = cases[i].text, *canon;
+		double num;
+		char unit[ZMP_UNIT_MAX], msg[256];
+
+		CHECK_NEAR(si_of(u, cases[i].q, 1), cases[i].si, 1e-15, 0);
+		/* the unit is kept as written, and names the table's unit */
+		CHECK(units_parse_number(u, cases[i].q, &num, unit, sizeof unit, msg, sizeof msg) == 0);
+		canon = units_canonical(cases[i].q, unit);
+		if (canon == NULL || strcmp(canon, cases[i].canonical) != 0) {
+			check_failures++;
+			fprintf(stderr, "units_canonical('%s') = %s, want %s\n", unit,
+			        canon ? canon : "NULL", cases[i].canonical);
+		}
+		check_count++;
+	}
+	CHECK(strcmp(units_canonical(ZMP_Q_MASS, "kg"), "kg") == 0);
+	CHECK(units_canonical(ZMP_Q_LENGTH, "kg") == NULL);
+	CHECK(units_canonical(ZMP_Q_LENGTH, "furlong") == NULL);
+	{
+		/* a spelling of another kind's unit still says which kind */
+		double f;
+		const char *kind;
+		CHECK(units_factor(ZMP_Q_ROLL_STIFFNESS, "Nms/deg", &f, &kind) == -1);
+		CHECK(kind != NULL && strcmp(kind, "a roll damping") == 0);
+	}
+	/* A separator joins two unit symbols only; case is kept. */
+	check_fail("1 .kg", ZMP_Q_MASS, "unknown unit '.kg'");
+	check_fail("1 k g", ZMP_Q_MASS, "unknown unit 'k g'");
+	check_fail("1 kg.", ZMP_Q_MASS, "unknown unit 'kg.'");
+	check_fail("1 Nm/deg", ZMP_Q_CORNERING, "unit 'Nm/deg' is a roll stiffness, expected a "
+	           "cornering stiffness (N/rad, N/deg)");
+	check_fail("90 KPH", ZMP_Q_SPEED, "unknown unit 'KPH' (units are case-sensitive: 'kph'?), "
+	           "expected a speed (m/s, km/h, mph)");
+	check_fail("1 HZ", ZMP_Q_FREQUENCY, "(units are case-sensitive: 'Hz'?)");
+	check_fail("1 KG", ZMP_Q_MASS, "(units are case-sensitive: 'kg'?)");
+	check_fail("1 NM/DEG", ZMP_Q_ROLL_STIFFNESS, "(units are case-sensitive: 'Nm/deg'?)");
+	check_fail("1 HZ", ZMP_Q_MASS, "unknown unit 'HZ', expected a mass");   /* no hint across kinds */
+	check_fail("+10%", ZMP_Q_MASS, "'%' is not a unit: a change by a share of the value "
+	           "(+10%, -5%) is an edit (--set KEY=+10%, :set KEY +10%), not a value");
+}
+
+/* units_relative: what is a relative change, what is refused and why. */
+static void
+check_rel_parse(const char *text, int want_rc, double want_pct, const char *want_msg)
+{
+	double pct = 12345;
+	char msg[256] = "";
+	int rc = units_relative(text, &pct, msg, sizeof msg);
+
+	CHECK(rc == want_rc);
+	if (rc != want_rc)
+		fprintf(stderr, "  units_relative('%s') = %d: %s\n", text, rc, msg);
+	if (want_rc == 1)
+		CHECK(pct == want_pct);
+	else
+		CHECK(pct == 12345);
+	if (want_msg != NULL)
+		CHECK_STR_CONTAINS(msg, want_msg);
+}
+
+static void
+test_relative(void)
+{
+	check_rel_parse("+10%", 1, 10, NULL);
+	check_rel_parse("-5%", 1, -5, NULL);
+	check_rel_parse("  +2.5 %  ", 1, 2.5, NULL);
+	check_rel_parse("-0.5%", 1, -0.5, NULL);
+	check_rel_parse("+1e1%", 1, 10, NULL);
+	check_rel_parse("2600 kg", 0, 0, NULL);
+	check_rel_parse("+2600", 0, 0, NULL);
+	check_rel_parse("10%", -1, 0, "'10%': a change by a share of the value needs its sign");
+	check_rel_parse("%", -1, 0, "needs its sign");
+	check_rel_parse("+%", -1, 0, "'+%': bad change by a share of the value");
+	check_rel_parse("+x%", -1, 0, "bad change");
+	check_rel_parse("+1e999%", -1, 0, "bad change");
+	check_rel_parse("+10% kg", -1, 0, "is a signed number and '%' only");
+	check_rel_parse("+10 kg%", -1, 0, "is a signed number and '%' only");
+	check_rel_parse("+10%%", -1, 0, "is a signed number and '%' only");
+	check_rel_parse("+10%5", -1, 0, "is a signed number and '%' only");
+	check_rel_parse("+10", 0, 0, NULL);
+
+	/* hand products, exact as decimals */
+	CHECK(units_relative_apply(2553, 10) == 2808.3);
+	CHECK(units_relative_apply(2553, -5) == 2425.35);
+	CHECK(units_relative_apply(0.747, 10) == 0.8217);
+	CHECK(units_relative_apply(5628, 10) == 6190.8);
+	CHECK(units_relative_apply(-1.524, 10) == -1.6764);
+	CHECK(units_relative_apply(22.35, 2.5) == 22.90875);
+	CHECK(units_relative_apply(1.0 / 3.0, 10) == 0.366666666666667);   /* 15 digits */
+	CHECK(units_relative_apply(2553, -100) == 0);
+	CHECK(units_relative_apply(0.5, -150) == -0.25);
+	CHECK(!isfinite(units_relative_apply(1e308, 1e10)));
+}
+
 static void
 test_errors(void)
 {
@@ -268,6 +411,8 @@ int
 main(void)
 {
 	test_table();
+	test_spellings();
+	test_relative();
 	test_errors();
 	test_locale();
 	test_format();

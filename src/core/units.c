@@ -55,6 +55,36 @@ static const unit_def unit_table[] = {
 };
 #define NUNITS (sizeof unit_table / sizeof unit_table[0])
 
+/* Other spellings engineers type for the units above, written as
+ * normalise_unit() leaves them (doc/config.md §1): "Nm/deg", "N.m/deg",
+ * "N-m/deg" and "N m/deg" all reach "Nm/deg" or "N*m/deg".  A value keeps the
+ * spelling it was given, so a saved file shows what was typed. */
+typedef struct unit_alias {
+	const char *alias;
+	const char *name;   /* its unit_table spelling */
+} unit_alias;
+
+static const unit_alias alias_table[] = {
+	{ "lbs", "lb" },
+	{ "kph", "km/h" },
+	{ "kmh", "km/h" },
+	{ "km/hr", "km/h" },
+	{ "mi/h", "mph" },
+	{ "mi/hr", "mph" },
+	{ "kgm^2", "kg*m^2" },
+	{ "lbft^2", "lb*ft^2" },
+	{ "Nm/rad", "N*m/rad" },
+	{ "Nm/deg", "N*m/deg" },
+	{ "Nms/rad", "N*m*s/rad" },
+	{ "Nms/deg", "N*m*s/deg" },
+	/* damping as torque per roll rate */
+	{ "Nm/(rad/s)", "N*m*s/rad" },
+	{ "N*m/(rad/s)", "N*m*s/rad" },
+	{ "Nm/(deg/s)", "N*m*s/deg" },
+	{ "N*m/(deg/s)", "N*m*s/deg" },
+};
+#define NALIASES (sizeof alias_table / sizeof alias_table[0])
+
 static const char *const kind_names[] = {
 	[ZMP_Q_NONE] = "a plain number",
 	[ZMP_Q_MASS] = "a mass",
@@ -100,29 +130,6 @@ describe_kind(zmp_quantity q, char *buf, size_t len)
 		snprintf(buf + n, len - n, ")");
 }
 
-int
-units_factor(zmp_quantity q, const char *unit, double *factor,
-             const char **kind_of_unit)
-{
-	size_t i;
-
-	if (kind_of_unit != NULL)
-		*kind_of_unit = NULL;
-	for (i = 0; i < NUNITS; i++) {
-		if (strcmp(unit_table[i].name, unit) != 0)
-			continue;
-		if (unit_table[i].q == q) {
-			if (factor != NULL)
-				*factor = unit_table[i].factor;
-			return 0;
-		}
-		if (kind_of_unit != NULL)
-			*kind_of_unit = kind_names[unit_table[i].q];
-		return -1;
-	}
-	return -1;
-}
-
 static int
 is_space(char c)
 {
@@ -133,6 +140,159 @@ static int
 is_digit(char c)
 {
 	return c >= '0' && c <= '9';
+}
+
+static int
+is_ascii_alpha(unsigned char c)
+{
+	return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+/* Length of the product separator at P (' ', tab, '*', '.', '-', U+00B7
+ * middle dot, U+22C5 dot operator), 0 if none. */
+static size_t
+separator_len(const unsigned char *p)
+{
+	if (*p == ' ' || *p == '\t' || *p == '*' || *p == '.' || *p == '-')
+		return 1;
+	if (p[0] == 0xC2 && p[1] == 0xB7)
+		return 2;
+	if (p[0] == 0xE2 && p[1] == 0x8B && p[2] == 0x85)
+		return 3;
+	return 0;
+}
+
+/* UNIT as the tables spell it: U+00B0 (degree sign) becomes "deg", U+00B2
+ * (superscript two) "^2", and a run of separators between a letter or digit
+ * and a letter one '*' ("N.m", "N-m", "N m", "N\u00b7m": "N*m").  A separator
+ * anywhere else is kept, so ".kg" or "k g" stay unknown.  -1 if too long. */
+static int
+normalise_unit(const char *unit, char *out, size_t len)
+{
+	const unsigned char *p = (const unsigned char *)unit;
+	size_t n = 0;
+
+	while (*p != '\0') {
+		const char *rep = NULL;
+		size_t in = 0, k, r;
+
+		if (p[0] == 0xC2 && p[1] == 0xB0) {
+			rep = "deg";
+			in = 2;
+		} else if (p[0] == 0xC2 && p[1] == 0xB2) {
+			rep = "^2";
+			in = 2;
+		} else if ((k = separator_len(p)) > 0) {
+			size_t run = 0;
+			while ((k = separator_len(p + run)) > 0)
+				run += k;
+			in = run;
+			if (n > 0 && (is_ascii_alpha((unsigned char)out[n - 1]) || is_digit(out[n - 1]))
+			    && (is_ascii_alpha(p[run]) || (p[run] == 0xC2 && p[run + 1] == 0xB0)))
+				rep = "*";
+		}
+		if (rep == NULL) {
+			if (in == 0)
+				in = 1;
+			for (r = 0; r < in; r++) {
+				if (n + 1 >= len)
+					return -1;
+				out[n++] = (char)p[r];
+			}
+		} else {
+			r = strlen(rep);
+			if (n + r >= len)
+				return -1;
+			memcpy(out + n, rep, r);
+			n += r;
+		}
+		p += in;
+	}
+	out[n] = '\0';
+	return 0;
+}
+
+/* The unit_table entry UNIT spells (in any accepted spelling), or NULL. */
+static const unit_def *
+find_unit(const char *unit)
+{
+	char norm[64];
+	size_t i, j;
+
+	if (normalise_unit(unit, norm, sizeof norm) != 0)
+		return NULL;
+	for (i = 0; i < NUNITS; i++)
+		if (strcmp(unit_table[i].name, norm) == 0)
+			return &unit_table[i];
+	for (j = 0; j < NALIASES; j++)
+		if (strcmp(alias_table[j].alias, norm) == 0)
+			for (i = 0; i < NUNITS; i++)
+				if (strcmp(unit_table[i].name, alias_table[j].name) == 0)
+					return &unit_table[i];
+	return NULL;
+}
+
+/* ASCII strcmp ignoring case, whatever the locale. */
+static int
+same_ignoring_case(const char *a, const char *b)
+{
+	for (; *a && *b; a++, b++) {
+		char x = *a >= 'A' && *a <= 'Z' ? (char)(*a - 'A' + 'a') : *a;
+		char y = *b >= 'A' && *b <= 'Z' ? (char)(*b - 'A' + 'a') : *b;
+		if (x != y)
+			return 0;
+	}
+	return *a == *b;
+}
+
+/* For "KG" or "Kph": the spelling of Q's unit that differs only in case,
+ * or NULL.  Units are case-sensitive ("M" would be mega), so it is only a
+ * hint in the message. */
+static const char *
+case_hint(zmp_quantity q, const char *unit)
+{
+	char norm[64];
+	size_t i;
+
+	if (normalise_unit(unit, norm, sizeof norm) != 0)
+		return NULL;
+	for (i = 0; i < NUNITS; i++)
+		if (unit_table[i].q == q && same_ignoring_case(unit_table[i].name, norm))
+			return unit_table[i].name;
+	for (i = 0; i < NALIASES; i++) {
+		const unit_def *d = find_unit(alias_table[i].name);
+		if (d != NULL && d->q == q && same_ignoring_case(alias_table[i].alias, norm))
+			return alias_table[i].alias;
+	}
+	return NULL;
+}
+
+int
+units_factor(zmp_quantity q, const char *unit, double *factor,
+             const char **kind_of_unit)
+{
+	const unit_def *d = find_unit(unit);
+
+	if (kind_of_unit != NULL)
+		*kind_of_unit = NULL;
+	if (d == NULL)
+		return -1;
+	if (d->q == q) {
+		if (factor != NULL)
+			*factor = d->factor;
+		return 0;
+	}
+	if (kind_of_unit != NULL)
+		*kind_of_unit = kind_names[d->q];
+	return -1;
+}
+
+const char *
+units_canonical(zmp_quantity q, const char *unit)
+{
+	const unit_def *d = find_unit(unit);
+
+	return d != NULL && d->q == q ? d->name : NULL;
 }
 
 /* Length of the C-grammar decimal number at S ([+-] digits [. digits]
@@ -273,9 +433,17 @@ units_parse_number(const char *text, zmp_quantity q, double *num,
 		return -1;
 	}
 	if (ulen > 0 && units_factor(q, unit, &factor, &kind) != 0) {
+		const char *hint = case_hint(q, unit);
 		describe_kind(q, kinds, sizeof kinds);
-		if (kind != NULL)
+		if (strcmp(unit, "%") == 0)
+			snprintf(errbuf, errlen, "'%%' is not a unit: a change by a share of the "
+			         "value (+10%%, -5%%) is an edit (--set KEY=+10%%, :set KEY +10%%), "
+			         "not a value");
+		else if (kind != NULL)
 			snprintf(errbuf, errlen, "unit '%s' is %s, expected %s", unit, kind, kinds);
+		else if (hint != NULL)
+			snprintf(errbuf, errlen, "unknown unit '%s' (units are case-sensitive: "
+			         "'%s'?), expected %s", unit, hint, kinds);
 		else
 			snprintf(errbuf, errlen, "unknown unit '%s', expected %s", unit, kinds);
 		return -1;
@@ -334,6 +502,61 @@ format_c(char *buf, size_t len, const char *fmt, int prec, double x)
 	uselocale(old);
 	freelocale(cloc);
 	return n;
+}
+
+int
+units_relative(const char *text, double *pct, char *errbuf, size_t errlen)
+{
+	const char *p = text, *q;
+	double v;
+	int n, percent;
+
+	if (strchr(text, '%') == NULL)
+		return 0;
+	while (is_space(*p))
+		p++;
+	if (*p != '+' && *p != '-') {
+		snprintf(errbuf, errlen, "'%s': a change by a share of the value needs its "
+		         "sign: +10%% or -10%%", p);
+		return -1;
+	}
+	n = scan_number(p);
+	if (n <= 0 || convert_c(p, (size_t)n, &v) != 0) {
+		snprintf(errbuf, errlen, "'%s': bad change by a share of the value "
+		         "(+10%%, -5%%, +2.5%%)", p);
+		return -1;
+	}
+	/* "NUMBER %" and white space only: no unit, nothing after the '%' */
+	for (q = p + n; is_space(*q); q++)
+		;
+	percent = *q == '%';
+	for (q += percent; is_space(*q); q++)
+		;
+	if (!percent || *q != '\0') {
+		snprintf(errbuf, errlen, "'%s': a change by a share of the value is a signed "
+		         "number and '%%' only (+10%%, -5%%), without a unit", p);
+		return -1;
+	}
+	*pct = v;
+	return 1;
+}
+
+double
+units_relative_apply(double num, double pct)
+{
+	/* (100 + p) / 100 rather than 1 + p/100: for whole per cents the
+	 * product is exact before the one rounding of the division. */
+	double x = num * (100.0 + pct) / 100.0, back;
+	char buf[64];
+
+	if (!isfinite(x) || x == 0)
+		return x;
+	/* 5628 lb +10% is 6190.8 lb, not 6190.800000000001: any decimal of 15
+	 * significant digits survives a round trip through a double
+	 * (DBL_DIG), so rounding there drops only the product's noise. */
+	if (format_c(buf, sizeof buf, "%.*g", 15, x) > 0 && units_strtod(buf, &back) == 0)
+		return back;
+	return x;
 }
 
 /* "1e+03" -> "1e3", "1e-08" -> "1e-8": the way people write exponents. */

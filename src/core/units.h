@@ -31,11 +31,20 @@ typedef enum {
 /* The SI unit's spelling for a quantity ("kg", "m", "rad", ...; "" for NONE). */
 const char *units_si_name(zmp_quantity q);
 
-/* Factor that converts a value in UNIT to SI for quantity Q.
+/* Factor that converts a value in UNIT to SI for quantity Q.  UNIT may be
+ * any accepted spelling (doc/config.md §1): the table's ("N*m/deg"), one
+ * with another product separator ("N.m/deg", "N-m/deg", "N m/deg", a middle
+ * dot), run together ("Nm/deg", "Nms/deg", "kgm^2"), the degree sign and
+ * superscript two, or an alias ("kph", "kmh", "km/hr", "lbs", "mi/h",
+ * "Nm/(rad/s)").  Case matters: "KG" is unknown.
  * Returns 0 and sets *factor, or -1 if UNIT is unknown or of another kind
  * (then *kind_of_unit, if non-NULL, names the kind UNIT belongs to, or NULL). */
 int units_factor(zmp_quantity q, const char *unit, double *factor,
                  const char **kind_of_unit);
+
+/* The table's spelling of UNIT if it is a unit of Q ("N*m/deg" for
+ * "Nm/deg"), else NULL: two spellings name the same unit when these agree. */
+const char *units_canonical(zmp_quantity q, const char *unit);
 
 /* Parse "NUMBER [UNIT]" (white space around and between allowed).
  * Without a unit the number is multiplied by DEFAULT_FACTOR (1 for SI; pi/180
@@ -53,6 +62,18 @@ int units_parse(const char *text, zmp_quantity q, double default_factor,
 int units_parse_number(const char *text, zmp_quantity q, double *num,
                        char *unit_out, size_t unit_len,
                        char *errbuf, size_t errlen);
+
+/* A change by a share of the value, as edits take it: a signed number and
+ * a per cent sign, "+10%", "-5 %", "+2.5%" (white space around allowed).
+ * Returns 1 and the signed per cent in *PCT; 0 when TEXT has no '%' (not a
+ * relative change); -1 with a message when it has one but is not a
+ * relative change ("10%" without its sign, "+10% kg", "+x%"). */
+int units_relative(const char *text, double *pct, char *errbuf, size_t errlen);
+
+/* NUM changed by PCT per cent, rounded to 15 significant digits so that
+ * the decimal the engineer reads back carries no product noise
+ * (0.747 +10% is 0.8217, 5628 +10% is 6190.8). */
+double units_relative_apply(double num, double pct);
 
 /* "a mass", "a length", ... for messages. */
 const char *units_kind(zmp_quantity q);
