@@ -1238,6 +1238,140 @@ out:
 	config_free(other);
 }
 
+/* ---- relative edits: "+10%", "-5%" ---------------------------------------- */
+
+/* config_set(KEY, TEXT) must succeed and leave get_text WANT. */
+static void
+check_rel(zmp_config *c, const char *key, const char *text, const char *want)
+{
+	zmp_err err;
+	char buf[300] = "";
+
+	err.msg[0] = '\0';
+	if (config_set(c, key, text, &err) != 0) {
+		check_failures++;
+		fprintf(stderr, "test_config.c: set %s %s: refused: %s\n", key, text, err.msg);
+		return;
+	}
+	CHECK(config_get_text(c, key, buf, sizeof buf) == 0);
+	if (strcmp(buf, want) != 0) {
+		check_failures++;
+		fprintf(stderr, "test_config.c: set %s %s: now '%s', want '%s'\n", key, text,
+		        buf, want);
+	}
+	check_count++;
+}
+
+static void
+test_relative(void)
+{
+	zmp_err err;
+	zmp_config *c;
+	zmp_vehicle before;
+	zmp_test tbefore;
+	char buf[300];
+
+	write_file("base.cfg", BASE);
+	c = config_load(tpath("base.cfg"), &err);
+	CHECK(c != NULL);
+	if (c == NULL)
+		return;
+	/* In the unit the line shows; hand products: 2553 * 1.10, 2553 * 0.95,
+	 * 0.747 * 1.1, -1.524 * 1.1 (a negative value grows away from 0). */
+	check_rel(c, "mass", "+10%", "2808.3 kg");
+	CHECK(config_vehicle(c)->mass == 2808.3);
+	check_rel(c, "mass", "2553", "2553 kg");
+	check_rel(c, "mass", "-5%", "2425.35 kg");
+	check_rel(c, "mass", "  +10 %  ", "2667.885 kg");   /* 2425.35 * 1.1 */
+	check_rel(c, "cg_height", "+10%", "0.8217 m");
+	CHECK(config_vehicle(c)->cg_height == 0.8217);
+	check_rel(c, "payload.rack.x", "+10%", "-1.6764 m");
+	check_rel(c, "payload.rack.height", "+2.5%", "1.64 m");
+	/* a line in lb stays in lb: 5628 lb * 1.1 = 6190.8 lb */
+	check_rel(c, "mass", "5628 lb", "5628 lb");
+	check_rel(c, "mass", "+10%", "6190.8 lb");
+	CHECK_NEAR(config_vehicle(c)->mass, 6190.8 * 0.45359237, 1e-15, 0);
+	/* the file's speed 30 m/s and points 20; the defaults f_max 3 Hz and
+	 * steer 1 deg (degrees without a unit) */
+	check_rel(c, "speed", "+10%", "33 m/s");
+	check_rel(c, "f_max", "+10%", "3.3 Hz");
+	check_rel(c, "steer_amplitude", "+50%", "1.5 deg");
+	CHECK_NEAR(config_test(c)->steer_amplitude, 1.5 * DEG, 1e-15, 0);
+	check_rel(c, "points", "+10%", "22");
+	check_rel(c, "points", "30", "30");
+	check_rel(c, "points", "-5%", "29");     /* 28.5: the nearest whole number, half away */
+	check_rel(c, "points", "+1%", "29");     /* 29.29 */
+	/* several at once apply in order: 2553 * 1.1 * 1.1; 2600 then +10% */
+	{
+		const char *keys[2] = { "mass", "mass" }, *t1[2] = { "+10%", "+10%" };
+		const char *t2[2] = { "2600 kg", "+10%" };
+		check_rel(c, "mass", "2553 kg", "2553 kg");
+		CHECK(config_set_many(c, keys, t1, 2, &err) == 0);
+		CHECK(config_get_text(c, "mass", buf, sizeof buf) == 0 && strcmp(buf, "3089.13 kg") == 0);
+		CHECK(config_set_many(c, keys, t2, 2, &err) == 0);
+		CHECK(config_get_text(c, "mass", buf, sizeof buf) == 0 && strcmp(buf, "2860 kg") == 0);
+	}
+
+	/* Refusals name the key and change nothing. */
+	before = *config_vehicle(c);
+	tbefore = *config_test(c);
+	SET_FAILS("name", "+10%", "name: is text: a change by a share of the value (+10%) "
+	          "applies to numbers only");
+	SET_FAILS("spacing", "+10%", "spacing: takes a word (log or linear), not a change");
+	SET_FAILS("propagation", "-5%", "propagation: takes a word (");
+	SET_FAILS("mass", "10%", "mass: '10%': a change by a share of the value needs its "
+	          "sign: +10% or -10%");
+	SET_FAILS("mass", "+10% kg", "mass: '+10% kg': a change by a share of the value is a "
+	          "signed number and '%' only");
+	SET_FAILS("mass", "+10%%", "mass: '+10%%': a change by a share");
+	SET_FAILS("mass", "+x%", "mass: '+x%': bad change by a share of the value");
+	SET_FAILS("mass", "+%", "mass: '+%': bad change");
+	SET_FAILS("mass", "+1e400%", "mass: '+1e400%': bad change");
+	SET_FAILS("mass", "+1e300%", "mass: out of range: at most 1e+12 kg");
+	SET_FAILS("mass", "+1e308%", "mass: number out of range after +1e308%");
+	SET_FAILS("points", "+1e20%", "points: number out of range after +1e20%");
+	SET_FAILS("bank_angle", "+10%", "bank_angle: is 0, which +10% leaves at 0: give the new value");
+	SET_FAILS("payload.box.roll_inertia", "+10%", "payload.box.roll_inertia: is 0");
+	SET_FAILS("mass", "-100%", "mass: must be > 0");
+	SET_FAILS("sprung_mass", "+50%", "sprung_mass: must not exceed mass");   /* 3075 > 2860 */
+	SET_FAILS("points", "-95%", "points: must be between 2 and 10000");
+	/* "+0.1 m" could mean "add 0.1 m": an edit refuses the sign */
+	SET_FAILS("cg_height", "+0.1 m", "cg_height: '+0.1 m' is ambiguous: write 0.1 m to set "
+	          "the value, or a change by a share of it such as +10%");
+	SET_FAILS("points", "+40", "points: '+40' is ambiguous");
+	CHECK(config_set(c, "payload.rack.x", "-1.5 m", &err) == 0);   /* a minus is a sign */
+	CHECK(config_payload_add(c, "p3", "mass=+10% x=0 height=1", &err) == -1);
+	CHECK_STR_CONTAINS(err.msg, "payload.p3.mass: has no value yet for +10% to change: give one");
+	config_free(c);
+
+	/* In a file a per cent sign is no unit. */
+	write_file("pct.cfg", "include = base.cfg\n[vehicle]\nmass = +10%\n");
+	CHECK(config_load(tpath("pct.cfg"), &err) == NULL);
+	CHECK_STR_CONTAINS(err.msg, "pct.cfg:3: mass: '%' is not a unit: a change by a share "
+	                   "of the value (+10%, -5%) is an edit");
+
+	/* A bare line stays bare when the edit names its unit in another
+	 * spelling (the degree sign for deg, "Nm/rad" for N*m/rad). */
+	write_file("bare.cfg", "include = base.cfg\n[vehicle]\nroll_stiffness = 70450\n"
+	           "[test]\nsteer_amplitude = 1\n");
+	c = config_load(tpath("bare.cfg"), &err);
+	CHECK(c != NULL);
+	if (c != NULL) {
+		char *text;
+		CHECK(config_set(c, "steer_amplitude", "2\302\260", &err) == 0);
+		CHECK(config_set(c, "roll_stiffness", "80000 Nm/rad", &err) == 0);
+		CHECK(config_save(c, tpath("bare-saved.cfg"), &err) == 0);
+		text = read_all(tpath("bare-saved.cfg"));
+		CHECK_STR_CONTAINS(text, "\nsteer_amplitude = 2\n");
+		CHECK_STR_CONTAINS(text, "\nroll_stiffness = 80000\n");
+		free(text);
+		/* a bare line and a relative edit: the number stays bare */
+		CHECK(config_set(c, "roll_stiffness", "+10%", &err) == 0);
+		CHECK(config_vehicle(c)->roll_stiffness == 88000);
+		config_free(c);
+	}
+}
+
 /* ---- the file changed on disk behind the config's back ---------------------- */
 
 /* TEXT into NAME through a new file renamed over it: a new inode, as
@@ -1576,20 +1710,21 @@ static void
 check_table_edits(zmp_config *c, const keydef *tab, int n, const char *prefix)
 {
 	char key[ZMP_NAME_MAX + 64];
-	const char *texts[3] = { "bogus", "2e12", "-2e12" };
+	/* the last two: changes by a share of the value it cannot take */
+	const char *texts[5] = { "bogus", "2e12", "-2e12", "10%", "+1e308%" };
 	zmp_err err;
 	int i, j;
 
 	for (i = 0; i < n; i++) {
 		snprintf(key, sizeof key, "%s%s", prefix, tab[i].name);
-		for (j = 0; j < 3; j++) {
+		for (j = 0; j < 5; j++) {
 			const char *text = texts[j];
 			if (tab[i].type == KT_TEXT)
-				text = j == 0 ? "" : "\x01";   /* empty; a control character */
+				text = j == 0 ? "" : j < 3 ? "\x01" : "+10%";   /* empty; a control character */
 			else if (tab[i].type == KT_CHOICE)
-				text = j == 0 ? "bogus" : j == 1 ? "2" : "logarithmic";
+				text = j == 0 ? "bogus" : j == 1 ? "2" : j == 2 ? "logarithmic" : "-5%";
 			else if (tab[i].type == KT_INT)
-				text = j == 0 ? "bogus" : j == 1 ? "3.5" : "20000";
+				text = j == 0 ? "bogus" : j == 1 ? "3.5" : j == 2 ? "20000" : texts[j];
 			err.msg[0] = '\0';
 			CHECK(config_set(c, key, text, &err) != 0);
 			if (!blames(err.msg, key)) {
@@ -1662,6 +1797,7 @@ main(void)
 	test_edits();
 	test_save();
 	test_rebase();
+	test_relative();
 	test_changed_on_disk();
 	test_key_table();
 	if (check_failures == 0) {

@@ -9,6 +9,7 @@
 
 #include "core/config_int.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,16 +42,81 @@ commit_mine(zmp_config *c, valset *newmine, zmp_err *err)
 	return 0;
 }
 
-/* Parse TEXT into slot S of key K, as an edit of a slot whose current
- * (effective) state is CUR.  A number without a unit is in CUR's unit. */
+/* A change by a share of the value (doc/config.md §2.1): TEXT "+10%" on a
+ * key whose current number, in the unit it shows, is CUR's (or, when CUR is
+ * not set, *CUR_SI in the key's bare unit; NULL: the key has no value yet)
+ * becomes the absolute value in OUT, "2808.3 kg", in that unit.  1 when it
+ * did, 0 when TEXT is no relative change, -1 with MSG. */
 static int
-edit_slot(const keydef *k, const slot *cur, const char *text, slot *s, char *textval,
-          char *msg, size_t msglen)
+relative_text(const keydef *k, const slot *cur, const double *cur_si, const char *text,
+              char *out, size_t outlen, char *msg, size_t msglen)
 {
-	char buf[ZMP_NAME_MAX + 64];
+	double pct, num;
+	const char *unit = "";
+	char nbuf[64];
+	int rc = units_relative(text, &pct, msg, msglen);
+
+	if (rc <= 0)
+		return rc;
+	if (k->type == KT_TEXT) {
+		snprintf(msg, msglen, "is text: a change by a share of the value (%s) "
+		         "applies to numbers only", text);
+		return -1;
+	}
+	if (k->type == KT_CHOICE) {
+		char words[256];
+		cfg_choice_list(k, words, sizeof words);
+		snprintf(msg, msglen, "takes a word (%s), not a change by a share of the "
+		         "value (%s)", words, text);
+		return -1;
+	}
+	if (cur->set) {
+		num = cur->val;
+		unit = cur->unit;
+	} else if (cur_si != NULL) {
+		num = k->type == KT_NUM ? *cur_si / k->default_factor : *cur_si;
+	} else {
+		snprintf(msg, msglen, "has no value yet for %s to change: give one", text);
+		return -1;
+	}
+	if (num == 0) {
+		snprintf(msg, msglen, "is 0, which %s leaves at 0: give the new value", text);
+		return -1;
+	}
+	num = units_relative_apply(num, pct);
+	if (!isfinite(num)) {
+		snprintf(msg, msglen, "number out of range after %s", text);
+		return -1;
+	}
+	if (k->type == KT_INT) {
+		/* a count moves to the nearest whole number (half away from zero) */
+		if (!(fabs(num) < 2e9)) {
+			snprintf(msg, msglen, "number out of range after %s", text);
+			return -1;
+		}
+		snprintf(out, outlen, "%.0f", round(num));
+		return 1;
+	}
+	if (units_format(num, ZMP_Q_NONE, "", 1.0, nbuf, sizeof nbuf) != 0) {
+		snprintf(msg, msglen, "number out of range after %s", text);
+		return -1;
+	}
+	snprintf(out, outlen, "%s%s%s", nbuf, unit[0] ? " " : "", unit);
+	return 1;
+}
+
+/* Parse TEXT into slot S of key K, as an edit of a slot whose current
+ * (effective) state is CUR (CUR_SI: see relative_text).  A number without a
+ * unit is in CUR's unit. */
+static int
+edit_slot(const keydef *k, const slot *cur, const double *cur_si, const char *text,
+          slot *s, char *textval, char *msg, size_t msglen)
+{
+	char buf[ZMP_NAME_MAX + 64], rel[ZMP_UNIT_MAX + 64];
 	size_t n;
 	slot tmp = *s;
 	const char *t = text;
+	int r;
 
 	while (cfg_is_ws(*t) || *t == '\n')
 		t++;
@@ -80,13 +146,23 @@ edit_slot(const keydef *k, const slot *cur, const char *text, slot *s, char *tex
 			j += (size_t)l;
 		}
 	}
-	if (cfg_parse_value(k, buf, &tmp, textval, msg, msglen) != 0)
+	r = relative_text(k, cur, cur_si, buf, rel, sizeof rel, msg, msglen);
+	if (r < 0)
+		return -1;
+	if (r == 0 && buf[0] == '+' && (k->type == KT_NUM || k->type == KT_INT)) {
+		/* "+0.1 m" reads as "add 0.1 m" as much as "set 0.1 m": refuse both */
+		snprintf(msg, msglen, "'%s' is ambiguous: write %s to set the value, or a "
+		         "change by a share of it such as +10%%", buf, buf + 1);
+		return -1;
+	}
+	if (cfg_parse_value(k, r ? rel : buf, &tmp, textval, msg, msglen) != 0)
 		return -1;
 	if (k->type == KT_NUM) {
+		const char *same = units_canonical(k->q, cfg_display_unit(k, cur));
 		if (tmp.unit[0] == '\0')
 			strcpy(tmp.unit, cur->set ? cur->unit : "");
-		else if (cur->set && cur->unit[0] == '\0'
-		         && strcmp(tmp.unit, cfg_display_unit(k, cur)) == 0)
+		else if (cur->set && cur->unit[0] == '\0' && same != NULL
+		         && strcmp(units_canonical(k->q, tmp.unit), same) == 0)
 			tmp.unit[0] = '\0';   /* "2600 kg" on a line that says "2553": keep it bare */
 	}
 	tmp.set = 1;
@@ -118,6 +194,8 @@ edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *
 	keyref r;
 	slot *cur, *s;
 	char msg[ZMP_ERR_MAX], namebuf[ZMP_NAME_MAX];
+	double si;
+	int have_si;
 
 	if (cfg_parse_key(key, &r) != 0)
 		return zmp_err_set(err, ZMP_EINPUT, "%s: unknown key", key);
@@ -139,7 +217,9 @@ edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *
 		cur = s;   /* an earlier edit of the same batch decides the unit */
 	}
 	namebuf[0] = '\0';
-	if (edit_slot(cfg_ref_def(&r), cur, text, s, namebuf, msg, sizeof msg) != 0)
+	have_si = config_get(c, key, &si) == 0;
+	if (edit_slot(cfg_ref_def(&r), cur, have_si ? &si : NULL, text, s, namebuf,
+	              msg, sizeof msg) != 0)
 		return zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
 	if (r.kind == 'v' && r.idx == CFG_VNAME)
 		strcpy(nm->name, namebuf);
@@ -243,7 +323,7 @@ config_payload_add(zmp_config *c, const char *name, const char *assignments,
 			if (vals[idx] == NULL)
 				continue;
 			snprintf(key, sizeof key, "payload.%s.%s", name, cfg_pkeys[idx].name);
-			if (edit_slot(&cfg_pkeys[idx], &none, vals[idx], &p->k[idx], NULL,
+			if (edit_slot(&cfg_pkeys[idx], &none, NULL, vals[idx], &p->k[idx], NULL,
 			              msg, sizeof msg) != 0) {
 				zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
 				goto out;
