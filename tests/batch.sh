@@ -357,6 +357,95 @@ done
 expect_exit 2 Z --batch --load "$U" --set payload.nosuch.mass=800kg
 expect_quiet_failure "--set on a payload that does not exist"
 
+# Relative edits: in the unit the line uses.  Hand products: 2553 * 1.1,
+# 2553 * 0.95, 70450 * 0.9; the speed 22.35 m/s * 1.025 in JSON below.
+run Z --batch --check --load "$U" --set mass=+10%
+check "--set mass=+10%: 2808.3" grep -q '^mass	2808\.3	*$' "$T/out"
+run Z --batch --check --load "$U" --set "mass=-5 %"
+check "--set 'mass=-5 %': 2425.35" grep -q '^mass	2425\.35$' "$T/out"
+run Z --batch --check --load "$U" --set mass=2600kg --set mass=+10%
+check "--set mass=2600kg --set mass=+10%: in order, 2860" grep -q '^mass	2860$' "$T/out"
+for kv in mass=10% "mass=+10% kg" name=+10% spacing=+10% bank_angle=+10% mass=-100% \
+	cg_height=+0.1m; do
+	expect_exit 2 Z --batch --load "$U" --set "$kv"
+	expect_quiet_failure "--set $kv"
+	grep_err "--set: ${kv%%=*}: " "--set $kv names the key"
+done
+run Z --batch --load "$U" --set mass=10%
+grep_err "needs its sign: +10% or -10%" "--set mass=10%: says why"
+run Z --batch --load "$U" --set cg_height=+0.1m
+grep_err "'+0.1m' is ambiguous: write 0.1m to set the value" "--set cg_height=+0.1m: says why"
+
+# Spellings of the units (each one's factor in tests/test_units.c): the
+# derived values do not show stiffness, so the JSON check below reads the
+# roll stiffness back through the eigenvalues' route: same run, same output.
+run Z --batch --load "$U" --format json --set "roll_stiffness=1229.6 N*m/deg"
+cp "$T/out" "$T/k-table.json"
+for u in Nm/deg N.m/deg N-m/deg "N m/deg" "N·m/deg" "Nm/°"; do
+	run Z --batch --load "$U" --format json --set "roll_stiffness=1229.6 $u"
+	check "--set roll_stiffness=1229.6 $u = 1229.6 N*m/deg" cmp -s "$T/out" "$T/k-table.json"
+done
+run Z --batch --load "$U" --format json --set speed=90km/h
+cp "$T/out" "$T/v-table.json"
+for u in kph kmh km/hr; do
+	run Z --batch --load "$U" --format json --set "speed=90$u"
+	check "--set speed=90$u = 90 km/h" cmp -s "$T/out" "$T/v-table.json"
+done
+run Z --batch --check --load "$U" --set "speed=90 KPH"
+grep_err "units are case-sensitive: 'kph'?" "--set speed=90 KPH: the case hint"
+
+# --set reaches a variant that includes the baseline's file, for the keys it
+# does not set itself (as in the designer).  Folding by hand
+# (doc/physics.md §5): m' = 2553 + 784, h' = (m h + m_k z_k) / m', the
+# sprung CG z_s = (m h - m_u h_u) / m_s, z_s' = (m_s z_s + m_k z_k) / m_s'.
+fold() {
+	awk -v h="$1" 'BEGIN { m = 2553; ms = 2050; mu = m - ms; hu = 0.387; mk = 784; zk = 1.6
+		zs = (m * h - mu * hu) / ms
+		printf "%.12g %.12g %.12g\n", h, (m * h + mk * zk) / (m + mk), (ms * zs + mk * zk) / (ms + mk) }'
+}
+derived_of() {   # KEY COLUMN: a --check row's value, to 9 significant digits
+	awk -v k="$1" -v c="$2" -F '	' '$1 == k { printf "%.9g\n", $c }' "$T/out"
+}
+for case in "0.85:cg_height=0.85m" "0.8217:cg_height=+10%" "0.747:"; do
+	h=${case%%:*} kv=${case#*:}
+	set -- ${kv:+--set "$kv"}
+	run Z --batch --check --load "$U" --variant "$L" "$@"
+	check "--set ${kv:-(none)} with the loaded variant exits 0" test "$rc" -eq 0
+	# shellcheck disable=SC2046
+	set -- $(fold "$h")
+	for kc in "cg_height 2 $1" "cg_height 3 $2" "sprung_cg_height 3 $3"; do
+		# shellcheck disable=SC2086
+		set -- $kc
+		got=$(derived_of "$1" "$2")
+		want=$(awk -v x="$3" 'BEGIN { printf "%.9g\n", x }')
+		if [ "$got" = "$want" ]; then pass; else
+			fail "--set ${kv:-(none)}: $1 of column $2 is $got, folding by hand gives $want"
+		fi
+	done
+done
+# The same comparison from the shell and the variant alone agree.
+run Z --batch --load "$U" --variant "$L" --set cg_height=0.85m --format csv
+cut -d, -f8-14 "$T/out" | sed 1d >"$T/var-follow.csv"
+run Z --batch --load "$L" --set cg_height=0.85m --format csv
+cut -d, -f1-7 "$T/out" | sed 1d >"$T/var-alone.csv"
+check "variant following --set = the variant with that --set" cmp -s "$T/var-follow.csv" "$T/var-alone.csv"
+# A variant that does not include the baseline, and a key the variant sets
+# itself, keep their own values.
+run Z --batch --check --load "$L" --variant "$U" --set cg_height=0.85m
+check "unrelated variant: its own cg_height 0.747" test "$(derived_of cg_height 3)" = 0.747
+printf 'include = %s\n[vehicle]\ncg_height = 0.8 m\n' "$U" >"$T/own-h.cfg"
+run Z --batch --check --load "$U" --variant "$T/own-h.cfg" --set cg_height=0.85m --set mass=2600kg
+check "variant setting cg_height itself keeps 0.8" test "$(derived_of cg_height 3)" = 0.8
+check "... and follows the baseline's mass=2600kg" test "$(derived_of mass 3)" = 2600
+# A --set the variant cannot take: refused, naming the variant.
+expect_exit 2 Z --batch --load "$U" --variant "$L" --set roll_stiffness=14000
+expect_quiet_failure "--set that makes the following variant unstable"
+grep_err "$L with the baseline's --set: unstable roll mode" "unstable variant: says why"
+expect_exit 2 Z --batch --check --load "$U" --variant "$L" --set cg_to_rear_axle=0.2m
+expect_quiet_failure "--set that moves the variant's CG behind its rear axle"
+grep_err "$L with the baseline's --set: payload.rack.x: the laden CG must lie between the axles" \
+	"variant CG behind the axle: says why"
+
 # ---------------------------------------------------------------------------
 # 5. --output
 

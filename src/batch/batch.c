@@ -53,9 +53,10 @@ apply_sets(zmp_config *c, const char *const *args, int n, zmp_err *err)
 }
 
 /* Build (and with RUN, simulate) one vehicle's results; the sweep is kept in
- * *SP (the caller frees it) for a trace. */
+ * *SP (the caller frees it) for a trace.  WITH says how --set reached C
+ * ("" when it did not), for messages. */
 static int
-sweep_vehicle(const zmp_config *c, int c_is_base, const zmp_batch_options *o, int run,
+sweep_vehicle(const zmp_config *c, const char *with, const zmp_batch_options *o, int run,
               zmp_vehicle_result *out, zmp_sweep **sp, zmp_err *err)
 {
 	zmp_sweep *s = sweep_new(config_vehicle(c), config_test(c), config_path(c), err);
@@ -63,8 +64,7 @@ sweep_vehicle(const zmp_config *c, int c_is_base, const zmp_batch_options *o, in
 
 	*sp = s;
 	if (s == NULL)
-		return zmp_err_prefix(err, "%s%s", config_path(c),
-		                      c_is_base && o->nsets ? " with --set" : "");
+		return zmp_err_prefix(err, "%s%s", config_path(c), with);
 	if (run)
 		rc = sweep_run(s, o->nthreads, err);
 	if (rc == 0 && sweep_snapshot(s, out) != 0)
@@ -111,6 +111,7 @@ print_to(FILE *fp, const zmp_batch_options *o, const zmp_results *res,
 /* What one batch run holds; batch_run frees it all. */
 typedef struct run {
 	zmp_config *base, *var;
+	int var_follows;          /* the variant follows the baseline's --set */
 	zmp_sweep *bs, *vs;
 	zmp_results res;
 	zmp_trace bt, vt;
@@ -130,6 +131,17 @@ load_configs(run *b, const zmp_batch_options *o, zmp_err *err)
 		if (b->var == NULL)
 			return -1;
 	}
+	/* A variant that includes the baseline's file sees the baseline's
+	 * edited values for the keys it does not set itself, as in the
+	 * designer, so its comparison can be reproduced from the shell
+	 * (doc/output.md §2).  Without --set it would see the same values. */
+	if (b->var && o->nsets > 0) {
+		int rc = config_rebase(b->var, b->base, err);
+		if (rc < 0)
+			return zmp_err_prefix(err, "%s with the baseline's --set",
+			                      config_path(b->var));
+		b->var_follows = rc == 1;
+	}
 	return 0;
 }
 
@@ -140,11 +152,13 @@ sweep_both(run *b, const zmp_batch_options *o, int simulate, zmp_err *err)
 {
 	char what[256];
 
-	if (sweep_vehicle(b->base, 1, o, simulate, &b->res.baseline, &b->bs, err) != 0)
+	if (sweep_vehicle(b->base, o->nsets ? " with --set" : "", o, simulate,
+	                  &b->res.baseline, &b->bs, err) != 0)
 		return -1;
 	if (b->var) {
 		b->res.has_variant = 1;
-		if (sweep_vehicle(b->var, 0, o, simulate, &b->res.variant, &b->vs, err) != 0) {
+		if (sweep_vehicle(b->var, b->var_follows ? " with the baseline's --set" : "", o,
+		                  simulate, &b->res.variant, &b->vs, err) != 0) {
 			b->res.has_variant = 0;
 			return -1;
 		}
