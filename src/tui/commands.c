@@ -350,6 +350,7 @@ static const char *const help_text[] = {
 	"commands  (':' opens the command line; Tab completes, Up/Down history)",
 	"  :set KEY VALUE [UNIT]  e.g. :set cg_height 0.8 m, :set speed 50 mph",
 	"                         payload keys: :set payload.rack.mass 800 kg",
+	"                         by a share of the value: :set mass +10%",
 	"  :payload add NAME mass=784kg x=-1.524m height=1.6m [roll_inertia=..]",
 	"  :payload rm NAME",
 	"  :load FILE       open FILE as the baseline",
