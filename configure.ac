@@ -65,6 +65,22 @@ On Debian/Ubuntu with gcc: apt-get install libasan8 libubsan1 (or the gcc packag
 AC_SUBST([SAN_CFLAGS])
 AC_SUBST([ZMP_SANITIZED])
 
+dnl Where "make install" puts the bash completion (share/bash-completion/zmptui):
+dnl bash-completion's completionsdir from pkg-config, taken under our own
+dnl prefix so that a --prefix without root and make distcheck work (bash-completion
+dnl also reads /usr/local/share/bash-completion/completions); without the .pc
+dnl file, DATADIR/bash-completion/completions.
+AC_ARG_WITH([bash-completion-dir],
+  [AS_HELP_STRING([--with-bash-completion-dir=DIR],
+    [install the bash completion in DIR (default: bash-completion's completionsdir under PREFIX, else DATADIR/bash-completion/completions)])],
+  [bashcompletiondir=$withval],
+  [bashcompletiondir=
+   AS_IF([test -n "$PKG_CONFIG"],
+     [bashcompletiondir=`$PKG_CONFIG --define-variable=prefix='${prefix}' --variable=completionsdir bash-completion 2>/dev/null`])
+   AS_IF([test -z "$bashcompletiondir"],
+     [bashcompletiondir='${datadir}/bash-completion/completions'])])
+AC_SUBST([bashcompletiondir])
+
 WARN_CFLAGS="-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes"
 AC_SUBST([WARN_CFLAGS])
 

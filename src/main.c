@@ -25,6 +25,7 @@ usage(FILE *fp)
 "       zmptui --batch --load FILE [--variant FILE] [--set KEY=VALUE]...\n"
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
+"       zmptui --list-keys [--load FILE]\n"
 "Evaluate vehicle rollover propensity with the Zero-Moment Point in the\n"
 "frequency domain: the Bode response steer -> y_zmp of a yaw-roll model.\n"
 "\n"
@@ -37,7 +38,10 @@ usage(FILE *fp)
 "  -b, --batch            run without a terminal, print the results\n"
 "      --check            validate and print the derived values only\n"
 "  -s, --set KEY=VALUE    override a baseline key (mass=2600kg, speed=30m/s,\n"
-"                         payload.rack.mass=800kg); repeatable\n"
+"                         payload.rack.mass=800kg) or change it by a share\n"
+"                         of its value (mass=+10%, cg_height=-5%); repeatable;\n"
+"                         a variant that includes the baseline's file follows\n"
+"                         them for the keys it does not set itself\n"
 "  -f, --format FMT       tsv (default), csv or json\n"
 "  -o, --output FILE      write the results to FILE (atomically)\n"
 "  -j, --jobs N           worker threads (default: one per online processor)\n"
@@ -50,6 +54,8 @@ usage(FILE *fp)
 "                         --trace FREQ, else at the baseline's critical_freq_hz\n"
 "      --force            let --export replace a DIR that is not empty\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
+"      --list-keys        print the keys --set takes for --load FILE (without:\n"
+"                         those every file has), one a line, and exit\n"
 "  -h, --help             show this help and exit\n"
 "      --version          show the version and exit\n"
 "\n"
@@ -71,7 +77,8 @@ resolve(const char *arg, char *buf, size_t len)
 	return arg;
 }
 
-enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE };
+enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE,
+       OPT_LIST_KEYS };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -88,6 +95,7 @@ static const struct option longopts[] = {
 	{ "trace", required_argument, NULL, OPT_TRACE },
 	{ "export", required_argument, NULL, OPT_EXPORT },
 	{ "force", no_argument, NULL, OPT_FORCE },
+	{ "list-keys", no_argument, NULL, OPT_LIST_KEYS },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -95,7 +103,7 @@ static const struct option longopts[] = {
  * designer or both use. */
 typedef struct cmdline {
 	zmp_batch_options bo;
-	int batch, ascii, nthreads, format_given;
+	int batch, ascii, nthreads, format_given, jobs_given, list_keys;
 } cmdline;
 
 /* Exit status of a bad command line, after saying where help is. */
@@ -120,6 +128,7 @@ parse_jobs(cmdline *c, const char *arg)
 		return 2;
 	}
 	c->nthreads = (int)n;
+	c->jobs_given = 1;
 	return 0;
 }
 
@@ -184,6 +193,7 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 	case OPT_TRACE: return parse_trace(c, arg) ? 2 : -1;
 	case OPT_EXPORT: bo->export_dir = arg; break;
 	case OPT_FORCE: bo->force = 1; break;
+	case OPT_LIST_KEYS: c->list_keys = 1; break;
 	case 'h':
 		usage(stdout);
 		return 0;
@@ -219,6 +229,16 @@ check_combinations(cmdline *c)
 {
 	const zmp_batch_options *bo = &c->bo;
 
+	if (c->list_keys) {
+		/* a query for completion: anything else given is a mistake */
+		if (c->batch || bo->check || bo->variant || bo->nsets || c->format_given ||
+		    bo->output || bo->trace || bo->export_dir || bo->force || c->ascii ||
+		    c->jobs_given) {
+			fputs("zmptui: --list-keys goes with --load FILE only\n", stderr);
+			return 2;
+		}
+		return -1;
+	}
 	if (bo->check)
 		c->batch = 1;
 	if (!c->batch && (bo->nsets || c->format_given || bo->output || bo->trace ||
@@ -252,6 +272,8 @@ run_front_end(cmdline *c)
 	c->bo.load = resolve(c->bo.load, lbuf, sizeof lbuf);
 	c->bo.variant = resolve(c->bo.variant, vbuf, sizeof vbuf);
 	zmp_core_init();
+	if (c->list_keys)
+		return batch_list_keys(c->bo.load);
 	/* Past a file-size limit (ulimit -f) write() then fails with EFBIG,
 	 * which the atomic writers report, leaving the target intact and no
 	 * temporary file behind; the default action would kill us mid-write. */

@@ -1,6 +1,7 @@
 #include "batch/batch.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,6 +9,7 @@
 #include "batch/traceout.h"
 #include "core/atomicfile.h"
 #include "core/config.h"
+#include "core/datadir.h"
 #include "core/results.h"
 #include "core/sweep.h"
 #include "export/export.h"
@@ -263,4 +265,40 @@ batch_run(const zmp_batch_options *o)
 	config_free(b.var);
 	config_free(b.base);
 	return status;
+}
+
+int
+batch_list_keys(const char *load)
+{
+	char path[PATH_MAX];
+	zmp_config *c;
+	zmp_err err;
+	int i, n;
+
+	zmp_err_clear(&err);
+	if (load == NULL) {
+		/* every file has these; only payload keys need a file */
+		if (zmp_example_path("gmc2500-unladen.cfg", path, sizeof path) != 0) {
+			fputs("zmptui: --list-keys: the bundled examples are not installed: "
+			      "give --load FILE\n", stderr);
+			return 2;
+		}
+		load = path;
+	}
+	c = config_load(load, &err);
+	if (c == NULL)
+		return fail(&err);
+	n = config_nkeys(c);
+	for (i = 0; i < n; i++) {
+		zmp_keyinfo ki;
+		if (config_key_at(c, i, &ki) == 0)
+			printf("%s\n", ki.key);
+	}
+	config_free(c);
+	if (fflush(stdout) != 0 || ferror(stdout)) {
+		fprintf(stderr, "zmptui: standard output: cannot write: %s\n",
+		        strerror(errno ? errno : EIO));
+		return 2;
+	}
+	return 0;
 }

@@ -33,4 +33,10 @@ typedef struct zmp_batch_options {
 
 int batch_run(const zmp_batch_options *o);
 
+/* --list-keys: every key --set (and the designer's :set) takes for LOAD,
+ * one a line, in the designer's order ([vehicle], payload.NAME.KEY, [test]);
+ * LOAD NULL: the bundled baseline's, which are every file's (no payloads).
+ * For shell completion.  Returns the exit status (2: LOAD does not load). */
+int batch_list_keys(const char *load);
+
 #endif
