@@ -4,6 +4,7 @@
  * (doc/designer.md §4).  The expectations are the example files' values as
  * written in share/zmptui/examples (cg_height = 0.747 m, the rack's
  * mass = 784 kg) and the edits made here, not the program's output. */
+#include "tui/cmdparse.h"
 #include "tui/session.h"
 #include "check.h"
 
@@ -371,6 +372,33 @@ test_no_variant(void)
 	session_fini(&s);
 }
 
+/* ":set KEY +10%" is config_set's relative edit (doc/config.md §2.1): the
+ * command line hands it over whole, and the variant follows the baseline's.
+ * Hand values: 0.747 m * 1.1 = 0.8217 m, 784 kg * 1.1 = 862.4 kg. */
+static void
+test_relative_edit(void)
+{
+	session s;
+	zmp_err e;
+	char line[] = "mass +10 %", *key, *val;
+
+	CHECK(cmdparse_set(line, &key, &val) == 0);
+	CHECK(strcmp(key, "mass") == 0 && strcmp(val, "+10 %") == 0);
+	open_both(&s);
+	CHECK(session_set(&s, SES_BASE, "cg_height", "+10%", &e) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "cg_height"), "0.8217 m") == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "cg_height"), "0.8217 m") == 0);
+	CHECK(session_set(&s, SES_VAR, "payload.rack.mass", "+10%", &e) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "payload.rack.mass"), "862.4 kg") == 0);
+	CHECK(session_set(&s, SES_BASE, "spacing", "+10%", &e) < 0);
+	CHECK_STR_CONTAINS(e.msg, "spacing: takes a word");
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "payload.rack.mass"), "784 kg") == 0);
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "cg_height"), "0.747 m") == 0);
+	session_fini(&s);
+}
+
 int
 main(void)
 {
@@ -382,6 +410,7 @@ main(void)
 	test_load_drops();
 	test_sweeps_and_edits();
 	test_no_variant();
+	test_relative_edit();
 	teardown();
 	return check_done("test_session");
 }
