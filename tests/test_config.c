@@ -1340,6 +1340,11 @@ test_relative(void)
 	          "the value, or a change by a share of it such as +10%");
 	SET_FAILS("points", "+40", "points: '+40' is ambiguous");
 	CHECK(config_set(c, "payload.rack.x", "-1.5 m", &err) == 0);   /* a minus is a sign */
+	/* a '%' that is no relative change is text in a name */
+	CHECK(config_set(c, "name", "100% steel", &err) == 0
+	      && strcmp(config_vehicle(c)->name, "100% steel") == 0);
+	CHECK(config_set(c, "spacing", "10%", &err) == -1);
+	CHECK_STR_CONTAINS(err.msg, "spacing: must be log or linear, not '10%'");
 	CHECK(config_payload_add(c, "p3", "mass=+10% x=0 height=1", &err) == -1);
 	CHECK_STR_CONTAINS(err.msg, "payload.p3.mass: has no value yet for +10% to change: give one");
 	config_free(c);

@@ -56,6 +56,9 @@ relative_text(const keydef *k, const slot *cur, const double *cur_si, const char
 	char nbuf[64];
 	int rc = units_relative(text, &pct, msg, msglen);
 
+	/* a name may hold a '%' ("100% steel"), and a word key says what it takes */
+	if (rc < 0 && (k->type == KT_TEXT || k->type == KT_CHOICE))
+		return 0;
 	if (rc <= 0)
 		return rc;
 	if (k->type == KT_TEXT) {
