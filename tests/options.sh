@@ -26,6 +26,8 @@ run "$ZMPTUI" --help
 check "--help exits 0" test "$rc" -eq 0
 check "--help writes nothing on stderr" test ! -s "$T/err"
 cp "$T/out" "$T/help"
+wide=$(awk 'length > 79 { print NR ": " $0 }' "$T/help")
+check "--help fits 79 columns (wider: $wide)" test -z "$wide"
 
 # every entry: an option line in --help, with its short form and argument
 while read -r name arg val; do
