@@ -27,6 +27,7 @@ example_vehicle(zmp_vehicle *v, zmp_test *t)
 	v->cornering_stiffness_rear = 150000;
 	v->roll_stiffness = 70450;
 	v->roll_damping = 6440;
+	zmp_vehicle_defaults(v);
 	if (t)
 		zmp_test_defaults(t);   /* SPEC 6 [test] defaults, as the example file */
 }

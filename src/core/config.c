@@ -65,10 +65,13 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 		strcpy(out->name, top->name);
 	overlay_slots(out->v, top->v, NVKEYS);
 	overlay_slots(out->t, top->t, NTKEYS);
+	overlay_slots(out->y, top->y, NYKEYS);
 	if (top->vsec.present)
 		out->vsec = top->vsec;
 	if (top->tsec.present)
 		out->tsec = top->tsec;
+	if (top->ysec.present)
+		out->ysec = top->ysec;
 	for (i = 0; i < top->npay; i++) {
 		j = cfg_find_payload(out, top->pay[i].name);
 		if (j < 0) {
@@ -108,6 +111,9 @@ cfg_layer_equal(const valset *a, const valset *b)
 			return 0;
 	for (i = 0; i < NTKEYS; i++)
 		if (!cfg_slot_equal(&a->t[i], &b->t[i]))
+			return 0;
+	for (i = 0; i < NYKEYS; i++)
+		if (!cfg_slot_equal(&a->y[i], &b->y[i]))
 			return 0;
 	if (a->npay != b->npay)
 		return 0;
@@ -434,7 +440,7 @@ config_include_path(const zmp_config *c)
 int
 config_nkeys(const zmp_config *c)
 {
-	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS;
+	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS;
 }
 
 static void
@@ -447,7 +453,8 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 
 	memset(out, 0, sizeof *out);
 	snprintf(out->key, sizeof out->key, "%s", key);
-	out->section = r->kind == 'v' ? "vehicle" : r->kind == 't' ? "test" : "payload";
+	out->section = r->kind == 'v' ? "vehicle" : r->kind == 't' ? "test"
+	             : r->kind == 'y' ? "tyre" : "payload";
 	out->quantity = k->q;
 	out->unit = cfg_display_unit(k, s);
 	out->is_text = k->type == KT_TEXT || k->type == KT_CHOICE;
@@ -478,8 +485,11 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 	} else if (i < NVKEYS + NPKEYS * c->eff.npay) {
 		int j = (i - NVKEYS) / NPKEYS, k = (i - NVKEYS) % NPKEYS;
 		snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[j].name, cfg_pkeys[k].name);
-	} else {
+	} else if (i < NVKEYS + NPKEYS * c->eff.npay + NTKEYS) {
 		snprintf(key, sizeof key, "%s", cfg_tkeys[i - NVKEYS - NPKEYS * c->eff.npay].name);
+	} else {
+		snprintf(key, sizeof key, "tyre.%s",
+		         cfg_ykeys[i - NVKEYS - NPKEYS * c->eff.npay - NTKEYS].name);
 	}
 	if (cfg_parse_key(key, &r) != 0)
 		return -1;

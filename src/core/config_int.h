@@ -30,7 +30,7 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 18, NPKEYS = 6, NTKEYS = 11 };
+enum { NVKEYS = 19, NPKEYS = 6, NTKEYS = 13, NYKEYS = 5 };
 
 /* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
  * is an enum whose values are those indexes: spacing, propagation). */
@@ -50,6 +50,8 @@ typedef enum {
 	BD_INT_RANGE,     /* LO <= value <= HI, a whole number */
 	BD_CHOICE,        /* an index into the entry's CHOICES */
 	BD_TOLERANCE,     /* LO <= value <= HI, the limits written as 1e-14 and 1e-2 */
+	BD_RANGE,         /* LO <= value <= HI */
+	BD_RANGE_OPEN_LO, /* LO < value <= HI */
 } boundkind;
 
 /* One key: its name, how it is written, the field it fills and what its
@@ -62,8 +64,9 @@ typedef struct keydef {
 	keytype type;
 	int required;
 	double default_factor;   /* meaning of a number written without a unit */
-	size_t off;              /* offsetof the field in zmp_vehicle, zmp_test or
-	                          * zmp_payload (by table): double for KT_NUM, int
+	size_t off;              /* offsetof the field in zmp_vehicle (vehicle and
+	                          * tyre tables), zmp_test or zmp_payload (by
+	                          * table): double for KT_NUM, int
 	                          * for KT_INT, an enum for KT_CHOICE, char[] for
 	                          * KT_TEXT */
 	boundkind bound;
@@ -87,6 +90,8 @@ extern const keydef cfg_vkeys[NVKEYS];
 #define CFG_VNAME 0
 extern const keydef cfg_pkeys[NPKEYS];
 extern const keydef cfg_tkeys[NTKEYS];
+/* [tyre]: fields of zmp_vehicle's tyre (doc/config.md) */
+extern const keydef cfg_ykeys[NYKEYS];
 
 typedef struct slot {
 	int set;
@@ -111,9 +116,10 @@ typedef struct payload_l {
 
 typedef struct valset {
 	char name[ZMP_NAME_MAX];  /* vehicle name when v[CFG_VNAME].set */
-	section vsec, tsec;
+	section vsec, tsec, ysec;
 	slot v[NVKEYS];
 	slot t[NTKEYS];
+	slot y[NYKEYS];
 	int npay;
 	payload_l pay[ZMP_MAX_PAYLOADS];
 } valset;
@@ -240,7 +246,7 @@ void cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp
 
 /* A key name resolved: "mass", "vehicle.mass", "payload.rack.x". */
 typedef struct keyref {
-	int kind;          /* 'v', 't', 'p' */
+	int kind;          /* 'v', 't', 'y' (tyre), 'p' */
 	int idx;           /* in the key table */
 	char pname[ZMP_NAME_MAX];
 } keyref;

@@ -44,6 +44,20 @@ const keydef cfg_vkeys[NVKEYS] = {
 	     BD_POSITIVE),
 	VNUM("roll_stiffness", ZMP_Q_ROLL_STIFFNESS, 1, roll_stiffness, BD_POSITIVE),
 	VNUM("roll_damping", ZMP_Q_ROLL_DAMPING, 1, roll_damping, BD_NONNEG),
+	{ "roll_stiffness_front_share", ZMP_Q_NONE, KT_NUM, 0, 1.0,
+	  offsetof(zmp_vehicle, roll_stiffness_front_share), BD_RANGE, 0, 1, NULL, NULL },
+};
+
+#define YNUM(n, field, bd, lo, hi) \
+	{ n, ZMP_Q_NONE, KT_NUM, 0, 1.0, offsetof(zmp_vehicle, tyre.field), bd, lo, hi, NULL, NULL }
+
+/* doc/config.md §6: the ranges where the Magic Formula stays a tyre. */
+const keydef cfg_ykeys[NYKEYS] = {
+	YNUM("friction", friction, BD_RANGE_OPEN_LO, 0, 3),
+	YNUM("friction_load_sensitivity", friction_load_sensitivity, BD_RANGE, -0.25, 0.25),
+	YNUM("shape_factor", shape_factor, BD_RANGE, 1, 2),
+	YNUM("curvature_factor", curvature_factor, BD_RANGE, -10, 1),
+	YNUM("stiffness_peak_load", stiffness_peak_load, BD_RANGE_OPEN_LO, 0, 100),
 };
 
 #define PNUM(n, q, req, field, bd) \
@@ -83,6 +97,9 @@ const keydef cfg_tkeys[NTKEYS] = {
 	TKEY("tolerance", ZMP_Q_NONE, KT_NUM, 1.0, tolerance, BD_TOLERANCE, 1e-14, 1e-2,
 	     NULL),
 	TCHOICE("propagation", propagation, zmp_propagation_words),
+	TCHOICE("model", model, zmp_model_words),
+	TKEY("spin_sideslip", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, spin_sideslip,
+	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
 };
 
 const char *
@@ -249,7 +266,9 @@ cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test
 
 	memset(v, 0, sizeof *v);
 	snprintf(v->name, sizeof v->name, "%s", vs->v[CFG_VNAME].set ? vs->name : defname);
+	zmp_vehicle_defaults(v);
 	fill_record(cfg_vkeys, NVKEYS, vs->v, v);
+	fill_record(cfg_ykeys, NYKEYS, vs->y, v);
 	v->npayloads = vs->npay;
 	for (j = 0; j < vs->npay; j++) {
 		strcpy(v->payloads[j].name, vs->pay[j].name);
@@ -337,6 +356,16 @@ check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err)
 			return zmp_err_set(err, ZMP_EINPUT,
 			                   "%s: must be between 1e-14 and 1e-2 (is %.3g)", key, x);
 		break;
+	case BD_RANGE:
+		if (!(x >= k->lo && x <= k->hi))
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be between %g and %g (is %.6g)",
+			                   key, k->lo, k->hi, x);
+		break;
+	case BD_RANGE_OPEN_LO:
+		if (!(x > k->lo && x <= k->hi))
+			return zmp_err_set(err, ZMP_EINPUT, "%s: must be > %g and at most %g (is %.6g)",
+			                   key, k->lo, k->hi, x);
+		break;
 	}
 	return k->relation != NULL ? k->relation(rec, err) : 0;
 }
@@ -390,6 +419,7 @@ config_validate(const zmp_vehicle *v, const zmp_test *t, zmp_err *err)
 	int k;
 
 	if (walk(cfg_vkeys, NVKEYS, NULL, v, check_magnitude, err) != 0
+	    || walk(cfg_ykeys, NYKEYS, NULL, v, check_magnitude, err) != 0
 	    || walk(cfg_tkeys, NTKEYS, NULL, t, check_magnitude, err) != 0)
 		return -1;
 	for (k = 0; k >= 0 && k < v->npayloads && k < ZMP_MAX_PAYLOADS; k++)
@@ -406,6 +436,10 @@ config_validate(const zmp_vehicle *v, const zmp_test *t, zmp_err *err)
 		         check_bound, err) != 0)
 			return -1;
 	if (walk(cfg_tkeys, NTKEYS, NULL, t, check_bound, err) != 0)
+		return -1;
+	/* [tyre] is checked whatever the model: a file that is wrong for one
+	 * model is wrong (doc/config.md §6). */
+	if (walk(cfg_ykeys, NYKEYS, NULL, v, check_bound, err) != 0)
 		return -1;
 	return derive(v, err);
 }
@@ -438,12 +472,21 @@ cfg_parse_key(const char *key, keyref *r)
 		r->idx = cfg_keyindex(cfg_tkeys, NTKEYS, key + 5);
 		return r->idx < 0 ? -1 : 0;
 	}
+	if (strncmp(key, "tyre.", 5) == 0) {
+		r->kind = 'y';
+		r->idx = cfg_keyindex(cfg_ykeys, NYKEYS, key + 5);
+		return r->idx < 0 ? -1 : 0;
+	}
 	if ((r->idx = cfg_keyindex(cfg_vkeys, NVKEYS, key)) >= 0) {
 		r->kind = 'v';
 		return 0;
 	}
 	if ((r->idx = cfg_keyindex(cfg_tkeys, NTKEYS, key)) >= 0) {
 		r->kind = 't';
+		return 0;
+	}
+	if ((r->idx = cfg_keyindex(cfg_ykeys, NYKEYS, key)) >= 0) {
+		r->kind = 'y';
 		return 0;
 	}
 	return -1;
@@ -453,7 +496,8 @@ const keydef *
 cfg_ref_def(const keyref *r)
 {
 	return r->kind == 'v' ? &cfg_vkeys[r->idx]
-	     : r->kind == 't' ? &cfg_tkeys[r->idx] : &cfg_pkeys[r->idx];
+	     : r->kind == 't' ? &cfg_tkeys[r->idx]
+	     : r->kind == 'y' ? &cfg_ykeys[r->idx] : &cfg_pkeys[r->idx];
 }
 
 slot *
@@ -470,6 +514,11 @@ cfg_ref_slot(valset *vs, const keyref *r, section **sec)
 		if (sec)
 			*sec = &vs->tsec;
 		return &vs->t[r->idx];
+	}
+	if (r->kind == 'y') {
+		if (sec)
+			*sec = &vs->ysec;
+		return &vs->y[r->idx];
 	}
 	j = cfg_find_payload(vs, r->pname);
 	if (j < 0)

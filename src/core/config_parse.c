@@ -68,7 +68,7 @@ cfg_utf8_len(const unsigned char *s, size_t n)
 
 /* ---- parsing one file --------------------------------------------------- */
 
-typedef enum { SEC_NONE, SEC_VEHICLE, SEC_TEST, SEC_PAYLOAD } seckind;
+typedef enum { SEC_NONE, SEC_VEHICLE, SEC_TEST, SEC_PAYLOAD, SEC_TYRE } seckind;
 
 typedef struct parser {
 	const char *fname;
@@ -143,6 +143,9 @@ open_section(parser *p, char *s)
 	} else if (strcmp(s, "test") == 0) {
 		p->sec = SEC_TEST;
 		sec = &p->vs->tsec;
+	} else if (strcmp(s, "tyre") == 0) {
+		p->sec = SEC_TYRE;
+		sec = &p->vs->ysec;
 	} else if (strcmp(first, "payload") == 0 && s[i] == '\0') {
 		return perr(p, "%s: a payload section needs a name: [payload NAME]", label);
 	} else if (strcmp(first, "payload") == 0 && cfg_is_ws(s[i])) {
@@ -166,7 +169,7 @@ open_section(parser *p, char *s)
 		p->pay = i;
 		sec = &p->vs->pay[i].sec;
 	} else {
-		return perr(p, "%s: unknown section (expected [vehicle], [test] or [payload NAME])",
+		return perr(p, "%s: unknown section (expected [vehicle], [test], [tyre] or [payload NAME])",
 		            label);
 	}
 	if (sec->present) {
@@ -363,6 +366,9 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 	case SEC_TEST:
 		tab = cfg_tkeys, n = NTKEYS;
 		break;
+	case SEC_TYRE:
+		tab = cfg_ykeys, n = NYKEYS;
+		break;
 	default:
 		tab = cfg_pkeys, n = NPKEYS;
 		break;
@@ -371,7 +377,8 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 	idx = cfg_keyindex(tab, n, key);
 	if (idx < 0) {
 		const char *secname = p->sec == SEC_VEHICLE ? "[vehicle]"
-		                     : p->sec == SEC_TEST ? "[test]" : "[payload]";
+		                     : p->sec == SEC_TEST ? "[test]"
+		                     : p->sec == SEC_TYRE ? "[tyre]" : "[payload]";
 		return perr(p, "%s: unknown key in %s", fk, secname);
 	}
 	if (p->sec == SEC_VEHICLE) {
@@ -380,6 +387,8 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 			textval = p->vs->name;
 	} else if (p->sec == SEC_TEST) {
 		sl = &p->vs->t[idx];
+	} else if (p->sec == SEC_TYRE) {
+		sl = &p->vs->y[idx];
 	} else {
 		sl = &p->vs->pay[p->pay].k[idx];
 	}

@@ -175,7 +175,7 @@ typedef struct plan {
 	char **repl;    /* replacement of line i, or NULL */
 	char *del;      /* line i dropped */
 	sbuf *after;    /* lines inserted after line i */
-	sbuf vsec, psec, tsec;  /* sections this file lacks, appended at the end */
+	sbuf vsec, psec, tsec, ysec;  /* sections this file lacks, appended at the end */
 	int crlf;
 	int oom;
 } plan;
@@ -197,6 +197,7 @@ plan_free(plan *p)
 	free(p->vsec.s);
 	free(p->psec.s);
 	free(p->tsec.s);
+	free(p->ysec.s);
 }
 
 static void
@@ -276,18 +277,22 @@ plan_rewrite(plan *p, const zmp_config *c, const keydef *k, const slot *os,
 	free(val);
 }
 
-/* The [vehicle] (VEHICLE) or [test] keys the session set differently from
- * the file: rewritten in place, added after the section's last key (keys of
- * the included file overridden here), or in a new section at the end. */
+/* The [vehicle] ('v'), [test] ('t') or [tyre] ('y') keys (KIND) the session
+ * set differently from the file: rewritten in place, added after the
+ * section's last key (keys of the included file overridden here), or in a
+ * new section at the end. */
 static void
-plan_section_keys(plan *p, const zmp_config *c, int vehicle)
+plan_section_keys(plan *p, const zmp_config *c, int kind)
 {
 	const valset *o = &c->own, *m = &c->mine;
-	const keydef *tab = vehicle ? cfg_vkeys : cfg_tkeys;
-	int i, nkeys = vehicle ? NVKEYS : NTKEYS;
-	const slot *os = vehicle ? o->v : o->t, *ms = vehicle ? m->v : m->t;
-	const section *sec = vehicle ? &o->vsec : &o->tsec;
-	sbuf *ns = vehicle ? &p->vsec : &p->tsec;
+	int vehicle = kind == 'v';
+	const keydef *tab = vehicle ? cfg_vkeys : kind == 't' ? cfg_tkeys : cfg_ykeys;
+	int i, nkeys = vehicle ? NVKEYS : kind == 't' ? NTKEYS : NYKEYS;
+	const slot *os = vehicle ? o->v : kind == 't' ? o->t : o->y;
+	const slot *ms = vehicle ? m->v : kind == 't' ? m->t : m->y;
+	const section *sec = vehicle ? &o->vsec : kind == 't' ? &o->tsec : &o->ysec;
+	sbuf *ns = vehicle ? &p->vsec : kind == 't' ? &p->tsec : &p->ysec;
+	const char *header = vehicle ? "[vehicle]" : kind == 't' ? "[test]" : "[tyre]";
 
 	for (i = 0; i < nkeys; i++) {
 		int differs = os[i].set != ms[i].set
@@ -303,7 +308,7 @@ plan_section_keys(plan *p, const zmp_config *c, int vehicle)
 			plan_add_key(p, &p->after[sec->last - 1], &tab[i], &ms[i], m->name);
 		} else {
 			if (ns->n == 0)
-				sb_line(ns, vehicle ? "[vehicle]" : "[test]", p->crlf);
+				sb_line(ns, header, p->crlf);
 			plan_add_key(p, ns, &tab[i], &ms[i], m->name);
 		}
 	}
@@ -448,7 +453,7 @@ plan_include(plan *p, const zmp_config *c, const char *target, const char *treal
 static void
 assemble(const plan *p, const zmp_config *c, sbuf *out)
 {
-	const sbuf *blocks[3] = { &p->vsec, &p->psec, &p->tsec };
+	const sbuf *blocks[4] = { &p->vsec, &p->psec, &p->tsec, &p->ysec };
 	int i, last_emitted_blank = 1;
 
 	for (i = 0; i < c->nlines; i++) {
@@ -457,7 +462,8 @@ assemble(const plan *p, const zmp_config *c, sbuf *out)
 			sb_add(out, l);
 			if (i + 1 < c->nlines || c->final_nl)
 				sb_add(out, "\n");
-			else if (p->after[i].n > 0 || p->vsec.n || p->psec.n || p->tsec.n)
+			else if (p->after[i].n > 0 || p->vsec.n || p->psec.n || p->tsec.n
+			         || p->ysec.n)
 				sb_add(out, p->crlf ? "\r\n" : "\n");  /* the last line gets one */
 			last_emitted_blank = l[strspn(l, " \t\r")] == '\0';
 		}
@@ -466,7 +472,7 @@ assemble(const plan *p, const zmp_config *c, sbuf *out)
 			last_emitted_blank = 0;
 		}
 	}
-	for (i = 0; i < 3; i++) {
+	for (i = 0; i < 4; i++) {
 		if (blocks[i]->n == 0)
 			continue;
 		if (!last_emitted_blank)
@@ -540,12 +546,13 @@ write_plan(zmp_config *c, const char *target, const char *treal, int same, int f
 		nomem(err, target);
 		goto out;
 	}
-	plan_section_keys(&p, c, 1);
-	plan_section_keys(&p, c, 0);
+	plan_section_keys(&p, c, 'v');
+	plan_section_keys(&p, c, 't');
+	plan_section_keys(&p, c, 'y');
 	plan_payloads(&p, c);
 	if (!same && plan_include(&p, c, target, treal, err) != 0)
 		goto out;
-	if (p.oom || p.vsec.oom || p.psec.oom || p.tsec.oom) {
+	if (p.oom || p.vsec.oom || p.psec.oom || p.tsec.oom || p.ysec.oom) {
 		nomem(err, target);
 		goto out;
 	}

@@ -7,23 +7,27 @@
 #include <string.h>
 
 struct zmp_fra_ws {
-	int n, dim;
+	int n, ncorr, dim;
 	gsl_odeiv2_step *step, *step2;  /* step2: peak refinement, off the path */
 	gsl_odeiv2_control *ctl;
 	gsl_odeiv2_evolve *evo;
 	double *z, *zprev, *zprev2, *zcur, *ztmp, *zerr, *x, *dx;
+	double *wz1, *wz2;              /* the watch's last two step-end states */
 };
 
 /* What the GSL right-hand side needs; lives on fra_run's stack. */
 struct fra_ctx {
 	const zmp_fra_system *sys;
+	int ncorr, nout;        /* correlated outputs; all outputs */
 	double w;
 	double inv_scale[ZMP_FRA_MAX_STATE];
-	double inv_yc;          /* 1 / (y_scale T_N / 2): correlation states ~ 1 */
+	/* 1 / (y_scale T_N / 2) per correlated output: correlation states ~ 1 */
+	double inv_yc[ZMP_FRA_MAX_OUT];
 	int correlating;
 	int capture;            /* hand the next evaluation's y over (fra_correlate) */
-	double y_captured;
-	double t_last, y_last;  /* the last evaluation of y while correlating */
+	double y_captured[ZMP_FRA_MAX_OUT];
+	/* the last evaluation of the outputs (while correlating or watching) */
+	double t_last, y_last[ZMP_FRA_MAX_OUT];
 	int failed;
 	long evals;
 	zmp_err *err;
@@ -33,15 +37,22 @@ struct fra_ctx {
 zmp_fra_ws *
 fra_ws_new(int n)
 {
-	zmp_fra_ws *ws;
-	int dim = n + 2;
+	return fra_ws_new_outputs(n, 1);
+}
 
-	if (n < 1 || n > ZMP_FRA_MAX_STATE)
+zmp_fra_ws *
+fra_ws_new_outputs(int n, int ncorr)
+{
+	zmp_fra_ws *ws;
+	int dim = n + 2 * ncorr;
+
+	if (n < 1 || n > ZMP_FRA_MAX_STATE || ncorr < 1 || ncorr > ZMP_FRA_MAX_OUT)
 		return NULL;
 	ws = calloc(1, sizeof *ws);
 	if (ws == NULL)
 		return NULL;
 	ws->n = n;
+	ws->ncorr = ncorr;
 	ws->dim = dim;
 	/* rk8pd: at 1e-8 and a smooth periodic solution, the 8th order pays
 	 * for its 13 stages (see tests/bench.sh for the comparison). */
@@ -49,7 +60,7 @@ fra_ws_new(int n)
 	ws->step2 = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, dim);
 	ws->ctl = gsl_odeiv2_control_y_new(1e-8, 1e-8);
 	ws->evo = gsl_odeiv2_evolve_alloc(dim);
-	ws->z = calloc(8 * (size_t)dim, sizeof(double));
+	ws->z = calloc(10 * (size_t)dim, sizeof(double));
 	if (!ws->step || !ws->step2 || !ws->ctl || !ws->evo || !ws->z) {
 		fra_ws_free(ws);
 		return NULL;
@@ -61,6 +72,8 @@ fra_ws_new(int n)
 	ws->zerr = ws->ztmp + dim;
 	ws->x = ws->zerr + dim;
 	ws->dx = ws->x + dim;
+	ws->wz1 = ws->dx + dim;
+	ws->wz2 = ws->wz1 + dim;
 	return ws;
 }
 
@@ -86,36 +99,41 @@ fra_func(double t, const double z[], double dz[], void *params)
 {
 	struct fra_ctx *c = params;
 	const zmp_fra_system *s = c->sys;
-	int i, n = s->n;
-	double sn, cs, y = 0;
+	int i, n = s->n, want = c->correlating || s->nwatch > 0;
+	double sn, cs, y[ZMP_FRA_MAX_OUT] = { 0 };
 
 	sincos(c->w * t, &sn, &cs);
 	for (i = 0; i < n; i++)
 		c->x[i] = s->x0[i] + s->scale[i] * z[i];
 	c->evals++;
 	if (s->eval(s->ctx, t, c->x, s->u0 + s->u_amp * sn, c->dx,
-	            c->correlating ? &y : NULL, c->err) != 0) {
+	            want ? y : NULL, c->err) != 0) {
 		c->failed = 1;
 		return GSL_EBADFUNC;
 	}
 	for (i = 0; i < n; i++)
 		dz[i] = c->dx[i] * c->inv_scale[i];
+	if (want) {
+		c->t_last = t;
+		memcpy(c->y_last, y, c->nout * sizeof(double));
+	}
 	if (c->correlating) {
 		if (c->capture) {
-			c->y_captured = y;
+			memcpy(c->y_captured, y, c->nout * sizeof(double));
 			c->capture = 0;
 		}
-		c->t_last = t;
-		c->y_last = y;
-		dz[n] = y * sn * c->inv_yc;
-		dz[n + 1] = y * cs * c->inv_yc;
+		for (i = 0; i < c->ncorr; i++) {
+			dz[n + 2 * i] = y[i] * sn * c->inv_yc[i];
+			dz[n + 2 * i + 1] = y[i] * cs * c->inv_yc[i];
+		}
 	} else {
-		dz[n] = dz[n + 1] = 0;
+		for (i = 0; i < 2 * c->ncorr; i++)
+			dz[n + i] = 0;
 	}
 	return GSL_SUCCESS;
 }
 
-/* y at (t, z), outside the integration (for the peak search). */
+/* The outputs at (t, z), outside the integration (for the peak search). */
 static int
 fra_output(struct fra_ctx *c, double t, const double *z, double *y)
 {
@@ -167,6 +185,14 @@ struct fra_run {
 	double ts[3], ys[3];   /* the last three samples of |y| */
 	int nsamp;
 	double peak;
+	double ypeak[ZMP_FRA_MAX_OUT];
+	/* the watch: the last three step ends and their watched values */
+	double wt[3], wv[3][ZMP_FRA_MAX_OUT];
+	int nw;
+	double watch_t[ZMP_FRA_MAX_OUT], watch_max[ZMP_FRA_MAX_OUT];
+	int stopped;
+	double t_per;          /* t_end - 1/f, for the residual */
+	double residual;
 	zmp_err *err;
 };
 
@@ -176,7 +202,7 @@ fra_step(struct fra_run *r, double t1, double t_phase)
 {
 	zmp_fra_ws *ws = r->ws;
 	const zmp_fra_opts *o = r->o;
-	int i, status, dim = r->sys->n + 2;
+	int i, status, dim = ws->dim;
 
 	if (o->cancel && atomic_load_explicit(o->cancel, memory_order_relaxed))
 		return zmp_err_set(r->err, ZMP_ECANCEL, "cancelled");
@@ -217,14 +243,121 @@ fra_next_stop(const struct fra_run *r, double hmax, double t_phase)
 	return t1;
 }
 
+/* The state at TV by one step of the spare stepper from ZB at TB, off the
+ * integration's path (it changes none of its steps); into ws->ztmp. */
+static int
+fra_substep(struct fra_run *r, const double *zb, double tb, double tv)
+{
+	zmp_fra_ws *ws = r->ws;
+
+	memcpy(ws->ztmp, zb, ws->dim * sizeof(double));
+	if (tv == tb)
+		return 0;
+	gsl_odeiv2_step_reset(ws->step2);
+	if (gsl_odeiv2_step_apply(ws->step2, tb, tv - tb, ws->ztmp, ws->zerr, NULL,
+	                          NULL, &r->gs) == GSL_SUCCESS)
+		return 0;
+	return r->c.failed ? -1 : 1;
+}
+
+/* Record the watched outputs Y at T (first crossings of 1, maxima). */
+static void
+watch_record(struct fra_run *r, double t, const double *y, double t_prev,
+             const double *y_prev)
+{
+	const zmp_fra_system *s = r->sys;
+	int k, nc = r->c.ncorr;
+
+	for (k = 0; k < s->nwatch; k++) {
+		double w = y[nc + k];
+		if (w > r->watch_max[k])
+			r->watch_max[k] = w;
+		if (w >= 1 && r->watch_t[k] < 0) {
+			double wp = y_prev ? y_prev[nc + k] : 0;
+			r->watch_t[k] = y_prev && wp < 1 && w > wp
+			                ? t_prev + (1 - wp) / (w - wp) * (t - t_prev) : t;
+		}
+	}
+}
+
+/* A step end at T with outputs Y and state ZS: the watch (doc/physics.md
+ * §9.4).  A local maximum of a watched output above half its level between
+ * step ends is refined at the parabola's vertex, as the peak is, so a lift
+ * between two step ends is not missed. */
+static int
+fra_watch(struct fra_run *r, double t, const double *y, const double *zs)
+{
+	zmp_fra_ws *ws = r->ws;
+	const zmp_fra_system *s = r->sys;
+	int k, nc = r->c.ncorr, dim = ws->dim;
+	double yv[ZMP_FRA_MAX_OUT];
+
+	if (s->nwatch <= 0)
+		return 0;
+	if (r->nw == 3) {
+		r->wt[0] = r->wt[1];
+		r->wt[1] = r->wt[2];
+		memcpy(r->wv[0], r->wv[1], sizeof r->wv[0]);
+		memcpy(r->wv[1], r->wv[2], sizeof r->wv[0]);
+		r->nw = 2;
+	}
+	r->wt[r->nw] = t;
+	memcpy(r->wv[r->nw], y, r->c.nout * sizeof(double));
+	r->nw++;
+	for (k = 0; r->nw == 3 && k < s->nwatch; k++) {
+		double *ts = r->wt, y0 = r->wv[0][nc + k], y1 = r->wv[1][nc + k];
+		double y2 = r->wv[2][nc + k], d1 = ts[1] - ts[0], d2 = ts[2] - ts[1];
+		double s1, s2, curv, tv;
+		if (!(y1 >= y0 && y1 >= y2 && y1 > 0.5 && y1 < 1 && r->watch_t[k] < 0))
+			continue;
+		s1 = (y1 - y0) / d1;
+		s2 = (y2 - y1) / d2;
+		curv = (s2 - s1) / (d1 + d2);
+		if (!(curv < 0))
+			continue;
+		tv = 0.5 * (ts[0] + ts[1]) - s1 / (2 * curv);
+		if (!(tv > ts[0] && tv < ts[2]))
+			continue;
+		{
+			int rc = tv < ts[1] ? fra_substep(r, ws->wz2, ts[0], tv)
+			                    : fra_substep(r, ws->wz1, ts[1], tv);
+			if (rc < 0 || (rc == 0 && fra_output(&r->c, tv, ws->ztmp, yv) != 0))
+				return -1;
+			if (rc == 0)
+				watch_record(r, tv, yv, 0, NULL);
+		}
+	}
+	watch_record(r, t, y, r->nw >= 2 ? r->wt[r->nw - 2] : 0,
+	             r->nw >= 2 ? r->wv[r->nw - 2] : NULL);
+	memcpy(ws->wz2, ws->wz1, dim * sizeof(double));
+	memcpy(ws->wz1, zs, dim * sizeof(double));
+	for (k = 0; k < s->nwatch; k++)
+		if ((r->o->stop_watch >> k & 1u) && r->watch_t[k] >= 0)
+			r->stopped = 1;
+	return 0;
+}
+
+/* The outputs at the end of the step just taken: the last evaluation's
+ * when it was there (rk8pd's dydt_out, see fra_correlate), else one more. */
+static int
+fra_step_outputs(struct fra_run *r, double *y)
+{
+	if (r->c.t_last == r->t) {
+		memcpy(y, r->c.y_last, r->c.nout * sizeof(double));
+		return 0;
+	}
+	return fra_output(&r->c, r->t, r->ws->z, y);
+}
+
 /* Settle: from the trim to the window, at a tolerance that tightens as the
  * window nears (doc/physics.md §4). */
 static int
 fra_settle(struct fra_run *r)
 {
 	const zmp_fra_opts *o = r->o;
+	double y[ZMP_FRA_MAX_OUT];
 
-	while (r->t < r->t_start) {
+	while (r->t < r->t_start && !r->stopped) {
 		double t1 = fra_next_stop(r, HUGE_VAL, r->t_start);
 		if (o->decay_rate > 0) {
 			/* An error made while settling decays with the system's
@@ -235,7 +368,11 @@ fra_settle(struct fra_run *r)
 			gsl_odeiv2_control_init(r->ws->ctl, tl < 1e-4 ? tl : 1e-4,
 			                        tl < 1e-4 ? tl : 1e-4, 1, 0);
 		}
+		r->c.t_last = NAN;
 		if (fra_step(r, t1, r->t_start) != 0)
+			return -1;
+		if (r->sys->nwatch > 0 && (fra_step_outputs(r, y) != 0 ||
+		                           fra_watch(r, r->t, y, r->ws->z) != 0))
 			return -1;
 	}
 	return 0;
@@ -248,8 +385,8 @@ static int
 fra_peak_sample(struct fra_run *r, double t, double y, const double *zs)
 {
 	zmp_fra_ws *ws = r->ws;
-	double *ts = r->ts, *ys = r->ys;
-	int dim = r->sys->n + 2;
+	double *ts = r->ts, *ys = r->ys, yv[ZMP_FRA_MAX_OUT];
+	int dim = ws->dim;
 
 	y = fabs(y);
 	if (y > r->peak)
@@ -272,22 +409,49 @@ fra_peak_sample(struct fra_run *r, double t, double y, const double *zs)
 			const double *zb = tv < ts[1] ? ws->zprev2 : ws->zprev;
 			double tb = tv < ts[1] ? ts[0] : ts[1];
 			if (tv > ts[0] && tv < ts[2] && tv != tb) {
-				memcpy(ws->ztmp, zb, dim * sizeof(double));
-				gsl_odeiv2_step_reset(ws->step2);
-				if (gsl_odeiv2_step_apply(ws->step2, tb, tv - tb, ws->ztmp,
-				        ws->zerr, NULL, NULL, &r->gs) == GSL_SUCCESS) {
-					if (fra_output(&r->c, tv, ws->ztmp, &y) != 0)
-						return -1;
-					if (fabs(y) > r->peak)
-						r->peak = fabs(y);
-				} else if (r->c.failed) {
+				int rc = fra_substep(r, zb, tb, tv);
+				if (rc < 0)
 					return -1;
+				if (rc == 0) {
+					if (fra_output(&r->c, tv, ws->ztmp, yv) != 0)
+						return -1;
+					if (fabs(yv[0]) > r->peak)
+						r->peak = fabs(yv[0]);
 				}
 			}
 		}
 	}
 	memcpy(ws->zprev2, ws->zprev, dim * sizeof(double));
 	memcpy(ws->zprev, zs, dim * sizeof(double));
+	return 0;
+}
+
+/* The other correlated outputs' peaks, at the evaluation points. */
+static void
+fra_more_peaks(struct fra_run *r, const double *y)
+{
+	int k;
+
+	for (k = 1; k < r->c.ncorr; k++)
+		if (fabs(y[k]) > r->ypeak[k])
+			r->ypeak[k] = fabs(y[k]);
+}
+
+/* The state one period before the window's end, taken off the path from
+ * the step before it (ZA at TA): the residual's reference. */
+static int
+fra_period_state(struct fra_run *r, const double *za, double ta, double *zper)
+{
+	int rc = fra_substep(r, za, ta, r->t_per);
+
+	if (rc < 0)
+		return -1;
+	if (rc > 0) {
+		r->residual = HUGE_VAL;
+		return 0;
+	}
+	r->residual = 0;
+	memcpy(zper, r->ws->ztmp, r->sys->n * sizeof(double));
 	return 0;
 }
 
@@ -303,20 +467,21 @@ fra_correlate(struct fra_run *r)
 {
 	zmp_fra_ws *ws = r->ws;
 	const zmp_fra_opts *o = r->o;
-	int n = r->sys->n, dim = n + 2, first = 1;
+	int n = r->sys->n, dim = ws->dim, first = 1, k, have_per = 0;
+	double y[ZMP_FRA_MAX_OUT], zper[ZMP_FRA_MAX_STATE];
 
 	/* The integrands switch on here: restart the step history. */
 	r->c.correlating = 1;
-	ws->z[n] = ws->z[n + 1] = 0;
+	for (k = n; k < dim; k++)
+		ws->z[k] = 0;
 	gsl_odeiv2_control_init(ws->ctl, o->tolerance, o->tolerance, 1, 0);
 	gsl_odeiv2_evolve_reset(ws->evo);
 	gsl_odeiv2_step_reset(ws->step);
 	r->nsamp = 0;
 	r->peak = 0;
-	while (r->t < r->t_end) {
-		double t1 = fra_next_stop(r, r->T / 16, r->t_end), ta = r->t, y;
-		if (first)
-			memcpy(ws->zcur, ws->z, dim * sizeof(double));
+	while (r->t < r->t_end && !r->stopped) {
+		double t1 = fra_next_stop(r, r->T / 16, r->t_end), ta = r->t;
+		memcpy(ws->zcur, ws->z, dim * sizeof(double));
 		r->c.capture = first;
 		r->c.t_last = NAN;
 		if (fra_step(r, t1, r->t_end) != 0)
@@ -324,17 +489,28 @@ fra_correlate(struct fra_run *r)
 		if (first) {
 			if (r->c.capture)   /* no evaluation: cannot be */
 				return zmp_err_set(r->err, ZMP_ECOMPUTE, "internal: no evaluation in a step");
-			if (fra_peak_sample(r, ta, r->c.y_captured, ws->zcur) != 0)
+			if (fra_peak_sample(r, ta, r->c.y_captured[0], ws->zcur) != 0)
 				return -1;
+			fra_more_peaks(r, r->c.y_captured);
 			first = 0;
 		}
-		if (r->c.t_last == r->t)
-			y = r->c.y_last;
-		else if (fra_output(&r->c, r->t, ws->z, &y) != 0)
+		if (!have_per && ta <= r->t_per && r->t >= r->t_per) {
+			if (fra_period_state(r, ws->zcur, ta, zper) != 0)
+				return -1;
+			have_per = 1;
+		}
+		if (fra_step_outputs(r, y) != 0)
 			return -1;
-		if (fra_peak_sample(r, r->t, y, ws->z) != 0)
+		if (fra_peak_sample(r, r->t, y[0], ws->z) != 0)
+			return -1;
+		fra_more_peaks(r, y);
+		if (fra_watch(r, r->t, y, ws->z) != 0)
 			return -1;
 	}
+	if (have_per && isfinite(r->residual))
+		for (k = 0; k < n; k++)
+			if (fabs(ws->z[k] - zper[k]) > r->residual)
+				r->residual = fabs(ws->z[k] - zper[k]);
 	return 0;
 }
 
@@ -343,12 +519,14 @@ static int
 fra_begin(struct fra_run *r, zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
           const zmp_fra_opts *o, zmp_err *err)
 {
-	int n = sys->n, i;
+	int n = sys->n, i, nc = sys->ncorr > 0 ? sys->ncorr : 1;
 	double TN = o->cycles / f;
 
-	if (n != ws->n)
-		return zmp_err_set(err, ZMP_ECOMPUTE, "internal: workspace for %d states, system has %d",
-		                   ws->n, n);
+	if (n != ws->n || nc != ws->ncorr)
+		return zmp_err_set(err, ZMP_ECOMPUTE, "internal: workspace for %d states and "
+		                   "%d outputs, system has %d and %d", ws->n, ws->ncorr, n, nc);
+	if (sys->nwatch < 0 || nc + sys->nwatch > ZMP_FRA_MAX_OUT)
+		return zmp_err_set(err, ZMP_ECOMPUTE, "internal: too many outputs");
 	memset(r, 0, sizeof *r);
 	r->ws = ws;
 	r->sys = sys;
@@ -358,20 +536,27 @@ fra_begin(struct fra_run *r, zmp_fra_ws *ws, const zmp_fra_system *sys, double f
 	r->max_steps = o->max_steps > 0 ? o->max_steps : 50000000L;
 	r->ts_next = HUGE_VAL;
 	r->c.sys = sys;
+	r->c.ncorr = nc;
+	r->c.nout = nc + sys->nwatch;
 	r->c.w = 2 * M_PI * f;
 	for (i = 0; i < n; i++)
 		r->c.inv_scale[i] = 1 / sys->scale[i];
-	r->c.inv_yc = 1 / (sys->y_scale * TN / 2);
+	for (i = 0; i < nc; i++)
+		r->c.inv_yc[i] = 1 / ((i == 0 ? sys->y_scale : sys->y_scale_more[i]) * TN / 2);
+	for (i = 0; i < ZMP_FRA_MAX_OUT; i++)
+		r->watch_t[i] = -1;
 	r->c.err = err;
 	r->c.x = ws->x;
 	r->c.dx = ws->dx;
 	r->gs.function = fra_func;
 	r->gs.jacobian = NULL;
-	r->gs.dimension = n + 2;
+	r->gs.dimension = ws->dim;
 	r->gs.params = &r->c;
 	r->t_start = fra_settle_start(f, o->settle, o->settle_time);
 	r->t_end = r->t_start + TN;
-	memset(ws->z, 0, (n + 2) * sizeof(double));
+	r->t_per = r->t_end - r->T;
+	r->residual = HUGE_VAL;
+	memset(ws->z, 0, ws->dim * sizeof(double));
 	gsl_odeiv2_control_init(ws->ctl, o->tolerance, o->tolerance, 1, 0);
 	gsl_odeiv2_evolve_reset(ws->evo);
 	gsl_odeiv2_step_reset(ws->step);
@@ -382,6 +567,13 @@ fra_begin(struct fra_run *r, zmp_fra_ws *ws, const zmp_fra_system *sys, double f
 		fra_sample(&r->c, o, 0, ws->z);
 		r->ts_next = ++r->nsample * o->sample_dt;
 	}
+	if (sys->nwatch > 0) {
+		double y[ZMP_FRA_MAX_OUT];
+		if (fra_output(&r->c, 0, ws->z, y) != 0)
+			return -1;
+		if (fra_watch(r, 0, y, ws->z) != 0)
+			return -1;
+	}
 	return 0;
 }
 
@@ -390,23 +582,32 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
         const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err)
 {
 	struct fra_run r;
-	int n = sys->n;
+	int n = sys->n, k;
 	double TN = o->cycles / f;
 
-	if (fra_begin(&r, ws, sys, f, o, err) != 0)
-		return -1;
-	if (fra_settle(&r) != 0 || fra_correlate(&r) != 0) {
-		if (r.c.failed && err && err->cls == ZMP_OK)
-			zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated at t = %.6g s",
-			            r.t);
-		else if (err && err->cls == ZMP_OK)
+	if (fra_begin(&r, ws, sys, f, o, err) != 0 || fra_settle(&r) != 0
+	    || fra_correlate(&r) != 0) {
+		if (err && err->cls == ZMP_OK)
 			zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated at t = %.6g s",
 			            r.t);
 		return -1;
 	}
-	out->re = 2.0 / (sys->u_amp * TN) * ws->z[n] * (sys->y_scale * TN / 2);
-	out->im = 2.0 / (sys->u_amp * TN) * ws->z[n + 1] * (sys->y_scale * TN / 2);
+	memset(out, 0, sizeof *out);
+	for (k = 0; k < r.c.ncorr; k++) {
+		double ys = k == 0 ? sys->y_scale : sys->y_scale_more[k];
+		out->yre[k] = 2.0 / (sys->u_amp * TN) * ws->z[n + 2 * k] * (ys * TN / 2);
+		out->yim[k] = 2.0 / (sys->u_amp * TN) * ws->z[n + 2 * k + 1] * (ys * TN / 2);
+		out->ypeak[k] = k == 0 ? r.peak : r.ypeak[k];
+	}
+	out->re = out->yre[0];
+	out->im = out->yim[0];
 	out->peak = r.peak;
+	for (k = 0; k < ZMP_FRA_MAX_OUT; k++) {
+		out->watch_t[k] = r.watch_t[k];
+		out->watch_max[k] = r.watch_max[k];
+	}
+	out->stopped = r.stopped;
+	out->residual = r.residual;
 	out->t_start = r.t_start;
 	out->t_end = r.t_end;
 	out->steps = r.steps;

@@ -1,8 +1,12 @@
 /* fra.h - correlation frequency-response analysis at one frequency (SPEC 5).
  *
  * Generic over the system: anything with a state, an input u(t) =
- * u0 + u_amp sin(2 pi f t) and a scalar output y.  The sweep plugs the
- * vehicle model and eq. 3 in; the tests plug in a damped oscillator.
+ * u0 + u_amp sin(2 pi f t) and a vector of outputs: NCORR correlated ones
+ * (y[0] the main one, whose peak is refined), then NWATCH watched ones,
+ * whose first crossing of 1 and largest value over the whole run from the
+ * trim are recorded (doc/physics.md §9.4: wheel lift).  The sweep plugs
+ * the vehicle model, eq. 3 and the wheel loads in; the tests plug in a
+ * damped oscillator.
  *
  * The integrator works on scaled deviations z = (x - x0) / scale, so one
  * absolute tolerance means "tolerance times this state's response amplitude"
@@ -21,8 +25,11 @@
 
 #include "core/err.h"
 
-/* dx/dt at (t, x) with input u; *y (when Y is non-NULL) the output.
- * Returns 0, or -1 with the reason in ERR. */
+#define ZMP_FRA_MAX_STATE 16
+#define ZMP_FRA_MAX_OUT 10     /* correlated + watched outputs */
+
+/* dx/dt at (t, x) with input u; y[0 .. ncorr + nwatch - 1] (when Y is
+ * non-NULL) the outputs.  Returns 0, or -1 with the reason in ERR. */
 typedef int (*zmp_fra_eval)(void *ctx, double t, const double *x, double u,
                             double *dxdt, double *y, zmp_err *err);
 
@@ -30,7 +37,10 @@ typedef struct zmp_fra_system {
 	int n;                 /* states (at most ZMP_FRA_MAX_STATE) */
 	const double *x0;      /* state at t = 0 (the trim) */
 	const double *scale;   /* per-state response amplitude, > 0 */
-	double y_scale;        /* output response amplitude, > 0 */
+	double y_scale;        /* output 0's response amplitude, > 0 */
+	int ncorr;             /* correlated outputs, 1..ZMP_FRA_MAX_OUT (0: 1) */
+	double y_scale_more[ZMP_FRA_MAX_OUT]; /* [k]: output k's amplitude, k >= 1 */
+	int nwatch;            /* watched outputs after them (0: none) */
 	double u0, u_amp;      /* input trim and amplitude */
 	zmp_fra_eval eval;
 	void *ctx;
@@ -43,7 +53,6 @@ typedef struct zmp_fra_system {
 	double kink_level;
 } zmp_fra_system;
 
-#define ZMP_FRA_MAX_STATE 16
 
 typedef struct zmp_fra_opts {
 	double tolerance;      /* relative */
@@ -62,11 +71,25 @@ typedef struct zmp_fra_opts {
 	double sample_dt;
 	void (*sample)(void *ctx, double t, const double *x, double u);
 	void *sample_ctx;
+	/* Bit k set: stop the run at watched output k's first crossing of 1
+	 * (out->watch_t tells when; out->stopped says so): a spin, or a
+	 * question that only asks whether a run lifts a wheel. */
+	unsigned stop_watch;
 } zmp_fra_opts;
 
 typedef struct zmp_fra_result {
 	double re, im;         /* G = R + jI, output per unit input amplitude */
 	double peak;           /* max |y(t)| over the correlated cycles */
+	/* every correlated output k (index 0 repeats re, im, peak; the others'
+	 * peaks are taken at the evaluation points, not refined) */
+	double yre[ZMP_FRA_MAX_OUT], yim[ZMP_FRA_MAX_OUT], ypeak[ZMP_FRA_MAX_OUT];
+	/* watched output k: first time it reached 1 (-1: never) and its
+	 * largest value, over the whole run from t = 0 */
+	double watch_t[ZMP_FRA_MAX_OUT], watch_max[ZMP_FRA_MAX_OUT];
+	int stopped;           /* the run ended at a watched crossing */
+	/* max over states of |x(t_end) - x(t_end - 1/f)| / scale: how far
+	 * the response is from periodic (doc/physics.md §9.3a) */
+	double residual;
 	double t_start, t_end; /* correlation window, s */
 	long steps, evals;     /* integrator work, for benchmarks */
 } zmp_fra_result;
@@ -74,6 +97,8 @@ typedef struct zmp_fra_result {
 typedef struct zmp_fra_ws zmp_fra_ws;
 
 zmp_fra_ws *fra_ws_new(int n);
+/* A workspace for N states and NCORR correlated outputs. */
+zmp_fra_ws *fra_ws_new_outputs(int n, int ncorr);
 void fra_ws_free(zmp_fra_ws *ws);
 
 /* Simulate SYS from t = 0 at frequency F (Hz), settle, correlate.

@@ -13,7 +13,10 @@
  *   form, moved by Newton on the whole state), and each piece is
  *   integrated by Gauss-Legendre;
  * - max |y| over the window: the quadrature nodes are the samples, and each
- *   local maximum near the largest is refined by Brent's minimiser.
+ *   local maximum near the largest is refined by Brent's minimiser;
+ * - the watched outputs (wheel lift) from t = 0: samples every 1/32 period
+ *   through the settling time, then the quadrature nodes, each local
+ *   maximum above half the level refined at its parabola's vertex.
  */
 #include "core/fra.h"
 
@@ -29,17 +32,88 @@
  * may hide the true peak: refine it. */
 #define PEAK_CANDIDATE 0.02
 
+/* The watch's last three samples. */
+struct exwatch {
+	double t[3], v[3][ZMP_FRA_MAX_OUT];
+	int ns;
+	double first[ZMP_FRA_MAX_OUT], max[ZMP_FRA_MAX_OUT];
+};
+
 struct exc {
 	const zmp_exact *e;
 	const zmp_fra_system *sys;
 	zmp_exact_pt pt;
 	double w;
+	int ncorr, nout;
+	double ypeak[ZMP_FRA_MAX_OUT];
+	struct exwatch wa;
 	long evals;
 	int failed;
 	zmp_err *err;
 };
 
-/* y at T from the exact state; 0 or -1 (the reason in c->err). */
+static int ex_y(struct exc *c, double t, double *sn_out, double *cs_out, double *y);
+
+static void
+exw_record(struct exc *c, double t, const double *y, const double *tp, const double *yp)
+{
+	struct exwatch *wa = &c->wa;
+	int k;
+
+	for (k = 0; k < c->sys->nwatch; k++) {
+		double w = y[c->ncorr + k];
+		if (w > wa->max[k])
+			wa->max[k] = w;
+		if (w >= 1 && wa->first[k] < 0) {
+			double wp = yp ? yp[c->ncorr + k] : 0;
+			wa->first[k] = yp && wp < 1 && w > wp ? *tp + (1 - wp) / (w - wp) * (t - *tp) : t;
+		}
+	}
+}
+
+/* A sample of every output at T, in time order, for the watch. */
+static int
+exw_add(struct exc *c, double t, const double *y)
+{
+	struct exwatch *wa = &c->wa;
+	double yv[ZMP_FRA_MAX_OUT];
+	int k, nc = c->ncorr;
+
+	if (c->sys->nwatch <= 0)
+		return 0;
+	if (wa->ns == 3) {
+		wa->t[0] = wa->t[1];
+		wa->t[1] = wa->t[2];
+		memcpy(wa->v[0], wa->v[1], sizeof wa->v[0]);
+		memcpy(wa->v[1], wa->v[2], sizeof wa->v[0]);
+		wa->ns = 2;
+	}
+	wa->t[wa->ns] = t;
+	memcpy(wa->v[wa->ns], y, c->nout * sizeof(double));
+	wa->ns++;
+	for (k = 0; wa->ns == 3 && k < c->sys->nwatch; k++) {
+		double y0 = wa->v[0][nc + k], y1 = wa->v[1][nc + k], y2 = wa->v[2][nc + k];
+		double d1 = wa->t[1] - wa->t[0], d2 = wa->t[2] - wa->t[1], s1, s2, curv, tv;
+		if (!(y1 >= y0 && y1 >= y2 && y1 > 0.5 && y1 < 1 && wa->first[k] < 0))
+			continue;
+		s1 = (y1 - y0) / d1;
+		s2 = (y2 - y1) / d2;
+		curv = (s2 - s1) / (d1 + d2);
+		if (!(curv < 0))
+			continue;
+		tv = 0.5 * (wa->t[0] + wa->t[1]) - s1 / (2 * curv);
+		if (!(tv > wa->t[0] && tv < wa->t[2]))
+			continue;
+		if (ex_y(c, tv, NULL, NULL, yv) != 0)
+			return -1;
+		exw_record(c, tv, yv, NULL, NULL);
+	}
+	exw_record(c, t, y, wa->ns >= 2 ? &wa->t[wa->ns - 2] : NULL,
+	           wa->ns >= 2 ? wa->v[wa->ns - 2] : NULL);
+	return 0;
+}
+
+/* The outputs at T from the exact state; 0 or -1 (the reason in c->err). */
 static int
 ex_y(struct exc *c, double t, double *sn_out, double *cs_out, double *y)
 {
@@ -68,11 +142,11 @@ static double
 ex_negabs(double t, void *p)
 {
 	struct exc *c = p;
-	double y;
+	double y[ZMP_FRA_MAX_OUT];
 
-	if (c->failed || ex_y(c, t, NULL, NULL, &y) != 0)
+	if (c->failed || ex_y(c, t, NULL, NULL, y) != 0)
 		return 0;
-	return -fabs(y);
+	return -fabs(y[0]);
 }
 
 /* The kinks of y in [A, B): where the state's closed form crosses the kink
@@ -175,23 +249,28 @@ peak_add(struct peak *pk, struct exc *c, double t, double y)
 		peak_refine(pk, c);
 }
 
-/* Gauss-Legendre over [A, B]: adds to *R, *I and feeds the peak search. */
+/* Gauss-Legendre over [A, B]: adds to R[k], I[k] for every correlated
+ * output and feeds the peak search and the watch. */
 static int
 piece(struct exc *c, struct peak *pk, double a, double b, double *R, double *Im)
 {
-	int i, n = exact_gl_order(c->e);
+	int i, k, n = exact_gl_order(c->e);
 
 	if (!(b > a))
 		return 0;
 	for (i = 0; i < n; i++) {
-		double t, wt, sn, cs, y;
+		double t, wt, sn, cs, y[ZMP_FRA_MAX_OUT];
 		exact_gl_node(c->e, a, b, i, &t, &wt);
-		if (ex_y(c, t, &sn, &cs, &y) != 0)
+		if (ex_y(c, t, &sn, &cs, y) != 0)
 			return -1;
-		*R += wt * y * sn;
-		*Im += wt * y * cs;
-		peak_add(pk, c, t, y);
-		if (c->failed)
+		for (k = 0; k < c->ncorr; k++) {
+			R[k] += wt * y[k] * sn;
+			Im[k] += wt * y[k] * cs;
+			if (fabs(y[k]) > c->ypeak[k])
+				c->ypeak[k] = fabs(y[k]);
+		}
+		peak_add(pk, c, t, y[0]);
+		if (c->failed || exw_add(c, t, y) != 0)
 			return -1;
 	}
 	return 0;
@@ -234,6 +313,44 @@ ex_samples(struct exc *c, const zmp_fra_opts *o, double t_end)
 	}
 }
 
+/* The watch through the settling time [0, T_S): samples every 1/32 period. */
+static int
+ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o)
+{
+	double y[ZMP_FRA_MAX_OUT];
+	long k, nk = (long)ceil(t_s / (T / 32) - 1e-9);
+	int j;
+
+	if (c->sys->nwatch <= 0)
+		return 0;
+	for (k = 0; k < nk; k++) {
+		if (ex_y(c, k * (T / 32), NULL, NULL, y) != 0 || exw_add(c, k * (T / 32), y) != 0)
+			return -1;
+		for (j = 0; j < c->sys->nwatch; j++)
+			if ((o->stop_watch >> j & 1u) && c->wa.first[j] >= 0)
+				return 1;
+	}
+	return 0;
+}
+
+/* max over states of the change over the last period, in response
+ * amplitudes (doc/physics.md §9.3a). */
+static double
+ex_residual(struct exc *c, double t_e, double T)
+{
+	double z1[ZMP_EXACT_MAX_STATE], z0[ZMP_EXACT_MAX_STATE], sn, cs, r = 0;
+	int i;
+
+	sincos(c->w * t_e, &sn, &cs);
+	exact_state(c->e, &c->pt, t_e, sn, cs, z1);
+	sincos(c->w * (t_e - T), &sn, &cs);
+	exact_state(c->e, &c->pt, t_e - T, sn, cs, z0);
+	for (i = 0; i < c->sys->n; i++)
+		if (fabs(z1[i] - z0[i]) / c->sys->scale[i] > r)
+			r = fabs(z1[i] - z0[i]) / c->sys->scale[i];
+	return r;
+}
+
 int
 fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
               double f, const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err)
@@ -241,8 +358,9 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 	struct exc c;
 	struct peak pk;
 	double *kt = NULL;
-	int nk = 0, ki = 0;
-	double T = 1 / f, TN = o->cycles * T, t_s, t_e, R = 0, Im = 0, y;
+	int nk = 0, ki = 0, k, ws_rc;
+	double T = 1 / f, TN = o->cycles * T, t_s, t_e, y[ZMP_FRA_MAX_OUT];
+	double R[ZMP_FRA_MAX_OUT] = { 0 }, Im[ZMP_FRA_MAX_OUT] = { 0 };
 	int q, nq = 4 * o->cycles, rc = -1;
 
 	(void)ws;
@@ -252,6 +370,12 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 	c.sys = sys;
 	c.w = 2 * M_PI * f;
 	c.err = err;
+	c.ncorr = sys->ncorr > 0 ? sys->ncorr : 1;
+	c.nout = c.ncorr + (sys->nwatch > 0 ? sys->nwatch : 0);
+	if (c.nout > ZMP_FRA_MAX_OUT)
+		return zmp_err_set(err, ZMP_ECOMPUTE, "internal: too many outputs");
+	for (k = 0; k < ZMP_FRA_MAX_OUT; k++)
+		c.wa.first[k] = -1;
 	if (o->sample && !(o->sample_dt > 0))
 		return zmp_err_set(err, ZMP_ECOMPUTE, "internal: sample_dt must be > 0");
 	if (exact_point(e, c.w, sys->u_amp, &c.pt, err) != 0)
@@ -262,6 +386,22 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		ex_samples(&c, o, t_e);
 	if (o->cancel && atomic_load_explicit(o->cancel, memory_order_relaxed))
 		return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
+	ws_rc = ex_watch_settle(&c, T, t_s, o);
+	if (ws_rc < 0) {
+		if (err && err->cls == ZMP_OK)
+			zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated");
+		return -1;
+	}
+	if (ws_rc > 0) {   /* stopped at a watched crossing */
+		memset(out, 0, sizeof *out);
+		for (k = 0; k < ZMP_FRA_MAX_OUT; k++) {
+			out->watch_t[k] = c.wa.first[k];
+			out->watch_max[k] = c.wa.max[k];
+		}
+		out->stopped = 1;
+		out->evals = c.evals;
+		return 0;
+	}
 
 	pk.T = T;
 	pk.mn = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
@@ -276,14 +416,16 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 		goto done;
 	}
-	if (ex_y(&c, t_s, NULL, NULL, &y) != 0)
+	if (ex_y(&c, t_s, NULL, NULL, y) != 0 || exw_add(&c, t_s, y) != 0)
 		goto fail;
-	peak_add(&pk, &c, t_s, y);
+	peak_add(&pk, &c, t_s, y[0]);
+	for (k = 0; k < c.ncorr; k++)
+		c.ypeak[k] = fabs(y[k]);
 	/* Whole quarter periods from t_s, where the input's phase is zero: a
 	 * quarter holds a lobe of sin or cos, which the rule resolves. */
 	for (q = 0; q < nq; q++) {
 		double a = t_s + q * (T / 4), b = q + 1 == nq ? t_e : t_s + (q + 1) * (T / 4);
-		if (quarter(&c, &pk, a, b, kt, nk, &ki, &R, &Im) != 0)
+		if (quarter(&c, &pk, a, b, kt, nk, &ki, R, Im) != 0)
 			goto fail;
 		if ((q & 15) == 15 && o->cancel &&
 		    atomic_load_explicit(o->cancel, memory_order_relaxed)) {
@@ -291,14 +433,28 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 			goto done;
 		}
 	}
-	if (ex_y(&c, t_e, NULL, NULL, &y) != 0)
+	if (ex_y(&c, t_e, NULL, NULL, y) != 0 || exw_add(&c, t_e, y) != 0)
 		goto fail;
-	peak_add(&pk, &c, t_e, y);
+	peak_add(&pk, &c, t_e, y[0]);
 	if (c.failed)
 		goto fail;
 
-	out->re = 2.0 / (sys->u_amp * TN) * R;
-	out->im = 2.0 / (sys->u_amp * TN) * Im;
+	memset(out, 0, sizeof *out);
+	for (k = 0; k < c.ncorr; k++) {
+		if (fabs(y[k]) > c.ypeak[k])
+			c.ypeak[k] = fabs(y[k]);
+		out->yre[k] = 2.0 / (sys->u_amp * TN) * R[k];
+		out->yim[k] = 2.0 / (sys->u_amp * TN) * Im[k];
+		out->ypeak[k] = c.ypeak[k];
+	}
+	for (k = 0; k < ZMP_FRA_MAX_OUT; k++) {
+		out->watch_t[k] = c.wa.first[k];
+		out->watch_max[k] = c.wa.max[k];
+	}
+	out->residual = ex_residual(&c, t_e, T);
+	out->re = out->yre[0];
+	out->im = out->yim[0];
+	out->ypeak[0] = pk.best;
 	out->peak = pk.best;
 	out->t_start = t_s;
 	out->t_end = t_e;

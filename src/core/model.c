@@ -7,7 +7,129 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const zmp_model_ops *const models[] = { &zmp_model_yawroll };
+static const zmp_model_ops *const models[] = { &zmp_model_yawroll, &zmp_model_yawroll_mf };
+
+const char *const zmp_wheel_names[ZMP_NWHEELS] = {
+	"front-left", "front-right", "rear-left", "rear-right"
+};
+
+void
+model_static_loads(const zmp_model *m, double fz0[ZMP_NWHEELS])
+{
+	const zmp_derived *d = &m->d;
+	double w = d->m * ZMP_G * cos(m->phi_t);
+
+	fz0[ZMP_WHEEL_FL] = fz0[ZMP_WHEEL_FR] = w * d->b / d->L / 2;
+	fz0[ZMP_WHEEL_RL] = fz0[ZMP_WHEEL_RR] = w * d->a / d->L / 2;
+}
+
+/* doc/physics.md §9.1: each axle's moment balance.  The unsprung masses
+ * sit on the unladen axles (payloads do not move them); a left turn
+ * (a_y > 0, phi > 0) loads the right wheels. */
+void
+model_wheel_loads(const zmp_model *m, const double *x, const double *dxdt,
+                  double fyf, double fyr, double Fz[ZMP_NWHEELS])
+{
+	const zmp_derived *d = &m->d;
+	double fz0[ZMP_NWHEELS], L0 = d->a0 + d->b0, gs = ZMP_G * sin(m->phi_t);
+	double muf = d->mu * d->b0 / L0, mur = d->mu * d->a0 / L0;
+	double ay0 = dxdt[0] + m->U * x[1];
+	double ayf = ay0 + d->a * dxdt[1], ayr = ay0 - d->b * dxdt[1];
+	double susp = d->Kphi * x[2] + d->Cphi * x[3], arm = d->hu - d->hR;
+	double dff = (d->sf * susp + fyf * d->hR + muf * (ayf + gs) * arm) / d->T;
+	double dfr = ((1 - d->sf) * susp + fyr * d->hR + mur * (ayr + gs) * arm) / d->T;
+
+	model_static_loads(m, fz0);
+	Fz[ZMP_WHEEL_FR] = fz0[ZMP_WHEEL_FR] + dff;
+	Fz[ZMP_WHEEL_FL] = fz0[ZMP_WHEEL_FL] - dff;
+	Fz[ZMP_WHEEL_RR] = fz0[ZMP_WHEEL_RR] + dfr;
+	Fz[ZMP_WHEEL_RL] = fz0[ZMP_WHEEL_RL] - dfr;
+}
+
+double
+model_y_cop(const zmp_model *m, const zmp_kin *kin)
+{
+	double l = 0, r = 0;
+	int i;
+
+	for (i = 0; i < ZMP_NWHEELS; i++) {
+		double f = kin->Fz[i];
+		if (m->ops->clamp_loads && f < 0)
+			f = 0;
+		if (i == ZMP_WHEEL_FL || i == ZMP_WHEEL_RL)
+			l += f;
+		else
+			r += f;
+	}
+	return l + r > 0 ? m->d.T / 2 * (l - r) / (l + r) : 0;
+}
+
+/* y_cop at (X, DELTA) through the model's own rhs; 0 or -1. */
+static int
+cop_at(const zmp_model *m, const double *x, double delta, double *y)
+{
+	double dx[ZMP_MAX_STATE];
+	zmp_kin kin;
+
+	if (m->ops->rhs(m, x, delta, dx, &kin, NULL) != 0)
+		return -1;
+	*y = model_y_cop(m, &kin);
+	return 0;
+}
+
+/* d y_cop / d x_j (J = N: d delta) by central differences with one
+ * Richardson step (error O(h^4)); H is the step for that variable. */
+static int
+cop_slope(const zmp_model *m, int j, double h, double *out)
+{
+	double x[ZMP_MAX_STATE], d0 = m->delta_trim, D[2];
+	int k;
+
+	for (k = 0; k < 2; k++, h /= 2) {
+		double yp, ym;
+		memcpy(x, m->x_trim, sizeof x);
+		if (j < m->n)
+			x[j] += h;
+		if (cop_at(m, x, j < m->n ? d0 : d0 + h, &yp) != 0)
+			return -1;
+		memcpy(x, m->x_trim, sizeof x);
+		if (j < m->n)
+			x[j] -= h;
+		if (cop_at(m, x, j < m->n ? d0 : d0 - h, &ym) != 0)
+			return -1;
+		D[k] = (yp - ym) / (2 * h);
+	}
+	*out = (4 * D[1] - D[0]) / 3;
+	return 0;
+}
+
+/* A small step for state J (and for the steer, J = n): a change of about
+ * 1e-4 rad in slip or roll, where every model is still nearly linear. */
+double
+model_fd_step(const zmp_model *m, int j)
+{
+	double lmax = m->d.a > m->d.b ? m->d.a : m->d.b;
+
+	switch (j) {
+	case 0: return 1e-4 * m->U;          /* v */
+	case 1: return 1e-4 * m->U / lmax;   /* r */
+	default: return 1e-4;                /* phi, p, delta */
+	}
+}
+
+static int
+cop_linearise(zmp_model *m, zmp_err *err)
+{
+	int j;
+
+	if (cop_at(m, m->x_trim, m->delta_trim, &m->cop0) != 0)
+		return zmp_err_set(err, ZMP_EINPUT, "trim: the wheel loads cannot be evaluated");
+	for (j = 0; j <= m->n; j++)
+		if (cop_slope(m, j, model_fd_step(m, j), j < m->n ? &m->Cx[j] : &m->Cu) != 0)
+			return zmp_err_set(err, ZMP_EINPUT,
+			                   "trim: the wheel loads cannot be linearised");
+	return 0;
+}
 
 const zmp_model_ops *
 model_find(const char *name)
@@ -31,7 +153,9 @@ model_init(zmp_model *m, const zmp_model_ops *ops, const zmp_derived *d,
 	m->phi_t = t->bank_angle;
 	if (!(m->U > 0))
 		return zmp_err_set(err, ZMP_EINPUT, "speed: must be > 0");
-	return ops->init(m, err);
+	if (ops->init(m, err) != 0)
+		return -1;
+	return cop_linearise(m, err);
 }
 
 struct eig_entry { double re, im, share; };

@@ -28,7 +28,15 @@ typedef struct zmp_kin {
 	double theta;          /* pitch angle */
 	double r, rdot;        /* yaw rate, yaw acceleration */
 	double a_Gy, a_Gz;     /* CG kinematic accelerations */
+	/* Wheel loads normal to the road (doc/physics.md §9), N, in the order
+	 * of zmp_wheel_names, as the load-transfer balance gives them: not
+	 * clamped, so a value <= 0 is a lifted wheel. */
+	double Fz[4];
 } zmp_kin;
+
+/* Wheels, in the order of zmp_kin.Fz. */
+enum { ZMP_WHEEL_FL, ZMP_WHEEL_FR, ZMP_WHEEL_RL, ZMP_WHEEL_RR, ZMP_NWHEELS };
+extern const char *const zmp_wheel_names[ZMP_NWHEELS];  /* "front-left", ... */
 
 /* The components of zmp_kin that vary, in this order, for linearisations. */
 enum { ZMP_KIN_PHI, ZMP_KIN_P, ZMP_KIN_PDOT, ZMP_KIN_R, ZMP_KIN_RDOT, ZMP_KIN_AGY,
@@ -41,14 +49,20 @@ typedef struct zmp_model_ops {
 	/* Fill M->n, the trim, the linearisation; refuse unusable parameters. */
 	int (*init)(zmp_model *m, zmp_err *err);
 	/* dx/dt at state X and road-wheel steer DELTA (rad); when KIN is non-NULL
-	 * also the ZMP inputs.  Pure function of its arguments: thread-safe. */
-	void (*rhs)(const zmp_model *m, const double *x, double delta,
-	            double *dxdt, zmp_kin *kin);
+	 * also the ZMP inputs and the wheel loads.  Pure function of its
+	 * arguments: thread-safe.  Returns 0, or -1 with ERR (may be NULL)
+	 * naming the states when the model cannot be evaluated there (a
+	 * nonlinear model's tyre forces); the caller adds the time. */
+	int (*rhs)(const zmp_model *m, const double *x, double delta,
+	           double *dxdt, zmp_kin *kin, zmp_err *err);
 	/* Human names of the states, for messages ("v", "r", "phi", "p"). */
 	const char *const *state_names;
 	/* Nonzero when RHS is exactly its linearisation M dx/dt = A x + B delta
 	 * + const: then the FRA may use the closed-form state (exact.h). */
 	int linear;
+	/* Nonzero when lifted wheels carry no load in y_cop (loads clamped at
+	 * 0, doc/physics.md §9.3); a linear model's loads are not clamped. */
+	int clamp_loads;
 } zmp_model_ops;
 
 struct zmp_model {
@@ -68,9 +82,28 @@ struct zmp_model {
 	double B[ZMP_MAX_STATE];
 	double Kx[ZMP_KIN_N * ZMP_MAX_STATE];
 	double Kd[ZMP_KIN_N * ZMP_MAX_STATE];
+	/* y_cop linearised at the trim: y_cop - y_cop0 = Cx x + Cu delta
+	 * (model_init fills it for every model, from the model's own rhs). */
+	double Cx[ZMP_MAX_STATE], Cu;
+	double cop0;           /* y_cop at the trim, m */
 	/* Model-private precomputations (yawroll: M^-1 A, M^-1 B, M^-1 E). */
 	double priv[64];
 };
+
+/* y_cop (ISO, m) from the wheel loads in KIN (doc/physics.md §9.3). */
+double model_y_cop(const zmp_model *m, const zmp_kin *kin);
+
+/* The static wheel load F_z0,i / 2 of each wheel (N), for lift margins. */
+void model_static_loads(const zmp_model *m, double fz0[ZMP_NWHEELS]);
+
+/* Lateral load transfer of doc/physics.md §9.1 for both models: the wheel
+ * loads at state X with derivatives DXDT and axle forces FYF, FYR. */
+void model_wheel_loads(const zmp_model *m, const double *x, const double *dxdt,
+                       double fyf, double fyr, double Fz[ZMP_NWHEELS]);
+
+/* The finite-difference step linearisations use for state J (J = n: the
+ * steer): about 1e-4 rad of slip or roll. */
+double model_fd_step(const zmp_model *m, int j);
 
 /* Look a model up by name ("yawroll"); NULL if unknown. */
 const zmp_model_ops *model_find(const char *name);
@@ -86,5 +119,6 @@ int model_eigen(const zmp_model *m, double *re, double *im, double *phi_share,
                 zmp_err *err);
 
 extern const zmp_model_ops zmp_model_yawroll;
+extern const zmp_model_ops zmp_model_yawroll_mf;
 
 #endif

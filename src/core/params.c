@@ -4,6 +4,7 @@
 
 const char *const zmp_spacing_words[] = { "log", "linear", NULL };
 const char *const zmp_propagation_words[] = { "exact", "integrate", NULL };
+const char *const zmp_model_words[] = { "yawroll", "yawroll-mf", NULL };
 
 void
 zmp_test_defaults(zmp_test *t)
@@ -20,4 +21,24 @@ zmp_test_defaults(zmp_test *t)
 	t->cycles = 4;
 	t->tolerance = 1e-8;
 	t->propagation = ZMP_PROP_EXACT;
+	t->model = ZMP_MODEL_YAWROLL;
+	t->spin_sideslip = 30 * ZMP_DEG;
+}
+
+void
+zmp_tyre_defaults(zmp_tyre *y)
+{
+	/* doc/physics.md §8.1: a light-truck tyre on dry asphalt */
+	y->friction = 0.85;
+	y->friction_load_sensitivity = -0.1;
+	y->shape_factor = 1.3;
+	y->curvature_factor = -1.0;
+	y->stiffness_peak_load = 2.0;
+}
+
+void
+zmp_vehicle_defaults(zmp_vehicle *v)
+{
+	v->roll_stiffness_front_share = 0.5;
+	zmp_tyre_defaults(&v->tyre);
 }

@@ -21,6 +21,17 @@ typedef struct zmp_payload {
 	double yaw_inertia;
 } zmp_payload;
 
+/* The [tyre] section: one Magic-Formula tyre, every wheel the same
+ * (doc/physics.md §8.1).  Read by model yawroll-mf only; other models
+ * accept and ignore it. */
+typedef struct zmp_tyre {
+	double friction;                  /* mu0, peak friction at the nominal load */
+	double friction_load_sensitivity; /* k_mu: mu = mu0 (1 + k_mu (rho - 1)) */
+	double shape_factor;              /* C */
+	double curvature_factor;          /* E */
+	double stiffness_peak_load;       /* k_2: K_y peaks at k_2 x nominal load */
+} zmp_tyre;
+
 typedef struct zmp_vehicle {
 	char name[ZMP_NAME_MAX];
 	double mass;                 /* m, total (unladen) */
@@ -40,6 +51,8 @@ typedef struct zmp_vehicle {
 	double cornering_stiffness_rear;  /* C_r */
 	double roll_stiffness;       /* K_phi, N m/rad */
 	double roll_damping;         /* C_phi, N m s/rad */
+	double roll_stiffness_front_share; /* s_f, 0..1: front axle's share of K_phi, C_phi */
+	zmp_tyre tyre;
 	int npayloads;
 	zmp_payload payloads[ZMP_MAX_PAYLOADS];
 } zmp_vehicle;
@@ -49,6 +62,9 @@ typedef enum { ZMP_SPACING_LOG = 0, ZMP_SPACING_LINEAR = 1 } zmp_spacing;
 /* How a linear model's states are obtained (doc/physics.md §7): in closed
  * form (the default where the model allows it) or by the integrator. */
 typedef enum { ZMP_PROP_EXACT = 0, ZMP_PROP_INTEGRATE = 1 } zmp_propagation;
+
+/* The vehicle model a sweep runs (doc/physics.md §2, §8). */
+typedef enum { ZMP_MODEL_YAWROLL = 0, ZMP_MODEL_YAWROLL_MF = 1 } zmp_model_kind;
 
 typedef struct zmp_test {
 	double speed;            /* U, m/s */
@@ -61,6 +77,8 @@ typedef struct zmp_test {
 	int cycles;              /* periods correlated */
 	double tolerance;        /* relative */
 	zmp_propagation propagation;
+	zmp_model_kind model;
+	double spin_sideslip;    /* rad: |atan(v/U)| beyond it a run has spun */
 } zmp_test;
 
 /* The words a config file and the outputs use for the enums above, indexed
@@ -68,8 +86,14 @@ typedef struct zmp_test {
  * and the designer (doc/config.md §2). */
 extern const char *const zmp_spacing_words[];
 extern const char *const zmp_propagation_words[];
+extern const char *const zmp_model_words[];
 
 /* The [test] defaults of SPEC section 6. */
 void zmp_test_defaults(zmp_test *t);
+
+/* The optional vehicle keys' defaults: roll_stiffness_front_share 0.5 and
+ * the [tyre] section's light-truck tyre on dry asphalt (doc/config.md). */
+void zmp_vehicle_defaults(zmp_vehicle *v);
+void zmp_tyre_defaults(zmp_tyre *y);
 
 #endif

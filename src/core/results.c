@@ -7,8 +7,22 @@
 const char *const zmp_metric_names[ZMP_NMETRICS] = {
 	"dc_gain_db", "peak_gain_db", "peak_freq_hz", "notch_gain_db", "notch_freq_hz",
 	"roll_freq_hz", "roll_damping_ratio", "static_y_zmp_m",
-	"critical_steer_deg", "critical_freq_hz"
+	"critical_steer_deg", "critical_freq_hz", "cop_dc_gain_db", "cop_peak_gain_db",
+	"points_left_out"
 };
+
+const char *const zmp_lift_by_words[3] = { "", "zmp", "load" };
+const char *const zmp_lift_wheel_words[6] = {
+	"front-left", "front-right", "rear-left", "rear-right", "left", "right"
+};
+
+int
+results_point_included(const zmp_point *p)
+{
+	if (p->state == ZMP_PT_FAILED)
+		return 0;
+	return p->state != ZMP_PT_SIMULATED || (p->settled && !p->spun);
+}
 
 double *
 zmp_metric_ptr(zmp_metrics *m, int i)
@@ -16,7 +30,8 @@ zmp_metric_ptr(zmp_metrics *m, int i)
 	double *p[ZMP_NMETRICS] = {
 		&m->dc_gain_db, &m->peak_gain_db, &m->peak_freq_hz, &m->notch_gain_db,
 		&m->notch_freq_hz, &m->roll_freq_hz, &m->roll_damping_ratio,
-		&m->static_y_zmp_m, &m->critical_steer_deg, &m->critical_freq_hz
+		&m->static_y_zmp_m, &m->critical_steer_deg, &m->critical_freq_hz,
+		&m->cop_dc_gain_db, &m->cop_peak_gain_db, &m->points_left_out
 	};
 	return i >= 0 && i < ZMP_NMETRICS ? p[i] : NULL;
 }
@@ -77,34 +92,61 @@ results_finish(zmp_vehicle_result *r)
 {
 	zmp_metrics *m = &r->metrics;
 	double prev = 0, prevl = 0, half = r->derived.T / 2;
-	int i, first = 1, firstl = 1, best = -1;
+	double cprev = 0, cprevl = 0, cmax = -HUGE_VAL;
+	int i, first = 1, firstl = 1, best = -1, cfirst = 1, cfirstl = 1, dc = -1;
 	double gmax = -HUGE_VAL, gmin = HUGE_VAL, crit = HUGE_VAL;
 
 	r->nsimulated = r->nfailed = 0;
+	m->points_left_out = 0;
 	for (i = 0; i < r->npoints; i++) {
 		zmp_point *p = &r->points[i];
-		double lmag = hypot(p->lin_re, p->lin_im);
+		double lmag = hypot(p->lin_re, p->lin_im), clmag = hypot(p->lin_cop_re, p->lin_cop_im);
+		int in = results_point_included(p);
 		p->lin_gain_db = 20 * log10(lmag);
 		p->lin_phase_deg = unwrap_next(prevl, atan2(p->lin_im, p->lin_re) * 180 / M_PI, firstl);
 		prevl = p->lin_phase_deg;
 		firstl = 0;
+		p->lin_cop_gain_db = 20 * log10(clmag);
+		p->lin_cop_phase_deg = unwrap_next(cprevl, atan2(p->lin_cop_im, p->lin_cop_re)
+		                                   * 180 / M_PI, cfirstl);
+		cprevl = p->lin_cop_phase_deg;
+		cfirstl = 0;
 		if (p->state == ZMP_PT_SIMULATED) {
-			double mag = hypot(p->re, p->im);
+			double mag = hypot(p->re, p->im), cmag = hypot(p->cop_re, p->cop_im);
 			p->gain_db = 20 * log10(mag);
-			p->phase_deg = unwrap_next(prev, atan2(p->im, p->re) * 180 / M_PI, first);
+			/* a point left out keeps its phase in (-180, 180] and does
+			 * not carry the unwrapping (doc/physics.md §11) */
+			p->phase_deg = unwrap_next(prev, atan2(p->im, p->re) * 180 / M_PI, first || !in);
 			p->margin = 2 * mag * r->test.steer_amplitude / r->derived.T;
-			prev = p->phase_deg;
-			first = 0;
+			p->cop_gain_db = 20 * log10(cmag);
+			p->cop_phase_deg = unwrap_next(cprev, atan2(p->cop_im, p->cop_re) * 180 / M_PI,
+			                               cfirst || !in);
+			if (in) {
+				prev = p->phase_deg;
+				first = 0;
+				cprev = p->cop_phase_deg;
+				cfirst = 0;
+			} else {
+				m->points_left_out++;
+			}
 			r->nsimulated++;
 		} else {
 			/* The preview stands in until the simulation arrives. */
 			p->gain_db = p->lin_gain_db;
 			p->phase_deg = p->lin_phase_deg;
 			p->margin = 2 * lmag * r->test.steer_amplitude / r->derived.T;
+			p->cop_gain_db = p->lin_cop_gain_db;
+			p->cop_phase_deg = p->lin_cop_phase_deg;
 			if (p->state == ZMP_PT_FAILED)
 				r->nfailed++;
 		}
-		if (p->state != ZMP_PT_FAILED) {
+		if (in && dc < 0)
+			dc = i;
+		if (in && p->cop_gain_db > cmax) {
+			cmax = p->cop_gain_db;
+			m->cop_peak_gain_db = p->cop_gain_db;
+		}
+		if (in) {
 			if (p->gain_db > gmax) {
 				gmax = p->gain_db;
 				m->peak_gain_db = p->gain_db;
@@ -121,7 +163,8 @@ results_finish(zmp_vehicle_result *r)
 			best = i;
 		}
 	}
-	m->dc_gain_db = r->npoints > 0 ? r->points[0].gain_db : 0;
+	m->dc_gain_db = dc >= 0 ? r->points[dc].gain_db : 0;
+	m->cop_dc_gain_db = dc >= 0 ? r->points[dc].cop_gain_db : 0;
 	m->static_y_zmp_m = r->y0;
 	if (best >= 0) {
 		m->critical_steer_deg = crit * 180 / M_PI;

@@ -21,6 +21,14 @@ typedef enum {
 	ZMP_PT_FAILED = 2      /* the simulation failed (see the result's error) */
 } zmp_point_state;
 
+/* Which criterion saw a wheel lift first (doc/physics.md §10). */
+typedef enum { ZMP_LIFT_NONE = 0, ZMP_LIFT_ZMP = 1, ZMP_LIFT_LOAD = 2 } zmp_lift_by;
+extern const char *const zmp_lift_by_words[3];   /* "", "zmp", "load" */
+/* "front-left" .. "rear-right" (ZMP_WHEEL_*), then "left", "right" */
+#define ZMP_LIFT_SIDE_LEFT 4
+#define ZMP_LIFT_SIDE_RIGHT 5
+extern const char *const zmp_lift_wheel_words[6];
+
 typedef struct zmp_point {
 	double freq_hz;
 	double gain_db, phase_deg;         /* simulated (= analytic until then) */
@@ -31,7 +39,26 @@ typedef struct zmp_point {
 	double lin_re, lin_im;
 	zmp_point_state state;
 	long steps, evals;    /* integrator work */
+	/* The tyre-load outputs (doc/physics.md §10, every model): y_cop's
+	 * response, simulated and analytic, as gain_db/phase_deg are */
+	double cop_gain_db, cop_phase_deg, lin_cop_gain_db, lin_cop_phase_deg;
+	double cop_re, cop_im, lin_cop_re, lin_cop_im;
+	double peak_ltr;      /* max |LTR| over the correlated cycles */
+	/* Wheel lift anywhere from the trim to the end of the run */
+	zmp_lift_by lift_by;  /* ZMP_LIFT_NONE: no lift (lift_time_s is -1) */
+	double lift_time_s;   /* s from the trim */
+	int lift_wheel;       /* index into zmp_lift_wheel_words: a wheel
+	                       * (ZMP_WHEEL_*, load criterion) or the side whose
+	                       * wheels lift (ZMP criterion); -1 none */
+	/* doc/physics.md §11: a response that does not settle */
+	int settled, spun;
+	double settle_residual;
+	double spin_time_s;   /* -1 unless spun */
 } zmp_point;
+
+/* 1 if P counts in the metrics and the phase unwrapping (doc/physics.md
+ * §11): simulated, settled and not spun, or still the preview. */
+int results_point_included(const zmp_point *p);
 
 typedef struct zmp_metrics {
 	double dc_gain_db;
@@ -40,11 +67,13 @@ typedef struct zmp_metrics {
 	double roll_freq_hz, roll_damping_ratio;
 	double static_y_zmp_m;
 	double critical_steer_deg, critical_freq_hz;
+	double cop_dc_gain_db, cop_peak_gain_db;   /* y_cop's, as dc/peak_gain_db */
+	double points_left_out;                    /* spun or unsettled points */
 } zmp_metrics;
 
 /* Metric keys in output order, with accessors, so every writer lists the
  * same keys in the same order. */
-#define ZMP_NMETRICS 10
+#define ZMP_NMETRICS 13
 extern const char *const zmp_metric_names[ZMP_NMETRICS];
 double *zmp_metric_ptr(zmp_metrics *m, int i);
 double zmp_metric_get(const zmp_metrics *m, int i);
@@ -60,6 +89,7 @@ typedef struct zmp_vehicle_result {
 	double delta_trim;         /* rad */
 	double y0;                 /* static ZMP offset at the trim, m */
 	zmp_metrics metrics;
+	char model[32];            /* the model's name: "yawroll", "yawroll-mf" */
 	zmp_propagation propagation;  /* what the sweep used (doc/physics.md §7) */
 	char propagation_note[1024];  /* why not exact, when asked for: "" else */
 	int npoints, nsimulated, nfailed;

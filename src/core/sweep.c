@@ -39,6 +39,20 @@
 #define POINT_STEP_SLACK 10000
 /* Traces keep every sample: 5 arrays of this many doubles at most. */
 #define TRACE_MAX_SAMPLES (1L << 21)
+/* doc/physics.md §11: a point is settled when its state changes by at most
+ * this share of its response amplitude over the last period. */
+#define SETTLED_RESIDUAL 1e-4
+
+/* The FRA's outputs (fra.h): y_zmp and y_cop correlated, then the watched
+ * margins, each reaching 1 at its event (doc/physics.md §10, §11). */
+enum {
+	OUT_ZMP, OUT_COP, NCORR,
+	W_ZMP_LEFT = 0,   /* y_zmp / (T/2): the ZMP at the left wheels */
+	W_ZMP_RIGHT,      /* -y_zmp / (T/2) */
+	W_WHEEL,          /* + ZMP_WHEEL_*: 1 - F_z / (F_z0 / 2) */
+	W_SPIN = W_WHEEL + ZMP_NWHEELS,   /* |atan(v/U)| / spin_sideslip */
+	NWATCH
+};
 
 struct zmp_sweep {
 	zmp_model model;
@@ -52,6 +66,8 @@ struct zmp_sweep {
 	/* per point, from the analytic response: response amplitudes */
 	double (*xscale)[ZMP_MAX_STATE];
 	double *yscale;
+	double *copscale;           /* y_cop's response amplitude per point */
+	double fz0[ZMP_NWHEELS];    /* static wheel loads */
 	int *order;                 /* queue order: most expensive first */
 
 	pthread_mutex_t lock;       /* guards res.points and errors */
@@ -127,10 +143,11 @@ solve_freq(const zmp_model *m, double w, double complex X[ZMP_MAX_STATE])
 	return 0;
 }
 
-/* The analytic response at w: states X (per rad of steer) and y_zmp. */
+/* The analytic response at w: states X (per rad of steer), y_zmp and
+ * (COP, may be NULL) y_cop from the model's linearised wheel loads. */
 static int
 analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
-         double complex *Y)
+         double complex *Y, double complex *COP)
 {
 	const zmp_model *m = &s->model;
 	double complex y = 0;
@@ -151,6 +168,14 @@ analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
 	if (!isfinite(creal(y)) || !isfinite(cimag(y)))
 		return -1;
 	*Y = y;
+	if (COP != NULL) {
+		double complex c = m->Cu;
+		for (j = 0; j < m->n; j++)
+			c += m->Cx[j] * X[j];
+		if (!isfinite(creal(c)) || !isfinite(cimag(c)))
+			return -1;
+		*COP = c;
+	}
 	return 0;
 }
 
@@ -400,7 +425,8 @@ build_grid(zmp_sweep *s)
 	s->xscale = calloc(n, sizeof *s->xscale);
 	s->yscale = calloc(n, sizeof *s->yscale);
 	s->order = calloc(n, sizeof *s->order);
-	if (!s->res.points || !s->xscale || !s->yscale || !s->order)
+	s->copscale = calloc(n, sizeof *s->copscale);
+	if (!s->res.points || !s->xscale || !s->yscale || !s->order || !s->copscale)
 		return -1;
 	s->res.npoints = n;
 	for (i = 0; i < n; i++) {
@@ -474,8 +500,13 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 	snprintf(s->res.file, sizeof s->res.file, "%s", file ? file : "");
 	s->res.test = *t;
 	s->res.derived = d;
-	if (model_init(&s->model, &zmp_model_yawroll, &d, t, err) != 0)
-		goto fail;
+	{
+		const zmp_model_ops *ops = model_find(zmp_model_words[t->model == ZMP_MODEL_YAWROLL_MF]);
+		snprintf(s->res.model, sizeof s->res.model, "%s", ops->name);
+		if (model_init(&s->model, ops, &d, t, err) != 0)
+			goto fail;
+	}
+	model_static_loads(&s->model, s->fz0);
 	zmp_body_from_derived(&s->body, &d);
 	zmp_eq3_gradient(&s->body, s->grad);
 	s->res.delta_trim = s->model.delta_trim;
@@ -488,8 +519,9 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 	choose_propagation(s);
 
 	/* the static ZMP offset at the trim (zero on a flat road) */
-	s->model.ops->rhs(&s->model, s->model.x_trim, s->model.delta_trim, dx, &kin);
-	if (zmp_eq3_checked(&s->body, &kin, &s->res.y0, err) != 0) {
+	if (s->model.ops->rhs(&s->model, s->model.x_trim, s->model.delta_trim, dx, &kin,
+	                      err) != 0 ||
+	    zmp_eq3_checked(&s->body, &kin, &s->res.y0, err) != 0) {
 		zmp_err_prefix(err, "trim");
 		goto fail;
 	}
@@ -501,14 +533,21 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 	for (i = 0; i < t->points; i++) {
 		zmp_point *p = &s->res.points[i];
 		double w = 2 * M_PI * p->freq_hz, ts;
-		double complex X[ZMP_MAX_STATE], Y;
-		if (analytic(s, w, X, &Y) != 0) {
+		double complex X[ZMP_MAX_STATE], Y, C;
+		if (analytic(s, w, X, &Y, &C) != 0) {
 			zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the analytic response is singular or not finite",
 			            p->freq_hz);
 			goto fail;
 		}
 		p->lin_re = creal(Y);
 		p->lin_im = cimag(Y);
+		p->lin_cop_re = creal(C);
+		p->lin_cop_im = cimag(C);
+		p->lift_by = ZMP_LIFT_NONE;
+		p->lift_time_s = -1;
+		p->lift_wheel = -1;
+		p->spin_time_s = -1;
+		s->copscale[i] = fmax(cabs(C) * t->steer_amplitude, 1e-12);
 		p->state = ZMP_PT_ANALYTIC;
 		p->peak_margin = 2 * (cabs(Y) * t->steer_amplitude + fabs(s->res.y0)) / d.T;
 		for (j = 0; j < n; j++) {
@@ -564,6 +603,8 @@ sweep_set_notify_fd(zmp_sweep *s, int fd)
 struct eval_ctx {
 	const zmp_model *m;
 	const zmp_body *body;
+	const double *fz0;      /* static wheel loads */
+	double spin;            /* spin_sideslip, rad */
 };
 
 static int
@@ -572,25 +613,39 @@ vehicle_eval(void *ctx, double t, const double *x, double u, double *dxdt,
 {
 	const struct eval_ctx *c = ctx;
 	zmp_kin kin;
+	int i;
 
-	(void)t;
-	if (y == NULL) {
-		c->m->ops->rhs(c->m, x, u, dxdt, NULL);
+	if (c->m->ops->rhs(c->m, x, u, dxdt, y ? &kin : NULL, err) != 0)
+		return zmp_err_prefix(err, "t = %.6g s", t);
+	if (y == NULL)
 		return 0;
-	}
-	c->m->ops->rhs(c->m, x, u, dxdt, &kin);
-	return zmp_eq3_checked(c->body, &kin, y, err);
+	if (zmp_eq3_checked(c->body, &kin, &y[OUT_ZMP], err) != 0)
+		return -1;
+	y[OUT_COP] = model_y_cop(c->m, &kin);
+	y[NCORR + W_ZMP_LEFT] = y[OUT_ZMP] / (c->body->T / 2);
+	y[NCORR + W_ZMP_RIGHT] = -y[OUT_ZMP] / (c->body->T / 2);
+	for (i = 0; i < ZMP_NWHEELS; i++)
+		y[NCORR + W_WHEEL + i] = 1 - kin.Fz[i] / c->fz0[i];
+	y[NCORR + W_SPIN] = fabs(atan(x[0] / c->m->U)) / c->spin;
+	return 0;
 }
 
 /* The vehicle as an FRA system, and the test's FRA options: shared by the
  * sweep's points and the traces so both simulate exactly the same thing. */
 static void
 fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscale,
-          double yscale, zmp_fra_system *sys, zmp_fra_opts *o)
+          double yscale, double copscale, zmp_fra_system *sys, zmp_fra_opts *o)
 {
 	const zmp_test *t = &s->res.test;
 
+	ec->m = &s->model;
+	ec->body = &s->body;
+	ec->fz0 = s->fz0;
+	ec->spin = t->spin_sideslip > 0 ? t->spin_sideslip : 30 * M_PI / 180;
 	memset(sys, 0, sizeof *sys);
+	sys->ncorr = NCORR;
+	sys->y_scale_more[OUT_COP] = copscale;
+	sys->nwatch = NWATCH;
 	sys->n = s->model.n;
 	sys->x0 = s->model.x_trim;
 	sys->scale = xscale;
@@ -606,6 +661,7 @@ fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscal
 	o->settle_time = s->settle_time;
 	o->decay_rate = s->decay_rate;
 	o->max_steps = point_step_limit(s, f);
+	o->stop_watch = 1u << W_SPIN;   /* a spun run stops there (§11) */
 	/* eq. 3's |tan(phi_r - phi_t)|: phi_r - phi_t is the suspension roll */
 	sys->has_kink = 1;
 	sys->kink_state = s->model.phi_index;
@@ -622,12 +678,62 @@ fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 	return fra_run(ws, sys, f, o, out, err);
 }
 
+/* The first wheel lift the watch saw (doc/physics.md §10): which
+ * criterion, when, which wheel or side. */
+static void
+point_lift(const zmp_fra_result *fr, zmp_lift_by *by, double *t, int *wheel)
+{
+	int k;
+
+	*by = ZMP_LIFT_NONE;
+	*t = -1;
+	*wheel = -1;
+	for (k = 0; k < W_SPIN; k++) {
+		double tk = fr->watch_t[k];
+		if (tk < 0 || (*t >= 0 && tk >= *t))
+			continue;
+		*t = tk;
+		if (k == W_ZMP_LEFT || k == W_ZMP_RIGHT) {
+			/* the ZMP at the left wheels unloads the right ones */
+			*by = ZMP_LIFT_ZMP;
+			*wheel = k == W_ZMP_LEFT ? ZMP_LIFT_SIDE_RIGHT : ZMP_LIFT_SIDE_LEFT;
+		} else {
+			*by = ZMP_LIFT_LOAD;
+			*wheel = k - W_WHEEL;
+		}
+	}
+}
+
+/* One point's run; a model that is not linear gets more whole periods of
+ * settling until its response is periodic (doc/physics.md §11). */
+static int
+point_fra(zmp_sweep *s, zmp_fra_ws *ws, int i, zmp_fra_result *fr, zmp_err *err)
+{
+	struct eval_ctx ec;
+	zmp_fra_system sys;
+	zmp_fra_opts o;
+	double f = s->res.points[i].freq_hz;
+
+	fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], s->copscale[i], &sys, &o);
+	o.cancel = &s->cancel;
+	for (;;) {
+		double next;
+		if (fra_any(s, ws, &sys, f, &o, fr, err) != 0)
+			return -1;
+		if (fr->stopped || fr->residual <= SETTLED_RESIDUAL || s->model.ops->linear)
+			return 0;
+		next = 2 * fmax(fr->t_start, o.settle_time);
+		if (next > SETTLE_LIMIT_S)
+			return 0;
+		o.settle_time = next;
+		o.decay_rate = 0;      /* the decay estimate is the linearisation's */
+		o.max_steps = o.max_steps * 2;
+	}
+}
+
 static void
 run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 {
-	struct eval_ctx ec = { &s->model, &s->body };
-	zmp_fra_system sys;
-	zmp_fra_opts o;
 	zmp_fra_result fr;
 	zmp_err err;
 	double f = s->res.points[i].freq_hz;
@@ -635,11 +741,14 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 	char one = 1;
 
 	zmp_err_clear(&err);
-	fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], &sys, &o);
-	o.cancel = &s->cancel;
-
-	rc = fra_any(s, ws, &sys, f, &o, &fr, &err);
-
+	rc = point_fra(s, ws, i, &fr, &err);
+	if (rc == 0 && fr.stopped) {
+		/* spun: the preview's numbers stand, flagged and left out */
+		fr.re = s->res.points[i].lin_re;
+		fr.im = s->res.points[i].lin_im;
+		fr.yre[OUT_COP] = s->res.points[i].lin_cop_re;
+		fr.yim[OUT_COP] = s->res.points[i].lin_cop_im;
+	}
 	if (rc == 0 && (!isfinite(fr.re) || !isfinite(fr.im) || !isfinite(fr.peak)
 	                || (fr.re == 0 && fr.im == 0))) {
 		/* never a NaN or a log of zero in a plot or a file */
@@ -655,6 +764,14 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 		p->peak_margin = 2 * fr.peak / s->res.derived.T;
 		p->steps = fr.steps;
 		p->evals = fr.evals;
+		p->cop_re = fr.yre[OUT_COP];
+		p->cop_im = fr.yim[OUT_COP];
+		p->peak_ltr = 2 * fr.ypeak[OUT_COP] / s->res.derived.T;
+		point_lift(&fr, &p->lift_by, &p->lift_time_s, &p->lift_wheel);
+		p->spun = fr.stopped;
+		p->spin_time_s = fr.stopped ? fr.watch_t[W_SPIN] : -1;
+		p->settle_residual = isfinite(fr.residual) ? fr.residual : 1e300;
+		p->settled = !fr.stopped && fr.residual <= SETTLED_RESIDUAL;
 		p->state = ZMP_PT_SIMULATED;
 	} else if (err.cls != ZMP_ECANCEL) {
 		s->res.points[i].state = ZMP_PT_FAILED;
@@ -687,7 +804,7 @@ static void *
 worker(void *arg)
 {
 	zmp_sweep *s = arg;
-	zmp_fra_ws *ws = fra_ws_new(s->model.n);
+	zmp_fra_ws *ws = fra_ws_new_outputs(s->model.n, NCORR);
 	int k;
 
 	if (ws == NULL) {
@@ -825,6 +942,7 @@ sweep_free(zmp_sweep *s)
 	results_vehicle_free(&s->res);
 	free(s->xscale);
 	free(s->yscale);
+	free(s->copscale);
 	free(s->order);
 	free(s);
 }
@@ -864,8 +982,8 @@ trace_sample(void *ctx, double t, const double *x, double u)
 		}
 		b->cap = cap;
 	}
-	b->s->model.ops->rhs(&b->s->model, x, u, dx, &kin);
-	if (zmp_eq3_checked(&b->s->body, &kin, &y, &b->err) != 0) {
+	if (b->s->model.ops->rhs(&b->s->model, x, u, dx, &kin, &b->err) != 0 ||
+	    zmp_eq3_checked(&b->s->body, &kin, &y, &b->err) != 0) {
 		b->failed = 1;
 		return;
 	}
@@ -882,14 +1000,14 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
             zmp_err *err)
 {
 	const zmp_test *t = &s->res.test;
-	struct eval_ctx ec = { &s->model, &s->body };
+	struct eval_ctx ec;
 	struct trace_buf b;
 	zmp_fra_system sys;
 	zmp_fra_opts o;
 	zmp_fra_result fr;
 	zmp_fra_ws *ws;
 	double xs[ZMP_MAX_STATE], ys, w = 2 * M_PI * f, nsamples;
-	double complex X[ZMP_MAX_STATE], Y;
+	double complex X[ZMP_MAX_STATE], Y, C;
 	int j, rc;
 
 	memset(out, 0, sizeof *out);
@@ -911,16 +1029,16 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
 		                   "(about %.3g integrator steps, limit %g)", f,
 		                   point_work(s, f, NULL), SWEEP_STEP_BUDGET);
 	/* scales from the analytic response at F, as for a sweep point */
-	if (analytic(s, w, X, &Y) != 0)
+	if (analytic(s, w, X, &Y, &C) != 0)
 		return zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the analytic response is singular or not finite", f);
 	for (j = 0; j < s->model.n; j++)
 		xs[j] = fmax(cabs(X[j]) * t->steer_amplitude, 1e-12);
 	ys = fmax(cabs(Y) * t->steer_amplitude, 1e-12);
-	ws = fra_ws_new(s->model.n);
+	ws = fra_ws_new_outputs(s->model.n, NCORR);
 	if (ws == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 
-	fra_setup(s, &ec, f, xs, ys, &sys, &o);
+	fra_setup(s, &ec, f, xs, ys, fmax(cabs(C) * t->steer_amplitude, 1e-12), &sys, &o);
 	o.sample_dt = 1.0 / (f * samples_per_period);
 	o.max_steps += (long)nsamples;   /* every sample ends a step */
 	o.sample = trace_sample;

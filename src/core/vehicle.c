@@ -62,6 +62,12 @@ vehicle_derive(const zmp_vehicle *v, zmp_derived *d, zmp_err *err)
 	d->Kphi = v->roll_stiffness;
 	d->Cphi = v->roll_damping;
 	d->ssf = d->T / (2 * d->h);
+	d->m0 = m;
+	d->mu0 = mu;
+	d->a0 = v->cg_to_front_axle;
+	d->b0 = v->cg_to_rear_axle;
+	d->sf = v->roll_stiffness_front_share;
+	d->tyre = v->tyre;
 
 	if (!(d->hs > 0))
 		return zmp_err_set(err, ZMP_EINPUT,

@@ -27,6 +27,12 @@ typedef struct zmp_derived {
 	double Cf, Cr;        /* axle cornering stiffnesses (N/rad) */
 	double Kphi, Cphi;    /* roll stiffness and damping */
 	double ssf;           /* T / (2 h) */
+	/* For the wheel loads (doc/physics.md §9): the vehicle without
+	 * payloads - its mass and axle distances set the tyres' nominal loads
+	 * and the axles' unsprung masses, which payloads do not move. */
+	double m0, mu0, a0, b0;
+	double sf;            /* front axle's share of K_phi and C_phi */
+	zmp_tyre tyre;
 } zmp_derived;
 
 /* Fold V's payloads and derive.  Fails (ZMP_EINPUT, message naming the keys)

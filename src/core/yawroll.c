@@ -127,9 +127,9 @@ yawroll_init(zmp_model *mo, zmp_err *err)
 	return 0;
 }
 
-static void
+static int
 yawroll_rhs(const zmp_model *mo, const double *x, double delta, double *dxdt,
-            zmp_kin *kin)
+            zmp_kin *kin, zmp_err *err)
 {
 	const double *MA = mo->priv + P_MA, *MB = mo->priv + P_MB, *ME = mo->priv + P_ME;
 	int i;
@@ -150,9 +150,16 @@ yawroll_rhs(const zmp_model *mo, const double *x, double delta, double *dxdt,
 		/* whole-vehicle CG: a_y0 less the sprung mass's share of roll */
 		kin->a_Gy = dxdt[0] + mo->U * x[1] - mo->priv[P_MSHS] * dxdt[3];
 		kin->a_Gz = 0;
+		/* the linear tyres' forces in the load transfer, never clamped
+		 * (doc/physics.md §9.3) */
+		model_wheel_loads(mo, x, dxdt,
+		                  mo->d.Cf * (delta - (x[0] + mo->d.a * x[1]) / mo->U),
+		                  -mo->d.Cr * (x[0] - mo->d.b * x[1]) / mo->U, kin->Fz);
 	}
+	(void)err;
+	return 0;
 }
 
 const zmp_model_ops zmp_model_yawroll = {
-	"yawroll", yawroll_init, yawroll_rhs, yawroll_state_names, 1
+	"yawroll", yawroll_init, yawroll_rhs, yawroll_state_names, 1, 0
 };
