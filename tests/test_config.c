@@ -356,7 +356,7 @@ test_errors(void)
 	FAILS_VEH(0, NULL, "[payload box]\nmass = 5 kg\nx = 0 m\n",
 	          "bad.cfg:16: payload.box.height: required key missing");
 	FAILS_VEH(0, NULL, "[vehicel]\n", "bad.cfg:16: [vehicel]: unknown section "
-	          "(expected [vehicle], [test] or [payload NAME])");
+	          "(expected [vehicle], [test], [tyre] or [payload NAME])");
 	FAILS_VEH(0, NULL, "[Vehicle]\n", "bad.cfg:16: [Vehicle]: unknown section");
 	FAILS_VEH(0, NULL, "[payload]\n", "bad.cfg:16: [payload]: a payload section needs a name");
 	FAILS_VEH(0, NULL, "[payload a.b]\n", "bad.cfg:16: [payload a.b]: bad payload name 'a.b'");
@@ -688,11 +688,13 @@ test_includes(void)
 	CHECK(config_key_info(c, "cycles", &ki) == 0 && !ki.is_set && ki.is_integer);
 	CHECK(config_key_info(c, "payload.nope.x", &ki) == -1);
 	CHECK(config_key_info(c, "nope", &ki) == -1);
-	CHECK(config_nkeys(c) == 18 + 3 * 6 + 11);
+	CHECK(config_nkeys(c) == 19 + 3 * 6 + 13 + 5);
 	CHECK(config_key_at(c, 0, &ki) == 0 && strcmp(ki.key, "name") == 0 && ki.is_text);
-	CHECK(config_key_at(c, 18, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
-	CHECK(config_key_at(c, 18 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, 19, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
+	CHECK(config_key_at(c, 19 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
+	CHECK(config_key_at(c, 19 + 18 + 13 - 1, &ki) == 0 && strcmp(ki.key, "spin_sideslip") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0
+	      && strcmp(ki.key, "tyre.stiffness_peak_load") == 0 && strcmp(ki.section, "tyre") == 0);
 	CHECK(config_key_at(c, config_nkeys(c), &ki) == -1);
 	for (i = 0; i < config_nkeys(c); i++) {
 		char buf[300];
@@ -1449,8 +1451,8 @@ out:
 static int
 blames(const char *msg, const char *key)
 {
-	const keydef *tabs[3] = { cfg_vkeys, cfg_pkeys, cfg_tkeys };
-	const int ns[3] = { NVKEYS, NPKEYS, NTKEYS };
+	const keydef *tabs[4] = { cfg_vkeys, cfg_pkeys, cfg_tkeys, cfg_ykeys };
+	const int ns[4] = { NVKEYS, NPKEYS, NTKEYS, NYKEYS };
 	size_t n = strlen(key);
 	const char *rest = msg + n + 2;
 	int i, j;
@@ -1459,7 +1461,7 @@ blames(const char *msg, const char *key)
 		return 0;
 	if (strncmp(rest, "payload.", 8) == 0)
 		return 0;
-	for (i = 0; i < 3; i++)
+	for (i = 0; i < 4; i++)
 		for (j = 0; j < ns[i]; j++) {
 			size_t m = strlen(tabs[i][j].name);
 			if (strncmp(rest, tabs[i][j].name, m) == 0 && rest[m] == ':')
@@ -1508,6 +1510,13 @@ bad_values(const keydef *k, double *out)
 	case BD_AT_MOST:
 		out[n++] = k->hi * 1.5;
 		break;
+	case BD_RANGE:
+	case BD_RANGE_OPEN_LO:
+		out[n++] = k->lo - (fabs(k->lo) + 1) / 2;
+		out[n++] = k->hi + (fabs(k->hi) + 1) / 2;
+		if (k->bound == BD_RANGE_OPEN_LO)
+			out[n++] = k->lo;   /* open below */
+		break;
 	case BD_CHOICE:
 		out[n++] = 2;
 		out[n++] = -1;
@@ -1554,10 +1563,11 @@ check_table_blames(const keydef *tab, int n, char which)
 			void *rec;
 			v = v0;
 			t = t0;
-			rec = which == 'v' ? (void *)&v : which == 't' ? (void *)&t
-			                                               : (void *)&v.payloads[0];
+			rec = which == 'v' || which == 'y' ? (void *)&v
+			    : which == 't' ? (void *)&t : (void *)&v.payloads[0];
 			set_field(&tab[i], rec, bad[j]);
-			snprintf(key, sizeof key, which == 'p' ? "payload.rack.%s" : "%s", tab[i].name);
+			snprintf(key, sizeof key, which == 'p' ? "payload.rack.%s"
+			         : which == 'y' ? "tyre.%s" : "%s", tab[i].name);
 			err.msg[0] = '\0';
 			CHECK(config_validate(&v, &t, &err) != 0);
 			if (!blames(err.msg, key)) {
@@ -1604,16 +1614,16 @@ check_table_edits(zmp_config *c, const keydef *tab, int n, const char *prefix)
 static void
 test_key_table(void)
 {
-	const keydef *tabs[3] = { cfg_vkeys, cfg_pkeys, cfg_tkeys };
-	const int ns[3] = { NVKEYS, NPKEYS, NTKEYS };
-	const size_t sizes[3] = { offsetof(zmp_vehicle, npayloads), sizeof(zmp_payload),
-	                          sizeof(zmp_test) };
+	const keydef *tabs[4] = { cfg_vkeys, cfg_pkeys, cfg_tkeys, cfg_ykeys };
+	const int ns[4] = { NVKEYS, NPKEYS, NTKEYS, NYKEYS };
+	const size_t sizes[4] = { offsetof(zmp_vehicle, npayloads), sizeof(zmp_payload),
+	                          sizeof(zmp_test), offsetof(zmp_vehicle, npayloads) };
 	zmp_config *c;
 	zmp_err err;
 	int i, j, k;
 
 	/* Within a table every key has its own field, inside its record. */
-	for (i = 0; i < 3; i++)
+	for (i = 0; i < 4; i++)
 		for (j = 0; j < ns[i]; j++) {
 			CHECK(tabs[i][j].off < sizes[i]);
 			for (k = j + 1; k < ns[i]; k++) {
@@ -1632,6 +1642,11 @@ test_key_table(void)
 	check_table_blames(cfg_vkeys, NVKEYS, 'v');
 	check_table_blames(cfg_pkeys, NPKEYS, 'p');
 	check_table_blames(cfg_tkeys, NTKEYS, 't');
+	check_table_blames(cfg_ykeys, NYKEYS, 'y');
+	/* the tyre's fields are the vehicle's, apart from the vehicle table's */
+	for (j = 0; j < NYKEYS; j++)
+		for (k = 0; k < NVKEYS; k++)
+			CHECK(cfg_ykeys[j].off != cfg_vkeys[k].off);
 
 	c = config_load(EXAMPLES "gmc2500-loaded.cfg", &err);
 	CHECK(c != NULL);
@@ -1640,6 +1655,7 @@ test_key_table(void)
 	check_table_edits(c, cfg_vkeys, NVKEYS, "");
 	check_table_edits(c, cfg_pkeys, NPKEYS, "payload.rack.");
 	check_table_edits(c, cfg_tkeys, NTKEYS, "");
+	check_table_edits(c, cfg_ykeys, NYKEYS, "tyre.");
 	CHECK(!config_dirty(c));   /* every failed edit left it as it was */
 	config_free(c);
 }

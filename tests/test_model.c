@@ -24,15 +24,15 @@ steady_state(const zmp_model *m, double delta, double *x)
 	gsl_vector_view bv = gsl_vector_view_array(b, 4), xv = gsl_vector_view_array(x, 4);
 	gsl_permutation *p = gsl_permutation_alloc(4);
 
-	m->ops->rhs(m, e, 0, f0, NULL);
+	m->ops->rhs(m, e, 0, f0, NULL, NULL);
 	for (j = 0; j < 4; j++) {
 		e[j] = 1;
-		m->ops->rhs(m, e, 0, f, NULL);
+		m->ops->rhs(m, e, 0, f, NULL, NULL);
 		for (i = 0; i < 4; i++)
 			J[i * 4 + j] = f[i] - f0[i];
 		e[j] = 0;
 	}
-	m->ops->rhs(m, e, delta, f, NULL);
+	m->ops->rhs(m, e, delta, f, NULL, NULL);
 	for (i = 0; i < 4; i++)
 		b[i] = -f[i];
 	gsl_linalg_LU_decomp(&Jv.matrix, p, &s);
@@ -113,7 +113,7 @@ main(void)
 	t.speed = 22.35;
 	t.bank_angle = 5 * M_PI / 180;
 	CHECK(model_init(&m, &zmp_model_yawroll, &d, &t, &err) == 0);
-	m.ops->rhs(&m, m.x_trim, m.delta_trim, dx, NULL);
+	m.ops->rhs(&m, m.x_trim, m.delta_trim, dx, NULL, NULL);
 	for (i = 0; i < 4; i++)
 		CHECK_NEAR(dx[i], 0, 0, 1e-12);
 	CHECK(m.x_trim[1] == 0 && m.x_trim[3] == 0);

@@ -588,7 +588,7 @@ config_get(const zmp_config *c, const char *key, double *si)
 	k = cfg_ref_def(&r);
 	if (k->type == KT_TEXT)
 		return -1;
-	if (r.kind == 'v') {
+	if (r.kind == 'v' || r.kind == 'y') {   /* the tyre is the vehicle's */
 		*si = cfg_field_get(k, &c->veh);
 		return 0;
 	}

@@ -383,8 +383,9 @@ walk(const keydef *tab, int n, const char *pname, const void *rec, keycheck chec
 	for (i = 0; i < n; i++) {
 		if (pname != NULL)
 			snprintf(key, sizeof key, "payload.%s.%s", pname, tab[i].name);
-		else
-			snprintf(key, sizeof key, "%s", tab[i].name);
+		else   /* [tyre] keys by their full name, as payload keys are */
+			snprintf(key, sizeof key, "%s%s", tab == cfg_ykeys ? "tyre." : "",
+			         tab[i].name);
 		if (check(&tab[i], key, rec, err) != 0)
 			return -1;
 	}

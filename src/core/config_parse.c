@@ -193,6 +193,8 @@ full_key(parser *p, const char *key, char *buf, size_t len)
 {
 	if (p->sec == SEC_PAYLOAD)
 		snprintf(buf, len, "payload.%s.%s", p->vs->pay[p->pay].name, key);
+	else if (p->sec == SEC_TYRE)
+		snprintf(buf, len, "tyre.%s", key);
 	else
 		snprintf(buf, len, "%s", key);
 }

@@ -661,7 +661,9 @@ fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscal
 	o->settle_time = s->settle_time;
 	o->decay_rate = s->decay_rate;
 	o->max_steps = point_step_limit(s, f);
-	o->stop_watch = 1u << W_SPIN;   /* a spun run stops there (§11) */
+	/* a spun run stops there (doc/physics.md §11); a linear model has no
+	 * saturation to spin from, and keeps the results it always had */
+	o->stop_watch = s->model.ops->linear ? 0 : 1u << W_SPIN;
 	/* eq. 3's |tan(phi_r - phi_t)|: phi_r - phi_t is the suspension roll */
 	sys->has_kink = 1;
 	sys->kink_state = s->model.phi_index;
