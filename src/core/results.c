@@ -213,12 +213,18 @@ results_point_at(const zmp_vehicle_result *v, double f, zmp_point *out)
 	{
 		/* every plotted/printed quantity, linearly in log f */
 		double *o[] = { &out->gain_db, &out->phase_deg, &out->lin_gain_db,
-		                &out->lin_phase_deg, &out->margin, &out->peak_margin };
+		                &out->lin_phase_deg, &out->margin, &out->peak_margin,
+		                &out->cop_gain_db, &out->cop_phase_deg, &out->lin_cop_gain_db,
+		                &out->lin_cop_phase_deg, &out->peak_ltr };
 		const double av[] = { a->gain_db, a->phase_deg, a->lin_gain_db,
-		                      a->lin_phase_deg, a->margin, a->peak_margin };
+		                      a->lin_phase_deg, a->margin, a->peak_margin,
+		                      a->cop_gain_db, a->cop_phase_deg, a->lin_cop_gain_db,
+		                      a->lin_cop_phase_deg, a->peak_ltr };
 		const double bv[] = { b->gain_db, b->phase_deg, b->lin_gain_db,
-		                      b->lin_phase_deg, b->margin, b->peak_margin };
-		for (k = 0; k < 6; k++)
+		                      b->lin_phase_deg, b->margin, b->peak_margin,
+		                      b->cop_gain_db, b->cop_phase_deg, b->lin_cop_gain_db,
+		                      b->lin_cop_phase_deg, b->peak_ltr };
+		for (k = 0; k < 11; k++)
 			*o[k] = av[k] + u * (bv[k] - av[k]);
 	}
 	if (b->state != ZMP_PT_SIMULATED)

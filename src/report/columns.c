@@ -42,6 +42,56 @@ report_point_value(const zmp_point *p, int k)
 	}
 }
 
+static const char *const tyre_keys[REPORT_NTYRE] = {
+	"cop_gain_db", "cop_phase_deg", "lin_cop_gain_db", "lin_cop_phase_deg",
+	"peak_ltr", "lift_time_s", "settled", "settle_residual", "spun"
+};
+static const char *const tyre_units[REPORT_NTYRE] = {
+	"dB", "deg", "dB", "deg", "-", "s", "-", "-", "-"
+};
+
+const char *
+report_tyre_key(int k)
+{
+	return tyre_keys[k];
+}
+
+const char *
+report_tyre_unit(int k)
+{
+	return tyre_units[k];
+}
+
+double
+report_tyre_value(const zmp_point *p, int k)
+{
+	switch (k) {
+	case 0: return p->cop_gain_db;
+	case 1: return p->cop_phase_deg;
+	case 2: return p->lin_cop_gain_db;
+	case 3: return p->lin_cop_phase_deg;
+	case 4: return p->peak_ltr;
+	case 5: return p->lift_by != ZMP_LIFT_NONE ? p->lift_time_s : NAN;
+	case 6: return p->settled;
+	case 7: return p->settle_residual;
+	default: return p->spun;
+	}
+}
+
+const char *
+report_lift_by(const zmp_point *p)
+{
+	return p->lift_by == ZMP_LIFT_ZMP || p->lift_by == ZMP_LIFT_LOAD
+	       ? zmp_lift_by_words[p->lift_by] : "";
+}
+
+const char *
+report_lift_wheel(const zmp_point *p)
+{
+	return p->lift_by != ZMP_LIFT_NONE && p->lift_wheel >= 0 && p->lift_wheel < 6
+	       ? zmp_lift_wheel_words[p->lift_wheel] : "";
+}
+
 static const char *const delta_keys[REPORT_NDELTA] = {
 	"freq_hz", "delta_gain_db", "delta_phase_deg"
 };

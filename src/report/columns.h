@@ -23,6 +23,21 @@ const char *report_point_key(int k);
 const char *report_point_unit(int k);
 double report_point_value(const zmp_point *p, int k);
 
+/* ---- a point's tyre-load keys (doc/output.md §5): after every column
+ * above, so Part I's columns keep their places.  lift_time_s is not finite
+ * (an empty cell) when no wheel lifted; settled and spun are 1 or 0. ----- */
+#define REPORT_NTYRE 9
+const char *report_tyre_key(int k);
+const char *report_tyre_unit(int k);
+double report_tyre_value(const zmp_point *p, int k);
+#define REPORT_TYRE_LIFT_TIME 5   /* the index of lift_time_s */
+#define REPORT_TYRE_SETTLED 6
+#define REPORT_TYRE_SPUN 8
+/* The lift's criterion ("zmp", "load") and wheel ("front-left", ...,
+ * "left", "right"): "" when no wheel lifted. */
+const char *report_lift_by(const zmp_point *p);
+const char *report_lift_wheel(const zmp_point *p);
+
 /* ---- the variant - baseline difference at one frequency --------------- */
 #define REPORT_NDELTA 3
 const char *report_delta_key(int k);   /* freq_hz delta_gain_db delta_phase_deg */

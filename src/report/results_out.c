@@ -50,18 +50,50 @@ json_test(FILE *fp, const zmp_test *t)
 	        report_spacing_name(t->spacing), report_propagation_name(t->propagation));
 }
 
+/* A point's tyre-load keys after its Part I ones (doc/output.md §5):
+ * "lift" is false or {"time_s", "by", "wheel"}; settled, spun booleans. */
+static void
+json_tyre_keys(FILE *fp, const zmp_point *p)
+{
+	int k;
+
+	for (k = 0; k < REPORT_NTYRE; k++) {
+		if (k == REPORT_TYRE_LIFT_TIME) {
+			fputs(", \"lift\": ", fp);
+			if (p->lift_by == ZMP_LIFT_NONE) {
+				fputs("false", fp);
+				continue;
+			}
+			fputc('{', fp);
+			report_json_pair(fp, "time_s", p->lift_time_s);
+			fprintf(fp, ", \"by\": \"%s\", \"wheel\": \"%s\"}", report_lift_by(p),
+			        report_lift_wheel(p));
+		} else if (k == REPORT_TYRE_SETTLED || k == REPORT_TYRE_SPUN) {
+			fprintf(fp, ", \"%s\": %s", report_tyre_key(k),
+			        report_tyre_value(p, k) != 0 ? "true" : "false");
+		} else {
+			fputs(", ", fp);
+			report_json_pair(fp, report_tyre_key(k), report_tyre_value(p, k));
+		}
+	}
+}
+
 static void
 json_points(FILE *fp, const zmp_vehicle_result *r)
 {
-	report_kv kv[REPORT_NPOINT];
 	int i, k;
 
 	fputs(", \"points\": [", fp);
 	for (i = 0; i < r->npoints; i++) {
-		for (k = 0; k < REPORT_NPOINT; k++)
-			kv[k] = (report_kv){ report_point_key(k), report_point_value(&r->points[i], k) };
-		fputs(i ? ",\n    " : "\n    ", fp);
-		report_json_object(fp, kv, REPORT_NPOINT);
+		const zmp_point *p = &r->points[i];
+		fputs(i ? ",\n    {" : "\n    {", fp);
+		for (k = 0; k < REPORT_NPOINT; k++) {
+			if (k)
+				fputs(", ", fp);
+			report_json_pair(fp, report_point_key(k), report_point_value(p, k));
+		}
+		json_tyre_keys(fp, p);
+		fputc('}', fp);
 	}
 	fputc(']', fp);
 }
@@ -76,6 +108,8 @@ json_vehicle(FILE *fp, const zmp_vehicle_result *r, int full)
 	report_json_string(fp, r->name);
 	fputs(", \"file\": ", fp);
 	report_json_string(fp, r->file);
+	fputs(", \"model\": ", fp);
+	report_json_string(fp, r->model);
 	fputs(", \"test\": ", fp);
 	json_test(fp, &r->test);
 	/* what the sweep used, and why not exact when exact was asked for
@@ -171,6 +205,31 @@ variant_cells(FILE *fp, char sep, const zmp_results *r, double f)
 	}
 }
 
+static const char *
+lift_by_key(int k)
+{
+	return k == 0 ? "lift_by" : "lift_wheel";
+}
+
+/* The tyre-load cells of point P (NULL: empty), then lift_by, lift_wheel
+ * as words. */
+static void
+tyre_cells(FILE *fp, char sep, const zmp_point *p)
+{
+	int k;
+
+	for (k = 0; k < REPORT_NTYRE; k++) {
+		if (p)
+			report_table_cell(fp, sep, 0, report_tyre_value(p, k));
+		else
+			report_table_empty(fp, sep);
+	}
+	fprintf(fp, "%c%s%c%s", sep, p ? report_lift_by(p) : "", sep,
+	        p ? report_lift_wheel(p) : "");
+}
+
+/* The Part I columns first, in their places (doc/output.md §2), then the
+ * tyre-load ones: the baseline's, and with a variant the variant's. */
 static void
 table_results(FILE *fp, char sep, const zmp_results *r)
 {
@@ -181,13 +240,24 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 		report_table_header(fp, sep, "variant_", report_point_key, 0, REPORT_NPOINT, 1);
 		report_table_header(fp, sep, NULL, report_delta_key, 1, REPORT_NDELTA, 1);
 	}
+	report_table_header(fp, sep, NULL, report_tyre_key, 0, REPORT_NTYRE, 1);
+	report_table_header(fp, sep, NULL, lift_by_key, 0, 2, 1);
+	if (r->has_variant) {
+		report_table_header(fp, sep, "variant_", report_tyre_key, 0, REPORT_NTYRE, 1);
+		report_table_header(fp, sep, "variant_", lift_by_key, 0, 2, 1);
+	}
 	fputc('\n', fp);
 	for (i = 0; i < r->baseline.npoints; i++) {
 		const zmp_point *p = &r->baseline.points[i];
+		zmp_point q;
 		for (k = 0; k < REPORT_NPOINT; k++)
 			report_table_cell(fp, sep, k == 0, report_point_value(p, k));
 		if (r->has_variant)
 			variant_cells(fp, sep, r, p->freq_hz);
+		tyre_cells(fp, sep, p);
+		if (r->has_variant)
+			tyre_cells(fp, sep, results_point_at(&r->variant, p->freq_hz, &q) == 0
+			                    ? &q : NULL);
 		fputc('\n', fp);
 	}
 }
@@ -251,13 +321,21 @@ vehicle_finite(const zmp_vehicle_result *v, const char *who, char *what, size_t 
 {
 	int i, k;
 
-	for (i = 0; i < v->npoints; i++)
+	for (i = 0; i < v->npoints; i++) {
 		for (k = 0; k < REPORT_NPOINT; k++)
 			if (!isfinite(report_point_value(&v->points[i], k))) {
 				snprintf(what, len, "%s f = %.6g Hz: %s is not finite", who,
 				         v->points[i].freq_hz, report_point_key(k));
 				return 0;
 			}
+		for (k = 0; k < REPORT_NTYRE; k++)
+			if (k != REPORT_TYRE_LIFT_TIME &&
+			    !isfinite(report_tyre_value(&v->points[i], k))) {
+				snprintf(what, len, "%s f = %.6g Hz: %s is not finite", who,
+				         v->points[i].freq_hz, report_tyre_key(k));
+				return 0;
+			}
+	}
 	for (i = 0; i < ZMP_NMETRICS; i++)
 		if (!isfinite(zmp_metric_get(&v->metrics, i))) {
 			snprintf(what, len, "%s: metric %s is not finite", who, report_metric_key(i));
