@@ -81,7 +81,7 @@ check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
-	tests/test_cmdparse
+	tests/test_cmdparse tests/test_tyre
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -91,6 +91,8 @@ tests_test_vehicle_SOURCES = tests/test_vehicle.c $(TEST_CORE)
 tests_test_vehicle_LDADD = $(CORE_LIBS)
 tests_test_zmp_SOURCES = tests/test_zmp.c $(TEST_CORE)
 tests_test_zmp_LDADD = $(CORE_LIBS)
+tests_test_tyre_SOURCES = tests/test_tyre.c $(TEST_CORE)
+tests_test_tyre_LDADD = $(CORE_LIBS)
 tests_test_model_SOURCES = tests/test_model.c $(TEST_CORE)
 tests_test_model_LDADD = $(CORE_LIBS)
 tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
