@@ -1,5 +1,5 @@
 /* test_tyre.c - model yawroll-mf and the tyre-load outputs of both models
- * (doc/physics.md §8-§10) against closed forms and §3's linear model. */
+ * (doc/physics.md §8, §9, §10) against closed forms and §3's linear model. */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>

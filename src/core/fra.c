@@ -281,7 +281,7 @@ watch_record(struct fra_run *r, double t, const double *y, double t_prev,
 }
 
 /* A step end at T with outputs Y and state ZS: the watch (doc/physics.md
- * §9.4).  A local maximum of a watched output above half its level between
+ * §10.2).  A local maximum of a watched output above half its level between
  * step ends is refined at the parabola's vertex, as the peak is, so a lift
  * between two step ends is not missed. */
 static int

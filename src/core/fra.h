@@ -4,7 +4,7 @@
  * u0 + u_amp sin(2 pi f t) and a vector of outputs: NCORR correlated ones
  * (y[0] the main one, whose peak is refined), then NWATCH watched ones,
  * whose first crossing of 1 and largest value over the whole run from the
- * trim are recorded (doc/physics.md §9.4: wheel lift).  The sweep plugs
+ * trim are recorded (doc/physics.md §10.2: wheel lift).  The sweep plugs
  * the vehicle model, eq. 3 and the wheel loads in; the tests plug in a
  * damped oscillator.
  *
@@ -88,7 +88,7 @@ typedef struct zmp_fra_result {
 	double watch_t[ZMP_FRA_MAX_OUT], watch_max[ZMP_FRA_MAX_OUT];
 	int stopped;           /* the run ended at a watched crossing */
 	/* max over states of |x(t_end) - x(t_end - 1/f)| / scale: how far
-	 * the response is from periodic (doc/physics.md §9.3a) */
+	 * the response is from periodic (doc/physics.md §11) */
 	double residual;
 	double t_start, t_end; /* correlation window, s */
 	long steps, evals;     /* integrator work, for benchmarks */

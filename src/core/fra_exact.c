@@ -334,7 +334,7 @@ ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o)
 }
 
 /* max over states of the change over the last period, in response
- * amplitudes (doc/physics.md §9.3a). */
+ * amplitudes (doc/physics.md §11). */
 static double
 ex_residual(struct exc *c, double t_e, double T)
 {

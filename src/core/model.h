@@ -61,7 +61,7 @@ typedef struct zmp_model_ops {
 	 * + const: then the FRA may use the closed-form state (exact.h). */
 	int linear;
 	/* Nonzero when lifted wheels carry no load in y_cop (loads clamped at
-	 * 0, doc/physics.md §9.3); a linear model's loads are not clamped. */
+	 * 0, doc/physics.md §10.1); a linear model's loads are not clamped. */
 	int clamp_loads;
 } zmp_model_ops;
 
@@ -90,7 +90,7 @@ struct zmp_model {
 	double priv[64];
 };
 
-/* y_cop (ISO, m) from the wheel loads in KIN (doc/physics.md §9.3). */
+/* y_cop (ISO, m) from the wheel loads in KIN (doc/physics.md §10.1). */
 double model_y_cop(const zmp_model *m, const zmp_kin *kin);
 
 /* The static wheel load F_z0,i / 2 of each wheel (N), for lift margins. */

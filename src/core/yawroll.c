@@ -151,7 +151,7 @@ yawroll_rhs(const zmp_model *mo, const double *x, double delta, double *dxdt,
 		kin->a_Gy = dxdt[0] + mo->U * x[1] - mo->priv[P_MSHS] * dxdt[3];
 		kin->a_Gz = 0;
 		/* the linear tyres' forces in the load transfer, never clamped
-		 * (doc/physics.md §9.3) */
+		 * (doc/physics.md §10.1) */
 		model_wheel_loads(mo, x, dxdt,
 		                  mo->d.Cf * (delta - (x[0] + mo->d.a * x[1]) / mo->U),
 		                  -mo->d.Cr * (x[0] - mo->d.b * x[1]) / mo->U, kin->Fz);

@@ -176,7 +176,7 @@ mf_column(const zmp_model *mo, const double *x0, double delta, int j, double *co
 	return 0;
 }
 
-/* Trim (doc/physics.md §9.2): r = p = 0 and dv/dt = dr/dt = dp/dt = 0,
+/* Trim (doc/physics.md §8.2): r = p = 0 and dv/dt = dr/dt = dp/dt = 0,
  * Newton on (v, phi, delta) from yawroll's linear trim.  On a flat road the
  * start is the answer (all zero) and Newton stops at once. */
 static int
