@@ -480,16 +480,17 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 
 	if (i < 0 || i >= config_nkeys(c))
 		return -1;
+	/* vehicle, its tyre, the payloads, the test */
 	if (i < NVKEYS) {
 		snprintf(key, sizeof key, "%s", cfg_vkeys[i].name);
-	} else if (i < NVKEYS + NPKEYS * c->eff.npay) {
-		int j = (i - NVKEYS) / NPKEYS, k = (i - NVKEYS) % NPKEYS;
+	} else if (i < NVKEYS + NYKEYS) {
+		snprintf(key, sizeof key, "tyre.%s", cfg_ykeys[i - NVKEYS].name);
+	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay) {
+		int j = (i - NVKEYS - NYKEYS) / NPKEYS, k = (i - NVKEYS - NYKEYS) % NPKEYS;
 		snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[j].name, cfg_pkeys[k].name);
-	} else if (i < NVKEYS + NPKEYS * c->eff.npay + NTKEYS) {
-		snprintf(key, sizeof key, "%s", cfg_tkeys[i - NVKEYS - NPKEYS * c->eff.npay].name);
 	} else {
-		snprintf(key, sizeof key, "tyre.%s",
-		         cfg_ykeys[i - NVKEYS - NPKEYS * c->eff.npay - NTKEYS].name);
+		snprintf(key, sizeof key, "%s",
+		         cfg_tkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay].name);
 	}
 	if (cfg_parse_key(key, &r) != 0)
 		return -1;

@@ -86,7 +86,7 @@ typedef struct zmp_keyinfo {
 	int edited;                  /* changed since load/save */
 } zmp_keyinfo;
 
-int config_nkeys(const zmp_config *c);   /* vehicle, then payloads, then test */
+int config_nkeys(const zmp_config *c);   /* vehicle, tyre, then payloads, then test */
 int config_key_at(const zmp_config *c, int i, zmp_keyinfo *out);
 int config_key_info(const zmp_config *c, const char *key, zmp_keyinfo *out);
 /* The value of KEY as it would be written ("2553 kg", "log", "1 deg"). */

@@ -96,10 +96,10 @@ const keydef cfg_tkeys[NTKEYS] = {
 	TKEY("cycles", ZMP_Q_NONE, KT_INT, 1.0, cycles, BD_INT_RANGE, 1, 1000, NULL),
 	TKEY("tolerance", ZMP_Q_NONE, KT_NUM, 1.0, tolerance, BD_TOLERANCE, 1e-14, 1e-2,
 	     NULL),
-	TCHOICE("propagation", propagation, zmp_propagation_words),
 	TCHOICE("model", model, zmp_model_words),
 	TKEY("spin_sideslip", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, spin_sideslip,
 	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
+	TCHOICE("propagation", propagation, zmp_propagation_words),
 };
 
 const char *
