@@ -17,6 +17,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/config_edit.c src/core/config_save.c \
 	src/core/vehicle.c src/core/vehicle.h \
 	src/core/model.h src/core/model.c src/core/yawroll.c src/core/yawroll_mf.c \
+	src/core/analysis.h src/core/analysis.c \
 	src/core/zmp.c src/core/zmp.h \
 	src/core/fra.c src/core/fra.h src/core/fra_exact.c \
 	src/core/exact.c src/core/exact.h \
@@ -150,7 +151,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/config_keys.c $(top_srcdir)/src/core/config_edit.c \
 	$(top_srcdir)/src/core/config_save.c $(top_srcdir)/src/core/vehicle.c \
 	$(top_srcdir)/src/core/model.c $(top_srcdir)/src/core/yawroll.c \
-	$(top_srcdir)/src/core/yawroll_mf.c \
+	$(top_srcdir)/src/core/yawroll_mf.c $(top_srcdir)/src/core/analysis.c \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/results.c \

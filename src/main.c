@@ -11,6 +11,7 @@
 #include "batch/batch.h"
 #include "core/datadir.h"
 #include "core/units.h"
+#include "core/analysis.h"
 #include "core/sweep.h"
 #include "report/results_out.h"
 #include "report/version.h"
@@ -25,6 +26,7 @@ usage(FILE *fp)
 "       zmptui --batch --load FILE [--variant FILE] [--set KEY=VALUE]...\n"
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
+"              [--amplitudes DEG,DEG,...] [--critical]\n"
 "Evaluate vehicle rollover propensity with the Zero-Moment Point in the\n"
 "frequency domain: the Bode response steer -> y_zmp of a yaw-roll model.\n"
 "\n"
@@ -49,6 +51,10 @@ usage(FILE *fp)
 "                         gnuplot is found, summaries; its time trace is at\n"
 "                         --trace FREQ, else at the baseline's critical_freq_hz\n"
 "      --force            let --export replace a DIR that is not empty\n"
+"      --amplitudes LIST  also sweep the baseline at each steer amplitude of\n"
+"                         LIST (degrees, 1,2,4,8): a family, JSON only\n"
+"      --critical         also find the steer amplitude that lifts a wheel at\n"
+"                         each frequency, by full simulations (both criteria)\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "  -h, --help             show this help and exit\n"
 "      --version          show the version and exit\n"
@@ -72,6 +78,8 @@ resolve(const char *arg, char *buf, size_t len)
 }
 
 enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE };
+/* the amplitude options (doc/physics.md §12), apart from the others */
+enum { OPT_AMPLITUDES = 320, OPT_CRITICAL };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -88,6 +96,8 @@ static const struct option longopts[] = {
 	{ "trace", required_argument, NULL, OPT_TRACE },
 	{ "export", required_argument, NULL, OPT_EXPORT },
 	{ "force", no_argument, NULL, OPT_FORCE },
+	{ "amplitudes", required_argument, NULL, OPT_AMPLITUDES },
+	{ "critical", no_argument, NULL, OPT_CRITICAL },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -96,6 +106,7 @@ static const struct option longopts[] = {
 typedef struct cmdline {
 	zmp_batch_options bo;
 	int batch, ascii, nthreads, format_given;
+	double amplitudes[ZMP_MAX_AMPLITUDES];   /* --amplitudes, rad */
 } cmdline;
 
 /* Exit status of a bad command line, after saying where help is. */
@@ -158,13 +169,42 @@ bad_option(int opt, char **argv)
 	return usage_error();
 }
 
+/* --amplitudes LIST and --critical: 1 if OPT was one of them (*RC: -1 to
+ * go on, else the exit status), 0 if not. */
+static int
+take_amplitude_option(cmdline *c, int opt, const char *arg, int *rc)
+{
+	zmp_err err;
+	int n;
+
+	*rc = -1;
+	if (opt == OPT_CRITICAL) {
+		c->bo.critical = 1;
+		return 1;
+	}
+	if (opt != OPT_AMPLITUDES)
+		return 0;
+	n = analysis_parse_amplitudes(arg, c->amplitudes, ZMP_MAX_AMPLITUDES, &err);
+	if (n < 0) {
+		fprintf(stderr, "zmptui: --%s\n", err.msg);
+		*rc = 2;
+		return 1;
+	}
+	c->bo.amplitudes = c->amplitudes;
+	c->bo.namplitudes = n;
+	return 1;
+}
+
 /* One option OPT with ARG.  Returns -1 to go on, else the exit status
  * (0 after --help and --version). */
 static int
 take_option(cmdline *c, int opt, const char *arg, char **argv)
 {
 	zmp_batch_options *bo = &c->bo;
+	int rc;
 
+	if (take_amplitude_option(c, opt, arg, &rc))
+		return rc;
 	switch (opt) {
 	case 'l': bo->load = arg; break;
 	case OPT_VARIANT: bo->variant = arg; break;
@@ -225,6 +265,15 @@ check_combinations(cmdline *c)
 	                  bo->export_dir || bo->force)) {
 		fputs("zmptui: --set, --format, --output, --trace, --export and --force go with "
 		      "--batch (in the designer: the trace view and :export DIR)\n", stderr);
+		return 2;
+	}
+	if ((bo->namplitudes || bo->critical) && (!c->batch || bo->check || bo->trace)) {
+		fputs("zmptui: --amplitudes and --critical go with --batch, not with --check "
+		      "or --trace\n", stderr);
+		return 2;
+	}
+	if (bo->namplitudes && bo->format != ZMP_FMT_JSON) {
+		fputs("zmptui: --amplitudes: a family is written as JSON (--format json)\n", stderr);
 		return 2;
 	}
 	if (bo->check && (bo->trace || bo->export_dir)) {

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "batch/traceout.h"
+#include "core/analysis.h"
 #include "core/atomicfile.h"
 #include "core/config.h"
 #include "core/results.h"
@@ -201,6 +202,39 @@ print_results(run *b, const zmp_batch_options *o, zmp_err *err)
 	return 0;
 }
 
+/* --critical and --amplitudes (doc/physics.md §12): the critical steer of
+ * both vehicles, and the baseline's family.  0 or -1 (ERR). */
+static int
+run_amplitudes(run *b, const zmp_batch_options *o, zmp_err *err)
+{
+	char what[256];
+
+	if (o->critical) {
+		if (analysis_critical(b->bs, o->nthreads, NULL, NULL, NULL, err) != 0 ||
+		    (b->vs && analysis_critical(b->vs, o->nthreads, NULL, NULL, NULL, err) != 0))
+			return -1;
+		results_free(&b->res);
+		b->res.has_variant = b->vs != NULL;
+		if (sweep_snapshot(b->bs, &b->res.baseline) != 0 ||
+		    (b->vs && sweep_snapshot(b->vs, &b->res.variant) != 0) ||
+		    (b->vs && results_delta(&b->res.baseline, &b->res.variant, &b->res.delta) != 0))
+			return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	}
+	if (o->namplitudes > 0) {
+		b->res.family = calloc((size_t)o->namplitudes, sizeof *b->res.family);
+		if (b->res.family == NULL)
+			return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+		b->res.nfamily = o->namplitudes;
+		if (analysis_family(config_vehicle(b->base), config_test(b->base),
+		                    config_path(b->base), o->amplitudes, o->namplitudes,
+		                    o->nthreads, NULL, NULL, NULL, b->res.family, err) != 0)
+			return zmp_err_prefix(err, "%s", config_path(b->base));
+	}
+	if (!report_results_finite(&b->res, what, sizeof what))
+		return zmp_err_set(err, ZMP_ECOMPUTE, "%s", what);
+	return 0;
+}
+
 /* Load, sweep, trace, export, print: each step's failure ends the run. */
 static int
 run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
@@ -211,6 +245,8 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 	int status;
 
 	if (load_configs(b, o, err) != 0 || sweep_both(b, o, simulate, err) != 0)
+		return fail(err);
+	if (simulate && (o->critical || o->namplitudes) && run_amplitudes(b, o, err) != 0)
 		return fail(err);
 	if (want_trace) {
 		/* by default where the wheel comes closest to lifting */

@@ -29,6 +29,9 @@ typedef struct zmp_batch_options {
 	int force;               /* --force: replace a non-empty export folder */
 	int trace;               /* --trace given: print the time history instead */
 	double trace_hz;         /* its frequency (Hz, > 0) */
+	const double *amplitudes;   /* --amplitudes: the family's, rad */
+	int namplitudes;
+	int critical;            /* --critical: the simulated critical steer */
 } zmp_batch_options;
 
 int batch_run(const zmp_batch_options *o);

@@ -99,6 +99,8 @@ const keydef cfg_tkeys[NTKEYS] = {
 	TCHOICE("model", model, zmp_model_words),
 	TKEY("spin_sideslip", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, spin_sideslip,
 	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
+	TKEY("steer_limit", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, steer_limit,
+	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
 	TCHOICE("propagation", propagation, zmp_propagation_words),
 };
 

@@ -23,6 +23,7 @@ zmp_test_defaults(zmp_test *t)
 	t->propagation = ZMP_PROP_EXACT;
 	t->model = ZMP_MODEL_YAWROLL;
 	t->spin_sideslip = 30 * ZMP_DEG;
+	t->steer_limit = 30 * ZMP_DEG;
 }
 
 void

@@ -79,6 +79,7 @@ typedef struct zmp_test {
 	zmp_propagation propagation;
 	zmp_model_kind model;
 	double spin_sideslip;    /* rad: |atan(v/U)| beyond it a run has spun */
+	double steer_limit;      /* rad: the critical-steer scan's largest amplitude */
 } zmp_test;
 
 /* The words a config file and the outputs use for the enums above, indexed

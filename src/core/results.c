@@ -8,7 +8,7 @@ const char *const zmp_metric_names[ZMP_NMETRICS] = {
 	"dc_gain_db", "peak_gain_db", "peak_freq_hz", "notch_gain_db", "notch_freq_hz",
 	"roll_freq_hz", "roll_damping_ratio", "static_y_zmp_m",
 	"critical_steer_deg", "critical_freq_hz", "cop_dc_gain_db", "cop_peak_gain_db",
-	"points_left_out"
+	"points_left_out", "critical_steer_lin_deg"
 };
 
 const char *const zmp_lift_by_words[3] = { "", "zmp", "load" };
@@ -31,7 +31,8 @@ zmp_metric_ptr(zmp_metrics *m, int i)
 		&m->dc_gain_db, &m->peak_gain_db, &m->peak_freq_hz, &m->notch_gain_db,
 		&m->notch_freq_hz, &m->roll_freq_hz, &m->roll_damping_ratio,
 		&m->static_y_zmp_m, &m->critical_steer_deg, &m->critical_freq_hz,
-		&m->cop_dc_gain_db, &m->cop_peak_gain_db, &m->points_left_out
+		&m->cop_dc_gain_db, &m->cop_peak_gain_db, &m->points_left_out,
+		&m->critical_steer_lin_deg
 	};
 	return i >= 0 && i < ZMP_NMETRICS ? p[i] : NULL;
 }
@@ -169,6 +170,17 @@ results_finish(zmp_vehicle_result *r)
 	if (best >= 0) {
 		m->critical_steer_deg = crit * 180 / M_PI;
 		m->critical_freq_hz = r->points[best].freq_hz;
+		m->critical_steer_lin_deg = m->critical_steer_deg;
+	}
+	if (r->has_critical) {
+		/* the simulated critical steer replaces the estimate (§12) */
+		m->critical_steer_deg = m->critical_freq_hz = NAN;
+		for (i = 0; i < r->npoints; i++)
+			if (isfinite(r->points[i].crit_zmp_deg) &&
+			    !(r->points[i].crit_zmp_deg >= m->critical_steer_deg)) {
+				m->critical_steer_deg = r->points[i].crit_zmp_deg;
+				m->critical_freq_hz = r->points[i].freq_hz;
+			}
 	}
 	if (r->roll_mode >= 0 && r->roll_mode < r->neig) {
 		double re = r->eig_re[r->roll_mode], im = r->eig_im[r->roll_mode];
@@ -273,6 +285,13 @@ results_delta_free(zmp_delta *d)
 void
 results_free(zmp_results *r)
 {
+	int i;
+
+	for (i = 0; i < r->nfamily; i++)
+		results_vehicle_free(&r->family[i]);
+	free(r->family);
+	r->family = NULL;
+	r->nfamily = 0;
 	results_vehicle_free(&r->baseline);
 	if (r->has_variant)
 		results_vehicle_free(&r->variant);

@@ -54,6 +54,12 @@ typedef struct zmp_point {
 	int settled, spun;
 	double settle_residual;
 	double spin_time_s;   /* -1 unless spun */
+	/* The critical steer (doc/physics.md §12), when asked for: the
+	 * smallest amplitude (deg) whose run lifts a wheel by each criterion,
+	 * NAN where none below steer_limit; then *_spin_deg is the amplitude
+	 * from which the runs spin first (NAN: they never spin either). */
+	double crit_zmp_deg, crit_load_deg;
+	double crit_zmp_spin_deg, crit_load_spin_deg;
 } zmp_point;
 
 /* 1 if P counts in the metrics and the phase unwrapping (doc/physics.md
@@ -69,11 +75,15 @@ typedef struct zmp_metrics {
 	double critical_steer_deg, critical_freq_hz;
 	double cop_dc_gain_db, cop_peak_gain_db;   /* y_cop's, as dc/peak_gain_db */
 	double points_left_out;                    /* spun or unsettled points */
+	/* critical_steer_deg's linear estimate; with the critical steer
+	 * computed, critical_steer_deg/critical_freq_hz are the simulated
+	 * minimum over the band (NAN: no lift anywhere) */
+	double critical_steer_lin_deg;
 } zmp_metrics;
 
 /* Metric keys in output order, with accessors, so every writer lists the
  * same keys in the same order. */
-#define ZMP_NMETRICS 13
+#define ZMP_NMETRICS 14
 extern const char *const zmp_metric_names[ZMP_NMETRICS];
 double *zmp_metric_ptr(zmp_metrics *m, int i);
 double zmp_metric_get(const zmp_metrics *m, int i);
@@ -94,6 +104,7 @@ typedef struct zmp_vehicle_result {
 	char propagation_note[1024];  /* why not exact, when asked for: "" else */
 	int npoints, nsimulated, nfailed;
 	zmp_point *points;
+	int has_critical;          /* points carry the critical steer */
 	char error[1024];          /* first failure, "" if none */
 } zmp_vehicle_result;
 
@@ -111,6 +122,10 @@ typedef struct zmp_results {
 	zmp_vehicle_result baseline, variant;
 	int has_variant;
 	zmp_delta delta;
+	/* An amplitude family of the baseline (doc/physics.md §12): one
+	 * vehicle result per amplitude, owned (results_free); NULL/0: none. */
+	zmp_vehicle_result *family;
+	int nfamily;
 } zmp_results;
 
 /* A time history at one frequency (the trace view and export): how close

@@ -733,6 +733,71 @@ point_fra(zmp_sweep *s, zmp_fra_ws *ws, int i, zmp_fra_result *fr, zmp_err *err)
 	}
 }
 
+zmp_fra_ws *
+sweep_probe_ws(const zmp_sweep *s)
+{
+	return fra_ws_new_outputs(s->model.n, NCORR);
+}
+
+const zmp_test *
+sweep_test(const zmp_sweep *s)
+{
+	return &s->res.test;
+}
+
+int
+sweep_probe(zmp_sweep *s, zmp_fra_ws *ws, int i, double amp, unsigned stop,
+            const atomic_int *cancel, zmp_probe *out, zmp_err *err)
+{
+	struct eval_ctx ec;
+	zmp_fra_system sys;
+	zmp_fra_opts o;
+	zmp_fra_result fr;
+	double xs[ZMP_MAX_STATE], k = amp / s->res.test.steer_amplitude, f;
+	int j;
+
+	if (i < 0 || i >= s->res.npoints || !(amp > 0))
+		return zmp_err_set(err, ZMP_EINPUT, "internal: probe out of range");
+	f = s->res.points[i].freq_hz;
+	/* the response amplitudes scale with the input's */
+	for (j = 0; j < s->model.n; j++)
+		xs[j] = s->xscale[i][j] * k;
+	fra_setup(s, &ec, f, xs, s->yscale[i] * k, s->copscale[i] * k, &sys, &o);
+	sys.u_amp = amp;
+	o.cancel = cancel;
+	if (stop & ZMP_PROBE_ZMP)
+		o.stop_watch |= 1u << W_ZMP_LEFT | 1u << W_ZMP_RIGHT;
+	if (stop & ZMP_PROBE_LOAD)
+		for (j = 0; j < ZMP_NWHEELS; j++)
+			o.stop_watch |= 1u << (W_WHEEL + j);
+	if (fra_any(s, ws, &sys, f, &o, &fr, err) != 0)
+		return zmp_err_prefix(err, "f = %.6g Hz, %.4g deg", f, amp * 180 / M_PI);
+	out->t_zmp = out->t_load = -1;
+	for (j = 0; j < W_SPIN; j++) {
+		double *t = j < W_WHEEL ? &out->t_zmp : &out->t_load;
+		if (fr.watch_t[j] >= 0 && (*t < 0 || fr.watch_t[j] < *t))
+			*t = fr.watch_t[j];
+	}
+	out->t_spin = fr.watch_t[W_SPIN];
+	return 0;
+}
+
+void
+sweep_set_critical(zmp_sweep *s, int i, double zmp_deg, double load_deg,
+                   double zmp_spin_deg, double load_spin_deg)
+{
+	pthread_mutex_lock(&s->lock);
+	if (i >= 0 && i < s->res.npoints) {
+		zmp_point *p = &s->res.points[i];
+		p->crit_zmp_deg = zmp_deg;
+		p->crit_load_deg = load_deg;
+		p->crit_zmp_spin_deg = zmp_spin_deg;
+		p->crit_load_spin_deg = load_spin_deg;
+		s->res.has_critical = 1;
+	}
+	pthread_mutex_unlock(&s->lock);
+}
+
 static void
 run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 {

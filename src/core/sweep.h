@@ -21,6 +21,8 @@
 #ifndef ZMP_SWEEP_H
 #define ZMP_SWEEP_H
 
+#include <stdatomic.h>
+
 #include "core/err.h"
 #include "core/params.h"
 #include "core/results.h"
@@ -67,6 +69,30 @@ int sweep_snapshot(zmp_sweep *s, zmp_vehicle_result *out);
  * free with results_trace_free. */
 int sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
                 zmp_err *err);
+
+/* ---- lift probes, for the critical steer (analysis.h) ---------------- */
+
+/* When a run first lifted a wheel by each criterion and when it spun
+ * (s from the trim; -1: never). */
+typedef struct zmp_probe {
+	double t_zmp, t_load, t_spin;
+} zmp_probe;
+enum { ZMP_PROBE_ZMP = 1, ZMP_PROBE_LOAD = 2 };
+
+struct zmp_fra_ws;
+/* A workspace for sweep_probe (one per thread; fra_ws_free frees it). */
+struct zmp_fra_ws *sweep_probe_ws(const zmp_sweep *s);
+/* Run grid point I of S at steer amplitude AMP (rad) from the trim to the
+ * end of its correlated cycles, or to the first lift by a criterion in
+ * STOP (ZMP_PROBE_*), or to a spin (models that are not linear).
+ * CANCEL may be NULL.  Returns 0, or -1 with ERR. */
+int sweep_probe(zmp_sweep *s, struct zmp_fra_ws *ws, int i, double amp, unsigned stop,
+                const atomic_int *cancel, zmp_probe *out, zmp_err *err);
+/* Record point I's critical steer (zmp_point.crit_*; NAN: none). */
+void sweep_set_critical(zmp_sweep *s, int i, double zmp_deg, double load_deg,
+                        double zmp_spin_deg, double load_spin_deg);
+/* S's test conditions, as it runs them. */
+const zmp_test *sweep_test(const zmp_sweep *s);
 
 /* The number of online processors (at least 1). */
 int zmp_ncpus(void);

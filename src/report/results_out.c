@@ -24,15 +24,51 @@ report_parse_format(const char *s, zmp_format *f)
 	return 0;
 }
 
+/* A metric that may be null: the simulated critical steer where no wheel
+ * lifts below steer_limit (doc/output.md §5). */
+static int
+metric_nullable(int i)
+{
+	const char *k = report_metric_key(i);
+
+	return strcmp(k, "critical_steer_deg") == 0 || strcmp(k, "critical_freq_hz") == 0;
+}
+
 static void
 json_metrics(FILE *fp, const zmp_metrics *m)
 {
-	report_kv kv[ZMP_NMETRICS];
 	int i;
 
-	for (i = 0; i < ZMP_NMETRICS; i++)
-		kv[i] = (report_kv){ report_metric_key(i), zmp_metric_get(m, i) };
-	report_json_object(fp, kv, ZMP_NMETRICS);
+	fputc('{', fp);
+	for (i = 0; i < ZMP_NMETRICS; i++) {
+		double v = zmp_metric_get(m, i);
+		if (i)
+			fputs(", ", fp);
+		if (!isfinite(v) && metric_nullable(i))
+			fprintf(fp, "\"%s\": null", report_metric_key(i));
+		else
+			report_json_pair(fp, report_metric_key(i), v);
+	}
+	fputc('}', fp);
+}
+
+/* "KEY": the critical steer in degrees, or null with NOTE_KEY saying why. */
+static void
+json_critical(FILE *fp, const char *key, const char *note_key, double deg, double spin)
+{
+	if (isfinite(deg)) {
+		fputs(", ", fp);
+		report_json_pair(fp, key, deg);
+		return;
+	}
+	fprintf(fp, ", \"%s\": null, \"%s\": ", key, note_key);
+	if (isfinite(spin)) {
+		char buf[64];
+		snprintf(buf, sizeof buf, "spins from %.4g deg", spin);   /* a scan amplitude */
+		report_json_string(fp, buf);
+	} else {
+		report_json_string(fp, "no lift below steer_limit");
+	}
 }
 
 /* "test": every number, then the words: spacing, propagation (as asked) */
@@ -93,18 +129,39 @@ json_points(FILE *fp, const zmp_vehicle_result *r)
 			report_json_pair(fp, report_point_key(k), report_point_value(p, k));
 		}
 		json_tyre_keys(fp, p);
+		if (r->has_critical) {
+			json_critical(fp, "critical_steer_deg", "critical_note", p->crit_zmp_deg,
+			              p->crit_zmp_spin_deg);
+			json_critical(fp, "critical_steer_load_deg", "critical_load_note",
+			              p->crit_load_deg, p->crit_load_spin_deg);
+		}
 		fputc('}', fp);
 	}
 	fputc(']', fp);
 }
 
 static void
+json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp);
+
+static void
 json_vehicle(FILE *fp, const zmp_vehicle_result *r, int full)
+{
+	json_vehicle_amp(fp, r, full, 0);
+}
+
+/* WITH_AMP: a family member, "amplitude_deg" first (doc/output.md §5). */
+static void
+json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp)
 {
 	report_kv kv[REPORT_NDERIVED];
 	int i;
 
-	fputs("{\"name\": ", fp);
+	fputc('{', fp);
+	if (with_amp) {
+		report_json_pair(fp, "amplitude_deg", r->test.steer_amplitude * 180 / M_PI);
+		fputs(", ", fp);
+	}
+	fputs("\"name\": ", fp);
 	report_json_string(fp, r->name);
 	fputs(", \"file\": ", fp);
 	report_json_string(fp, r->file);
@@ -154,11 +211,28 @@ json_delta(FILE *fp, const zmp_delta *d)
 	fputc('}', fp);
 }
 
+/* The amplitude family beside the baseline: one vehicle block each, with
+ * "amplitude_deg" first (doc/output.md §5). */
+static void
+json_family(FILE *fp, const zmp_results *r)
+{
+	int k;
+
+	fputs(",\n \"family\": [", fp);
+	for (k = 0; k < r->nfamily; k++) {
+		fputs(k ? ",\n  " : "\n  ", fp);
+		json_vehicle_amp(fp, &r->family[k], 1, 1);
+	}
+	fputc(']', fp);
+}
+
 static void
 json_results(FILE *fp, const zmp_results *r, int full)
 {
 	fprintf(fp, "{\"zmptui\": {\"version\": \"%s\"},\n \"baseline\": ", report_version());
 	json_vehicle(fp, &r->baseline, full);
+	if (full && r->nfamily > 0)
+		json_family(fp, r);
 	if (r->has_variant) {
 		fputs(",\n \"variant\": ", fp);
 		json_vehicle(fp, &r->variant, full);
@@ -206,6 +280,12 @@ variant_cells(FILE *fp, char sep, const zmp_results *r, double f)
 }
 
 static const char *
+crit_key(int k)
+{
+	return k == 0 ? "critical_steer_deg" : "critical_steer_load_deg";
+}
+
+static const char *
 lift_by_key(int k)
 {
 	return k == 0 ? "lift_by" : "lift_wheel";
@@ -246,6 +326,8 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 		report_table_header(fp, sep, "variant_", report_tyre_key, 0, REPORT_NTYRE, 1);
 		report_table_header(fp, sep, "variant_", lift_by_key, 0, 2, 1);
 	}
+	if (r->baseline.has_critical)
+		report_table_header(fp, sep, NULL, crit_key, 0, 2, 1);
 	fputc('\n', fp);
 	for (i = 0; i < r->baseline.npoints; i++) {
 		const zmp_point *p = &r->baseline.points[i];
@@ -258,6 +340,10 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 		if (r->has_variant)
 			tyre_cells(fp, sep, results_point_at(&r->variant, p->freq_hz, &q) == 0
 			                    ? &q : NULL);
+		if (r->baseline.has_critical) {   /* empty: no lift below steer_limit */
+			report_table_cell(fp, sep, 0, p->crit_zmp_deg);
+			report_table_cell(fp, sep, 0, p->crit_load_deg);
+		}
 		fputc('\n', fp);
 	}
 }
@@ -337,7 +423,8 @@ vehicle_finite(const zmp_vehicle_result *v, const char *who, char *what, size_t 
 			}
 	}
 	for (i = 0; i < ZMP_NMETRICS; i++)
-		if (!isfinite(zmp_metric_get(&v->metrics, i))) {
+		if (!isfinite(zmp_metric_get(&v->metrics, i)) &&
+		    !(v->has_critical && metric_nullable(i))) {
 			snprintf(what, len, "%s: metric %s is not finite", who, report_metric_key(i));
 			return 0;
 		}
@@ -351,6 +438,9 @@ report_results_finite(const zmp_results *r, char *what, size_t len)
 
 	if (!vehicle_finite(&r->baseline, "baseline", what, len))
 		return 0;
+	for (i = 0; i < r->nfamily; i++)
+		if (!vehicle_finite(&r->family[i], "family", what, len))
+			return 0;
 	if (r->has_variant) {
 		if (!vehicle_finite(&r->variant, "variant", what, len))
 			return 0;
