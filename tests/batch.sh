@@ -127,10 +127,14 @@ check "--version: stderr empty" test ! -s "$T/err"
 # ---------------------------------------------------------------------------
 # 2. Formats: TSV, CSV, JSON.
 
-HDR="freq_hz gain_db phase_deg lin_gain_db lin_phase_deg margin peak_margin"
-VHDR="$HDR"
-for k in $HDR; do VHDR="$VHDR variant_$k"; done
-VHDR="$VHDR delta_gain_db delta_phase_deg"
+PART1="freq_hz gain_db phase_deg lin_gain_db lin_phase_deg margin peak_margin"
+# the tyre-load columns, after all of Part I's (doc/output.md §5)
+TYRE="cop_gain_db cop_phase_deg lin_cop_gain_db lin_cop_phase_deg peak_ltr lift_time_s settled settle_residual spun lift_by lift_wheel"
+HDR="$PART1 $TYRE"
+VHDR="$PART1"
+for k in $PART1; do VHDR="$VHDR variant_$k"; done
+VHDR="$VHDR delta_gain_db delta_phase_deg $TYRE"
+for k in $TYRE; do VHDR="$VHDR variant_$k"; done
 
 # tablecheck DESC FILE SEP HEADER ROWS: header exactly HEADER (words joined
 # by SEP), ROWS data rows, each with as many fields, every field a finite
@@ -147,7 +151,11 @@ NR == 1 {
 	rows++
 	if (NF != nf) { print "FAIL row " NR - 1 " has " NF " fields, expected " nf; bad++; next }
 	for (i = 1; i <= NF; i++)
-		if ($i !~ /^-?[0-9]+(\.[0-9]+)?([eE][-+][0-9]+)?$/) {
+		if (h[i] ~ /lift_(time_s|by|wheel)$/) {   # empty: no lift; words
+			if ($i !~ /^(|-?[0-9]+(\.[0-9]+)?([eE][-+][0-9]+)?|zmp|load|left|right|front-left|front-right|rear-left|rear-right)$/) {
+				print "FAIL row " NR - 1 " " h[i] " = \"" $i "\""; bad++
+			}
+		} else if ($i !~ /^-?[0-9]+(\.[0-9]+)?([eE][-+][0-9]+)?$/) {
 			print "FAIL row " NR - 1 " " h[i] " = \"" $i "\" is not a finite C-locale number"
 			bad++
 		}

@@ -191,7 +191,7 @@ test_columns(void)
 	}
 	CHECK_STR(report_metric_key(0), "dc_gain_db");
 	CHECK_STR(report_metric_key(9), "critical_freq_hz");
-	CHECK_STR(report_metric_key(ZMP_NMETRICS - 1), "points_left_out");
+	CHECK_STR(report_metric_key(ZMP_NMETRICS - 1), "critical_steer_lin_deg");
 	/* trace columns: names, arrays, labels and shown units */
 	memset(&tr, 0, sizeof tr);
 	tr.n = 1; tr.t = tt; tr.steer = st; tr.y_zmp = yz; tr.roll = ro; tr.a_y = ay;
@@ -276,15 +276,22 @@ test_results_table(void)
 		char sep = k ? ',' : '\t';
 		CAPTURE(s, CHECK(report_results(fp, k ? ZMP_FMT_CSV : ZMP_FMT_TSV, &r) == 0));
 		nl = strchr(s, '\n');
-		CHECK(nl != NULL && count_fields(s, (size_t)(nl - s), sep) == 2 * REPORT_NPOINT + 2);
+		/* Part I's columns, then the tyre-load ones of both (doc/output.md §5) */
+		CHECK(nl != NULL && count_fields(s, (size_t)(nl - s), sep)
+		      == 2 * REPORT_NPOINT + 2 + 2 * (REPORT_NTYRE + 2));
 		for (rows = 0, line = nl + 1; (nl = strchr(line, '\n')) != NULL; line = nl + 1, rows++)
-			CHECK(count_fields(line, (size_t)(nl - line), sep) == 2 * REPORT_NPOINT + 2);
+			CHECK(count_fields(line, (size_t)(nl - line), sep)
+			      == 2 * REPORT_NPOINT + 2 + 2 * (REPORT_NTYRE + 2));
 		CHECK(rows == 3);
 		if (!k) {
-			CHECK_STR_CONTAINS(s, "\tvariant_peak_margin\tdelta_gain_db\tdelta_phase_deg\n");
+			CHECK_STR_CONTAINS(s, "\tvariant_peak_margin\tdelta_gain_db\tdelta_phase_deg\t"
+			                   "cop_gain_db\t");
+			CHECK_STR_CONTAINS(s, "\tvariant_lift_by\tvariant_lift_wheel\n");
 			CHECK_STR_CONTAINS(s, "\n1\t-3.25\t-90\t-2.75\t-89.5\t0.125\t0.25\t"
-			                   "1\t-4.25\t-90\t-3.75\t-89.5\t0.125\t0.25\t-1\t0\n");
-			CHECK_STR_CONTAINS(s, "\n4\t-20\t-90\t-19.5\t-89.5\t0.125\t0.25\t\t\t\t\t\t\t\t\t\n");
+			                   "1\t-4.25\t-90\t-3.75\t-89.5\t0.125\t0.25\t-1\t0\t");
+			/* outside the variant's band: its cells empty, Part I's and the tyre's */
+			CHECK_STR_CONTAINS(s, "\n4\t-20\t-90\t-19.5\t-89.5\t0.125\t0.25\t\t\t\t\t\t\t\t\t\t");
+			CHECK_STR_CONTAINS(s, "\t\t\t\t\t\t\t\t\t\t\t\n");
 		} else {
 			CHECK(strncmp(s, "freq_hz,gain_db,phase_deg,", 26) == 0);
 		}
