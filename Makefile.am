@@ -133,7 +133,7 @@ tests_test_faults_LDADD = $(CORE_LIBS)
 tests_test_fuzz_regress_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_config.c
 tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
-SH_TESTS += tests/docs.sh
+SH_TESTS += tests/docs.sh tests/tyre.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 
 # make fuzz: the libFuzzer harness, built by clang straight from the core's
