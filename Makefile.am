@@ -69,7 +69,8 @@ zmptui_LDADD = src/tui/libdesigner.a $(REPORT_LIBS) $(NCURSESW_LIBS) $(READLINE_
 examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA = \
 	share/zmptui/examples/gmc2500-unladen.cfg \
-	share/zmptui/examples/gmc2500-loaded.cfg
+	share/zmptui/examples/gmc2500-loaded.cfg \
+	share/zmptui/examples/gmc2500-loaded-mf.cfg
 
 EXTRA_DIST = README.md LICENSE .ci/run tools/setup-debian.sh tests/lib.sh tests/bench.sh
 dist_noinst_DATA =
