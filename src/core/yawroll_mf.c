@@ -50,7 +50,12 @@ mf_force(const zmp_model *mo, double c_axle, double fzn, double alpha, double fz
 	if (!(fz > 0))
 		return 0;   /* lifted: no force */
 	rho = fz / fzn;
-	ky = c_axle / 2 * sin(2 * atan(rho / y->stiffness_peak_load)) / mo->priv[P_KREF];
+	/* sin(2 atan(u)) = 2u / (1 + u^2): the same K_y(rho), without the
+	 * trigonometry (this runs ~40 times a right-hand side) */
+	{
+		double u = rho / y->stiffness_peak_load;
+		ky = c_axle / 2 * (2 * u / (1 + u * u)) / mo->priv[P_KREF];
+	}
 	mu = y->friction * (1 + y->friction_load_sensitivity * (rho - 1));
 	if (mu < MU_FLOOR * y->friction) {
 		*mu_low = 1;
@@ -92,11 +97,27 @@ mf_rhs(const zmp_model *mo, const double *x, double delta, double *dxdt,
 	double af = delta - atan((x[0] + d->a * x[1]) / U);
 	double ar = -atan((x[0] - d->b * x[1]) / U);
 	double fnf = mo->priv[P_FZNF], fnr = mo->priv[P_FZNR];
+	double hf[2] = { 0, 0 }, hr[2] = { 0, 0 };   /* the last two iterates */
 	int it, low = 0;
 
 	tiny = LOOP_TOL * 1e-6 * d->m * ZMP_G;
 	for (it = 0; it < LOOP_MAX; it++) {
 		double nf, nr;
+		/* Aitken's delta-squared every third iterate: the map is nearly
+		 * affine (the loads are affine in the forces), so the
+		 * extrapolation lands close to the fixed point */
+		if (it >= 2 && it % 3 == 2) {
+			double df1 = hf[1] - hf[0], df2 = fyf - hf[1];
+			double dr1 = hr[1] - hr[0], dr2 = fyr - hr[1];
+			if (df2 - df1 != 0 && fabs(df2) < fabs(df1))
+				fyf -= df2 * df2 / (df2 - df1);
+			if (dr2 - dr1 != 0 && fabs(dr2) < fabs(dr1))
+				fyr -= dr2 * dr2 / (dr2 - dr1);
+		}
+		hf[0] = hf[1];
+		hf[1] = fyf;
+		hr[0] = hr[1];
+		hr[1] = fyr;
 		mf_accel(mo, x, fyf, fyr, dxdt);
 		model_wheel_loads(mo, x, dxdt, fyf, fyr, Fz);
 		nf = mf_force(mo, d->Cf, fnf, af, Fz[ZMP_WHEEL_FL], &low)
@@ -274,7 +295,10 @@ mf_init(zmp_model *mo, zmp_err *err)
 	L0 = d->a0 + d->b0;
 	mo->priv[P_FZNF] = d->m0 * ZMP_G * d->b0 / (2 * L0);
 	mo->priv[P_FZNR] = d->m0 * ZMP_G * d->a0 / (2 * L0);
-	mo->priv[P_KREF] = sin(2 * atan(1 / d->tyre.stiffness_peak_load));
+	{
+		double u = 1 / d->tyre.stiffness_peak_load;
+		mo->priv[P_KREF] = 2 * u / (1 + u * u);   /* sin(2 atan(1/k_2)) */
+	}
 	if (!(d->tyre.friction > 0) || !(d->tyre.stiffness_peak_load > 0)
 	    || !(d->tyre.shape_factor > 0))
 		return zmp_err_set(err, ZMP_EINPUT, "friction: the [tyre] values are not usable");
