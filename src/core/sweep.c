@@ -16,77 +16,9 @@
 #include "core/model.h"
 #include "core/vehicle.h"
 #include "core/zmp.h"
+#include "core/sweep_int.h"
 
-/* Simulated time beyond which a parameter set is refused (SPEC 5). */
-#define SETTLE_LIMIT_S 3600.0
 
-/* Bounds on the work, in integrator steps rather than seconds so that a run
- * is reproducible whatever the machine's load (see sweep_work()).  A sweep
- * estimated above SWEEP_STEP_BUDGET is refused before it starts (about two
- * minutes of one core); a point that needs POINT_STEP_FACTOR times its own
- * estimate (plus POINT_STEP_SLACK) fails with "step limit" instead of
- * running on: the estimate is within a factor of about three of the real
- * count over the whole valid range (tests/hardening.sh), so that only
- * happens when the integrator is in real trouble. */
-#define SWEEP_STEP_BUDGET 1e8
-/* The same bound for exact propagation (doc/physics.md §7), in evaluations
- * of the model and eq. 3 (about 0.1 us each): a point costs about
- * EXACT_EVALS_PER_CYCLE a correlated cycle, whatever its frequency, settle
- * time or stiffness.  2e8 is about a minute of one core. */
-#define EXACT_EVAL_BUDGET 2e8
-#define EXACT_EVALS_PER_CYCLE 64
-#define POINT_STEP_FACTOR 20
-#define POINT_STEP_SLACK 10000
-/* Traces keep every sample: 5 arrays of this many doubles at most. */
-#define TRACE_MAX_SAMPLES (1L << 21)
-/* doc/physics.md §11: a point is settled when its state changes by at most
- * this share of its response amplitude over the last period. */
-#define SETTLED_RESIDUAL 1e-4
-
-/* The FRA's outputs (fra.h): y_zmp and y_cop correlated, then the watched
- * margins, each reaching 1 at its event (doc/physics.md §10, §11). */
-enum {
-	OUT_ZMP, OUT_COP, NCORR,
-	W_ZMP_LEFT = 0,   /* y_zmp / (T/2): the ZMP at the left wheels */
-	W_ZMP_RIGHT,      /* -y_zmp / (T/2) */
-	W_WHEEL,          /* + ZMP_WHEEL_*: 1 - F_z / (F_z0 / 2) */
-	W_SPIN = W_WHEEL + ZMP_NWHEELS,   /* |atan(v/U)| / spin_sideslip */
-	NWATCH
-};
-
-struct zmp_sweep {
-	zmp_model model;
-	zmp_exact *exact;           /* closed-form propagation, or NULL: integrate */
-	zmp_body body;
-	double settle_time;
-	double decay_rate;          /* the slowest mode's |Re lambda| */
-	double lambda_max;          /* the fastest mode's |lambda| */
-	int fast_index;             /* which eigenvalue that is */
-	double grad[ZMP_KIN_N];
-	/* per point, from the analytic response: response amplitudes */
-	double (*xscale)[ZMP_MAX_STATE];
-	double *yscale;
-	double *copscale;           /* y_cop's response amplitude per point */
-	double fz0[ZMP_NWHEELS];    /* static wheel loads */
-	int *order;                 /* queue order: most expensive first */
-
-	pthread_mutex_t lock;       /* guards res.points and errors */
-	zmp_vehicle_result res;
-	int fail_index;             /* lowest failing point, or -1 */
-	char fail_msg[ZMP_ERR_MAX];
-	zmp_errclass fail_cls;
-
-	atomic_int next;            /* the shared queue: next index into order */
-	atomic_int ndone;
-	atomic_int cancel;
-	int nthreads;
-	pthread_t *threads;
-	int running;                /* started and not yet waited for */
-
-	zmp_progress_fn progress;
-	void *progress_ctx;
-	int notify_fd;
-};
 
 void
 zmp_core_init(void)
@@ -145,8 +77,8 @@ solve_freq(const zmp_model *m, double w, double complex X[ZMP_MAX_STATE])
 
 /* The analytic response at w: states X (per rad of steer), y_zmp and
  * (COP, may be NULL) y_cop from the model's linearised wheel loads. */
-static int
-analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
+int
+sweep_analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
          double complex *Y, double complex *COP)
 {
 	const zmp_model *m = &s->model;
@@ -347,8 +279,8 @@ check_modes(zmp_sweep *s, const double *phi_share, zmp_err *err)
  * order), about 60 in the correlated cycles at 1e-8, 8 in the settling
  * (run at a looser tolerance while the window is far), and a start-up
  * transient.  *STIFF (may be NULL) receives the stiffness term. */
-static double
-point_work(const zmp_sweep *s, double f, double *stiff)
+double
+sweep_point_work(const zmp_sweep *s, double f, double *stiff)
 {
 	const zmp_test *t = &s->res.test;
 	double ts = fra_settle_start(f, t->settle, s->settle_time);
@@ -372,7 +304,7 @@ point_work(const zmp_sweep *s, double f, double *stiff)
 static long
 point_step_limit(const zmp_sweep *s, double f)
 {
-	double lim = POINT_STEP_FACTOR * point_work(s, f, NULL) + POINT_STEP_SLACK;
+	double lim = POINT_STEP_FACTOR * sweep_point_work(s, f, NULL) + POINT_STEP_SLACK;
 
 	return lim < 4e9 ? (long)lim : 4000000000L;
 }
@@ -396,7 +328,7 @@ check_work(const zmp_sweep *s, zmp_err *err)
 		    r->test.cycles, EXACT_EVAL_BUDGET);
 	}
 	for (i = 0; i < r->npoints; i++) {
-		total += point_work(s, r->points[i].freq_hz, &st);
+		total += sweep_point_work(s, r->points[i].freq_hz, &st);
 		stiff += st;
 	}
 	if (total <= SWEEP_STEP_BUDGET)
@@ -534,7 +466,7 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 		zmp_point *p = &s->res.points[i];
 		double w = 2 * M_PI * p->freq_hz, ts;
 		double complex X[ZMP_MAX_STATE], Y, C;
-		if (analytic(s, w, X, &Y, &C) != 0) {
+		if (sweep_analytic(s, w, X, &Y, &C) != 0) {
 			zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the analytic response is singular or not finite",
 			            p->freq_hz);
 			goto fail;
@@ -600,12 +532,6 @@ sweep_set_notify_fd(zmp_sweep *s, int fd)
 	s->notify_fd = fd;
 }
 
-struct eval_ctx {
-	const zmp_model *m;
-	const zmp_body *body;
-	const double *fz0;      /* static wheel loads */
-	double spin;            /* spin_sideslip, rad */
-};
 
 static int
 vehicle_eval(void *ctx, double t, const double *x, double u, double *dxdt,
@@ -632,8 +558,8 @@ vehicle_eval(void *ctx, double t, const double *x, double u, double *dxdt,
 
 /* The vehicle as an FRA system, and the test's FRA options: shared by the
  * sweep's points and the traces so both simulate exactly the same thing. */
-static void
-fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscale,
+void
+sweep_fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscale,
           double yscale, double copscale, zmp_fra_system *sys, zmp_fra_opts *o)
 {
 	const zmp_test *t = &s->res.test;
@@ -671,8 +597,8 @@ fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscal
 }
 
 /* One point or trace by the chosen propagation. */
-static int
-fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
+int
+sweep_fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
         const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err)
 {
 	if (s->exact)
@@ -716,11 +642,11 @@ point_fra(zmp_sweep *s, zmp_fra_ws *ws, int i, zmp_fra_result *fr, zmp_err *err)
 	zmp_fra_opts o;
 	double f = s->res.points[i].freq_hz;
 
-	fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], s->copscale[i], &sys, &o);
+	sweep_fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], s->copscale[i], &sys, &o);
 	o.cancel = &s->cancel;
 	for (;;) {
 		double next;
-		if (fra_any(s, ws, &sys, f, &o, fr, err) != 0)
+		if (sweep_fra_any(s, ws, &sys, f, &o, fr, err) != 0)
 			return -1;
 		if (fr->stopped || fr->residual <= SETTLED_RESIDUAL || s->model.ops->linear)
 			return 0;
@@ -731,71 +657,6 @@ point_fra(zmp_sweep *s, zmp_fra_ws *ws, int i, zmp_fra_result *fr, zmp_err *err)
 		o.decay_rate = 0;      /* the decay estimate is the linearisation's */
 		o.max_steps = o.max_steps * 2;
 	}
-}
-
-zmp_fra_ws *
-sweep_probe_ws(const zmp_sweep *s)
-{
-	return fra_ws_new_outputs(s->model.n, NCORR);
-}
-
-const zmp_test *
-sweep_test(const zmp_sweep *s)
-{
-	return &s->res.test;
-}
-
-int
-sweep_probe(zmp_sweep *s, zmp_fra_ws *ws, int i, double amp, unsigned stop,
-            const atomic_int *cancel, zmp_probe *out, zmp_err *err)
-{
-	struct eval_ctx ec;
-	zmp_fra_system sys;
-	zmp_fra_opts o;
-	zmp_fra_result fr;
-	double xs[ZMP_MAX_STATE], k = amp / s->res.test.steer_amplitude, f;
-	int j;
-
-	if (i < 0 || i >= s->res.npoints || !(amp > 0))
-		return zmp_err_set(err, ZMP_EINPUT, "internal: probe out of range");
-	f = s->res.points[i].freq_hz;
-	/* the response amplitudes scale with the input's */
-	for (j = 0; j < s->model.n; j++)
-		xs[j] = s->xscale[i][j] * k;
-	fra_setup(s, &ec, f, xs, s->yscale[i] * k, s->copscale[i] * k, &sys, &o);
-	sys.u_amp = amp;
-	o.cancel = cancel;
-	if (stop & ZMP_PROBE_ZMP)
-		o.stop_watch |= 1u << W_ZMP_LEFT | 1u << W_ZMP_RIGHT;
-	if (stop & ZMP_PROBE_LOAD)
-		for (j = 0; j < ZMP_NWHEELS; j++)
-			o.stop_watch |= 1u << (W_WHEEL + j);
-	if (fra_any(s, ws, &sys, f, &o, &fr, err) != 0)
-		return zmp_err_prefix(err, "f = %.6g Hz, %.4g deg", f, amp * 180 / M_PI);
-	out->t_zmp = out->t_load = -1;
-	for (j = 0; j < W_SPIN; j++) {
-		double *t = j < W_WHEEL ? &out->t_zmp : &out->t_load;
-		if (fr.watch_t[j] >= 0 && (*t < 0 || fr.watch_t[j] < *t))
-			*t = fr.watch_t[j];
-	}
-	out->t_spin = fr.watch_t[W_SPIN];
-	return 0;
-}
-
-void
-sweep_set_critical(zmp_sweep *s, int i, double zmp_deg, double load_deg,
-                   double zmp_spin_deg, double load_spin_deg)
-{
-	pthread_mutex_lock(&s->lock);
-	if (i >= 0 && i < s->res.npoints) {
-		zmp_point *p = &s->res.points[i];
-		p->crit_zmp_deg = zmp_deg;
-		p->crit_load_deg = load_deg;
-		p->crit_zmp_spin_deg = zmp_spin_deg;
-		p->crit_load_spin_deg = load_spin_deg;
-		s->res.has_critical = 1;
-	}
-	pthread_mutex_unlock(&s->lock);
 }
 
 static void
@@ -1012,122 +873,4 @@ sweep_free(zmp_sweep *s)
 	free(s->copscale);
 	free(s->order);
 	free(s);
-}
-
-/* Collects (t, x, u) samples for sweep_trace; y and the kinematics are
- * computed afterwards from the model, the same way the sweep does. */
-struct trace_buf {
-	const zmp_sweep *s;
-	zmp_trace *tr;
-	int cap;
-	int failed;
-	zmp_err err;
-};
-
-static void
-trace_sample(void *ctx, double t, const double *x, double u)
-{
-	struct trace_buf *b = ctx;
-	zmp_trace *tr = b->tr;
-	double dx[ZMP_MAX_STATE], y;
-	zmp_kin kin;
-
-	if (b->failed)
-		return;
-	if (tr->n == b->cap) {
-		int cap = b->cap ? 2 * b->cap : 1024;
-		double **arr[] = { &tr->t, &tr->steer, &tr->y_zmp, &tr->roll, &tr->a_y };
-		size_t i;
-		for (i = 0; i < sizeof arr / sizeof arr[0]; i++) {
-			double *p = realloc(*arr[i], cap * sizeof(double));
-			if (p == NULL) {
-				b->failed = 1;
-				zmp_err_set(&b->err, ZMP_ESYSTEM, "out of memory");
-				return;
-			}
-			*arr[i] = p;
-		}
-		b->cap = cap;
-	}
-	if (b->s->model.ops->rhs(&b->s->model, x, u, dx, &kin, &b->err) != 0 ||
-	    zmp_eq3_checked(&b->s->body, &kin, &y, &b->err) != 0) {
-		b->failed = 1;
-		return;
-	}
-	tr->t[tr->n] = t;
-	tr->steer[tr->n] = u;
-	tr->y_zmp[tr->n] = y;
-	tr->roll[tr->n] = x[b->s->model.phi_index];
-	tr->a_y[tr->n] = kin.a_Gy;
-	tr->n++;
-}
-
-int
-sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
-            zmp_err *err)
-{
-	const zmp_test *t = &s->res.test;
-	struct eval_ctx ec;
-	struct trace_buf b;
-	zmp_fra_system sys;
-	zmp_fra_opts o;
-	zmp_fra_result fr;
-	zmp_fra_ws *ws;
-	double xs[ZMP_MAX_STATE], ys, w = 2 * M_PI * f, nsamples;
-	double complex X[ZMP_MAX_STATE], Y, C;
-	int j, rc;
-
-	memset(out, 0, sizeof *out);
-	if (!(f > 0) || !(f <= 1000))
-		return zmp_err_set(err, ZMP_EINPUT, "trace: frequency %g Hz is not in (0, 1000] Hz", f);
-	if (samples_per_period < 8 || samples_per_period > 1024)
-		return zmp_err_set(err, ZMP_EINPUT, "trace: %d samples a period is not in 8..1024",
-		                   samples_per_period);
-	/* Every sample is kept, and one point's work must stay in the budget
-	 * a sweep has (the frequency need not be on the grid). */
-	nsamples = (fra_settle_start(f, t->settle, s->settle_time) + t->cycles / f)
-	           * f * samples_per_period;
-	if (nsamples > TRACE_MAX_SAMPLES)
-		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: %.3g samples "
-		                   "(limit %ld): use fewer samples a period", f, nsamples,
-		                   TRACE_MAX_SAMPLES);
-	if (point_work(s, f, NULL) > SWEEP_STEP_BUDGET)
-		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: too much work "
-		                   "(about %.3g integrator steps, limit %g)", f,
-		                   point_work(s, f, NULL), SWEEP_STEP_BUDGET);
-	/* scales from the analytic response at F, as for a sweep point */
-	if (analytic(s, w, X, &Y, &C) != 0)
-		return zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the analytic response is singular or not finite", f);
-	for (j = 0; j < s->model.n; j++)
-		xs[j] = fmax(cabs(X[j]) * t->steer_amplitude, 1e-12);
-	ys = fmax(cabs(Y) * t->steer_amplitude, 1e-12);
-	ws = fra_ws_new_outputs(s->model.n, NCORR);
-	if (ws == NULL)
-		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
-
-	fra_setup(s, &ec, f, xs, ys, fmax(cabs(C) * t->steer_amplitude, 1e-12), &sys, &o);
-	o.sample_dt = 1.0 / (f * samples_per_period);
-	o.max_steps += (long)nsamples;   /* every sample ends a step */
-	o.sample = trace_sample;
-	memset(&b, 0, sizeof b);
-	b.s = s;
-	b.tr = out;
-	o.sample_ctx = &b;
-
-	rc = fra_any(s, ws, &sys, f, &o, &fr, err);
-	fra_ws_free(ws);
-	if (rc == 0 && b.failed) {
-		if (err)
-			*err = b.err;
-		rc = -1;
-	}
-	if (rc != 0) {
-		results_trace_free(out);
-		return zmp_err_prefix(err, "f = %.6g Hz", f);
-	}
-	out->freq_hz = f;
-	out->half_track = s->res.derived.T / 2;
-	out->t_start = fr.t_start;
-	out->t_end = fr.t_end;
-	return 0;
 }
