@@ -18,8 +18,6 @@
 #include "core/zmp.h"
 #include "core/sweep_int.h"
 
-
-
 void
 zmp_core_init(void)
 {
