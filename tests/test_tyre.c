@@ -291,6 +291,89 @@ out:
 	sweep_free(mfs);
 }
 
+/* yawroll's y_cop is linear in its states, so its correlation on either
+ * path (the closed form and the integrator) is its analytic response, at
+ * any amplitude; and peak_ltr is its fundamental's share of T/2. */
+static void
+test_cop_both_paths(void)
+{
+	int prop;
+
+	for (prop = 0; prop < 2; prop++) {
+		zmp_vehicle v;
+		zmp_test t;
+		zmp_err err;
+		zmp_sweep *s;
+		zmp_vehicle_result r;
+		int i;
+		example_vehicle(&v, &t);
+		example_rack(&v);
+		t.steer_amplitude = 2 * ZMP_DEG;
+		t.points = 8;
+		t.propagation = prop ? ZMP_PROP_INTEGRATE : ZMP_PROP_EXACT;
+		s = sweep_new(&v, &t, NULL, &err);
+		CHECK(s != NULL);
+		if (s == NULL)
+			continue;
+		CHECK(sweep_run(s, 1, &err) == 0);
+		CHECK(sweep_snapshot(s, &r) == 0);
+		CHECK(r.propagation == t.propagation);
+		for (i = 0; i < r.npoints; i++) {
+			const zmp_point *p = &r.points[i];
+			double share = 2 * hypot(p->lin_cop_re, p->lin_cop_im) * t.steer_amplitude / r.derived.T;
+			CHECK_NEAR(p->cop_gain_db, p->lin_cop_gain_db, 0, 1e-6);
+			CHECK_NEAR(p->cop_phase_deg, p->lin_cop_phase_deg, 0, 1e-5);
+			/* a pure sinusoid: its peak is its amplitude (sampled: 2 %) */
+			CHECK_NEAR(p->peak_ltr, share, 0.02, 0);
+			CHECK(p->settled && !p->spun && p->settle_residual < 1e-6);
+		}
+		results_vehicle_free(&r);
+		sweep_free(s);
+	}
+}
+
+/* The loaded truck with saturating tyres at 4 deg spins at the lowest
+ * frequencies: flagged, left out of the metrics, the phase unwrapping
+ * carried by the others. */
+static void
+test_spin(void)
+{
+	zmp_vehicle v;
+	zmp_test t;
+	zmp_err err;
+	zmp_sweep *s;
+	zmp_vehicle_result r;
+	int i, spun = 0, first_in = -1;
+
+	example_vehicle(&v, &t);
+	example_rack(&v);
+	t.model = ZMP_MODEL_YAWROLL_MF;
+	t.steer_amplitude = 4 * ZMP_DEG;
+	t.points = 6;
+	s = sweep_new(&v, &t, NULL, &err);
+	CHECK(s != NULL);
+	if (s == NULL)
+		return;
+	CHECK(sweep_run(s, 0, &err) == 0);
+	CHECK(sweep_snapshot(s, &r) == 0);
+	for (i = 0; i < r.npoints; i++) {
+		const zmp_point *p = &r.points[i];
+		if (p->spun) {
+			spun++;
+			CHECK(!p->settled && p->spin_time_s > 0);
+		} else if (first_in < 0) {
+			first_in = i;
+		}
+	}
+	CHECK(r.points[0].spun);          /* 0.1 Hz: a long enough half period to spin */
+	CHECK(!r.points[r.npoints - 1].spun);
+	CHECK(spun > 0 && r.metrics.points_left_out == spun);
+	if (first_in >= 0)
+		CHECK(r.metrics.dc_gain_db == r.points[first_in].gain_db);
+	results_vehicle_free(&r);
+	sweep_free(s);
+}
+
 /* A sweep that lifts a wheel: which criterion and which wheel. */
 static void
 test_lift(void)
@@ -378,6 +461,8 @@ main(void)
 	test_ramp_and_front_share();
 	test_small_amplitude();
 	test_lift();
+	test_cop_both_paths();
+	test_spin();
 	test_errors();
 	return check_done("test_tyre");
 }
