@@ -114,6 +114,16 @@ say(pts[-1]["critical_steer_deg"] is None and pts[-1]["critical_note"] == "no li
 say(all((p["critical_steer_deg"] is None) == ("critical_note" in p) for p in pts), "a note exactly where null")
 '
 
+# all points left out: the metrics of the points are null, not 0
+expect_exit 0 Z --batch --load "$EXAMPLES/gmc2500-loaded-mf.cfg" --set steer_amplitude=8 --set points=2 --set f_max=0.15 --format json
+pycheck "all spun" "$T/out" '
+m = d["baseline"]["metrics"]; pts = d["baseline"]["points"]
+say(all(p["spun"] for p in pts), "8 deg at 0.1-0.15 Hz: every point spins")
+say(m["points_left_out"] == 2, "both counted")
+say(all(m[k] is None for k in ["dc_gain_db", "peak_gain_db", "notch_freq_hz", "cop_dc_gain_db"]), "their metrics null")
+say(m["roll_freq_hz"] is not None, "the model metrics stay")
+'
+
 # 5. families
 expect_exit 0 Z --batch --load "$L" --set model=yawroll-mf --set points=3 --amplitudes 1,4 --format json
 pycheck "family" "$T/out" '

@@ -99,6 +99,9 @@ results_finish(zmp_vehicle_result *r)
 
 	r->nsimulated = r->nfailed = 0;
 	m->points_left_out = 0;
+	/* a metric with no included point is null (doc/physics.md §11) */
+	m->peak_gain_db = m->peak_freq_hz = m->notch_gain_db = m->notch_freq_hz = NAN;
+	m->cop_peak_gain_db = NAN;
 	for (i = 0; i < r->npoints; i++) {
 		zmp_point *p = &r->points[i];
 		double lmag = hypot(p->lin_re, p->lin_im), clmag = hypot(p->lin_cop_re, p->lin_cop_im);
@@ -164,8 +167,8 @@ results_finish(zmp_vehicle_result *r)
 			best = i;
 		}
 	}
-	m->dc_gain_db = dc >= 0 ? r->points[dc].gain_db : 0;
-	m->cop_dc_gain_db = dc >= 0 ? r->points[dc].cop_gain_db : 0;
+	m->dc_gain_db = dc >= 0 ? r->points[dc].gain_db : NAN;
+	m->cop_dc_gain_db = dc >= 0 ? r->points[dc].cop_gain_db : NAN;
 	m->static_y_zmp_m = r->y0;
 	if (best >= 0) {
 		m->critical_steer_deg = crit * 180 / M_PI;

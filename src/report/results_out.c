@@ -24,14 +24,23 @@ report_parse_format(const char *s, zmp_format *f)
 	return 0;
 }
 
-/* A metric that may be null: the simulated critical steer where no wheel
- * lifts below steer_limit (doc/output.md §5). */
+/* A metric that may be null (doc/output.md §5): the simulated critical
+ * steer where no wheel lifts below steer_limit, and the metrics of the
+ * points when every point was left out (spun or unsettled). */
 static int
 metric_nullable(int i)
 {
-	const char *k = report_metric_key(i);
+	static const char *const keys[] = {
+		"critical_steer_deg", "critical_freq_hz", "dc_gain_db", "peak_gain_db",
+		"peak_freq_hz", "notch_gain_db", "notch_freq_hz", "cop_dc_gain_db",
+		"cop_peak_gain_db"
+	};
+	size_t k;
 
-	return strcmp(k, "critical_steer_deg") == 0 || strcmp(k, "critical_freq_hz") == 0;
+	for (k = 0; k < sizeof keys / sizeof keys[0]; k++)
+		if (strcmp(report_metric_key(i), keys[k]) == 0)
+			return 1;
+	return 0;
 }
 
 static void
@@ -423,8 +432,7 @@ vehicle_finite(const zmp_vehicle_result *v, const char *who, char *what, size_t 
 			}
 	}
 	for (i = 0; i < ZMP_NMETRICS; i++)
-		if (!isfinite(zmp_metric_get(&v->metrics, i)) &&
-		    !(v->has_critical && metric_nullable(i))) {
+		if (!isfinite(zmp_metric_get(&v->metrics, i)) && !metric_nullable(i)) {
 			snprintf(what, len, "%s: metric %s is not finite", who, report_metric_key(i));
 			return 0;
 		}
