@@ -99,7 +99,10 @@ fra_func(double t, const double z[], double dz[], void *params)
 {
 	struct fra_ctx *c = params;
 	const zmp_fra_system *s = c->sys;
-	int i, n = s->n, want = c->correlating || s->nwatch > 0;
+	/* The outputs are needed at every evaluation only for the integrands;
+	 * while settling the watch takes them at step ends (fra_step_outputs),
+	 * one evaluation a step instead of thirteen. */
+	int i, n = s->n, want = c->correlating;
 	double sn, cs, y[ZMP_FRA_MAX_OUT] = { 0 };
 
 	sincos(c->w * t, &sn, &cs);

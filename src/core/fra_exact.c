@@ -14,7 +14,7 @@
  *   integrated by Gauss-Legendre;
  * - max |y| over the window: the quadrature nodes are the samples, and each
  *   local maximum near the largest is refined by Brent's minimiser;
- * - the watched outputs (wheel lift) from t = 0: samples every 1/32 period
+ * - the watched outputs (wheel lift) from t = 0: samples every 1/16 period
  *   through the settling time, then the quadrature nodes, each local
  *   maximum above half the level refined at its parabola's vertex.
  */
@@ -313,18 +313,19 @@ ex_samples(struct exc *c, const zmp_fra_opts *o, double t_end)
 	}
 }
 
-/* The watch through the settling time [0, T_S): samples every 1/32 period. */
+/* The watch through the settling time [0, T_S): samples every 1/16 period
+ * (a local maximum near the level is refined, exw_add). */
 static int
 ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o)
 {
 	double y[ZMP_FRA_MAX_OUT];
-	long k, nk = (long)ceil(t_s / (T / 32) - 1e-9);
+	long k, nk = (long)ceil(t_s / (T / 16) - 1e-9);
 	int j;
 
 	if (c->sys->nwatch <= 0)
 		return 0;
 	for (k = 0; k < nk; k++) {
-		if (ex_y(c, k * (T / 32), NULL, NULL, y) != 0 || exw_add(c, k * (T / 32), y) != 0)
+		if (ex_y(c, k * (T / 16), NULL, NULL, y) != 0 || exw_add(c, k * (T / 16), y) != 0)
 			return -1;
 		for (j = 0; j < c->sys->nwatch; j++)
 			if ((o->stop_watch >> j & 1u) && c->wa.first[j] >= 0)
