@@ -1,5 +1,5 @@
 /* test_tyre.c - model yawroll-mf and the tyre-load outputs of both models
- * (doc/physics.md §8, §9, §10) against closed forms and §3's linear model. */
+ * (doc/physics.md §8, §9, §10) against closed forms and doc/physics.md §2's linear model. */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -101,7 +101,7 @@ init_model(zmp_model *m, const zmp_model_ops *ops, const zmp_vehicle *v,
 	CHECK(model_init(m, ops, &d, t, &err) == 0);
 }
 
-/* On a flat road without payloads the tyres' linearisation is §3's. */
+/* On a flat road without payloads the tyres' linearisation is yawroll's. */
 static void
 test_linearisation(void)
 {
@@ -251,7 +251,7 @@ test_ramp_and_front_share(void)
 	CHECK(ay_stiff < ay_soft);
 }
 
-/* At 1e-5 rad yawroll-mf matches §3's analytic response over the band. */
+/* At 1e-5 rad yawroll-mf matches yawroll's analytic response over the band. */
 static void
 test_small_amplitude(void)
 {

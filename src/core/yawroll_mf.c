@@ -68,7 +68,7 @@ mf_force(const zmp_model *mo, double c_axle, double fzn, double alpha, double fz
 	               * atan(Ba - y->curvature_factor * (Ba - atan(Ba))));
 }
 
-/* dx/dt for given axle forces: M^-1 times the right-hand side of §3's
+/* dx/dt for given axle forces: M^-1 times the right-hand side of doc/physics.md §2's
  * equations of motion with F_yf, F_yr left free. */
 static void
 mf_accel(const zmp_model *mo, const double *x, double fyf, double fyr, double *dxdt)
