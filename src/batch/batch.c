@@ -251,6 +251,8 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 	if (want_trace) {
 		/* by default where the wheel comes closest to lifting */
 		double f = o->trace ? o->trace_hz : b->res.baseline.metrics.critical_freq_hz;
+		if (!(f > 0))   /* --critical found no lift anywhere: the lowest frequency */
+			f = b->res.baseline.points[0].freq_hz;
 		if (trace_vehicle(b->bs, b->base, f, &b->bt, err) != 0 ||
 		    (b->var && trace_vehicle(b->vs, b->var, f, &b->vt, err) != 0))
 			return fail(err);
