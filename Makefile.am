@@ -16,11 +16,12 @@ src_core_libzmp_a_SOURCES = \
 	src/core/config_parse.c src/core/config_disk.c src/core/config_keys.c \
 	src/core/config_edit.c src/core/config_save.c \
 	src/core/vehicle.c src/core/vehicle.h \
-	src/core/model.h src/core/model.c src/core/yawroll.c \
+	src/core/model.h src/core/model.c src/core/yawroll.c src/core/yawroll_mf.c \
+	src/core/analysis.h src/core/analysis.c \
 	src/core/zmp.c src/core/zmp.h \
 	src/core/fra.c src/core/fra.h src/core/fra_int.h src/core/fra_exact.c \
 	src/core/exact.c src/core/exact.h \
-	src/core/sweep.c src/core/sweep.h \
+	src/core/sweep.c src/core/sweep.h src/core/sweep_int.h src/core/sweep_probe.c \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h
@@ -83,7 +84,8 @@ zmptui_designer_LDADD = src/tui/libdesigner.a $(FRONT_LIBS) $(NCURSESW_LIBS) \
 examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA = \
 	share/zmptui/examples/gmc2500-unladen.cfg \
-	share/zmptui/examples/gmc2500-loaded.cfg
+	share/zmptui/examples/gmc2500-loaded.cfg \
+	share/zmptui/examples/gmc2500-loaded-mf.cfg
 
 # bash completion (configure: --with-bash-completion-dir)
 dist_bashcompletion_DATA = share/bash-completion/zmptui
@@ -99,7 +101,7 @@ check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
-	tests/test_cmdparse
+	tests/test_cmdparse tests/test_tyre
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -109,6 +111,8 @@ tests_test_vehicle_SOURCES = tests/test_vehicle.c $(TEST_CORE)
 tests_test_vehicle_LDADD = $(CORE_LIBS)
 tests_test_zmp_SOURCES = tests/test_zmp.c $(TEST_CORE)
 tests_test_zmp_LDADD = $(CORE_LIBS)
+tests_test_tyre_SOURCES = tests/test_tyre.c $(TEST_CORE)
+tests_test_tyre_LDADD = $(CORE_LIBS)
 tests_test_model_SOURCES = tests/test_model.c $(TEST_CORE)
 tests_test_model_LDADD = $(CORE_LIBS)
 tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
@@ -149,7 +153,7 @@ tests_test_faults_LDADD = $(CORE_LIBS)
 tests_test_fuzz_regress_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_config.c
 tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
-SH_TESTS += tests/docs.sh
+SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 
@@ -168,9 +172,10 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/config_keys.c $(top_srcdir)/src/core/config_edit.c \
 	$(top_srcdir)/src/core/config_save.c $(top_srcdir)/src/core/vehicle.c \
 	$(top_srcdir)/src/core/model.c $(top_srcdir)/src/core/yawroll.c \
+	$(top_srcdir)/src/core/yawroll_mf.c $(top_srcdir)/src/core/analysis.c \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
-	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/results.c \
+	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz

@@ -11,6 +11,7 @@
 #include "batch/batch.h"
 #include "core/datadir.h"
 #include "core/units.h"
+#include "core/analysis.h"
 #include "core/sweep.h"
 #include "report/results_out.h"
 #include "report/version.h"
@@ -25,6 +26,7 @@ usage(FILE *fp)
 "       zmptui --batch --load FILE [--variant FILE] [--set KEY=VALUE]...\n"
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
+"              [--amplitudes DEG,DEG,...] [--critical]\n"
 "       zmptui --list-keys [--load FILE]\n"
 "Evaluate vehicle rollover propensity with the Zero-Moment Point in the\n"
 "frequency domain: the Bode response steer -> y_zmp of a yaw-roll model.\n"
@@ -53,6 +55,10 @@ usage(FILE *fp)
 "                         gnuplot is found, summaries; its time trace is at\n"
 "                         --trace FREQ, else at the baseline's critical_freq_hz\n"
 "      --force            let --export replace a DIR that is not empty\n"
+"      --amplitudes LIST  also sweep the baseline at each steer amplitude of\n"
+"                         LIST (degrees, 1,2,4,8): a family, JSON only\n"
+"      --critical         also find the steer amplitude that lifts a wheel at\n"
+"                         each frequency, by full simulations (both criteria)\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "      --list-keys        print the keys --set takes for --load FILE (without:\n"
 "                         those every file has), one a line, and exit\n"
@@ -79,6 +85,8 @@ resolve(const char *arg, char *buf, size_t len)
 
 enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE,
        OPT_LIST_KEYS };
+/* the amplitude options (doc/physics.md §12), apart from the others */
+enum { OPT_AMPLITUDES = 320, OPT_CRITICAL };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -96,6 +104,8 @@ static const struct option longopts[] = {
 	{ "export", required_argument, NULL, OPT_EXPORT },
 	{ "force", no_argument, NULL, OPT_FORCE },
 	{ "list-keys", no_argument, NULL, OPT_LIST_KEYS },
+	{ "amplitudes", required_argument, NULL, OPT_AMPLITUDES },
+	{ "critical", no_argument, NULL, OPT_CRITICAL },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -104,6 +114,7 @@ static const struct option longopts[] = {
 typedef struct cmdline {
 	zmp_batch_options bo;
 	int batch, ascii, nthreads, format_given, jobs_given, list_keys;
+	double amplitudes[ZMP_MAX_AMPLITUDES];   /* --amplitudes, rad */
 } cmdline;
 
 /* Exit status of a bad command line, after saying where help is. */
@@ -167,13 +178,42 @@ bad_option(int opt, char **argv)
 	return usage_error();
 }
 
+/* --amplitudes LIST and --critical: 1 if OPT was one of them (*RC: -1 to
+ * go on, else the exit status), 0 if not. */
+static int
+take_amplitude_option(cmdline *c, int opt, const char *arg, int *rc)
+{
+	zmp_err err;
+	int n;
+
+	*rc = -1;
+	if (opt == OPT_CRITICAL) {
+		c->bo.critical = 1;
+		return 1;
+	}
+	if (opt != OPT_AMPLITUDES)
+		return 0;
+	n = analysis_parse_amplitudes(arg, c->amplitudes, ZMP_MAX_AMPLITUDES, &err);
+	if (n < 0) {
+		fprintf(stderr, "zmptui: --%s\n", err.msg);
+		*rc = 2;
+		return 1;
+	}
+	c->bo.amplitudes = c->amplitudes;
+	c->bo.namplitudes = n;
+	return 1;
+}
+
 /* One option OPT with ARG.  Returns -1 to go on, else the exit status
  * (0 after --help and --version). */
 static int
 take_option(cmdline *c, int opt, const char *arg, char **argv)
 {
 	zmp_batch_options *bo = &c->bo;
+	int rc;
 
+	if (take_amplitude_option(c, opt, arg, &rc))
+		return rc;
 	switch (opt) {
 	case 'l': bo->load = arg; break;
 	case OPT_VARIANT: bo->variant = arg; break;
@@ -245,6 +285,15 @@ check_combinations(cmdline *c)
 	                  bo->export_dir || bo->force)) {
 		fputs("zmptui: --set, --format, --output, --trace, --export and --force go with "
 		      "--batch (in the designer: the trace view and :export DIR)\n", stderr);
+		return 2;
+	}
+	if ((bo->namplitudes || bo->critical) && (!c->batch || bo->check || bo->trace)) {
+		fputs("zmptui: --amplitudes and --critical go with --batch, not with --check "
+		      "or --trace\n", stderr);
+		return 2;
+	}
+	if (bo->namplitudes && bo->format != ZMP_FMT_JSON) {
+		fputs("zmptui: --amplitudes: a family is written as JSON (--format json)\n", stderr);
 		return 2;
 	}
 	if (bo->check && (bo->trace || bo->export_dir)) {

@@ -13,11 +13,12 @@
 #include "core/fra.h"
 
 struct zmp_fra_ws {
-	int n, dim;
+	int n, ncorr, dim;
 	gsl_odeiv2_step *step, *step2;  /* step2: peak refinement, off the path */
 	gsl_odeiv2_control *ctl;
 	gsl_odeiv2_evolve *evo;
 	double *z, *zprev, *zprev2, *zcur, *ztmp, *zerr, *x, *dx;
+	double *wz1, *wz2;              /* the watch's last two step-end states */
 	/* fra_exact.c: the peak's minimiser, and the kinks of one window
 	 * (grown as cycles ask) */
 	gsl_min_fminimizer *mn;

@@ -7,8 +7,22 @@
 const char *const zmp_metric_names[ZMP_NMETRICS] = {
 	"dc_gain_db", "peak_gain_db", "peak_freq_hz", "notch_gain_db", "notch_freq_hz",
 	"roll_freq_hz", "roll_damping_ratio", "static_y_zmp_m",
-	"critical_steer_deg", "critical_freq_hz"
+	"critical_steer_deg", "critical_freq_hz", "cop_dc_gain_db", "cop_peak_gain_db",
+	"points_left_out", "critical_steer_lin_deg"
 };
+
+const char *const zmp_lift_by_words[3] = { "", "zmp", "load" };
+const char *const zmp_lift_wheel_words[6] = {
+	"front-left", "front-right", "rear-left", "rear-right", "left", "right"
+};
+
+int
+results_point_included(const zmp_point *p)
+{
+	if (p->state == ZMP_PT_FAILED)
+		return 0;
+	return p->state != ZMP_PT_SIMULATED || (p->settled && !p->spun);
+}
 
 double *
 zmp_metric_ptr(zmp_metrics *m, int i)
@@ -16,7 +30,9 @@ zmp_metric_ptr(zmp_metrics *m, int i)
 	double *p[ZMP_NMETRICS] = {
 		&m->dc_gain_db, &m->peak_gain_db, &m->peak_freq_hz, &m->notch_gain_db,
 		&m->notch_freq_hz, &m->roll_freq_hz, &m->roll_damping_ratio,
-		&m->static_y_zmp_m, &m->critical_steer_deg, &m->critical_freq_hz
+		&m->static_y_zmp_m, &m->critical_steer_deg, &m->critical_freq_hz,
+		&m->cop_dc_gain_db, &m->cop_peak_gain_db, &m->points_left_out,
+		&m->critical_steer_lin_deg
 	};
 	return i >= 0 && i < ZMP_NMETRICS ? p[i] : NULL;
 }
@@ -77,34 +93,64 @@ results_finish(zmp_vehicle_result *r)
 {
 	zmp_metrics *m = &r->metrics;
 	double prev = 0, prevl = 0, half = r->derived.T / 2;
-	int i, first = 1, firstl = 1, best = -1;
+	double cprev = 0, cprevl = 0, cmax = -HUGE_VAL;
+	int i, first = 1, firstl = 1, best = -1, cfirst = 1, cfirstl = 1, dc = -1;
 	double gmax = -HUGE_VAL, gmin = HUGE_VAL, crit = HUGE_VAL;
 
 	r->nsimulated = r->nfailed = 0;
+	m->points_left_out = 0;
+	/* a metric with no included point is null (doc/physics.md §11) */
+	m->peak_gain_db = m->peak_freq_hz = m->notch_gain_db = m->notch_freq_hz = NAN;
+	m->cop_peak_gain_db = NAN;
 	for (i = 0; i < r->npoints; i++) {
 		zmp_point *p = &r->points[i];
-		double lmag = hypot(p->lin_re, p->lin_im);
+		double lmag = hypot(p->lin_re, p->lin_im), clmag = hypot(p->lin_cop_re, p->lin_cop_im);
+		int in = results_point_included(p);
 		p->lin_gain_db = 20 * log10(lmag);
 		p->lin_phase_deg = unwrap_next(prevl, atan2(p->lin_im, p->lin_re) * 180 / M_PI, firstl);
 		prevl = p->lin_phase_deg;
 		firstl = 0;
+		p->lin_cop_gain_db = 20 * log10(clmag);
+		p->lin_cop_phase_deg = unwrap_next(cprevl, atan2(p->lin_cop_im, p->lin_cop_re)
+		                                   * 180 / M_PI, cfirstl);
+		cprevl = p->lin_cop_phase_deg;
+		cfirstl = 0;
 		if (p->state == ZMP_PT_SIMULATED) {
-			double mag = hypot(p->re, p->im);
+			double mag = hypot(p->re, p->im), cmag = hypot(p->cop_re, p->cop_im);
 			p->gain_db = 20 * log10(mag);
-			p->phase_deg = unwrap_next(prev, atan2(p->im, p->re) * 180 / M_PI, first);
+			/* a point left out keeps its phase in (-180, 180] and does
+			 * not carry the unwrapping (doc/physics.md §11) */
+			p->phase_deg = unwrap_next(prev, atan2(p->im, p->re) * 180 / M_PI, first || !in);
 			p->margin = 2 * mag * r->test.steer_amplitude / r->derived.T;
-			prev = p->phase_deg;
-			first = 0;
+			p->cop_gain_db = 20 * log10(cmag);
+			p->cop_phase_deg = unwrap_next(cprev, atan2(p->cop_im, p->cop_re) * 180 / M_PI,
+			                               cfirst || !in);
+			if (in) {
+				prev = p->phase_deg;
+				first = 0;
+				cprev = p->cop_phase_deg;
+				cfirst = 0;
+			} else {
+				m->points_left_out++;
+			}
 			r->nsimulated++;
 		} else {
 			/* The preview stands in until the simulation arrives. */
 			p->gain_db = p->lin_gain_db;
 			p->phase_deg = p->lin_phase_deg;
 			p->margin = 2 * lmag * r->test.steer_amplitude / r->derived.T;
+			p->cop_gain_db = p->lin_cop_gain_db;
+			p->cop_phase_deg = p->lin_cop_phase_deg;
 			if (p->state == ZMP_PT_FAILED)
 				r->nfailed++;
 		}
-		if (p->state != ZMP_PT_FAILED) {
+		if (in && dc < 0)
+			dc = i;
+		if (in && p->cop_gain_db > cmax) {
+			cmax = p->cop_gain_db;
+			m->cop_peak_gain_db = p->cop_gain_db;
+		}
+		if (in) {
 			if (p->gain_db > gmax) {
 				gmax = p->gain_db;
 				m->peak_gain_db = p->gain_db;
@@ -121,11 +167,23 @@ results_finish(zmp_vehicle_result *r)
 			best = i;
 		}
 	}
-	m->dc_gain_db = r->npoints > 0 ? r->points[0].gain_db : 0;
+	m->dc_gain_db = dc >= 0 ? r->points[dc].gain_db : NAN;
+	m->cop_dc_gain_db = dc >= 0 ? r->points[dc].cop_gain_db : NAN;
 	m->static_y_zmp_m = r->y0;
 	if (best >= 0) {
 		m->critical_steer_deg = crit * 180 / M_PI;
 		m->critical_freq_hz = r->points[best].freq_hz;
+		m->critical_steer_lin_deg = m->critical_steer_deg;
+	}
+	if (r->has_critical) {
+		/* the simulated critical steer replaces the estimate (§12) */
+		m->critical_steer_deg = m->critical_freq_hz = NAN;
+		for (i = 0; i < r->npoints; i++)
+			if (isfinite(r->points[i].crit_zmp_deg) &&
+			    !(r->points[i].crit_zmp_deg >= m->critical_steer_deg)) {
+				m->critical_steer_deg = r->points[i].crit_zmp_deg;
+				m->critical_freq_hz = r->points[i].freq_hz;
+			}
 	}
 	if (r->roll_mode >= 0 && r->roll_mode < r->neig) {
 		double re = r->eig_re[r->roll_mode], im = r->eig_im[r->roll_mode];
@@ -170,12 +228,18 @@ results_point_at(const zmp_vehicle_result *v, double f, zmp_point *out)
 	{
 		/* every plotted/printed quantity, linearly in log f */
 		double *o[] = { &out->gain_db, &out->phase_deg, &out->lin_gain_db,
-		                &out->lin_phase_deg, &out->margin, &out->peak_margin };
+		                &out->lin_phase_deg, &out->margin, &out->peak_margin,
+		                &out->cop_gain_db, &out->cop_phase_deg, &out->lin_cop_gain_db,
+		                &out->lin_cop_phase_deg, &out->peak_ltr };
 		const double av[] = { a->gain_db, a->phase_deg, a->lin_gain_db,
-		                      a->lin_phase_deg, a->margin, a->peak_margin };
+		                      a->lin_phase_deg, a->margin, a->peak_margin,
+		                      a->cop_gain_db, a->cop_phase_deg, a->lin_cop_gain_db,
+		                      a->lin_cop_phase_deg, a->peak_ltr };
 		const double bv[] = { b->gain_db, b->phase_deg, b->lin_gain_db,
-		                      b->lin_phase_deg, b->margin, b->peak_margin };
-		for (k = 0; k < 6; k++)
+		                      b->lin_phase_deg, b->margin, b->peak_margin,
+		                      b->cop_gain_db, b->cop_phase_deg, b->lin_cop_gain_db,
+		                      b->lin_cop_phase_deg, b->peak_ltr };
+		for (k = 0; k < 11; k++)
 			*o[k] = av[k] + u * (bv[k] - av[k]);
 	}
 	if (b->state != ZMP_PT_SIMULATED)
@@ -224,6 +288,13 @@ results_delta_free(zmp_delta *d)
 void
 results_free(zmp_results *r)
 {
+	int i;
+
+	for (i = 0; i < r->nfamily; i++)
+		results_vehicle_free(&r->family[i]);
+	free(r->family);
+	r->family = NULL;
+	r->nfamily = 0;
 	results_vehicle_free(&r->baseline);
 	if (r->has_variant)
 		results_vehicle_free(&r->variant);

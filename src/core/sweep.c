@@ -16,66 +16,7 @@
 #include "core/model.h"
 #include "core/vehicle.h"
 #include "core/zmp.h"
-
-/* Simulated time beyond which a parameter set is refused
- * (doc/physics.md §4.2). */
-#define SETTLE_LIMIT_S 3600.0
-
-/* Bounds on the work, in integrator steps rather than seconds so that a run
- * is reproducible whatever the machine's load (see sweep_work()).  A sweep
- * estimated above SWEEP_STEP_BUDGET is refused before it starts (about two
- * minutes of one core); a point that needs POINT_STEP_FACTOR times its own
- * estimate (plus POINT_STEP_SLACK) fails with "step limit" instead of
- * running on: the estimate is within a factor of about three of the real
- * count over the whole valid range (tests/hardening.sh), so that only
- * happens when the integrator is in real trouble. */
-#define SWEEP_STEP_BUDGET 1e8
-/* The same bound for exact propagation (doc/physics.md §7), in evaluations
- * of the model and eq. 3 (about 0.1 us each): a point costs about
- * EXACT_EVALS_PER_CYCLE a correlated cycle, whatever its frequency, settle
- * time or stiffness.  2e8 is about a minute of one core. */
-#define EXACT_EVAL_BUDGET 2e8
-#define EXACT_EVALS_PER_CYCLE 64
-/* A worker thread costs ~0.1 ms to make and join (and a malloc arena); one
- * per this many evaluations at most, so the default 30-point exact sweep
- * (~8000, about 1 ms) runs on one. */
-#define EXACT_EVALS_PER_THREAD 2e4
-#define POINT_STEP_FACTOR 20
-#define POINT_STEP_SLACK 10000
-/* Traces keep every sample: 5 arrays of this many doubles at most. */
-#define TRACE_MAX_SAMPLES (1L << 21)
-
-struct zmp_sweep {
-	zmp_model model;
-	zmp_exact *exact;           /* closed-form propagation, or NULL: integrate */
-	zmp_body body;
-	double settle_time;
-	double decay_rate;          /* the slowest mode's |Re lambda| */
-	double lambda_max;          /* the fastest mode's |lambda| */
-	int fast_index;             /* which eigenvalue that is */
-	double grad[ZMP_KIN_N];
-	/* per point, from the analytic response: response amplitudes */
-	double (*xscale)[ZMP_MAX_STATE];
-	double *yscale;
-	int *order;                 /* queue order: most expensive first */
-
-	pthread_mutex_t lock;       /* guards res.points and errors */
-	zmp_vehicle_result res;
-	int fail_index;             /* lowest failing point, or -1 */
-	char fail_msg[ZMP_ERR_MAX];
-	zmp_errclass fail_cls;
-
-	atomic_int next;            /* the shared queue: next index into order */
-	atomic_int ndone;
-	atomic_int cancel;
-	int nthreads;
-	pthread_t *threads;
-	int running;                /* started and not yet waited for */
-
-	zmp_progress_fn progress;
-	void *progress_ctx;
-	int notify_fd;
-};
+#include "core/sweep_int.h"
 
 void
 zmp_core_init(void)
@@ -132,10 +73,11 @@ solve_freq(const zmp_model *m, double w, double complex X[ZMP_MAX_STATE])
 	return 0;
 }
 
-/* The analytic response at w: states X (per rad of steer) and y_zmp. */
-static int
-analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
-         double complex *Y)
+/* The analytic response at w: states X (per rad of steer), y_zmp and
+ * (COP, may be NULL) y_cop from the model's linearised wheel loads. */
+int
+sweep_analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
+         double complex *Y, double complex *COP)
 {
 	const zmp_model *m = &s->model;
 	double complex y = 0;
@@ -156,6 +98,14 @@ analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
 	if (!isfinite(creal(y)) || !isfinite(cimag(y)))
 		return -1;
 	*Y = y;
+	if (COP != NULL) {
+		double complex c = m->Cu;
+		for (j = 0; j < m->n; j++)
+			c += m->Cx[j] * X[j];
+		if (!isfinite(creal(c)) || !isfinite(cimag(c)))
+			return -1;
+		*COP = c;
+	}
 	return 0;
 }
 
@@ -327,8 +277,8 @@ check_modes(zmp_sweep *s, const double *phi_share, zmp_err *err)
  * order), about 60 in the correlated cycles at 1e-8, 8 in the settling
  * (run at a looser tolerance while the window is far), and a start-up
  * transient.  *STIFF (may be NULL) receives the stiffness term. */
-static double
-point_work(const zmp_sweep *s, double f, double *stiff)
+double
+sweep_point_work(const zmp_sweep *s, double f, double *stiff)
 {
 	const zmp_test *t = &s->res.test;
 	double ts = fra_settle_start(f, t->settle, s->settle_time);
@@ -352,7 +302,7 @@ point_work(const zmp_sweep *s, double f, double *stiff)
 static long
 point_step_limit(const zmp_sweep *s, double f)
 {
-	double lim = POINT_STEP_FACTOR * point_work(s, f, NULL) + POINT_STEP_SLACK;
+	double lim = POINT_STEP_FACTOR * sweep_point_work(s, f, NULL) + POINT_STEP_SLACK;
 
 	return lim < 4e9 ? (long)lim : 4000000000L;
 }
@@ -376,7 +326,7 @@ check_work(const zmp_sweep *s, zmp_err *err)
 		    r->test.cycles, EXACT_EVAL_BUDGET);
 	}
 	for (i = 0; i < r->npoints; i++) {
-		total += point_work(s, r->points[i].freq_hz, &st);
+		total += sweep_point_work(s, r->points[i].freq_hz, &st);
 		stiff += st;
 	}
 	if (total <= SWEEP_STEP_BUDGET)
@@ -405,7 +355,8 @@ build_grid(zmp_sweep *s)
 	s->xscale = calloc(n, sizeof *s->xscale);
 	s->yscale = calloc(n, sizeof *s->yscale);
 	s->order = calloc(n, sizeof *s->order);
-	if (!s->res.points || !s->xscale || !s->yscale || !s->order)
+	s->copscale = calloc(n, sizeof *s->copscale);
+	if (!s->res.points || !s->xscale || !s->yscale || !s->order || !s->copscale)
 		return -1;
 	s->res.npoints = n;
 	for (i = 0; i < n; i++) {
@@ -493,8 +444,13 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 	snprintf(s->res.file, sizeof s->res.file, "%s", file ? file : "");
 	s->res.test = *t;
 	s->res.derived = d;
-	if (model_init(&s->model, &zmp_model_yawroll, &d, t, err) != 0)
-		goto fail;
+	{
+		const zmp_model_ops *ops = model_find(zmp_model_words[t->model == ZMP_MODEL_YAWROLL_MF]);
+		snprintf(s->res.model, sizeof s->res.model, "%s", ops->name);
+		if (model_init(&s->model, ops, &d, t, err) != 0)
+			goto fail;
+	}
+	model_static_loads(&s->model, s->fz0);
 	zmp_body_from_derived(&s->body, &d);
 	zmp_eq3_gradient(&s->body, s->grad);
 	s->res.delta_trim = s->model.delta_trim;
@@ -507,8 +463,9 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 	choose_propagation(s);
 
 	/* the static ZMP offset at the trim (zero on a flat road) */
-	s->model.ops->rhs(&s->model, s->model.x_trim, s->model.delta_trim, dx, &kin);
-	if (zmp_eq3_checked(&s->body, &kin, &s->res.y0, err) != 0) {
+	if (s->model.ops->rhs(&s->model, s->model.x_trim, s->model.delta_trim, dx, &kin,
+	                      err) != 0 ||
+	    zmp_eq3_checked(&s->body, &kin, &s->res.y0, err) != 0) {
 		zmp_err_prefix(err, "trim");
 		goto fail;
 	}
@@ -520,14 +477,21 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 	for (i = 0; i < t->points; i++) {
 		zmp_point *p = &s->res.points[i];
 		double w = 2 * M_PI * p->freq_hz, ts;
-		double complex X[ZMP_MAX_STATE], Y;
-		if (analytic(s, w, X, &Y) != 0) {
+		double complex X[ZMP_MAX_STATE], Y, C;
+		if (sweep_analytic(s, w, X, &Y, &C) != 0) {
 			zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the analytic response is singular or not finite",
 			            p->freq_hz);
 			goto fail;
 		}
 		p->lin_re = creal(Y);
 		p->lin_im = cimag(Y);
+		p->lin_cop_re = creal(C);
+		p->lin_cop_im = cimag(C);
+		p->lift_by = ZMP_LIFT_NONE;
+		p->lift_time_s = -1;
+		p->lift_wheel = -1;
+		p->spin_time_s = -1;
+		s->copscale[i] = fmax(cabs(C) * t->steer_amplitude, 1e-12);
 		p->state = ZMP_PT_ANALYTIC;
 		p->peak_margin = 2 * (cabs(Y) * t->steer_amplitude + fabs(s->res.y0)) / d.T;
 		for (j = 0; j < n; j++) {
@@ -580,10 +544,6 @@ sweep_set_notify_fd(zmp_sweep *s, int fd)
 	s->notify_fd = fd;
 }
 
-struct eval_ctx {
-	const zmp_model *m;
-	const zmp_body *body;
-};
 
 static int
 vehicle_eval(void *ctx, double t, const double *x, double u, double *dxdt,
@@ -591,25 +551,39 @@ vehicle_eval(void *ctx, double t, const double *x, double u, double *dxdt,
 {
 	const struct eval_ctx *c = ctx;
 	zmp_kin kin;
+	int i;
 
-	(void)t;
-	if (y == NULL) {
-		c->m->ops->rhs(c->m, x, u, dxdt, NULL);
+	if (c->m->ops->rhs(c->m, x, u, dxdt, y ? &kin : NULL, err) != 0)
+		return zmp_err_prefix(err, "t = %.6g s", t);
+	if (y == NULL)
 		return 0;
-	}
-	c->m->ops->rhs(c->m, x, u, dxdt, &kin);
-	return zmp_eq3_checked(c->body, &kin, y, err);
+	if (zmp_eq3_checked(c->body, &kin, &y[OUT_ZMP], err) != 0)
+		return -1;
+	y[OUT_COP] = model_y_cop(c->m, &kin);
+	y[NCORR + W_ZMP_LEFT] = y[OUT_ZMP] / (c->body->T / 2);
+	y[NCORR + W_ZMP_RIGHT] = -y[OUT_ZMP] / (c->body->T / 2);
+	for (i = 0; i < ZMP_NWHEELS; i++)
+		y[NCORR + W_WHEEL + i] = 1 - kin.Fz[i] / c->fz0[i];
+	y[NCORR + W_SPIN] = fabs(atan(x[0] / c->m->U)) / c->spin;
+	return 0;
 }
 
 /* The vehicle as an FRA system, and the test's FRA options: shared by the
  * sweep's points and the traces so both simulate exactly the same thing. */
-static void
-fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscale,
-          double yscale, zmp_fra_system *sys, zmp_fra_opts *o)
+void
+sweep_fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscale,
+          double yscale, double copscale, zmp_fra_system *sys, zmp_fra_opts *o)
 {
 	const zmp_test *t = &s->res.test;
 
+	ec->m = &s->model;
+	ec->body = &s->body;
+	ec->fz0 = s->fz0;
+	ec->spin = t->spin_sideslip > 0 ? t->spin_sideslip : 30 * M_PI / 180;
 	memset(sys, 0, sizeof *sys);
+	sys->ncorr = NCORR;
+	sys->y_scale_more[OUT_COP] = copscale;
+	sys->nwatch = NWATCH;
 	sys->n = s->model.n;
 	sys->x0 = s->model.x_trim;
 	sys->scale = xscale;
@@ -625,6 +599,9 @@ fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscal
 	o->settle_time = s->settle_time;
 	o->decay_rate = s->decay_rate;
 	o->max_steps = point_step_limit(s, f);
+	/* a spun run stops there (doc/physics.md §11); a linear model has no
+	 * saturation to spin from, and keeps the results it always had */
+	o->stop_watch = s->model.ops->linear ? 0 : 1u << W_SPIN;
 	/* eq. 3's |tan(phi_r - phi_t)|: phi_r - phi_t is the suspension roll */
 	sys->has_kink = 1;
 	sys->kink_state = s->model.phi_index;
@@ -632,8 +609,8 @@ fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f, const double *xscal
 }
 
 /* One point or trace by the chosen propagation. */
-static int
-fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
+int
+sweep_fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
         const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err)
 {
 	if (s->exact)
@@ -641,12 +618,62 @@ fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 	return fra_run(ws, sys, f, o, out, err);
 }
 
+/* The first wheel lift the watch saw (doc/physics.md §10): which
+ * criterion, when, which wheel or side. */
+static void
+point_lift(const zmp_fra_result *fr, zmp_lift_by *by, double *t, int *wheel)
+{
+	int k;
+
+	*by = ZMP_LIFT_NONE;
+	*t = -1;
+	*wheel = -1;
+	for (k = 0; k < W_SPIN; k++) {
+		double tk = fr->watch_t[k];
+		if (tk < 0 || (*t >= 0 && tk >= *t))
+			continue;
+		*t = tk;
+		if (k == W_ZMP_LEFT || k == W_ZMP_RIGHT) {
+			/* the ZMP at the left wheels unloads the right ones */
+			*by = ZMP_LIFT_ZMP;
+			*wheel = k == W_ZMP_LEFT ? ZMP_LIFT_SIDE_RIGHT : ZMP_LIFT_SIDE_LEFT;
+		} else {
+			*by = ZMP_LIFT_LOAD;
+			*wheel = k - W_WHEEL;
+		}
+	}
+}
+
+/* One point's run; a model that is not linear gets more whole periods of
+ * settling until its response is periodic (doc/physics.md §11). */
+static int
+point_fra(zmp_sweep *s, zmp_fra_ws *ws, int i, zmp_fra_result *fr, zmp_err *err)
+{
+	struct eval_ctx ec;
+	zmp_fra_system sys;
+	zmp_fra_opts o;
+	double f = s->res.points[i].freq_hz;
+
+	sweep_fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], s->copscale[i], &sys, &o);
+	o.cancel = &s->cancel;
+	for (;;) {
+		double next;
+		if (sweep_fra_any(s, ws, &sys, f, &o, fr, err) != 0)
+			return -1;
+		if (fr->stopped || fr->residual <= SETTLED_RESIDUAL || s->model.ops->linear)
+			return 0;
+		next = 2 * fmax(fr->t_start, o.settle_time);
+		if (next > SETTLE_LIMIT_S)
+			return 0;
+		o.settle_time = next;
+		o.decay_rate = 0;      /* the decay estimate is the linearisation's */
+		o.max_steps = o.max_steps * 2;
+	}
+}
+
 static void
 run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 {
-	struct eval_ctx ec = { &s->model, &s->body };
-	zmp_fra_system sys;
-	zmp_fra_opts o;
 	zmp_fra_result fr;
 	zmp_err err;
 	double f = s->res.points[i].freq_hz;
@@ -654,11 +681,14 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 	char one = 1;
 
 	zmp_err_clear(&err);
-	fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], &sys, &o);
-	o.cancel = &s->cancel;
-
-	rc = fra_any(s, ws, &sys, f, &o, &fr, &err);
-
+	rc = point_fra(s, ws, i, &fr, &err);
+	if (rc == 0 && fr.stopped) {
+		/* spun: the preview's numbers stand, flagged and left out */
+		fr.re = s->res.points[i].lin_re;
+		fr.im = s->res.points[i].lin_im;
+		fr.yre[OUT_COP] = s->res.points[i].lin_cop_re;
+		fr.yim[OUT_COP] = s->res.points[i].lin_cop_im;
+	}
 	if (rc == 0 && (!isfinite(fr.re) || !isfinite(fr.im) || !isfinite(fr.peak)
 	                || (fr.re == 0 && fr.im == 0))) {
 		/* never a NaN or a log of zero in a plot or a file */
@@ -674,6 +704,14 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 		p->peak_margin = 2 * fr.peak / s->res.derived.T;
 		p->steps = fr.steps;
 		p->evals = fr.evals;
+		p->cop_re = fr.yre[OUT_COP];
+		p->cop_im = fr.yim[OUT_COP];
+		p->peak_ltr = 2 * fr.ypeak[OUT_COP] / s->res.derived.T;
+		point_lift(&fr, &p->lift_by, &p->lift_time_s, &p->lift_wheel);
+		p->spun = fr.stopped;
+		p->spin_time_s = fr.stopped ? fr.watch_t[W_SPIN] : -1;
+		p->settle_residual = isfinite(fr.residual) ? fr.residual : 1e300;
+		p->settled = !fr.stopped && fr.residual <= SETTLED_RESIDUAL;
 		p->state = ZMP_PT_SIMULATED;
 	} else if (err.cls != ZMP_ECANCEL) {
 		s->res.points[i].state = ZMP_PT_FAILED;
@@ -706,7 +744,7 @@ static void *
 worker(void *arg)
 {
 	zmp_sweep *s = arg;
-	zmp_fra_ws *ws = fra_ws_new(s->model.n);
+	zmp_fra_ws *ws = fra_ws_new_outputs(s->model.n, NCORR);
 	int k;
 
 	if (ws == NULL) {
@@ -858,124 +896,7 @@ sweep_free(zmp_sweep *s)
 	results_vehicle_free(&s->res);
 	free(s->xscale);
 	free(s->yscale);
+	free(s->copscale);
 	free(s->order);
 	free(s);
-}
-
-/* Collects (t, x, u) samples for sweep_trace; y and the kinematics are
- * computed afterwards from the model, the same way the sweep does. */
-struct trace_buf {
-	const zmp_sweep *s;
-	zmp_trace *tr;
-	int cap;
-	int failed;
-	zmp_err err;
-};
-
-static void
-trace_sample(void *ctx, double t, const double *x, double u)
-{
-	struct trace_buf *b = ctx;
-	zmp_trace *tr = b->tr;
-	double dx[ZMP_MAX_STATE], y;
-	zmp_kin kin;
-
-	if (b->failed)
-		return;
-	if (tr->n == b->cap) {
-		int cap = b->cap ? 2 * b->cap : 1024;
-		double **arr[] = { &tr->t, &tr->steer, &tr->y_zmp, &tr->roll, &tr->a_y };
-		size_t i;
-		for (i = 0; i < sizeof arr / sizeof arr[0]; i++) {
-			double *p = realloc(*arr[i], cap * sizeof(double));
-			if (p == NULL) {
-				b->failed = 1;
-				zmp_err_set(&b->err, ZMP_ESYSTEM, "out of memory");
-				return;
-			}
-			*arr[i] = p;
-		}
-		b->cap = cap;
-	}
-	b->s->model.ops->rhs(&b->s->model, x, u, dx, &kin);
-	if (zmp_eq3_checked(&b->s->body, &kin, &y, &b->err) != 0) {
-		b->failed = 1;
-		return;
-	}
-	tr->t[tr->n] = t;
-	tr->steer[tr->n] = u;
-	tr->y_zmp[tr->n] = y;
-	tr->roll[tr->n] = x[b->s->model.phi_index];
-	tr->a_y[tr->n] = kin.a_Gy;
-	tr->n++;
-}
-
-int
-sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
-            zmp_err *err)
-{
-	const zmp_test *t = &s->res.test;
-	struct eval_ctx ec = { &s->model, &s->body };
-	struct trace_buf b;
-	zmp_fra_system sys;
-	zmp_fra_opts o;
-	zmp_fra_result fr;
-	zmp_fra_ws *ws;
-	double xs[ZMP_MAX_STATE], ys, w = 2 * M_PI * f, nsamples;
-	double complex X[ZMP_MAX_STATE], Y;
-	int j, rc;
-
-	memset(out, 0, sizeof *out);
-	if (!(f > 0) || !(f <= 1000))
-		return zmp_err_set(err, ZMP_EINPUT, "trace: frequency %g Hz is not in (0, 1000] Hz", f);
-	if (samples_per_period < 8 || samples_per_period > 1024)
-		return zmp_err_set(err, ZMP_EINPUT, "trace: %d samples a period is not in 8..1024",
-		                   samples_per_period);
-	/* Every sample is kept, and one point's work must stay in the budget
-	 * a sweep has (the frequency need not be on the grid). */
-	nsamples = (fra_settle_start(f, t->settle, s->settle_time) + t->cycles / f)
-	           * f * samples_per_period;
-	if (nsamples > TRACE_MAX_SAMPLES)
-		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: %.3g samples "
-		                   "(limit %ld): use fewer samples a period", f, nsamples,
-		                   TRACE_MAX_SAMPLES);
-	if (s->exact == NULL && point_work(s, f, NULL) > SWEEP_STEP_BUDGET)
-		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: too much work "
-		                   "(about %.3g integrator steps, limit %g)", f,
-		                   point_work(s, f, NULL), SWEEP_STEP_BUDGET);
-	/* scales from the analytic response at F, as for a sweep point */
-	if (analytic(s, w, X, &Y) != 0)
-		return zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the analytic response is singular or not finite", f);
-	for (j = 0; j < s->model.n; j++)
-		xs[j] = fmax(cabs(X[j]) * t->steer_amplitude, 1e-12);
-	ys = fmax(cabs(Y) * t->steer_amplitude, 1e-12);
-	ws = fra_ws_new(s->model.n);
-	if (ws == NULL)
-		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
-
-	fra_setup(s, &ec, f, xs, ys, &sys, &o);
-	o.sample_dt = 1.0 / (f * samples_per_period);
-	o.max_steps += (long)nsamples;   /* every sample ends a step */
-	o.sample = trace_sample;
-	memset(&b, 0, sizeof b);
-	b.s = s;
-	b.tr = out;
-	o.sample_ctx = &b;
-
-	rc = fra_any(s, ws, &sys, f, &o, &fr, err);
-	fra_ws_free(ws);
-	if (rc == 0 && b.failed) {
-		if (err)
-			*err = b.err;
-		rc = -1;
-	}
-	if (rc != 0) {
-		results_trace_free(out);
-		return zmp_err_prefix(err, "f = %.6g Hz", f);
-	}
-	out->freq_hz = f;
-	out->half_track = s->res.derived.T / 2;
-	out->t_start = fr.t_start;
-	out->t_end = fr.t_end;
-	return 0;
 }

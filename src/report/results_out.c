@@ -24,15 +24,60 @@ report_parse_format(const char *s, zmp_format *f)
 	return 0;
 }
 
+/* A metric that may be null (doc/output.md §5): the simulated critical
+ * steer where no wheel lifts below steer_limit, and the metrics of the
+ * points when every point was left out (spun or unsettled). */
+static int
+metric_nullable(int i)
+{
+	static const char *const keys[] = {
+		"critical_steer_deg", "critical_freq_hz", "dc_gain_db", "peak_gain_db",
+		"peak_freq_hz", "notch_gain_db", "notch_freq_hz", "cop_dc_gain_db",
+		"cop_peak_gain_db"
+	};
+	size_t k;
+
+	for (k = 0; k < sizeof keys / sizeof keys[0]; k++)
+		if (strcmp(report_metric_key(i), keys[k]) == 0)
+			return 1;
+	return 0;
+}
+
 static void
 json_metrics(FILE *fp, const zmp_metrics *m)
 {
-	report_kv kv[ZMP_NMETRICS];
 	int i;
 
-	for (i = 0; i < ZMP_NMETRICS; i++)
-		kv[i] = (report_kv){ report_metric_key(i), zmp_metric_get(m, i) };
-	report_json_object(fp, kv, ZMP_NMETRICS);
+	fputc('{', fp);
+	for (i = 0; i < ZMP_NMETRICS; i++) {
+		double v = zmp_metric_get(m, i);
+		if (i)
+			fputs(", ", fp);
+		if (!isfinite(v) && metric_nullable(i))
+			fprintf(fp, "\"%s\": null", report_metric_key(i));
+		else
+			report_json_pair(fp, report_metric_key(i), v);
+	}
+	fputc('}', fp);
+}
+
+/* "KEY": the critical steer in degrees, or null with NOTE_KEY saying why. */
+static void
+json_critical(FILE *fp, const char *key, const char *note_key, double deg, double spin)
+{
+	if (isfinite(deg)) {
+		fputs(", ", fp);
+		report_json_pair(fp, key, deg);
+		return;
+	}
+	fprintf(fp, ", \"%s\": null, \"%s\": ", key, note_key);
+	if (isfinite(spin)) {
+		char buf[64];
+		snprintf(buf, sizeof buf, "spins from %.4g deg", spin);   /* a scan amplitude */
+		report_json_string(fp, buf);
+	} else {
+		report_json_string(fp, "no lift below steer_limit");
+	}
 }
 
 /* "test": every number, then the words: spacing, propagation (as asked) */
@@ -50,32 +95,87 @@ json_test(FILE *fp, const zmp_test *t)
 	        report_spacing_name(t->spacing), report_propagation_name(t->propagation));
 }
 
+/* A point's tyre-load keys after its Part I ones (doc/output.md §5):
+ * "lift" is false or {"time_s", "by", "wheel"}; settled, spun booleans. */
+static void
+json_tyre_keys(FILE *fp, const zmp_point *p)
+{
+	int k;
+
+	for (k = 0; k < REPORT_NTYRE; k++) {
+		if (k == REPORT_TYRE_LIFT_TIME) {
+			fputs(", \"lift\": ", fp);
+			if (p->lift_by == ZMP_LIFT_NONE) {
+				fputs("false", fp);
+				continue;
+			}
+			fputc('{', fp);
+			report_json_pair(fp, "time_s", p->lift_time_s);
+			fprintf(fp, ", \"by\": \"%s\", \"wheel\": \"%s\"}", report_lift_by(p),
+			        report_lift_wheel(p));
+		} else if (k == REPORT_TYRE_SETTLED || k == REPORT_TYRE_SPUN) {
+			fprintf(fp, ", \"%s\": %s", report_tyre_key(k),
+			        report_tyre_value(p, k) != 0 ? "true" : "false");
+		} else {
+			fputs(", ", fp);
+			report_json_pair(fp, report_tyre_key(k), report_tyre_value(p, k));
+		}
+	}
+}
+
 static void
 json_points(FILE *fp, const zmp_vehicle_result *r)
 {
-	report_kv kv[REPORT_NPOINT];
 	int i, k;
 
 	fputs(", \"points\": [", fp);
 	for (i = 0; i < r->npoints; i++) {
-		for (k = 0; k < REPORT_NPOINT; k++)
-			kv[k] = (report_kv){ report_point_key(k), report_point_value(&r->points[i], k) };
-		fputs(i ? ",\n    " : "\n    ", fp);
-		report_json_object(fp, kv, REPORT_NPOINT);
+		const zmp_point *p = &r->points[i];
+		fputs(i ? ",\n    {" : "\n    {", fp);
+		for (k = 0; k < REPORT_NPOINT; k++) {
+			if (k)
+				fputs(", ", fp);
+			report_json_pair(fp, report_point_key(k), report_point_value(p, k));
+		}
+		json_tyre_keys(fp, p);
+		if (r->has_critical) {
+			json_critical(fp, "critical_steer_deg", "critical_note", p->crit_zmp_deg,
+			              p->crit_zmp_spin_deg);
+			json_critical(fp, "critical_steer_load_deg", "critical_load_note",
+			              p->crit_load_deg, p->crit_load_spin_deg);
+		}
+		fputc('}', fp);
 	}
 	fputc(']', fp);
 }
 
 static void
+json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp);
+
+static void
 json_vehicle(FILE *fp, const zmp_vehicle_result *r, int full)
+{
+	json_vehicle_amp(fp, r, full, 0);
+}
+
+/* WITH_AMP: a family member, "amplitude_deg" first (doc/output.md §5). */
+static void
+json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp)
 {
 	report_kv kv[REPORT_NDERIVED];
 	int i;
 
-	fputs("{\"name\": ", fp);
+	fputc('{', fp);
+	if (with_amp) {
+		report_json_pair(fp, "amplitude_deg", r->test.steer_amplitude * 180 / M_PI);
+		fputs(", ", fp);
+	}
+	fputs("\"name\": ", fp);
 	report_json_string(fp, r->name);
 	fputs(", \"file\": ", fp);
 	report_json_string(fp, r->file);
+	fputs(", \"model\": ", fp);
+	report_json_string(fp, r->model);
 	fputs(", \"test\": ", fp);
 	json_test(fp, &r->test);
 	/* what the sweep used, and why not exact when exact was asked for
@@ -120,11 +220,28 @@ json_delta(FILE *fp, const zmp_delta *d)
 	fputc('}', fp);
 }
 
+/* The amplitude family beside the baseline: one vehicle block each, with
+ * "amplitude_deg" first (doc/output.md §5). */
+static void
+json_family(FILE *fp, const zmp_results *r)
+{
+	int k;
+
+	fputs(",\n \"family\": [", fp);
+	for (k = 0; k < r->nfamily; k++) {
+		fputs(k ? ",\n  " : "\n  ", fp);
+		json_vehicle_amp(fp, &r->family[k], 1, 1);
+	}
+	fputc(']', fp);
+}
+
 static void
 json_results(FILE *fp, const zmp_results *r, int full)
 {
 	fprintf(fp, "{\"zmptui\": {\"version\": \"%s\"},\n \"baseline\": ", report_version());
 	json_vehicle(fp, &r->baseline, full);
+	if (full && r->nfamily > 0)
+		json_family(fp, r);
 	if (r->has_variant) {
 		fputs(",\n \"variant\": ", fp);
 		json_vehicle(fp, &r->variant, full);
@@ -171,6 +288,37 @@ variant_cells(FILE *fp, char sep, const zmp_results *r, double f)
 	}
 }
 
+static const char *
+crit_key(int k)
+{
+	return k == 0 ? "critical_steer_deg" : "critical_steer_load_deg";
+}
+
+static const char *
+lift_by_key(int k)
+{
+	return k == 0 ? "lift_by" : "lift_wheel";
+}
+
+/* The tyre-load cells of point P (NULL: empty), then lift_by, lift_wheel
+ * as words. */
+static void
+tyre_cells(FILE *fp, char sep, const zmp_point *p)
+{
+	int k;
+
+	for (k = 0; k < REPORT_NTYRE; k++) {
+		if (p)
+			report_table_cell(fp, sep, 0, report_tyre_value(p, k));
+		else
+			report_table_empty(fp, sep);
+	}
+	fprintf(fp, "%c%s%c%s", sep, p ? report_lift_by(p) : "", sep,
+	        p ? report_lift_wheel(p) : "");
+}
+
+/* The Part I columns first, in their places (doc/output.md §2), then the
+ * tyre-load ones: the baseline's, and with a variant the variant's. */
 static void
 table_results(FILE *fp, char sep, const zmp_results *r)
 {
@@ -181,13 +329,30 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 		report_table_header(fp, sep, "variant_", report_point_key, 0, REPORT_NPOINT, 1);
 		report_table_header(fp, sep, NULL, report_delta_key, 1, REPORT_NDELTA, 1);
 	}
+	report_table_header(fp, sep, NULL, report_tyre_key, 0, REPORT_NTYRE, 1);
+	report_table_header(fp, sep, NULL, lift_by_key, 0, 2, 1);
+	if (r->has_variant) {
+		report_table_header(fp, sep, "variant_", report_tyre_key, 0, REPORT_NTYRE, 1);
+		report_table_header(fp, sep, "variant_", lift_by_key, 0, 2, 1);
+	}
+	if (r->baseline.has_critical)
+		report_table_header(fp, sep, NULL, crit_key, 0, 2, 1);
 	fputc('\n', fp);
 	for (i = 0; i < r->baseline.npoints; i++) {
 		const zmp_point *p = &r->baseline.points[i];
+		zmp_point q;
 		for (k = 0; k < REPORT_NPOINT; k++)
 			report_table_cell(fp, sep, k == 0, report_point_value(p, k));
 		if (r->has_variant)
 			variant_cells(fp, sep, r, p->freq_hz);
+		tyre_cells(fp, sep, p);
+		if (r->has_variant)
+			tyre_cells(fp, sep, results_point_at(&r->variant, p->freq_hz, &q) == 0
+			                    ? &q : NULL);
+		if (r->baseline.has_critical) {   /* empty: no lift below steer_limit */
+			report_table_cell(fp, sep, 0, p->crit_zmp_deg);
+			report_table_cell(fp, sep, 0, p->crit_load_deg);
+		}
 		fputc('\n', fp);
 	}
 }
@@ -251,15 +416,23 @@ vehicle_finite(const zmp_vehicle_result *v, const char *who, char *what, size_t 
 {
 	int i, k;
 
-	for (i = 0; i < v->npoints; i++)
+	for (i = 0; i < v->npoints; i++) {
 		for (k = 0; k < REPORT_NPOINT; k++)
 			if (!isfinite(report_point_value(&v->points[i], k))) {
 				snprintf(what, len, "%s f = %.6g Hz: %s is not finite", who,
 				         v->points[i].freq_hz, report_point_key(k));
 				return 0;
 			}
+		for (k = 0; k < REPORT_NTYRE; k++)
+			if (k != REPORT_TYRE_LIFT_TIME &&
+			    !isfinite(report_tyre_value(&v->points[i], k))) {
+				snprintf(what, len, "%s f = %.6g Hz: %s is not finite", who,
+				         v->points[i].freq_hz, report_tyre_key(k));
+				return 0;
+			}
+	}
 	for (i = 0; i < ZMP_NMETRICS; i++)
-		if (!isfinite(zmp_metric_get(&v->metrics, i))) {
+		if (!isfinite(zmp_metric_get(&v->metrics, i)) && !metric_nullable(i)) {
 			snprintf(what, len, "%s: metric %s is not finite", who, report_metric_key(i));
 			return 0;
 		}
@@ -273,6 +446,9 @@ report_results_finite(const zmp_results *r, char *what, size_t len)
 
 	if (!vehicle_finite(&r->baseline, "baseline", what, len))
 		return 0;
+	for (i = 0; i < r->nfamily; i++)
+		if (!vehicle_finite(&r->family[i], "family", what, len))
+			return 0;
 	if (r->has_variant) {
 		if (!vehicle_finite(&r->variant, "variant", what, len))
 			return 0;
