@@ -129,7 +129,7 @@ check "--version: stderr empty" test ! -s "$T/err"
 # 2. Formats: TSV, CSV, JSON.
 
 PART1="freq_hz gain_db phase_deg lin_gain_db lin_phase_deg margin peak_margin"
-# the tyre-load columns, after all of Part I's (doc/output.md §5)
+# the tyre-load columns, after all of the original ones (doc/output.md §5)
 TYRE="cop_gain_db cop_phase_deg lin_cop_gain_db lin_cop_phase_deg peak_ltr lift_time_s settled settle_residual spun lift_by lift_wheel"
 HDR="$PART1 $TYRE"
 VHDR="$PART1"

@@ -126,14 +126,15 @@ offers "--jobs" "$Z" --jobs ""
 offers "--trace: a frequency, nothing to offer" "$Z" --trace ""
 
 # ---- keys for --set --------------------------------------------------------
-# doc/config.md §2: 18 [vehicle] keys, 6 a payload, 11 [test] keys; the
-# example files write them out, propagation is the one [test] key they leave
-# to its default.
+# doc/config.md §2 and §6: 19 [vehicle] keys, 6 a payload, 5 [tyre] keys
+# (tyre.KEY), 14 [test] keys; the example files write them out but for the
+# four [test] keys they leave to their defaults.
 {
-	sed -n 's/^\([a-z_]*\) *=.*/\1=/p' "$EXAMPLES/gmc2500-unladen.cfg"
-	echo propagation=
+	awk '/^\[tyre\]/ { p = "tyre." } /^\[/ && !/^\[tyre\]/ { p = "" }
+	     /^[a-z_]+ *=/ { sub(/ *=.*/, ""); print p $0 "=" }' "$EXAMPLES/gmc2500-unladen.cfg"
+	printf '%s=\n' propagation model spin_sideslip steer_limit
 } >"$T/common"
-check "the example's keys: 18 + 11" test "$(wc -l <"$T/common")" -eq 29
+check "the example's keys: 19 + 5 + 14" test "$(wc -l <"$T/common")" -eq 38
 cp "$T/common" "$T/want"
 offers "--set without --load: every file's keys" "$Z" --batch --set ""
 offers "--set with a file without payloads" "$Z" --batch --load base.cfg --set ""

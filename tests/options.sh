@@ -115,24 +115,32 @@ else
 fi
 
 # ---------------------------------------------------------------------------
-# --list-keys: the keys --set takes, one a line.  doc/config.md §2: 18
-# [vehicle] keys, 6 per payload, 11 [test] keys.
+# --list-keys: the keys --set takes, one a line.  doc/config.md §2 and §6:
+# 19 [vehicle] keys, 6 per payload, 5 [tyre] keys (named tyre.KEY), 14
+# [test] keys.
 
 run "$ZMPTUI" --list-keys --load "$EXAMPLES/gmc2500-loaded.cfg"
 check "--list-keys --load loaded: exit 0" test "$rc" -eq 0
 cp "$T/out" "$T/keys-loaded"
-check "--list-keys --load loaded: 18 + 6 + 11 keys" test "$(wc -l <"$T/keys-loaded")" -eq 35
+check "--list-keys --load loaded: 19 + 6 + 5 + 14 keys" test "$(wc -l <"$T/keys-loaded")" -eq 44
 check "--list-keys: one key a line, no blanks" test "$(grep -c -v -E '^[a-z_.A-Za-z0-9-]+$' "$T/keys-loaded")" -eq 0
 dups=$(sort "$T/keys-loaded" | uniq -d)
 check "--list-keys: no key twice ($dups)" test -z "$dups"
 # every key the example files write is listed; payload keys with their prefix
-for k in $(sed -n 's/^\([a-z_]*\) *=.*/\1/p' "$EXAMPLES/gmc2500-unladen.cfg"); do
+# (example_keys: every key the file writes, [tyre]'s as tyre.KEY)
+example_keys() {
+	awk '/^\[tyre\]/ { p = "tyre." } /^\[/ && !/^\[tyre\]/ { p = "" }
+	     /^[a-z_]+ *=/ { sub(/ *=.*/, ""); print p $0 }' "$1"
+}
+for k in $(example_keys "$EXAMPLES/gmc2500-unladen.cfg"); do
 	check "--list-keys lists $k" grep -qx "$k" "$T/keys-loaded"
 done
 for k in $(sed -n '/^\[payload rack\]/,$s/^\([a-z_]*\) *=.*/\1/p' "$EXAMPLES/gmc2500-loaded.cfg"); do
 	check "--list-keys lists payload.rack.$k" grep -qx "payload.rack.$k" "$T/keys-loaded"
 done
-check "--list-keys lists the defaulted [test] key propagation" grep -qx propagation "$T/keys-loaded"
+for k in propagation model spin_sideslip steer_limit; do
+	check "--list-keys lists the defaulted [test] key $k" grep -qx "$k" "$T/keys-loaded"
+done
 # every key listed is one --set takes: a bad value is refused naming it,
 # never as an unknown key
 bad=0
@@ -148,8 +156,8 @@ done <"$T/keys-loaded"
 
 run "$ZMPTUI" --list-keys
 check "--list-keys without --load: exit 0" test "$rc" -eq 0
-check "--list-keys without --load: 18 + 11 keys, no payload" \
-	test "$(wc -l <"$T/out")" -eq 29 -a "$(grep -c '^payload\.' "$T/out")" -eq 0
+check "--list-keys without --load: 19 + 5 + 14 keys, no payload" \
+	test "$(wc -l <"$T/out")" -eq 38 -a "$(grep -c '^payload\.' "$T/out")" -eq 0
 grep -v '^payload\.' "$T/keys-loaded" >"$T/keys-common"
 check "--list-keys without --load: the same keys in the same order" cmp -s "$T/out" "$T/keys-common"
 # a bundled example by its bare name, from another folder

@@ -276,7 +276,7 @@ test_results_table(void)
 		char sep = k ? ',' : '\t';
 		CAPTURE(s, CHECK(report_results(fp, k ? ZMP_FMT_CSV : ZMP_FMT_TSV, &r) == 0));
 		nl = strchr(s, '\n');
-		/* Part I's columns, then the tyre-load ones of both (doc/output.md §5) */
+		/* the original columns, then the tyre-load ones of both (doc/output.md §5) */
 		CHECK(nl != NULL && count_fields(s, (size_t)(nl - s), sep)
 		      == 2 * REPORT_NPOINT + 2 + 2 * (REPORT_NTYRE + 2));
 		for (rows = 0, line = nl + 1; (nl = strchr(line, '\n')) != NULL; line = nl + 1, rows++)
@@ -289,7 +289,7 @@ test_results_table(void)
 			CHECK_STR_CONTAINS(s, "\tvariant_lift_by\tvariant_lift_wheel\n");
 			CHECK_STR_CONTAINS(s, "\n1\t-3.25\t-90\t-2.75\t-89.5\t0.125\t0.25\t"
 			                   "1\t-4.25\t-90\t-3.75\t-89.5\t0.125\t0.25\t-1\t0\t");
-			/* outside the variant's band: its cells empty, Part I's and the tyre's */
+			/* outside the variant's band: its cells empty, the original and the tyre's */
 			CHECK_STR_CONTAINS(s, "\n4\t-20\t-90\t-19.5\t-89.5\t0.125\t0.25\t\t\t\t\t\t\t\t\t\t");
 			CHECK_STR_CONTAINS(s, "\t\t\t\t\t\t\t\t\t\t\t\n");
 		} else {

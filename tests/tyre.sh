@@ -80,7 +80,7 @@ for k in ["cop_dc_gain_db", "cop_peak_gain_db", "points_left_out", "critical_ste
     say(k in b["metrics"], "metric " + k)
 '
 expect_exit 0 Z --batch --load "$U" --set model=yawroll-mf --format csv
-check "CSV with yawroll-mf: Part I header first" \
+check "CSV with yawroll-mf: the original header first" \
 	sh -c "head -1 '$T/out' | grep -q '^freq_hz,gain_db,phase_deg,lin_gain_db,lin_phase_deg,margin,peak_margin,cop_gain_db,'"
 
 # 3. --critical with yawroll: at the lowest frequency within 1 % of the

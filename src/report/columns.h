@@ -24,7 +24,7 @@ const char *report_point_unit(int k);
 double report_point_value(const zmp_point *p, int k);
 
 /* ---- a point's tyre-load keys (doc/output.md §5): after every column
- * above, so Part I's columns keep their places.  lift_time_s is not finite
+ * above, so the original columns keep their places.  lift_time_s is not finite
  * (an empty cell) when no wheel lifted; settled and spun are 1 or 0. ----- */
 #define REPORT_NTYRE 9
 const char *report_tyre_key(int k);

@@ -95,7 +95,7 @@ json_test(FILE *fp, const zmp_test *t)
 	        report_spacing_name(t->spacing), report_propagation_name(t->propagation));
 }
 
-/* A point's tyre-load keys after its Part I ones (doc/output.md §5):
+/* A point's tyre-load keys after its earlier ones (doc/output.md §5):
  * "lift" is false or {"time_s", "by", "wheel"}; settled, spun booleans. */
 static void
 json_tyre_keys(FILE *fp, const zmp_point *p)
@@ -317,7 +317,7 @@ tyre_cells(FILE *fp, char sep, const zmp_point *p)
 	        p ? report_lift_wheel(p) : "");
 }
 
-/* The Part I columns first, in their places (doc/output.md §2), then the
+/* The original columns first, in their places (doc/output.md §2), then the
  * tyre-load ones: the baseline's, and with a variant the variant's. */
 static void
 table_results(FILE *fp, char sep, const zmp_results *r)
