@@ -21,7 +21,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/zmp.c src/core/zmp.h \
 	src/core/fra.c src/core/fra.h src/core/fra_int.h src/core/fra_exact.c \
 	src/core/exact.c src/core/exact.h \
-	src/core/sweep.c src/core/sweep.h src/core/sweep_int.h src/core/sweep_probe.c \
+	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h
@@ -175,7 +175,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/yawroll_mf.c $(top_srcdir)/src/core/analysis.c \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
-	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
+	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz

@@ -353,6 +353,39 @@ ex_residual(struct exc *c, double t_e, double T)
 	return r;
 }
 
+/* The run's results: G of each correlated output over the window of TN
+ * (whole periods T) from T_S, the peaks (Y: the outputs at T_E), the watch, the residual. */
+static void
+ex_result(struct exc *c, const struct peak *pk, const double *y, const double *R,
+          const double *Im, double t_s, double T, double TN, zmp_fra_result *out)
+{
+	const zmp_fra_system *sys = c->sys;
+	double t_e = t_s + TN;
+	int k;
+
+	memset(out, 0, sizeof *out);
+	for (k = 0; k < c->ncorr; k++) {
+		if (fabs(y[k]) > c->ypeak[k])
+			c->ypeak[k] = fabs(y[k]);
+		out->yre[k] = 2.0 / (sys->u_amp * TN) * R[k];
+		out->yim[k] = 2.0 / (sys->u_amp * TN) * Im[k];
+		out->ypeak[k] = c->ypeak[k];
+	}
+	for (k = 0; k < ZMP_FRA_MAX_OUT; k++) {
+		out->watch_t[k] = c->wa.first[k];
+		out->watch_max[k] = c->wa.max[k];
+	}
+	out->residual = ex_residual(c, t_e, T);
+	out->re = out->yre[0];
+	out->im = out->yim[0];
+	out->ypeak[0] = pk->best;
+	out->peak = pk->best;
+	out->t_start = t_s;
+	out->t_end = t_e;
+	out->steps = 0;
+	out->evals = c->evals;
+}
+
 int
 fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
               double f, const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err)
@@ -438,27 +471,7 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 	if (c.failed)
 		goto fail;
 
-	memset(out, 0, sizeof *out);
-	for (k = 0; k < c.ncorr; k++) {
-		if (fabs(y[k]) > c.ypeak[k])
-			c.ypeak[k] = fabs(y[k]);
-		out->yre[k] = 2.0 / (sys->u_amp * TN) * R[k];
-		out->yim[k] = 2.0 / (sys->u_amp * TN) * Im[k];
-		out->ypeak[k] = c.ypeak[k];
-	}
-	for (k = 0; k < ZMP_FRA_MAX_OUT; k++) {
-		out->watch_t[k] = c.wa.first[k];
-		out->watch_max[k] = c.wa.max[k];
-	}
-	out->residual = ex_residual(&c, t_e, T);
-	out->re = out->yre[0];
-	out->im = out->yim[0];
-	out->ypeak[0] = pk.best;
-	out->peak = pk.best;
-	out->t_start = t_s;
-	out->t_end = t_e;
-	out->steps = 0;
-	out->evals = c.evals;
+	ex_result(&c, &pk, y, R, Im, t_s, T, TN, out);
 	return 0;
 fail:
 	if (err && err->cls == ZMP_OK)

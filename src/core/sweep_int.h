@@ -114,6 +114,15 @@ double sweep_point_work(const zmp_sweep *s, double f, double *stiff);
 void sweep_fra_setup(const zmp_sweep *s, struct eval_ctx *ec, double f,
                      const double *xscale, double yscale, double copscale,
                      zmp_fra_system *sys, zmp_fra_opts *o);
+/* sweep_setup.c: the steps of sweep_new().  Each refusal fills ERR with
+ * its reason (class ZMP_EINPUT) and returns -1. */
+void sweep_choose_propagation(zmp_sweep *s);
+int sweep_check_modes(zmp_sweep *s, const double *phi_share, zmp_err *err);
+long sweep_point_step_limit(const zmp_sweep *s, double f);
+int sweep_check_work(const zmp_sweep *s, zmp_err *err);
+int sweep_build_grid(zmp_sweep *s);   /* 0, or -1: out of memory */
+void sweep_sort_order(int *order, int n, const double *cost);
+int sweep_preview(zmp_sweep *s, zmp_err *err);
 /* One run by the propagation the sweep chose. */
 int sweep_fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys,
                   double f, const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err);

@@ -21,6 +21,26 @@
 
 static const char *const yawroll_state_names[] = { "v", "r", "phi", "p" };
 
+/* Trim: straight along the road, r = p = 0.  Rows 1-2 give the crab v
+ * and the steer; row 4 the roll.  The 2x2 determinant is -Cf Cr L / U,
+ * never zero for a physical vehicle.  A, B, E row-major 4x4, 4, 4. */
+static void
+yawroll_trim(zmp_model *mo, const double *A, const double *B, const double *E)
+{
+	const zmp_derived *d = &mo->d;
+	double g = ZMP_G, st = sin(mo->phi_t), mshs = d->ms * d->hs;
+	double a11 = A[0 * 4 + 0], a21 = A[1 * 4 + 0];
+	double det = a11 * B[1] - B[0] * a21;
+	double v0 = (-E[0] * B[1] + B[0] * E[1]) / det;
+	double d0 = (-a11 * E[1] + a21 * E[0]) / det;
+	double kr = d->Kphi - mshs * g;
+
+	memset(mo->x_trim, 0, sizeof mo->x_trim);
+	mo->x_trim[0] = v0;
+	mo->x_trim[2] = kr != 0 ? mshs * g * st / kr : 0;
+	mo->delta_trim = d0;
+}
+
 static int
 yawroll_init(zmp_model *mo, zmp_err *err)
 {
@@ -110,20 +130,7 @@ yawroll_init(zmp_model *mo, zmp_err *err)
 	mo->Kx[ZMP_KIN_AGY * ZMP_MAX_STATE + 1] = U;
 	mo->Kd[ZMP_KIN_AGY * ZMP_MAX_STATE + 3] = -mshs / d->m;
 
-	/* Trim: straight along the road, r = p = 0.  Rows 1-2 give the crab v
-	 * and the steer; row 4 the roll.  The 2x2 determinant is
-	 * -Cf Cr L / U, never zero for a physical vehicle. */
-	{
-		double a11 = A[0 * 4 + 0], a21 = A[1 * 4 + 0];
-		double det = a11 * B[1] - B[0] * a21;
-		double v0 = (-E[0] * B[1] + B[0] * E[1]) / det;
-		double d0 = (-a11 * E[1] + a21 * E[0]) / det;
-		double kr = d->Kphi - mshs * g;
-		memset(mo->x_trim, 0, sizeof mo->x_trim);
-		mo->x_trim[0] = v0;
-		mo->x_trim[2] = kr != 0 ? mshs * g * st / kr : 0;
-		mo->delta_trim = d0;
-	}
+	yawroll_trim(mo, A, B, E);
 	return 0;
 }
 
