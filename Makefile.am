@@ -23,7 +23,8 @@ src_core_libzmp_a_SOURCES = \
 	src/core/sweep.c src/core/sweep.h \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
-	src/core/atomicfile.c src/core/atomicfile.h
+	src/core/atomicfile.c src/core/atomicfile.h \
+	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
 # ---- report library: what is written for people and programs ---------------
@@ -53,6 +54,8 @@ bin_PROGRAMS = zmptui
 zmptui_SOURCES = src/main.c \
 	src/batch/batch.c src/batch/batch.h \
 	src/batch/traceout.c src/batch/traceout.h \
+	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
+	src/export/study_export.c src/export/study_export.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
 	src/export/summary.c src/export/render.c \
@@ -151,7 +154,8 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/results.c \
-	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c
+	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
+	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "batch/batch.h"
+#include "batch/study_run.h"
 #include "core/datadir.h"
 #include "core/units.h"
 #include "core/sweep.h"
@@ -25,6 +26,10 @@ usage(FILE *fp)
 "       zmptui --batch --load FILE [--variant FILE] [--set KEY=VALUE]...\n"
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
+"       zmptui --study S (--list | --output DIR [--case N | --cases A-B]\n"
+"              [--force] [-j N])\n"
+"       zmptui --collect DIR [--format tsv|csv|json] [--output FILE]\n"
+"              [--export OUT [--metric M] [--over KEY1,KEY2] [--force]]\n"
 "Evaluate vehicle rollover propensity with the Zero-Moment Point in the\n"
 "frequency domain: the Bode response steer -> y_zmp of a yaw-roll model.\n"
 "\n"
@@ -50,6 +55,17 @@ usage(FILE *fp)
 "                         --trace FREQ, else at the baseline's critical_freq_hz\n"
 "      --force            let --export replace a DIR that is not empty\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
+"      --study S          a study file (many variants of one base config):\n"
+"                         --list its cases, or run them into --output DIR,\n"
+"                         one folder per case (all cases, or --case N,\n"
+"                         --cases A-B; 0-based, as Slurm arrays and\n"
+"                         HTCondor's $(Process) count); complete cases are\n"
+"                         skipped unless --force\n"
+"      --collect DIR      one table of a study folder's cases in case order:\n"
+"                         settings, metrics, status (ok, failed, missing);\n"
+"                         --export OUT writes a carpet of --metric M\n"
+"                         (default peak_gain_db) over --over KEY1,KEY2 and\n"
+"                         the ranked effects\n"
 "  -h, --help             show this help and exit\n"
 "      --version          show the version and exit\n"
 "\n"
@@ -71,6 +87,23 @@ resolve(const char *arg, char *buf, size_t len)
 	return arg;
 }
 
+/* ---- studies (doc/studies.md §3) ------------------------------------- */
+
+enum { OPT_STUDY = 512, OPT_LIST, OPT_CASE, OPT_CASES, OPT_COLLECT, OPT_METRIC, OPT_OVER,
+       OPT_STUDY_END };
+#define STUDY_LONGOPTS \
+	{ "study", required_argument, NULL, OPT_STUDY }, \
+	{ "list", no_argument, NULL, OPT_LIST }, \
+	{ "case", required_argument, NULL, OPT_CASE }, \
+	{ "cases", required_argument, NULL, OPT_CASES }, \
+	{ "collect", required_argument, NULL, OPT_COLLECT }, \
+	{ "metric", required_argument, NULL, OPT_METRIC }, \
+	{ "over", required_argument, NULL, OPT_OVER },
+
+struct cmdline;
+static int take_study_option(struct cmdline *c, int opt, const char *arg);
+static int run_study(struct cmdline *c);
+
 enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE };
 
 static const struct option longopts[] = {
@@ -83,6 +116,7 @@ static const struct option longopts[] = {
 	{ "output", required_argument, NULL, 'o' },
 	{ "jobs", required_argument, NULL, 'j' },
 	{ "ascii", no_argument, NULL, OPT_ASCII },
+	STUDY_LONGOPTS
 	{ "help", no_argument, NULL, 'h' },
 	{ "version", no_argument, NULL, OPT_VERSION },
 	{ "trace", required_argument, NULL, OPT_TRACE },
@@ -96,6 +130,8 @@ static const struct option longopts[] = {
 typedef struct cmdline {
 	zmp_batch_options bo;
 	int batch, ascii, nthreads, format_given;
+	study_options so;        /* --study, --collect and what only they take */
+	int study_mode;
 } cmdline;
 
 /* Exit status of a bad command line, after saying where help is. */
@@ -191,6 +227,8 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 		printf("zmptui %s\n", report_version());
 		return 0;
 	default:
+		if (opt >= OPT_STUDY && opt < OPT_STUDY_END)
+			return take_study_option(c, opt, arg);
 		return bad_option(opt, argv);
 	}
 	return -1;
@@ -269,6 +307,81 @@ run_front_end(cmdline *c)
 	return tui_run(&to);
 }
 
+/* A study option.  -1 to go on, else the exit status of a bad one. */
+static int
+take_study_option(cmdline *c, int opt, const char *arg)
+{
+	study_options *so = &c->so;
+
+	c->study_mode = 1;
+	switch (opt) {
+	case OPT_STUDY: so->study = arg; break;
+	case OPT_LIST: so->list = 1; break;
+	case OPT_COLLECT: so->collect = arg; break;
+	case OPT_METRIC: so->metric = arg; break;
+	case OPT_OVER: so->over = arg; break;
+	default:
+		if (so->have_range || study_parse_range(arg, opt == OPT_CASES, &so->first,
+		                                        &so->last) != 0) {
+			fprintf(stderr, "zmptui: %s: '%s' is not %s\n",
+			        opt == OPT_CASE ? "--case" : "--cases", arg,
+			        so->have_range ? "allowed twice (one --case or --cases)"
+			        : opt == OPT_CASE ? "a case number (0, 1, ...)"
+			                          : "a range of case numbers A-B, A <= B");
+			return 2;
+		}
+		so->have_range = 1;
+	}
+	return -1;
+}
+
+/* --study or --collect: the options that go with them, then the study
+ * front end; its exit status. */
+static int
+run_study(cmdline *c)
+{
+	study_options *so = &c->so;
+	const zmp_batch_options *bo = &c->bo;
+	const char *bad = c->batch ? "--batch" : bo->load ? "--load" : bo->variant ? "--variant"
+	                : bo->nsets ? "--set" : bo->check ? "--check" : bo->trace ? "--trace"
+	                : c->ascii ? "--ascii" : NULL;
+
+	if (bad) {
+		fprintf(stderr, "zmptui: %s does not go with --study or --collect\n", bad);
+		return usage_error();
+	}
+	if (!so->study == !so->collect) {
+		fputs("zmptui: give one of --study S or --collect DIR\n", stderr);
+		return usage_error();
+	}
+	so->output = bo->output;
+	so->force = bo->force;
+	so->format = bo->format;
+	so->nthreads = c->nthreads;
+	so->export_dir = bo->export_dir;
+	if (so->study && (so->list ? bo->output || so->have_range || bo->force
+	                  : !bo->output)) {
+		fputs(so->list ? "zmptui: --list prints the cases: no --output, --case or --force\n"
+		               : "zmptui: --study S needs --list, or --output DIR to run cases in\n",
+		      stderr);
+		return usage_error();
+	}
+	if (so->study && (c->format_given || bo->export_dir || so->metric || so->over)) {
+		fputs("zmptui: --format, --export, --metric and --over go with --collect DIR\n",
+		      stderr);
+		return usage_error();
+	}
+	if (so->collect && (so->list || so->have_range || (bo->force && !bo->export_dir) ||
+	                    ((so->metric || so->over) && !bo->export_dir))) {
+		fputs("zmptui: --collect DIR takes --format, --output FILE, and --export OUT "
+		      "with --metric, --over and --force\n", stderr);
+		return usage_error();
+	}
+	zmp_core_init();
+	signal(SIGXFSZ, SIG_IGN);   /* as in run_front_end */
+	return study_main(so);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -284,7 +397,7 @@ main(int argc, char **argv)
 	c.bo.format = ZMP_FMT_TSV;
 	rc = parse_args(&c, argc, argv);
 	if (rc < 0)
-		rc = check_combinations(&c);
+		rc = c.study_mode ? run_study(&c) : check_combinations(&c);
 	if (rc < 0)
 		rc = run_front_end(&c);
 	free((void *)c.bo.sets);
