@@ -71,7 +71,8 @@ zmptui_LDADD = src/tui/libdesigner.a $(REPORT_LIBS) $(NCURSESW_LIBS) $(READLINE_
 examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA = \
 	share/zmptui/examples/gmc2500-unladen.cfg \
-	share/zmptui/examples/gmc2500-loaded.cfg
+	share/zmptui/examples/gmc2500-loaded.cfg \
+	share/zmptui/examples/gmc2500-study.cfg
 
 EXTRA_DIST = README.md LICENSE .ci/run tools/setup-debian.sh tests/lib.sh tests/bench.sh
 dist_noinst_DATA =
@@ -84,7 +85,7 @@ check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
-	tests/test_cmdparse
+	tests/test_cmdparse tests/test_study
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -102,6 +103,8 @@ tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
 tests_test_exact_LDADD = $(CORE_LIBS)
+tests_test_study_SOURCES = tests/test_study.c tests/check.h
+tests_test_study_LDADD = $(CORE_LIBS)
 tests_test_report_SOURCES = tests/test_report.c tests/check.h
 tests_test_report_LDADD = $(REPORT_LIBS)
 # the designer's logic is curses-free: its tests link no terminal library
