@@ -116,7 +116,7 @@ tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
-	tests/man.sh tests/layers.sh tests/designer_lib.sh
+	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/study.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <time.h>
@@ -93,6 +94,23 @@ owner_text(const zmp_study *s)
 	return text;
 }
 
+/* Does DIR hold anything but what a claim in progress writes? */
+static int
+holds_other_files(const char *dir)
+{
+	DIR *d = opendir(dir);
+	struct dirent *e;
+	int other = 0;
+
+	if (d == NULL)
+		return 0;
+	while (!other && (e = readdir(d)) != NULL)
+		other = strcmp(e->d_name, ".") && strcmp(e->d_name, "..") &&
+		        strcmp(e->d_name, "study.cfg") && strncmp(e->d_name, ".study.cfg.", 11);
+	closedir(d);
+	return other;
+}
+
 /* Claim DIR for the study, or find it is already ours.  A folder holding
  * another study's study.cfg, or other files but none, is refused. */
 static int
@@ -109,6 +127,9 @@ claim_folder(const char *dir, const char *text, zmp_err *err)
 		return zmp_err_set(err, ZMP_EINPUT, "%s: cannot create: %s", dir, strerror(errno));
 	snprintf(path, sizeof path, "%s/study.cfg", dir);
 	snprintf(tmp, sizeof tmp, "%s/.study.cfg.%ld", dir, (long)getpid());
+	if (access(path, F_OK) != 0 && holds_other_files(dir) && access(path, F_OK) != 0)
+		return zmp_err_set(err, ZMP_EINPUT, "%s: not empty and not a study folder (no "
+		                   "study.cfg): use another folder", dir);
 	if (access(path, F_OK) != 0) {
 		/* written aside, then linked in: of two processes claiming an
 		 * empty folder one links, the other finds its file */

@@ -196,6 +196,7 @@ write_carpet_script(ex *x, const study_collected *c, const study_export_options 
 	fprintf(fp,
 "# carpet.gp - %s over two varied keys, written by zmptui %s.\n"
 "#   gnuplot carpet.gp  -> carpet.png;  gnuplot -e \"term='svg'\" carpet.gp -> carpet.svg\n"
+"#   (also 'pdf', or any gnuplot terminal name for a window)\n"
 "reset\n"
 "set encoding utf8\n"
 "if (!exists('term')) term = 'png'\n"
@@ -211,7 +212,16 @@ write_carpet_script(ex *x, const study_collected *c, const study_export_options 
 "        set terminal svg size 900,700 dynamic noenhanced background '#ffffff'\n"
 "        set output 'carpet.svg'\n"
 "    } else {\n"
-"        eval('set terminal '.term)\n"
+"        if (term eq 'pdf') {\n"
+"            if (strstrt(GPVAL_TERMINALS, 'pdfcairo') > 0) {\n"
+"                set terminal pdfcairo size 6in,4.67in noenhanced font 'Sans,9'\n"
+"            } else {\n"
+"                set terminal pdf size 6in,4.67in noenhanced\n"
+"            }\n"
+"            set output 'carpet.pdf'\n"
+"        } else {\n"
+"            eval('set terminal '.term)\n"
+"        }\n"
 "    }\n"
 "}\n"
 "set view map\n"
@@ -231,7 +241,7 @@ write_carpet_script(ex *x, const study_collected *c, const study_export_options 
 	fprintf(fp, "set title '%s, SI units on the axes'\n", report_metric_key(o->metric));
 	fputs("splot 'carpet.dat' using 1:2:3 with pm3d, "
 	      "'carpet.dat' using 1:2:3 with lines nosurface lc 'black'\n"
-	      "if (term eq 'png' || term eq 'svg') { set output }\n", fp);
+	      "if (term eq 'png' || term eq 'svg' || term eq 'pdf') { set output }\n", fp);
 	ex_close(x, fp, "carpet.gp");
 }
 
@@ -291,11 +301,15 @@ study_export_write(const study_export_options *o, const study_collected *c,
 		ex_rm_tree(x.tmp);
 		goto out;
 	}
-	if (carpet)
+	if (carpet) {
 		ex_render(&eo, &x, stems, 1, &rep);
-	else
-		ex_note_add(&rep, "design = oat varies one key at a time: effects.tsv only, "
-		            "no carpet");
+		if (rep.gnuplot_missing)   /* its hint names the design-review scripts */
+			snprintf(rep.note, sizeof rep.note, "gnuplot not found or switched off "
+			         "(ZMPTUI_GNUPLOT): to render, cd %s && gnuplot carpet.gp", o->dir);
+	} else
+		ex_note_add(&rep, "%s: effects.tsv only, no carpet",
+		            o->k2 < 0 ? "one varied key"
+		                      : "design = oat varies one key at a time");
 	if (ex_commit(&x, o->dir, path, parent, o->force, err) != 0) {
 		ex_rm_tree(x.tmp);
 		goto out;
