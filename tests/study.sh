@@ -286,6 +286,21 @@ tally "lhs strata" "$T/chk"
 "$ZMPTUI" --study "$T/l.study" --list >"$T/l2"
 check "lhs: the same listing every time" cmp -s "$T/out" "$T/l2"
 
+# ---- the bundled example: a relative base, run from elsewhere --------------
+E=$T/example
+(cd "$T" && "$ZMPTUI" --study "$EXAMPLES/gmc2500-study.cfg" --output example --case 3) \
+	>"$T/out" 2>"$T/err"
+check "example study, case 3: exit 0" [ $? -eq 0 ]
+"$ZMPTUI" --batch --load "$EXAMPLES/gmc2500-loaded.cfg" --set roll_stiffness=50000N*m/rad \
+	--set payload.rack.height=1.8m --format json >"$T/e3.json"
+(cd / && "$ZMPTUI" --batch --load "$E/case-000003/config.cfg" --format json) >"$T/c3.json"
+python3 - "$T/e3.json" "$E/case-000003/results.json" "$T/c3.json" >"$T/chk" 2>&1 <<'EOF2'
+import json, sys
+b, r, c = (json.load(open(f))["baseline"] for f in sys.argv[1:4])
+print("ok" if b["points"] == r["points"] == c["points"] else "FAIL example case 3 differs")
+EOF2
+tally "example case 3" "$T/chk"
+
 # ---- bad input and usage ---------------------------------------------------
 printf '[study]\nbase = %s\n[vary mass]\nvalues =\n' "$U" >"$T/bad.study"
 expect_exit 2 "$ZMPTUI" --study "$T/bad.study" --list

@@ -173,6 +173,7 @@ typedef struct run_ctx {
 	atomic_int sysfail;
 	pthread_mutex_t msg_lock;
 	int bar;                   /* a progress bar is on stderr */
+	mode_t mode;               /* of new files: 0666 less the umask */
 } run_ctx;
 
 /* A message about case I on stderr, whole lines only, even from threads. */
@@ -205,7 +206,115 @@ done_status(const char *cdir, const char *hash)
 			st = CASE_FAILED;
 	}
 	fclose(fp);
+	if (st >= 0) {
+		struct stat sb;
+		snprintf(path, sizeof path, "%s/%s", cdir, st == CASE_OK ? "results.json" : "error.txt");
+		if (stat(path, &sb) != 0 || sb.st_size == 0)
+			st = -1;   /* a marker without its data (doc/studies.md §4) */
+	}
 	return st;
+}
+
+/* ---- a case's files: temporary file, then rename ----------------------
+ *
+ * No fsync here, unlike atomicfile.h: a case's files are cheap to redo and
+ * fsync would cost more than the sweep.  A killed process leaves a case
+ * without its done marker (redone); a machine that loses power may leave a
+ * marker whose data did not reach the disk, so a marker counts only with a
+ * non-empty results.json or error.txt beside it (done_status). */
+
+typedef struct case_file {
+	char tmp[PATH_MAX + 48];
+	const char *path;
+	FILE *fp;
+} case_file;
+
+static FILE *
+cf_open(case_file *f, const char *path, mode_t mode, zmp_err *err)
+{
+	int fd;
+
+	f->path = path;
+	snprintf(f->tmp, sizeof f->tmp, "%s.tmpXXXXXX", path);
+	if ((fd = mkstemp(f->tmp)) < 0) {
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot create a temporary file: %s", path,
+		            strerror(errno));
+		return NULL;
+	}
+	fchmod(fd, mode);
+	if ((f->fp = fdopen(fd, "w")) == NULL) {
+		close(fd);
+		unlink(f->tmp);
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: %s", path, strerror(errno));
+	}
+	return f->fp;
+}
+
+static int
+cf_commit(case_file *f, zmp_err *err)
+{
+	int bad = fflush(f->fp) != 0 || ferror(f->fp), e = errno;
+
+	if (fclose(f->fp) != 0 && !bad)
+		bad = 1, e = errno;
+	if (!bad && rename(f->tmp, f->path) != 0)
+		bad = 1, e = errno;
+	if (bad) {
+		unlink(f->tmp);
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot write: %s", f->path, strerror(e));
+	}
+	return 0;
+}
+
+static int
+put_text(const char *path, const char *text, mode_t mode, zmp_err *err)
+{
+	case_file f;
+
+	if (cf_open(&f, path, mode, err) == NULL)
+		return -1;
+	fputs(text, f.fp);
+	return cf_commit(&f, err);
+}
+
+/* The case's config: the base included, the case's settings over it in
+ * their sections, as a variant file would write them (doc/config.md §3). */
+static void
+write_case_config(FILE *fp, const run_ctx *x, long i)
+{
+	static const char *const secs[] = { "vehicle", "payload", "test" };
+	char text[128], prev[ZMP_NAME_MAX + 32] = "";
+	const char *p;
+	int pass, k;
+
+	fprintf(fp, "# case %ld of %s, written by zmptui: the base with the case's "
+	        "settings\ninclude = \"", i, study_path(x->s));
+	for (p = study_base_path(x->s); *p; p++)   /* absolute (study_resolve) */
+		fprintf(fp, "%s%c", *p == '"' || *p == '\\' ? "\\" : "", *p);
+	fputs("\"\n", fp);
+	for (pass = 0; pass < 3; pass++)
+		for (k = 0; k < study_nkeys(x->s); k++) {
+			zmp_keyinfo ki;
+			const char *key = study_key(x->s, k);
+			if (study_case_text(x->s, i, k, text, sizeof text) != 1 ||
+			    config_key_info(x->base, key, &ki) != 0 || strcmp(ki.section, secs[pass]))
+				continue;
+			if (pass == 1) {
+				/* "payload.NAME.KEY": a [payload NAME] per name */
+				const char *name = ki.key + 8, *dot = strrchr(name, '.');
+				char hdr[ZMP_NAME_MAX + 32];
+				snprintf(hdr, sizeof hdr, "[payload %.*s]", (int)(dot - name), name);
+				if (strcmp(hdr, prev) != 0)
+					fprintf(fp, "%s\n", hdr);
+				snprintf(prev, sizeof prev, "%s", hdr);
+				fprintf(fp, "%s = %s\n", dot + 1, text);
+				continue;
+			}
+			if (strcmp(prev, secs[pass]) != 0)
+				fprintf(fp, "[%s]\n", secs[pass]);
+			snprintf(prev, sizeof prev, "%s", secs[pass]);
+			fprintf(fp, "%s = %s\n", ki.key, text);
+		}
 }
 
 /* Sweep C and write its results JSON to PATH.  0, or -1 with ERR. */
@@ -216,7 +325,7 @@ sweep_case(run_ctx *x, const zmp_config *c, const char *cfgpath, const char *pat
 	zmp_sweep *sw = sweep_new(config_vehicle(c), config_test(c), cfgpath, err);
 	zmp_results res;
 	char what[256];
-	atomic_file *af;
+	case_file f;
 	int rc = -1;
 
 	memset(&res, 0, sizeof res);
@@ -232,27 +341,25 @@ sweep_case(run_ctx *x, const zmp_config *c, const char *cfgpath, const char *pat
 		zmp_err_set(err, ZMP_ECOMPUTE, "%s", what);
 		goto out;
 	}
-	if ((af = atomic_open(path, err)) == NULL)
+	if (cf_open(&f, path, x->mode, err) == NULL)
 		goto out;
-	if (report_results(atomic_stream(af), ZMP_FMT_JSON, &res) != 0) {
-		atomic_abort(af);
-		zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot write: %s", path, strerror(errno));
-		goto out;
-	}
-	rc = atomic_commit(af, err);
+	report_results(f.fp, ZMP_FMT_JSON, &res);
+	rc = cf_commit(&f, err);
 out:
 	results_free(&res);
 	sweep_free(sw);
 	return rc;
 }
 
-/* Settings, resolved config, results (or the error), then done.  A failure
- * of the case itself is recorded; one of the folder (ESYSTEM) is not. */
+/* Settings, the case's config, results (or the error), then done.  A
+ * failure of the case itself is recorded; one of the folder (ESYSTEM) is
+ * not. */
 static case_status
 compute_case(run_ctx *x, long i, const char *cdir, zmp_err *err)
 {
 	char cfg[PATH_MAX + 32], path[PATH_MAX + 32], text[ZMP_ERR_MAX + 64];
 	zmp_config *c = config_dup(x->base);
+	case_file f;
 	int rc, failed;
 
 	if (c == NULL) {
@@ -262,12 +369,18 @@ compute_case(run_ctx *x, long i, const char *cdir, zmp_err *err)
 	snprintf(cfg, sizeof cfg, "%s/config.cfg", cdir);
 	snprintf(path, sizeof path, "%s/results.json", cdir);
 	rc = study_apply(x->s, i, c, err);
-	if (rc == 0 && config_save(c, cfg, err) != 0) {
-		config_free(c);
-		return CASE_SYSTEM;
-	}
-	if (rc == 0)
+	if (rc == 0) {
+		if (cf_open(&f, cfg, x->mode, err) == NULL) {
+			config_free(c);
+			return CASE_SYSTEM;
+		}
+		write_case_config(f.fp, x, i);
+		if (cf_commit(&f, err) != 0) {
+			config_free(c);
+			return CASE_SYSTEM;
+		}
 		rc = sweep_case(x, c, cfg, path, err);
+	}
 	config_free(c);
 	if (rc != 0 && err->cls == ZMP_ESYSTEM)
 		return CASE_SYSTEM;
@@ -277,12 +390,12 @@ compute_case(run_ctx *x, long i, const char *cdir, zmp_err *err)
 	if (failed) {
 		snprintf(path, sizeof path, "%s/error.txt", cdir);
 		snprintf(text, sizeof text, "%s\n", err->msg);
-		if (write_file(path, text, err) != 0)
+		if (put_text(path, text, x->mode, err) != 0)
 			return CASE_SYSTEM;
 	}
 	snprintf(path, sizeof path, "%s/done", cdir);
 	snprintf(text, sizeof text, "%s %s\n", failed ? "failed" : "ok", x->hash);
-	if (write_file(path, text, err) != 0)
+	if (put_text(path, text, x->mode, err) != 0)
 		return CASE_SYSTEM;
 	return failed ? CASE_FAILED : CASE_OK;
 }
@@ -456,6 +569,9 @@ run_cases(const study_options *o, const zmp_study *s, const zmp_config *base)
 	x.base = base;
 	x.dir = o->output;
 	x.force = o->force;
+	x.mode = umask(022);   /* read once, before any thread */
+	umask(x.mode);
+	x.mode = 0666 & ~x.mode;
 	x.first = o->have_range ? o->first : 0;
 	x.last = o->have_range ? o->last : study_ncases(s) - 1;
 	if (x.first >= study_ncases(s)) {
