@@ -74,6 +74,9 @@ dist_examples_DATA = \
 	share/zmptui/examples/gmc2500-loaded.cfg \
 	share/zmptui/examples/gmc2500-study.cfg
 
+# the Slurm job-array script of doc/studies.md §5
+dist_pkgdata_DATA = share/zmptui/study.sbatch
+
 EXTRA_DIST = README.md LICENSE .ci/run tools/setup-debian.sh tests/lib.sh tests/bench.sh
 dist_noinst_DATA =
 dist_man_MANS = man/zmptui.1 man/zmptui.cfg.5
@@ -116,7 +119,8 @@ tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
-	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/study.sh
+	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/study.sh \
+	tests/study_parallel.sh tests/study_slurm.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 

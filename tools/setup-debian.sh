@@ -6,7 +6,7 @@ set -e
 cd "$(dirname "$0")/.."
 
 pkgs="build-essential autoconf automake pkg-config libgsl-dev libncurses-dev
-libreadline-dev gnuplot-nox tmux python3 groff-base valgrind"
+libreadline-dev gnuplot-nox tmux python3 groff-base valgrind parallel"
 missing=
 for p in $pkgs; do
 	dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' ||

@@ -1,0 +1,56 @@
+#!/bin/sh
+# study_parallel.sh - the GNU parallel launch lines of doc/studies.md §5,
+# run for real: one process per case, then --collect; the table must equal
+# the one an in-process run of the same study gives (the cases' results do
+# not depend on who ran them).  Skipped (77) when GNU parallel is not
+# installed (tools/setup-debian.sh installs it).
+
+. "${top_srcdir:-$(dirname "$0")/..}/tests/lib.sh"
+
+if ! have parallel || ! parallel --version 2>/dev/null | grep -q 'GNU parallel'; then
+	echo "$me: SKIP: GNU parallel is not installed" >&2
+	exit 77
+fi
+cat >"$T/s.study" <<EOF2
+[study]
+base = $EXAMPLES/gmc2500-loaded.cfg
+[vary roll_stiffness]
+values = 50000 70450 90000 N*m/rad
+[vary payload.rack.height]
+range = 1.2 .. 2.0 m
+steps = 4
+EOF2
+N=12
+
+# in process: the reference table
+expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$T/ref" -j 2
+expect_exit 0 "$ZMPTUI" --collect "$T/ref"
+cp "$T/out" "$T/ref.tsv"
+
+# 1. the case number as the argument: seq 0 N-1
+run parallel -j 2 "$ZMPTUI" --study "$T/s.study" --case {} --output "$T/p1" ::: $(seq 0 $((N - 1)))
+check "parallel ::: \$(seq 0 N-1): exit 0" [ "$rc" -eq 0 ]
+expect_exit 0 "$ZMPTUI" --collect "$T/p1"
+check "parallel ::: seq: the same table as in process" cmp -s "$T/out" "$T/ref.tsv"
+
+# 2. {#}, the job's sequence number, counts from 1: case = {#} - 1
+run parallel -j 2 "$ZMPTUI" --study "$T/s.study" --case '{= $_ = $job->seq() - 1 =}' \
+	--output "$T/p2" ::: $(seq 1 $N)
+check "parallel with {#} - 1: exit 0" [ "$rc" -eq 0 ]
+expect_exit 0 "$ZMPTUI" --collect "$T/p2"
+check "parallel {#} - 1: the same table as in process" cmp -s "$T/out" "$T/ref.tsv"
+
+# 3. chunks of 5 (--cases A-B), the last one short
+run parallel -j 2 "$ZMPTUI" --study "$T/s.study" --cases '{}-{= $_ = $_ + 4 =}' \
+	--output "$T/p3" ::: 0 5 10
+check "parallel over chunks: exit 0" [ "$rc" -eq 0 ]
+expect_exit 0 "$ZMPTUI" --collect "$T/p3"
+check "parallel chunks: the same table as in process" cmp -s "$T/out" "$T/ref.tsv"
+
+# 4. the same case twice at once: one runs it, the other skips; all whole
+run parallel -j 4 -N0 "$ZMPTUI" --study "$T/s.study" --case 3 --output "$T/p4" ::: a b c d
+check "four processes on one case: all exit 0" [ "$rc" -eq 0 ]
+check "... and the case is complete" grep -q '^ok ' "$T/p4/case-000003/done"
+check "... no temporary file left" sh -c "! ls '$T/p4/case-000003' | grep -q tmp"
+
+finish
