@@ -72,7 +72,7 @@ examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA = \
 	share/zmptui/examples/gmc2500-unladen.cfg \
 	share/zmptui/examples/gmc2500-loaded.cfg \
-	share/zmptui/examples/gmc2500-study.cfg
+	share/zmptui/examples/gmc2500.study
 
 # the Slurm job-array script of doc/studies.md §5
 dist_pkgdata_DATA = share/zmptui/study.sbatch

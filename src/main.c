@@ -342,6 +342,7 @@ run_study(cmdline *c)
 {
 	study_options *so = &c->so;
 	const zmp_batch_options *bo = &c->bo;
+	char sbuf[PATH_MAX];
 	const char *bad = c->batch ? "--batch" : bo->load ? "--load" : bo->variant ? "--variant"
 	                : bo->nsets ? "--set" : bo->check ? "--check" : bo->trace ? "--trace"
 	                : c->ascii ? "--ascii" : NULL;
@@ -354,6 +355,7 @@ run_study(cmdline *c)
 		fputs("zmptui: give one of --study S or --collect DIR\n", stderr);
 		return usage_error();
 	}
+	so->study = resolve(so->study, sbuf, sizeof sbuf);   /* a bundled example by name */
 	so->output = bo->output;
 	so->force = bo->force;
 	so->format = bo->format;

@@ -288,7 +288,7 @@ check "lhs: the same listing every time" cmp -s "$T/out" "$T/l2"
 
 # ---- the bundled example: a relative base, run from elsewhere --------------
 E=$T/example
-(cd "$T" && "$ZMPTUI" --study "$EXAMPLES/gmc2500-study.cfg" --output example --case 3) \
+(cd "$T" && "$ZMPTUI" --study "$EXAMPLES/gmc2500.study" --output example --case 3) \
 	>"$T/out" 2>"$T/err"
 check "example study, case 3: exit 0" [ $? -eq 0 ]
 "$ZMPTUI" --batch --load "$EXAMPLES/gmc2500-loaded.cfg" --set roll_stiffness=50000N*m/rad \
