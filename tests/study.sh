@@ -286,6 +286,14 @@ tally "lhs strata" "$T/chk"
 "$ZMPTUI" --study "$T/l.study" --list >"$T/l2"
 check "lhs: the same listing every time" cmp -s "$T/out" "$T/l2"
 
+# ---- the progress bar, when stderr is a terminal ----------------------------
+if have script; then
+	script -qec "'$ZMPTUI' --study '$T/s.study' --output '$T/bar' -j 2" /dev/null >"$T/tty" 2>&1
+	check "on a terminal: a progress bar" grep -q 'study \[##############################\] 6/6 cases, 0 failed' "$T/tty"
+else
+	echo "$me: note: script(1) not found, the progress bar is not checked"
+fi
+
 # ---- the bundled example: a relative base, run from elsewhere --------------
 E=$T/example
 (cd "$T" && "$ZMPTUI" --study "$EXAMPLES/gmc2500.study" --output example --case 3) \
