@@ -6,7 +6,8 @@
 # 20-case job array through share/zmptui/study.sbatch, once per case and
 # once in chunks of 8, each collected.
 #
-# Skipped (77) unless slurm-wlm and munge are installed and we are root
+# About a minute (mostly sbatch --wait polling).  Skipped (77) unless
+# slurm-wlm and munge are installed and we are root
 # (slurmd must be).  CI does not install Slurm: this runs where a site has it.
 
 . "${top_srcdir:-$(dirname "$0")/..}/tests/lib.sh"
@@ -24,7 +25,7 @@ fi
 
 host=$(hostname -s)
 mkdir -p "$T/munge" "$T/state" "$T/spool" "$T/log"
-chmod 700 "$T/munge"
+chmod 711 "$T/munge"   # munged wants its socket folder searchable
 dd if=/dev/urandom of="$T/munge/munge.key" bs=1024 count=1 2>/dev/null
 chmod 400 "$T/munge/munge.key"
 # ports from the pid, so two runs on one machine do not meet
@@ -67,7 +68,8 @@ stop() {
 }
 trap stop EXIT
 munged -f -F --key-file="$T/munge/munge.key" --socket="$T/munge/sock" \
-	--pid-file="$T/munge/pid" --log-file="$T/munge/log" --seed-file="$T/munge/seed" &
+	--pid-file="$T/munge/pid" --log-file="$T/munge/log" --seed-file="$T/munge/seed" \
+	>"$T/log/munged.out" 2>&1 &
 pids="$pids $!"
 sleep 1
 slurmctld -D -f "$T/slurm.conf" >"$T/log/ctld.out" 2>&1 &
