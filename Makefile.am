@@ -1,4 +1,4 @@
-# zmptui - one non-recursive Makefile (DESIGN: build, layout and tests).
+# zmptui - one non-recursive Makefile (layout and tests: doc/architecture.md).
 ACLOCAL_AMFLAGS = -I m4
 
 AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src \
@@ -18,7 +18,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/vehicle.c src/core/vehicle.h \
 	src/core/model.h src/core/model.c src/core/yawroll.c \
 	src/core/zmp.c src/core/zmp.h \
-	src/core/fra.c src/core/fra.h src/core/fra_exact.c \
+	src/core/fra.c src/core/fra.h src/core/fra_int.h src/core/fra_exact.c \
 	src/core/exact.c src/core/exact.h \
 	src/core/sweep.c src/core/sweep.h \
 	src/core/results.c src/core/results.h \
@@ -49,23 +49,38 @@ src_tui_libdesigner_a_SOURCES = \
 	src/tui/cmdparse.c src/tui/cmdparse.h
 DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)
 
-# ---- the program ------------------------------------------------------------
-bin_PROGRAMS = zmptui
-zmptui_SOURCES = src/main.c \
+# ---- the programs -----------------------------------------------------------
+# zmptui (batch, exports, --check, --trace) links no terminal library; without
+# --batch it hands over to zmptui-designer, a helper in $(pkglibexecdir)
+# (src/tui/launch.c), so a scripted run loads only what it uses.  Both are
+# built from the same main.c; the front ends' code is in two libraries.
+noinst_LIBRARIES += src/batch/libbatch.a src/export/libexport.a
+src_batch_libbatch_a_SOURCES = \
 	src/batch/batch.c src/batch/batch.h \
 	src/batch/traceout.c src/batch/traceout.h \
-	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
+	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c
+src_export_libexport_a_SOURCES = \
 	src/export/study_export.c src/export/study_export.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
 	src/export/summary.c src/export/render.c \
-	src/export/gnuplot.c src/export/gnuplot.h \
+	src/export/gnuplot.c src/export/gnuplot.h
+FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
+
+bin_PROGRAMS = zmptui
+zmptui_SOURCES = src/main.c src/tui/launch.c src/tui/tui.h
+zmptui_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_PKGLIBEXECDIR='"$(pkglibexecdir)"'
+zmptui_LDADD = $(FRONT_LIBS)
+
+pkglibexec_PROGRAMS = zmptui-designer
+zmptui_designer_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
 	src/tui/keys.c
-zmptui_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
-zmptui_LDADD = src/tui/libdesigner.a $(REPORT_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
+zmptui_designer_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
+zmptui_designer_LDADD = src/tui/libdesigner.a $(FRONT_LIBS) $(NCURSESW_LIBS) \
+	$(READLINE_LIBS)
 
 # ---- data -------------------------------------------------------------------
 examplesdir = $(pkgdatadir)/examples
@@ -76,6 +91,9 @@ dist_examples_DATA = \
 
 # the Slurm job-array script of doc/studies.md §5
 dist_pkgdata_DATA = share/zmptui/study.sbatch
+
+# bash completion (configure: --with-bash-completion-dir)
+dist_bashcompletion_DATA = share/bash-completion/zmptui
 
 EXTRA_DIST = README.md LICENSE .ci/run tools/setup-debian.sh tests/lib.sh tests/bench.sh
 dist_noinst_DATA =
@@ -119,12 +137,13 @@ tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
-	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/study.sh \
+	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
+	tests/options.sh tests/completion.sh tests/study.sh \
 	tests/study_parallel.sh tests/study_slurm.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 
-# ---- hardening (issue 5): faults, fuzzing, sanitizers, valgrind -------------
+# ---- hardening: faults, fuzzing, sanitizers, valgrind -----------------------
 # Sanitizer builds (./configure --enable-sanitizers) run the same make check;
 # LeakSanitizer may ignore only what ncurses and readline keep by design.
 AM_TESTS_ENVIRONMENT = \
@@ -141,6 +160,7 @@ tests_test_fuzz_regress_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_conf
 tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh
+SH_TESTS += tests/no_outside_refs.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 
 # make fuzz: the libFuzzer harness, built by clang straight from the core's
@@ -183,12 +203,13 @@ EXTRA_DIST += doc
 
 # make bench: figures, not tests (tests/bench.sh).  The yardstick is a bare
 # C + GSL rk8pd sweep of the example that shares no code with zmptui.
-EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench
+EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner
+tests_bench_runner_SOURCES = tests/bench/runner.c
 tests_bench_yardstick_SOURCES = tests/bench/yardstick.c
 tests_bench_yardstick_LDADD = $(GSL_LIBS) $(LIBS)
 tests_bench_sweep_bench_SOURCES = tests/bench/sweep_bench.c
 tests_bench_sweep_bench_LDADD = $(CORE_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS)
-bench: all tests/bench/yardstick$(EXEEXT) tests/bench/sweep_bench$(EXEEXT)
+bench: all $(EXTRA_PROGRAMS)
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'
 .PHONY: bench

@@ -26,6 +26,7 @@ usage(FILE *fp)
 "       zmptui --batch --load FILE [--variant FILE] [--set KEY=VALUE]...\n"
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
+"       zmptui --list-keys [--load FILE]\n"
 "       zmptui --study S (--list | --output DIR [--case N | --cases A-B]\n"
 "              [--force] [-j N])\n"
 "       zmptui --collect DIR [--format tsv|csv|json] [--output FILE]\n"
@@ -42,7 +43,10 @@ usage(FILE *fp)
 "  -b, --batch            run without a terminal, print the results\n"
 "      --check            validate and print the derived values only\n"
 "  -s, --set KEY=VALUE    override a baseline key (mass=2600kg, speed=30m/s,\n"
-"                         payload.rack.mass=800kg); repeatable\n"
+"                         payload.rack.mass=800kg) or change it by a share\n"
+"                         of its value (mass=+10%, cg_height=-5%); repeatable;\n"
+"                         a variant that includes the baseline's file follows\n"
+"                         them for the keys it does not set itself\n"
 "  -f, --format FMT       tsv (default), csv or json\n"
 "  -o, --output FILE      write the results to FILE (atomically)\n"
 "  -j, --jobs N           worker threads (default: one per online processor)\n"
@@ -55,17 +59,21 @@ usage(FILE *fp)
 "                         --trace FREQ, else at the baseline's critical_freq_hz\n"
 "      --force            let --export replace a DIR that is not empty\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
-"      --study S          a study file (many variants of one base config):\n"
-"                         --list its cases, or run them into --output DIR,\n"
-"                         one folder per case (all cases, or --case N,\n"
-"                         --cases A-B; 0-based, as Slurm arrays and\n"
-"                         HTCondor's $(Process) count); complete cases are\n"
-"                         skipped unless --force\n"
+"      --list-keys        print the keys --set takes for --load FILE (without:\n"
+"                         those every file has), one a line, and exit\n"
+"      --study S          a study file (many variants of one base config,\n"
+"                         doc/studies.md): --list its cases, or run them\n"
+"                         into --output DIR, one folder per case, skipping\n"
+"                         complete cases unless --force\n"
+"      --list             print the study's cases (number and settings)\n"
+"      --case N           run case N only (from 0, as Slurm array task IDs\n"
+"                         and HTCondor's $(Process) count)\n"
+"      --cases A-B        run cases A to B (B past the last case stops there)\n"
 "      --collect DIR      one table of a study folder's cases in case order:\n"
-"                         settings, metrics, status (ok, failed, missing);\n"
-"                         --export OUT writes a carpet of --metric M\n"
-"                         (default peak_gain_db) over --over KEY1,KEY2 and\n"
-"                         the ranked effects\n"
+"                         settings, metrics, status (ok, failed, missing)\n"
+"      --metric M         with --collect DIR --export OUT: the metric of the\n"
+"                         carpet and of the effects' ranking (peak_gain_db)\n"
+"      --over K1,K2       the carpet's two keys (default: the first two)\n"
 "  -h, --help             show this help and exit\n"
 "      --version          show the version and exit\n"
 "\n"
@@ -104,7 +112,8 @@ struct cmdline;
 static int take_study_option(struct cmdline *c, int opt, const char *arg);
 static int run_study(struct cmdline *c);
 
-enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE };
+enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE,
+       OPT_LIST_KEYS };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -122,6 +131,7 @@ static const struct option longopts[] = {
 	{ "trace", required_argument, NULL, OPT_TRACE },
 	{ "export", required_argument, NULL, OPT_EXPORT },
 	{ "force", no_argument, NULL, OPT_FORCE },
+	{ "list-keys", no_argument, NULL, OPT_LIST_KEYS },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -129,7 +139,7 @@ static const struct option longopts[] = {
  * designer or both use. */
 typedef struct cmdline {
 	zmp_batch_options bo;
-	int batch, ascii, nthreads, format_given;
+	int batch, ascii, nthreads, format_given, jobs_given, list_keys;
 	study_options so;        /* --study, --collect and what only they take */
 	int study_mode;
 } cmdline;
@@ -156,6 +166,7 @@ parse_jobs(cmdline *c, const char *arg)
 		return 2;
 	}
 	c->nthreads = (int)n;
+	c->jobs_given = 1;
 	return 0;
 }
 
@@ -220,6 +231,7 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 	case OPT_TRACE: return parse_trace(c, arg) ? 2 : -1;
 	case OPT_EXPORT: bo->export_dir = arg; break;
 	case OPT_FORCE: bo->force = 1; break;
+	case OPT_LIST_KEYS: c->list_keys = 1; break;
 	case 'h':
 		usage(stdout);
 		return 0;
@@ -257,6 +269,16 @@ check_combinations(cmdline *c)
 {
 	const zmp_batch_options *bo = &c->bo;
 
+	if (c->list_keys) {
+		/* a query for completion: anything else given is a mistake */
+		if (c->batch || bo->check || bo->variant || bo->nsets || c->format_given ||
+		    bo->output || bo->trace || bo->export_dir || bo->force || c->ascii ||
+		    c->jobs_given) {
+			fputs("zmptui: --list-keys goes with --load FILE only\n", stderr);
+			return 2;
+		}
+		return -1;
+	}
 	if (bo->check)
 		c->batch = 1;
 	if (!c->batch && (bo->nsets || c->format_given || bo->output || bo->trace ||
@@ -290,6 +312,8 @@ run_front_end(cmdline *c)
 	c->bo.load = resolve(c->bo.load, lbuf, sizeof lbuf);
 	c->bo.variant = resolve(c->bo.variant, vbuf, sizeof vbuf);
 	zmp_core_init();
+	if (c->list_keys)
+		return batch_list_keys(c->bo.load);
 	/* Past a file-size limit (ulimit -f) write() then fails with EFBIG,
 	 * which the atomic writers report, leaving the target intact and no
 	 * temporary file behind; the default action would kill us mid-write. */
@@ -345,7 +369,7 @@ run_study(cmdline *c)
 	char sbuf[PATH_MAX];
 	const char *bad = c->batch ? "--batch" : bo->load ? "--load" : bo->variant ? "--variant"
 	                : bo->nsets ? "--set" : bo->check ? "--check" : bo->trace ? "--trace"
-	                : c->ascii ? "--ascii" : NULL;
+	                : c->ascii ? "--ascii" : c->list_keys ? "--list-keys" : NULL;
 
 	if (bad) {
 		fprintf(stderr, "zmptui: %s does not go with --study or --collect\n", bad);

@@ -1,4 +1,4 @@
-/* batch.h - the headless front end: load, sweep, print (SPEC 7 contract).
+/* batch.h - the headless front end: load, sweep, print (doc/output.md §2).
  *
  * Owns: nothing beyond the call; reads the options, prints results to stdout
  * or --output (atomically), messages to stderr.  Returns the exit status:
@@ -32,5 +32,11 @@ typedef struct zmp_batch_options {
 } zmp_batch_options;
 
 int batch_run(const zmp_batch_options *o);
+
+/* --list-keys: every key --set (and the designer's :set) takes for LOAD,
+ * one a line, in the designer's order ([vehicle], payload.NAME.KEY, [test]);
+ * LOAD NULL: the bundled baseline's, which are every file's (no payloads).
+ * For shell completion.  Returns the exit status (2: LOAD does not load). */
+int batch_list_keys(const char *load);
 
 #endif

@@ -17,7 +17,8 @@
 #include "core/vehicle.h"
 #include "core/zmp.h"
 
-/* Simulated time beyond which a parameter set is refused (SPEC 5). */
+/* Simulated time beyond which a parameter set is refused
+ * (doc/physics.md §4.2). */
 #define SETTLE_LIMIT_S 3600.0
 
 /* Bounds on the work, in integrator steps rather than seconds so that a run
@@ -35,6 +36,10 @@
  * time or stiffness.  2e8 is about a minute of one core. */
 #define EXACT_EVAL_BUDGET 2e8
 #define EXACT_EVALS_PER_CYCLE 64
+/* A worker thread costs ~0.1 ms to make and join (and a malloc arena); one
+ * per this many evaluations at most, so the default 30-point exact sweep
+ * (~8000, about 1 ms) runs on one. */
+#define EXACT_EVALS_PER_THREAD 2e4
 #define POINT_STEP_FACTOR 20
 #define POINT_STEP_SLACK 10000
 /* Traces keep every sample: 5 arrays of this many doubles at most. */
@@ -418,29 +423,43 @@ build_grid(zmp_sweep *s)
 	return 0;
 }
 
-static int
-cost_cmp(const void *a, const void *b, void *ctx)
-{
-	const double *c = ctx;
-	int i = *(const int *)a, j = *(const int *)b;
+struct qitem {
+	double cost;
+	int i;
+};
 
-	if (c[i] != c[j])
-		return c[i] > c[j] ? -1 : 1;
-	return i - j;
+/* most expensive first, then by index (a total order: the same queue on
+ * every run) */
+static int
+qitem_cmp(const void *a, const void *b)
+{
+	const struct qitem *x = a, *y = b;
+
+	if (x->cost != y->cost)
+		return x->cost > y->cost ? -1 : 1;
+	return x->i - y->i;
 }
 
-/* insertion sort with context: n is small, and qsort_r is not C11 */
+/* ORDER = the indexes by COST.  qsort on (cost, index) pairs: up to 10000
+ * points, so no quadratic sort (an insertion sort took 7 ms of sweep_new
+ * at 3000 points).  Without memory the grid order stays: slower, not
+ * wrong. */
 static void
 sort_order(int *order, int n, const double *cost)
 {
-	int i, j;
+	struct qitem *q = malloc((size_t)n * sizeof *q);
+	int i;
 
-	for (i = 1; i < n; i++) {
-		int v = order[i];
-		for (j = i; j > 0 && cost_cmp(&order[j - 1], &v, (void *)cost) > 0; j--)
-			order[j] = order[j - 1];
-		order[j] = v;
+	if (q == NULL)
+		return;
+	for (i = 0; i < n; i++) {
+		q[i].cost = cost[order[i]];
+		q[i].i = order[i];
 	}
+	qsort(q, (size_t)n, sizeof *q, qitem_cmp);
+	for (i = 0; i < n; i++)
+		order[i] = q[i].i;
+	free(q);
 }
 
 zmp_sweep *
@@ -707,6 +726,24 @@ worker(void *arg)
 	return NULL;
 }
 
+/* NTHREADS as asked (<= 0: one per processor), no more than there are
+ * points, nor, for the closed form, than its work pays for. */
+static int
+thread_count(const zmp_sweep *s, int nthreads)
+{
+	if (nthreads <= 0)
+		nthreads = zmp_ncpus();
+	if (nthreads > s->res.npoints)
+		nthreads = s->res.npoints;
+	if (s->exact) {
+		double evals = (double)s->res.npoints * s->res.test.cycles * EXACT_EVALS_PER_CYCLE;
+		int worth = (int)(evals / EXACT_EVALS_PER_THREAD) + 1;
+		if (nthreads > worth)
+			nthreads = worth;
+	}
+	return nthreads > 0 ? nthreads : 1;
+}
+
 int
 sweep_start(zmp_sweep *s, int nthreads, zmp_err *err)
 {
@@ -714,10 +751,7 @@ sweep_start(zmp_sweep *s, int nthreads, zmp_err *err)
 
 	if (s->running)
 		return zmp_err_set(err, ZMP_ESYSTEM, "sweep already running");
-	if (nthreads <= 0)
-		nthreads = zmp_ncpus();
-	if (nthreads > s->res.npoints)
-		nthreads = s->res.npoints;
+	nthreads = thread_count(s, nthreads);
 	s->threads = calloc(nthreads, sizeof *s->threads);
 	if (s->threads == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
@@ -763,8 +797,7 @@ sweep_wait(zmp_sweep *s, zmp_err *err)
 int
 sweep_run(zmp_sweep *s, int nthreads, zmp_err *err)
 {
-	if (nthreads <= 0)
-		nthreads = zmp_ncpus();
+	nthreads = thread_count(s, nthreads);
 	if (nthreads == 1) {
 		/* no thread for a serial run: the benchmark's baseline */
 		s->running = 1;
@@ -906,7 +939,7 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
 		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: %.3g samples "
 		                   "(limit %ld): use fewer samples a period", f, nsamples,
 		                   TRACE_MAX_SAMPLES);
-	if (point_work(s, f, NULL) > SWEEP_STEP_BUDGET)
+	if (s->exact == NULL && point_work(s, f, NULL) > SWEEP_STEP_BUDGET)
 		return zmp_err_set(err, ZMP_EINPUT, "f = %.6g Hz: trace: too much work "
 		                   "(about %.3g integrator steps, limit %g)", f,
 		                   point_work(s, f, NULL), SWEEP_STEP_BUDGET);
