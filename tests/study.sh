@@ -285,6 +285,15 @@ awk -F'\t' '{ sub(/^mass=/, "", $2); sub(/^cg_height=/, "", $3)
 tally "lhs strata" "$T/chk"
 "$ZMPTUI" --study "$T/l.study" --list >"$T/l2"
 check "lhs: the same listing every time" cmp -s "$T/out" "$T/l2"
+expect_exit 0 "$ZMPTUI" --study "$T/l.study" --output "$T/lhs"
+expect_exit 0 "$ZMPTUI" --collect "$T/lhs" --export "$T/lex"
+check "lhs carpet: the samples as they are, 20 rows" \
+	[ "$(grep -c -v '^#' "$T/lex/carpet.dat")" -eq 20 ]
+check "lhs carpet: gridded with widths per axis" grep -q '^set dgrid3d 40,40 gauss ' "$T/lex/carpet.gp"
+if have gnuplot; then
+	ZMPTUI_GNUPLOT=gnuplot "$ZMPTUI" --collect "$T/lhs" --export "$T/lex2" >"$T/out" 2>"$T/err"
+	check "lhs carpet renders" [ -s "$T/lex2/carpet.png" ]
+fi
 
 # ---- the progress bar, when stderr is a terminal ----------------------------
 if have script; then

@@ -186,6 +186,33 @@ write_carpet_data(ex *x, const study_collected *c, const study_export_options *o
 	ex_close(x, fp, "carpet.dat");
 }
 
+/* lhs: the samples onto a grid by a Gaussian-weighted mean whose widths
+ * follow each axis's own span (a plain distance would mix a stiffness in
+ * N*m/rad with a height in m), about one sample spacing wide. */
+static void
+scattered_grid(FILE *fp, const study_collected *c, const study_export_options *o)
+{
+	double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
+	int keys[2] = { o->k1, o->k2 }, a;
+	long i, n = 0;
+
+	for (i = 0; i < c->n; i++) {
+		if (!c->ok[i])
+			continue;
+		n++;
+		for (a = 0; a < 2; a++) {
+			double v = study_case_si(c->s, i, keys[a]);
+			lo[a] = v < lo[a] ? v : lo[a];
+			hi[a] = v > hi[a] ? v : hi[a];
+		}
+	}
+	if (n < 2 || !(hi[0] > lo[0]) || !(hi[1] > lo[1]))
+		return;
+	fprintf(fp, "set dgrid3d 40,40 gauss %s,%s   # the samples, weighted onto a grid\n",
+	        report_n((hi[0] - lo[0]) / sqrt((double)n)).s,
+	        report_n((hi[1] - lo[1]) / sqrt((double)n)).s);
+}
+
 static void
 write_carpet_script(ex *x, const study_collected *c, const study_export_options *o)
 {
@@ -225,13 +252,15 @@ write_carpet_script(ex *x, const study_collected *c, const study_export_options 
 "    }\n"
 "}\n"
 "set view map\n"
-"set pm3d map\n"
+"set pm3d map interpolate 0,0   # smooth between the cases\n"
+"set autoscale xfix\n"
+"set autoscale yfix\n"
 "set contour base\n"
 "set cntrparam levels auto 8\n"
 "set cntrlabel onecolor\n"
 "unset key\n", report_metric_key(o->metric), report_version());
 	if (study_get_design(c->s) != STUDY_FULL)
-		fputs("set dgrid3d 40,40 qnorm 2   # scattered (lhs) samples onto a grid\n", fp);
+		scattered_grid(fp, c, o);
 	fputs("set xlabel ", fp);
 	gp_put_string(fp, study_key(c->s, o->k1));
 	fputs("\nset ylabel ", fp);
