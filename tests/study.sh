@@ -120,7 +120,9 @@ i1=$(inode "$D/case-000001/results.json")
 rm "$D/case-000002/done"                         # as if killed before the marker
 printf '{"half' >"$D/case-000003/results.json"   # and a torn file with no marker
 rm "$D/case-000003/done"
+echo '{"torn' >"$D/case-000003/results.json.tmpAbC123"   # a killed writer's temporary file
 expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$D"
+check "resume: a killed writer's temporary file is removed" [ ! -e "$D/case-000003/results.json.tmpAbC123" ]
 check "resume: 2 cases run, 4 skipped" grep -q '2 run, 4 already complete' "$T/err"
 check "resume: a done case is not rerun" [ "$(inode "$D/case-000001/results.json")" = "$i1" ]
 check "resume: the incomplete cases are complete again" \
@@ -215,6 +217,7 @@ for f in $(cat "$T/done-before"); do inode "${f%/done}/results.json"; done >"$T/
 check "after kill -9: no finished case was redone" cmp -s "$T/ino-before" "$T/ino-after"
 expect_exit 0 "$ZMPTUI" --collect "$K"
 check "after kill -9: all 400 cases collect as ok" [ "$(grep -c '	ok$' "$T/out")" -eq 400 ]
+check "after kill -9: no temporary file is left" [ -z "$(find "$K" -name '*.tmp*')" ]
 
 # ---- exports: effects and the carpet ----------------------------------------
 expect_exit 0 "$ZMPTUI" --collect "$D" --export "$T/ex" --metric notch_freq_hz

@@ -400,6 +400,25 @@ compute_case(run_ctx *x, long i, const char *cdir, zmp_err *err)
 	return failed ? CASE_FAILED : CASE_OK;
 }
 
+/* What a process killed while writing left in CDIR: its temporary files
+ * (we hold the case's lock, so no live process is writing them). */
+static void
+remove_leftovers(const char *cdir)
+{
+	DIR *d = opendir(cdir);
+	struct dirent *e;
+	char path[PATH_MAX + 300];
+
+	if (d == NULL)
+		return;
+	while ((e = readdir(d)) != NULL)
+		if (strstr(e->d_name, ".tmp") != NULL) {
+			snprintf(path, sizeof path, "%s/%s", cdir, e->d_name);
+			unlink(path);
+		}
+	closedir(d);
+}
+
 /* Case I under its lock: skipped when complete (unless --force) or when
  * another process holds it. */
 static case_status
@@ -433,8 +452,10 @@ run_case(run_ctx *x, long i, int *skipped, zmp_err *err)
 		if (unlink(lock) != 0 && errno != ENOENT) {
 			zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot remove: %s", lock, strerror(errno));
 			st = CASE_SYSTEM;
-		} else
+		} else {
+			remove_leftovers(cdir);
 			st = compute_case(x, i, cdir, err);
+		}
 	}
 	close(fd);   /* releases the lock */
 	return (case_status)st;
