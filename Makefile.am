@@ -24,7 +24,8 @@ src_core_libzmp_a_SOURCES = \
 	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
-	src/core/atomicfile.c src/core/atomicfile.h
+	src/core/atomicfile.c src/core/atomicfile.h \
+	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
 # ---- report library: what is written for people and programs ---------------
@@ -57,8 +58,10 @@ DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)
 noinst_LIBRARIES += src/batch/libbatch.a src/export/libexport.a
 src_batch_libbatch_a_SOURCES = \
 	src/batch/batch.c src/batch/batch.h \
-	src/batch/traceout.c src/batch/traceout.h
+	src/batch/traceout.c src/batch/traceout.h \
+	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c
 src_export_libexport_a_SOURCES = \
+	src/export/study_export.c src/export/study_export.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
 	src/export/summary.c src/export/render.c \
@@ -85,7 +88,11 @@ examplesdir = $(pkgdatadir)/examples
 dist_examples_DATA = \
 	share/zmptui/examples/gmc2500-unladen.cfg \
 	share/zmptui/examples/gmc2500-loaded.cfg \
-	share/zmptui/examples/gmc2500-loaded-mf.cfg
+	share/zmptui/examples/gmc2500-loaded-mf.cfg \
+	share/zmptui/examples/gmc2500.study
+
+# the Slurm job-array script of doc/studies.md §5
+dist_pkgdata_DATA = share/zmptui/study.sbatch
 
 # bash completion (configure: --with-bash-completion-dir)
 dist_bashcompletion_DATA = share/bash-completion/zmptui
@@ -101,7 +108,7 @@ check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
-	tests/test_cmdparse tests/test_tyre
+	tests/test_cmdparse tests/test_tyre tests/test_study
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -121,6 +128,8 @@ tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
 tests_test_exact_LDADD = $(CORE_LIBS)
+tests_test_study_SOURCES = tests/test_study.c tests/check.h
+tests_test_study_LDADD = $(CORE_LIBS)
 tests_test_report_SOURCES = tests/test_report.c tests/check.h
 tests_test_report_LDADD = $(REPORT_LIBS)
 # the designer's logic is curses-free: its tests link no terminal library
@@ -133,7 +142,8 @@ tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
-	tests/options.sh tests/completion.sh
+	tests/options.sh tests/completion.sh tests/study.sh \
+	tests/study_parallel.sh tests/study_slurm.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data
 
@@ -176,7 +186,8 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
-	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c
+	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
+	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \

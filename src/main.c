@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "batch/batch.h"
+#include "batch/study_run.h"
 #include "core/datadir.h"
 #include "core/units.h"
 #include "core/analysis.h"
@@ -28,6 +29,10 @@ usage(FILE *fp)
 "              [--trace FREQ] [--export DIR [--force]]\n"
 "              [--amplitudes DEG,DEG,...] [--critical]\n"
 "       zmptui --list-keys [--load FILE]\n"
+"       zmptui --study S (--list | --output DIR [--case N | --cases A-B]\n"
+"              [--force] [-j N])\n"
+"       zmptui --collect DIR [--format tsv|csv|json] [--output FILE]\n"
+"              [--export OUT [--metric M] [--over KEY1,KEY2] [--force]]\n"
 "Evaluate vehicle rollover propensity with the Zero-Moment Point in the\n"
 "frequency domain: the Bode response steer -> y_zmp of a yaw-roll model.\n"
 "\n"
@@ -62,6 +67,19 @@ usage(FILE *fp)
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "      --list-keys        print the keys --set takes for --load FILE (without:\n"
 "                         those every file has), one a line, and exit\n"
+"      --study S          a study file (many variants of one base config,\n"
+"                         doc/studies.md): --list its cases, or run them\n"
+"                         into --output DIR, one folder per case, skipping\n"
+"                         complete cases unless --force\n"
+"      --list             print the study's cases (number and settings)\n"
+"      --case N           run case N only (from 0, as Slurm array task IDs\n"
+"                         and HTCondor's $(Process) count)\n"
+"      --cases A-B        run cases A to B (B past the last case stops there)\n"
+"      --collect DIR      one table of a study folder's cases in case order:\n"
+"                         settings, metrics, status (ok, failed, missing)\n"
+"      --metric M         with --collect DIR --export OUT: the metric of the\n"
+"                         carpet and of the effects' ranking (peak_gain_db)\n"
+"      --over K1,K2       the carpet's two keys (default: the first two)\n"
 "  -h, --help             show this help and exit\n"
 "      --version          show the version and exit\n"
 "\n"
@@ -83,6 +101,23 @@ resolve(const char *arg, char *buf, size_t len)
 	return arg;
 }
 
+/* ---- studies (doc/studies.md §3) ------------------------------------- */
+
+enum { OPT_STUDY = 512, OPT_LIST, OPT_CASE, OPT_CASES, OPT_COLLECT, OPT_METRIC, OPT_OVER,
+       OPT_STUDY_END };
+#define STUDY_LONGOPTS \
+	{ "study", required_argument, NULL, OPT_STUDY }, \
+	{ "list", no_argument, NULL, OPT_LIST }, \
+	{ "case", required_argument, NULL, OPT_CASE }, \
+	{ "cases", required_argument, NULL, OPT_CASES }, \
+	{ "collect", required_argument, NULL, OPT_COLLECT }, \
+	{ "metric", required_argument, NULL, OPT_METRIC }, \
+	{ "over", required_argument, NULL, OPT_OVER },
+
+struct cmdline;
+static int take_study_option(struct cmdline *c, int opt, const char *arg);
+static int run_study(struct cmdline *c);
+
 enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPORT, OPT_FORCE,
        OPT_LIST_KEYS };
 /* the amplitude options (doc/physics.md §12), apart from the others */
@@ -98,6 +133,7 @@ static const struct option longopts[] = {
 	{ "output", required_argument, NULL, 'o' },
 	{ "jobs", required_argument, NULL, 'j' },
 	{ "ascii", no_argument, NULL, OPT_ASCII },
+	STUDY_LONGOPTS
 	{ "help", no_argument, NULL, 'h' },
 	{ "version", no_argument, NULL, OPT_VERSION },
 	{ "trace", required_argument, NULL, OPT_TRACE },
@@ -115,6 +151,8 @@ typedef struct cmdline {
 	zmp_batch_options bo;
 	int batch, ascii, nthreads, format_given, jobs_given, list_keys;
 	double amplitudes[ZMP_MAX_AMPLITUDES];   /* --amplitudes, rad */
+	study_options so;        /* --study, --collect and what only they take */
+	int study_mode;
 } cmdline;
 
 /* Exit status of a bad command line, after saying where help is. */
@@ -241,6 +279,8 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 		printf("zmptui %s\n", report_version());
 		return 0;
 	default:
+		if (opt >= OPT_STUDY && opt < OPT_STUDY_END)
+			return take_study_option(c, opt, arg);
 		return bad_option(opt, argv);
 	}
 	return -1;
@@ -340,6 +380,83 @@ run_front_end(cmdline *c)
 	return tui_run(&to);
 }
 
+/* A study option.  -1 to go on, else the exit status of a bad one. */
+static int
+take_study_option(cmdline *c, int opt, const char *arg)
+{
+	study_options *so = &c->so;
+
+	c->study_mode = 1;
+	switch (opt) {
+	case OPT_STUDY: so->study = arg; break;
+	case OPT_LIST: so->list = 1; break;
+	case OPT_COLLECT: so->collect = arg; break;
+	case OPT_METRIC: so->metric = arg; break;
+	case OPT_OVER: so->over = arg; break;
+	default:
+		if (so->have_range || study_parse_range(arg, opt == OPT_CASES, &so->first,
+		                                        &so->last) != 0) {
+			fprintf(stderr, "zmptui: %s: '%s' is not %s\n",
+			        opt == OPT_CASE ? "--case" : "--cases", arg,
+			        so->have_range ? "allowed twice (one --case or --cases)"
+			        : opt == OPT_CASE ? "a case number (0, 1, ...)"
+			                          : "a range of case numbers A-B, A <= B");
+			return 2;
+		}
+		so->have_range = 1;
+	}
+	return -1;
+}
+
+/* --study or --collect: the options that go with them, then the study
+ * front end; its exit status. */
+static int
+run_study(cmdline *c)
+{
+	study_options *so = &c->so;
+	const zmp_batch_options *bo = &c->bo;
+	char sbuf[PATH_MAX];
+	const char *bad = c->batch ? "--batch" : bo->load ? "--load" : bo->variant ? "--variant"
+	                : bo->nsets ? "--set" : bo->check ? "--check" : bo->trace ? "--trace"
+	                : c->ascii ? "--ascii" : c->list_keys ? "--list-keys" : NULL;
+
+	if (bad) {
+		fprintf(stderr, "zmptui: %s does not go with --study or --collect\n", bad);
+		return usage_error();
+	}
+	if (!so->study == !so->collect) {
+		fputs("zmptui: give one of --study S or --collect DIR\n", stderr);
+		return usage_error();
+	}
+	so->study = resolve(so->study, sbuf, sizeof sbuf);   /* a bundled example by name */
+	so->output = bo->output;
+	so->force = bo->force;
+	so->format = bo->format;
+	so->nthreads = c->nthreads;
+	so->export_dir = bo->export_dir;
+	if (so->study && (so->list ? bo->output || so->have_range || bo->force
+	                  : !bo->output)) {
+		fputs(so->list ? "zmptui: --list prints the cases: no --output, --case or --force\n"
+		               : "zmptui: --study S needs --list, or --output DIR to run cases in\n",
+		      stderr);
+		return usage_error();
+	}
+	if (so->study && (c->format_given || bo->export_dir || so->metric || so->over)) {
+		fputs("zmptui: --format, --export, --metric and --over go with --collect DIR\n",
+		      stderr);
+		return usage_error();
+	}
+	if (so->collect && (so->list || so->have_range || (bo->force && !bo->export_dir) ||
+	                    ((so->metric || so->over) && !bo->export_dir))) {
+		fputs("zmptui: --collect DIR takes --format, --output FILE, and --export OUT "
+		      "with --metric, --over and --force\n", stderr);
+		return usage_error();
+	}
+	zmp_core_init();
+	signal(SIGXFSZ, SIG_IGN);   /* as in run_front_end */
+	return study_main(so);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -355,7 +472,7 @@ main(int argc, char **argv)
 	c.bo.format = ZMP_FMT_TSV;
 	rc = parse_args(&c, argc, argv);
 	if (rc < 0)
-		rc = check_combinations(&c);
+		rc = c.study_mode ? run_study(&c) : check_combinations(&c);
 	if (rc < 0)
 		rc = run_front_end(&c);
 	free((void *)c.bo.sets);
