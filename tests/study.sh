@@ -91,9 +91,9 @@ import json, sys, csv
 d, tsv, js, cs = sys.argv[1:5]
 rows = [l.rstrip("\n").split("\t") for l in open(tsv)]
 hdr = rows[0]
-names = ["dc_gain_db", "peak_gain_db", "peak_freq_hz", "notch_gain_db", "notch_freq_hz",
-         "roll_freq_hz", "roll_damping_ratio", "static_y_zmp_m", "critical_steer_deg",
-         "critical_freq_hz"]
+# the metric columns: every metric key of a case's own results, in order
+# (doc/output.md §1, §5), the table's settings and status around them
+names = list(json.load(open(d + "/case-000000/results.json"))["baseline"]["metrics"])
 print("ok" if hdr == ["case", "mass", "speed"] + names + ["status"] else "FAIL header %s" % hdr)
 mass, speed = [2500, 2600], [20, 25, 30]
 J = json.load(open(js))
