@@ -342,6 +342,16 @@ test_sweeps_and_edits(void)
 	/* a new edit drops what could be redone */
 	CHECK(session_set(&s, SES_BASE, "mass", "2600 kg", &e) == 0);
 	CHECK(session_redo(&s, NULL, 0) == -1);
+	/* the last edit's name follows undo and redo (the status line's
+	 * "edited: KEY"): after an undo it is the edit before, not the one
+	 * undone */
+	CHECK(session_set(&s, SES_BASE, "cg_height", "0.8 m", &e) == 0);
+	CHECK(strcmp(s.last_edit, "cg_height") == 0);
+	CHECK(session_undo(&s, NULL, 0) == 0);
+	CHECK(strcmp(s.last_edit, "mass") == 0);
+	CHECK(session_redo(&s, NULL, 0) == 0);
+	CHECK(strcmp(s.last_edit, "cg_height") == 0);
+	CHECK(session_undo(&s, NULL, 0) == 0);
 
 	/* Ctrl-C: the sweeps the edit started stop, the preview stays */
 	session_drawn(&s);
@@ -350,6 +360,19 @@ test_sweeps_and_edits(void)
 	CHECK(!session_busy(&s));
 	CHECK(s.c[SES_BASE].have_res && s.c[SES_BASE].res.npoints == 30);
 	CHECK(session_cancel(&s) == 0);
+
+	/* ':run' sweeps a cancelled set again, to the end.  Cancelled before
+	 * the first draw, so no point was simulated whatever the machine's
+	 * speed: the restart has all 30 to do. */
+	CHECK(session_set(&s, SES_BASE, "mass", "2610 kg", &e) == 0);
+	CHECK(session_cancel(&s) == 1);
+	CHECK(s.c[SES_BASE].cancelled && s.c[SES_BASE].res.nsimulated == 0);
+	CHECK(session_run(&s) == 1);
+	CHECK(run_sweeps(&s) == 0);
+	for (int i = 0; i < 2; i++)
+		CHECK(!s.c[i].cancelled && s.c[i].res.nsimulated + s.c[i].res.nfailed == 30);
+	CHECK(strcmp(text(&s, SES_BASE, "mass"), "2610 kg") == 0);
+	CHECK(session_run(&s) == 0);   /* nothing stopped short: nothing to do */
 	session_fini(&s);
 }
 

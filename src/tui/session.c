@@ -444,6 +444,10 @@ undo_redo(session *s, ses_snap *from, int *nfrom, ses_snap *to, int *nto,
 	/* p now receives the current state and goes onto the other stack */
 	snap_exchange(s, &p);
 	snap_push(to, nto, &p);
+	/* the edit the state now ends with (the status line's "edited: KEY"),
+	 * or none when back at the start */
+	snprintf(s->last_edit, sizeof s->last_edit, "%s",
+	         s->nundo > 0 ? s->undo[s->nundo - 1].what : "");
 	s->t_edit = session_now();
 	s->pending_preview = 1;
 	restart_all(s);
@@ -576,6 +580,25 @@ session_cancel(session *s)
 	if (any) {
 		session_poll(s);
 		s->pending_full = 0;
+	}
+	return any;
+}
+
+int
+session_run(session *s)
+{
+	int any = 0;
+	for (int i = 0; i < 2; i++) {
+		ses_curve *c = &s->c[i];
+		if (c->cfg && c->sweep && c->finished && c->have_res &&
+		    c->res.nsimulated + c->res.nfailed < c->res.npoints) {
+			curve_restart(s, c);
+			any = 1;
+		}
+	}
+	if (any) {
+		update_delta(s);
+		s->pending_full = 1;
 	}
 	return any;
 }

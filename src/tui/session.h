@@ -98,6 +98,9 @@ int session_poll(session *s);
 int session_notify_fd(const session *s);
 int session_busy(const session *s);    /* a sweep is unfinished */
 int session_cancel(session *s);        /* 1 if a running sweep was cancelled */
+/* Sweep again every curve whose sweep stopped short (cancelled): 1 if one
+ * was restarted (it starts at the next session_drawn), 0 if none needed. */
+int session_run(session *s);
 void session_progress(const session *s, int *done, int *total);
 
 /* The TUI calls this after each redraw: it logs the preview's timing
