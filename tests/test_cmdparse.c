@@ -29,6 +29,21 @@ test_split(void)
 	CHECK(cmdparse_lookup("Set") == -1 && cmdparse_lookup("") == -1);
 	CHECK(cmdparse_lookup("export!") == CMD_EXPORT_FORCE);
 
+	/* a quoted value loses its quotes: a name with blanks and '#' */
+	snprintf(line, sizeof line, "name \"Truck #2\"");
+	CHECK(cmdparse_set(line, &key, &val) == 0 && strcmp(val, "Truck #2") == 0);
+	snprintf(line, sizeof line, "name 'Truck'");
+	CHECK(cmdparse_set(line, &key, &val) == 0 && strcmp(val, "Truck") == 0);
+	/* not one pair enclosing it whole: kept as typed */
+	snprintf(line, sizeof line, "name \"a\" and \"b\"");
+	CHECK(cmdparse_set(line, &key, &val) == 0 && strcmp(val, "\"a\" and \"b\"") == 0);
+	snprintf(line, sizeof line, "name \"x'");
+	CHECK(cmdparse_set(line, &key, &val) == 0 && strcmp(val, "\"x'") == 0);
+	snprintf(line, sizeof line, "\"");
+	CHECK(strcmp(cmdparse_unquote(line), "\"") == 0);
+	snprintf(line, sizeof line, "\"\"");
+	CHECK(strcmp(cmdparse_unquote(line), "") == 0);
+
 	snprintf(line, sizeof line, "mass");
 	CHECK(cmdparse_set(line, &key, &val) < 0);   /* no value */
 	snprintf(line, sizeof line, "  ");
@@ -41,7 +56,7 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 14);
+	CHECK(n == CMD_COUNT && n == 17);
 	CHECK(strcmp(cmdparse_name(0), "set") == 0);
 	CHECK(strcmp(cmdparse_name(CMD_WQ), "wq") == 0);
 	CHECK(cmdparse_name(-1) == NULL);

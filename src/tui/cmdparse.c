@@ -13,7 +13,8 @@
  * functions by cmd_id) cannot drift apart. */
 static const char *const cmd_names[CMD_COUNT] = {
 	[CMD_SET] = "set", [CMD_PAYLOAD] = "payload", [CMD_LOAD] = "load",
-	[CMD_VARIANT] = "variant", [CMD_SWAP] = "swap", [CMD_SAVE] = "save",
+	[CMD_VARIANT] = "variant", [CMD_DROP] = "drop", [CMD_SWAP] = "swap",
+	[CMD_RELOAD] = "reload", [CMD_RUN] = "run", [CMD_SAVE] = "save",
 	[CMD_W] = "w", [CMD_EXPORT] = "export", [CMD_EXPORT_FORCE] = "export!",
 	[CMD_HELP] = "help", [CMD_Q] = "q", [CMD_Q_FORCE] = "q!",
 	[CMD_QUIT] = "quit", [CMD_WQ] = "wq",
@@ -80,7 +81,22 @@ cmdparse_set(char *args, char **key, char **value)
 	*key = cmdparse_next_word(&args);
 	*value = cmdparse_skip_ws(args);
 	cmdparse_trim_end(*value);
-	return *key == NULL || **value == '\0' ? -1 : 0;
+	if (*key == NULL || **value == '\0')
+		return -1;
+	*value = cmdparse_unquote(*value);
+	return 0;
+}
+
+char *
+cmdparse_unquote(char *value)
+{
+	size_t n = strlen(value);
+	if (n >= 2 && (value[0] == '"' || value[0] == '\'') && value[n - 1] == value[0] &&
+	    memchr(value + 1, value[0], n - 2) == NULL) {
+		value[n - 1] = '\0';
+		return value + 1;
+	}
+	return value;
 }
 
 payload_verb

@@ -15,8 +15,9 @@
 
 /* The ':' commands, in the order help and completion list them. */
 typedef enum {
-	CMD_SET = 0, CMD_PAYLOAD, CMD_LOAD, CMD_VARIANT, CMD_SWAP, CMD_SAVE, CMD_W,
-	CMD_EXPORT, CMD_EXPORT_FORCE, CMD_HELP, CMD_Q, CMD_Q_FORCE, CMD_QUIT, CMD_WQ,
+	CMD_SET = 0, CMD_PAYLOAD, CMD_LOAD, CMD_VARIANT, CMD_DROP, CMD_SWAP, CMD_RELOAD,
+	CMD_RUN, CMD_SAVE, CMD_W, CMD_EXPORT, CMD_EXPORT_FORCE, CMD_HELP, CMD_Q,
+	CMD_Q_FORCE, CMD_QUIT, CMD_WQ,
 	CMD_COUNT
 } cmd_id;
 
@@ -32,8 +33,12 @@ char *cmdparse_next_word(char **s);
  * off into *NAME (NULL: an empty line) and *ARGS left at the rest. */
 void cmdparse_split(char *line, char **name, char **args);
 
-/* ':set KEY VALUE [UNIT]': 0 with KEY and VALUE (trimmed), -1: usage. */
+/* ':set KEY VALUE [UNIT]': 0 with KEY and VALUE (trimmed, and a value
+ * quoted whole - "Truck #2" - without its quotes), -1: usage. */
 int cmdparse_set(char *args, char **key, char **value);
+/* VALUE without the quotes around it, when one pair of " or ' encloses it
+ * whole (what a user types for a name with blanks or '#'); in place. */
+char *cmdparse_unquote(char *value);
 
 /* ':payload add NAME ASSIGNMENTS' / ':payload rm|remove NAME'. */
 typedef enum { PAYLOAD_BAD = 0, PAYLOAD_ADD, PAYLOAD_RM } payload_verb;
