@@ -45,8 +45,14 @@ atomic_open(const char *path, zmp_err *err)
 	sprintf(af->tmp, "%s.tmpXXXXXX", path);
 	fd = mkstemp(af->tmp);
 	if (fd < 0) {
-		zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot create a temporary file: %s",
-		            path, strerror(errno));
+		/* where and why: the file is written beside its target and
+		 * renamed over it, so the folder must be writable */
+		int e = errno;
+		const char *slash = strrchr(path, '/');
+		int dl = slash == NULL ? 1 : slash == path ? 1 : (int)(slash - path);
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot create a temporary file in %.*s "
+		            "(files are written beside their target, then renamed over it): %s",
+		            path, dl, slash == NULL ? "." : path, strerror(e));
 		goto fail;
 	}
 	af->fp = fdopen(fd, "w");

@@ -34,7 +34,9 @@ ex_target_paths(const char *dir, char *path, size_t len, char *parent, size_t pl
 	if (strcmp(path, "/") == 0 || strcmp(path, ".") == 0 || strcmp(path, "..") == 0 ||
 	    (n >= 2 && strcmp(path + n - 2, "/.") == 0) ||
 	    (n >= 3 && strcmp(path + n - 3, "/..") == 0))
-		return zmp_err_set(err, ZMP_EINPUT, "%s: give the export folder by its own name", dir);
+		return zmp_err_set(err, ZMP_EINPUT, "%s: not a folder the export can replace; "
+		                   "name a new folder (e.g. %s/review)", dir,
+		                   strcmp(path, "/") == 0 ? "" : path);
 	if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode) && stat(path, &st) == 0 &&
 	    S_ISDIR(st.st_mode)) {
 		if (realpath(path, tmp) == NULL || strlen(tmp) >= len - 32)
