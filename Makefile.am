@@ -60,7 +60,7 @@ zmptui_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
-	src/tui/keys.c
+	src/tui/keys.c src/tui/term.c
 zmptui_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_LDADD = src/tui/libdesigner.a $(REPORT_LIBS) $(NCURSESW_LIBS) $(READLINE_LIBS)
 

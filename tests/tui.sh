@@ -110,6 +110,25 @@ wait_re() {
 	done
 }
 
+# wait_bottom NAME TEXT [DESC]: until the last two rows, read as one line
+# (a long message or question takes both), show TEXT.
+wait_bottom() {
+	_end=$(($(date +%s) + DEADLINE))
+	while :; do
+		grab "$1"
+		if tail -2 "$T/screen" | sed 's/ *$//' | tr '\n' ' ' | grep -F -q -- "$2"; then
+			pass
+			return 0
+		fi
+		if [ "$(date +%s)" -ge "$_end" ]; then
+			fail "${3:-the bottom rows show '$2'}" "(waited ${DEADLINE}s; the screen:)"
+			sed 's/^/        |/' "$T/screen"
+			return 1
+		fi
+		sleep 0.1
+	done
+}
+
 # wait_dead NAME: until the designer has exited; its status in $dead_status.
 wait_dead() {
 	_end=$(($(date +%s) + DEADLINE))
@@ -499,8 +518,13 @@ if grep -F -q "exporting..." "$T/screen"; then pass; else
 fi
 text exp ":export $T/exp2"
 key exp Enter
-wait_for exp "is running: wait for it" "a second :export while one runs is refused"
+wait_for exp "export to $T/exp2 waits for the one to $T/exp1 (1 waiting)" \
+	"a second :export while one runs waits for it (queued)"
+wait_for exp "exporting (1 waiting)..." "the status line counts the waiting export"
+[ -e "$T/exp2" ] && fail "the queued export has not started yet" || pass
 wait_for exp "exported to $T/exp1" "the export reports its folder when done"
+wait_for exp "exported to $T/exp2" "then the queued one runs and reports"
+check "the queued export wrote its folder" test -s "$T/exp2/gain.gp"
 check ":export writes gain.gp" test -s "$T/exp1/gain.gp"
 check ":export writes the summary" test -s "$T/exp1/summary.txt"
 check ":export writes the trace script" test -s "$T/exp1/trace.gp"
@@ -508,7 +532,6 @@ if have gnuplot; then
 	check ":export renders gain.png (gnuplot installed)" test -s "$T/exp1/gain.png"
 	wait_for exp "(png svg" "the message names the formats rendered"
 fi
-[ -e "$T/exp2" ] && fail "the refused second export wrote nothing" || pass
 mkdir "$T/full"
 echo keep >"$T/full/keep.txt"
 text exp ":export $T/full"
@@ -645,7 +668,7 @@ wait_dead chg2
 echo '# changed after the hang-up' >>"$A"
 touch -d "@$(($(date +%s) + 60))" "$A"   # later than the recovery file, whatever the clock's grain
 start chg3 100x30 C.UTF-8 --load "$A"
-wait_for chg3 "(the file changed on disk since). Restore them? (y/n)" \
+wait_bottom chg3 "(the file changed on disk since). Restore them? (y/n)" \
 	"the recovery question says the file changed since"
 key chg3 n
 wait_for chg3 "recovered edits discarded"

@@ -5,8 +5,11 @@
  * prep/deprep), no signal handlers, no environment changes, and no output
  * stream worth the name (/dev/null).  Keys reach it one byte at a time from
  * the designer's getch loop through rl_getc_function; it shows nothing
- * itself - rl_redisplay_function only asks for a redraw, and draw.c paints
- * rl_line_buffer and rl_point into the command line or the edit field.
+ * itself - every key fed is followed by a redraw (cmdline_key returns
+ * TR_REDRAW), and draw.c paints rl_line_buffer and rl_point into the command
+ * line or the edit field.  A finished line goes to its handler (commands,
+ * the in-place edit, '/' find), whose tui_react cmdline_key hands back to
+ * tui.c: readline never changes the mode itself.
  */
 #include "tui/tui_int.h"
 #include "tui/cmdparse.h"
@@ -32,6 +35,8 @@
 static tui *rl_tui;
 
 static int pending_key = -1;   /* the byte rl_getc_function hands over next */
+static tui_mode line_mode;     /* what the line being read is for */
+static tui_react line_react;   /* what its handler wanted, for cmdline_key */
 static char history_path[PATH_MAX];
 static FILE *devnull;
 
@@ -53,8 +58,7 @@ rl_avail_cb(void)
 static void
 rl_redisplay_cb(void)
 {
-	if (rl_tui)
-		rl_tui->dirty_screen = 1;
+	/* nothing: cmdline_key asks tui.c for a redraw after every key */
 }
 
 static void
@@ -76,8 +80,8 @@ rl_matches_cb(char **matches, int num, int max_len)
 	(void)max_len;
 	if (rl_tui == NULL)
 		return;
-	char *m = rl_tui->msg;
-	size_t n = 0, cap = sizeof rl_tui->msg;
+	char m[sizeof rl_tui->msg];
+	size_t n = 0, cap = sizeof m;
 	m[0] = '\0';
 	for (int i = 1; i <= num && n + 8 < cap; i++) {
 		int k = snprintf(m + n, cap - n, "%s%s", i > 1 ? "  " : "", matches[i]);
@@ -87,40 +91,41 @@ rl_matches_cb(char **matches, int num, int max_len)
 		}
 		n += (size_t)k;
 	}
-	rl_tui->msg_err = 0;
-	rl_tui->dirty_screen = 1;
+	tui_message(rl_tui, 0, "%s", m);
 }
 
 static void
 line_cb(char *line)
 {
 	tui *t = rl_tui;
-	tui_mode mode = t->mode;
 
-	/* Leave the mode first: the command may open another (help, confirm). */
+	/* The line is done: readline's handler goes; tui.c leaves the mode
+	 * (TR_NORMAL) before the handler's own reaction (help, a question). */
 	rl_callback_handler_remove();
-	t->mode = MODE_NORMAL;
-	t->dirty_screen = 1;
+	line_react = TR_NORMAL | TR_REDRAW;
 	if (line == NULL)   /* Ctrl-D on an empty line */
 		return;
-	if (mode == MODE_COMMAND) {
+	if (line_mode == MODE_COMMAND) {
 		if (*line)
 			cmdline_history_add(line);
-		cmd_execute(t, line);
-	} else if (mode == MODE_EDIT) {
-		zmp_err e;
+		line_react |= cmd_execute(t, line);
+	} else if (line_mode == MODE_EDIT) {
 		/* history gets the equivalent command, so an edit can be
 		 * repeated or adapted from the ':' line */
 		char hist[1200];
 		snprintf(hist, sizeof hist, "set %s %s", t->edit_key, line);
 		cmdline_history_add(hist);
-		if (session_set(&t->ses, t->shown, t->edit_key, line, &e) < 0)
-			tui_message(t, 1, "%s", e.msg);
+		line_react |= cmd_set_value(t, t->edit_key, line);
+	} else if (line_mode == MODE_FIND) {
+		if (*line == '\0')
+			line_react |= keys_find(t, t->find_last, 1) < 0 && t->find_last[0]
+			              ? tui_message(t, 1, "/%s: no such key", t->find_last) : TR_NONE;
 		else {
-			char now[256] = "";
-			config_get_text(t->ses.c[t->shown].cfg, t->edit_key, now, sizeof now);
-			tui_message(t, 0, "%s = %s", t->edit_key, now);
-			tui_after_edit(t);
+			snprintf(t->find_last, sizeof t->find_last, "%s", line);
+			if (keys_find(t, line, 0) < 0)
+				line_react |= tui_message(t, 1, "/%s: no such key (n repeats a find)", line);
+			else
+				line_react |= tui_message(t, 0, "/%s (n: next)", line);
 		}
 	}
 	free(line);
@@ -190,7 +195,7 @@ complete_cb(const char *text, int start, int end)
 {
 	(void)end;
 	rl_attempted_completion_over = 1;   /* no file names unless asked for */
-	if (rl_tui == NULL || rl_tui->mode != MODE_COMMAND)
+	if (rl_tui == NULL || line_mode != MODE_COMMAND)
 		return NULL;
 
 	comp_reset();
@@ -292,8 +297,7 @@ cmdline_init(tui *t)
 void
 cmdline_fini(tui *t)
 {
-	(void)t;
-	if (t->mode == MODE_EDIT || t->mode == MODE_COMMAND)
+	if (t->mode == MODE_EDIT || t->mode == MODE_COMMAND || t->mode == MODE_FIND)
 		rl_callback_handler_remove();
 	if (history_path[0])
 		history_truncate_file(history_path, 1000);
@@ -306,19 +310,19 @@ cmdline_fini(tui *t)
 }
 
 void
-cmdline_begin(tui *t, tui_mode mode, const char *prefill)
+cmdline_begin(tui_mode mode, const char *prefill)
 {
-	t->mode = mode;
-	rl_callback_handler_install(mode == MODE_COMMAND ? ":" : "", line_cb);
+	line_mode = mode;
+	rl_callback_handler_install(mode == MODE_COMMAND ? ":" : mode == MODE_FIND ? "/" : "",
+	                            line_cb);
 	if (prefill && *prefill) {
 		rl_insert_text(prefill);
 		rl_point = rl_end;
 	}
-	t->dirty_screen = 1;
 }
 
 void
-cmdline_abort(tui *t)
+cmdline_abort(void)
 {
 	/* Clear readline's half-done state (an isearch, a numeric argument)
 	 * before dropping the line. */
@@ -326,8 +330,6 @@ cmdline_abort(tui *t)
 	rl_replace_line("", 0);
 	rl_point = rl_end = 0;
 	rl_callback_handler_remove();
-	t->mode = MODE_NORMAL;
-	t->dirty_screen = 1;
 }
 
 static void
@@ -337,9 +339,11 @@ feed(int byte)
 	rl_callback_read_char();
 }
 
-void
+tui_react
 cmdline_key(tui *t, int ch)
 {
+	(void)t;
+	line_react = TR_NONE;
 	/* Curses decodes the special keys (keypad mode); readline has no
 	 * terminfo of ours, so map them onto its commands directly. */
 	switch (ch) {
@@ -348,11 +352,11 @@ cmdline_key(tui *t, int ch)
 	case KEY_HOME: rl_beg_of_line(1, 0); break;
 	case KEY_END: rl_end_of_line(1, 0); break;
 	case KEY_UP:
-		if (t->mode == MODE_COMMAND)
+		if (line_mode == MODE_COMMAND)
 			rl_get_previous_history(1, 0);
 		break;
 	case KEY_DOWN:
-		if (t->mode == MODE_COMMAND)
+		if (line_mode == MODE_COMMAND)
 			rl_get_next_history(1, 0);
 		break;
 	case KEY_DC: rl_delete(1, 0); break;
@@ -363,7 +367,7 @@ cmdline_key(tui *t, int ch)
 			feed(ch);
 		break;
 	}
-	t->dirty_screen = 1;
+	return line_react | TR_REDRAW;
 }
 
 const char *

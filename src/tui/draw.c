@@ -24,14 +24,13 @@
 #define MIN_COLS 80
 #define MIN_ROWS 24
 
-void
-draw_init_colors(tui *t)
+int
+draw_init_colors(void)
 {
 	const char *nc = getenv("NO_COLOR");
 	/* https://no-color.org: present and not empty means no colour */
-	t->color = has_colors() && !(nc && *nc);
-	if (!t->color)
-		return;
+	if (!has_colors() || (nc && *nc))
+		return 0;
 	start_color();
 	use_default_colors();
 	init_pair(PAIR_BASE, COLOR_CYAN, -1);
@@ -39,6 +38,7 @@ draw_init_colors(tui *t)
 	init_pair(PAIR_BOTH, COLOR_GREEN, -1);
 	init_pair(PAIR_ERR, COLOR_RED, -1);
 	init_pair(PAIR_DIM, COLOR_BLUE, -1);
+	return 1;
 }
 
 int
@@ -133,7 +133,7 @@ base_name(const char *path)
 /* ---- title ------------------------------------------------------------ */
 
 static void
-draw_title(tui *t, int w)
+draw_title(const tui *t, int w)
 {
 	char buf[1024];
 	const session *s = &t->ses;
@@ -200,7 +200,7 @@ trace_value(const zmp_trace *tr, trace_qty q, int i)
 /* One of the four stacked plots: a title row, then the canvas; only the
  * LAST has the time axis and its labels. */
 static void
-draw_trace_plot(tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax)
+draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax)
 {
 	const zmp_trace *tr = t->trace.tr;
 	const char *pm = t->ascii ? "+-" : "\xc2\xb1";
@@ -303,7 +303,7 @@ draw_trace_plot(tui *t, trace_qty q, int y0, int x0, int h, int w, int last, dou
 }
 
 static void
-draw_trace_readout(tui *t, int y, int x0, int w, int nlines)
+draw_trace_readout(const tui *t, int y, int x0, int w, int nlines)
 {
 	const session *s = &t->ses;
 	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
@@ -332,7 +332,7 @@ draw_trace_readout(tui *t, int y, int x0, int w, int nlines)
 }
 
 static void
-draw_trace_view(tui *t, int y0, int x0, int h, int w)
+draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
 	const tui_trace *tv = &t->trace;
@@ -383,36 +383,49 @@ draw_trace_view(tui *t, int y0, int x0, int h, int w)
 	draw_trace_plot(t, TQ_AY, y, x0, 1 + other + 2, w, 1, tmax);
 }
 
+/* Below MIN_COLS x MIN_ROWS: say so - and still show a question that
+ * waits for its answer, or the message, so y/n is never typed blind. */
+static void
+draw_too_small(const tui *t, int rows, int cols)
+{
+	char a[64], b[64];
+	snprintf(a, sizeof a, "terminal too small: %dx%d", cols, rows);
+	snprintf(b, sizeof b, "zmptui needs %dx%d", MIN_COLS, MIN_ROWS);
+	int y = rows / 2 - 1;
+	put_str(t, y < 0 ? 0 : y, 0, cols, a, A_BOLD);
+	if (rows > 1)
+		put_str(t, y + 1 < rows ? y + 1 : 0, 0, cols, b, A_NORMAL);
+	if (rows > 2)
+		put_str(t, y + 2 < rows ? y + 2 : 0, 0, cols,
+		        t->mode == MODE_CONFIRM ? "(answer y or n below)" : "(q quits)", A_DIM);
+	if (t->mode == MODE_CONFIRM && rows > 4) {
+		/* the question wrapped over the last rows, whole */
+		const char *q = t->prompt.question;
+		int nl = ((int)strlen(q) + cols - 1) / cols;
+		if (nl > rows - (y + 3))
+			nl = rows - (y + 3);
+		for (int i = 0; i < nl; i++)
+			put_str(t, rows - nl + i, 0, cols, q + (size_t)i * (size_t)cols, A_BOLD);
+	}
+	curs_set(0);
+	refresh();
+}
+
 void
-draw_screen(tui *t)
+draw_screen(const tui *t)
 {
 	int rows = LINES, cols = COLS;
+	draw_cursor cur = { -1, -1 };
 
 	erase();
-	t->cur_y = -1;
-	t->too_small = !draw_min_ok(rows, cols);
 	if (t->too_small) {
-		char a[64], b[64];
-		snprintf(a, sizeof a, "terminal too small: %dx%d", cols, rows);
-		snprintf(b, sizeof b, "zmptui needs %dx%d", MIN_COLS, MIN_ROWS);
-		int y = rows / 2 - 1;
-		put_str(t, y < 0 ? 0 : y, 0, cols, a, A_BOLD);
-		if (rows > 1)
-			put_str(t, y + 1 < rows ? y + 1 : 0, 0, cols, b, A_NORMAL);
-		if (rows > 2)
-			put_str(t, y + 2 < rows ? y + 2 : 0, 0, cols, "(q quits)", A_DIM);
-		curs_set(0);
-		refresh();
+		draw_too_small(t, rows, cols);
 		return;
 	}
-	int ew = cols * 2 / 5;
-	if (ew < 34)
-		ew = 34;
-	if (ew > 46)
-		ew = 46;
+	int ew = draw_editor_width(cols);
 	int mh = rows - 3;
 	draw_title(t, cols);
-	draw_editor(t, 1, 0, mh, ew);
+	draw_editor(t, 1, 0, mh, ew, &cur);
 	for (int y = 1; y <= mh; y++)
 		put_cp(t, y, ew, box_glyph(t, 0x2502, '|'), A_DIM, 0);
 	if (t->trace_view && t->ses.c[SES_BASE].have_res)
@@ -420,15 +433,11 @@ draw_screen(tui *t)
 	else
 		draw_plots(t, 1, ew + 1, mh, cols - ew - 1);
 	draw_status(t, rows - 2, cols);
-	draw_cmdline(t, rows - 1, cols);
-	if (t->mode == MODE_EDIT && t->edit_w > 0) {
-		t->cur_y = t->edit_y;
-		t->cur_x = draw_field(t, t->edit_y, t->edit_x, t->edit_w, "", A_UNDERLINE);
-	}
+	draw_cmdline(t, rows - 1, cols, &cur);
 	if (t->mode == MODE_HELP)
 		draw_help(t, rows, cols);
-	if (t->cur_y >= 0) {
-		move(t->cur_y, t->cur_x < cols ? t->cur_x : cols - 1);
+	if (cur.y >= 0 && t->mode != MODE_HELP) {
+		move(cur.y, cur.x < cols ? cur.x : cols - 1);
 		curs_set(1);
 	} else
 		curs_set(0);

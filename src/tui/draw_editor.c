@@ -57,13 +57,64 @@ editor_rows(const zmp_config *c, erow **out)
 	return n;
 }
 
+/* The info lines' text and whether each is an error or a worsening. */
+typedef struct info_line {
+	char s[128];
+	int err;          /* an engine message */
+	int worse;        /* a delta that worsens rollover: bold and '!' */
+} info_line;
+
+/* A metric beside the other vehicle's and their difference.  UP_IS_WORSE:
+ * a larger value brings rollover closer (+1), a smaller one does (-1), or
+ * neither is plainly worse (0). */
+static void
+metric_row(info_line *l, const char *name, double b, double v, double d, const char *fmt,
+           int up_is_worse)
+{
+	char cb[24], cv[24], cd[24];
+	snprintf(cb, sizeof cb, fmt, b);
+	snprintf(cv, sizeof cv, fmt, v);
+	snprintf(cd, sizeof cd, "%+.2f", d);
+	l->worse = (up_is_worse > 0 && d > 1e-9) || (up_is_worse < 0 && d < -1e-9);
+	snprintf(l->s, sizeof l->s, "%-9s%7s %7s %7s%s", name, cb, cv, cd, l->worse ? "!" : "");
+}
+
+/* Baseline, variant and delta in one table (when a variant is swept and
+ * the two bands overlap, so a delta means something). */
 static int
-editor_info_lines(const tui *t, char lines[][128], int max)
+metrics_table(const tui *t, info_line *lines, int max)
+{
+	const session *s = &t->ses;
+	const zmp_metrics *mb = &s->c[SES_BASE].res.metrics, *mv = &s->c[SES_VAR].res.metrics;
+	const zmp_derived *db = &s->c[SES_BASE].res.derived, *dv = &s->c[SES_VAR].res.derived;
+	int n = 0;
+	if (max < 8)
+		return 0;
+	snprintf(lines[n++].s, 128, "%-9s%7s %7s %7s", "", "base", "var", "delta");
+	metric_row(&lines[n++], "dc dB", mb->dc_gain_db, mv->dc_gain_db,
+	           s->delta.metrics.dc_gain_db, "%.2f", 1);
+	metric_row(&lines[n++], "peak dB", mb->peak_gain_db, mv->peak_gain_db,
+	           mv->peak_gain_db - mb->peak_gain_db, "%.2f", 1);
+	metric_row(&lines[n++], "peak Hz", mb->peak_freq_hz, mv->peak_freq_hz,
+	           mv->peak_freq_hz - mb->peak_freq_hz, "%.3f", 0);
+	metric_row(&lines[n++], "notch Hz", mb->notch_freq_hz, mv->notch_freq_hz,
+	           mv->notch_freq_hz - mb->notch_freq_hz, "%.3f", 0);
+	metric_row(&lines[n++], "roll zeta", mb->roll_damping_ratio, mv->roll_damping_ratio,
+	           mv->roll_damping_ratio - mb->roll_damping_ratio, "%.3f", -1);
+	metric_row(&lines[n++], "crit deg", mb->critical_steer_deg, mv->critical_steer_deg,
+	           mv->critical_steer_deg - mb->critical_steer_deg, "%.2f", -1);
+	metric_row(&lines[n++], "SSF", db->ssf, dv->ssf, dv->ssf - db->ssf, "%.3f", -1);
+	return n;
+}
+
+static int
+editor_info_lines(const tui *t, info_line *lines, int max, int w, int h)
 {
 	const session *s = &t->ses;
 	const ses_curve *c = &s->c[t->shown];
-	int n = 0;
+	int n = 0, cw = w - 2 > 20 ? w - 2 : 20;
 
+	memset(lines, 0, (size_t)max * sizeof *lines);
 	if (c->cfg == NULL)
 		return 0;
 	if (!c->have_res) {
@@ -71,8 +122,9 @@ editor_info_lines(const tui *t, char lines[][128], int max)
 			/* wrap the engine's message over the lines we have */
 			const char *m = c->error;
 			while (*m && n < max) {
-				snprintf(lines[n++], 128, "%.34s", m);
-				m += strlen(m) < 34 ? strlen(m) : 34;
+				lines[n].err = 1;
+				snprintf(lines[n++].s, 128, "%.*s", cw, m);
+				m += strlen(m) < (size_t)cw ? strlen(m) : (size_t)cw;
 			}
 		}
 		return n;
@@ -81,30 +133,164 @@ editor_info_lines(const tui *t, char lines[][128], int max)
 	const zmp_derived *d = &r->derived;
 	const zmp_metrics *m = &r->metrics;
 	const char *deg = t->ascii ? " deg" : "\xc2\xb0";
-	snprintf(lines[n++], 128, "m %.0f kg  m_s %.0f kg  h %.3f m", d->m, d->ms, d->h);
-	snprintf(lines[n++], 128, "h_s %.3f m  SSF %.3f  a %.3f m", d->hs, d->ssf, d->a);
-	snprintf(lines[n++], 128, "roll mode %.2f Hz  zeta %.2f", m->roll_freq_hz,
+	int both = s->c[SES_VAR].cfg && s->have_delta && s->delta.npoints > 0 &&
+	           s->c[SES_BASE].have_res && s->c[SES_VAR].have_res;
+	snprintf(lines[n++].s, 128, "m %.0f kg  m_s %.0f kg  h %.3f m", d->m, d->ms, d->h);
+	snprintf(lines[n++].s, 128, "h_s %.3f m  SSF %.3f  a %.3f m", d->hs, d->ssf, d->a);
+	snprintf(lines[n++].s, 128, "roll mode %.2f Hz  zeta %.2f", m->roll_freq_hz,
 	         m->roll_damping_ratio);
-	snprintf(lines[n++], 128, "dc %.1f dB  peak %.1f dB @%.2g Hz", m->dc_gain_db,
-	         m->peak_gain_db, m->peak_freq_hz);
-	snprintf(lines[n++], 128, "notch %.1f dB @%.3g Hz", m->notch_gain_db, m->notch_freq_hz);
-	snprintf(lines[n++], 128, "critical steer %.2f%s @%.3g Hz", m->critical_steer_deg,
-	         deg, m->critical_freq_hz);
-	if (s->have_delta && n < max && s->c[SES_BASE].have_res && s->c[SES_VAR].have_res) {
-		const zmp_metrics *mb = &s->c[SES_BASE].res.metrics, *mv = &s->c[SES_VAR].res.metrics;
-		snprintf(lines[n++], 128, "delta dc %+.1f dB, notch %.3g%s%.3g Hz",
-		         s->delta.metrics.dc_gain_db, mb->notch_freq_hz,
-		         t->ascii ? "->" : "\xe2\x86\x92", mv->notch_freq_hz);
+	/* the table only where the list keeps ten rows beside it */
+	if (both && h - 1 - (n + 8 + 2) >= 10 && max - n >= 9) {
+		n += metrics_table(t, lines + n, max - n);
+	} else {
+		snprintf(lines[n++].s, 128, "dc %.1f dB  peak %.1f dB @%.2g Hz", m->dc_gain_db,
+		         m->peak_gain_db, m->peak_freq_hz);
+		snprintf(lines[n++].s, 128, "notch %.1f dB @%.3g Hz", m->notch_gain_db,
+		         m->notch_freq_hz);
+		snprintf(lines[n++].s, 128, "critical steer %.2f%s @%.3g Hz", m->critical_steer_deg,
+		         deg, m->critical_freq_hz);
+		if (both && n < max) {
+			const zmp_metrics *mb = &s->c[SES_BASE].res.metrics;
+			const zmp_metrics *mv = &s->c[SES_VAR].res.metrics;
+			lines[n].worse = s->delta.metrics.dc_gain_db > 1e-9;
+			snprintf(lines[n].s, 128, "delta dc %+.1f dB%s, notch %.3g%s%.3g Hz",
+			         s->delta.metrics.dc_gain_db, lines[n].worse ? "!" : "",
+			         mb->notch_freq_hz, t->ascii ? "->" : "\xe2\x86\x92", mv->notch_freq_hz);
+			n++;
+		} else if (s->c[SES_VAR].cfg && s->c[SES_VAR].have_res && n < max)
+			snprintf(lines[n++].s, 128, "(no delta: the bands do not overlap)");
 	}
-	if (c->error[0] && n < max)
-		snprintf(lines[n++], 128, "! %.120s", c->error);
+	if (c->error[0] && n < max) {
+		lines[n].err = 1;
+		snprintf(lines[n++].s, 128, "! %.120s", c->error);
+	}
 	return n < max ? n : max;
 }
 
-void
-draw_editor(tui *t, int y0, int x0, int h, int w)
+int
+draw_editor_width(int cols)
 {
-	session *s = &t->ses;
+	/* wider on a wide screen, so long names and values show whole; the
+	 * plots keep the larger part */
+	int ew = cols * 2 / 5;
+	return ew < 34 ? 34 : ew > 60 ? 60 : ew;
+}
+
+/* The list's rows and the info lines for a panel of H rows, W columns. */
+static int
+editor_layout(const tui *t, int h, int w, info_line *info, int max, int *list_h)
+{
+	int ninfo = editor_info_lines(t, info, max, w, h);
+	*list_h = h - 1 - (ninfo + 1);
+	if (*list_h < 3) {
+		ninfo = 0;
+		*list_h = h - 1;
+	}
+	return ninfo;
+}
+
+static int
+top_for(const erow *rows, int nrows, int sel, int top, int list_h)
+{
+	int selrow = 0;
+	for (int i = 0; i < nrows; i++)
+		if (rows[i].key == sel)
+			selrow = i;
+	/* keep the selection visible, with its group header when it fits */
+	if (selrow - 1 < top)
+		top = selrow > 0 && rows[selrow - 1].key < 0 ? selrow - 1 : selrow;
+	if (selrow >= top + list_h)
+		top = selrow - list_h + 1;
+	if (top > nrows - list_h)
+		top = nrows - list_h;
+	return top < 0 ? 0 : top;
+}
+
+int
+draw_editor_top(const tui *t, int rows, int cols)
+{
+	const zmp_config *c = tui_shown_config(t);
+	info_line info[16];
+	erow *r = NULL;
+	int list_h;
+	if (c == NULL)
+		return 0;
+	editor_layout(t, rows - 3, draw_editor_width(cols), info, 16, &list_h);
+	int nrows = editor_rows(c, &r);
+	int top = top_for(r, nrows, t->sel, t->top, list_h);
+	free(r);
+	return top;
+}
+
+/* VAL in W columns: whole, or cut in the middle with '~' so both ends
+ * (which tell "..., unladen" from "..., 784 kg rack") stay. */
+static void
+fit_middle(const char *val, int w, char *out, size_t len)
+{
+	size_t n = strlen(val);
+	if ((int)n <= w || w < 8) {
+		snprintf(out, len, "%s", val);
+		return;
+	}
+	int head = (w - 1) / 2, tail = w - 1 - head;
+	/* not inside a UTF-8 character */
+	while (head > 0 && (val[head] & 0xC0) == 0x80)
+		head--;
+	const char *tp = val + n - tail;
+	while (*tp && (*tp & 0xC0) == 0x80)
+		tp++;
+	snprintf(out, len, "%.*s~%s", head, val, tp);
+}
+
+static void
+draw_key_row(const tui *t, const erow *r, int y, int x0, int w, int focus, draw_cursor *cur)
+{
+	const zmp_config *c = tui_shown_config(t);
+	zmp_keyinfo ki;
+	char val[256] = "", shown[256], label[ZMP_NAME_MAX + 64];
+	if (config_key_at(c, r->key, &ki) < 0)
+		return;
+	config_get_text(c, ki.key, val, sizeof val);
+	int kw = w - 3 - 15 < 26 ? w - 3 - 15 : 26;   /* marker, key; edited mark */
+	int vw = w - 3 - kw;                          /* value column */
+	int sel = r->key == t->sel;
+	int indent = strncmp(ki.key, "payload.", 8) == 0;
+	attr_t a = sel && focus ? A_REVERSE : A_NORMAL;
+	if (sel)
+		fill(y, x0, w, a);
+	put_str(t, y, x0, 1, sel ? ">" : " ", a);
+	size_t ll = strlen(r->label);
+	if ((int)ll > kw - 1 && kw > 8) {
+		/* cut in the middle, visibly: the ends tell keys apart
+		 * (cornering_stiffness_front / _rear) */
+		int head = (kw - 2) / 2, tail = kw - 2 - head;
+		snprintf(label, sizeof label, "%.*s~%s", head, r->label, r->label + ll - tail);
+	} else
+		snprintf(label, sizeof label, "%s", r->label);
+	put_str(t, y, x0 + 1 + indent, kw, label, a);
+	/* a value longer than its column (a vehicle's name) takes the room the
+	 * short key leaves */
+	int vx = x0 + w - vw - 1, room = vw + 1;
+	int free_from = x0 + 1 + indent + (int)strlen(label) + 2;
+	if ((int)strlen(val) > room && free_from < vx) {
+		room += vx - free_from;
+		vx = free_from;
+	}
+	if (ki.edited)
+		put_str(t, y, vx - 1, 1, "*", a | A_BOLD);
+	if (sel && t->mode == MODE_EDIT) {
+		cur->y = y;
+		cur->x = draw_field(t, y, x0 + w - vw - 1, vw + 1, "", A_UNDERLINE);
+		return;
+	}
+	fit_middle(val, room, shown, sizeof shown);
+	put_str(t, y, vx, room, shown, a | (ki.from_include && !ki.edited ? A_DIM : 0));
+}
+
+void
+draw_editor(const tui *t, int y0, int x0, int h, int w, draw_cursor *cur)
+{
+	const session *s = &t->ses;
 	const zmp_config *c = tui_shown_config(t);
 	int focus = t->panel == PANEL_EDITOR && t->mode != MODE_HELP;
 
@@ -113,89 +299,43 @@ draw_editor(tui *t, int y0, int x0, int h, int w)
 	int has_var = s->c[SES_VAR].cfg != NULL;
 	snprintf(hdr, sizeof hdr, " %s  %s", t->shown == SES_BASE ? "[Baseline]" : "Baseline",
 	         has_var ? (t->shown == SES_VAR ? "[Variant]" : "Variant") : "(no variant)");
-	put_str(t, y0, x0, w, hdr, focus ? A_BOLD : A_NORMAL);
-	if (has_var)
-		put_str(t, y0, x0 + w - 4, 4, " (v)", A_DIM);
+	put_str(t, y0, x0, w, hdr, focus ? A_BOLD | A_UNDERLINE : A_NORMAL);
 
-	char info[10][128];
-	int ninfo = editor_info_lines(t, info, 8);
-	int list_h = h - 1 - (ninfo + 1);
-	if (list_h < 3) {
-		ninfo = 0;
-		list_h = h - 1;
-	}
+	info_line info[16];
+	int list_h;
+	int ninfo = editor_layout(t, h, w, info, 16, &list_h);
 
 	erow *rows = NULL;
 	int nrows = c ? editor_rows(c, &rows) : 0;
-	int nk = c ? config_nkeys(c) : 0;
-	if (t->sel >= nk)
-		t->sel = nk - 1;
-	if (t->sel < 0)
-		t->sel = 0;
-	int selrow = 0;
-	for (int i = 0; i < nrows; i++)
-		if (rows[i].key == t->sel)
-			selrow = i;
-	/* keep the selection visible, with its group header when it fits */
-	if (selrow - 1 < t->top)
-		t->top = selrow > 0 && rows[selrow - 1].key < 0 ? selrow - 1 : selrow;
-	if (selrow >= t->top + list_h)
-		t->top = selrow - list_h + 1;
-	if (t->top > nrows - list_h)
-		t->top = nrows - list_h;
-	if (t->top < 0)
-		t->top = 0;
-
-	int vw = 15;                         /* value column */
-	int kw = w - vw - 3;                 /* marker, key, edited mark */
-	for (int i = 0; i < list_h && t->top + i < nrows; i++) {
-		const erow *r = &rows[t->top + i];
+	int top = t->top > nrows - 1 ? 0 : t->top;
+	for (int i = 0; i < list_h && top + i < nrows; i++) {
+		const erow *r = &rows[top + i];
 		int y = y0 + 1 + i;
-		if (r->key < 0) {
+		if (r->key < 0)
 			put_str(t, y, x0 + 1, w - 1, r->label, A_BOLD);
-			continue;
-		}
-		zmp_keyinfo ki;
-		char val[256] = "";
-		if (config_key_at(c, r->key, &ki) < 0)
-			continue;
-		config_get_text(c, ki.key, val, sizeof val);
-		int sel = r->key == t->sel;
-		attr_t a = sel && focus ? A_REVERSE : A_NORMAL;
-		if (sel)
-			fill(y, x0, w, a);
-		put_str(t, y, x0, 1, sel ? ">" : " ", a);
-		char label[ZMP_NAME_MAX + 64];
-		size_t ll = strlen(r->label);
-		if ((int)ll > kw - 1 && kw > 8) {
-			/* cut in the middle, visibly: the ends tell keys apart
-			 * (cornering_stiffness_front / _rear) */
-			int head = (kw - 2) / 2, tail = kw - 2 - head;
-			snprintf(label, sizeof label, "%.*s~%s", head, r->label,
-			         r->label + ll - tail);
-		} else
-			snprintf(label, sizeof label, "%s", r->label);
-		put_str(t, y, x0 + 1 + (strncmp(ki.key, "payload.", 8) == 0), kw, label, a);
-		if (ki.edited)
-			put_str(t, y, x0 + w - vw - 2, 1, "*", a | A_BOLD);
-		if (sel && t->mode == MODE_EDIT) {
-			t->edit_y = y;
-			t->edit_x = x0 + w - vw - 1;
-			t->edit_w = vw + 1;
-		} else
-			put_str(t, y, x0 + w - vw - 1, vw + 1, val,
-			        a | (ki.from_include && !ki.edited ? A_DIM : 0));
+		else
+			draw_key_row(t, r, y, x0, w, focus, cur);
 	}
+	/* where the list is: the selection's number, and arrows for the rows
+	 * above and below the panel (the list is longer than 24 rows) */
+	char pos[48];
+	int above = top > 0, below = top + list_h < nrows;
+	snprintf(pos, sizeof pos, "%s%s %d/%d%s", above ? (t->ascii ? "^" : "\xe2\x86\x91") : " ",
+	         below ? (t->ascii ? "v" : "\xe2\x86\x93") : " ", c ? t->sel + 1 : 0,
+	         c ? config_nkeys(c) : 0, has_var ? " (v)" : "");
+	int pl = (int)strlen(pos) - (t->ascii ? 0 : (above ? 2 : 0) + (below ? 2 : 0));
+	put_str(t, y0, x0 + w - pl, pl, pos, A_DIM);
 	free(rows);
 
 	if (ninfo > 0) {
 		int y = y0 + h - ninfo - 1;
 		for (int x = x0; x < x0 + w; x++)
 			put_cp(t, y, x, box_glyph(t, 0x2500, '-'), A_DIM, 0);
-		put_str(t, y, x0 + 1, w - 2, t->ses.c[t->shown].have_res ? " derived, metrics " : " ",
+		put_str(t, y, x0 + 1, w - 2, s->c[t->shown].have_res ? " derived, metrics " : " ",
 		        A_DIM);
 		for (int i = 0; i < ninfo; i++)
-			put_str(t, y + 1 + i, x0 + 1, w - 1, info[i],
-			        info[i][0] == '!' ? A_BOLD | pair_attr(t, PAIR_ERR) : A_NORMAL);
+			put_str(t, y + 1 + i, x0 + 1, w - 1, info[i].s,
+			        info[i].err ? A_BOLD | pair_attr(t, PAIR_ERR) :
+			        info[i].worse ? A_BOLD : A_NORMAL);
 	}
 }

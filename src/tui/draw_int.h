@@ -20,6 +20,12 @@
 
 enum { PAIR_BASE = 1, PAIR_VAR, PAIR_BOTH, PAIR_ERR, PAIR_DIM };
 
+/* Where the terminal cursor goes after a frame (y < 0: hidden): the
+ * panels that hold an input field say so here, the state stays unwritten. */
+typedef struct draw_cursor {
+	int y, x;
+} draw_cursor;
+
 /* draw.c */
 attr_t pair_attr(const tui *t, int pair);
 /* One cell: a Unicode glyph in UTF-8 mode, '?' for it in ASCII mode. */
@@ -33,15 +39,19 @@ const char *base_name(const char *path);
 void blit(const tui *t, const plot_cell *cells, int y0, int x0, int w, int h);
 
 /* draw_editor.c */
-void draw_editor(tui *t, int y0, int x0, int h, int w);
+int draw_editor_width(int cols);   /* the left panel's columns at COLS */
+void draw_editor(const tui *t, int y0, int x0, int h, int w, draw_cursor *cur);
 /* draw_plots.c */
-void draw_plots(tui *t, int y0, int x0, int h, int w);
+void draw_plots(const tui *t, int y0, int x0, int h, int w);
 /* draw_status.c */
-void draw_status(tui *t, int y, int w);
-void draw_cmdline(tui *t, int y, int w);
+void draw_status(const tui *t, int y, int w);
+void draw_cmdline(const tui *t, int y, int w, draw_cursor *cur);
 /* An input field of W columns at (y, x): PROMPT then readline's buffer;
  * returns the terminal cursor's column. */
-int draw_field(tui *t, int y, int x, int w, const char *prompt, attr_t attr);
-void draw_help(tui *t, int rows, int cols);
+int draw_field(const tui *t, int y, int x, int w, const char *prompt, attr_t attr);
+/* A long text over the status row and the bottom row: where its second
+ * line starts (0: it fits on one line of W). */
+size_t draw_split(const char *msg, int w);
+void draw_help(const tui *t, int rows, int cols);
 
 #endif

@@ -15,7 +15,7 @@
 typedef enum { PLOT_GAIN, PLOT_PHASE, PLOT_DELTA } plot_kind;
 
 static void
-draw_one_plot(tui *t, plot_kind kind, int y0, int x0, int h, int w)
+draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
 	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
@@ -96,8 +96,7 @@ draw_one_plot(tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	}
 	spec.xmin = lo;
 	spec.xmax = hi;
-	if (b->have_res && t->fcur >= 0 && t->fcur < b->res.npoints)
-		spec.cursor_x = b->res.points[t->fcur].freq_hz;
+	spec.cursor_x = tui_cursor_freq(t);
 
 	plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
 	if (cells) {
@@ -127,7 +126,7 @@ nearest_point(const zmp_vehicle_result *r, double f)
 }
 
 static void
-draw_readout(tui *t, int y, int x0, int w, int nlines)
+draw_readout(const tui *t, int y, int x0, int w, int nlines)
 {
 	const session *s = &t->ses;
 	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
@@ -139,11 +138,7 @@ draw_readout(tui *t, int y, int x0, int w, int nlines)
 		        A_BOLD | pair_attr(t, PAIR_ERR));
 		return;
 	}
-	if (t->fcur >= b->res.npoints)
-		t->fcur = b->res.npoints - 1;
-	if (t->fcur < 0)
-		t->fcur = 0;
-	const zmp_point *p = &b->res.points[t->fcur];
+	const zmp_point *p = &b->res.points[tui_cursor_index(t)];
 	snprintf(l1, sizeof l1, "%s %.3g Hz  base %.2f dB %.1f%s %s", t->ascii ? "@" : "\xe2\x96\xb8",
 	         p->freq_hz, p->gain_db, p->phase_deg, deg,
 	         p->state == ZMP_PT_SIMULATED ? "(sim)" : p->state == ZMP_PT_FAILED ?
@@ -170,7 +165,7 @@ draw_readout(tui *t, int y, int x0, int w, int nlines)
 }
 
 void
-draw_plots(tui *t, int y0, int x0, int h, int w)
+draw_plots(const tui *t, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
 	int has_var = s->c[SES_VAR].cfg != NULL && s->c[SES_VAR].have_res;

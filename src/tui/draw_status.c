@@ -18,8 +18,8 @@
  * are, at 80 columns) takes the status row too: the byte offset where its
  * second line starts - at a space in the second half of the first W bytes,
  * never inside a UTF-8 character - or 0 when it fits on one line. */
-static size_t
-msg_split(const char *msg, int w)
+size_t
+draw_split(const char *msg, int w)
 {
 	size_t n = strlen(msg), cut;
 
@@ -39,8 +39,17 @@ msg_split(const char *msg, int w)
 int
 draw_msg_two_lines(const tui *t, int w)
 {
-	return t->mode != MODE_COMMAND && t->mode != MODE_CONFIRM && t->msg[0] &&
-	       msg_split(t->msg, w) > 0;
+	return t->mode != MODE_COMMAND && t->mode != MODE_CONFIRM && t->mode != MODE_FIND &&
+	       t->msg[0] && draw_split(t->msg, w) > 0;
+}
+
+/* A question too long for the bottom line (a long file name, the recovery
+ * question at 80 columns) takes the status row too, like a message: its
+ * start must be read as well as the "(y/n)" at its end. */
+static int
+question_two_lines(const tui *t, int w)
+{
+	return t->mode == MODE_CONFIRM && draw_split(t->prompt.question, w) > 0;
 }
 
 /* ---- status and command line ------------------------------------------ */
@@ -62,11 +71,14 @@ curve_state(const ses_curve *c, char *buf, size_t len)
 		snprintf(buf, len, "analytic %d/%d", c->res.nsimulated, c->res.npoints);
 }
 
+/* The status row by priority, never overdrawn: the sweep's progress
+ * first, then what is unsaved or being exported (right-aligned), then each
+ * curve's state in as many words as the rest of the row holds. */
 void
-draw_status(tui *t, int y, int w)
+draw_status(const tui *t, int y, int w)
 {
 	const session *s = &t->ses;
-	char left[512], sb[64], sv[64], right[256] = "";
+	char sweep[64], sb[64], sv[64], right[256] = "", st[200] = "", st2[200] = "";
 	int done, total;
 	session_progress(s, &done, &total);
 	char bar[32];
@@ -74,21 +86,35 @@ draw_status(tui *t, int y, int w)
 	for (int i = 0; i < bw; i++)
 		bar[i] = i < k ? '#' : '.';
 	bar[bw] = '\0';
+	snprintf(sweep, sizeof sweep, " sweep [%s] %d/%d", bar, done, total);
 	curve_state(&s->c[SES_BASE], sb, sizeof sb);
 	curve_state(&s->c[SES_VAR], sv, sizeof sv);
-	if (s->c[SES_VAR].cfg)
-		snprintf(left, sizeof left, " sweep [%s] %d/%d  baseline %s, variant %s", bar,
-		         done, total, sb, sv);
-	else
-		snprintf(left, sizeof left, " sweep [%s] %d/%d  baseline %s", bar, done, total, sb);
-	if (jobs_exporting(t))
-		/* the export's own words: it is what the user waits for */
+	if (s->c[SES_VAR].cfg) {
+		snprintf(st, sizeof st, "  baseline %s, variant %s", sb, sv);
+		snprintf(st2, sizeof st2, "  %s / %s", sb, sv);
+	} else {
+		snprintf(st, sizeof st, "  baseline %s", sb);
+		snprintf(st2, sizeof st2, "  %s", sb);
+	}
+	if (jobs_exporting(t) && jobs_queued(t))
+		snprintf(right, sizeof right, "exporting (%d waiting)... ", jobs_queued(t));
+	else if (jobs_exporting(t))
 		snprintf(right, sizeof right, "exporting... ");
 	else if (session_dirty(s))
-		snprintf(right, sizeof right, "edited: %s (unsaved) ", s->last_edit);
+		snprintf(right, sizeof right, "edited: %s (unsaved) ", s->last_edit[0] ?
+		         s->last_edit : "undone");
+	if (question_two_lines(t, w)) {
+		char head[sizeof t->prompt.question];
+		size_t cut = draw_split(t->prompt.question, w);
+		memcpy(head, t->prompt.question, cut);
+		head[cut] = '\0';
+		fill(y, 0, w, A_NORMAL);
+		put_str(t, y, 0, w, head, A_BOLD);
+		return;
+	}
 	if (draw_msg_two_lines(t, w)) {
 		char head[sizeof t->msg];
-		size_t cut = msg_split(t->msg, w);
+		size_t cut = draw_split(t->msg, w);
 		memcpy(head, t->msg, cut);
 		head[cut] = '\0';
 		fill(y, 0, w, A_NORMAL);
@@ -97,23 +123,32 @@ draw_status(tui *t, int y, int w)
 		return;
 	}
 	fill(y, 0, w, A_REVERSE);
-	if (t->mode == MODE_COMMAND && t->msg[0]) {
+	if ((t->mode == MODE_COMMAND || t->mode == MODE_FIND) && t->msg[0]) {
 		/* completions and hints while the command line is in use */
 		put_str(t, y, 0, w, t->msg, A_REVERSE | (t->msg_err ? A_BOLD : 0));
 		return;
 	}
-	int used = put_str(t, y, 0, w, left, A_REVERSE);
+	int used = put_str(t, y, 0, w, sweep, A_REVERSE);
 	int rl = (int)strlen(right);
-	if (rl && used + 2 + rl <= w)
+	if (rl && used + 1 + rl > w) {
+		snprintf(right, sizeof right, session_dirty(s) ? "(unsaved) " : "(exporting) ");
+		rl = (int)strlen(right);
+	}
+	if (rl && used + 1 + rl > w)
+		rl = 0;
+	int room = w - used - (rl ? rl + 1 : 0);
+	if ((int)strlen(st) <= room)
+		put_str(t, y, used, room, st, A_REVERSE);
+	else if ((int)strlen(st2) <= room)
+		put_str(t, y, used, room, st2, A_REVERSE);
+	if (rl)
 		put_str(t, y, w - rl, rl, right, A_REVERSE | A_BOLD);
-	else if (rl)
-		put_str(t, y, w - 10, 10, " unsaved ", A_REVERSE | A_BOLD);
 }
 
 /* Draw PROMPT + the readline buffer in W columns at (y, x), scrolled so the
  * cursor stays visible; returns the cursor's column. */
 int
-draw_field(tui *t, int y, int x, int w, const char *prompt, attr_t attr)
+draw_field(const tui *t, int y, int x, int w, const char *prompt, attr_t attr)
 {
 	const char *buf = cmdline_buffer();
 	int pl = put_str(t, y, x, w, prompt, attr);
@@ -143,20 +178,25 @@ draw_field(tui *t, int y, int x, int w, const char *prompt, attr_t attr)
 }
 
 void
-draw_cmdline(tui *t, int y, int w)
+draw_cmdline(const tui *t, int y, int w, draw_cursor *cur)
 {
 	fill(y, 0, w, A_NORMAL);
 	switch (t->mode) {
 	case MODE_COMMAND:
-		t->cur_y = y;
-		t->cur_x = draw_field(t, y, 0, w, cmdline_prompt(), A_NORMAL);
+	case MODE_FIND:
+		cur->y = y;
+		cur->x = draw_field(t, y, 0, w, cmdline_prompt(), A_NORMAL);
 		break;
 	case MODE_CONFIRM: {
-		/* Too long for the line (a long file name, a narrow terminal): keep
-		 * the end, where the "(y/n)" is, rather than the start. */
-		const char *q = t->question;
-		size_t n = strlen(q);
-		char buf[sizeof t->question + 8];
+		/* the rest of a question too long for one line (its start is on
+		 * the status row), cut at the front if even two are not enough:
+		 * the "(y/n)" at the end is what must stay */
+		const char *q = t->prompt.question + draw_split(t->prompt.question, w);
+		size_t n;
+		char buf[sizeof t->prompt.question + 8];
+		while (*q == ' ')
+			q++;
+		n = strlen(q);
 		if (w > 8 && n > (size_t)w - 1) {
 			const char *tail = q + n - ((size_t)w - 4);
 			while ((*tail & 0xC0) == 0x80)   /* not inside a UTF-8 character */
@@ -165,15 +205,15 @@ draw_cmdline(tui *t, int y, int w)
 			q = buf;
 		}
 		put_str(t, y, 0, w, q, A_BOLD);
-		t->cur_y = y;
-		t->cur_x = (int)strlen(q) < w ? (int)strlen(q) : w - 1;
+		cur->y = y;
+		cur->x = (int)strlen(q) < w ? (int)strlen(q) : w - 1;
 		break;
 	}
 	default:
 		if (t->msg[0]) {
-			/* the rest of a two-line message (see msg_split), cut with
+			/* the rest of a two-line message (see draw_split), cut with
 			 * "..." if even two lines are not enough */
-			const char *rest = t->msg + msg_split(t->msg, w);
+			const char *rest = t->msg + draw_split(t->msg, w);
 			char buf[sizeof t->msg + 4];
 			while (*rest == ' ')
 				rest++;
@@ -188,24 +228,44 @@ draw_cmdline(tui *t, int y, int w)
 			        t->msg_err ? A_BOLD | pair_attr(t, PAIR_ERR) : A_NORMAL);
 		}
 		else
-			put_str(t, y, 0, w, "? help  : command  Enter edit  +/- nudge  "
+			put_str(t, y, 0, w, "? help  : command  / find  Enter edit  +/- nudge  "
 			        "v baseline/variant  u undo  q quit", A_DIM);
 		break;
 	}
 }
 
-void
-draw_help(tui *t, int rows, int cols)
+/* The help box: its size at ROWS x COLS, and the width its lines wrap to. */
+static void
+help_box(int rows, int cols, int n, int *x0, int *y0, int *w, int *h)
 {
-	int n;
-	const char *const *lines = help_lines(&n);
-	int w = cols - 4 < 82 ? cols - 4 : 82, h = rows - 2 < n + 3 ? rows - 2 : n + 3;
-	int x0 = (cols - w) / 2, y0 = (rows - h) / 2;
-	int body = h - 3;
-	if (t->help_top > n - body)
-		t->help_top = n - body;
-	if (t->help_top < 0)
-		t->help_top = 0;
+	*w = cols - 4 < 82 ? cols - 4 : 82;
+	*h = rows - 2 < n + 3 ? rows - 2 : n + 3;
+	*x0 = (cols - *w) / 2;
+	*y0 = (rows - *h) / 2;
+}
+
+int
+draw_help_top(const tui *t, int rows, int cols)
+{
+	int n, x0, y0, w, h;
+	int cw = (cols - 4 < 82 ? cols - 4 : 82) - 4;
+	char **lines = help_build(cw, &n);
+	help_free(lines, n);
+	help_box(rows, cols, n, &x0, &y0, &w, &h);
+	int top = t->help_top, body = h - 3;
+	if (top > n - body)
+		top = n - body;
+	return top < 0 ? 0 : top;
+}
+
+void
+draw_help(const tui *t, int rows, int cols)
+{
+	int n, x0, y0, w, h;
+	int cw = (cols - 4 < 82 ? cols - 4 : 82) - 4;
+	char **lines = help_build(cw, &n);
+	help_box(rows, cols, n, &x0, &y0, &w, &h);
+	int body = h - 3, top = t->help_top;
 	for (int y = y0; y < y0 + h; y++)
 		fill(y, x0, w, A_NORMAL);
 	for (int x = x0; x < x0 + w; x++) {
@@ -220,9 +280,12 @@ draw_help(tui *t, int rows, int cols)
 	put_cp(t, y0, x0 + w - 1, box_glyph(t, 0x2510, '+'), A_NORMAL, 0);
 	put_cp(t, y0 + h - 1, x0, box_glyph(t, 0x2514, '+'), A_NORMAL, 0);
 	put_cp(t, y0 + h - 1, x0 + w - 1, box_glyph(t, 0x2518, '+'), A_NORMAL, 0);
-	for (int i = 0; i < body && t->help_top + i < n; i++)
-		put_str(t, y0 + 1 + i, x0 + 2, w - 4, lines[t->help_top + i],
-		        t->help_top + i == 0 ? A_BOLD : A_NORMAL);
-	put_str(t, y0 + h - 2, x0 + 2, w - 4,
-	        n > body ? "j/k scroll, any other key closes" : "any key closes", A_DIM);
+	for (int i = 0; i < body && top + i < n; i++)
+		put_str(t, y0 + 1 + i, x0 + 2, w - 4, lines[top + i],
+		        top + i == 0 ? A_BOLD : A_NORMAL);
+	char more[80];
+	snprintf(more, sizeof more, n > body ? "j/k scroll (%d-%d of %d), any other key closes"
+	         : "any key closes", top + 1, top + body < n ? top + body : n, n);
+	put_str(t, y0 + h - 2, x0 + 2, w - 4, more, A_DIM);
+	help_free(lines, n);
 }

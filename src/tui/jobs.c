@@ -18,9 +18,12 @@
  * One trace and one export at most run at a time.  A trace asked for while
  * one runs waits for it (the newest request wins; older ones are dropped),
  * and new traces start at most every TRACE_DEBOUNCE_S, so holding an arrow
- * key does not queue dozens of them.
+ * key does not queue dozens of them.  An export asked for while one runs
+ * is made ready at once (what the screen shows then) and waits in a queue
+ * of up to EXPORT_QUEUE_MAX; each starts when the one before is done.
  *
- * No terminal code here: results are left in t->trace and t->msg for draw.c.
+ * No terminal code here: results are left in t->trace and t->msg for draw.c,
+ * and jobs_poll() returns TR_REDRAW when there is something new to draw.
  */
 #include "tui/tui_int.h"
 
@@ -41,6 +44,7 @@
  * braille dots wide, and fewer samples mean fewer integrator steps. */
 #define TRACE_VIEW_SAMPLES 32
 #define TRACE_DEBOUNCE_S 0.05
+#define EXPORT_QUEUE_MAX 8
 
 typedef enum { JOB_TRACE, JOB_EXPORT } job_kind;
 
@@ -68,6 +72,8 @@ typedef struct job {
 typedef struct tui_jobs {
 	int pipe[2];
 	job *trace, *export;       /* running (or finished, not yet joined) */
+	job *queue[EXPORT_QUEUE_MAX];   /* exports ready, waiting for EXPORT */
+	int nqueue;
 	double last_start;         /* when the last trace started */
 } tui_jobs;
 
@@ -145,14 +151,30 @@ job_start(tui *t, job *j, zmp_err *err)
 
 /* ---- the UI side ------------------------------------------------------ */
 
-double
-tui_cursor_freq(const tui *t)
+int
+tui_cursor_index(const tui *t)
 {
 	const ses_curve *b = &t->ses.c[SES_BASE];
 	if (!b->have_res || b->res.npoints == 0)
-		return 0;
-	int i = t->fcur < 0 ? 0 : t->fcur >= b->res.npoints ? b->res.npoints - 1 : t->fcur;
-	return b->res.points[i].freq_hz;
+		return -1;
+	/* nearest on a log axis: the grid is log-spaced */
+	int best = 0;
+	double bd = INFINITY, f = t->fcur_hz > 0 ? t->fcur_hz : b->res.points[0].freq_hz;
+	for (int i = 0; i < b->res.npoints; i++) {
+		double d = fabs(log(b->res.points[i].freq_hz / f));
+		if (d < bd) {
+			bd = d;
+			best = i;
+		}
+	}
+	return best;
+}
+
+double
+tui_cursor_freq(const tui *t)
+{
+	int i = tui_cursor_index(t);
+	return i < 0 ? 0 : t->ses.c[SES_BASE].res.points[i].freq_hz;
 }
 
 /* Fresh sweeps of the current parameters for a job (see the top).  A curve
@@ -207,6 +229,14 @@ jobs_fini(tui *t)
 			pthread_join(jj[i]->th, NULL);
 			job_free(jj[i]);
 		}
+	/* the queued exports were asked for: run them too, one by one */
+	for (int i = 0; i < js->nqueue; i++) {
+		zmp_err e;
+		if (job_start(t, js->queue[i], &e) == 0)
+			pthread_join(js->queue[i]->th, NULL);
+		job_free(js->queue[i]);
+	}
+	js->nqueue = 0;
 	close(js->pipe[0]);
 	close(js->pipe[1]);
 	free(js);
@@ -226,6 +256,12 @@ const char *
 jobs_exporting(const tui *t)
 {
 	return t->jobs && t->jobs->export ? t->jobs->export->dir : NULL;
+}
+
+int
+jobs_queued(const tui *t)
+{
+	return t->jobs ? t->jobs->nqueue : 0;
 }
 
 int
@@ -282,13 +318,12 @@ trace_done(tui *t, job *j)
 	tv->gen = j->gen;
 	tv->ms = j->seconds * 1e3;
 	snprintf(tv->error, sizeof tv->error, "%s", j->rc == 0 ? "" : j->err.msg);
-	t->dirty_screen = 1;
 	session_log(&t->ses, "trace at %g Hz: %.2f ms", j->freq_hz, tv->ms);
 }
 
 /* The trace the view needs now, if it is not the one shown (and not on
  * its way): started unless one runs or the last started too recently. */
-static void
+static tui_react
 trace_want(tui *t)
 {
 	tui_jobs *js = t->jobs;
@@ -298,10 +333,10 @@ trace_want(tui *t)
 
 	if (!t->trace_view || f <= 0 || js->trace || trace_current(t) ||
 	    session_now() < js->last_start + TRACE_DEBOUNCE_S)
-		return;
+		return TR_NONE;
 	job *j = calloc(1, sizeof *j);
 	if (j == NULL)
-		return;
+		return TR_NONE;
 	j->kind = JOB_TRACE;
 	j->freq_hz = f;
 	if (job_sweeps(t, j, &e) != 0 || job_start(t, j, &e) != 0) {
@@ -314,20 +349,42 @@ trace_want(tui *t)
 		tv->gen = t->ses.gen;
 		tv->have = 0;
 		job_free(j);
-		t->dirty_screen = 1;
-		return;
+		return TR_REDRAW;
 	}
 	js->trace = j;
 	js->last_start = session_now();
+	return TR_NONE;
 }
 
-void
+/* The next queued export, now that none runs. */
+static tui_react
+export_next(tui *t)
+{
+	tui_jobs *js = t->jobs;
+	zmp_err e;
+	while (js->export == NULL && js->nqueue > 0) {
+		job *j = js->queue[0];
+		memmove(js->queue, js->queue + 1, (size_t)(js->nqueue - 1) * sizeof js->queue[0]);
+		js->nqueue--;
+		if (job_start(t, j, &e) != 0) {
+			tui_message(t, 1, "export to %s: %s", j->dir, e.msg);
+			job_free(j);
+			continue;
+		}
+		js->export = j;
+		return TR_REDRAW;
+	}
+	return TR_NONE;
+}
+
+tui_react
 jobs_poll(tui *t)
 {
 	tui_jobs *js = t->jobs;
 	char buf[64];
+	tui_react r = TR_NONE;
 	if (js == NULL)
-		return;
+		return TR_NONE;
 	while (read(js->pipe[0], buf, sizeof buf) > 0)
 		;
 	if (js->trace && atomic_load(&js->trace->done)) {
@@ -335,15 +392,16 @@ jobs_poll(tui *t)
 		trace_done(t, js->trace);
 		job_free(js->trace);
 		js->trace = NULL;
+		r |= TR_REDRAW;
 	}
 	if (js->export && atomic_load(&js->export->done)) {
 		pthread_join(js->export->th, NULL);
 		export_done(t, js->export);
 		job_free(js->export);
 		js->export = NULL;
-		t->dirty_screen = 1;
+		r |= TR_REDRAW | export_next(t);
 	}
-	trace_want(t);
+	return r | trace_want(t);
 }
 
 int
@@ -365,34 +423,31 @@ jobs_timeout_ms(const tui *t)
 	return left <= 0 ? 0 : (int)ceil(left * 1e3);
 }
 
-void
+tui_react
 jobs_export(tui *t, const char *dir, int force)
 {
 	tui_jobs *js = t->jobs;
 	const session *s = &t->ses;
 	zmp_err e;
 
-	if (js->export) {
-		tui_message(t, 1, "an export to %s is running: wait for it to finish", js->export->dir);
-		return;
-	}
+	if (js->export && js->nqueue >= EXPORT_QUEUE_MAX)
+		return tui_message(t, 1, "%d exports are waiting already: try again when "
+		                   "one is done", js->nqueue);
 	/* refused at once, before any work, with export's own words */
-	if (export_check_target(dir, force, &e) != 0) {
-		tui_message(t, 1, "%s", e.msg);
-		return;
-	}
+	if (export_check_target(dir, force, &e) != 0)
+		return tui_message(t, 1, "%s", e.msg);
+	for (int i = 0; i < js->nqueue; i++)
+		if (strcmp(js->queue[i]->dir, dir) == 0)
+			return tui_message(t, 1, "an export to %s is waiting already", dir);
 	for (int i = 0; i < 2; i++)
-		if (s->c[i].cfg && !s->c[i].have_res) {
-			tui_message(t, 1, "cannot export: the %s has no results: %s",
-			            i == 0 ? "baseline" : "variant", s->c[i].error);
-			return;
-		}
+		if (s->c[i].cfg && !s->c[i].have_res)
+			return tui_message(t, 1, "cannot export: the %s has no results: %s",
+			                   i == 0 ? "baseline" : "variant", s->c[i].error);
 	double f = tui_cursor_freq(t);
 	job *j = calloc(1, sizeof *j);
 	if (j == NULL || f <= 0) {
 		free(j);
-		tui_message(t, 1, "cannot export: no results");
-		return;
+		return tui_message(t, 1, "cannot export: no results");
 	}
 	j->kind = JOB_EXPORT;
 	j->freq_hz = f;
@@ -407,18 +462,26 @@ jobs_export(tui *t, const char *dir, int force)
 	}
 	if (bad) {
 		job_free(j);
-		tui_message(t, 1, "export: out of memory");
-		return;
+		return tui_message(t, 1, "export: out of memory");
 	}
 	for (int i = 0; i < 2; i++)
 		if (s->c[i].cfg)
 			j->nanalytic += s->c[i].res.npoints - s->c[i].res.nsimulated -
 			                s->c[i].res.nfailed;
-	if (job_sweeps(t, j, &e) != 0 || job_start(t, j, &e) != 0) {
-		tui_message(t, 1, "export: %s", e.msg);
+	if (job_sweeps(t, j, &e) != 0) {
 		job_free(j);
-		return;
+		return tui_message(t, 1, "export: %s", e.msg);
+	}
+	if (js->export) {
+		/* made ready now, from what the screen shows now; started later */
+		js->queue[js->nqueue++] = j;
+		return tui_message(t, 0, "export to %s waits for the one to %s (%d waiting)",
+		                   dir, js->export->dir, js->nqueue);
+	}
+	if (job_start(t, j, &e) != 0) {
+		job_free(j);
+		return tui_message(t, 1, "export: %s", e.msg);
 	}
 	js->export = j;
-	tui_message(t, 0, "exporting to %s ...", dir);
+	return tui_message(t, 0, "exporting to %s ...", dir);
 }

@@ -1,41 +1,37 @@
-/* tui.c - the designer's main loop: signals, modes and keys.
+/* tui.c - the designer's main loop and the one owner of its modes.
  *
  * One thread draws and reads keys; the engine's worker threads reach it only
  * through the session's notify pipe, which poll() watches beside the
- * keyboard and a self-pipe for signals.  Modes form a small state machine:
+ * keyboard and a self-pipe for signals (term.c).  Modes form a small state
+ * machine, and only this file moves it: key and command handlers return a
+ * tui_react (what should happen) and tui_apply() does it.
  *
  *   NORMAL --Enter--> EDIT --Enter/Esc/^C--> NORMAL
  *   NORMAL --':'----> COMMAND --Enter/Esc/^C--> NORMAL (or HELP, CONFIRM)
+ *   NORMAL --'/'----> FIND --Enter/Esc/^C--> NORMAL (the key found selected)
  *   NORMAL --q/:q---> CONFIRM (unsaved edits) --y--> quit, else NORMAL
  *   NORMAL --:w-----> CONFIRM (file changed on disk) --y--> saved, else NORMAL
  *   NORMAL --:load--> CONFIRM (unsaved edits) --y--> loaded, else NORMAL
  *   start  ---------> CONFIRM (recovery file found) --y/n--> NORMAL
  *   NORMAL --?------> HELP --any key--> NORMAL
  *
+ * A question (CONFIRM) carries its own continuation (tui_prompt): the
+ * answer goes to the function that asked, with its own data, and what it
+ * returns is applied like any key's reaction - so a ':wq' that stops at a
+ * file changed on disk, or two recovery files in a row, need no parked
+ * state here.
+ *
  * The trace view ('t') is not a mode: it only changes what the plot area
  * shows, and every key works the same in it.  Traces and exports run on
  * threads of their own (jobs.c) whose pipe poll() watches as well.
- *
- * Signals (keep README "Files" and zmptui.1 SIGNALS in step).  In raw mode
- * Ctrl-C, Ctrl-\ and Ctrl-Z are keys, so these come from kill or a hang-up:
- *   SIGHUP, SIGTERM, SIGINT  the handler raises a flag; the main loop writes
- *            the recovery file (unsaved edits), restores the terminal with
- *            endwin() and tui_run returns 128+N (129, 143, 130);
- *   SIGQUIT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT  the handler itself
- *            puts the terminal back (async-signal-safe: write() of strings
- *            captured at start-up, tcsetattr() of the modes saved before
- *            curses started) and dies of the signal with its default action
- *            (a core dump where enabled); no recovery file - that would need
- *            malloc and stdio in a process in an unknown state;
- *   SIGWINCH  a flag: resize and redraw;  SIGPIPE  ignored.
- * Fatal errors the program itself finds go through tui_fatal(): recovery
- * file, endwin(), then the message, status 2.
+ * Signals and the terminal's life cycle are term.c's.  Fatal errors the
+ * program itself finds go through tui_fatal(): recovery file, endwin(),
+ * then the message, status 2.
  */
 #include "tui/tui_int.h"
 
 #include <curses.h>
 #include <errno.h>
-#include <fcntl.h>
 #include <langinfo.h>
 #include <locale.h>
 #include <poll.h>
@@ -43,150 +39,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/ioctl.h>
 #include <sys/stat.h>
-#include <termios.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "core/datadir.h"
 
-/* Signal handlers cannot take a context argument: they only raise these
- * flags and poke the self-pipe whose write end is kept here.  Everything
- * else (saving the recovery file, redrawing) happens in the main loop. */
-static volatile sig_atomic_t sig_winch, sig_hup, sig_term;
-static int sig_pipe_wr = -1;
-/* For the atexit() terminal restore, so that any exit path leaves a usable
- * terminal before its message. */
-static int curses_active;
-
-/* What a fatal-signal handler needs to give the terminal back without
- * curses (endwin() allocates and writes through curses' own buffers, which
- * may be what broke): the modes the shell left, read before curses started,
- * and the bytes that leave the alternate screen, show the cursor, reset
- * attributes and the keypad, taken from terminfo once curses is up.  Only
- * read by the handler; crash_armed says they are valid and wanted (set while
- * curses owns the terminal). */
-static struct termios crash_tty;
-static int crash_tty_ok;
-static char crash_seq[512];
-static size_t crash_len;
-static volatile sig_atomic_t crash_armed;
-/* A stack of its own, so a stack overflow's SIGSEGV still runs the handler
- * (main thread only; sigaltstack is per thread). */
-static char crash_stack[64 * 1024];
-
-static const int fatal_signals[] = { SIGQUIT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT };
-
-static void
-on_signal(int sig)
-{
-	int saved = errno;
-	if (sig == SIGWINCH)
-		sig_winch = 1;
-	else if (sig == SIGHUP)
-		sig_hup = 1;
-	else
-		sig_term = sig;
-	if (sig_pipe_wr >= 0) {
-		char c = 1;
-		ssize_t r = write(sig_pipe_wr, &c, 1);
-		(void)r;
-	}
-	errno = saved;
-}
-
-static void
-put_raw(const char *s, size_t n)
-{
-	while (n > 0) {
-		ssize_t r = write(STDERR_FILENO, s, n);
-		if (r <= 0)
-			return;
-		s += r;
-		n -= (size_t)r;
-	}
-}
-
-/* SIGQUIT and the crashes.  Async-signal-safe calls only: write(),
- * tcsetattr(), sigaction(), raise().  Installed with SA_RESETHAND and
- * SA_NODEFER, so the raise() at the end meets the default action at once
- * (and a crash inside this handler cannot loop). */
-static void
-on_fatal(int sig)
-{
-	if (crash_armed) {
-		crash_armed = 0;
-		ssize_t r = write(STDOUT_FILENO, crash_seq, crash_len);
-		(void)r;
-		if (crash_tty_ok)
-			tcsetattr(STDIN_FILENO, TCSANOW, &crash_tty);   /* TCSA*DRAIN could block */
-		const char *name = sig == SIGQUIT ? "SIGQUIT" : sig == SIGSEGV ? "SIGSEGV" :
-		                   sig == SIGBUS ? "SIGBUS" : sig == SIGFPE ? "SIGFPE" :
-		                   sig == SIGILL ? "SIGILL" : sig == SIGABRT ? "SIGABRT" : "a signal";
-		static const char pre[] = "zmptui: ", quit[] = ": quitting at once "
-		    "(unsaved edits are not kept)\n", crash[] = ": crashed (unsaved edits are lost)\n";
-		put_raw(pre, sizeof pre - 1);
-		put_raw(name, strlen(name));   /* strlen is async-signal-safe */
-		if (sig == SIGQUIT)
-			put_raw(quit, sizeof quit - 1);
-		else
-			put_raw(crash, sizeof crash - 1);
-	}
-	struct sigaction sa;
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = SIG_DFL;
-	sigemptyset(&sa.sa_mask);
-	sigaction(sig, &sa, NULL);
-	raise(sig);
-}
-
-/* Append terminfo capability CAP to crash_seq, without its padding
- * ("$<5>"), which only a tputs() would honour. */
-static void
-crash_add_cap(const char *cap)
-{
-	const char *v = tigetstr(cap);
-	if (v == NULL || v == (char *)-1)
-		return;
-	for (; *v && crash_len + 1 < sizeof crash_seq; v++) {
-		if (v[0] == '$' && v[1] == '<') {
-			const char *e = strchr(v, '>');
-			if (e != NULL) {
-				v = e;
-				continue;
-			}
-		}
-		crash_seq[crash_len++] = *v;
-	}
-}
-
-/* Once curses is up: what on_fatal() writes. */
-static void
-crash_arm(void)
-{
-	crash_len = 0;
-	crash_add_cap("sgr0");
-	crash_add_cap("rmkx");
-	crash_add_cap("cnorm");
-	crash_add_cap("rmcup");
-	/* without an alternate screen the cursor may be mid-screen */
-	if (tigetstr("rmcup") == NULL || tigetstr("rmcup") == (char *)-1)
-		crash_add_cap("nel");
-	crash_armed = 1;
-}
-
-static void
-restore_terminal(void)
-{
-	crash_armed = 0;
-	if (curses_active) {
-		curses_active = 0;
-		endwin();
-	}
-}
-
-void
+tui_react
 tui_message(tui *t, int is_error, const char *fmt, ...)
 {
 	va_list ap;
@@ -194,7 +53,7 @@ tui_message(tui *t, int is_error, const char *fmt, ...)
 	vsnprintf(t->msg, sizeof t->msg, fmt, ap);
 	va_end(ap);
 	t->msg_err = is_error;
-	t->dirty_screen = 1;
+	return TR_REDRAW;
 }
 
 const zmp_config *
@@ -204,30 +63,55 @@ tui_shown_config(const tui *t)
 	return c ? c : t->ses.c[SES_BASE].cfg;
 }
 
-void
+const char *
+tui_vehicle_name(const tui *t, int which)
+{
+	(void)t;
+	return which == SES_BASE ? "baseline" : "variant";
+}
+
+tui_react
 tui_after_edit(tui *t)
 {
 	if (t->ses.c[SES_VAR].cfg == NULL)
 		t->shown = SES_BASE;
-	t->dirty_screen = 1;
+	return TR_REDRAW;
 }
 
-void
-tui_ask(tui *t, tui_confirm what, const char *q)
+static void
+prompt_drop(tui *t)
 {
-	t->mode = MODE_CONFIRM;
-	t->confirm = what;
-	snprintf(t->question, sizeof t->question, "%s", q);
-	t->dirty_screen = 1;
+	tui_prompt *p = &t->prompt;
+	if (p->free_fn && p->data)
+		p->free_fn(p->data);
+	memset(p, 0, sizeof *p);
 }
 
-void
+tui_react
+tui_ask(tui *t, const char *q, tui_answer_fn fn, void *data, void (*free_fn)(void *),
+        int yn_only)
+{
+	prompt_drop(t);
+	snprintf(t->prompt.question, sizeof t->prompt.question, "%s", q);
+	t->prompt.fn = fn;
+	t->prompt.data = data;
+	t->prompt.free_fn = free_fn;
+	t->prompt.yn_only = yn_only;
+	return TR_ASK | TR_REDRAW;
+}
+
+static tui_react
+answer_quit(tui *t, int yes, void *data)
+{
+	(void)data;
+	return yes ? TR_QUIT : tui_message(t, 0, "not quitting");
+}
+
+tui_react
 tui_request_quit(tui *t, int force)
 {
-	if (force || !session_dirty(&t->ses)) {
-		t->quit = 1;
-		return;
-	}
+	if (force || !session_dirty(&t->ses))
+		return TR_QUIT;
 	char q[1024], names[600] = "";
 	for (int i = 0; i < 2; i++) {
 		const zmp_config *c = t->ses.c[i].cfg;
@@ -239,17 +123,31 @@ tui_request_quit(tui *t, int force)
 		}
 	}
 	snprintf(q, sizeof q, "Unsaved edits in %s. Quit without saving? (y/n) ", names);
-	tui_ask(t, CONFIRM_QUIT, q);
+	return tui_ask(t, q, answer_quit, NULL, NULL, 0);
 }
 
 /* ---- recovery --------------------------------------------------------- */
 
-static void
-offer_next_recovery(tui *t)
+typedef struct tui_recovery {
+	int which;                 /* SES_BASE / SES_VAR */
+	char path[PATH_MAX + 64];  /* the recovery file */
+	char of[PATH_MAX];         /* the file it recovers */
+} tui_recovery;
+
+/* The recovery files still to offer: the question's data. */
+typedef struct recovery_list {
+	tui_recovery r[2];
+	int n;
+} recovery_list;
+
+static tui_react answer_recovery(tui *t, int yes, void *data);
+
+static tui_react
+offer_next_recovery(tui *t, recovery_list *rl)
 {
-	if (t->nrecover == 0)
-		return;
-	const tui_recovery *r = &t->recover[0];
+	if (rl->n == 0)
+		return TR_REDRAW;   /* the last answer's caller frees RL */
+	const tui_recovery *r = &rl->r[0];
 	struct stat st, of;
 	char when[64] = "";
 	const char *p = strrchr(r->of, '/');
@@ -270,62 +168,81 @@ offer_next_recovery(tui *t)
 	char q[1024];
 	snprintf(q, sizeof q, "Unsaved edits of %.400s%s were recovered%s. Restore them? (y/n) ",
 	         name, when, since);
-	tui_ask(t, CONFIRM_RECOVER, q);
+	return tui_ask(t, q, answer_recovery, rl, free, 1);
 }
 
-static void
+static tui_react
+answer_recovery(tui *t, int yes, void *data)
+{
+	recovery_list *rl = data;
+	tui_recovery r = rl->r[0];
+	tui_react re = TR_REDRAW;
+	zmp_err e;
+	rl->r[0] = rl->r[1];
+	rl->n--;
+	if (yes) {
+		if (session_recover(&t->ses, r.which, r.path, &e) < 0)
+			re = tui_message(t, 1, "recovery failed (kept in %s): %s", r.path, e.msg);
+		else {
+			unlink(r.path);
+			tui_message(t, 0, "%s: edits restored (unsaved; :w saves, u undoes)",
+			            tui_vehicle_name(t, r.which));
+			re = tui_after_edit(t);
+		}
+	} else {
+		unlink(r.path);
+		re = tui_message(t, 0, "recovered edits discarded");
+	}
+	/* the same list asked again: key_confirm() frees it after the last */
+	return re | offer_next_recovery(t, rl);
+}
+
+static tui_react
 find_recoveries(tui *t)
 {
-	t->nrecover = 0;
+	recovery_list *rl = calloc(1, sizeof *rl);
+	if (rl == NULL)
+		return TR_NONE;
 	for (int i = 0; i < 2; i++) {
 		const zmp_config *c = t->ses.c[i].cfg;
-		tui_recovery *r = &t->recover[t->nrecover];
+		tui_recovery *r = &rl->r[rl->n];
 		if (c == NULL || session_recovery_path(config_path(c), r->path, sizeof r->path) < 0)
 			continue;
 		if (access(r->path, R_OK) != 0)
 			continue;
 		r->which = i;
 		snprintf(r->of, sizeof r->of, "%s", config_path(c));
-		t->nrecover++;
+		rl->n++;
 	}
-	offer_next_recovery(t);
-}
-
-static void
-answer_recovery(tui *t, int yes)
-{
-	tui_recovery r = t->recover[0];
-	zmp_err e;
-	memmove(&t->recover[0], &t->recover[1], sizeof t->recover[0]);
-	t->nrecover--;
-	t->mode = MODE_NORMAL;
-	if (yes) {
-		if (session_recover(&t->ses, r.which, r.path, &e) < 0)
-			tui_message(t, 1, "recovery failed (kept in %s): %s", r.path, e.msg);
-		else {
-			unlink(r.path);
-			tui_message(t, 0, "edits restored (unsaved; :w saves, u undoes)");
-			tui_after_edit(t);
-		}
-	} else {
-		unlink(r.path);
-		tui_message(t, 0, "recovered edits discarded");
+	if (rl->n == 0) {
+		free(rl);
+		return TR_NONE;
 	}
-	offer_next_recovery(t);
+	return offer_next_recovery(t, rl);
 }
 
 /* The recovery file, then the terminal, then the words: a message printed
- * while curses still owns the screen would vanish with it. */
+ * while curses still owns the screen would vanish with it.  The words name
+ * each file written, so the edits can be found by hand too. */
 static void
 save_and_restore(tui *t)
 {
+	char paths[2][PATH_MAX + 64];
+	int np = 0;
+	for (int i = 0; i < 2; i++) {
+		const zmp_config *c = t->ses.c[i].cfg;
+		if (c && config_dirty(c) &&
+		    session_recovery_path(config_path(c), paths[np], sizeof paths[np]) == 0)
+			np++;
+	}
 	int n = session_write_recovery(&t->ses);
-	restore_terminal();
-	if (n > 0)
-		fprintf(stderr, "zmptui: unsaved edits written to the recovery folder; "
-		        "the next start offers them\n");
-	else if (n < 0)
-		fprintf(stderr, "zmptui: could not write the recovery file\n");
+	term_restore();
+	if (n < 0)
+		fprintf(stderr, "zmptui: could not write the recovery file %s: %s\n",
+		        np ? paths[0] : "(no state folder)", strerror(errno));
+	for (int i = 0; n > 0 && i < np; i++)
+		fprintf(stderr, "zmptui: unsaved edits written to the recovery folder: %s; "
+		        "the next start offers them\n", paths[i]);
 }
 
 /* SIGHUP/SIGTERM/SIGINT: the link dropped or someone wants us gone.  Runs
@@ -374,145 +291,129 @@ test_crash_hook(tui *t)
 	}
 }
 
+/* ---- the one owner of the mode ----------------------------------------- */
+
+/* Do what a handler asked for, in a fixed order: leave the line, open
+ * another, ask, quit. */
 static void
+tui_apply(tui *t, tui_react r)
+{
+	if (r == TR_NONE)
+		return;
+	t->dirty_screen = 1;
+	if (r & TR_NORMAL)
+		t->mode = MODE_NORMAL;
+	if (r & TR_COMMAND) {
+		t->mode = MODE_COMMAND;
+		cmdline_begin(MODE_COMMAND, NULL);
+	}
+	if (r & TR_FIND) {
+		t->mode = MODE_FIND;
+		cmdline_begin(MODE_FIND, NULL);
+	}
+	if (r & TR_EDIT) {
+		const zmp_config *c = tui_shown_config(t);
+		char val[512];
+		if (c == NULL || config_get_text(c, t->edit_key, val, sizeof val) < 0)
+			val[0] = '\0';
+		t->mode = MODE_EDIT;
+		cmdline_begin(MODE_EDIT, val);
+	}
+	if (r & TR_HELP) {
+		t->mode = MODE_HELP;
+		t->help_top = 0;
+	}
+	if ((r & TR_ASK) && t->prompt.fn)
+		t->mode = MODE_CONFIRM;
+	if (r & TR_CLEAR)
+		clearok(curscr, TRUE);
+	if (r & TR_SUSPEND) {
+		term_suspend();
+		tui_message(t, 0, "welcome back (suspended with Ctrl-Z)");
+	}
+	if (r & TR_QUIT)
+		t->quit = 1;
+}
+
+static tui_react
+key_confirm(tui *t, int ch)
+{
+	int yes = ch == 'y' || ch == 'Y', no = ch == 'n' || ch == 'N';
+	if (t->prompt.yn_only && !yes && !no)
+		return TR_NONE;
+	/* the question goes before the answer runs: it may ask the next one */
+	tui_prompt p = t->prompt;
+	memset(&t->prompt, 0, sizeof t->prompt);
+	tui_react r = TR_NORMAL | TR_REDRAW;
+	if (p.fn)
+		r |= p.fn(t, yes, p.data);
+	if (p.free_fn && p.data && p.data != t->prompt.data)
+		p.free_fn(p.data);
+	return r;
+}
+
+static tui_react
 handle_key(tui *t, int ch)
 {
 	if (ch == KEY_RESIZE)
-		return;   /* our SIGWINCH handling has done the resize */
-	t->dirty_screen = 1;
+		return TR_NONE;   /* our SIGWINCH handling has done the resize */
 	switch (t->mode) {
 	case MODE_EDIT:
 	case MODE_COMMAND:
+	case MODE_FIND:
 		if (ch == 3 || ch == 27) {   /* Ctrl-C or Esc: drop the line */
-			int was_edit = t->mode == MODE_EDIT;
-			cmdline_abort(t);
-			if (was_edit)
-				tui_message(t, 0, "%s: unchanged", t->edit_key);
-			else
-				t->msg[0] = '\0';
-			return;
+			cmdline_abort();
+			if (t->mode == MODE_EDIT)
+				return TR_NORMAL | tui_message(t, 0, "%s: unchanged", t->edit_key);
+			t->msg[0] = '\0';
+			return TR_NORMAL | TR_REDRAW;
 		}
-		cmdline_key(t, ch);
-		return;
+		return cmdline_key(t, ch);
 	case MODE_CONFIRM:
-		if (t->confirm == CONFIRM_QUIT) {
-			t->mode = MODE_NORMAL;
-			if (ch == 'y' || ch == 'Y')
-				t->quit = 1;
-			else
-				tui_message(t, 0, "not quitting");
-		} else if (t->confirm == CONFIRM_OVERWRITE) {
-			/* anything but y keeps the file on disk (the safe answer) */
-			cmd_save_answer(t, ch == 'y' || ch == 'Y');
-		} else if (t->confirm == CONFIRM_LOAD) {
-			/* anything but y keeps the edits (the safe answer) */
-			cmd_load_answer(t, ch == 'y' || ch == 'Y');
-		} else if (t->confirm == CONFIRM_RECOVER) {
-			if (ch == 'y' || ch == 'Y')
-				answer_recovery(t, 1);
-			else if (ch == 'n' || ch == 'N')
-				answer_recovery(t, 0);
-		}
-		return;
+		return key_confirm(t, ch);
 	case MODE_HELP:
 		if (ch == 'j' || ch == KEY_DOWN)
 			t->help_top++;
 		else if (ch == 'k' || ch == KEY_UP)
 			t->help_top--;
 		else
-			t->mode = MODE_NORMAL;
-		return;
+			return TR_NORMAL | TR_REDRAW;
+		return TR_REDRAW;
 	case MODE_NORMAL:
-		keys_normal(t, ch);
-		return;
+		return keys_normal(t, ch);
+	}
+	return TR_NONE;
+}
+
+/* What moves with the window or the results, settled before each frame so
+ * that drawing only reads: the too-small flag, the selection within the
+ * shown keys, the editor's and the help's scroll. */
+static void
+tui_settle(tui *t)
+{
+	const zmp_config *c = tui_shown_config(t);
+	int nk = c ? config_nkeys(c) : 0;
+	t->too_small = !draw_min_ok(LINES, COLS);
+	if (t->sel >= nk)
+		t->sel = nk - 1;
+	if (t->sel < 0)
+		t->sel = 0;
+	if (!t->too_small) {
+		t->top = draw_editor_top(t, LINES, COLS);
+		t->help_top = draw_help_top(t, LINES, COLS);
 	}
 }
 
-/* ---- set-up and the loop ---------------------------------------------- */
+/* ---- the loop -------------------------------------------------------- */
 
+/* The cursor's frequency before the first frame: the middle of the
+ * baseline's band (then kept by frequency, whatever the grid does). */
 static void
-resize(void)
+cursor_init(tui *t)
 {
-	struct winsize ws;
-	if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_row > 0 && ws.ws_col > 0)
-		resizeterm(ws.ws_row, ws.ws_col);
-	clearok(curscr, TRUE);
-}
-
-static int
-install_signals(tui *t)
-{
-	if (pipe(t->selfpipe) < 0)
-		return -1;
-	for (int i = 0; i < 2; i++) {
-		fcntl(t->selfpipe[i], F_SETFL, fcntl(t->selfpipe[i], F_GETFL) | O_NONBLOCK);
-		fcntl(t->selfpipe[i], F_SETFD, FD_CLOEXEC);
-	}
-	sig_pipe_wr = t->selfpipe[1];
-	struct sigaction sa;
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = on_signal;
-	sigemptyset(&sa.sa_mask);
-	sa.sa_flags = SA_RESTART;
-	/* installed before initscr(), so curses keeps its hands off them */
-	sigaction(SIGWINCH, &sa, NULL);
-	sigaction(SIGHUP, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
-	sigaction(SIGINT, &sa, NULL);   /* Ctrl-C is a key here: this is kill -INT */
-	sa.sa_handler = SIG_IGN;
-	sigaction(SIGPIPE, &sa, NULL);
-
-	stack_t ss;
-	memset(&ss, 0, sizeof ss);
-	ss.ss_sp = crash_stack;
-	ss.ss_size = sizeof crash_stack;
-	int alt = sigaltstack(&ss, NULL) == 0;
-	sa.sa_handler = on_fatal;
-	sa.sa_flags = SA_RESETHAND | SA_NODEFER | (alt ? SA_ONSTACK : 0);
-	for (size_t i = 0; i < sizeof fatal_signals / sizeof fatal_signals[0]; i++)
-		sigaction(fatal_signals[i], &sa, NULL);
-	return 0;
-}
-
-static void
-uninstall_signals(tui *t)
-{
-	struct sigaction sa;
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = SIG_DFL;
-	sigemptyset(&sa.sa_mask);
-	sigaction(SIGWINCH, &sa, NULL);
-	sigaction(SIGHUP, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
-	sigaction(SIGINT, &sa, NULL);
-	for (size_t i = 0; i < sizeof fatal_signals / sizeof fatal_signals[0]; i++)
-		sigaction(fatal_signals[i], &sa, NULL);
-	stack_t ss;
-	memset(&ss, 0, sizeof ss);
-	ss.ss_flags = SS_DISABLE;
-	sigaltstack(&ss, NULL);
-	sig_pipe_wr = -1;
-	close(t->selfpipe[0]);
-	close(t->selfpipe[1]);
-}
-
-static int
-start_curses(tui *t)
-{
-	crash_tty_ok = tcgetattr(STDIN_FILENO, &crash_tty) == 0;
-	if (newterm(NULL, stdout, stdin) == NULL)
-		return -1;
-	curses_active = 1;
-	raw();       /* Ctrl-C and Ctrl-Z arrive as keys */
-	noecho();
-	nonl();
-	keypad(stdscr, TRUE);
-	nodelay(stdscr, TRUE);
-	set_escdelay(25);
-	draw_init_colors(t);
-	curs_set(0);
-	crash_arm();
-	return 0;
+	const ses_curve *b = &t->ses.c[SES_BASE];
+	if (b->have_res && b->res.npoints > 0)
+		t->fcur_hz = b->res.points[b->res.npoints / 2].freq_hz;
 }
 
 static void
@@ -521,17 +422,22 @@ loop(tui *t)
 	int drawn = 0;
 	t->dirty_screen = 1;
 	while (!t->quit) {
-		if (sig_hup || sig_term) {
-			hangup(t, sig_hup ? SIGHUP : (int)sig_term);
+		int sig = term_pending();
+		if (sig) {
+			hangup(t, sig);
 			break;
 		}
-		if (sig_winch) {
-			sig_winch = 0;
-			resize();
+		if (term_take_tstp())
+			tui_apply(t, TR_SUSPEND);
+		if (term_take_winch()) {
+			term_resize();
 			t->dirty_screen = 1;
 		}
 		if (t->dirty_screen) {
 			t->dirty_screen = 0;
+			if (t->fcur_hz <= 0)
+				cursor_init(t);
+			tui_settle(t);
 			draw_screen(t);
 			session_drawn(&t->ses);
 			if (!drawn++) {
@@ -576,7 +482,7 @@ loop(tui *t)
 			int ch, got = 0;
 			while (!t->quit && (ch = getch()) != ERR) {
 				got = 1;
-				handle_key(t, ch);
+				tui_apply(t, handle_key(t, ch));
 			}
 			/* readable yet nothing to read, again and again: end of file */
 			t->eof_count = got ? 0 : t->eof_count + 1;
@@ -586,32 +492,30 @@ loop(tui *t)
 			}
 		}
 		/* after the keys: a cursor move or an edit asks for a new trace */
-		jobs_poll(t);
+		tui_apply(t, jobs_poll(t));
 	}
 }
 
-int
-tui_run(const zmp_tui_options *o)
+/* Refused before curses starts, with what to do instead. */
+static int
+refuse(const char *why)
 {
-	tui t;
+	fprintf(stderr, "zmptui: %s: the designer needs a full-screen terminal "
+	        "(use --batch for scripts)\n", why);
+	return 2;
+}
+
+static int
+tui_start(tui *t, const zmp_tui_options *o)
+{
 	zmp_err e;
-	char base[4096], var[4096];
+	char base[4096], var[4096], why[256];
 	const char *bp = o->load, *vp = o->variant;
 
-	memset(&t, 0, sizeof t);
-	t.opt = o;
-	t.selfpipe[0] = t.selfpipe[1] = -1;
-	setlocale(LC_ALL, "");
-	/* numbers are formatted and parsed C-style whatever the locale;
-	 * curses needs only LC_CTYPE */
-	setlocale(LC_NUMERIC, "C");
-	t.ascii = o->ascii || strcmp(nl_langinfo(CODESET), "UTF-8") != 0;
-	zmp_core_init();
-
-	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
-		fprintf(stderr, "zmptui: the designer needs a terminal (use --batch for scripts)\n");
-		return 2;
-	}
+	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
+		return refuse("not a terminal");
+	if (term_check(why, sizeof why) < 0)
+		return refuse(why);
 	if (bp == NULL) {
 		if (zmp_example_path("gmc2500-unladen.cfg", base, sizeof base) < 0) {
 			fprintf(stderr, "zmptui: the bundled example is not installed "
@@ -623,49 +527,70 @@ tui_run(const zmp_tui_options *o)
 		    zmp_example_path("gmc2500-loaded.cfg", var, sizeof var) == 0)
 			vp = var;
 	}
-	if (session_init(&t.ses, o->nthreads, &e) < 0 || session_open(&t.ses, bp, vp, &e) < 0) {
+	if (session_init(&t->ses, o->nthreads, &e) < 0 || session_open(&t->ses, bp, vp, &e) < 0) {
 		fprintf(stderr, "zmptui: %s\n", e.msg);
-		session_fini(&t.ses);
+		session_fini(&t->ses);
 		return 2;
 	}
-	t.shown = SES_BASE;
-	t.lower = t.ses.c[SES_VAR].cfg ? LOWER_DELTA : LOWER_PHASE;
-	if (t.ses.c[SES_BASE].have_res)
-		t.fcur = t.ses.c[SES_BASE].res.npoints / 2;
-	if (install_signals(&t) < 0) {
+	t->shown = SES_BASE;
+	t->lower = t->ses.c[SES_VAR].cfg ? LOWER_DELTA : LOWER_PHASE;
+	cursor_init(t);
+	if (term_signals_install(t->selfpipe) < 0) {
 		fprintf(stderr, "zmptui: pipe: %s\n", strerror(errno));
-		session_fini(&t.ses);
+		session_fini(&t->ses);
 		return 2;
 	}
-	atexit(restore_terminal);
-	if (start_curses(&t) < 0) {
+	atexit(term_restore);
+	if (term_start() < 0) {
 		fprintf(stderr, "zmptui: cannot initialise the terminal (TERM=%s)\n",
 		        getenv("TERM") ? getenv("TERM") : "");
-		uninstall_signals(&t);
-		session_fini(&t.ses);
+		term_signals_uninstall(t->selfpipe);
+		session_fini(&t->ses);
 		return 2;
 	}
-	if (jobs_init(&t) < 0) {
-		restore_terminal();
+	t->color = draw_init_colors();
+	if (jobs_init(t) < 0) {
+		term_restore();
 		fprintf(stderr, "zmptui: pipe: %s\n", strerror(errno));
-		uninstall_signals(&t);
-		session_fini(&t.ses);
+		term_signals_uninstall(t->selfpipe);
+		session_fini(&t->ses);
 		return 2;
 	}
-	cmdline_init(&t);
-	session_log(&t.ses, "designer started: %s%s%s", bp, vp ? " vs " : "", vp ? vp : "");
-	find_recoveries(&t);
+	cmdline_init(t);
+	session_log(&t->ses, "designer started: %s%s%s", bp, vp ? " vs " : "", vp ? vp : "");
+	return 0;
+}
+
+int
+tui_run(const zmp_tui_options *o)
+{
+	tui t;
+
+	memset(&t, 0, sizeof t);
+	t.opt = o;
+	t.selfpipe[0] = t.selfpipe[1] = -1;
+	setlocale(LC_ALL, "");
+	/* numbers are formatted and parsed C-style whatever the locale;
+	 * curses needs only LC_CTYPE */
+	setlocale(LC_NUMERIC, "C");
+	t.ascii = o->ascii || strcmp(nl_langinfo(CODESET), "UTF-8") != 0;
+	zmp_core_init();
+	if (tui_start(&t, o) != 0)
+		return 2;
+	tui_apply(&t, find_recoveries(&t));
 	loop(&t);
-	if (jobs_exporting(&t) && curses_active) {
+	if (jobs_exporting(&t) && term_active()) {
 		/* jobs_fini() waits for it; say why quitting takes a moment */
 		tui_message(&t, 0, "finishing the export to %s ...", jobs_exporting(&t));
 		t.mode = MODE_NORMAL;
+		tui_settle(&t);
 		draw_screen(&t);
 	}
 	jobs_fini(&t);
 	cmdline_fini(&t);
-	restore_terminal();
-	uninstall_signals(&t);
+	prompt_drop(&t);
+	term_restore();
+	term_signals_uninstall(t.selfpipe);
 	session_fini(&t.ses);
 	return t.status;
 }

@@ -1,22 +1,28 @@
 /* tui_int.h - the designer's own state, shared by its modules.
  *
- *   tui.c       main loop, signals, modes (normal/edit/command/confirm/help)
+ *   tui.c       the main loop and the one owner of modes and prompts: key
+ *               and command handlers return a tui_react saying what should
+ *               happen, and only tui.c changes the mode, opens the command
+ *               line or a question, and decides to redraw or quit
+ *   term.c      curses' life cycle, signals, crash restore, Ctrl-Z
  *   keys.c      the keys of normal mode
- *   draw*.c     panels: title, parameter editor, plots, status and command line
- *               (draw_int.h)
+ *   draw*.c     panels: title, parameter editor, plots, status and command
+ *               line (draw_int.h); they read the state and never write it
  *   cmdline.c   GNU Readline glue (callback interface), completion, history
- *   commands.c  the ':' commands
+ *   commands.c  the ':' commands, their table (dispatch and help)
  *   jobs.c      background threads: the trace view's traces, ':export'
  * and, in libdesigner.a (no terminal code; unit-tested on their own):
  *   session.c   configs, sweeps, undo/redo, recovery
  *   plot.c      the plot canvas
  *   cmdparse.c  the ':' line cut into words, what a word completes to
  *
- * Owns: one struct tui per tui_run(), on its stack; it owns the session and
- * the self-pipe.  Only curses and readline are process-global; the single
- * static pointer to the struct lives in cmdline.c (readline's callbacks
- * take no context), and what the signal handlers need (flags, the saved
- * terminal modes and restore strings) in tui.c (see there for why).
+ * Owns: one struct tui per tui_run(), on its stack; it owns the session,
+ * the self-pipe and the open question's data (tui_prompt: freed by its
+ * free function when answered or at the end).  Only curses and readline
+ * are process-global; the single static pointer to the struct lives in
+ * cmdline.c (readline's callbacks take no context), and what the signal
+ * handlers need (flags, the saved terminal modes and restore strings) in
+ * term.c (see there for why).
  */
 #ifndef ZMP_TUI_INT_H
 #define ZMP_TUI_INT_H
@@ -41,26 +47,47 @@ typedef enum {
 	MODE_NORMAL = 0,
 	MODE_EDIT,      /* a value edited in place, via readline */
 	MODE_COMMAND,   /* the ':' line, via readline */
-	MODE_CONFIRM,   /* a y/n question on the command line */
-	MODE_HELP
+	MODE_CONFIRM,   /* a y/n question (tui_prompt) on the command line */
+	MODE_HELP,
+	MODE_FIND       /* '/': a key name typed to select it, via readline */
 } tui_mode;
 
-typedef enum {
-	CONFIRM_NONE = 0,
-	CONFIRM_QUIT,
-	CONFIRM_RECOVER,
-	CONFIRM_OVERWRITE,  /* ':w' over a file changed on disk (commands.c) */
-	CONFIRM_LOAD        /* ':load'/':variant' over unsaved edits (commands.c) */
-} tui_confirm;
+/* What a key or command handler wants to happen; only tui.c acts on it
+ * (tui_apply), so the mode has one owner.  A bitmask: TR_ASK with TR_QUIT
+ * cannot both be meant, tui_apply takes them in the order listed. */
+typedef unsigned tui_react;
+enum {
+	TR_NONE = 0,
+	TR_REDRAW = 1u << 0,    /* the screen is stale */
+	TR_NORMAL = 1u << 1,    /* leave the line or the help */
+	TR_COMMAND = 1u << 2,   /* open the ':' line */
+	TR_EDIT = 1u << 3,      /* edit t->edit_key in place */
+	TR_FIND = 1u << 4,      /* open the '/' line */
+	TR_HELP = 1u << 5,      /* the help screen */
+	TR_ASK = 1u << 6,       /* t->prompt holds a question (tui_ask) */
+	TR_SUSPEND = 1u << 7,   /* Ctrl-Z: stop until 'fg' */
+	TR_CLEAR = 1u << 8,     /* Ctrl-L: repaint every cell */
+	TR_QUIT = 1u << 9
+};
+
+struct tui;
+/* A y/n question carries its own continuation (the way tmux's
+ * confirm-before does): FN gets the answer (1 yes, 0 no) and DATA, and
+ * returns what should happen next (it may ask again); FREE_FN (may be NULL)
+ * frees DATA once the question is gone, answered or not.  With YN_ONLY
+ * only y and n answer (other keys are ignored); else anything but y is no,
+ * the safe answer. */
+typedef tui_react (*tui_answer_fn)(struct tui *t, int yes, void *data);
+typedef struct tui_prompt {
+	char question[1024];
+	tui_answer_fn fn;          /* NULL: no question */
+	void (*free_fn)(void *data);
+	void *data;
+	int yn_only;
+} tui_prompt;
 
 enum { PANEL_EDITOR = 0, PANEL_PLOT = 1 };
 enum { LOWER_PHASE = 0, LOWER_DELTA = 1 };
-
-typedef struct tui_recovery {
-	int which;                 /* SES_BASE / SES_VAR */
-	char path[PATH_MAX + 64];  /* the recovery file */
-	char of[PATH_MAX];         /* the file it recovers */
-} tui_recovery;
 
 /* The time histories the trace view shows (jobs.c fills it, draw.c reads
  * it).  Kept while the next one is computed, so the view never blanks;
@@ -77,51 +104,35 @@ typedef struct tui_trace {
 
 struct tui_jobs;
 
-/* A ':w' / ':wq' under way (commands.c).  It stops at a file that changed
- * on disk to ask, and carries on from the answer. */
-typedef struct tui_saving {
-	int todo[2];               /* SES_BASE / SES_VAR still to write */
-	int force[2];              /* the user said "overwrite" for it */
-	int asking;                /* the file the question is about */
-	int then_quit;             /* ':wq' */
-	char path[PATH_MAX];       /* ':w FILE', else "" (own files) */
-	char done[600];            /* names written so far, for the message */
-} tui_saving;
-
 typedef struct tui {
 	session ses;
 	const zmp_tui_options *opt;
-	tui_mode mode;
-	tui_confirm confirm;
-	char question[1024];
-	tui_recovery recover[2];
-	int nrecover;
-	tui_saving saving;
-	int load_which;            /* CONFIRM_LOAD: SES_BASE / SES_VAR ... */
-	char load_path[PATH_MAX];  /* ... and the file (tilde-expanded) */
+	tui_mode mode;             /* tui.c's only (tui_apply) */
+	tui_prompt prompt;         /* the question of MODE_CONFIRM */
 
 	int panel;                 /* PANEL_* with the focus */
 	int shown;                 /* whose parameters the editor shows */
 	int sel;                   /* selected key (index of config_key_at) */
 	int top;                   /* first editor row shown */
-	int fcur;                  /* frequency cursor: baseline point index */
+	double fcur_hz;            /* frequency cursor: the frequency, kept
+	                              across grid changes (tui_cursor_index) */
 	int lower;                 /* LOWER_*: the second plot when only two fit */
 	int lower_set;             /* the user chose it (else it follows the variant) */
 	int help_top;
 
 	int trace_view;            /* 't': time histories instead of the Bode plots */
+	int trace_top;             /* the first trace plot shown when not all fit */
 	tui_trace trace;
 	struct tui_jobs *jobs;     /* jobs.c's own state */
 
 	int ascii;                 /* 7-bit glyphs only */
 	int color;
-	int too_small;
+	int too_small;             /* tui_settle(), before each frame */
 
 	char msg[ZMP_ERR_MAX + 256];
 	int msg_err;
 	char edit_key[ZMP_NAME_MAX + 32];
-	int edit_y, edit_x, edit_w;  /* where draw.c put the edit field */
-	int cur_y, cur_x;            /* where the terminal cursor goes (-1: hidden) */
+	char find_last[ZMP_NAME_MAX + 32];  /* the last '/' text, for 'n' */
 
 	int quit;
 	int status;
@@ -130,56 +141,96 @@ typedef struct tui {
 	int dirty_screen;
 } tui;
 
-/* draw.c */
+/* draw.c: every frame whole from the state, which it only reads (what
+ * moves with the window - the editor's scroll, the help's - is settled by
+ * tui_settle() before, with draw_editor_top() and draw_help_top()). */
 /* The message takes the status row too (too long for one line at width W);
  * the next key in normal mode gives the row back to the sweep status. */
 int draw_msg_two_lines(const tui *t, int w);
-void draw_init_colors(tui *t);
-void draw_screen(tui *t);
+int draw_init_colors(void);     /* 1 when colours are used */
+void draw_screen(const tui *t);
 int draw_min_ok(int rows, int cols);
+/* The editor's first row for a screen of ROWS x COLS: T->top moved just
+ * enough to show the selection (with its group header when it fits). */
+int draw_editor_top(const tui *t, int rows, int cols);
+int draw_help_top(const tui *t, int rows, int cols);   /* T->help_top, clamped */
+
+/* term.c: the terminal and the signals (see there) */
+int term_check(char *why, size_t len);   /* 0: curses can draw on $TERM */
+int term_start(void);
+void term_restore(void);        /* endwin() once; safe to call again (atexit) */
+int term_active(void);
+int term_signals_install(int selfpipe[2]);
+void term_signals_uninstall(int selfpipe[2]);
+int term_pending(void);         /* SIGHUP/SIGTERM/SIGINT raised, or 0 */
+int term_take_winch(void);      /* a resize (or SIGCONT) since the last call */
+int term_take_tstp(void);       /* a SIGTSTP from kill since the last call */
+void term_resize(void);
+void term_suspend(void);        /* give the terminal back and stop; on 'fg' take it */
 
 /* cmdline.c */
 void cmdline_init(tui *t);
 void cmdline_fini(tui *t);
-void cmdline_begin(tui *t, tui_mode mode, const char *prefill);
-void cmdline_key(tui *t, int ch);
-void cmdline_abort(tui *t);
+/* Readline on the bottom line (MODE_COMMAND, MODE_FIND) or in the edit
+ * field (MODE_EDIT).  tui.c calls these when it changes the mode. */
+void cmdline_begin(tui_mode mode, const char *prefill);
+/* A key for readline; when it ends the line, what the line's handler
+ * wants, with TR_NORMAL. */
+tui_react cmdline_key(tui *t, int ch);
+void cmdline_abort(void);
 const char *cmdline_prompt(void);
 const char *cmdline_buffer(void);
 int cmdline_point(void);        /* display column of the cursor in the buffer */
 void cmdline_history_add(const char *line);
 
 /* commands.c */
-void cmd_execute(tui *t, const char *line);
-void cmd_save_answer(tui *t, int yes);   /* the CONFIRM_OVERWRITE answer */
-void cmd_load_answer(tui *t, int yes);   /* the CONFIRM_LOAD answer */
-const char *const *help_lines(int *n);
+tui_react cmd_execute(tui *t, const char *line);
+/* The in-place edit's Enter: KEY of the shown config set to TEXT. */
+tui_react cmd_set_value(tui *t, const char *key, const char *text);
+/* After an edit of KEY went through: the message naming the vehicle. */
+tui_react cmd_edited(tui *t, const char *key);
+/* The help screen's lines, generated from the keys and the command table
+ * and wrapped at W columns: *N lines in a buffer the caller frees. */
+char **help_build(int w, int *n);
+void help_free(char **lines, int n);
 
 /* jobs.c: traces and exports on threads of their own, reporting through a
  * pipe the main loop polls (jobs_fd).  jobs_fini() waits for running jobs. */
 int jobs_init(tui *t);          /* 0, or -1 with errno */
 void jobs_fini(tui *t);
 int jobs_fd(const tui *t);
-void jobs_poll(tui *t);         /* collect finished jobs, start the trace wanted */
+tui_react jobs_poll(tui *t);    /* collect finished jobs, start the trace wanted */
 int jobs_timeout_ms(const tui *t);   /* poll() timeout the debounce needs; -1 none */
-void jobs_export(tui *t, const char *dir, int force);   /* reports in t->msg */
+/* An export of what the screen shows now; one runs at a time, the next
+ * waits (queued) and starts when it is done.  Reports in t->msg. */
+tui_react jobs_export(tui *t, const char *dir, int force);
 const char *jobs_exporting(const tui *t);   /* the DIR being exported, or NULL */
+int jobs_queued(const tui *t);  /* exports waiting for the running one */
 int jobs_tracing(const tui *t);
 int trace_current(const tui *t);
-double tui_cursor_freq(const tui *t);   /* Hz; 0 without results */
+/* The frequency cursor on the baseline's grid: the point nearest
+ * t->fcur_hz (-1 without results), and its frequency (0 without). */
+int tui_cursor_index(const tui *t);
+double tui_cursor_freq(const tui *t);
 
 /* keys.c */
-void keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
+tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
+/* '/': select the first key (after the selection, wrapping) whose name
+ * holds TEXT; 0, or -1 when none does. */
+int keys_find(tui *t, const char *text, int from_next);
 
 /* tui.c */
-void tui_message(tui *t, int is_error, const char *fmt, ...)
+tui_react tui_message(tui *t, int is_error, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
-void tui_request_quit(tui *t, int force);
-void tui_ask(tui *t, tui_confirm what, const char *question);   /* MODE_CONFIRM */
+tui_react tui_request_quit(tui *t, int force);
+/* Ask QUESTION (y/n); FN carries on with the answer (see tui_prompt). */
+tui_react tui_ask(tui *t, const char *question, tui_answer_fn fn, void *data,
+                  void (*free_fn)(void *), int yn_only);
 /* A fatal error found by the program: recovery file, endwin(), then
  * "zmptui: fatal: MESSAGE" on stderr; the loop ends and tui_run returns 2. */
 void tui_fatal(tui *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-void tui_after_edit(tui *t);
+tui_react tui_after_edit(tui *t);
 const zmp_config *tui_shown_config(const tui *t);
+const char *tui_vehicle_name(const tui *t, int which);   /* "baseline"/"variant" */
 
 #endif
