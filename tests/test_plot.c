@@ -130,14 +130,58 @@ test_render_braille(void)
 	s.series[0] = (plot_series){ x, y, 2 };
 	CHECK(plot_render(&s, cells, W, H) == -1);   /* no cursor */
 
-	/* Top-left pixel of the canvas: dot 1 of the first canvas cell;
-	 * bottom-right pixel: dot 8 of the last canvas cell. */
-	int x0 = PLOT_YLABEL_W + 1;
-	plot_cell *tl = &cells[0 * W + x0];
+	/* The ends of the line sit on the rows labelled with their values:
+	 * (0.1, 10) on the "10" row at the first canvas column, (10, 0) on the
+	 * "0" row (the last canvas row) at the last column. */
+	int x0 = PLOT_YLABEL_W + 1, r10 = -1, r0 = -1;
+	for (int r = 0; r < H - 2; r++) {
+		char lab[PLOT_YLABEL_W + 1];
+		for (int c = 0; c < PLOT_YLABEL_W; c++)
+			lab[c] = (char)cells[r * W + c].ch;
+		lab[PLOT_YLABEL_W] = '\0';
+		if (strcmp(lab, "    10") == 0)
+			r10 = r;
+		if (strcmp(lab, "     0") == 0)
+			r0 = r;
+	}
+	CHECK(r10 >= 0 && r0 == H - 3);
+	plot_cell *tl = &cells[(r10 >= 0 ? r10 : 0) * W + x0];
 	plot_cell *br = &cells[(H - 3) * W + (W - 1)];
-	CHECK(tl->ch >= 0x2800 && tl->ch <= 0x28ff && (tl->ch & 0x01));
+	CHECK(tl->ch >= 0x2800 && tl->ch <= 0x28ff && tl->ch != 0x2800);
 	CHECK(tl->style == PLOT_S_SERIES0);
-	CHECK(br->ch >= 0x2800 && br->ch <= 0x28ff && (br->ch & 0x80));
+	CHECK(br->ch >= 0x2800 && br->ch <= 0x28ff && br->ch != 0x2800);
+	/* the y ticks are evenly spaced: the same number of rows between any
+	 * two neighbours (uneven rows read as uneven steps) */
+	int prev = -1, gap = -1, even = 1, nticks = 0;
+	for (int r = 0; r < H - 2; r++)
+		if (cells[r * W + PLOT_YLABEL_W].ch == 0x2524) {
+			if (prev >= 0 && gap >= 0 && r - prev != gap)
+				even = 0;
+			if (prev >= 0)
+				gap = r - prev;
+			prev = r;
+			nticks++;
+		}
+	CHECK(even && nticks >= 3);
+	/* more rows than a nice step needs: still even, whatever the height */
+	for (int hh = 5; hh <= 40; hh++) {
+		static plot_cell c2[W * 42];
+		plot_spec s2 = s;
+		s2.ymin = -7.3;
+		s2.ymax = 23.9;
+		plot_render(&s2, c2, W, hh);
+		int p2 = -1, g2 = -1, ok = 1, n2 = 0;
+		for (int r = 0; r < hh - 2; r++)
+			if (c2[r * W + PLOT_YLABEL_W].ch == 0x2524) {
+				if (p2 >= 0 && g2 >= 0 && r - p2 != g2)
+					ok = 0;
+				if (p2 >= 0)
+					g2 = r - p2;
+				p2 = r;
+				n2++;
+			}
+		CHECK(ok && n2 >= 2);
+	}
 	/* every canvas column of a diagonal has a dot */
 	for (int c = x0; c < W; c++) {
 		int lit = 0;
@@ -146,7 +190,7 @@ test_render_braille(void)
 		CHECK(lit);
 	}
 	/* axes and labels */
-	CHECK(cells[0 * W + PLOT_YLABEL_W].ch == 0x2524);  /* tick at the top: 10 */
+	CHECK(cells[r10 * W + PLOT_YLABEL_W].ch == 0x2524);  /* tick at 10 */
 	CHECK(cells[(H - 2) * W + PLOT_YLABEL_W].ch == 0x2514);
 	CHECK(cells[(H - 2) * W + x0].ch == 0x253c);       /* decade at 0.1 */
 	char text[8192];
@@ -321,6 +365,69 @@ test_render_trace(void)
 	CHECK(axisrow == 0);
 }
 
+/* The value a row's y label gives (NAN: no label on that row). */
+static double
+row_label(const plot_cell *cells, int w, int r)
+{
+	char lab[PLOT_YLABEL_W + 1];
+	for (int c = 0; c < PLOT_YLABEL_W; c++)
+		lab[c] = (char)cells[r * w + c].ch;
+	lab[PLOT_YLABEL_W] = '\0';
+	char *end;
+	double v = strtod(lab, &end);
+	return end == lab ? NAN : v;
+}
+
+/* A reference line (the trace view's +-T/2) sits on the row nearest its
+ * value, read against the labelled rows beside it; the frequency axis
+ * names its unit and labels the band's end. */
+static void
+test_hline_row_and_axis(void)
+{
+	static plot_cell cells[60 * 40];
+	double x[2] = { 0, 50 }, y[2] = { -0.6, 0.7 };
+	for (int h = 6; h <= 40; h++) {
+		plot_spec s = { .xmin = 0, .xmax = 50, .ymin = -0.85, .ymax = 0.85,
+		                .nseries = 1, .xlinear = 1 };
+		s.series[0] = (plot_series){ x, y, 2 };
+		s.hline[0] = (plot_hline){ 0.85, PLOT_S_LIMIT };
+		s.hline[1] = (plot_hline){ -0.85, PLOT_S_LIMIT };
+		s.nhlines = 2;
+		plot_render(&s, cells, 60, h);
+		/* two labelled rows give the scale: value = a + b * row */
+		int r1 = -1, r2 = -1;
+		for (int r = h - 3; r >= 0; r--)
+			if (!isnan(row_label(cells, 60, r))) {
+				if (r1 < 0)
+					r1 = r;
+				else if (r2 < 0)
+					r2 = r;
+			}
+		if (r1 < 0 || r2 < 0) {
+			CHECK(h < 8);   /* only the tiniest plots have fewer than two */
+			continue;
+		}
+		double v1 = row_label(cells, 60, r1), v2 = row_label(cells, 60, r2);
+		double rows_per_unit = (r1 - r2) / (v2 - v1);
+		for (int k = 0; k < 2; k++) {
+			double want = r1 - (s.hline[k].y - v1) * rows_per_unit;
+			int lim = -1;
+			for (int r = 0; r < h - 2; r++)
+				if (cells[r * 60 + 30].style == PLOT_S_LIMIT)
+					lim = lim < 0 || fabs(r - want) < fabs(lim - want) ? r : lim;
+			CHECK(lim >= 0 && fabs(lim - want) <= 0.5 + 1e-9);
+		}
+	}
+	/* Bode axis: "Hz" at the left of the label row, 3 at the band's end */
+	static plot_cell b[60 * 12];
+	double fx[2] = { 0.1, 3 }, fy[2] = { 1, 2 };
+	plot_spec bs = { .xmin = 0.1, .xmax = 3, .ymin = NAN, .ymax = NAN, .nseries = 1 };
+	bs.series[0] = (plot_series){ fx, fy, 2 };
+	plot_render(&bs, b, 60, 12);
+	CHECK(b[11 * 60 + 0].ch == 'H' && b[11 * 60 + 1].ch == 'z');
+	CHECK(b[11 * 60 + 59].ch == '3' && b[11 * 60 + 58].ch == ' ');
+}
+
 int
 main(void)
 {
@@ -331,5 +438,6 @@ main(void)
 	test_render_two_series();
 	test_render_edges();
 	test_render_trace();
+	test_hline_row_and_axis();
 	return check_done("test_plot");
 }

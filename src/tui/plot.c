@@ -197,6 +197,7 @@ typedef struct geom {
 	int px, py;             /* pixels */
 	int lin;                /* linear x: lx0, lx1 are the values themselves */
 	double lx0, lx1, ylo, yhi;
+	int rows_per_step;      /* y ticks this many rows apart, all of them */
 } geom;
 
 static int
@@ -209,11 +210,14 @@ px_of_x(const geom *g, double f)
 	return (int)p;
 }
 
+/* ylo at the centre of the last row, yhi at the centre of the first: a
+ * value on a tick lands on the tick's row, and a value between two ticks
+ * on the row nearest to it (the +-T/2 line with the labels beside it). */
 static int
 py_of_y(const geom *g, double y)
 {
 	double t = (g->yhi - y) / (g->yhi - g->ylo);
-	double p = floor(t * (g->py - 1) + 0.5);
+	double p = floor(t * (g->nrows - 1) * g->dy + g->dy / 2.0);
 	if (p < -g->py) p = -g->py;
 	if (p > 2 * g->py) p = 2 * g->py;
 	return (int)p;
@@ -300,14 +304,43 @@ setup_geom(canvas *k)
 			hi = 1;
 		}
 	}
-	/* about one labelled tick every other row: tight enough to read
-	 * a dB off, loose enough that labels never touch */
-	int target = g->nrows / 2;
-	if (target < 1)
-		target = 1;
-	k->step = plot_nice_range(&lo, &hi, target, spec->degrees);
-	g->ylo = lo;
-	g->yhi = hi;
+	/* Every tick the same number of rows apart: the range is widened at
+	 * the top to a whole number of rows per step, so no two labels sit
+	 * closer than the others.  Of the "nice" steps for one labelled tick
+	 * every other row down to two labels, the one that wastes the fewest
+	 * rows (at least 3/4 of the height used), the finest among equals. */
+	int span = g->nrows > 1 ? g->nrows - 1 : 1;
+	double best_lo = lo, best_hi = hi, best_step = 0;
+	int best_s = 1, best_steps = 0;
+	double best_fill = -1;
+	for (int target = g->nrows / 2 > 1 ? g->nrows / 2 : 1; target >= 1; target--) {
+		double a = lo, b = hi;
+		double step = plot_nice_range(&a, &b, target, spec->degrees);
+		int steps = (int)floor((b - a) / step + 0.5);
+		if (steps < 1)
+			steps = 1;
+		int s = span / steps;
+		if (s < 1)
+			continue;
+		double fill = (double)(steps * s) / span;
+		int better = best_step == 0 ||
+		             (fill >= 0.75 && (best_fill < 0.75 || steps > best_steps)) ||
+		             (best_fill < 0.75 && fill > best_fill);
+		if (better) {
+			best_lo = a;
+			best_hi = b;
+			best_step = step;
+			best_s = s;
+			best_steps = steps;
+			best_fill = fill;
+		}
+	}
+	if (best_step == 0)   /* fewer rows than steps: one step, all rows */
+		best_step = plot_nice_range(&best_lo, &best_hi, 1, spec->degrees);
+	k->step = best_step;
+	g->rows_per_step = best_s;
+	g->ylo = best_lo;
+	g->yhi = g->nrows > 1 ? best_lo + best_step * (double)span / best_s : best_hi;
 }
 
 /* Axes (put() drops the x axis row when there is none). */
@@ -322,30 +355,31 @@ draw_axes(canvas *k)
 		put(k->cells, k->w, k->h, c, k->g.nrows, asc ? '-' : U_HLINE, PLOT_S_AXIS);
 }
 
-/* y ticks and labels, one label per row at most. */
+/* y ticks and labels: from the bottom row up, rows_per_step apart. */
 static void
 draw_yticks(canvas *k)
 {
-	const double lo = k->g.ylo, hi = k->g.yhi, step = k->step;
-	int last_row = -1;
-	for (double v = lo; v <= hi + step * 1e-6; v += step) {
-		int r = py_of_y(&k->g, v) / k->g.dy;
-		if (r < 0 || r >= k->g.nrows || r == last_row)
-			continue;
+	const double lo = k->g.ylo, step = k->step;
+	for (int j = 0;; j++) {
+		int r = k->g.nrows - 1 - j * k->g.rows_per_step;
+		if (r < 0)
+			break;
 		char lab[32];
-		plot_ylabel(v, step, lab, sizeof lab);
+		plot_ylabel(lo + j * step, step, lab, sizeof lab);
 		put_text(k->cells, k->w, k->h, 0, r, lab, PLOT_S_LABEL);
 		put(k->cells, k->w, k->h, PLOT_YLABEL_W, r, k->asc ? '+' : U_YTICK, PLOT_S_AXIS);
-		last_row = r;
 	}
 }
 
-/* x labels on the last row: decades first, so a 2 or 5 label never crowds
- * out a decade's; one blank column between labels. */
+/* x labels on the last row: decades and the band's ends first, so a 2 or
+ * 5 label never crowds out theirs; one blank column between labels.  A log
+ * (frequency) axis says its unit under the y labels. */
 static void
 draw_xlabels(canvas *k, const plot_tick *ticks, int nt)
 {
 	const int w = k->w, h = k->h;
+	if (!k->spec->xlinear)
+		put_text(k->cells, w, h, 0, h - 1, "Hz", PLOT_S_LABEL);
 	for (int pass = 0; pass < 2; pass++)
 		for (int i = 0; i < nt; i++) {
 			if (!ticks[i].labelled || ticks[i].major != (pass == 0))
@@ -378,7 +412,24 @@ draw_xticks(canvas *k)
 	         : spec->xlinear ? plot_lin_ticks(spec->xmin, spec->xmax, k->g.ncols / 10 > 1 ?
 	                                          k->g.ncols / 10 : 1, ticks, PLOT_MAX_TICKS)
 	                         : plot_log_ticks(spec->xmin, spec->xmax, ticks, PLOT_MAX_TICKS);
-	for (int i = 0; i < nt; i++) {
+	/* the band's ends labelled too (0.1 .. 3 Hz: "3" at the right), as
+	 * major labels but without a tick mark of their own */
+	int nmarked = nt;
+	if (!spec->no_xaxis && !spec->xlinear)
+		for (int e = 0; e < 2 && nt < PLOT_MAX_TICKS; e++) {
+			double v = e == 0 ? spec->xmin : spec->xmax;
+			int dup = 0;
+			for (int i = 0; i < nmarked; i++)
+				if (ticks[i].labelled && fabs(ticks[i].v / v - 1) < 1e-6)
+					dup = 1;
+			if (dup)
+				continue;
+			plot_tick *t = &ticks[nt++];
+			t->v = v;
+			t->major = t->labelled = 1;
+			snprintf(t->label, sizeof t->label, "%.3g", v);
+		}
+	for (int i = 0; i < nmarked; i++) {
 		int c = k->g.x0 + px_of_x(&k->g, ticks[i].v) / k->g.dx;
 		if (c >= k->g.x0 && c < k->w)
 			put(k->cells, k->w, k->h, c, k->g.nrows,
