@@ -54,6 +54,15 @@ check "single vehicle: no delta.gp" [ ! -e off/delta.gp ] && check "single vehic
 # terminal switch
 check "scripts: no absolute data paths" sh -c "! grep -n \"plot '/\" plain/*.gp"
 check "scripts: term chosen on the command line" grep -q "exists('term')" plain/gain.gp
+# gain.gp reads on a two-decade band: 2 and 5 ticks and the band's end
+# (0.1 .. 3 Hz), room above the peak ring, the trace's label up its line
+# (horizontal at the bottom it ran into the notch's label)
+check "gain.gp: ticks at 1, 2, 5 per decade and the band's ends" \
+	grep -q "^set xtics (0.2, 0.5, 1, 2, 0.1, 3)" plain/gain.gp
+check "gain.gp: headroom for the peak marker" grep -q "^set offsets graph 0, graph 0, graph 0.15" plain/gain.gp
+check "gain.gp: the trace label runs up its line" grep -q "^set label 20 .* rotate by 90" plain/gain.gp
+if grep -q "graph 0.04" plain/gain.gp; then fail "gain.gp: no label left at the bottom edge"; else pass; fi
+check "delta.gp: the same ticks" grep -q "^set xtics (0.2, 0.5, 1, 2, 0.1, 3)" plain/delta.gp
 
 # summaries: both vehicles, metrics, deltas, conditions, version
 VERSION=$(sed -n 's/^AC_INIT(\[zmptui\], *\[\([^]]*\)\].*/\1/p' "$top_srcdir/configure.ac")

@@ -173,6 +173,30 @@ gp_mark(FILE *fp, int tag, const char *text, double f, double g, const char *col
 	gp_label_at(fp, tag, text, at, pos, dy, col, "");
 }
 
+/* Frequency ticks over [FMIN, FMAX]: 1, 2 and 5 times each decade and the
+ * band's ends, so a two-decade band is read off more than "0.1" and "1". */
+static void
+gp_freq_tics(FILE *fp, double fmin, double fmax)
+{
+	int first = 1;
+	fputs("set xtics (", fp);
+	if (fmin > 0 && fmax > fmin) {
+		int d0 = (int)floor(log10(fmin)), d1 = (int)ceil(log10(fmax));
+		static const double mant[] = { 1, 2, 5 };
+		for (int d = d0; d <= d1; d++)
+			for (int k = 0; k < 3; k++) {
+				double v = mant[k] * pow(10.0, d);
+				if (v < fmin * (1 - 1e-9) || v > fmax * (1 + 1e-9) ||
+				    fabs(v / fmin - 1) < 0.05 || fabs(v / fmax - 1) < 0.05)
+					continue;   /* the ends are labelled as they are */
+				fprintf(fp, "%s%s", first ? "" : ", ", gp_n(v).s);
+				first = 0;
+			}
+		fprintf(fp, "%s%s, %s", first ? "" : ", ", gp_n(fmin).s, gp_n(fmax).s);
+	}
+	fputs(")\n", fp);
+}
+
 /* Sweep plots: gain (column 2, analytic 4) or phase (3, analytic 5). */
 void
 ex_write_bode(ex *x, int phase)
@@ -206,8 +230,13 @@ ex_write_bode(ex *x, int phase)
 	                                     : "gain |y_zmp / steer|, dB re 1 m/rad");
 	fprintf(fp, "set logscale x\nset xrange [%s:%s]\nset format x '%%g'\n", gp_n(fmin).s,
 	        gp_n(fmax).s);
+	gp_freq_tics(fp, fmin, fmax);
 	fputs("set mxtics 10\nset grid xtics mxtics ytics lc rgb '#d8d8d8'\n", fp);
 	fputs("set key below maxrows 2\n", fp);
+	/* room above the highest curve and below the lowest for the peak's
+	 * and the notch's rings and labels (a single vehicle's peak sat on
+	 * the border, its label cut) */
+	fputs("set offsets graph 0, graph 0, graph 0.15, graph 0.12\n", fp);
 	if (phase)
 		fputs("set ytics 45\n", fp);
 	if (!phase) {
@@ -229,10 +258,14 @@ ex_write_bode(ex *x, int phase)
 		/* where the trace was taken, so the two figures read together */
 		fprintf(fp, "set arrow 1 from %s, graph 0 to %s, graph 1 nohead dt 2 lc rgb '#808080'\n",
 		        gp_n(x->bt->freq_hz).s, gp_n(x->bt->freq_hz).s);
-		char at[64];
+		/* its label runs up the line, at mid height: the notch and peak
+		 * labels are horizontal and near the curves, so they cannot meet
+		 * it ("trace 0.58notch 1.32 Hz" did at the bottom) */
+		fputs("set label 20 ", fp);
 		snprintf(buf, sizeof buf, "trace %.3g Hz", x->bt->freq_hz);
-		snprintf(at, sizeof at, "%s, graph 0.04", gp_n(x->bt->freq_hz).s);
-		gp_label_at(fp, 20, buf, at, axis_pos(x->bt->freq_hz, fmin, fmax), 0, "'#606060'", "");
+		gp_put_string(fp, buf);
+		fprintf(fp, " at %s, graph 0.5 center rotate by 90 offset char -1,0 "
+		        "tc rgb '#606060' front\n", gp_n(x->bt->freq_hz).s);
 	}
 	fprintf(fp, "plot 'baseline.dat' using 1:%d with linespoints lw 2 pt 7 ps 0.8 lc rgb base_col title ", sim);
 	snprintf(l1, sizeof l1, "%s (simulated)", r->baseline.name);
@@ -276,6 +309,7 @@ ex_write_delta_plot(ex *x)
 	fputs("set xlabel 'frequency, Hz'\nset ylabel 'delta gain, dB (variant - baseline)'\n", fp);
 	fprintf(fp, "set logscale x\nset xrange [%s:%s]\nset format x '%%g'\n",
 	        gp_n(d->points[0].freq_hz).s, gp_n(d->points[d->npoints - 1].freq_hz).s);
+	gp_freq_tics(fp, d->points[0].freq_hz, d->points[d->npoints - 1].freq_hz);
 	fputs("set mxtics 10\nset grid xtics mxtics ytics lc rgb '#d8d8d8'\nset key below\n", fp);
 	fputs("set xzeroaxis lt -1 lw 1\n", fp);
 	for (k = 0; k < 2; k++) {
