@@ -109,10 +109,10 @@ tests_test_session_LDADD = $(DESIGNER_LIBS)
 tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
-SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
+SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/export.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
-EXTRA_DIST += $(SH_TESTS) tests/data
+EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh
 
 # ---- hardening (issue 5): faults, fuzzing, sanitizers, valgrind -------------
 # Sanitizer builds (./configure --enable-sanitizers) run the same make check;

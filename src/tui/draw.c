@@ -71,6 +71,22 @@ box_glyph(const tui *t, uint32_t u, char a)
 	return t->ascii ? (uint32_t)a : u;
 }
 
+/* The bytes of the UTF-8 character at S (1 for a byte that starts none):
+ * in ASCII mode a name written in UTF-8 (a config is UTF-8 whatever the
+ * locale) shows one '?' per character, not one per byte. */
+static size_t
+utf8_len(const char *s)
+{
+	const unsigned char *u = (const unsigned char *)s;
+	size_t n = u[0] >= 0xf0 && u[0] < 0xf8 ? 4 : u[0] >= 0xe0 ? 3 : u[0] >= 0xc2 ? 2 : 1;
+	if (u[0] < 0x80 || u[0] >= 0xf8)
+		return 1;
+	for (size_t i = 1; i < n; i++)
+		if ((u[i] & 0xc0) != 0x80)
+			return 1;
+	return n;
+}
+
 /* UTF-8 text at (y, x), cut to W columns; returns the columns used.  In
  * ASCII mode anything outside 7-bit shows as '?', so no byte >= 0x80 of
  * ours (or of a file's text) reaches a non-UTF-8 terminal. */
@@ -85,7 +101,7 @@ put_str(const tui *t, int y, int x, int w, const char *s, attr_t attr)
 		return 0;
 	while (*s && n < (int)(sizeof buf / sizeof buf[0]) - 1) {
 		wchar_t wc;
-		size_t k = t->ascii ? 1 : mbrtowc(&wc, s, strlen(s), &st);
+		size_t k = t->ascii ? utf8_len(s) : mbrtowc(&wc, s, strlen(s), &st);
 		if (t->ascii)
 			wc = (unsigned char)*s < 0x80 ? (wchar_t)*s : L'?';
 		else if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
@@ -132,17 +148,54 @@ base_name(const char *path)
 
 /* ---- title ------------------------------------------------------------ */
 
+/* The name PATH goes by in the title: its file name, or with its folder
+ * when OTHER has the same file name (two truck.cfg from two folders). */
+static void
+title_name(const char *path, const char *other, char *out, size_t len)
+{
+	const char *bn = base_name(path);
+	if (other == NULL || strcmp(bn, base_name(other)) != 0 || bn == path) {
+		snprintf(out, len, "%s", bn);
+		return;
+	}
+	/* the last folder's name before the file's */
+	const char *end = bn - 1, *p = end;
+	while (p > path && p[-1] != '/')
+		p--;
+	snprintf(out, len, "%.*s/%s", (int)(end - p), p, bn);
+}
+
 static void
 draw_title(const tui *t, int w)
 {
-	char buf[1024];
+	char buf[2048], bn[512], vn[512], bshort[512];
 	const session *s = &t->ses;
 	const zmp_config *b = s->c[SES_BASE].cfg, *v = s->c[SES_VAR].cfg;
-	int n = snprintf(buf, sizeof buf, " zmptui - baseline: %s%s", base_name(config_path(b)),
-	                 config_dirty(b) ? " [+]" : "");
-	if (v && n >= 0 && (size_t)n < sizeof buf)
-		snprintf(buf + n, sizeof buf - (size_t)n, "  variant: %s%s",
-		         base_name(config_path(v)), config_dirty(v) ? " [+]" : "");
+	const char *bp = config_path(b), *vp = v ? config_path(v) : NULL;
+	title_name(bp, vp, bn, sizeof bn);
+	if (v)
+		title_name(vp, bp, vn, sizeof vn);
+	const char *bd = config_dirty(b) ? " [+]" : "", *vd = v && config_dirty(v) ? " [+]" : "";
+	snprintf(bshort, sizeof bshort, "%s", bn);
+	for (int pass = 0; pass < 2; pass++) {
+		if (v)
+			snprintf(buf, sizeof buf, " zmptui - baseline: %s%s  variant: %s%s", bshort, bd,
+			         vn, vd);
+		else
+			snprintf(buf, sizeof buf, " zmptui - baseline: %s%s", bshort, bd);
+		int over = (int)strlen(buf) - w;
+		if (over <= 0 || !v)
+			break;
+		/* too long: the baseline's name gives way (cut in the middle), so
+		 * the variant's stays in sight */
+		int keep = (int)strlen(bn) - over - 1;
+		if (keep < 6)
+			keep = 6;
+		if (keep >= (int)strlen(bn))
+			break;
+		int head = keep / 2, tail = keep - head;
+		snprintf(bshort, sizeof bshort, "%.*s~%s", head, bn, bn + strlen(bn) - tail);
+	}
 	fill(0, 0, w, A_REVERSE);
 	put_str(t, 0, 0, w, buf, A_REVERSE);
 }
@@ -399,13 +452,33 @@ draw_too_small(const tui *t, int rows, int cols)
 		put_str(t, y + 2 < rows ? y + 2 : 0, 0, cols,
 		        t->mode == MODE_CONFIRM ? "(answer y or n below)" : "(q quits)", A_DIM);
 	if (t->mode == MODE_CONFIRM && rows > 4) {
-		/* the question wrapped over the last rows, whole */
+		/* the question over the last rows, whole, wrapped at blanks */
 		const char *q = t->prompt.question;
-		int nl = ((int)strlen(q) + cols - 1) / cols;
-		if (nl > rows - (y + 3))
-			nl = rows - (y + 3);
-		for (int i = 0; i < nl; i++)
-			put_str(t, rows - nl + i, 0, cols, q + (size_t)i * (size_t)cols, A_BOLD);
+		int first = y + 3, n = 0;
+		const char *line[16];
+		int len[16];
+		while (*q && n < 16) {
+			int k = (int)strlen(q);
+			if (k > cols) {
+				k = cols;
+				while (k > cols / 2 && q[k] != ' ')
+					k--;
+				if (q[k] != ' ')
+					k = cols;
+			}
+			line[n] = q;
+			len[n++] = k;
+			q += k;
+			while (*q == ' ')
+				q++;
+		}
+		if (n > rows - first)
+			n = rows - first;
+		for (int i = 0; i < n; i++) {
+			char buf[sizeof t->prompt.question];
+			snprintf(buf, sizeof buf, "%.*s", len[i], line[i]);
+			put_str(t, rows - n + i, 0, cols, buf, A_BOLD);
+		}
 	}
 	curs_set(0);
 	refresh();

@@ -500,7 +500,7 @@ loop(tui *t)
 static int
 refuse(const char *why)
 {
-	fprintf(stderr, "zmptui: %s: the designer needs a full-screen terminal "
+	fprintf(stderr, "zmptui: %s\nzmptui: the designer needs a full-screen terminal "
 	        "(use --batch for scripts)\n", why);
 	return 2;
 }

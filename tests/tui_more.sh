@@ -1,0 +1,266 @@
+#!/bin/sh
+# tui_more.sh - the designer in tmux, continued (tests/tui.sh has the
+# basics): terminals it refuses, the cursor kept by frequency, Ctrl-Z, the
+# status row at 90 columns, questions in small and narrow windows, the help
+# screen at 80 columns, names, messages, and the commands and keys of
+# doc/designer.md §2-3 that tui.sh does not drive (/ find, :drop, :reload,
+# :run, unknown keys).  Needs tmux (else skipped, exit 77).
+
+. "${top_srcdir:-$(dirname "$0")/..}/tests/lib.sh"
+. "${top_srcdir:-$(dirname "$0")/..}/tests/tui_lib.sh"
+
+# bottom NAME: the status row (the last but one)
+status_row() {
+	tail -2 "$T/screen" | head -1
+}
+
+# ---- TERM=dumb is refused, with --batch suggested ---------------------------
+EXTRA_ENV="TERM=dumb" start dumb 80x24 C.UTF-8 --load "$A"
+wait_dead dumb "TERM=dumb: the designer does not start"
+[ "$dead_status" = 2 ] && pass || fail "TERM=dumb: exit status 2, not $dead_status"
+wait_joined dumb "TERM=dumb cannot move the cursor" "TERM=dumb: says why"
+wait_joined dumb "use --batch for scripts" "TERM=dumb: suggests --batch"
+EXTRA_ENV="TERM=no-such-terminal-xyz" start unk 80x24 C.UTF-8 --load "$A"
+wait_dead unk
+wait_joined unk "TERM=no-such-terminal-xyz is not a terminal type" "an unknown TERM: says so"
+
+# ---- the frequency cursor keeps its frequency when the grid changes ----------
+# 30 log points 0.1 .. 3 Hz: the middle one (15) is 0.1 * 30^(15/29) = 0.581 Hz.
+# With 60 points the nearest grid point to it on the log axis is
+# 0.1 * 30^(31/59) = 0.597 Hz (index 31; index 30 is 0.564 Hz, farther), not
+# the old index 15's 0.1 * 30^(15/59) = 0.237 Hz.
+start fc 100x30 C.UTF-8 --load "$A"
+sweep_done fc
+wait_for fc "0.581 Hz  base" "the cursor starts mid-band at 0.581 Hz"
+text fc ":set points 60"
+key fc Enter
+sweep_done fc
+wait_for fc "0.597 Hz  base" "after :set points 60 the cursor is at the nearest frequency"
+if grep -F -q "0.237 Hz" "$T/screen"; then fail "the cursor did not keep the grid index"; else pass; fi
+key fc Right
+wait_for fc "0.633 Hz  base" "Right moves one point of the new grid (0.1 * 30^(32/59))"
+# the edit's message names the vehicle it went to
+wait_for fc "baseline: points = 60" "an edit's message names the vehicle"
+
+# ---- unknown keys answer; / finds a parameter; n finds the next ------------------
+key fc Z
+wait_for fc "'Z': no such key here (? lists the keys)" "an unbound key says so"
+text fc "/roll_s"
+key fc Enter
+wait_re fc '^>roll_stiffness ' "/roll_s selects roll_stiffness"
+text fc "/cornering"
+key fc Enter
+wait_re fc '^>corner[a-z_~]*front ' "/cornering selects the first match"
+key fc n
+wait_re fc '^>corner[a-z_~]*rear ' "n finds the next"
+text fc "/no_such_key"
+key fc Enter
+wait_for fc "/no_such_key: no such key" "a find without a match says so"
+wait_re fc '^>corner[a-z_~]*rear ' "... and keeps the selection"
+# the list is longer than the panel: the header says where the selection is
+wait_re fc '[↑↓]+ [0-9]+/29' "a scroll indicator with the position"
+key fc q y
+wait_dead fc
+
+# ---- Ctrl-Z suspends; fg brings the designer back --------------------------------
+if have dash; then SH=dash; else SH=sh; fi
+TM new-session -d -s js -x 100 -y 30 \
+	"exec env -i PATH='$PATH' HOME='$HOME' XDG_STATE_HOME='$XDG_STATE_HOME' \
+	LC_ALL=C.UTF-8 TERM=screen ZMPTUI_DATADIR='$top_srcdir/share/zmptui' \
+	PS1='PROMPT\$ ' $SH -i"
+wait_for js 'PROMPT$' "a shell with job control"
+text js "set -m; '$ZMPTUI' --load '$A'"
+key js Enter
+wait_for js "baseline: gmc2500-unladen.cfg" "the designer runs from the shell"
+key js C-z
+wait_re js 'PROMPT\$ *$' "Ctrl-Z gives the shell back"
+if grep -F -q "baseline: gmc2500-unladen.cfg" "$T/screen"; then
+	fail "the designer's screen is gone while suspended"
+else
+	pass
+fi
+text js "fg"
+key js Enter
+wait_for js "welcome back (suspended with Ctrl-Z)" "fg redraws the designer"
+wait_for js "baseline: gmc2500-unladen.cfg"
+key js q
+wait_re js 'PROMPT\$ *$' "q quits after fg"
+TM kill-session -t js >/dev/null 2>&1
+
+# ---- the status row at 90 columns: by priority, never overdrawn -----------------
+# Each curve's state is one of these; the row is the sweep, then the states
+# (long or short form) if they fit, then the unsaved mark, right-aligned.
+S='(simulated|analytic [0-9]+/30|analytic \(cancelled [0-9]+/30\)|[0-9]+ failed)'
+ROW="^ sweep \\[[#.]{16}\\] [0-9]+/60(  baseline $S, variant $S|  $S / $S)? +(edited: mass \\(unsaved\\)|\\(unsaved\\)) *\$"
+start st 90x30 C.UTF-8
+sweep_done st
+text st ":set mass 2600 kg"
+key st Enter
+wait_for st "(unsaved)"
+for i in 1 2 3 4 5; do
+	grab st
+	status_row >"$T/row"
+	if grep -E -q "$ROW" "$T/row"; then pass; else
+		fail "the status row at 90 columns is laid out whole ($i)" "$(cat "$T/row")"
+	fi
+	sleep 0.05
+done
+sweep_done st
+status_row >"$T/row"
+check "the status row after the sweep, at 90 columns" grep -E -q "$ROW" "$T/row"
+
+# ---- metrics side by side; the deltas that worsen rollover marked --------------
+TM resize-window -t st -x 120 -y 44
+wait_re st '^ +base +var +delta' "a table of baseline, variant and delta"
+# the loaded variant's dc gain is higher: worse, marked '!'
+wait_re st '^ dc dB +-?[0-9.]+ +-?[0-9.]+ +\+[0-9.]+!' "a worsening delta is marked"
+wait_re st '^ crit deg ' "the critical steer in the table"
+key st u q y
+wait_dead st
+
+# ---- the quit question in a window too small for the screen ----------------------
+start sm 100x30 C.UTF-8 --load "$A"
+wait_for sm "baseline: gmc2500-unladen.cfg"
+text sm ":set mass 2600 kg"
+key sm Enter
+wait_for sm "(unsaved)"
+TM resize-window -t sm -x 60 -y 15
+wait_for sm "terminal too small" "60x15 is too small"
+key sm q
+wait_bottom sm "Quit without saving? (y/n)" "the quit question shows in a too-small window"
+wait_for sm "(answer y or n below)"
+key sm n
+wait_for sm "(q quits)" "n: back to the too-small screen"
+check "n keeps the designer running" alive sm
+key sm q y
+wait_dead sm "y quits from the too-small window"
+
+# ---- SIGHUP names the recovery file; the question at 80 columns is whole ---------
+rm -f "$STATE"/recover-*.cfg
+start hp 80x24 C.UTF-8 --load "$A"
+wait_for hp "baseline: gmc2500-unladen.cfg"
+text hp ":set mass 2600 kg"
+key hp Enter
+wait_for hp "(unsaved)"
+kill -HUP "$(pid_of hp)"
+wait_dead hp
+wait_joined hp "unsaved edits written to the recovery folder: $STATE/recover-" \
+	"the hang-up message names the recovery file"
+start hp2 80x24 C.UTF-8 --load "$A"
+wait_bottom hp2 "Unsaved edits of gmc2500-unladen.cfg from " \
+	"the recovery question at 80 columns starts whole"
+wait_bottom hp2 "were recovered. Restore them? (y/n)" "... and ends with the question"
+key hp2 y
+wait_for hp2 "baseline: edits restored" "the restore names the vehicle"
+key hp2 q y
+wait_dead hp2
+rm -f "$STATE"/recover-*.cfg
+
+# ---- the help at 80 columns: generated, whole, and explains * and dim -------------
+start hl 80x70 C.UTF-8 --load "$A"
+wait_for hl "baseline: gmc2500-unladen.cfg"
+key hl "?"
+wait_for hl "zmptui - keys" "? opens the help"
+wait_for hl ":wq [FILE]" "the help lists :wq (from the command table)"
+wait_for hl ":q, :quit" "... and :quit"
+wait_for hl ":drop" "... and the commands added since"
+wait_for hl "* marks a value edited in this session" "the help explains *"
+wait_for hl "a dim value is inherited from the included file" "... and dim"
+wait_for hl "was loaded it asks first" "a long entry is wrapped, not cut"
+wait_for hl "a second export waits for the first" "the export entry whole"
+key hl x
+key hl q
+wait_dead hl
+
+# ---- names: quotes dropped, long names whole or cut in the middle, UTF-8 in C ------
+start nm 80x24 C.UTF-8
+sweep_done nm
+wait_re nm '^>name +1989 GMC[^~]*~.*unladen' "at 80 columns the baseline's name keeps its end"
+key nm v
+wait_re nm '^>name +1989 GMC[^~]*~.*kg rack' "... and the variant's: the two tell apart"
+TM resize-window -t nm -x 200 -y 50
+wait_re nm '^>name +1989 GMC 2500 pickup, 784 kg rack' "a wide window shows the name whole"
+text nm ':set name "Truck #2"'
+key nm Enter
+wait_re nm '^>name +\*? *Truck #2 *$|^>name +\*? *Truck #2 ' ":set name \"Truck #2\" drops the quotes"
+if grep -F -q '"Truck' "$T/screen"; then fail "no quotes kept in the name"; else pass; fi
+key nm q y
+wait_dead nm
+sed 's/^name = .*/name = Lkw Größe/' "$A" >"$W/utf8.cfg"
+start u8 100x30 C --load "$W/utf8.cfg"
+wait_re u8 '^>name +Lkw Gr\?\?e' "LANG=C: one '?' per UTF-8 character"
+check "LANG=C: no byte >= 0x80" no_high_bytes "$T/screen"
+key u8 q
+wait_dead u8
+
+# ---- the bands do not overlap: no delta metrics ------------------------------------
+start bd 100x30 C.UTF-8
+sweep_done bd
+key bd v
+text bd ":set f_max 10 Hz"
+key bd Enter
+text bd ":set f_min 5 Hz"
+key bd Enter
+wait_for bd "(no delta: the bands do not overlap)" "no delta metrics without an overlap"
+if grep -F -q "delta dc" "$T/screen"; then fail "no delta dc without an overlap"; else pass; fi
+
+# ---- :drop, u, :reload, :run ---------------------------------------------------------
+key bd u u
+text bd ":drop"
+key bd Enter
+wait_for bd "variant dropped (u undoes)" ":drop drops the variant"
+if grep -F -q "variant:" "$T/screen"; then fail "the title has no variant after :drop"; else pass; fi
+key bd u
+wait_for bd "variant: gmc2500-loaded.cfg" "u brings the variant back"
+key bd q
+wait_dead bd
+
+cp "$T/pristine.cfg" "$A"
+start rl 100x30 C.UTF-8 --load "$A"
+sweep_done rl
+sed 's/^cg_height = 0\.747 m/cg_height = 0.75 m/' "$A" >"$A.new" && mv "$A.new" "$A"
+text rl ":reload"
+key rl Enter
+wait_for rl "reloaded from disk" ":reload reads the file again"
+wait_re rl 'cg_height +0\.75 m' "... with the newer value"
+text rl ":set mass 2600 kg"
+key rl Enter
+text rl ":reload"
+key rl Enter
+wait_for rl "Drop them and reload gmc2500-unladen.cfg? (y/n)" ":reload over unsaved edits asks"
+key rl n
+wait_re rl 'mass +\*? *2600 kg' "n keeps the edits"
+# :run restarts what Ctrl-C cancelled (integrate: a sweep long enough to
+# be caught; Enter and Ctrl-C in one burst, before the first frame)
+text rl ":set propagation integrate"
+key rl Enter
+sweep_done rl
+text rl ":set mass 2610 kg"
+key rl Enter C-c
+wait_for rl "sweep cancelled" "Ctrl-C cancels the sweep"
+wait_for rl "cancelled"
+text rl ":run"
+key rl Enter
+wait_for rl "sweep restarted" ":run restarts it"
+sweep_done rl "the restarted sweep completes"
+text rl ":run"
+key rl Enter
+wait_for rl "nothing to run" ":run with nothing cancelled says so"
+key rl q y
+wait_dead rl
+cp "$T/pristine.cfg" "$A"
+
+# ---- messages: where and why ---------------------------------------------------------
+start ms 100x30 C.UTF-8 --load "$A"
+sweep_done ms
+text ms ":export /"
+key ms Enter
+wait_bottom ms "/: not a folder the export can replace; name a new folder (e.g. /review)" \
+	":export / says what to give instead"
+text ms ":save /proc/zmptui-x.cfg"
+key ms Enter
+wait_bottom ms "cannot create a temporary file in /proc" ":save /proc/x says where"
+key ms q
+wait_dead ms
+
+finish
