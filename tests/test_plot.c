@@ -428,6 +428,40 @@ test_hline_row_and_axis(void)
 	CHECK(b[11 * 60 + 59].ch == '3' && b[11 * 60 + 58].ch == ' ');
 }
 
+/* The refined extremum against a parabola in log10 f known in closed
+ * form: y = 2 (log10 f - log10 0.7)^2 - 5 sampled at 0.5, 0.6, 0.8 Hz has
+ * its vertex at 0.7 Hz, -5 dB exactly; an end point or a line has none. */
+static void
+test_vertex(void)
+{
+	double x[3] = { 0.5, 0.6, 0.8 }, y[3], xv, yv;
+	for (int i = 0; i < 3; i++) {
+		double u = log10(x[i]) - log10(0.7);
+		y[i] = 2 * u * u - 5;
+	}
+	CHECK(plot_vertex(x, y, 3, 1, &xv, &yv) == 0);
+	CHECK(fabs(xv - 0.7) < 1e-12 && fabs(yv + 5) < 1e-12);
+	CHECK(plot_vertex(x, y, 3, 0, &xv, &yv) == -1);   /* at the band's edge */
+	CHECK(plot_vertex(x, y, 3, 2, &xv, &yv) == -1);
+	double line[3] = { 1, 2, 3 };
+	CHECK(plot_vertex(x, line, 3, 1, &xv, &yv) == -1);
+	/* a mark sits in the cell above its point and replaces nothing else */
+	static plot_cell c[40 * 12];
+	double mx[2] = { 0.1, 10 }, my[2] = { 0, 10 };
+	plot_spec s = { .xmin = 0.1, .xmax = 10, .ymin = 0, .ymax = 10, .nseries = 1 };
+	s.series[0] = (plot_series){ mx, my, 2 };
+	s.mark[0] = (plot_mark){ 10, 10, 0x25bc, 'v', -1, PLOT_S_MARK0 };
+	s.nmarks = 1;
+	plot_render(&s, c, 40, 12);
+	int found = 0;
+	for (int r = 0; r < 10; r++)
+		if (c[r * 40 + 39].ch == 0x25bc) {
+			found = 1;
+			CHECK(r + 1 < 10 && c[(r + 1) * 40 + 39].style == PLOT_S_SERIES0);
+		}
+	CHECK(found);
+}
+
 int
 main(void)
 {
@@ -439,5 +473,6 @@ main(void)
 	test_render_edges();
 	test_render_trace();
 	test_hline_row_and_axis();
+	test_vertex();
 	return check_done("test_plot");
 }

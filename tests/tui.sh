@@ -429,7 +429,7 @@ wait_dead tv2
 start tv3 80x24 C.UTF-8 --ascii
 sweep_done tv3
 key tv3 t
-wait_for tv3 "a_y m/s^2" "the trace view fits 80x24"
+wait_for tv3 "roll deg" "the trace view fits 80x24 (three plots; ] shows a_y: tests/tui_more.sh)"
 check "the trace view with --ascii: no byte >= 0x80" no_high_bytes "$T/screen"
 key tv3 q
 wait_dead tv3

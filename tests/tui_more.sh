@@ -250,6 +250,54 @@ key rl q y
 wait_dead rl
 cp "$T/pristine.cfg" "$A"
 
+# ---- the trace view at 80x24: three plots, y_zmp to scale, ] for the others --------
+start tr 80x24 C --ascii
+sweep_done tr
+key tr t
+wait_re tr 'time history at [0-9.]+ Hz \(t: Bode; \]: more\)' "80x24: the header says more plots are there"
+wait_for tr "steer deg" "80x24: steer"
+wait_re tr 'y_zmp m  max [0-9]+% of T/2' "80x24: y_zmp scaled to the signal, its size against T/2"
+wait_for tr "roll deg" "80x24: roll"
+if grep -F -q "a_y m/s^2" "$T/screen"; then fail "80x24: three plots, not four"; else pass; fi
+key tr "]"
+wait_for tr "a_y m/s^2" "] shows the next plot"
+if grep -F -q "steer deg" "$T/screen"; then fail "] cycles steer out"; else pass; fi
+wait_for tr "y_zmp m" "y_zmp stays"
+key tr t
+wait_for tr "gain dB re 1 m/rad"
+# the gain plot marks the peak (v above it) and the notch (^ below it)
+plots "$T/screen" | sed -n '2,10p' >"$T/gain"
+check "the gain plot marks the peak" grep -q 'v' "$T/gain"
+check "the gain plot marks the notch" grep -q '\^' "$T/gain"
+key tr q
+wait_dead tr
+# wide: the notch refined between grid points, the peak at the band edge noted,
+# and a legend for the cells both curves share
+start wd 160x40 C
+sweep_done wd
+wait_re wd 'gain dB re 1 m/rad  notch 1\.[0-9]+ Hz, peak at the band edge' \
+	"the title notes the refined notch and a peak at the band's edge"
+wait_for wd "# both" "the legend names the overlap glyph"
+key wd q
+wait_dead wd
+
+# ---- the title: same-named files told apart, the variant kept at 80 columns ------------
+mkdir -p "$W/old" "$W/new"
+cp "$A" "$W/old/truck.cfg"
+cp "$A" "$W/new/truck.cfg"
+start tt 100x30 C.UTF-8 --load "$W/old/truck.cfg" --variant "$W/new/truck.cfg"
+wait_for tt "baseline: old/truck.cfg  variant: new/truck.cfg" "same-named files: the folder tells them apart"
+key tt q
+wait_dead tt
+cp "$A" "$W/a-rather-long-file-name-for-the-baseline-truck-2026.cfg"
+cp "$B" "$W/another-long-name-for-the-loaded-variant.cfg"
+start tl 80x24 C.UTF-8 --load "$W/a-rather-long-file-name-for-the-baseline-truck-2026.cfg" \
+	--variant "$W/another-long-name-for-the-loaded-variant.cfg"
+wait_re tl '^ (zmptui - )?baseline: a-r[^ ]*~[^ ]*  variant: another-long-name-for-the-loaded-variant\.cfg' \
+	"a long title at 80 columns keeps the variant's name"
+key tl q
+wait_dead tl
+
 # ---- messages: where and why ---------------------------------------------------------
 start ms 100x30 C.UTF-8 --load "$A"
 sweep_done ms

@@ -441,8 +441,8 @@ static const char *const help_keys[][2] = {
 	{ "v", "show (and edit) the baseline's or the variant's parameters" },
 	{ "p", "second plot: phase or delta gain (when two fit)" },
 	{ "t", "trace view: time histories at the cursor's frequency (steer, y_zmp "
-	  "against +-T/2, roll, a_y); t again: Bode; PgUp/PgDn scroll it when not "
-	  "every plot fits" },
+	  "against +-T/2, roll, a_y); t again: Bode; ] and [ show the other plots "
+	  "when not all four fit (80x24)" },
 	{ "u / Ctrl-R", "undo / redo" },
 	{ "Ctrl-C", "cancel the running sweep (does not quit; :run restarts it)" },
 	{ "Ctrl-Z", "suspend (fg returns)" },
@@ -457,7 +457,8 @@ static const char *const help_notes[] = {
 	"Edits go to the parameters shown (v).  A variant that includes the",
 	"baseline's file follows the baseline's values it does not set itself.",
 	"The analytic preview is drawn at once; simulated points replace it.",
-	"Plots: ^ marks the peak, v the notch; deltas that worsen rollover are bold.",
+	"Gain plot: v above a peak, ^ below a notch (refined between grid points).",
+	"Metrics: a delta that worsens rollover is bold and marked '!'.",
 };
 
 typedef struct help_out {

@@ -177,22 +177,28 @@ draw_title(const tui *t, int w)
 		title_name(vp, bp, vn, sizeof vn);
 	const char *bd = config_dirty(b) ? " [+]" : "", *vd = v && config_dirty(v) ? " [+]" : "";
 	snprintf(bshort, sizeof bshort, "%s", bn);
-	for (int pass = 0; pass < 2; pass++) {
+	const char *pre = " zmptui - ";
+	for (int pass = 0; pass < 3; pass++) {
 		if (v)
-			snprintf(buf, sizeof buf, " zmptui - baseline: %s%s  variant: %s%s", bshort, bd,
+			snprintf(buf, sizeof buf, "%sbaseline: %s%s  variant: %s%s", pre, bshort, bd,
 			         vn, vd);
 		else
-			snprintf(buf, sizeof buf, " zmptui - baseline: %s%s", bshort, bd);
+			snprintf(buf, sizeof buf, "%sbaseline: %s%s", pre, bshort, bd);
 		int over = (int)strlen(buf) - w;
 		if (over <= 0 || !v)
 			break;
+		if (pass == 1) {
+			/* still too long: the program's name goes before the files' */
+			pre = " ";
+			continue;
+		}
 		/* too long: the baseline's name gives way (cut in the middle), so
 		 * the variant's stays in sight */
 		int keep = (int)strlen(bn) - over - 1;
 		if (keep < 6)
 			keep = 6;
 		if (keep >= (int)strlen(bn))
-			break;
+			continue;
 		int head = keep / 2, tail = keep - head;
 		snprintf(bshort, sizeof bshort, "%.*s~%s", head, bn, bn + strlen(bn) - tail);
 	}
@@ -253,7 +259,8 @@ trace_value(const zmp_trace *tr, trace_qty q, int i)
 /* One of the four stacked plots: a title row, then the canvas; only the
  * LAST has the time axis and its labels. */
 static void
-draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax)
+draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax,
+                int legend, int roomy)
 {
 	const zmp_trace *tr = t->trace.tr;
 	const char *pm = t->ascii ? "+-" : "\xc2\xb1";
@@ -267,9 +274,22 @@ draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int las
 			if (tr[k].half_track > t2)
 				t2 = tr[k].half_track;
 		}
+	/* y_zmp's peak against T/2: the +-T/2 lines are drawn (and kept in
+	 * range) when the signal comes within half of them or the window is
+	 * tall enough for all four plots (ROOMY); else y_zmp is scaled
+	 * to the signal (a 0.1 m signal between +-0.85 m lines in 7 rows is a
+	 * flat line) and the title gives its size against T/2 */
+	double peak = 0;
+	for (int k = 0; k < 2; k++)
+		for (int i = 0; i < tr[k].n; i++)
+			if (fabs(tr[k].y_zmp[i]) > peak)
+				peak = fabs(tr[k].y_zmp[i]);
+	int lines_in = t2 > 0 && (peak >= 0.5 * t2 || roomy);
 	int tn = snprintf(title, sizeof title, "%s %s", report_trace_cols[q].name,
 	                  report_trace_cols[q].shown_unit);
-	if (q == TQ_YZMP) {
+	if (q == TQ_YZMP && !lines_in && t2 > 0)
+		snprintf(title + tn, sizeof title - (size_t)tn, "  max %.0f%% of T/2", 100 * peak / t2);
+	else if (q == TQ_YZMP) {
 		if (ntr == 2 && fabs(tr[0].half_track - tr[1].half_track) > 1e-9)
 			snprintf(title + tn, sizeof title - (size_t)tn, "  %s%s %sT/2 = %.3g / %.3g m: wheel lift",
 			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm,
@@ -279,7 +299,7 @@ draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int las
 			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm, t2);
 	}
 	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
-	if (q == TQ_STEER && ntr > 0) {
+	if (legend && ntr > 0) {
 		/* the legend on the shortest title's row: glyph, colour and window
 		 * marker, so any one of them tells the vehicles apart */
 		const char *lb = t->ascii ? "* : baseline" : "\xe2\xa0\x92\xe2\xa0\x92\xe2\x94\x8a baseline";
@@ -325,11 +345,14 @@ draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int las
 	}
 	spec.nseries = spec.series[1].n > 0 ? 2 : spec.series[0].n > 0 ? 1 : 0;
 	if (q == TQ_YZMP) {
-		/* +-T/2 always in range: the distance to the lines is the point */
+		/* Scaled to the signal; the +-T/2 lines (wheel lift) in range
+		 * when the signal comes within half of them, else the title says
+		 * they are off the scale: a 0.1 m signal against +-0.85 m lines
+		 * was a flat line. */
 		double lo, hi;
 		if (plot_data_range(&spec, &lo, &hi) < 0)
 			lo = hi = 0;
-		for (int k = 0; k < 2 && spec.nhlines + 2 <= PLOT_MAX_LINES; k++) {
+		for (int k = 0; lines_in && k < 2 && spec.nhlines + 2 <= PLOT_MAX_LINES; k++) {
 			if (tr[k].n <= 0 || (k == 1 && tr[0].n > 0 &&
 			                     fabs(tr[0].half_track - tr[1].half_track) <= 1e-9))
 				continue;
@@ -384,6 +407,24 @@ draw_trace_readout(const tui *t, int y, int x0, int w, int nlines)
 	put_str(t, y + 1, x0 + 1, w - 1, l, A_BOLD | pair_attr(t, PAIR_VAR));
 }
 
+enum { TRACE_MIN_ROWS = 4 };
+
+/* How many of the four plots fit in H rows (a title and TRACE_MIN_ROWS
+ * each, after the header, the readout and the time axis). */
+static int
+trace_fit(int h, int has_var)
+{
+	int canvas = h - 1 - (has_var ? 2 : 1) - 2;
+	int n = canvas / (1 + TRACE_MIN_ROWS);
+	return n > 4 ? 4 : n;
+}
+
+static int
+trace_all_fit(int h, int has_var)
+{
+	return trace_fit(h, has_var) >= 4;
+}
+
 static void
 draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 {
@@ -397,11 +438,13 @@ draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 	n = snprintf(hdr, sizeof hdr, "time history");
 	if (tv->have && n > 0)
 		n += snprintf(hdr + n, sizeof hdr - (size_t)n, " at %.4g Hz", tv->freq_hz);
+	int all = trace_all_fit(h, has_var);
 	if (!trace_current(t) && n > 0)
 		n += snprintf(hdr + n, sizeof hdr - (size_t)n, "%scomputing %.4g Hz...",
 		              tv->have ? "  " : " ", tui_cursor_freq(t));
 	else if (tv->have && n > 0)
-		n += snprintf(hdr + n, sizeof hdr - (size_t)n, "  (t: Bode plots)");
+		n += snprintf(hdr + n, sizeof hdr - (size_t)n, all ? "  (t: Bode plots)" :
+		              " (t: Bode; ]: more)");
 	put_str(t, y0, x0 + 1, w - 1, hdr, A_BOLD);
 	draw_trace_readout(t, y0 + h - nread, x0, w, nread);
 	if (!tv->have) {
@@ -411,15 +454,43 @@ draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 		}
 		return;
 	}
-	/* rows: the header, four titles, the shared time axis and its labels;
-	 * y_zmp, the one the view is for, gets the rest after the others' share */
-	int canvas = h - 1 - nread - 4 - 2;
-	int other = canvas * 2 / 9 > 2 ? canvas * 2 / 9 : 2;
-	int yz = canvas - 3 * other;
-	if (yz < 2) {
+	/* Rows: the header, the readout, the shared time axis and its labels,
+	 * then per plot a title and at least TRACE_MIN_ROWS of canvas.  When
+	 * not all four fit (80x24), y_zmp - the one the view is for - and as
+	 * many of the others as fit, ']' / '[' cycling which. */
+	int canvas = h - 1 - nread - 2;
+	int nfit = trace_fit(h, has_var);
+	if (nfit < 1) {
 		put_str(t, y0 + 2, x0 + 1, w - 1, "(window too small for the trace view)", A_DIM);
 		return;
 	}
+	trace_qty shown[4];
+	int ns = 0, first = ((t->trace_top % 3) + 3) % 3;
+	if (nfit == 4) {
+		shown[ns++] = TQ_STEER;
+		shown[ns++] = TQ_YZMP;
+		shown[ns++] = TQ_ROLL;
+		shown[ns++] = TQ_AY;
+	} else {
+		/* in their usual order: y_zmp after steer, before roll and a_y */
+		int pick[3] = { 0, 0, 0 };
+		for (int i = 0; i < nfit - 1; i++)
+			pick[(first + i) % 3] = 1;
+		if (pick[0])
+			shown[ns++] = TQ_STEER;
+		shown[ns++] = TQ_YZMP;
+		if (pick[1])
+			shown[ns++] = TQ_ROLL;
+		if (pick[2])
+			shown[ns++] = TQ_AY;
+	}
+	int rows = canvas - ns;
+	int other = ns > 1 ? rows * 2 / (3 * ns - 1) : 0;   /* y_zmp: 2.5 shares */
+	if (nfit == 4)
+		other = rows * 2 / 9;
+	if (other < 2)
+		other = 2;
+	int yz = rows - other * (ns - 1);
 	double tmax = 0;
 	for (int k = 0; k < 2; k++)
 		if (tv->tr[k].n > 0 && tv->tr[k].t[tv->tr[k].n - 1] > tmax)
@@ -427,13 +498,13 @@ draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 	if (!(tmax > 0))
 		tmax = 1;
 	int y = y0 + 1;
-	draw_trace_plot(t, TQ_STEER, y, x0, 1 + other, w, 0, tmax);
-	y += 1 + other;
-	draw_trace_plot(t, TQ_YZMP, y, x0, 1 + yz, w, 0, tmax);
-	y += 1 + yz;
-	draw_trace_plot(t, TQ_ROLL, y, x0, 1 + other, w, 0, tmax);
-	y += 1 + other;
-	draw_trace_plot(t, TQ_AY, y, x0, 1 + other + 2, w, 1, tmax);
+	for (int i = 0; i < ns; i++) {
+		int ch = shown[i] == TQ_YZMP ? yz : other;
+		int last = i == ns - 1;
+		draw_trace_plot(t, shown[i], y, x0, 1 + ch + (last ? 2 : 0), w, last, tmax, i == 0,
+		                nfit == 4);
+		y += 1 + ch;
+	}
 }
 
 /* Below MIN_COLS x MIN_ROWS: say so - and still show a question that

@@ -14,6 +14,70 @@
 
 typedef enum { PLOT_GAIN, PLOT_PHASE, PLOT_DELTA } plot_kind;
 
+/* The peak and the notch of one gain curve, each refined between grid
+ * points (plot_vertex) unless it sits at an end of the band. */
+typedef struct gain_feature {
+	double f, g;
+	int at_edge;
+} gain_feature;
+
+static void
+gain_features(const double *x, const double *y, int n, gain_feature *peak, gain_feature *notch)
+{
+	int imax = -1, imin = -1;
+	for (int i = 0; i < n; i++) {
+		if (!isfinite(y[i]))
+			continue;
+		if (imax < 0 || y[i] > y[imax])
+			imax = i;
+		if (imin < 0 || y[i] < y[imin])
+			imin = i;
+	}
+	gain_feature *fs[2] = { peak, notch };
+	int is[2] = { imax, imin };
+	for (int k = 0; k < 2; k++) {
+		gain_feature *g = fs[k];
+		g->f = g->g = NAN;
+		g->at_edge = 0;
+		if (is[k] < 0)
+			continue;
+		g->f = x[is[k]];
+		g->g = y[is[k]];
+		g->at_edge = is[k] == 0 || is[k] == n - 1;
+		if (!g->at_edge && isfinite(y[is[k] - 1]) && isfinite(y[is[k] + 1]))
+			plot_vertex(x, y, n, is[k], &g->f, &g->g);
+	}
+}
+
+/* The gain plot's marks (peak: a down-pointing mark above it; notch: an
+ * up-pointing one below) and, when there is room, what they say. */
+static void
+mark_gain(const tui *t, plot_spec *spec, int y0, int x0, int w, int used, int legend_x)
+{
+	char note[160] = "";
+	int nn = 0;
+	for (int k = 0; k < spec->nseries; k++) {
+		const plot_series *ps = &spec->series[k];
+		gain_feature pk, nt;
+		if (ps->n < 1)
+			continue;
+		gain_features(ps->x, ps->y, ps->n, &pk, &nt);
+		uint8_t st = k == 0 ? PLOT_S_MARK0 : PLOT_S_MARK1;
+		if (spec->nmarks + 2 <= PLOT_MAX_LINES) {
+			spec->mark[spec->nmarks++] = (plot_mark){ pk.f, pk.g, 0x25bc, 'v', -1, st };
+			spec->mark[spec->nmarks++] = (plot_mark){ nt.f, nt.g, 0x25b2, '^', 1, st };
+		}
+		if (k == 0 && isfinite(nt.f))
+			nn = snprintf(note, sizeof note, "  notch %.3g Hz%s", nt.f,
+			              nt.at_edge ? " (band edge)" : "");
+		if (k == 0 && pk.at_edge && nn > 0 && (size_t)nn < sizeof note)
+			snprintf(note + nn, sizeof note - (size_t)nn, ", peak at the band edge");
+	}
+	int room = (legend_x > 0 ? legend_x : x0 + w) - (x0 + 1 + used) - 1;
+	if (note[0] && (int)strlen(note) <= room)
+		put_str(t, y0, x0 + 1 + used, room, note, A_DIM);
+}
+
 static void
 draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 {
@@ -22,16 +86,23 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	static const char *const titles[] = {
 		"gain dB re 1 m/rad", "phase deg", "delta gain dB (variant - baseline)"
 	};
-	put_str(t, y0, x0 + 1, w - 1, titles[kind], A_BOLD);
+	int used = put_str(t, y0, x0 + 1, w - 1, titles[kind], A_BOLD);
+	int legend_x = 0;
 	if (kind == PLOT_GAIN) {
-		/* legend: glyph and colour, so either alone tells them apart */
+		/* legend: glyph and colour, so either alone tells them apart; with
+		 * a variant, the glyph of the cells both curves share */
 		const char *lb = t->ascii ? "* baseline" : "\xe2\xa0\x92\xe2\xa0\x92 baseline";
 		const char *lv = t->ascii ? "o variant" : "\xe2\xa0\x92 \xe2\xa0\x82variant";
-		int lx = x0 + w - 11 - (v->have_res ? 12 : 0);
+		const char *lo = t->ascii ? "# both" : "\xe2\xa3\xbf both";
+		int both = v->have_res && w >= 60;
+		int lx = x0 + w - 11 - (v->have_res ? 12 : 0) - (both ? 7 : 0);
 		if (lx > x0 + 20) {
+			legend_x = lx;
 			put_str(t, y0, lx, 11, lb, pair_attr(t, PAIR_BASE));
 			if (v->have_res)
 				put_str(t, y0, lx + 12, 11, lv, A_BOLD | pair_attr(t, PAIR_VAR));
+			if (both)
+				put_str(t, y0, lx + 24, 6, lo, A_BOLD | pair_attr(t, PAIR_BOTH));
 		}
 	}
 	int ph = h - 1;
@@ -97,6 +168,8 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	spec.xmin = lo;
 	spec.xmax = hi;
 	spec.cursor_x = tui_cursor_freq(t);
+	if (kind == PLOT_GAIN)
+		mark_gain(t, &spec, y0, x0, w, used, legend_x);
 
 	plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
 	if (cells) {

@@ -247,8 +247,8 @@ keys_normal(tui *t, int ch)
 	default:
 		break;
 	}
-	if (t->trace_view && (ch == KEY_NPAGE || ch == KEY_PPAGE)) {
-		t->trace_top += ch == KEY_NPAGE ? 1 : -1;
+	if (t->trace_view && (ch == ']' || ch == '[')) {
+		t->trace_top += ch == ']' ? 1 : -1;
 		return TR_REDRAW;
 	}
 	if (t->panel == PANEL_PLOT) {

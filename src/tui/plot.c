@@ -574,6 +574,50 @@ draw_cursor(canvas *k)
 	return ccol;
 }
 
+/* The marks, over whatever is in their cells (the curves' dots are in the
+ * cell beside, rows_off away). */
+static void
+draw_marks(canvas *k)
+{
+	const plot_spec *spec = k->spec;
+	for (int i = 0; i < spec->nmarks && i < PLOT_MAX_LINES; i++) {
+		const plot_mark *m = &spec->mark[i];
+		if (!isfinite(m->x) || !isfinite(m->y) || m->x < spec->xmin * (1 - 1e-9) ||
+		    m->x > spec->xmax * (1 + 1e-9) || m->y < k->g.ylo || m->y > k->g.yhi)
+			continue;
+		int c = k->g.x0 + px_of_x(&k->g, m->x) / k->g.dx;
+		int r = py_of_y(&k->g, m->y) / k->g.dy + m->rows_off;
+		if (c < k->g.x0 || c >= k->w || r < 0 || r >= k->g.nrows)
+			continue;
+		unsigned char a = (unsigned char)m->ach;
+		put(k->cells, k->w, k->h, c, r,
+		    !k->asc ? m->ch : a > ' ' && a < 0x7f ? a : '*', m->style);
+	}
+}
+
+int
+plot_vertex(const double *x, const double *y, int n, int i, double *xv, double *yv)
+{
+	if (i <= 0 || i >= n - 1 || x[i - 1] <= 0 || x[i] <= 0 || x[i + 1] <= 0)
+		return -1;
+	double x0 = log10(x[i - 1]), x1 = log10(x[i]), x2 = log10(x[i + 1]);
+	double y0 = y[i - 1], y1 = y[i], y2 = y[i + 1];
+	double den = (x1 - x0) * (y1 - y2) - (x1 - x2) * (y1 - y0);
+	if (!isfinite(den) || fabs(den) < 1e-300)
+		return -1;
+	double v = x1 - 0.5 * ((x1 - x0) * (x1 - x0) * (y1 - y2) -
+	                       (x1 - x2) * (x1 - x2) * (y1 - y0)) / den;
+	if (!(v >= x0 && v <= x2))
+		return -1;
+	/* the parabola's value at its vertex (Lagrange form) */
+	double l0 = (v - x1) * (v - x2) / ((x0 - x1) * (x0 - x2));
+	double l1 = (v - x0) * (v - x2) / ((x1 - x0) * (x1 - x2));
+	double l2 = (v - x0) * (v - x1) / ((x2 - x0) * (x2 - x1));
+	*xv = pow(10.0, v);
+	*yv = y0 * l0 + y1 * l1 + y2 * l2;
+	return 0;
+}
+
 int
 plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 {
@@ -594,7 +638,9 @@ plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 	draw_xticks(&k);
 	draw_series(&k);
 	finish_canvas(&k);
-	return draw_cursor(&k);
+	int cc = draw_cursor(&k);
+	draw_marks(&k);
+	return cc;
 }
 
 int

@@ -68,6 +68,17 @@ typedef struct plot_vline {
 	uint8_t style;             /* PLOT_S_MARK0 / PLOT_S_MARK1 */
 } plot_vline;
 
+/* A point marked on the canvas (a peak, a notch): CH (ACH in ASCII mode)
+ * in the cell ROWS_OFF rows above (-1) or below (+1) the point's own, so
+ * the curve's dots stay visible. */
+typedef struct plot_mark {
+	double x, y;
+	uint32_t ch;
+	char ach;
+	int rows_off;
+	uint8_t style;
+} plot_mark;
+
 typedef struct plot_spec {
 	double xmin, xmax;         /* Hz, xmin > 0 */
 	double ymin, ymax;         /* NAN (or ymin >= ymax): autoscale */
@@ -86,6 +97,8 @@ typedef struct plot_spec {
 	plot_hline hline[PLOT_MAX_LINES];
 	int nvlines;
 	plot_vline vline[PLOT_MAX_LINES];
+	int nmarks;
+	plot_mark mark[PLOT_MAX_LINES];
 } plot_spec;
 
 typedef struct plot_tick {
@@ -127,6 +140,12 @@ int plot_data_range(const plot_spec *spec, double *lo, double *hi);
  * are filled blank and -1 is returned.  Otherwise
  * returns the cursor's cell column (-1 without a cursor). */
 int plot_render(const plot_spec *spec, plot_cell *cells, int w, int h);
+
+/* The extremum of Y[I] refined between grid points: the vertex of the
+ * parabola through (log10 X, Y) at I-1, I, I+1 (a log-spaced grid's
+ * natural axis).  0 with *XV, *YV; -1 when I is at an end of the N points
+ * (the extremum may lie beyond the band) or the three are collinear. */
+int plot_vertex(const double *x, const double *y, int n, int i, double *xv, double *yv);
 
 /* UTF-8 encode CP into BUF (>= 5 bytes); returns the length. */
 int plot_utf8(uint32_t cp, char *buf);
