@@ -55,7 +55,7 @@ zmptui_SOURCES = src/main.c \
 	src/batch/traceout.c src/batch/traceout.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
-	src/export/summary.c src/export/render.c \
+	src/export/summary.c src/export/params.c src/export/render.c \
 	src/export/gnuplot.c src/export/gnuplot.h \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \

@@ -62,6 +62,32 @@ check "gain.gp: ticks at 1, 2, 5 per decade and the band's ends" \
 check "gain.gp: headroom for the peak marker" grep -q "^set offsets graph 0, graph 0, graph 0.15" plain/gain.gp
 check "gain.gp: the trace label runs up its line" grep -q "^set label 20 .* rotate by 90" plain/gain.gp
 if grep -q "graph 0.04" plain/gain.gp; then fail "gain.gp: no label left at the bottom edge"; else pass; fi
+# self-describing: the parameters used, every key, flat; unsaved (--set)
+# edits marked; each file alone reproduces its curve to the last digit
+ZMPTUI_GNUPLOT= expect_exit 0 Z --batch --load "$U" --variant "$L" --set mass=2600 --export params
+check "export: baseline.cfg written" [ -s params/baseline.cfg ]
+check "export: variant.cfg written" [ -s params/variant.cfg ]
+check "baseline.cfg: the edited value, marked" grep -q '^mass = 2600 kg   # unsaved edit$' params/baseline.cfg
+check "baseline.cfg: every key, roll_stiffness among them" grep -q '^roll_stiffness = ' params/baseline.cfg
+check "baseline.cfg: both cornering stiffnesses" grep -q '^cornering_stiffness_rear = ' params/baseline.cfg
+check "baseline.cfg: no include" sh -c "! grep -q '^include' params/baseline.cfg"
+check "variant.cfg: its payload" grep -q '^\[payload rack\]' params/variant.cfg
+check "summary.txt: unsaved edits said" grep -q 'UNSAVED EDITS' params/summary.txt
+check "summary.txt: the parameters listed" grep -q '^  roll_damping ' params/summary.txt
+check "summary.md: the parameters table" grep -q '^| unsprung_cg_height |' params/summary.md
+Z --batch --load params/baseline.cfg >"$T/p1.tsv"
+Z --batch --load "$U" --set mass=2600 >"$T/p2.tsv"
+check "baseline.cfg alone reproduces the edited baseline" cmp -s "$T/p1.tsv" "$T/p2.tsv"
+Z --batch --load params/variant.cfg >"$T/p3.tsv"
+Z --batch --load "$L" >"$T/p4.tsv"
+check "variant.cfg alone reproduces the variant" cmp -s "$T/p3.tsv" "$T/p4.tsv"
+ZMPTUI_GNUPLOT= expect_exit 0 Z --batch --load "$U" --export clean
+if grep -q 'UNSAVED' clean/summary.txt clean/baseline.cfg; then
+	fail "no unsaved mark without edits"
+else
+	pass
+fi
+
 check "delta.gp: the same ticks" grep -q "^set xtics (0.2, 0.5, 1, 2, 0.1, 3)" plain/delta.gp
 
 # summaries: both vehicles, metrics, deltas, conditions, version

@@ -299,7 +299,7 @@ key tl q
 wait_dead tl
 
 # ---- messages: where and why ---------------------------------------------------------
-start ms 100x30 C.UTF-8 --load "$A"
+EXTRA_ENV="ZMPTUI_GNUPLOT=" start ms 100x30 C.UTF-8 --load "$A"
 sweep_done ms
 text ms ":export /"
 key ms Enter
@@ -308,7 +308,17 @@ wait_bottom ms "/: not a folder the export can replace; name a new folder (e.g. 
 text ms ":save /proc/zmptui-x.cfg"
 key ms Enter
 wait_bottom ms "cannot create a temporary file in /proc" ":save /proc/x says where"
-key ms q
+# an export with unsaved edits carries the values used, marked
+text ms ":set mass 2600 kg"
+key ms Enter
+text ms ":export $T/dx"
+key ms Enter
+wait_for ms "exported to $T/dx" ":export with unsaved edits"
+check "the export's baseline.cfg has the unsaved value, marked" \
+	grep -q '^mass = 2600 kg   # unsaved edit$' "$T/dx/baseline.cfg"
+check "the export's summary says the file does not hold the values" \
+	grep -q 'UNSAVED EDITS' "$T/dx/summary.txt"
+key ms q y
 wait_dead ms
 
 finish

@@ -168,6 +168,8 @@ write_export(run *b, const zmp_batch_options *o, zmp_err *err)
 	eo.dir = o->export_dir;
 	eo.force = o->force;
 	eo.render = 1;
+	eo.config[0] = b->base;   /* baseline.cfg, variant.cfg: the values used */
+	eo.config[1] = b->var;
 	if (export_write(&eo, &b->res, &b->bt, b->var ? &b->vt : NULL, &rep, err) != 0)
 		return fail(err);
 	return report_export(&rep);

@@ -57,6 +57,9 @@ write_files(ex *x, const char **stems)
 			ex_write_trace_plot(x);
 		stems[nstems++] = "trace";
 	}
+	for (int i = 0; i < 2 && !x->failed; i++)
+		if (x->cfg[i] && (i == 0 || r->has_variant))
+			ex_write_params(x, i);
 	if (!x->failed)
 		ex_write_summary(x, 0);
 	if (!x->failed)
@@ -86,6 +89,8 @@ export_write(const export_options *o, const zmp_results *r, const zmp_trace *bas
 	if (r->baseline.npoints < 1)
 		return zmp_err_set(err, ZMP_EINPUT, "export: no results to export");
 	x.r = r;
+	x.cfg[0] = o->config[0];
+	x.cfg[1] = o->config[1];
 	x.bt = base_trace && base_trace->n > 0 ? base_trace : NULL;
 	x.vt = x.bt && r->has_variant && var_trace && var_trace->n > 0 ? var_trace : NULL;
 	if (make_tmp(&x, o->dir, path, err) != 0)

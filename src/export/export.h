@@ -18,6 +18,10 @@
  *                             metrics of both vehicles and their deltas, the
  *                             trace's closest approach to wheel lift, version
  *   results.csv results.json  exactly what --batch --format csv/json prints
+ *   baseline.cfg variant.cfg  the parameters used, every key, no include
+ *                             (when the caller gives the configs): they
+ *                             reproduce the curves alone, and mark the keys
+ *                             with unsaved edits, which the summaries list
  *   *.png *.svg (*.pdf)       when gnuplot is found: each script rendered
  *
  * Scripts: "cd DIR && gnuplot gain.gp" writes gain.png; a terminal is chosen
@@ -78,6 +82,11 @@ typedef struct export_options {
 	const char *gnuplot;     /* NULL: $ZMPTUI_GNUPLOT, else "gnuplot" in $PATH;
 	                            ZMPTUI_GNUPLOT="" switches rendering off */
 	int timeout_s;           /* <= 0: EXPORT_TIMEOUT_S */
+	/* The configs the results come from (NULL: not written): baseline.cfg,
+	 * variant.cfg and the summaries' parameter table.  Read by the export's
+	 * thread, so the caller must not edit them meanwhile (the designer
+	 * gives copies). */
+	const struct zmp_config *config[2];
 } export_options;
 
 typedef struct export_report {

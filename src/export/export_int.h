@@ -8,6 +8,7 @@
  *                results.csv and results.json (through report/results_out.h)
  *   scripts.c    the gnuplot scripts
  *   summary.c    summary.txt and summary.md
+ *   params.c     baseline.cfg, variant.cfg and the summaries' parameters
  *   render.c     running gnuplot over the scripts
  *
  * Owns: an ex is the caller's (export_write's stack); it points at the
@@ -30,6 +31,7 @@ typedef struct ex {
 	char tmp[PATH_MAX + 16]; /* the temporary folder everything goes into */
 	const zmp_results *r;
 	const zmp_trace *bt, *vt;
+	const struct zmp_config *cfg[2];   /* the parameters used, or NULL */
 	int nfiles;
 	int failed;
 	zmp_err err;
@@ -76,6 +78,13 @@ void ex_write_trace_plot(ex *x);
 /* ---- summary.c --------------------------------------------------------- */
 
 void ex_write_summary(ex *x, int md);
+
+/* ---- params.c ---------------------------------------------------------- */
+
+/* baseline.cfg (WHICH 0) or variant.cfg (1) from X->cfg[WHICH], if given. */
+void ex_write_params(ex *x, int which);
+/* The parameter table of the summaries (nothing without X->cfg[0]). */
+void ex_params_table(ex *x, FILE *fp, int md);
 
 /* ---- render.c ---------------------------------------------------------- */
 

@@ -2,6 +2,8 @@
  * export.h). */
 #include "export/export_int.h"
 
+#include "core/config.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -211,6 +213,11 @@ ex_write_summary(ex *x, int md)
 		}
 		if (vs[k]->error[0])
 			text_line(fp, md, "error", vs[k]->error);
+		if (x->cfg[k] && config_dirty(x->cfg[k]))
+			text_line(fp, md, "UNSAVED EDITS", k ? "the file above does not hold the values "
+			          "used; variant.cfg does (keys marked * under Parameters)"
+			          : "the file above does not hold the values used; baseline.cfg does "
+			          "(keys marked * under Parameters)");
 	}
 	heading(fp, md, "Test conditions");
 	n = test_rows(&r->baseline.test, hv ? &r->variant.test : &r->baseline.test, rw);
@@ -220,6 +227,10 @@ ex_write_summary(ex *x, int md)
 	if (hv)
 		fprintf(fp, " / %s", report_spacing_name(r->variant.test.spacing));
 	fputc('\n', fp);
+	if (x->cfg[0]) {
+		heading(fp, md, hv ? "Parameters (baseline, variant)" : "Parameters");
+		ex_params_table(x, fp, md);
+	}
 	heading(fp, md, "Derived values (payloads folded in; SI)");
 	n = derived_rows(&r->baseline, hv ? &r->variant : NULL, rw);
 	table(fp, md, rw, n, hv, 1);
@@ -245,6 +256,10 @@ ex_write_summary(ex *x, int md)
 	        hv && r->delta.npoints ? ", delta.dat" : "", x->bt ? ", trace.dat" : "");
 	fprintf(fp, "%sresults.csv, results.json: the full results, as zmptui --batch prints them\n",
 	        md ? "- " : "  ");
+	if (x->cfg[0])
+		fprintf(fp, "%s%s: the parameters used, every key (zmptui --batch --load "
+		        "baseline.cfg reproduces the baseline)\n", md ? "- " : "  ",
+		        hv && x->cfg[1] ? "baseline.cfg, variant.cfg" : "baseline.cfg");
 	fprintf(fp, "%sTo render (in this folder): gnuplot gain.gp -> gain.png; "
 	        "gnuplot -e \"term='svg'\" gain.gp -> gain.svg (or 'pdf')\n", md ? "- " : "  ");
 	ex_close(x, fp, file);

@@ -55,6 +55,7 @@ typedef struct job {
 	double freq_hz;
 	unsigned gen;              /* the session generation the sweeps were made from */
 	zmp_results res;           /* export: snapshot copies and their delta */
+	zmp_config *cfg[2];        /* export: copies of the configs (config_dup) */
 	int nanalytic;             /* export: points still at the analytic preview */
 	char dir[PATH_MAX];
 	int force;
@@ -89,6 +90,8 @@ job_free(job *j)
 		results_trace_free(&j->tr[i]);
 	}
 	results_free(&j->res);
+	for (int i = 0; i < 2; i++)
+		config_free(j->cfg[i]);
 	free(j);
 }
 
@@ -117,6 +120,8 @@ job_main(void *arg)
 			o.dir = j->dir;
 			o.force = j->force;
 			o.render = 1;
+			o.config[0] = j->cfg[0];
+			o.config[1] = j->cfg[1];
 			j->rc = export_write(&o, &j->res, &j->tr[0], j->sw[1] ? &j->tr[1] : NULL,
 			                     &j->rep, &j->err);
 		}
@@ -460,6 +465,11 @@ jobs_export(tui *t, const char *dir, int force)
 		bad = results_vehicle_copy(&j->res.variant, &s->c[SES_VAR].res) != 0 ||
 		      results_delta(&j->res.baseline, &j->res.variant, &j->res.delta) != 0;
 	}
+	/* the parameters as shown, unsaved edits included and marked
+	 * (baseline.cfg, variant.cfg): copies, an edit may free the originals */
+	for (int i = 0; i < 2 && !bad; i++)
+		if (s->c[i].cfg && (j->cfg[i] = config_dup(s->c[i].cfg)) == NULL)
+			bad = 1;
 	if (bad) {
 		job_free(j);
 		return tui_message(t, 1, "export: out of memory");

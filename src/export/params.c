@@ -1,0 +1,120 @@
+/* params.c - the parameters an export was made from: BASELINE.cfg and
+ * VARIANT.cfg (every key as used, flat: no include, so the file alone
+ * reproduces the curves) and the summaries' parameter table.  The configs
+ * are the caller's (export_options.config), read only. */
+#include "export/export_int.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "core/config.h"
+
+/* The value as a .cfg line takes it: quoted when a '#' or ';' (comment),
+ * a quote or blanks at an end would change its meaning. */
+static void
+cfg_value(char *out, size_t len, const char *v)
+{
+	size_t n = strlen(v);
+	int q = strpbrk(v, "#;\"'") != NULL || (n > 0 && (v[0] == ' ' || v[n - 1] == ' '));
+	if (!q)
+		snprintf(out, len, "%s", v);
+	else if (strchr(v, '"') == NULL)
+		snprintf(out, len, "\"%s\"", v);
+	else
+		snprintf(out, len, "'%s'", v);
+}
+
+/* "[payload rack]" for payload.rack.mass, "[vehicle]" for mass; *NAME
+ * the key inside it. */
+static void
+key_section(const zmp_keyinfo *ki, char *sec, size_t len, const char **name)
+{
+	if (strcmp(ki->section, "payload") == 0) {
+		const char *p = ki->key + strlen("payload.");
+		const char *dot = strrchr(p, '.');
+		int l = dot ? (int)(dot - p) : (int)strlen(p);
+		snprintf(sec, len, "[payload %.*s]", l, p);
+		*name = dot ? dot + 1 : p;
+	} else {
+		snprintf(sec, len, "[%s]", ki->section);
+		*name = ki->key;
+	}
+}
+
+void
+ex_write_params(ex *x, int which)
+{
+	const zmp_config *c = x->cfg[which];
+	const char *file = which ? "variant.cfg" : "baseline.cfg";
+	char sec[ZMP_NAME_MAX + 48] = "", s[ZMP_NAME_MAX + 48], v[1200], q[1300];
+	if (c == NULL)
+		return;
+	FILE *fp = ex_open(x, file);
+	if (fp == NULL)
+		return;
+	fprintf(fp, "# The %s's parameters as this export used them: every key, no include,\n"
+	        "# so this file alone reproduces the curves (zmptui --batch --load %s).\n",
+	        which ? "variant" : "baseline", file);
+	fprintf(fp, "# From %s%s\n", config_path(c),
+	        config_dirty(c) ? "\n# WITH UNSAVED EDITS: that file does not hold these values; "
+	        "the keys marked 'unsaved edit' below differ from it" : "");
+	for (int i = 0; i < config_nkeys(c); i++) {
+		zmp_keyinfo ki;
+		const char *name;
+		if (config_key_at(c, i, &ki) < 0 || config_get_text(c, ki.key, v, sizeof v) < 0)
+			continue;
+		key_section(&ki, s, sizeof s, &name);
+		if (strcmp(s, sec) != 0) {
+			fprintf(fp, "\n%s\n", s);
+			snprintf(sec, sizeof sec, "%s", s);
+		}
+		cfg_value(q, sizeof q, v);
+		fprintf(fp, "%s = %s%s\n", name, q, ki.edited ? "   # unsaved edit" : "");
+	}
+	ex_close(x, fp, file);
+}
+
+/* The summaries' table: key, baseline, variant; '*' after an unsaved edit. */
+void
+ex_params_table(ex *x, FILE *fp, int md)
+{
+	const zmp_config *b = x->cfg[0], *vc = x->cfg[1];
+	if (b == NULL)
+		return;
+	if (md)
+		fprintf(fp, "\n| key | baseline |%s\n|---|---|%s\n", vc ? " variant |" : "",
+		        vc ? "---|" : "");
+	for (int i = 0; i < config_nkeys(b); i++) {
+		zmp_keyinfo ki, kv;
+		char a[600], bv[600] = "";
+		if (config_key_at(b, i, &ki) < 0 || config_get_text(b, ki.key, a, sizeof a) < 0)
+			continue;
+		int ve = 0;
+		if (vc) {
+			if (config_get_text(vc, ki.key, bv, sizeof bv) < 0)
+				snprintf(bv, sizeof bv, "-");
+			else
+				ve = config_key_info(vc, ki.key, &kv) == 0 && kv.edited;
+		}
+		if (md)
+			fprintf(fp, "| %s | %s%s |%s%s%s%s\n", ki.key, a, ki.edited ? " *" : "",
+			        vc ? " " : "", vc ? bv : "", vc && ve ? " *" : "", vc ? " |" : "");
+		else
+			fprintf(fp, "  %-28s %-24s%s %s%s\n", ki.key, a, ki.edited ? "*" : " ",
+			        vc ? bv : "", ve ? " *" : "");
+	}
+	/* the variant's own payloads, which the baseline has not */
+	for (int i = 0; vc && i < config_nkeys(vc); i++) {
+		zmp_keyinfo kv, kb;
+		char bv[600];
+		if (config_key_at(vc, i, &kv) < 0 || config_key_info(b, kv.key, &kb) == 0 ||
+		    config_get_text(vc, kv.key, bv, sizeof bv) < 0)
+			continue;
+		if (md)
+			fprintf(fp, "| %s | - | %s%s |\n", kv.key, bv, kv.edited ? " *" : "");
+		else
+			fprintf(fp, "  %-28s %-24s  %s%s\n", kv.key, "-", bv, kv.edited ? " *" : "");
+	}
+	fprintf(fp, "%s* an unsaved edit: the file named above does not hold this value; "
+	        "%s do.\n", md ? "\n" : "\n  ", vc ? "baseline.cfg and variant.cfg" : "baseline.cfg");
+}
