@@ -257,8 +257,44 @@ test_recovery(void)
 	CHECK(strcmp(text(&s, SES_VAR, "payload.rack.mass"), "784 kg") == 0);
 	CHECK(!session_dirty(&s));
 	session_fini(&s);
-	unlink(rec[0]);
-	unlink(rec[1]);
+
+	/* Only my edits: a colleague saved the baseline meanwhile (mass 2600
+	 * kg in the file); the whole recovery would put the old mass back, the
+	 * edits-only one keeps it and sets cg_height, the one key edited. */
+	char keys[PATH_MAX + 80], line[128];
+	snprintf(keys, sizeof keys, "%s.keys", rec[0]);
+	FILE *kf = fopen(keys, "r");
+	CHECK(kf != NULL && fgets(line, sizeof line, kf) && strcmp(line, "cg_height\n") == 0);
+	CHECK(kf == NULL || fgets(line, sizeof line, kf) == NULL);   /* that one only */
+	if (kf)
+		fclose(kf);
+	zmp_config *other = config_load(base_path, &e);   /* the colleague's editor */
+	CHECK(other != NULL && config_set(other, "mass", "2600 kg", &e) == 0 &&
+	      config_save(other, NULL, &e) == 0);
+	config_free(other);
+	open_both(&s);
+	CHECK(session_recover_mine(&s, SES_BASE, rec[0], &e) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "cg_height"), "0.85 m") == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "mass"), "2600 kg") == 0);   /* the colleague's */
+	CHECK(count_edited(s.c[SES_BASE].cfg) == 1);
+	CHECK(session_recover_mine(&s, SES_VAR, rec[1], &e) == 0);
+	CHECK(strcmp(text(&s, SES_VAR, "payload.rack.mass"), "800 kg") == 0);
+	session_fini(&s);
+	open_both(&s);
+	CHECK(session_recover(&s, SES_BASE, rec[0], &e) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "mass"), "2553 kg") == 0);   /* all: the old mass */
+	session_fini(&s);
+	session_recovery_remove(rec[0]);
+	session_recovery_remove(rec[1]);
+	CHECK(access(rec[0], F_OK) != 0 && access(keys, F_OK) != 0);
+	open_both(&s);
+	CHECK(session_recover_mine(&s, SES_BASE, rec[0], &e) < 0);   /* no list: said */
+	CHECK_STR_CONTAINS(e.msg, ".keys");
+	session_fini(&s);
+	other = config_load(base_path, &e);   /* the file back as it was */
+	CHECK(other != NULL && config_set(other, "mass", "2553 kg", &e) == 0 &&
+	      config_save(other, NULL, &e) == 0);
+	config_free(other);
 }
 
 /* ':load' / ':variant' over unsaved edits: the session says so. */

@@ -321,7 +321,7 @@ wait_for rv2 "[Variant]"
 wait_re rv2 '^ *cg_height +0\.85 m' "the variant's cg_height is inherited, not its own edit"
 key rv2 q y
 wait_dead rv2
-rm -f "$STATE"/recover-*.cfg
+rm -f "$STATE"/recover-*
 
 # ---- 11. :export runs in the background; refusals; :export! ---------------------
 # A gnuplot that takes a second per run, so the export is still running when
@@ -436,7 +436,7 @@ wait_dead tv3
 
 # ---- 13. :w over a file changed on disk asks first -----------------------------
 cp "$T/pristine.cfg" "$A"
-rm -f "$STATE"/recover-*.cfg
+rm -f "$STATE"/recover-*
 start chg 100x30 C.UTF-8 --load "$A"
 wait_for chg "baseline: gmc2500-unladen.cfg"
 text chg ":set mass 2700 kg"
@@ -497,7 +497,7 @@ wait_dead chg2
 echo '# changed after the hang-up' >>"$A"
 touch -d "@$(($(date +%s) + 60))" "$A"   # later than the recovery file, whatever the clock's grain
 start chg3 100x30 C.UTF-8 --load "$A"
-wait_bottom chg3 "(the file changed on disk since). Restore them? (y/n)" \
+wait_bottom chg3 "(the file changed on disk since). Restore them? (y: all values, m: my edits only, n: discard)" \
 	"the recovery question says the file changed since"
 key chg3 n
 wait_for chg3 "recovered edits discarded"
@@ -599,7 +599,7 @@ wait_running() {
 	[ -s "$T/sh.pid" ]
 }
 
-rm -f "$STATE"/recover-*.cfg
+rm -f "$STATE"/recover-*
 for sig in INT TERM HUP QUIT; do
 	case $sig in
 	INT) want=130 ;;
@@ -627,7 +627,7 @@ for sig in INT TERM HUP QUIT; do
 		else
 			fail "kill -INT with unsaved edits leaves a recovery file" "$(ls -la "$STATE" 2>&1)"
 		fi
-		rm -f "$STATE"/recover-*.cfg
+		rm -f "$STATE"/recover-*
 	fi
 	if [ "$sig" = QUIT ]; then
 		wait_for sh "zmptui: SIGQUIT: quitting at once" "QUIT: says so on the normal screen"

@@ -136,7 +136,7 @@ key sm q y
 wait_dead sm "y quits from the too-small window"
 
 # ---- SIGHUP names the recovery file; the question at 80 columns is whole ---------
-rm -f "$STATE"/recover-*.cfg
+rm -f "$STATE"/recover-*
 start hp 80x24 C.UTF-8 --load "$A"
 wait_for hp "baseline: gmc2500-unladen.cfg"
 text hp ":set mass 2600 kg"
@@ -154,7 +154,33 @@ key hp2 y
 wait_for hp2 "baseline: edits restored" "the restore names the vehicle"
 key hp2 q y
 wait_dead hp2
-rm -f "$STATE"/recover-*.cfg
+rm -f "$STATE"/recover-*
+
+# ---- recovery of only my edits over a colleague's newer save --------------------
+rm -f "$STATE"/recover-*
+cp "$T/pristine.cfg" "$A"
+start mi 100x30 C.UTF-8 --load "$A"
+wait_for mi "baseline: gmc2500-unladen.cfg"
+text mi ":set cg_height 0.8 m"
+key mi Enter
+wait_for mi "(unsaved)"
+kill -HUP "$(pid_of mi)"
+wait_dead mi
+# a colleague saves a new mass meanwhile
+sed 's/^mass = 2553 kg/mass = 2650 kg/' "$A" >"$A.new" && mv "$A.new" "$A"
+touch -d "@$(($(date +%s) + 60))" "$A"
+start mi2 100x30 C.UTF-8 --load "$A"
+wait_bottom mi2 "(y: all values, m: my edits only, n: discard)" \
+	"a file changed since the hang-up: the question offers my edits only"
+key mi2 m
+wait_for mi2 "baseline: your edits (the file's newer values kept) restored" "m restores my edits"
+wait_re mi2 'cg_height +\*? *0\.8 m' "... my cg_height"
+wait_re mi2 'mass +2650 kg' "... and the colleague's mass"
+set -- "$STATE"/recover-*
+[ -e "$1" ] && fail "the recovery file and its key list are removed" "$*" || pass
+key mi2 q y
+wait_dead mi2
+cp "$T/pristine.cfg" "$A"
 
 # ---- the help at 80 columns: generated, whole, and explains * and dim -------------
 start hl 80x70 C.UTF-8 --load "$A"

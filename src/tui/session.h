@@ -123,6 +123,13 @@ int session_write_recovery(session *s);
 /* Apply the recovery file REC to WHICH (as an edit that can be undone);
  * the file itself is left for the caller to remove. */
 int session_recover(session *s, int which, const char *rec, zmp_err *err);
+/* Only the lost session's own edits (the keys listed in REC.keys, which
+ * session_write_recovery writes beside it), every other value as the file
+ * now says (a colleague's newer save kept).  A payload removed in the lost
+ * session is not removed again. */
+int session_recover_mine(session *s, int which, const char *rec, zmp_err *err);
+/* Remove the recovery file REC and its list of edited keys. */
+void session_recovery_remove(const char *rec);
 
 double session_now(void);
 

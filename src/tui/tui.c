@@ -165,10 +165,17 @@ offer_next_recovery(tui *t, recovery_list *rl)
 		     (of.st_mtim.tv_sec == st.st_mtim.tv_sec && of.st_mtim.tv_nsec > st.st_mtim.tv_nsec)))
 			since = " (the file changed on disk since)";
 	}
-	char q[1024];
-	snprintf(q, sizeof q, "Unsaved edits of %.400s%s were recovered%s. Restore them? (y/n) ",
-	         name, when, since);
-	return tui_ask(t, q, answer_recovery, rl, free, 1);
+	char q[1024], keys[PATH_MAX + 80];
+	snprintf(keys, sizeof keys, "%s.keys", r->path);
+	/* changed since: the lost session's edits alone can be put over the
+	 * newer file, keeping what was saved to it meanwhile */
+	int mine = since[0] && access(keys, R_OK) == 0;
+	snprintf(q, sizeof q, "Unsaved edits of %.400s%s were recovered%s. Restore them? %s",
+	         name, when, since, mine ? "(y: all values, m: my edits only, n: discard) "
+	         : "(y/n) ");
+	tui_react re = tui_ask(t, q, answer_recovery, rl, free, 1);
+	t->prompt.extra = mine ? 'm' : 0;
+	return re;
 }
 
 static tui_react
@@ -181,16 +188,19 @@ answer_recovery(tui *t, int yes, void *data)
 	rl->r[0] = rl->r[1];
 	rl->n--;
 	if (yes) {
-		if (session_recover(&t->ses, r.which, r.path, &e) < 0)
+		int rc = yes == 2 ? session_recover_mine(&t->ses, r.which, r.path, &e)
+		                  : session_recover(&t->ses, r.which, r.path, &e);
+		if (rc < 0)
 			re = tui_message(t, 1, "recovery failed (kept in %s): %s", r.path, e.msg);
 		else {
-			unlink(r.path);
-			tui_message(t, 0, "%s: edits restored (unsaved; :w saves, u undoes)",
-			            tui_vehicle_name(t, r.which));
+			session_recovery_remove(r.path);
+			tui_message(t, 0, "%s: %s restored (unsaved; :w saves, u undoes)",
+			            tui_vehicle_name(t, r.which), yes == 2 ?
+			            "your edits (the file's newer values kept)" : "edits");
 			re = tui_after_edit(t);
 		}
 	} else {
-		unlink(r.path);
+		session_recovery_remove(r.path);
 		re = tui_message(t, 0, "recovered edits discarded");
 	}
 	/* the same list asked again: key_confirm() frees it after the last */
@@ -339,6 +349,8 @@ static tui_react
 key_confirm(tui *t, int ch)
 {
 	int yes = ch == 'y' || ch == 'Y', no = ch == 'n' || ch == 'N';
+	if (t->prompt.extra && ch == t->prompt.extra)
+		yes = 2;
 	if (t->prompt.yn_only && !yes && !no)
 		return TR_NONE;
 	/* the question goes before the answer runs: it may ask the next one */

@@ -75,8 +75,9 @@ struct tui;
  * confirm-before does): FN gets the answer (1 yes, 0 no) and DATA, and
  * returns what should happen next (it may ask again); FREE_FN (may be NULL)
  * frees DATA once the question is gone, answered or not.  With YN_ONLY
- * only y and n answer (other keys are ignored); else anything but y is no,
- * the safe answer. */
+ * only y and n (and EXTRA, if set) answer, other keys are ignored; else
+ * anything but y (or EXTRA) is no, the safe answer.  FN's YES is 1 for y,
+ * 0 for no, 2 for EXTRA. */
 typedef tui_react (*tui_answer_fn)(struct tui *t, int yes, void *data);
 typedef struct tui_prompt {
 	char question[1024];
@@ -84,6 +85,7 @@ typedef struct tui_prompt {
 	void (*free_fn)(void *data);
 	void *data;
 	int yn_only;
+	int extra;                 /* a third answer's key ('m'), or 0 */
 } tui_prompt;
 
 enum { PANEL_EDITOR = 0, PANEL_PLOT = 1 };
