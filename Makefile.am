@@ -43,7 +43,7 @@ REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 # command line's parsing; the unit tests link it without a terminal.
 noinst_LIBRARIES += src/tui/libdesigner.a
 src_tui_libdesigner_a_SOURCES = \
-	src/tui/session.c src/tui/session.h \
+	src/tui/session.c src/tui/session.h src/tui/session_int.h src/tui/recovery.c \
 	src/tui/plot.c src/tui/plot.h \
 	src/tui/cmdparse.c src/tui/cmdparse.h
 DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)

@@ -12,7 +12,7 @@
  *   commands.c  the ':' commands, their table (dispatch and help)
  *   jobs.c      background threads: the trace view's traces, ':export'
  * and, in libdesigner.a (no terminal code; unit-tested on their own):
- *   session.c   configs, sweeps, undo/redo, recovery
+ *   session.c   configs, sweeps, undo/redo (recovery.c: recovery files)
  *   plot.c      the plot canvas
  *   cmdparse.c  the ':' line cut into words, what a word completes to
  *
