@@ -156,6 +156,49 @@ key hp2 q y
 wait_dead hp2
 rm -f "$STATE"/recover-*
 
+# ---- the dropped link of the report: kill-session, y to both, the same comparison -----
+rm -f "$STATE"/recover-*
+RV=$T/rv
+mkdir -p "$RV"
+cp "$EXAMPLES/gmc2500-unladen.cfg" "$EXAMPLES/gmc2500-loaded.cfg" "$RV/"
+start ks 100x30 C.UTF-8 --load "$RV/gmc2500-unladen.cfg" --variant "$RV/gmc2500-loaded.cfg"
+wait_for ks "variant: gmc2500-loaded.cfg"
+text ks ":set cg_height 0.85 m"
+key ks Enter
+key ks v
+text ks ":set payload.rack.mass 800 kg"
+key ks Enter
+wait_for ks "variant: payload.rack.mass = 800 kg"
+sweep_done ks
+grep -E -o '^ dc dB .*' "$T/screen" >"$T/dc1"
+check "the session's metrics row is read" test -s "$T/dc1"
+kspid=$(pid_of ks)
+TM kill-session -t ks
+# the launcher dies of the hang-up too: wait for the designer's pid to go
+_end=$(($(date +%s) + DEADLINE))
+while kill -0 "$kspid" 2>/dev/null && [ "$(date +%s)" -lt "$_end" ]; do
+	sleep 0.1
+done
+if kill -0 "$kspid" 2>/dev/null; then fail "kill-session (the link dropped) ends the designer"; else pass; fi
+set -- "$STATE"/recover-*.cfg
+[ "$#" -eq 2 ] && [ -f "$1" ] && pass || fail "both configs have a recovery file" "$*"
+start ks2 100x30 C.UTF-8 --load "$RV/gmc2500-unladen.cfg" --variant "$RV/gmc2500-loaded.cfg"
+wait_bottom ks2 "Unsaved edits of gmc2500-unladen.cfg"
+key ks2 y
+wait_bottom ks2 "Unsaved edits of gmc2500-loaded.cfg"
+key ks2 y
+wait_for ks2 "variant: edits restored"
+sweep_done ks2
+grep -E -o '^ dc dB .*' "$T/screen" >"$T/dc2"
+if cmp -s "$T/dc1" "$T/dc2"; then pass; else
+	fail "after recovery the comparison is the session's (dc row)" "$(cat "$T/dc1")" "$(cat "$T/dc2")"
+fi
+key ks2 v
+wait_re ks2 '^ *cg_height +0\.85 m' "the variant inherits cg_height, not '*0.747 m'"
+key ks2 q y
+wait_dead ks2
+rm -f "$STATE"/recover-*
+
 # ---- recovery of only my edits over a colleague's newer save --------------------
 rm -f "$STATE"/recover-*
 cp "$T/pristine.cfg" "$A"
