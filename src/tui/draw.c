@@ -256,14 +256,15 @@ trace_value(const zmp_trace *tr, trace_qty q, int i)
 	return report_trace_column(tr, q)[i] * report_trace_cols[q].shown_scale;
 }
 
-/* One of the four stacked plots: a title row, then the canvas; only the
- * LAST has the time axis and its labels. */
-static void
-draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax,
-                int legend, int roomy)
+/* A trace plot's title row: the quantity and unit (for y_zmp, the +-T/2
+ * lines or, when they are off its scale, its size against T/2) and, with
+ * LEGEND, the vehicles' legend.  Returns whether the +-T/2 lines go in. */
+static int
+draw_trace_title(const tui *t, trace_qty q, int y0, int x0, int w, int legend, int roomy)
 {
 	const zmp_trace *tr = t->trace.tr;
 	const char *pm = t->ascii ? "+-" : "\xc2\xb1";
+	const char *dash = t->ascii ? "-" : "\xe2\x95\x8c";
 	char title[160];
 	double t2 = 0;
 	int ntr = 0;
@@ -287,20 +288,17 @@ draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int las
 	int lines_in = t2 > 0 && (peak >= 0.5 * t2 || roomy);
 	int tn = snprintf(title, sizeof title, "%s %s", report_trace_cols[q].name,
 	                  report_trace_cols[q].shown_unit);
+	size_t room = sizeof title - (size_t)tn;
 	if (q == TQ_YZMP && !lines_in && t2 > 0)
-		snprintf(title + tn, sizeof title - (size_t)tn, "  max %.0f%% of T/2", 100 * peak / t2);
-	else if (q == TQ_YZMP) {
-		if (ntr == 2 && fabs(tr[0].half_track - tr[1].half_track) > 1e-9)
-			snprintf(title + tn, sizeof title - (size_t)tn, "  %s%s %sT/2 = %.3g / %.3g m: wheel lift",
-			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm,
-			         tr[0].half_track, tr[1].half_track);
-		else
-			snprintf(title + tn, sizeof title - (size_t)tn, "  %s%s %sT/2 = %.3g m: wheel lift",
-			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm, t2);
-	}
+		snprintf(title + tn, room, "  max %.0f%% of T/2", 100 * peak / t2);
+	else if (q == TQ_YZMP && ntr == 2 && fabs(tr[0].half_track - tr[1].half_track) > 1e-9)
+		snprintf(title + tn, room, "  %s%s %sT/2 = %.3g / %.3g m: wheel lift", dash, dash, pm,
+		         tr[0].half_track, tr[1].half_track);
+	else if (q == TQ_YZMP)
+		snprintf(title + tn, room, "  %s%s %sT/2 = %.3g m: wheel lift", dash, dash, pm, t2);
 	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
 	if (legend && ntr > 0) {
-		/* the legend on the shortest title's row: glyph, colour and window
+		/* the legend on the first title's row: glyph, colour and window
 		 * marker, so any one of them tells the vehicles apart */
 		const char *lb = t->ascii ? "* : baseline" : "\xe2\xa0\x92\xe2\xa0\x92\xe2\x94\x8a baseline";
 		const char *lv = t->ascii ? "o ! variant" : "\xe2\xa0\x92 \xe2\xa0\x82\xe2\x95\x8f variant";
@@ -312,6 +310,17 @@ draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int las
 				put_str(t, y0, lx + nb + 1, nv, lv, A_BOLD | pair_attr(t, PAIR_VAR));
 		}
 	}
+	return lines_in;
+}
+
+/* One of the stacked plots: a title row, then the canvas; only the LAST
+ * has the time axis and its labels. */
+static void
+draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax,
+                int legend, int roomy)
+{
+	const zmp_trace *tr = t->trace.tr;
+	int lines_in = draw_trace_title(t, q, y0, x0, w, legend, roomy);
 
 	int ph = h - 1;
 	plot_spec spec;

@@ -78,6 +78,28 @@ mark_gain(const tui *t, plot_spec *spec, int y0, int x0, int w, int used, int le
 		put_str(t, y0, x0 + 1 + used, room, note, A_DIM);
 }
 
+/* The gain plot's legend at the right of its title row: glyph and colour,
+ * so either alone tells the curves apart; with a variant (and room), the
+ * glyph of the cells both curves share.  Returns its column (0: none). */
+static int
+gain_legend(const tui *t, int y0, int x0, int w)
+{
+	const ses_curve *v = &t->ses.c[SES_VAR];
+	const char *lb = t->ascii ? "* baseline" : "\xe2\xa0\x92\xe2\xa0\x92 baseline";
+	const char *lv = t->ascii ? "o variant" : "\xe2\xa0\x92 \xe2\xa0\x82variant";
+	const char *lo = t->ascii ? "# both" : "\xe2\xa3\xbf both";
+	int both = v->have_res && w >= 60;
+	int lx = x0 + w - 11 - (v->have_res ? 12 : 0) - (both ? 7 : 0);
+	if (lx <= x0 + 20)
+		return 0;
+	put_str(t, y0, lx, 11, lb, pair_attr(t, PAIR_BASE));
+	if (v->have_res)
+		put_str(t, y0, lx + 12, 11, lv, A_BOLD | pair_attr(t, PAIR_VAR));
+	if (both)
+		put_str(t, y0, lx + 24, 6, lo, A_BOLD | pair_attr(t, PAIR_BOTH));
+	return lx;
+}
+
 static void
 draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 {
@@ -87,24 +109,7 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 		"gain dB re 1 m/rad", "phase deg", "delta gain dB (variant - baseline)"
 	};
 	int used = put_str(t, y0, x0 + 1, w - 1, titles[kind], A_BOLD);
-	int legend_x = 0;
-	if (kind == PLOT_GAIN) {
-		/* legend: glyph and colour, so either alone tells them apart; with
-		 * a variant, the glyph of the cells both curves share */
-		const char *lb = t->ascii ? "* baseline" : "\xe2\xa0\x92\xe2\xa0\x92 baseline";
-		const char *lv = t->ascii ? "o variant" : "\xe2\xa0\x92 \xe2\xa0\x82variant";
-		const char *lo = t->ascii ? "# both" : "\xe2\xa3\xbf both";
-		int both = v->have_res && w >= 60;
-		int lx = x0 + w - 11 - (v->have_res ? 12 : 0) - (both ? 7 : 0);
-		if (lx > x0 + 20) {
-			legend_x = lx;
-			put_str(t, y0, lx, 11, lb, pair_attr(t, PAIR_BASE));
-			if (v->have_res)
-				put_str(t, y0, lx + 12, 11, lv, A_BOLD | pair_attr(t, PAIR_VAR));
-			if (both)
-				put_str(t, y0, lx + 24, 6, lo, A_BOLD | pair_attr(t, PAIR_BOTH));
-		}
-	}
+	int legend_x = kind == PLOT_GAIN ? gain_legend(t, y0, x0, w) : 0;
 	int ph = h - 1;
 	if (ph < 4 || w < PLOT_YLABEL_W + 4)
 		return;
