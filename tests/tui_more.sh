@@ -238,6 +238,7 @@ wait_for hl "a dim value is inherited from the included file" "... and dim"
 wait_for hl "was loaded it asks first" "a long entry is wrapped, not cut"
 wait_for hl "a second export waits for the first" "the export entry whole"
 key hl x
+wait_for hl "u undo  q quit" "the key hints fit 80 columns whole"
 key hl q
 wait_dead hl
 

@@ -228,8 +228,9 @@ draw_cmdline(const tui *t, int y, int w, draw_cursor *cur)
 			        t->msg_err ? A_BOLD | pair_attr(t, PAIR_ERR) : A_NORMAL);
 		}
 		else
+			/* 78 columns: whole at 80 */
 			put_str(t, y, 0, w, "? help  : command  / find  Enter edit  +/- nudge  "
-			        "v baseline/variant  u undo  q quit", A_DIM);
+			        "v base/variant  u undo  q quit", A_DIM);
 		break;
 	}
 }

@@ -412,7 +412,8 @@ tui_settle(tui *t)
 		t->sel = 0;
 	if (!t->too_small) {
 		t->top = draw_editor_top(t, LINES, COLS);
-		t->help_top = draw_help_top(t, LINES, COLS);
+		if (t->mode == MODE_HELP)   /* the help is generated: only when shown */
+			t->help_top = draw_help_top(t, LINES, COLS);
 	}
 }
 
