@@ -45,7 +45,7 @@ REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 # command line's parsing; the unit tests link it without a terminal.
 noinst_LIBRARIES += src/tui/libdesigner.a
 src_tui_libdesigner_a_SOURCES = \
-	src/tui/session.c src/tui/session.h \
+	src/tui/session.c src/tui/session.h src/tui/session_int.h src/tui/recovery.c \
 	src/tui/plot.c src/tui/plot.h \
 	src/tui/cmdparse.c src/tui/cmdparse.h
 DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)
@@ -64,7 +64,7 @@ src_export_libexport_a_SOURCES = \
 	src/export/study_export.c src/export/study_export.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
-	src/export/summary.c src/export/render.c \
+	src/export/summary.c src/export/params.c src/export/render.c \
 	src/export/gnuplot.c src/export/gnuplot.h
 FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
 
@@ -78,7 +78,7 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
-	src/tui/keys.c
+	src/tui/keys.c src/tui/term.c
 zmptui_designer_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_designer_LDADD = src/tui/libdesigner.a $(FRONT_LIBS) $(NCURSESW_LIBS) \
 	$(READLINE_LIBS)
@@ -140,12 +140,13 @@ tests_test_session_LDADD = $(DESIGNER_LIBS)
 tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
-SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/export.sh \
+SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh \
+	tests/export.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
 	tests/study_parallel.sh tests/study_slurm.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
-EXTRA_DIST += $(SH_TESTS) tests/data
+EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh
 
 # ---- hardening: faults, fuzzing, sanitizers, valgrind -----------------------
 # Sanitizer builds (./configure --enable-sanitizers) run the same make check;

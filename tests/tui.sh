@@ -8,159 +8,7 @@
 # Needs tmux (else skipped, exit 77).
 
 . "${top_srcdir:-$(dirname "$0")/..}/tests/lib.sh"
-
-if ! have tmux; then
-	echo "$me: SKIP: tmux not found"
-	exit 77
-fi
-
-TM() {
-	tmux -S "$T/tmux.sock" -f /dev/null "$@"
-}
-trap 'TM kill-server >/dev/null 2>&1; rm -rf "$T"' EXIT
-
-W=$T/work
-mkdir "$W"
-cp "$EXAMPLES/gmc2500-unladen.cfg" "$EXAMPLES/gmc2500-loaded.cfg" "$W/"
-cp "$W/gmc2500-unladen.cfg" "$T/pristine.cfg"
-A=$W/gmc2500-unladen.cfg
-B=$W/gmc2500-loaded.cfg
-STATE=$XDG_STATE_HOME/zmptui
-DEADLINE=${ZMPTUI_TEST_DEADLINE:-15}
-
-# A server that outlives the designers (a sleeping keeper session), with
-# dead panes kept so a crash still shows its last screen and exit status.
-TM new-session -d -s keeper -x 80 -y 24 'sleep 100000' || {
-	echo "$me: SKIP: cannot start a tmux server"
-	exit 77
-}
-TM set-option -g remain-on-exit on >/dev/null
-
-# The designer runs under a launcher that records its pid (for kill -HUP)
-# and its exit status in files: tmux here sometimes leaves an exited pane's
-# process unreaped, so #{pane_dead_status} cannot be relied on.
-cat >"$T/launch" <<'EOF'
-#!/bin/sh
-st=$1
-shift
-sh -c 'echo $$ >"$0"; exec "$@"' "$st.pid" "$@"
-echo $? >"$st.status"
-EOF
-
-# start NAME COLSxROWS LOCALE ARGS...: the designer in a new session.
-start() {
-	_n=$1
-	_w=${2%x*}
-	_h=${2#*x}
-	_loc=$3
-	shift 3
-	_a=
-	for _x in "$@"; do
-		_a="$_a '$_x'"
-	done
-	TM kill-session -t "$_n" >/dev/null 2>&1
-	rm -f "$T/st.$_n.pid" "$T/st.$_n.status"
-	TM new-session -d -s "$_n" -x "$_w" -y "$_h" \
-		"exec env HOME='$HOME' XDG_STATE_HOME='$XDG_STATE_HOME' LC_ALL=$_loc \
-		LANG=$_loc TERM=screen ZMPTUI_DATADIR='$top_srcdir/share/zmptui' \
-		${EXTRA_ENV:-} sh '$T/launch' '$T/st.$_n' '$ZMPTUI' $_a"
-}
-
-pid_of() {
-	cat "$T/st.$1.pid" 2>/dev/null
-}
-
-grab() {
-	TM capture-pane -p -t "$1" >"$T/screen" 2>/dev/null
-}
-
-# wait_for NAME TEXT [DESC]: until the screen shows TEXT (fixed string).
-wait_for() {
-	_end=$(($(date +%s) + DEADLINE))
-	while :; do
-		grab "$1"
-		if grep -F -q -- "$2" "$T/screen"; then
-			pass
-			return 0
-		fi
-		if [ "$(date +%s)" -ge "$_end" ]; then
-			fail "${3:-screen shows '$2'}" "(waited ${DEADLINE}s; the screen:)"
-			sed 's/^/        |/' "$T/screen"
-			return 1
-		fi
-		sleep 0.1
-	done
-}
-
-# wait_re NAME ERE [DESC]: the same with an extended regular expression.
-wait_re() {
-	_end=$(($(date +%s) + DEADLINE))
-	while :; do
-		grab "$1"
-		if grep -E -q -- "$2" "$T/screen"; then
-			pass
-			return 0
-		fi
-		if [ "$(date +%s)" -ge "$_end" ]; then
-			fail "${3:-screen matches /$2/}" "(waited ${DEADLINE}s; the screen:)"
-			sed 's/^/        |/' "$T/screen"
-			return 1
-		fi
-		sleep 0.1
-	done
-}
-
-# wait_dead NAME: until the designer has exited; its status in $dead_status.
-wait_dead() {
-	_end=$(($(date +%s) + DEADLINE))
-	while :; do
-		if [ -s "$T/st.$1.status" ]; then
-			dead_status=$(cat "$T/st.$1.status")
-			pass
-			return 0
-		fi
-		if [ "$(date +%s)" -ge "$_end" ]; then
-			grab "$1"
-			fail "${2:-the designer exits}" "(still running; the screen:)"
-			sed 's/^/        |/' "$T/screen"
-			return 1
-		fi
-		sleep 0.1
-	done
-}
-
-alive() {
-	[ ! -e "$T/st.$1.status" ] && kill -0 "$(pid_of "$1")" 2>/dev/null
-}
-
-# text NAME STRING: type STRING literally; key NAME KEY...: named keys.
-text() {
-	TM send-keys -t "$1" -l -- "$2"
-}
-key() {
-	_n=$1
-	shift
-	TM send-keys -t "$_n" "$@"
-}
-
-# The plots' part of a screen: right of the editor's separator.
-plots() {
-	sed -n '2,27p' "$1" | sed 's/^[^|]*|//; s/^.*│//'
-}
-
-# The whole simulated sweep is done (both curves when there is a variant).
-sweep_done() {
-	wait_re "$1" 'sweep \[#+\] ([0-9]+)/\1 ' "${2:-the sweep completes}"
-}
-
-no_high_bytes() {
-	[ "$(LC_ALL=C tr -d '\000-\177' <"$1" | wc -c)" -eq 0 ]
-}
-
-has_braille() {
-	# U+2800..U+28FF is e2 a0 80 .. e2 a3 bf in UTF-8
-	LC_ALL=C grep -q "$(printf '\342[\240-\243]')" "$1"
-}
+. "${top_srcdir:-$(dirname "$0")/..}/tests/tui_lib.sh"
 
 # ---- 1. plain zmptui opens on the bundled example, plot drawn -------------
 start ex 100x30 C.UTF-8
@@ -473,7 +321,7 @@ wait_for rv2 "[Variant]"
 wait_re rv2 '^ *cg_height +0\.85 m' "the variant's cg_height is inherited, not its own edit"
 key rv2 q y
 wait_dead rv2
-rm -f "$STATE"/recover-*.cfg
+rm -f "$STATE"/recover-*
 
 # ---- 11. :export runs in the background; refusals; :export! ---------------------
 # A gnuplot that takes a second per run, so the export is still running when
@@ -499,8 +347,13 @@ if grep -F -q "exporting..." "$T/screen"; then pass; else
 fi
 text exp ":export $T/exp2"
 key exp Enter
-wait_for exp "is running: wait for it" "a second :export while one runs is refused"
+wait_for exp "export to $T/exp2 waits for the one to $T/exp1 (1 waiting)" \
+	"a second :export while one runs waits for it (queued)"
+wait_for exp "exporting (1 waiting)..." "the status line counts the waiting export"
+[ -e "$T/exp2" ] && fail "the queued export has not started yet" || pass
 wait_for exp "exported to $T/exp1" "the export reports its folder when done"
+wait_for exp "exported to $T/exp2" "then the queued one runs and reports"
+check "the queued export wrote its folder" test -s "$T/exp2/gain.gp"
 check ":export writes gain.gp" test -s "$T/exp1/gain.gp"
 check ":export writes the summary" test -s "$T/exp1/summary.txt"
 check ":export writes the trace script" test -s "$T/exp1/trace.gp"
@@ -508,7 +361,6 @@ if have gnuplot; then
 	check ":export renders gain.png (gnuplot installed)" test -s "$T/exp1/gain.png"
 	wait_for exp "(png svg" "the message names the formats rendered"
 fi
-[ -e "$T/exp2" ] && fail "the refused second export wrote nothing" || pass
 mkdir "$T/full"
 echo keep >"$T/full/keep.txt"
 text exp ":export $T/full"
@@ -577,14 +429,14 @@ wait_dead tv2
 start tv3 80x24 C.UTF-8 --ascii
 sweep_done tv3
 key tv3 t
-wait_for tv3 "a_y m/s^2" "the trace view fits 80x24"
+wait_for tv3 "roll deg" "the trace view fits 80x24 (three plots; ] shows a_y: tests/tui_more.sh)"
 check "the trace view with --ascii: no byte >= 0x80" no_high_bytes "$T/screen"
 key tv3 q
 wait_dead tv3
 
 # ---- 13. :w over a file changed on disk asks first -----------------------------
 cp "$T/pristine.cfg" "$A"
-rm -f "$STATE"/recover-*.cfg
+rm -f "$STATE"/recover-*
 start chg 100x30 C.UTF-8 --load "$A"
 wait_for chg "baseline: gmc2500-unladen.cfg"
 text chg ":set mass 2700 kg"
@@ -645,7 +497,7 @@ wait_dead chg2
 echo '# changed after the hang-up' >>"$A"
 touch -d "@$(($(date +%s) + 60))" "$A"   # later than the recovery file, whatever the clock's grain
 start chg3 100x30 C.UTF-8 --load "$A"
-wait_for chg3 "(the file changed on disk since). Restore them? (y/n)" \
+wait_bottom chg3 "(the file changed on disk since). Restore them? (y: all values, m: my edits only, n: discard)" \
 	"the recovery question says the file changed since"
 key chg3 n
 wait_for chg3 "recovered edits discarded"
@@ -747,7 +599,7 @@ wait_running() {
 	[ -s "$T/sh.pid" ]
 }
 
-rm -f "$STATE"/recover-*.cfg
+rm -f "$STATE"/recover-*
 for sig in INT TERM HUP QUIT; do
 	case $sig in
 	INT) want=130 ;;
@@ -775,7 +627,7 @@ for sig in INT TERM HUP QUIT; do
 		else
 			fail "kill -INT with unsaved edits leaves a recovery file" "$(ls -la "$STATE" 2>&1)"
 		fi
-		rm -f "$STATE"/recover-*.cfg
+		rm -f "$STATE"/recover-*
 	fi
 	if [ "$sig" = QUIT ]; then
 		wait_for sh "zmptui: SIGQUIT: quitting at once" "QUIT: says so on the normal screen"

@@ -24,14 +24,13 @@
 #define MIN_COLS 80
 #define MIN_ROWS 24
 
-void
-draw_init_colors(tui *t)
+int
+draw_init_colors(void)
 {
 	const char *nc = getenv("NO_COLOR");
 	/* https://no-color.org: present and not empty means no colour */
-	t->color = has_colors() && !(nc && *nc);
-	if (!t->color)
-		return;
+	if (!has_colors() || (nc && *nc))
+		return 0;
 	start_color();
 	use_default_colors();
 	init_pair(PAIR_BASE, COLOR_CYAN, -1);
@@ -39,6 +38,7 @@ draw_init_colors(tui *t)
 	init_pair(PAIR_BOTH, COLOR_GREEN, -1);
 	init_pair(PAIR_ERR, COLOR_RED, -1);
 	init_pair(PAIR_DIM, COLOR_BLUE, -1);
+	return 1;
 }
 
 int
@@ -71,6 +71,22 @@ box_glyph(const tui *t, uint32_t u, char a)
 	return t->ascii ? (uint32_t)a : u;
 }
 
+/* The bytes of the UTF-8 character at S (1 for a byte that starts none):
+ * in ASCII mode a name written in UTF-8 (a config is UTF-8 whatever the
+ * locale) shows one '?' per character, not one per byte. */
+static size_t
+utf8_len(const char *s)
+{
+	const unsigned char *u = (const unsigned char *)s;
+	size_t n = u[0] >= 0xf0 && u[0] < 0xf8 ? 4 : u[0] >= 0xe0 ? 3 : u[0] >= 0xc2 ? 2 : 1;
+	if (u[0] < 0x80 || u[0] >= 0xf8)
+		return 1;
+	for (size_t i = 1; i < n; i++)
+		if ((u[i] & 0xc0) != 0x80)
+			return 1;
+	return n;
+}
+
 /* UTF-8 text at (y, x), cut to W columns; returns the columns used.  In
  * ASCII mode anything outside 7-bit shows as '?', so no byte >= 0x80 of
  * ours (or of a file's text) reaches a non-UTF-8 terminal. */
@@ -85,7 +101,7 @@ put_str(const tui *t, int y, int x, int w, const char *s, attr_t attr)
 		return 0;
 	while (*s && n < (int)(sizeof buf / sizeof buf[0]) - 1) {
 		wchar_t wc;
-		size_t k = t->ascii ? 1 : mbrtowc(&wc, s, strlen(s), &st);
+		size_t k = t->ascii ? utf8_len(s) : mbrtowc(&wc, s, strlen(s), &st);
 		if (t->ascii)
 			wc = (unsigned char)*s < 0x80 ? (wchar_t)*s : L'?';
 		else if (k == (size_t)-1 || k == (size_t)-2 || k == 0) {
@@ -132,17 +148,60 @@ base_name(const char *path)
 
 /* ---- title ------------------------------------------------------------ */
 
+/* The name PATH goes by in the title: its file name, or with its folder
+ * when OTHER has the same file name (two truck.cfg from two folders). */
 static void
-draw_title(tui *t, int w)
+title_name(const char *path, const char *other, char *out, size_t len)
 {
-	char buf[1024];
+	const char *bn = base_name(path);
+	if (other == NULL || strcmp(bn, base_name(other)) != 0 || bn == path) {
+		snprintf(out, len, "%s", bn);
+		return;
+	}
+	/* the last folder's name before the file's */
+	const char *end = bn - 1, *p = end;
+	while (p > path && p[-1] != '/')
+		p--;
+	snprintf(out, len, "%.*s/%s", (int)(end - p), p, bn);
+}
+
+static void
+draw_title(const tui *t, int w)
+{
+	char buf[2048], bn[512], vn[512], bshort[512];
 	const session *s = &t->ses;
 	const zmp_config *b = s->c[SES_BASE].cfg, *v = s->c[SES_VAR].cfg;
-	int n = snprintf(buf, sizeof buf, " zmptui - baseline: %s%s", base_name(config_path(b)),
-	                 config_dirty(b) ? " [+]" : "");
-	if (v && n >= 0 && (size_t)n < sizeof buf)
-		snprintf(buf + n, sizeof buf - (size_t)n, "  variant: %s%s",
-		         base_name(config_path(v)), config_dirty(v) ? " [+]" : "");
+	const char *bp = config_path(b), *vp = v ? config_path(v) : NULL;
+	title_name(bp, vp, bn, sizeof bn);
+	if (v)
+		title_name(vp, bp, vn, sizeof vn);
+	const char *bd = config_dirty(b) ? " [+]" : "", *vd = v && config_dirty(v) ? " [+]" : "";
+	snprintf(bshort, sizeof bshort, "%s", bn);
+	const char *pre = " zmptui - ";
+	for (int pass = 0; pass < 3; pass++) {
+		if (v)
+			snprintf(buf, sizeof buf, "%sbaseline: %s%s  variant: %s%s", pre, bshort, bd,
+			         vn, vd);
+		else
+			snprintf(buf, sizeof buf, "%sbaseline: %s%s", pre, bshort, bd);
+		int over = (int)strlen(buf) - w;
+		if (over <= 0 || !v)
+			break;
+		if (pass == 1) {
+			/* still too long: the program's name goes before the files' */
+			pre = " ";
+			continue;
+		}
+		/* too long: the baseline's name gives way (cut in the middle), so
+		 * the variant's stays in sight */
+		int keep = (int)strlen(bn) - over - 1;
+		if (keep < 6)
+			keep = 6;
+		if (keep >= (int)strlen(bn))
+			continue;
+		int head = keep / 2, tail = keep - head;
+		snprintf(bshort, sizeof bshort, "%.*s~%s", head, bn, bn + strlen(bn) - tail);
+	}
 	fill(0, 0, w, A_REVERSE);
 	put_str(t, 0, 0, w, buf, A_REVERSE);
 }
@@ -197,13 +256,15 @@ trace_value(const zmp_trace *tr, trace_qty q, int i)
 	return report_trace_column(tr, q)[i] * report_trace_cols[q].shown_scale;
 }
 
-/* One of the four stacked plots: a title row, then the canvas; only the
- * LAST has the time axis and its labels. */
-static void
-draw_trace_plot(tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax)
+/* A trace plot's title row: the quantity and unit (for y_zmp, the +-T/2
+ * lines or, when they are off its scale, its size against T/2) and, with
+ * LEGEND, the vehicles' legend.  Returns whether the +-T/2 lines go in. */
+static int
+draw_trace_title(const tui *t, trace_qty q, int y0, int x0, int w, int legend, int roomy)
 {
 	const zmp_trace *tr = t->trace.tr;
 	const char *pm = t->ascii ? "+-" : "\xc2\xb1";
+	const char *dash = t->ascii ? "-" : "\xe2\x95\x8c";
 	char title[160];
 	double t2 = 0;
 	int ntr = 0;
@@ -214,20 +275,30 @@ draw_trace_plot(tui *t, trace_qty q, int y0, int x0, int h, int w, int last, dou
 			if (tr[k].half_track > t2)
 				t2 = tr[k].half_track;
 		}
+	/* y_zmp's peak against T/2: the +-T/2 lines are drawn (and kept in
+	 * range) when the signal comes within half of them or the window is
+	 * tall enough for all four plots (ROOMY); else y_zmp is scaled
+	 * to the signal (a 0.1 m signal between +-0.85 m lines in 7 rows is a
+	 * flat line) and the title gives its size against T/2 */
+	double peak = 0;
+	for (int k = 0; k < 2; k++)
+		for (int i = 0; i < tr[k].n; i++)
+			if (fabs(tr[k].y_zmp[i]) > peak)
+				peak = fabs(tr[k].y_zmp[i]);
+	int lines_in = t2 > 0 && (peak >= 0.5 * t2 || roomy);
 	int tn = snprintf(title, sizeof title, "%s %s", report_trace_cols[q].name,
 	                  report_trace_cols[q].shown_unit);
-	if (q == TQ_YZMP) {
-		if (ntr == 2 && fabs(tr[0].half_track - tr[1].half_track) > 1e-9)
-			snprintf(title + tn, sizeof title - (size_t)tn, "  %s%s %sT/2 = %.3g / %.3g m: wheel lift",
-			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm,
-			         tr[0].half_track, tr[1].half_track);
-		else
-			snprintf(title + tn, sizeof title - (size_t)tn, "  %s%s %sT/2 = %.3g m: wheel lift",
-			         t->ascii ? "-" : "\xe2\x95\x8c", t->ascii ? "-" : "\xe2\x95\x8c", pm, t2);
-	}
+	size_t room = sizeof title - (size_t)tn;
+	if (q == TQ_YZMP && !lines_in && t2 > 0)
+		snprintf(title + tn, room, "  max %.0f%% of T/2", 100 * peak / t2);
+	else if (q == TQ_YZMP && ntr == 2 && fabs(tr[0].half_track - tr[1].half_track) > 1e-9)
+		snprintf(title + tn, room, "  %s%s %sT/2 = %.3g / %.3g m: wheel lift", dash, dash, pm,
+		         tr[0].half_track, tr[1].half_track);
+	else if (q == TQ_YZMP)
+		snprintf(title + tn, room, "  %s%s %sT/2 = %.3g m: wheel lift", dash, dash, pm, t2);
 	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
-	if (q == TQ_STEER && ntr > 0) {
-		/* the legend on the shortest title's row: glyph, colour and window
+	if (legend && ntr > 0) {
+		/* the legend on the first title's row: glyph, colour and window
 		 * marker, so any one of them tells the vehicles apart */
 		const char *lb = t->ascii ? "* : baseline" : "\xe2\xa0\x92\xe2\xa0\x92\xe2\x94\x8a baseline";
 		const char *lv = t->ascii ? "o ! variant" : "\xe2\xa0\x92 \xe2\xa0\x82\xe2\x95\x8f variant";
@@ -239,6 +310,17 @@ draw_trace_plot(tui *t, trace_qty q, int y0, int x0, int h, int w, int last, dou
 				put_str(t, y0, lx + nb + 1, nv, lv, A_BOLD | pair_attr(t, PAIR_VAR));
 		}
 	}
+	return lines_in;
+}
+
+/* One of the stacked plots: a title row, then the canvas; only the LAST
+ * has the time axis and its labels. */
+static void
+draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax,
+                int legend, int roomy)
+{
+	const zmp_trace *tr = t->trace.tr;
+	int lines_in = draw_trace_title(t, q, y0, x0, w, legend, roomy);
 
 	int ph = h - 1;
 	plot_spec spec;
@@ -272,11 +354,14 @@ draw_trace_plot(tui *t, trace_qty q, int y0, int x0, int h, int w, int last, dou
 	}
 	spec.nseries = spec.series[1].n > 0 ? 2 : spec.series[0].n > 0 ? 1 : 0;
 	if (q == TQ_YZMP) {
-		/* +-T/2 always in range: the distance to the lines is the point */
+		/* Scaled to the signal; the +-T/2 lines (wheel lift) in range
+		 * when the signal comes within half of them, else the title says
+		 * they are off the scale: a 0.1 m signal against +-0.85 m lines
+		 * was a flat line. */
 		double lo, hi;
 		if (plot_data_range(&spec, &lo, &hi) < 0)
 			lo = hi = 0;
-		for (int k = 0; k < 2 && spec.nhlines + 2 <= PLOT_MAX_LINES; k++) {
+		for (int k = 0; lines_in && k < 2 && spec.nhlines + 2 <= PLOT_MAX_LINES; k++) {
 			if (tr[k].n <= 0 || (k == 1 && tr[0].n > 0 &&
 			                     fabs(tr[0].half_track - tr[1].half_track) <= 1e-9))
 				continue;
@@ -303,7 +388,7 @@ draw_trace_plot(tui *t, trace_qty q, int y0, int x0, int h, int w, int last, dou
 }
 
 static void
-draw_trace_readout(tui *t, int y, int x0, int w, int nlines)
+draw_trace_readout(const tui *t, int y, int x0, int w, int nlines)
 {
 	const session *s = &t->ses;
 	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
@@ -331,8 +416,26 @@ draw_trace_readout(tui *t, int y, int x0, int w, int nlines)
 	put_str(t, y + 1, x0 + 1, w - 1, l, A_BOLD | pair_attr(t, PAIR_VAR));
 }
 
+enum { TRACE_MIN_ROWS = 4 };
+
+/* How many of the four plots fit in H rows (a title and TRACE_MIN_ROWS
+ * each, after the header, the readout and the time axis). */
+static int
+trace_fit(int h, int has_var)
+{
+	int canvas = h - 1 - (has_var ? 2 : 1) - 2;
+	int n = canvas / (1 + TRACE_MIN_ROWS);
+	return n > 4 ? 4 : n;
+}
+
+static int
+trace_all_fit(int h, int has_var)
+{
+	return trace_fit(h, has_var) >= 4;
+}
+
 static void
-draw_trace_view(tui *t, int y0, int x0, int h, int w)
+draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
 	const tui_trace *tv = &t->trace;
@@ -344,11 +447,13 @@ draw_trace_view(tui *t, int y0, int x0, int h, int w)
 	n = snprintf(hdr, sizeof hdr, "time history");
 	if (tv->have && n > 0)
 		n += snprintf(hdr + n, sizeof hdr - (size_t)n, " at %.4g Hz", tv->freq_hz);
+	int all = trace_all_fit(h, has_var);
 	if (!trace_current(t) && n > 0)
 		n += snprintf(hdr + n, sizeof hdr - (size_t)n, "%scomputing %.4g Hz...",
 		              tv->have ? "  " : " ", tui_cursor_freq(t));
 	else if (tv->have && n > 0)
-		n += snprintf(hdr + n, sizeof hdr - (size_t)n, "  (t: Bode plots)");
+		n += snprintf(hdr + n, sizeof hdr - (size_t)n, all ? "  (t: Bode plots)" :
+		              " (t: Bode; ]: more)");
 	put_str(t, y0, x0 + 1, w - 1, hdr, A_BOLD);
 	draw_trace_readout(t, y0 + h - nread, x0, w, nread);
 	if (!tv->have) {
@@ -358,15 +463,43 @@ draw_trace_view(tui *t, int y0, int x0, int h, int w)
 		}
 		return;
 	}
-	/* rows: the header, four titles, the shared time axis and its labels;
-	 * y_zmp, the one the view is for, gets the rest after the others' share */
-	int canvas = h - 1 - nread - 4 - 2;
-	int other = canvas * 2 / 9 > 2 ? canvas * 2 / 9 : 2;
-	int yz = canvas - 3 * other;
-	if (yz < 2) {
+	/* Rows: the header, the readout, the shared time axis and its labels,
+	 * then per plot a title and at least TRACE_MIN_ROWS of canvas.  When
+	 * not all four fit (80x24), y_zmp - the one the view is for - and as
+	 * many of the others as fit, ']' / '[' cycling which. */
+	int canvas = h - 1 - nread - 2;
+	int nfit = trace_fit(h, has_var);
+	if (nfit < 1) {
 		put_str(t, y0 + 2, x0 + 1, w - 1, "(window too small for the trace view)", A_DIM);
 		return;
 	}
+	trace_qty shown[4];
+	int ns = 0, first = ((t->trace_top % 3) + 3) % 3;
+	if (nfit == 4) {
+		shown[ns++] = TQ_STEER;
+		shown[ns++] = TQ_YZMP;
+		shown[ns++] = TQ_ROLL;
+		shown[ns++] = TQ_AY;
+	} else {
+		/* in their usual order: y_zmp after steer, before roll and a_y */
+		int pick[3] = { 0, 0, 0 };
+		for (int i = 0; i < nfit - 1; i++)
+			pick[(first + i) % 3] = 1;
+		if (pick[0])
+			shown[ns++] = TQ_STEER;
+		shown[ns++] = TQ_YZMP;
+		if (pick[1])
+			shown[ns++] = TQ_ROLL;
+		if (pick[2])
+			shown[ns++] = TQ_AY;
+	}
+	int rows = canvas - ns;
+	int other = ns > 1 ? rows * 2 / (3 * ns - 1) : 0;   /* y_zmp: 2.5 shares */
+	if (nfit == 4)
+		other = rows * 2 / 9;
+	if (other < 2)
+		other = 2;
+	int yz = rows - other * (ns - 1);
 	double tmax = 0;
 	for (int k = 0; k < 2; k++)
 		if (tv->tr[k].n > 0 && tv->tr[k].t[tv->tr[k].n - 1] > tmax)
@@ -374,45 +507,78 @@ draw_trace_view(tui *t, int y0, int x0, int h, int w)
 	if (!(tmax > 0))
 		tmax = 1;
 	int y = y0 + 1;
-	draw_trace_plot(t, TQ_STEER, y, x0, 1 + other, w, 0, tmax);
-	y += 1 + other;
-	draw_trace_plot(t, TQ_YZMP, y, x0, 1 + yz, w, 0, tmax);
-	y += 1 + yz;
-	draw_trace_plot(t, TQ_ROLL, y, x0, 1 + other, w, 0, tmax);
-	y += 1 + other;
-	draw_trace_plot(t, TQ_AY, y, x0, 1 + other + 2, w, 1, tmax);
+	for (int i = 0; i < ns; i++) {
+		int ch = shown[i] == TQ_YZMP ? yz : other;
+		int last = i == ns - 1;
+		draw_trace_plot(t, shown[i], y, x0, 1 + ch + (last ? 2 : 0), w, last, tmax, i == 0,
+		                nfit == 4);
+		y += 1 + ch;
+	}
+}
+
+/* Below MIN_COLS x MIN_ROWS: say so - and still show a question that
+ * waits for its answer, or the message, so y/n is never typed blind. */
+static void
+draw_too_small(const tui *t, int rows, int cols)
+{
+	char a[64], b[64];
+	snprintf(a, sizeof a, "terminal too small: %dx%d", cols, rows);
+	snprintf(b, sizeof b, "zmptui needs %dx%d", MIN_COLS, MIN_ROWS);
+	int y = rows / 2 - 1;
+	put_str(t, y < 0 ? 0 : y, 0, cols, a, A_BOLD);
+	if (rows > 1)
+		put_str(t, y + 1 < rows ? y + 1 : 0, 0, cols, b, A_NORMAL);
+	if (rows > 2)
+		put_str(t, y + 2 < rows ? y + 2 : 0, 0, cols,
+		        t->mode == MODE_CONFIRM ? "(answer y or n below)" : "(q quits)", A_DIM);
+	if (t->mode == MODE_CONFIRM && rows > 4) {
+		/* the question over the last rows, whole, wrapped at blanks */
+		const char *q = t->prompt.question;
+		int first = y + 3, n = 0;
+		const char *line[16];
+		int len[16];
+		while (*q && n < 16) {
+			int k = (int)strlen(q);
+			if (k > cols) {
+				k = cols;
+				while (k > cols / 2 && q[k] != ' ')
+					k--;
+				if (q[k] != ' ')
+					k = cols;
+			}
+			line[n] = q;
+			len[n++] = k;
+			q += k;
+			while (*q == ' ')
+				q++;
+		}
+		if (n > rows - first)
+			n = rows - first;
+		for (int i = 0; i < n; i++) {
+			char buf[sizeof t->prompt.question];
+			snprintf(buf, sizeof buf, "%.*s", len[i], line[i]);
+			put_str(t, rows - n + i, 0, cols, buf, A_BOLD);
+		}
+	}
+	curs_set(0);
+	refresh();
 }
 
 void
-draw_screen(tui *t)
+draw_screen(const tui *t)
 {
 	int rows = LINES, cols = COLS;
+	draw_cursor cur = { -1, -1 };
 
 	erase();
-	t->cur_y = -1;
-	t->too_small = !draw_min_ok(rows, cols);
 	if (t->too_small) {
-		char a[64], b[64];
-		snprintf(a, sizeof a, "terminal too small: %dx%d", cols, rows);
-		snprintf(b, sizeof b, "zmptui needs %dx%d", MIN_COLS, MIN_ROWS);
-		int y = rows / 2 - 1;
-		put_str(t, y < 0 ? 0 : y, 0, cols, a, A_BOLD);
-		if (rows > 1)
-			put_str(t, y + 1 < rows ? y + 1 : 0, 0, cols, b, A_NORMAL);
-		if (rows > 2)
-			put_str(t, y + 2 < rows ? y + 2 : 0, 0, cols, "(q quits)", A_DIM);
-		curs_set(0);
-		refresh();
+		draw_too_small(t, rows, cols);
 		return;
 	}
-	int ew = cols * 2 / 5;
-	if (ew < 34)
-		ew = 34;
-	if (ew > 46)
-		ew = 46;
+	int ew = draw_editor_width(cols);
 	int mh = rows - 3;
 	draw_title(t, cols);
-	draw_editor(t, 1, 0, mh, ew);
+	draw_editor(t, 1, 0, mh, ew, &cur);
 	for (int y = 1; y <= mh; y++)
 		put_cp(t, y, ew, box_glyph(t, 0x2502, '|'), A_DIM, 0);
 	if (t->trace_view && t->ses.c[SES_BASE].have_res)
@@ -420,15 +586,11 @@ draw_screen(tui *t)
 	else
 		draw_plots(t, 1, ew + 1, mh, cols - ew - 1);
 	draw_status(t, rows - 2, cols);
-	draw_cmdline(t, rows - 1, cols);
-	if (t->mode == MODE_EDIT && t->edit_w > 0) {
-		t->cur_y = t->edit_y;
-		t->cur_x = draw_field(t, t->edit_y, t->edit_x, t->edit_w, "", A_UNDERLINE);
-	}
+	draw_cmdline(t, rows - 1, cols, &cur);
 	if (t->mode == MODE_HELP)
 		draw_help(t, rows, cols);
-	if (t->cur_y >= 0) {
-		move(t->cur_y, t->cur_x < cols ? t->cur_x : cols - 1);
+	if (cur.y >= 0 && t->mode != MODE_HELP) {
+		move(cur.y, cur.x < cols ? cur.x : cols - 1);
 		curs_set(1);
 	} else
 		curs_set(0);

@@ -14,26 +14,102 @@
 
 typedef enum { PLOT_GAIN, PLOT_PHASE, PLOT_DELTA } plot_kind;
 
+/* The peak and the notch of one gain curve, each refined between grid
+ * points (plot_vertex) unless it sits at an end of the band. */
+typedef struct gain_feature {
+	double f, g;
+	int at_edge;
+} gain_feature;
+
 static void
-draw_one_plot(tui *t, plot_kind kind, int y0, int x0, int h, int w)
+gain_features(const double *x, const double *y, int n, gain_feature *peak, gain_feature *notch)
+{
+	int imax = -1, imin = -1;
+	for (int i = 0; i < n; i++) {
+		if (!isfinite(y[i]))
+			continue;
+		if (imax < 0 || y[i] > y[imax])
+			imax = i;
+		if (imin < 0 || y[i] < y[imin])
+			imin = i;
+	}
+	gain_feature *fs[2] = { peak, notch };
+	int is[2] = { imax, imin };
+	for (int k = 0; k < 2; k++) {
+		gain_feature *g = fs[k];
+		g->f = g->g = NAN;
+		g->at_edge = 0;
+		if (is[k] < 0)
+			continue;
+		g->f = x[is[k]];
+		g->g = y[is[k]];
+		g->at_edge = is[k] == 0 || is[k] == n - 1;
+		if (!g->at_edge && isfinite(y[is[k] - 1]) && isfinite(y[is[k] + 1]))
+			plot_vertex(x, y, n, is[k], &g->f, &g->g);
+	}
+}
+
+/* The gain plot's marks (peak: a down-pointing mark above it; notch: an
+ * up-pointing one below) and, when there is room, what they say. */
+static void
+mark_gain(const tui *t, plot_spec *spec, int y0, int x0, int w, int used, int legend_x)
+{
+	char note[160] = "";
+	int nn = 0;
+	for (int k = 0; k < spec->nseries; k++) {
+		const plot_series *ps = &spec->series[k];
+		gain_feature pk, nt;
+		if (ps->n < 1)
+			continue;
+		gain_features(ps->x, ps->y, ps->n, &pk, &nt);
+		uint8_t st = k == 0 ? PLOT_S_MARK0 : PLOT_S_MARK1;
+		if (spec->nmarks + 2 <= PLOT_MAX_LINES) {
+			spec->mark[spec->nmarks++] = (plot_mark){ pk.f, pk.g, 0x25bc, 'v', -1, st };
+			spec->mark[spec->nmarks++] = (plot_mark){ nt.f, nt.g, 0x25b2, '^', 1, st };
+		}
+		if (k == 0 && isfinite(nt.f))
+			nn = snprintf(note, sizeof note, "  notch %.3g Hz%s", nt.f,
+			              nt.at_edge ? " (band edge)" : "");
+		if (k == 0 && pk.at_edge && nn > 0 && (size_t)nn < sizeof note)
+			snprintf(note + nn, sizeof note - (size_t)nn, ", peak at the band edge");
+	}
+	int room = (legend_x > 0 ? legend_x : x0 + w) - (x0 + 1 + used) - 1;
+	if (note[0] && (int)strlen(note) <= room)
+		put_str(t, y0, x0 + 1 + used, room, note, A_DIM);
+}
+
+/* The gain plot's legend at the right of its title row: glyph and colour,
+ * so either alone tells the curves apart; with a variant (and room), the
+ * glyph of the cells both curves share.  Returns its column (0: none). */
+static int
+gain_legend(const tui *t, int y0, int x0, int w)
+{
+	const ses_curve *v = &t->ses.c[SES_VAR];
+	const char *lb = t->ascii ? "* baseline" : "\xe2\xa0\x92\xe2\xa0\x92 baseline";
+	const char *lv = t->ascii ? "o variant" : "\xe2\xa0\x92 \xe2\xa0\x82variant";
+	const char *lo = t->ascii ? "# both" : "\xe2\xa3\xbf both";
+	int both = v->have_res && w >= 60;
+	int lx = x0 + w - 11 - (v->have_res ? 12 : 0) - (both ? 7 : 0);
+	if (lx <= x0 + 20)
+		return 0;
+	put_str(t, y0, lx, 11, lb, pair_attr(t, PAIR_BASE));
+	if (v->have_res)
+		put_str(t, y0, lx + 12, 11, lv, A_BOLD | pair_attr(t, PAIR_VAR));
+	if (both)
+		put_str(t, y0, lx + 24, 6, lo, A_BOLD | pair_attr(t, PAIR_BOTH));
+	return lx;
+}
+
+static void
+draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
 	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
 	static const char *const titles[] = {
 		"gain dB re 1 m/rad", "phase deg", "delta gain dB (variant - baseline)"
 	};
-	put_str(t, y0, x0 + 1, w - 1, titles[kind], A_BOLD);
-	if (kind == PLOT_GAIN) {
-		/* legend: glyph and colour, so either alone tells them apart */
-		const char *lb = t->ascii ? "* baseline" : "\xe2\xa0\x92\xe2\xa0\x92 baseline";
-		const char *lv = t->ascii ? "o variant" : "\xe2\xa0\x92 \xe2\xa0\x82variant";
-		int lx = x0 + w - 11 - (v->have_res ? 12 : 0);
-		if (lx > x0 + 20) {
-			put_str(t, y0, lx, 11, lb, pair_attr(t, PAIR_BASE));
-			if (v->have_res)
-				put_str(t, y0, lx + 12, 11, lv, A_BOLD | pair_attr(t, PAIR_VAR));
-		}
-	}
+	int used = put_str(t, y0, x0 + 1, w - 1, titles[kind], A_BOLD);
+	int legend_x = kind == PLOT_GAIN ? gain_legend(t, y0, x0, w) : 0;
 	int ph = h - 1;
 	if (ph < 4 || w < PLOT_YLABEL_W + 4)
 		return;
@@ -96,8 +172,9 @@ draw_one_plot(tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	}
 	spec.xmin = lo;
 	spec.xmax = hi;
-	if (b->have_res && t->fcur >= 0 && t->fcur < b->res.npoints)
-		spec.cursor_x = b->res.points[t->fcur].freq_hz;
+	spec.cursor_x = tui_cursor_freq(t);
+	if (kind == PLOT_GAIN)
+		mark_gain(t, &spec, y0, x0, w, used, legend_x);
 
 	plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
 	if (cells) {
@@ -127,7 +204,7 @@ nearest_point(const zmp_vehicle_result *r, double f)
 }
 
 static void
-draw_readout(tui *t, int y, int x0, int w, int nlines)
+draw_readout(const tui *t, int y, int x0, int w, int nlines)
 {
 	const session *s = &t->ses;
 	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
@@ -139,11 +216,7 @@ draw_readout(tui *t, int y, int x0, int w, int nlines)
 		        A_BOLD | pair_attr(t, PAIR_ERR));
 		return;
 	}
-	if (t->fcur >= b->res.npoints)
-		t->fcur = b->res.npoints - 1;
-	if (t->fcur < 0)
-		t->fcur = 0;
-	const zmp_point *p = &b->res.points[t->fcur];
+	const zmp_point *p = &b->res.points[tui_cursor_index(t)];
 	snprintf(l1, sizeof l1, "%s %.3g Hz  base %.2f dB %.1f%s %s", t->ascii ? "@" : "\xe2\x96\xb8",
 	         p->freq_hz, p->gain_db, p->phase_deg, deg,
 	         p->state == ZMP_PT_SIMULATED ? "(sim)" : p->state == ZMP_PT_FAILED ?
@@ -170,7 +243,7 @@ draw_readout(tui *t, int y, int x0, int w, int nlines)
 }
 
 void
-draw_plots(tui *t, int y0, int x0, int h, int w)
+draw_plots(const tui *t, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
 	int has_var = s->c[SES_VAR].cfg != NULL && s->c[SES_VAR].have_res;
