@@ -79,8 +79,11 @@ Z --batch --load params/baseline.cfg >"$T/p1.tsv"
 Z --batch --load "$U" --set mass=2600 >"$T/p2.tsv"
 check "baseline.cfg alone reproduces the edited baseline" cmp -s "$T/p1.tsv" "$T/p2.tsv"
 Z --batch --load params/variant.cfg >"$T/p3.tsv"
-Z --batch --load "$L" >"$T/p4.tsv"
+# the variant includes the baseline, so it follows the baseline's --set
+# (doc/output.md §2): its mass is the edited 2600 kg too
+Z --batch --load "$L" --set mass=2600 >"$T/p4.tsv"
 check "variant.cfg alone reproduces the variant" cmp -s "$T/p3.tsv" "$T/p4.tsv"
+check "variant.cfg: the inherited edit, as used" grep -q '^mass = 2600 kg' params/variant.cfg
 ZMPTUI_GNUPLOT= expect_exit 0 Z --batch --load "$U" --export clean
 if grep -q 'UNSAVED' clean/summary.txt clean/baseline.cfg; then
 	fail "no unsaved mark without edits"

@@ -24,8 +24,8 @@ cfg_value(char *out, size_t len, const char *v)
 		snprintf(out, len, "'%s'", v);
 }
 
-/* "[payload rack]" for payload.rack.mass, "[vehicle]" for mass; *NAME
- * the key inside it. */
+/* "[payload rack]" for payload.rack.mass, "[vehicle]" for mass, "[tyre]"
+ * for tyre.friction; *NAME the key inside it. */
 static void
 key_section(const zmp_keyinfo *ki, char *sec, size_t len, const char **name)
 {
@@ -36,8 +36,11 @@ key_section(const zmp_keyinfo *ki, char *sec, size_t len, const char **name)
 		snprintf(sec, len, "[payload %.*s]", l, p);
 		*name = dot ? dot + 1 : p;
 	} else {
+		/* a section whose keys carry its name ("tyre.friction") */
+		size_t l = strlen(ki->section);
 		snprintf(sec, len, "[%s]", ki->section);
-		*name = ki->key;
+		*name = strncmp(ki->key, ki->section, l) == 0 && ki->key[l] == '.'
+		        ? ki->key + l + 1 : ki->key;
 	}
 }
 
