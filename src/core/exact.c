@@ -345,6 +345,23 @@ exact_state(const zmp_exact *e, const zmp_exact_pt *pt, double t, double sn,
 }
 
 double
+exact_transient_share(const zmp_exact *e, const zmp_exact_pt *pt, double t)
+{
+	double share = 0;
+	int i, k;
+
+	for (i = 0; i < e->n; i++) {
+		double amp = hypot(pt->xr[i], pt->xi[i]), s = 0;
+		for (k = 0; k < e->n; k++)
+			if (t <= pt->cmag[k])
+				s += e->pair[k] * cabs(pt->c[k] * e->V[i][k]) * exp(creal(e->lam[k]) * t);
+		if (amp > 0 && s / amp > share)
+			share = s / amp;
+	}
+	return share;
+}
+
+double
 exact_state_one(const zmp_exact *e, const zmp_exact_pt *pt, double t, int i)
 {
 	double sn, cs;

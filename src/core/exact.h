@@ -56,6 +56,11 @@ int exact_point(const zmp_exact *e, double w, double u_amp, zmp_exact_pt *pt,
 void exact_state(const zmp_exact *e, const zmp_exact_pt *pt, double t,
                  double sn, double cs, double *z);
 
+/* A bound on the transient's share of the response at T: the largest, over
+ * the states, of sum_k |c_k v_k,i| e^{Re lambda_k t} over the state's
+ * periodic amplitude.  It falls from about 1 at the trim to 0. */
+double exact_transient_share(const zmp_exact *e, const zmp_exact_pt *pt, double t);
+
 /* One component of z(t) (the kink search needs only the roll). */
 double exact_state_one(const zmp_exact *e, const zmp_exact_pt *pt, double t,
                        int k);

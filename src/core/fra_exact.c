@@ -317,7 +317,8 @@ ex_samples(struct exc *c, const zmp_fra_opts *o, double t_end)
 /* The watch through the settling time [0, T_S): samples every 1/16 period
  * (a local maximum near the level is refined, exw_add). */
 static int
-ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o)
+ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o,
+                double stop_share)
 {
 	double y[ZMP_FRA_MAX_OUT];
 	long k, nk = (long)ceil(t_s / (T / 16) - 1e-9);
@@ -326,11 +327,51 @@ ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o)
 	if (c->sys->nwatch <= 0)
 		return 0;
 	for (k = 0; k < nk; k++) {
+		/* once a period, the transient's share: below STOP_SHARE nothing
+		 * more can cross (see fra_run_exact) */
+		if (stop_share > 0 && k % 16 == 0 && k > 0 &&
+		    exact_transient_share(c->e, &c->pt, k * (T / 16)) < stop_share)
+			break;
 		if (ex_y(c, k * (T / 16), NULL, NULL, y) != 0 || exw_add(c, k * (T / 16), y) != 0)
 			return -1;
 		for (j = 0; j < c->sys->nwatch; j++)
 			if ((o->stop_watch >> j & 1u) && c->wa.first[j] >= 0)
 				return 1;
+	}
+	return 0;
+}
+
+/* The settling's watch after the window's, when nothing stops the run:
+ * then the window's largest margin m bounds how far the transient must
+ * reach, and sampling the settling can stop once the transient's share of
+ * the response is below (1 - m) / 20.  The margins' dynamic parts are
+ * (nearly) linear in the states, so a share d changes them by about d times
+ * their own amplitude, itself below 1 + m: 20 leaves a margin of ten for
+ * phases and eq. 3's small nonlinearity.  A margin of the window at 1 or
+ * beyond leaves the whole settling to be sampled.  The first crossing is
+ * the settling's if it has one, else the window's. */
+static int
+ex_watch_late(struct exc *c, double T, double t_s, const zmp_fra_opts *o)
+{
+	struct exwatch win = c->wa;
+	double m = 0;
+	int k;
+
+	if (c->sys->nwatch <= 0)
+		return 0;
+	for (k = 0; k < c->sys->nwatch; k++)
+		if (win.max[k] > m)
+			m = win.max[k];
+	memset(&c->wa, 0, sizeof c->wa);
+	for (k = 0; k < ZMP_FRA_MAX_OUT; k++)
+		c->wa.first[k] = -1;
+	if (ex_watch_settle(c, T, t_s, o, m < 1 ? (1 - m) / 20 : 0) < 0)
+		return -1;
+	for (k = 0; k < ZMP_FRA_MAX_OUT; k++) {
+		if (c->wa.first[k] < 0)
+			c->wa.first[k] = win.first[k];
+		if (win.max[k] > c->wa.max[k])
+			c->wa.max[k] = win.max[k];
 	}
 	return 0;
 }
@@ -419,7 +460,9 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		ex_samples(&c, o, t_e);
 	if (o->cancel && atomic_load_explicit(o->cancel, memory_order_relaxed))
 		return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
-	ws_rc = ex_watch_settle(&c, T, t_s, o);
+	/* A watch that may stop the run looks at the settling first; else the
+	 * window goes first (ex_watch_late) */
+	ws_rc = o->stop_watch ? ex_watch_settle(&c, T, t_s, o, 0) : 0;
 	if (ws_rc < 0) {
 		if (err && err->cls == ZMP_OK)
 			zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated");
@@ -468,7 +511,7 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 	if (ex_y(&c, t_e, NULL, NULL, y) != 0 || exw_add(&c, t_e, y) != 0)
 		goto fail;
 	peak_add(&pk, &c, t_e, y[0]);
-	if (c.failed)
+	if (c.failed || (!o->stop_watch && ex_watch_late(&c, T, t_s, o) != 0))
 		goto fail;
 
 	ex_result(&c, &pk, y, R, Im, t_s, T, TN, out);

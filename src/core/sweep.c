@@ -132,7 +132,9 @@ vehicle_eval(void *ctx, double t, const double *x, double u, double *dxdt,
 	y[NCORR + W_ZMP_RIGHT] = -y[OUT_ZMP] / (c->body->T / 2);
 	for (i = 0; i < ZMP_NWHEELS; i++)
 		y[NCORR + W_WHEEL + i] = 1 - kin.Fz[i] / c->fz0[i];
-	y[NCORR + W_SPIN] = fabs(atan(x[0] / c->m->U)) / c->spin;
+	/* spinning is watched for models that are not linear only
+	 * (doc/physics.md §11): no atan per evaluation for the others */
+	y[NCORR + W_SPIN] = c->m->ops->linear ? 0 : fabs(atan(x[0] / c->m->U)) / c->spin;
 	return 0;
 }
 
