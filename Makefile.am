@@ -209,7 +209,12 @@ EXTRA_DIST += doc
 
 # make bench: figures, not tests (tests/bench.sh).  The yardstick is a bare
 # C + GSL rk8pd sweep of the example that shares no code with zmptui.
-EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner
+EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner \
+	tests/bench/empty tests/bench/empty_gsl
+tests_bench_empty_SOURCES = tests/bench/empty.c
+tests_bench_empty_gsl_SOURCES = tests/bench/empty.c
+tests_bench_empty_gsl_LDFLAGS = -Wl,--no-as-needed
+tests_bench_empty_gsl_LDADD = $(GSL_LIBS) $(LIBS)
 tests_bench_runner_SOURCES = tests/bench/runner.c
 tests_bench_yardstick_SOURCES = tests/bench/yardstick.c
 tests_bench_yardstick_LDADD = $(GSL_LIBS) $(LIBS)

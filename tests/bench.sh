@@ -52,8 +52,10 @@ set -- \
 	"$B --set propagation=integrate -j 2" \
 	"$B --set points=300 -j 1" \
 	"$B --set points=300 -j 2" \
-	"$BIN --version"
-names="yardstick exact30j1 exact30j2 integ30j1 integ30j2 exact300j1 exact300j2 start"
+	"$BIN --version" \
+	"$BENCHDIR/empty" \
+	"$BENCHDIR/empty_gsl"
+names="yardstick exact30j1 exact30j2 integ30j1 integ30j2 exact300j1 exact300j2 start empty emptygsl"
 if ! "$BENCHDIR/runner" "$RUNS" "$@" >"$W/times"; then
 	echo "bench.sh: a timed run failed" >&2
 	exit 2
@@ -91,6 +93,9 @@ row "zmptui 300 points, exact, -j 2" "$W_exact300j2" "$C_exact300j2" \
 	"$(ratio "$W_exact300j2" "$W_exact30j2")x 30 points"
 row "process start (zmptui --version)" "$W_start" "$C_start" \
 	"$(ratio "$W_start" "$W_exact30j1")x of the 30-point run"
+row "an empty C program" "$W_empty" "$C_empty" "the floor of any run here"
+row "the same, linked against GSL" "$W_emptygsl" "$C_emptygsl" \
+	"$(ratio "$W_emptygsl" "$W_yardstick")x of the yardstick is start-up"
 
 echo
 "$BENCHDIR/sweep_bench" "$CFG" 101 || echo "  (sweep_bench failed)"
