@@ -17,7 +17,7 @@ void
 model_static_loads(const zmp_model *m, double fz0[ZMP_NWHEELS])
 {
 	const zmp_derived *d = &m->d;
-	double w = d->m * ZMP_G * cos(m->phi_t);
+	double w = d->m * ZMP_G * m->cos_phi_t;
 
 	fz0[ZMP_WHEEL_FL] = fz0[ZMP_WHEEL_FR] = w * d->b / d->L / 2;
 	fz0[ZMP_WHEEL_RL] = fz0[ZMP_WHEEL_RR] = w * d->a / d->L / 2;
@@ -31,7 +31,7 @@ model_wheel_loads(const zmp_model *m, const double *x, const double *dxdt,
                   double fyf, double fyr, double Fz[ZMP_NWHEELS])
 {
 	const zmp_derived *d = &m->d;
-	double fz0[ZMP_NWHEELS], L0 = d->a0 + d->b0, gs = ZMP_G * sin(m->phi_t);
+	double fz0[ZMP_NWHEELS], L0 = d->a0 + d->b0, gs = ZMP_G * m->sin_phi_t;
 	double muf = d->mu * d->b0 / L0, mur = d->mu * d->a0 / L0;
 	double ay0 = dxdt[0] + m->U * x[1];
 	double ayf = ay0 + d->a * dxdt[1], ayr = ay0 - d->b * dxdt[1];
@@ -151,6 +151,8 @@ model_init(zmp_model *m, const zmp_model_ops *ops, const zmp_derived *d,
 	m->d = *d;
 	m->U = t->speed;
 	m->phi_t = t->bank_angle;
+	m->sin_phi_t = sin(m->phi_t);
+	m->cos_phi_t = cos(m->phi_t);
 	if (!(m->U > 0))
 		return zmp_err_set(err, ZMP_EINPUT, "speed: must be > 0");
 	if (ops->init(m, err) != 0)

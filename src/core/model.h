@@ -70,6 +70,8 @@ struct zmp_model {
 	zmp_derived d;
 	double U;              /* forward speed, m/s */
 	double phi_t;          /* bank, rad */
+	double sin_phi_t, cos_phi_t;  /* of the bank, once: the wheel loads
+	                               * need them at every evaluation */
 	int n;                 /* number of states */
 	int phi_index;         /* which state is the roll angle */
 	double x_trim[ZMP_MAX_STATE];

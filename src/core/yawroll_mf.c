@@ -75,7 +75,7 @@ mf_accel(const zmp_model *mo, const double *x, double fyf, double fyr, double *d
 {
 	const zmp_derived *d = &mo->d;
 	const double *Mi = mo->priv + P_MINV;
-	double g = ZMP_G, st = sin(mo->phi_t), mshs = d->ms * d->hs, q[4];
+	double g = ZMP_G, st = mo->sin_phi_t, mshs = d->ms * d->hs, q[4];
 	int i;
 
 	q[0] = fyf + fyr - d->m * mo->U * x[1] - d->m * g * st;
