@@ -77,17 +77,18 @@ grab() {
 	TM capture-pane -p -t "$1" >"$T/screen" 2>/dev/null
 }
 
-# wait_for NAME TEXT [DESC]: until the screen shows TEXT (fixed string).
-wait_for() {
+# wait_grep GREP_FLAG NAME PATTERN DESC: until grep GREP_FLAG finds PATTERN
+# on NAME's screen, polling against the deadline.
+wait_grep() {
 	_end=$(($(date +%s) + DEADLINE))
 	while :; do
-		grab "$1"
-		if grep -F -q -- "$2" "$T/screen"; then
+		grab "$2"
+		if grep "$1" -q -- "$3" "$T/screen"; then
 			pass
 			return 0
 		fi
 		if [ "$(date +%s)" -ge "$_end" ]; then
-			fail "${3:-screen shows '$2'}" "(waited ${DEADLINE}s; the screen:)"
+			fail "$4" "(waited ${DEADLINE}s; the screen:)"
 			sed 's/^/        |/' "$T/screen"
 			return 1
 		fi
@@ -95,22 +96,14 @@ wait_for() {
 	done
 }
 
+# wait_for NAME TEXT [DESC]: until the screen shows TEXT (fixed string).
+wait_for() {
+	wait_grep -F "$1" "$2" "${3:-screen shows '$2'}"
+}
+
 # wait_re NAME ERE [DESC]: the same with an extended regular expression.
 wait_re() {
-	_end=$(($(date +%s) + DEADLINE))
-	while :; do
-		grab "$1"
-		if grep -E -q -- "$2" "$T/screen"; then
-			pass
-			return 0
-		fi
-		if [ "$(date +%s)" -ge "$_end" ]; then
-			fail "${3:-screen matches /$2/}" "(waited ${DEADLINE}s; the screen:)"
-			sed 's/^/        |/' "$T/screen"
-			return 1
-		fi
-		sleep 0.1
-	done
+	wait_grep -E "$1" "$2" "${3:-screen matches /$2/}"
 }
 
 # wait_bottom NAME TEXT [DESC]: until the last two rows, read as one line
