@@ -187,8 +187,7 @@ struct fra_run {
 	double peak;
 	double ypeak[ZMP_FRA_MAX_OUT];
 	/* the watch: the last three step ends and their watched values */
-	double wt[3], wv[3][ZMP_FRA_MAX_OUT];
-	int nw;
+	fra_window win;         /* the watch's last three step ends */
 	double watch_t[ZMP_FRA_MAX_OUT], watch_max[ZMP_FRA_MAX_OUT];
 	int stopped;
 	double t_per;          /* t_end - 1/f, for the residual */
@@ -280,6 +279,42 @@ watch_record(struct fra_run *r, double t, const double *y, double t_prev,
 	}
 }
 
+void
+fra_window_push(fra_window *w, double t, const double *y, int nout)
+{
+	if (w->ns == 3) {
+		w->t[0] = w->t[1];
+		w->t[1] = w->t[2];
+		memcpy(w->v[0], w->v[1], sizeof w->v[0]);
+		memcpy(w->v[1], w->v[2], sizeof w->v[0]);
+		w->ns = 2;
+	}
+	w->t[w->ns] = t;
+	memcpy(w->v[w->ns], y, nout * sizeof(double));
+	w->ns++;
+}
+
+int
+fra_window_vertex(const fra_window *w, int j, double lo, double hi, double *tv)
+{
+	double y0, y1, y2, d1, d2, s1, s2, curv;
+
+	if (w->ns < 3)
+		return 0;
+	y0 = w->v[0][j], y1 = w->v[1][j], y2 = w->v[2][j];
+	if (!(y1 >= y0 && y1 >= y2 && y1 > lo && y1 < hi))
+		return 0;
+	d1 = w->t[1] - w->t[0];
+	d2 = w->t[2] - w->t[1];
+	s1 = (y1 - y0) / d1;
+	s2 = (y2 - y1) / d2;
+	curv = (s2 - s1) / (d1 + d2);
+	if (!(curv < 0))
+		return 0;
+	*tv = 0.5 * (w->t[0] + w->t[1]) - s1 / (2 * curv);
+	return *tv > w->t[0] && *tv < w->t[2];
+}
+
 /* A step end at T with outputs Y and state ZS: the watch (doc/physics.md
  * §10.2).  A local maximum of a watched output above half its level between
  * step ends is refined at the parabola's vertex, as the peak is, so a lift
@@ -294,29 +329,11 @@ fra_watch(struct fra_run *r, double t, const double *y, const double *zs)
 
 	if (s->nwatch <= 0)
 		return 0;
-	if (r->nw == 3) {
-		r->wt[0] = r->wt[1];
-		r->wt[1] = r->wt[2];
-		memcpy(r->wv[0], r->wv[1], sizeof r->wv[0]);
-		memcpy(r->wv[1], r->wv[2], sizeof r->wv[0]);
-		r->nw = 2;
-	}
-	r->wt[r->nw] = t;
-	memcpy(r->wv[r->nw], y, r->c.nout * sizeof(double));
-	r->nw++;
-	for (k = 0; r->nw == 3 && k < s->nwatch; k++) {
-		double *ts = r->wt, y0 = r->wv[0][nc + k], y1 = r->wv[1][nc + k];
-		double y2 = r->wv[2][nc + k], d1 = ts[1] - ts[0], d2 = ts[2] - ts[1];
-		double s1, s2, curv, tv;
-		if (!(y1 >= y0 && y1 >= y2 && y1 > 0.5 && y1 < 1 && r->watch_t[k] < 0))
-			continue;
-		s1 = (y1 - y0) / d1;
-		s2 = (y2 - y1) / d2;
-		curv = (s2 - s1) / (d1 + d2);
-		if (!(curv < 0))
-			continue;
-		tv = 0.5 * (ts[0] + ts[1]) - s1 / (2 * curv);
-		if (!(tv > ts[0] && tv < ts[2]))
+	fra_window_push(&r->win, t, y, r->c.nout);
+	for (k = 0; k < s->nwatch; k++) {
+		const double *ts = r->win.t;
+		double tv;
+		if (r->watch_t[k] >= 0 || !fra_window_vertex(&r->win, nc + k, 0.5, 1, &tv))
 			continue;
 		{
 			int rc = tv < ts[1] ? fra_substep(r, ws->wz2, ts[0], tv)
@@ -327,8 +344,8 @@ fra_watch(struct fra_run *r, double t, const double *y, const double *zs)
 				watch_record(r, tv, yv, 0, NULL);
 		}
 	}
-	watch_record(r, t, y, r->nw >= 2 ? r->wt[r->nw - 2] : 0,
-	             r->nw >= 2 ? r->wv[r->nw - 2] : NULL);
+	watch_record(r, t, y, r->win.ns >= 2 ? r->win.t[r->win.ns - 2] : 0,
+	             r->win.ns >= 2 ? r->win.v[r->win.ns - 2] : NULL);
 	memcpy(ws->wz2, ws->wz1, dim * sizeof(double));
 	memcpy(ws->wz1, zs, dim * sizeof(double));
 	for (k = 0; k < s->nwatch; k++)

@@ -35,8 +35,7 @@
 
 /* The watch's last three samples. */
 struct exwatch {
-	double t[3], v[3][ZMP_FRA_MAX_OUT];
-	int ns;
+	fra_window win;
 	double first[ZMP_FRA_MAX_OUT], max[ZMP_FRA_MAX_OUT];
 };
 
@@ -82,35 +81,17 @@ exw_add(struct exc *c, double t, const double *y)
 
 	if (c->sys->nwatch <= 0)
 		return 0;
-	if (wa->ns == 3) {
-		wa->t[0] = wa->t[1];
-		wa->t[1] = wa->t[2];
-		memcpy(wa->v[0], wa->v[1], sizeof wa->v[0]);
-		memcpy(wa->v[1], wa->v[2], sizeof wa->v[0]);
-		wa->ns = 2;
-	}
-	wa->t[wa->ns] = t;
-	memcpy(wa->v[wa->ns], y, c->nout * sizeof(double));
-	wa->ns++;
-	for (k = 0; wa->ns == 3 && k < c->sys->nwatch; k++) {
-		double y0 = wa->v[0][nc + k], y1 = wa->v[1][nc + k], y2 = wa->v[2][nc + k];
-		double d1 = wa->t[1] - wa->t[0], d2 = wa->t[2] - wa->t[1], s1, s2, curv, tv;
-		if (!(y1 >= y0 && y1 >= y2 && y1 > 0.5 && y1 < 1 && wa->first[k] < 0))
-			continue;
-		s1 = (y1 - y0) / d1;
-		s2 = (y2 - y1) / d2;
-		curv = (s2 - s1) / (d1 + d2);
-		if (!(curv < 0))
-			continue;
-		tv = 0.5 * (wa->t[0] + wa->t[1]) - s1 / (2 * curv);
-		if (!(tv > wa->t[0] && tv < wa->t[2]))
+	fra_window_push(&wa->win, t, y, c->nout);
+	for (k = 0; k < c->sys->nwatch; k++) {
+		double tv;
+		if (wa->first[k] >= 0 || !fra_window_vertex(&wa->win, nc + k, 0.5, 1, &tv))
 			continue;
 		if (ex_y(c, tv, NULL, NULL, yv) != 0)
 			return -1;
 		exw_record(c, tv, yv, NULL, NULL);
 	}
-	exw_record(c, t, y, wa->ns >= 2 ? &wa->t[wa->ns - 2] : NULL,
-	           wa->ns >= 2 ? wa->v[wa->ns - 2] : NULL);
+	exw_record(c, t, y, wa->win.ns >= 2 ? &wa->win.t[wa->win.ns - 2] : NULL,
+	           wa->win.ns >= 2 ? wa->win.v[wa->win.ns - 2] : NULL);
 	return 0;
 }
 

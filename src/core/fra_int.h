@@ -26,4 +26,20 @@ struct zmp_fra_ws {
 	int ktcap;
 };
 
+/* The last three samples of every output, for the watch: both paths refine
+ * a sampled local maximum of a watched margin at its parabola's vertex so
+ * a lift between two samples is not missed (doc/physics.md §10.2). */
+typedef struct fra_window {
+	double t[3];
+	double v[3][ZMP_FRA_MAX_OUT];
+	int ns;
+} fra_window;
+
+/* Push the sample (T, Y[0..NOUT)), dropping the oldest of three. */
+void fra_window_push(fra_window *w, double t, const double *y, int nout);
+
+/* Output J's window (three samples) holds a local maximum in (LO, HI) with
+ * a concave parabola whose vertex lies inside it: 1 and *TV, else 0. */
+int fra_window_vertex(const fra_window *w, int j, double lo, double hi, double *tv);
+
 #endif
