@@ -277,46 +277,6 @@ put_text(const char *path, const char *text, mode_t mode, zmp_err *err)
 	return cf_commit(&f, err);
 }
 
-/* The case's config: the base included, the case's settings over it in
- * their sections, as a variant file would write them (doc/config.md §3). */
-static void
-write_case_config(FILE *fp, const run_ctx *x, long i)
-{
-	static const char *const secs[] = { "vehicle", "payload", "test" };
-	char text[128], prev[ZMP_NAME_MAX + 32] = "";
-	const char *p;
-	int pass, k;
-
-	fprintf(fp, "# case %ld of %s, written by zmptui: the base with the case's "
-	        "settings\ninclude = \"", i, study_path(x->s));
-	for (p = study_base_path(x->s); *p; p++)   /* absolute (study_resolve) */
-		fprintf(fp, "%s%c", *p == '"' || *p == '\\' ? "\\" : "", *p);
-	fputs("\"\n", fp);
-	for (pass = 0; pass < 3; pass++)
-		for (k = 0; k < study_nkeys(x->s); k++) {
-			zmp_keyinfo ki;
-			const char *key = study_key(x->s, k);
-			if (study_case_text(x->s, i, k, text, sizeof text) != 1 ||
-			    config_key_info(x->base, key, &ki) != 0 || strcmp(ki.section, secs[pass]))
-				continue;
-			if (pass == 1) {
-				/* "payload.NAME.KEY": a [payload NAME] per name */
-				const char *name = ki.key + 8, *dot = strrchr(name, '.');
-				char hdr[ZMP_NAME_MAX + 32];
-				snprintf(hdr, sizeof hdr, "[payload %.*s]", (int)(dot - name), name);
-				if (strcmp(hdr, prev) != 0)
-					fprintf(fp, "%s\n", hdr);
-				snprintf(prev, sizeof prev, "%s", hdr);
-				fprintf(fp, "%s = %s\n", dot + 1, text);
-				continue;
-			}
-			if (strcmp(prev, secs[pass]) != 0)
-				fprintf(fp, "[%s]\n", secs[pass]);
-			snprintf(prev, sizeof prev, "%s", secs[pass]);
-			fprintf(fp, "%s = %s\n", ki.key, text);
-		}
-}
-
 /* Sweep C and write its results JSON to PATH.  0, or -1 with ERR. */
 static int
 sweep_case(run_ctx *x, const zmp_config *c, const char *cfgpath, const char *path,
@@ -374,7 +334,7 @@ compute_case(run_ctx *x, long i, const char *cdir, zmp_err *err)
 			config_free(c);
 			return CASE_SYSTEM;
 		}
-		write_case_config(f.fp, x, i);
+		study_write_case_config(f.fp, x->s, x->base, i);
 		if (cf_commit(&f, err) != 0) {
 			config_free(c);
 			return CASE_SYSTEM;

@@ -11,7 +11,7 @@
  *
  * Owns: a zmp_study from study_load()/study_load_string() until study_free();
  * strings returned by the accessors point into it.  No I/O beyond reading
- * the study file; running cases and writing folders is the front end's
+ * the study file and writing a case's config to the caller's stream; running cases and writing folders is the front end's
  * (src/batch/study_run.c).
  *
  * Errors: "FILE:LINE: KEY: message" (class ZMP_EINPUT), like config files;
@@ -22,6 +22,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "core/config.h"
 #include "core/err.h"
@@ -72,6 +73,13 @@ int study_case_text(const zmp_study *s, long i, int k, char *buf, size_t len);
 double study_case_si(const zmp_study *s, long i, int k);
 /* Apply case I's settings to C (config_set_many: all or nothing). */
 int study_apply(const zmp_study *s, long i, zmp_config *c, zmp_err *err);
+
+/* Case I's config file into FP: an include of the base (absolute path) and
+ * the case's settings in their sections, as a variant file would write them
+ * (doc/config.md §3), so that loading it gives the base with study_apply()'s
+ * settings.  Needs study_resolve() first; BASE is the resolved base. */
+void study_write_case_config(FILE *fp, const zmp_study *s, const zmp_config *base,
+                             long i);
 
 /* The study as one canonical text: a study file that gives the same cases
  * (base as an absolute path, every unit explicit, numbers as parsed), for a

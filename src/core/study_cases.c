@@ -219,6 +219,45 @@ study_apply(const zmp_study *s, long i, zmp_config *c, zmp_err *err)
 	return 0;
 }
 
+/* A case's config file (study.h). */
+void
+study_write_case_config(FILE *fp, const zmp_study *s, const zmp_config *base, long i)
+{
+	static const char *const secs[] = { "vehicle", "payload", "test" };
+	char text[128], prev[ZMP_NAME_MAX + 32] = "";
+	const char *p;
+	int pass, k;
+
+	fprintf(fp, "# case %ld of %s, written by zmptui: the base with the case's "
+	        "settings\ninclude = \"", i, study_path(s));
+	for (p = study_base_path(s); *p; p++)   /* absolute (study_resolve) */
+		fprintf(fp, "%s%c", *p == '"' || *p == '\\' ? "\\" : "", *p);
+	fputs("\"\n", fp);
+	for (pass = 0; pass < 3; pass++)
+		for (k = 0; k < study_nkeys(s); k++) {
+			zmp_keyinfo ki;
+			const char *key = study_key(s, k);
+			if (study_case_text(s, i, k, text, sizeof text) != 1 ||
+			    config_key_info(base, key, &ki) != 0 || strcmp(ki.section, secs[pass]))
+				continue;
+			if (pass == 1) {
+				/* "payload.NAME.KEY": a [payload NAME] per name */
+				const char *name = ki.key + 8, *dot = strrchr(name, '.');
+				char hdr[ZMP_NAME_MAX + 32];
+				snprintf(hdr, sizeof hdr, "[payload %.*s]", (int)(dot - name), name);
+				if (strcmp(hdr, prev) != 0)
+					fprintf(fp, "%s\n", hdr);
+				snprintf(prev, sizeof prev, "%s", hdr);
+				fprintf(fp, "%s = %s\n", dot + 1, text);
+				continue;
+			}
+			if (strcmp(prev, secs[pass]) != 0)
+				fprintf(fp, "[%s]\n", secs[pass]);
+			snprintf(prev, sizeof prev, "%s", secs[pass]);
+			fprintf(fp, "%s = %s\n", ki.key, text);
+		}
+}
+
 /* ---- resolution against the base --------------------------------------- */
 
 /* The unit KEY's numbers are in, made explicit, and its factor. */

@@ -375,6 +375,26 @@ cmd_quit_force(tui *t, char *args)
 	return tui_request_quit(t, 1);
 }
 
+/* ':study FILE' loads and runs a study; ':study' shows the loaded one
+ * again.  Either way a running study is the one shown (a new one cancels
+ * it: studyjob_start). */
+static tui_react
+cmd_study(tui *t, char *args)
+{
+	char *arg = cmdparse_arg(args);
+	if (*arg == '\0') {
+		if (t->study == NULL)
+			return tui_message(t, 1, "usage: :study FILE (no study loaded)");
+		t->study_view = 1;
+		return tui_message(t, 0, "study view: j/k select a case, Enter opens it as "
+		                   "the variant, Esc the plots");
+	}
+	char *path = tilde_expand(arg);
+	tui_react r = path ? studyjob_start(t, path) : tui_message(t, 1, "out of memory");
+	free(path);
+	return r;
+}
+
 /* Indexed by cmd_id (cmdparse.h, which names them): what runs and what the
  * help says, so help cannot drift from dispatch.  USAGE is shown as
  * ":NAME USAGE"; an alias (same function) with HELP NULL is listed on its
@@ -411,6 +431,10 @@ static const struct cmd_entry {
 	[CMD_Q_FORCE] = { cmd_quit_force, "", "quit without saving, without asking" },
 	[CMD_QUIT] = { cmd_quit, "", NULL },
 	[CMD_WQ] = { cmd_save_quit, "[FILE]", "save, then quit" },
+	[CMD_STUDY] = { cmd_study, "[FILE]", "run the study FILE's cases in the background "
+	                "and list them (j/k select, Enter opens a case as the variant, "
+	                "Esc the plots); without FILE, show the loaded study again; an "
+	                "edit or the next :study cancels a running one" },
 };
 
 tui_react

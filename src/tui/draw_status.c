@@ -96,7 +96,10 @@ draw_status(const tui *t, int y, int w)
 		snprintf(st, sizeof st, "  baseline %s", sb);
 		snprintf(st2, sizeof st2, "  %s", sb);
 	}
-	if (jobs_exporting(t) && jobs_queued(t))
+	long sdone, stotal;
+	if (studyjob_progress(t, &sdone, &stotal))
+		snprintf(right, sizeof right, "study %ld/%ld... ", sdone, stotal);
+	else if (jobs_exporting(t) && jobs_queued(t))
 		snprintf(right, sizeof right, "exporting (%d waiting)... ", jobs_queued(t));
 	else if (jobs_exporting(t))
 		snprintf(right, sizeof right, "exporting... ");
@@ -131,7 +134,8 @@ draw_status(const tui *t, int y, int w)
 	int used = put_str(t, y, 0, w, sweep, A_REVERSE);
 	int rl = (int)strlen(right);
 	if (rl && used + 1 + rl > w) {
-		snprintf(right, sizeof right, session_dirty(s) ? "(unsaved) " : "(exporting) ");
+		snprintf(right, sizeof right, session_dirty(s) ? "(unsaved) " :
+		         studyjob_running(t) ? "(study) " : "(exporting) ");
 		rl = (int)strlen(right);
 	}
 	if (rl && used + 1 + rl > w)

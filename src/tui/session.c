@@ -412,6 +412,30 @@ session_load(session *s, int which, const char *path, zmp_err *err)
 	return ses_mutate(s, which, do_load, (void *)path, what, 0, err);
 }
 
+/* The config to take is the context; set to NULL once the session owns it. */
+static int
+do_take(session *s, int which, void *ctx, zmp_err *err)
+{
+	zmp_config **cp = ctx;
+	(void)err;
+	config_free(s->c[which].cfg);
+	s->c[which].cfg = *cp;
+	*cp = NULL;
+	return 0;
+}
+
+int
+session_load_config(session *s, int which, zmp_config *c, const char *what,
+                    zmp_err *err)
+{
+	char w[128];
+	int rc;
+	snprintf(w, sizeof w, "%s", what);
+	rc = ses_mutate(s, which, do_take, &c, w, 0, err);
+	config_free(c);   /* not taken (ses_mutate failed first); NULL otherwise */
+	return rc;
+}
+
 static int
 do_swap(session *s, int which, void *ctx, zmp_err *err)
 {

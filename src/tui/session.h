@@ -73,6 +73,10 @@ int session_open(session *s, const char *base, const char *var, zmp_err *err);
 
 /* Replace the baseline or variant by FILE (VAR: NULL path drops it). */
 int session_load(session *s, int which, const char *path, zmp_err *err);
+/* The same with a config made in memory (a study's case): the session
+ * takes C whatever happens; WHAT names the edit for undo and the status. */
+int session_load_config(session *s, int which, zmp_config *c, const char *what,
+                        zmp_err *err);
 /* Would session_load(WHICH) drop unsaved edits?  The designer asks first
  * (the edits would survive only in the undo history). */
 int session_load_drops(const session *s, int which);

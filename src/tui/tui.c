@@ -75,6 +75,12 @@ tui_after_edit(tui *t)
 {
 	if (t->ses.c[SES_VAR].cfg == NULL)
 		t->shown = SES_BASE;
+	/* the study's cases are of the parameters before the edit */
+	if (studyjob_cancel(t)) {
+		size_t n = strlen(t->msg);
+		snprintf(t->msg + n, sizeof t->msg - n, "%s(study cancelled: :study shows it)",
+		         n ? "; " : "");
+	}
 	return TR_REDRAW;
 }
 
@@ -459,11 +465,12 @@ loop(tui *t)
 					break;
 			}
 		}
-		struct pollfd fds[4] = {
+		struct pollfd fds[5] = {
 			{ .fd = STDIN_FILENO, .events = POLLIN },
 			{ .fd = t->selfpipe[0], .events = POLLIN },
 			{ .fd = session_notify_fd(&t->ses), .events = POLLIN },
 			{ .fd = jobs_fd(t), .events = POLLIN },
+			{ .fd = studyjob_fd(t), .events = POLLIN },
 		};
 		/* While a sweep runs, wake now and then even without a byte: the
 		 * last point's byte can come before the workers are done.  A
@@ -472,7 +479,7 @@ loop(tui *t)
 		int jt = jobs_timeout_ms(t);
 		if (jt >= 0 && (timeout < 0 || jt < timeout))
 			timeout = jt;
-		int n = poll(fds, 4, timeout);
+		int n = poll(fds, 5, timeout);
 		if (n < 0) {
 			if (errno == EINTR)
 				continue;
@@ -506,6 +513,8 @@ loop(tui *t)
 		}
 		/* after the keys: a cursor move or an edit asks for a new trace */
 		tui_apply(t, jobs_poll(t));
+		if (fds[4].revents & POLLIN)
+			tui_apply(t, studyjob_poll(t));
 	}
 }
 
@@ -582,6 +591,7 @@ tui_run(const zmp_tui_options *o)
 	memset(&t, 0, sizeof t);
 	t.opt = o;
 	t.selfpipe[0] = t.selfpipe[1] = -1;
+	t.study_pipe[0] = t.study_pipe[1] = -1;
 	setlocale(LC_ALL, "");
 	/* numbers are formatted and parsed C-style whatever the locale;
 	 * curses needs only LC_CTYPE */
@@ -600,6 +610,7 @@ tui_run(const zmp_tui_options *o)
 		draw_screen(&t);
 	}
 	jobs_fini(&t);
+	studyjob_fini(&t);
 	cmdline_fini(&t);
 	prompt_drop(&t);
 	term_restore();

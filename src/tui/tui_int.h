@@ -11,6 +11,7 @@
  *   cmdline.c   GNU Readline glue (callback interface), completion, history
  *   commands.c  the ':' commands, their table (dispatch and help)
  *   jobs.c      background threads: the trace view's traces, ':export'
+ *   studyjob.c  ':study': a study's cases on worker threads, the study view's keys
  * and, in libdesigner.a (no terminal code; unit-tested on their own):
  *   session.c   configs, sweeps, undo/redo (recovery.c: recovery files)
  *   plot.c      the plot canvas
@@ -105,6 +106,7 @@ typedef struct tui_trace {
 } tui_trace;
 
 struct tui_jobs;
+struct tui_study;
 
 typedef struct tui {
 	session ses;
@@ -126,6 +128,9 @@ typedef struct tui {
 	int trace_top;             /* the first trace plot shown when not all fit */
 	tui_trace trace;
 	struct tui_jobs *jobs;     /* jobs.c's own state */
+	int study_view;            /* ':study': the study's cases on the right */
+	struct tui_study *study;   /* studyjob.c's: the loaded study, or NULL */
+	int study_pipe[2];         /* its workers wake the main loop (-1: none yet) */
 
 	int ascii;                 /* 7-bit glyphs only */
 	int color;
@@ -214,6 +219,20 @@ int trace_current(const tui *t);
  * t->fcur_hz (-1 without results), and its frequency (0 without). */
 int tui_cursor_index(const tui *t);
 double tui_cursor_freq(const tui *t);
+
+/* studyjob.c (studyjob.h): ':study FILE' loads and runs a study (errors
+ * in t->msg), studyjob_cancel() stops a running one (1 if one ran),
+ * studyjob_poll() takes what the workers published; studyjob_key() is the
+ * study view's keys (*KNOWN 0: not one of them). */
+tui_react studyjob_start(tui *t, const char *path);
+int studyjob_running(const tui *t);
+/* A running study's cases done and in all: 1, or 0 when none runs. */
+int studyjob_progress(const tui *t, long *done, long *total);
+int studyjob_cancel(tui *t);
+void studyjob_fini(tui *t);
+int studyjob_fd(const tui *t);
+tui_react studyjob_poll(tui *t);
+tui_react studyjob_key(tui *t, int ch, int *known);
 
 /* keys.c */
 tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
