@@ -141,7 +141,7 @@ tests_test_session_LDADD = $(DESIGNER_LIBS)
 tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 
-SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh \
+SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
 	tests/export.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
