@@ -2,7 +2,7 @@
 # tui_study.sh - the designer's ':study' in tmux (doc/designer.md §3): a
 # bad study refused as FILE:LINE: KEY, the example study's 15 cases run in
 # the background and listed with their settings (checked against the study
-# file by hand), a case opened as the variant (its settings in the
+# file by hand), a failed case listed with its error, a case opened as the variant (its settings in the
 # variant's editor; asked first over unsaved variant edits), ':study'
 # returning to the view, progress on the status row, and an edit cancelling
 # a running study.  Needs tmux (else skipped, exit 77).
@@ -82,6 +82,16 @@ wait_bottom st "case 1 of $S is the variant" "y opens case 1"
 key st Escape
 key st u
 wait_for st "variant: gmc2500.study case 14" "u brings case 14 back"
+
+# ---- a failed case is listed with its error; the others run ------------------
+# K_phi = 5000 N*m/rad < m_s g h_s (2050 * 9.80665 * 0.3353 = 6741): unstable
+printf '[study]\nbase = gmc2500-unladen.cfg\n[vary roll_stiffness]\nvalues = 5000 70450 N*m/rad\n' \
+	>"$W/f.study"
+text st ":study $W/f.study"
+key st Enter
+wait_bottom st "2 cases done, 1 failed" "the summary counts the failed case"
+wait_re st '│ +0 +5000 .*FAILED: unstable' "case 0 FAILED, its error shown"
+wait_re st '│ +1 +70450 +[0-9.]+ +[0-9.]+ +[0-9.]+ +ok' "case 1 ran"
 
 # ---- a long study shows progress; the next edit cancels it --------------------
 printf '[study]\nbase = gmc2500-loaded.cfg\ndesign = lhs\nsamples = 200000\nseed = 3\n\n[vary roll_stiffness]\nrange = 50000 .. 90000 N*m/rad\n' \

@@ -21,6 +21,7 @@
 #include <curses.h>
 
 #include "core/results.h"
+#include "report/results_out.h"
 
 static const char *const view_metrics[STUDY_VIEW_NMETRICS] = {
 	"peak_gain_db", "peak_freq_hz", "critical_steer_deg"
@@ -55,6 +56,15 @@ run_one(tui_study *st, int slot, long i, study_row *r, zmp_err *err)
 	rc = -1;
 	if (sweep_snapshot(sw, &vr) != 0) {
 		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+		goto out;
+	}
+	/* a case the batch front end would record as failed fails here too */
+	zmp_results one;
+	char what[256];
+	memset(&one, 0, sizeof one);
+	one.baseline = vr;   /* borrowed: freed once, below */
+	if (!report_results_finite(&one, what, sizeof what)) {
+		zmp_err_set(err, ZMP_ECOMPUTE, "%s", what);
 		goto out;
 	}
 	for (int m = 0; m < STUDY_VIEW_NMETRICS; m++)
