@@ -196,20 +196,24 @@ add_payloads(zmp_config *c, const zmp_config *r, const char *only, zmp_err *err)
 	return 0;
 }
 
-/* Only the lost session's edits: each edited key set to its recovered
- * value, a payload added there added; nothing else touched, so what the
- * file on disk says now (a colleague's save) stays. */
+/* Set C's keys to R's values: with ONLY, the keys it lists (the lost
+ * session's edits); else every value R sets itself (own_value()).  Keys
+ * one at a time; an intermediate state may be invalid (mass lowered below
+ * the old sprung mass), so retry until no progress.  WHAT names the values
+ * in the message when some cannot be applied. */
 static int
-recover_only(zmp_config *c, const zmp_config *r, const char *only, zmp_err *err)
+apply_values(zmp_config *c, const zmp_config *r, const char *only, const char *what,
+             zmp_err *err)
 {
-	if (add_payloads(c, r, only, err) < 0)
-		return -1;
+	int nk = config_nkeys(r);
+
 	for (int pass = 0; pass < 4; pass++) {
 		int left = 0, progress = 0;
-		for (int i = 0; i < config_nkeys(r); i++) {
+		for (int i = 0; i < nk; i++) {
 			zmp_keyinfo ki;
 			char a[512], b[512];
-			if (config_key_at(r, i, &ki) < 0 || !in_list(only, ki.key) ||
+			if (config_key_at(r, i, &ki) < 0 ||
+			    !(only ? in_list(only, ki.key) : own_value(&ki)) ||
 			    config_get_text(r, ki.key, a, sizeof a) < 0)
 				continue;
 			if (config_get_text(c, ki.key, b, sizeof b) == 0 && strcmp(a, b) == 0)
@@ -224,7 +228,7 @@ recover_only(zmp_config *c, const zmp_config *r, const char *only, zmp_err *err)
 		if (!progress && pass == 3)
 			return -1;
 	}
-	return zmp_err_set(err, ZMP_EINPUT, "recovery: could not apply every edit");
+	return zmp_err_set(err, ZMP_EINPUT, "recovery: could not apply every %s", what);
 }
 
 static int
@@ -234,8 +238,12 @@ do_recover(session *s, int which, void *ctx, zmp_err *err)
 	zmp_config *c = s->c[which].cfg, *r = rc->r;
 	if (c == NULL)
 		return ses_no_variant(err);
+	/* Only the lost session's edits: each edited key set to its recovered
+	 * value, a payload added there added; nothing else touched, so what
+	 * the file on disk says now (a colleague's save) stays. */
 	if (rc->only)
-		return recover_only(c, r, rc->only, err);
+		return add_payloads(c, r, rc->only, err) < 0 ? -1
+		       : apply_values(c, r, rc->only, "edit", err);
 
 	for (int i = 0; i < config_vehicle(c)->npayloads; i++) {
 		const char *name = config_vehicle(c)->payloads[i].name;
@@ -247,30 +255,7 @@ do_recover(session *s, int which, void *ctx, zmp_err *err)
 	}
 	if (add_payloads(c, r, NULL, err) < 0)
 		return -1;
-	/* Keys one at a time; an intermediate state may be invalid (mass
-	 * lowered below the old sprung mass), so retry until no progress. */
-	int nk = config_nkeys(r);
-	for (int pass = 0; pass < 4; pass++) {
-		int left = 0, progress = 0;
-		for (int i = 0; i < nk; i++) {
-			zmp_keyinfo ki;
-			char a[512], b[512];
-			if (config_key_at(r, i, &ki) < 0 || !own_value(&ki) ||
-			    config_get_text(r, ki.key, a, sizeof a) < 0)
-				continue;
-			if (config_get_text(c, ki.key, b, sizeof b) == 0 && strcmp(a, b) == 0)
-				continue;
-			if (config_set(c, ki.key, a, pass == 3 ? err : NULL) == 0)
-				progress = 1;
-			else
-				left++;
-		}
-		if (left == 0)
-			return 0;
-		if (!progress && pass == 3)
-			return -1;
-	}
-	return zmp_err_set(err, ZMP_EINPUT, "recovery: could not apply every value");
+	return apply_values(c, r, NULL, "value", err);
 }
 
 int
