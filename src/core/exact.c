@@ -257,7 +257,7 @@ exact_point(const zmp_exact *e, double w, double u_amp, zmp_exact_pt *pt,
             zmp_err *err)
 {
 	int n = e->n, i, k;
-	double complex X[ZMP_EXACT_MAX_STATE], q[ZMP_EXACT_MAX_STATE];
+	double complex q[ZMP_EXACT_MAX_STATE];
 
 	memset(pt, 0, sizeof *pt);
 	pt->n = n;
@@ -275,7 +275,6 @@ exact_point(const zmp_exact *e, double w, double u_amp, zmp_exact_pt *pt,
 		double complex s = 0;
 		for (k = 0; k < n; k++)
 			s += e->V[i][k] * q[k];
-		X[i] = s;
 		pt->xr[i] = u_amp * creal(s);
 		pt->xi[i] = u_amp * cimag(s);
 	}
@@ -304,7 +303,6 @@ exact_point(const zmp_exact *e, double w, double u_amp, zmp_exact_pt *pt,
 		else
 			pt->cmag[k] = HUGE_VAL;
 	}
-	(void)X;
 	return 0;
 }
 

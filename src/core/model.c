@@ -46,6 +46,24 @@ model_wheel_loads(const zmp_model *m, const double *x, const double *dxdt,
 	Fz[ZMP_WHEEL_RL] = fz0[ZMP_WHEEL_RL] - dfr;
 }
 
+void
+model_yawroll_kin(const zmp_model *m, const double *x, const double *dxdt,
+                  double mshs_m, double fyf, double fyr, zmp_kin *kin)
+{
+	kin->phi_r = x[2] + m->phi_t;
+	kin->phi_t = m->phi_t;
+	kin->p = x[3];
+	kin->pdot = dxdt[3];
+	kin->q = 0;
+	kin->theta = 0;
+	kin->r = x[1];
+	kin->rdot = dxdt[1];
+	/* whole-vehicle CG: a_y0 less the sprung mass's share of roll */
+	kin->a_Gy = dxdt[0] + m->U * x[1] - mshs_m * dxdt[3];
+	kin->a_Gz = 0;
+	model_wheel_loads(m, x, dxdt, fyf, fyr, kin->Fz);
+}
+
 double
 model_y_cop(const zmp_model *m, const zmp_kin *kin)
 {

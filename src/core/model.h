@@ -100,6 +100,12 @@ void model_static_loads(const zmp_model *m, double fz0[ZMP_NWHEELS]);
 
 /* Lateral load transfer of doc/physics.md §9.1 for both models: the wheel
  * loads at state X with derivatives DXDT and axle forces FYF, FYR. */
+/* The ZMP inputs of a yaw-roll model (states [v, r, phi, p], doc/physics.md
+ * §2) from the state X, its derivative DXDT and the axle forces FYF, FYR
+ * (for the wheel loads); MSHS_M is (m_s/m) h_s, for a_Gy.  Both models
+ * share it. */
+void model_yawroll_kin(const zmp_model *m, const double *x, const double *dxdt,
+                       double mshs_m, double fyf, double fyr, zmp_kin *kin);
 void model_wheel_loads(const zmp_model *m, const double *x, const double *dxdt,
                        double fyf, double fyr, double Fz[ZMP_NWHEELS]);
 

@@ -145,24 +145,12 @@ yawroll_rhs(const zmp_model *mo, const double *x, double delta, double *dxdt,
 		dxdt[i] = MA[i * 4 + 0] * x[0] + MA[i * 4 + 1] * x[1]
 		        + MA[i * 4 + 2] * x[2] + MA[i * 4 + 3] * x[3]
 		        + MB[i] * delta + ME[i];
-	if (kin != NULL) {
-		kin->phi_r = x[2] + mo->phi_t;
-		kin->phi_t = mo->phi_t;
-		kin->p = x[3];
-		kin->pdot = dxdt[3];
-		kin->q = 0;
-		kin->theta = 0;
-		kin->r = x[1];
-		kin->rdot = dxdt[1];
-		/* whole-vehicle CG: a_y0 less the sprung mass's share of roll */
-		kin->a_Gy = dxdt[0] + mo->U * x[1] - mo->priv[P_MSHS] * dxdt[3];
-		kin->a_Gz = 0;
-		/* the linear tyres' forces in the load transfer, never clamped
-		 * (doc/physics.md §10.1) */
-		model_wheel_loads(mo, x, dxdt,
+	/* the linear tyres' forces in the load transfer, never clamped
+	 * (doc/physics.md §10.1) */
+	if (kin != NULL)
+		model_yawroll_kin(mo, x, dxdt, mo->priv[P_MSHS],
 		                  mo->d.Cf * (delta - (x[0] + mo->d.a * x[1]) / mo->U),
-		                  -mo->d.Cr * (x[0] - mo->d.b * x[1]) / mo->U, kin->Fz);
-	}
+		                  -mo->d.Cr * (x[0] - mo->d.b * x[1]) / mo->U, kin);
 	(void)err;
 	return 0;
 }

@@ -153,19 +153,8 @@ mf_rhs(const zmp_model *mo, const double *x, double delta, double *dxdt,
 		    "the tyre forces and wheel loads do not converge (v = %.6g m/s, "
 		    "r = %.6g rad/s, phi = %.6g rad, p = %.6g rad/s)", x[0], x[1], x[2], x[3]);
 	mf_accel(mo, x, fyf, fyr, dxdt);
-	if (kin != NULL) {
-		kin->phi_r = x[2] + mo->phi_t;
-		kin->phi_t = mo->phi_t;
-		kin->p = x[3];
-		kin->pdot = dxdt[3];
-		kin->q = 0;
-		kin->theta = 0;
-		kin->r = x[1];
-		kin->rdot = dxdt[1];
-		kin->a_Gy = dxdt[0] + U * x[1] - mo->priv[P_MSHS] * dxdt[3];
-		kin->a_Gz = 0;
-		model_wheel_loads(mo, x, dxdt, fyf, fyr, kin->Fz);
-	}
+	if (kin != NULL)
+		model_yawroll_kin(mo, x, dxdt, mo->priv[P_MSHS], fyf, fyr, kin);
 	return 0;
 }
 
