@@ -22,23 +22,6 @@ else
 	echo "$me: note: python3 not found, JSON checks skipped"
 fi
 
-# tally DESC FILE: FILE holds "ok TEXT" / "FAIL TEXT" lines from a checker
-# (awk or python); count them.  A checker that printed nothing is a failure.
-tally() {
-	if [ ! -s "$2" ]; then
-		fail "$1: the checker printed nothing"
-		[ -s "$T/chk.err" ] && show "$T/chk.err"
-		return 0
-	fi
-	while IFS= read -r _line; do
-		case $_line in
-		ok*) pass ;;
-		FAIL*) fail "$1: ${_line#FAIL }" ;;
-		*) fail "$1: checker said: $_line" ;;
-		esac
-	done <"$2"
-	return 0
-}
 
 # pyrun DESC ARGS...: run the JSON checker; a traceback is a failure.
 pyrun() {

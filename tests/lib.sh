@@ -13,6 +13,8 @@
 #   pass DESC / fail DESC [SAW]   count one check by hand; fail prints what it saw
 #   expect_exit CODE CMD...  one check: CMD exits with CODE (output kept in $T/out,
 #                   $T/err as with run)
+#   tally DESC FILE  count a checker's "ok TEXT" / "FAIL TEXT" lines (awk or
+#                   python); a checker that printed nothing is a failure
 #   finish          print "NAME: N checks, M failed" and exit 1 if any failed
 #
 # Every check that fails prints one line starting with "FAIL:", then what it saw,
@@ -143,6 +145,22 @@ grep_err() {
 
 have() {
 	command -v "$1" >/dev/null 2>&1
+}
+
+tally() {
+	if [ ! -s "$2" ]; then
+		fail "$1: the checker printed nothing"
+		[ -s "$T/chk.err" ] && show "$T/chk.err"
+		return 0
+	fi
+	while IFS= read -r _line; do
+		case $_line in
+		ok*) pass ;;
+		FAIL*) fail "$1: ${_line#FAIL }" ;;
+		*) fail "$1: checker said: $_line" ;;
+		esac
+	done <"$2"
+	return 0
 }
 
 finish() {

@@ -19,22 +19,6 @@ if ! have python3; then
 fi
 export ZMPTUI_GNUPLOT=   # rendering is tested once, below
 
-# tally DESC FILE: count a checker's "ok ..." / "FAIL ..." lines (nothing
-# printed is a failure).
-tally() {
-	if [ ! -s "$2" ]; then
-		fail "$1: the checker printed nothing"
-		return 0
-	fi
-	while IFS= read -r _line; do
-		case $_line in
-		ok*) pass ;;
-		FAIL*) fail "$1: ${_line#FAIL }" ;;
-		*) fail "$1: checker said: $_line" ;;
-		esac
-	done <"$2"
-	return 0
-}
 
 # A 2 x 3 full factorial: mass 2500, 2600 kg; speed 20, 25, 30 m/s.
 cat >"$T/s.study" <<EOF
