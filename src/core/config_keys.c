@@ -467,32 +467,23 @@ cfg_parse_key(const char *key, keyref *r)
 		r->idx = cfg_keyindex(cfg_pkeys, NPKEYS, dot + 1);
 		return r->idx < 0 ? -1 : 0;
 	}
-	if (strncmp(key, "vehicle.", 8) == 0) {
-		r->kind = 'v';
-		r->idx = cfg_keyindex(cfg_vkeys, NVKEYS, key + 8);
-		return r->idx < 0 ? -1 : 0;
-	}
-	if (strncmp(key, "test.", 5) == 0) {
-		r->kind = 't';
-		r->idx = cfg_keyindex(cfg_tkeys, NTKEYS, key + 5);
-		return r->idx < 0 ? -1 : 0;
-	}
-	if (strncmp(key, "tyre.", 5) == 0) {
-		r->kind = 'y';
-		r->idx = cfg_keyindex(cfg_ykeys, NYKEYS, key + 5);
-		return r->idx < 0 ? -1 : 0;
-	}
-	if ((r->idx = cfg_keyindex(cfg_vkeys, NVKEYS, key)) >= 0) {
-		r->kind = 'v';
-		return 0;
-	}
-	if ((r->idx = cfg_keyindex(cfg_tkeys, NTKEYS, key)) >= 0) {
-		r->kind = 't';
-		return 0;
-	}
-	if ((r->idx = cfg_keyindex(cfg_ykeys, NYKEYS, key)) >= 0) {
-		r->kind = 'y';
-		return 0;
+	{
+		/* "SECTION.KEY", or a bare KEY looked up in this order */
+		static const struct { const char *prefix; char kind; const keydef *tab; int n; }
+		secs[] = { { "vehicle.", 'v', cfg_vkeys, NVKEYS }, { "test.", 't', cfg_tkeys, NTKEYS },
+		           { "tyre.", 'y', cfg_ykeys, NYKEYS } };
+		size_t i, n = sizeof secs / sizeof secs[0];
+		for (i = 0; i < n; i++)
+			if (strncmp(key, secs[i].prefix, strlen(secs[i].prefix)) == 0) {
+				r->kind = secs[i].kind;
+				r->idx = cfg_keyindex(secs[i].tab, secs[i].n, key + strlen(secs[i].prefix));
+				return r->idx < 0 ? -1 : 0;
+			}
+		for (i = 0; i < n; i++)
+			if ((r->idx = cfg_keyindex(secs[i].tab, secs[i].n, key)) >= 0) {
+				r->kind = secs[i].kind;
+				return 0;
+			}
 	}
 	return -1;
 }
