@@ -36,7 +36,7 @@ struct zmp_exact {
 };
 
 static double
-cinf_norm(double complex A[][ZMP_EXACT_MAX_STATE], int n)
+cinf_norm(const double complex A[][ZMP_EXACT_MAX_STATE], int n)
 {
 	double best = 0;
 	int i, j;
@@ -154,8 +154,7 @@ check_basis(const zmp_exact *e, const double *F, zmp_err *err)
 			if (cabs(s) > res)
 				res = cabs(s);
 		}
-	cond = cinf_norm((double complex (*)[ZMP_EXACT_MAX_STATE])e->V, n)
-	     * cinf_norm((double complex (*)[ZMP_EXACT_MAX_STATE])e->Vinv, n);
+	cond = cinf_norm(e->V, n) * cinf_norm(e->Vinv, n);
 	if (!(res <= 1e-11 * (fn > 0 ? fn : 1)) || !(cond <= COND_MAX))
 		return zmp_err_set(err, ZMP_ECOMPUTE,
 		    "exact propagation: the system's eigenvectors are (nearly) dependent "
