@@ -58,6 +58,23 @@ test_table(void)
 	CHECK_NEAR(si_of("0.5 rad", ZMP_Q_ANGLE, ZMP_DEG), 0.5, 0, 0);
 
 	CHECK_NEAR(si_of("22.35 m/s", ZMP_Q_SPEED, 1), 22.35, 0, 0);
+
+	/* the time-domain quantities, against their definitions */
+	CHECK_NEAR(si_of("4 s", ZMP_Q_TIME, 1), 4, 0, 0);
+	CHECK_NEAR(si_of("250 ms", ZMP_Q_TIME, 1), 0.25, 1e-16, 0);
+	CHECK_NEAR(si_of("1.5 min", ZMP_Q_TIME, 1), 90, 0, 0);
+	CHECK_NEAR(si_of("2 sec", ZMP_Q_TIME, 1), 2, 0, 0);
+	CHECK_NEAR(si_of("720 deg/s", ZMP_Q_ANGULAR_RATE, 1), 4 * PI, 1e-14, 0);
+	CHECK_NEAR(si_of("1.5 \u00b0/s", ZMP_Q_ANGULAR_RATE, 1), 1.5 * PI / 180, 1e-15, 0);
+	CHECK_NEAR(si_of("2 rad/s", ZMP_Q_ANGULAR_RATE, 1), 2, 0, 0);
+	CHECK_NEAR(si_of("90 deg/s^2", ZMP_Q_ANGULAR_ACCEL, 1), PI / 2, 1e-15, 0);
+	CHECK_NEAR(si_of("0.3 g", ZMP_Q_ACCEL, 1), 0.3 * 9.80665, 1e-15, 0);
+	CHECK_NEAR(si_of("9.81 m/s\u00b2", ZMP_Q_ACCEL, 1), 9.81, 0, 0);
+	CHECK_NEAR(si_of("9.81 m/s2", ZMP_Q_ACCEL, 1), 9.81, 0, 0);
+	CHECK_NEAR(si_of("12 kN", ZMP_Q_FORCE, 1), 12000, 0, 0);
+	CHECK_NEAR(si_of("1 lbf", ZMP_Q_FORCE, 1), lb * 9.80665, 1e-15, 0);
+	check_fail("3 kg", ZMP_Q_TIME, "a mass");
+	check_fail("3 deg", ZMP_Q_ANGULAR_RATE, "an angle");
 	CHECK_NEAR(si_of("50 mph", ZMP_Q_SPEED, 1), 22.352, 1e-15, 0);
 	CHECK_NEAR(si_of("90 km/h", ZMP_Q_SPEED, 1), 25, 1e-15, 0);
 

@@ -25,6 +25,7 @@ typedef struct unit_def {
 
 #define LB 0.45359237   /* kg, exact by definition */
 #define FT 0.3048       /* m, exact */
+#define ZMP_G0 9.80665  /* m/s^2, standard gravity (the unit "g"), exact */
 
 /* The first entry of each quantity is its SI unit. */
 static const unit_def unit_table[] = {
@@ -52,6 +53,18 @@ static const unit_def unit_table[] = {
 	{ ZMP_Q_ROLL_STIFFNESS, "N*m/deg", 1.0 / ZMP_DEG },
 	{ ZMP_Q_ROLL_DAMPING, "N*m*s/rad", 1.0 },
 	{ ZMP_Q_ROLL_DAMPING, "N*m*s/deg", 1.0 / ZMP_DEG },
+	{ ZMP_Q_TIME, "s", 1.0 },
+	{ ZMP_Q_TIME, "ms", 1e-3 },
+	{ ZMP_Q_TIME, "min", 60.0 },
+	{ ZMP_Q_ANGULAR_RATE, "rad/s", 1.0 },
+	{ ZMP_Q_ANGULAR_RATE, "deg/s", ZMP_DEG },
+	{ ZMP_Q_ANGULAR_ACCEL, "rad/s^2", 1.0 },
+	{ ZMP_Q_ANGULAR_ACCEL, "deg/s^2", ZMP_DEG },
+	{ ZMP_Q_ACCEL, "m/s^2", 1.0 },
+	{ ZMP_Q_ACCEL, "g", ZMP_G0 },             /* standard gravity, exact */
+	{ ZMP_Q_FORCE, "N", 1.0 },
+	{ ZMP_Q_FORCE, "kN", 1e3 },
+	{ ZMP_Q_FORCE, "lbf", LB * ZMP_G0 },      /* exact by definition */
 };
 #define NUNITS (sizeof unit_table / sizeof unit_table[0])
 
@@ -77,6 +90,10 @@ static const unit_alias alias_table[] = {
 	{ "Nm/deg", "N*m/deg" },
 	{ "Nms/rad", "N*m*s/rad" },
 	{ "Nms/deg", "N*m*s/deg" },
+	{ "sec", "s" },
+	{ "m/s2", "m/s^2" },
+	{ "deg/s2", "deg/s^2" },
+	{ "rad/s2", "rad/s^2" },
 	/* damping as torque per roll rate */
 	{ "Nm/(rad/s)", "N*m*s/rad" },
 	{ "N*m/(rad/s)", "N*m*s/rad" },
@@ -96,6 +113,11 @@ static const char *const kind_names[] = {
 	[ZMP_Q_CORNERING] = "a cornering stiffness",
 	[ZMP_Q_ROLL_STIFFNESS] = "a roll stiffness",
 	[ZMP_Q_ROLL_DAMPING] = "a roll damping",
+	[ZMP_Q_TIME] = "a time",
+	[ZMP_Q_ANGULAR_RATE] = "an angular rate",
+	[ZMP_Q_ANGULAR_ACCEL] = "an angular acceleration",
+	[ZMP_Q_ACCEL] = "an acceleration",
+	[ZMP_Q_FORCE] = "a force",
 };
 
 const char *
@@ -212,24 +234,37 @@ normalise_unit(const char *unit, char *out, size_t len)
 	return 0;
 }
 
-/* The unit_table entry UNIT spells (in any accepted spelling), or NULL. */
+/* The unit_table entry UNIT spells (in any accepted spelling), or NULL.
+ * One spelling can name units of two kinds ("g": gram or standard gravity;
+ * "rad/s": a frequency or an angular rate): the entry of kind Q wins, else
+ * the first, so that a message can say which kind the unit is. */
 static const unit_def *
-find_unit(const char *unit)
+find_unit(zmp_quantity q, const char *unit)
 {
 	char norm[64];
+	const char *name = NULL;
+	const unit_def *first = NULL;
 	size_t i, j;
 
 	if (normalise_unit(unit, norm, sizeof norm) != 0)
 		return NULL;
-	for (i = 0; i < NUNITS; i++)
+	for (i = 0; i < NUNITS && name == NULL; i++)
 		if (strcmp(unit_table[i].name, norm) == 0)
-			return &unit_table[i];
-	for (j = 0; j < NALIASES; j++)
+			name = unit_table[i].name;
+	for (j = 0; j < NALIASES && name == NULL; j++)
 		if (strcmp(alias_table[j].alias, norm) == 0)
-			for (i = 0; i < NUNITS; i++)
-				if (strcmp(unit_table[i].name, alias_table[j].name) == 0)
-					return &unit_table[i];
-	return NULL;
+			name = alias_table[j].name;
+	if (name == NULL)
+		return NULL;
+	for (i = 0; i < NUNITS; i++) {
+		if (strcmp(unit_table[i].name, name) != 0)
+			continue;
+		if (unit_table[i].q == q)
+			return &unit_table[i];
+		if (first == NULL)
+			first = &unit_table[i];
+	}
+	return first;
 }
 
 /* ASCII strcmp ignoring case, whatever the locale. */
@@ -260,7 +295,7 @@ case_hint(zmp_quantity q, const char *unit)
 		if (unit_table[i].q == q && same_ignoring_case(unit_table[i].name, norm))
 			return unit_table[i].name;
 	for (i = 0; i < NALIASES; i++) {
-		const unit_def *d = find_unit(alias_table[i].name);
+		const unit_def *d = find_unit(q, alias_table[i].name);
 		if (d != NULL && d->q == q && same_ignoring_case(alias_table[i].alias, norm))
 			return alias_table[i].alias;
 	}
@@ -271,7 +306,7 @@ int
 units_factor(zmp_quantity q, const char *unit, double *factor,
              const char **kind_of_unit)
 {
-	const unit_def *d = find_unit(unit);
+	const unit_def *d = find_unit(q, unit);
 
 	if (kind_of_unit != NULL)
 		*kind_of_unit = NULL;
@@ -290,7 +325,7 @@ units_factor(zmp_quantity q, const char *unit, double *factor,
 const char *
 units_canonical(zmp_quantity q, const char *unit)
 {
-	const unit_def *d = find_unit(unit);
+	const unit_def *d = find_unit(q, unit);
 
 	return d != NULL && d->q == q ? d->name : NULL;
 }

@@ -26,7 +26,13 @@ typedef enum {
 	ZMP_Q_INERTIA,       /* kg*m^2, lb*ft^2 */
 	ZMP_Q_CORNERING,     /* N/rad, N/deg */
 	ZMP_Q_ROLL_STIFFNESS,/* N*m/rad, N*m/deg */
-	ZMP_Q_ROLL_DAMPING   /* N*m*s/rad, N*m*s/deg */
+	ZMP_Q_ROLL_DAMPING,  /* N*m*s/rad, N*m*s/deg */
+	/* Time-domain quantities: manoeuvre keys, sweep_time, log columns */
+	ZMP_Q_TIME,          /* s, ms, min */
+	ZMP_Q_ANGULAR_RATE,  /* rad/s, deg/s */
+	ZMP_Q_ANGULAR_ACCEL, /* rad/s^2, deg/s^2 */
+	ZMP_Q_ACCEL,         /* m/s^2, g (standard gravity) */
+	ZMP_Q_FORCE          /* N, kN, lbf */
 } zmp_quantity;
 
 /* The SI unit's spelling for a quantity ("kg", "m", "rad", ...; "" for NONE). */
