@@ -126,7 +126,7 @@ offers "--jobs" "$Z" --jobs ""
 offers "--trace: a frequency, nothing to offer" "$Z" --trace ""
 
 # ---- keys for --set --------------------------------------------------------
-# doc/config.md §2 and §6: 19 [vehicle] keys, 6 a payload, 5 [tyre] keys
+# doc/config.md §2 and §6: 20 [vehicle] keys, 6 a payload, 5 [tyre] keys
 # (tyre.KEY), 14 [test] keys; the example files write them out but for the
 # four [test] keys they leave to their defaults.
 {
@@ -134,7 +134,7 @@ offers "--trace: a frequency, nothing to offer" "$Z" --trace ""
 	     /^[a-z_]+ *=/ { sub(/ *=.*/, ""); print p $0 "=" }' "$EXAMPLES/gmc2500-unladen.cfg"
 	printf '%s=\n' propagation model spin_sideslip steer_limit
 } >"$T/common"
-check "the example's keys: 19 + 5 + 14" test "$(wc -l <"$T/common")" -eq 38
+check "the example's keys: 20 + 5 + 14" test "$(wc -l <"$T/common")" -eq 39
 cp "$T/common" "$T/want"
 offers "--set without --load: every file's keys" "$Z" --batch --set ""
 offers "--set with a file without payloads" "$Z" --batch --load base.cfg --set ""

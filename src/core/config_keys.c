@@ -46,6 +46,9 @@ const keydef cfg_vkeys[NVKEYS] = {
 	VNUM("roll_damping", ZMP_Q_ROLL_DAMPING, 1, roll_damping, BD_NONNEG),
 	{ "roll_stiffness_front_share", ZMP_Q_NONE, KT_NUM, 0, 1.0,
 	  offsetof(zmp_vehicle, roll_stiffness_front_share), BD_RANGE, 0, 1, NULL, NULL },
+	/* handwheel angles (manoeuvres, logs) over road-wheel angles */
+	{ "steering_ratio", ZMP_Q_NONE, KT_NUM, 0, 1.0,
+	  offsetof(zmp_vehicle, steering_ratio), BD_RANGE_OPEN_LO, 0, 100, NULL, NULL },
 };
 
 #define YNUM(n, field, bd, lo, hi) \

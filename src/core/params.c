@@ -42,5 +42,6 @@ void
 zmp_vehicle_defaults(zmp_vehicle *v)
 {
 	v->roll_stiffness_front_share = 0.5;
+	v->steering_ratio = 17.0;
 	zmp_tyre_defaults(&v->tyre);
 }

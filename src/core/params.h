@@ -52,6 +52,7 @@ typedef struct zmp_vehicle {
 	double roll_stiffness;       /* K_phi, N m/rad */
 	double roll_damping;         /* C_phi, N m s/rad */
 	double roll_stiffness_front_share; /* s_f, 0..1: front axle's share of K_phi, C_phi */
+	double steering_ratio;             /* handwheel angle per road-wheel angle */
 	zmp_tyre tyre;
 	int npayloads;
 	zmp_payload payloads[ZMP_MAX_PAYLOADS];
@@ -92,7 +93,7 @@ extern const char *const zmp_model_words[];
 /* The [test] defaults (doc/config.md §2). */
 void zmp_test_defaults(zmp_test *t);
 
-/* The optional vehicle keys' defaults: roll_stiffness_front_share 0.5 and
+/* The optional vehicle keys' defaults: roll_stiffness_front_share 0.5, steering_ratio 17 and
  * the [tyre] section's light-truck tyre on dry asphalt (doc/config.md). */
 void zmp_vehicle_defaults(zmp_vehicle *v);
 void zmp_tyre_defaults(zmp_tyre *y);
