@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "batch/batch.h"
+#include "batch/design_run.h"
 #include "batch/study_run.h"
 #include "core/datadir.h"
 #include "core/units.h"
@@ -28,6 +29,11 @@ usage(FILE *fp)
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
 "              [--amplitudes DEG,DEG,...] [--critical]\n"
+"       zmptui --batch --load FILE [--set KEY=VALUE]... [--format F] [-j N]\n"
+"              (--sensitivity [--simulated]\n"
+"               | --optimise min:METRIC|max:METRIC --free KEY=LO..HI...\n"
+"                 [--constraint 'METRIC>=X']... [--band F1..F2] [--write-variant FILE]\n"
+"               | --fit KEY[,KEY...] --measured LOG.csv [--write-variant FILE])\n"
 "       zmptui --list-keys [--load FILE]\n"
 "       zmptui --study S (--list | --output DIR [--case N | --cases A-B]\n"
 "              [--force] [-j N])\n"
@@ -80,6 +86,17 @@ usage(FILE *fp)
 "      --metric M         with --collect DIR --export OUT: the metric of the\n"
 "                         carpet and of the effects' ranking (peak_gain_db)\n"
 "      --over K1,K2       the carpet's two keys (default: the first two)\n"
+"      --sensitivity      the change of each headline metric for +1 % of each\n"
+"                         numeric [vehicle], [tyre] and payload key (central\n"
+"                         differences at +-1 %, on the analytic response;\n"
+"                         --simulated: on full sweeps), ranked by effect\n"
+"      --optimise min:M   minimise (max:M maximise) metric M over the --free\n"
+"                         keys within their bounds (KEY=LO..HI, values with\n"
+"                         units as --set), under --constraint 'M>=X' / 'M<=X',\n"
+"                         gain metrics over --band F1..F2 (Hz) when given\n"
+"      --write-variant F  write the optimum (or the fit) as a variant file F\n"
+"                         that includes the baseline and sets the changed keys\n"
+"      --fit KEYS --measured LOG.csv  fit KEYS to a measured response\n"
 "  -h, --help             show this help and exit\n"
 "      --version          show the version and exit\n"
 "\n"
@@ -114,7 +131,22 @@ enum { OPT_STUDY = 512, OPT_LIST, OPT_CASE, OPT_CASES, OPT_COLLECT, OPT_METRIC, 
 	{ "metric", required_argument, NULL, OPT_METRIC }, \
 	{ "over", required_argument, NULL, OPT_OVER },
 
+/* ---- design analyses (doc/physics.md §17, batch/design_run.h) ------- */
+enum { OPT_SENSITIVITY = 600, OPT_SIMULATED, OPT_OPTIMISE, OPT_FREE, OPT_CONSTRAINT,
+       OPT_BAND, OPT_WRITE_VARIANT, OPT_FIT, OPT_MEASURED, OPT_DESIGN_END };
+#define DESIGN_LONGOPTS \
+	{ "sensitivity", no_argument, NULL, OPT_SENSITIVITY }, \
+	{ "simulated", no_argument, NULL, OPT_SIMULATED }, \
+	{ "optimise", required_argument, NULL, OPT_OPTIMISE }, \
+	{ "free", required_argument, NULL, OPT_FREE }, \
+	{ "constraint", required_argument, NULL, OPT_CONSTRAINT }, \
+	{ "band", required_argument, NULL, OPT_BAND }, \
+	{ "write-variant", required_argument, NULL, OPT_WRITE_VARIANT }, \
+	{ "fit", required_argument, NULL, OPT_FIT }, \
+	{ "measured", required_argument, NULL, OPT_MEASURED },
+
 struct cmdline;
+static void take_design_option(struct cmdline *c, int opt, const char *arg);
 static int take_study_option(struct cmdline *c, int opt, const char *arg);
 static int run_study(struct cmdline *c);
 
@@ -142,6 +174,7 @@ static const struct option longopts[] = {
 	{ "list-keys", no_argument, NULL, OPT_LIST_KEYS },
 	{ "amplitudes", required_argument, NULL, OPT_AMPLITUDES },
 	{ "critical", no_argument, NULL, OPT_CRITICAL },
+	DESIGN_LONGOPTS
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -153,6 +186,7 @@ typedef struct cmdline {
 	double amplitudes[ZMP_MAX_AMPLITUDES];   /* --amplitudes, rad */
 	study_options so;        /* --study, --collect and what only they take */
 	int study_mode;
+	design_options dz;       /* --sensitivity, --optimise, --fit and theirs */
 } cmdline;
 
 /* Exit status of a bad command line, after saying where help is. */
@@ -281,6 +315,10 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 	default:
 		if (opt >= OPT_STUDY && opt < OPT_STUDY_END)
 			return take_study_option(c, opt, arg);
+		if (opt >= OPT_SENSITIVITY && opt < OPT_DESIGN_END) {
+			take_design_option(c, opt, arg);
+			return -1;
+		}
 		return bad_option(opt, argv);
 	}
 	return -1;
@@ -367,6 +405,10 @@ run_front_end(cmdline *c)
 	 * which the atomic writers report, leaving the target intact and no
 	 * temporary file behind; the default action would kill us mid-write. */
 	signal(SIGXFSZ, SIG_IGN);
+	if (c->batch && c->dz.given) {
+		c->bo.nthreads = c->nthreads;
+		return design_batch(&c->dz, &c->bo);
+	}
 	if (c->batch) {
 		c->bo.nthreads = c->nthreads;
 		return batch_run(&c->bo);
@@ -378,6 +420,26 @@ run_front_end(cmdline *c)
 	to.nthreads = c->nthreads;
 	to.no_variant_default = c->bo.load != NULL;
 	return tui_run(&to);
+}
+
+/* A design option (design_check_options judges the combination). */
+static void
+take_design_option(cmdline *c, int opt, const char *arg)
+{
+	design_options *d = &c->dz;
+
+	d->given = 1;
+	switch (opt) {
+	case OPT_SENSITIVITY: d->sensitivity = 1; break;
+	case OPT_SIMULATED: d->simulated = 1; break;
+	case OPT_OPTIMISE: d->optimise = arg; break;
+	case OPT_FREE: d->frees[d->nfrees++] = arg; break;
+	case OPT_CONSTRAINT: d->constraints[d->nconstraints++] = arg; break;
+	case OPT_BAND: d->band = arg; break;
+	case OPT_WRITE_VARIANT: d->write_variant = arg; break;
+	case OPT_FIT: d->fit = arg; break;
+	default: d->measured = arg; break;
+	}
 }
 
 /* A study option.  -1 to go on, else the exit status of a bad one. */
@@ -465,7 +527,9 @@ main(int argc, char **argv)
 
 	memset(&c, 0, sizeof c);
 	c.bo.sets = calloc(argc > 0 ? argc : 1, sizeof *c.bo.sets);
-	if (c.bo.sets == NULL) {
+	c.dz.frees = calloc(argc > 0 ? argc : 1, sizeof *c.dz.frees);
+	c.dz.constraints = calloc(argc > 0 ? argc : 1, sizeof *c.dz.constraints);
+	if (c.bo.sets == NULL || c.dz.frees == NULL || c.dz.constraints == NULL) {
 		fputs("zmptui: out of memory\n", stderr);
 		return 2;
 	}
@@ -473,8 +537,12 @@ main(int argc, char **argv)
 	rc = parse_args(&c, argc, argv);
 	if (rc < 0)
 		rc = c.study_mode ? run_study(&c) : check_combinations(&c);
+	if (rc < 0 && !c.study_mode)
+		rc = design_check_options(&c.dz, &c.bo, c.batch);
 	if (rc < 0)
 		rc = run_front_end(&c);
 	free((void *)c.bo.sets);
+	free((void *)c.dz.frees);
+	free((void *)c.dz.constraints);
 	return rc;
 }

@@ -25,8 +25,8 @@ fail(const zmp_err *e)
 
 /* --set KEY=VALUE...: the value may carry a unit ("mass=2600 kg").  All
  * edits are validated together, as if they had been written in the file. */
-static int
-apply_sets(zmp_config *c, const char *const *args, int n, zmp_err *err)
+int
+batch_apply_sets(zmp_config *c, const char *const *args, int n, zmp_err *err)
 {
 	char **keys = calloc(n > 0 ? n : 1, sizeof *keys);
 	const char **vals = calloc(n > 0 ? n : 1, sizeof *vals);
@@ -127,7 +127,7 @@ load_configs(run *b, const zmp_batch_options *o, zmp_err *err)
 	b->base = config_load(o->load, err);
 	if (b->base == NULL)
 		return -1;
-	if (apply_sets(b->base, o->sets, o->nsets, err) != 0)
+	if (batch_apply_sets(b->base, o->sets, o->nsets, err) != 0)
 		return -1;
 	if (o->variant) {
 		b->var = config_load(o->variant, err);

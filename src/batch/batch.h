@@ -36,6 +36,13 @@ typedef struct zmp_batch_options {
 
 int batch_run(const zmp_batch_options *o);
 
+/* --set KEY=VALUE... (ARGS, N of them) applied to C, validated together;
+ * 0 or -1 with ERR ("--set: KEY: why").  Shared with design_run.c. */
+struct zmp_config;
+struct zmp_err;
+int batch_apply_sets(struct zmp_config *c, const char *const *args, int n,
+                     struct zmp_err *err);
+
 /* --list-keys: every key --set (and the designer's :set) takes for LOAD,
  * one a line, in the designer's order ([vehicle], payload.NAME.KEY, [test]);
  * LOAD NULL: the bundled baseline's, which are every file's (no payloads).

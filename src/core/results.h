@@ -127,6 +127,9 @@ typedef struct zmp_results {
 	 * vehicle result per amplitude, owned (results_free); NULL/0: none. */
 	zmp_vehicle_result *family;
 	int nfamily;
+	/* Design analyses of the baseline (core/design.h, doc/output.md §8),
+	 * owned (results_free); NULL: none. */
+	struct zmp_design *design;
 } zmp_results;
 
 /* A time history at one frequency (the trace view and export): how close

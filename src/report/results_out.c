@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "report/columns.h"
+#include "report/design_out.h"
 #include "report/json.h"
 #include "report/number.h"
 #include "report/table.h"
@@ -248,6 +249,8 @@ json_results(FILE *fp, const zmp_results *r, int full)
 		if (full)
 			json_delta(fp, &r->delta);
 	}
+	if (full)
+		report_design_json(fp, r->design);
 	fputs("}\n", fp);
 }
 
