@@ -144,6 +144,9 @@ tests_test_session_SOURCES = tests/test_session.c $(TEST_CORE)
 tests_test_session_LDADD = $(DESIGNER_LIBS)
 tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
+check_PROGRAMS += tests/test_design
+tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
+tests_test_design_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
 	tests/export.sh \
