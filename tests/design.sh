@@ -1,0 +1,171 @@
+#!/bin/sh
+# design.sh - the design analyses through the real binary (doc/output.md §8,
+# doc/physics.md §17): a sensitivity effect against a central difference
+# worked here from two --set runs; the optimiser against a brute-force scan
+# of the same one-key problem made here with --set; the variant file loaded
+# back; every bad-input path (exit status, message, nothing on stdout,
+# nothing written).
+#
+# Needs: POSIX sh, awk, python3 (JSON; without it the test is skipped).
+
+. "${top_srcdir:-$(dirname "$0")/..}/tests/lib.sh"
+
+U=$EXAMPLES/gmc2500-unladen.cfg
+if ! have python3; then
+	echo "$me: SKIP: python3 is needed to read the JSON"
+	exit 77
+fi
+
+# json FILE EXPR: print EXPR of the JSON document d in FILE.
+json() {
+	python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+}
+
+# metric NAME KEY=VALUE: the baseline's metric NAME after --set KEY=VALUE
+# (a metrics key, read with sed: python per run would be most of the test)
+metric() {
+	"$ZMPTUI" --batch -j1 --load "$U" --set "$2" --format json >"$T/m.json" 2>"$T/m.err" ||
+		{ echo nan; return 0; }
+	sed -n "s/.*\"$1\": \([^,}]*\).*/\1/p" "$T/m.json" | head -n 1
+}
+
+# near A B REL: |A - B| <= REL |B|
+near() {
+	awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d;
+		m = b < 0 ? -b : b; exit !(d <= r * m) }'
+}
+
+# ---- sensitivity: the effect is (m(+1 %) - m(-1 %)) / 2 -------------------
+expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --sensitivity --simulated --format json
+cp "$T/out" "$T/sim.json"
+expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --sensitivity --format json
+cp "$T/out" "$T/ana.json"
+check "the analytic block says so" \
+	[ "$(json "$T/ana.json" "d['sensitivity']['method'], d['sensitivity']['step_percent']")" = "analytic 1" ]
+check "the simulated block says so" \
+	[ "$(json "$T/sim.json" "d['sensitivity']['method']")" = simulated ]
+check "the baseline block is there" \
+	[ "$(json "$T/ana.json" "len(d['baseline']['points'])")" = 30 ]
+
+hand() {   # hand KEY VALUE METRIC: central difference from two --set runs
+	_p=$(metric "$3" "$1=$(awk -v v="$2" 'BEGIN { printf "%.17g", v * 1.01 }')")
+	_n=$(metric "$3" "$1=$(awk -v v="$2" 'BEGIN { printf "%.17g", v * 0.99 }')")
+	awk -v p="$_p" -v n="$_n" 'BEGIN { printf "%.12g\n", (p - n) / 2 }'
+}
+effect() {   # effect FILE KEY METRIC
+	json "$1" "[r['effects']['$3'] for r in d['sensitivity']['rows'] if r['key'] == '$2'][0]"
+}
+for km in "roll_stiffness 70450 peak_gain_db" "cornering_stiffness_rear 150000 peak_gain_db" \
+          "cg_height 0.747 critical_steer_deg" "roll_stiffness 70450 roll_freq_hz"; do
+	# shellcheck disable=SC2086
+	set -- $km
+	h=$(hand "$1" "$2" "$3")
+	e=$(effect "$T/sim.json" "$1" "$3")
+	check "simulated effect of $1 on $3 ($e) = hand difference ($h) within 5 %" near "$e" "$h" 0.05
+done
+# the linear critical steer and the roll mode are the same in both
+h=$(hand roll_stiffness 70450 roll_freq_hz)
+e=$(effect "$T/ana.json" roll_stiffness roll_freq_hz)
+check "analytic effect on roll_freq_hz ($e) = hand ($h)" near "$e" "$h" 0.05
+h=$(hand track_width 1.7 critical_steer_deg)
+e=$(effect "$T/ana.json" track_width critical_steer_deg)
+check "analytic effect of track_width on critical_steer_deg ($e) = hand ($h)" near "$e" "$h" 0.05
+check "product_inertia_xz = 0 is skipped with the reason" \
+	[ "$(json "$T/ana.json" "[s['reason'] for s in d['sensitivity']['skipped'] if s['key'] == 'product_inertia_xz'][0]")" = "value 0: a 1 % change is no change" ]
+check "ranked: the first row is not a zero row" \
+	[ "$(json "$T/ana.json" "max(abs(v) for v in d['sensitivity']['rows'][0]['effects'].values()) > 0")" = True ]
+# the table: a header and one row per key
+expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --sensitivity --format csv
+check "CSV header" [ "$(head -n 1 "$T/out")" = \
+	"key,value,unit,difference,peak_gain_db,notch_freq_hz,roll_freq_hz,critical_steer_deg,ssf,cop_peak_gain_db" ]
+check "CSV rows = JSON rows" [ "$(($(wc -l <"$T/out") - 1))" = \
+	"$(json "$T/ana.json" "len(d['sensitivity']['rows'])")" ]
+
+# ---- optimisation against a brute-force scan ------------------------------
+# min peak_gain_db over roll_stiffness 40000..150000 with roll_freq_hz <= 1.3
+# (the roll frequency rises with the stiffness, the gain falls: the optimum
+# is where the constraint binds)
+expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --optimise min:peak_gain_db \
+	--free roll_stiffness=40000..150000 --constraint 'roll_freq_hz <= 1.3' \
+	--format json --write-variant "$T/opt.cfg"
+cp "$T/out" "$T/opt.json"
+opt=$(json "$T/opt.json" "d['optimisation']['objective_value']")
+best=1e9
+k=40000
+while [ "$k" -le 150000 ]; do
+	g=$(metric peak_gain_db roll_stiffness=$k)
+	f=$(sed -n 's/.*"roll_freq_hz": \([^,}]*\).*/\1/p' "$T/m.json" | head -n 1)
+	best=$(awk -v a="$best" -v g="$g" -v f="$f" 'BEGIN { print (f <= 1.3 && g < a) ? g : a }')
+	k=$((k + 2500))
+done
+check "optimum $opt at least as low as the scan's $best (within 0.01 dB)" \
+	awk -v o="$opt" -v b="$best" 'BEGIN { exit !(o <= b + 0.01) }'
+check "the constraint is active and met" \
+	[ "$(json "$T/opt.json" "d['optimisation']['constraints'][0]['active'] and d['optimisation']['constraints'][0]['value'] <= 1.3 + 1e-9 and d['optimisation']['constraints'][0]['expr']")" = "roll_freq_hz<=1.3" ]
+check "converged, counted, named the variant" \
+	[ "$(json "$T/opt.json" "*[d['optimisation'][k] for k in ('converged', 'variant_file', 'band_hz')], d['optimisation']['evaluations'] > 5, d['optimisation']['start']['roll_stiffness']")" = "True $T/opt.cfg None True 70450" ]
+# the variant: includes the baseline, sets the changed key only, says how
+check "variant includes the baseline" grep -q "^include = \"$U\"" "$T/opt.cfg"
+check "variant says how it was made" grep -q '^# .*--optimise min:peak_gain_db' "$T/opt.cfg"
+check "variant sets roll_stiffness and the name only" \
+	[ "$(grep -c '^[a-z_]* = ' "$T/opt.cfg")" = 3 ]
+"$ZMPTUI" --batch -j1 --load "$T/opt.cfg" --format json >"$T/v.json"
+check "the variant reproduces the optimum" near \
+	"$(json "$T/v.json" "d['baseline']['metrics']['peak_gain_db']")" "$opt" 1e-9
+
+# unconstrained and monotone: the optimum is on the bound
+expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --optimise max:critical_steer_deg \
+	--free roll_stiffness=40000..150000 --format json
+check "a monotone objective ends on its bound" near \
+	"$(json "$T/out" "d['optimisation']['optimum']['roll_stiffness']")" 150000 1e-6
+# a band limits the gain metric; units on the bounds
+expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --optimise min:peak_gain_db \
+	--free 'cg_height=70cm..0.8 m' --band 1..3Hz --format json
+check "band and units" [ "$(json "$T/out" "d['optimisation']['band_hz'], d['optimisation']['optimum']['cg_height'] >= 0.7 - 1e-12")" = "[1, 3] True" ]
+# TSV
+expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --optimise min:peak_gain_db \
+	--free roll_stiffness=40000..150000 --constraint 'roll_freq_hz<=1.3'
+check "TSV of the optimisation" [ "$(cut -f1 "$T/out" | tr '\n' ' ')" = \
+	"item min:peak_gain_db roll_stiffness roll_freq_hz<=1.3 evaluations converged " ]
+
+# ---- bad input: exit status, message, nothing on stdout, nothing written ---
+refused() {   # refused CODE PATTERN ARGS...
+	_c=$1 _p=$2
+	shift 2
+	rm -f "$T/bad.cfg"
+	expect_exit "$_c" "$ZMPTUI" "$@" && {
+		expect_quiet_failure "$*"
+		grep_err "$_p" "$*"
+	}
+	check "no variant file after: $*" [ ! -e "$T/bad.cfg" ]
+}
+O="--batch -j1 --load $U --write-variant $T/bad.cfg --optimise"
+# shellcheck disable=SC2086
+{
+refused 2 "roll_stifness: unknown key" $O min:peak_gain_db --free roll_stifness=1..2
+refused 2 "unknown metric" $O min:peak_gain --free roll_stiffness=1..2
+refused 2 "min:METRIC or max:METRIC" $O peak_gain_db --free roll_stiffness=1..2
+refused 2 "LO must be below HI" $O min:peak_gain_db --free roll_stiffness=9e4..5e4
+refused 2 "LO must be below HI" $O min:peak_gain_db --free roll_stiffness=5e4..5e4
+refused 2 "KEY=LO..HI" $O min:peak_gain_db --free roll_stiffness=5e4
+refused 2 "outside the bounds" $O min:peak_gain_db --free roll_stiffness=8e4..9e4
+refused 2 "expected METRIC>=X" $O min:peak_gain_db --free roll_stiffness=5e4..9e4 --constraint 'roll_freq_hz=1'
+refused 2 "unknown metric 'rol_freq_hz'" $O min:peak_gain_db --free roll_stiffness=5e4..9e4 --constraint 'rol_freq_hz>=1'
+refused 2 "--band" $O min:peak_gain_db --free roll_stiffness=5e4..9e4 --band 3..1
+refused 2 "not a real-valued key" $O min:peak_gain_db --free name=1..2
+refused 2 "needs at least one --free" $O min:peak_gain_db
+refused 1 "infeasible" $O min:peak_gain_db --free roll_stiffness=5e4..9e4 --constraint 'roll_freq_hz>=3'
+refused 2 "go with --optimise" --batch --load "$U" --sensitivity --free roll_stiffness=1..2
+refused 2 "--simulated goes with --sensitivity" $O min:peak_gain_db --free roll_stiffness=5e4..9e4 --simulated
+refused 2 "give one of" --batch --load "$U" --sensitivity --optimise min:ssf --free track_width=1..2
+refused 2 "go with --batch" --load "$U" --sensitivity
+refused 2 "do not go with" --batch --load "$U" --variant "$U" --sensitivity
+refused 2 "--write-variant goes with" --batch --load "$U" --sensitivity --write-variant "$T/bad.cfg"
+refused 2 "--fit needs --measured" --batch --load "$U" --fit roll_stiffness
+refused 2 "--fit needs --measured, not yet built" --batch --load "$U" --fit roll_stiffness --measured "$T/none.csv"
+refused 2 "--set" --batch --load "$U" --set roll_stiffness=-1 --sensitivity
+}
+# a folder that does not exist: nothing printed
+expect_exit 2 "$ZMPTUI" --batch -j1 --load "$U" --optimise min:ssf --free track_width=1.6..1.8 \
+	--write-variant "$T/no/such/v.cfg" && expect_quiet_failure "variant into a missing folder"
+finish
