@@ -99,6 +99,8 @@ row "the same, linked against GSL" "$W_emptygsl" "$C_emptygsl" \
 
 echo
 "$BENCHDIR/sweep_bench" "$CFG" 101 || echo "  (sweep_bench failed)"
+echo
+"$BENCHDIR/design_bench" "$CFG" 11 || echo "  (design_bench failed)"
 
 # Accuracy.
 acc() {
