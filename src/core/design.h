@@ -157,7 +157,8 @@ typedef struct zmp_optimisation {
 	int converged, feasible;
 	double violation;             /* the least total relative violation seen */
 	char variant_file[4096];      /* "" none */
-	/* objective (penalised) after each evaluation, for the history plot */
+	/* the objective after each evaluation, for the history plot (NAN where
+	 * a constraint was violated or the engine refused the set) */
 	int nhistory;
 	double *history;
 } zmp_optimisation;

@@ -141,7 +141,7 @@ penalised(const gsl_vector *u, void *params)
 	}
 	if (rc > 0) {
 		c->o->refused++;
-		record(c, REFUSED);
+		record(c, NAN);
 		return REFUSED;
 	}
 	if (p->maximise)
@@ -158,7 +158,8 @@ penalised(const gsl_vector *u, void *params)
 		if (c->best_f == HUGE_VAL)
 			memcpy(c->best_m, cm, sizeof cm);
 	}
-	record(c, p->maximise ? -f : f);
+	/* the history is the objective itself where every constraint is met */
+	record(c, viol == 0 ? (p->maximise ? -obj : obj) : NAN);
 	if (c->ctl && c->ctl->progress)
 		c->ctl->progress(c->ctl->progress_ctx, c->o->evaluations, p->max_evaluations > 0
 		                 ? p->max_evaluations : 400 * p->nfree);

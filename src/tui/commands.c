@@ -9,6 +9,7 @@
  */
 #include "tui/tui_int.h"
 #include "tui/cmdparse.h"
+#include "tui/designjob.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -395,6 +396,25 @@ cmd_study(tui *t, char *args)
 	return r;
 }
 
+/* The design analyses (designjob.c): the batch options' words. */
+static tui_react
+cmd_sensitivity(tui *t, char *args)
+{
+	return designjob_start(t, DJ_SENS, args);
+}
+
+static tui_react
+cmd_optimise(tui *t, char *args)
+{
+	return designjob_start(t, DJ_OPT, args);
+}
+
+static tui_react
+cmd_fit(tui *t, char *args)
+{
+	return designjob_start(t, DJ_FIT, args);
+}
+
 /* Indexed by cmd_id (cmdparse.h, which names them): what runs and what the
  * help says, so help cannot drift from dispatch.  USAGE is shown as
  * ":NAME USAGE"; an alias (same function) with HELP NULL is listed on its
@@ -435,6 +455,16 @@ static const struct cmd_entry {
 	                "and list them (j/k select, Enter opens a case as the variant, "
 	                "Esc the plots); without FILE, show the loaded study again; an "
 	                "edit or the next :study cancels a running one" },
+	[CMD_SENSITIVITY] = { cmd_sensitivity, "[--simulated]", "the tornado of the shown "
+	                      "vehicle: each headline metric's change for +1 % of each "
+	                      "vehicle, tyre and payload key (b/v: baseline/variant, j/k, "
+	                      "Esc the plots); an edit cancels a running one" },
+	[CMD_OPTIMISE] = { cmd_optimise, "min:M|max:M --free KEY=LO..HI ... [--constraint "
+	                   "'M>=X'] [--band F1..F2] [--write-variant FILE]",
+	                   "optimise the shown vehicle as --optimise does; the optimum "
+	                   "opens as the variant" },
+	[CMD_FIT] = { cmd_fit, "KEYS --measured LOG.csv", "fit KEYS to a measured log "
+	              "(not yet built: the measured-log path)" },
 };
 
 tui_react

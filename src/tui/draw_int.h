@@ -44,6 +44,8 @@ int draw_editor_width(int cols);   /* the left panel's columns at COLS */
 void draw_editor(const tui *t, int y0, int x0, int h, int w, draw_cursor *cur);
 /* draw_plots.c */
 void draw_plots(const tui *t, int y0, int x0, int h, int w);
+/* draw_design.c */
+void draw_design_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_study.c */
 void draw_study_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_status.c */

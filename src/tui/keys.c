@@ -208,7 +208,10 @@ keys_normal(tui *t, int ch)
 	if (draw_msg_two_lines(t, COLS))
 		t->msg[0] = '\0';   /* read: the status row is the sweep's again */
 	int known;
-	tui_react r = studyjob_key(t, ch, &known);
+	tui_react r = designjob_key(t, ch, &known);
+	if (known)
+		return r;
+	r = studyjob_key(t, ch, &known);
 	if (known)
 		return r;
 	r = key_view(t, ch, &known);

@@ -81,6 +81,11 @@ tui_after_edit(tui *t)
 		snprintf(t->msg + n, sizeof t->msg - n, "%s(study cancelled: :study shows it)",
 		         n ? "; " : "");
 	}
+	if (designjob_cancel(t)) {   /* of the parameters before the edit too */
+		size_t n = strlen(t->msg);
+		snprintf(t->msg + n, sizeof t->msg - n, "%s(design analysis cancelled)",
+		         n ? "; " : "");
+	}
 	return TR_REDRAW;
 }
 
@@ -465,12 +470,13 @@ loop(tui *t)
 					break;
 			}
 		}
-		struct pollfd fds[5] = {
+		struct pollfd fds[6] = {
 			{ .fd = STDIN_FILENO, .events = POLLIN },
 			{ .fd = t->selfpipe[0], .events = POLLIN },
 			{ .fd = session_notify_fd(&t->ses), .events = POLLIN },
 			{ .fd = jobs_fd(t), .events = POLLIN },
 			{ .fd = studyjob_fd(t), .events = POLLIN },
+			{ .fd = designjob_fd(t), .events = POLLIN },
 		};
 		/* While a sweep runs, wake now and then even without a byte: the
 		 * last point's byte can come before the workers are done.  A
@@ -479,7 +485,7 @@ loop(tui *t)
 		int jt = jobs_timeout_ms(t);
 		if (jt >= 0 && (timeout < 0 || jt < timeout))
 			timeout = jt;
-		int n = poll(fds, 5, timeout);
+		int n = poll(fds, 6, timeout);
 		if (n < 0) {
 			if (errno == EINTR)
 				continue;
@@ -515,6 +521,8 @@ loop(tui *t)
 		tui_apply(t, jobs_poll(t));
 		if (fds[4].revents & POLLIN)
 			tui_apply(t, studyjob_poll(t));
+		if (fds[5].revents & POLLIN)
+			tui_apply(t, designjob_poll(t));
 	}
 }
 
@@ -611,6 +619,7 @@ tui_run(const zmp_tui_options *o)
 	}
 	jobs_fini(&t);
 	studyjob_fini(&t);
+	designjob_fini(&t);
 	cmdline_fini(&t);
 	prompt_drop(&t);
 	term_restore();

@@ -130,6 +130,8 @@ typedef struct tui {
 	struct tui_jobs *jobs;     /* jobs.c's own state */
 	int study_view;            /* ':study': the study's cases on the right */
 	struct tui_study *study;   /* studyjob.c's: the loaded study, or NULL */
+	int design_view;           /* ':sensitivity', ':optimise': the design view */
+	struct tui_design *design; /* designjob.c's, or NULL before the first */
 	int study_pipe[2];         /* its workers wake the main loop (-1: none yet) */
 
 	int ascii;                 /* 7-bit glyphs only */
@@ -233,6 +235,18 @@ void studyjob_fini(tui *t);
 int studyjob_fd(const tui *t);
 tui_react studyjob_poll(tui *t);
 tui_react studyjob_key(tui *t, int ch, int *known);
+
+/* designjob.c (designjob.h): ':sensitivity', ':optimise', ':fit' (KIND:
+ * DJ_*) on a worker thread; designjob_cancel() stops a running one (1 if
+ * one ran); designjob_key() is the design view's keys. */
+tui_react designjob_start(tui *t, int kind, char *args);
+int designjob_running(const tui *t);
+int designjob_progress(const tui *t, int *done, int *total);
+int designjob_cancel(tui *t);
+void designjob_fini(tui *t);
+int designjob_fd(const tui *t);
+tui_react designjob_poll(tui *t);
+tui_react designjob_key(tui *t, int ch, int *known);
 
 /* keys.c */
 tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */

@@ -1,0 +1,409 @@
+/* designjob.c - the design analyses' commands and their worker thread
+ * (designjob.h says who owns what).
+ *
+ * The words are the batch options' (doc/output.md §8): ':sensitivity
+ * [--simulated]', ':optimise min:METRIC --free KEY=LO..HI ... [--constraint
+ * 'M>=X']... [--band F1..F2] [--write-variant FILE]', ':fit KEYS --measured
+ * LOG.csv'.  Cancelling (the next edit, the next analysis): the flag is
+ * checked between evaluations, each of which is a sweep of milliseconds,
+ * so the join is short. */
+#include "tui/tui_int.h"
+#include "tui/designjob.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <curses.h>
+
+static void
+poke(tui_design *st)
+{
+	char b = 1;
+
+	if (write(st->pipe[1], &b, 1) < 0) {
+		/* full: the main loop has bytes to wake it already */
+	}
+}
+
+static void
+progress(void *ctx, int done, int total)
+{
+	tui_design *st = ctx;
+
+	atomic_store(&st->done, done);
+	atomic_store(&st->total, total);
+	poke(st);
+}
+
+static void *
+worker(void *arg)
+{
+	tui_design *st = arg;
+	design_ctl ctl = { st->kind == DJ_SENS ? st->simulated : 1, st->nthreads,
+	                   &st->cancel, progress, st };
+
+	st->rc = 0;
+	if (st->kind == DJ_SENS) {
+		st->sens = design_sensitivity(st->cfg, &ctl, &st->err);
+		st->rc = st->sens ? 0 : -1;
+	} else {
+		st->opt = design_optimise(st->cfg, &st->p, &ctl, &st->best, &st->err);
+		st->rc = st->opt ? 0 : -1;
+	}
+	atomic_store(&st->total, -1);   /* the end, for the poll */
+	poke(st);
+	return NULL;
+}
+
+static void
+clear_results(tui_design *st)
+{
+	design_sensitivity_free(st->sens);
+	design_optimisation_free(st->opt);
+	config_free(st->best);
+	config_free(st->cfg);
+	st->sens = NULL;
+	st->opt = NULL;
+	st->best = st->cfg = NULL;
+	st->opened = 0;
+	st->sel = 0;
+}
+
+static void
+join(tui_design *st)
+{
+	if (!st->running)
+		return;
+	pthread_join(st->th, NULL);
+	st->running = 0;
+	st->ended = 1;
+	st->seconds = session_now() - st->t0;
+}
+
+int
+designjob_running(const tui *t)
+{
+	return t->design && t->design->running;
+}
+
+int
+designjob_progress(const tui *t, int *done, int *total)
+{
+	if (!designjob_running(t))
+		return 0;
+	*done = atomic_load(&t->design->done);
+	*total = atomic_load(&t->design->total);
+	return 1;
+}
+
+int
+designjob_cancel(tui *t)
+{
+	if (!designjob_running(t))
+		return 0;
+	atomic_store(&t->design->cancel, 1);
+	join(t->design);
+	return 1;
+}
+
+void
+designjob_fini(tui *t)
+{
+	tui_design *st = t->design;
+
+	if (st == NULL)
+		return;
+	designjob_cancel(t);
+	clear_results(st);
+	for (int k = 0; k < 2; k++)
+		if (st->pipe[k] >= 0)
+			close(st->pipe[k]);
+	free(st);
+	t->design = NULL;
+}
+
+int
+designjob_fd(const tui *t)
+{
+	return t->design ? t->design->pipe[0] : -1;
+}
+
+static tui_design *
+state(tui *t)
+{
+	if (t->design)
+		return t->design;
+	tui_design *st = calloc(1, sizeof *st);
+	if (st == NULL)
+		return NULL;
+	if (pipe(st->pipe) < 0) {
+		free(st);
+		return NULL;
+	}
+	for (int k = 0; k < 2; k++) {
+		fcntl(st->pipe[k], F_SETFL, O_NONBLOCK);
+		fcntl(st->pipe[k], F_SETFD, FD_CLOEXEC);
+	}
+	t->design = st;
+	return st;
+}
+
+/* ---- the words ------------------------------------------------------- */
+
+#define MAX_WORDS 64
+
+/* ARGS cut into words in place: blanks separate, '...' or "..." keep
+ * blanks (and the quotes go). */
+static int
+split_words(char *s, char **w, int max)
+{
+	int n = 0;
+
+	while (*s && n < max) {
+		while (*s == ' ' || *s == '\t')
+			s++;
+		if (*s == '\0')
+			break;
+		char *out = s;
+		w[n++] = out;
+		char q = 0;
+		while (*s && (q || (*s != ' ' && *s != '\t'))) {
+			if (!q && (*s == '\'' || *s == '"'))
+				q = *s++;
+			else if (q && *s == q)
+				q = 0, s++;
+			else
+				*out++ = *s++;
+		}
+		if (*s)
+			s++;
+		*out = '\0';
+	}
+	return n;
+}
+
+/* ':optimise' words into ST's problem.  0 or -1 with ERR. */
+static int
+parse_optimise(tui_design *st, const zmp_config *c, char **w, int n, zmp_err *err)
+{
+	memset(&st->p, 0, sizeof st->p);
+	st->write_variant[0] = '\0';
+	if (n < 1)
+		return zmp_err_set(err, ZMP_EINPUT, "usage: :optimise min:METRIC|max:METRIC "
+		                   "--free KEY=LO..HI [--constraint 'M>=X'] [--band F1..F2] "
+		                   "[--write-variant FILE]");
+	if (design_parse_objective(&st->p, w[0], err) != 0)
+		return -1;
+	for (int i = 1; i < n; i++) {
+		const char *o = w[i], *a = i + 1 < n ? w[i + 1] : NULL;
+		if (a == NULL)
+			return zmp_err_set(err, ZMP_EINPUT, ":optimise: %s needs a value", o);
+		int rc = strcmp(o, "--free") == 0 ? design_parse_free(&st->p, c, a, err)
+		       : strcmp(o, "--constraint") == 0 ? design_parse_constraint(&st->p, a, err)
+		       : strcmp(o, "--band") == 0 ? design_parse_band(&st->p, a, err)
+		       : strcmp(o, "--write-variant") == 0
+		         ? (snprintf(st->write_variant, sizeof st->write_variant, "%s", a), 0)
+		       : zmp_err_set(err, ZMP_EINPUT, ":optimise: '%s' is not --free, "
+		                     "--constraint, --band or --write-variant", o);
+		if (rc != 0)
+			return -1;
+		i++;
+	}
+	if (st->p.nfree == 0)
+		return zmp_err_set(err, ZMP_EINPUT, ":optimise needs at least one --free "
+		                   "KEY=LO..HI");
+	return 0;
+}
+
+/* Start KIND on the shown vehicle with ARGS. */
+tui_react
+designjob_start(tui *t, int kind, char *args)
+{
+	tui_design *st = state(t);
+	char buf[1024], *w[MAX_WORDS];
+	zmp_err e;
+	int n;
+
+	if (st == NULL)
+		return tui_message(t, 1, "design analyses: %s", strerror(errno));
+	snprintf(buf, sizeof buf, "%s", args);
+	n = split_words(buf, w, MAX_WORDS);
+	if (kind == DJ_FIT)
+		return tui_message(t, 1, ":fit needs --measured, not yet built: the "
+		                   "measured-log path (doc/physics.md §15) has not landed");
+	const zmp_config *c = tui_shown_config(t);
+	designjob_cancel(t);
+	int simulated = 0;
+	if (kind == DJ_SENS) {
+		for (int i = 0; i < n; i++) {
+			if (strcmp(w[i], "--simulated") != 0)
+				return tui_message(t, 1, ":sensitivity: '%s' is not --simulated", w[i]);
+			simulated = 1;
+		}
+	} else if (parse_optimise(st, c, w, n, &e) != 0) {
+		return tui_message(t, 1, "%s", e.msg);
+	}
+	clear_results(st);
+	st->cfg = config_dup(c);
+	if (st->cfg == NULL)
+		return tui_message(t, 1, "out of memory");
+	st->kind = kind;
+	st->which = t->ses.c[t->shown].cfg ? t->shown : SES_BASE;
+	st->simulated = simulated;
+	snprintf(st->words, sizeof st->words, "%s", args);
+	atomic_store(&st->cancel, 0);
+	atomic_store(&st->done, 0);
+	atomic_store(&st->total, 0);
+	st->nthreads = t->ses.nthreads;
+	st->ended = 0;
+	st->t0 = session_now();
+	if (pthread_create(&st->th, NULL, worker, st) != 0) {
+		st->ended = 1;
+		return tui_message(t, 1, "cannot start a thread");
+	}
+	st->running = 1;
+	t->design_view = 1;
+	return tui_message(t, 0, "%s of the %s running (Esc: the plots; an edit cancels it)",
+	                   kind == DJ_SENS ? "sensitivity" : "optimisation",
+	                   tui_vehicle_name(t, st->which));
+}
+
+/* The optimum as the variant: from the variant file when one was written
+ * (so :w saves there), else the config in memory. */
+static tui_react
+open_optimum(tui *t)
+{
+	tui_design *st = t->design;
+	zmp_err e;
+
+	if (st->best == NULL || st->opened)
+		return TR_NONE;
+	if (session_load_drops(&t->ses, SES_VAR))
+		return tui_message(t, 0, "optimum found; the variant has unsaved edits: Enter "
+		                   "in the design view opens the optimum as the variant");
+	int rc;
+	if (st->write_variant[0]) {
+		rc = session_load(&t->ses, SES_VAR, st->write_variant, &e);
+	} else {
+		zmp_config *c = config_dup(st->best);
+		rc = c ? session_load_config(&t->ses, SES_VAR, c, "variant: the optimum", &e) : -1;
+		if (c == NULL)
+			zmp_err_set(&e, ZMP_ESYSTEM, "out of memory");
+	}
+	if (rc < 0)
+		return tui_message(t, 1, "%s", e.msg);
+	st->opened = 1;
+	if (!t->lower_set)
+		t->lower = LOWER_DELTA;
+	return TR_REDRAW;
+}
+
+static tui_react
+finished(tui *t)
+{
+	tui_design *st = t->design;
+	zmp_err e;
+
+	join(st);
+	if (st->rc != 0)
+		return tui_message(t, st->err.cls != ZMP_ECANCEL, "%s", st->err.msg);
+	if (st->kind == DJ_SENS)
+		return tui_message(t, 0, "sensitivity of the %s (%s): %d keys in %.2f s "
+		                   "(j/k select, b/v the vehicle, Esc the plots)",
+		                   tui_vehicle_name(t, st->which),
+		                   st->simulated ? "simulated" : "analytic", st->sens->nrows,
+		                   st->seconds);
+	zmp_optimisation *o = st->opt;
+	if (!o->feasible)
+		return tui_message(t, 1, "optimisation infeasible: least violation %.4g after %d "
+		                   "evaluations (nothing opened)", o->violation, o->evaluations);
+	if (st->write_variant[0]) {
+		const char *keys[DESIGN_MAX_FREE];
+		char how[1200];
+		for (int i = 0; i < o->nfree; i++)
+			keys[i] = o->free[i].key;
+		snprintf(how, sizeof how, "Made by the zmptui designer: :optimise %s", st->words);
+		if (design_write_variant(st->cfg, st->best, keys, o->nfree, how, st->write_variant,
+		                         &e) != 0)
+			return tui_message(t, 1, "%s", e.msg);
+		snprintf(o->variant_file, sizeof o->variant_file, "%s", st->write_variant);
+	}
+	tui_react r = open_optimum(t);
+	if (t->msg[0] && t->msg_err)
+		return r;
+	tui_message(t, 0, "%s = %.6g (from %.6g) in %d evaluations%s; the optimum is the "
+	            "variant (u undoes)", o->objective, o->objective_value, o->objective_start,
+	            o->evaluations, o->converged ? "" : ", not converged");
+	return r | tui_after_edit(t);
+}
+
+tui_react
+designjob_poll(tui *t)
+{
+	tui_design *st = t->design;
+	char buf[256];
+	int got = 0;
+
+	if (st == NULL)
+		return TR_NONE;
+	while (read(st->pipe[0], buf, sizeof buf) > 0)
+		got = 1;
+	if (!got)
+		return TR_NONE;
+	if (st->running && atomic_load(&st->total) < 0)
+		return finished(t);
+	return TR_REDRAW;
+}
+
+tui_react
+designjob_key(tui *t, int ch, int *known)
+{
+	tui_design *st = t->design;
+	int nrows;
+
+	*known = 0;
+	if (!t->design_view || st == NULL)
+		return TR_NONE;
+	nrows = st->ended && st->sens ? st->sens->nrows : 0;
+	*known = 1;
+	switch (ch) {
+	case 'j': case KEY_DOWN:
+		st->sel += st->sel + 1 < nrows;
+		return TR_REDRAW;
+	case 'k': case KEY_UP:
+		st->sel -= st->sel > 0;
+		return TR_REDRAW;
+	case 'b': case 'v': {
+		if (st->kind != DJ_SENS || st->running)
+			break;
+		int which = ch == 'b' ? SES_BASE : SES_VAR;
+		if (t->ses.c[which].cfg == NULL)
+			return tui_message(t, 1, "no variant loaded");
+		t->shown = which;
+		char words[32];
+		snprintf(words, sizeof words, "%s", st->simulated ? "--simulated" : "");
+		return designjob_start(t, DJ_SENS, words);
+	}
+	case '\n': case '\r': case KEY_ENTER:
+		if (st->ended && st->best && !st->opened) {
+			zmp_err e;
+			zmp_config *c = config_dup(st->best);
+			if (c == NULL || session_load_config(&t->ses, SES_VAR, c, "variant: the optimum",
+			                                     &e) < 0)
+				return tui_message(t, 1, "%s", c ? e.msg : "out of memory");
+			st->opened = 1;
+			return tui_after_edit(t);
+		}
+		return TR_NONE;
+	case 27: case 't':
+		t->design_view = 0;
+		t->msg[0] = '\0';
+		return TR_REDRAW;
+	}
+	*known = 0;
+	return TR_NONE;
+}
