@@ -128,6 +128,31 @@ expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --optimise min:peak_gain_db \
 check "TSV of the optimisation" [ "$(cut -f1 "$T/out" | tr '\n' ' ')" = \
 	"item min:peak_gain_db roll_stiffness roll_freq_hz<=1.3 evaluations converged " ]
 
+# ---- exports: the tornado, the history (scripts and data; no rendering) ----
+ZMPTUI_GNUPLOT= "$ZMPTUI" --batch -j1 --load "$U" --sensitivity --export "$T/ex1" \
+	>"$T/out" 2>"$T/err"
+check "--sensitivity --export: exit 0" [ $? = 0 ]
+check "tornado.gp and tornado.dat written" [ -s "$T/ex1/tornado.gp" -a -s "$T/ex1/tornado.dat" ]
+check "tornado.dat has a row per key" [ "$(grep -vc '^#' "$T/ex1/tornado.dat")" = \
+	"$(json "$T/ana.json" "len(d['sensitivity']['rows'])")" ]
+check "tornado.dat's first key is the top of the ranking" [ "$(grep -v '^#' "$T/ex1/tornado.dat" | head -n 1 | cut -f1)" = \
+	"$(json "$T/ana.json" "d['sensitivity']['rows'][0]['key']")" ]
+check "results.json in the export carries the block" \
+	[ "$(json "$T/ex1/results.json" "d['sensitivity']['method']")" = analytic ]
+ZMPTUI_GNUPLOT= "$ZMPTUI" --batch -j1 --load "$U" --optimise min:peak_gain_db \
+	--free roll_stiffness=40000..150000 --constraint 'roll_freq_hz<=1.3' --format json \
+	--export "$T/ex2" >"$T/out" 2>"$T/err"
+check "history.dat has a row per evaluation" [ "$(grep -vc '^#' "$T/ex2/history.dat")" = \
+	"$(json "$T/out" "d['optimisation']['evaluations']")" ]
+check "history.gp written" [ -s "$T/ex2/history.gp" ]
+# the least objective in the history is the optimum
+check "the history's least value is the optimum" near \
+	"$(grep -v '^#' "$T/ex2/history.dat" | awk '$2 != "NaN" && (m == "" || $2 < m) { m = $2 } END { print m }')" \
+	"$(json "$T/out" "d['optimisation']['objective_value']")" 1e-9
+mkdir "$T/full" && : >"$T/full/x"
+expect_exit 2 "$ZMPTUI" --batch -j1 --load "$U" --sensitivity --export "$T/full" &&
+	expect_quiet_failure "--export into a folder that is not empty"
+
 # ---- bad input: exit status, message, nothing on stdout, nothing written ---
 refused() {   # refused CODE PATTERN ARGS...
 	_c=$1 _p=$2

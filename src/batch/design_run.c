@@ -14,6 +14,7 @@
 #include "core/err.h"
 #include "core/results.h"
 #include "core/sweep.h"
+#include "export/export.h"
 #include "report/design_out.h"
 #include "report/results_out.h"
 #include "report/version.h"
@@ -44,10 +45,9 @@ design_check_options(const design_options *d, const zmp_batch_options *bo, int b
 	if (!batch && !bo->check)
 		return refuse("--sensitivity, --optimise and --fit go with --batch (in the "
 		              "designer: :sensitivity, :optimise, :fit)");
-	if (bo->check || bo->variant || bo->trace || bo->export_dir || bo->namplitudes ||
-	    bo->critical)
+	if (bo->check || bo->variant || bo->trace || bo->namplitudes || bo->critical)
 		return refuse("--sensitivity, --optimise and --fit do not go with --check, "
-		              "--variant, --trace, --export, --amplitudes or --critical");
+		              "--variant, --trace, --amplitudes or --critical");
 	if (d->simulated && !d->sensitivity)
 		return refuse("--simulated goes with --sensitivity (--optimise always runs "
 		              "the full sweep)");
@@ -236,6 +236,31 @@ print_out(drun *r, const zmp_batch_options *bo, zmp_err *err)
 	return 0;
 }
 
+/* --export DIR: the baseline's export with the analysis's plots (tornado,
+ * history, fit); the exit status (0 done). */
+static int
+write_export(drun *r, const zmp_batch_options *bo, zmp_err *err)
+{
+	export_options eo;
+	export_report rep;
+
+	memset(&eo, 0, sizeof eo);
+	eo.dir = bo->export_dir;
+	eo.force = bo->force;
+	eo.render = 1;
+	eo.config[0] = r->base;
+	if (export_write(&eo, &r->res, NULL, NULL, &rep, err) != 0)
+		return fail(err);
+	if (rep.render_failed) {
+		fprintf(stderr, "zmptui: %s: scripts and data written, rendering failed: %s\n",
+		        rep.dir, rep.note);
+		return 1;
+	}
+	if (rep.note[0])
+		fprintf(stderr, "zmptui: %s: %s\n", rep.dir, rep.note);
+	return 0;
+}
+
 static int
 run_steps(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *err)
 {
@@ -256,6 +281,11 @@ run_steps(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err
 	}
 	if (d->write_variant && write_variant(r, d, bo, err) != 0)
 		return fail(err);
+	if (bo->export_dir) {
+		int status = write_export(r, bo, err);
+		if (status != 0)
+			return status;
+	}
 	return print_out(r, bo, err);
 }
 
@@ -269,6 +299,9 @@ design_batch(const design_options *d, const zmp_batch_options *bo)
 	memset(&r, 0, sizeof r);
 	zmp_err_clear(&err);
 	zmp_core_init();
+	/* refuse a full export folder now, not after the analysis */
+	if (bo->export_dir && export_check_target(bo->export_dir, bo->force, &err) != 0)
+		return fail(&err);
 	status = run_steps(&r, d, bo, &err);
 	results_free(&r.res);
 	config_free(r.best);

@@ -57,6 +57,8 @@ write_files(ex *x, const char **stems)
 			ex_write_trace_plot(x);
 		stems[nstems++] = "trace";
 	}
+	if (!x->failed)
+		nstems = ex_write_design(x, stems, nstems);
 	for (int i = 0; i < 2 && !x->failed; i++)
 		if (x->cfg[i] && (i == 0 || r->has_variant))
 			ex_write_params(x, i);
@@ -76,7 +78,7 @@ export_write(const export_options *o, const zmp_results *r, const zmp_trace *bas
              const zmp_trace *var_trace, export_report *rep, zmp_err *err)
 {
 	char path[PATH_MAX], parent[PATH_MAX];
-	const char *stems[4];
+	const char *stems[8];
 	int nstems;
 	locale_t cloc, oldloc = (locale_t)0;
 	ex x;

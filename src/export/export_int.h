@@ -24,6 +24,7 @@
 #include "core/err.h"
 #include "core/results.h"
 #include "export/export.h"
+#include "report/number.h"
 #include "report/results_out.h"
 
 /* One export in the making. */
@@ -71,9 +72,22 @@ double ex_trace_peak(const zmp_trace *tr);
 
 /* ---- scripts.c --------------------------------------------------------- */
 
+/* What every script shares (design_export.c's too): a number (NaN for
+ * one that is not finite), the preamble choosing the terminal, the end. */
+report_numstr gp_n(double v);
+void gp_preamble(FILE *fp, const char *stem, const char *what, const char *data, int w,
+                 int h);
+void gp_epilogue(FILE *fp);
 void ex_write_bode(ex *x, int phase);
 void ex_write_delta_plot(ex *x);
 void ex_write_trace_plot(ex *x);
+
+/* ---- design_export.c -------------------------------------------------- */
+
+/* The design analyses' scripts and data (X->r->design, if any): tornado,
+ * history, fit; their stems appended to STEMS from NSTEMS on.  Returns the
+ * new count. */
+int ex_write_design(ex *x, const char **stems, int nstems);
 
 /* ---- summary.c --------------------------------------------------------- */
 

@@ -18,7 +18,7 @@
 
 /* A number in a script; gnuplot's NaN (an undefined value) for one that
  * is not finite, which only a partial result has. */
-static report_numstr
+report_numstr
 gp_n(double v)
 {
 	report_numstr n = report_n(v);
@@ -48,7 +48,7 @@ same_test(const zmp_test *a, const zmp_test *b)
 }
 
 /* Preamble: how to run it, and the terminal chosen on the command line. */
-static void
+void
 gp_preamble(FILE *fp, const char *stem, const char *what, const char *data, int w, int h)
 {
 	fprintf(fp,
@@ -93,7 +93,7 @@ gp_preamble(FILE *fp, const char *stem, const char *what, const char *data, int 
 	        w, h, w, h, stem, w, h, stem, w / 150.0, h / 150.0, w / 150.0, h / 150.0, stem);
 }
 
-static void
+void
 gp_epilogue(FILE *fp)
 {
 	fputs("if (term eq 'png' || term eq 'svg' || term eq 'pdf') {\n"
