@@ -91,6 +91,12 @@ offers "one match" "$Z" --ex
 want
 offers "no match" "$Z" --nosuch
 offers "not an option, not an argument: nothing" "$Z" --batch foo
+want min:peak_freq_hz min:peak_gain_db
+offers "--optimise: min: and the metrics" "$Z" --optimise min:pe
+want max:ssf max:static_y_zmp_m
+offers "--optimise: max:ssf" "$Z" --optimise max:s
+want roll_stiffness= roll_stiffness_front_share=
+offers "--free: the keys, with =" "$Z" --free roll_sti
 cp "$T/all" "$T/want"
 offers "after an option without argument: options" "$Z" --batch ""
 
