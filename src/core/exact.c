@@ -9,6 +9,7 @@
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_linalg.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -258,7 +259,9 @@ exact_point(const zmp_exact *e, double w, double u_amp, zmp_exact_pt *pt,
 	int n = e->n, i, k;
 	double complex q[ZMP_EXACT_MAX_STATE];
 
-	memset(pt, 0, sizeof *pt);
+	/* every field but the weights' unused rows (4 kB, cleared per point
+	 * for nothing) */
+	memset(pt, 0, offsetof(zmp_exact_pt, wr));
 	pt->n = n;
 	pt->w = w;
 	pt->u_amp = u_amp;
@@ -302,43 +305,89 @@ exact_point(const zmp_exact *e, double w, double u_amp, zmp_exact_pt *pt,
 		else
 			pt->cmag[k] = HUGE_VAL;
 	}
+	for (k = 0; k < n; k++) {
+		int m = pt->nmode;
+		if (pt->cmag[k] < 0)
+			continue;
+		pt->mode[m] = k;
+		for (i = 0; i < n; i++) {
+			double complex v = e->pair[k] * pt->c[k] * e->V[i][k];
+			pt->wr[m][i] = creal(v);
+			pt->wi[m][i] = cimag(v);
+		}
+		pt->nmode++;
+	}
 	return 0;
 }
 
-/* The transient's share of component I at T (modes alive only). */
-static double
-transient_one(const zmp_exact *e, const zmp_exact_pt *pt, double t, int i)
+void
+exact_modes(const zmp_exact *e, const zmp_exact_pt *pt, double t, zmp_exact_ex *ex)
 {
-	double s = 0;
-	int k;
+	int m;
 
-	for (k = 0; k < e->n; k++) {
-		if (!(t <= pt->cmag[k]))
+	for (m = 0; m < pt->nmode; m++) {
+		int k = pt->mode[m];
+		double mag, sn, cs;
+		if (!(t <= pt->cmag[k])) {
+			ex->re[m] = ex->im[m] = 0;
 			continue;
-		{
-			double complex ex = cexp(e->lam[k] * t) * pt->c[k];
-			s += e->pair[k] * creal(ex * e->V[i][k]);
 		}
+		mag = exp(creal(e->lam[k]) * t);
+		if (cimag(e->lam[k]) == 0) {
+			ex->re[m] = mag;
+			ex->im[m] = 0;
+			continue;
+		}
+		sincos(cimag(e->lam[k]) * t, &sn, &cs);
+		ex->re[m] = mag * cs;
+		ex->im[m] = mag * sn;
 	}
-	return s;
+}
+
+void
+exact_modes_shift(const zmp_exact_pt *pt, const zmp_exact_ex *at_t,
+                  const zmp_exact_ex *rot, zmp_exact_ex *out)
+{
+	int m;
+
+	for (m = 0; m < pt->nmode; m++) {
+		double ar = at_t->re[m], ai = at_t->im[m], br = rot->re[m], bi = rot->im[m];
+		out->re[m] = ar * br - ai * bi;
+		out->im[m] = ar * bi + ai * br;
+	}
+}
+
+void
+exact_state_ex(const zmp_exact_pt *pt, double sn, double cs, const zmp_exact_ex *ex,
+               double *z)
+{
+	int n = pt->n, i, m;
+
+	for (i = 0; i < n; i++)
+		z[i] = pt->xr[i] * sn + pt->xi[i] * cs;
+	for (m = 0; m < pt->nmode; m++) {
+		double er = ex->re[m], ei = ex->im[m];
+		if (er == 0 && ei == 0)
+			continue;
+		for (i = 0; i < n; i++)
+			z[i] += er * pt->wr[m][i] - ei * pt->wi[m][i];
+	}
 }
 
 void
 exact_state(const zmp_exact *e, const zmp_exact_pt *pt, double t, double sn,
             double cs, double *z)
 {
-	int n = e->n, i, k;
+	zmp_exact_ex ex;
 
-	for (i = 0; i < n; i++)
-		z[i] = pt->xr[i] * sn + pt->xi[i] * cs;
-	for (k = 0; k < n; k++) {
-		double complex ex;
-		if (!(t <= pt->cmag[k]))
-			continue;
-		ex = cexp(e->lam[k] * t) * pt->c[k];
-		for (i = 0; i < n; i++)
-			z[i] += e->pair[k] * creal(ex * e->V[i][k]);
-	}
+	exact_modes(e, pt, t, &ex);
+	exact_state_ex(pt, sn, cs, &ex, z);
+}
+
+double complex
+exact_mode_lambda(const zmp_exact *e, const zmp_exact_pt *pt, int m)
+{
+	return e->lam[pt->mode[m]];
 }
 
 double
@@ -361,10 +410,16 @@ exact_transient_share(const zmp_exact *e, const zmp_exact_pt *pt, double t)
 double
 exact_state_one(const zmp_exact *e, const zmp_exact_pt *pt, double t, int i)
 {
-	double sn, cs;
+	zmp_exact_ex ex;
+	double sn, cs, z;
+	int m;
 
 	sincos(pt->w * t, &sn, &cs);
-	return pt->xr[i] * sn + pt->xi[i] * cs + transient_one(e, pt, t, i);
+	exact_modes(e, pt, t, &ex);
+	z = pt->xr[i] * sn + pt->xi[i] * cs;
+	for (m = 0; m < pt->nmode; m++)
+		z += ex.re[m] * pt->wr[m][i] - ex.im[m] * pt->wi[m][i];
+	return z;
 }
 
 int

@@ -28,6 +28,7 @@
 #include "core/err.h"
 
 #define ZMP_EXACT_MAX_STATE 16
+#define ZMP_EXACT_GL_MAX 16      /* the most nodes exact_gl_order() gives */
 
 typedef struct zmp_exact zmp_exact;
 
@@ -39,8 +40,24 @@ typedef struct zmp_exact_pt {
 	double xr[ZMP_EXACT_MAX_STATE];          /* u_amp Re X */
 	double xi[ZMP_EXACT_MAX_STATE];          /* u_amp Im X */
 	double complex c[ZMP_EXACT_MAX_STATE];   /* modal coefficients of the transient */
-	double cmag[ZMP_EXACT_MAX_STATE];        /* |c_k| ||v_k||_inf, for dropping dead modes */
+	double cmag[ZMP_EXACT_MAX_STATE];        /* the time after which mode k no
+	                                          * longer changes a double (-1: it
+	                                          * never counts on its own) */
+	/* The modes that count (a conjugate pair once), in order, and the
+	 * transient's weights in real arithmetic: mode m adds
+	 * Re(e^{lambda t}) wr[m][i] - Im(e^{lambda t}) wi[m][i] to z[i]
+	 * (w = pair factor x c_k v_k,i), so a state costs no complex product. */
+	int nmode;
+	int mode[ZMP_EXACT_MAX_STATE];
+	double wr[ZMP_EXACT_MAX_STATE][ZMP_EXACT_MAX_STATE];
+	double wi[ZMP_EXACT_MAX_STATE][ZMP_EXACT_MAX_STATE];
 } zmp_exact_pt;
+
+/* e^{lambda t} of a point's modes (pt->mode order), 0 for a mode dead at
+ * T: the factors exact_state_ex takes. */
+typedef struct zmp_exact_ex {
+	double re[ZMP_EXACT_MAX_STATE], im[ZMP_EXACT_MAX_STATE];
+} zmp_exact_ex;
 
 /* F row-major n x n, G n.  NULL with ERR (ZMP_ECOMPUTE) when F has no
  * well-conditioned eigenbasis or the eigensolver fails. */
@@ -55,6 +72,23 @@ int exact_point(const zmp_exact *e, double w, double u_amp, zmp_exact_pt *pt,
 /* z(t), the deviation from the trim, given sin(w t) and cos(w t). */
 void exact_state(const zmp_exact *e, const zmp_exact_pt *pt, double t,
                  double sn, double cs, double *z);
+
+/* The modes' factors at T (one exp and sincos per live mode). */
+void exact_modes(const zmp_exact *e, const zmp_exact_pt *pt, double t, zmp_exact_ex *ex);
+
+/* The modes' factors at T + TAU from those at T, when TAU is one of a few
+ * offsets used again and again (the quadrature nodes of a quarter period):
+ * ROT is exact_modes at TAU.  A mode dead at T stays dead. */
+void exact_modes_shift(const zmp_exact_pt *pt, const zmp_exact_ex *at_t,
+                       const zmp_exact_ex *rot, zmp_exact_ex *out);
+
+/* z from sin(w t), cos(w t) and the modes' factors at t: exact_state split
+ * so that a caller can make the factors by exact_modes_shift. */
+void exact_state_ex(const zmp_exact_pt *pt, double sn, double cs,
+                    const zmp_exact_ex *ex, double *z);
+
+/* The eigenvalue of a point's mode M (pt->mode order). */
+double complex exact_mode_lambda(const zmp_exact *e, const zmp_exact_pt *pt, int m);
 
 /* A bound on the transient's share of the response at T: the largest, over
  * the states, of sum_k |c_k v_k,i| e^{Re lambda_k t} over the state's

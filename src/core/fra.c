@@ -264,55 +264,29 @@ static void
 watch_record(struct fra_run *r, double t, const double *y, double t_prev,
              const double *y_prev)
 {
-	const zmp_fra_system *s = r->sys;
-	int k, nc = r->c.ncorr;
-
-	for (k = 0; k < s->nwatch; k++) {
-		double w = y[nc + k];
-		if (w > r->watch_max[k])
-			r->watch_max[k] = w;
-		if (w >= 1 && r->watch_t[k] < 0) {
-			double wp = y_prev ? y_prev[nc + k] : 0;
-			r->watch_t[k] = y_prev && wp < 1 && w > wp
-			                ? t_prev + (1 - wp) / (w - wp) * (t - t_prev) : t;
-		}
-	}
+	fra_watch_note(r->sys->nwatch, r->c.ncorr, r->watch_t, r->watch_max, t, y,
+	               t_prev, y_prev);
 }
 
 void
-fra_window_push(fra_window *w, double t, const double *y, int nout)
+fra_watch_note(int nwatch, int nc, double *first, double *max, double t,
+               const double *y, double t_prev, const double *y_prev)
 {
-	if (w->ns == 3) {
-		w->t[0] = w->t[1];
-		w->t[1] = w->t[2];
-		memcpy(w->v[0], w->v[1], sizeof w->v[0]);
-		memcpy(w->v[1], w->v[2], sizeof w->v[0]);
-		w->ns = 2;
+	int k, any = 0;
+
+	for (k = 0; k < nwatch; k++) {
+		double w = y[nc + k];
+		max[k] = w > max[k] ? w : max[k];
+		any |= w >= 1;
 	}
-	w->t[w->ns] = t;
-	memcpy(w->v[w->ns], y, nout * sizeof(double));
-	w->ns++;
-}
-
-int
-fra_window_vertex(const fra_window *w, int j, double lo, double hi, double *tv)
-{
-	double y0, y1, y2, d1, d2, s1, s2, curv;
-
-	if (w->ns < 3)
-		return 0;
-	y0 = w->v[0][j], y1 = w->v[1][j], y2 = w->v[2][j];
-	if (!(y1 >= y0 && y1 >= y2 && y1 > lo && y1 < hi))
-		return 0;
-	d1 = w->t[1] - w->t[0];
-	d2 = w->t[2] - w->t[1];
-	s1 = (y1 - y0) / d1;
-	s2 = (y2 - y1) / d2;
-	curv = (s2 - s1) / (d1 + d2);
-	if (!(curv < 0))
-		return 0;
-	*tv = 0.5 * (w->t[0] + w->t[1]) - s1 / (2 * curv);
-	return *tv > w->t[0] && *tv < w->t[2];
+	for (k = 0; any && k < nwatch; k++) {
+		double w = y[nc + k];
+		if (w >= 1 && first[k] < 0) {
+			double wp = y_prev ? y_prev[nc + k] : 0;
+			first[k] = y_prev && wp < 1 && w > wp
+			           ? t_prev + (1 - wp) / (w - wp) * (t - t_prev) : t;
+		}
+	}
 }
 
 /* A step end at T with outputs Y and state ZS: the watch (doc/physics.md
@@ -329,23 +303,28 @@ fra_watch(struct fra_run *r, double t, const double *y, const double *zs)
 
 	if (s->nwatch <= 0)
 		return 0;
-	fra_window_push(&r->win, t, y, r->c.nout);
-	for (k = 0; k < s->nwatch; k++) {
-		const double *ts = r->win.t;
-		double tv;
+	fra_window_push(&r->win, t, y, r->c.nout, nc);
+	for (k = 0; fra_window_mid_top(&r->win) > 0.5 && k < s->nwatch; k++) {
+		double tv, t0, t1;
 		if (r->watch_t[k] >= 0 || !fra_window_vertex(&r->win, nc + k, 0.5, 1, &tv))
 			continue;
+		t0 = r->win.t[fra_window_slot(&r->win, 0)];
+		t1 = r->win.t[fra_window_slot(&r->win, 1)];
 		{
-			int rc = tv < ts[1] ? fra_substep(r, ws->wz2, ts[0], tv)
-			                    : fra_substep(r, ws->wz1, ts[1], tv);
+			int rc = tv < t1 ? fra_substep(r, ws->wz2, t0, tv)
+			                 : fra_substep(r, ws->wz1, t1, tv);
 			if (rc < 0 || (rc == 0 && fra_output(&r->c, tv, ws->ztmp, yv) != 0))
 				return -1;
 			if (rc == 0)
 				watch_record(r, tv, yv, 0, NULL);
 		}
 	}
-	watch_record(r, t, y, r->win.ns >= 2 ? r->win.t[r->win.ns - 2] : 0,
-	             r->win.ns >= 2 ? r->win.v[r->win.ns - 2] : NULL);
+	{
+		double tp = 0;
+		const double *yp = NULL;
+		fra_window_prev(&r->win, &tp, &yp);
+		watch_record(r, t, y, tp, yp);
+	}
 	memcpy(ws->wz2, ws->wz1, dim * sizeof(double));
 	memcpy(ws->wz1, zs, dim * sizeof(double));
 	for (k = 0; k < s->nwatch; k++)

@@ -23,6 +23,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -39,10 +40,21 @@ struct exwatch {
 	double first[ZMP_FRA_MAX_OUT], max[ZMP_FRA_MAX_OUT];
 };
 
+/* The nodes of a whole quarter period [a, a + T/4], relative to a: their
+ * offsets and weights, sin/cos of w times the offset and the modes'
+ * factors over the offset.  A node's state then follows from the quarter's
+ * start by rotation, with no sincos or exp of its own (most of what an
+ * evaluation costs here). */
+struct exquarter {
+	int ok;
+	double tau[ZMP_EXACT_GL_MAX], wt[ZMP_EXACT_GL_MAX];
+	double rs[ZMP_EXACT_GL_MAX], rc[ZMP_EXACT_GL_MAX];
+	zmp_exact_ex rot[ZMP_EXACT_GL_MAX];
+};
+
 struct exc {
 	const zmp_exact *e;
 	const zmp_fra_system *sys;
-	zmp_exact_pt pt;
 	double w;
 	int ncorr, nout;
 	double ypeak[ZMP_FRA_MAX_OUT];
@@ -50,26 +62,13 @@ struct exc {
 	long evals;
 	int failed;
 	zmp_err *err;
+	/* last, and not cleared per point (4 kB each): exact_point fills pt,
+	 * ex_quarter_table qt */
+	zmp_exact_pt pt;
+	struct exquarter qt;
 };
 
 static int ex_y(struct exc *c, double t, double *sn_out, double *cs_out, double *y);
-
-static void
-exw_record(struct exc *c, double t, const double *y, const double *tp, const double *yp)
-{
-	struct exwatch *wa = &c->wa;
-	int k;
-
-	for (k = 0; k < c->sys->nwatch; k++) {
-		double w = y[c->ncorr + k];
-		if (w > wa->max[k])
-			wa->max[k] = w;
-		if (w >= 1 && wa->first[k] < 0) {
-			double wp = yp ? yp[c->ncorr + k] : 0;
-			wa->first[k] = yp && wp < 1 && w > wp ? *tp + (1 - wp) / (w - wp) * (t - *tp) : t;
-		}
-	}
-}
 
 /* A sample of every output at T, in time order, for the watch. */
 static int
@@ -81,43 +80,73 @@ exw_add(struct exc *c, double t, const double *y)
 
 	if (c->sys->nwatch <= 0)
 		return 0;
-	fra_window_push(&wa->win, t, y, c->nout);
-	for (k = 0; k < c->sys->nwatch; k++) {
+	fra_window_push(&wa->win, t, y, c->nout, nc);
+	for (k = 0; fra_window_mid_top(&wa->win) > 0.5 && k < c->sys->nwatch; k++) {
 		double tv;
 		if (wa->first[k] >= 0 || !fra_window_vertex(&wa->win, nc + k, 0.5, 1, &tv))
 			continue;
 		if (ex_y(c, tv, NULL, NULL, yv) != 0)
 			return -1;
-		exw_record(c, tv, yv, NULL, NULL);
+		fra_watch_note(c->sys->nwatch, nc, wa->first, wa->max, tv, yv, 0, NULL);
 	}
-	exw_record(c, t, y, wa->win.ns >= 2 ? &wa->win.t[wa->win.ns - 2] : NULL,
-	           wa->win.ns >= 2 ? wa->win.v[wa->win.ns - 2] : NULL);
+	{
+		double tp = 0;
+		const double *yp = NULL;
+		fra_window_prev(&wa->win, &tp, &yp);
+		fra_watch_note(c->sys->nwatch, nc, wa->first, wa->max, t, y, tp, yp);
+	}
 	return 0;
 }
 
-/* The outputs at T from the exact state; 0 or -1 (the reason in c->err). */
+/* The outputs at T from the state's parts there: sin/cos of w T and the
+ * modes' factors.  0 or -1 (the reason in c->err). */
 static int
-ex_y(struct exc *c, double t, double *sn_out, double *cs_out, double *y)
+ex_eval(struct exc *c, double t, double sn, double cs, const zmp_exact_ex *ex, double *y)
 {
 	const zmp_fra_system *s = c->sys;
 	double z[ZMP_EXACT_MAX_STATE], x[ZMP_EXACT_MAX_STATE], dx[ZMP_EXACT_MAX_STATE];
-	double sn, cs;
 	int i;
 
-	sincos(c->w * t, &sn, &cs);
-	exact_state(c->e, &c->pt, t, sn, cs, z);
+	exact_state_ex(&c->pt, sn, cs, ex, z);
 	for (i = 0; i < s->n; i++)
 		x[i] = s->x0[i] + z[i];
 	c->evals++;
-	if (sn_out) {
-		*sn_out = sn;
-		*cs_out = cs;
-	}
 	if (s->eval(s->ctx, t, x, s->u0 + s->u_amp * sn, dx, y, c->err) != 0) {
 		c->failed = 1;
 		return -1;
 	}
 	return 0;
+}
+
+/* The outputs at T (sin/cos of w T too, when asked). */
+static int
+ex_y(struct exc *c, double t, double *sn_out, double *cs_out, double *y)
+{
+	zmp_exact_ex ex;
+	double sn, cs;
+
+	sincos(c->w * t, &sn, &cs);
+	exact_modes(c->e, &c->pt, t, &ex);
+	if (sn_out) {
+		*sn_out = sn;
+		*cs_out = cs;
+	}
+	return ex_eval(c, t, sn, cs, &ex, y);
+}
+
+/* The whole quarter's node table (struct exquarter) for period T. */
+static void
+ex_quarter_table(struct exc *c, double T)
+{
+	struct exquarter *q = &c->qt;
+	int i, n = exact_gl_order(c->e);
+
+	for (i = 0; i < n; i++) {
+		exact_gl_node(c->e, 0, T / 4, i, &q->tau[i], &q->wt[i]);
+		sincos(c->w * q->tau[i], &q->rs[i], &q->rc[i]);
+		exact_modes(c->e, &c->pt, q->tau[i], &q->rot[i]);
+	}
+	q->ok = 1;
 }
 
 static double
@@ -232,19 +261,40 @@ peak_add(struct peak *pk, struct exc *c, double t, double y)
 }
 
 /* Gauss-Legendre over [A, B]: adds to R[k], I[k] for every correlated
- * output and feeds the peak search and the watch. */
+ * output and feeds the peak search and the watch.  WHOLE: [A, B] is a
+ * whole quarter period, whose nodes come from the table by rotation. */
 static int
-piece(struct exc *c, struct peak *pk, double a, double b, double *R, double *Im)
+piece(struct exc *c, struct peak *pk, double a, double b, int whole, double *R,
+      double *Im)
 {
+	const struct exquarter *q = &c->qt;
 	int i, k, n = exact_gl_order(c->e);
+	double sa = 0, ca = 0;
+	zmp_exact_ex exa;
 
 	if (!(b > a))
 		return 0;
+	whole = whole && q->ok;
+	if (whole) {
+		sincos(c->w * a, &sa, &ca);
+		exact_modes(c->e, &c->pt, a, &exa);
+	}
 	for (i = 0; i < n; i++) {
 		double t, wt, sn, cs, y[ZMP_FRA_MAX_OUT];
-		exact_gl_node(c->e, a, b, i, &t, &wt);
-		if (ex_y(c, t, &sn, &cs, y) != 0)
-			return -1;
+		if (whole) {
+			zmp_exact_ex ex;
+			t = a + q->tau[i];
+			wt = q->wt[i];
+			sn = sa * q->rc[i] + ca * q->rs[i];
+			cs = ca * q->rc[i] - sa * q->rs[i];
+			exact_modes_shift(&c->pt, &exa, &q->rot[i], &ex);
+			if (ex_eval(c, t, sn, cs, &ex, y) != 0)
+				return -1;
+		} else {
+			exact_gl_node(c->e, a, b, i, &t, &wt);
+			if (ex_y(c, t, &sn, &cs, y) != 0)
+				return -1;
+		}
 		for (k = 0; k < c->ncorr; k++) {
 			R[k] += wt * y[k] * sn;
 			Im[k] += wt * y[k] * cs;
@@ -266,12 +316,15 @@ quarter(struct exc *c, struct peak *pk, double a, double b, const double *kt,
 {
 	while (*ki < nk && kt[*ki] <= a)
 		(*ki)++;
+	int whole = 1;
+
 	while (*ki < nk && kt[*ki] < b) {
-		if (piece(c, pk, a, kt[*ki], R, Im) != 0)
+		if (piece(c, pk, a, kt[*ki], 0, R, Im) != 0)
 			return -1;
 		a = kt[(*ki)++];
+		whole = 0;
 	}
-	return piece(c, pk, a, b, R, Im);
+	return piece(c, pk, a, b, whole, R, Im);
 }
 
 /* The trace: the exact state at t = 0, dt, 2 dt, ... to T_END. */
@@ -419,7 +472,8 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 	double R[ZMP_FRA_MAX_OUT] = { 0 }, Im[ZMP_FRA_MAX_OUT] = { 0 };
 	int q, nq = 4 * o->cycles;
 
-	memset(&c, 0, sizeof c);
+	memset(&c, 0, offsetof(struct exc, pt));
+	c.qt.ok = 0;
 	memset(&pk, 0, sizeof pk);
 	c.e = e;
 	c.sys = sys;
@@ -462,6 +516,7 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 
 	pk.T = T;
 	pk.mn = ws->mn;
+	ex_quarter_table(&c, T);
 	if (sys->has_kink) {
 		/* two a period, and one more at each end */
 		int max = 2 * o->cycles + 4;

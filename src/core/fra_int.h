@@ -7,6 +7,8 @@
 #ifndef ZMP_FRA_INT_H
 #define ZMP_FRA_INT_H
 
+#include <math.h>
+#include <string.h>
 #include <gsl/gsl_min.h>
 #include <gsl/gsl_odeiv2.h>
 
@@ -28,18 +30,107 @@ struct zmp_fra_ws {
 
 /* The last three samples of every output, for the watch: both paths refine
  * a sampled local maximum of a watched margin at its parabola's vertex so
- * a lift between two samples is not missed (doc/physics.md §10.2). */
+ * a lift between two samples is not missed (doc/physics.md §10.2).  A ring:
+ * every evaluation of the exact path pushes a sample, so a push copies one
+ * sample, not three. */
 typedef struct fra_window {
 	double t[3];
 	double v[3][ZMP_FRA_MAX_OUT];
-	int ns;
+	double top[3];   /* per slot: the largest watched output (outputs from
+	                  * the push's NC on), so that a sample with every
+	                  * margin below half its level is passed over at once */
+	int ns;      /* samples held, 0..3 */
+	int head;    /* slot of the oldest */
 } fra_window;
 
-/* Push the sample (T, Y[0..NOUT)), dropping the oldest of three. */
-void fra_window_push(fra_window *w, double t, const double *y, int nout);
+/* The slot of the I-th oldest sample held (0 .. ns-1). */
+static inline int
+fra_window_slot(const fra_window *w, int i)
+{
+	int k = w->head + i;
+	return k >= 3 ? k - 3 : k;
+}
+
+/* Push the sample (T, Y[0..NOUT)), dropping the oldest of three; outputs
+ * NC.. are the watched ones. */
+static inline void
+fra_window_push(fra_window *w, double t, const double *y, int nout, int nc)
+{
+	int k, j;
+	double top = -HUGE_VAL;
+
+	if (w->ns == 3) {
+		k = w->head;
+		w->head = w->head == 2 ? 0 : w->head + 1;
+	} else {
+		k = fra_window_slot(w, w->ns++);
+	}
+	w->t[k] = t;
+	memcpy(w->v[k], y, nout * sizeof(double));
+	for (j = nc; j < nout; j++)
+		if (y[j] > top)
+			top = y[j];
+	w->top[k] = top;
+}
+
+/* The largest watched output of the middle sample of three (-inf before). */
+static inline double
+fra_window_mid_top(const fra_window *w)
+{
+	return w->ns < 3 ? -HUGE_VAL : w->top[fra_window_slot(w, 1)];
+}
+
+/* The sample before the newest: 1 with its time and outputs, or 0 when
+ * fewer than two are held. */
+static inline int
+fra_window_prev(const fra_window *w, double *t, const double **y)
+{
+	int k;
+
+	if (w->ns < 2)
+		return 0;
+	k = fra_window_slot(w, w->ns - 2);
+	*t = w->t[k];
+	*y = w->v[k];
+	return 1;
+}
 
 /* Output J's window (three samples) holds a local maximum in (LO, HI) with
- * a concave parabola whose vertex lies inside it: 1 and *TV, else 0. */
-int fra_window_vertex(const fra_window *w, int j, double lo, double hi, double *tv);
+ * a concave parabola whose vertex lies inside it: 1 and *TV, else 0.
+ * Inline, the middle sample tested first: nearly every call ends there. */
+static inline int
+fra_window_vertex(const fra_window *w, int j, double lo, double hi, double *tv)
+{
+	int a, b, c;
+	double y0, y1, y2, d1, d2, s1, s2, curv;
+
+	if (w->ns < 3)
+		return 0;
+	b = fra_window_slot(w, 1);
+	y1 = w->v[b][j];
+	if (!(y1 > lo && y1 < hi))
+		return 0;
+	a = w->head;
+	c = fra_window_slot(w, 2);
+	y0 = w->v[a][j], y2 = w->v[c][j];
+	if (!(y1 >= y0 && y1 >= y2))
+		return 0;
+	d1 = w->t[b] - w->t[a];
+	d2 = w->t[c] - w->t[b];
+	s1 = (y1 - y0) / d1;
+	s2 = (y2 - y1) / d2;
+	curv = (s2 - s1) / (d1 + d2);
+	if (!(curv < 0))
+		return 0;
+	*tv = 0.5 * (w->t[a] + w->t[b]) - s1 / (2 * curv);
+	return *tv > w->t[a] && *tv < w->t[c];
+}
+
+/* The watch's bookkeeping, both paths: outputs NC.. are the NWATCH watched
+ * margins; MAX[k] their largest so far, FIRST[k] (-1 until then) when each
+ * first reached 1, interpolated linearly from the previous sample
+ * (T_PREV, Y_PREV; NULL: none). */
+void fra_watch_note(int nwatch, int nc, double *first, double *max, double t,
+                    const double *y, double t_prev, const double *y_prev);
 
 #endif
