@@ -111,8 +111,10 @@ osc_eval(void *ctx, double t, const double *x, double u, double *dxdt, double *y
 	(void)err;
 	dxdt[0] = x[1];
 	dxdt[1] = o->wn * o->wn * (u - x[0]) - 2 * o->zeta * o->wn * x[1];
-	if (y)
-		*y = fabs(x[0] + o->c);
+	if (y) {
+		y[0] = fabs(x[0] + o->c);
+		y[1] = x[1];      /* a smooth second output: its peak too */
+	}
 	return 0;
 }
 
@@ -125,8 +127,11 @@ osc_integrand(double t, void *p)
 	return fabs(z + o->c) * (o->sinus ? sin(o->w * t) : cos(o->w * t));
 }
 
+/* SETTLE periods before the window, or the settle rule's (0): a window
+ * with the transient still in it (the pieces cut at the kinks themselves)
+ * and one settled (the kinks on their grid, fra_exact.c's grid_window). */
 static void
-test_kink_quadrature(void)
+kink_quadrature(int settle, double settle_time)
 {
 	struct osc o = { 2 * M_PI * 1.2, 0.3, 0.004, NULL, NULL, 0, 0 };
 	double F[4] = { 0, 1, -o.wn * o.wn, -2 * o.zeta * o.wn }, G[2] = { 0, o.wn * o.wn };
@@ -156,11 +161,13 @@ test_kink_quadrature(void)
 	s.has_kink = 1;
 	s.kink_state = 0;
 	s.kink_level = -o.c;
+	s.ncorr = 2;
+	s.y_scale_more[1] = ua * o.wn;
 	memset(&op, 0, sizeof op);
 	op.tolerance = 1e-10;
-	op.settle = 2;
+	op.settle = settle;
 	op.cycles = 3;
-	op.settle_time = 0;     /* a short settle: the transient is still there */
+	op.settle_time = settle_time;
 	CHECK(fra_run_exact(ws, e, &s, f, &op, &r, NULL) == 0);
 	CHECK(r.steps == 0 && r.evals > 0);
 
@@ -178,17 +185,33 @@ test_kink_quadrature(void)
 	CHECK_NEAR(r.im, 2 / (ua * TN) * Ii, 0, 1e-12 * G0);
 	/* the peak: a dense scan of the same state, refined by golden section */
 	tmax = 0;
-	for (k = 0; k <= 200000; k++) {
-		double t = r.t_start + (r.t_end - r.t_start) * k / 200000.0;
-		double v = fabs(exact_state_one(e, &pt, t, 0) + o.c);
-		if (v > tmax)
-			tmax = v;
+	{
+		double vmax = 0;
+		for (k = 0; k <= 200000; k++) {
+			double t = r.t_start + (r.t_end - r.t_start) * k / 200000.0;
+			double v = fabs(exact_state_one(e, &pt, t, 0) + o.c);
+			double v1 = fabs(exact_state_one(e, &pt, t, 1));
+			if (v > tmax)
+				tmax = v;
+			if (v1 > vmax)
+				vmax = v1;
+		}
+		CHECK(r.peak >= tmax * (1 - 1e-12));
+		CHECK_NEAR(r.peak, tmax, 1e-8, 0);  /* the scan's own resolution */
+		CHECK(r.ypeak[1] >= vmax * (1 - 1e-12));
+		CHECK_NEAR(r.ypeak[1], vmax, 1e-8 * vmax / tmax, 0);
 	}
-	CHECK(r.peak >= tmax * (1 - 1e-12));
-	CHECK_NEAR(r.peak, tmax, 1e-8, 0);  /* the scan's own resolution */
+	printf("kink quadrature, settle %d: %ld evaluations\n", settle, r.evals);
 	gsl_integration_workspace_free(iw);
 	fra_ws_free(ws);
 	exact_free(e);
+}
+
+static void
+test_kink_quadrature(void)
+{
+	kink_quadrature(2, 0);    /* a short settle: the transient is still there */
+	kink_quadrature(40, 0);   /* settled to 1e-10 and beyond */
 }
 
 /* 5. The vehicle: exact vs the integrator at 1e-12, and vs the analytic

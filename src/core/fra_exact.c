@@ -8,12 +8,17 @@
  * - the state at any t is exact_state()'s closed form, so nothing is
  *   simulated through the settling time at all;
  * - y(t) (eq. 3, nonlinear in the states) is smooth except where the roll
- *   crosses the bank (|tan(phi_r - phi_t)|): the window is cut at quarter
- *   periods and at those crossings (the periodic part's, known in closed
- *   form, moved by Newton on the whole state), and each piece is
- *   integrated by Gauss-Legendre;
- * - max |y| over the window: the quadrature nodes are the samples, and each
- *   local maximum near the largest is refined by Brent's minimiser;
+ *   crosses the bank (|tan(phi_r - phi_t)|), and each smooth piece of at
+ *   most a quarter period is integrated by Gauss-Legendre.  The crossings
+ *   are the periodic part's, known in closed form, moved by Newton on the
+ *   whole state.  Settled, they sit on the periodic part's grid, so the
+ *   pieces between them come in two lengths and their nodes' states follow
+ *   from a table by rotation (grid_window); else the window is cut at
+ *   quarter periods and at the crossings themselves;
+ * - max |y_zmp| over the window: the quadrature nodes are the samples, and
+ *   each local maximum near the largest is refined by Brent's minimiser
+ *   (on the grid, once per phase of the grid: struct peak); the other
+ *   correlated outputs' (y_cop's) largest sample is refined at the end;
  * - the watched outputs (wheel lift) from t = 0: samples every 1/16 period
  *   through the settling time, then the quadrature nodes, each local
  *   maximum above half the level refined at its parabola's vertex.
@@ -40,24 +45,29 @@ struct exwatch {
 	double first[ZMP_FRA_MAX_OUT], max[ZMP_FRA_MAX_OUT];
 };
 
-/* The nodes of a whole quarter period [a, a + T/4], relative to a: their
- * offsets and weights, sin/cos of w times the offset and the modes'
- * factors over the offset.  A node's state then follows from the quarter's
- * start by rotation, with no sincos or exp of its own (most of what an
- * evaluation costs here). */
-struct exquarter {
-	int ok;
+/* The nodes of a piece [a, a + len] relative to a: their offsets and
+ * weights, sin/cos of w times the offset and the modes' factors over the
+ * offset.  A node's state then follows from the piece's start by rotation,
+ * with no sincos or exp of its own (most of what an evaluation costs
+ * here).  The window's pieces come in a few lengths only (quarter periods;
+ * the halves between two kinks of a settled response), one table each. */
+struct extable {
+	double len;
 	double tau[ZMP_EXACT_GL_MAX], wt[ZMP_EXACT_GL_MAX];
 	double rs[ZMP_EXACT_GL_MAX], rc[ZMP_EXACT_GL_MAX];
 	zmp_exact_ex rot[ZMP_EXACT_GL_MAX];
+};
+#define EX_NTABLES 4
+struct exquarter {
+	int n;
+	struct extable tb[EX_NTABLES];
 };
 
 struct exc {
 	const zmp_exact *e;
 	const zmp_fra_system *sys;
-	double w;
+	double w, quarter;   /* rad/s; T/4, s */
 	int ncorr, nout;
-	double ypeak[ZMP_FRA_MAX_OUT];
 	struct exwatch wa;
 	long evals;
 	int failed;
@@ -134,31 +144,30 @@ ex_y(struct exc *c, double t, double *sn_out, double *cs_out, double *y)
 	return ex_eval(c, t, sn, cs, &ex, y);
 }
 
-/* The whole quarter's node table (struct exquarter) for period T. */
-static void
-ex_quarter_table(struct exc *c, double T)
+/* The node table of pieces of length LEN (struct extable), made on first
+ * use; NULL when the cache is full. */
+static const struct extable *
+ex_table(struct exc *c, double len)
 {
 	struct exquarter *q = &c->qt;
+	struct extable *tb;
 	int i, n = exact_gl_order(c->e);
 
+	for (i = 0; i < q->n; i++)
+		if (q->tb[i].len == len)
+			return &q->tb[i];
+	if (q->n == EX_NTABLES)
+		return NULL;
+	tb = &q->tb[q->n++];
+	tb->len = len;
 	for (i = 0; i < n; i++) {
-		exact_gl_node(c->e, 0, T / 4, i, &q->tau[i], &q->wt[i]);
-		sincos(c->w * q->tau[i], &q->rs[i], &q->rc[i]);
-		exact_modes(c->e, &c->pt, q->tau[i], &q->rot[i]);
+		exact_gl_node(c->e, 0, len, i, &tb->tau[i], &tb->wt[i]);
+		sincos(c->w * tb->tau[i], &tb->rs[i], &tb->rc[i]);
+		exact_modes(c->e, &c->pt, tb->tau[i], &tb->rot[i]);
 	}
-	q->ok = 1;
+	return tb;
 }
 
-static double
-ex_negabs(double t, void *p)
-{
-	struct exc *c = p;
-	double y[ZMP_FRA_MAX_OUT];
-
-	if (c->failed || ex_y(c, t, NULL, NULL, y) != 0)
-		return 0;
-	return -fabs(y[0]);
-}
 
 /* The kinks of y in [A, B): where the state's closed form crosses the kink
  * level.  The periodic part is A sin(wt + theta) + offset, whose crossings
@@ -166,7 +175,7 @@ ex_negabs(double t, void *p)
  * (tiny after the settle rule, but exact either way).  Fills at most MAX
  * times, ascending; returns the count. */
 static int
-kinks(struct exc *c, double a, double b, double *out, int max)
+kinks(struct exc *c, double a, double b, double *out, double *nom, int max)
 {
 	const zmp_fra_system *s = c->sys;
 	int k = s->kink_state, n = 0, j, per;
@@ -179,10 +188,11 @@ kinks(struct exc *c, double a, double b, double *out, int max)
 	base[0] = (asin(L / A) - th) / w;
 	base[1] = (M_PI - asin(L / A) - th) / w;
 	for (per = (int)floor((a - fmax(base[0], base[1])) / T) - 1; n < max; per++) {
-		double tc[2];
+		double tc[2], tn[2];
 		int m;
 		for (m = 0; m < 2; m++) {
 			double t = base[m] + per * T;
+			tn[m] = t;
 			for (j = 0; j < 4; j++) {   /* Newton; the slope from the periodic part */
 				double g = exact_state_one(c->e, &c->pt, t, k) - L;
 				double dg = w * A * cos(w * t + th), dt;
@@ -199,36 +209,73 @@ kinks(struct exc *c, double a, double b, double *out, int max)
 			double x = tc[0];
 			tc[0] = tc[1];
 			tc[1] = x;
+			x = tn[0];
+			tn[0] = tn[1];
+			tn[1] = x;
 		}
 		if (tc[0] >= b)
 			break;
 		for (m = 0; m < 2 && n < max; m++)
-			if (tc[m] > a && tc[m] < b && (n == 0 || tc[m] > out[n - 1]))
+			if (tc[m] > a && tc[m] < b && (n == 0 || tc[m] > out[n - 1])) {
+				nom[n] = tn[m];
 				out[n++] = tc[m];
+			}
 	}
 	return n;
 }
 
-/* Peak bookkeeping over the ordered samples of |y|. */
+/* Peak bookkeeping over the ordered samples of |y| of one output. */
+#define PEAK_CLASSES 8
 struct peak {
 	gsl_min_fminimizer *mn;
+	struct exc *c;
+	int out;            /* the output followed */
+	int defer;          /* refine only the best candidate, at the end */
 	double t[3], y[3];
 	int ns;
 	double best;
 	double T;
+	double tref;           /* the minimiser's origin (peak_refine) */
+	double bt[3], by[3];   /* defer: the best candidate's samples */
+	int has_best;
+	/* The window on the kinks' grid (grid_window): a candidate at the same
+	 * phase of the grid as one refined before peaks at the same offset
+	 * from its middle sample, up to the transient's shift (<= 1e-7 T
+	 * there, so one evaluation at that offset is within (2 pi 1e-7)^2 / 2
+	 * of the refined value): no minimiser for it. */
+	int reuse;
+	double t0;
+	int ncls;
+	double cls_phase[PEAK_CLASSES], cls_dt[PEAK_CLASSES];
 };
 
-static void
-peak_refine(struct peak *pk, struct exc *c)
+static double
+ex_negabs(double t, void *p)
 {
-	gsl_function F = { ex_negabs, c };
-	double a = pk->t[0], m = pk->t[1], b = pk->t[2];
+	struct peak *pk = p;
+	double y[ZMP_FRA_MAX_OUT];
+
+	if (pk->c->failed || ex_y(pk->c, pk->tref + t, NULL, NULL, y) != 0)
+		return 0;
+	return -fabs(y[pk->out]);
+}
+
+/* Brent's minimiser on -|y| bracketed by the samples T[0..2], Y: the best
+ * value into pk->best; the time of the maximum, or T[1] if none.  It runs
+ * on the time from T[1]: GSL's Brent steps no finer than sqrt(eps) |x|, so
+ * on t itself, tens of seconds into a run, it could not shrink the bracket
+ * below the 1e-6 T asked for and spent its 100 iterations. */
+static double
+peak_refine(struct peak *pk, const double *t, const double *y)
+{
+	gsl_function F = { ex_negabs, pk };
 	int it;
 
-	if (gsl_min_fminimizer_set_with_values(pk->mn, &F, m, -pk->y[1], a, -pk->y[0],
-	                                       b, -pk->y[2]) != GSL_SUCCESS)
-		return;
-	for (it = 0; it < 100 && !c->failed; it++) {
+	pk->tref = t[1];
+	if (gsl_min_fminimizer_set_with_values(pk->mn, &F, 0, -y[1], t[0] - t[1], -y[0],
+	                                       t[2] - t[1], -y[2]) != GSL_SUCCESS)
+		return t[1];
+	for (it = 0; it < 100 && !pk->c->failed; it++) {
 		if (gsl_min_fminimizer_iterate(pk->mn) != GSL_SUCCESS)
 			break;
 		if (gsl_min_test_interval(gsl_min_fminimizer_x_lower(pk->mn),
@@ -238,10 +285,39 @@ peak_refine(struct peak *pk, struct exc *c)
 	}
 	if (-gsl_min_fminimizer_f_minimum(pk->mn) > pk->best)
 		pk->best = -gsl_min_fminimizer_f_minimum(pk->mn);
+	return pk->tref + gsl_min_fminimizer_x_minimum(pk->mn);
+}
+
+/* A candidate (pk->t, pk->y) refined: by its grid phase's offset when one
+ * is known (struct peak), else by the minimiser. */
+static void
+peak_candidate(struct peak *pk)
+{
+	double ph = 0, tm, y[ZMP_FRA_MAX_OUT];
+	int i;
+
+	if (pk->reuse) {
+		ph = fmod(pk->t[1] - pk->t0, pk->T);
+		if (ph < 0)
+			ph += pk->T;
+		for (i = 0; i < pk->ncls; i++) {
+			if (fabs(ph - pk->cls_phase[i]) > 1e-9 * pk->T)
+				continue;
+			if (ex_y(pk->c, pk->t[1] + pk->cls_dt[i], NULL, NULL, y) == 0 &&
+			    fabs(y[pk->out]) > pk->best)
+				pk->best = fabs(y[pk->out]);
+			return;
+		}
+	}
+	tm = peak_refine(pk, pk->t, pk->y);
+	if (pk->reuse && pk->ncls < PEAK_CLASSES) {
+		pk->cls_phase[pk->ncls] = ph;
+		pk->cls_dt[pk->ncls++] = tm - pk->t[1];
+	}
 }
 
 static void
-peak_add(struct peak *pk, struct exc *c, double t, double y)
+peak_add(struct peak *pk, double t, double y)
 {
 	y = fabs(y);
 	if (y > pk->best)
@@ -254,27 +330,41 @@ peak_add(struct peak *pk, struct exc *c, double t, double y)
 	pk->t[pk->ns] = t;
 	pk->y[pk->ns] = y;
 	pk->ns++;
-	if (pk->ns == 3 && pk->y[1] >= pk->y[0] && pk->y[1] >= pk->y[2] &&
-	    (pk->y[1] > pk->y[0] || pk->y[1] > pk->y[2]) &&
-	    pk->y[1] >= (1 - PEAK_CANDIDATE) * pk->best)
-		peak_refine(pk, c);
+	if (!(pk->ns == 3 && pk->y[1] >= pk->y[0] && pk->y[1] >= pk->y[2] &&
+	      (pk->y[1] > pk->y[0] || pk->y[1] > pk->y[2])))
+		return;
+	if (pk->defer) {
+		if (!pk->has_best || pk->y[1] > pk->by[1]) {
+			memcpy(pk->bt, pk->t, sizeof pk->bt);
+			memcpy(pk->by, pk->y, sizeof pk->by);
+			pk->has_best = 1;
+		}
+	} else if (pk->y[1] >= (1 - PEAK_CANDIDATE) * pk->best) {
+		peak_candidate(pk);
+	}
+}
+
+/* A deferred peak's refinement of its best candidate. */
+static void
+peak_finish(struct peak *pk)
+{
+	if (pk->defer && pk->has_best)
+		peak_refine(pk, pk->bt, pk->by);
 }
 
 /* Gauss-Legendre over [A, B]: adds to R[k], I[k] for every correlated
- * output and feeds the peak search and the watch.  WHOLE: [A, B] is a
- * whole quarter period, whose nodes come from the table by rotation. */
+ * output and feeds the peak search and the watch.  Q: the node table of
+ * B - A's length (the nodes by rotation), or NULL. */
 static int
-piece(struct exc *c, struct peak *pk, double a, double b, int whole, double *R,
-      double *Im)
+piece(struct exc *c, struct peak *pk, double a, double b, const struct extable *q,
+      double *R, double *Im)
 {
-	const struct exquarter *q = &c->qt;
-	int i, k, n = exact_gl_order(c->e);
+	int i, k, n = exact_gl_order(c->e), whole = q != NULL;
 	double sa = 0, ca = 0;
 	zmp_exact_ex exa;
 
 	if (!(b > a))
 		return 0;
-	whole = whole && q->ok;
 	if (whole) {
 		sincos(c->w * a, &sa, &ca);
 		exact_modes(c->e, &c->pt, a, &exa);
@@ -298,10 +388,8 @@ piece(struct exc *c, struct peak *pk, double a, double b, int whole, double *R,
 		for (k = 0; k < c->ncorr; k++) {
 			R[k] += wt * y[k] * sn;
 			Im[k] += wt * y[k] * cs;
-			if (fabs(y[k]) > c->ypeak[k])
-				c->ypeak[k] = fabs(y[k]);
+			peak_add(&pk[k], t, y[k]);
 		}
-		peak_add(pk, c, t, y[0]);
 		if (c->failed || exw_add(c, t, y) != 0)
 			return -1;
 	}
@@ -319,12 +407,75 @@ quarter(struct exc *c, struct peak *pk, double a, double b, const double *kt,
 	int whole = 1;
 
 	while (*ki < nk && kt[*ki] < b) {
-		if (piece(c, pk, a, kt[*ki], 0, R, Im) != 0)
+		if (piece(c, pk, a, kt[*ki], NULL, R, Im) != 0)
 			return -1;
 		a = kt[(*ki)++];
 		whole = 0;
 	}
-	return piece(c, pk, a, b, whole, R, Im);
+	return piece(c, pk, a, b, whole ? ex_table(c, c->quarter) : NULL, R, Im);
+}
+
+/* [A, B] in pieces of at most a quarter period, each by the table of its
+ * length when USE_TABLE (the pieces between kinks) or directly. */
+static int
+pieces(struct exc *c, struct peak *pk, double a, double b, int use_table,
+       double *R, double *Im)
+{
+	int j, n = (int)ceil((b - a) / c->quarter - 1e-9);
+	double h;
+
+	if (!(b > a))
+		return 0;
+	if (n < 1)
+		n = 1;
+	h = (b - a) / n;
+	for (j = 0; j < n; j++) {
+		double lo = a + j * h, hi = j + 1 == n ? b : a + (j + 1) * h;
+		if (piece(c, pk, lo, hi, use_table ? ex_table(c, h) : NULL, R, Im) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* The window when its kinks KT (NK, from kinks(), NOM their periodic
+ * part's) sit on the periodic part's grid: the pieces between two kinks
+ * then have two lengths only, H1 and T - H1, and their nodes come from two
+ * tables by rotation; only the first and the last (from T_S to the first
+ * kink, from the last to T_E) are evaluated directly.  A kink the
+ * transient has moved by D off the grid falls D inside a piece, an error of
+ * order (D/T)^2 of the integral: used while D <= GRID_SLACK T (1e-14),
+ * else 0 and the caller cuts the window at the kinks themselves. */
+#define GRID_SLACK 1e-7
+static int
+grid_window(struct exc *c, struct peak *pk, double t_s, double t_e, double T,
+            const double *kt, const double *nom, int nk, double *R, double *Im)
+{
+	double g, h1, len[2];
+	int j, m;
+
+	if (nk < 3)
+		return 0;
+	for (j = 0; j < nk; j++)
+		if (!(fabs(kt[j] - nom[j]) <= GRID_SLACK * T))
+			return 0;
+	h1 = nom[1] - nom[0];
+	len[0] = h1;
+	len[1] = T - h1;
+	if (!(h1 > 0 && h1 < T))
+		return 0;
+	pk[0].reuse = 1;
+	pk[0].t0 = nom[0];
+	if (pieces(c, pk, t_s, nom[0], 0, R, Im) != 0)
+		return -1;
+	g = nom[0];
+	for (m = 0; g + len[m] <= t_e - GRID_SLACK * T; m ^= 1) {
+		if (pieces(c, pk, g, g + len[m], 1, R, Im) != 0)
+			return -1;
+		g += len[m];
+	}
+	if (pieces(c, pk, g, t_e, 0, R, Im) != 0)
+		return -1;
+	return 1;
 }
 
 /* The trace: the exact state at t = 0, dt, 2 dt, ... to T_END. */
@@ -429,10 +580,10 @@ ex_residual(struct exc *c, double t_e, double T)
 }
 
 /* The run's results: G of each correlated output over the window of TN
- * (whole periods T) from T_S, the peaks (Y: the outputs at T_E), the watch, the residual. */
+ * (whole periods T) from T_S, the peaks (PK, one per correlated output), the watch, the residual. */
 static void
-ex_result(struct exc *c, const struct peak *pk, const double *y, const double *R,
-          const double *Im, double t_s, double T, double TN, zmp_fra_result *out)
+ex_result(struct exc *c, const struct peak *pk, const double *R, const double *Im,
+          double t_s, double T, double TN, zmp_fra_result *out)
 {
 	const zmp_fra_system *sys = c->sys;
 	double t_e = t_s + TN;
@@ -440,11 +591,9 @@ ex_result(struct exc *c, const struct peak *pk, const double *y, const double *R
 
 	memset(out, 0, sizeof *out);
 	for (k = 0; k < c->ncorr; k++) {
-		if (fabs(y[k]) > c->ypeak[k])
-			c->ypeak[k] = fabs(y[k]);
 		out->yre[k] = 2.0 / (sys->u_amp * TN) * R[k];
 		out->yim[k] = 2.0 / (sys->u_amp * TN) * Im[k];
-		out->ypeak[k] = c->ypeak[k];
+		out->ypeak[k] = pk[k].best;
 	}
 	for (k = 0; k < ZMP_FRA_MAX_OUT; k++) {
 		out->watch_t[k] = c->wa.first[k];
@@ -453,8 +602,7 @@ ex_result(struct exc *c, const struct peak *pk, const double *y, const double *R
 	out->residual = ex_residual(c, t_e, T);
 	out->re = out->yre[0];
 	out->im = out->yim[0];
-	out->ypeak[0] = pk->best;
-	out->peak = pk->best;
+	out->peak = pk[0].best;
 	out->t_start = t_s;
 	out->t_end = t_e;
 	out->steps = 0;
@@ -466,15 +614,15 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
               double f, const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err)
 {
 	struct exc c;
-	struct peak pk;
+	struct peak pk[ZMP_FRA_MAX_OUT];
 	int nk = 0, ki = 0, k, ws_rc;
 	double T = 1 / f, TN = o->cycles * T, t_s, t_e, y[ZMP_FRA_MAX_OUT];
 	double R[ZMP_FRA_MAX_OUT] = { 0 }, Im[ZMP_FRA_MAX_OUT] = { 0 };
-	int q, nq = 4 * o->cycles;
+	int q, nq = 4 * o->cycles, gw;
 
 	memset(&c, 0, offsetof(struct exc, pt));
-	c.qt.ok = 0;
-	memset(&pk, 0, sizeof pk);
+	c.qt.n = 0;
+	memset(pk, 0, sizeof pk);
 	c.e = e;
 	c.sys = sys;
 	c.w = 2 * M_PI * f;
@@ -514,31 +662,42 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		return 0;
 	}
 
-	pk.T = T;
-	pk.mn = ws->mn;
-	ex_quarter_table(&c, T);
+	/* y_zmp's peak (the margin's) refined at every candidate near the
+	 * largest; the other outputs' (y_cop's, peak_ltr) at their best */
+	for (k = 0; k < c.ncorr; k++) {
+		pk[k].T = T;
+		pk[k].mn = ws->mn;
+		pk[k].c = &c;
+		pk[k].out = k;
+		pk[k].defer = k > 0;
+	}
+	c.quarter = T / 4;
 	if (sys->has_kink) {
 		/* two a period, and one more at each end */
 		int max = 2 * o->cycles + 4;
-		if (max > ws->ktcap) {
-			double *p = realloc(ws->kt, max * sizeof *p);
+		if (2 * max > ws->ktcap) {    /* the kinks, then their grid's */
+			double *p = realloc(ws->kt, 2 * max * sizeof *p);
 			if (p == NULL)
 				return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 			ws->kt = p;
-			ws->ktcap = max;
+			ws->ktcap = 2 * max;
 		}
-		nk = kinks(&c, t_s, t_e, ws->kt, max);
+		nk = kinks(&c, t_s, t_e, ws->kt, ws->kt + max, max);
 	}
 	if (ex_y(&c, t_s, NULL, NULL, y) != 0 || exw_add(&c, t_s, y) != 0)
 		goto fail;
-	peak_add(&pk, &c, t_s, y[0]);
 	for (k = 0; k < c.ncorr; k++)
-		c.ypeak[k] = fabs(y[k]);
-	/* Whole quarter periods from t_s, where the input's phase is zero: a
-	 * quarter holds a lobe of sin or cos, which the rule resolves. */
-	for (q = 0; q < nq; q++) {
+		peak_add(&pk[k], t_s, y[k]);
+	/* Settled kinks on their grid: pieces between them (grid_window);
+	 * else whole quarter periods from t_s, where the input's phase is zero
+	 * (a quarter holds a lobe of sin or cos, which the rule resolves), cut
+	 * at the kinks themselves. */
+	gw = grid_window(&c, pk, t_s, t_e, T, ws->kt, ws->kt + (2 * o->cycles + 4), nk, R, Im);
+	if (gw < 0)
+		goto fail;
+	for (q = 0; !gw && q < nq; q++) {
 		double a = t_s + q * (T / 4), b = q + 1 == nq ? t_e : t_s + (q + 1) * (T / 4);
-		if (quarter(&c, &pk, a, b, ws->kt, nk, &ki, R, Im) != 0)
+		if (quarter(&c, pk, a, b, ws->kt, nk, &ki, R, Im) != 0)
 			goto fail;
 		if ((q & 15) == 15 && o->cancel &&
 		    atomic_load_explicit(o->cancel, memory_order_relaxed))
@@ -546,11 +705,14 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 	}
 	if (ex_y(&c, t_e, NULL, NULL, y) != 0 || exw_add(&c, t_e, y) != 0)
 		goto fail;
-	peak_add(&pk, &c, t_e, y[0]);
+	for (k = 0; k < c.ncorr; k++) {
+		peak_add(&pk[k], t_e, y[k]);
+		peak_finish(&pk[k]);
+	}
 	if (c.failed || (!o->stop_watch && ex_watch_late(&c, T, t_s, o) != 0))
 		goto fail;
 
-	ex_result(&c, &pk, y, R, Im, t_s, T, TN, out);
+	ex_result(&c, pk, R, Im, t_s, T, TN, out);
 	return 0;
 fail:
 	if (err && err->cls == ZMP_OK)
