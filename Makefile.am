@@ -26,7 +26,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h \
 	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
-	src/core/csvlog.c src/core/csvlog.h
+	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
 # ---- report library: what is written for people and programs ---------------
@@ -111,7 +111,7 @@ check_PROGRAMS = \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
-	tests/test_csvlog
+	tests/test_csvlog tests/test_welch
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -144,6 +144,8 @@ tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 tests_test_csvlog_SOURCES = tests/test_csvlog.c tests/check.h
 tests_test_csvlog_LDADD = $(CORE_LIBS)
+tests_test_welch_SOURCES = tests/test_welch.c tests/check.h
+tests_test_welch_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
 	tests/export.sh \
@@ -194,7 +196,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
-	$(top_srcdir)/src/core/csvlog.c
+	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
