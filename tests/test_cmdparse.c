@@ -56,7 +56,8 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 18);
+	CHECK(n == CMD_COUNT && n == 21);
+	CHECK(cmdparse_lookup("optimise") == CMD_OPTIMISE);
 	CHECK(cmdparse_lookup("study") == CMD_STUDY);
 	CHECK(strcmp(cmdparse_name(0), "set") == 0);
 	CHECK(strcmp(cmdparse_name(CMD_WQ), "wq") == 0);

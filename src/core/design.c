@@ -13,7 +13,7 @@
 #include "core/sweep.h"
 #include "core/units.h"
 
-/* The sensitivity's headline metrics (SPEC §13), as metric-space indexes. */
+/* The sensitivity's headline metrics (doc/physics.md §17.1), as metric-space indexes. */
 const int design_head[DESIGN_NHEAD] = { 1, 4, 5, 8, DESIGN_METRIC_SSF, 11 };
 
 int

@@ -455,16 +455,11 @@ static const struct cmd_entry {
 	                "and list them (j/k select, Enter opens a case as the variant, "
 	                "Esc the plots); without FILE, show the loaded study again; an "
 	                "edit or the next :study cancels a running one" },
-	[CMD_SENSITIVITY] = { cmd_sensitivity, "[--simulated]", "the tornado of the shown "
-	                      "vehicle: each headline metric's change for +1 % of each "
-	                      "vehicle, tyre and payload key (b/v: baseline/variant, j/k, "
-	                      "Esc the plots); an edit cancels a running one" },
-	[CMD_OPTIMISE] = { cmd_optimise, "min:M|max:M --free KEY=LO..HI ... [--constraint "
-	                   "'M>=X'] [--band F1..F2] [--write-variant FILE]",
-	                   "optimise the shown vehicle as --optimise does; the optimum "
-	                   "opens as the variant" },
-	[CMD_FIT] = { cmd_fit, "KEYS --measured LOG.csv", "fit KEYS to a measured log "
-	              "(not yet built: the measured-log path)" },
+	[CMD_SENSITIVITY] = { cmd_sensitivity, "[--simulated]", "tornado of the shown "
+	                      "vehicle: metrics' change for +1 % of each key" },
+	[CMD_OPTIMISE] = { cmd_optimise, "min:M --free K=LO..HI ...", "as --optimise; "
+	                   "the optimum opens as the variant" },
+	[CMD_FIT] = { cmd_fit, "KEYS --measured LOG", "fit KEYS (not yet built)" },
 };
 
 tui_react
