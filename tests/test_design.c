@@ -287,6 +287,14 @@ test_fit(void)
 	      == NULL);
 	CHECK_STR_CONTAINS(err.msg, "twice");
 	CHECK(design_fit(base, (const char *[]){ "name" }, 1, &m, &ctl, NULL, &err) == NULL);
+	/* the steering ratio does not enter the road-wheel response */
+	CHECK(design_fit(base, (const char *[]){ "roll_stiffness", "steering_ratio" }, 2, &m,
+	                 &ctl, NULL, &err) == NULL);
+	CHECK_STR_CONTAINS(err.msg, "steering_ratio does not change the model's response");
+	/* a key at 0 cannot be scaled by its start */
+	CHECK(design_fit(base, (const char *[]){ "product_inertia_xz" }, 1, &m, &ctl, NULL,
+	                 &err) == NULL);
+	CHECK_STR_CONTAINS(err.msg, "is 0 in the config");
 	m.n = 1;
 	CHECK(design_fit(base, keys, 3, &m, &ctl, NULL, &err) == NULL);
 	CHECK_STR_CONTAINS(err.msg, "cannot fit");

@@ -156,6 +156,26 @@ check_input(const zmp_config *base, const char *const *keys, int nkeys, const zm
 	return 0;
 }
 
+/* A key the response does not depend on (its Jacobian column is nil at the
+ * solution) cannot be estimated: the index of the first, or -1. */
+static int
+unidentifiable(gsl_multifit_nlinear_workspace *w, int nkeys)
+{
+	gsl_matrix *J = gsl_multifit_nlinear_jac(w);
+	double top = 0, norm[DESIGN_MAX_FREE];
+	int i;
+
+	for (i = 0; i < nkeys; i++) {
+		gsl_vector_view col = gsl_matrix_column(J, (size_t)i);
+		norm[i] = gsl_blas_dnrm2(&col.vector);
+		top = fmax(top, norm[i]);
+	}
+	for (i = 0; i < nkeys; i++)
+		if (!(norm[i] > 1e-9 * top))
+			return i;
+	return -1;
+}
+
 /* Standard errors and residual from the workspace at the solution. */
 static void
 fill_errors(zmp_fit *r, gsl_multifit_nlinear_workspace *w, const double *start, int nres)
@@ -224,6 +244,11 @@ design_fit(const zmp_config *base, const char *const *keys, int nkeys, const zmp
 	if (c.failed || c.cancelled) {
 		if (err)
 			*err = c.cancelled ? (zmp_err){ ZMP_ECANCEL, "cancelled" } : c.err;
+		goto fail;
+	}
+	if ((i = unidentifiable(w, nkeys)) >= 0) {
+		zmp_err_set(err, ZMP_EINPUT, "--fit: %s does not change the model's response: "
+		            "it cannot be fitted", keys[i]);
 		goto fail;
 	}
 	r->iterations = (int)gsl_multifit_nlinear_niter(w);
