@@ -138,7 +138,7 @@ enum { OPT_STUDY = 512, OPT_LIST, OPT_CASE, OPT_CASES, OPT_COLLECT, OPT_METRIC, 
 
 /* ---- design analyses (doc/physics.md §17, batch/design_run.h) ------- */
 enum { OPT_SENSITIVITY = 600, OPT_SIMULATED, OPT_OPTIMISE, OPT_FREE, OPT_CONSTRAINT,
-       OPT_BAND, OPT_WRITE_VARIANT, OPT_FIT, OPT_MEASURED, OPT_DESIGN_END };
+       OPT_BAND, OPT_WRITE_VARIANT, OPT_FIT, OPT_DESIGN_MEASURED, OPT_DESIGN_END };
 #define DESIGN_LONGOPTS \
 	{ "sensitivity", no_argument, NULL, OPT_SENSITIVITY }, \
 	{ "simulated", no_argument, NULL, OPT_SIMULATED }, \
@@ -148,7 +148,7 @@ enum { OPT_SENSITIVITY = 600, OPT_SIMULATED, OPT_OPTIMISE, OPT_FREE, OPT_CONSTRA
 	{ "band", required_argument, NULL, OPT_BAND }, \
 	{ "write-variant", required_argument, NULL, OPT_WRITE_VARIANT }, \
 	{ "fit", required_argument, NULL, OPT_FIT }, \
-	{ "measured", required_argument, NULL, OPT_MEASURED },
+	{ "measured", required_argument, NULL, OPT_DESIGN_MEASURED },
 
 struct cmdline;
 static void take_design_option(struct cmdline *c, int opt, const char *arg);
