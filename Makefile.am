@@ -228,7 +228,7 @@ EXTRA_DIST += doc
 # make bench: figures, not tests (tests/bench.sh).  The yardstick is a bare
 # C + GSL rk8pd sweep of the example that shares no code with zmptui.
 EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner \
-	tests/bench/empty tests/bench/empty_gsl tests/bench/design_bench
+	tests/bench/empty tests/bench/empty_gsl
 tests_bench_empty_SOURCES = tests/bench/empty.c
 tests_bench_empty_gsl_SOURCES = tests/bench/empty.c
 tests_bench_empty_gsl_LDFLAGS = -Wl,--no-as-needed
@@ -238,6 +238,7 @@ tests_bench_yardstick_SOURCES = tests/bench/yardstick.c
 tests_bench_yardstick_LDADD = $(GSL_LIBS) $(LIBS)
 tests_bench_sweep_bench_SOURCES = tests/bench/sweep_bench.c
 tests_bench_sweep_bench_LDADD = $(CORE_LIBS)
+EXTRA_PROGRAMS += tests/bench/design_bench
 tests_bench_design_bench_SOURCES = tests/bench/design_bench.c
 tests_bench_design_bench_LDADD = $(CORE_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS)
