@@ -387,10 +387,12 @@ cmd_study(tui *t, char *args)
 		if (t->study == NULL)
 			return tui_message(t, 1, "usage: :study FILE (no study loaded)");
 		t->study_view = 1;
+		t->design_view = 0;
 		return tui_message(t, 0, "study view: j/k select a case, Enter opens it as "
 		                   "the variant, Esc the plots");
 	}
 	char *path = tilde_expand(arg);
+	t->design_view = 0;   /* the study's view replaces the design view */
 	tui_react r = path ? studyjob_start(t, path) : tui_message(t, 1, "out of memory");
 	free(path);
 	return r;

@@ -267,6 +267,7 @@ designjob_start(tui *t, int kind, char *args)
 	}
 	st->running = 1;
 	t->design_view = 1;
+	t->study_view = 0;   /* one view on the right at a time */
 	return tui_message(t, 0, "%s of the %s running (Esc: the plots; an edit cancels it)",
 	                   kind == DJ_SENS ? "sensitivity" : "optimisation",
 	                   tui_vehicle_name(t, st->which));
