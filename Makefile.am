@@ -25,7 +25,8 @@ src_core_libzmp_a_SOURCES = \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h \
-	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c
+	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
+	src/core/chirp.c src/core/chirp.h src/core/chirp_run.c
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
 # ---- report library: what is written for people and programs ---------------
@@ -37,7 +38,8 @@ src_report_libreport_a_SOURCES = \
 	src/report/json.c src/report/json.h \
 	src/report/table.c src/report/table.h \
 	src/report/columns.c src/report/columns.h \
-	src/report/results_out.c src/report/results_out.h
+	src/report/results_out.c src/report/results_out.h \
+	src/report/chirp_out.c src/report/chirp_out.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
 # ---- the designer's logic: no curses, no readline (tests/designer_lib.sh) ---
@@ -189,7 +191,8 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
-	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c
+	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
+	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \

@@ -31,7 +31,7 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 14, NYKEYS = 5 };
+enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 18, NYKEYS = 5 };
 
 /* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
  * is an enum whose values are those indexes: spacing, propagation). */

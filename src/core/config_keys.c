@@ -6,6 +6,7 @@
  * tables, so no list elsewhere has to stay in step with them.
  */
 #include "core/config_int.h"
+#include "core/chirp.h"
 #include "core/vehicle.h"
 
 #include <limits.h>
@@ -17,6 +18,7 @@
 
 static int sprung_within_mass(const void *rec, zmp_err *err);
 static int band_in_order(const void *rec, zmp_err *err);
+static int sweep_holds_cycles(const void *rec, zmp_err *err);
 
 #define VNUM(n, q, req, field, bd) \
 	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_vehicle, field), bd, 0, 0, NULL, NULL }
@@ -105,6 +107,12 @@ const keydef cfg_tkeys[NTKEYS] = {
 	TKEY("steer_limit", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, steer_limit,
 	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
 	TCHOICE("propagation", propagation, zmp_propagation_words),
+	/* doc/physics.md §14: the swept sine */
+	TCHOICE("excitation", excitation, zmp_excitation_words),
+	TCHOICE("sweep", sweep, zmp_sweep_words),
+	TKEY("sweep_time", ZMP_Q_TIME, KT_NUM, 1.0, sweep_time, BD_RANGE_OPEN_LO, 0, 3600,
+	     sweep_holds_cycles),
+	TCHOICE("estimator", estimator, zmp_estimator_words),
 };
 
 const char *
@@ -169,6 +177,25 @@ band_in_order(const void *rec, zmp_err *err)
 		return 0;
 	return zmp_err_set(err, ZMP_EINPUT, "f_min: must be below f_max (%.6g Hz >= %.6g Hz)",
 	                   t->f_min, t->f_max);
+}
+
+/* A chirp's sweep must hold its two tapers and more (doc/physics.md §14);
+ * checked only when the test is a chirp, so a sine test's unused
+ * sweep_time never refuses a config. */
+static int
+sweep_holds_cycles(const void *rec, zmp_err *err)
+{
+	const zmp_test *t = rec;
+	double n;
+
+	if (t->excitation != ZMP_EXC_CHIRP)
+		return 0;
+	n = chirp_cycles(t);
+	if (n >= CHIRP_MIN_CYCLES)
+		return 0;
+	return zmp_err_set(err, ZMP_EINPUT, "sweep_time: too short: the sweep from %.6g Hz "
+	                   "to %.6g Hz holds %.3g cycles in %.6g s, at least %d needed",
+	                   t->f_min / 2, 2 * t->f_max, n, t->sweep_time, CHIRP_MIN_CYCLES);
 }
 
 /* ---- fields ------------------------------------------------------------------ */
@@ -283,6 +310,9 @@ cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test
 	memset(t, 0, sizeof *t);   /* padding too: callers compare records whole */
 	zmp_test_defaults(t);
 	fill_record(cfg_tkeys, NTKEYS, vs->t, t);
+	/* sweep_time unset: the estimator's own (doc/physics.md §14.4) */
+	if (!vs->t[cfg_keyindex(cfg_tkeys, NTKEYS, "sweep_time")].set)
+		t->sweep_time = zmp_sweep_time_default(t->estimator);
 }
 
 /* ---- validation ----------------------------------------------------------------- */

@@ -5,6 +5,24 @@
 const char *const zmp_spacing_words[] = { "log", "linear", NULL };
 const char *const zmp_propagation_words[] = { "exact", "integrate", NULL };
 const char *const zmp_model_words[] = { "yawroll", "yawroll-mf", NULL };
+const char *const zmp_excitation_words[] = { "sine", "chirp", NULL };
+const char *const zmp_sweep_words[] = { "log", "linear", NULL };
+const char *const zmp_estimator_words[] = { "ratio", "stft", "h1", NULL };
+
+double
+zmp_sweep_time_default(zmp_estimator e)
+{
+	/* doc/physics.md §14.4 */
+	switch (e) {
+	case ZMP_EST_STFT:
+		return 120;
+	case ZMP_EST_H1:
+		return 120;
+	case ZMP_EST_RATIO:
+	default:
+		return 20;
+	}
+}
 
 void
 zmp_test_defaults(zmp_test *t)
@@ -25,6 +43,10 @@ zmp_test_defaults(zmp_test *t)
 	t->model = ZMP_MODEL_YAWROLL;
 	t->spin_sideslip = 30 * ZMP_DEG;
 	t->steer_limit = 30 * ZMP_DEG;
+	t->excitation = ZMP_EXC_SINE;
+	t->sweep = ZMP_SWEEP_LOG;
+	t->estimator = ZMP_EST_RATIO;
+	t->sweep_time = zmp_sweep_time_default(t->estimator);
 }
 
 void

@@ -67,6 +67,12 @@ typedef enum { ZMP_PROP_EXACT = 0, ZMP_PROP_INTEGRATE = 1 } zmp_propagation;
 /* The vehicle model a sweep runs (doc/physics.md §2, §8). */
 typedef enum { ZMP_MODEL_YAWROLL = 0, ZMP_MODEL_YAWROLL_MF = 1 } zmp_model_kind;
 
+/* The test's input (doc/physics.md §14): the stepped sine of §4, or one
+ * swept sine for the whole band, its sweep law and its estimator. */
+typedef enum { ZMP_EXC_SINE = 0, ZMP_EXC_CHIRP = 1 } zmp_excitation;
+typedef enum { ZMP_SWEEP_LOG = 0, ZMP_SWEEP_LINEAR = 1 } zmp_sweep_law;
+typedef enum { ZMP_EST_RATIO = 0, ZMP_EST_STFT = 1, ZMP_EST_H1 = 2 } zmp_estimator;
+
 typedef struct zmp_test {
 	double speed;            /* U, m/s */
 	double steer_amplitude;  /* delta0, rad */
@@ -81,6 +87,10 @@ typedef struct zmp_test {
 	zmp_model_kind model;
 	double spin_sideslip;    /* rad: |atan(v/U)| beyond it a run has spun */
 	double steer_limit;      /* rad: the critical-steer scan's largest amplitude */
+	zmp_excitation excitation;
+	zmp_sweep_law sweep;
+	double sweep_time;       /* s: the sweep itself, tapers included */
+	zmp_estimator estimator;
 } zmp_test;
 
 /* The words a config file and the outputs use for the enums above, indexed
@@ -89,6 +99,14 @@ typedef struct zmp_test {
 extern const char *const zmp_spacing_words[];
 extern const char *const zmp_propagation_words[];
 extern const char *const zmp_model_words[];
+extern const char *const zmp_excitation_words[];
+extern const char *const zmp_sweep_words[];
+extern const char *const zmp_estimator_words[];
+
+/* sweep_time when the config does not set it: the estimator's own default
+ * (doc/physics.md §14: ratio is exact at any sweep rate, stft's bias sets
+ * its default, h1 needs segments enough to average). */
+double zmp_sweep_time_default(zmp_estimator e);
 
 /* The [test] defaults (doc/config.md §2). */
 void zmp_test_defaults(zmp_test *t);

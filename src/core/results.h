@@ -61,6 +61,8 @@ typedef struct zmp_point {
 	 * from which the runs spin first (NAN: they never spin either). */
 	double crit_zmp_deg, crit_load_deg;
 	double crit_zmp_spin_deg, crit_load_spin_deg;
+	/* A chirp's estimate only (doc/physics.md §14.3): 0..1 */
+	double coherence;
 } zmp_point;
 
 /* 1 if P counts in the metrics and the phase unwrapping (doc/physics.md

@@ -90,7 +90,8 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 
 	if (sweep_build_grid(s) != 0 || sweep_preview(s, err) != 0)
 		goto fail;
-	if (sweep_check_work(s, err) != 0)
+	if (t->excitation == ZMP_EXC_CHIRP ? sweep_chirp_setup(s, err) != 0
+	                                    : sweep_check_work(s, err) != 0)
 		goto fail;
 	results_finish(&s->res);
 	return s;
@@ -314,9 +315,14 @@ static void *
 worker(void *arg)
 {
 	zmp_sweep *s = arg;
-	zmp_fra_ws *ws = fra_ws_new_outputs(s->model.n, NCORR);
+	zmp_fra_ws *ws;
 	int k;
 
+	if (s->res.test.excitation == ZMP_EXC_CHIRP) {
+		sweep_chirp_run(s);   /* one simulation for the whole band */
+		return NULL;
+	}
+	ws = fra_ws_new_outputs(s->model.n, NCORR);
 	if (ws == NULL) {
 		pthread_mutex_lock(&s->lock);
 		if (s->fail_index != 0) {   /* reported as the lowest failure */
@@ -339,6 +345,8 @@ worker(void *arg)
 static int
 thread_count(const zmp_sweep *s, int nthreads)
 {
+	if (s->res.test.excitation == ZMP_EXC_CHIRP)
+		return 1;
 	if (nthreads <= 0)
 		nthreads = zmp_ncpus();
 	if (nthreads > s->res.npoints)

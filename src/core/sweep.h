@@ -70,6 +70,11 @@ int sweep_snapshot(zmp_sweep *s, zmp_vehicle_result *out);
 int sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
                 zmp_err *err);
 
+/* A chirp's whole record (doc/physics.md §14) as a trace: t from 0 to the
+ * end of the tail, freq_hz 0, the window the whole record.  Blocking, its
+ * own simulation.  -1 with ERR when the test's excitation is not chirp. */
+int sweep_chirp_trace(zmp_sweep *s, zmp_trace *out, zmp_err *err);
+
 /* ---- lift probes, for the critical steer (analysis.h) ---------------- */
 
 /* When a run first lifted a wheel by each criterion and when it spun

@@ -123,6 +123,26 @@ int sweep_check_work(const zmp_sweep *s, zmp_err *err);
 int sweep_build_grid(zmp_sweep *s);   /* 0, or -1: out of memory */
 void sweep_sort_order(int *order, int n, const double *cost);
 int sweep_preview(zmp_sweep *s, zmp_err *err);
+/* chirp_run.c: a sweep whose excitation is the chirp (doc/physics.md §14). */
+struct zmp_chirp_record;
+typedef struct zmp_chirp_stats {
+	long steps, evals;      /* integrator work over the record */
+	double lift_t;          /* s: the first wheel lift (-1: none) */
+	zmp_lift_by lift_by;
+	int lift_wheel;
+	double residual;        /* max |x - x_trim| / scale at the record's end */
+} zmp_chirp_stats;
+/* sweep_new's part: propagation, bounds.  0, or -1 with ERR (ZMP_EINPUT). */
+int sweep_chirp_setup(zmp_sweep *s, zmp_err *err);
+double sweep_chirp_record_time(const zmp_sweep *s);   /* s */
+double sweep_chirp_work(const zmp_sweep *s);          /* integrator steps */
+/* Simulate S's chirp into R (chirp_record_free frees it); PROG (may be
+ * NULL) receives progress as the record advances.  0, or -1 with ERR. */
+int sweep_chirp_simulate(const zmp_sweep *s, zmp_sweep *prog, const atomic_int *cancel,
+                         struct zmp_chirp_record *r, zmp_chirp_stats *st, zmp_err *err);
+/* The worker's whole job for a chirp: simulate, estimate, fill every point. */
+void sweep_chirp_run(zmp_sweep *s);
+
 /* One run by the propagation the sweep chose. */
 int sweep_fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys,
                   double f, const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err);

@@ -233,6 +233,39 @@ report_propagation_name(zmp_propagation p)
 	return zmp_propagation_words[p == ZMP_PROP_INTEGRATE];
 }
 
+const char *
+report_chirp_key(int k)
+{
+	static const char *const keys[REPORT_NCHIRP] = { "coherence" };
+
+	return keys[k];
+}
+
+double
+report_chirp_value(const zmp_point *p, int k)
+{
+	(void)k;
+	return p->coherence;
+}
+
+const char *
+report_excitation_name(zmp_excitation e)
+{
+	return zmp_excitation_words[e == ZMP_EXC_CHIRP];
+}
+
+const char *
+report_sweep_name(zmp_sweep_law s)
+{
+	return zmp_sweep_words[s == ZMP_SWEEP_LINEAR];
+}
+
+const char *
+report_estimator_name(zmp_estimator e)
+{
+	return zmp_estimator_words[e == ZMP_EST_STFT ? 1 : e == ZMP_EST_H1 ? 2 : 0];
+}
+
 const report_trace_col report_trace_cols[REPORT_NTRACE] = {
 	{ "t", "s", "from the trim", "s", 1 },
 	{ "steer", "rad", "road wheel", "deg", 180 / M_PI },

@@ -65,6 +65,14 @@ double report_test_shown(const zmp_test *t, int k);
 const char *report_spacing_name(zmp_spacing s);   /* "linear" or "log" */
 const char *report_propagation_name(zmp_propagation p);  /* "exact" or "integrate" */
 
+/* ---- a chirp's point keys (doc/output.md §2.2), only in chirp runs --- */
+#define REPORT_NCHIRP 1
+const char *report_chirp_key(int k);     /* coherence */
+double report_chirp_value(const zmp_point *p, int k);
+const char *report_excitation_name(zmp_excitation e);   /* "sine", "chirp" */
+const char *report_sweep_name(zmp_sweep_law s);         /* "log", "linear" */
+const char *report_estimator_name(zmp_estimator e);     /* "ratio", "stft", "h1" */
+
 /* ---- a time trace: t steer y_zmp roll a_y ----------------------------- */
 #define REPORT_NTRACE 5
 typedef struct report_trace_col {

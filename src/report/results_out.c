@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "report/chirp_out.h"
 #include "report/columns.h"
 #include "report/json.h"
 #include "report/number.h"
@@ -91,8 +92,10 @@ json_test(FILE *fp, const zmp_test *t)
 		report_json_pair(fp, report_test_key(k), report_test_value(t, k));
 		fputs(", ", fp);
 	}
-	fprintf(fp, "\"spacing\": \"%s\", \"propagation\": \"%s\"}",
+	fprintf(fp, "\"spacing\": \"%s\", \"propagation\": \"%s\"",
 	        report_spacing_name(t->spacing), report_propagation_name(t->propagation));
+	report_chirp_test_json(fp, t);
+	fputc('}', fp);
 }
 
 /* A point's tyre-load keys after its earlier ones (doc/output.md §5):
@@ -138,6 +141,8 @@ json_points(FILE *fp, const zmp_vehicle_result *r)
 			report_json_pair(fp, report_point_key(k), report_point_value(p, k));
 		}
 		json_tyre_keys(fp, p);
+		if (report_chirp_has(r))
+			report_chirp_point_json(fp, p);
 		if (r->has_critical) {
 			json_critical(fp, "critical_steer_deg", "critical_note", p->crit_zmp_deg,
 			              p->crit_zmp_spin_deg);
@@ -337,6 +342,10 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 	}
 	if (r->baseline.has_critical)
 		report_table_header(fp, sep, NULL, crit_key, 0, 2, 1);
+	if (report_chirp_has(&r->baseline))
+		report_chirp_header(fp, sep, NULL);
+	if (r->has_variant && report_chirp_has(&r->variant))
+		report_chirp_header(fp, sep, "variant_");
 	fputc('\n', fp);
 	for (i = 0; i < r->baseline.npoints; i++) {
 		const zmp_point *p = &r->baseline.points[i];
@@ -353,6 +362,11 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 			report_table_cell(fp, sep, 0, p->crit_zmp_deg);
 			report_table_cell(fp, sep, 0, p->crit_load_deg);
 		}
+		if (report_chirp_has(&r->baseline))
+			report_chirp_cells(fp, sep, p);
+		if (r->has_variant && report_chirp_has(&r->variant))
+			report_chirp_cells(fp, sep, results_point_at(&r->variant, p->freq_hz, &q) == 0
+			                            ? &q : NULL);
 		fputc('\n', fp);
 	}
 }

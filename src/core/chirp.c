@@ -1,0 +1,248 @@
+/* chirp.c - the swept sine's law and the estimators on a record
+ * (doc/physics.md §14).  Pure functions; the simulation is chirp_run.c's. */
+#include "core/chirp.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void
+chirp_init(zmp_chirp *c, const zmp_test *t)
+{
+	memset(c, 0, sizeof *c);
+	c->f0 = t->f_min / 2;
+	c->f1 = 2 * t->f_max;
+	c->T = t->sweep_time;
+	c->amp = t->steer_amplitude;
+	c->linear = t->sweep == ZMP_SWEEP_LINEAR;
+	c->lnk = log(c->f1 / c->f0);
+	c->theta_end = chirp_theta(c, c->T);
+}
+
+double
+chirp_cycles(const zmp_test *t)
+{
+	zmp_chirp c;
+
+	chirp_init(&c, t);
+	return c.theta_end / (2 * M_PI);
+}
+
+double
+chirp_sample_rate(const zmp_test *t)
+{
+	return CHIRP_SAMPLES_PER_CYCLE * 2 * t->f_max;
+}
+
+double
+chirp_theta(const zmp_chirp *c, double t)
+{
+	if (c->linear)
+		return 2 * M_PI * (c->f0 * t + (c->f1 - c->f0) * t * t / (2 * c->T));
+	/* f0 T / ln k (k^(t/T) - 1), expm1 so a short t loses no digits */
+	return 2 * M_PI * c->f0 * c->T / c->lnk * expm1(c->lnk * t / c->T);
+}
+
+double
+chirp_freq(const zmp_chirp *c, double t)
+{
+	if (c->linear)
+		return c->f0 + (c->f1 - c->f0) * t / c->T;
+	return c->f0 * exp(c->lnk * t / c->T);
+}
+
+double
+chirp_rate(const zmp_chirp *c, double t)
+{
+	if (c->linear)
+		return (c->f1 - c->f0) / c->T;
+	return chirp_freq(c, t) * c->lnk / c->T;
+}
+
+double
+chirp_time_at(const zmp_chirp *c, double f)
+{
+	if (c->linear)
+		return (f - c->f0) * c->T / (c->f1 - c->f0);
+	return c->T * log(f / c->f0) / c->lnk;
+}
+
+double
+chirp_input(const zmp_chirp *c, double t)
+{
+	double th, w = 1;
+
+	if (!(t > 0) || !(t < c->T))
+		return 0;
+	th = chirp_theta(c, t);
+	/* raised cosine over the first and the last whole cycle: the input and
+	 * its rate start and end at zero */
+	if (th < 2 * M_PI)
+		w = 0.5 * (1 - cos(th / 2));
+	else if (c->theta_end - th < 2 * M_PI)
+		w = 0.5 * (1 - cos((c->theta_end - th) / 2));
+	return c->amp * w * sin(th);
+}
+
+int
+chirp_record_alloc(zmp_chirp_record *r, long n, double dt)
+{
+	int k;
+
+	memset(r, 0, sizeof *r);
+	r->n = n;
+	r->dt = dt;
+	for (k = 0; k < CHIRP_NCH; k++) {
+		r->ch[k] = calloc(n > 0 ? (size_t)n : 1, sizeof(double));
+		if (r->ch[k] == NULL) {
+			chirp_record_free(r);
+			return -1;
+		}
+	}
+	return 0;
+}
+
+void
+chirp_record_free(zmp_chirp_record *r)
+{
+	int k;
+
+	for (k = 0; k < CHIRP_NCH; k++) {
+		free(r->ch[k]);
+		r->ch[k] = NULL;
+	}
+	r->n = 0;
+}
+
+/* sum over samples I0..I1-1 of WIN(t) x[i] e^{-j w t}, for the input and
+ * channel CH at once; WIN NULL: 1.  The phasor turns by a fixed rotation
+ * per sample and is set afresh every 256 samples, so rounding cannot
+ * build up over a long record. */
+struct dft2 {
+	double ure, uim, yre, yim;
+};
+
+static void
+dft_span(const zmp_chirp_record *r, int ch, double f, long i0, long i1, double tc,
+         double half, struct dft2 *out)
+{
+	const double *u = r->ch[CHIRP_U], *y = r->ch[ch];
+	double w = 2 * M_PI * f, cr = cos(w * r->dt), ci = -sin(w * r->dt);
+	double pr = 0, pi = 0;
+	long i;
+
+	memset(out, 0, sizeof *out);
+	if (i0 < 0)
+		i0 = 0;
+	if (i1 > r->n)
+		i1 = r->n;
+	for (i = i0; i < i1; i++) {
+		double t = i * r->dt, g = 1, a, b;
+		if (((i - i0) & 255) == 0) {
+			pr = cos(w * t);
+			pi = -sin(w * t);
+		}
+		if (half > 0) {
+			double x = (t - tc) / half;
+			g = fabs(x) < 1 ? 0.5 * (1 + cos(M_PI * x)) : 0;
+		}
+		a = g * u[i];
+		b = g * y[i];
+		out->ure += a * pr;
+		out->uim += a * pi;
+		out->yre += b * pr;
+		out->yim += b * pi;
+		{
+			double nr = pr * cr - pi * ci;
+			pi = pr * ci + pi * cr;
+			pr = nr;
+		}
+	}
+}
+
+/* The frames on the ridge at F: Hann windows of 1 / sqrt(df/dt) centred
+ * CHIRP_STFT_FRAMES times an eighth of a window apart around the time F is
+ * passed.  *G the mean of their ratios, *COH their coherence; -1 where the
+ * input has no power there. */
+static int
+ridge(const zmp_chirp_record *r, const zmp_chirp *c, int ch, double f, double *gre,
+      double *gim, double *coh)
+{
+	double tk = chirp_time_at(c, f), L = 1 / sqrt(chirp_rate(c, tk));
+	double hop = L / 8, sre = 0, sim = 0, suu = 0, syy = 0, cre = 0, cim = 0;
+	int m, used = 0, half = CHIRP_STFT_FRAMES / 2;
+
+	for (m = -half; m <= half; m++) {
+		double tc = tk + m * hop, uu, d;
+		struct dft2 s;
+		dft_span(r, ch, f, (long)floor((tc - L / 2) / r->dt),
+		         (long)ceil((tc + L / 2) / r->dt) + 1, tc, L / 2, &s);
+		uu = s.ure * s.ure + s.uim * s.uim;
+		if (!(uu > 0))
+			continue;
+		/* Y / U */
+		d = 1 / uu;
+		sre += (s.yre * s.ure + s.yim * s.uim) * d;
+		sim += (s.yim * s.ure - s.yre * s.uim) * d;
+		/* U* Y */
+		cre += s.ure * s.yre + s.uim * s.yim;
+		cim += s.ure * s.yim - s.uim * s.yre;
+		suu += uu;
+		syy += s.yre * s.yre + s.yim * s.yim;
+		used++;
+	}
+	if (used == 0)
+		return -1;
+	if (gre) {
+		*gre = sre / used;
+		*gim = sim / used;
+	}
+	*coh = suu > 0 && syy > 0 ? (cre * cre + cim * cim) / (suu * syy) : 0;
+	if (*coh > 1)
+		*coh = 1;
+	return 0;
+}
+
+double
+chirp_ridge_coherence(const zmp_chirp_record *r, const zmp_chirp *c, int ch, double f)
+{
+	double coh;
+
+	return ridge(r, c, ch, f, NULL, NULL, &coh) == 0 ? coh : 0;
+}
+
+int
+chirp_ratio(const zmp_chirp_record *r, int ch, const double *freq,
+            int nf, zmp_chirp_est *out, zmp_err *err)
+{
+	int k;
+
+	for (k = 0; k < nf; k++) {
+		struct dft2 s;
+		double uu;
+		dft_span(r, ch, freq[k], 0, r->n, 0, 0, &s);
+		uu = s.ure * s.ure + s.uim * s.uim;
+		if (!(uu > 0))
+			return zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the chirp has no power "
+			                   "there", freq[k]);
+		out[k].re = (s.yre * s.ure + s.yim * s.uim) / uu;
+		out[k].im = (s.yim * s.ure - s.yre * s.uim) / uu;
+		/* one transform of one noiseless record: a single "average", whose
+		 * |S_uy|^2 / (S_uu S_yy) is 1 identically (doc/physics.md §14.3) */
+		out[k].coherence = 1;
+	}
+	return 0;
+}
+
+int
+chirp_stft(const zmp_chirp_record *r, const zmp_chirp *c, int ch, const double *freq,
+           int nf, zmp_chirp_est *out, zmp_err *err)
+{
+	int k;
+
+	for (k = 0; k < nf; k++)
+		if (ridge(r, c, ch, freq[k], &out[k].re, &out[k].im, &out[k].coherence) != 0)
+			return zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the chirp has no power "
+			                   "there", freq[k]);
+	return 0;
+}
