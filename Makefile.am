@@ -111,7 +111,8 @@ check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
-	tests/test_cmdparse tests/test_tyre tests/test_study
+	tests/test_cmdparse tests/test_tyre tests/test_study \
+	tests/test_chirp
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -127,6 +128,8 @@ tests_test_model_SOURCES = tests/test_model.c $(TEST_CORE)
 tests_test_model_LDADD = $(CORE_LIBS)
 tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
+tests_test_chirp_SOURCES = tests/test_chirp.c $(TEST_CORE)
+tests_test_chirp_LDADD = $(CORE_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)

@@ -689,14 +689,16 @@ test_includes(void)
 	CHECK(config_key_info(c, "cycles", &ki) == 0 && !ki.is_set && ki.is_integer);
 	CHECK(config_key_info(c, "payload.nope.x", &ki) == -1);
 	CHECK(config_key_info(c, "nope", &ki) == -1);
-	CHECK(config_nkeys(c) == 20 + 3 * 6 + 14 + 5);
+	CHECK(config_nkeys(c) == 20 + 3 * 6 + 18 + 5);
 	CHECK(config_key_at(c, 0, &ki) == 0 && strcmp(ki.key, "name") == 0 && ki.is_text);
 	CHECK(config_key_at(c, 20, &ki) == 0 && strcmp(ki.key, "tyre.friction") == 0
 	      && strcmp(ki.section, "tyre") == 0 && !ki.is_set);
 	CHECK(config_key_at(c, 20 + 5, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
 	CHECK(config_key_at(c, 20 + 5 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 6, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 5, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 4, &ki) == 0 && strcmp(ki.key, "excitation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "estimator") == 0);
 	CHECK(config_key_at(c, config_nkeys(c), &ki) == -1);
 	for (i = 0; i < config_nkeys(c); i++) {
 		char buf[300];
@@ -1668,9 +1670,13 @@ bad_values(const keydef *k, double *out)
 		if (k->bound == BD_RANGE_OPEN_LO)
 			out[n++] = k->lo;   /* open below */
 		break;
-	case BD_CHOICE:
-		out[n++] = 2;
+	case BD_CHOICE: {
+		int w = 0;
+		while (k->choices[w])
+			w++;
+		out[n++] = w;   /* one past the last word */
 		out[n++] = -1;
+	}
 		break;
 	}
 	return n;

@@ -191,11 +191,18 @@ sweep_holds_cycles(const void *rec, zmp_err *err)
 	if (t->excitation != ZMP_EXC_CHIRP)
 		return 0;
 	n = chirp_cycles(t);
-	if (n >= CHIRP_MIN_CYCLES)
-		return 0;
-	return zmp_err_set(err, ZMP_EINPUT, "sweep_time: too short: the sweep from %.6g Hz "
-	                   "to %.6g Hz holds %.3g cycles in %.6g s, at least %d needed",
-	                   t->f_min / 2, 2 * t->f_max, n, t->sweep_time, CHIRP_MIN_CYCLES);
+	if (n < CHIRP_MIN_CYCLES)
+		return zmp_err_set(err, ZMP_EINPUT, "sweep_time: too short: the sweep from %.6g Hz "
+		                   "to %.6g Hz holds %.3g cycles in %.6g s, at least %d needed",
+		                   t->f_min / 2, 2 * t->f_max, n, t->sweep_time, CHIRP_MIN_CYCLES);
+	/* the record is kept whole: the sweep alone must fit (the decay after
+	 * it is the model's, checked by the sweep) */
+	n = t->sweep_time * chirp_sample_rate(t);
+	if (n > CHIRP_MAX_SAMPLES)
+		return zmp_err_set(err, ZMP_EINPUT, "sweep_time: too long for f_max: %.3g samples "
+		                   "at %.6g Hz (limit %ld); shorten sweep_time or lower f_max", n,
+		                   chirp_sample_rate(t), CHIRP_MAX_SAMPLES);
+	return 0;
 }
 
 /* ---- fields ------------------------------------------------------------------ */

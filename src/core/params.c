@@ -15,7 +15,7 @@ zmp_sweep_time_default(zmp_estimator e)
 	/* doc/physics.md §14.4 */
 	switch (e) {
 	case ZMP_EST_STFT:
-		return 120;
+		return 240;   /* the shortest within 0.5 dB and 3 deg on both examples */
 	case ZMP_EST_H1:
 		return 120;
 	case ZMP_EST_RATIO:

@@ -1,0 +1,271 @@
+/* The swept sine (doc/physics.md §14): the law against its definition
+ * (theta' = 2 pi f, computed here by quadrature), the estimators on records
+ * made by hand whose response is known in closed form (a gain and a pure
+ * delay), and the whole engine on both examples at 1e-5 rad against the
+ * analytic response: ratio within 0.01 dB and 0.1 deg, stft at its default
+ * sweep_time within the 0.5 dB and 3 deg the default was chosen for. */
+#include <complex.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+
+#include "check.h"
+#include "example_vehicle.h"
+#include "core/chirp.h"
+#include "core/sweep.h"
+
+static void
+chirp_test(zmp_test *t, zmp_estimator e, zmp_sweep_law law, double sweep_time)
+{
+	zmp_vehicle v;
+
+	example_vehicle(&v, t);
+	t->excitation = ZMP_EXC_CHIRP;
+	t->estimator = e;
+	t->sweep = law;
+	t->sweep_time = sweep_time > 0 ? sweep_time : zmp_sweep_time_default(e);
+}
+
+/* theta(t) against the integral of 2 pi f by Simpson's rule; the ends, the
+ * inverse, the taper. */
+static void
+law(zmp_sweep_law kind)
+{
+	zmp_test t;
+	zmp_chirp c;
+	int i, n = 20000;
+	double T, acc = 0, h;
+
+	chirp_test(&t, ZMP_EST_RATIO, kind, 20);
+	chirp_init(&c, &t);
+	T = c.T;
+	CHECK_NEAR(chirp_freq(&c, 0), 0.05, 1e-15, 0);
+	CHECK_NEAR(chirp_freq(&c, T), 6, 1e-14, 0);
+	h = T / n;
+	for (i = 0; i < n; i += 2) {
+		double t0 = i * h;
+		acc += h / 3 * (chirp_freq(&c, t0) + 4 * chirp_freq(&c, t0 + h)
+		                + chirp_freq(&c, t0 + 2 * h));
+		if (i % 2000 == 0)
+			CHECK_NEAR(chirp_theta(&c, t0 + 2 * h), 2 * M_PI * acc, 1e-10, 0);
+	}
+	CHECK_NEAR(c.theta_end, 2 * M_PI * acc, 1e-10, 0);
+	/* log: cycles = f0 T (k - 1) / ln k; linear: (f0 + f1) T / 2 */
+	CHECK_NEAR(chirp_cycles(&t), kind == ZMP_SWEEP_LOG ? 0.05 * 20 * 119 / log(120)
+	                                                   : (0.05 + 6) * 20 / 2, 1e-12, 0);
+	/* the rate by a central difference */
+	CHECK_NEAR(chirp_rate(&c, 7), (chirp_freq(&c, 7 + 1e-4) - chirp_freq(&c, 7 - 1e-4)) / 2e-4,
+	           1e-6, 0);
+	CHECK_NEAR(chirp_time_at(&c, chirp_freq(&c, 13.25)), 13.25, 1e-12, 0);
+	/* from rest to rest; the raised cosine at half the first cycle is 1/2 */
+	CHECK(chirp_input(&c, 0) == 0 && chirp_input(&c, -1) == 0);
+	CHECK(chirp_input(&c, T) == 0 && chirp_input(&c, T + 1) == 0);
+	{
+		double th, tq = 0, lo = 0, hi = T;
+		for (i = 0; i < 100; i++) {   /* theta(tq) = pi, by bisection */
+			tq = (lo + hi) / 2;
+			if (chirp_theta(&c, tq) < M_PI)
+				lo = tq;
+			else
+				hi = tq;
+		}
+		th = chirp_theta(&c, tq);
+		CHECK_NEAR(chirp_input(&c, tq), c.amp * 0.5 * sin(th), 1e-9, 1e-15);
+		/* mid-sweep, no taper */
+		th = chirp_theta(&c, T / 2);
+		CHECK_NEAR(chirp_input(&c, T / 2), c.amp * sin(th), 1e-12, 0);
+	}
+}
+
+/* y = g u(t - tau): G = g e^{-j w tau} exactly for ratio (the record holds
+ * all of both), within a delay's sweep-rate bias for stft. */
+static void
+delay_record(zmp_estimator e)
+{
+	zmp_test t;
+	zmp_chirp c;
+	zmp_chirp_record r;
+	zmp_chirp_est est[3];
+	double freq[3] = { 0.1, 1.0, 3.0 }, g = 2.5, tau = 0.05, dt;
+	zmp_err err;
+	long i, n;
+	int k;
+
+	/* stft at its default sweep_time: a short sweep's first cycle (its
+	 * taper) reaches past f_min, and the frames there see the taper */
+	chirp_test(&t, e, ZMP_SWEEP_LOG, e == ZMP_EST_STFT ? 0 : 30);
+	chirp_init(&c, &t);
+	dt = 1 / chirp_sample_rate(&t);
+	n = (long)((c.T + 5) / dt);
+	CHECK(chirp_record_alloc(&r, n, dt) == 0);
+	for (i = 0; i < n; i++) {
+		r.ch[CHIRP_U][i] = chirp_input(&c, i * dt);
+		r.ch[CHIRP_Y][i] = g * chirp_input(&c, i * dt - tau);
+	}
+	CHECK(chirp_ratio(&r, CHIRP_Y, freq, 3, est, &err) == 0);
+	for (k = 0; k < 3; k++) {
+		double complex want = g * cexp(-I * 2 * M_PI * freq[k] * tau);
+		CHECK_NEAR(est[k].re, creal(want), 0, 2e-5 * g);
+		CHECK_NEAR(est[k].im, cimag(want), 0, 2e-5 * g);
+		CHECK(est[k].coherence == 1);
+	}
+	/* stft: the frames see the delayed chirp at a slightly earlier
+	 * frequency; |G| and the phase stay close, coherence near 1 */
+	CHECK(chirp_stft(&r, &c, CHIRP_Y, freq, 3, est, &err) == 0);
+	for (k = 0; e == ZMP_EST_STFT && k < 3; k++) {
+		double complex want = g * cexp(-I * 2 * M_PI * freq[k] * tau);
+		double complex got = est[k].re + I * est[k].im;
+		CHECK_NEAR(cabs(got), g, 0.02, 0);
+		CHECK_NEAR(carg(got / want), 0, 0, 0.02);
+		CHECK(est[k].coherence > 0.99 && est[k].coherence <= 1);
+	}
+	/* an input without power: an error naming the frequency */
+	memset(r.ch[CHIRP_U], 0, n * sizeof(double));
+	CHECK(chirp_ratio(&r, CHIRP_Y, freq, 3, est, &err) == -1);
+	CHECK_STR_CONTAINS(err.msg, "f = 0.1 Hz: the chirp has no power");
+	CHECK(chirp_stft(&r, &c, CHIRP_Y, freq, 3, est, &err) == -1);
+	CHECK_STR_CONTAINS(err.msg, "no power");
+	chirp_record_free(&r);
+}
+
+static void
+worst(const zmp_vehicle *v, const zmp_test *t, double *db, double *deg, double *coh)
+{
+	zmp_err err;
+	zmp_vehicle_result r;
+	zmp_sweep *s = sweep_new(v, t, "test", &err);
+	int i;
+
+	*db = *deg = HUGE_VAL;
+	*coh = 2;
+	CHECK(s != NULL);
+	if (s == NULL) {
+		fprintf(stderr, "%s\n", err.msg);
+		return;
+	}
+	CHECK(sweep_run(s, 0, &err) == 0);
+	CHECK(sweep_snapshot(s, &r) == 0);
+	CHECK(r.nsimulated == r.npoints);
+	CHECK(r.propagation == ZMP_PROP_INTEGRATE);
+	*db = *deg = 0;
+	for (i = 0; i < r.npoints; i++) {
+		const zmp_point *p = &r.points[i];
+		*db = fmax(*db, fabs(p->gain_db - p->lin_gain_db));
+		*deg = fmax(*deg, fabs(p->phase_deg - p->lin_phase_deg));
+		*coh = fmin(*coh, p->coherence);
+		CHECK(p->settled);
+	}
+	results_vehicle_free(&r);
+	sweep_free(s);
+}
+
+static void
+examples(void)
+{
+	zmp_vehicle v[2];
+	zmp_test t;
+	const char *name[2] = { "unladen", "loaded" };
+	double db, deg, coh;
+	int k;
+
+	example_vehicle(&v[0], NULL);
+	example_vehicle(&v[1], NULL);
+	example_rack(&v[1]);
+	for (k = 0; k < 2; k++) {
+		chirp_test(&t, ZMP_EST_RATIO, ZMP_SWEEP_LOG, 0);
+		t.steer_amplitude = 1e-5;
+		worst(&v[k], &t, &db, &deg, &coh);
+		printf("%s: ratio, log, %g s: worst %.2e dB, %.2e deg\n", name[k], t.sweep_time,
+		       db, deg);
+		CHECK(db < 0.01 && deg < 0.1);
+		CHECK(coh == 1);
+		t.sweep = ZMP_SWEEP_LINEAR;
+		worst(&v[k], &t, &db, &deg, &coh);
+		printf("%s: ratio, linear, %g s: worst %.2e dB, %.2e deg\n", name[k],
+		       t.sweep_time, db, deg);
+		CHECK(db < 0.01 && deg < 0.1);
+		chirp_test(&t, ZMP_EST_STFT, ZMP_SWEEP_LOG, 0);
+		t.steer_amplitude = 1e-5;
+		worst(&v[k], &t, &db, &deg, &coh);
+		printf("%s: stft, log, %g s: worst %.3g dB, %.3g deg, coherence >= %.3f\n",
+		       name[k], t.sweep_time, db, deg, coh);
+		CHECK(db < 0.5 && deg < 3);
+		CHECK(coh > 0.5 && coh <= 1);
+	}
+}
+
+static atomic_int calls, last_done;
+
+static void
+on_progress(void *ctx, int index, int done, int total)
+{
+	(void)ctx;
+	(void)index;
+	(void)total;
+	atomic_fetch_add(&calls, 1);
+	atomic_store(&last_done, done);
+}
+
+/* Progress reaches every point once; a cancel stops the record. */
+static void
+progress_and_cancel(void)
+{
+	zmp_vehicle v;
+	zmp_test t;
+	zmp_err err;
+	zmp_sweep *s;
+	zmp_trace tr;
+
+	example_vehicle(&v, NULL);
+	chirp_test(&t, ZMP_EST_RATIO, ZMP_SWEEP_LOG, 0);
+	s = sweep_new(&v, &t, "test", &err);
+	CHECK(s != NULL);
+	if (s == NULL)
+		return;
+	sweep_set_progress(s, on_progress, NULL);
+	CHECK(sweep_run(s, 2, &err) == 0);
+	CHECK(atomic_load(&calls) == 30 && atomic_load(&last_done) == 30);
+	/* the record as a trace: from rest, the input's own samples */
+	CHECK(sweep_chirp_trace(s, &tr, &err) == 0);
+	CHECK(tr.n > 1000 && tr.t[0] == 0 && tr.steer[0] == 0);
+	CHECK_NEAR(tr.t[tr.n - 1], tr.t_end, 1e-12, 0);
+	{
+		zmp_chirp c;
+		int i = tr.n / 3;
+		chirp_init(&c, &t);
+		CHECK_NEAR(tr.steer[i], chirp_input(&c, tr.t[i]), 0, 1e-15);
+		CHECK(fabs(tr.y_zmp[tr.n - 1]) < 1e-6);   /* back at rest */
+	}
+	results_trace_free(&tr);
+	sweep_free(s);
+
+	/* a long sweep cancelled at once fails as cancelled, quickly */
+	t.sweep_time = 3000;
+	t.f_max = 1;
+	s = sweep_new(&v, &t, "test", &err);
+	CHECK(s != NULL);
+	if (s == NULL)
+		return;
+	CHECK(sweep_start(s, 1, &err) == 0);
+	sweep_cancel(s);
+	CHECK(sweep_wait(s, &err) == -1 && err.cls == ZMP_ECANCEL);
+	sweep_free(s);
+
+	/* a sine test has no chirp trace */
+	example_vehicle(&v, &t);
+	s = sweep_new(&v, &t, "test", &err);
+	CHECK(s != NULL && sweep_chirp_trace(s, &tr, &err) == -1);
+	CHECK_STR_CONTAINS(err.msg, "not chirp");
+	sweep_free(s);
+}
+
+int
+main(void)
+{
+	law(ZMP_SWEEP_LOG);
+	law(ZMP_SWEEP_LINEAR);
+	delay_record(ZMP_EST_RATIO);
+	delay_record(ZMP_EST_STFT);
+	examples();
+	progress_and_cancel();
+	return check_done("test_chirp");
+}
