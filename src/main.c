@@ -189,9 +189,14 @@ parse_trace(cmdline *c, const char *arg)
 	char unit[ZMP_UNIT_MAX], msg[256];
 	double hz;
 
+	if (strcmp(arg, "chirp") == 0) {   /* the chirp's whole record */
+		c->bo.trace = c->bo.trace_chirp = 1;
+		return 0;
+	}
 	if (units_parse(arg, ZMP_Q_FREQUENCY, 1.0, &hz, unit, sizeof unit, msg, sizeof msg) != 0 ||
 	    !(hz > 0) || !(hz <= 1000)) {
-		fprintf(stderr, "zmptui: --trace: '%s' is not a frequency in (0, 1000] Hz\n", arg);
+		fprintf(stderr, "zmptui: --trace: '%s' is not a frequency in (0, 1000] Hz "
+		        "nor 'chirp'\n", arg);
 		return 2;
 	}
 	c->bo.trace = 1;
@@ -338,6 +343,11 @@ check_combinations(cmdline *c)
 	}
 	if (bo->check && (bo->trace || bo->export_dir)) {
 		fputs("zmptui: --check does not go with --trace or --export\n", stderr);
+		return 2;
+	}
+	if (bo->trace_chirp && bo->export_dir) {
+		/* the export's trace is at a frequency (doc/output.md §4) */
+		fputs("zmptui: --trace chirp does not go with --export\n", stderr);
 		return 2;
 	}
 	if (bo->force && !bo->export_dir) {

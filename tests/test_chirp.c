@@ -254,7 +254,7 @@ progress_and_cancel(void)
 	example_vehicle(&v, &t);
 	s = sweep_new(&v, &t, "test", &err);
 	CHECK(s != NULL && sweep_chirp_trace(s, &tr, &err) == -1);
-	CHECK_STR_CONTAINS(err.msg, "not chirp");
+	CHECK_STR_CONTAINS(err.msg, "excitation is sine");
 	sweep_free(s);
 }
 

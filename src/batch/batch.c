@@ -80,6 +80,11 @@ sweep_vehicle(const zmp_config *c, const char *with, const zmp_batch_options *o,
 static int
 trace_vehicle(zmp_sweep *s, const zmp_config *c, double f, zmp_trace *out, zmp_err *err)
 {
+	if (f == 0) {   /* --trace chirp (doc/output.md §3) */
+		if (sweep_chirp_trace(s, out, err) != 0)
+			return zmp_err_prefix(err, "%s: --trace chirp", config_path(c));
+		return 0;
+	}
 	if (sweep_trace(s, f, EXPORT_TRACE_SAMPLES, out, err) != 0)
 		return zmp_err_prefix(err, "%s: --trace", config_path(c));
 	return 0;
@@ -269,7 +274,9 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 	if (want_trace) {
 		/* by default where the wheel comes closest to lifting */
 		double f = o->trace ? o->trace_hz : b->res.baseline.metrics.critical_freq_hz;
-		if (!(f > 0))   /* --critical found no lift anywhere: the lowest frequency */
+		if (o->trace_chirp)
+			f = 0;   /* the record (never with --export) */
+		else if (!(f > 0))   /* --critical found no lift anywhere: the lowest frequency */
 			f = b->res.baseline.points[0].freq_hz;
 		if (trace_vehicle(b->bs, b->base, f, &b->bt, err) != 0 ||
 		    (b->var && trace_vehicle(b->vs, b->var, f, &b->vt, err) != 0))

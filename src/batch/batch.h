@@ -29,6 +29,7 @@ typedef struct zmp_batch_options {
 	int force;               /* --force: replace a non-empty export folder */
 	int trace;               /* --trace given: print the time history instead */
 	double trace_hz;         /* its frequency (Hz, > 0) */
+	int trace_chirp;         /* --trace chirp: the chirp's whole record instead */
 	const double *amplitudes;   /* --amplitudes: the family's, rad */
 	int namplitudes;
 	int critical;            /* --critical: the simulated critical steer */

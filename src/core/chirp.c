@@ -2,6 +2,8 @@
  * (doc/physics.md §14).  Pure functions; the simulation is chirp_run.c's. */
 #include "core/chirp.h"
 
+#include "core/welch.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -245,4 +247,30 @@ chirp_stft(const zmp_chirp_record *r, const zmp_chirp *c, int ch, const double *
 			return zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: the chirp has no power "
 			                   "there", freq[k]);
 	return 0;
+}
+
+int
+chirp_h1(const zmp_chirp_record *r, const zmp_test *t, int ch, const double *freq, int nf,
+         zmp_chirp_est *out, zmp_err *err)
+{
+	size_t seg = welch_seglen_for(t->f_min, r->dt);
+	welch *w;
+	long i;
+	int k, rc = 0;
+
+	if ((long)seg > r->n)
+		return zmp_err_set(err, ZMP_ECOMPUTE, "h1: the record (%.6g s) is shorter than "
+		                   "one Welch segment (%.6g s, 2 / f_min)", r->n * r->dt,
+		                   seg * r->dt);
+	w = welch_new(freq, nf, r->dt, seg);
+	if (w == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "h1: out of memory");
+	for (i = 0; i < r->n; i++)
+		welch_push(w, r->ch[CHIRP_U][i], r->ch[ch][i]);
+	for (k = 0; k < nf && rc == 0; k++)
+		if (welch_result(w, k, &out[k].re, &out[k].im, &out[k].coherence) != 0)
+			rc = zmp_err_set(err, ZMP_ECOMPUTE, "f = %.6g Hz: h1: the chirp has no "
+			                 "power there", freq[k]);
+	welch_free(w);
+	return rc;
 }

@@ -90,6 +90,11 @@ int chirp_ratio(const zmp_chirp_record *r, int ch, const double *freq, int nf,
 int chirp_stft(const zmp_chirp_record *r, const zmp_chirp *c, int ch,
                const double *freq, int nf, zmp_chirp_est *out, zmp_err *err);
 
+/* `h1`: the Welch H1 estimate of welch.h over the whole record (segments
+ * of 2 / f_min, Hann, half overlap) with its coherence. */
+int chirp_h1(const zmp_chirp_record *r, const zmp_test *t, int ch, const double *freq,
+             int nf, zmp_chirp_est *out, zmp_err *err);
+
 /* The coherence of the STFT frames on the ridge at F (as chirp_stft): how
  * much of the output near F is the input's linear response. */
 double chirp_ridge_coherence(const zmp_chirp_record *r, const zmp_chirp *c, int ch,

@@ -367,8 +367,7 @@ estimate(const zmp_sweep *s, const zmp_chirp_record *r, int ch, const double *fr
 	case ZMP_EST_STFT:
 		return chirp_stft(r, &law, ch, freq, s->res.npoints, out, err);
 	case ZMP_EST_H1:
-		return zmp_err_set(err, ZMP_EINPUT, "estimator h1: needs the Welch estimator, "
-		                   "not in this build");
+		return chirp_h1(r, &s->res.test, ch, freq, s->res.npoints, out, err);
 	case ZMP_EST_RATIO:
 	default:
 		return chirp_ratio(r, ch, freq, s->res.npoints, out, err);
@@ -485,7 +484,7 @@ sweep_chirp_trace(zmp_sweep *s, zmp_trace *out, zmp_err *err)
 
 	memset(out, 0, sizeof *out);
 	if (s->res.test.excitation != ZMP_EXC_CHIRP)
-		return zmp_err_set(err, ZMP_EINPUT, "trace: the test's excitation is not chirp");
+		return zmp_err_set(err, ZMP_EINPUT, "the test's excitation is sine: set excitation = chirp");
 	if (sweep_chirp_simulate(s, NULL, NULL, &r, &st, err) != 0)
 		return -1;
 	/* the record's own arrays become the trace's (steer as the road-wheel

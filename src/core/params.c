@@ -17,7 +17,7 @@ zmp_sweep_time_default(zmp_estimator e)
 	case ZMP_EST_STFT:
 		return 240;   /* the shortest within 0.5 dB and 3 deg on both examples */
 	case ZMP_EST_H1:
-		return 120;
+		return 60;    /* within 0.5 dB and 5 deg on both examples */
 	case ZMP_EST_RATIO:
 	default:
 		return 20;
