@@ -445,7 +445,11 @@ draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 	int n;
 
 	n = snprintf(hdr, sizeof hdr, "time history");
-	if (tv->have && n > 0)
+	if (tv->have && n > 0 && tui_trace_chirp(t)) {
+		const zmp_test *ct = &s->c[SES_BASE].res.test;
+		n += snprintf(hdr + n, sizeof hdr - (size_t)n, " of the chirp, %.4g-%.4g Hz in %.4g s",
+		              ct->f_min / 2, 2 * ct->f_max, ct->sweep_time);
+	} else if (tv->have && n > 0)
 		n += snprintf(hdr + n, sizeof hdr - (size_t)n, " at %.4g Hz", tv->freq_hz);
 	int all = trace_all_fit(h, has_var);
 	if (!trace_current(t) && n > 0)

@@ -95,11 +95,21 @@ job_free(job *j)
 	free(j);
 }
 
+/* The trace view of a chirp test is its whole record (doc/designer.md §2),
+ * whatever the cursor's frequency; an export's trace stays at one. */
+static int
+trace_one(job *j, int i, int samples)
+{
+	if (j->kind == JOB_TRACE && sweep_test(j->sw[i])->excitation == ZMP_EXC_CHIRP)
+		return sweep_chirp_trace(j->sw[i], &j->tr[i], &j->err);
+	return sweep_trace(j->sw[i], j->freq_hz, samples, &j->tr[i], &j->err);
+}
+
 static int
 trace_both(job *j, int samples)
 {
 	for (int i = 0; i < 2; i++)
-		if (j->sw[i] && sweep_trace(j->sw[i], j->freq_hz, samples, &j->tr[i], &j->err) != 0) {
+		if (j->sw[i] && trace_one(j, i, samples) != 0) {
 			zmp_err_prefix(&j->err, "%s trace", i == 0 ? "baseline" : "variant");
 			return -1;
 		}
@@ -410,11 +420,20 @@ jobs_poll(tui *t)
 }
 
 int
+tui_trace_chirp(const tui *t)
+{
+	const ses_curve *b = &t->ses.c[SES_BASE];
+	return b->have_res && b->res.test.excitation == ZMP_EXC_CHIRP;
+}
+
+int
 trace_current(const tui *t)
 {
 	const tui_trace *tv = &t->trace;
 	double f = tui_cursor_freq(t);
-	return (tv->have || tv->error[0]) && f > 0 && tv->freq_hz == f && tv->gen == t->ses.gen;
+	/* a chirp's record does not depend on the cursor */
+	return (tv->have || tv->error[0]) && f > 0 && (tv->freq_hz == f || tui_trace_chirp(t))
+	       && tv->gen == t->ses.gen;
 }
 
 int

@@ -215,6 +215,8 @@ const char *jobs_exporting(const tui *t);   /* the DIR being exported, or NULL *
 int jobs_queued(const tui *t);  /* exports waiting for the running one */
 int jobs_tracing(const tui *t);
 int trace_current(const tui *t);
+/* 1 if the baseline's test is a chirp: the trace view shows its record. */
+int tui_trace_chirp(const tui *t);
 /* The frequency cursor on the baseline's grid: the point nearest
  * t->fcur_hz (-1 without results), and its frequency (0 without). */
 int tui_cursor_index(const tui *t);
