@@ -54,8 +54,10 @@ set -- \
 	"$B --set points=300 -j 2" \
 	"$BIN --version" \
 	"$BENCHDIR/empty" \
-	"$BENCHDIR/empty_gsl"
-names="yardstick exact30j1 exact30j2 integ30j1 integ30j2 exact300j1 exact300j2 start empty emptygsl"
+	"$BENCHDIR/empty_gsl" \
+	"$B --set excitation=chirp -j 1" \
+	"$B --set excitation=chirp --set estimator=stft -j 1"
+names="yardstick exact30j1 exact30j2 integ30j1 integ30j2 exact300j1 exact300j2 start empty emptygsl chirp chirpstft"
 if ! "$BENCHDIR/runner" "$RUNS" "$@" >"$W/times"; then
 	echo "bench.sh: a timed run failed" >&2
 	exit 2
@@ -96,6 +98,11 @@ row "process start (zmptui --version)" "$W_start" "$C_start" \
 row "an empty C program" "$W_empty" "$C_empty" "the floor of any run here"
 row "the same, linked against GSL" "$W_emptygsl" "$C_emptygsl" \
 	"$(ratio "$W_emptygsl" "$W_yardstick")x of the yardstick is start-up"
+# doc/physics.md §14.5: one chirp for the band against the stepped sine
+row "chirp, ratio (20 s sweep), -j 1" "$W_chirp" "$C_chirp" \
+	"$(ratio "$W_chirp" "$W_integ30j1")x integrate (target <= 0.5), $(ratio "$W_chirp" "$W_exact30j1")x exact"
+row "chirp, stft (240 s sweep), -j 1" "$W_chirpstft" "$C_chirpstft" \
+	"$(ratio "$W_chirpstft" "$W_integ30j1")x integrate, $(ratio "$W_chirpstft" "$W_exact30j1")x exact"
 
 echo
 "$BENCHDIR/sweep_bench" "$CFG" 101 || echo "  (sweep_bench failed)"
@@ -116,6 +123,16 @@ for prop in exact integrate; do
 		END { printf "    %-9s simulated vs analytic at 1e-5 rad: max %.3g dB, %.3g deg (limit 0.001 dB, 0.01 deg)\n", prop, g, ph }' "$W/small.tsv"
 	else
 		echo "    $prop at 1e-5 rad: run failed: $(head -c 200 "$W/acc.err")"
+	fi
+done
+for est in ratio stft h1; do
+	if acc --set steer_amplitude=0.00057295779513 --set excitation=chirp --set estimator=$est \
+		>"$W/small.tsv"; then
+		awk -F '\t' -v est=$est "$maxdiff"'
+		NR > 1 { d = abs($2 - $4); if (d > g) g = d; p = abs(wrap($3 - $5)); if (p > ph) ph = p }
+		END { printf "    chirp, %-5s  vs analytic at 1e-5 rad: max %.3g dB, %.3g deg\n", est, g, ph }' "$W/small.tsv"
+	else
+		echo "    chirp $est at 1e-5 rad: run failed: $(head -c 200 "$W/acc.err")"
 	fi
 done
 if acc --set tolerance=1e-12 >"$W/e12.tsv" &&

@@ -127,14 +127,15 @@ offers "--trace: a frequency, nothing to offer" "$Z" --trace ""
 
 # ---- keys for --set --------------------------------------------------------
 # doc/config.md §2 and §6: 20 [vehicle] keys, 6 a payload, 5 [tyre] keys
-# (tyre.KEY), 14 [test] keys; the example files write them out but for the
-# four [test] keys they leave to their defaults.
+# (tyre.KEY), 18 [test] keys; the example files write them out but for the
+# eight [test] keys they leave to their defaults.
 {
 	awk '/^\[tyre\]/ { p = "tyre." } /^\[/ && !/^\[tyre\]/ { p = "" }
 	     /^[a-z_]+ *=/ { sub(/ *=.*/, ""); print p $0 "=" }' "$EXAMPLES/gmc2500-unladen.cfg"
-	printf '%s=\n' propagation model spin_sideslip steer_limit
+	printf '%s=\n' propagation model spin_sideslip steer_limit excitation sweep sweep_time \
+		estimator
 } >"$T/common"
-check "the example's keys: 20 + 5 + 14" test "$(wc -l <"$T/common")" -eq 39
+check "the example's keys: 20 + 5 + 18" test "$(wc -l <"$T/common")" -eq 43
 cp "$T/common" "$T/want"
 offers "--set without --load: every file's keys" "$Z" --batch --set ""
 offers "--set with a file without payloads" "$Z" --batch --load base.cfg --set ""

@@ -104,8 +104,11 @@ delay_record(zmp_estimator e)
 	CHECK(chirp_ratio(&r, CHIRP_Y, freq, 3, est, &err) == 0);
 	for (k = 0; k < 3; k++) {
 		double complex want = g * cexp(-I * 2 * M_PI * freq[k] * tau);
-		CHECK_NEAR(est[k].re, creal(want), 0, 2e-5 * g);
-		CHECK_NEAR(est[k].im, cimag(want), 0, 2e-5 * g);
+		/* the trapezoidal rule's only error is aliasing of the record's
+		 * content near the sample rate (8 samples a cycle at 2 f_max):
+		 * 1e-4 is ten times tighter than 0.01 dB */
+		CHECK_NEAR(est[k].re, creal(want), 0, 1e-4 * g);
+		CHECK_NEAR(est[k].im, cimag(want), 0, 1e-4 * g);
 		CHECK(est[k].coherence == 1);
 	}
 	/* stft: the frames see the delayed chirp at a slightly earlier

@@ -39,7 +39,7 @@ void chirp_init(zmp_chirp *c, const zmp_test *t);
 double chirp_cycles(const zmp_test *t);
 #define CHIRP_MIN_CYCLES 4
 /* Samples a second of the record: CHIRP_SAMPLES_PER_CYCLE at 2 f_max. */
-#define CHIRP_SAMPLES_PER_CYCLE 16
+#define CHIRP_SAMPLES_PER_CYCLE 8
 double chirp_sample_rate(const zmp_test *t);
 /* The record's length limit (samples of each channel). */
 #define CHIRP_MAX_SAMPLES (1L << 22)

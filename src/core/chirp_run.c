@@ -24,7 +24,7 @@
 #include "core/sweep_int.h"
 
 /* The step cap: this many steps a period of the fastest oscillation. */
-#define STEPS_PER_PERIOD 6
+#define STEPS_PER_PERIOD 4
 
 struct crun {
 	const zmp_sweep *s;

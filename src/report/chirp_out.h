@@ -1,5 +1,5 @@
 /* chirp_out.h - what a chirp run adds to the batch contract
- * (doc/output.md §2.2): the test's excitation words and sweep_time in the
+ * (doc/output.md §2): the test's excitation words and sweep_time in the
  * JSON "test" object, and each point's coherence (a JSON key after the
  * tyre-load keys; a TSV/CSV column after every other).  A stepped-sine run
  * gets none of it, so its output stays as it was.

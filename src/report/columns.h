@@ -65,7 +65,7 @@ double report_test_shown(const zmp_test *t, int k);
 const char *report_spacing_name(zmp_spacing s);   /* "linear" or "log" */
 const char *report_propagation_name(zmp_propagation p);  /* "exact" or "integrate" */
 
-/* ---- a chirp's point keys (doc/output.md §2.2), only in chirp runs --- */
+/* ---- a chirp's point keys (doc/output.md §2), only in chirp runs --- */
 #define REPORT_NCHIRP 1
 const char *report_chirp_key(int k);     /* coherence */
 double report_chirp_value(const zmp_point *p, int k);
