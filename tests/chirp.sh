@@ -111,8 +111,8 @@ def law(x):
     elif the - th < 2 * math.pi: w = 0.5 * (1 - math.cos((the - th) / 2))
     return A * w * math.sin(th) if 0 < x < T else 0.0
 err = max(abs(u[i] - law(t[i])) for i in range(len(t)))
-# t is printed to 12 digits: at 6 Hz that is ~1e-9 of the phase
-say(err < 1e-9 * A, "steer is the chirp law written out here (%.2g rad)" % err)
+# t is printed to 12 digits (5e-11 s near 20 s): at 6 Hz up to 2e-9 rad of phase
+say(err < 4e-9 * A, "steer is the chirp law written out here (%.2g rad)" % err)
 say(max(abs(v) for v in tr["y_zmp"][-10:]) < 1e-6, "y_zmp back at rest at the end")'
 run "$ZMPTUI" --batch --load "$U" --trace chirp
 check "--trace chirp on a sine test: exit 2" test "$rc" -eq 2
