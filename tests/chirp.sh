@@ -133,4 +133,11 @@ check "--set sweep_time=2s on a chirp: too short" grep -q "sweep_time: too short
 run "$ZMPTUI" --batch --load "$U" --set sweep_time=2s
 check "--set sweep_time=2s on a sine test: accepted (unused)" test "$rc" -eq 0
 
+# ---- a spin ends a chirp of a model that is not linear (exit 1) ---------------
+run "$ZMPTUI" --batch --load "$EXAMPLES/gmc2500-loaded-mf.cfg" --set excitation=chirp \
+	--set steer_amplitude=8
+check "yawroll-mf at 8 deg: the chirp spins, exit 1" test "$rc" -eq 1
+check "... saying when and at what frequency" grep -q "chirp: spun at t = .* s, the input at .* Hz" "$T/err"
+check "... and nothing on stdout" test ! -s "$T/out"
+
 finish

@@ -94,6 +94,13 @@ record_sample(struct crun *c, zmp_chirp_record *r, long i, double t, const doubl
 	r->ch[CHIRP_AY][i] = kin.a_Gy;
 	if (fabs(y - s->res.y0) > r->peak_y)
 		r->peak_y = fabs(y - s->res.y0);
+	/* a spun record means nothing after the spin (doc/physics.md §11):
+	 * the run fails, naming when and at what frequency */
+	if (!s->model.ops->linear && s->res.test.spin_sideslip > 0 &&
+	    fabs(atan(x[0] / s->model.U)) > s->res.test.spin_sideslip)
+		return zmp_err_set(c->err, ZMP_ECOMPUTE, "spun at t = %.4g s, the input at "
+		                   "%.4g Hz (sideslip beyond spin_sideslip): lower "
+		                   "steer_amplitude", t, chirp_freq(&c->law, fmin(t, c->law.T)));
 	if (lift->t >= 0)
 		return 0;
 	if (fabs(y) >= half) {
