@@ -15,6 +15,7 @@ grep -q '^excitation = chirp$' "$C" || { fail "made the chirp config"; exit 1; }
 
 start ch 160x44 C.UTF-8 --load "$C"
 sweep_done ch "the chirp's sweep completes in the background"
+wait_for ch "(sim)  coherence 1.000" "the readout gives the point's coherence (ratio: 1)"
 key ch t
 wait_for ch "time history of the chirp, 0.05-6 Hz in 20 s" "t: the chirp's record, band and sweep_time"
 wait_for ch "t s  0" "the record's time axis from 0"

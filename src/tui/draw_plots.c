@@ -221,6 +221,8 @@ draw_readout(const tui *t, int y, int x0, int w, int nlines)
 	         p->freq_hz, p->gain_db, p->phase_deg, deg,
 	         p->state == ZMP_PT_SIMULATED ? "(sim)" : p->state == ZMP_PT_FAILED ?
 	         "(failed)" : "(analytic)");
+	if (b->res.test.excitation == ZMP_EXC_CHIRP && p->state == ZMP_PT_SIMULATED)
+		snprintf(l1 + strlen(l1), sizeof l1 - strlen(l1), "  coherence %.3f", p->coherence);
 	put_str(t, y, x0 + 1, w - 1, l1, pair_attr(t, PAIR_BASE));
 	if (nlines < 2 || !v->have_res)
 		return;
