@@ -2,8 +2,9 @@
  * (theta' = 2 pi f, computed here by quadrature), the estimators on records
  * made by hand whose response is known in closed form (a gain and a pure
  * delay), and the whole engine on both examples at 1e-5 rad against the
- * analytic response: ratio within 0.01 dB and 0.1 deg, stft at its default
- * sweep_time within the 0.5 dB and 3 deg the default was chosen for. */
+ * analytic response: ratio within 0.01 dB and 0.1 deg, stft and h1 at their
+ * default sweep_times within the 0.5 dB and 3 deg (h1: 5 deg) the defaults
+ * were chosen for (doc/physics.md §14.4). */
 #include <complex.h>
 #include <stdatomic.h>
 #include <stdlib.h>
@@ -192,6 +193,14 @@ examples(void)
 		printf("%s: stft, log, %g s: worst %.3g dB, %.3g deg, coherence >= %.3f\n",
 		       name[k], t.sweep_time, db, deg, coh);
 		CHECK(db < 0.5 && deg < 3);
+		CHECK(coh > 0.5 && coh <= 1);
+		/* h1 at its default 60 s: the 0.5 dB / 5 deg it was chosen for */
+		chirp_test(&t, ZMP_EST_H1, ZMP_SWEEP_LOG, 0);
+		t.steer_amplitude = 1e-5;
+		worst(&v[k], &t, &db, &deg, &coh);
+		printf("%s: h1, log, %g s: worst %.3g dB, %.3g deg, coherence >= %.3f\n",
+		       name[k], t.sweep_time, db, deg, coh);
+		CHECK(db < 0.5 && deg < 5);
 		CHECK(coh > 0.5 && coh <= 1);
 	}
 }
