@@ -27,6 +27,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/atomicfile.c src/core/atomicfile.h \
 	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
 	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h \
+	src/core/chirp.c src/core/chirp.h src/core/chirp_run.c \
 	src/core/design.c src/core/design.h src/core/sensitivity.c src/core/optimise.c \
 	src/core/fit.c
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
@@ -41,6 +42,7 @@ src_report_libreport_a_SOURCES = \
 	src/report/table.c src/report/table.h \
 	src/report/columns.c src/report/columns.h \
 	src/report/results_out.c src/report/results_out.h \
+	src/report/chirp_out.c src/report/chirp_out.h \
 	src/report/design_out.c src/report/design_out.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
@@ -117,7 +119,8 @@ check_PROGRAMS = \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
-	tests/test_csvlog tests/test_welch
+	tests/test_csvlog tests/test_welch \
+	tests/test_chirp
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -133,6 +136,8 @@ tests_test_model_SOURCES = tests/test_model.c $(TEST_CORE)
 tests_test_model_LDADD = $(CORE_LIBS)
 tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
+tests_test_chirp_SOURCES = tests/test_chirp.c $(TEST_CORE)
+tests_test_chirp_LDADD = $(CORE_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
@@ -182,6 +187,7 @@ tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
+SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/design.sh tests/tui_design.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 
@@ -206,7 +212,8 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
-	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c
+	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
+	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \

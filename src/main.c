@@ -61,7 +61,8 @@ usage(FILE *fp)
 "  -j, --jobs N           worker threads (default: one per online processor)\n"
 "      --trace FREQ       print the time history at FREQ (Hz, or with a unit:\n"
 "                         1.2Hz, 7.5rad/s) instead of the sweep: t, steer,\n"
-"                         y_zmp, roll, a_y in SI\n"
+"                         y_zmp, roll, a_y in SI; --trace chirp: a chirp\n"
+"                         test's whole record\n"
 "      --export DIR       also write a design-review export to the new folder\n"
 "                         DIR: gnuplot scripts and data, plots rendered when\n"
 "                         gnuplot is found, summaries; its time trace is at\n"
@@ -228,9 +229,14 @@ parse_trace(cmdline *c, const char *arg)
 	char unit[ZMP_UNIT_MAX], msg[256];
 	double hz;
 
+	if (strcmp(arg, "chirp") == 0) {   /* the chirp's whole record */
+		c->bo.trace = c->bo.trace_chirp = 1;
+		return 0;
+	}
 	if (units_parse(arg, ZMP_Q_FREQUENCY, 1.0, &hz, unit, sizeof unit, msg, sizeof msg) != 0 ||
 	    !(hz > 0) || !(hz <= 1000)) {
-		fprintf(stderr, "zmptui: --trace: '%s' is not a frequency in (0, 1000] Hz\n", arg);
+		fprintf(stderr, "zmptui: --trace: '%s' is not a frequency in (0, 1000] Hz "
+		        "nor 'chirp'\n", arg);
 		return 2;
 	}
 	c->bo.trace = 1;
@@ -381,6 +387,11 @@ check_combinations(cmdline *c)
 	}
 	if (bo->check && (bo->trace || bo->export_dir)) {
 		fputs("zmptui: --check does not go with --trace or --export\n", stderr);
+		return 2;
+	}
+	if (bo->trace_chirp && bo->export_dir) {
+		/* the export's trace is at a frequency (doc/output.md §4) */
+		fputs("zmptui: --trace chirp does not go with --export\n", stderr);
 		return 2;
 	}
 	if (bo->force && !bo->export_dir) {
