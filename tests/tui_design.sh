@@ -25,7 +25,7 @@ view() {   # right of the editor's separator (the bars have their own)
 "$ZMPTUI" --batch --load "$A" --sensitivity --format json >"$T/sens.json"
 first3=$(json "$T/sens.json" "' '.join(r['key'] for r in d['sensitivity']['rows'][:3])")
 
-start st 140x40 C.UTF-8 --load "$A"
+EXTRA_ENV="ZMPTUI_GNUPLOT=" start st 140x40 C.UTF-8 --load "$A"
 sweep_done st
 text st ":sensitivity"
 key st Enter
@@ -40,6 +40,17 @@ wait_re st "$(echo "$first3" | cut -d' ' -f2) = .*\(central\): peak_gain_db" \
 # b/v: no variant yet
 key st v
 wait_bottom st "no variant loaded" "v without a variant"
+# :export carries the tornado (scripts and data; rendering switched off)
+text st ":export $W/ex"
+key st Enter
+wait_bottom st "exported to" ":export after :sensitivity"
+check ":export writes the tornado" [ -s "$W/ex/tornado.gp" -a -s "$W/ex/tornado.dat" ]
+check "... with the batch's first key first" \
+	[ "$(grep -v '^#' "$W/ex/tornado.dat" | head -n 1 | cut -f1)" = "${first3%% *}" ]
+key st Escape
+text st ":sensitivity"
+key st Enter
+wait_bottom st "sensitivity of the baseline (analytic): 22 keys" "the tornado again"
 
 # ---- an optimisation opens the optimum as the variant -------------------------
 OPT="min:peak_gain_db --free roll_stiffness=40000..150000 --constraint 'roll_freq_hz <= 1.3'"

@@ -308,6 +308,64 @@ design_free(zmp_design *d)
 	free(d);
 }
 
+/* N elements of SIZE from SRC into a new array (*DST; NULL for none). */
+static int
+dup_array(void **dst, const void *src, size_t n, size_t size)
+{
+	*dst = NULL;
+	if (n == 0 || src == NULL)
+		return 0;
+	if ((*dst = malloc(n * size)) == NULL)
+		return -1;
+	memcpy(*dst, src, n * size);
+	return 0;
+}
+
+int
+design_copy(const zmp_design *d, zmp_design **out)
+{
+	zmp_design *c;
+	int bad = 0;
+
+	*out = NULL;
+	if (d == NULL)
+		return 0;
+	if ((c = calloc(1, sizeof *c)) == NULL)
+		return -1;
+	if (d->sens && (c->sens = malloc(sizeof *c->sens)) != NULL) {
+		*c->sens = *d->sens;
+		bad |= dup_array((void **)&c->sens->rows, d->sens->rows, (size_t)d->sens->nrows,
+		                 sizeof *d->sens->rows);
+		bad |= dup_array((void **)&c->sens->skipped, d->sens->skipped,
+		                 (size_t)d->sens->nskipped, sizeof *d->sens->skipped);
+	}
+	if (d->opt && (c->opt = malloc(sizeof *c->opt)) != NULL) {
+		*c->opt = *d->opt;
+		bad |= dup_array((void **)&c->opt->history, d->opt->history,
+		                 (size_t)d->opt->nhistory, sizeof *d->opt->history);
+	}
+	if (d->fit && (c->fit = malloc(sizeof *c->fit)) != NULL) {
+		zmp_fit *f = c->fit;
+		size_t n = (size_t)d->fit->n;
+		*f = *d->fit;
+		/* the six arrays are one block (fit.c keep_curves) */
+		bad |= dup_array((void **)&f->freq_hz, d->fit->freq_hz, 6 * n, sizeof *f->freq_hz);
+		if (f->freq_hz) {
+			f->meas_re = f->freq_hz + n;
+			f->meas_im = f->meas_re + n;
+			f->coherence = f->meas_im + n;
+			f->model_re = f->coherence + n;
+			f->model_im = f->model_re + n;
+		}
+	}
+	if (bad || (d->sens && !c->sens) || (d->opt && !c->opt) || (d->fit && !c->fit)) {
+		design_free(c);
+		return -1;
+	}
+	*out = c;
+	return 0;
+}
+
 /* ---- the variant file ------------------------------------------------ */
 
 /* How the variant names BASE's file: its base name when both are in one

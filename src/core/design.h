@@ -212,6 +212,8 @@ void design_sensitivity_free(zmp_sensitivity *s);
 void design_optimisation_free(zmp_optimisation *o);
 void design_fit_free(zmp_fit *f);
 void design_free(zmp_design *d);
+/* A deep copy of D (NULL D: NULL with 0); -1 on no memory (*OUT NULL). */
+int design_copy(const zmp_design *d, zmp_design **out);
 
 /* Write a variant of BASE's file to PATH: "include = BASE" and only the
  * keys in KEYS (their values from VAL), after the comment lines HOW (each

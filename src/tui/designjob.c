@@ -408,3 +408,17 @@ designjob_key(tui *t, int ch, int *known)
 	*known = 0;
 	return TR_NONE;
 }
+
+int
+designjob_results(const tui *t, zmp_design **out)
+{
+	const tui_design *st = t->design;
+	zmp_design d = { NULL, NULL, NULL };
+
+	*out = NULL;
+	if (st == NULL || !st->ended || st->rc != 0)
+		return 0;
+	d.sens = st->sens;
+	d.opt = st->opt;
+	return design_copy(&d, out);
+}

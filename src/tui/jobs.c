@@ -484,6 +484,9 @@ jobs_export(tui *t, const char *dir, int force)
 		bad = results_vehicle_copy(&j->res.variant, &s->c[SES_VAR].res) != 0 ||
 		      results_delta(&j->res.baseline, &j->res.variant, &j->res.delta) != 0;
 	}
+	/* the design analysis shown last: its plots too (doc/designer.md §3.2) */
+	if (!bad)
+		bad = designjob_results(t, &j->res.design) != 0;
 	/* the parameters as shown, unsaved edits included and marked
 	 * (baseline.cfg, variant.cfg): copies, an edit may free the originals */
 	for (int i = 0; i < 2 && !bad; i++)

@@ -249,6 +249,9 @@ void designjob_fini(tui *t);
 int designjob_fd(const tui *t);
 tui_react designjob_poll(tui *t);
 tui_react designjob_key(tui *t, int ch, int *known);
+/* The finished analysis's block (a copy, the caller's; NULL when none), for
+ * ':export' (its tornado, history or fit plot).  0 or -1 (no memory). */
+int designjob_results(const tui *t, struct zmp_design **out);
 
 /* keys.c */
 tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
