@@ -77,6 +77,16 @@ test_sensitivity(void)
 	CHECK(s->nrows > 10 && s->rows[0].rank == 1.0);
 	for (i = 1; i < s->nrows; i++)
 		CHECK(s->rows[i].rank <= s->rows[i - 1].rank);
+	/* a deep copy (the designer's :export takes one) */
+	zmp_design d = { s, NULL, NULL }, *cp = NULL;
+	CHECK(design_copy(&d, &cp) == 0 && cp && cp->sens && cp->sens != s);
+	if (cp && cp->sens) {
+		CHECK(cp->sens->nrows == s->nrows && cp->sens->rows != s->rows);
+		CHECK(strcmp(cp->sens->rows[0].key, s->rows[0].key) == 0);
+		CHECK(cp->sens->nskipped == s->nskipped && cp->opt == NULL && cp->fit == NULL);
+	}
+	design_free(cp);
+	CHECK(design_copy(NULL, &cp) == 0 && cp == NULL);
 	design_sensitivity_free(s);
 }
 
@@ -132,6 +142,12 @@ test_optimise(void)
 		CHECK_NEAR(o->objective_value, 1.9 / (2 * 0.747), 1e-6, 0);
 		CHECK(o->feasible && o->converged && o->evaluations > 2);
 		CHECK(o->nhistory == o->evaluations);
+		zmp_design d = { NULL, o, NULL }, *cp = NULL;
+		CHECK(design_copy(&d, &cp) == 0 && cp && cp->opt && cp->opt->history != o->history);
+		if (cp && cp->opt)
+			CHECK(cp->opt->nhistory == o->nhistory &&
+			      memcmp(cp->opt->history, o->history, sizeof *o->history * o->nhistory) == 0);
+		design_free(cp);
 	}
 	CHECK(best != NULL && config_get(best, "track_width", &v) == 0 &&
 	      fabs(v - 1.9) < 1e-5);
