@@ -689,22 +689,26 @@ test_includes(void)
 	CHECK(config_key_info(c, "cycles", &ki) == 0 && !ki.is_set && ki.is_integer);
 	CHECK(config_key_info(c, "payload.nope.x", &ki) == -1);
 	CHECK(config_key_info(c, "nope", &ki) == -1);
-	CHECK(config_nkeys(c) == 20 + 3 * 6 + 14 + 5);
+	CHECK(config_nkeys(c) == 20 + 3 * 6 + 15 + 5);
 	CHECK(config_key_at(c, 0, &ki) == 0 && strcmp(ki.key, "name") == 0 && ki.is_text);
 	CHECK(config_key_at(c, 20, &ki) == 0 && strcmp(ki.key, "tyre.friction") == 0
 	      && strcmp(ki.section, "tyre") == 0 && !ki.is_set);
 	CHECK(config_key_at(c, 20 + 5, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
 	CHECK(config_key_at(c, 20 + 5 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 3, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "amplitudes") == 0
+	      && ki.is_list && !ki.is_text && !ki.is_set && strcmp(ki.unit, "deg") == 0);
 	CHECK(config_key_at(c, config_nkeys(c), &ki) == -1);
 	for (i = 0; i < config_nkeys(c); i++) {
 		char buf[300];
 		double si;
 		CHECK(config_key_at(c, i, &ki) == 0);
 		CHECK(config_get_text(c, ki.key, buf, sizeof buf) == 0);
-		if (!ki.is_text || strcmp(ki.key, "spacing") == 0)
+		if ((!ki.is_text && !ki.is_list) || strcmp(ki.key, "spacing") == 0)
 			CHECK(config_get(c, ki.key, &si) == 0);
+		if (ki.is_list)   /* a list is no one number */
+			CHECK(config_get(c, ki.key, &si) == -1);
 	}
 	{
 		char buf[64];
@@ -1687,6 +1691,13 @@ set_field(const keydef *k, void *rec, double x)
 		*(int *)(void *)f = (int)x;
 	else if (k->type == KT_CHOICE)
 		*(int *)(void *)f = (int)x;
+	else if (k->type == KT_LIST) {   /* the bad number second of three */
+		zmp_numlist *l = (zmp_numlist *)(void *)f;
+		l->n = 3;
+		l->v[0] = 1 * ZMP_DEG;
+		l->v[1] = x;
+		l->v[2] = 2 * ZMP_DEG;
+	}
 }
 
 /* Every entry of TAB over a valid vehicle and test: each bad value of it,
@@ -1763,6 +1774,115 @@ check_table_edits(zmp_config *c, const keydef *tab, int n, const char *prefix)
 	}
 }
 
+/* [test] amplitudes: a list of angles with one unit, bounded number by
+ * number, saved as written, edited whole. */
+static void
+test_lists(void)
+{
+	zmp_config *c;
+	zmp_err err;
+	char buf[256], *t, *text;
+	const zmp_numlist *l;
+
+	/* degrees without a unit; commas or white space; "none" */
+	t = veh_with(0, NULL, "[test]\namplitudes = 1, 2 4   8\n");
+	c = LOAD_OK(t);
+	free(t);
+	if (c != NULL) {
+		l = &config_test(c)->amplitudes;
+		CHECK(l->n == 4);
+		CHECK_NEAR(l->v[0], 1 * DEG, 0, 1e-15);
+		CHECK_NEAR(l->v[3], 8 * DEG, 0, 1e-15);
+		CHECK(config_get_text(c, "amplitudes", buf, sizeof buf) == 0
+		      && strcmp(buf, "1 2 4 8 deg") == 0);
+		config_free(c);
+	}
+	t = veh_with(0, NULL, "[test]\namplitudes = 0.02 0.04 rad\n");
+	c = LOAD_OK(t);
+	free(t);
+	if (c != NULL) {
+		l = &config_test(c)->amplitudes;
+		CHECK(l->n == 2 && l->v[0] == 0.02 && l->v[1] == 0.04);
+		CHECK(config_get_text(c, "amplitudes", buf, sizeof buf) == 0
+		      && strcmp(buf, "0.02 0.04 rad") == 0);
+		/* a number without a unit is in the unit the line shows */
+		CHECK(config_set(c, "amplitudes", "0.01 0.03", &err) == 0);
+		CHECK_NEAR(config_test(c)->amplitudes.v[1], 0.03, 0, 1e-15);
+		CHECK(config_set(c, "amplitudes", "none", &err) == 0
+		      && config_test(c)->amplitudes.n == 0);
+		config_free(c);
+	}
+	/* the default: none */
+	t = veh_with(0, NULL, "");
+	c = LOAD_OK(t);
+	free(t);
+	if (c != NULL) {
+		CHECK(config_test(c)->amplitudes.n == 0);
+		CHECK(config_get_text(c, "amplitudes", buf, sizeof buf) == 0
+		      && strcmp(buf, "none") == 0);
+		CHECK(config_set(c, "amplitudes", "1 2 3", &err) == 0
+		      && config_test(c)->amplitudes.n == 3);
+		CHECK_NEAR(config_test(c)->amplitudes.v[2], 3 * DEG, 0, 1e-15);
+		/* an edit that fails leaves the list as it was */
+		CHECK(config_set(c, "amplitudes", "1 91", &err) != 0);
+		CHECK_STR_CONTAINS(err.msg, "amplitudes: number 2 of 2: must be > 0 and < 90 deg");
+		CHECK(config_set(c, "amplitudes", "+10%", &err) != 0);
+		CHECK_STR_CONTAINS(err.msg, "amplitudes: is a list");
+		CHECK(config_test(c)->amplitudes.n == 3);
+		config_free(c);
+	}
+	/* each bad list with FILE:LINE: key (the list is line 17) */
+	FAILS_VEH(0, NULL, "[test]\namplitudes = 1 2 95\n",
+	          "bad.cfg:17: amplitudes: number 3 of 3: must be > 0 and < 90 deg (is 95 deg)");
+	FAILS_VEH(0, NULL, "[test]\namplitudes = 0\n", "bad.cfg:17: amplitudes: number 1 of 1: ");
+	FAILS_VEH(0, NULL, "[test]\namplitudes = 2 -1\n", "bad.cfg:17: amplitudes: number 2 of 2: ");
+	FAILS_VEH(0, NULL, "[test]\namplitudes = 1 x 3\n",
+	          "bad.cfg:17: amplitudes: number 2: 'x' is not a number");
+	FAILS_VEH(0, NULL, "[test]\namplitudes = 1 deg 2\n",
+	          "bad.cfg:17: amplitudes: number 2: 'deg' is not a number (write \"1 2 4 8 deg\": "
+	          "one unit after the last)");
+	FAILS_VEH(0, NULL, "[test]\namplitudes = 1 2 m\n", "bad.cfg:17: amplitudes: unit 'm'");
+	FAILS_VEH(0, NULL, "[test]\namplitudes = 1 2 furlong\n",
+	          "bad.cfg:17: amplitudes: unknown unit 'furlong'");
+	FAILS_VEH(0, NULL, "[test]\namplitudes = 1e999\n",
+	          "bad.cfg:17: amplitudes: number 1: out of range");
+	FAILS_VEH(0, NULL, "[test]\namplitudes = ,\n", "bad.cfg:17: amplitudes: no numbers");
+	FAILS_VEH(0, NULL, "[test]\namplitudes = 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17\n",
+	          "bad.cfg:17: amplitudes: at most 16 numbers");
+	t = veh_with(0, NULL, "[test]\namplitudes = 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16\n");
+	c = LOAD_OK(t);   /* sixteen is the limit */
+	free(t);
+	CHECK(c != NULL && config_test(c)->amplitudes.n == 16);
+	config_free(c);
+
+	/* saved as written; an edit rewrites only its own value */
+	t = veh_with(0, NULL, "[test]\namplitudes = 1, 2, 4 deg   # the family\nspeed = 20\n");
+	write_file("list.cfg", t);
+	free(t);
+	c = config_load(tpath("list.cfg"), &err);
+	CHECK(c != NULL);
+	if (c == NULL)
+		return;
+	CHECK(config_set(c, "speed", "21", &err) == 0);
+	CHECK(config_save(c, NULL, &err) == 0);
+	text = read_all(tpath("list.cfg"));
+	CHECK(text != NULL && strstr(text, "amplitudes = 1, 2, 4 deg   # the family\n") != NULL);
+	free(text);
+	CHECK(config_set(c, "amplitudes", "3 6", &err) == 0);
+	CHECK(config_dirty(c));
+	CHECK(config_save(c, NULL, &err) == 0);
+	text = read_all(tpath("list.cfg"));
+	CHECK(text != NULL && strstr(text, "amplitudes = 3 6 deg") != NULL
+	      && strstr(text, "# the family") != NULL);
+	free(text);
+	config_free(c);
+	c = config_load(tpath("list.cfg"), &err);
+	CHECK(c != NULL && config_test(c)->amplitudes.n == 2);
+	if (c != NULL)
+		CHECK_NEAR(config_test(c)->amplitudes.v[1], 6 * DEG, 0, 1e-15);
+	config_free(c);
+}
+
 static void
 test_key_table(void)
 {
@@ -1833,6 +1953,7 @@ main(void)
 	test_relative();
 	test_changed_on_disk();
 	test_key_table();
+	test_lists();
 	if (check_failures == 0) {
 		snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
 		if (system(cmd) != 0)

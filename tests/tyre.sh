@@ -142,4 +142,33 @@ check "--amplitudes: 0 deg refused" grep -q 'is not > 0 and < 90 deg' "$T/err"
 expect_exit 2 Z --load "$U" --critical
 check "--critical goes with --batch" grep -q 'go with --batch' "$T/err"
 
+# 6. [test] amplitudes: the family from the file, --amplitudes over it
+cat >"$T/fam.cfg" <<CFG
+include = $U
+[test]
+points = 2
+amplitudes = 0.5, 2 deg
+CFG
+expect_exit 0 Z --batch --load "$T/fam.cfg" --format json
+pycheck "[test] amplitudes" "$T/out" '
+f = d["family"]
+say([x["amplitude_deg"] for x in f] == [0.5, 2], "the file says 0.5 and 2 deg")
+say(abs(f[1]["test"]["steer_amplitude"] - math.radians(2)) < 1e-12, "2 deg swept at 2 deg")
+say(abs(d["baseline"]["test"]["steer_amplitude"] - math.radians(1)) < 1e-12, "the baseline at steer_amplitude")
+'
+expect_exit 0 Z --batch --load "$T/fam.cfg" --format json --amplitudes 3
+pycheck "--amplitudes over [test] amplitudes" "$T/out" '
+say([x["amplitude_deg"] for x in d["family"]] == [3], "the command line wins")
+'
+expect_exit 0 Z --batch --load "$T/fam.cfg"
+check "TSV: one table, no family" test "$(grep -c . "$T/out")" -eq 3
+expect_exit 0 Z --batch --load "$T/fam.cfg" --format json --set 'amplitudes=0.02 rad'
+pycheck "--set amplitudes" "$T/out" '
+say(len(d["family"]) == 1 and abs(d["family"][0]["amplitude_deg"] - math.degrees(0.02)) < 1e-9, "0.02 rad")
+'
+printf 'include = %s\n[test]\n\namplitudes = 1 2 90\n' "$U" >"$T/fam.cfg"
+expect_exit 2 Z --batch --load "$T/fam.cfg" --format json
+check "a bad amplitude: FILE:LINE: key, the number named" \
+	grep -q 'fam.cfg:4: amplitudes: number 3 of 3: must be > 0 and < 90 deg (is 90 deg)' "$T/err"
+
 finish

@@ -220,12 +220,31 @@ print_results(run *b, const zmp_batch_options *o, zmp_err *err)
 	return 0;
 }
 
+/* The family's steers: --amplitudes, else the baseline's [test] amplitudes
+ * when the output holds a family (JSON; TSV and CSV are one table).  1 if
+ * there is a family to run. */
+static int
+family_amplitudes(const run *b, const zmp_batch_options *o, const double **amp, int *n)
+{
+	const zmp_numlist *l = &config_test(b->base)->amplitudes;
+
+	*amp = o->amplitudes;
+	*n = o->namplitudes;
+	if (*n == 0 && l->n > 0 && o->format == ZMP_FMT_JSON) {
+		*amp = l->v;
+		*n = l->n;
+	}
+	return *n > 0;
+}
+
 /* --critical and --amplitudes (doc/physics.md §12): the critical steer of
  * both vehicles, and the baseline's family.  0 or -1 (ERR). */
 static int
 run_amplitudes(run *b, const zmp_batch_options *o, zmp_err *err)
 {
 	char what[256];
+	const double *amp;
+	int namp;
 
 	if (o->critical) {
 		if (analysis_critical(b->bs, o->nthreads, NULL, NULL, NULL, err) != 0 ||
@@ -238,13 +257,13 @@ run_amplitudes(run *b, const zmp_batch_options *o, zmp_err *err)
 		    (b->vs && results_delta(&b->res.baseline, &b->res.variant, &b->res.delta) != 0))
 			return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 	}
-	if (o->namplitudes > 0) {
-		b->res.family = calloc((size_t)o->namplitudes, sizeof *b->res.family);
+	if (family_amplitudes(b, o, &amp, &namp)) {
+		b->res.family = calloc((size_t)namp, sizeof *b->res.family);
 		if (b->res.family == NULL)
 			return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
-		b->res.nfamily = o->namplitudes;
+		b->res.nfamily = namp;
 		if (analysis_family(config_vehicle(b->base), config_test(b->base),
-		                    config_path(b->base), o->amplitudes, o->namplitudes,
+		                    config_path(b->base), amp, namp,
 		                    o->nthreads, NULL, NULL, NULL, b->res.family, err) != 0)
 			return zmp_err_prefix(err, "%s", config_path(b->base));
 	}
@@ -264,7 +283,9 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 
 	if (load_configs(b, o, err) != 0 || sweep_both(b, o, simulate, err) != 0)
 		return fail(err);
-	if (simulate && (o->critical || o->namplitudes) && run_amplitudes(b, o, err) != 0)
+	if (simulate && (o->critical || o->namplitudes
+	                 || config_test(b->base)->amplitudes.n > 0)
+	    && run_amplitudes(b, o, err) != 0)
 		return fail(err);
 	if (want_trace) {
 		/* by default where the wheel comes closest to lifting */

@@ -94,9 +94,19 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 int
 cfg_slot_equal(const slot *a, const slot *b)
 {
+	int j;
+
 	if (a->set != b->set)
 		return 0;
-	return !a->set || (a->val == b->val && strcmp(a->unit, b->unit) == 0);
+	if (!a->set)
+		return 1;
+	if (a->val != b->val || strcmp(a->unit, b->unit) != 0)
+		return 0;
+	/* a list's numbers (val is their count; other slots keep list zero) */
+	for (j = 0; j < (int)a->val && j < ZMP_LIST_MAX; j++)
+		if (a->list[j] != b->list[j])
+			return 0;
+	return 1;
 }
 
 int
@@ -460,6 +470,7 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 	out->is_text = k->type == KT_TEXT || k->type == KT_CHOICE;
 	out->choices = k->type == KT_CHOICE ? k->choices : NULL;
 	out->is_integer = k->type == KT_INT;
+	out->is_list = k->type == KT_LIST;
 	out->is_set = s->set;
 	out->from_include = s->set && s->file > 0;
 	out->origin_file = (s->set && s->file >= 0) ? cfg_file_name(c, s->file) : NULL;
@@ -516,6 +527,28 @@ number_text(double val, char *buf, size_t len)
 	return units_format(val, ZMP_Q_NONE, "", 1.0, buf, len);
 }
 
+/* "1 2 4 8 deg" (UNIT after the last number; "none" for no numbers). */
+static int
+list_text(const slot *s, const char *unit, char *buf, size_t len)
+{
+	size_t used = 0;
+	int j, n = (int)s->val, w;
+	char num[64];
+
+	if (n <= 0)
+		return snprintf(buf, len, "none") < (int)len ? 0 : -1;
+	for (j = 0; j < n && j < ZMP_LIST_MAX; j++) {
+		if (number_text(s->list[j], num, sizeof num) != 0)
+			return -1;
+		w = snprintf(buf + used, len - used, "%s%s", j ? " " : "", num);
+		if (w < 0 || (size_t)w >= len - used)
+			return -1;
+		used += (size_t)w;
+	}
+	w = snprintf(buf + used, len - used, "%s%s", unit[0] ? " " : "", unit);
+	return (w < 0 || (size_t)w >= len - used) ? -1 : 0;
+}
+
 int
 cfg_value_text(const keydef *k, const slot *s, const char *text_value,
                char *buf, size_t len)
@@ -533,6 +566,8 @@ cfg_value_text(const keydef *k, const slot *s, const char *text_value,
 	case KT_INT:
 		n = snprintf(buf, len, "%d", cfg_slot_int(s));
 		break;
+	case KT_LIST:
+		return list_text(s, s->unit, buf, len);
 	default:
 		if (number_text(s->val, num, sizeof num) != 0)
 			return -1;
@@ -557,6 +592,11 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 	k = cfg_ref_def(&r);
 	if (k->type == KT_TEXT)
 		return snprintf(buf, len, "%s", c->veh.name) < (int)len ? 0 : -1;
+	if (k->type == KT_LIST) {   /* the default is no numbers */
+		if (!s->set)
+			return snprintf(buf, len, "none") < (int)len ? 0 : -1;
+		return list_text(s, cfg_display_unit(k, s), buf, len);
+	}
 	if (!s->set) {
 		/* A default: show it in the key's display unit. */
 		double si;
@@ -587,7 +627,7 @@ config_get(const zmp_config *c, const char *key, double *si)
 	if (cfg_parse_key(key, &r) != 0)
 		return -1;
 	k = cfg_ref_def(&r);
-	if (k->type == KT_TEXT)
+	if (k->type == KT_TEXT || k->type == KT_LIST)   /* not one number */
 		return -1;
 	if (r.kind == 'v' || r.kind == 'y') {   /* the tyre is the vehicle's */
 		*si = cfg_field_get(k, &c->veh);

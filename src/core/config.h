@@ -82,6 +82,7 @@ typedef struct zmp_keyinfo {
 	int is_text;                 /* name, and the word keys (spacing, propagation) */
 	const char *const *choices;  /* a word key's words, NULL-terminated; else NULL */
 	int is_integer;              /* points, settle, cycles */
+	int is_list;                 /* numbers with one unit: amplitudes */
 	int is_set;                  /* given in this file or its include (else default) */
 	int from_include;            /* the value comes from the included file */
 	const char *origin_file;     /* where it was set, or NULL */
@@ -94,7 +95,8 @@ int config_key_at(const zmp_config *c, int i, zmp_keyinfo *out);
 int config_key_info(const zmp_config *c, const char *key, zmp_keyinfo *out);
 /* The value of KEY as it would be written ("2553 kg", "log", "1 deg"). */
 int config_get_text(const zmp_config *c, const char *key, char *buf, size_t len);
-/* Numeric SI value of KEY (radians for angles). */
+/* Numeric SI value of KEY (radians for angles); -1 for the text key and
+ * lists (read those from config_test). */
 int config_get(const zmp_config *c, const char *key, double *si);
 
 /* Set KEY from TEXT ("2600", "2600 kg", "50 mph").  A number without a unit

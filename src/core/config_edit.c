@@ -73,6 +73,11 @@ relative_text(const keydef *k, const slot *cur, const double *cur_si, const char
 		         "value (%s)", words, text);
 		return -1;
 	}
+	if (k->type == KT_LIST) {
+		snprintf(msg, msglen, "is a list: give its numbers (\"1 2 4 8 deg\"), not a "
+		         "change by a share of the value (%s)", text);
+		return -1;
+	}
 	if (cur->set) {
 		num = cur->val;
 		unit = cur->unit;
@@ -160,7 +165,7 @@ edit_slot(const keydef *k, const slot *cur, const double *cur_si, const char *te
 	}
 	if (cfg_parse_value(k, r ? rel : buf, &tmp, textval, msg, msglen) != 0)
 		return -1;
-	if (k->type == KT_NUM) {
+	if (k->type == KT_NUM || (k->type == KT_LIST && tmp.val > 0)) {
 		const char *same = units_canonical(k->q, cfg_display_unit(k, cur));
 		if (tmp.unit[0] == '\0')
 			strcpy(tmp.unit, cur->set ? cur->unit : "");

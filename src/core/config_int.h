@@ -31,11 +31,14 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 14, NYKEYS = 5 };
+enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 15, NYKEYS = 5 };
 
 /* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
- * is an enum whose values are those indexes: spacing, propagation). */
-typedef enum { KT_NUM, KT_INT, KT_TEXT, KT_CHOICE } keytype;
+ * is an enum whose values are those indexes: spacing, propagation).
+ * KT_LIST: up to ZMP_LIST_MAX numbers with one unit after the last
+ * ("1 2 4 8 deg", commas allowed; "none" for no numbers), the field a
+ * zmp_numlist; the entry's bound applies to each number. */
+typedef enum { KT_NUM, KT_INT, KT_TEXT, KT_CHOICE, KT_LIST } keytype;
 
 /* What validation asks of a value besides, for a number, being finite and at
  * most ZMP_CFG_MAGNITUDE_MAX in magnitude (doc/config.md section 4).  Each
@@ -69,7 +72,7 @@ typedef struct keydef {
 	                          * tyre tables), zmp_test or zmp_payload (by
 	                          * table): double for KT_NUM, int
 	                          * for KT_INT, an enum for KT_CHOICE, char[] for
-	                          * KT_TEXT */
+	                          * KT_TEXT, zmp_numlist for KT_LIST */
 	boundkind bound;
 	double lo, hi;
 	/* A check against another key of the same record, made right after
@@ -96,10 +99,16 @@ extern const keydef cfg_ykeys[NYKEYS];
 
 typedef struct slot {
 	int set;
-	double val;               /* the number as written, in UNIT (a choice: its index) */
+	double val;               /* the number as written, in UNIT (a choice: its
+	                           * index; a list: its count) */
 	char unit[ZMP_UNIT_MAX];  /* as written; "" = none (SI, or deg for angles) */
 	int file, line;           /* origin: index into files[] and 1-based line; -1/0 none */
 	int vstart, vend, cstart; /* own layer: value bytes [vstart, vend), comment at cstart or -1 */
+	/* KT_LIST: the numbers as written, in UNIT; val of them.  Kept in the
+	 * slot so that every path that copies, overlays or compares slots
+	 * carries lists unchanged (a slot grows by 128 bytes; the copies stop
+	 * at the last payload in use, so a load touches a few pages more). */
+	double list[ZMP_LIST_MAX];
 } slot;
 
 typedef struct section {

@@ -105,6 +105,10 @@ const keydef cfg_tkeys[NTKEYS] = {
 	TKEY("steer_limit", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, steer_limit,
 	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
 	TCHOICE("propagation", propagation, zmp_propagation_words),
+	/* the amplitude family's steers (doc/physics.md §12), each bounded
+	 * as steer_amplitude is */
+	TKEY("amplitudes", ZMP_Q_ANGLE, KT_LIST, ZMP_DEG, amplitudes,
+	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
 };
 
 const char *
@@ -202,6 +206,8 @@ cfg_field_get(const keydef *k, const void *rec)
 		return *(const int *)(const void *)f;
 	case KT_NUM:
 		return *(const double *)(const void *)f;
+	case KT_LIST:
+		return ((const zmp_numlist *)(const void *)f)->n;
 	default:
 		return 0;
 	}
@@ -232,11 +238,26 @@ cfg_display_unit(const keydef *k, const slot *s)
 {
 	if (s->unit[0] != '\0')
 		return s->unit;
-	if (k->type != KT_NUM || k->q == ZMP_Q_NONE)
+	if ((k->type != KT_NUM && k->type != KT_LIST) || k->q == ZMP_Q_NONE)
 		return "";
 	if (k->default_factor == ZMP_DEG)
 		return "deg";
 	return units_si_name(k->q);
+}
+
+/* A list's numbers in SI units (the slot's unit, or the key's default). */
+static void
+fill_list(const keydef *k, const slot *s, zmp_numlist *out)
+{
+	double f = k->default_factor;
+	int j;
+
+	if (s->unit[0] != '\0')
+		units_factor(k->q, s->unit, &f, NULL);
+	memset(out, 0, sizeof *out);
+	out->n = s->val >= 0 && s->val <= ZMP_LIST_MAX ? (int)s->val : 0;
+	for (j = 0; j < out->n; j++)
+		out->v[j] = s->list[j] * f;
 }
 
 /* The fields of REC that slots S (N keys of TAB) set; text keys aside. */
@@ -257,6 +278,9 @@ fill_record(const keydef *tab, int n, const slot *s, void *rec)
 			break;
 		case KT_CHOICE:
 			*(int *)field(&tab[i], rec) = (int)s[i].val;
+			break;
+		case KT_LIST:
+			fill_list(&tab[i], &s[i], field(&tab[i], rec));
 			break;
 		case KT_TEXT:
 			break;
@@ -287,6 +311,35 @@ cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test
 
 /* ---- validation ----------------------------------------------------------------- */
 
+typedef int (*keycheck)(const keydef *k, const char *key, const void *rec, zmp_err *err);
+static int check_magnitude(const keydef *k, const char *key, const void *rec, zmp_err *err);
+static int check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err);
+
+/* CHECK on each number of list K in REC, as if it were a number key of its
+ * own: "amplitudes: number 3 of 4: must be > 0 and < 90 deg (is 95 deg)". */
+static int
+check_list(const keydef *k, const char *key, const void *rec, zmp_err *err,
+           keycheck check)
+{
+	const zmp_numlist *l = (const zmp_numlist *)(const void *)((const char *)rec + k->off);
+	keydef one = *k;
+	char name[ZMP_NAME_MAX + 96];
+	int j;
+
+	if (!(l->n >= 0 && l->n <= ZMP_LIST_MAX))
+		return zmp_err_set(err, ZMP_EINPUT, "%s: at most %d numbers (is %d)", key,
+		                   ZMP_LIST_MAX, l->n);
+	one.type = KT_NUM;
+	one.off = 0;
+	one.relation = NULL;
+	for (j = 0; j < l->n; j++) {
+		snprintf(name, sizeof name, "%s: number %d of %d", key, j + 1, l->n);
+		if (check(&one, name, &l->v[j], err) != 0)
+			return -1;
+	}
+	return k->relation != NULL ? k->relation(rec, err) : 0;
+}
+
 /* Every number finite and within ZMP_CFG_MAGNITUDE_MAX first: the bounds
  * and the model's products (m U, a^2 C_f / U, ...) then cannot overflow.
  * Callers may pass values that never went through the parser, so NaN is
@@ -296,6 +349,8 @@ check_magnitude(const keydef *k, const char *key, const void *rec, zmp_err *err)
 {
 	double x;
 
+	if (k->type == KT_LIST)
+		return check_list(k, key, rec, err, check_magnitude);
 	if (k->type != KT_NUM)
 		return 0;
 	x = cfg_field_get(k, rec);
@@ -312,6 +367,8 @@ check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err)
 {
 	double x = cfg_field_get(k, rec);
 
+	if (k->type == KT_LIST)
+		return check_list(k, key, rec, err, check_bound);
 	switch (k->bound) {
 	case BD_NONE:
 		break;
@@ -377,9 +434,8 @@ check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err)
 	return k->relation != NULL ? k->relation(rec, err) : 0;
 }
 
-/* Checker for one table over one record; PNAME: the payload's name, or NULL. */
-typedef int (*keycheck)(const keydef *k, const char *key, const void *rec, zmp_err *err);
-
+/* Checker for one table over one record (keycheck); PNAME: the payload's
+ * name, or NULL. */
 static int
 walk(const keydef *tab, int n, const char *pname, const void *rec, keycheck check,
      zmp_err *err)

@@ -199,6 +199,86 @@ full_key(parser *p, const char *key, char *buf, size_t len)
 		snprintf(buf, len, "%s", key);
 }
 
+/* Nothing but separators from P on. */
+static int
+last_token(const char *p)
+{
+	while (*p == ',' || cfg_is_ws(*p))
+		p++;
+	return *p == '\0';
+}
+
+/* A KT_LIST value: numbers separated by white space or commas, one unit
+ * after the last that applies to all ("1 2 4 8 deg", "0.02, 0.04 rad"),
+ * or "none".  Into S->list, as written; S->val is the count. */
+static int
+parse_list(const keydef *k, const char *text, slot *s, char *msg, size_t msglen)
+{
+	const char *p = text;
+	double f = k->default_factor;
+	int n = 0, j;
+
+	s->val = 0;
+	s->unit[0] = '\0';
+	if (strcmp(text, "none") == 0)
+		return 0;
+	while (*p) {
+		const char *tok;
+		char *end;
+		size_t len;
+		double x;
+		while (*p == ',' || cfg_is_ws(*p))
+			p++;
+		if (*p == '\0')
+			break;
+		tok = p;
+		while (*p && *p != ',' && !cfg_is_ws(*p))
+			p++;
+		len = (size_t)(p - tok);
+		errno = 0;
+		x = strtod(tok, &end);
+		if (end == tok && n > 0 && last_token(p)) {   /* the unit of them all */
+			char tmp[ZMP_UNIT_MAX + 8];
+			double one;
+			if (len >= ZMP_UNIT_MAX) {
+				snprintf(msg, msglen, "unknown unit '%.*s'", (int)len, tok);
+				return -1;
+			}
+			snprintf(tmp, sizeof tmp, "1 %.*s", (int)len, tok);
+			if (units_parse_number(tmp, k->q, &one, s->unit, sizeof s->unit, msg, msglen) != 0)
+				return -1;
+			continue;
+		}
+		if (errno == ERANGE && end == p) {
+			snprintf(msg, msglen, "number %d: out of range '%.*s'", n + 1, (int)len, tok);
+			return -1;
+		}
+		if (end != p || end == tok) {
+			snprintf(msg, msglen, "number %d: '%.*s' is not a number (write \"1 2 4 8 "
+			         "deg\": one unit after the last)", n + 1, (int)len, tok);
+			return -1;
+		}
+		if (n == ZMP_LIST_MAX) {
+			snprintf(msg, msglen, "at most %d numbers", ZMP_LIST_MAX);
+			return -1;
+		}
+		s->list[n++] = x;
+	}
+	if (n == 0) {
+		snprintf(msg, msglen, "no numbers (write \"none\" for none)");
+		return -1;
+	}
+	if (s->unit[0] != '\0')
+		units_factor(k->q, s->unit, &f, NULL);
+	for (j = 0; j < n; j++)
+		if (!isfinite(s->list[j]) || !isfinite(s->list[j] * f)) {
+			snprintf(msg, msglen, "number %d: out of range", j + 1);
+			return -1;
+		}
+	s->val = n;
+	return 0;
+}
+
 /* Parse TEXT (a value as written, quotes removed) for key K into slot S. */
 int
 cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
@@ -230,6 +310,8 @@ cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
 		s->val = cfg_choice_index(k, text);
 		s->unit[0] = '\0';
 		return 0;
+	case KT_LIST:
+		return parse_list(k, text, s, msg, msglen);
 	case KT_INT:
 		t = text;
 		if (*t == '+' || *t == '-')

@@ -295,9 +295,7 @@ plan_section_keys(plan *p, const zmp_config *c, int kind)
 	const char *header = vehicle ? "[vehicle]" : kind == 't' ? "[test]" : "[tyre]";
 
 	for (i = 0; i < nkeys; i++) {
-		int differs = os[i].set != ms[i].set
-		    || (ms[i].set && (os[i].val != ms[i].val
-		                      || strcmp(os[i].unit, ms[i].unit) != 0))
+		int differs = !cfg_slot_equal(&os[i], &ms[i])   /* a list's numbers too */
 		    || (tab[i].type == KT_TEXT && ms[i].set
 		        && strcmp(o->name, m->name) != 0);
 		if (!differs || !ms[i].set)

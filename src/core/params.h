@@ -58,6 +58,13 @@ typedef struct zmp_vehicle {
 	zmp_payload payloads[ZMP_MAX_PAYLOADS];
 } zmp_vehicle;
 
+/* A list of numbers a key holds ([test] amplitudes), in SI units. */
+#define ZMP_LIST_MAX 16
+typedef struct zmp_numlist {
+	int n;
+	double v[ZMP_LIST_MAX];
+} zmp_numlist;
+
 typedef enum { ZMP_SPACING_LOG = 0, ZMP_SPACING_LINEAR = 1 } zmp_spacing;
 
 /* How a linear model's states are obtained (doc/physics.md §7): in closed
@@ -81,6 +88,7 @@ typedef struct zmp_test {
 	zmp_model_kind model;
 	double spin_sideslip;    /* rad: |atan(v/U)| beyond it a run has spun */
 	double steer_limit;      /* rad: the critical-steer scan's largest amplitude */
+	zmp_numlist amplitudes;  /* rad: the amplitude family's steers; n 0: none */
 } zmp_test;
 
 /* The words a config file and the outputs use for the enums above, indexed

@@ -41,6 +41,8 @@ nudge(tui *t, int dir)
 	if (c == NULL || config_key_at(c, t->sel, &ki) < 0 ||
 	    config_get_text(c, ki.key, val, sizeof val) < 0)
 		return TR_NONE;
+	if (ki.is_list)   /* which number would +/- move? */
+		return tui_message(t, 1, "%s: a list (Enter edits it)", ki.key);
 	if (ki.is_text) {
 		if (ki.choices == NULL)
 			return tui_message(t, 1, "%s: not a number (Enter edits it)", ki.key);
