@@ -452,6 +452,90 @@ test_errors(void)
 	CHECK(m.x_trim[2] > 0);   /* the right edge lower: rolls right */
 }
 
+/* doc/physics.md §8.1's tyre, written out here with libm's atan and sin:
+ * one wheel's force on axle stiffness C_AXLE at slip ALPHA and load FZ. */
+static double
+ref_wheel(const zmp_derived *d, double c_axle, double fzn, double alpha, double fz)
+{
+	const zmp_tyre *y = &d->tyre;
+	double rho = fz / fzn, ky, mu, D, B, Ba;
+
+	if (!(fz > 0))
+		return 0;
+	ky = c_axle / 2 * sin(2 * atan(rho / y->stiffness_peak_load))
+	     / sin(2 * atan(1 / y->stiffness_peak_load));
+	mu = y->friction * (1 + y->friction_load_sensitivity * (rho - 1));
+	D = mu * fz;
+	B = ky / (y->shape_factor * D);
+	Ba = B * alpha;
+	return D * sin(y->shape_factor * atan(Ba - y->curvature_factor * (Ba - atan(Ba))));
+}
+
+/* The algebraic loop's answer (forces and loads, mf_rhs) satisfies the loop:
+ * each axle's force, recovered from dx/dt through yawroll's mass matrix, is
+ * the sum of its wheels' §8.1 forces at the loads the model reports, to the
+ * loop's tolerance - from small slips through saturation to a lifted wheel. */
+static void
+test_loop_solution(void)
+{
+	static const double states[][5] = {   /* v, r, phi, p, delta */
+		{ 0.01, 0.002, 0.001, 0.0, 1e-3 },
+		{ 0.3, 0.1, 0.02, 0.05, 0.0175 },
+		{ -0.5, 0.25, -0.04, -0.1, -0.05 },
+		{ 1.5, 0.5, 0.08, 0.3, 0.14 },      /* 8 deg: saturated */
+		{ -2.0, -0.6, -0.12, 0.4, -0.25 },  /* deep in saturation */
+		{ 0.2, 0.9, 0.15, 0.8, 0.2 },       /* hard roll: a wheel lifted */
+	};
+	zmp_vehicle v;
+	zmp_test t;
+	zmp_model m, ly;
+	zmp_kin kin;
+	int pass, k, i, j, lifted = 0;
+
+	for (pass = 0; pass < 2; pass++) {
+		example_vehicle(&v, &t);
+		if (pass)
+			example_rack(&v);
+		init_model(&m, mf(), &v, &t);
+		init_model(&ly, &zmp_model_yawroll, &v, &t);
+		for (k = 0; k < (int)(sizeof states / sizeof states[0]); k++) {
+			const zmp_derived *d = &m.d;
+			double x[ZMP_MAX_STATE] = { 0 }, dx[ZMP_MAX_STATE], q[4], fyf, fyr;
+			double L0 = d->a0 + d->b0, fnf = d->m0 * ZMP_G * d->b0 / (2 * L0);
+			double fnr = d->m0 * ZMP_G * d->a0 / (2 * L0), delta = states[k][4];
+			double af, ar, nf, nr;
+			memcpy(x, states[k], 4 * sizeof x[0]);
+			if (m.ops->rhs(&m, x, delta, dx, &kin, NULL) != 0) {
+				CHECK(0);
+				continue;
+			}
+			/* M dx/dt = q: q0 = F_yf + F_yr - m U r - m g sin(phi_t),
+			 * q1 = a F_yf - b F_yr (doc/physics.md §2) */
+			for (i = 0; i < 4; i++) {
+				q[i] = 0;
+				for (j = 0; j < 4; j++)
+					q[i] += ly.M[i * ZMP_MAX_STATE + j] * dx[j];
+			}
+			q[0] += d->m * m.U * x[1] + d->m * ZMP_G * m.sin_phi_t;
+			fyr = (d->a * q[0] - q[1]) / (d->a + d->b);
+			fyf = q[0] - fyr;
+			af = delta - atan((x[0] + d->a * x[1]) / m.U);
+			ar = -atan((x[0] - d->b * x[1]) / m.U);
+			nf = ref_wheel(d, d->Cf, fnf, af, kin.Fz[ZMP_WHEEL_FL])
+			     + ref_wheel(d, d->Cf, fnf, af, kin.Fz[ZMP_WHEEL_FR]);
+			nr = ref_wheel(d, d->Cr, fnr, ar, kin.Fz[ZMP_WHEEL_RL])
+			     + ref_wheel(d, d->Cr, fnr, ar, kin.Fz[ZMP_WHEEL_RR]);
+			/* 1e-12 of the forces is the loop's; recovering them through
+			 * M costs a few 1e-13 of the larger terms of q */
+			CHECK_NEAR(fyf, nf, 0, 1e-11 * (fabs(nf) + fabs(nr)) + 1e-9);
+			CHECK_NEAR(fyr, nr, 0, 1e-11 * (fabs(nf) + fabs(nr)) + 1e-9);
+			for (i = 0; i < ZMP_NWHEELS; i++)
+				lifted += !(kin.Fz[i] > 0);
+		}
+	}
+	CHECK(lifted > 0);   /* the lifted case was one */
+}
+
 int
 main(void)
 {
@@ -464,5 +548,6 @@ main(void)
 	test_cop_both_paths();
 	test_spin();
 	test_errors();
+	test_loop_solution();
 	return check_done("test_tyre");
 }

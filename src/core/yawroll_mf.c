@@ -28,6 +28,11 @@
 #define P_FZNF 17  /* nominal wheel loads, front and rear (N) */
 #define P_FZNR 18
 #define P_KREF 19  /* sin(2 atan(1/k_2)): K_y at the nominal load */
+#define P_JZ 20    /* dFz_w/dF_yf, dFz_w/dF_yr for each wheel w: 8 */
+#define P_AXLE 28  /* per axle (front, then rear), 4 each: */
+#define A_IFZN 0   /*   1 / nominal wheel load */
+#define A_IK2 1    /*   1 / k_2 */
+#define A_KC 2     /*   C_axle / 2 / sin(2 atan(1/k_2)): K_y = A_KC 2u/(1+u^2) */
 
 /* The algebraic loop: relative accuracy, and iterations before giving up
  * (it contracts by the load transfer's small share, ~0.1 an iteration). */
@@ -38,34 +43,94 @@
 
 static const char *const mf_state_names[] = { "v", "r", "phi", "p" };
 
-/* One wheel's lateral force at slip ALPHA and load FZ (doc/physics.md §8.1);
- * *MU_LOW is set when its friction falls below the floor. */
+/* atan to within 2 ulp of libm's (Moshier's rational approximation on
+ * [0, 0.66] after reduction by pi/4 or pi/2): libm's atan was 40 % of a
+ * yawroll-mf sweep, and the loop below calls it twice a wheel.  Odd, and
+ * exact at 0; NaN in, NaN out. */
+static inline double
+mf_atan(double x)
+{
+	/* pi/2 = PIO2 + MOREBITS to twice a double's precision */
+	static const double PIO2 = 1.57079632679489661923, PIO4 = 0.785398163397448309616,
+	                    MOREBITS = 6.123233995736765886130e-17, T3P8 = 2.41421356237309504880;
+	double a = fabs(x), t, y, extra, z, p, q;
+
+	if (a > T3P8) {
+		t = -1 / a;
+		y = PIO2;
+		extra = MOREBITS;
+	} else if (a > 0.66) {
+		t = (a - 1) / (a + 1);
+		y = PIO4;
+		extra = 0.5 * MOREBITS;
+	} else {
+		t = a;
+		y = 0;
+		extra = 0;
+	}
+	z = t * t;
+	p = (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z
+	      - 7.500855792314704667340e1) * z - 1.228866684490136173410e2) * z
+	    - 6.485021904942025371773e1;
+	q = ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z
+	      + 4.328810604912902668951e2) * z + 4.853903996359136964868e2) * z
+	    + 1.945506571482613964425e2;
+	return copysign(y + (extra + (t + t * z * p / q)), x);
+}
+
+/* One wheel of axle AX (0 front, 1 rear) at slip ALPHA and load FZ
+ * (doc/physics.md §8.1): its lateral force and, when DF is not NULL, the
+ * force's derivative by the load (for the loop's Newton step: it need not
+ * be exact, the residual decides).  *MU_LOW is set when the friction falls
+ * below the floor.  The axle's constants come from init (P_AXLE), so that
+ * the only divisions left are the ones the formula needs. */
 static double
-mf_force(const zmp_model *mo, double c_axle, double fzn, double alpha, double fz,
-         int *mu_low)
+mf_force(const zmp_model *mo, int ax, double alpha, double fz, double *df, int *mu_low)
 {
 	const zmp_tyre *y = &mo->d.tyre;
-	double rho, ky, mu, D, B, Ba;
+	const double *k = mo->priv + P_AXLE + 4 * ax;
+	double rho, u, w, ky, mu, D, icd, B, Ba, at, phi, th, sn, C = y->shape_factor;
+	double E = y->curvature_factor;
 
-	if (!(fz > 0))
+	if (!(fz > 0)) {
+		if (df != NULL)
+			*df = 0;
 		return 0;   /* lifted: no force */
-	rho = fz / fzn;
-	/* sin(2 atan(u)) = 2u / (1 + u^2): the same K_y(rho), without the
-	 * trigonometry (this runs ~40 times a right-hand side) */
-	{
-		double u = rho / y->stiffness_peak_load;
-		ky = c_axle / 2 * (2 * u / (1 + u * u)) / mo->priv[P_KREF];
 	}
+	rho = fz * k[A_IFZN];
+	/* sin(2 atan(u)) = 2u / (1 + u^2): the same K_y(rho), without the
+	 * trigonometry */
+	u = rho * k[A_IK2];
 	mu = y->friction * (1 + y->friction_load_sensitivity * (rho - 1));
 	if (mu < MU_FLOOR * y->friction) {
 		*mu_low = 1;
 		return 0;
 	}
 	D = mu * fz;
-	B = ky / (y->shape_factor * D);
+	/* 1 / (1 + u^2) and 1 / (C D) from one division */
+	icd = 1 / ((1 + u * u) * (C * D));
+	w = icd * (C * D);
+	icd *= 1 + u * u;
+	ky = k[A_KC] * (2 * u * w);
+	B = ky * icd;
 	Ba = B * alpha;
-	return D * sin(y->shape_factor
-	               * atan(Ba - y->curvature_factor * (Ba - atan(Ba))));
+	at = mf_atan(Ba);
+	phi = Ba - E * (Ba - at);
+	th = C * mf_atan(phi);
+	sn = sin(th);
+	if (df != NULL) {
+		double dky = k[A_KC] * (2 * (1 - u * u) * w * w) * k[A_IK2] * k[A_IFZN];
+		double dD = mu + fz * y->friction * y->friction_load_sensitivity * k[A_IFZN];
+		double dB = (dky - B * C * dD) * icd, b2 = Ba * Ba, p2 = 1 + phi * phi;
+		double inv = 1 / ((1 + b2) * p2);   /* both quotients from one division */
+		double dphi = alpha * dB * (1 - E * b2 * p2 * inv);
+		/* cos from sin: |th| < C pi/2 <= pi, negative past pi/2 */
+		double c2 = 1 - sn * sn, cs = sqrt(c2 > 0 ? c2 : 0);
+		if (fabs(th) > M_PI_2)
+			cs = -cs;
+		*df = dD * sn + D * cs * C * (1 + b2) * inv * dphi;
+	}
+	return D * sn;
 }
 
 /* dx/dt for given axle forces: M^-1 times the right-hand side of doc/physics.md §2's
@@ -88,73 +153,112 @@ mf_accel(const zmp_model *mo, const double *x, double fyf, double fyr, double *d
 		          + Mi[i * 4 + 3] * q[3];
 }
 
+/* The friction floor's message: which wheel, at which load. */
+static int
+mu_low_error(const zmp_model *mo, const double *Fz, zmp_err *err)
+{
+	const zmp_derived *d = &mo->d;
+	double fnf = mo->priv[P_FZNF], fnr = mo->priv[P_FZNR];
+	int w;
+
+	for (w = 0; w < ZMP_NWHEELS; w++) {
+		double fn = w < ZMP_WHEEL_RL ? fnf : fnr, rho = Fz[w] / fn;
+		if (Fz[w] > 0 && d->tyre.friction * (1 + d->tyre.friction_load_sensitivity
+		                  * (rho - 1)) < MU_FLOOR * d->tyre.friction)
+			break;
+	}
+	if (w == ZMP_NWHEELS)
+		w = 0;
+	return zmp_err_set(err, ZMP_ECOMPUTE,
+	    "wheel %s: friction below %g mu0 at load %.6g N (%.3g x nominal; "
+	    "friction_load_sensitivity %g)", zmp_wheel_names[w], MU_FLOOR, Fz[w],
+	    Fz[w] / (w < ZMP_WHEEL_RL ? fnf : fnr), d->tyre.friction_load_sensitivity);
+}
+
+/* The algebraic loop (doc/physics.md §9.1) by Newton on (F_yf, F_yr).  The
+ * wheel loads are affine in the axle forces with constant coefficients
+ * (P_JZ: dFz_w/dF_yf, dFz_w/dF_yr, from init), so one evaluation of the
+ * loads at zero force and those coefficients give them at every iterate;
+ * each iterate costs the four tyres and their load derivatives.  From zero
+ * force the first step is the closed-form linear-in-load solution, and the
+ * steps converge quadratically: 3-4 tyre evaluations a call where the
+ * fixed-point iteration this replaces took 6-8.  Converged as before: the
+ * tyres' forces at the iterate within LOOP_TOL of the iterate. */
 static int
 mf_rhs(const zmp_model *mo, const double *x, double delta, double *dxdt,
        zmp_kin *kin, zmp_err *err)
 {
 	const zmp_derived *d = &mo->d;
-	double U = mo->U, Fz[ZMP_NWHEELS], fyf = 0, fyr = 0, tiny;
-	double af = delta - atan((x[0] + d->a * x[1]) / U);
-	double ar = -atan((x[0] - d->b * x[1]) / U);
-	double fnf = mo->priv[P_FZNF], fnr = mo->priv[P_FZNR];
-	double hf[2] = { 0, 0 }, hr[2] = { 0, 0 };   /* the last two iterates */
-	int it, low = 0;
+	const double *J = mo->priv + P_JZ;
+	double U = mo->U, z0[ZMP_NWHEELS], Fz[ZMP_NWHEELS], f[2] = { 0, 0 }, tiny, sprev = -1;
+	double af = delta - mf_atan((x[0] + d->a * x[1]) / U);
+	double ar = -mf_atan((x[0] - d->b * x[1]) / U);
+	int it, w, low = 0;
 
 	tiny = LOOP_TOL * 1e-6 * d->m * ZMP_G;
+	mf_accel(mo, x, 0, 0, dxdt);
+	model_wheel_loads(mo, x, dxdt, 0, 0, z0);
+	/* Start at the linear tyres' forces, within the axle's friction: the
+	 * loads there are close to the answer's (the two wheels' load
+	 * sensitivities nearly cancel), so the first Newton step lands much
+	 * closer than one from zero force would. */
+	{
+		double lim0 = d->tyre.friction * (z0[ZMP_WHEEL_FL] + z0[ZMP_WHEEL_FR]);
+		double lim1 = d->tyre.friction * (z0[ZMP_WHEEL_RL] + z0[ZMP_WHEEL_RR]);
+		f[0] = fmax(-lim0, fmin(lim0, d->Cf * af));
+		f[1] = fmax(-lim1, fmin(lim1, d->Cr * ar));
+		if (!isfinite(f[0]) || !isfinite(f[1]))
+			f[0] = f[1] = 0;
+	}
 	for (it = 0; it < LOOP_MAX; it++) {
-		double nf, nr;
-		/* Aitken's delta-squared every third iterate: the map is nearly
-		 * affine (the loads are affine in the forces), so the
-		 * extrapolation lands close to the fixed point */
-		if (it >= 2 && it % 3 == 2) {
-			double df1 = hf[1] - hf[0], df2 = fyf - hf[1];
-			double dr1 = hr[1] - hr[0], dr2 = fyr - hr[1];
-			if (df2 - df1 != 0 && fabs(df2) < fabs(df1))
-				fyf -= df2 * df2 / (df2 - df1);
-			if (dr2 - dr1 != 0 && fabs(dr2) < fabs(dr1))
-				fyr -= dr2 * dr2 / (dr2 - dr1);
-		}
-		hf[0] = hf[1];
-		hf[1] = fyf;
-		hr[0] = hr[1];
-		hr[1] = fyr;
-		mf_accel(mo, x, fyf, fyr, dxdt);
-		model_wheel_loads(mo, x, dxdt, fyf, fyr, Fz);
-		nf = mf_force(mo, d->Cf, fnf, af, Fz[ZMP_WHEEL_FL], &low)
-		     + mf_force(mo, d->Cf, fnf, af, Fz[ZMP_WHEEL_FR], &low);
-		nr = mf_force(mo, d->Cr, fnr, ar, Fz[ZMP_WHEEL_RL], &low)
-		     + mf_force(mo, d->Cr, fnr, ar, Fz[ZMP_WHEEL_RR], &low);
-		if (low) {
-			int w;
-			for (w = 0; w < ZMP_NWHEELS; w++) {
-				double fn = w < ZMP_WHEEL_RL ? fnf : fnr, rho = Fz[w] / fn;
-				if (Fz[w] > 0 && d->tyre.friction * (1 + d->tyre.friction_load_sensitivity
-				                  * (rho - 1)) < MU_FLOOR * d->tyre.friction)
-					break;
-			}
-			if (w == ZMP_NWHEELS)
-				w = 0;
-			return zmp_err_set(err, ZMP_ECOMPUTE,
-			    "wheel %s: friction below %g mu0 at load %.6g N (%.3g x nominal; "
-			    "friction_load_sensitivity %g)", zmp_wheel_names[w], MU_FLOOR, Fz[w],
-			    Fz[w] / (w < ZMP_WHEEL_RL ? fnf : fnr),
-			    d->tyre.friction_load_sensitivity);
-		}
-		if (fabs(nf - fyf) + fabs(nr - fyr) <= LOOP_TOL * (fabs(nf) + fabs(nr)) + tiny) {
-			fyf = nf;
-			fyr = nr;
+		double n[2], g[ZMP_NWHEELS], r0, r1, a00, a01, a10, a11, det;
+		for (w = 0; w < ZMP_NWHEELS; w++)
+			Fz[w] = z0[w] + J[2 * w] * f[0] + J[2 * w + 1] * f[1];
+		n[0] = mf_force(mo, 0, af, Fz[ZMP_WHEEL_FL], &g[ZMP_WHEEL_FL], &low)
+		       + mf_force(mo, 0, af, Fz[ZMP_WHEEL_FR], &g[ZMP_WHEEL_FR], &low);
+		n[1] = mf_force(mo, 1, ar, Fz[ZMP_WHEEL_RL], &g[ZMP_WHEEL_RL], &low)
+		       + mf_force(mo, 1, ar, Fz[ZMP_WHEEL_RR], &g[ZMP_WHEEL_RR], &low);
+		if (low)
+			return mu_low_error(mo, Fz, err);
+		r0 = n[0] - f[0];
+		r1 = n[1] - f[1];
+		if (fabs(r0) + fabs(r1) <= LOOP_TOL * (fabs(n[0]) + fabs(n[1])) + tiny) {
+			f[0] = n[0];
+			f[1] = n[1];
 			break;
 		}
-		fyf = nf;
-		fyr = nr;
+		/* d(n - f)/df, and the step that zeroes its linearisation */
+		a00 = g[ZMP_WHEEL_FL] * J[2 * ZMP_WHEEL_FL] + g[ZMP_WHEEL_FR] * J[2 * ZMP_WHEEL_FR] - 1;
+		a01 = g[ZMP_WHEEL_FL] * J[2 * ZMP_WHEEL_FL + 1] + g[ZMP_WHEEL_FR] * J[2 * ZMP_WHEEL_FR + 1];
+		a10 = g[ZMP_WHEEL_RL] * J[2 * ZMP_WHEEL_RL] + g[ZMP_WHEEL_RR] * J[2 * ZMP_WHEEL_RR];
+		a11 = g[ZMP_WHEEL_RL] * J[2 * ZMP_WHEEL_RL + 1] + g[ZMP_WHEEL_RR] * J[2 * ZMP_WHEEL_RR + 1] - 1;
+		det = a00 * a11 - a01 * a10;
+		if (fabs(det) > 1e-3 && isfinite(det)) {
+			double s0 = -(a11 * r0 - a01 * r1) / det, s1 = -(a00 * r1 - a10 * r0) / det;
+			double sn = fabs(s0) + fabs(s1);
+			f[0] += s0;
+			f[1] += s1;
+			/* Quadratic convergence: the error after this step is about
+			 * K sn^2 with K = sn / (the step before)^2.  Once that is
+			 * well inside the tolerance, the step is the answer and
+			 * the tyres need not be evaluated once more to confirm it. */
+			if (sprev > 0 && sn < 0.1 * sprev
+			    && sn * sn * sn <= 0.01 * LOOP_TOL * (fabs(n[0]) + fabs(n[1])) * sprev * sprev)
+				break;
+			sprev = sn;
+		} else {   /* a degenerate linearisation: a plain fixed-point step */
+			f[0] = n[0];
+			f[1] = n[1];
+			sprev = -1;
+		}
 	}
-	if (it == LOOP_MAX || !isfinite(fyf) || !isfinite(fyr))
+	if (it == LOOP_MAX || !isfinite(f[0]) || !isfinite(f[1]))
 		return zmp_err_set(err, ZMP_ECOMPUTE,
 		    "the tyre forces and wheel loads do not converge (v = %.6g m/s, "
 		    "r = %.6g rad/s, phi = %.6g rad, p = %.6g rad/s)", x[0], x[1], x[2], x[3]);
-	mf_accel(mo, x, fyf, fyr, dxdt);
+	mf_accel(mo, x, f[0], f[1], dxdt);
 	if (kin != NULL)
-		model_yawroll_kin(mo, x, dxdt, mo->priv[P_MSHS], fyf, fyr, kin);
+		model_yawroll_kin(mo, x, dxdt, mo->priv[P_MSHS], f[0], f[1], kin);
 	return 0;
 }
 
@@ -287,6 +391,28 @@ mf_init(zmp_model *mo, zmp_err *err)
 	{
 		double u = 1 / d->tyre.stiffness_peak_load;
 		mo->priv[P_KREF] = 2 * u / (1 + u * u);   /* sin(2 atan(1/k_2)) */
+		for (i = 0; i < 2; i++) {
+			double *k = mo->priv + P_AXLE + 4 * i;
+			k[A_IFZN] = 1 / mo->priv[i == 0 ? P_FZNF : P_FZNR];
+			k[A_IK2] = 1 / d->tyre.stiffness_peak_load;
+			k[A_KC] = (i == 0 ? d->Cf : d->Cr) / 2 / mo->priv[P_KREF];
+		}
+	}
+	{
+		/* the loads' (constant) coefficients in the axle forces: the
+		 * loads are affine in them (mf_accel, model_wheel_loads), so a
+		 * difference over a force of the loads' size is exact to rounding */
+		double x0[ZMP_MAX_STATE] = { 0 }, dx[4], f0[ZMP_NWHEELS], f1[ZMP_NWHEELS];
+		double S = d->m * ZMP_G;
+		int k, w;
+		mf_accel(mo, x0, 0, 0, dx);
+		model_wheel_loads(mo, x0, dx, 0, 0, f0);
+		for (k = 0; k < 2; k++) {
+			mf_accel(mo, x0, k == 0 ? S : 0, k == 1 ? S : 0, dx);
+			model_wheel_loads(mo, x0, dx, k == 0 ? S : 0, k == 1 ? S : 0, f1);
+			for (w = 0; w < ZMP_NWHEELS; w++)
+				mo->priv[P_JZ + 2 * w + k] = (f1[w] - f0[w]) / S;
+		}
 	}
 	if (!(d->tyre.friction > 0) || !(d->tyre.stiffness_peak_load > 0)
 	    || !(d->tyre.shape_factor > 0))

@@ -60,8 +60,9 @@ one(const zmp_vehicle *v, zmp_test t, int runs, const char *label)
 		sweep_free(s);
 	}
 	qsort(ms, runs, sizeof *ms, cmp);
-	printf("  %-34s %9.3f ms median  %8.1f evals/point  %8.1f steps/point\n", label,
-	       ms[runs / 2], n ? (double)evals / n : 0, n ? (double)steps / n : 0);
+	printf("  %-34s %9.3f ms median  %8.1f evals/point  %8.1f steps/point  %6.0f ns/eval\n",
+	       label, ms[runs / 2], n ? (double)evals / n : 0, n ? (double)steps / n : 0,
+	       evals ? ms[runs / 2] * 1e6 / evals : 0);
 	free(ms);
 	return 0;
 }
@@ -92,6 +93,9 @@ main(int argc, char **argv)
 	rc |= one(config_vehicle(c), t, runs, "30 points, exact");
 	t.propagation = ZMP_PROP_INTEGRATE;
 	rc |= one(config_vehicle(c), t, runs > 21 ? 21 : runs, "30 points, integrate");
+	t.model = ZMP_MODEL_YAWROLL_MF;   /* integrated whatever propagation says */
+	rc |= one(config_vehicle(c), t, runs > 21 ? 21 : runs, "30 points, yawroll-mf");
+	t.model = ZMP_MODEL_YAWROLL;
 	t.propagation = ZMP_PROP_EXACT;
 	t.points = 300;
 	rc |= one(config_vehicle(c), t, runs > 21 ? 21 : runs, "300 points, exact");
