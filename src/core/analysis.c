@@ -150,8 +150,12 @@ crit_point(struct crit *c, zmp_fra_ws *ws, int i, zmp_err *err)
 		amp = SCAN_START_DEG * pow(SCAN_RATIO, k);
 		if (amp > limit * (1 + 1e-12))
 			break;
-		/* stop at a spin (always) or when both criteria have lifted */
-		if (sweep_probe(c->s, ws, i, amp * ZMP_DEG, 0, c->cancel, &p, err) != 0)
+		/* a spin always stops a run; with one criterion left open the run
+		 * may stop at its lift too (the other's answer is known) */
+		unsigned stop = 0;
+		if (open == 1)
+			stop = !isnan(hi[0]) || !isnan(spin[0]) ? cr[1] : cr[0];
+		if (sweep_probe(c->s, ws, i, amp * ZMP_DEG, stop, c->cancel, &p, err) != 0)
 			return -1;
 		for (j = 0; j < 2; j++) {
 			if (!isnan(hi[j]) || !isnan(spin[j]))
