@@ -11,8 +11,11 @@
 #    runner (tests/bench/runner.c) interleaves the commands, so a change in
 #    the machine's load hits all alike: read the ratios, the absolute times
 #    drift with the host.  Median wall time, mean CPU time.
+#    yawroll-mf at 1 deg beside them (README "Speed": at most 3x the yawroll
+#    sweep), and the critical steer of the loaded example, both models.
 # 2. In process (tests/bench/sweep_bench.c): sweep_new + sweep_run, -j 1,
-#    by both propagations, with the work per point.
+#    by both propagations and for yawroll-mf, with the work per point and
+#    the time per evaluation of the model.
 # 3. Accuracy: simulated vs analytic at 1e-5 rad, exact vs integrator at
 #    1e-12, the integrator's self-convergence.
 # Figures only: no pass/fail.  The targets quoted beside them are the
@@ -54,8 +57,10 @@ set -- \
 	"$B --set points=300 -j 2" \
 	"$BIN --version" \
 	"$BENCHDIR/empty" \
-	"$BENCHDIR/empty_gsl"
-names="yardstick exact30j1 exact30j2 integ30j1 integ30j2 exact300j1 exact300j2 start empty emptygsl"
+	"$BENCHDIR/empty_gsl" \
+	"$B --set model=yawroll-mf -j 1" \
+	"$B --set model=yawroll-mf -j 2"
+names="yardstick exact30j1 exact30j2 integ30j1 integ30j2 exact300j1 exact300j2 start empty emptygsl mf30j1 mf30j2"
 if ! "$BENCHDIR/runner" "$RUNS" "$@" >"$W/times"; then
 	echo "bench.sh: a timed run failed" >&2
 	exit 2
@@ -93,9 +98,27 @@ row "zmptui 300 points, exact, -j 2" "$W_exact300j2" "$C_exact300j2" \
 	"$(ratio "$W_exact300j2" "$W_exact30j2")x 30 points"
 row "process start (zmptui --version)" "$W_start" "$C_start" \
 	"$(ratio "$W_start" "$W_exact30j1")x of the 30-point run"
+row "zmptui 30 points, yawroll-mf 1 deg, -j 1" "$W_mf30j1" "$C_mf30j1" \
+	"$(ratio "$W_mf30j1" "$W_integ30j1")x integrate, $(ratio "$W_mf30j1" "$W_exact30j1")x exact (target <= 3)"
+row "zmptui 30 points, yawroll-mf 1 deg, -j 2" "$W_mf30j2" "$C_mf30j2" \
+	"$(ratio "$W_mf30j2" "$W_integ30j2")x integrate, $(ratio "$W_mf30j2" "$W_exact30j2")x exact; cpu $(ratio "$C_mf30j2" "$C_integ30j2")x, $(ratio "$C_mf30j2" "$C_exact30j2")x"
 row "an empty C program" "$W_empty" "$C_empty" "the floor of any run here"
 row "the same, linked against GSL" "$W_emptygsl" "$C_emptygsl" \
 	"$(ratio "$W_emptygsl" "$W_yardstick")x of the yardstick is start-up"
+
+# The critical steer (doc/physics.md §12): the loaded example's 30 points
+# to 0.01 deg, with its tyres linear and saturating; fewer runs, they are long.
+LOADED=$top_srcdir/share/zmptui/examples/gmc2500-loaded
+CRUNS=${BENCH_CRIT_RUNS:-5}
+if "$BENCHDIR/runner" "$CRUNS" "$BIN --batch --load $LOADED.cfg --critical -j 2" \
+	"$BIN --batch --load $LOADED-mf.cfg --critical -j 2" >"$W/crit"; then
+	set -- $(sed -n 1p "$W/crit")
+	row "--critical, loaded example, yawroll, -j 2" "$1" "$2" "target <= 2000 ms ($CRUNS runs)"
+	set -- $(sed -n 2p "$W/crit")
+	row "--critical, loaded example, yawroll-mf, -j 2" "$1" "$2" "target <= 2000 ms ($CRUNS runs)"
+else
+	echo "  (the critical-steer runs failed)"
+fi
 
 echo
 "$BENCHDIR/sweep_bench" "$CFG" 101 || echo "  (sweep_bench failed)"

@@ -65,6 +65,8 @@ typedef struct zmp_model_ops {
 	int clamp_loads;
 } zmp_model_ops;
 
+#define ZMP_TYRE_TAB (64 * 12)
+
 struct zmp_model {
 	const zmp_model_ops *ops;
 	zmp_derived d;
@@ -90,6 +92,9 @@ struct zmp_model {
 	double cop0;           /* y_cop at the trim, m */
 	/* Model-private precomputations (yawroll: M^-1 A, M^-1 B, M^-1 E). */
 	double priv[64];
+	/* yawroll-mf: its tyre's shape function as piecewise polynomials
+	 * (yawroll_mf.c), ZMP_TYRE_TAB doubles; unused by other models. */
+	double tyre_tab[ZMP_TYRE_TAB];
 };
 
 /* y_cop (ISO, m) from the wheel loads in KIN (doc/physics.md §10.1). */

@@ -33,6 +33,7 @@
 #define A_IFZN 0   /*   1 / nominal wheel load */
 #define A_IK2 1    /*   1 / k_2 */
 #define A_KC 2     /*   C_axle / 2 / sin(2 atan(1/k_2)): K_y = A_KC 2u/(1+u^2) */
+#define P_TAB_OK 36 /* 1: tyre_tab holds the shape function (shape_build) */
 
 /* The algebraic loop: relative accuracy, and iterations before giving up
  * (it contracts by the load transfer's small share, ~0.1 an iteration). */
@@ -78,6 +79,121 @@ mf_atan(double x)
 	return copysign(y + (extra + (t + t * z * p / q)), x);
 }
 
+/* ---- the shape function --------------------------------------------------
+ *
+ * A wheel's force is D Y(B alpha) with Y(x) = sin(C atan(x - E (x - atan x))):
+ * C and E are the model's, so Y is one function of one variable for the
+ * whole run.  init tabulates R(x) = Y(x) / x (even, smooth, C at 0; Y = x R
+ * keeps Y's relative accuracy at small slip) on u = x / (1 + x) in [0, 1):
+ * TY_SEG segments, each a degree-TY_DEG polynomial in its local t in
+ * [-1, 1] (Chebyshev interpolation, stored as powers of t).  One division
+ * and a Horner pass then replace two atan and a sin, and give dY/dx on the
+ * way.  init checks the table against the formula between the nodes and
+ * falls back to the formula (P_TAB_OK 0) if any value is off by more than
+ * TY_CHECK relative (1e-15 absolute past x = 10): over C in [1, 2], E in
+ * [-10, 1] (the [tyre] bounds) the worst seen is 1.2e-14, at x ~ 200; the
+ * check is there so that no parameter set can make it silently wrong. */
+#define TY_SEG 64
+#define TY_DEG 11   /* shape_tab's Horner is written out for 11 */
+#define TY_CHECK 5e-14
+
+static double
+shape_direct(const zmp_tyre *y, double x)
+{
+	double at = mf_atan(x);
+
+	return sin(y->shape_factor * mf_atan(x - y->curvature_factor * (x - at)));
+}
+
+/* R(x) = Y(x)/x for x >= 0 (its limit C at 0). */
+static double
+shape_ratio(const zmp_tyre *y, double x)
+{
+	if (x < 1e-8)   /* Y = C x (1 + O(x^2)): the series' first term */
+		return y->shape_factor;
+	return shape_direct(y, x) / x;
+}
+
+/* Y(X) and, in *DY, dY/dx, from the table. */
+static inline double
+shape_tab(const double *tab, double x, double *dy)
+{
+	double a = fabs(x), u, t, r, dr = 0, w;
+	const double *c;
+	int s;
+
+	u = a < 1e15 ? a / (1 + a) : 1;
+	w = u * TY_SEG;
+	s = (int)w;
+	if (s >= TY_SEG)
+		s = TY_SEG - 1;
+	t = 2 * (w - s) - 1;
+	c = tab + s * (TY_DEG + 1);
+	/* Horner for R and dR/dt, written out: -O2 keeps a counted loop */
+#define TY_STEP(k) (dr = dr * t + r, r = r * t + c[k])
+	r = c[TY_DEG];
+	TY_STEP(10); TY_STEP(9); TY_STEP(8); TY_STEP(7); TY_STEP(6); TY_STEP(5);
+	TY_STEP(4); TY_STEP(3); TY_STEP(2); TY_STEP(1); TY_STEP(0);
+#undef TY_STEP
+	/* dR/dx = dR/dt dt/du du/dx, dt/du = 2 TY_SEG, du/dx = (1 - u)^2 */
+	dr *= 2 * TY_SEG * (1 - u) * (1 - u);
+	*dy = r + a * dr;     /* Y = x R: even R, odd Y, even dY/dx */
+	return x * r;
+}
+
+/* Fill TAB; 1 if it matches the formula everywhere it was checked. */
+static int
+shape_build(const zmp_tyre *y, double *tab)
+{
+	double node[TY_DEG + 1], val[TY_DEG + 1], ch[TY_DEG + 1], T[3][TY_DEG + 1];
+	int s, j, k, i;
+
+	for (j = 0; j <= TY_DEG; j++)
+		node[j] = cos(M_PI * (j + 0.5) / (TY_DEG + 1));
+	for (s = 0; s < TY_SEG; s++) {
+		double *c = tab + s * (TY_DEG + 1);
+		for (j = 0; j <= TY_DEG; j++) {
+			double u = (s + (node[j] + 1) / 2) / TY_SEG;
+			val[j] = shape_ratio(y, u / (1 - u));
+		}
+		/* Chebyshev coefficients, then their sum as powers of t
+		 * (T_0 = 1, T_1 = t, T_k+1 = 2t T_k - T_k-1) */
+		for (k = 0; k <= TY_DEG; k++) {
+			double sum = 0;
+			for (j = 0; j <= TY_DEG; j++)
+				sum += val[j] * cos(M_PI * k * (j + 0.5) / (TY_DEG + 1));
+			ch[k] = 2 * sum / (TY_DEG + 1);
+		}
+		ch[0] /= 2;
+		memset(c, 0, (TY_DEG + 1) * sizeof *c);
+		memset(T, 0, sizeof T);
+		T[0][0] = 1;
+		T[1][1] = 1;
+		for (k = 0; k <= TY_DEG; k++) {
+			double *tk = T[k % 3];
+			if (k >= 2) {
+				double *t1 = T[(k - 1) % 3], *t2 = T[(k - 2) % 3];
+				for (i = 0; i <= TY_DEG; i++)
+					tk[i] = (i > 0 ? 2 * t1[i - 1] : 0) - t2[i];
+			}
+			for (i = 0; i <= TY_DEG; i++)
+				c[i] += ch[k] * tk[i];
+		}
+	}
+	/* between the nodes, near both ends and in the middle of each segment */
+	for (s = 0; s < TY_SEG; s++)
+		for (j = 0; j < 8; j++) {
+			double u = (s + (j + 0.37) / 8) / TY_SEG, x = u / (1 - u), dy;
+			double want = shape_direct(y, x), got = shape_tab(tab, x, &dy);
+			/* relative, and absolute past the peak, where Y may tend to
+			 * 0 (C = 2) and u/(1-u) costs digits of its own */
+			if (!(fabs(got - want) <= TY_CHECK * fabs(want))
+			    && !(x > 10 && fabs(got - want) <= 1e-15))
+				return 0;
+		}
+	return 1;
+}
+
 /* One wheel of axle AX (0 front, 1 rear) at slip ALPHA and load FZ
  * (doc/physics.md §8.1): its lateral force and, when DF is not NULL, the
  * force's derivative by the load (for the loop's Newton step: it need not
@@ -114,6 +230,17 @@ mf_force(const zmp_model *mo, int ax, double alpha, double fz, double *df, int *
 	ky = k[A_KC] * (2 * u * w);
 	B = ky * icd;
 	Ba = B * alpha;
+	if (mo->priv[P_TAB_OK] != 0) {
+		double dy;
+		sn = shape_tab(mo->tyre_tab, Ba, &dy);
+		if (df != NULL) {
+			double dky = k[A_KC] * (2 * (1 - u * u) * w * w) * k[A_IK2] * k[A_IFZN];
+			double dD = mu + fz * y->friction * y->friction_load_sensitivity * k[A_IFZN];
+			double dB = (dky - B * C * dD) * icd;
+			*df = dD * sn + D * dy * alpha * dB;
+		}
+		return D * sn;
+	}
 	at = mf_atan(Ba);
 	phi = Ba - E * (Ba - at);
 	th = C * mf_atan(phi);
@@ -418,6 +545,7 @@ mf_init(zmp_model *mo, zmp_err *err)
 	    || !(d->tyre.shape_factor > 0))
 		return zmp_err_set(err, ZMP_EINPUT, "friction: the [tyre] values are not usable");
 
+	mo->priv[P_TAB_OK] = shape_build(&d->tyre, mo->tyre_tab);
 	if (mf_trim(mo, err) != 0)
 		return -1;
 	/* the model's own linearisation at its trim, in M dx/dt = A x + B u
