@@ -79,7 +79,8 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
 	src/tui/keys.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
-	src/tui/draw_study.c
+	src/tui/draw_study.c \
+	src/tui/ampjob.c src/tui/ampjob.h src/tui/draw_family.c
 zmptui_designer_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_designer_LDADD = src/tui/libdesigner.a $(FRONT_LIBS) $(NCURSESW_LIBS) \
 	$(READLINE_LIBS)
@@ -145,7 +146,8 @@ SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh 
 	tests/export.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
-	tests/study_parallel.sh tests/study_slurm.sh
+	tests/study_parallel.sh tests/study_slurm.sh \
+	tests/tui_amp.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh
 

@@ -695,9 +695,10 @@ test_includes(void)
 	      && strcmp(ki.section, "tyre") == 0 && !ki.is_set);
 	CHECK(config_key_at(c, 20 + 5, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
 	CHECK(config_key_at(c, 20 + 5 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 3, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "amplitudes") == 0
+	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	/* the list follows steer_amplitude, whose bound each of its numbers has */
+	CHECK(config_key_at(c, 20 + 5 + 18 + 2, &ki) == 0 && strcmp(ki.key, "amplitudes") == 0
 	      && ki.is_list && !ki.is_text && !ki.is_set && strcmp(ki.unit, "deg") == 0);
 	CHECK(config_key_at(c, config_nkeys(c), &ki) == -1);
 	for (i = 0; i < config_nkeys(c); i++) {

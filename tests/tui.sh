@@ -147,8 +147,8 @@ fi
 key va v
 wait_for va "[Variant]" "v shows the variant's parameters"
 wait_re va 'cg_height +0\.9 m' "the variant inherits the baseline's unsaved value"
-# G is the last key (propagation); 13 [test] keys and the payload's 6 above it
-key va G k k k k k k k k k k k k k k k k k k k
+# G is the last key (propagation); 14 [test] keys and the payload's 6 above it
+key va G k k k k k k k k k k k k k k k k k k k k
 wait_for va "[payload rack]" "the variant's payload is listed"
 wait_re va '^> +mass +784 kg' "with its values"
 key va v

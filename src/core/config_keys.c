@@ -88,6 +88,10 @@ const keydef cfg_tkeys[NTKEYS] = {
 	TKEY("speed", ZMP_Q_SPEED, KT_NUM, 1.0, speed, BD_POSITIVE, 0, 0, NULL),
 	TKEY("steer_amplitude", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, steer_amplitude,
 	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
+	/* the amplitude family's steers (doc/physics.md §12), each bounded
+	 * as steer_amplitude is */
+	TKEY("amplitudes", ZMP_Q_ANGLE, KT_LIST, ZMP_DEG, amplitudes,
+	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
 	TKEY("bank_angle", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, bank_angle,
 	     BD_ANGLE_ABS, 0, 90 * ZMP_DEG, NULL),
 	TKEY("f_min", ZMP_Q_FREQUENCY, KT_NUM, 1.0, f_min, BD_POSITIVE, 0, 0, NULL),
@@ -105,10 +109,6 @@ const keydef cfg_tkeys[NTKEYS] = {
 	TKEY("steer_limit", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, steer_limit,
 	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
 	TCHOICE("propagation", propagation, zmp_propagation_words),
-	/* the amplitude family's steers (doc/physics.md §12), each bounded
-	 * as steer_amplitude is */
-	TKEY("amplitudes", ZMP_Q_ANGLE, KT_LIST, ZMP_DEG, amplitudes,
-	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
 };
 
 const char *

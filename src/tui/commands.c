@@ -468,6 +468,8 @@ static const char *const help_keys[][2] = {
 	{ "t", "trace view: time histories at the cursor's frequency (steer, y_zmp "
 	  "against +-T/2, roll, a_y); t again: Bode; ] and [ show the other plots "
 	  "when not all four fit (80x24)" },
+	{ "c", "y_cop over y_zmp in the Bode plots; c again hides it" },
+	{ "a", "views in turn: amplitude family, critical steer, Bode" },
 	{ "u / Ctrl-R", "undo / redo" },
 	{ "Ctrl-C", "cancel the running sweep (does not quit; :run restarts it)" },
 	{ "Ctrl-Z", "suspend (fg returns)" },

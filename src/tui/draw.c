@@ -38,6 +38,13 @@ draw_init_colors(void)
 	init_pair(PAIR_BOTH, COLOR_GREEN, -1);
 	init_pair(PAIR_ERR, COLOR_RED, -1);
 	init_pair(PAIR_DIM, COLOR_BLUE, -1);
+	{
+		/* the extra curves' colours (PLOT_S_EXTRA*) */
+		static const short xc[PLOT_NEXTRA] = { COLOR_MAGENTA, COLOR_RED, COLOR_GREEN,
+		                                       COLOR_BLUE, COLOR_WHITE, COLOR_CYAN };
+		for (int i = 0; i < PLOT_NEXTRA; i++)
+			init_pair((short)(PAIR_EXTRA0 + i), xc[i], -1);
+	}
 	return 1;
 }
 
@@ -222,7 +229,12 @@ cell_attr(const tui *t, const plot_cell *c, int *pair)
 	case PLOT_S_LIMIT: *pair = PAIR_ERR; a = A_BOLD; break;
 	case PLOT_S_MARK0: *pair = PAIR_BASE; break;
 	case PLOT_S_MARK1: *pair = PAIR_VAR; break;
-	default: break;
+	default:
+		if (c->style >= PLOT_S_EXTRA0 && c->style < PLOT_S_EXTRA0 + PLOT_NEXTRA) {
+			*pair = PAIR_EXTRA0 + (c->style - PLOT_S_EXTRA0);
+			a = A_BOLD;
+		}
+		break;
 	}
 	if (c->cursor && (c->style == PLOT_S_SERIES0 || c->style == PLOT_S_SERIES1 ||
 	                  c->style == PLOT_S_BOTH))
@@ -583,6 +595,8 @@ draw_screen(const tui *t)
 		put_cp(t, y, ew, box_glyph(t, 0x2502, '|'), A_DIM, 0);
 	if (t->study_view && t->study)
 		draw_study_view(t, 1, ew + 1, mh, cols - ew - 1);
+	else if (t->amp_view && t->ses.c[SES_BASE].have_res)
+		draw_amp_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->trace_view && t->ses.c[SES_BASE].have_res)
 		draw_trace_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else

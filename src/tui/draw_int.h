@@ -6,6 +6,8 @@
  *   draw_plots.c   the Bode plots and the cursor's readout
  *   draw_status.c  status line, command line / question, help overlay
  *   draw_study.c   the study view (':study')
+ *   draw_family.c  curves composed over a render (the y_cop overlay), the
+ *                  amplitude views ('a': family, critical steer)
  *
  * Owns nothing: everything is drawn into curses' screen from struct tui
  * (tui_int.h), which every file includes first for the wide-character API.
@@ -19,7 +21,8 @@
 #include "tui/plot.h"
 #include "tui/tui_int.h"
 
-enum { PAIR_BASE = 1, PAIR_VAR, PAIR_BOTH, PAIR_ERR, PAIR_DIM };
+enum { PAIR_BASE = 1, PAIR_VAR, PAIR_BOTH, PAIR_ERR, PAIR_DIM,
+       PAIR_EXTRA0 /* .. PAIR_EXTRA0 + PLOT_NEXTRA - 1: PLOT_S_EXTRA* */ };
 
 /* Where the terminal cursor goes after a frame (y < 0: hidden): the
  * panels that hold an input field say so here, the state stays unwritten. */
@@ -44,6 +47,14 @@ int draw_editor_width(int cols);   /* the left panel's columns at COLS */
 void draw_editor(const tui *t, int y0, int x0, int h, int w, draw_cursor *cur);
 /* draw_plots.c */
 void draw_plots(const tui *t, int y0, int x0, int h, int w);
+/* draw_family.c */
+/* SPEC rendered at (y0, x0), W x H, with NEXTRA more curves over it in the
+ * same axes (the y range covers them all): curve k in STYLE[k]
+ * (PLOT_S_*), as ASCII[k] in ASCII mode.  The extra curves go where the
+ * render left a cell blank or a guide, so SPEC's own curves stay on top. */
+void draw_composite(const tui *t, plot_spec *spec, const plot_series *extra, int nextra,
+                    const uint8_t *style, const char *ascii, int y0, int x0, int w, int h);
+void draw_amp_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_study.c */
 void draw_study_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_status.c */

@@ -100,6 +100,45 @@ gain_legend(const tui *t, int y0, int x0, int w)
 	return lx;
 }
 
+/* 'c': SPEC's y_zmp curves with each vehicle's y_cop (gain, or PHASE)
+ * composed over them (draw_family.c), and their key on the title row. */
+static void
+cop_overlay(const tui *t, plot_spec *spec, int phase, int kx, int y0, int x0, int w, int ph)
+{
+	static const uint8_t sty[2] = { PLOT_S_EXTRA0, PLOT_S_EXTRA1 };
+	static const char asc[2] = { 'c', 'C' };
+	plot_series ex[2];
+	uint8_t st[2];
+	char as[2];
+	double *ys[2] = { NULL, NULL };
+	int n = 0;
+	for (int k = 0; k < 2; k++) {
+		const ses_curve *c = &t->ses.c[k];
+		if (!c->cfg || !c->have_res || c->res.npoints == 0 || spec->series[k].n == 0)
+			continue;
+		ys[k] = malloc((size_t)c->res.npoints * sizeof(double));
+		if (ys[k] == NULL)
+			continue;
+		for (int i = 0; i < c->res.npoints; i++) {
+			const zmp_point *p = &c->res.points[i];
+			ys[k][i] = p->state == ZMP_PT_FAILED ? NAN
+			         : phase ? p->cop_phase_deg : p->cop_gain_db;
+		}
+		ex[n] = (plot_series){ spec->series[k].x, ys[k], c->res.npoints };
+		st[n] = sty[k];
+		as[n] = asc[k];
+		n++;
+	}
+	/* the key at KX: left of the gain plot's legend, or of the edge */
+	const char *key = t->ascii ? (n > 1 ? "c C y_cop" : "c y_cop")
+	                           : (n > 1 ? "\xe2\xa0\x92\xe2\xa0\x92 y_cop" : "\xe2\xa0\x92 y_cop");
+	if (kx > x0 + 22)
+		put_str(t, y0, kx, 11, key, A_BOLD | pair_attr(t, PAIR_EXTRA0));
+	draw_composite(t, spec, ex, n, st, as, y0 + 1, x0, w, ph);
+	for (int k = 0; k < 2; k++)
+		free(ys[k]);
+}
+
 static void
 draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 {
@@ -110,6 +149,12 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	};
 	int used = put_str(t, y0, x0 + 1, w - 1, titles[kind], A_BOLD);
 	int legend_x = kind == PLOT_GAIN ? gain_legend(t, y0, x0, w) : 0;
+	int cop_x = 0;   /* the y_cop key's column, left of the legend */
+	if (t->cop_overlay && kind != PLOT_DELTA) {
+		cop_x = (legend_x > 0 ? legend_x : x0 + w) - 12;
+		if (legend_x > 0)
+			legend_x = cop_x;   /* the gain notes stop before it */
+	}
 	int ph = h - 1;
 	if (ph < 4 || w < PLOT_YLABEL_W + 4)
 		return;
@@ -176,11 +221,15 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	if (kind == PLOT_GAIN)
 		mark_gain(t, &spec, y0, x0, w, used, legend_x);
 
-	plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
-	if (cells) {
-		plot_render(&spec, cells, w, ph);
-		blit(t, cells, y0 + 1, x0, w, ph);
-		free(cells);
+	if (t->cop_overlay && kind != PLOT_DELTA) {
+		cop_overlay(t, &spec, kind == PLOT_PHASE, cop_x, y0, x0, w, ph);
+	} else {
+		plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
+		if (cells) {
+			plot_render(&spec, cells, w, ph);
+			blit(t, cells, y0 + 1, x0, w, ph);
+			free(cells);
+		}
 	}
 	for (int k = 0; k < 2; k++) {
 		free(xs[k]);

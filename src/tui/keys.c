@@ -180,8 +180,24 @@ key_view(tui *t, int ch, int *known)
 		t->lower = !t->lower;
 		t->lower_set = 1;
 		return TR_REDRAW;
+	case 'a':   /* family, critical steer, Bode (ampjob.c computes them) */
+		t->amp_view = (t->amp_view + 1) % 3;
+		t->trace_view = 0;
+		if (t->amp_view == 1)
+			return tui_message(t, 0, "family view: the baseline at each steer of "
+			                   "[test] amplitudes; a: critical steer");
+		if (t->amp_view == 2)
+			return tui_message(t, 0, "critical-steer view: the steer that lifts a wheel; "
+			                   "a: Bode plots");
+		t->msg[0] = '\0';
+		return TR_REDRAW;
+	case 'c':
+		t->cop_overlay = !t->cop_overlay;
+		return tui_message(t, 0, t->cop_overlay ? "y_cop shown over y_zmp (c hides it)"
+		                   : "y_cop hidden");
 	case 't':
 		t->trace_view = !t->trace_view;
+		t->amp_view = 0;
 		t->trace_top = 0;
 		if (t->trace_view)
 			return tui_message(t, 0, "trace view: Left/Right change the frequency, "

@@ -38,8 +38,17 @@ typedef enum {
 	PLOT_S_CURSOR,     /* the frequency cursor's column */
 	PLOT_S_LIMIT,      /* a reference line (the trace view's +-T/2) */
 	PLOT_S_MARK0,      /* a baseline marker (its correlation window) */
-	PLOT_S_MARK1       /* a variant marker */
+	PLOT_S_MARK1,      /* a variant marker */
+	/* curves beyond the two a render draws, composed over it by the
+	 * caller (draw_family.c: the y_cop overlay, the amplitude views) */
+	PLOT_S_EXTRA0,
+	PLOT_S_EXTRA1,
+	PLOT_S_EXTRA2,
+	PLOT_S_EXTRA3,
+	PLOT_S_EXTRA4,
+	PLOT_S_EXTRA5
 } plot_style;
+#define PLOT_NEXTRA 6
 
 typedef struct plot_cell {
 	uint32_t ch;       /* Unicode code point (ASCII only in ASCII mode) */

@@ -44,6 +44,7 @@
 #include <unistd.h>
 
 #include "core/datadir.h"
+#include "tui/ampjob.h"
 
 tui_react
 tui_message(tui *t, int is_error, const char *fmt, ...)
@@ -465,12 +466,13 @@ loop(tui *t)
 					break;
 			}
 		}
-		struct pollfd fds[5] = {
+		struct pollfd fds[6] = {
 			{ .fd = STDIN_FILENO, .events = POLLIN },
 			{ .fd = t->selfpipe[0], .events = POLLIN },
 			{ .fd = session_notify_fd(&t->ses), .events = POLLIN },
 			{ .fd = jobs_fd(t), .events = POLLIN },
 			{ .fd = studyjob_fd(t), .events = POLLIN },
+			{ .fd = ampjob_fd(t), .events = POLLIN },
 		};
 		/* While a sweep runs, wake now and then even without a byte: the
 		 * last point's byte can come before the workers are done.  A
@@ -479,7 +481,7 @@ loop(tui *t)
 		int jt = jobs_timeout_ms(t);
 		if (jt >= 0 && (timeout < 0 || jt < timeout))
 			timeout = jt;
-		int n = poll(fds, 5, timeout);
+		int n = poll(fds, 6, timeout);
 		if (n < 0) {
 			if (errno == EINTR)
 				continue;
@@ -513,6 +515,7 @@ loop(tui *t)
 		}
 		/* after the keys: a cursor move or an edit asks for a new trace */
 		tui_apply(t, jobs_poll(t));
+		tui_apply(t, ampjob_poll(t));   /* also after an edit: it cancels */
 		if (fds[4].revents & POLLIN)
 			tui_apply(t, studyjob_poll(t));
 	}
@@ -571,7 +574,7 @@ tui_start(tui *t, const zmp_tui_options *o)
 		return 2;
 	}
 	t->color = draw_init_colors();
-	if (jobs_init(t) < 0) {
+	if (jobs_init(t) < 0 || ampjob_init(t) < 0) {
 		term_restore();
 		fprintf(stderr, "zmptui: pipe: %s\n", strerror(errno));
 		term_signals_uninstall(t->selfpipe);
@@ -610,6 +613,7 @@ tui_run(const zmp_tui_options *o)
 		draw_screen(&t);
 	}
 	jobs_fini(&t);
+	ampjob_fini(&t);
 	studyjob_fini(&t);
 	cmdline_fini(&t);
 	prompt_drop(&t);

@@ -12,6 +12,7 @@
  *   commands.c  the ':' commands, their table (dispatch and help)
  *   jobs.c      background threads: the trace view's traces, ':export'
  *   studyjob.c  ':study': a study's cases on worker threads, the study view's keys
+ *   ampjob.c    the amplitude views' family and critical steer on worker threads
  * and, in libdesigner.a (no terminal code; unit-tested on their own):
  *   session.c   configs, sweeps, undo/redo (recovery.c: recovery files)
  *   plot.c      the plot canvas
@@ -107,6 +108,7 @@ typedef struct tui_trace {
 
 struct tui_jobs;
 struct tui_study;
+struct tui_amp;
 
 typedef struct tui {
 	session ses;
@@ -131,6 +133,9 @@ typedef struct tui {
 	int study_view;            /* ':study': the study's cases on the right */
 	struct tui_study *study;   /* studyjob.c's: the loaded study, or NULL */
 	int study_pipe[2];         /* its workers wake the main loop (-1: none yet) */
+	int amp_view;              /* 'a': AMP_VIEW_* (ampjob.h): family, critical steer */
+	int cop_overlay;           /* 'c': y_cop over y_zmp in the Bode plots */
+	struct tui_amp *amp;       /* ampjob.c's own state */
 
 	int ascii;                 /* 7-bit glyphs only */
 	int color;

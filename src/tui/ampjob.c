@@ -1,0 +1,404 @@
+/* ampjob.c - the amplitude views' background work (ampjob.h).
+ *
+ * Why a job of its own: a family is four or more whole sweeps, and the
+ * critical steer some forty full simulations a frequency (doc/physics.md
+ * §12) - seconds with saturating tyres.  The pattern is jobs.c's: the UI
+ * thread gives the worker its own sweeps and configs' values, the worker
+ * touches nothing the UI owns, raises its flag and writes a byte to the
+ * pipe; the UI joins it in ampjob_poll() and takes its results.  Progress
+ * comes through the same pipe (a byte per point, the pipe non-blocking:
+ * a full pipe already says "something new").
+ */
+#include "tui/ampjob.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "core/analysis.h"
+
+typedef struct amp_job {
+	int kind;                   /* AMP_VIEW_FAMILY or AMP_VIEW_CRITICAL */
+	unsigned gen;               /* the session generation it was made from */
+	int nthreads;
+	/* family: the baseline's values and steers */
+	zmp_vehicle veh;
+	zmp_test test;
+	char file[1024];
+	double amp[ZMP_MAX_AMPLITUDES];
+	int namp;
+	/* critical: sweeps of both vehicles ([1] NULL without a variant) */
+	zmp_sweep *sw[2];
+	/* outputs, read after the join */
+	zmp_vehicle_result *fam;
+	zmp_vehicle_result crit[2];
+	int have_crit[2];
+	int rc;
+	zmp_err err;
+	atomic_int cancel, done, progress, total;
+	int wfd;
+	pthread_t th;
+} amp_job;
+
+typedef struct tui_amp {
+	int pipe[2];
+	amp_job *job;               /* running, or finished and not yet joined */
+	/* the last results taken, and the generation they are of */
+	zmp_vehicle_result *fam;
+	int nfam;
+	double fam_deg[ZMP_MAX_AMPLITUDES];
+	unsigned fam_gen;
+	int have_fam;
+	zmp_vehicle_result crit[2];
+	int have_crit[2];
+	unsigned crit_gen;
+	int have_critical;
+	char error[2][ZMP_ERR_MAX];  /* by kind - 1 */
+	unsigned err_gen[2];
+} tui_amp;
+
+static void
+free_family(zmp_vehicle_result *f, int n)
+{
+	for (int k = 0; f && k < n; k++)
+		results_vehicle_free(&f[k]);
+	free(f);
+}
+
+static void
+job_free(amp_job *j)
+{
+	if (j == NULL)
+		return;
+	free_family(j->fam, j->namp);
+	for (int i = 0; i < 2; i++) {
+		sweep_free(j->sw[i]);
+		results_vehicle_free(&j->crit[i]);
+	}
+	free(j);
+}
+
+/* ---- the worker side ---------------------------------------------------- */
+
+static void
+wake(amp_job *j)
+{
+	char c = 1;
+	ssize_t r = write(j->wfd, &c, 1);
+	(void)r;   /* full: the UI has a byte to read already */
+}
+
+static void
+on_progress(void *ctx, int index, int done, int total)
+{
+	amp_job *j = ctx;
+	(void)index;
+	atomic_store(&j->progress, done);
+	atomic_store(&j->total, total);
+	wake(j);
+}
+
+/* The critical steer of both vehicles, one after the other, the progress
+ * counted over both. */
+struct crit_progress {
+	amp_job *j;
+	int before, total;
+};
+
+static void
+crit_progress(void *ctx, int index, int done, int total)
+{
+	struct crit_progress *c = ctx;
+	(void)total;
+	on_progress(c->j, index, c->before + done, c->total);
+}
+
+static int
+run_critical(amp_job *j)
+{
+	int n0 = j->sw[0] ? sweep_npoints(j->sw[0]) : 0;
+	int n1 = j->sw[1] ? sweep_npoints(j->sw[1]) : 0;
+	struct crit_progress cp = { j, 0, n0 + n1 };
+
+	for (int i = 0; i < 2; i++) {
+		if (j->sw[i] == NULL)
+			continue;
+		cp.before = i == 0 ? 0 : n0;
+		if (analysis_critical(j->sw[i], j->nthreads, crit_progress, &cp, &j->cancel,
+		                      &j->err) != 0)
+			return zmp_err_prefix(&j->err, "%s", i == 0 ? "baseline" : "variant");
+		if (sweep_snapshot(j->sw[i], &j->crit[i]) != 0)
+			return zmp_err_set(&j->err, ZMP_ESYSTEM, "out of memory");
+		j->have_crit[i] = 1;
+	}
+	return 0;
+}
+
+static void *
+job_main(void *arg)
+{
+	amp_job *j = arg;
+
+	if (j->kind == AMP_VIEW_FAMILY) {
+		j->fam = calloc((size_t)j->namp, sizeof *j->fam);
+		j->rc = j->fam == NULL ? zmp_err_set(&j->err, ZMP_ESYSTEM, "out of memory")
+		      : analysis_family(&j->veh, &j->test, j->file, j->amp, j->namp, j->nthreads,
+		                        on_progress, j, &j->cancel, j->fam, &j->err);
+	} else {
+		j->rc = run_critical(j);
+	}
+	atomic_store(&j->done, 1);
+	wake(j);   /* after the flag: the UI joins only jobs whose flag is up */
+	return NULL;
+}
+
+/* ---- the UI side ------------------------------------------------------ */
+
+int
+ampjob_init(tui *t)
+{
+	tui_amp *a = calloc(1, sizeof *a);
+	if (a == NULL)
+		return -1;
+	if (pipe(a->pipe) < 0) {
+		free(a);
+		return -1;
+	}
+	for (int i = 0; i < 2; i++) {
+		fcntl(a->pipe[i], F_SETFL, fcntl(a->pipe[i], F_GETFL) | O_NONBLOCK);
+		fcntl(a->pipe[i], F_SETFD, FD_CLOEXEC);
+	}
+	t->amp = a;
+	return 0;
+}
+
+void
+ampjob_fini(tui *t)
+{
+	tui_amp *a = t->amp;
+	if (a == NULL)
+		return;
+	if (a->job) {
+		atomic_store(&a->job->cancel, 1);
+		pthread_join(a->job->th, NULL);
+		job_free(a->job);
+	}
+	free_family(a->fam, a->nfam);
+	for (int i = 0; i < 2; i++)
+		results_vehicle_free(&a->crit[i]);
+	close(a->pipe[0]);
+	close(a->pipe[1]);
+	free(a);
+	t->amp = NULL;
+}
+
+int
+ampjob_fd(const tui *t)
+{
+	return t->amp ? t->amp->pipe[0] : -1;
+}
+
+/* The family's steers: the baseline's [test] amplitudes, else 1, 2, 4, 8. */
+static int
+family_steers(const zmp_test *te, double *amp)
+{
+	static const double dflt[AMP_DEFAULT_N] = { 1, 2, 4, 8 };
+	if (te->amplitudes.n > 0) {
+		for (int k = 0; k < te->amplitudes.n; k++)
+			amp[k] = te->amplitudes.v[k];
+		return te->amplitudes.n;
+	}
+	for (int k = 0; k < AMP_DEFAULT_N; k++)
+		amp[k] = dflt[k] * ZMP_DEG;
+	return AMP_DEFAULT_N;
+}
+
+static amp_job *
+make_job(tui *t, int kind, zmp_err *err)
+{
+	const zmp_config *b = t->ses.c[SES_BASE].cfg;
+	amp_job *j = calloc(1, sizeof *j);
+	if (j == NULL) {
+		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+		return NULL;
+	}
+	j->kind = kind;
+	j->gen = t->ses.gen;
+	j->nthreads = t->ses.nthreads;
+	atomic_init(&j->cancel, 0);
+	atomic_init(&j->done, 0);
+	atomic_init(&j->progress, 0);
+	atomic_init(&j->total, 0);
+	j->wfd = t->amp->pipe[1];
+	if (kind == AMP_VIEW_FAMILY) {
+		j->veh = *config_vehicle(b);
+		j->test = *config_test(b);
+		snprintf(j->file, sizeof j->file, "%s", config_path(b));
+		j->namp = family_steers(&j->test, j->amp);
+		atomic_store(&j->total, j->namp * j->test.points);
+		return j;
+	}
+	for (int i = 0; i < 2; i++) {
+		const ses_curve *c = &t->ses.c[i];
+		if (c->cfg == NULL || !c->have_res)
+			continue;
+		j->sw[i] = sweep_new(config_vehicle(c->cfg), config_test(c->cfg),
+		                     config_path(c->cfg), err);
+		if (j->sw[i] == NULL) {
+			zmp_err_prefix(err, "%s", i == 0 ? "baseline" : "variant");
+			job_free(j);
+			return NULL;
+		}
+		atomic_fetch_add(&j->total, sweep_npoints(j->sw[i]));
+	}
+	return j;
+}
+
+static int
+job_start(amp_job *j, zmp_err *err)
+{
+	sigset_t all, old;
+	sigfillset(&all);
+	pthread_sigmask(SIG_SETMASK, &all, &old);   /* signals stay the main thread's */
+	int rc = pthread_create(&j->th, NULL, job_main, j);
+	pthread_sigmask(SIG_SETMASK, &old, NULL);
+	if (rc != 0)
+		return zmp_err_set(err, ZMP_ESYSTEM, "cannot start a thread: %s", strerror(rc));
+	return 0;
+}
+
+/* A joined job's results become the shown ones, when they are of the
+ * current parameters (a cancelled or outdated job leaves nothing). */
+static void
+take(tui *t, amp_job *j)
+{
+	tui_amp *a = t->amp;
+	int k = j->kind - 1;
+	if (j->gen != t->ses.gen)
+		return;
+	if (j->rc != 0) {
+		if (j->err.cls == ZMP_ECANCEL)
+			return;
+		snprintf(a->error[k], sizeof a->error[k], "%s", j->err.msg);
+		a->err_gen[k] = j->gen;
+		return;
+	}
+	a->error[k][0] = '\0';
+	if (j->kind == AMP_VIEW_FAMILY) {
+		free_family(a->fam, a->nfam);
+		a->fam = j->fam;
+		a->nfam = j->namp;
+		for (int i = 0; i < j->namp; i++)
+			a->fam_deg[i] = j->amp[i] / ZMP_DEG;
+		j->fam = NULL;   /* moved */
+		a->fam_gen = j->gen;
+		a->have_fam = 1;
+		session_log(&t->ses, "family of %d amplitudes", a->nfam);
+		return;
+	}
+	for (int i = 0; i < 2; i++) {
+		results_vehicle_free(&a->crit[i]);
+		a->crit[i] = j->crit[i];
+		a->have_crit[i] = j->have_crit[i];
+		memset(&j->crit[i], 0, sizeof j->crit[i]);
+	}
+	a->crit_gen = j->gen;
+	a->have_critical = 1;
+	session_log(&t->ses, "critical steer");
+}
+
+/* Does the view need a job for the current parameters? */
+static int
+wanted(const tui *t)
+{
+	const tui_amp *a = t->amp;
+	int k = t->amp_view;
+	if (k == AMP_VIEW_NONE || !t->ses.c[SES_BASE].have_res)
+		return 0;
+	if (a->error[k - 1][0] && a->err_gen[k - 1] == t->ses.gen)
+		return 0;   /* it failed for these parameters: an edit retries */
+	if (k == AMP_VIEW_FAMILY)
+		return !a->have_fam || a->fam_gen != t->ses.gen;
+	return !a->have_critical || a->crit_gen != t->ses.gen;
+}
+
+tui_react
+ampjob_poll(tui *t)
+{
+	tui_amp *a = t->amp;
+	tui_react r = TR_NONE;
+	char buf[256];
+	if (a == NULL)
+		return TR_NONE;
+	while (read(a->pipe[0], buf, sizeof buf) > 0)
+		r = TR_REDRAW;   /* progress or an end: the view has news */
+	if (a->job && atomic_load(&a->job->done)) {
+		pthread_join(a->job->th, NULL);
+		take(t, a->job);
+		job_free(a->job);
+		a->job = NULL;
+		r = TR_REDRAW;
+	}
+	/* an edit since the job was made: it computes the old parameters */
+	if (a->job && (a->job->gen != t->ses.gen || a->job->kind != t->amp_view))
+		atomic_store(&a->job->cancel, 1);
+	if (a->job == NULL && wanted(t)) {
+		zmp_err e;
+		amp_job *j = make_job(t, t->amp_view, &e);
+		if (j == NULL || job_start(j, &e) != 0) {
+			job_free(j);
+			int k = t->amp_view - 1;
+			snprintf(a->error[k], sizeof a->error[k], "%s", e.msg);
+			a->err_gen[k] = t->ses.gen;
+		} else {
+			a->job = j;
+		}
+		r = TR_REDRAW;
+	}
+	return r;
+}
+
+void
+ampjob_status(const tui *t, int kind, amp_status *st)
+{
+	const tui_amp *a = t->amp;
+	memset(st, 0, sizeof *st);
+	if (a == NULL)
+		return;
+	if (a->job && a->job->kind == kind && a->job->gen == t->ses.gen) {
+		st->running = 1;
+		st->done = atomic_load(&a->job->progress);
+		st->total = atomic_load(&a->job->total);
+	}
+	st->current = kind == AMP_VIEW_FAMILY ? a->have_fam && a->fam_gen == t->ses.gen
+	            : a->have_critical && a->crit_gen == t->ses.gen;
+	if (kind > 0 && a->err_gen[kind - 1] == t->ses.gen)
+		snprintf(st->error, sizeof st->error, "%s", a->error[kind - 1]);
+}
+
+const zmp_vehicle_result *
+ampjob_family(const tui *t, int *n, const double **amp_deg)
+{
+	const tui_amp *a = t->amp;
+	if (a == NULL || !a->have_fam) {
+		*n = 0;
+		return NULL;
+	}
+	*n = a->nfam;
+	*amp_deg = a->fam_deg;
+	return a->fam;
+}
+
+const zmp_vehicle_result *
+ampjob_critical(const tui *t, int i)
+{
+	const tui_amp *a = t->amp;
+	if (a == NULL || !a->have_critical || i < 0 || i > 1 || !a->have_crit[i])
+		return NULL;
+	return &a->crit[i];
+}
