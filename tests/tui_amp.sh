@@ -23,6 +23,23 @@ canvas() {
 # ---- 'c': y_cop over y_zmp -------------------------------------------------------
 start cop 120x36 C --ascii --load "$A"
 sweep_done cop
+# the [tyre] keys are listed and editable whatever the model; yawroll does not
+# read them, and the editor says so (doc/config.md §6)
+text cop "/tyre.friction"
+key cop Enter
+wait_for cop "[tyre] unused by yawroll" "model yawroll: the [tyre] header says it is unused"
+text cop ":set model yawroll-mf"
+key cop Enter
+wait_for cop "baseline: model = yawroll-mf" "the model is edited like any key"
+wait_re cop '^ \[tyre\] +\|' "model yawroll-mf: a plain [tyre] header"
+text cop ":set tyre.friction 0.7"
+key cop Enter
+wait_for cop "baseline: tyre.friction = 0.7" "a tyre key is edited like any key"
+sweep_done cop
+key cop u
+key cop u
+wait_for cop "[tyre] unused by yawroll" "undo: back to yawroll"
+sweep_done cop
 grab cop
 if canvas | grep -q 'c'; then fail "no y_cop curve before 'c'"; else pass; fi
 key cop c

@@ -41,7 +41,11 @@ editor_rows(const zmp_config *c, erow **out)
 			int len = dot ? (int)(dot - name) : (int)strlen(name);
 			snprintf(g, sizeof g, "[payload %.*s]", len, name);
 			label = dot ? dot + 1 : name;
-		} else
+		} else if (strcmp(ki.section, "tyre") == 0 && config_test(c)->model != ZMP_MODEL_YAWROLL_MF)
+			/* accepted, checked, unused (doc/config.md §6): say so */
+			snprintf(g, sizeof g, "[tyre] unused by %s",
+			         zmp_model_words[config_test(c)->model]);
+		else
 			snprintf(g, sizeof g, "[%s]", ki.section);
 		if (strcmp(g, group) != 0) {
 			snprintf(group, sizeof group, "%s", g);
