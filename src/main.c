@@ -332,8 +332,9 @@ check_combinations(cmdline *c)
 		      "or --trace\n", stderr);
 		return 2;
 	}
-	if (bo->namplitudes && bo->format != ZMP_FMT_JSON) {
-		fputs("zmptui: --amplitudes: a family is written as JSON (--format json)\n", stderr);
+	if (bo->namplitudes && bo->format != ZMP_FMT_JSON && !bo->export_dir) {
+		fputs("zmptui: --amplitudes: a family is written as JSON (--format json) or "
+		      "exported (--export DIR)\n", stderr);
 		return 2;
 	}
 	if (bo->check && (bo->trace || bo->export_dir)) {

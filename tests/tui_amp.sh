@@ -139,6 +139,16 @@ key crit Home
 wait_re crit 'base 0\.1 Hz: ZMP 6\.2[0-9]* deg' \
 	"at 0.1 Hz the ZMP reaches T/2 at 6.22 deg (doc/physics.md §12)"
 has_braille "$T/screen" && pass || fail "UTF-8: the curves are braille"
+# ':export' draws what the views computed: the critical steer, and y_cop always
+text crit ":export $T/tex"
+key crit Enter
+wait_for crit "exported to" "the designer's export"
+for f in cop.gp cop.dat critical.gp critical.dat; do
+	[ -s "$T/tex/$f" ] && pass || fail ":export writes $f"
+done
+[ ! -e "$T/tex/family.gp" ] && pass || fail ":export: no family.gp without a family computed"
+awk '!/^#/ && NF { print $2; exit }' "$T/tex/critical.dat" | grep -q '^6\.2' && pass ||
+	fail ":export: critical.dat holds the 6.22 deg at 0.1 Hz"
 key crit q
 
 finish

@@ -171,4 +171,62 @@ expect_exit 2 Z --batch --load "$T/fam.cfg" --format json
 check "a bad amplitude: FILE:LINE: key, the number named" \
 	grep -q 'fam.cfg:4: amplitudes: number 3 of 3: must be > 0 and < 90 deg (is 90 deg)' "$T/err"
 
+# 7. the export's tyre-load and amplitude plots, and the summary's model and tyre
+cat >"$T/exp.cfg" <<CFG
+include = $L
+[test]
+model = yawroll-mf
+points = 4
+amplitudes = 1 3
+[tyre]
+friction = 0.9
+CFG
+rm -rf "$T/ex"
+expect_exit 0 Z --batch --load "$T/exp.cfg" --variant "$L" --critical --export "$T/ex" --format json
+for f in cop.gp cop.dat family.gp family.dat critical.gp critical.dat; do
+	[ -s "$T/ex/$f" ] && pass || fail "the export writes $f"
+done
+grep -q '^  model *yawroll-mf$' "$T/ex/summary.txt" && pass || fail "summary.txt names the baseline's model"
+grep -q '^  tyre *friction 0.9, friction_load_sensitivity -0.1, shape_factor 1.3' "$T/ex/summary.txt" &&
+	pass || fail "summary.txt gives the tyre's values (friction 0.9 from the file)"
+grep -q 'stiffness_peak_load 2 (unused by this model)' "$T/ex/summary.txt" && pass ||
+	fail "summary.txt: the variant's yawroll does not read its tyre"
+grep -q 'model' "$T/ex/summary.md" && pass || fail "summary.md names the model too"
+# the data against the JSON the same run printed: every number where it belongs
+pycheck "export data" "$T/out" '
+import os
+ex = os.path.join(os.path.dirname(sys.argv[1]), "ex")
+def blocks(name):
+    out, cur = [], []
+    for line in open(os.path.join(ex, name)):
+        if line.startswith("#"):
+            continue
+        if not line.strip():
+            if cur: out.append(cur); cur = []
+            continue
+        cur.append([float(v) for v in line.split()])
+    if cur: out.append(cur)
+    return out
+def same(a, b):
+    return (a is None and math.isnan(b)) or (a is not None and abs(a - b) <= 1e-9 * max(1, abs(a)))
+fam = blocks("family.dat")
+say(len(fam) == 2 and len(fam[0]) == 4, "family.dat: a block per [test] amplitudes steer, 4 points each")
+say(all(same(p["gain_db"] if p["settled"] and not p["spun"] else None, row[1])
+        for p, row in zip(d["family"][1]["points"], fam[1])), "family.dat: the 3 deg gains")
+cop = blocks("cop.dat")
+say(all(same(p["cop_gain_db"], row[3]) and same(p["cop_phase_deg"], row[4])
+        for p, row in zip(d["baseline"]["points"], cop[0])), "cop.dat: y_cop of the baseline")
+say(len(cop) == 2 and all(same(p["gain_db"], row[1]) for p, row in zip(d["variant"]["points"], cop[1])),
+    "cop.dat: the variant block")
+cr = blocks("critical.dat")
+say(all(same(p["critical_steer_deg"], row[1]) and same(p["critical_steer_load_deg"], row[2])
+        for p, row in zip(d["baseline"]["points"], cr[0])), "critical.dat: both criteria")
+'
+grep -q "no lift below 30 deg\|spins from" "$T/ex/critical.gp" && pass ||
+	fail "critical.gp says where no wheel lifts"
+if have gnuplot; then
+	[ -s "$T/ex/family.png" ] && [ -s "$T/ex/critical.png" ] && [ -s "$T/ex/cop.png" ] && pass ||
+		fail "gnuplot renders family, critical and cop"
+fi
+
 finish

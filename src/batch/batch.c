@@ -221,8 +221,8 @@ print_results(run *b, const zmp_batch_options *o, zmp_err *err)
 }
 
 /* The family's steers: --amplitudes, else the baseline's [test] amplitudes
- * when the output holds a family (JSON; TSV and CSV are one table).  1 if
- * there is a family to run. */
+ * when the output holds a family (JSON, or an export's family.gp; TSV and
+ * CSV are one table).  1 if there is a family to run. */
 static int
 family_amplitudes(const run *b, const zmp_batch_options *o, const double **amp, int *n)
 {
@@ -230,7 +230,7 @@ family_amplitudes(const run *b, const zmp_batch_options *o, const double **amp, 
 
 	*amp = o->amplitudes;
 	*n = o->namplitudes;
-	if (*n == 0 && l->n > 0 && o->format == ZMP_FMT_JSON) {
+	if (*n == 0 && l->n > 0 && (o->format == ZMP_FMT_JSON || o->export_dir)) {
 		*amp = l->v;
 		*n = l->n;
 	}

@@ -51,6 +51,18 @@ write_files(ex *x, const char **stems)
 		ex_write_bode(x, 0);
 	if (!x->failed)
 		ex_write_bode(x, 1);
+	if (!x->failed) {   /* y_cop over y_zmp; the amplitude plots when computed */
+		ex_write_cop_plot(x);
+		stems[nstems++] = "cop";
+	}
+	if (r->nfamily > 0 && !x->failed) {
+		ex_write_family(x);
+		stems[nstems++] = "family";
+	}
+	if (r->baseline.has_critical && !x->failed) {
+		ex_write_critical(x);
+		stems[nstems++] = "critical";
+	}
 	if (x->bt && !x->failed) {
 		ex_write_trace_data(x);
 		if (!x->failed)
@@ -76,7 +88,7 @@ export_write(const export_options *o, const zmp_results *r, const zmp_trace *bas
              const zmp_trace *var_trace, export_report *rep, zmp_err *err)
 {
 	char path[PATH_MAX], parent[PATH_MAX];
-	const char *stems[4];
+	const char *stems[8];
 	int nstems;
 	locale_t cloc, oldloc = (locale_t)0;
 	ex x;

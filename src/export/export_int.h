@@ -10,6 +10,7 @@
  *   summary.c    summary.txt and summary.md
  *   params.c     baseline.cfg, variant.cfg and the summaries' parameters
  *   render.c     running gnuplot over the scripts
+ *   ampplots.c   cop.gp, family.gp/.dat, critical.gp/.dat, the tyre line
  *
  * Owns: an ex is the caller's (export_write's stack); it points at the
  * caller's results and traces and owns nothing on the heap.
@@ -78,6 +79,14 @@ void ex_write_trace_plot(ex *x);
 /* ---- summary.c --------------------------------------------------------- */
 
 void ex_write_summary(ex *x, int md);
+
+/* ---- ampplots.c -------------------------------------------------------- */
+
+void ex_write_cop_plot(ex *x);   /* cop.gp: y_cop over y_zmp */
+void ex_write_family(ex *x);     /* family.gp, family.dat (r->nfamily > 0) */
+void ex_write_critical(ex *x);   /* critical.gp, critical.dat (has_critical) */
+/* V's tyre values for the summaries, "(unused by this model)" if so. */
+void ex_tyre_text(const zmp_vehicle_result *v, char *buf, size_t len);
 
 /* ---- params.c ---------------------------------------------------------- */
 

@@ -204,6 +204,12 @@ ex_write_summary(ex *x, int md)
 	for (k = 0; k < (hv ? 2 : 1); k++) {
 		text_line(fp, md, k ? "variant" : "baseline", vs[k]->name);
 		text_line(fp, md, "file", vs[k]->file[0] ? vs[k]->file : "(not saved)");
+		{
+			char ty[400];
+			text_line(fp, md, "model", vs[k]->model);
+			ex_tyre_text(vs[k], ty, sizeof ty);
+			text_line(fp, md, "tyre", ty);
+		}
 		if (vs[k]->nsimulated < vs[k]->npoints) {
 			char buf[160];
 			snprintf(buf, sizeof buf, "only %d of %d points simulated; the others are the "
@@ -254,6 +260,9 @@ ex_write_summary(ex *x, int md)
 	        "(columns in the headers)\n", md ? "- " : "  ", hv && r->delta.npoints ? ", delta.gp" : "",
 	        x->bt ? ", trace.gp" : "", hv ? ", variant.dat" : "",
 	        hv && r->delta.npoints ? ", delta.dat" : "", x->bt ? ", trace.dat" : "");
+	fprintf(fp, "%scop.gp, cop.dat: y_cop over y_zmp (gain and phase)%s%s\n",
+	        md ? "- " : "  ", r->nfamily > 0 ? "; family.gp, family.dat: the amplitude family" : "",
+	        r->baseline.has_critical ? "; critical.gp, critical.dat: the critical steer" : "");
 	fprintf(fp, "%sresults.csv, results.json: the full results, as zmptui --batch prints them\n",
 	        md ? "- " : "  ");
 	if (x->cfg[0])

@@ -402,3 +402,45 @@ ampjob_critical(const tui *t, int i)
 		return NULL;
 	return &a->crit[i];
 }
+
+/* Copy the critical steer of CRIT into DST's points (same grid: the same
+ * parameters swept). */
+static void
+merge_critical(zmp_vehicle_result *dst, const zmp_vehicle_result *crit)
+{
+	if (crit->npoints != dst->npoints)
+		return;
+	for (int i = 0; i < dst->npoints; i++) {
+		zmp_point *p = &dst->points[i];
+		const zmp_point *q = &crit->points[i];
+		p->crit_zmp_deg = q->crit_zmp_deg;
+		p->crit_load_deg = q->crit_load_deg;
+		p->crit_zmp_spin_deg = q->crit_zmp_spin_deg;
+		p->crit_load_spin_deg = q->crit_load_spin_deg;
+	}
+	dst->has_critical = 1;
+}
+
+int
+ampjob_export_add(const tui *t, zmp_results *r)
+{
+	const tui_amp *a = t->amp;
+	if (a == NULL)
+		return 0;
+	if (a->have_critical && a->crit_gen == t->ses.gen) {
+		if (a->have_crit[SES_BASE])
+			merge_critical(&r->baseline, &a->crit[SES_BASE]);
+		if (r->has_variant && a->have_crit[SES_VAR])
+			merge_critical(&r->variant, &a->crit[SES_VAR]);
+	}
+	if (a->have_fam && a->fam_gen == t->ses.gen && a->nfam > 0 && r->family == NULL) {
+		r->family = calloc((size_t)a->nfam, sizeof *r->family);
+		if (r->family == NULL)
+			return -1;
+		r->nfamily = a->nfam;
+		for (int k = 0; k < a->nfam; k++)
+			if (results_vehicle_copy(&r->family[k], &a->fam[k]) != 0)
+				return -1;   /* results_free() frees what was copied */
+	}
+	return 0;
+}

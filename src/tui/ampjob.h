@@ -49,4 +49,11 @@ const zmp_vehicle_result *ampjob_family(const tui *t, int *n, const double **amp
  * has_critical, or NULL. */
 const zmp_vehicle_result *ampjob_critical(const tui *t, int i);
 
+/* For ':export': what the amplitude views computed for the current
+ * parameters goes into R too (R's points get the critical steer, R->family
+ * a deep copy of the family), so the export draws family.gp and
+ * critical.gp.  0, or -1 when out of memory (R then holds what was
+ * copied; results_free() frees it). */
+int ampjob_export_add(const tui *t, zmp_results *r);
+
 #endif
