@@ -12,6 +12,10 @@
  *   trace.gp                  time histories at one frequency: steer, y_zmp
  *                             against +-T/2, roll angle, lateral acceleration
  *                             (only when a trace is given)
+ *   cop.gp cop.dat            y_cop over y_zmp, gain and phase, both vehicles
+ *   family.gp family.dat      the amplitude family (when RESULTS has one)
+ *   critical.gp critical.dat  the critical steer, both criteria (when the
+ *                             baseline has_critical)
  *   baseline.dat variant.dat delta.dat trace.dat    the scripts' data (TSV
  *                             with '#' headers naming the columns, SI units)
  *   summary.txt summary.md    test conditions, derived values, eigenvalues,
