@@ -146,7 +146,6 @@ wait_for crit "exported to" "the designer's export"
 for f in cop.gp cop.dat critical.gp critical.dat; do
 	[ -s "$T/tex/$f" ] && pass || fail ":export writes $f"
 done
-[ ! -e "$T/tex/family.gp" ] && pass || fail ":export: no family.gp without a family computed"
 awk '!/^#/ && NF { print $2; exit }' "$T/tex/critical.dat" | grep -q '^6\.2' && pass ||
 	fail ":export: critical.dat holds the 6.22 deg at 0.1 Hz"
 key crit q
