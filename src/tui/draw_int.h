@@ -48,11 +48,11 @@ void draw_editor(const tui *t, int y0, int x0, int h, int w, draw_cursor *cur);
 /* draw_plots.c */
 void draw_plots(const tui *t, int y0, int x0, int h, int w);
 /* draw_family.c */
-/* SPEC rendered at (y0, x0), W x H, with NEXTRA more curves over it in the
+/* The plot *SP rendered at (y0, x0), W x H, with NEXTRA more curves over it in the
  * same axes (the y range covers them all): curve k in STYLE[k]
  * (PLOT_S_*), as ASCII[k] in ASCII mode.  The extra curves go where the
- * render left a cell blank or a guide, so SPEC's own curves stay on top. */
-void draw_composite(const tui *t, plot_spec *spec, const plot_series *extra, int nextra,
+ * render left a cell blank or a guide, so the plot's own curves stay on top. */
+void draw_composite(const tui *t, plot_spec *sp, const plot_series *extra, int nextra,
                     const uint8_t *style, const char *ascii, int y0, int x0, int w, int h);
 void draw_amp_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_study.c */

@@ -100,7 +100,7 @@ gain_legend(const tui *t, int y0, int x0, int w)
 	return lx;
 }
 
-/* 'c': SPEC's y_zmp curves with each vehicle's y_cop (gain, or PHASE)
+/* 'c': the plot's y_zmp curves with each vehicle's y_cop (gain, or PHASE)
  * composed over them (draw_family.c), and their key on the title row. */
 static void
 cop_overlay(const tui *t, plot_spec *spec, int phase, int kx, int y0, int x0, int w, int ph)

@@ -70,7 +70,14 @@ take(const zmp_config *c, snap *s)
 	for (i = 0; i < s->n; i++) {
 		if (config_key_at(c, i, &ki) != 0)
 			die("config_key_at failed", NULL);
-		if (!ki.is_text || ki.is_integer) {
+		if (ki.is_list) {
+			/* no one number: the list's count and numbers, folded
+			 * so that a change of any shows (compared like the rest) */
+			const zmp_numlist *l = &config_test(c)->amplitudes;
+			s->v[i] = l->n;
+			for (int k = 0; k < l->n; k++)
+				s->v[i] += (k + 1) * l->v[k];
+		} else if (!ki.is_text || ki.is_integer) {
 			if (config_get(c, ki.key, &s->v[i]) != 0)
 				die("config_get failed", ki.key);
 		}
