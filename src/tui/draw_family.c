@@ -300,6 +300,48 @@ crit_value(const zmp_vehicle_result *r, const zmp_point *p, int load, char *buf,
 		snprintf(buf, len, "no lift below %.3g deg", r->test.steer_limit / ZMP_DEG);
 }
 
+/* The critical-steer view's legend row: glyph and colour per curve. */
+static void
+crit_legend(const tui *t, int y, int x0, int w, int has_var)
+{
+	char line[128];
+	snprintf(line, sizeof line, "%s ZMP at T/2", t->ascii ? "*" : "\xe2\xa0\x92");
+	int x = x0 + 1 + put_str(t, y, x0 + 1, w - 1, line, pair_attr(t, PAIR_BASE));
+	snprintf(line, sizeof line, "  %s wheel load 0 (baseline)", t->ascii ? "l" : "\xe2\xa0\x92");
+	x += put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0));
+	if (has_var) {
+		snprintf(line, sizeof line, "  %s ZMP", t->ascii ? "o" : "\xe2\xa0\x92");
+		x += put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_VAR));
+		snprintf(line, sizeof line, "  %s load (variant)", t->ascii ? "L" : "\xe2\xa0\x92");
+		put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0 + 1));
+	}
+}
+
+/* The cursor's frequency: both criteria of both vehicles, on row Y. */
+static void
+crit_readout(const tui *t, const zmp_vehicle_result *const *r, int y, int x0, int w)
+{
+	char line[1024];
+	double f = tui_cursor_freq(t);
+	int used = 0;
+	line[0] = '\0';
+	for (int v = 0; v < 2; v++) {
+		int i = nearest(r[v], f);
+		char a[64], b[64];
+		if (i < 0)
+			continue;
+		crit_value(r[v], &r[v]->points[i], 0, a, sizeof a);
+		crit_value(r[v], &r[v]->points[i], 1, b, sizeof b);
+		int n = snprintf(line + used, sizeof line - (size_t)used, "%s%s %.3g Hz: ZMP %s, load %s",
+		                 v ? "  |  " : (t->ascii ? "@ " : "\xe2\x96\xb8 "),
+		                 v ? "var" : "base", r[v]->points[i].freq_hz, a, b);
+		if (n < 0 || (size_t)(used + n) >= sizeof line)
+			break;
+		used += n;
+	}
+	put_str(t, y, x0 + 1, w - 1, line, A_NORMAL);
+}
+
 static void
 draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 {
@@ -319,17 +361,7 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 		put_str(t, y0 + 2, x0 + 2, w - 2, "(no critical steer yet)", A_DIM);
 		return;
 	}
-	/* the legend */
-	snprintf(line, sizeof line, "%s ZMP at T/2", t->ascii ? "*" : "\xe2\xa0\x92");
-	int x = x0 + 1 + put_str(t, y0 + 1, x0 + 1, w - 1, line, pair_attr(t, PAIR_BASE));
-	snprintf(line, sizeof line, "  %s wheel load 0 (baseline)", t->ascii ? "l" : "\xe2\xa0\x92");
-	x += put_str(t, y0 + 1, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0));
-	if (r[1]) {
-		snprintf(line, sizeof line, "  %s ZMP", t->ascii ? "o" : "\xe2\xa0\x92");
-		x += put_str(t, y0 + 1, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_VAR));
-		snprintf(line, sizeof line, "  %s load (variant)", t->ascii ? "L" : "\xe2\xa0\x92");
-		put_str(t, y0 + 1, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0 + 1));
-	}
+	crit_legend(t, y0 + 1, x0, w, r[1] != NULL);
 	/* series: 0 base ZMP, 1 var ZMP, 2 base load, 3 var load */
 	for (int s = 0; s < 4; s++) {
 		const zmp_vehicle_result *v = r[s % 2];
@@ -388,25 +420,7 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 			         gaps[s]);
 			put_str(t, y++, x0 + 1, w - 1, line, A_DIM);
 		}
-	/* the cursor's frequency: both criteria of both vehicles */
-	double f = tui_cursor_freq(t);
-	int used = 0;
-	line[0] = '\0';
-	for (int v = 0; v < 2; v++) {
-		int i = nearest(r[v], f);
-		char a[64], b[64];
-		if (i < 0)
-			continue;
-		crit_value(r[v], &r[v]->points[i], 0, a, sizeof a);
-		crit_value(r[v], &r[v]->points[i], 1, b, sizeof b);
-		int n = snprintf(line + used, sizeof line - (size_t)used, "%s%s %.3g Hz: ZMP %s, load %s",
-		                 v ? "  |  " : (t->ascii ? "@ " : "\xe2\x96\xb8 "),
-		                 v ? "var" : "base", r[v]->points[i].freq_hz, a, b);
-		if (n < 0 || (size_t)(used + n) >= sizeof line)
-			break;
-		used += n;
-	}
-	put_str(t, y0 + h - 1, x0 + 1, w - 1, line, A_NORMAL);
+	crit_readout(t, r, y0 + h - 1, x0, w);
 	for (int s = 0; s < 4; s++) {
 		free(buf[s][0]);
 		free(buf[s][1]);
