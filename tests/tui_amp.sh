@@ -94,21 +94,48 @@ key fam y
 
 # ---- progress, and cancelling by an edit, with saturating tyres --------------------
 cp "$EXAMPLES/gmc2500-loaded-mf.cfg" "$W/"   # it includes gmc2500-loaded.cfg, there too
+# a family long enough (5 x 100 points) to be caught computing
+cat >"$W/mfbig.cfg" <<CFG
+include = $W/gmc2500-loaded-mf.cfg
+[test]
+points = 100
+amplitudes = 1 2 4 8 16
+CFG
+EXTRA_ENV="ZMPTUI_DEBUG_LOG=$T/amp.log" start big 120x36 C --ascii --load "$W/mfbig.cfg"
+DEADLINE=60
+sweep_done big
+key big a
+wait_re big 'computing: [0-9]+ of 500 points' "progress counts 5 steers x 100 points"
+text big ":set points 20"
+key big Enter
+wait_for big "baseline: points = 20" "an edit while the family is computed"
+wait_for big "(a: next view)" "the family of the new parameters finishes"
+grep -E -q 'family job cancelled at [0-9]+ of 500 points: the parameters changed' "$T/amp.log" &&
+	pass || fail "the edit cancelled the running family (log: $(grep family "$T/amp.log"))"
+[ "$(grep -c 'family of 5 amplitudes' "$T/amp.log")" -eq 1 ] && pass ||
+	fail "one family delivered: the new parameters', not the cancelled one"
+grep -q "computing: [0-9]* of 100 points\|(a: next view)" "$T/screen" && pass ||
+	fail "the restarted family counts 5 x 20 points"
+key big q
+wait_for big "Unsaved edits" "quitting asks about the edit"
+key big y
+DEADLINE=${ZMPTUI_TEST_DEADLINE:-15}
+
 start mf 120x36 C --ascii --load "$W/gmc2500-loaded-mf.cfg"
 sweep_done mf
 key mf a
-# 4 default steers (1 2 4 8 deg) x 30 points
-wait_re mf 'computing: [0-9]+ of 120 points' "progress counts 4 steers x 30 points"
+# [test] amplitudes = 1 2 4 8 (the example) x 30 points
+wait_re mf 'computing: [0-9]+ of 120 points|\(a: next view\)' "progress counts 4 steers x 30 points"
 text mf ":set points 10"
 key mf Enter
-wait_for mf "baseline: points = 10" "an edit while the family is computed"
+wait_for mf "baseline: points = 10" "an edit in the family view"
 DEADLINE=60
 wait_re mf 'computing: [0-9]+ of 40 points|\(a: next view\)' \
 	"the edit cancels it: the family restarts for 4 x 10 points"
 wait_for mf "(a: next view)" "... and finishes"
 grab mf
 grep -q "1=1 deg 2=2 deg 3=4 deg 4=8 deg" "$T/screen" && pass ||
-	fail "without [test] amplitudes: the steers 1 2 4 8 deg"
+	fail "the example's [test] amplitudes: the steers 1 2 4 8 deg"
 # where the curves part, each is drawn in its own glyph
 canvas | grep -q '3' && pass || fail "the 4 deg curve ('3') is drawn"
 # the tyres saturate: 1 deg and 8 deg do not read the same gain
@@ -133,6 +160,7 @@ key mf y
 start crit 120x36 C.UTF-8 --load "$A"
 sweep_done crit
 key crit a
+wait_for crit "steer: 1 deg 2 deg 4 deg 8 deg" "no [test] amplitudes: the family at 1 2 4 8 deg"
 key crit a
 wait_for crit "critical steer (deg to lift a wheel)" "the critical-steer view"
 key crit Home

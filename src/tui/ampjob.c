@@ -345,8 +345,12 @@ ampjob_poll(tui *t)
 		r = TR_REDRAW;
 	}
 	/* an edit since the job was made: it computes the old parameters */
-	if (a->job && (a->job->gen != t->ses.gen || a->job->kind != t->amp_view))
-		atomic_store(&a->job->cancel, 1);
+	if (a->job && (a->job->gen != t->ses.gen || a->job->kind != t->amp_view) &&
+	    !atomic_exchange(&a->job->cancel, 1))
+		session_log(&t->ses, "%s job cancelled at %d of %d points: %s",
+		            a->job->kind == AMP_VIEW_FAMILY ? "family" : "critical-steer",
+		            atomic_load(&a->job->progress), atomic_load(&a->job->total),
+		            a->job->gen != t->ses.gen ? "the parameters changed" : "the view changed");
 	if (a->job == NULL && wanted(t)) {
 		zmp_err e;
 		amp_job *j = make_job(t, t->amp_view, &e);
