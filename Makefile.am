@@ -68,7 +68,8 @@ src_export_libexport_a_SOURCES = \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
 	src/export/summary.c src/export/params.c src/export/render.c \
-	src/export/gnuplot.c src/export/gnuplot.h
+	src/export/gnuplot.c src/export/gnuplot.h \
+	src/export/ampplots.c
 FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
 
 bin_PROGRAMS = zmptui
@@ -82,7 +83,8 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
 	src/tui/keys.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
-	src/tui/draw_study.c
+	src/tui/draw_study.c \
+	src/tui/ampjob.c src/tui/ampjob.h src/tui/draw_family.c
 zmptui_designer_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_designer_LDADD = src/tui/libdesigner.a $(FRONT_LIBS) $(NCURSESW_LIBS) \
 	$(READLINE_LIBS)
@@ -156,7 +158,8 @@ SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh 
 	tests/export.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
-	tests/study_parallel.sh tests/study_slurm.sh
+	tests/study_parallel.sh tests/study_slurm.sh \
+	tests/tui_amp.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh
 
