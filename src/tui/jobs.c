@@ -39,6 +39,7 @@
 #include <unistd.h>
 
 #include "export/export.h"
+#include "tui/ampjob.h"
 
 /* Samples a period in the trace view: the plot is at most a few hundred
  * braille dots wide, and fewer samples mean fewer integrator steps. */
@@ -484,6 +485,8 @@ jobs_export(tui *t, const char *dir, int force)
 		bad = results_vehicle_copy(&j->res.variant, &s->c[SES_VAR].res) != 0 ||
 		      results_delta(&j->res.baseline, &j->res.variant, &j->res.delta) != 0;
 	}
+	/* the amplitude views' family and critical steer, when computed */
+	bad = bad || ampjob_export_add(t, &j->res) != 0;
 	/* the design analysis shown last: its plots too (doc/designer.md §3.2) */
 	if (!bad)
 		bad = designjob_results(t, &j->res.design) != 0;

@@ -12,6 +12,7 @@
  *   commands.c  the ':' commands, their table (dispatch and help)
  *   jobs.c      background threads: the trace view's traces, ':export'
  *   studyjob.c  ':study': a study's cases on worker threads, the study view's keys
+ *   ampjob.c    the amplitude views' family and critical steer on worker threads
  * and, in libdesigner.a (no terminal code; unit-tested on their own):
  *   session.c   configs, sweeps, undo/redo (recovery.c: recovery files)
  *   plot.c      the plot canvas
@@ -107,6 +108,7 @@ typedef struct tui_trace {
 
 struct tui_jobs;
 struct tui_study;
+struct tui_amp;
 
 typedef struct tui {
 	session ses;
@@ -133,6 +135,9 @@ typedef struct tui {
 	int design_view;           /* ':sensitivity', ':optimise': the design view */
 	struct tui_design *design; /* designjob.c's, or NULL before the first */
 	int study_pipe[2];         /* its workers wake the main loop (-1: none yet) */
+	int amp_view;              /* 'a': AMP_VIEW_* (ampjob.h): family, critical steer */
+	int cop_overlay;           /* 'c': y_cop over y_zmp in the Bode plots */
+	struct tui_amp *amp;       /* ampjob.c's own state */
 
 	int ascii;                 /* 7-bit glyphs only */
 	int color;
