@@ -127,14 +127,15 @@ offers "--trace: a frequency, nothing to offer" "$Z" --trace ""
 
 # ---- keys for --set --------------------------------------------------------
 # doc/config.md §2 and §6: 20 [vehicle] keys, 6 a payload, 5 [tyre] keys
-# (tyre.KEY), 14 [test] keys; the example files write them out but for the
-# four [test] keys they leave to their defaults.
+# (tyre.KEY), 14 [test] keys, 1 [measured] key (measured.KEY); the example
+# files write them out but for the four [test] keys and the [measured] key
+# they leave to their defaults.
 {
 	awk '/^\[tyre\]/ { p = "tyre." } /^\[/ && !/^\[tyre\]/ { p = "" }
 	     /^[a-z_]+ *=/ { sub(/ *=.*/, ""); print p $0 "=" }' "$EXAMPLES/gmc2500-unladen.cfg"
-	printf '%s=\n' propagation model spin_sideslip steer_limit
+	printf '%s=\n' propagation model spin_sideslip steer_limit measured.ay_kind
 } >"$T/common"
-check "the example's keys: 20 + 5 + 14" test "$(wc -l <"$T/common")" -eq 39
+check "the example's keys: 20 + 5 + 14 + 1" test "$(wc -l <"$T/common")" -eq 40
 cp "$T/common" "$T/want"
 offers "--set without --load: every file's keys" "$Z" --batch --set ""
 offers "--set with a file without payloads" "$Z" --batch --load base.cfg --set ""

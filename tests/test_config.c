@@ -357,7 +357,7 @@ test_errors(void)
 	FAILS_VEH(0, NULL, "[payload box]\nmass = 5 kg\nx = 0 m\n",
 	          "bad.cfg:16: payload.box.height: required key missing");
 	FAILS_VEH(0, NULL, "[vehicel]\n", "bad.cfg:16: [vehicel]: unknown section "
-	          "(expected [vehicle], [test], [tyre] or [payload NAME])");
+	          "(expected [vehicle], [test], [tyre], [measured] or [payload NAME])");
 	FAILS_VEH(0, NULL, "[Vehicle]\n", "bad.cfg:16: [Vehicle]: unknown section");
 	FAILS_VEH(0, NULL, "[payload]\n", "bad.cfg:16: [payload]: a payload section needs a name");
 	FAILS_VEH(0, NULL, "[payload a.b]\n", "bad.cfg:16: [payload a.b]: bad payload name 'a.b'");
@@ -689,14 +689,17 @@ test_includes(void)
 	CHECK(config_key_info(c, "cycles", &ki) == 0 && !ki.is_set && ki.is_integer);
 	CHECK(config_key_info(c, "payload.nope.x", &ki) == -1);
 	CHECK(config_key_info(c, "nope", &ki) == -1);
-	CHECK(config_nkeys(c) == 20 + 3 * 6 + 14 + 5);
+	CHECK(config_nkeys(c) == 20 + 3 * 6 + 14 + 5 + 1);
 	CHECK(config_key_at(c, 0, &ki) == 0 && strcmp(ki.key, "name") == 0 && ki.is_text);
 	CHECK(config_key_at(c, 20, &ki) == 0 && strcmp(ki.key, "tyre.friction") == 0
 	      && strcmp(ki.section, "tyre") == 0 && !ki.is_set);
 	CHECK(config_key_at(c, 20 + 5, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
 	CHECK(config_key_at(c, 20 + 5 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 3, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0
+	      && strcmp(ki.key, "measured.ay_kind") == 0 && strcmp(ki.section, "measured") == 0
+	      && ki.choices == zmp_ay_kind_words && !ki.is_set);
 	CHECK(config_key_at(c, config_nkeys(c), &ki) == -1);
 	for (i = 0; i < config_nkeys(c); i++) {
 		char buf[300];
@@ -1602,8 +1605,8 @@ out:
 static int
 blames(const char *msg, const char *key)
 {
-	const keydef *tabs[4] = { cfg_vkeys, cfg_pkeys, cfg_tkeys, cfg_ykeys };
-	const int ns[4] = { NVKEYS, NPKEYS, NTKEYS, NYKEYS };
+	const keydef *tabs[5] = { cfg_vkeys, cfg_pkeys, cfg_tkeys, cfg_ykeys, cfg_lkeys };
+	const int ns[5] = { NVKEYS, NPKEYS, NTKEYS, NYKEYS, NLKEYS };
 	size_t n = strlen(key);
 	const char *rest = msg + n + 2;
 	int i, j;
@@ -1612,7 +1615,7 @@ blames(const char *msg, const char *key)
 		return 0;
 	if (strncmp(rest, "payload.", 8) == 0)
 		return 0;
-	for (i = 0; i < 4; i++)
+	for (i = 0; i < 5; i++)
 		for (j = 0; j < ns[i]; j++) {
 			size_t m = strlen(tabs[i][j].name);
 			if (strncmp(rest, tabs[i][j].name, m) == 0 && rest[m] == ':')
@@ -1715,10 +1718,11 @@ check_table_blames(const keydef *tab, int n, char which)
 			v = v0;
 			t = t0;
 			rec = which == 'v' || which == 'y' ? (void *)&v
-			    : which == 't' ? (void *)&t : (void *)&v.payloads[0];
+			    : which == 't' || which == 'l' ? (void *)&t : (void *)&v.payloads[0];
 			set_field(&tab[i], rec, bad[j]);
 			snprintf(key, sizeof key, which == 'p' ? "payload.rack.%s"
-			         : which == 'y' ? "tyre.%s" : "%s", tab[i].name);
+			         : which == 'y' ? "tyre.%s" : which == 'l' ? "measured.%s" : "%s",
+			         tab[i].name);
 			err.msg[0] = '\0';
 			CHECK(config_validate(&v, &t, &err) != 0);
 			if (!blames(err.msg, key)) {
@@ -1763,19 +1767,55 @@ check_table_edits(zmp_config *c, const keydef *tab, int n, const char *prefix)
 	}
 }
 
+/* [measured]: parsed into the test record, defaulted, edited, saved as an
+ * appended section and read back. */
+static void
+test_measured_section(void)
+{
+	zmp_err err;
+	zmp_config *c, *r;
+	char *text, buf[64];
+	double si;
+
+	write_file("meas.cfg", VEH);
+	c = config_load(tpath("meas.cfg"), &err);
+	CHECK(c != NULL);
+	if (c == NULL)
+		return;
+	CHECK(config_test(c)->measured.ay_kind == ZMP_AY_KINEMATIC);
+	CHECK(config_set(c, "ay_kind", "accelerometer", &err) == 0);
+	CHECK(config_test(c)->measured.ay_kind == ZMP_AY_ACCELEROMETER);
+	CHECK(config_get(c, "measured.ay_kind", &si) == 0 && si == 1);
+	CHECK(config_get_text(c, "measured.ay_kind", buf, sizeof buf) == 0
+	      && strcmp(buf, "accelerometer") == 0);
+	CHECK(config_save(c, NULL, &err) == 0);
+	text = read_all(tpath("meas.cfg"));
+	CHECK_STR_CONTAINS(text, "\n[measured]\nay_kind = accelerometer\n");
+	free(text);
+	r = config_load(tpath("meas.cfg"), &err);
+	CHECK(r != NULL && config_test(r)->measured.ay_kind == ZMP_AY_ACCELEROMETER);
+	config_free(r);
+	config_free(c);
+	FAILS_VEH(0, NULL, "[measured]\nay_kind = imu\n",
+	          "bad.cfg:17: measured.ay_kind: must be kinematic or accelerometer, not 'imu'");
+	FAILS_VEH(0, NULL, "[measured]\nsteer = 1\n",
+	          "bad.cfg:17: measured.steer: unknown key in [measured]");
+}
+
 static void
 test_key_table(void)
 {
-	const keydef *tabs[4] = { cfg_vkeys, cfg_pkeys, cfg_tkeys, cfg_ykeys };
-	const int ns[4] = { NVKEYS, NPKEYS, NTKEYS, NYKEYS };
-	const size_t sizes[4] = { offsetof(zmp_vehicle, npayloads), sizeof(zmp_payload),
-	                          sizeof(zmp_test), offsetof(zmp_vehicle, npayloads) };
+	const keydef *tabs[5] = { cfg_vkeys, cfg_pkeys, cfg_tkeys, cfg_ykeys, cfg_lkeys };
+	const int ns[5] = { NVKEYS, NPKEYS, NTKEYS, NYKEYS, NLKEYS };
+	const size_t sizes[5] = { offsetof(zmp_vehicle, npayloads), sizeof(zmp_payload),
+	                          sizeof(zmp_test), offsetof(zmp_vehicle, npayloads),
+	                          sizeof(zmp_test) };
 	zmp_config *c;
 	zmp_err err;
 	int i, j, k;
 
 	/* Within a table every key has its own field, inside its record. */
-	for (i = 0; i < 4; i++)
+	for (i = 0; i < 5; i++)
 		for (j = 0; j < ns[i]; j++) {
 			CHECK(tabs[i][j].off < sizes[i]);
 			for (k = j + 1; k < ns[i]; k++) {
@@ -1795,6 +1835,11 @@ test_key_table(void)
 	check_table_blames(cfg_pkeys, NPKEYS, 'p');
 	check_table_blames(cfg_tkeys, NTKEYS, 't');
 	check_table_blames(cfg_ykeys, NYKEYS, 'y');
+	check_table_blames(cfg_lkeys, NLKEYS, 'l');
+	/* [measured]'s fields are the test's, apart from the test table's */
+	for (j = 0; j < NLKEYS; j++)
+		for (k = 0; k < NTKEYS; k++)
+			CHECK(cfg_lkeys[j].off != cfg_tkeys[k].off);
 	/* the tyre's fields are the vehicle's, apart from the vehicle table's */
 	for (j = 0; j < NYKEYS; j++)
 		for (k = 0; k < NVKEYS; k++)
@@ -1808,6 +1853,7 @@ test_key_table(void)
 	check_table_edits(c, cfg_pkeys, NPKEYS, "payload.rack.");
 	check_table_edits(c, cfg_tkeys, NTKEYS, "");
 	check_table_edits(c, cfg_ykeys, NYKEYS, "tyre.");
+	check_table_edits(c, cfg_lkeys, NLKEYS, "measured.");
 	CHECK(!config_dirty(c));   /* every failed edit left it as it was */
 	config_free(c);
 }
@@ -1828,6 +1874,7 @@ main(void)
 	test_lexical();
 	test_includes();
 	test_edits();
+	test_measured_section();
 	test_save();
 	test_rebase();
 	test_relative();

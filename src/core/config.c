@@ -66,12 +66,15 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 	overlay_slots(out->v, top->v, NVKEYS);
 	overlay_slots(out->t, top->t, NTKEYS);
 	overlay_slots(out->y, top->y, NYKEYS);
+	overlay_slots(out->l, top->l, NLKEYS);
 	if (top->vsec.present)
 		out->vsec = top->vsec;
 	if (top->tsec.present)
 		out->tsec = top->tsec;
 	if (top->ysec.present)
 		out->ysec = top->ysec;
+	if (top->lsec.present)
+		out->lsec = top->lsec;
 	for (i = 0; i < top->npay; i++) {
 		j = cfg_find_payload(out, top->pay[i].name);
 		if (j < 0) {
@@ -114,6 +117,9 @@ cfg_layer_equal(const valset *a, const valset *b)
 			return 0;
 	for (i = 0; i < NYKEYS; i++)
 		if (!cfg_slot_equal(&a->y[i], &b->y[i]))
+			return 0;
+	for (i = 0; i < NLKEYS; i++)
+		if (!cfg_slot_equal(&a->l[i], &b->l[i]))
 			return 0;
 	if (a->npay != b->npay)
 		return 0;
@@ -440,7 +446,7 @@ config_include_path(const zmp_config *c)
 int
 config_nkeys(const zmp_config *c)
 {
-	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS;
+	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS + NLKEYS;
 }
 
 static void
@@ -454,7 +460,7 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 	memset(out, 0, sizeof *out);
 	snprintf(out->key, sizeof out->key, "%s", key);
 	out->section = r->kind == 'v' ? "vehicle" : r->kind == 't' ? "test"
-	             : r->kind == 'y' ? "tyre" : "payload";
+	             : r->kind == 'y' ? "tyre" : r->kind == 'l' ? "measured" : "payload";
 	out->quantity = k->q;
 	out->unit = cfg_display_unit(k, s);
 	out->is_text = k->type == KT_TEXT || k->type == KT_CHOICE;
@@ -480,7 +486,7 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 
 	if (i < 0 || i >= config_nkeys(c))
 		return -1;
-	/* vehicle, its tyre, the payloads, the test */
+	/* vehicle, its tyre, the payloads, the test, how logs are read */
 	if (i < NVKEYS) {
 		snprintf(key, sizeof key, "%s", cfg_vkeys[i].name);
 	} else if (i < NVKEYS + NYKEYS) {
@@ -488,9 +494,12 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay) {
 		int j = (i - NVKEYS - NYKEYS) / NPKEYS, k = (i - NVKEYS - NYKEYS) % NPKEYS;
 		snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[j].name, cfg_pkeys[k].name);
-	} else {
+	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS) {
 		snprintf(key, sizeof key, "%s",
 		         cfg_tkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay].name);
+	} else {
+		snprintf(key, sizeof key, "measured.%s",
+		         cfg_lkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS].name);
 	}
 	if (cfg_parse_key(key, &r) != 0)
 		return -1;
@@ -593,7 +602,7 @@ config_get(const zmp_config *c, const char *key, double *si)
 		*si = cfg_field_get(k, &c->veh);
 		return 0;
 	}
-	if (r.kind == 't') {
+	if (r.kind == 't' || r.kind == 'l') {   /* [measured] is the test's */
 		*si = cfg_field_get(k, &c->test);
 		return 0;
 	}

@@ -398,6 +398,7 @@ config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err)
 	shift_files(nb->v, NVKEYS, 1);
 	shift_files(nb->t, NTKEYS, 1);
 	shift_files(nb->y, NYKEYS, 1);
+	shift_files(nb->l, NLKEYS, 1);
 	for (i = 0; i < nb->npay; i++) {
 		shift_files(nb->pay[i].k, NPKEYS, 1);
 		nb->pay[i].sec.file++;
@@ -405,6 +406,7 @@ config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err)
 	nb->vsec.file++;
 	nb->tsec.file++;
 	nb->ysec.file++;
+	nb->lsec.file++;
 	if (cfg_overlay(eff, nb, &c->mine, &bad) != 0) {
 		zmp_err_set(err, ZMP_EINPUT, "payload: at most %d payloads", ZMP_MAX_PAYLOADS);
 		goto fail;

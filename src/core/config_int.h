@@ -31,7 +31,7 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 14, NYKEYS = 5 };
+enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 14, NYKEYS = 5, NLKEYS = 1 };
 
 /* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
  * is an enum whose values are those indexes: spacing, propagation). */
@@ -93,6 +93,8 @@ extern const keydef cfg_pkeys[NPKEYS];
 extern const keydef cfg_tkeys[NTKEYS];
 /* [tyre]: fields of zmp_vehicle's tyre (doc/config.md) */
 extern const keydef cfg_ykeys[NYKEYS];
+/* [measured]: fields of zmp_test's measured (how logs are read) */
+extern const keydef cfg_lkeys[NLKEYS];
 
 typedef struct slot {
 	int set;
@@ -117,10 +119,11 @@ typedef struct payload_l {
 
 typedef struct valset {
 	char name[ZMP_NAME_MAX];  /* vehicle name when v[CFG_VNAME].set */
-	section vsec, tsec, ysec;
+	section vsec, tsec, ysec, lsec;
 	slot v[NVKEYS];
 	slot t[NTKEYS];
 	slot y[NYKEYS];
+	slot l[NLKEYS];
 	int npay;
 	payload_l pay[ZMP_MAX_PAYLOADS];
 } valset;
@@ -273,7 +276,7 @@ void cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp
 
 /* A key name resolved: "mass", "vehicle.mass", "payload.rack.x". */
 typedef struct keyref {
-	int kind;          /* 'v', 't', 'y' (tyre), 'p' */
+	int kind;          /* 'v', 't', 'y' (tyre), 'l' (measured logs), 'p' */
 	int idx;           /* in the key table */
 	char pname[ZMP_NAME_MAX];
 } keyref;

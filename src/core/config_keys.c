@@ -107,6 +107,12 @@ const keydef cfg_tkeys[NTKEYS] = {
 	TCHOICE("propagation", propagation, zmp_propagation_words),
 };
 
+/* doc/config.md §7: how a measured log is read */
+const keydef cfg_lkeys[NLKEYS] = {
+	{ "ay_kind", ZMP_Q_NONE, KT_CHOICE, 0, 1.0, offsetof(zmp_test, measured.ay_kind),
+	  BD_CHOICE, 0, 0, NULL, zmp_ay_kind_words },
+};
+
 const char *
 cfg_choice_word(const keydef *k, int i)
 {
@@ -283,6 +289,7 @@ cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test
 	memset(t, 0, sizeof *t);   /* padding too: callers compare records whole */
 	zmp_test_defaults(t);
 	fill_record(cfg_tkeys, NTKEYS, vs->t, t);
+	fill_record(cfg_lkeys, NLKEYS, vs->l, t);
 }
 
 /* ---- validation ----------------------------------------------------------------- */
@@ -391,8 +398,8 @@ walk(const keydef *tab, int n, const char *pname, const void *rec, keycheck chec
 		if (pname != NULL)
 			snprintf(key, sizeof key, "payload.%s.%s", pname, tab[i].name);
 		else   /* [tyre] keys by their full name, as payload keys are */
-			snprintf(key, sizeof key, "%s%s", tab == cfg_ykeys ? "tyre." : "",
-			         tab[i].name);
+			snprintf(key, sizeof key, "%s%s", tab == cfg_ykeys ? "tyre."
+			         : tab == cfg_lkeys ? "measured." : "", tab[i].name);
 		if (check(&tab[i], key, rec, err) != 0)
 			return -1;
 	}
@@ -428,7 +435,8 @@ config_validate(const zmp_vehicle *v, const zmp_test *t, zmp_err *err)
 
 	if (walk(cfg_vkeys, NVKEYS, NULL, v, check_magnitude, err) != 0
 	    || walk(cfg_ykeys, NYKEYS, NULL, v, check_magnitude, err) != 0
-	    || walk(cfg_tkeys, NTKEYS, NULL, t, check_magnitude, err) != 0)
+	    || walk(cfg_tkeys, NTKEYS, NULL, t, check_magnitude, err) != 0
+	    || walk(cfg_lkeys, NLKEYS, NULL, t, check_magnitude, err) != 0)
 		return -1;
 	for (k = 0; k >= 0 && k < v->npayloads && k < ZMP_MAX_PAYLOADS; k++)
 		if (walk(cfg_pkeys, NPKEYS, v->payloads[k].name, &v->payloads[k],
@@ -443,7 +451,8 @@ config_validate(const zmp_vehicle *v, const zmp_test *t, zmp_err *err)
 		if (walk(cfg_pkeys, NPKEYS, v->payloads[k].name, &v->payloads[k],
 		         check_bound, err) != 0)
 			return -1;
-	if (walk(cfg_tkeys, NTKEYS, NULL, t, check_bound, err) != 0)
+	if (walk(cfg_tkeys, NTKEYS, NULL, t, check_bound, err) != 0
+	    || walk(cfg_lkeys, NLKEYS, NULL, t, check_bound, err) != 0)
 		return -1;
 	/* [tyre] is checked whatever the model: a file that is wrong for one
 	 * model is wrong (doc/config.md §6). */
@@ -474,7 +483,8 @@ cfg_parse_key(const char *key, keyref *r)
 		/* "SECTION.KEY", or a bare KEY looked up in this order */
 		static const struct { const char *prefix; char kind; const keydef *tab; int n; }
 		secs[] = { { "vehicle.", 'v', cfg_vkeys, NVKEYS }, { "test.", 't', cfg_tkeys, NTKEYS },
-		           { "tyre.", 'y', cfg_ykeys, NYKEYS } };
+		           { "tyre.", 'y', cfg_ykeys, NYKEYS },
+		           { "measured.", 'l', cfg_lkeys, NLKEYS } };
 		size_t i, n = sizeof secs / sizeof secs[0];
 		for (i = 0; i < n; i++)
 			if (strncmp(key, secs[i].prefix, strlen(secs[i].prefix)) == 0) {
@@ -496,7 +506,8 @@ cfg_ref_def(const keyref *r)
 {
 	return r->kind == 'v' ? &cfg_vkeys[r->idx]
 	     : r->kind == 't' ? &cfg_tkeys[r->idx]
-	     : r->kind == 'y' ? &cfg_ykeys[r->idx] : &cfg_pkeys[r->idx];
+	     : r->kind == 'y' ? &cfg_ykeys[r->idx]
+	     : r->kind == 'l' ? &cfg_lkeys[r->idx] : &cfg_pkeys[r->idx];
 }
 
 slot *
@@ -518,6 +529,11 @@ cfg_ref_slot(valset *vs, const keyref *r, section **sec)
 		if (sec)
 			*sec = &vs->ysec;
 		return &vs->y[r->idx];
+	}
+	if (r->kind == 'l') {
+		if (sec)
+			*sec = &vs->lsec;
+		return &vs->l[r->idx];
 	}
 	j = cfg_find_payload(vs, r->pname);
 	if (j < 0)

@@ -68,7 +68,7 @@ cfg_utf8_len(const unsigned char *s, size_t n)
 
 /* ---- parsing one file --------------------------------------------------- */
 
-typedef enum { SEC_NONE, SEC_VEHICLE, SEC_TEST, SEC_PAYLOAD, SEC_TYRE } seckind;
+typedef enum { SEC_NONE, SEC_VEHICLE, SEC_TEST, SEC_PAYLOAD, SEC_TYRE, SEC_MEASURED } seckind;
 
 typedef struct parser {
 	const char *fname;
@@ -146,6 +146,9 @@ open_section(parser *p, char *s)
 	} else if (strcmp(s, "tyre") == 0) {
 		p->sec = SEC_TYRE;
 		sec = &p->vs->ysec;
+	} else if (strcmp(s, "measured") == 0) {
+		p->sec = SEC_MEASURED;
+		sec = &p->vs->lsec;
 	} else if (strcmp(first, "payload") == 0 && s[i] == '\0') {
 		return perr(p, "%s: a payload section needs a name: [payload NAME]", label);
 	} else if (strcmp(first, "payload") == 0 && cfg_is_ws(s[i])) {
@@ -169,7 +172,8 @@ open_section(parser *p, char *s)
 		p->pay = i;
 		sec = &p->vs->pay[i].sec;
 	} else {
-		return perr(p, "%s: unknown section (expected [vehicle], [test], [tyre] or [payload NAME])",
+		return perr(p, "%s: unknown section (expected [vehicle], [test], [tyre], "
+		            "[measured] or [payload NAME])",
 		            label);
 	}
 	if (sec->present) {
@@ -195,6 +199,8 @@ full_key(parser *p, const char *key, char *buf, size_t len)
 		snprintf(buf, len, "payload.%s.%s", p->vs->pay[p->pay].name, key);
 	else if (p->sec == SEC_TYRE)
 		snprintf(buf, len, "tyre.%s", key);
+	else if (p->sec == SEC_MEASURED)
+		snprintf(buf, len, "measured.%s", key);
 	else
 		snprintf(buf, len, "%s", key);
 }
@@ -371,6 +377,9 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 	case SEC_TYRE:
 		tab = cfg_ykeys, n = NYKEYS;
 		break;
+	case SEC_MEASURED:
+		tab = cfg_lkeys, n = NLKEYS;
+		break;
 	default:
 		tab = cfg_pkeys, n = NPKEYS;
 		break;
@@ -380,7 +389,8 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 	if (idx < 0) {
 		const char *secname = p->sec == SEC_VEHICLE ? "[vehicle]"
 		                     : p->sec == SEC_TEST ? "[test]"
-		                     : p->sec == SEC_TYRE ? "[tyre]" : "[payload]";
+		                     : p->sec == SEC_TYRE ? "[tyre]"
+		                     : p->sec == SEC_MEASURED ? "[measured]" : "[payload]";
 		return perr(p, "%s: unknown key in %s", fk, secname);
 	}
 	if (p->sec == SEC_VEHICLE) {
@@ -391,6 +401,8 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 		sl = &p->vs->t[idx];
 	} else if (p->sec == SEC_TYRE) {
 		sl = &p->vs->y[idx];
+	} else if (p->sec == SEC_MEASURED) {
+		sl = &p->vs->l[idx];
 	} else {
 		sl = &p->vs->pay[p->pay].k[idx];
 	}

@@ -175,7 +175,7 @@ typedef struct plan {
 	char **repl;    /* replacement of line i, or NULL */
 	char *del;      /* line i dropped */
 	sbuf *after;    /* lines inserted after line i */
-	sbuf vsec, psec, tsec, ysec;  /* sections this file lacks, appended at the end */
+	sbuf vsec, psec, tsec, ysec, lsec;  /* sections this file lacks, appended at the end */
 	int crlf;
 	int oom;
 } plan;
@@ -198,6 +198,7 @@ plan_free(plan *p)
 	free(p->psec.s);
 	free(p->tsec.s);
 	free(p->ysec.s);
+	free(p->lsec.s);
 }
 
 static void
@@ -277,7 +278,8 @@ plan_rewrite(plan *p, const zmp_config *c, const keydef *k, const slot *os,
 	free(val);
 }
 
-/* The [vehicle] ('v'), [test] ('t') or [tyre] ('y') keys (KIND) the session
+/* The [vehicle] ('v'), [test] ('t'), [tyre] ('y') or [measured] ('l') keys
+ * (KIND) the session
  * set differently from the file: rewritten in place, added after the
  * section's last key (keys of the included file overridden here), or in a
  * new section at the end. */
@@ -286,13 +288,15 @@ plan_section_keys(plan *p, const zmp_config *c, int kind)
 {
 	const valset *o = &c->own, *m = &c->mine;
 	int vehicle = kind == 'v';
-	const keydef *tab = vehicle ? cfg_vkeys : kind == 't' ? cfg_tkeys : cfg_ykeys;
-	int i, nkeys = vehicle ? NVKEYS : kind == 't' ? NTKEYS : NYKEYS;
-	const slot *os = vehicle ? o->v : kind == 't' ? o->t : o->y;
-	const slot *ms = vehicle ? m->v : kind == 't' ? m->t : m->y;
-	const section *sec = vehicle ? &o->vsec : kind == 't' ? &o->tsec : &o->ysec;
-	sbuf *ns = vehicle ? &p->vsec : kind == 't' ? &p->tsec : &p->ysec;
-	const char *header = vehicle ? "[vehicle]" : kind == 't' ? "[test]" : "[tyre]";
+	int lg = kind == 'l';
+	const keydef *tab = vehicle ? cfg_vkeys : kind == 't' ? cfg_tkeys : lg ? cfg_lkeys : cfg_ykeys;
+	int i, nkeys = vehicle ? NVKEYS : kind == 't' ? NTKEYS : lg ? NLKEYS : NYKEYS;
+	const slot *os = vehicle ? o->v : kind == 't' ? o->t : lg ? o->l : o->y;
+	const slot *ms = vehicle ? m->v : kind == 't' ? m->t : lg ? m->l : m->y;
+	const section *sec = vehicle ? &o->vsec : kind == 't' ? &o->tsec : lg ? &o->lsec : &o->ysec;
+	sbuf *ns = vehicle ? &p->vsec : kind == 't' ? &p->tsec : lg ? &p->lsec : &p->ysec;
+	const char *header = vehicle ? "[vehicle]" : kind == 't' ? "[test]"
+	                   : lg ? "[measured]" : "[tyre]";
 
 	for (i = 0; i < nkeys; i++) {
 		int differs = os[i].set != ms[i].set
@@ -453,7 +457,7 @@ plan_include(plan *p, const zmp_config *c, const char *target, const char *treal
 static void
 assemble(const plan *p, const zmp_config *c, sbuf *out)
 {
-	const sbuf *blocks[4] = { &p->vsec, &p->psec, &p->tsec, &p->ysec };
+	const sbuf *blocks[5] = { &p->vsec, &p->psec, &p->tsec, &p->ysec, &p->lsec };
 	int i, last_emitted_blank = 1;
 
 	for (i = 0; i < c->nlines; i++) {
@@ -463,7 +467,7 @@ assemble(const plan *p, const zmp_config *c, sbuf *out)
 			if (i + 1 < c->nlines || c->final_nl)
 				sb_add(out, "\n");
 			else if (p->after[i].n > 0 || p->vsec.n || p->psec.n || p->tsec.n
-			         || p->ysec.n)
+			         || p->ysec.n || p->lsec.n)
 				sb_add(out, p->crlf ? "\r\n" : "\n");  /* the last line gets one */
 			last_emitted_blank = l[strspn(l, " \t\r")] == '\0';
 		}
@@ -472,7 +476,7 @@ assemble(const plan *p, const zmp_config *c, sbuf *out)
 			last_emitted_blank = 0;
 		}
 	}
-	for (i = 0; i < 4; i++) {
+	for (i = 0; i < 5; i++) {
 		if (blocks[i]->n == 0)
 			continue;
 		if (!last_emitted_blank)
@@ -549,10 +553,11 @@ write_plan(zmp_config *c, const char *target, const char *treal, int same, int f
 	plan_section_keys(&p, c, 'v');
 	plan_section_keys(&p, c, 't');
 	plan_section_keys(&p, c, 'y');
+	plan_section_keys(&p, c, 'l');
 	plan_payloads(&p, c);
 	if (!same && plan_include(&p, c, target, treal, err) != 0)
 		goto out;
-	if (p.oom || p.vsec.oom || p.psec.oom || p.tsec.oom || p.ysec.oom) {
+	if (p.oom || p.vsec.oom || p.psec.oom || p.tsec.oom || p.ysec.oom || p.lsec.oom) {
 		nomem(err, target);
 		goto out;
 	}

@@ -5,6 +5,7 @@
 const char *const zmp_spacing_words[] = { "log", "linear", NULL };
 const char *const zmp_propagation_words[] = { "exact", "integrate", NULL };
 const char *const zmp_model_words[] = { "yawroll", "yawroll-mf", NULL };
+const char *const zmp_ay_kind_words[] = { "kinematic", "accelerometer", NULL };
 
 void
 zmp_test_defaults(zmp_test *t)

@@ -67,6 +67,16 @@ typedef enum { ZMP_PROP_EXACT = 0, ZMP_PROP_INTEGRATE = 1 } zmp_propagation;
 /* The vehicle model a sweep runs (doc/physics.md §2, §8). */
 typedef enum { ZMP_MODEL_YAWROLL = 0, ZMP_MODEL_YAWROLL_MF = 1 } zmp_model_kind;
 
+/* How a measured log's lateral acceleration was taken (doc/physics.md
+ * §15): the CG's kinematic a_Gy in road axes, or a body-fixed lateral
+ * accelerometer at the CG (gravity and roll in it). */
+typedef enum { ZMP_AY_KINEMATIC = 0, ZMP_AY_ACCELEROMETER = 1 } zmp_ay_kind;
+
+/* The [measured] section: how a log (--measured, :measured) is read. */
+typedef struct zmp_measured_opts {
+	zmp_ay_kind ay_kind;
+} zmp_measured_opts;
+
 typedef struct zmp_test {
 	double speed;            /* U, m/s */
 	double steer_amplitude;  /* delta0, rad */
@@ -81,6 +91,7 @@ typedef struct zmp_test {
 	zmp_model_kind model;
 	double spin_sideslip;    /* rad: |atan(v/U)| beyond it a run has spun */
 	double steer_limit;      /* rad: the critical-steer scan's largest amplitude */
+	zmp_measured_opts measured;  /* the [measured] section (doc/config.md §7) */
 } zmp_test;
 
 /* The words a config file and the outputs use for the enums above, indexed
@@ -89,6 +100,7 @@ typedef struct zmp_test {
 extern const char *const zmp_spacing_words[];
 extern const char *const zmp_propagation_words[];
 extern const char *const zmp_model_words[];
+extern const char *const zmp_ay_kind_words[];
 
 /* The [test] defaults (doc/config.md §2). */
 void zmp_test_defaults(zmp_test *t);
