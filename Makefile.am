@@ -26,7 +26,8 @@ src_core_libzmp_a_SOURCES = \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h \
 	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
-	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h
+	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h \
+	src/core/measured.c src/core/measured.h
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
 # ---- report library: what is written for people and programs ---------------
@@ -38,7 +39,8 @@ src_report_libreport_a_SOURCES = \
 	src/report/json.c src/report/json.h \
 	src/report/table.c src/report/table.h \
 	src/report/columns.c src/report/columns.h \
-	src/report/results_out.c src/report/results_out.h
+	src/report/results_out.c src/report/results_out.h \
+	src/report/measured_out.c src/report/measured_out.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
 # ---- the designer's logic: no curses, no readline (tests/designer_lib.sh) ---
@@ -60,7 +62,8 @@ noinst_LIBRARIES += src/batch/libbatch.a src/export/libexport.a
 src_batch_libbatch_a_SOURCES = \
 	src/batch/batch.c src/batch/batch.h \
 	src/batch/traceout.c src/batch/traceout.h \
-	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c
+	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
+	src/batch/measured_run.c src/batch/measured_run.h
 src_export_libexport_a_SOURCES = \
 	src/export/study_export.c src/export/study_export.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \
@@ -146,6 +149,13 @@ tests_test_csvlog_SOURCES = tests/test_csvlog.c tests/check.h
 tests_test_csvlog_LDADD = $(CORE_LIBS)
 tests_test_welch_SOURCES = tests/test_welch.c tests/check.h
 tests_test_welch_LDADD = $(CORE_LIBS)
+# the measured-log tests' stand-in vehicle: a log made by simulating the
+# model; built by make check before the tests, but not one (TESTS runs every
+# check_PROGRAM)
+EXTRA_PROGRAMS = tests/mklog
+check_SCRIPTS = tests/mklog$(EXEEXT)
+tests_mklog_SOURCES = tests/mklog.c
+tests_mklog_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
 	tests/export.sh \
@@ -196,7 +206,8 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
-	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c
+	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
+	$(top_srcdir)/src/core/measured.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
@@ -217,7 +228,7 @@ EXTRA_DIST += doc
 
 # make bench: figures, not tests (tests/bench.sh).  The yardstick is a bare
 # C + GSL rk8pd sweep of the example that shares no code with zmptui.
-EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner \
+EXTRA_PROGRAMS += tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner \
 	tests/bench/empty tests/bench/empty_gsl
 tests_bench_empty_SOURCES = tests/bench/empty.c
 tests_bench_empty_gsl_SOURCES = tests/bench/empty.c

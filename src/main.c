@@ -27,7 +27,7 @@ usage(FILE *fp)
 "       zmptui --batch --load FILE [--variant FILE] [--set KEY=VALUE]...\n"
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
-"              [--amplitudes DEG,DEG,...] [--critical]\n"
+"              [--amplitudes DEG,DEG,...] [--critical] [--measured LOG.csv]\n"
 "       zmptui --list-keys [--load FILE]\n"
 "       zmptui --study S (--list | --output DIR [--case N | --cases A-B]\n"
 "              [--force] [-j N])\n"
@@ -64,6 +64,9 @@ usage(FILE *fp)
 "                         LIST (degrees, 1,2,4,8): a family, JSON only\n"
 "      --critical         also find the steer amplitude that lifts a wheel at\n"
 "                         each frequency, by full simulations (both criteria)\n"
+"      --measured LOG     also estimate steer -> y_zmp from a measured log (CSV\n"
+"                         with units, doc/config.md §7) on the baseline's grid:\n"
+"                         Welch H1 with coherence, beside the model's sweep\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "      --list-keys        print the keys --set takes for --load FILE (without:\n"
 "                         those every file has), one a line, and exit\n"
@@ -122,6 +125,8 @@ enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPO
        OPT_LIST_KEYS };
 /* the amplitude options (doc/physics.md §12), apart from the others */
 enum { OPT_AMPLITUDES = 320, OPT_CRITICAL };
+/* the measured-log option (doc/physics.md §15) */
+enum { OPT_MEASURED = 384 };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -142,6 +147,7 @@ static const struct option longopts[] = {
 	{ "list-keys", no_argument, NULL, OPT_LIST_KEYS },
 	{ "amplitudes", required_argument, NULL, OPT_AMPLITUDES },
 	{ "critical", no_argument, NULL, OPT_CRITICAL },
+	{ "measured", required_argument, NULL, OPT_MEASURED },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -272,6 +278,7 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 	case OPT_EXPORT: bo->export_dir = arg; break;
 	case OPT_FORCE: bo->force = 1; break;
 	case OPT_LIST_KEYS: c->list_keys = 1; break;
+	case OPT_MEASURED: bo->measured = arg; break;
 	case 'h':
 		usage(stdout);
 		return 0;
@@ -330,6 +337,11 @@ check_combinations(cmdline *c)
 	if ((bo->namplitudes || bo->critical) && (!c->batch || bo->check || bo->trace)) {
 		fputs("zmptui: --amplitudes and --critical go with --batch, not with --check "
 		      "or --trace\n", stderr);
+		return 2;
+	}
+	if (bo->measured && (!c->batch || bo->check || bo->trace)) {
+		fputs("zmptui: --measured goes with --batch, not with --check or --trace (in "
+		      "the designer: :measured FILE)\n", stderr);
 		return 2;
 	}
 	if (bo->namplitudes && bo->format != ZMP_FMT_JSON) {

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "batch/measured_run.h"
 #include "batch/traceout.h"
 #include "core/analysis.h"
 #include "core/atomicfile.h"
@@ -265,6 +266,8 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 	if (load_configs(b, o, err) != 0 || sweep_both(b, o, simulate, err) != 0)
 		return fail(err);
 	if (simulate && (o->critical || o->namplitudes) && run_amplitudes(b, o, err) != 0)
+		return fail(err);
+	if (simulate && o->measured && batch_measured(&b->res, b->base, o->measured, err) != 0)
 		return fail(err);
 	if (want_trace) {
 		/* by default where the wheel comes closest to lifting */

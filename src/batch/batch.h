@@ -32,6 +32,7 @@ typedef struct zmp_batch_options {
 	const double *amplitudes;   /* --amplitudes: the family's, rad */
 	int namplitudes;
 	int critical;            /* --critical: the simulated critical steer */
+	const char *measured;    /* --measured LOG: a measured log beside the baseline */
 } zmp_batch_options;
 
 int batch_run(const zmp_batch_options *o);

@@ -127,6 +127,9 @@ typedef struct zmp_results {
 	 * vehicle result per amplitude, owned (results_free); NULL/0: none. */
 	zmp_vehicle_result *family;
 	int nfamily;
+	/* A measured log's estimate beside the baseline (measured.h), owned
+	 * (results_free); NULL: none. */
+	struct zmp_measured *measured;
 } zmp_results;
 
 /* A time history at one frequency (the trace view and export): how close

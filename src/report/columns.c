@@ -267,3 +267,32 @@ report_trace_label(char *buf, size_t len, int k)
 	if (n < len)
 		buf[n] = '\0';
 }
+
+static const char *const measured_keys[REPORT_NMEASURED] = {
+	"freq_hz", "gain_db", "phase_deg", "coherence", "low_coherence"
+};
+static const char *const measured_units[REPORT_NMEASURED] = { "Hz", "dB", "deg", "-", "-" };
+
+const char *
+report_measured_key(int k)
+{
+	return measured_keys[k];
+}
+
+const char *
+report_measured_unit(int k)
+{
+	return measured_units[k];
+}
+
+double
+report_measured_value(const zmp_measured_point *p, int k)
+{
+	switch (k) {
+	case 0: return p->freq_hz;
+	case 1: return p->valid ? p->gain_db : NAN;
+	case 2: return p->valid ? p->phase_deg : NAN;
+	case 3: return p->coherence;
+	default: return p->low_coherence;
+	}
+}

@@ -12,6 +12,7 @@
 #ifndef ZMP_REPORT_COLUMNS_H
 #define ZMP_REPORT_COLUMNS_H
 
+#include "core/measured.h"
 #include "core/results.h"
 
 /* Name of column K of a list, for report_table_header(). */
@@ -81,5 +82,15 @@ const double *report_trace_column(const zmp_trace *tr, int k);
 /* "NAME_UNIT" with the unit's '/' as '_' and '^' dropped: "a_y_m_s2", the
  * column label of the export's trace.dat.  BUF of LEN bytes. */
 void report_trace_label(char *buf, size_t len, int k);
+
+/* ---- a measured log's point (doc/output.md §6): JSON keys as they are,
+ * TSV/CSV columns after every other as measured_ + the key but freq_hz
+ * (the row's).  gain_db and phase_deg are not finite (null, an empty
+ * cell) where the steer has no power; low_coherence is 1 or 0. ------- */
+#define REPORT_NMEASURED 5
+const char *report_measured_key(int k);  /* freq_hz gain_db phase_deg coherence low_coherence */
+const char *report_measured_unit(int k);
+double report_measured_value(const zmp_measured_point *p, int k);
+#define REPORT_MEASURED_LOW 4   /* the index of low_coherence (a boolean) */
 
 #endif

@@ -6,6 +6,7 @@
 
 #include "report/columns.h"
 #include "report/json.h"
+#include "report/measured_out.h"
 #include "report/number.h"
 #include "report/table.h"
 #include "report/version.h"
@@ -248,6 +249,8 @@ json_results(FILE *fp, const zmp_results *r, int full)
 		if (full)
 			json_delta(fp, &r->delta);
 	}
+	if (full && r->measured)
+		report_measured_json(fp, r->measured);
 	fputs("}\n", fp);
 }
 
@@ -337,6 +340,8 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 	}
 	if (r->baseline.has_critical)
 		report_table_header(fp, sep, NULL, crit_key, 0, 2, 1);
+	if (r->measured)
+		report_measured_header(fp, sep);
 	fputc('\n', fp);
 	for (i = 0; i < r->baseline.npoints; i++) {
 		const zmp_point *p = &r->baseline.points[i];
@@ -353,6 +358,8 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 			report_table_cell(fp, sep, 0, p->crit_zmp_deg);
 			report_table_cell(fp, sep, 0, p->crit_load_deg);
 		}
+		if (r->measured)
+			report_measured_cells(fp, sep, r->measured, p->freq_hz);
 		fputc('\n', fp);
 	}
 }

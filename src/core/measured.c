@@ -1,0 +1,312 @@
+/* measured.c - a measured log through eq. 3 and Welch H1 (measured.h).
+ *
+ * The samples pass through a window of five: the middle one is analysed
+ * when the fifth arrives, so the Savitzky-Golay derivative of roll_rate and
+ * yaw_rate (when the log has no roll_accel, yaw_accel) is centred on it and
+ * steer and y_zmp stay aligned.  The first and last two samples of a log
+ * are therefore not analysed.
+ */
+#include "core/measured.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/csvlog.h"
+#include "core/vehicle.h"
+#include "core/welch.h"
+#include "core/zmp.h"
+
+enum { C_TIME, C_STEER, C_HANDWHEEL, C_YZMP, C_ROLL, C_ROLL_RATE, C_YAW_RATE, C_AY,
+       C_ROLL_ACCEL, C_YAW_ACCEL, C_PITCH, C_PITCH_RATE, C_AZ, NCOL };
+
+/* doc/config.md §7: angles default to degrees like the .cfg keys, time to
+ * seconds and y_zmp to metres; rates and accelerations need their unit
+ * (deg/s or rad/s, m/s^2 or g: guessing would be a factor of 57 or 10). */
+static const csvlog_column cols[NCOL] = {
+	[C_TIME] = { "time", ZMP_Q_TIME, 1.0 },
+	[C_STEER] = { "steer", ZMP_Q_ANGLE, ZMP_DEG },
+	[C_HANDWHEEL] = { "handwheel", ZMP_Q_ANGLE, ZMP_DEG },
+	[C_YZMP] = { "y_zmp", ZMP_Q_LENGTH, 1.0 },
+	[C_ROLL] = { "roll", ZMP_Q_ANGLE, ZMP_DEG },
+	[C_ROLL_RATE] = { "roll_rate", ZMP_Q_ANGULAR_RATE, 0 },
+	[C_YAW_RATE] = { "yaw_rate", ZMP_Q_ANGULAR_RATE, 0 },
+	[C_AY] = { "ay", ZMP_Q_ACCEL, 0 },
+	[C_ROLL_ACCEL] = { "roll_accel", ZMP_Q_ANGULAR_ACCEL, 0 },
+	[C_YAW_ACCEL] = { "yaw_accel", ZMP_Q_ANGULAR_ACCEL, 0 },
+	[C_PITCH] = { "pitch", ZMP_Q_ANGLE, ZMP_DEG },
+	[C_PITCH_RATE] = { "pitch_rate", ZMP_Q_ANGULAR_RATE, 0 },
+	[C_AZ] = { "az", ZMP_Q_ACCEL, 0 },
+};
+
+const char *const zmp_measured_channels[NCOL + 1] = {
+	"time", "steer", "handwheel", "y_zmp", "roll", "roll_rate", "yaw_rate", "ay",
+	"roll_accel", "yaw_accel", "pitch", "pitch_rate", "az", NULL
+};
+
+/* The five-sample Savitzky-Golay first derivative (quadratic fit) at the
+ * middle sample: (-2 x0 - x1 + x3 + 2 x4) / (10 dt).  Its gain is
+ * 1 - 0.567 (w dt)^2 of the true derivative's: 0.2 % at 1 Hz, 2 % at 3 Hz
+ * sampled at 100 Hz (doc/physics.md §15). */
+static double
+sg_derivative(const double win[5][NCOL], const int idx[5], int c, double dt)
+{
+	return (-2 * win[idx[0]][c] - win[idx[1]][c] + win[idx[3]][c] + 2 * win[idx[4]][c])
+	       / (10 * dt);
+}
+
+/* The analysis state while the log streams. */
+typedef struct mstate {
+	const char *path;
+	const zmp_vehicle *v;
+	const zmp_test *t;
+	zmp_body body;
+	csvlog *r;
+	welch *w;
+	const double *freq;
+	int nf;
+	double win[5][NCOL];   /* the last five samples, a ring */
+	size_t n;              /* samples read */
+	int has[NCOL];
+} mstate;
+
+/* The road-axes a_Gy of a body-fixed lateral accelerometer reading F at
+ * the CG: F = (a_y + g sin phi_t) cos d + (a_z + g cos phi_t) sin d with
+ * d = phi_r - phi_t the roll relative to the road (doc/physics.md §15). */
+static double
+ay_from_accelerometer(double f, double phi_r, double phi_t, double a_z)
+{
+	double d = phi_r - phi_t;
+
+	return (f - (a_z + ZMP_G * cos(phi_t)) * sin(d)) / cos(d) - ZMP_G * sin(phi_t);
+}
+
+/* The middle sample of the window: steer and y_zmp into the estimator. */
+static int
+analyse_middle(mstate *s, zmp_err *err)
+{
+	int idx[5], k;
+	const double *x;
+	double dt = csvlog_dt(s->r), u, y;
+
+	for (k = 0; k < 5; k++)
+		idx[k] = (int)((s->n - 5 + (size_t)k) % 5);
+	x = s->win[idx[2]];
+	u = s->has[C_STEER] ? x[C_STEER] : x[C_HANDWHEEL] / s->v->steering_ratio;
+	if (s->has[C_YZMP]) {
+		y = x[C_YZMP];
+	} else {
+		zmp_kin kin;
+		memset(&kin, 0, sizeof kin);
+		kin.phi_r = x[C_ROLL];
+		kin.phi_t = s->t->bank_angle;
+		kin.p = x[C_ROLL_RATE];
+		kin.pdot = s->has[C_ROLL_ACCEL] ? x[C_ROLL_ACCEL]
+		         : sg_derivative(s->win, idx, C_ROLL_RATE, dt);
+		kin.q = s->has[C_PITCH_RATE] ? x[C_PITCH_RATE] : 0;
+		kin.theta = s->has[C_PITCH] ? x[C_PITCH] : 0;
+		kin.r = x[C_YAW_RATE];
+		kin.rdot = s->has[C_YAW_ACCEL] ? x[C_YAW_ACCEL]
+		         : sg_derivative(s->win, idx, C_YAW_RATE, dt);
+		kin.a_Gz = s->has[C_AZ] ? x[C_AZ] : 0;
+		kin.a_Gy = s->t->measured.ay_kind == ZMP_AY_ACCELEROMETER
+		         ? ay_from_accelerometer(x[C_AY], kin.phi_r, kin.phi_t, kin.a_Gz)
+		         : x[C_AY];
+		if (zmp_eq3(&s->body, &kin, &y) != 0)
+			/* the header is line 1: sample i (from 0) is line i + 2 */
+			return zmp_err_set(err, ZMP_EINPUT, "%s:%zu: the ZMP's normal load reaches "
+			                   "zero here (roll %.4g deg, ay %.4g m/s^2): the vehicle "
+			                   "has tipped over, or a column's unit is wrong", s->path,
+			                   s->n - 3 + 2, kin.phi_r / ZMP_DEG, kin.a_Gy);
+	}
+	welch_push(s->w, u, y);
+	return 0;
+}
+
+/* The channels the header must have (line 1). */
+static int
+check_channels(mstate *s, zmp_err *err)
+{
+	static const int eq3[4] = { C_ROLL, C_ROLL_RATE, C_YAW_RATE, C_AY };
+	int k;
+
+	for (k = 0; k < NCOL; k++)
+		s->has[k] = csvlog_has(s->r, cols[k].name);
+	if (!s->has[C_STEER] && !s->has[C_HANDWHEEL])
+		return zmp_err_set(err, ZMP_EINPUT, "%s:1: no 'steer' column (the road-wheel "
+		                   "angle) or 'handwheel' (divided by steering_ratio)", s->path);
+	if (s->has[C_STEER] && s->has[C_HANDWHEEL])
+		return zmp_err_set(err, ZMP_EINPUT, "%s:1: both 'steer' and 'handwheel': give "
+		                   "one steer column", s->path);
+	if (s->has[C_YZMP])
+		return 0;
+	for (k = 0; k < 4; k++)
+		if (!s->has[eq3[k]])
+			return zmp_err_set(err, ZMP_EINPUT, "%s:1: no '%s' column: without 'y_zmp' "
+			                   "the log needs roll, roll_rate, yaw_rate and ay (eq. 3)",
+			                   s->path, cols[eq3[k]].name);
+	return 0;
+}
+
+/* The estimator, once the first interval is known. */
+static int
+start_welch(mstate *s, zmp_err *err)
+{
+	double dt = csvlog_dt(s->r);
+	size_t seglen = welch_seglen_for(s->t->f_min, dt);
+	int i;
+
+	for (i = 0; i < s->nf; i++)
+		if (!(s->freq[i] < 0.5 / dt))
+			return zmp_err_set(err, ZMP_EINPUT, "%s:3: sampled every %.6g s, the log "
+			                   "holds frequencies below %.6g Hz: f_max = %.6g Hz is "
+			                   "beyond them", s->path, dt, 0.5 / dt, s->freq[s->nf - 1]);
+	s->w = welch_new(s->freq, s->nf, dt, seglen);
+	if (s->w == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", s->path);
+	return 0;
+}
+
+/* Read every sample, analysing as it comes. */
+static int
+stream(mstate *s, zmp_err *err)
+{
+	double row[NCOL];
+	char msg[ZMP_ERR_MAX];
+	int rc;
+
+	while ((rc = csvlog_next(s->r, row, msg, sizeof msg)) == 1) {
+		memcpy(s->win[s->n % 5], row, sizeof row);
+		s->n++;
+		if (s->n == 2 && start_welch(s, err) != 0)
+			return -1;
+		if (s->n >= 5 && analyse_middle(s, err) != 0)
+			return -1;
+	}
+	if (rc < 0)
+		return zmp_err_set(err, ZMP_EINPUT, "%s", msg);
+	return 0;
+}
+
+/* G, gain and coherence at every grid frequency; phases unwrapped from the
+ * lowest valid point as a sweep's are. */
+static void
+fill_points(const mstate *s, zmp_measured *out)
+{
+	double prev = NAN;
+	int i;
+
+	for (i = 0; i < s->nf; i++) {
+		zmp_measured_point *p = &out->points[i];
+		double c;
+		memset(p, 0, sizeof *p);
+		p->freq_hz = s->freq[i];
+		p->gain_db = p->phase_deg = NAN;
+		p->low_coherence = 1;
+		if (welch_result(s->w, i, &p->re, &p->im, &c) != 0 || !(hypot(p->re, p->im) > 0))
+			continue;
+		p->valid = 1;
+		p->coherence = c;
+		p->low_coherence = c < ZMP_MEASURED_COHERENCE_MIN;
+		p->gain_db = 20 * log10(hypot(p->re, p->im));
+		p->phase_deg = atan2(p->im, p->re) * 180 / M_PI;
+		if (isnan(prev)) {
+			if (p->phase_deg <= -180)
+				p->phase_deg += 360;
+		} else {
+			p->phase_deg -= 360 * floor((p->phase_deg - prev + 180) / 360);
+		}
+		prev = p->phase_deg;
+	}
+}
+
+static int
+finish(mstate *s, zmp_measured *out, zmp_err *err)
+{
+	double dt = csvlog_dt(s->r), dur = s->n >= 2 ? (double)(s->n - 1) * dt : 0;
+	double need = 4 / s->t->f_min;
+
+	if (s->n < 2 || dur < need * (1 - 1e-9))
+		return zmp_err_set(err, ZMP_EINPUT, "%s:%zu: the log is %.6g s long: at least "
+		                   "4 periods of f_min = %.6g Hz (%.6g s) are needed", s->path,
+		                   s->n + 1, dur, s->t->f_min, need);
+	if (welch_segments(s->w) < 1)   /* 2 periods a segment, 4 in the log: not reached */
+		return zmp_err_set(err, ZMP_EINPUT, "%s: too short for one Welch segment", s->path);
+	out->points = calloc((size_t)s->nf, sizeof *out->points);
+	if (out->points == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", s->path);
+	out->npoints = s->nf;
+	snprintf(out->file, sizeof out->file, "%s", s->path);
+	snprintf(out->name, sizeof out->name, "%s", s->v->name);
+	out->test = *s->t;
+	out->samples = s->n;
+	out->dt = dt;
+	out->duration_s = dur;
+	out->seglen = welch_seglen_for(s->t->f_min, dt);
+	out->segments = welch_segments(s->w);
+	out->handwheel = s->has[C_HANDWHEEL];
+	out->y_zmp_logged = s->has[C_YZMP];
+	out->roll_accel_derived = !s->has[C_YZMP] && !s->has[C_ROLL_ACCEL];
+	out->yaw_accel_derived = !s->has[C_YZMP] && !s->has[C_YAW_ACCEL];
+	out->ay_kind = s->t->measured.ay_kind;
+	fill_points(s, out);
+	return 0;
+}
+
+int
+measured_analyse(const char *path, const zmp_vehicle *v, const zmp_test *t,
+                 const double *freq_hz, int nf, zmp_measured *out, zmp_err *err)
+{
+	mstate s;
+	zmp_derived d;
+	char msg[ZMP_ERR_MAX];
+	int rc = -1;
+
+	memset(out, 0, sizeof *out);
+	memset(&s, 0, sizeof s);
+	s.path = path;
+	s.v = v;
+	s.t = t;
+	s.freq = freq_hz;
+	s.nf = nf;
+	if (nf < 1)
+		return zmp_err_set(err, ZMP_EINPUT, "%s: no frequencies to estimate at", path);
+	if (vehicle_derive(v, &d, err) != 0)
+		return -1;
+	zmp_body_from_derived(&s.body, &d);
+	if (csvlog_open(path, cols, NCOL, CSVLOG_UNIFORM, &s.r, msg, sizeof msg) != 0)
+		return zmp_err_set(err, ZMP_EINPUT, "%s", msg);
+	if (check_channels(&s, err) == 0 && stream(&s, err) == 0)
+		rc = finish(&s, out, err);
+	csvlog_close(s.r);
+	welch_free(s.w);
+	if (rc != 0)
+		measured_free(out);
+	return rc;
+}
+
+int
+measured_copy(zmp_measured *dst, const zmp_measured *src)
+{
+	*dst = *src;
+	dst->points = NULL;
+	if (src->npoints > 0) {
+		dst->points = malloc((size_t)src->npoints * sizeof *dst->points);
+		if (dst->points == NULL) {
+			memset(dst, 0, sizeof *dst);
+			return -1;
+		}
+		memcpy(dst->points, src->points, (size_t)src->npoints * sizeof *dst->points);
+	}
+	return 0;
+}
+
+void
+measured_free(zmp_measured *m)
+{
+	if (m == NULL)
+		return;
+	free(m->points);
+	memset(m, 0, sizeof *m);
+}
