@@ -7,7 +7,7 @@
  *         [--lines N]
  *
  * The config's model (model.h, through model_init and its rhs: the same
- * equations the sweep runs) is integrated by classical RK4, ten steps a
+ * equations the sweep runs) is integrated by classical RK4, four steps a
  * sample, from its trim under a road-wheel steer about the trim of RMS
  * --rms degrees (default 0.3): a logarithmic chirp from f_min/2 to 2 f_max
  * over the whole log, tapered over its first and last two seconds, or
@@ -38,7 +38,8 @@
 #include "core/zmp.h"
 
 #define NSINES 600
-#define SUBSTEPS 10
+#define SUBSTEPS 4     /* RK4 steps a sample: h |lambda| < 0.03 at 100 Hz */
+#define NHALF (2 * SUBSTEPS)
 
 typedef struct opts {
 	const char *cfg, *out;
@@ -51,6 +52,8 @@ typedef struct opts {
 typedef struct steer {
 	double f0, f1, duration, amp;     /* chirp */
 	double f[NSINES], ph[NSINES], a;  /* random */
+	double c[NSINES], sn[NSINES];     /* random: each sine's phasor now */
+	double rc[NSINES], rs[NSINES];    /* ... and its turn in half an RK4 step */
 	int random;
 	double trim;
 } steer;
@@ -94,23 +97,59 @@ steer_at(const steer *s, double t)
 	return s->trim + s->amp * w * sin(2 * M_PI * s->f0 * (exp(k * t) - 1) / k);
 }
 
+/* The steer at T0 + k DT / NHALF, k = 0..NHALF, into SV (sample number
+ * N).  The random input's 600 sines advance by rotating their phasors,
+ * re-seeded from sin and cos every 64 samples, which keeps the tool fast. */
 static void
-rk4(const zmp_model *m, const steer *s, double *x, double t, double h)
+steer_interval(steer *s, long n, double t0, double dt, double sv[NHALF + 1])
+{
+	int i, k;
+
+	if (!s->random) {
+		for (k = 0; k <= NHALF; k++)
+			sv[k] = steer_at(s, t0 + k * dt / NHALF);
+		return;
+	}
+	for (i = 0; i < NSINES && n % 64 == 0; i++) {
+		double w = 2 * M_PI * s->f[i];
+		s->c[i] = cos(w * t0 + s->ph[i]);
+		s->sn[i] = sin(w * t0 + s->ph[i]);
+		s->rc[i] = cos(w * dt / NHALF);
+		s->rs[i] = sin(w * dt / NHALF);
+	}
+	for (k = 0; k <= NHALF; k++) {
+		double v = 0;
+		for (i = 0; i < NSINES; i++) {
+			double c = s->c[i];
+			v += s->sn[i];
+			if (k == NHALF)
+				continue;   /* the next sample's start */
+			s->c[i] = c * s->rc[i] - s->sn[i] * s->rs[i];
+			s->sn[i] = s->sn[i] * s->rc[i] + c * s->rs[i];
+		}
+		sv[k] = s->trim + s->a * v;
+	}
+}
+
+/* One RK4 step of H with the steer U0 at its start, UM at its middle, U1
+ * at its end. */
+static void
+rk4(const zmp_model *m, double u0, double um, double u1, double *x, double h)
 {
 	double k1[ZMP_MAX_STATE], k2[ZMP_MAX_STATE], k3[ZMP_MAX_STATE], k4[ZMP_MAX_STATE];
 	double y[ZMP_MAX_STATE];
 	int i, n = m->n;
 
-	m->ops->rhs(m, x, steer_at(s, t), k1, NULL, NULL);
+	m->ops->rhs(m, x, u0, k1, NULL, NULL);
 	for (i = 0; i < n; i++)
 		y[i] = x[i] + h / 2 * k1[i];
-	m->ops->rhs(m, y, steer_at(s, t + h / 2), k2, NULL, NULL);
+	m->ops->rhs(m, y, um, k2, NULL, NULL);
 	for (i = 0; i < n; i++)
 		y[i] = x[i] + h / 2 * k2[i];
-	m->ops->rhs(m, y, steer_at(s, t + h / 2), k3, NULL, NULL);
+	m->ops->rhs(m, y, um, k3, NULL, NULL);
 	for (i = 0; i < n; i++)
 		y[i] = x[i] + h * k3[i];
-	m->ops->rhs(m, y, steer_at(s, t + h), k4, NULL, NULL);
+	m->ops->rhs(m, y, u1, k4, NULL, NULL);
 	for (i = 0; i < n; i++)
 		x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
 }
@@ -208,7 +247,7 @@ main(int argc, char **argv)
 	zmp_model m;
 	zmp_body b;
 	steer s;
-	double x[ZMP_MAX_STATE], dt, fmin, fmax, ratio;
+	double x[ZMP_MAX_STATE], dt, fmin, fmax, ratio, sv[NHALF + 1];
 	FILE *f;
 	long i, n;
 	int j;
@@ -260,12 +299,13 @@ main(int argc, char **argv)
 				return 2;
 			continue;
 		}
-		if (sample(f, &o, &m, &b, ratio, x, t, steer_at(&s, t)) != 0) {
+		steer_interval(&s, i, t, dt, sv);
+		if (sample(f, &o, &m, &b, ratio, x, t, sv[0]) != 0) {
 			fprintf(stderr, "mklog: the model tipped over at %g s\n", t);
 			return 2;
 		}
 		for (j = 0; j < SUBSTEPS; j++)
-			rk4(&m, &s, x, t + j * dt / SUBSTEPS, dt / SUBSTEPS);
+			rk4(&m, sv[2 * j], sv[2 * j + 1], sv[2 * j + 2], x, dt / SUBSTEPS);
 	}
 	if (fclose(f) != 0) {
 		perror(o.out);
