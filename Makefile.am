@@ -240,6 +240,9 @@ tests_bench_yardstick_SOURCES = tests/bench/yardstick.c
 tests_bench_yardstick_LDADD = $(GSL_LIBS) $(LIBS)
 tests_bench_sweep_bench_SOURCES = tests/bench/sweep_bench.c
 tests_bench_sweep_bench_LDADD = $(CORE_LIBS)
+EXTRA_PROGRAMS += tests/bench/measured_bench
+tests_bench_measured_bench_SOURCES = tests/bench/measured_bench.c
+tests_bench_measured_bench_LDADD = $(CORE_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS)
 bench: all $(EXTRA_PROGRAMS)
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'

@@ -100,6 +100,22 @@ row "the same, linked against GSL" "$W_emptygsl" "$C_emptygsl" \
 echo
 "$BENCHDIR/sweep_bench" "$CFG" 101 || echo "  (sweep_bench failed)"
 
+# A measured log of 180 s at 100 Hz (tests/mklog, random steer with noise):
+# in process, and the whole process against the same run without it.
+MKLOG=$bindir/tests/mklog
+if [ -x "$MKLOG" ] && [ -x "$BENCHDIR/measured_bench" ] &&
+	"$MKLOG" "$CFG" "$W/log.csv" --input random --noise 1 --duration 180; then
+	echo
+	"$BENCHDIR/measured_bench" "$CFG" "$W/log.csv" 41 || echo "  (measured_bench failed)"
+	if "$BENCHDIR/runner" "$RUNS" "$B -j 1" "$B -j 1 --measured $W/log.csv" >"$W/mtimes"; then
+		set -- $(sed -n 1p "$W/mtimes")
+		w0=$1
+		set -- $(sed -n 2p "$W/mtimes")
+		printf '    whole process, -j 1: %.2f ms without the log, %.2f ms with it (%sx)\n' \
+			"$w0" "$1" "$(ratio "$1" "$w0")"
+	fi
+fi
+
 # Accuracy.
 acc() {
 	"$BIN" --batch --load "$CFG" "$@" 2>"$W/acc.err"
