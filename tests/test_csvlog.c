@@ -263,6 +263,61 @@ test_read_all(void)
 	}
 }
 
+/* Every number reads as strtod reads it, bit for bit: the fast path for
+ * short decimals and the full reader beyond it (long mantissas, large
+ * exponents, leading zeros, signs). */
+static void
+test_numbers_exact(void)
+{
+	static const char *const fixed[] = {
+		"0", "-0", "0.1", "0.3", "1e22", "1e23", "9007199254740993", "123456789012345678",
+		"1234567890123456789", "0.000000000000000000000001", "4.9406564584124654e-300",
+		"2.2250738585072014e-308", "179769313486231570000000000000000", "+7.5", "-.5",
+		"5.", "1E-5", "0.1e+2", "00012.50"
+	};
+	enum { NRAND = 3000 };
+	unsigned long long s = 12345;
+	char (*txt)[40] = malloc((NRAND + 19) * sizeof *txt);
+	csvlog_data d;
+	char err[600];
+	FILE *f;
+	int i, n = 0, bad = 0;
+
+	snprintf(path, sizeof path, "%s/t.csv", dir);
+	f = fopen(path, "w");
+	fprintf(f, "time [s], roll [rad]\n");
+	for (i = 0; i < 19; i++)
+		snprintf(txt[n++], 40, "%s", fixed[i]);
+	for (i = 0; i < NRAND; i++) {
+		int nd, e, k;
+		char digits[24];
+		s = s * 6364136223846793005ull + 1442695040888963407ull;
+		nd = 1 + (int)((s >> 33) % 20);
+		for (k = 0; k < nd; k++) {
+			s = s * 6364136223846793005ull + 1442695040888963407ull;
+			digits[k] = (char)('0' + (s >> 40) % 10);
+		}
+		digits[nd] = '\0';
+		e = (int)((s >> 20) % 61) - 30;
+		snprintf(txt[n++], 40, "%s%.1s.%se%d", (s >> 7) & 1 ? "-" : "", digits,
+		         digits + 1, e);
+	}
+	for (i = 0; i < n; i++)
+		fprintf(f, "%d, %s\n", i, txt[i]);
+	fclose(f);
+	CHECK(csvlog_read_all(path, cols, NCOLS, 0, &d, err, sizeof err) == 0);
+	CHECK(d.n == (size_t)n);
+	for (i = 0; i < n && (size_t)i < d.n; i++) {
+		double want = strtod(txt[i], NULL);
+		if (memcmp(&want, &d.v[i * NCOLS + 2], sizeof want) != 0 && bad++ < 5)
+			fprintf(stderr, "%s: read %.17g, strtod %.17g\n", txt[i],
+			        d.v[i * NCOLS + 2], want);
+	}
+	CHECK(bad == 0);
+	csvlog_data_free(&d);
+	free(txt);
+}
+
 int
 main(void)
 {
@@ -278,6 +333,7 @@ main(void)
 	test_text_errors();
 	test_values();
 	test_read_all();
+	test_numbers_exact();
 	snprintf(path, sizeof path, "%s/t.csv", dir);
 	unlink(path);
 	rmdir(dir);

@@ -323,6 +323,56 @@ csvlog_has(const csvlog *r, const char *name)
 	return 0;
 }
 
+/* The common case of S, a plain decimal of at most 18 significant digits
+ * and a small exponent ("0.01", "-8.222691561e-08"), into *OUT: an integer
+ * mantissa below 2^53 times or over an exact power of ten <= 1e22 is one
+ * correctly rounded operation, the same double strtod gives (Clinger's fast
+ * path).  -1 for anything else, which units_strtod then reads or refuses:
+ * logs are mostly such numbers, and strtod under a C locale was most of a
+ * log's reading time. */
+static int
+fast_number(const char *s, double *out)
+{
+	static const double p10[23] = {
+		1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13,
+		1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
+	};
+	unsigned long long m = 0;
+	int neg = 0, e10 = 0, digits = 0, ex = 0, eneg = 0, ed = 0;
+	double v;
+
+	if (*s == '+' || *s == '-')
+		neg = *s++ == '-';
+	for (; *s >= '0' && *s <= '9'; s++, digits++) {
+		if (m >= 100000000000000000ull)
+			return -1;
+		m = m * 10 + (unsigned)(*s - '0');
+	}
+	if (*s == '.')
+		for (s++; *s >= '0' && *s <= '9'; s++, digits++, e10--) {
+			if (m >= 100000000000000000ull)
+				return -1;
+			m = m * 10 + (unsigned)(*s - '0');
+		}
+	if (digits == 0)
+		return -1;
+	if (*s == 'e' || *s == 'E') {
+		s++;
+		if (*s == '+' || *s == '-')
+			eneg = *s++ == '-';
+		for (; *s >= '0' && *s <= '9' && ed < 4; s++, ed++)
+			ex = ex * 10 + (*s - '0');
+		if (ed == 0)
+			return -1;
+		e10 += eneg ? -ex : ex;
+	}
+	if (*s != '\0' || m > (1ull << 53) || e10 < -22 || e10 > 22)
+		return -1;
+	v = e10 < 0 ? (double)m / p10[-e10] : (double)m * p10[e10];
+	*out = neg ? -v : v;
+	return 0;
+}
+
 /* FIELD of column COL (1-based) as SI into *V. */
 static int
 parse_value(csvlog *r, char *field, int col, double *v, char *err, size_t errlen)
@@ -336,7 +386,7 @@ parse_value(csvlog *r, char *field, int col, double *v, char *err, size_t errlen
 		        fc->name);
 		return -1;
 	}
-	if (units_strtod(s, &x) != 0) {
+	if (fast_number(s, &x) != 0 && units_strtod(s, &x) != 0) {
 		const char *why = "not a number";
 		char t[8];
 		size_t i;
