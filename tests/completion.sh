@@ -102,6 +102,12 @@ offers "--variant: the same" "$Z" --batch --load a.cfg --variant ""
 offers "--load=: the same" "$Z" --load = ""
 want "b.cfg" "base.cfg"
 offers "--load b" "$Z" --load b
+: >"$T/w/sub2/run.csv"
+: >"$T/w/sub2/run.txt"
+want "sub2/run.csv"
+offers "--measured: .csv files" "$Z" --batch --measured sub2/
+rm "$T/w/sub2/run.csv" "$T/w/sub2/run.txt"
+want "b.cfg" "base.cfg"
 offers "--load=b" "$Z" --load = b
 want "sub/c.cfg"
 offers "--load sub/" "$Z" --load sub/
