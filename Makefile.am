@@ -83,7 +83,8 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
 	src/tui/keys.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
-	src/tui/draw_study.c
+	src/tui/draw_study.c \
+	src/tui/measured_view.c src/tui/measured_view.h
 zmptui_designer_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_designer_LDADD = src/tui/libdesigner.a $(FRONT_LIBS) $(NCURSESW_LIBS) \
 	$(READLINE_LIBS)
@@ -183,7 +184,7 @@ tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
-SH_TESTS += tests/measured.sh
+SH_TESTS += tests/measured.sh tests/tui_measured.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 
 # make fuzz: the libFuzzer harness, built by clang straight from the core's

@@ -167,6 +167,14 @@ run "$ZMPTUI" --batch --load "$UNL" --set f_min=0.5 --set points=2 --set f_max=1
 	--measured "$T/sine.csv"
 check "... empty cells in TSV" sh -c "tail -1 '$T/out' | grep -q '	1\$'"
 
+# an export carries it: results.json's block, results.csv's columns
+run "$ZMPTUI" --batch --load "$UNL" --measured "$T/ref.csv" --export "$T/exp"
+check "--export with --measured: exit 0" test "$rc" -eq 0
+check "... results.json has the measured block" grep -q '"measured": {"source": "measured"' "$T/exp/results.json"
+check "... results.csv the measured_ columns" grep -q 'measured_coherence' "$T/exp/results.csv"
+run "$ZMPTUI" --batch --load "$UNL" --measured "$top_srcdir/tests/data/bad/log/nan.csv" --export "$T/exp2"
+check "--export with a bad log: exit 2, no folder" test "$rc" -eq 2 -a ! -e "$T/exp2/results.json"
+
 # ---- bad logs: exit 2, the message, nothing on stdout -------------------------
 for f in "$top_srcdir"/tests/data/bad/log/*.csv; do
 	want="$f:$(cat "${f%.csv}.expect")"

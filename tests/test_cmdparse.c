@@ -56,7 +56,8 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 18);
+	CHECK(n == CMD_COUNT && n == 19);
+	CHECK(cmdparse_lookup("measured") == CMD_MEASURED);
 	CHECK(cmdparse_lookup("study") == CMD_STUDY);
 	CHECK(strcmp(cmdparse_name(0), "set") == 0);
 	CHECK(strcmp(cmdparse_name(CMD_WQ), "wq") == 0);
@@ -106,6 +107,7 @@ test_complete(void)
 	COMPLETES("variant ", COMP_FILE);
 	COMPLETES("w ", COMP_FILE);
 	COMPLETES("study ", COMP_FILE);
+	COMPLETES("measured ", COMP_FILE);
 	COMPLETES("export ", COMP_DIR);
 	COMPLETES("export! ", COMP_DIR);
 	COMPLETES("payload ", COMP_PAYLOAD_VERB);

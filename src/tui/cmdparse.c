@@ -18,6 +18,7 @@ static const char *const cmd_names[CMD_COUNT] = {
 	[CMD_W] = "w", [CMD_EXPORT] = "export", [CMD_EXPORT_FORCE] = "export!",
 	[CMD_HELP] = "help", [CMD_Q] = "q", [CMD_Q_FORCE] = "q!",
 	[CMD_QUIT] = "quit", [CMD_WQ] = "wq", [CMD_STUDY] = "study",
+	[CMD_MEASURED] = "measured",
 };
 
 const char *
@@ -146,6 +147,7 @@ cmdparse_complete(const char *line, size_t start)
 		words[0]++;
 	switch (cmdparse_lookup(words[0])) {
 	case CMD_LOAD: case CMD_VARIANT: case CMD_SAVE: case CMD_W: case CMD_STUDY:
+	case CMD_MEASURED:
 		return COMP_FILE;
 	case CMD_EXPORT: case CMD_EXPORT_FORCE:
 		return COMP_DIR;

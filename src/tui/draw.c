@@ -222,6 +222,8 @@ cell_attr(const tui *t, const plot_cell *c, int *pair)
 	case PLOT_S_LIMIT: *pair = PAIR_ERR; a = A_BOLD; break;
 	case PLOT_S_MARK0: *pair = PAIR_BASE; break;
 	case PLOT_S_MARK1: *pair = PAIR_VAR; break;
+	case PLOT_S_MEASURED: *pair = PAIR_BOTH; a = A_BOLD; break;
+	case PLOT_S_MEASURED_LOW: a = A_DIM; break;
 	default: break;
 	}
 	if (c->cursor && (c->style == PLOT_S_SERIES0 || c->style == PLOT_S_SERIES1 ||

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "tui/draw_int.h"
+#include "tui/measured_view.h"
 #include "tui/plot.h"
 
 typedef enum { PLOT_GAIN, PLOT_PHASE, PLOT_DELTA } plot_kind;
@@ -173,6 +174,8 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	spec.xmin = lo;
 	spec.xmax = hi;
 	spec.cursor_x = tui_cursor_freq(t);
+	plot_mark *mpts = kind != PLOT_DELTA ? measured_points(t, kind == PLOT_PHASE, &spec.npoints) : NULL;
+	spec.points = mpts;
 	if (kind == PLOT_GAIN)
 		mark_gain(t, &spec, y0, x0, w, used, legend_x);
 
@@ -186,6 +189,7 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 		free(xs[k]);
 		free(ys[k]);
 	}
+	free(mpts);
 }
 
 static int
@@ -221,6 +225,7 @@ draw_readout(const tui *t, int y, int x0, int w, int nlines)
 	         p->freq_hz, p->gain_db, p->phase_deg, deg,
 	         p->state == ZMP_PT_SIMULATED ? "(sim)" : p->state == ZMP_PT_FAILED ?
 	         "(failed)" : "(analytic)");
+	measured_readout(t, p->freq_hz, l1, sizeof l1);
 	put_str(t, y, x0 + 1, w - 1, l1, pair_attr(t, PAIR_BASE));
 	if (nlines < 2 || !v->have_res)
 		return;

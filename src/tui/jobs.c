@@ -39,6 +39,7 @@
 #include <unistd.h>
 
 #include "export/export.h"
+#include "tui/measured_view.h"
 
 /* Samples a period in the trace view: the plot is at most a few hundred
  * braille dots wide, and fewer samples mean fewer integrator steps. */
@@ -465,6 +466,8 @@ jobs_export(tui *t, const char *dir, int force)
 		bad = results_vehicle_copy(&j->res.variant, &s->c[SES_VAR].res) != 0 ||
 		      results_delta(&j->res.baseline, &j->res.variant, &j->res.delta) != 0;
 	}
+	if (!bad)   /* the measured log drawn, if one is (results.json/.csv) */
+		bad = measured_attach(t, &j->res) != 0;
 	/* the parameters as shown, unsaved edits included and marked
 	 * (baseline.cfg, variant.cfg): copies, an edit may free the originals */
 	for (int i = 0; i < 2 && !bad; i++)

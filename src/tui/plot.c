@@ -167,6 +167,14 @@ plot_data_range(const plot_spec *spec, double *lo, double *hi)
 			any = 1;
 		}
 	}
+	for (int i = 0; i < spec->npoints; i++) {
+		double x = spec->points[i].x, y = spec->points[i].y;
+		if (!isfinite(y) || x < spec->xmin * (1 - 1e-9) || x > spec->xmax * (1 + 1e-9))
+			continue;
+		a = y < a ? y : a;
+		b = y > b ? y : b;
+		any = 1;
+	}
 	if (!any)
 		return -1;
 	*lo = a;
@@ -580,8 +588,9 @@ static void
 draw_marks(canvas *k)
 {
 	const plot_spec *spec = k->spec;
-	for (int i = 0; i < spec->nmarks && i < PLOT_MAX_LINES; i++) {
-		const plot_mark *m = &spec->mark[i];
+	int nm = spec->nmarks < PLOT_MAX_LINES ? spec->nmarks : PLOT_MAX_LINES;
+	for (int i = 0; i < nm + spec->npoints; i++) {
+		const plot_mark *m = i < nm ? &spec->mark[i] : &spec->points[i - nm];
 		if (!isfinite(m->x) || !isfinite(m->y) || m->x < spec->xmin * (1 - 1e-9) ||
 		    m->x > spec->xmax * (1 + 1e-9) || m->y < k->g.ylo || m->y > k->g.yhi)
 			continue;

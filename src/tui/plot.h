@@ -38,7 +38,9 @@ typedef enum {
 	PLOT_S_CURSOR,     /* the frequency cursor's column */
 	PLOT_S_LIMIT,      /* a reference line (the trace view's +-T/2) */
 	PLOT_S_MARK0,      /* a baseline marker (its correlation window) */
-	PLOT_S_MARK1       /* a variant marker */
+	PLOT_S_MARK1,      /* a variant marker */
+	PLOT_S_MEASURED,   /* a measured log's estimate (plot_spec.points) */
+	PLOT_S_MEASURED_LOW  /* ... where its coherence is low: drawn apart */
 } plot_style;
 
 typedef struct plot_cell {
@@ -99,6 +101,10 @@ typedef struct plot_spec {
 	plot_vline vline[PLOT_MAX_LINES];
 	int nmarks;
 	plot_mark mark[PLOT_MAX_LINES];
+	/* Points drawn one glyph each over the curves, in the y range with
+	 * them (a measured log's estimates: rows_off 0); the caller's array. */
+	int npoints;
+	const plot_mark *points;
 } plot_spec;
 
 typedef struct plot_tick {

@@ -29,6 +29,7 @@
  * then the message, status 2.
  */
 #include "tui/tui_int.h"
+#include "tui/measured_view.h"
 
 #include <curses.h>
 #include <errno.h>
@@ -75,6 +76,7 @@ tui_after_edit(tui *t)
 {
 	if (t->ses.c[SES_VAR].cfg == NULL)
 		t->shown = SES_BASE;
+	measured_refresh(t);   /* eq. 3 and the grid are the baseline's */
 	/* the study's cases are of the parameters before the edit */
 	if (studyjob_cancel(t)) {
 		size_t n = strlen(t->msg);
@@ -611,6 +613,7 @@ tui_run(const zmp_tui_options *o)
 	}
 	jobs_fini(&t);
 	studyjob_fini(&t);
+	measured_fini(&t);
 	cmdline_fini(&t);
 	prompt_drop(&t);
 	term_restore();

@@ -107,6 +107,7 @@ typedef struct tui_trace {
 
 struct tui_jobs;
 struct tui_study;
+struct tui_measured;
 
 typedef struct tui {
 	session ses;
@@ -146,6 +147,7 @@ typedef struct tui {
 	int selfpipe[2];
 	int eof_count;
 	int dirty_screen;
+	struct tui_measured *measured;   /* ':measured FILE' (measured_view.h), or NULL */
 } tui;
 
 /* draw.c: every frame whole from the state, which it only reads (what
