@@ -270,7 +270,8 @@ parse_header(csvlog *r, char *err, size_t errlen)
 			*comma = '\0';
 		if (parse_header_field(r, p, col, err, errlen) != 0)
 			return -1;
-		p = comma + 1;
+		if (comma != NULL)   /* the last field has none (NULL + 1 is UB) */
+			p = comma + 1;
 	}
 	if (r->time_col < 0) {
 		set_err(err, errlen, r, 1, 1, "no 'time' column: the header must name "
