@@ -181,11 +181,17 @@ tests_test_faults_LDADD = $(CORE_LIBS)
 # the fuzz harness itself, over tests/fuzz/regress and the seed corpus
 tests_test_fuzz_regress_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_config.c
 tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
+# the CSV log reader's harness, the same replay over its own corpus
+check_PROGRAMS += tests/test_fuzz_csvlog
+tests_test_fuzz_csvlog_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_csvlog.c
+tests_test_fuzz_csvlog_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CSVLOG
+tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
+EXTRA_DIST += tests/fuzz/csvlog.dict tests/fuzz/regress-csvlog tests/fuzz/seeds-csvlog
 
 # make fuzz: the libFuzzer harness, built by clang straight from the core's
 # sources (the normal build does not need clang).  make fuzz-run FUZZ_TIME=S
@@ -214,17 +220,30 @@ tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
 		$(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
-fuzz: tests/fuzz/fuzz-config
+tests/fuzz/fuzz-csvlog: $(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+fuzz: tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog
 fuzz-run: fuzz
 	@$(MKDIR_P) fuzz-corpus fuzz-artifacts
 	./tests/fuzz/fuzz-config -max_total_time=$(FUZZ_TIME) $(FUZZ_FLAGS) \
 		-dict=$(top_srcdir)/tests/fuzz/config.dict -artifact_prefix=fuzz-artifacts/ \
 		fuzz-corpus $(top_srcdir)/tests/fuzz/seeds $(top_srcdir)/tests/fuzz/regress \
 		$(top_srcdir)/tests/data/bad $(top_srcdir)/share/zmptui/examples
+# the CSV reader for FUZZ_CSV_TIME seconds (a third of the config's by default)
+FUZZ_CSV_TIME = 20
+fuzz-run-csvlog: tests/fuzz/fuzz-csvlog
+	@$(MKDIR_P) fuzz-corpus-csvlog fuzz-artifacts
+	./tests/fuzz/fuzz-csvlog -max_total_time=$(FUZZ_CSV_TIME) $(FUZZ_FLAGS) \
+		-dict=$(top_srcdir)/tests/fuzz/csvlog.dict -artifact_prefix=fuzz-artifacts/ \
+		fuzz-corpus-csvlog $(top_srcdir)/tests/fuzz/seeds-csvlog \
+		$(top_srcdir)/tests/fuzz/regress-csvlog $(top_srcdir)/tests/data/bad/log
 clean-local: clean-fuzz
 clean-fuzz:
-	rm -rf tests/fuzz/fuzz-config fuzz-corpus fuzz-artifacts
-.PHONY: fuzz fuzz-run clean-fuzz
+	rm -rf tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog fuzz-corpus fuzz-corpus-csvlog \
+		fuzz-artifacts
+.PHONY: fuzz fuzz-run fuzz-run-csvlog clean-fuzz
 
 EXTRA_DIST += doc
 

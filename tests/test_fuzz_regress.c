@@ -1,7 +1,9 @@
 /* test_fuzz_regress.c - the fuzz harness (tests/fuzz/fuzz_config.c) over
  * every input the fuzzer once crashed on (tests/fuzz/regress), the seeds it
  * starts from (tests/fuzz/seeds, tests/data/bad, the bundled examples), and
- * any files or folders given as arguments.  Each must return cleanly: the
+ * any files or folders given as arguments.  Built with ZMP_FUZZ_CSVLOG it
+ * is tests/test_fuzz_csvlog: tests/fuzz/fuzz_csvlog.c over
+ * tests/fuzz/regress-csvlog, tests/fuzz/seeds-csvlog and tests/data/bad/log.  Each must return cleanly: the
  * harness abort()s on a broken promise, and a sanitizer build turns memory
  * errors and UB into failures.  make check runs it without arguments.
  */
@@ -112,10 +114,16 @@ run_dir(const char *dir, int required)
 int
 main(int argc, char **argv)
 {
+#ifndef ZMP_FUZZ_CSVLOG
 	static const char *const dirs[] = {
 		"/tests/fuzz/regress", "/tests/fuzz/seeds", "/tests/data/bad",
 		"/tests/data/bad/inc", "/share/zmptui/examples",
 	};
+#else
+	static const char *const dirs[] = {
+		"/tests/fuzz/regress-csvlog", "/tests/fuzz/seeds-csvlog", "/tests/data/bad/log",
+	};
+#endif
 	size_t i;
 	int rc = 0, k;
 
