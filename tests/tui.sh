@@ -100,8 +100,8 @@ wait_re ed 'mass +2553 kg' "Ctrl-C dropped the command line unapplied"
 
 # a word key: + steps through its words (propagation: exact <-> integrate),
 # and the sweep runs again by the other method
-key ed G
-wait_re ed '^>propagation +exact' "G selects the last key, propagation"
+key ed G k
+wait_re ed '^>propagation +exact' "G selects the last key (measured.ay_kind), k goes up to propagation"
 key ed +
 wait_re ed '^>propagation +\*? *integrate' "+ steps a word key to its next word"
 sweep_done ed "the integrator's sweep completes"
@@ -147,8 +147,8 @@ fi
 key va v
 wait_for va "[Variant]" "v shows the variant's parameters"
 wait_re va 'cg_height +0\.9 m' "the variant inherits the baseline's unsaved value"
-# G is the last key (propagation); 13 [test] keys and the payload's 6 above it
-key va G k k k k k k k k k k k k k k k k k k k
+# G is the last key (measured.ay_kind); 14 [test] keys and the payload's 6 above it
+key va G k k k k k k k k k k k k k k k k k k k k
 wait_for va "[payload rack]" "the variant's payload is listed"
 wait_re va '^> +mass +784 kg' "with its values"
 key va v

@@ -436,10 +436,7 @@ static const struct cmd_entry {
 	                "and list them (j/k select, Enter opens a case as the variant, "
 	                "Esc the plots); without FILE, show the loaded study again; an "
 	                "edit or the next :study cancels a running one" },
-	[CMD_MEASURED] = { measured_cmd, "FILE.csv | off", "estimate steer -> y_zmp from a "
-	                   "measured log (CSV with units) and draw it with the baseline: "
-	                   "filled dots, open and dim where the coherence is below 0.8; "
-	                   "off drops it" },
+	[CMD_MEASURED] = { measured_cmd, "FILE | off", "a measured log's estimate on the plots" },
 };
 
 tui_react
