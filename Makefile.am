@@ -27,6 +27,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/atomicfile.c src/core/atomicfile.h \
 	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
 	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h \
+	src/core/chirp.c src/core/chirp.h src/core/chirp_run.c \
 	src/core/measured.c src/core/measured.h
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
@@ -40,6 +41,7 @@ src_report_libreport_a_SOURCES = \
 	src/report/table.c src/report/table.h \
 	src/report/columns.c src/report/columns.h \
 	src/report/results_out.c src/report/results_out.h \
+	src/report/chirp_out.c src/report/chirp_out.h \
 	src/report/measured_out.c src/report/measured_out.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
@@ -115,7 +117,8 @@ check_PROGRAMS = \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
-	tests/test_csvlog tests/test_welch
+	tests/test_csvlog tests/test_welch \
+	tests/test_chirp
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -131,6 +134,8 @@ tests_test_model_SOURCES = tests/test_model.c $(TEST_CORE)
 tests_test_model_LDADD = $(CORE_LIBS)
 tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
+tests_test_chirp_SOURCES = tests/test_chirp.c $(TEST_CORE)
+tests_test_chirp_LDADD = $(CORE_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
@@ -189,6 +194,7 @@ tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
+SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 EXTRA_DIST += tests/fuzz/csvlog.dict tests/fuzz/regress-csvlog tests/fuzz/seeds-csvlog
@@ -215,6 +221,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
 	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
+	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c \
 	$(top_srcdir)/src/core/measured.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
