@@ -71,6 +71,7 @@ src_export_libexport_a_SOURCES = \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
 	src/export/summary.c src/export/params.c src/export/render.c \
+	src/export/measured_files.c \
 	src/export/gnuplot.c src/export/gnuplot.h
 FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
 

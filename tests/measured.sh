@@ -172,6 +172,17 @@ run "$ZMPTUI" --batch --load "$UNL" --measured "$T/ref.csv" --export "$T/exp"
 check "--export with --measured: exit 0" test "$rc" -eq 0
 check "... results.json has the measured block" grep -q '"measured": {"source": "measured"' "$T/exp/results.json"
 check "... results.csv the measured_ columns" grep -q 'measured_coherence' "$T/exp/results.csv"
+check "... measured.dat: the baseline's 30 frequencies" \
+	test "$(grep -vc '^#' "$T/exp/measured.dat")" -eq 30
+check "... its points the JSON's (the first gain)" sh -c "
+	a=\$(awk '!/^#/ { print \$2; exit }' '$T/exp/measured.dat')
+	grep -q \"{\\\"freq_hz\\\": 0.1, \\\"gain_db\\\": \$a,\" '$T/exp/results.json'"
+check "... the gain and phase plots draw both series" sh -c \
+	"grep -q \"measured.dat' using 1:(\\\$5 == 0 ? \\\$2\" '$T/exp/gain.gp' &&
+	 grep -q \"measured.dat' using 1:(\\\$5 != 0 ? \\\$3\" '$T/exp/phase.gp'"
+run "$ZMPTUI" --batch --load "$UNL" --export "$T/exp0"
+check "an export without a log: no measured.dat, no measured series" \
+	sh -c "[ ! -e '$T/exp0/measured.dat' ] && ! grep -q measured '$T/exp0/gain.gp'"
 run "$ZMPTUI" --batch --load "$UNL" --measured "$top_srcdir/tests/data/bad/log/nan.csv" --export "$T/exp2"
 check "--export with a bad log: exit 2, no folder" test "$rc" -eq 2 -a ! -e "$T/exp2/results.json"
 

@@ -36,6 +36,7 @@ write_files(ex *x, const char **stems)
 	int nstems = 0;
 
 	ex_write_points(x, "baseline.dat", "baseline sweep", &r->baseline);
+	ex_write_measured(x);   /* measured.dat when a log is loaded */
 	stems[nstems++] = "gain";
 	stems[nstems++] = "phase";
 	if (r->has_variant) {

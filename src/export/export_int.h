@@ -72,6 +72,12 @@ double ex_trace_peak(const zmp_trace *tr);
 /* ---- scripts.c --------------------------------------------------------- */
 
 void ex_write_bode(ex *x, int phase);
+
+/* ---- measured_files.c: a measured log (results' measured), if any -------- */
+
+void ex_write_measured(ex *x);
+/* Its series appended to a plot command of column COL (2 gain, 3 phase). */
+void ex_plot_measured(ex *x, FILE *fp, int col);
 void ex_write_delta_plot(ex *x);
 void ex_write_trace_plot(ex *x);
 

@@ -281,6 +281,7 @@ ex_write_bode(ex *x, int phase)
 		snprintf(l1, sizeof l1, "%s (linear, analytic)", r->variant.name);
 		gp_put_string(fp, l1);
 	}
+	ex_plot_measured(x, fp, sim);
 	fputc('\n', fp);
 	gp_epilogue(fp);
 	ex_close(x, fp, file);
