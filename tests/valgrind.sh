@@ -64,5 +64,25 @@ if [ -s "$T/vg4.log" ]; then
 else
 	pass
 fi
+# a measured log: a good one (eq. 3, the derivative, Welch) and a bad one
+{
+	echo 'time [s], steer [deg], roll [deg], roll_rate [deg/s], yaw_rate [deg/s], ay [m/s^2]'
+	awk 'BEGIN { for (i = 0; i <= 2100; i++) { t = i * 0.02; s = sin(6.1 * t) + sin(1.3 * t)
+		printf "%.2f, %.6f, %.6f, %.6f, %.6f, %.6f\n", t, s, 0.4 * s, 2 * s, 3 * s, 0.5 * s } }'
+} >"$T/log.csv"
+vg "$T/vg5.log" "$ZMPTUI" --batch --load "$EXAMPLES/gmc2500-unladen.cfg" \
+	--set points=4 --measured "$T/log.csv" --format json >"$T/out" 2>"$T/err"
+rc=$?
+check "valgrind --measured exits 0 (is $rc)" [ "$rc" -eq 0 ]
+check "... and printed the measured block" grep -q '"measured"' "$T/out"
+vg "$T/vg6.log" "$ZMPTUI" --batch --load "$EXAMPLES/gmc2500-unladen.cfg" \
+	--measured "$top_srcdir/tests/data/bad/log/short-line.csv" >"$T/out" 2>"$T/err"
+rc=$?
+check "valgrind bad log exits 2 (is $rc)" [ "$rc" -eq 2 ]
+if [ -s "$T/vg5.log" ] || [ -s "$T/vg6.log" ]; then
+	fail "valgrind reported on a measured log" "$(head -n 30 "$T/vg5.log" "$T/vg6.log")"
+else
+	pass
+fi
 
 finish
