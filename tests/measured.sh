@@ -65,6 +65,41 @@ acc_case unladen-random "$UNL" --input random --noise 1 --
 acc_case loaded-chirp "$LOD" --input chirp --noise 0.5 --duration 600 --
 acc_case loaded-random "$LOD" --input random --noise 0.5 --duration 600 -- --set f_min=0.05
 
+# y_cop from logged wheel loads against its analytic response (lin_cop_*)
+cop_accuracy() {
+	awk -F'\t' '
+	NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+	{
+		coh = $c["measured_cop_coherence"]
+		if (coh == "" || coh <= 0.9) next
+		dg = $c["measured_cop_gain_db"] - $c["lin_cop_gain_db"]
+		dp = $c["measured_cop_phase_deg"] - $c["lin_cop_phase_deg"]
+		while (dp > 180) dp -= 360
+		while (dp <= -180) dp += 360
+		n++
+		if (dg > 0.5 || dg < -0.5 || dp > 5 || dp < -5)
+			printf "FAIL f = %s Hz: y_cop gain %+.3f dB, phase %+.2f deg\n", $1, dg, dp
+		else
+			print "ok " $1
+	}
+	END { if (n < 25) printf "FAIL only %d points with coherence > 0.9\n", n }' "$1"
+}
+"$MKLOG" "$UNL" "$T/cop-u.csv" --input random --noise 1 --loads
+run "$ZMPTUI" --batch --load "$UNL" --measured "$T/cop-u.csv"
+cop_accuracy "$T/out" >"$T/acc"
+tally "wheel loads, unladen, random: y_cop within 0.5 dB / 5 deg where coherence > 0.9" "$T/acc"
+accuracy "$T/out" >"$T/acc"
+tally "... and y_zmp as without them" "$T/acc"
+"$MKLOG" "$LOD" "$T/cop-l.csv" --input chirp --noise 0.5 --duration 600 --loads
+run "$ZMPTUI" --batch --load "$LOD" --measured "$T/cop-l.csv" --format json
+check "wheel loads: JSON points carry cop_gain_db, cop_phase_deg, cop_coherence" \
+	grep -q '"low_coherence": [a-z]*, "cop_gain_db": [0-9.e-]*, "cop_phase_deg": [0-9.e-]*, "cop_coherence": ' "$T/out"
+run "$ZMPTUI" --batch --load "$LOD" --measured "$T/cop-l.csv"
+cop_accuracy "$T/out" >"$T/acc"
+tally "wheel loads, loaded, chirp: y_cop within 0.5 dB / 5 deg where coherence > 0.9" "$T/acc"
+run "$ZMPTUI" --batch --load "$UNL" --measured "$T/unladen-random.csv" --format json
+check "without wheel loads: no cop keys" sh -c "! grep -q cop_coherence '$T/out'"
+
 # ---- the same run in other channels: the same estimate ---------------------
 # columns: measured_gain_db, measured_phase_deg, measured_coherence of a TSV
 est() {

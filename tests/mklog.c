@@ -4,7 +4,7 @@
  *   mklog CONFIG OUT.csv [--input chirp|random] [--duration S] [--rate HZ]
  *         [--rms DEG] [--noise LEVEL] [--seed N] [--y-zmp] [--accel]
  *         [--handwheel] [--accelerometer] [--ay-in-g] [--units rad]
- *         [--lines N]
+ *         [--loads] [--lines N]
  *
  * The config's model (model.h, through model_init and its rhs: the same
  * equations the sweep runs) is integrated by classical RK4, four steps a
@@ -17,7 +17,8 @@
  * eq. 3 states: roll (absolute), roll_rate, yaw_rate, ay (kinematic, or
  * with --accelerometer what a body-fixed lateral accelerometer at the CG
  * reads), with --accel also roll_accel and yaw_accel, or with --y-zmp
- * y_zmp itself (eq. 3 of the model's states).  --noise LEVEL adds white
+ * y_zmp itself (eq. 3 of the model's states); with --loads also the four
+ * wheel loads fz_fl, fz_fr, fz_rl, fz_rr [N] (zmp_kin.Fz; noise 10 N).  --noise LEVEL adds white
  * Gaussian noise of LEVEL x (0.01 deg, 0.05 deg/s, 0.01 m/s^2, 1 mm) to
  * the measured channels (not to the steer).  --lines N instead writes N
  * lines of the same columns quickly (a constant state; for the memory
@@ -43,7 +44,7 @@
 
 typedef struct opts {
 	const char *cfg, *out;
-	int random, y_zmp, accel, handwheel, accelerometer, ay_in_g, rad;
+	int random, y_zmp, accel, handwheel, accelerometer, ay_in_g, rad, loads;
 	double duration, rate, rms_deg, noise;
 	unsigned long seed;
 	long lines;
@@ -175,6 +176,7 @@ parse(opts *o, int argc, char **argv)
 		else if (strcmp(a, "--handwheel") == 0) o->handwheel = 1;
 		else if (strcmp(a, "--accelerometer") == 0) o->accelerometer = 1;
 		else if (strcmp(a, "--ay-in-g") == 0) o->ay_in_g = 1;
+		else if (strcmp(a, "--loads") == 0) o->loads = 1;
 		else if (v == NULL) return -1;
 		else if (strcmp(a, "--input") == 0 && (strcmp(v, "chirp") == 0 || strcmp(v, "random") == 0))
 			o->random = strcmp(v, "random") == 0, i++;
@@ -196,6 +198,8 @@ header(FILE *f, const opts *o)
 	const char *ang = o->rad ? "rad" : "deg", *rate = o->rad ? "rad/s" : "deg/s";
 
 	fprintf(f, "time [s], %s [%s]", o->handwheel ? "handwheel" : "steer", ang);
+	if (o->loads)
+		fprintf(f, ", fz_fl [N], fz_fr [N], fz_rl [N], fz_rr [N]");
 	if (o->y_zmp) {
 		fprintf(f, ", y_zmp [mm]\n");
 		return;
@@ -218,6 +222,8 @@ sample(FILE *f, const opts *o, const zmp_model *m, const zmp_body *b, double rat
 	if (m->ops->rhs(m, x, delta, dx, &k, NULL) != 0 || zmp_eq3(b, &k, &y) != 0)
 		return -1;
 	fprintf(f, "%.6f, %.10g", t, delta * sc * (o->handwheel ? ratio : 1));
+	for (int w = 0; o->loads && w < ZMP_NWHEELS; w++)
+		fprintf(f, ", %.10g", k.Fz[w] + n * 10 * gauss());
 	if (o->y_zmp) {
 		fprintf(f, ", %.10g\n", (y + n * 1e-3 * gauss()) * 1e3);
 		return 0;

@@ -14,12 +14,14 @@
 #include <string.h>
 
 #include "core/csvlog.h"
+#include "core/model.h"
 #include "core/vehicle.h"
 #include "core/welch.h"
 #include "core/zmp.h"
 
 enum { C_TIME, C_STEER, C_HANDWHEEL, C_YZMP, C_ROLL, C_ROLL_RATE, C_YAW_RATE, C_AY,
-       C_ROLL_ACCEL, C_YAW_ACCEL, C_PITCH, C_PITCH_RATE, C_AZ, NCOL };
+       C_ROLL_ACCEL, C_YAW_ACCEL, C_PITCH, C_PITCH_RATE, C_AZ,
+       C_FZ_FL, C_FZ_FR, C_FZ_RL, C_FZ_RR, NCOL };
 
 /* doc/config.md §7: angles default to degrees like the .cfg keys, time to
  * seconds and y_zmp to metres; rates and accelerations need their unit
@@ -38,11 +40,17 @@ static const csvlog_column cols[NCOL] = {
 	[C_PITCH] = { "pitch", ZMP_Q_ANGLE, ZMP_DEG },
 	[C_PITCH_RATE] = { "pitch_rate", ZMP_Q_ANGULAR_RATE, 0 },
 	[C_AZ] = { "az", ZMP_Q_ACCEL, 0 },
+	/* wheel loads normal to the road, in zmp_kin.Fz's order: y_cop */
+	[C_FZ_FL] = { "fz_fl", ZMP_Q_FORCE, 0 },
+	[C_FZ_FR] = { "fz_fr", ZMP_Q_FORCE, 0 },
+	[C_FZ_RL] = { "fz_rl", ZMP_Q_FORCE, 0 },
+	[C_FZ_RR] = { "fz_rr", ZMP_Q_FORCE, 0 },
 };
 
 const char *const zmp_measured_channels[NCOL + 1] = {
 	"time", "steer", "handwheel", "y_zmp", "roll", "roll_rate", "yaw_rate", "ay",
-	"roll_accel", "yaw_accel", "pitch", "pitch_rate", "az", NULL
+	"roll_accel", "yaw_accel", "pitch", "pitch_rate", "az", "fz_fl", "fz_fr", "fz_rl",
+	"fz_rr", NULL
 };
 
 /* The five-sample Savitzky-Golay first derivative (quadratic fit) at the
@@ -62,8 +70,10 @@ typedef struct mstate {
 	const zmp_vehicle *v;
 	const zmp_test *t;
 	zmp_body body;
+	zmp_model model;       /* for model_y_cop: the track and the load rule */
 	csvlog *r;
 	welch *w;
+	welch *wc;             /* steer -> y_cop, with the wheel loads */
 	const double *freq;
 	int nf;
 	double win[5][NCOL];   /* the last five samples, a ring */
@@ -121,6 +131,13 @@ analyse_middle(mstate *s, zmp_err *err)
 			                   s->n - 3 + 2, kin.phi_r / ZMP_DEG, kin.a_Gy);
 	}
 	welch_push(s->w, u, y);
+	if (s->wc != NULL) {
+		zmp_kin kin;
+		memset(&kin, 0, sizeof kin);
+		for (k = 0; k < ZMP_NWHEELS; k++)
+			kin.Fz[k] = x[C_FZ_FL + k];
+		welch_push(s->wc, u, model_y_cop(&s->model, &kin));
+	}
 	return 0;
 }
 
@@ -139,6 +156,12 @@ check_channels(mstate *s, zmp_err *err)
 	if (s->has[C_STEER] && s->has[C_HANDWHEEL])
 		return zmp_err_set(err, ZMP_EINPUT, "%s:1: both 'steer' and 'handwheel': give "
 		                   "one steer column", s->path);
+	for (k = C_FZ_FL; k <= C_FZ_RR; k++)
+		if (!s->has[k] && (s->has[C_FZ_FL] || s->has[C_FZ_FR] || s->has[C_FZ_RL]
+		                   || s->has[C_FZ_RR]))
+			return zmp_err_set(err, ZMP_EINPUT, "%s:1: no '%s' column: wheel loads "
+			                   "need all four, fz_fl, fz_fr, fz_rl and fz_rr", s->path,
+			                   cols[k].name);
 	if (s->has[C_YZMP])
 		return 0;
 	for (k = 0; k < 4; k++)
@@ -163,7 +186,9 @@ start_welch(mstate *s, zmp_err *err)
 			                   "holds frequencies below %.6g Hz: f_max = %.6g Hz is "
 			                   "beyond them", s->path, dt, 0.5 / dt, s->freq[s->nf - 1]);
 	s->w = welch_new(s->freq, s->nf, dt, seglen);
-	if (s->w == NULL)
+	if (s->has[C_FZ_FL])
+		s->wc = welch_new(s->freq, s->nf, dt, seglen);
+	if (s->w == NULL || (s->has[C_FZ_FL] && s->wc == NULL))
 		return zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", s->path);
 	return 0;
 }
@@ -189,35 +214,49 @@ stream(mstate *s, zmp_err *err)
 	return 0;
 }
 
-/* G, gain and coherence at every grid frequency; phases unwrapped from the
- * lowest valid point as a sweep's are. */
+/* Estimate I of W as gain and phase; the phase unwrapped against *PREV
+ * (NAN: the first, in (-180, 180]) as a sweep's are.  0, or -1 with no
+ * estimate there. */
+static int
+estimate(const welch *w, int i, double *prev, double *re, double *im, double *gain,
+         double *phase, double *coh)
+{
+	if (welch_result(w, i, re, im, coh) != 0 || !(hypot(*re, *im) > 0))
+		return -1;
+	*gain = 20 * log10(hypot(*re, *im));
+	*phase = atan2(*im, *re) * 180 / M_PI;
+	if (isnan(*prev)) {
+		if (*phase <= -180)
+			*phase += 360;
+	} else {
+		*phase -= 360 * floor((*phase - *prev + 180) / 360);
+	}
+	*prev = *phase;
+	return 0;
+}
+
+/* G, gain and coherence at every grid frequency (y_cop's too with loads). */
 static void
 fill_points(const mstate *s, zmp_measured *out)
 {
-	double prev = NAN;
+	double prev = NAN, cprev = NAN, re, im;
 	int i;
 
 	for (i = 0; i < s->nf; i++) {
 		zmp_measured_point *p = &out->points[i];
-		double c;
 		memset(p, 0, sizeof *p);
 		p->freq_hz = s->freq[i];
-		p->gain_db = p->phase_deg = NAN;
-		p->low_coherence = 1;
-		if (welch_result(s->w, i, &p->re, &p->im, &c) != 0 || !(hypot(p->re, p->im) > 0))
-			continue;
-		p->valid = 1;
-		p->coherence = c;
-		p->low_coherence = c < ZMP_MEASURED_COHERENCE_MIN;
-		p->gain_db = 20 * log10(hypot(p->re, p->im));
-		p->phase_deg = atan2(p->im, p->re) * 180 / M_PI;
-		if (isnan(prev)) {
-			if (p->phase_deg <= -180)
-				p->phase_deg += 360;
-		} else {
-			p->phase_deg -= 360 * floor((p->phase_deg - prev + 180) / 360);
-		}
-		prev = p->phase_deg;
+		p->gain_db = p->phase_deg = p->cop_gain_db = p->cop_phase_deg = NAN;
+		p->valid = estimate(s->w, i, &prev, &p->re, &p->im, &p->gain_db, &p->phase_deg,
+		                    &p->coherence) == 0;
+		if (!p->valid)
+			p->re = p->im = p->coherence = 0;
+		p->low_coherence = !p->valid || p->coherence < ZMP_MEASURED_COHERENCE_MIN;
+		if (s->wc != NULL)
+			p->cop_valid = estimate(s->wc, i, &cprev, &re, &im, &p->cop_gain_db,
+			                        &p->cop_phase_deg, &p->cop_coherence) == 0;
+		if (!p->cop_valid)
+			p->cop_coherence = 0;
 	}
 }
 
@@ -250,6 +289,7 @@ finish(mstate *s, zmp_measured *out, zmp_err *err)
 	out->roll_accel_derived = !s->has[C_YZMP] && !s->has[C_ROLL_ACCEL];
 	out->yaw_accel_derived = !s->has[C_YZMP] && !s->has[C_YAW_ACCEL];
 	out->ay_kind = s->t->measured.ay_kind;
+	out->has_cop = s->wc != NULL;
 	fill_points(s, out);
 	return 0;
 }
@@ -272,7 +312,8 @@ measured_analyse(const char *path, const zmp_vehicle *v, const zmp_test *t,
 	s.nf = nf;
 	if (nf < 1)
 		return zmp_err_set(err, ZMP_EINPUT, "%s: no frequencies to estimate at", path);
-	if (vehicle_derive(v, &d, err) != 0)
+	if (vehicle_derive(v, &d, err) != 0
+	    || model_init(&s.model, model_find(zmp_model_words[t->model]), &d, t, err) != 0)
 		return -1;
 	zmp_body_from_derived(&s.body, &d);
 	if (csvlog_open(path, cols, NCOL, CSVLOG_UNIFORM, &s.r, msg, sizeof msg) != 0)
@@ -281,6 +322,7 @@ measured_analyse(const char *path, const zmp_vehicle *v, const zmp_test *t,
 		rc = finish(&s, out, err);
 	csvlog_close(s.r);
 	welch_free(s.w);
+	welch_free(s.wc);
 	if (rc != 0)
 		measured_free(out);
 	return rc;

@@ -32,6 +32,10 @@ typedef struct zmp_measured_point {
 	double phase_deg;      /* unwrapped over the grid like a sweep's (NAN when !valid) */
 	double coherence;      /* gamma^2 in [0, 1] (0 when !valid) */
 	int low_coherence;     /* coherence < ZMP_MEASURED_COHERENCE_MIN, or !valid */
+	/* y_cop's response from the logged wheel loads (zmp_measured.has_cop),
+	 * as above: NAN and coherence 0 where there is no estimate */
+	int cop_valid;
+	double cop_gain_db, cop_phase_deg, cop_coherence;
 } zmp_measured_point;
 
 typedef struct zmp_measured {
@@ -48,6 +52,8 @@ typedef struct zmp_measured {
 	int roll_accel_derived;    /* roll_accel, yaw_accel differentiated (no column) */
 	int yaw_accel_derived;
 	zmp_ay_kind ay_kind;       /* as the config says */
+	int has_cop;               /* the log has the four wheel loads fz_*: the
+	                            * points carry y_cop's response too */
 	int npoints;
 	zmp_measured_point *points;
 } zmp_measured;

@@ -329,3 +329,23 @@ report_measured_value(const zmp_measured_point *p, int k)
 	default: return p->low_coherence;
 	}
 }
+
+static const char *const measured_cop_keys[REPORT_NMEASURED_COP] = {
+	"cop_gain_db", "cop_phase_deg", "cop_coherence"
+};
+
+const char *
+report_measured_cop_key(int k)
+{
+	return measured_cop_keys[k];
+}
+
+double
+report_measured_cop_value(const zmp_measured_point *p, int k)
+{
+	switch (k) {
+	case 0: return p->cop_valid ? p->cop_gain_db : NAN;
+	case 1: return p->cop_valid ? p->cop_phase_deg : NAN;
+	default: return p->cop_coherence;
+	}
+}

@@ -100,5 +100,10 @@ const char *report_measured_key(int k);  /* freq_hz gain_db phase_deg coherence 
 const char *report_measured_unit(int k);
 double report_measured_value(const zmp_measured_point *p, int k);
 #define REPORT_MEASURED_LOW 4   /* the index of low_coherence (a boolean) */
+/* ... and with the log's wheel loads (zmp_measured.has_cop), after them:
+ * cop_gain_db cop_phase_deg cop_coherence (y_cop's response) */
+#define REPORT_NMEASURED_COP 3
+const char *report_measured_cop_key(int k);
+double report_measured_cop_value(const zmp_measured_point *p, int k);
 
 #endif

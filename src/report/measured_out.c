@@ -48,7 +48,7 @@ json_log(FILE *fp, const zmp_measured *m)
 }
 
 static void
-json_point(FILE *fp, const zmp_measured_point *p)
+json_point(FILE *fp, const zmp_measured_point *p, int cop)
 {
 	int k;
 
@@ -63,6 +63,15 @@ json_point(FILE *fp, const zmp_measured_point *p)
 			fprintf(fp, "\"%s\": null", report_measured_key(k));
 		else
 			report_json_pair(fp, report_measured_key(k), v);
+	}
+	for (k = 0; cop && k < REPORT_NMEASURED_COP; k++) {
+		double v = report_measured_cop_value(p, k);
+		if (!isfinite(v))
+			fprintf(fp, ", \"%s\": null", report_measured_cop_key(k));
+		else {
+			fputs(", ", fp);
+			report_json_pair(fp, report_measured_cop_key(k), v);
+		}
 	}
 	fputc('}', fp);
 }
@@ -83,7 +92,7 @@ report_measured_json(FILE *fp, const zmp_measured *m)
 	fputs(", \"points\": [", fp);
 	for (i = 0; i < m->npoints; i++) {
 		fputs(i ? ",\n    " : "\n    ", fp);
-		json_point(fp, &m->points[i]);
+		json_point(fp, &m->points[i], m->has_cop);
 	}
 	fputs("]}", fp);
 }
@@ -95,9 +104,12 @@ measured_name(int k)
 }
 
 void
-report_measured_header(FILE *fp, char sep)
+report_measured_header(FILE *fp, char sep, const zmp_measured *m)
 {
 	report_table_header(fp, sep, "measured_", measured_name, 1, REPORT_NMEASURED, 1);
+	if (m->has_cop)
+		report_table_header(fp, sep, "measured_", report_measured_cop_key, 0,
+		                    REPORT_NMEASURED_COP, 1);
 }
 
 void
@@ -112,6 +124,12 @@ report_measured_cells(FILE *fp, char sep, const zmp_measured *m, double f)
 	for (k = 1; k < REPORT_NMEASURED; k++) {
 		if (p)
 			report_table_cell(fp, sep, 0, report_measured_value(p, k));
+		else
+			report_table_empty(fp, sep);
+	}
+	for (k = 0; m->has_cop && k < REPORT_NMEASURED_COP; k++) {
+		if (p)
+			report_table_cell(fp, sep, 0, report_measured_cop_value(p, k));
 		else
 			report_table_empty(fp, sep);
 	}

@@ -15,8 +15,9 @@
 /* ',\n "measured": {...}' (the separator first: it follows another block). */
 void report_measured_json(FILE *fp, const zmp_measured *m);
 
-/* The measured_ column names, each after a separator (a header begun). */
-void report_measured_header(FILE *fp, char sep);
+/* The measured_ column names, each after a separator (a header begun);
+ * measured_cop_* too when M has the wheel loads. */
+void report_measured_header(FILE *fp, char sep, const zmp_measured *m);
 
 /* The cells of the row at frequency F: the measured point there (the grids
  * are the same config's), else empty cells. */

@@ -350,7 +350,7 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 	if (r->has_variant && report_chirp_has(&r->variant))
 		report_chirp_header(fp, sep, "variant_");
 	if (r->measured)
-		report_measured_header(fp, sep);
+		report_measured_header(fp, sep, r->measured);
 	fputc('\n', fp);
 	for (i = 0; i < r->baseline.npoints; i++) {
 		const zmp_point *p = &r->baseline.points[i];

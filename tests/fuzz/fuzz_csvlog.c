@@ -48,7 +48,8 @@ static const csvlog_column cols[] = {
 	{ "yaw_rate", ZMP_Q_ANGULAR_RATE, 0 }, { "ay", ZMP_Q_ACCEL, 0 },
 	{ "roll_accel", ZMP_Q_ANGULAR_ACCEL, 0 }, { "yaw_accel", ZMP_Q_ANGULAR_ACCEL, 0 },
 	{ "pitch", ZMP_Q_ANGLE, ZMP_DEG }, { "pitch_rate", ZMP_Q_ANGULAR_RATE, 0 },
-	{ "az", ZMP_Q_ACCEL, 0 },
+	{ "az", ZMP_Q_ACCEL, 0 }, { "fz_fl", ZMP_Q_FORCE, 0 }, { "fz_fr", ZMP_Q_FORCE, 0 },
+	{ "fz_rl", ZMP_Q_FORCE, 0 }, { "fz_rr", ZMP_Q_FORCE, 0 },
 };
 #define NCOLS ((int)(sizeof cols / sizeof cols[0]))
 
@@ -188,6 +189,9 @@ check_measured(void)
 			die("the low-coherence flag", NULL);
 		if (p->valid && (!isfinite(p->gain_db) || !isfinite(p->phase_deg)))
 			die("a valid point that is not finite", NULL);
+		if (p->cop_valid && (!m.has_cop || !isfinite(p->cop_gain_db)
+		                     || !(p->cop_coherence >= 0 && p->cop_coherence <= 1)))
+			die("a y_cop estimate without loads, or not finite", NULL);
 	}
 	measured_free(&m);
 }
