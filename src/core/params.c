@@ -23,6 +23,7 @@ zmp_sweep_time_default(zmp_estimator e)
 		return 20;
 	}
 }
+const char *const zmp_ay_kind_words[] = { "kinematic", "accelerometer", NULL };
 
 void
 zmp_test_defaults(zmp_test *t)

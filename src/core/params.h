@@ -79,6 +79,15 @@ typedef enum { ZMP_MODEL_YAWROLL = 0, ZMP_MODEL_YAWROLL_MF = 1 } zmp_model_kind;
 typedef enum { ZMP_EXC_SINE = 0, ZMP_EXC_CHIRP = 1 } zmp_excitation;
 typedef enum { ZMP_SWEEP_LOG = 0, ZMP_SWEEP_LINEAR = 1 } zmp_sweep_law;
 typedef enum { ZMP_EST_RATIO = 0, ZMP_EST_STFT = 1, ZMP_EST_H1 = 2 } zmp_estimator;
+/* How a measured log's lateral acceleration was taken (doc/physics.md
+ * §15): the CG's kinematic a_Gy in road axes, or a body-fixed lateral
+ * accelerometer at the CG (gravity and roll in it). */
+typedef enum { ZMP_AY_KINEMATIC = 0, ZMP_AY_ACCELEROMETER = 1 } zmp_ay_kind;
+
+/* The [measured] section: how a log (--measured, :measured) is read. */
+typedef struct zmp_measured_opts {
+	zmp_ay_kind ay_kind;
+} zmp_measured_opts;
 
 typedef struct zmp_test {
 	double speed;            /* U, m/s */
@@ -99,6 +108,7 @@ typedef struct zmp_test {
 	double sweep_time;       /* s: the sweep itself, tapers included */
 	zmp_estimator estimator;
 	zmp_numlist amplitudes;  /* rad: the amplitude family's steers; n 0: none */
+	zmp_measured_opts measured;  /* the [measured] section (doc/config.md §7) */
 } zmp_test;
 
 /* The words a config file and the outputs use for the enums above, indexed
@@ -115,6 +125,7 @@ extern const char *const zmp_estimator_words[];
  * (doc/physics.md §14: ratio is exact at any sweep rate, stft's bias sets
  * its default, h1 needs segments enough to average). */
 double zmp_sweep_time_default(zmp_estimator e);
+extern const char *const zmp_ay_kind_words[];
 
 /* The [test] defaults (doc/config.md §2). */
 void zmp_test_defaults(zmp_test *t);

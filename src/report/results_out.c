@@ -7,6 +7,7 @@
 #include "report/chirp_out.h"
 #include "report/columns.h"
 #include "report/json.h"
+#include "report/measured_out.h"
 #include "report/number.h"
 #include "report/table.h"
 #include "report/version.h"
@@ -253,6 +254,8 @@ json_results(FILE *fp, const zmp_results *r, int full)
 		if (full)
 			json_delta(fp, &r->delta);
 	}
+	if (full && r->measured)
+		report_measured_json(fp, r->measured);
 	fputs("}\n", fp);
 }
 
@@ -346,6 +349,8 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 		report_chirp_header(fp, sep, NULL);
 	if (r->has_variant && report_chirp_has(&r->variant))
 		report_chirp_header(fp, sep, "variant_");
+	if (r->measured)
+		report_measured_header(fp, sep, r->measured);
 	fputc('\n', fp);
 	for (i = 0; i < r->baseline.npoints; i++) {
 		const zmp_point *p = &r->baseline.points[i];
@@ -367,6 +372,8 @@ table_results(FILE *fp, char sep, const zmp_results *r)
 		if (r->has_variant && report_chirp_has(&r->variant))
 			report_chirp_cells(fp, sep, results_point_at(&r->variant, p->freq_hz, &q) == 0
 			                            ? &q : NULL);
+		if (r->measured)
+			report_measured_cells(fp, sep, r->measured, p->freq_hz);
 		fputc('\n', fp);
 	}
 }

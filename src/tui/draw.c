@@ -229,6 +229,8 @@ cell_attr(const tui *t, const plot_cell *c, int *pair)
 	case PLOT_S_LIMIT: *pair = PAIR_ERR; a = A_BOLD; break;
 	case PLOT_S_MARK0: *pair = PAIR_BASE; break;
 	case PLOT_S_MARK1: *pair = PAIR_VAR; break;
+	case PLOT_S_MEASURED: *pair = PAIR_BOTH; a = A_BOLD; break;
+	case PLOT_S_MEASURED_LOW: a = A_DIM; break;
 	default:
 		if (c->style >= PLOT_S_EXTRA0 && c->style < PLOT_S_EXTRA0 + PLOT_NEXTRA) {
 			*pair = PAIR_EXTRA0 + (c->style - PLOT_S_EXTRA0);

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "tui/draw_int.h"
+#include "tui/measured_view.h"
 #include "tui/plot.h"
 
 typedef enum { PLOT_GAIN, PLOT_PHASE, PLOT_DELTA } plot_kind;
@@ -218,6 +219,8 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	spec.xmin = lo;
 	spec.xmax = hi;
 	spec.cursor_x = tui_cursor_freq(t);
+	plot_mark *mpts = kind != PLOT_DELTA ? measured_points(t, kind == PLOT_PHASE, &spec.npoints) : NULL;
+	spec.points = mpts;
 	if (kind == PLOT_GAIN)
 		mark_gain(t, &spec, y0, x0, w, used, legend_x);
 
@@ -235,6 +238,7 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 		free(xs[k]);
 		free(ys[k]);
 	}
+	free(mpts);
 }
 
 static int
@@ -272,6 +276,7 @@ draw_readout(const tui *t, int y, int x0, int w, int nlines)
 	         "(failed)" : "(analytic)");
 	if (b->res.test.excitation == ZMP_EXC_CHIRP && p->state == ZMP_PT_SIMULATED)
 		snprintf(l1 + strlen(l1), sizeof l1 - strlen(l1), "  coherence %.3f", p->coherence);
+	measured_readout(t, p->freq_hz, l1, sizeof l1);
 	put_str(t, y, x0 + 1, w - 1, l1, pair_attr(t, PAIR_BASE));
 	if (nlines < 2 || !v->have_res)
 		return;

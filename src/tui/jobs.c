@@ -40,6 +40,7 @@
 
 #include "export/export.h"
 #include "tui/ampjob.h"
+#include "tui/measured_view.h"
 
 /* Samples a period in the trace view: the plot is at most a few hundred
  * braille dots wide, and fewer samples mean fewer integrator steps. */
@@ -487,6 +488,8 @@ jobs_export(tui *t, const char *dir, int force)
 	}
 	/* the amplitude views' family and critical steer, when computed */
 	bad = bad || ampjob_export_add(t, &j->res) != 0;
+	if (!bad)   /* the measured log drawn, if one is (results.json/.csv) */
+		bad = measured_attach(t, &j->res) != 0;
 	/* the parameters as shown, unsaved edits included and marked
 	 * (baseline.cfg, variant.cfg): copies, an edit may free the originals */
 	for (int i = 0; i < 2 && !bad; i++)

@@ -46,7 +46,9 @@ typedef enum {
 	PLOT_S_EXTRA2,
 	PLOT_S_EXTRA3,
 	PLOT_S_EXTRA4,
-	PLOT_S_EXTRA5
+	PLOT_S_EXTRA5,
+	PLOT_S_MEASURED,   /* a measured log's estimate (plot_spec.points) */
+	PLOT_S_MEASURED_LOW  /* ... where its coherence is low: drawn apart */
 } plot_style;
 #define PLOT_NEXTRA 6
 
@@ -108,6 +110,10 @@ typedef struct plot_spec {
 	plot_vline vline[PLOT_MAX_LINES];
 	int nmarks;
 	plot_mark mark[PLOT_MAX_LINES];
+	/* Points drawn one glyph each over the curves, in the y range with
+	 * them (a measured log's estimates: rows_off 0); the caller's array. */
+	int npoints;
+	const plot_mark *points;
 } plot_spec;
 
 typedef struct plot_tick {

@@ -109,6 +109,7 @@ typedef struct tui_trace {
 struct tui_jobs;
 struct tui_study;
 struct tui_amp;
+struct tui_measured;
 
 typedef struct tui {
 	session ses;
@@ -151,6 +152,7 @@ typedef struct tui {
 	int selfpipe[2];
 	int eof_count;
 	int dirty_screen;
+	struct tui_measured *measured;   /* ':measured FILE' (measured_view.h), or NULL */
 } tui;
 
 /* draw.c: every frame whole from the state, which it only reads (what
