@@ -1892,6 +1892,7 @@ test_lists(void)
 	if (c != NULL)
 		CHECK_NEAR(config_test(c)->amplitudes.v[1], 6 * DEG, 0, 1e-15);
 	config_free(c);
+}
 
 /* [measured]: parsed into the test record, defaulted, edited, saved as an
  * appended section and read back. */
