@@ -25,7 +25,8 @@ src_core_libzmp_a_SOURCES = \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h \
-	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c
+	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
+	src/core/manoeuvre.c src/core/manoeuvre.h src/core/manoeuvre_int.h src/core/manoeuvre_sim.c
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
 # ---- report library: what is written for people and programs ---------------
@@ -37,7 +38,8 @@ src_report_libreport_a_SOURCES = \
 	src/report/json.c src/report/json.h \
 	src/report/table.c src/report/table.h \
 	src/report/columns.c src/report/columns.h \
-	src/report/results_out.c src/report/results_out.h
+	src/report/results_out.c src/report/results_out.h \
+	src/report/manoeuvre_out.c src/report/manoeuvre_out.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
 # ---- the designer's logic: no curses, no readline (tests/designer_lib.sh) ---
@@ -59,7 +61,8 @@ noinst_LIBRARIES += src/batch/libbatch.a src/export/libexport.a
 src_batch_libbatch_a_SOURCES = \
 	src/batch/batch.c src/batch/batch.h \
 	src/batch/traceout.c src/batch/traceout.h \
-	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c
+	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
+	src/batch/manoeuvre_run.c
 src_export_libexport_a_SOURCES = \
 	src/export/study_export.c src/export/study_export.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \

@@ -28,6 +28,7 @@ usage(FILE *fp)
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
 "              [--amplitudes DEG,DEG,...] [--critical]\n"
+"              [--manoeuvre NAME] [--tip-up]\n"
 "       zmptui --list-keys [--load FILE]\n"
 "       zmptui --study S (--list | --output DIR [--case N | --cases A-B]\n"
 "              [--force] [-j N])\n"
@@ -64,6 +65,12 @@ usage(FILE *fp)
 "                         LIST (degrees, 1,2,4,8): a family, JSON only\n"
 "      --critical         also find the steer amplitude that lifts a wheel at\n"
 "                         each frequency, by full simulations (both criteria)\n"
+"      --manoeuvre NAME   run one steer manoeuvre instead of the sweep: sis,\n"
+"                         j-turn, fishhook, sine-dwell or step ([manoeuvre\n"
+"                         NAME] keys); prints its history at 100 Hz and, in\n"
+"                         JSON, the first wheel lift and the ZMP margin\n"
+"      --tip-up           the fishhook at 35, 40, 45, 47.5 and 50 mph: the\n"
+"                         lowest entry speed that lifts a wheel\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "      --list-keys        print the keys --set takes for --load FILE (without:\n"
 "                         those every file has), one a line, and exit\n"
@@ -122,6 +129,8 @@ enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPO
        OPT_LIST_KEYS };
 /* the amplitude options (doc/physics.md §12), apart from the others */
 enum { OPT_AMPLITUDES = 320, OPT_CRITICAL };
+/* the manoeuvre options (doc/physics.md §16) */
+enum { OPT_MANOEUVRE = 384, OPT_TIP_UP };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -142,6 +151,8 @@ static const struct option longopts[] = {
 	{ "list-keys", no_argument, NULL, OPT_LIST_KEYS },
 	{ "amplitudes", required_argument, NULL, OPT_AMPLITUDES },
 	{ "critical", no_argument, NULL, OPT_CRITICAL },
+	{ "manoeuvre", required_argument, NULL, OPT_MANOEUVRE },
+	{ "tip-up", no_argument, NULL, OPT_TIP_UP },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -252,6 +263,8 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 
 	if (take_amplitude_option(c, opt, arg, &rc))
 		return rc;
+	if (opt == OPT_MANOEUVRE || opt == OPT_TIP_UP)
+		return batch_manoeuvre_option(&c->bo, opt == OPT_TIP_UP ? NULL : arg);
 	switch (opt) {
 	case 'l': bo->load = arg; break;
 	case OPT_VARIANT: bo->variant = arg; break;
@@ -330,6 +343,12 @@ check_combinations(cmdline *c)
 	if ((bo->namplitudes || bo->critical) && (!c->batch || bo->check || bo->trace)) {
 		fputs("zmptui: --amplitudes and --critical go with --batch, not with --check "
 		      "or --trace\n", stderr);
+		return 2;
+	}
+	if ((bo->manoeuvre || bo->tip_up) && (!c->batch || bo->check || bo->trace ||
+	                                      bo->export_dir || bo->namplitudes || bo->critical)) {
+		fputs("zmptui: --manoeuvre and --tip-up go with --batch, not with --check, --trace, "
+		      "--export, --amplitudes or --critical\n", stderr);
 		return 2;
 	}
 	if (bo->namplitudes && bo->format != ZMP_FMT_JSON) {

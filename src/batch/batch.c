@@ -14,6 +14,7 @@
 #include "core/results.h"
 #include "core/sweep.h"
 #include "export/export.h"
+#include "report/manoeuvre_out.h"
 #include "report/results_out.h"
 
 static int
@@ -108,6 +109,8 @@ print_to(FILE *fp, const zmp_batch_options *o, const zmp_results *res,
 		return report_check(fp, o->format, res);
 	if (o->trace)
 		return traceout_write(fp, o->format, res, bt, vt);
+	if (o->manoeuvre || o->tip_up)
+		return report_manoeuvre(fp, o->format, res);
 	return report_results(fp, o->format, res);
 }
 
@@ -262,7 +265,12 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 	int want_trace = !o->check && (o->trace || o->export_dir);
 	int status;
 
-	if (load_configs(b, o, err) != 0 || sweep_both(b, o, simulate, err) != 0)
+	if (load_configs(b, o, err) != 0)
+		return fail(err);
+	if (o->manoeuvre || o->tip_up)   /* no sweep (manoeuvre_run.c) */
+		return batch_manoeuvres(b->base, b->var, o, &b->res, err) != 0 ? fail(err)
+		       : print_results(b, o, err);
+	if (sweep_both(b, o, simulate, err) != 0)
 		return fail(err);
 	if (simulate && (o->critical || o->namplitudes) && run_amplitudes(b, o, err) != 0)
 		return fail(err);

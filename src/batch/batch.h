@@ -32,9 +32,21 @@ typedef struct zmp_batch_options {
 	const double *amplitudes;   /* --amplitudes: the family's, rad */
 	int namplitudes;
 	int critical;            /* --critical: the simulated critical steer */
+	int manoeuvre;           /* --manoeuvre NAME: ZMP_MAN_* + 1; 0 none */
+	int tip_up;              /* --tip-up */
 } zmp_batch_options;
 
 int batch_run(const zmp_batch_options *o);
+
+/* --manoeuvre NAME, --tip-up (manoeuvre_run.c): both vehicles' runs into
+ * RES->manoeuvre (and their names into RES's vehicles), no sweep.  0 or -1
+ * with ERR (ZMP_ECOMPUTE: a run failed or refused). */
+struct zmp_config;
+/* --manoeuvre NAME (or --tip-up: NAME NULL) into O: -1 to go on, else the
+ * exit status of a bad NAME (2, said on stderr). */
+int batch_manoeuvre_option(zmp_batch_options *o, const char *name);
+int batch_manoeuvres(const struct zmp_config *base, const struct zmp_config *var,
+                     const zmp_batch_options *o, zmp_results *res, zmp_err *err);
 
 /* --list-keys: every key --set (and the designer's :set) takes for LOAD,
  * one a line, in the designer's order ([vehicle], payload.NAME.KEY, [test]);

@@ -66,6 +66,10 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 	overlay_slots(out->v, top->v, NVKEYS);
 	overlay_slots(out->t, top->t, NTKEYS);
 	overlay_slots(out->y, top->y, NYKEYS);
+	overlay_slots(out->m, top->m, NMKEYS);
+	for (i = 0; i < ZMP_MAN_N; i++)
+		if (top->msec[i].present)
+			out->msec[i] = top->msec[i];
 	if (top->vsec.present)
 		out->vsec = top->vsec;
 	if (top->tsec.present)
@@ -114,6 +118,9 @@ cfg_layer_equal(const valset *a, const valset *b)
 			return 0;
 	for (i = 0; i < NYKEYS; i++)
 		if (!cfg_slot_equal(&a->y[i], &b->y[i]))
+			return 0;
+	for (i = 0; i < NMKEYS; i++)
+		if (!cfg_slot_equal(&a->m[i], &b->m[i]))
 			return 0;
 	if (a->npay != b->npay)
 		return 0;
@@ -204,10 +211,13 @@ int
 cfg_check_set(const zmp_config *c, valset *eff, int with_origin,
           zmp_vehicle *v, zmp_test *t, zmp_err *err)
 {
+	zmp_manoeuvres m;
+
 	if (check_required(c, eff, with_origin, err) != 0)
 		return -1;
 	cfg_build_params(eff, c->defname, v, t);
-	if (config_validate(v, t, err) != 0)
+	cfg_build_manoeuvres(eff, &m);
+	if (config_validate(v, t, err) != 0 || config_validate_manoeuvres(&m, err) != 0)
 		return with_origin ? locate(c, eff, err) : -1;
 	return 0;
 }
@@ -440,7 +450,7 @@ config_include_path(const zmp_config *c)
 int
 config_nkeys(const zmp_config *c)
 {
-	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS;
+	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS + NMKEYS;
 }
 
 static void
@@ -454,7 +464,7 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 	memset(out, 0, sizeof *out);
 	snprintf(out->key, sizeof out->key, "%s", key);
 	out->section = r->kind == 'v' ? "vehicle" : r->kind == 't' ? "test"
-	             : r->kind == 'y' ? "tyre" : "payload";
+	             : r->kind == 'y' ? "tyre" : r->kind == 'm' ? "manoeuvre" : "payload";
 	out->quantity = k->q;
 	out->unit = cfg_display_unit(k, s);
 	out->is_text = k->type == KT_TEXT || k->type == KT_CHOICE;
@@ -488,9 +498,12 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay) {
 		int j = (i - NVKEYS - NYKEYS) / NPKEYS, k = (i - NVKEYS - NYKEYS) % NPKEYS;
 		snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[j].name, cfg_pkeys[k].name);
-	} else {
+	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS) {
 		snprintf(key, sizeof key, "%s",
 		         cfg_tkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay].name);
+	} else {   /* the manoeuvres last: they are not the sweep's */
+		snprintf(key, sizeof key, "manoeuvre.%s",
+		         cfg_mkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS].name);
 	}
 	if (cfg_parse_key(key, &r) != 0)
 		return -1;
@@ -597,12 +610,24 @@ config_get(const zmp_config *c, const char *key, double *si)
 		*si = cfg_field_get(k, &c->test);
 		return 0;
 	}
+	if (r.kind == 'm') {
+		zmp_manoeuvres m;
+		config_manoeuvres(c, &m);
+		*si = cfg_field_get(k, &m);
+		return 0;
+	}
 	for (j = 0; j < c->veh.npayloads; j++)
 		if (strcmp(c->veh.payloads[j].name, r.pname) == 0) {
 			*si = cfg_field_get(k, &c->veh.payloads[j]);
 			return 0;
 		}
 	return -1;
+}
+
+void
+config_manoeuvres(const zmp_config *c, zmp_manoeuvres *out)
+{
+	cfg_build_manoeuvres(&c->eff, out);
 }
 
 int

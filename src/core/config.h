@@ -13,7 +13,8 @@
  *
  * Keys: "[vehicle]" and "[test]" keys by their bare name ("mass", "speed"),
  * payload keys as "payload.NAME.KEY".  "vehicle.mass" and "test.speed" are
- * accepted too.  Payload names are letters, digits, '_' and '-'.
+ * accepted too.  Payload names are letters, digits, '_' and '-'.  Manoeuvre
+ * keys as "manoeuvre.NAME.KEY" ("manoeuvre.fishhook.rate").
  *
  * File rules beyond the plain syntax (doc/config.md §1, §2, §3, §4; keep
  * the man page in step):
@@ -174,5 +175,12 @@ void config_take_disk_state(zmp_config *to, const zmp_config *from);
 /* Validate a parameter set (bounds and non-physical values); used by the
  * loader and by config_set, exposed for tests.  Messages name the key. */
 int config_validate(const zmp_vehicle *v, const zmp_test *t, zmp_err *err);
+
+/* The [manoeuvre NAME] sections in force (doc/config.md §8), defaults
+ * where a key is not given, into the caller's OUT. */
+void config_manoeuvres(const zmp_config *c, zmp_manoeuvres *out);
+/* Their bounds; messages name "manoeuvre.NAME.KEY".  Used by the loader and
+ * config_set, exposed for tests. */
+int config_validate_manoeuvres(const zmp_manoeuvres *m, zmp_err *err);
 
 #endif

@@ -398,6 +398,9 @@ config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err)
 	shift_files(nb->v, NVKEYS, 1);
 	shift_files(nb->t, NTKEYS, 1);
 	shift_files(nb->y, NYKEYS, 1);
+	shift_files(nb->m, NMKEYS, 1);
+	for (i = 0; i < ZMP_MAN_N; i++)
+		nb->msec[i].file++;
 	for (i = 0; i < nb->npay; i++) {
 		shift_files(nb->pay[i].k, NPKEYS, 1);
 		nb->pay[i].sec.file++;

@@ -31,7 +31,7 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 14, NYKEYS = 5 };
+enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 14, NYKEYS = 5, NMKEYS = 21 };
 
 /* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
  * is an enum whose values are those indexes: spacing, propagation). */
@@ -93,6 +93,15 @@ extern const keydef cfg_pkeys[NPKEYS];
 extern const keydef cfg_tkeys[NTKEYS];
 /* [tyre]: fields of zmp_vehicle's tyre (doc/config.md) */
 extern const keydef cfg_ykeys[NYKEYS];
+/* The [manoeuvre NAME] sections, one table for all of them: each entry is
+ * named "NAME.KEY" ("fishhook.rate"), its field in zmp_manoeuvres; the key
+ * is written KEY in the section and "manoeuvre.NAME.KEY" elsewhere. */
+extern const keydef cfg_mkeys[NMKEYS];
+/* The section (ZMP_MAN_*) of cfg_mkeys[I], and KEY after "NAME.". */
+int cfg_mkey_section(int i);
+const char *cfg_mkey_short(int i);
+/* The index in cfg_mkeys of KEY in section KIND, -1 if none. */
+int cfg_mkey_index(int kind, const char *key);
 
 typedef struct slot {
 	int set;
@@ -121,6 +130,8 @@ typedef struct valset {
 	slot v[NVKEYS];
 	slot t[NTKEYS];
 	slot y[NYKEYS];
+	section msec[ZMP_MAN_N];  /* [manoeuvre NAME], by ZMP_MAN_* */
+	slot m[NMKEYS];
 	int npay;
 	payload_l pay[ZMP_MAX_PAYLOADS];
 } valset;
@@ -270,10 +281,12 @@ const char *cfg_display_unit(const keydef *k, const slot *s);
 /* The parameters VS describes (DEFNAME when it names no vehicle); not
  * validated. */
 void cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test *t);
+/* The [manoeuvre NAME] parameters VS describes; not validated. */
+void cfg_build_manoeuvres(const valset *vs, zmp_manoeuvres *m);
 
 /* A key name resolved: "mass", "vehicle.mass", "payload.rack.x". */
 typedef struct keyref {
-	int kind;          /* 'v', 't', 'y' (tyre), 'p' */
+	int kind;          /* 'v', 't', 'y' (tyre), 'm' (manoeuvre), 'p' */
 	int idx;           /* in the key table */
 	char pname[ZMP_NAME_MAX];
 } keyref;

@@ -63,6 +63,77 @@ const keydef cfg_ykeys[NYKEYS] = {
 	YNUM("stiffness_peak_load", stiffness_peak_load, BD_RANGE_OPEN_LO, 0, 100),
 };
 
+/* doc/config.md §8.  Rates are handwheel angles per second, degrees per
+ * second without a unit (as angles are degrees); a scale factor is at most
+ * 20 x delta_03g; every duration at most 600 s, so no manoeuvre can ask
+ * for hours of simulation. */
+#define MKEY(n, q, factor, field, bd, lo, hi) \
+	{ n, q, KT_NUM, 0, factor, offsetof(zmp_manoeuvres, field), bd, lo, hi, NULL, NULL }
+#define MRATE(n, field) MKEY(n, ZMP_Q_ANGULAR_RATE, ZMP_DEG, field, BD_POSITIVE, 0, 0)
+#define MTIME(n, field, bd) MKEY(n, ZMP_Q_TIME, 1.0, field, bd, 0, 600)
+#define MSCALE(n, field) MKEY(n, ZMP_Q_NONE, 1.0, field, BD_RANGE_OPEN_LO, 0, 20)
+
+const keydef cfg_mkeys[NMKEYS] = {
+	MKEY("sis.speed", ZMP_Q_SPEED, 1.0, sis.speed, BD_POSITIVE, 0, 0),
+	MRATE("sis.rate", sis.rate),
+	MKEY("sis.lateral_acceleration", ZMP_Q_ACCEL, 1.0, sis.lateral_acceleration,
+	     BD_RANGE_OPEN_LO, 0, 50),
+	MTIME("sis.max_time", sis.max_time, BD_RANGE_OPEN_LO),
+	MRATE("j-turn.rate", jturn.rate),
+	MSCALE("j-turn.scale", jturn.scale),
+	MTIME("j-turn.hold", jturn.hold, BD_RANGE),
+	MRATE("fishhook.rate", fishhook.rate),
+	MSCALE("fishhook.scale", fishhook.scale),
+	MKEY("fishhook.roll_rate", ZMP_Q_ANGULAR_RATE, ZMP_DEG, fishhook.roll_rate,
+	     BD_POSITIVE, 0, 0),
+	MTIME("fishhook.dwell", fishhook.dwell, BD_RANGE),
+	MTIME("fishhook.hold", fishhook.hold, BD_RANGE),
+	MTIME("fishhook.return_time", fishhook.return_time, BD_RANGE_OPEN_LO),
+	MTIME("fishhook.max_dwell", fishhook.max_dwell, BD_RANGE),
+	MKEY("sine-dwell.frequency", ZMP_Q_FREQUENCY, 1.0, sine_dwell.frequency,
+	     BD_RANGE_OPEN_LO, 0, 100),
+	MSCALE("sine-dwell.scale", sine_dwell.scale),
+	MTIME("sine-dwell.dwell", sine_dwell.dwell, BD_RANGE),
+	MTIME("sine-dwell.after", sine_dwell.after, BD_RANGE),
+	MRATE("step.rate", step.rate),
+	MKEY("step.amplitude", ZMP_Q_ANGLE, ZMP_DEG, step.amplitude, BD_ANGLE_OPEN, 0,
+	     90 * ZMP_DEG),
+	MTIME("step.hold", step.hold, BD_RANGE),
+};
+
+int
+cfg_mkey_section(int i)
+{
+	const char *dot = strchr(cfg_mkeys[i].name, '.');
+	size_t n = (size_t)(dot - cfg_mkeys[i].name);
+	int k;
+
+	for (k = 0; k < ZMP_MAN_N; k++)
+		if (strlen(zmp_manoeuvre_words[k]) == n
+		    && strncmp(zmp_manoeuvre_words[k], cfg_mkeys[i].name, n) == 0)
+			return k;
+	return -1;
+}
+
+const char *
+cfg_mkey_short(int i)
+{
+	return strchr(cfg_mkeys[i].name, '.') + 1;
+}
+
+int
+cfg_mkey_index(int kind, const char *key)
+{
+	size_t n = strlen(zmp_manoeuvre_words[kind]);
+	int i;
+
+	for (i = 0; i < NMKEYS; i++)
+		if (strncmp(cfg_mkeys[i].name, zmp_manoeuvre_words[kind], n) == 0
+		    && cfg_mkeys[i].name[n] == '.' && strcmp(cfg_mkeys[i].name + n + 1, key) == 0)
+			return i;
+	return -1;
+}
+
 #define PNUM(n, q, req, field, bd) \
 	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_payload, field), bd, 0, 0, NULL, NULL }
 
@@ -235,7 +306,7 @@ cfg_display_unit(const keydef *k, const slot *s)
 	if (k->type != KT_NUM || k->q == ZMP_Q_NONE)
 		return "";
 	if (k->default_factor == ZMP_DEG)
-		return "deg";
+		return k->q == ZMP_Q_ANGULAR_RATE ? "deg/s" : "deg";
 	return units_si_name(k->q);
 }
 
@@ -283,6 +354,16 @@ cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test
 	memset(t, 0, sizeof *t);   /* padding too: callers compare records whole */
 	zmp_test_defaults(t);
 	fill_record(cfg_tkeys, NTKEYS, vs->t, t);
+}
+
+void
+cfg_build_manoeuvres(const valset *vs, zmp_manoeuvres *m)
+{
+	zmp_manoeuvre_defaults(m);
+	fill_record(cfg_mkeys, NMKEYS, vs->m, m);
+	/* keys whose absence means something else than a number */
+	m->fishhook.dwell_set = vs->m[cfg_mkey_index(ZMP_MAN_FISHHOOK, "dwell")].set;
+	m->step.amplitude_set = vs->m[cfg_mkey_index(ZMP_MAN_STEP, "amplitude")].set;
 }
 
 /* ---- validation ----------------------------------------------------------------- */
@@ -390,9 +471,9 @@ walk(const keydef *tab, int n, const char *pname, const void *rec, keycheck chec
 	for (i = 0; i < n; i++) {
 		if (pname != NULL)
 			snprintf(key, sizeof key, "payload.%s.%s", pname, tab[i].name);
-		else   /* [tyre] keys by their full name, as payload keys are */
-			snprintf(key, sizeof key, "%s%s", tab == cfg_ykeys ? "tyre." : "",
-			         tab[i].name);
+		else   /* [tyre] and manoeuvre keys by their full name, as payload keys are */
+			snprintf(key, sizeof key, "%s%s", tab == cfg_ykeys ? "tyre."
+			         : tab == cfg_mkeys ? "manoeuvre." : "", tab[i].name);
 		if (check(&tab[i], key, rec, err) != 0)
 			return -1;
 	}
@@ -452,6 +533,15 @@ config_validate(const zmp_vehicle *v, const zmp_test *t, zmp_err *err)
 	return derive(v, err);
 }
 
+int
+config_validate_manoeuvres(const zmp_manoeuvres *m, zmp_err *err)
+{
+	if (walk(cfg_mkeys, NMKEYS, NULL, m, check_magnitude, err) != 0
+	    || walk(cfg_mkeys, NMKEYS, NULL, m, check_bound, err) != 0)
+		return -1;
+	return 0;
+}
+
 /* ---- key names ------------------------------------------------------------------ */
 
 int
@@ -468,6 +558,11 @@ cfg_parse_key(const char *key, keyref *r)
 		r->pname[dot - (key + 8)] = '\0';
 		r->kind = 'p';
 		r->idx = cfg_keyindex(cfg_pkeys, NPKEYS, dot + 1);
+		return r->idx < 0 ? -1 : 0;
+	}
+	if (strncmp(key, "manoeuvre.", 10) == 0) {   /* never bare: names repeat */
+		r->kind = 'm';
+		r->idx = cfg_keyindex(cfg_mkeys, NMKEYS, key + 10);
 		return r->idx < 0 ? -1 : 0;
 	}
 	{
@@ -496,7 +591,8 @@ cfg_ref_def(const keyref *r)
 {
 	return r->kind == 'v' ? &cfg_vkeys[r->idx]
 	     : r->kind == 't' ? &cfg_tkeys[r->idx]
-	     : r->kind == 'y' ? &cfg_ykeys[r->idx] : &cfg_pkeys[r->idx];
+	     : r->kind == 'y' ? &cfg_ykeys[r->idx]
+	     : r->kind == 'm' ? &cfg_mkeys[r->idx] : &cfg_pkeys[r->idx];
 }
 
 slot *
@@ -518,6 +614,11 @@ cfg_ref_slot(valset *vs, const keyref *r, section **sec)
 		if (sec)
 			*sec = &vs->ysec;
 		return &vs->y[r->idx];
+	}
+	if (r->kind == 'm') {
+		if (sec)
+			*sec = &vs->msec[cfg_mkey_section(r->idx)];
+		return &vs->m[r->idx];
 	}
 	j = cfg_find_payload(vs, r->pname);
 	if (j < 0)

@@ -68,7 +68,7 @@ cfg_utf8_len(const unsigned char *s, size_t n)
 
 /* ---- parsing one file --------------------------------------------------- */
 
-typedef enum { SEC_NONE, SEC_VEHICLE, SEC_TEST, SEC_PAYLOAD, SEC_TYRE } seckind;
+typedef enum { SEC_NONE, SEC_VEHICLE, SEC_TEST, SEC_PAYLOAD, SEC_TYRE, SEC_MANOEUVRE } seckind;
 
 typedef struct parser {
 	const char *fname;
@@ -78,6 +78,7 @@ typedef struct parser {
 	incinfo *inc;
 	seckind sec;
 	int pay;          /* current payload index in vs */
+	int man;          /* current manoeuvre (ZMP_MAN_*) */
 	section *cursec;
 	int seen_section;
 	zmp_err *err;
@@ -146,6 +147,16 @@ open_section(parser *p, char *s)
 	} else if (strcmp(s, "tyre") == 0) {
 		p->sec = SEC_TYRE;
 		sec = &p->vs->ysec;
+	} else if (strcmp(first, "manoeuvre") == 0) {
+		int k;
+		for (k = 0; k < ZMP_MAN_N && strcmp(zmp_manoeuvre_words[k], name) != 0; k++)
+			;
+		if (k == ZMP_MAN_N || !cfg_is_ws(s[i]))
+			return perr(p, "%s: expected [manoeuvre NAME], NAME one of sis, j-turn, "
+			            "fishhook, sine-dwell, step", label);
+		p->sec = SEC_MANOEUVRE;
+		p->man = k;
+		sec = &p->vs->msec[k];
 	} else if (strcmp(first, "payload") == 0 && s[i] == '\0') {
 		return perr(p, "%s: a payload section needs a name: [payload NAME]", label);
 	} else if (strcmp(first, "payload") == 0 && cfg_is_ws(s[i])) {
@@ -169,7 +180,8 @@ open_section(parser *p, char *s)
 		p->pay = i;
 		sec = &p->vs->pay[i].sec;
 	} else {
-		return perr(p, "%s: unknown section (expected [vehicle], [test], [tyre] or [payload NAME])",
+		return perr(p, "%s: unknown section (expected [vehicle], [test], [tyre], "
+		            "[payload NAME] or [manoeuvre NAME])",
 		            label);
 	}
 	if (sec->present) {
@@ -195,6 +207,8 @@ full_key(parser *p, const char *key, char *buf, size_t len)
 		snprintf(buf, len, "payload.%s.%s", p->vs->pay[p->pay].name, key);
 	else if (p->sec == SEC_TYRE)
 		snprintf(buf, len, "tyre.%s", key);
+	else if (p->sec == SEC_MANOEUVRE)
+		snprintf(buf, len, "manoeuvre.%s.%s", zmp_manoeuvre_words[p->man], key);
 	else
 		snprintf(buf, len, "%s", key);
 }
@@ -371,16 +385,20 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 	case SEC_TYRE:
 		tab = cfg_ykeys, n = NYKEYS;
 		break;
+	case SEC_MANOEUVRE:
+		tab = cfg_mkeys, n = NMKEYS;
+		break;
 	default:
 		tab = cfg_pkeys, n = NPKEYS;
 		break;
 	}
 	full_key(p, key, fk, sizeof fk);
-	idx = cfg_keyindex(tab, n, key);
+	idx = p->sec == SEC_MANOEUVRE ? cfg_mkey_index(p->man, key) : cfg_keyindex(tab, n, key);
 	if (idx < 0) {
 		const char *secname = p->sec == SEC_VEHICLE ? "[vehicle]"
 		                     : p->sec == SEC_TEST ? "[test]"
-		                     : p->sec == SEC_TYRE ? "[tyre]" : "[payload]";
+		                     : p->sec == SEC_TYRE ? "[tyre]"
+		                     : p->sec == SEC_MANOEUVRE ? "this [manoeuvre] section" : "[payload]";
 		return perr(p, "%s: unknown key in %s", fk, secname);
 	}
 	if (p->sec == SEC_VEHICLE) {
@@ -391,6 +409,8 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 		sl = &p->vs->t[idx];
 	} else if (p->sec == SEC_TYRE) {
 		sl = &p->vs->y[idx];
+	} else if (p->sec == SEC_MANOEUVRE) {
+		sl = &p->vs->m[idx];
 	} else {
 		sl = &p->vs->pay[p->pay].k[idx];
 	}

@@ -176,6 +176,7 @@ typedef struct plan {
 	char *del;      /* line i dropped */
 	sbuf *after;    /* lines inserted after line i */
 	sbuf vsec, psec, tsec, ysec;  /* sections this file lacks, appended at the end */
+	sbuf msec;                    /* as are [manoeuvre NAME] sections, in table order */
 	int crlf;
 	int oom;
 } plan;
@@ -198,6 +199,7 @@ plan_free(plan *p)
 	free(p->psec.s);
 	free(p->tsec.s);
 	free(p->ysec.s);
+	free(p->msec.s);
 }
 
 static void
@@ -310,6 +312,41 @@ plan_section_keys(plan *p, const zmp_config *c, int kind)
 			if (ns->n == 0)
 				sb_line(ns, header, p->crlf);
 			plan_add_key(p, ns, &tab[i], &ms[i], m->name);
+		}
+	}
+}
+
+/* The [manoeuvre NAME] keys as plan_section_keys does the others': each
+ * written under its own section, KEY without the "NAME." of its entry. */
+static void
+plan_manoeuvre_keys(plan *p, const zmp_config *c)
+{
+	const valset *o = &c->own, *m = &c->mine;
+	int i, last = -1;
+
+	for (i = 0; i < NMKEYS; i++) {
+		const slot *os = &o->m[i], *ms = &m->m[i];
+		int kind = cfg_mkey_section(i);
+		const section *sec = &o->msec[kind];
+		keydef k = cfg_mkeys[i];
+
+		if (!ms->set || (os->set && os->val == ms->val && strcmp(os->unit, ms->unit) == 0))
+			continue;
+		k.name = cfg_mkey_short(i);
+		if (os->set) {
+			plan_rewrite(p, c, &k, os, ms, m->name);
+		} else if (sec->present) {
+			plan_add_key(p, &p->after[sec->last - 1], &k, ms, m->name);
+		} else {
+			if (kind != last) {
+				char hdr[64];
+				if (p->msec.n > 0)
+					sb_line(&p->msec, "", p->crlf);
+				snprintf(hdr, sizeof hdr, "[manoeuvre %s]", zmp_manoeuvre_words[kind]);
+				sb_line(&p->msec, hdr, p->crlf);
+				last = kind;
+			}
+			plan_add_key(p, &p->msec, &k, ms, m->name);
 		}
 	}
 }
@@ -453,7 +490,7 @@ plan_include(plan *p, const zmp_config *c, const char *target, const char *treal
 static void
 assemble(const plan *p, const zmp_config *c, sbuf *out)
 {
-	const sbuf *blocks[4] = { &p->vsec, &p->psec, &p->tsec, &p->ysec };
+	const sbuf *blocks[5] = { &p->vsec, &p->psec, &p->tsec, &p->ysec, &p->msec };
 	int i, last_emitted_blank = 1;
 
 	for (i = 0; i < c->nlines; i++) {
@@ -463,7 +500,7 @@ assemble(const plan *p, const zmp_config *c, sbuf *out)
 			if (i + 1 < c->nlines || c->final_nl)
 				sb_add(out, "\n");
 			else if (p->after[i].n > 0 || p->vsec.n || p->psec.n || p->tsec.n
-			         || p->ysec.n)
+			         || p->ysec.n || p->msec.n)
 				sb_add(out, p->crlf ? "\r\n" : "\n");  /* the last line gets one */
 			last_emitted_blank = l[strspn(l, " \t\r")] == '\0';
 		}
@@ -472,7 +509,7 @@ assemble(const plan *p, const zmp_config *c, sbuf *out)
 			last_emitted_blank = 0;
 		}
 	}
-	for (i = 0; i < 4; i++) {
+	for (i = 0; i < 5; i++) {
 		if (blocks[i]->n == 0)
 			continue;
 		if (!last_emitted_blank)
@@ -549,10 +586,11 @@ write_plan(zmp_config *c, const char *target, const char *treal, int same, int f
 	plan_section_keys(&p, c, 'v');
 	plan_section_keys(&p, c, 't');
 	plan_section_keys(&p, c, 'y');
+	plan_manoeuvre_keys(&p, c);
 	plan_payloads(&p, c);
 	if (!same && plan_include(&p, c, target, treal, err) != 0)
 		goto out;
-	if (p.oom || p.vsec.oom || p.psec.oom || p.tsec.oom || p.ysec.oom) {
+	if (p.oom || p.vsec.oom || p.psec.oom || p.tsec.oom || p.ysec.oom || p.msec.oom) {
 		nomem(err, target);
 		goto out;
 	}

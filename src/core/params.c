@@ -2,9 +2,13 @@
 
 #include "core/units.h"
 
+#include <string.h>
+
 const char *const zmp_spacing_words[] = { "log", "linear", NULL };
 const char *const zmp_propagation_words[] = { "exact", "integrate", NULL };
 const char *const zmp_model_words[] = { "yawroll", "yawroll-mf", NULL };
+const char *const zmp_manoeuvre_words[] = { "sis", "j-turn", "fishhook", "sine-dwell", "step",
+                                            "profile", NULL };
 
 void
 zmp_test_defaults(zmp_test *t)
@@ -44,4 +48,33 @@ zmp_vehicle_defaults(zmp_vehicle *v)
 	v->roll_stiffness_front_share = 0.5;
 	v->steering_ratio = 17.0;
 	zmp_tyre_defaults(&v->tyre);
+}
+
+void
+zmp_manoeuvre_defaults(zmp_manoeuvres *m)
+{
+	/* doc/physics.md §16: NHTSA's slowly increasing steer, J-turn and
+	 * fishhook, FMVSS 126's sine with dwell, ISO 7401's step */
+	memset(m, 0, sizeof *m);
+	m->sis.speed = 50 * 0.44704;
+	m->sis.rate = 13.5 * ZMP_DEG;
+	m->sis.lateral_acceleration = 0.3 * 9.80665;
+	m->sis.max_time = 30;
+	m->jturn.rate = 1000 * ZMP_DEG;
+	m->jturn.scale = 8;
+	m->jturn.hold = 4;
+	m->fishhook.rate = 720 * ZMP_DEG;
+	m->fishhook.scale = 6.5;
+	m->fishhook.roll_rate = 1.5 * ZMP_DEG;
+	m->fishhook.dwell = 0;
+	m->fishhook.hold = 3;
+	m->fishhook.return_time = 2;
+	m->fishhook.max_dwell = 5;
+	m->sine_dwell.frequency = 0.7;
+	m->sine_dwell.scale = 1.5;
+	m->sine_dwell.dwell = 0.5;
+	m->sine_dwell.after = 3;
+	m->step.rate = 500 * ZMP_DEG;
+	m->step.amplitude = 1 * ZMP_DEG;
+	m->step.hold = 4;
 }

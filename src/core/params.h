@@ -90,6 +90,36 @@ extern const char *const zmp_spacing_words[];
 extern const char *const zmp_propagation_words[];
 extern const char *const zmp_model_words[];
 
+/* The manoeuvres of doc/physics.md §16, in the order of
+ * zmp_manoeuvre_words ("sis", "j-turn", ...). */
+typedef enum {
+	ZMP_MAN_SIS, ZMP_MAN_JTURN, ZMP_MAN_FISHHOOK, ZMP_MAN_SINE_DWELL, ZMP_MAN_STEP,
+	ZMP_MAN_PROFILE, ZMP_MAN_N
+} zmp_manoeuvre_kind;
+
+/* The [manoeuvre NAME] sections (doc/config.md §8), SI: rates are
+ * handwheel rad/s (the road wheel turns rate / steering_ratio), times s.
+ * The *_set flags say whether a key with no fixed default was given. */
+typedef struct zmp_manoeuvres {
+	struct { double speed, rate, lateral_acceleration, max_time; } sis;
+	struct { double rate, scale, hold; } jturn;
+	struct {
+		double rate, scale, roll_rate, dwell, hold, return_time, max_dwell;
+		int dwell_set;       /* a fixed dwell instead of the roll-rate trigger */
+	} fishhook;
+	struct { double frequency, scale, dwell, after; } sine_dwell;
+	struct {
+		double rate, amplitude, hold;   /* amplitude: road wheel, rad */
+		int amplitude_set;   /* else [test] steer_amplitude */
+	} step;
+	struct { char file[ZMP_NAME_MAX]; } profile;   /* "" = none given */
+} zmp_manoeuvres;
+
+extern const char *const zmp_manoeuvre_words[];   /* "sis", ..., "profile", NULL */
+
+/* NHTSA's, FMVSS 126's and ISO 7401's numbers (doc/config.md §8). */
+void zmp_manoeuvre_defaults(zmp_manoeuvres *m);
+
 /* The [test] defaults (doc/config.md §2). */
 void zmp_test_defaults(zmp_test *t);
 

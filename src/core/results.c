@@ -1,5 +1,7 @@
 #include "core/results.h"
 
+#include "core/manoeuvre.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -299,6 +301,8 @@ results_free(zmp_results *r)
 	if (r->has_variant)
 		results_vehicle_free(&r->variant);
 	results_delta_free(&r->delta);
+	manoeuvre_set_free(r->manoeuvre);
+	r->manoeuvre = NULL;
 }
 
 void

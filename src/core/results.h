@@ -6,7 +6,7 @@
  *
  * Owns: a zmp_vehicle_result owns its points array (results_vehicle_free);
  * a zmp_delta owns its points (results_delta_free); zmp_results owns both
- * vehicles and the delta (results_free).  The structs themselves are the
+ * vehicles, the delta and the manoeuvre set (results_free).  The structs themselves are the
  * caller's (stack or embedded).
  */
 #ifndef ZMP_RESULTS_H
@@ -127,6 +127,9 @@ typedef struct zmp_results {
 	 * vehicle result per amplitude, owned (results_free); NULL/0: none. */
 	zmp_vehicle_result *family;
 	int nfamily;
+	/* Manoeuvres and the tip-up sequence (core/manoeuvre.h), owned
+	 * (results_free); NULL: none asked for. */
+	struct zmp_manoeuvre_set *manoeuvre;
 } zmp_results;
 
 /* A time history at one frequency (the trace view and export): how close

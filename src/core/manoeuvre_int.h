@@ -1,0 +1,55 @@
+/* manoeuvre_int.h - what manoeuvre.c (the steer histories) and
+ * manoeuvre_sim.c (the simulation) share; not for other modules.
+ *
+ * Owns: nothing; a man_plan is a value on its caller's stack.
+ */
+#ifndef ZMP_MANOEUVRE_INT_H
+#define ZMP_MANOEUVRE_INT_H
+
+#include "core/manoeuvre.h"
+#include "core/model.h"
+#include "core/zmp.h"
+
+typedef enum { SEG_LIN, SEG_SINE } man_segtype;
+/* What may end a segment before its duration: sis's |a_Gy| reaching
+ * LEVEL, the fishhook dwell's |roll rate| falling to LEVEL. */
+typedef enum { EV_NONE, EV_AY, EV_ROLL_RATE } man_segevent;
+
+/* One closed-form piece of the steer above the trim, in its own time tau
+ * from its start: s0 + slope tau, or amp sin(w tau + phase). */
+typedef struct man_seg {
+	man_segtype type;
+	double dur;              /* s; an event may end it earlier */
+	double s0, slope;
+	double amp, w, phase;
+	man_segevent ev;
+	double level;
+	int ends_run;            /* the event ends the whole run (sis) */
+} man_seg;
+
+#define MAN_MAX_SEGS 8
+
+typedef struct man_plan {
+	int n;
+	man_seg seg[MAN_MAX_SEGS];
+	int dwell_seg;           /* fishhook: which segment is the dwell (else 0) */
+	/* filled by man_simulate */
+	double event_steer;      /* steer above the trim at an ends_run event; NAN none */
+	double max_ay;           /* max |a_Gy| seen, m/s^2 */
+	double seg_end[MAN_MAX_SEGS];   /* when each segment ended */
+} man_plan;
+
+void man_build_plan(zmp_manoeuvre_kind kind, const zmp_manoeuvres *mp, double ratio,
+                    double A, double steer_limit, man_plan *pl);
+double man_seg_steer(const man_seg *s, double tau);
+int man_model(const zmp_vehicle *v, const zmp_test *t, double U, zmp_model *m, zmp_body *b,
+              zmp_err *err);
+
+/* Simulate PL from M's trim; OUT gets the events, the margin and, with
+ * KEEP, the history at O's sample rate.  0, or -1 with ERR (a failed
+ * evaluation, a tipped-over ZMP denominator, cancel). */
+int man_simulate(const zmp_model *m, const zmp_body *b, const zmp_test *t, man_plan *pl,
+                 const zmp_manoeuvre_opts *o, int keep, zmp_manoeuvre_result *out,
+                 zmp_err *err);
+
+#endif
