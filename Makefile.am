@@ -112,7 +112,8 @@ check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
-	tests/test_cmdparse tests/test_tyre tests/test_study
+	tests/test_cmdparse tests/test_tyre tests/test_study \
+	tests/test_manoeuvre
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -132,6 +133,8 @@ tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
 tests_test_exact_LDADD = $(CORE_LIBS)
+tests_test_manoeuvre_SOURCES = tests/test_manoeuvre.c $(TEST_CORE)
+tests_test_manoeuvre_LDADD = $(CORE_LIBS)
 tests_test_study_SOURCES = tests/test_study.c tests/check.h
 tests_test_study_LDADD = $(CORE_LIBS)
 tests_test_report_SOURCES = tests/test_report.c tests/check.h
