@@ -357,7 +357,7 @@ test_errors(void)
 	FAILS_VEH(0, NULL, "[payload box]\nmass = 5 kg\nx = 0 m\n",
 	          "bad.cfg:16: payload.box.height: required key missing");
 	FAILS_VEH(0, NULL, "[vehicel]\n", "bad.cfg:16: [vehicel]: unknown section "
-	          "(expected [vehicle], [test], [tyre] or [payload NAME])");
+	          "(expected [vehicle], [test], [tyre], [payload NAME] or [manoeuvre NAME])");
 	FAILS_VEH(0, NULL, "[Vehicle]\n", "bad.cfg:16: [Vehicle]: unknown section");
 	FAILS_VEH(0, NULL, "[payload]\n", "bad.cfg:16: [payload]: a payload section needs a name");
 	FAILS_VEH(0, NULL, "[payload a.b]\n", "bad.cfg:16: [payload a.b]: bad payload name 'a.b'");
@@ -689,14 +689,19 @@ test_includes(void)
 	CHECK(config_key_info(c, "cycles", &ki) == 0 && !ki.is_set && ki.is_integer);
 	CHECK(config_key_info(c, "payload.nope.x", &ki) == -1);
 	CHECK(config_key_info(c, "nope", &ki) == -1);
-	CHECK(config_nkeys(c) == 20 + 3 * 6 + 14 + 5);
+	CHECK(config_nkeys(c) == 20 + 3 * 6 + 14 + 5 + 21);
 	CHECK(config_key_at(c, 0, &ki) == 0 && strcmp(ki.key, "name") == 0 && ki.is_text);
 	CHECK(config_key_at(c, 20, &ki) == 0 && strcmp(ki.key, "tyre.friction") == 0
 	      && strcmp(ki.section, "tyre") == 0 && !ki.is_set);
 	CHECK(config_key_at(c, 20 + 5, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
 	CHECK(config_key_at(c, 20 + 5 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 23, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 22, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	/* the manoeuvres last (doc/config.md §8) */
+	CHECK(config_key_at(c, config_nkeys(c) - 21, &ki) == 0
+	      && strcmp(ki.key, "manoeuvre.sis.speed") == 0 && strcmp(ki.section, "manoeuvre") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0
+	      && strcmp(ki.key, "manoeuvre.step.hold") == 0 && strcmp(ki.unit, "s") == 0);
 	CHECK(config_key_at(c, config_nkeys(c), &ki) == -1);
 	for (i = 0; i < config_nkeys(c); i++) {
 		char buf[300];
@@ -1602,8 +1607,8 @@ out:
 static int
 blames(const char *msg, const char *key)
 {
-	const keydef *tabs[4] = { cfg_vkeys, cfg_pkeys, cfg_tkeys, cfg_ykeys };
-	const int ns[4] = { NVKEYS, NPKEYS, NTKEYS, NYKEYS };
+	const keydef *tabs[5] = { cfg_vkeys, cfg_pkeys, cfg_tkeys, cfg_ykeys, cfg_mkeys };
+	const int ns[5] = { NVKEYS, NPKEYS, NTKEYS, NYKEYS, NMKEYS };
 	size_t n = strlen(key);
 	const char *rest = msg + n + 2;
 	int i, j;
@@ -1612,7 +1617,7 @@ blames(const char *msg, const char *key)
 		return 0;
 	if (strncmp(rest, "payload.", 8) == 0)
 		return 0;
-	for (i = 0; i < 4; i++)
+	for (i = 0; i < 5; i++)
 		for (j = 0; j < ns[i]; j++) {
 			size_t m = strlen(tabs[i][j].name);
 			if (strncmp(rest, tabs[i][j].name, m) == 0 && rest[m] == ':')
@@ -1663,9 +1668,10 @@ bad_values(const keydef *k, double *out)
 		break;
 	case BD_RANGE:
 	case BD_RANGE_OPEN_LO:
+	case BD_RATE:
 		out[n++] = k->lo - (fabs(k->lo) + 1) / 2;
 		out[n++] = k->hi + (fabs(k->hi) + 1) / 2;
-		if (k->bound == BD_RANGE_OPEN_LO)
+		if (k->bound == BD_RANGE_OPEN_LO || k->bound == BD_RATE)
 			out[n++] = k->lo;   /* open below */
 		break;
 	case BD_CHOICE:
@@ -1732,6 +1738,36 @@ check_table_blames(const keydef *tab, int n, char which)
 	CHECK(tested > n / 2);
 }
 
+/* The manoeuvre table the same way, through config_validate_manoeuvres. */
+static void
+check_mtable_blames(void)
+{
+	zmp_manoeuvres m0, m;
+	zmp_err err;
+	char key[128];
+	double bad[8];
+	int i, j, nb;
+
+	zmp_manoeuvre_defaults(&m0);
+	CHECK(config_validate_manoeuvres(&m0, &err) == 0);
+	for (i = 0; i < NMKEYS; i++) {
+		nb = bad_values(&cfg_mkeys[i], bad);
+		CHECK(nb >= 5);   /* magnitudes, and each its own bound */
+		snprintf(key, sizeof key, "manoeuvre.%s", cfg_mkeys[i].name);
+		for (j = 0; j < nb; j++) {
+			m = m0;
+			set_field(&cfg_mkeys[i], &m, bad[j]);
+			err.msg[0] = '\0';
+			CHECK(config_validate_manoeuvres(&m, &err) != 0);
+			if (!blames(err.msg, key)) {
+				check_failures++;
+				fprintf(stderr, "test_config.c: %s = %g: message \"%s\" does not "
+				        "blame %s\n", key, bad[j], err.msg, key);
+			}
+		}
+	}
+}
+
 /* Every key, edited to a value it cannot take, must be named by the error. */
 static void
 check_table_edits(zmp_config *c, const keydef *tab, int n, const char *prefix)
@@ -1795,6 +1831,7 @@ test_key_table(void)
 	check_table_blames(cfg_pkeys, NPKEYS, 'p');
 	check_table_blames(cfg_tkeys, NTKEYS, 't');
 	check_table_blames(cfg_ykeys, NYKEYS, 'y');
+	check_mtable_blames();
 	/* the tyre's fields are the vehicle's, apart from the vehicle table's */
 	for (j = 0; j < NYKEYS; j++)
 		for (k = 0; k < NVKEYS; k++)
@@ -1808,8 +1845,125 @@ test_key_table(void)
 	check_table_edits(c, cfg_pkeys, NPKEYS, "payload.rack.");
 	check_table_edits(c, cfg_tkeys, NTKEYS, "");
 	check_table_edits(c, cfg_ykeys, NYKEYS, "tyre.");
+	check_table_edits(c, cfg_mkeys, NMKEYS, "manoeuvre.");
 	CHECK(!config_dirty(c));   /* every failed edit left it as it was */
 	config_free(c);
+}
+
+/* [manoeuvre NAME] sections (doc/config.md §8): values and units, the
+ * defaults, errors with FILE:LINE: KEY, edits and saving. */
+static void
+test_manoeuvre_sections(void)
+{
+	zmp_manoeuvres m;
+	zmp_keyinfo ki;
+	zmp_config *c;
+	zmp_err err;
+	char *t, buf[256];
+	FILE *fp;
+
+	t = veh_with(0, NULL, "[manoeuvre fishhook]\nrate = 700\ndwell = 250 ms\n"
+	             "[manoeuvre sis]\nspeed = 40 mph\nlateral_acceleration = 0.25 g\n"
+	             "[manoeuvre step]\namplitude = 2\nrate = 5 rad/s\n");
+	c = LOAD_OK(t);
+	free(t);
+	if (c == NULL)
+		return;
+	config_manoeuvres(c, &m);
+	CHECK_NEAR(m.fishhook.rate, 700 * ZMP_DEG, 1e-15, 0);   /* deg/s without a unit */
+	CHECK_NEAR(m.fishhook.dwell, 0.25, 1e-15, 0);
+	CHECK(m.fishhook.dwell_set == 1);
+	CHECK_NEAR(m.fishhook.scale, 6.5, 0, 0);                /* defaults where not given */
+	CHECK_NEAR(m.fishhook.roll_rate, 1.5 * ZMP_DEG, 1e-15, 0);
+	CHECK_NEAR(m.fishhook.max_dwell, 5, 0, 0);
+	CHECK_NEAR(m.sis.speed, 40 * 0.44704, 1e-15, 0);
+	CHECK_NEAR(m.sis.lateral_acceleration, 0.25 * 9.80665, 1e-15, 0);
+	CHECK_NEAR(m.sis.rate, 13.5 * ZMP_DEG, 1e-15, 0);
+	CHECK_NEAR(m.sis.max_time, 30, 0, 0);
+	CHECK_NEAR(m.jturn.rate, 1000 * ZMP_DEG, 1e-15, 0);
+	CHECK_NEAR(m.jturn.scale, 8, 0, 0);
+	CHECK_NEAR(m.jturn.hold, 4, 0, 0);
+	CHECK_NEAR(m.sine_dwell.frequency, 0.7, 0, 0);
+	CHECK_NEAR(m.sine_dwell.scale, 1.5, 0, 0);
+	CHECK_NEAR(m.sine_dwell.dwell, 0.5, 0, 0);
+	CHECK_NEAR(m.sine_dwell.after, 3, 0, 0);
+	CHECK_NEAR(m.step.amplitude, 2 * ZMP_DEG, 1e-15, 0);     /* deg without a unit */
+	CHECK(m.step.amplitude_set == 1);
+	CHECK_NEAR(m.step.rate, 5, 0, 0);
+	CHECK_NEAR(m.step.hold, 4, 0, 0);
+	CHECK(config_key_info(c, "manoeuvre.fishhook.rate", &ki) == 0 && ki.is_set
+	      && ki.origin_line == 17 && strcmp(ki.unit, "deg/s") == 0);
+	CHECK(config_key_info(c, "manoeuvre.j-turn.rate", &ki) == 0 && !ki.is_set
+	      && strcmp(ki.unit, "deg/s") == 0);
+	CHECK(config_get_text(c, "manoeuvre.j-turn.rate", buf, sizeof buf) == 0
+	      && strcmp(buf, "1000 deg/s") == 0);
+	CHECK(config_key_info(c, "fishhook.rate", &ki) == -1);   /* never bare */
+	/* an edit, then saved: rewritten in place, added to its section, and a
+	 * section the file lacks appended */
+	CHECK(config_set(c, "manoeuvre.fishhook.rate", "650", &err) == 0);
+	CHECK(config_set(c, "manoeuvre.fishhook.hold", "2.5 s", &err) == 0);
+	CHECK(config_set(c, "manoeuvre.sine-dwell.frequency", "0.5 Hz", &err) == 0);
+	CHECK(config_set(c, "manoeuvre.fishhook.scale", "21", &err) == -1);
+	CHECK_STR_CONTAINS(err.msg, "manoeuvre.fishhook.scale: must be > 0 and at most 20");
+	CHECK(config_save(c, tpath("man.cfg"), &err) == 0);
+	config_free(c);
+	c = config_load(tpath("man.cfg"), &err);
+	CHECK(c != NULL);
+	if (c != NULL) {
+		config_manoeuvres(c, &m);
+		CHECK_NEAR(m.fishhook.rate, 650 * ZMP_DEG, 1e-15, 0);
+		CHECK_NEAR(m.fishhook.hold, 2.5, 0, 0);
+		CHECK_NEAR(m.fishhook.dwell, 0.25, 1e-15, 0);
+		CHECK_NEAR(m.sine_dwell.frequency, 0.5, 0, 0);
+		CHECK_NEAR(m.sis.speed, 40 * 0.44704, 1e-15, 0);
+		config_free(c);
+	}
+	fp = fopen(tpath("man.cfg"), "r");
+	if (fp != NULL) {
+		size_t n = fread(buf, 1, 0, fp);
+		static char all[8192];
+		n = fread(all, 1, sizeof all - 1, fp);
+		all[n] = '\0';
+		fclose(fp);
+		CHECK_STR_CONTAINS(all, "[manoeuvre fishhook]\nrate = 650\ndwell = 250 ms\nhold = 2.5 s\n");
+		CHECK_STR_CONTAINS(all, "\n[manoeuvre sine-dwell]\nfrequency = 0.5 Hz\n");
+	}
+
+	/* errors name the file, the line and the key */
+	FAILS_VEH(0, NULL, "[manoeuvre fishhook]\nrate = 0\n",
+	          "bad.cfg:17: manoeuvre.fishhook.rate: must be > 0");
+	FAILS_VEH(0, NULL, "[manoeuvre fishhook]\nrate = -720 deg/s\n",
+	          "bad.cfg:17: manoeuvre.fishhook.rate: must be > 0");
+	FAILS_VEH(0, NULL, "[manoeuvre j-turn]\nscale = 20.5\n",
+	          "bad.cfg:17: manoeuvre.j-turn.scale: must be > 0 and at most 20");
+	FAILS_VEH(0, NULL, "[manoeuvre j-turn]\nhold = 601 s\n",
+	          "bad.cfg:17: manoeuvre.j-turn.hold: must be between 0 and 600");
+	FAILS_VEH(0, NULL, "[manoeuvre sis]\n\nmax_time = 11 min\n",
+	          "bad.cfg:18: manoeuvre.sis.max_time: must be > 0 and at most 600");
+	FAILS_VEH(0, NULL, "[manoeuvre sis]\nspeed = 0 mph\n",
+	          "bad.cfg:17: manoeuvre.sis.speed: must be > 0");
+	FAILS_VEH(0, NULL, "[manoeuvre sis]\nlateral_acceleration = 0 g\n",
+	          "bad.cfg:17: manoeuvre.sis.lateral_acceleration: must be > 0");
+	FAILS_VEH(0, NULL, "[manoeuvre sis]\nrate = 10 kg\n",
+	          "bad.cfg:17: manoeuvre.sis.rate:");
+	FAILS_VEH(0, NULL, "[manoeuvre fishhook]\nroll_rate = nan\n",
+	          "bad.cfg:17: manoeuvre.fishhook.roll_rate:");
+	FAILS_VEH(0, NULL, "[manoeuvre fishhook]\nmax_dwell = 1 h\n",
+	          "bad.cfg:17: manoeuvre.fishhook.max_dwell:");
+	FAILS_VEH(0, NULL, "[manoeuvre sine-dwell]\nfrequency = 200 Hz\n",
+	          "bad.cfg:17: manoeuvre.sine-dwell.frequency: must be > 0 and at most 100");
+	FAILS_VEH(0, NULL, "[manoeuvre step]\namplitude = 90\n",
+	          "bad.cfg:17: manoeuvre.step.amplitude: must be > 0 and < 90 deg");
+	FAILS_VEH(0, NULL, "[manoeuvre step]\nscale = 2\n",
+	          "bad.cfg:17: manoeuvre.step.scale: unknown key in this [manoeuvre] section");
+	FAILS_VEH(0, NULL, "[manoeuvre fishook]\n",
+	          "bad.cfg:16: [manoeuvre fishook]: expected [manoeuvre NAME], NAME one of sis");
+	FAILS_VEH(0, NULL, "[manoeuvre]\n",
+	          "bad.cfg:16: [manoeuvre]: expected [manoeuvre NAME]");
+	FAILS_VEH(0, NULL, "[manoeuvre sis]\n[manoeuvre sis]\n",
+	          "bad.cfg:17: [manoeuvre sis]: duplicate section (first at line 16)");
+	FAILS_VEH(0, NULL, "[manoeuvre sis]\nrate = 10\nrate = 11\n",
+	          "bad.cfg:18: manoeuvre.sis.rate: duplicate key (first set at line 17)");
 }
 
 int
@@ -1828,6 +1982,7 @@ main(void)
 	test_lexical();
 	test_includes();
 	test_edits();
+	test_manoeuvre_sections();
 	test_save();
 	test_rebase();
 	test_relative();

@@ -577,6 +577,13 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 		config_get(c, key, &si);
 		tmp.set = 1;
 		tmp.val = si / k->default_factor;
+		if (k->default_factor != 1.0) {
+			/* 1000 deg/s comes back as 1000.0000000000001: the
+			 * division's last bit is noise, not the default */
+			char nb[64];
+			snprintf(nb, sizeof nb, "%.15g", tmp.val);
+			tmp.val = strtod(nb, NULL);
+		}
 		if (k->type == KT_CHOICE)
 			tmp.val = cfg_field_get(k, &c->test);
 		s = &tmp;

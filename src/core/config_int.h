@@ -53,6 +53,7 @@ typedef enum {
 	BD_TOLERANCE,     /* LO <= value <= HI, the limits written as 1e-14 and 1e-2 */
 	BD_RANGE,         /* LO <= value <= HI */
 	BD_RANGE_OPEN_LO, /* LO < value <= HI */
+	BD_RATE,          /* LO < value <= HI, an angular rate shown in deg/s */
 } boundkind;
 
 /* One key: its name, how it is written, the field it fills and what its

@@ -69,7 +69,7 @@ const keydef cfg_ykeys[NYKEYS] = {
  * for hours of simulation. */
 #define MKEY(n, q, factor, field, bd, lo, hi) \
 	{ n, q, KT_NUM, 0, factor, offsetof(zmp_manoeuvres, field), bd, lo, hi, NULL, NULL }
-#define MRATE(n, field) MKEY(n, ZMP_Q_ANGULAR_RATE, ZMP_DEG, field, BD_POSITIVE, 0, 0)
+#define MRATE(n, field) MKEY(n, ZMP_Q_ANGULAR_RATE, ZMP_DEG, field, BD_RATE, 0, 1e5 * ZMP_DEG)
 #define MTIME(n, field, bd) MKEY(n, ZMP_Q_TIME, 1.0, field, bd, 0, 600)
 #define MSCALE(n, field) MKEY(n, ZMP_Q_NONE, 1.0, field, BD_RANGE_OPEN_LO, 0, 20)
 
@@ -84,8 +84,7 @@ const keydef cfg_mkeys[NMKEYS] = {
 	MTIME("j-turn.hold", jturn.hold, BD_RANGE),
 	MRATE("fishhook.rate", fishhook.rate),
 	MSCALE("fishhook.scale", fishhook.scale),
-	MKEY("fishhook.roll_rate", ZMP_Q_ANGULAR_RATE, ZMP_DEG, fishhook.roll_rate,
-	     BD_POSITIVE, 0, 0),
+	MRATE("fishhook.roll_rate", fishhook.roll_rate),
 	MTIME("fishhook.dwell", fishhook.dwell, BD_RANGE),
 	MTIME("fishhook.hold", fishhook.hold, BD_RANGE),
 	MTIME("fishhook.return_time", fishhook.return_time, BD_RANGE_OPEN_LO),
@@ -453,6 +452,12 @@ check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err)
 		if (!(x > k->lo && x <= k->hi))
 			return zmp_err_set(err, ZMP_EINPUT, "%s: must be > %g and at most %g (is %.6g)",
 			                   key, k->lo, k->hi, x);
+		break;
+	case BD_RATE:
+		if (!(x > k->lo && x <= k->hi))
+			return zmp_err_set(err, ZMP_EINPUT,
+			                   "%s: must be > %g and at most %g deg/s (is %.6g deg/s)",
+			                   key, DEG(k->lo), DEG(k->hi), DEG(x));
 		break;
 	}
 	return k->relation != NULL ? k->relation(rec, err) : 0;
