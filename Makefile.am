@@ -173,6 +173,7 @@ tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
+SH_TESTS += tests/manoeuvre.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 
 # make fuzz: the libFuzzer harness, built by clang straight from the core's
