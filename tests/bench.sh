@@ -100,6 +100,31 @@ row "the same, linked against GSL" "$W_emptygsl" "$C_emptygsl" \
 echo
 "$BENCHDIR/sweep_bench" "$CFG" 101 || echo "  (sweep_bench failed)"
 
+# Manoeuvres (doc/physics.md §16): whole processes, interleaved as above.
+EX=$top_srcdir/share/zmptui/examples
+set -- \
+	"$BIN --batch --load $EX/gmc2500-loaded-mf.cfg --manoeuvre fishhook --format json" \
+	"$BIN --batch --load $CFG --set model=yawroll-mf --variant $EX/gmc2500-loaded-mf.cfg --tip-up" \
+	"$BIN --batch --load $CFG --variant $EX/gmc2500-loaded.cfg --tip-up" \
+	"$BIN --version"
+if "$BENCHDIR/runner" "$RUNS" "$@" >"$W/mtimes"; then
+	set -- $(sed -n 1p "$W/mtimes"); M_fish=$1 MC_fish=$2
+	set -- $(sed -n 2p "$W/mtimes"); M_tipmf=$1 MC_tipmf=$2
+	set -- $(sed -n 3p "$W/mtimes"); M_tiplin=$1 MC_tiplin=$2
+	set -- $(sed -n 4p "$W/mtimes"); M_start=$1 MC_start=$2
+	echo
+	echo "  manoeuvres, whole processes, $RUNS interleaved runs each:"
+	row "fishhook, loaded example, yawroll-mf" "$M_fish" "$MC_fish" \
+		"$(ratio "$M_fish" 50)x the 50 ms target"
+	row "--tip-up, unladen + loaded, yawroll-mf" "$M_tipmf" "$MC_tipmf" \
+		"$(ratio "$M_tipmf" 500)x the 500 ms target"
+	row "--tip-up, unladen + loaded, yawroll" "$M_tiplin" "$MC_tiplin" ""
+	row "process start (zmptui --version)" "$M_start" "$MC_start" \
+		"$(ratio "$M_start" "$M_fish")x of the fishhook"
+else
+	echo "  (a manoeuvre run failed)"
+fi
+
 # Accuracy.
 acc() {
 	"$BIN" --batch --load "$CFG" "$@" 2>"$W/acc.err"

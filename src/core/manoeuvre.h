@@ -4,7 +4,7 @@
  *
  * A manoeuvre is one simulation from the trim of either model, the steer a
  * closed form per segment (ramps, holds, sine pieces) above the trim steer,
- * integrated with GSL's rk8pd segment by segment (no step straddles a
+ * integrated with GSL's rkck segment by segment (no step straddles a
  * kink), every step at most one sample interval long.  Events (the 0.3 g of
  * sis, the fishhook's roll-rate dwell end, each lift criterion) are located
  * by bisection on the integrator's own step from the last step start, to

@@ -1,10 +1,12 @@
 /* manoeuvre_sim.c - one manoeuvre's simulation (doc/physics.md §16).
  *
- * Segment by segment from the trim, with rk8pd; each step ends at the next
+ * Segment by segment from the trim, with rkck (Cash-Karp 4(5): the steps
+ * are capped at the sample interval, and at 10 ms rk8pd's 13 stages bought
+ * nothing over rkck's 6 but twice the evaluations); each step ends at the next
  * sample time or the segment's end at the latest, so no step straddles a
  * kink of the steer and the samples are the integrator's own states.  An
  * event function that changes sign over a step is located by bisection,
- * each trial state one rk8pd step from the step's start: the integrator's
+ * each trial state one rkck step from the step's start: the integrator's
  * accuracy at any time inside the step, not an interpolation of samples.
  */
 #include "core/manoeuvre_int.h"
@@ -101,7 +103,7 @@ sim_outputs(struct sim *s, double t, const double *x, struct outs *o)
 	return 0;
 }
 
-/* The state at T in [T0, T0 + step]: one rk8pd step from (T0, X0). */
+/* The state at T in [T0, T0 + step]: one step from (T0, X0). */
 static int
 state_at(struct sim *s, double t0, const double *x0, double t, double *x)
 {
@@ -351,8 +353,8 @@ man_simulate(const zmp_model *m, const zmp_body *b, const zmp_test *t, man_plan 
 	s.sys.function = sim_rhs;
 	s.sys.dimension = (size_t)m->n;
 	s.sys.params = &s;
-	s.st = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)m->n);
-	s.st2 = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)m->n);
+	s.st = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkck, (size_t)m->n);
+	s.st2 = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkck, (size_t)m->n);
 	s.ctl = gsl_odeiv2_control_y_new(1e-9, 1e-9);
 	s.evo = gsl_odeiv2_evolve_alloc((size_t)m->n);
 	k.out = out;
