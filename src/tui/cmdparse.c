@@ -18,6 +18,7 @@ static const char *const cmd_names[CMD_COUNT] = {
 	[CMD_W] = "w", [CMD_EXPORT] = "export", [CMD_EXPORT_FORCE] = "export!",
 	[CMD_HELP] = "help", [CMD_Q] = "q", [CMD_Q_FORCE] = "q!",
 	[CMD_QUIT] = "quit", [CMD_WQ] = "wq", [CMD_STUDY] = "study",
+	[CMD_MANOEUVRE] = "manoeuvre",
 };
 
 const char *

@@ -395,6 +395,12 @@ cmd_study(tui *t, char *args)
 	return r;
 }
 
+static tui_react
+cmd_manoeuvre(tui *t, char *args)
+{
+	return manjob_start(t, cmdparse_arg(args));
+}
+
 /* Indexed by cmd_id (cmdparse.h, which names them): what runs and what the
  * help says, so help cannot drift from dispatch.  USAGE is shown as
  * ":NAME USAGE"; an alias (same function) with HELP NULL is listed on its
@@ -435,6 +441,11 @@ static const struct cmd_entry {
 	                "and list them (j/k select, Enter opens a case as the variant, "
 	                "Esc the plots); without FILE, show the loaded study again; an "
 	                "edit or the next :study cancels a running one" },
+	[CMD_MANOEUVRE] = { cmd_manoeuvre, "[NAME]", "the manoeuvre view: sis, j-turn, "
+	                    "fishhook, sine-dwell or step from the trim, baseline and "
+	                    "variant (steer, y_zmp against +-T/2 with the lift marks, roll), "
+	                    "recomputed in the background after every edit; without NAME, "
+	                    "toggle the view; Esc the plots" },
 };
 
 tui_react

@@ -583,6 +583,8 @@ draw_screen(const tui *t)
 		put_cp(t, y, ew, box_glyph(t, 0x2502, '|'), A_DIM, 0);
 	if (t->study_view && t->study)
 		draw_study_view(t, 1, ew + 1, mh, cols - ew - 1);
+	else if (t->man_view)
+		draw_manoeuvre_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->trace_view && t->ses.c[SES_BASE].have_res)
 		draw_trace_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else

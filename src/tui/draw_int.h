@@ -6,6 +6,7 @@
  *   draw_plots.c   the Bode plots and the cursor's readout
  *   draw_status.c  status line, command line / question, help overlay
  *   draw_study.c   the study view (':study')
+ *   draw_manoeuvre.c  the manoeuvre view (':manoeuvre NAME')
  *
  * Owns nothing: everything is drawn into curses' screen from struct tui
  * (tui_int.h), which every file includes first for the wide-character API.
@@ -46,6 +47,8 @@ void draw_editor(const tui *t, int y0, int x0, int h, int w, draw_cursor *cur);
 void draw_plots(const tui *t, int y0, int x0, int h, int w);
 /* draw_study.c */
 void draw_study_view(const tui *t, int y0, int x0, int h, int w);
+/* draw_manoeuvre.c */
+void draw_manoeuvre_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_status.c */
 void draw_status(const tui *t, int y, int w);
 void draw_cmdline(const tui *t, int y, int w, draw_cursor *cur);

@@ -224,6 +224,7 @@ void
 jobs_fini(tui *t)
 {
 	tui_jobs *js = t->jobs;
+	manjob_fini(t);
 	if (js == NULL)
 		return;
 	/* Wait, do not abandon: an export being renamed into place must not
@@ -406,7 +407,7 @@ jobs_poll(tui *t)
 		js->export = NULL;
 		r |= TR_REDRAW | export_next(t);
 	}
-	return r | trace_want(t);
+	return r | trace_want(t) | manjob_poll(t);
 }
 
 int

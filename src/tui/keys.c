@@ -246,6 +246,7 @@ keys_normal(tui *t, int ch)
 		return TR_CLEAR | TR_REDRAW;
 	case 27: /* Esc, out of habit: nothing to leave, so only clear */
 		t->msg[0] = '\0';
+		t->man_view = 0;   /* ...but the manoeuvre view */
 		return TR_REDRAW;
 	default:
 		break;

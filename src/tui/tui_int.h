@@ -12,6 +12,7 @@
  *   commands.c  the ':' commands, their table (dispatch and help)
  *   jobs.c      background threads: the trace view's traces, ':export'
  *   studyjob.c  ':study': a study's cases on worker threads, the study view's keys
+ *   manjob.c    ':manoeuvre NAME': the manoeuvre view's runs on a worker thread
  * and, in libdesigner.a (no terminal code; unit-tested on their own):
  *   session.c   configs, sweeps, undo/redo (recovery.c: recovery files)
  *   plot.c      the plot canvas
@@ -107,6 +108,7 @@ typedef struct tui_trace {
 
 struct tui_jobs;
 struct tui_study;
+typedef struct tui_man tui_man;
 
 typedef struct tui {
 	session ses;
@@ -131,6 +133,8 @@ typedef struct tui {
 	int study_view;            /* ':study': the study's cases on the right */
 	struct tui_study *study;   /* studyjob.c's: the loaded study, or NULL */
 	int study_pipe[2];         /* its workers wake the main loop (-1: none yet) */
+	int man_view;              /* ':manoeuvre NAME': its histories on the right */
+	tui_man *man;              /* manjob.c's: the runs and the shown result */
 
 	int ascii;                 /* 7-bit glyphs only */
 	int color;
@@ -233,6 +237,19 @@ void studyjob_fini(tui *t);
 int studyjob_fd(const tui *t);
 tui_react studyjob_poll(tui *t);
 tui_react studyjob_key(tui *t, int ch, int *known);
+
+/* manjob.c: ':manoeuvre NAME' opens the manoeuvre view (NAME "": toggles
+ * it); manjob_poll() takes a finished run and starts the one the current
+ * parameters need (jobs_poll calls it); manjob_result() is what the view
+ * draws (NULL: nothing yet) with the last error, whether it is of the
+ * current parameters, whether a run is going and how long the last took. */
+struct zmp_manoeuvre_set;
+tui_react manjob_start(tui *t, const char *name);
+tui_react manjob_poll(tui *t);
+void manjob_fini(tui *t);
+const struct zmp_manoeuvre_set *manjob_result(const tui *t, const char **error, int *current,
+                                             int *running, double *ms);
+int manjob_kind(const tui *t);
 
 /* keys.c */
 tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */

@@ -1,0 +1,164 @@
+/* draw_manoeuvre.c - the manoeuvre view (':manoeuvre NAME'): baseline and
+ * variant histories stacked like the trace view's (steer, y_zmp against
+ * +-T/2 with the first lifts marked, roll), and the events below.  It draws
+ * what manjob.c computed; names, units and scales are the output's
+ * (report/manoeuvre_out.h).
+ */
+#include "tui/tui_int.h"
+
+#include <curses.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/manoeuvre.h"
+#include "report/manoeuvre_out.h"
+#include "tui/draw_int.h"
+#include "tui/plot.h"
+
+/* The plotted columns of report_man_cols. */
+static const int man_plots[] = { 1 /* steer_deg */, 2 /* y_zmp_m */, 5 /* roll_deg */ };
+#define NPLOTS 3
+
+/* One stacked plot of column COL for the set's vehicles; the lifts are
+ * vertical marks in the vehicle's style, the y_zmp plot has +-T/2. */
+static void
+man_plot(const tui *t, const zmp_manoeuvre_set *s, int col, int y0, int x0, int h, int w,
+         int last, double tmax)
+{
+	const report_man_col *c = &report_man_cols[col];
+	const char *pm = t->ascii ? "+-" : "\xc2\xb1";
+	char title[160];
+	double *ys[2] = { NULL, NULL };
+	plot_spec spec;
+	int ph = h - 1;
+
+	if (col == 2)
+		snprintf(title, sizeof title, "%s  %sT/2 = %.3g m: wheel lift; | first lift",
+		         c->label, pm, s->m[0].half_track);
+	else
+		snprintf(title, sizeof title, "%s", c->label);
+	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
+	if (ph < 2)
+		return;
+	memset(&spec, 0, sizeof spec);
+	spec.ymin = spec.ymax = NAN;
+	spec.ascii = t->ascii;
+	spec.xlinear = 1;
+	spec.no_xaxis = !last;
+	spec.xmin = 0;
+	spec.xmax = tmax;
+	spec.zero_line = ph - (last ? 2 : 0) >= 4;
+	for (int k = s->nvehicles - 1; k >= 0; k--) {
+		const zmp_manoeuvre_result *r = &s->m[k];
+		if (r->n <= 0 || (ys[k] = malloc((size_t)r->n * sizeof(double))) == NULL)
+			continue;
+		for (int i = 0; i < r->n; i++)
+			ys[k][i] = report_man_value(r, col, i);
+		spec.series[k] = (plot_series){ r->t, ys[k], r->n };
+		if (r->lift.by != ZMP_LIFT_NONE && spec.nvlines < PLOT_MAX_LINES)
+			spec.vline[spec.nvlines++] = (plot_vline){ r->lift.time_s,
+				k == 0 ? 0x250a : 0x254f, k == 0 ? ':' : '!',
+				k == 0 ? PLOT_S_MARK0 : PLOT_S_MARK1 };
+	}
+	spec.nseries = spec.series[1].n > 0 ? 2 : spec.series[0].n > 0 ? 1 : 0;
+	if (col == 2) {
+		double lo, hi;
+		if (plot_data_range(&spec, &lo, &hi) < 0)
+			lo = hi = 0;
+		for (int k = 0; k < s->nvehicles && spec.nhlines + 2 <= PLOT_MAX_LINES; k++) {
+			double h2 = s->m[k].half_track;
+			spec.hline[spec.nhlines++] = (plot_hline){ h2, PLOT_S_LIMIT };
+			spec.hline[spec.nhlines++] = (plot_hline){ -h2, PLOT_S_LIMIT };
+			lo = fmin(lo, -h2);
+			hi = fmax(hi, h2);
+		}
+		spec.ymin = lo;
+		spec.ymax = hi;
+		spec.zero_line = 0;
+	}
+	plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
+	if (cells) {
+		plot_render(&spec, cells, w, ph);
+		blit(t, cells, y0 + 1, x0, w, ph);
+		free(cells);
+		if (last)
+			put_str(t, y0 + ph, x0, PLOT_YLABEL_W - 1, "  t s", A_DIM);
+	}
+	free(ys[0]);
+	free(ys[1]);
+}
+
+static int
+lift_text(char *buf, size_t len, const char *what, const zmp_man_lift *l)
+{
+	if (l->by == ZMP_LIFT_NONE)
+		return snprintf(buf, len, "%s none", what);
+	return snprintf(buf, len, "%s %.3f s %s", what, l->time_s, zmp_lift_wheel_words[l->wheel]);
+}
+
+/* One vehicle's events on a row of its colour. */
+static void
+man_readout(const tui *t, const zmp_manoeuvre_result *r, int k, int y, int x0, int w)
+{
+	char l[512], a[96], b[96];
+	lift_text(a, sizeof a, "zmp", &r->lift_zmp);
+	lift_text(b, sizeof b, "load", &r->lift_load);
+	snprintf(l, sizeof l, "%s  lift %s, %s; min margin %.3f at %.2f s%s", k ? "var " : "base",
+	         a, b, r->min_zmp_margin, r->min_zmp_margin_time_s,
+	         r->spin_s >= 0 ? "; spun" : "");
+	put_str(t, y, x0 + 1, w - 1, l, (k ? A_BOLD : 0) | pair_attr(t, k ? PAIR_VAR : PAIR_BASE));
+}
+
+void
+draw_manoeuvre_view(const tui *t, int y0, int x0, int h, int w)
+{
+	const char *error = NULL;
+	int current, running, kind = manjob_kind(t);
+	double ms;
+	const zmp_manoeuvre_set *s = manjob_result(t, &error, &current, &running, &ms);
+	char head[512];
+	int nread, linear = 0;
+
+	if (t->panel == PANEL_PLOT && t->mode != MODE_HELP)
+		put_str(t, y0, x0 + w - 1, 1, "*", A_BOLD);
+	if (s) {
+		linear = s->m[0].linear_tyres || (s->nvehicles > 1 && s->m[1].linear_tyres);
+		snprintf(head, sizeof head, "%s at %.4g mph, %s: delta_03g %.3g deg%s",
+		         kind >= 0 ? zmp_manoeuvre_words[kind] : "", s->m[0].speed / 0.44704,
+		         s->m[0].model, s->m[0].delta_03g * 180 / M_PI,
+		         running ? "  (recomputing)" : current ? "" : "  (stale)");
+	} else {
+		snprintf(head, sizeof head, "%s: %s", kind >= 0 ? zmp_manoeuvre_words[kind] : "",
+		         running ? "computing..." : "no result");
+	}
+	put_str(t, y0, x0 + 1, w - 2, head, A_BOLD);
+	if (error && current && !running) {
+		put_str(t, y0 + 1, x0 + 1, w - 1, error, A_BOLD | pair_attr(t, PAIR_ERR));
+		return;
+	}
+	if (s == NULL)
+		return;
+	nread = s->nvehicles + (linear ? 1 : 0);
+	if (linear)
+		put_str(t, y0 + h - 1, x0 + 1, w - 1, report_linear_tyre_note, A_DIM);
+	for (int k = 0; k < s->nvehicles; k++)
+		man_readout(t, &s->m[k], k, y0 + h - nread + k, x0, w);
+
+	int ph = h - 1 - nread, each = ph / NPLOTS;
+	if (each < 3) {
+		put_str(t, y0 + 2, x0 + 1, w - 1, "(window too small for the manoeuvre view)", A_DIM);
+		return;
+	}
+	double tmax = 0;
+	for (int k = 0; k < s->nvehicles; k++)
+		if (s->m[k].n > 0)
+			tmax = fmax(tmax, s->m[k].t[s->m[k].n - 1]);
+	if (!(tmax > 0))
+		tmax = 1;
+	for (int i = 0; i < NPLOTS; i++) {
+		int last = i == NPLOTS - 1, hh = last ? ph - each * (NPLOTS - 1) : each;
+		man_plot(t, s, man_plots[i], y0 + 1 + i * each, x0, hh, w, last, tmax);
+	}
+}
