@@ -99,9 +99,12 @@ check "Ctrl-C does not quit" alive ed
 wait_re ed 'mass +2553 kg' "Ctrl-C dropped the command line unapplied"
 
 # a word key: + steps through its words (propagation: exact <-> integrate),
-# and the sweep runs again by the other method
+# and the sweep runs again by the other method.  G is the last key; the 21
+# manoeuvre keys (doc/config.md §8) come after [test]'s last, propagation.
 key ed G
-wait_re ed '^>propagation +exact' "G selects the last key, propagation"
+wait_re ed '^>manoeuvre\.step\.hold +4 s' "G selects the last key, manoeuvre.step.hold"
+key ed k k k k k k k k k k k k k k k k k k k k k
+wait_re ed '^>propagation +exact' "21 up from it: propagation"
 key ed +
 wait_re ed '^>propagation +\*? *integrate' "+ steps a word key to its next word"
 sweep_done ed "the integrator's sweep completes"
@@ -147,8 +150,8 @@ fi
 key va v
 wait_for va "[Variant]" "v shows the variant's parameters"
 wait_re va 'cg_height +0\.9 m' "the variant inherits the baseline's unsaved value"
-# G is the last key (propagation); 13 [test] keys and the payload's 6 above it
-key va G k k k k k k k k k k k k k k k k k k k
+# G is the last key; 21 manoeuvre keys, 13 [test] keys and the payload's 6 above it
+key va G k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k
 wait_for va "[payload rack]" "the variant's payload is listed"
 wait_re va '^> +mass +784 kg' "with its values"
 key va v
