@@ -346,9 +346,10 @@ check_combinations(cmdline *c)
 		return 2;
 	}
 	if ((bo->manoeuvre || bo->tip_up) && (!c->batch || bo->check || bo->trace ||
-	                                      bo->export_dir || bo->namplitudes || bo->critical)) {
+	                                      (bo->tip_up && bo->export_dir) ||
+	                                      bo->namplitudes || bo->critical)) {
 		fputs("zmptui: --manoeuvre and --tip-up go with --batch, not with --check, --trace, "
-		      "--export, --amplitudes or --critical\n", stderr);
+		      "--amplitudes or --critical (--export with --manoeuvre only)\n", stderr);
 		return 2;
 	}
 	if (bo->namplitudes && bo->format != ZMP_FMT_JSON) {

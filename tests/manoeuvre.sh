@@ -134,6 +134,33 @@ PYEOF
 	done
 fi
 
+# ---- --export: the manoeuvre's plot, data and event table ---------------------
+ZMPTUI_GNUPLOT= expect_exit 0 "$ZMPTUI" --batch --load "$U" --variant "$L" --manoeuvre fishhook \
+	--export "$T/ex" --format json
+cp "$T/out" "$T/ex.json"
+check "--export: manoeuvre.gp and manoeuvre.dat" test -s "$T/ex/manoeuvre.gp" -a -s "$T/ex/manoeuvre.dat"
+check "--export: the sweep's files too" test -s "$T/ex/gain.gp" -a -s "$T/ex/results.json"
+check "manoeuvre.dat: two indexes of 13 columns" \
+	test "$(awk '!/^#/ && NF { print NF }' "$T/ex/manoeuvre.dat" | sort -u)" = 13
+grep -A3 '^Manoeuvre: fishhook' "$T/ex/summary.txt" >"$T/evt"
+check "summary.txt: the event table, both vehicles" \
+	test "$(grep -c -E '^  (baseline|variant) ' "$T/evt")" -eq 2
+if [ -n "$PY" ]; then
+	# the table's first lift is the JSON's, rounded to 0.1 ms
+	$PY -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+rows = [l.split() for l in open(sys.argv[2]) if l.startswith("  baseline") or l.startswith("  variant")]
+for who, row in zip(("baseline", "variant"), rows):
+    l = d[who]["manoeuvre"]["lift"]
+    want = "none" if l is False else "%.4f" % l["time_s"]
+    print(("ok " if row[2] == want else "FAIL ") + who + " first lift " + row[2] + " vs " + want)
+' "$T/ex.json" "$T/evt" >"$T/chk" 2>"$T/chk.err"
+	tally "summary event table against the JSON" "$T/chk"
+fi
+expect_exit 2 "$ZMPTUI" --batch --load "$U" --tip-up --export "$T/ex2"
+grep_err "--export with --manoeuvre only" "--tip-up --export"
+
 # ---- --output ----------------------------------------------------------------
 expect_exit 0 "$ZMPTUI" --batch --load "$U" --tip-up --output "$T/tip.tsv"
 check "--tip-up --output: 6 lines (header + 5 speeds)" test "$(wc -l <"$T/tip.tsv")" -eq 6

@@ -38,6 +38,12 @@ wait_for mv "fishhook at 30 mph, yawroll" ":manoeuvre brings the view back"
 text mv ":set model yawroll-mf"
 key mv Enter
 wait_for mv "fishhook at 30 mph, yawroll-mf" "a model change recomputes it too"
+# :export while the view is current: the manoeuvre's plot, data and events
+text mv ":export $T/mx"
+key mv Enter
+wait_for mv "exported to $T/mx" ":export from the manoeuvre view"
+check "the export has manoeuvre.gp and manoeuvre.dat" test -s "$T/mx/manoeuvre.gp" -a -s "$T/mx/manoeuvre.dat"
+check "its summary has the event table" grep -q "^Manoeuvre: fishhook at 30 mph" "$T/mx/summary.txt"
 key mv Escape
 text mv ":q!"
 key mv Enter

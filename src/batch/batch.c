@@ -267,7 +267,7 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 
 	if (load_configs(b, o, err) != 0)
 		return fail(err);
-	if (o->manoeuvre || o->tip_up)   /* no sweep (manoeuvre_run.c) */
+	if ((o->manoeuvre || o->tip_up) && !o->export_dir)   /* no sweep (manoeuvre_run.c) */
 		return batch_manoeuvres(b->base, b->var, o, &b->res, err) != 0 ? fail(err)
 		       : print_results(b, o, err);
 	if (sweep_both(b, o, simulate, err) != 0)
@@ -283,6 +283,8 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 		    (b->var && trace_vehicle(b->vs, b->var, f, &b->vt, err) != 0))
 			return fail(err);
 	}
+	if (o->manoeuvre && batch_manoeuvres(b->base, b->var, o, &b->res, err) != 0)
+		return fail(err);   /* the export's manoeuvre.gp; printed as without it */
 	if (o->export_dir) {
 		status = write_export(b, o, err);
 		if (status != 0)

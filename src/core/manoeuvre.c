@@ -54,6 +54,40 @@ manoeuvre_set_free(zmp_manoeuvre_set *s)
 	free(s);
 }
 
+zmp_manoeuvre_set *
+manoeuvre_set_copy(const zmp_manoeuvre_set *s)
+{
+	zmp_manoeuvre_set *d = malloc(sizeof *d);
+	int i, j, bad = 0;
+
+	if (d == NULL)
+		return NULL;
+	*d = *s;
+	for (i = 0; i < 2; i++) {   /* none of S's arrays left in D, even on failure */
+		d->m[i].t = NULL;
+		memset(d->m[i].h, 0, sizeof d->m[i].h);
+	}
+	for (i = 0; i < 2; i++) {
+		zmp_manoeuvre_result *r = &d->m[i];
+		size_t nb = (size_t)r->n * sizeof(double);
+		if (r->n == 0)
+			continue;
+		bad |= (r->t = malloc(nb)) == NULL;
+		if (!bad)
+			memcpy(r->t, s->m[i].t, nb);
+		for (j = 0; j < ZMP_MH_N && !bad; j++) {
+			bad |= (r->h[j] = malloc(nb)) == NULL;
+			if (!bad)
+				memcpy(r->h[j], s->m[i].h[j], nb);
+		}
+	}
+	if (bad) {
+		manoeuvre_set_free(d);
+		return NULL;
+	}
+	return d;
+}
+
 /* A model of V under T at speed U, and the body eq. 3 needs. */
 int
 man_model(const zmp_vehicle *v, const zmp_test *t, double U, zmp_model *m, zmp_body *b,

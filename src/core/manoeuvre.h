@@ -133,6 +133,9 @@ int manoeuvre_tipup(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvre
 int manoeuvre_linear_delta(const zmp_vehicle *v, const zmp_test *t, double U,
                            double a_y, double *delta, zmp_err *err);
 
+/* A deep copy of S (NULL on no memory), freed by manoeuvre_set_free(). */
+zmp_manoeuvre_set *manoeuvre_set_copy(const zmp_manoeuvre_set *s);
+
 void manoeuvre_result_free(zmp_manoeuvre_result *r);
 void manoeuvre_set_free(zmp_manoeuvre_set *s);
 

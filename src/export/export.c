@@ -57,6 +57,12 @@ write_files(ex *x, const char **stems)
 			ex_write_trace_plot(x);
 		stems[nstems++] = "trace";
 	}
+	if (r->manoeuvre && r->manoeuvre->has_manoeuvre && !x->failed) {
+		ex_write_manoeuvre_data(x);
+		if (!x->failed)
+			ex_write_manoeuvre_plot(x);
+		stems[nstems++] = "manoeuvre";
+	}
 	for (int i = 0; i < 2 && !x->failed; i++)
 		if (x->cfg[i] && (i == 0 || r->has_variant))
 			ex_write_params(x, i);
@@ -76,7 +82,7 @@ export_write(const export_options *o, const zmp_results *r, const zmp_trace *bas
              const zmp_trace *var_trace, export_report *rep, zmp_err *err)
 {
 	char path[PATH_MAX], parent[PATH_MAX];
-	const char *stems[4];
+	const char *stems[5];
 	int nstems;
 	locale_t cloc, oldloc = (locale_t)0;
 	ex x;

@@ -10,6 +10,7 @@
  *   summary.c    summary.txt and summary.md
  *   params.c     baseline.cfg, variant.cfg and the summaries' parameters
  *   render.c     running gnuplot over the scripts
+ *   manoeuvre_export.c  a manoeuvre's data and event table
  *
  * Owns: an ex is the caller's (export_write's stack); it points at the
  * caller's results and traces and owns nothing on the heap.
@@ -24,6 +25,8 @@
 #include "core/err.h"
 #include "core/results.h"
 #include "export/export.h"
+#include "core/manoeuvre.h"
+#include "report/manoeuvre_out.h"
 #include "report/results_out.h"
 
 /* One export in the making. */
@@ -74,6 +77,12 @@ double ex_trace_peak(const zmp_trace *tr);
 void ex_write_bode(ex *x, int phase);
 void ex_write_delta_plot(ex *x);
 void ex_write_trace_plot(ex *x);
+void ex_write_manoeuvre_plot(ex *x);   /* manoeuvre.gp, when R has one */
+
+/* ---- manoeuvre_export.c ------------------------------------------------ */
+void ex_write_manoeuvre_data(ex *x);   /* manoeuvre.dat */
+/* The summaries' event table (nothing without a manoeuvre). */
+void ex_manoeuvre_summary(ex *x, FILE *fp, int md);
 
 /* ---- summary.c --------------------------------------------------------- */
 

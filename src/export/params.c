@@ -25,15 +25,17 @@ cfg_value(char *out, size_t len, const char *v)
 }
 
 /* "[payload rack]" for payload.rack.mass, "[vehicle]" for mass, "[tyre]"
- * for tyre.friction; *NAME the key inside it. */
+ * for tyre.friction, "[manoeuvre sis]" for manoeuvre.sis.speed; *NAME the
+ * key inside it. */
 static void
 key_section(const zmp_keyinfo *ki, char *sec, size_t len, const char **name)
 {
-	if (strcmp(ki->section, "payload") == 0) {
-		const char *p = ki->key + strlen("payload.");
+	if (strcmp(ki->section, "payload") == 0 || strcmp(ki->section, "manoeuvre") == 0) {
+		/* "[payload rack]" mass, "[manoeuvre fishhook]" rate */
+		const char *p = ki->key + strlen(ki->section) + 1;
 		const char *dot = strrchr(p, '.');
 		int l = dot ? (int)(dot - p) : (int)strlen(p);
-		snprintf(sec, len, "[payload %.*s]", l, p);
+		snprintf(sec, len, "[%s %.*s]", ki->section, l, p);
 		*name = dot ? dot + 1 : p;
 	} else {
 		/* a section whose keys carry its name ("tyre.friction") */

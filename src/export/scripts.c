@@ -459,3 +459,88 @@ ex_write_trace_plot(ex *x)
 	gp_epilogue(fp);
 	ex_close(x, fp, "trace.gp");
 }
+
+/* ---- manoeuvre.gp (doc/output.md §7) -------------------------------------- */
+
+/* The panels of manoeuvre.gp: columns of manoeuvre.dat (report_man_cols,
+ * counted from 1) and their labels. */
+static const int man_panel_col[3] = { 2, 3, 6 };   /* steer_deg, y_zmp_m, roll_deg */
+
+void
+ex_write_manoeuvre_plot(ex *x)
+{
+	const zmp_results *r = x->r;
+	const zmp_manoeuvre_set *s = r->manoeuvre;
+	FILE *fp = ex_open(x, "manoeuvre.gp");
+	char head[256], l1[1400], l2[512];
+	double ym;
+	int k, i, v, nv = s->nvehicles;
+
+	if (fp == NULL)
+		return;
+	gp_preamble(fp, "manoeuvre", "a steer manoeuvre's time histories",
+	            "manoeuvre.dat (index 0 baseline, index 1 variant)", 1000, 1000);
+	snprintf(head, sizeof head, "%s at %.4g mph: delta_03g %.3g deg, peak steer %.3g deg",
+	         zmp_manoeuvre_words[s->m[0].kind], s->m[0].speed / 0.44704,
+	         s->m[0].delta_03g * 180 / M_PI, s->m[0].amplitude * 180 / M_PI);
+	vehicles_line(l1, sizeof l1, r);
+	snprintf(l2, sizeof l2, "vertical lines: first wheel lift (either criterion)%s",
+	         s->m[0].linear_tyres ? "; linear tyres never saturate: lift results are an "
+	                                "upper bound on severity" : "");
+	fputs("set multiplot layout 3,1 margins 0.09,0.97,0.07,0.87 spacing 0,0.05 title ", fp);
+	gp_put_string(fp, head);
+	fputs(".\"\\n\".", fp);
+	gp_put_string(fp, l1);
+	fputs(".\"\\n\".", fp);
+	gp_put_string(fp, l2);
+	fputc('\n', fp);
+	fputs("set grid xtics ytics lc rgb '#d8d8d8'\n", fp);
+	fprintf(fp, "half_track = %s\n", gp_n(s->m[0].half_track).s);
+	for (v = 0; v < nv; v++)
+		if (s->m[v].lift.by != ZMP_LIFT_NONE)
+			fprintf(fp, "set arrow %d from %s, graph 0 to %s, graph 1 nohead lw 1.5 dt 3 "
+			        "lc rgb %s\n", v + 1, gp_n(s->m[v].lift.time_s).s,
+			        gp_n(s->m[v].lift.time_s).s, v ? "var_col" : "base_col");
+	ym = 1.35 * s->m[0].half_track;
+	for (v = 0; v < nv; v++)
+		for (i = 0; i < s->m[v].n; i++)
+			ym = fmax(ym, 1.1 * fabs(s->m[v].h[ZMP_MH_YZMP][i]));
+	for (k = 0; k < 3; k++) {
+		int c = man_panel_col[k];
+		if (k == 0)
+			fputs("set key at screen 0.5,0.905 center top horizontal\n", fp);
+		else if (k == 1)
+			fprintf(fp, "set key inside right top opaque box\nset yrange [%s:%s]\n",
+			        gp_n(-ym).s, gp_n(ym).s);
+		else
+			fputs("unset key\nset autoscale y\n", fp);
+		fprintf(fp, "set ylabel '%s'\n", report_man_cols[c - 1].label);
+		fprintf(fp, "%s\n", k == 2 ? "set xlabel 'time from the start, s'" : "unset xlabel");
+		fprintf(fp, "plot 'manoeuvre.dat' index 0 using 1:%d with lines lw 2 lc rgb base_col ",
+		        c);
+		if (k == 0) {
+			fputs("title ", fp);
+			gp_put_string(fp, r->baseline.name);
+		} else {
+			fputs("notitle", fp);
+		}
+		if (nv > 1) {
+			fprintf(fp, ", \\\n     'manoeuvre.dat' index 1 using 1:%d with lines lw 2 dt 2 "
+			        "lc rgb var_col ", c);
+			if (k == 0) {
+				fputs("title ", fp);
+				gp_put_string(fp, r->variant.name);
+			} else {
+				fputs("notitle", fp);
+			}
+		}
+		if (k == 1)
+			fputs(", \\\n     half_track with lines lw 1.5 dt 4 lc rgb '#000000' title "
+			      "'wheel lift, +-T/2', \\\n     -half_track with lines lw 1.5 dt 4 lc rgb "
+			      "'#000000' notitle", fp);
+		fputc('\n', fp);
+	}
+	fputs("unset multiplot\n", fp);
+	gp_epilogue(fp);
+	ex_close(x, fp, "manoeuvre.gp");
+}

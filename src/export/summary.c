@@ -249,6 +249,7 @@ ex_write_summary(ex *x, int md)
 		if (x->vt)
 			trace_lines(fp, md, "variant", x->vt);
 	}
+	ex_manoeuvre_summary(x, fp, md);
 	heading(fp, md, "Files");
 	fprintf(fp, "%sgain.gp, phase.gp%s%s: gnuplot scripts; baseline.dat%s%s%s: their data "
 	        "(columns in the headers)\n", md ? "- " : "  ", hv && r->delta.npoints ? ", delta.gp" : "",
@@ -256,6 +257,9 @@ ex_write_summary(ex *x, int md)
 	        hv && r->delta.npoints ? ", delta.dat" : "", x->bt ? ", trace.dat" : "");
 	fprintf(fp, "%sresults.csv, results.json: the full results, as zmptui --batch prints them\n",
 	        md ? "- " : "  ");
+	if (r->manoeuvre && r->manoeuvre->has_manoeuvre)
+		fprintf(fp, "%smanoeuvre.gp: the manoeuvre's histories; manoeuvre.dat: their data\n",
+		        md ? "- " : "  ");
 	if (x->cfg[0])
 		fprintf(fp, "%s%s: the parameters used, every key (zmptui --batch --load "
 		        "baseline.cfg reproduces the baseline)\n", md ? "- " : "  ",

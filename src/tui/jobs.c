@@ -466,6 +466,10 @@ jobs_export(tui *t, const char *dir, int force)
 		bad = results_vehicle_copy(&j->res.variant, &s->c[SES_VAR].res) != 0 ||
 		      results_delta(&j->res.baseline, &j->res.variant, &j->res.delta) != 0;
 	}
+	/* the manoeuvre view's result when it is of these parameters
+	 * (manoeuvre.gp, manoeuvre.dat, the summary's event table) */
+	if (!bad)
+		bad = manjob_copy(t, &j->res.manoeuvre) != 0;
 	/* the parameters as shown, unsaved edits included and marked
 	 * (baseline.cfg, variant.cfg): copies, an edit may free the originals */
 	for (int i = 0; i < 2 && !bad; i++)

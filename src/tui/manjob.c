@@ -242,3 +242,15 @@ manjob_kind(const tui *t)
 {
 	return t->man ? t->man->kind : -1;
 }
+
+int
+manjob_copy(const tui *t, zmp_manoeuvre_set **out)
+{
+	const tui_man *m = t->man;
+
+	*out = NULL;
+	if (m == NULL || m->set == NULL || m->gen != t->ses.gen || m->set_kind != m->kind)
+		return 0;
+	*out = manoeuvre_set_copy(m->set);
+	return *out == NULL ? -1 : 0;
+}

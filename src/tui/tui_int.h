@@ -250,6 +250,9 @@ void manjob_fini(tui *t);
 const struct zmp_manoeuvre_set *manjob_result(const tui *t, const char **error, int *current,
                                              int *running, double *ms);
 int manjob_kind(const tui *t);
+/* A copy of the view's result for an export into *OUT (NULL when there is
+ * none of the current parameters); -1: no memory. */
+int manjob_copy(const tui *t, struct zmp_manoeuvre_set **out);
 
 /* keys.c */
 tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
