@@ -158,6 +158,12 @@ for who, row in zip(("baseline", "variant"), rows):
 ' "$T/ex.json" "$T/evt" >"$T/chk" 2>"$T/chk.err"
 	tally "summary event table against the JSON" "$T/chk"
 fi
+# baseline.cfg alone reproduces the manoeuvre (an unset dwell stays unset)
+ZMPTUI_GNUPLOT= expect_exit 0 "$ZMPTUI" --batch --load "$U" --set manoeuvre.fishhook.rate=700 \
+	--manoeuvre fishhook --export "$T/ex3"
+cp "$T/out" "$T/ex3.tsv"
+expect_exit 0 "$ZMPTUI" --batch --load "$T/ex3/baseline.cfg" --manoeuvre fishhook
+check "the export's baseline.cfg reproduces the manoeuvre" cmp -s "$T/out" "$T/ex3.tsv"
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --tip-up --export "$T/ex2"
 grep_err "--export with --manoeuvre only" "--tip-up --export"
 

@@ -74,6 +74,13 @@ ex_write_params(ex *x, int which)
 			snprintf(sec, sizeof sec, "%s", s);
 		}
 		cfg_value(q, sizeof q, v);
+		/* a manoeuvre key left out means something no number says
+		 * (fishhook.dwell: the roll-rate trigger; step.amplitude: [test]
+		 * steer_amplitude): its default is shown, not set */
+		if (strcmp(ki.section, "manoeuvre") == 0 && !ki.is_set) {
+			fprintf(fp, "# %s = %s   (default, not set)\n", name, q);
+			continue;
+		}
 		fprintf(fp, "%s = %s%s\n", name, q, ki.edited ? "   # unsaved edit" : "");
 	}
 	ex_close(x, fp, file);
