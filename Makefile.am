@@ -68,7 +68,8 @@ src_export_libexport_a_SOURCES = \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
 	src/export/summary.c src/export/params.c src/export/render.c \
-	src/export/gnuplot.c src/export/gnuplot.h
+	src/export/gnuplot.c src/export/gnuplot.h \
+	src/export/manoeuvre_export.c
 FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
 
 bin_PROGRAMS = zmptui
