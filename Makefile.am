@@ -27,6 +27,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/atomicfile.c src/core/atomicfile.h \
 	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
 	src/core/manoeuvre.c src/core/manoeuvre.h src/core/manoeuvre_int.h src/core/manoeuvre_sim.c \
+	src/core/manoeuvre_profile.c \
 	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 

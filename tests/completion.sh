@@ -128,15 +128,15 @@ offers "--trace: a frequency, nothing to offer" "$Z" --trace ""
 # ---- keys for --set --------------------------------------------------------
 # doc/config.md §2 and §6: 20 [vehicle] keys, 6 a payload, 5 [tyre] keys
 # (tyre.KEY), 14 [test] keys; the example files write them out but for the
-# four [test] keys they leave to their defaults.  doc/config.md §8: the 21
+# four [test] keys they leave to their defaults.  doc/config.md §8: the 22
 # keys of the [manoeuvre NAME] sections (manoeuvre.NAME.KEY), all defaults.
 {
 	awk '/^\[tyre\]/ { p = "tyre." } /^\[/ && !/^\[tyre\]/ { p = "" }
 	     /^[a-z_]+ *=/ { sub(/ *=.*/, ""); print p $0 "=" }' "$EXAMPLES/gmc2500-unladen.cfg"
 	printf '%s=\n' propagation model spin_sideslip steer_limit
-	printf '%s=\n' manoeuvre.sis.speed manoeuvre.sis.rate manoeuvre.sis.lateral_acceleration manoeuvre.sis.max_time manoeuvre.j-turn.rate manoeuvre.j-turn.scale manoeuvre.j-turn.hold manoeuvre.fishhook.rate manoeuvre.fishhook.scale manoeuvre.fishhook.roll_rate manoeuvre.fishhook.dwell manoeuvre.fishhook.hold manoeuvre.fishhook.return_time manoeuvre.fishhook.max_dwell manoeuvre.sine-dwell.frequency manoeuvre.sine-dwell.scale manoeuvre.sine-dwell.dwell manoeuvre.sine-dwell.after manoeuvre.step.rate manoeuvre.step.amplitude manoeuvre.step.hold
+	printf '%s=\n' manoeuvre.sis.speed manoeuvre.sis.rate manoeuvre.sis.lateral_acceleration manoeuvre.sis.max_time manoeuvre.j-turn.rate manoeuvre.j-turn.scale manoeuvre.j-turn.hold manoeuvre.fishhook.rate manoeuvre.fishhook.scale manoeuvre.fishhook.roll_rate manoeuvre.fishhook.dwell manoeuvre.fishhook.hold manoeuvre.fishhook.return_time manoeuvre.fishhook.max_dwell manoeuvre.sine-dwell.frequency manoeuvre.sine-dwell.scale manoeuvre.sine-dwell.dwell manoeuvre.sine-dwell.after manoeuvre.step.rate manoeuvre.step.amplitude manoeuvre.step.hold manoeuvre.profile.file
 } >"$T/common"
-check "the example's keys: 20 + 5 + 14 + 21" test "$(wc -l <"$T/common")" -eq 60
+check "the example's keys: 20 + 5 + 14 + 22" test "$(wc -l <"$T/common")" -eq 61
 cp "$T/common" "$T/want"
 offers "--set without --load: every file's keys" "$Z" --batch --set ""
 offers "--set with a file without payloads" "$Z" --batch --load base.cfg --set ""

@@ -30,7 +30,7 @@ expect_exit 2 "$ZMPTUI" --batch --load "$U" --tip-up --trace 1
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --manoeuvre sis --critical
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --manoeuvre
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --manoeuvre profile
-grep_err "is not one of" "profile is not available"
+grep_err "profile: no file: give [manoeuvre profile] file = PATH" "profile without a file"
 
 # ---- bad keys ---------------------------------------------------------------
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --manoeuvre fishhook --set manoeuvre.fishhook.rate=0
@@ -43,6 +43,43 @@ grep_err "$T/bad.cfg:3: manoeuvre.j-turn.hold: must be between 0 and 600" "hold 
 printf 'include = %s\n[manoeuvre sis]\nrate = 0 deg/s\n' "$U" >"$T/bad2.cfg"
 expect_exit 2 "$ZMPTUI" --batch --load "$T/bad2.cfg" --manoeuvre sis
 grep_err "$T/bad2.cfg:3: manoeuvre.sis.rate: must be > 0" "sis rate 0"
+
+# ---- profile: a CSV of time and steer, linear between samples ---------------
+mkdir "$T/pr"
+printf 'include = %s\n[manoeuvre profile]\nfile = dlc.csv\n' "$L" >"$T/pr/p.cfg"
+printf 'time [s], handwheel [deg]\n0, 0\n0.5, 90\n1.5, 90\n2.0, -90\n4, 0\n' >"$T/pr/dlc.csv"
+expect_exit 0 "$ZMPTUI" --batch --load "$T/pr/p.cfg" --manoeuvre profile
+# the handwheel over the ratio 17, linear between the samples, to the last one
+awk -F '\t' '
+function want(t) { if (t <= 0.5) return 180 * t / 17; if (t <= 1.5) return 90 / 17
+                   if (t <= 2) return (90 - 360 * (t - 1.5)) / 17; return -90 / 17 + 45 * (t - 2) / 17 }
+NR == 1 { next }
+{ n++; d = $2 - want($1); if (d * d > 1e-18) bad = bad " " $1 }
+END { if (n != 401) print "FAIL " n " samples, not 401"; else if (bad != "") print "FAIL at" substr(bad, 1, 200); else print "ok" }
+' "$T/out" >"$T/chk"
+tally "profile: steer = the CSV's handwheel / 17, interpolated" "$T/chk"
+# bad CSVs (the shared reader's errors, FILE:LINE:COLUMN), exit 2
+bad_profile() {
+	printf "$1" >"$T/pr/dlc.csv"
+	expect_exit 2 "$ZMPTUI" --batch --load "$T/pr/p.cfg" --manoeuvre profile
+	expect_quiet_failure "profile: $3"
+	grep_err "$2" "profile: $3"
+}
+bad_profile 'time [s], steer [deg], speed [m/s]\n0, 0, 1\n1, 1, 1\n' \
+	"dlc.csv:1:3: unknown column 'speed'" "an unknown column"
+bad_profile 'time [s], steer [kg]\n0, 0\n1, 1\n' \
+	"dlc.csv:1:2: steer: unit 'kg' is a mass, expected an angle" "a bad unit"
+bad_profile 'time [s], steer [deg]\n0, 0\n1, nan\n' \
+	"dlc.csv:3:2: steer: not a finite number 'nan'" "a NaN"
+bad_profile 'time [s], steer [deg]\n0, 0\n1, 1\n0.5, 2\n' \
+	"dlc.csv:4:1: time: not increasing (0.5 s after 1 s)" "non-monotonic time"
+bad_profile 'time [s], steer [deg], handwheel [deg]\n0, 0, 0\n1, 1, 17\n' \
+	"dlc.csv:1: needs one steer column: steer (road wheel) or handwheel, not both" "both steers"
+bad_profile 'time [s]\n0\n1\n' "neither is there" "no steer"
+bad_profile 'time [s], steer [deg]\n0, 0\n601, 1\n' "601 s long, more than 600 s" "too long"
+rm -f "$T/pr/dlc.csv"
+expect_exit 2 "$ZMPTUI" --batch --load "$T/pr/p.cfg" --manoeuvre profile
+grep_err "dlc.csv" "profile: a missing file is named"
 
 # ---- the history as columns -------------------------------------------------
 expect_exit 0 "$ZMPTUI" --batch --load "$U" --manoeuvre fishhook

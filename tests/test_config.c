@@ -689,19 +689,21 @@ test_includes(void)
 	CHECK(config_key_info(c, "cycles", &ki) == 0 && !ki.is_set && ki.is_integer);
 	CHECK(config_key_info(c, "payload.nope.x", &ki) == -1);
 	CHECK(config_key_info(c, "nope", &ki) == -1);
-	CHECK(config_nkeys(c) == 20 + 3 * 6 + 14 + 5 + 21);
+	CHECK(config_nkeys(c) == 20 + 3 * 6 + 14 + 5 + 22);
 	CHECK(config_key_at(c, 0, &ki) == 0 && strcmp(ki.key, "name") == 0 && ki.is_text);
 	CHECK(config_key_at(c, 20, &ki) == 0 && strcmp(ki.key, "tyre.friction") == 0
 	      && strcmp(ki.section, "tyre") == 0 && !ki.is_set);
 	CHECK(config_key_at(c, 20 + 5, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
 	CHECK(config_key_at(c, 20 + 5 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 23, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 22, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 24, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 23, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
 	/* the manoeuvres last (doc/config.md §8) */
-	CHECK(config_key_at(c, config_nkeys(c) - 21, &ki) == 0
+	CHECK(config_key_at(c, config_nkeys(c) - 22, &ki) == 0
 	      && strcmp(ki.key, "manoeuvre.sis.speed") == 0 && strcmp(ki.section, "manoeuvre") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0
+	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0
 	      && strcmp(ki.key, "manoeuvre.step.hold") == 0 && strcmp(ki.unit, "s") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 1, &ki) == 0
+	      && strcmp(ki.key, "manoeuvre.profile.file") == 0 && ki.is_text && !ki.is_set);
 	CHECK(config_key_at(c, config_nkeys(c), &ki) == -1);
 	for (i = 0; i < config_nkeys(c); i++) {
 		char buf[300];
@@ -1751,6 +1753,8 @@ check_mtable_blames(void)
 	zmp_manoeuvre_defaults(&m0);
 	CHECK(config_validate_manoeuvres(&m0, &err) == 0);
 	for (i = 0; i < NMKEYS; i++) {
+		if (cfg_mkeys[i].type == KT_TEXT)
+			continue;   /* the profile's file: config_set below covers it */
 		nb = bad_values(&cfg_mkeys[i], bad);
 		CHECK(nb >= 5);   /* magnitudes, and each its own bound */
 		snprintf(key, sizeof key, "manoeuvre.%s", cfg_mkeys[i].name);
@@ -1928,6 +1932,40 @@ test_manoeuvre_sections(void)
 		CHECK_STR_CONTAINS(all, "[manoeuvre fishhook]\nrate = 650\ndwell = 250 ms\nhold = 2.5 s\n");
 		CHECK_STR_CONTAINS(all, "\n[manoeuvre sine-dwell]\nfrequency = 0.5 Hz\n");
 	}
+
+	/* the profile's file: text, relative to the file that names it */
+	t = veh_with(0, NULL, "[manoeuvre profile]\nfile = \"logs/lane change.csv\"\n");
+	c = LOAD_OK(t);
+	free(t);
+	if (c != NULL) {
+		config_manoeuvres(c, &m);
+		CHECK(strcmp(m.profile.file, "/nowhere/logs/lane change.csv") != 0);
+		CHECK_STR_CONTAINS(m.profile.file, "/logs/lane change.csv");
+		CHECK(config_get_text(c, "manoeuvre.profile.file", buf, sizeof buf) == 0
+		      && strcmp(buf, "logs/lane change.csv") == 0);
+		CHECK(config_set(c, "manoeuvre.profile.file", "/data/dlc.csv", &err) == 0);
+		config_manoeuvres(c, &m);
+		CHECK(strcmp(m.profile.file, "/data/dlc.csv") == 0);
+		CHECK(config_dirty(c));
+		CHECK(config_save(c, tpath("prof.cfg"), &err) == 0);
+		config_free(c);
+		c = config_load(tpath("prof.cfg"), &err);
+		CHECK(c != NULL);
+		if (c != NULL) {
+			config_manoeuvres(c, &m);
+			CHECK(strcmp(m.profile.file, "/data/dlc.csv") == 0);
+			config_free(c);
+		}
+	}
+	c = LOAD_OK(VEH);
+	if (c != NULL) {
+		config_manoeuvres(c, &m);
+		CHECK(m.profile.file[0] == '\0');   /* none given */
+		CHECK(config_get_text(c, "manoeuvre.profile.file", buf, sizeof buf) == 0 && buf[0] == '\0');
+		config_free(c);
+	}
+	FAILS_VEH(0, NULL, "[manoeuvre profile]\nfile = \"\"\n",
+	          "bad.cfg:17: manoeuvre.profile.file: empty value");
 
 	/* errors name the file, the line and the key */
 	FAILS_VEH(0, NULL, "[manoeuvre fishhook]\nrate = 0\n",

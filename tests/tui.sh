@@ -102,9 +102,9 @@ wait_re ed 'mass +2553 kg' "Ctrl-C dropped the command line unapplied"
 # and the sweep runs again by the other method.  G is the last key; the 21
 # manoeuvre keys (doc/config.md §8) come after [test]'s last, propagation.
 key ed G
-wait_re ed '^>manoeuvre\.step\.hold +4 s' "G selects the last key, manoeuvre.step.hold"
-key ed k k k k k k k k k k k k k k k k k k k k k
-wait_re ed '^>propagation +exact' "21 up from it: propagation"
+wait_re ed '^>manoeuvre\.~ofile\.file|^>manoeuvre\.profile\.file' "G selects the last key, manoeuvre.profile.file"
+key ed k k k k k k k k k k k k k k k k k k k k k k
+wait_re ed '^>propagation +exact' "22 up from it: propagation"
 key ed +
 wait_re ed '^>propagation +\*? *integrate' "+ steps a word key to its next word"
 sweep_done ed "the integrator's sweep completes"
@@ -150,8 +150,8 @@ fi
 key va v
 wait_for va "[Variant]" "v shows the variant's parameters"
 wait_re va 'cg_height +0\.9 m' "the variant inherits the baseline's unsaved value"
-# G is the last key; 21 manoeuvre keys, 13 [test] keys and the payload's 6 above it
-key va G k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k
+# G is the last key; 22 manoeuvre keys, 13 [test] keys and the payload's 6 above it
+key va G k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k
 wait_for va "[payload rack]" "the variant's payload is listed"
 wait_re va '^> +mass +784 kg' "with its values"
 key va v

@@ -58,7 +58,7 @@ key fc Enter
 wait_for fc "/no_such_key: no such key" "a find without a match says so"
 wait_re fc '^>corner[a-z_~]*rear ' "... and keeps the selection"
 # the list is longer than the panel: the header says where the selection is
-wait_re fc '[↑↓]+ [0-9]+/60' "a scroll indicator with the position"
+wait_re fc '[↑↓]+ [0-9]+/61' "a scroll indicator with the position"
 key fc q y
 wait_dead fc
 

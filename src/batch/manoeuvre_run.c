@@ -109,9 +109,9 @@ batch_manoeuvre_option(zmp_batch_options *o, const char *name)
 		return -1;
 	}
 	k = manoeuvre_find(name);
-	if (k < 0 || k == ZMP_MAN_PROFILE) {
+	if (k < 0) {
 		fprintf(stderr, "zmptui: --manoeuvre: '%s' is not one of sis, j-turn, fishhook, "
-		        "sine-dwell, step\n", name);
+		        "sine-dwell, step, profile\n", name);
 		return 2;
 	}
 	o->manoeuvre = k + 1;

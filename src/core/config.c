@@ -67,6 +67,8 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 	overlay_slots(out->t, top->t, NTKEYS);
 	overlay_slots(out->y, top->y, NYKEYS);
 	overlay_slots(out->m, top->m, NMKEYS);
+	if (top->m[cfg_mkey_file()].set)
+		strcpy(out->mfile, top->mfile);
 	for (i = 0; i < ZMP_MAN_N; i++)
 		if (top->msec[i].present)
 			out->msec[i] = top->msec[i];
@@ -122,6 +124,8 @@ cfg_layer_equal(const valset *a, const valset *b)
 	for (i = 0; i < NMKEYS; i++)
 		if (!cfg_slot_equal(&a->m[i], &b->m[i]))
 			return 0;
+	if (a->m[cfg_mkey_file()].set && strcmp(a->mfile, b->mfile) != 0)
+		return 0;
 	if (a->npay != b->npay)
 		return 0;
 	for (i = 0; i < a->npay; i++) {
@@ -479,7 +483,9 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 	else
 		out->edited = !cfg_slot_equal(m, o)
 		              || (r->kind == 'v' && r->idx == CFG_VNAME && m->set
-		                  && strcmp(c->mine.name, c->own.name) != 0);
+		                  && strcmp(c->mine.name, c->own.name) != 0)
+		              || (r->kind == 'm' && k->type == KT_TEXT && m->set
+		                  && strcmp(c->mine.mfile, c->own.mfile) != 0);
 }
 
 int
@@ -568,6 +574,8 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 	if (cfg_parse_key(key, &r) != 0 || (s = cfg_ref_slot((valset *)&c->eff, &r, NULL)) == NULL)
 		return -1;
 	k = cfg_ref_def(&r);
+	if (k->type == KT_TEXT && r.kind == 'm')   /* the profile's file: "" unset */
+		return snprintf(buf, len, "%s", s->set ? c->eff.mfile : "") < (int)len ? 0 : -1;
 	if (k->type == KT_TEXT)
 		return snprintf(buf, len, "%s", c->veh.name) < (int)len ? 0 : -1;
 	if (!s->set) {
@@ -634,13 +642,27 @@ config_get(const zmp_config *c, const char *key, double *si)
 void
 config_manoeuvres(const zmp_config *c, zmp_manoeuvres *out)
 {
+	const slot *s = &c->eff.m[cfg_mkey_file()];
+
 	cfg_build_manoeuvres(&c->eff, out);
+	/* a relative profile is the file's neighbour, as an include is */
+	if (s->set && out->profile.file[0] != '/' && s->file >= 0) {
+		char *dir = cfg_dir_of(cfg_file_name(c, s->file));
+		if (dir != NULL) {
+			char full[sizeof out->profile.file + 8];
+			int n = snprintf(full, sizeof full, "%s/%s", dir, out->profile.file);
+			if (n > 0 && (size_t)n < sizeof out->profile.file)
+				memcpy(out->profile.file, full, (size_t)n + 1);
+			free(dir);
+		}
+	}
 }
 
 int
 config_dirty(const zmp_config *c)
 {
 	return !cfg_layer_equal(&c->mine, &c->own)
+	    || (c->mine.m[cfg_mkey_file()].set && strcmp(c->mine.mfile, c->own.mfile) != 0)
 	    || (c->mine.v[CFG_VNAME].set && strcmp(c->mine.name, c->own.name) != 0);
 }
 

@@ -226,6 +226,8 @@ edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *
 		return zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
 	if (r.kind == 'v' && r.idx == CFG_VNAME)
 		strcpy(nm->name, namebuf);
+	if (r.kind == 'm' && r.idx == cfg_mkey_file())
+		strcpy(nm->mfile, namebuf);
 	return 0;
 }
 

@@ -31,7 +31,7 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 14, NYKEYS = 5, NMKEYS = 21 };
+enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 14, NYKEYS = 5, NMKEYS = 22 };
 
 /* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
  * is an enum whose values are those indexes: spacing, propagation). */
@@ -103,6 +103,8 @@ int cfg_mkey_section(int i);
 const char *cfg_mkey_short(int i);
 /* The index in cfg_mkeys of KEY in section KIND, -1 if none. */
 int cfg_mkey_index(int kind, const char *key);
+/* cfg_mkeys' one text key, "profile.file": its value is in valset.mfile. */
+int cfg_mkey_file(void);
 
 typedef struct slot {
 	int set;
@@ -133,6 +135,7 @@ typedef struct valset {
 	slot y[NYKEYS];
 	section msec[ZMP_MAN_N];  /* [manoeuvre NAME], by ZMP_MAN_* */
 	slot m[NMKEYS];
+	char mfile[ZMP_NAME_MAX]; /* [manoeuvre profile] file, when its slot is set */
 	int npay;
 	payload_l pay[ZMP_MAX_PAYLOADS];
 } valset;

@@ -98,7 +98,17 @@ const keydef cfg_mkeys[NMKEYS] = {
 	MKEY("step.amplitude", ZMP_Q_ANGLE, ZMP_DEG, step.amplitude, BD_ANGLE_OPEN, 0,
 	     90 * ZMP_DEG),
 	MTIME("step.hold", step.hold, BD_RANGE),
+	/* the CSV of a steer profile (doc/config.md §7); relative to the file
+	 * that names it */
+	{ "profile.file", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_manoeuvres, profile.file),
+	  BD_NONE, 0, 0, NULL, NULL },
 };
+
+int
+cfg_mkey_file(void)
+{
+	return NMKEYS - 1;
+}
 
 int
 cfg_mkey_section(int i)
@@ -363,6 +373,8 @@ cfg_build_manoeuvres(const valset *vs, zmp_manoeuvres *m)
 	/* keys whose absence means something else than a number */
 	m->fishhook.dwell_set = vs->m[cfg_mkey_index(ZMP_MAN_FISHHOOK, "dwell")].set;
 	m->step.amplitude_set = vs->m[cfg_mkey_index(ZMP_MAN_STEP, "amplitude")].set;
+	if (vs->m[cfg_mkey_file()].set)
+		snprintf(m->profile.file, sizeof m->profile.file, "%s", vs->mfile);
 }
 
 /* ---- validation ----------------------------------------------------------------- */

@@ -153,7 +153,7 @@ open_section(parser *p, char *s)
 			;
 		if (k == ZMP_MAN_N || !cfg_is_ws(s[i]))
 			return perr(p, "%s: expected [manoeuvre NAME], NAME one of sis, j-turn, "
-			            "fishhook, sine-dwell, step", label);
+			            "fishhook, sine-dwell, step, profile", label);
 		p->sec = SEC_MANOEUVRE;
 		p->man = k;
 		sec = &p->vs->msec[k];
@@ -411,6 +411,8 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 		sl = &p->vs->y[idx];
 	} else if (p->sec == SEC_MANOEUVRE) {
 		sl = &p->vs->m[idx];
+		if (tab[idx].type == KT_TEXT)
+			textval = p->vs->mfile;
 	} else {
 		sl = &p->vs->pay[p->pay].k[idx];
 	}

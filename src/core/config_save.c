@@ -330,13 +330,15 @@ plan_manoeuvre_keys(plan *p, const zmp_config *c)
 		const section *sec = &o->msec[kind];
 		keydef k = cfg_mkeys[i];
 
-		if (!ms->set || (os->set && os->val == ms->val && strcmp(os->unit, ms->unit) == 0))
+		int text = k.type == KT_TEXT;   /* the profile's file */
+		if (!ms->set || (os->set && os->val == ms->val && strcmp(os->unit, ms->unit) == 0
+		                 && (!text || strcmp(o->mfile, m->mfile) == 0)))
 			continue;
 		k.name = cfg_mkey_short(i);
 		if (os->set) {
-			plan_rewrite(p, c, &k, os, ms, m->name);
+			plan_rewrite(p, c, &k, os, ms, m->mfile);
 		} else if (sec->present) {
-			plan_add_key(p, &p->after[sec->last - 1], &k, ms, m->name);
+			plan_add_key(p, &p->after[sec->last - 1], &k, ms, m->mfile);
 		} else {
 			if (kind != last) {
 				char hdr[64];
@@ -346,7 +348,7 @@ plan_manoeuvre_keys(plan *p, const zmp_config *c)
 				sb_line(&p->msec, hdr, p->crlf);
 				last = kind;
 			}
-			plan_add_key(p, &p->msec, &k, ms, m->name);
+			plan_add_key(p, &p->msec, &k, ms, m->mfile);
 		}
 	}
 }

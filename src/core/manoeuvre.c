@@ -200,6 +200,8 @@ man_build_plan(zmp_manoeuvre_kind kind, const zmp_manoeuvres *mp, double ratio, 
 	double R, w;
 
 	memset(pl, 0, sizeof *pl);
+	pl->seg = pl->fixed;
+	pl->seg_end = pl->fixed_end;
 	switch (kind) {
 	case ZMP_MAN_SIS:
 		R = mp->sis.rate / ratio;
@@ -345,6 +347,34 @@ find_delta_03g(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp
 	return rc;
 }
 
+/* profile: the CSV's steer from the trim at [test] speed (or O's). */
+static int
+run_profile(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
+            const zmp_manoeuvre_opts *o, zmp_manoeuvre_result *out, zmp_err *err)
+{
+	zmp_model m;
+	zmp_body b;
+	man_plan pl;
+	double peak = 0;
+	int rc;
+
+	if (mp->profile.file[0] == '\0')
+		return zmp_err_set(err, ZMP_EINPUT, "profile: no file: give [manoeuvre profile] "
+		                   "file = PATH (a CSV of time and steer or handwheel)");
+	if (man_model(v, t, o && o->speed > 0 ? o->speed : t->speed, &m, &b, err) != 0)
+		return -1;
+	if (man_profile_plan(mp->profile.file, v->steering_ratio, &pl, &peak, err) != 0)
+		return -1;
+	rc = man_simulate(&m, &b, t, &pl, o, 1, out, err);
+	man_plan_free(&pl);
+	if (rc != 0)
+		return zmp_err_prefix(err, "profile");
+	out->kind = ZMP_MAN_PROFILE;
+	out->delta_03g = NAN;
+	out->amplitude = peak;
+	return 0;
+}
+
 int
 manoeuvre_run(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
               zmp_manoeuvre_kind kind, const zmp_manoeuvre_opts *o,
@@ -361,8 +391,7 @@ manoeuvre_run(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
 	if (kind == ZMP_MAN_SIS)
 		return run_sis(v, t, mp, o, 1, out, err);
 	if (kind == ZMP_MAN_PROFILE)
-		return zmp_err_set(err, ZMP_EINPUT, "profile: not available in this build "
-		                   "(see doc/physics.md §16)");
+		return run_profile(v, t, mp, o, out, err);
 	if (kind < 0 || kind >= ZMP_MAN_N)
 		return zmp_err_set(err, ZMP_EINPUT, "internal: manoeuvre %d", (int)kind);
 	if (scale > 0) {

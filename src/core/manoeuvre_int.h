@@ -1,7 +1,8 @@
 /* manoeuvre_int.h - what manoeuvre.c (the steer histories) and
  * manoeuvre_sim.c (the simulation) share; not for other modules.
  *
- * Owns: nothing; a man_plan is a value on its caller's stack.
+ * Owns: a man_plan is its caller's (on the stack, never copied: SEG points
+ * into it, or for a profile at its own array, freed by man_plan_free).
  */
 #ifndef ZMP_MANOEUVRE_INT_H
 #define ZMP_MANOEUVRE_INT_H
@@ -31,13 +32,23 @@ typedef struct man_seg {
 
 typedef struct man_plan {
 	int n;
-	man_seg seg[MAN_MAX_SEGS];
+	man_seg *seg;            /* FIXED, or a profile's heap array */
+	double *seg_end;         /* when each segment ended (man_simulate) */
 	int dwell_seg;           /* fishhook: which segment is the dwell (else 0) */
 	/* filled by man_simulate */
 	double event_steer;      /* steer above the trim at an ends_run event; NAN none */
 	double max_ay;           /* max |a_Gy| seen, m/s^2 */
-	double seg_end[MAN_MAX_SEGS];   /* when each segment ended */
+	man_seg fixed[MAN_MAX_SEGS];
+	double fixed_end[MAN_MAX_SEGS];
 } man_plan;
+
+/* The plan of a steer profile (doc/physics.md §16.1): the CSV FILE read
+ * with csvlog.h, a ramp between every two samples; RATIO turns a handwheel
+ * column into road wheel.  0, or -1 with ERR (ZMP_EINPUT: the file's
+ * FILE:LINE:COLUMN message). */
+int man_profile_plan(const char *file, double ratio, man_plan *pl, double *peak,
+                     zmp_err *err);
+void man_plan_free(man_plan *pl);
 
 void man_build_plan(zmp_manoeuvre_kind kind, const zmp_manoeuvres *mp, double ratio,
                     double A, double steer_limit, man_plan *pl);

@@ -112,7 +112,7 @@ typedef struct zmp_manoeuvres {
 		double rate, amplitude, hold;   /* amplitude: road wheel, rad */
 		int amplitude_set;   /* else [test] steer_amplitude */
 	} step;
-	struct { char file[ZMP_NAME_MAX]; } profile;   /* "" = none given */
+	struct { char file[4096]; } profile;   /* "" = none given; relative: to the config */
 } zmp_manoeuvres;
 
 extern const char *const zmp_manoeuvre_words[];   /* "sis", ..., "profile", NULL */

@@ -441,11 +441,7 @@ static const struct cmd_entry {
 	                "and list them (j/k select, Enter opens a case as the variant, "
 	                "Esc the plots); without FILE, show the loaded study again; an "
 	                "edit or the next :study cancels a running one" },
-	[CMD_MANOEUVRE] = { cmd_manoeuvre, "[NAME]", "the manoeuvre view: sis, j-turn, "
-	                    "fishhook, sine-dwell or step from the trim, baseline and "
-	                    "variant (steer, y_zmp against +-T/2 with the lift marks, roll), "
-	                    "recomputed in the background after every edit; without NAME, "
-	                    "toggle the view; Esc the plots" },
+	[CMD_MANOEUVRE] = { cmd_manoeuvre, "NAME", "the manoeuvre view (fishhook, ...)" },
 };
 
 tui_react

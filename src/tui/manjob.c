@@ -141,14 +141,14 @@ manjob_start(tui *t, const char *name)
 	if (name[0] == '\0') {
 		if (m->kind < 0)
 			return tui_message(t, 1, "usage: :manoeuvre NAME (sis, j-turn, fishhook, "
-			                   "sine-dwell, step)");
+			                   "sine-dwell, step, profile)");
 		t->man_view = !t->man_view;
 		return t->man_view ? manjob_poll(t) | TR_REDRAW : TR_REDRAW;
 	}
 	k = manoeuvre_find(name);
-	if (k < 0 || k == ZMP_MAN_PROFILE)
+	if (k < 0)
 		return tui_message(t, 1, ":manoeuvre: '%s' is not one of sis, j-turn, fishhook, "
-		                   "sine-dwell, step", name);
+		                   "sine-dwell, step, profile", name);
 	m->kind = k;
 	t->man_view = 1;
 	t->trace_view = 0;
