@@ -120,6 +120,10 @@ offers "-f" "$Z" --batch --load a.cfg -f ""
 want json
 offers "--format j" "$Z" --format j
 offers "--format=j" "$Z" --format = j
+want fishhook
+offers "--manoeuvre f" "$Z" --batch --manoeuvre f
+want fishhook j-turn profile sine-dwell sis step
+offers "--manoeuvre: the six" "$Z" --batch --manoeuvre ""
 want
 offers "-j: a number, nothing to offer" "$Z" -j ""
 offers "--jobs" "$Z" --jobs ""
