@@ -179,6 +179,7 @@ key_view(tui *t, int ch, int *known)
 		t->lower_set = 1;
 		return TR_REDRAW;
 	case 't':
+		t->man_view = 0;   /* from the manoeuvre view to the trace view */
 		t->trace_view = !t->trace_view;
 		t->trace_top = 0;
 		if (t->trace_view)
