@@ -194,6 +194,14 @@ for who, row in zip(("baseline", "variant"), rows):
     print(("ok " if row[2] == want else "FAIL ") + who + " first lift " + row[2] + " vs " + want)
 ' "$T/ex.json" "$T/evt" >"$T/chk" 2>"$T/chk.err"
 	tally "summary event table against the JSON" "$T/chk"
+	$PY -c '
+import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
+for who in ("baseline", "variant"):
+    ok = a[who]["manoeuvre"] == b[who]["manoeuvre"] and "points" in b[who]
+    print(("ok " if ok else "FAIL ") + who + ": results.json carries the printed manoeuvre block")
+' "$T/ex.json" "$T/ex/results.json" >"$T/chk" 2>"$T/chk.err"
+	tally "the export results.json" "$T/chk"
 fi
 # baseline.cfg alone reproduces the manoeuvre (an unset dwell stays unset)
 ZMPTUI_GNUPLOT= expect_exit 0 "$ZMPTUI" --batch --load "$U" --set manoeuvre.fishhook.rate=700 \

@@ -162,6 +162,15 @@ json_vehicle(FILE *fp, const zmp_vehicle_result *v, const zmp_manoeuvre_set *s, 
 	report_json_string(fp, v->file);
 	fputs(", \"model\": ", fp);
 	report_json_string(fp, v->model);
+	report_manoeuvre_vehicle_keys(fp, s, i);
+	fputc('}', fp);
+}
+
+void
+report_manoeuvre_vehicle_keys(FILE *fp, const zmp_manoeuvre_set *s, int i)
+{
+	if (s == NULL || i >= s->nvehicles)
+		return;
 	if (s->has_manoeuvre) {
 		fputs(",\n  \"manoeuvre\": ", fp);
 		report_manoeuvre_json(fp, &s->m[i], 1);
@@ -170,7 +179,6 @@ json_vehicle(FILE *fp, const zmp_vehicle_result *v, const zmp_manoeuvre_set *s, 
 		fputs(",\n  \"tip_up\": ", fp);
 		report_tipup_json(fp, &s->tip[i]);
 	}
-	fputc('}', fp);
 }
 
 /* Row I of R's history, columns after the first; empty past its end. */

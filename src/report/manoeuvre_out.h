@@ -37,6 +37,10 @@ int report_manoeuvre(FILE *fp, zmp_format fmt, const zmp_results *r);
  * they appear under "manoeuvre" and "tip_up" of a vehicle. */
 void report_manoeuvre_json(FILE *fp, const zmp_manoeuvre_result *m, int with_history);
 void report_tipup_json(FILE *fp, const zmp_tipup_result *t);
+/* ', "manoeuvre": {...}, "tip_up": {...}' of vehicle I (0 baseline, 1
+ * variant) of S, as they close a vehicle block; nothing when S is NULL.
+ * report_results() calls it, so a sweep's JSON carries them too. */
+void report_manoeuvre_vehicle_keys(FILE *fp, const zmp_manoeuvre_set *s, int i);
 
 /* The sentence of every result of a linear model (doc/physics.md §16). */
 extern const char report_linear_tyre_note[];

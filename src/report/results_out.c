@@ -8,6 +8,7 @@
 #include "report/json.h"
 #include "report/number.h"
 #include "report/table.h"
+#include "report/manoeuvre_out.h"
 #include "report/version.h"
 
 int
@@ -150,17 +151,21 @@ json_points(FILE *fp, const zmp_vehicle_result *r)
 }
 
 static void
-json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp);
+json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp,
+                 const zmp_manoeuvre_set *ms, int idx);
 
+/* A vehicle block; with a manoeuvre set, its manoeuvre and tip-up keys
+ * (report/manoeuvre_out.h) close it. */
 static void
-json_vehicle(FILE *fp, const zmp_vehicle_result *r, int full)
+json_vehicle(FILE *fp, const zmp_results *res, const zmp_vehicle_result *r, int full, int idx)
 {
-	json_vehicle_amp(fp, r, full, 0);
+	json_vehicle_amp(fp, r, full, 0, res->manoeuvre, idx);
 }
 
 /* WITH_AMP: a family member, "amplitude_deg" first (doc/output.md §5). */
 static void
-json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp)
+json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp,
+                 const zmp_manoeuvre_set *ms, int idx)
 {
 	report_kv kv[REPORT_NDERIVED];
 	int i;
@@ -199,6 +204,7 @@ json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp)
 		json_metrics(fp, &r->metrics);
 		json_points(fp, r);
 	}
+	report_manoeuvre_vehicle_keys(fp, ms, idx);
 	fputc('}', fp);
 }
 
@@ -230,7 +236,7 @@ json_family(FILE *fp, const zmp_results *r)
 	fputs(",\n \"family\": [", fp);
 	for (k = 0; k < r->nfamily; k++) {
 		fputs(k ? ",\n  " : "\n  ", fp);
-		json_vehicle_amp(fp, &r->family[k], 1, 1);
+		json_vehicle_amp(fp, &r->family[k], 1, 1, NULL, 0);
 	}
 	fputc(']', fp);
 }
@@ -239,12 +245,12 @@ static void
 json_results(FILE *fp, const zmp_results *r, int full)
 {
 	fprintf(fp, "{\"zmptui\": {\"version\": \"%s\"},\n \"baseline\": ", report_version());
-	json_vehicle(fp, &r->baseline, full);
+	json_vehicle(fp, r, &r->baseline, full, 0);
 	if (full && r->nfamily > 0)
 		json_family(fp, r);
 	if (r->has_variant) {
 		fputs(",\n \"variant\": ", fp);
-		json_vehicle(fp, &r->variant, full);
+		json_vehicle(fp, r, &r->variant, full, 1);
 		if (full)
 			json_delta(fp, &r->delta);
 	}
