@@ -689,14 +689,16 @@ test_includes(void)
 	CHECK(config_key_info(c, "cycles", &ki) == 0 && !ki.is_set && ki.is_integer);
 	CHECK(config_key_info(c, "payload.nope.x", &ki) == -1);
 	CHECK(config_key_info(c, "nope", &ki) == -1);
-	CHECK(config_nkeys(c) == 20 + 3 * 6 + 14 + 5 + 22);
+	CHECK(config_nkeys(c) == 20 + 3 * 6 + 18 + 5 + 22);
 	CHECK(config_key_at(c, 0, &ki) == 0 && strcmp(ki.key, "name") == 0 && ki.is_text);
 	CHECK(config_key_at(c, 20, &ki) == 0 && strcmp(ki.key, "tyre.friction") == 0
 	      && strcmp(ki.section, "tyre") == 0 && !ki.is_set);
 	CHECK(config_key_at(c, 20 + 5, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
 	CHECK(config_key_at(c, 20 + 5 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 24, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 23, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 28, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 27, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 26, &ki) == 0 && strcmp(ki.key, "excitation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 23, &ki) == 0 && strcmp(ki.key, "estimator") == 0);
 	/* the manoeuvres last (doc/config.md §8) */
 	CHECK(config_key_at(c, config_nkeys(c) - 22, &ki) == 0
 	      && strcmp(ki.key, "manoeuvre.sis.speed") == 0 && strcmp(ki.section, "manoeuvre") == 0);
@@ -1676,9 +1678,13 @@ bad_values(const keydef *k, double *out)
 		if (k->bound == BD_RANGE_OPEN_LO || k->bound == BD_RATE)
 			out[n++] = k->lo;   /* open below */
 		break;
-	case BD_CHOICE:
-		out[n++] = 2;
+	case BD_CHOICE: {
+		int w = 0;
+		while (k->choices[w])
+			w++;
+		out[n++] = w;   /* one past the last word */
 		out[n++] = -1;
+	}
 		break;
 	}
 	return n;
