@@ -26,6 +26,8 @@ src_core_libzmp_a_SOURCES = \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h \
 	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
+	src/core/manoeuvre.c src/core/manoeuvre.h src/core/manoeuvre_int.h src/core/manoeuvre_sim.c \
+	src/core/manoeuvre_profile.c \
 	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h \
 	src/core/chirp.c src/core/chirp.h src/core/chirp_run.c \
 	src/core/measured.c src/core/measured.h
@@ -41,6 +43,7 @@ src_report_libreport_a_SOURCES = \
 	src/report/table.c src/report/table.h \
 	src/report/columns.c src/report/columns.h \
 	src/report/results_out.c src/report/results_out.h \
+	src/report/manoeuvre_out.c src/report/manoeuvre_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \
 	src/report/measured_out.c src/report/measured_out.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
@@ -65,7 +68,8 @@ src_batch_libbatch_a_SOURCES = \
 	src/batch/batch.c src/batch/batch.h \
 	src/batch/traceout.c src/batch/traceout.h \
 	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
-	src/batch/measured_run.c src/batch/measured_run.h
+	src/batch/measured_run.c src/batch/measured_run.h \
+	src/batch/manoeuvre_run.c
 src_export_libexport_a_SOURCES = \
 	src/export/study_export.c src/export/study_export.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \
@@ -73,7 +77,8 @@ src_export_libexport_a_SOURCES = \
 	src/export/summary.c src/export/params.c src/export/render.c \
 	src/export/measured_files.c \
 	src/export/gnuplot.c src/export/gnuplot.h \
-	src/export/ampplots.c
+	src/export/ampplots.c \
+	src/export/manoeuvre_export.c
 FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
 
 bin_PROGRAMS = zmptui
@@ -86,6 +91,7 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
+	src/tui/manjob.c src/tui/draw_manoeuvre.c \
 	src/tui/keys.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
 	src/tui/draw_study.c \
 	src/tui/ampjob.c src/tui/ampjob.h src/tui/draw_family.c \
@@ -120,7 +126,7 @@ check_PROGRAMS = \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
-	tests/test_csvlog tests/test_welch \
+	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
 	tests/test_chirp
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
@@ -143,6 +149,8 @@ tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
 tests_test_exact_LDADD = $(CORE_LIBS)
+tests_test_manoeuvre_SOURCES = tests/test_manoeuvre.c $(TEST_CORE)
+tests_test_manoeuvre_LDADD = $(CORE_LIBS)
 tests_test_study_SOURCES = tests/test_study.c tests/check.h
 tests_test_study_LDADD = $(CORE_LIBS)
 tests_test_report_SOURCES = tests/test_report.c tests/check.h
@@ -198,6 +206,7 @@ tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
+SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds

@@ -28,6 +28,7 @@ usage(FILE *fp)
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
 "              [--amplitudes DEG,DEG,...] [--critical] [--measured LOG.csv]\n"
+"              [--manoeuvre NAME] [--tip-up]\n"
 "       zmptui --list-keys [--load FILE]\n"
 "       zmptui --study S (--list | --output DIR [--case N | --cases A-B]\n"
 "              [--force] [-j N])\n"
@@ -68,6 +69,13 @@ usage(FILE *fp)
 "      --measured LOG     also estimate steer -> y_zmp from a measured log (CSV\n"
 "                         with units, doc/config.md §7) on the baseline's grid:\n"
 "                         Welch H1 with coherence, beside the model's sweep\n"
+"      --manoeuvre NAME   run one steer manoeuvre instead of the sweep: sis,\n"
+"                         j-turn, fishhook, sine-dwell, step or profile\n"
+"                         ([manoeuvre NAME] keys); prints its history at\n"
+"                         100 Hz and, in JSON, the first wheel lift and the\n"
+"                         ZMP margin\n"
+"      --tip-up           the fishhook at 35, 40, 45, 47.5 and 50 mph: the\n"
+"                         lowest entry speed that lifts a wheel\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "      --list-keys        print the keys --set takes for --load FILE (without:\n"
 "                         those every file has), one a line, and exit\n"
@@ -128,6 +136,8 @@ enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPO
 enum { OPT_AMPLITUDES = 320, OPT_CRITICAL };
 /* the measured-log option (doc/physics.md §15) */
 enum { OPT_MEASURED = 384 };
+/* the manoeuvre options (doc/physics.md §16) */
+enum { OPT_MANOEUVRE = 392, OPT_TIP_UP };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -149,6 +159,8 @@ static const struct option longopts[] = {
 	{ "amplitudes", required_argument, NULL, OPT_AMPLITUDES },
 	{ "critical", no_argument, NULL, OPT_CRITICAL },
 	{ "measured", required_argument, NULL, OPT_MEASURED },
+	{ "manoeuvre", required_argument, NULL, OPT_MANOEUVRE },
+	{ "tip-up", no_argument, NULL, OPT_TIP_UP },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -264,6 +276,8 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 
 	if (take_amplitude_option(c, opt, arg, &rc))
 		return rc;
+	if (opt == OPT_MANOEUVRE || opt == OPT_TIP_UP)
+		return batch_manoeuvre_option(&c->bo, opt == OPT_TIP_UP ? NULL : arg);
 	switch (opt) {
 	case 'l': bo->load = arg; break;
 	case OPT_VARIANT: bo->variant = arg; break;
@@ -348,6 +362,14 @@ check_combinations(cmdline *c)
 	if (bo->measured && (!c->batch || bo->check || bo->trace)) {
 		fputs("zmptui: --measured goes with --batch, not with --check or --trace (in "
 		      "the designer: :measured FILE)\n", stderr);
+		return 2;
+	}
+	if ((bo->manoeuvre || bo->tip_up) && (!c->batch || bo->check || bo->trace ||
+	                                      (bo->tip_up && bo->export_dir) ||
+	                                      bo->namplitudes || bo->critical || bo->measured)) {
+		fputs("zmptui: --manoeuvre and --tip-up go with --batch, not with --check, --trace, "
+		      "--amplitudes, --critical or --measured (--export with --manoeuvre only)\n",
+		      stderr);
 		return 2;
 	}
 	if (bo->namplitudes && bo->format != ZMP_FMT_JSON && !bo->export_dir) {

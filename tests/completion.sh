@@ -126,6 +126,10 @@ offers "-f" "$Z" --batch --load a.cfg -f ""
 want json
 offers "--format j" "$Z" --format j
 offers "--format=j" "$Z" --format = j
+want fishhook
+offers "--manoeuvre f" "$Z" --batch --manoeuvre f
+want fishhook j-turn profile sine-dwell sis step
+offers "--manoeuvre: the six" "$Z" --batch --manoeuvre ""
 want
 offers "-j: a number, nothing to offer" "$Z" -j ""
 offers "--jobs" "$Z" --jobs ""
@@ -135,14 +139,16 @@ offers "--trace: a frequency, nothing to offer" "$Z" --trace ""
 # doc/config.md §2 and §6: 20 [vehicle] keys, 6 a payload, 5 [tyre] keys
 # (tyre.KEY), 19 [test] keys, 1 [measured] key (measured.KEY); the example
 # files write them out but for the nine [test] keys and the [measured] key
-# they leave to their defaults.
+# they leave to their defaults.  doc/config.md §8: the 22 keys of the
+# [manoeuvre NAME] sections (manoeuvre.NAME.KEY), all defaults.
 {
 	awk '/^\[tyre\]/ { p = "tyre." } /^\[/ && !/^\[tyre\]/ { p = "" }
 	     /^[a-z_]+ *=/ { sub(/ *=.*/, ""); print p $0 "=" }' "$EXAMPLES/gmc2500-unladen.cfg"
 	printf '%s=\n' propagation model spin_sideslip steer_limit amplitudes excitation sweep \
 		sweep_time estimator measured.ay_kind
+	printf '%s=\n' manoeuvre.sis.speed manoeuvre.sis.rate manoeuvre.sis.lateral_acceleration manoeuvre.sis.max_time manoeuvre.j-turn.rate manoeuvre.j-turn.scale manoeuvre.j-turn.hold manoeuvre.fishhook.rate manoeuvre.fishhook.scale manoeuvre.fishhook.roll_rate manoeuvre.fishhook.dwell manoeuvre.fishhook.hold manoeuvre.fishhook.return_time manoeuvre.fishhook.max_dwell manoeuvre.sine-dwell.frequency manoeuvre.sine-dwell.scale manoeuvre.sine-dwell.dwell manoeuvre.sine-dwell.after manoeuvre.step.rate manoeuvre.step.amplitude manoeuvre.step.hold manoeuvre.profile.file
 } >"$T/common"
-check "the example's keys: 20 + 5 + 19 + 1" test "$(wc -l <"$T/common")" -eq 45
+check "the example's keys: 20 + 5 + 19 + 1 + 22" test "$(wc -l <"$T/common")" -eq 67
 cp "$T/common" "$T/want"
 offers "--set without --load: every file's keys" "$Z" --batch --set ""
 offers "--set with a file without payloads" "$Z" --batch --load base.cfg --set ""

@@ -58,6 +58,7 @@ test_names(void)
 		n++;
 	CHECK(n == CMD_COUNT && n == 19);
 	CHECK(cmdparse_lookup("measured") == CMD_MEASURED);
+	CHECK(cmdparse_lookup("manoeuvre") == CMD_MANOEUVRE);
 	CHECK(cmdparse_lookup("study") == CMD_STUDY);
 	CHECK(strcmp(cmdparse_name(0), "set") == 0);
 	CHECK(strcmp(cmdparse_name(CMD_WQ), "wq") == 0);

@@ -15,6 +15,7 @@
 #include "core/results.h"
 #include "core/sweep.h"
 #include "export/export.h"
+#include "report/manoeuvre_out.h"
 #include "report/results_out.h"
 
 static int
@@ -114,6 +115,8 @@ print_to(FILE *fp, const zmp_batch_options *o, const zmp_results *res,
 		return report_check(fp, o->format, res);
 	if (o->trace)
 		return traceout_write(fp, o->format, res, bt, vt);
+	if (o->manoeuvre || o->tip_up)
+		return report_manoeuvre(fp, o->format, res);
 	return report_results(fp, o->format, res);
 }
 
@@ -287,7 +290,12 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 	int want_trace = !o->check && (o->trace || o->export_dir);
 	int status;
 
-	if (load_configs(b, o, err) != 0 || sweep_both(b, o, simulate, err) != 0)
+	if (load_configs(b, o, err) != 0)
+		return fail(err);
+	if ((o->manoeuvre || o->tip_up) && !o->export_dir)   /* no sweep (manoeuvre_run.c) */
+		return batch_manoeuvres(b->base, b->var, o, &b->res, err) != 0 ? fail(err)
+		       : print_results(b, o, err);
+	if (sweep_both(b, o, simulate, err) != 0)
 		return fail(err);
 	if (simulate && (o->critical || o->namplitudes
 	                 || config_test(b->base)->amplitudes.n > 0)
@@ -306,6 +314,8 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 		    (b->var && trace_vehicle(b->vs, b->var, f, &b->vt, err) != 0))
 			return fail(err);
 	}
+	if (o->manoeuvre && batch_manoeuvres(b->base, b->var, o, &b->res, err) != 0)
+		return fail(err);   /* the export's manoeuvre.gp; printed as without it */
 	if (o->export_dir) {
 		status = write_export(b, o, err);
 		if (status != 0)

@@ -67,6 +67,12 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 	overlay_slots(out->t, top->t, NTKEYS);
 	overlay_slots(out->y, top->y, NYKEYS);
 	overlay_slots(out->l, top->l, NLKEYS);
+	overlay_slots(out->m, top->m, NMKEYS);
+	if (top->m[cfg_mkey_file()].set)
+		strcpy(out->mfile, top->mfile);
+	for (i = 0; i < ZMP_MAN_N; i++)
+		if (top->msec[i].present)
+			out->msec[i] = top->msec[i];
 	if (top->vsec.present)
 		out->vsec = top->vsec;
 	if (top->tsec.present)
@@ -131,6 +137,11 @@ cfg_layer_equal(const valset *a, const valset *b)
 	for (i = 0; i < NLKEYS; i++)
 		if (!cfg_slot_equal(&a->l[i], &b->l[i]))
 			return 0;
+	for (i = 0; i < NMKEYS; i++)
+		if (!cfg_slot_equal(&a->m[i], &b->m[i]))
+			return 0;
+	if (a->m[cfg_mkey_file()].set && strcmp(a->mfile, b->mfile) != 0)
+		return 0;
 	if (a->npay != b->npay)
 		return 0;
 	for (i = 0; i < a->npay; i++) {
@@ -220,10 +231,13 @@ int
 cfg_check_set(const zmp_config *c, valset *eff, int with_origin,
           zmp_vehicle *v, zmp_test *t, zmp_err *err)
 {
+	zmp_manoeuvres m;
+
 	if (check_required(c, eff, with_origin, err) != 0)
 		return -1;
 	cfg_build_params(eff, c->defname, v, t);
-	if (config_validate(v, t, err) != 0)
+	cfg_build_manoeuvres(eff, &m);
+	if (config_validate(v, t, err) != 0 || config_validate_manoeuvres(&m, err) != 0)
 		return with_origin ? locate(c, eff, err) : -1;
 	return 0;
 }
@@ -456,7 +470,7 @@ config_include_path(const zmp_config *c)
 int
 config_nkeys(const zmp_config *c)
 {
-	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS + NLKEYS;
+	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS + NLKEYS + NMKEYS;
 }
 
 static void
@@ -470,7 +484,8 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 	memset(out, 0, sizeof *out);
 	snprintf(out->key, sizeof out->key, "%s", key);
 	out->section = r->kind == 'v' ? "vehicle" : r->kind == 't' ? "test"
-	             : r->kind == 'y' ? "tyre" : r->kind == 'l' ? "measured" : "payload";
+	             : r->kind == 'y' ? "tyre" : r->kind == 'l' ? "measured"
+	             : r->kind == 'm' ? "manoeuvre" : "payload";
 	out->quantity = k->q;
 	out->unit = cfg_display_unit(k, s);
 	out->is_text = k->type == KT_TEXT || k->type == KT_CHOICE;
@@ -486,7 +501,9 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 	else
 		out->edited = !cfg_slot_equal(m, o)
 		              || (r->kind == 'v' && r->idx == CFG_VNAME && m->set
-		                  && strcmp(c->mine.name, c->own.name) != 0);
+		                  && strcmp(c->mine.name, c->own.name) != 0)
+		              || (r->kind == 'm' && k->type == KT_TEXT && m->set
+		                  && strcmp(c->mine.mfile, c->own.mfile) != 0);
 }
 
 int
@@ -508,9 +525,12 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS) {
 		snprintf(key, sizeof key, "%s",
 		         cfg_tkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay].name);
-	} else {
+	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS + NLKEYS) {
 		snprintf(key, sizeof key, "measured.%s",
 		         cfg_lkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS].name);
+	} else {   /* the manoeuvres last: they are not the sweep's */
+		snprintf(key, sizeof key, "manoeuvre.%s",
+		         cfg_mkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS - NLKEYS].name);
 	}
 	if (cfg_parse_key(key, &r) != 0)
 		return -1;
@@ -599,6 +619,8 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 	if (cfg_parse_key(key, &r) != 0 || (s = cfg_ref_slot((valset *)&c->eff, &r, NULL)) == NULL)
 		return -1;
 	k = cfg_ref_def(&r);
+	if (k->type == KT_TEXT && r.kind == 'm')   /* the profile's file: "" unset */
+		return snprintf(buf, len, "%s", s->set ? c->eff.mfile : "") < (int)len ? 0 : -1;
 	if (k->type == KT_TEXT)
 		return snprintf(buf, len, "%s", c->veh.name) < (int)len ? 0 : -1;
 	if (k->type == KT_LIST) {   /* the default is no numbers */
@@ -613,6 +635,13 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 		config_get(c, key, &si);
 		tmp.set = 1;
 		tmp.val = si / k->default_factor;
+		if (k->default_factor != 1.0) {
+			/* 1000 deg/s comes back as 1000.0000000000001: the
+			 * division's last bit is noise, not the default */
+			char nb[64];
+			snprintf(nb, sizeof nb, "%.15g", tmp.val);
+			tmp.val = strtod(nb, NULL);
+		}
 		if (k->type == KT_CHOICE)
 			tmp.val = cfg_field_get(k, &c->test);
 		s = &tmp;
@@ -646,6 +675,12 @@ config_get(const zmp_config *c, const char *key, double *si)
 		*si = cfg_field_get(k, &c->test);
 		return 0;
 	}
+	if (r.kind == 'm') {
+		zmp_manoeuvres m;
+		config_manoeuvres(c, &m);
+		*si = cfg_field_get(k, &m);
+		return 0;
+	}
 	for (j = 0; j < c->veh.npayloads; j++)
 		if (strcmp(c->veh.payloads[j].name, r.pname) == 0) {
 			*si = cfg_field_get(k, &c->veh.payloads[j]);
@@ -654,10 +689,30 @@ config_get(const zmp_config *c, const char *key, double *si)
 	return -1;
 }
 
+void
+config_manoeuvres(const zmp_config *c, zmp_manoeuvres *out)
+{
+	const slot *s = &c->eff.m[cfg_mkey_file()];
+
+	cfg_build_manoeuvres(&c->eff, out);
+	/* a relative profile is the file's neighbour, as an include is */
+	if (s->set && out->profile.file[0] != '/' && s->file >= 0) {
+		char *dir = cfg_dir_of(cfg_file_name(c, s->file));
+		if (dir != NULL) {
+			char full[sizeof out->profile.file + 8];
+			int n = snprintf(full, sizeof full, "%s/%s", dir, out->profile.file);
+			if (n > 0 && (size_t)n < sizeof out->profile.file)
+				memcpy(out->profile.file, full, (size_t)n + 1);
+			free(dir);
+		}
+	}
+}
+
 int
 config_dirty(const zmp_config *c)
 {
 	return !cfg_layer_equal(&c->mine, &c->own)
+	    || (c->mine.m[cfg_mkey_file()].set && strcmp(c->mine.mfile, c->own.mfile) != 0)
 	    || (c->mine.v[CFG_VNAME].set && strcmp(c->mine.name, c->own.name) != 0);
 }
 

@@ -1,6 +1,7 @@
 #include "core/results.h"
 
 #include "core/measured.h"
+#include "core/manoeuvre.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -304,6 +305,8 @@ results_free(zmp_results *r)
 	measured_free(r->measured);
 	free(r->measured);
 	r->measured = NULL;
+	manoeuvre_set_free(r->manoeuvre);
+	r->manoeuvre = NULL;
 }
 
 void

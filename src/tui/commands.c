@@ -396,6 +396,12 @@ cmd_study(tui *t, char *args)
 	return r;
 }
 
+static tui_react
+cmd_manoeuvre(tui *t, char *args)
+{
+	return manjob_start(t, cmdparse_arg(args));
+}
+
 /* Indexed by cmd_id (cmdparse.h, which names them): what runs and what the
  * help says, so help cannot drift from dispatch.  USAGE is shown as
  * ":NAME USAGE"; an alias (same function) with HELP NULL is listed on its
@@ -437,6 +443,7 @@ static const struct cmd_entry {
 	                "Esc the plots); without FILE, show the loaded study again; an "
 	                "edit or the next :study cancels a running one" },
 	[CMD_MEASURED] = { measured_cmd, "FILE | off", "a measured log's estimate on the plots" },
+	[CMD_MANOEUVRE] = { cmd_manoeuvre, "NAME", "the manoeuvre view (fishhook, ...)" },
 };
 
 tui_react

@@ -236,6 +236,7 @@ void
 jobs_fini(tui *t)
 {
 	tui_jobs *js = t->jobs;
+	manjob_fini(t);
 	if (js == NULL)
 		return;
 	/* Wait, do not abandon: an export being renamed into place must not
@@ -418,7 +419,7 @@ jobs_poll(tui *t)
 		js->export = NULL;
 		r |= TR_REDRAW | export_next(t);
 	}
-	return r | trace_want(t);
+	return r | trace_want(t) | manjob_poll(t);
 }
 
 int
@@ -490,6 +491,10 @@ jobs_export(tui *t, const char *dir, int force)
 	bad = bad || ampjob_export_add(t, &j->res) != 0;
 	if (!bad)   /* the measured log drawn, if one is (results.json/.csv) */
 		bad = measured_attach(t, &j->res) != 0;
+	/* the manoeuvre view's result when it is of these parameters
+	 * (manoeuvre.gp, manoeuvre.dat, the summary's event table) */
+	if (!bad)
+		bad = manjob_copy(t, &j->res.manoeuvre) != 0;
 	/* the parameters as shown, unsaved edits included and marked
 	 * (baseline.cfg, variant.cfg): copies, an edit may free the originals */
 	for (int i = 0; i < 2 && !bad; i++)

@@ -13,6 +13,7 @@
  *   jobs.c      background threads: the trace view's traces, ':export'
  *   studyjob.c  ':study': a study's cases on worker threads, the study view's keys
  *   ampjob.c    the amplitude views' family and critical steer on worker threads
+ *   manjob.c    ':manoeuvre NAME': the manoeuvre view's runs on a worker thread
  * and, in libdesigner.a (no terminal code; unit-tested on their own):
  *   session.c   configs, sweeps, undo/redo (recovery.c: recovery files)
  *   plot.c      the plot canvas
@@ -110,6 +111,7 @@ struct tui_jobs;
 struct tui_study;
 struct tui_amp;
 struct tui_measured;
+typedef struct tui_man tui_man;
 
 typedef struct tui {
 	session ses;
@@ -137,6 +139,8 @@ typedef struct tui {
 	int amp_view;              /* 'a': AMP_VIEW_* (ampjob.h): family, critical steer */
 	int cop_overlay;           /* 'c': y_cop over y_zmp in the Bode plots */
 	struct tui_amp *amp;       /* ampjob.c's own state */
+	int man_view;              /* ':manoeuvre NAME': its histories on the right */
+	tui_man *man;              /* manjob.c's: the runs and the shown result */
 
 	int ascii;                 /* 7-bit glyphs only */
 	int color;
@@ -242,6 +246,22 @@ void studyjob_fini(tui *t);
 int studyjob_fd(const tui *t);
 tui_react studyjob_poll(tui *t);
 tui_react studyjob_key(tui *t, int ch, int *known);
+
+/* manjob.c: ':manoeuvre NAME' opens the manoeuvre view (NAME "": toggles
+ * it); manjob_poll() takes a finished run and starts the one the current
+ * parameters need (jobs_poll calls it); manjob_result() is what the view
+ * draws (NULL: nothing yet) with the last error, whether it is of the
+ * current parameters, whether a run is going and how long the last took. */
+struct zmp_manoeuvre_set;
+tui_react manjob_start(tui *t, const char *name);
+tui_react manjob_poll(tui *t);
+void manjob_fini(tui *t);
+const struct zmp_manoeuvre_set *manjob_result(const tui *t, const char **error, int *current,
+                                             int *running, double *ms);
+int manjob_kind(const tui *t);
+/* A copy of the view's result for an export into *OUT (NULL when there is
+ * none of the current parameters); -1: no memory. */
+int manjob_copy(const tui *t, struct zmp_manoeuvre_set **out);
 
 /* keys.c */
 tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
