@@ -26,8 +26,11 @@ src_core_libzmp_a_SOURCES = \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h \
 	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
+	src/core/manoeuvre.c src/core/manoeuvre.h src/core/manoeuvre_int.h src/core/manoeuvre_sim.c \
+	src/core/manoeuvre_profile.c \
 	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h \
 	src/core/chirp.c src/core/chirp.h src/core/chirp_run.c \
+	src/core/measured.c src/core/measured.h \
 	src/core/design.c src/core/design.h src/core/sensitivity.c src/core/optimise.c \
 	src/core/fit.c
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
@@ -42,6 +45,9 @@ src_report_libreport_a_SOURCES = \
 	src/report/table.c src/report/table.h \
 	src/report/columns.c src/report/columns.h \
 	src/report/results_out.c src/report/results_out.h \
+	src/report/manoeuvre_out.c src/report/manoeuvre_out.h \
+	src/report/chirp_out.c src/report/chirp_out.h \
+	src/report/measured_out.c src/report/measured_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \
 	src/report/design_out.c src/report/design_out.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
@@ -66,14 +72,18 @@ src_batch_libbatch_a_SOURCES = \
 	src/batch/batch.c src/batch/batch.h \
 	src/batch/traceout.c src/batch/traceout.h \
 	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
+	src/batch/measured_run.c src/batch/measured_run.h \
+	src/batch/manoeuvre_run.c \
 	src/batch/design_run.c src/batch/design_run.h
 src_export_libexport_a_SOURCES = \
 	src/export/study_export.c src/export/study_export.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \
 	src/export/folder.c src/export/datafiles.c src/export/scripts.c \
 	src/export/summary.c src/export/params.c src/export/render.c \
+	src/export/measured_files.c \
 	src/export/gnuplot.c src/export/gnuplot.h \
 	src/export/ampplots.c \
+	src/export/manoeuvre_export.c \
 	src/export/design_export.c
 FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
 
@@ -87,9 +97,11 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
+	src/tui/manjob.c src/tui/draw_manoeuvre.c \
 	src/tui/keys.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
 	src/tui/draw_study.c \
 	src/tui/ampjob.c src/tui/ampjob.h src/tui/draw_family.c \
+	src/tui/measured_view.c src/tui/measured_view.h \
 	src/tui/designjob.c src/tui/designjob.h src/tui/draw_design.c
 zmptui_designer_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_designer_LDADD = src/tui/libdesigner.a $(FRONT_LIBS) $(NCURSESW_LIBS) \
@@ -121,7 +133,7 @@ check_PROGRAMS = \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
-	tests/test_csvlog tests/test_welch \
+	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
 	tests/test_chirp
 TEST_CORE = tests/check.h tests/example_vehicle.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
@@ -144,6 +156,8 @@ tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
 tests_test_exact_LDADD = $(CORE_LIBS)
+tests_test_manoeuvre_SOURCES = tests/test_manoeuvre.c $(TEST_CORE)
+tests_test_manoeuvre_LDADD = $(CORE_LIBS)
 tests_test_study_SOURCES = tests/test_study.c tests/check.h
 tests_test_study_LDADD = $(CORE_LIBS)
 tests_test_report_SOURCES = tests/test_report.c tests/check.h
@@ -159,6 +173,13 @@ tests_test_csvlog_SOURCES = tests/test_csvlog.c tests/check.h
 tests_test_csvlog_LDADD = $(CORE_LIBS)
 tests_test_welch_SOURCES = tests/test_welch.c tests/check.h
 tests_test_welch_LDADD = $(CORE_LIBS)
+# the measured-log tests' stand-in vehicle: a log made by simulating the
+# model; built by make check before the tests, but not one (TESTS runs every
+# check_PROGRAM)
+EXTRA_PROGRAMS = tests/mklog
+check_SCRIPTS = tests/mklog$(EXEEXT)
+tests_mklog_SOURCES = tests/mklog.c
+tests_mklog_LDADD = $(CORE_LIBS)
 check_PROGRAMS += tests/test_design
 tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
@@ -187,12 +208,20 @@ tests_test_faults_LDADD = $(CORE_LIBS)
 # the fuzz harness itself, over tests/fuzz/regress and the seed corpus
 tests_test_fuzz_regress_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_config.c
 tests_test_fuzz_regress_LDADD = $(CORE_LIBS)
+# the CSV log reader's harness, the same replay over its own corpus
+check_PROGRAMS += tests/test_fuzz_csvlog
+tests_test_fuzz_csvlog_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_csvlog.c
+tests_test_fuzz_csvlog_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CSVLOG
+tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
+SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
+SH_TESTS += tests/measured.sh tests/tui_measured.sh
 SH_TESTS += tests/design.sh tests/tui_design.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
+EXTRA_DIST += tests/fuzz/csvlog.dict tests/fuzz/regress-csvlog tests/fuzz/seeds-csvlog
 
 # make fuzz: the libFuzzer harness, built by clang straight from the core's
 # sources (the normal build does not need clang).  make fuzz-run FUZZ_TIME=S
@@ -216,28 +245,42 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
 	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
-	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c
+	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c \
+	$(top_srcdir)/src/core/measured.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
 		$(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
-fuzz: tests/fuzz/fuzz-config
+tests/fuzz/fuzz-csvlog: $(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+fuzz: tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog
 fuzz-run: fuzz
 	@$(MKDIR_P) fuzz-corpus fuzz-artifacts
 	./tests/fuzz/fuzz-config -max_total_time=$(FUZZ_TIME) $(FUZZ_FLAGS) \
 		-dict=$(top_srcdir)/tests/fuzz/config.dict -artifact_prefix=fuzz-artifacts/ \
 		fuzz-corpus $(top_srcdir)/tests/fuzz/seeds $(top_srcdir)/tests/fuzz/regress \
 		$(top_srcdir)/tests/data/bad $(top_srcdir)/share/zmptui/examples
+# the CSV reader for FUZZ_CSV_TIME seconds (a third of the config's by default)
+FUZZ_CSV_TIME = 20
+fuzz-run-csvlog: tests/fuzz/fuzz-csvlog
+	@$(MKDIR_P) fuzz-corpus-csvlog fuzz-artifacts
+	./tests/fuzz/fuzz-csvlog -max_total_time=$(FUZZ_CSV_TIME) $(FUZZ_FLAGS) \
+		-dict=$(top_srcdir)/tests/fuzz/csvlog.dict -artifact_prefix=fuzz-artifacts/ \
+		fuzz-corpus-csvlog $(top_srcdir)/tests/fuzz/seeds-csvlog \
+		$(top_srcdir)/tests/fuzz/regress-csvlog $(top_srcdir)/tests/data/bad/log
 clean-local: clean-fuzz
 clean-fuzz:
-	rm -rf tests/fuzz/fuzz-config fuzz-corpus fuzz-artifacts
-.PHONY: fuzz fuzz-run clean-fuzz
+	rm -rf tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog fuzz-corpus fuzz-corpus-csvlog \
+		fuzz-artifacts
+.PHONY: fuzz fuzz-run fuzz-run-csvlog clean-fuzz
 
 EXTRA_DIST += doc
 
 # make bench: figures, not tests (tests/bench.sh).  The yardstick is a bare
 # C + GSL rk8pd sweep of the example that shares no code with zmptui.
-EXTRA_PROGRAMS = tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner \
+EXTRA_PROGRAMS += tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner \
 	tests/bench/empty tests/bench/empty_gsl
 tests_bench_empty_SOURCES = tests/bench/empty.c
 tests_bench_empty_gsl_SOURCES = tests/bench/empty.c
@@ -248,6 +291,9 @@ tests_bench_yardstick_SOURCES = tests/bench/yardstick.c
 tests_bench_yardstick_LDADD = $(GSL_LIBS) $(LIBS)
 tests_bench_sweep_bench_SOURCES = tests/bench/sweep_bench.c
 tests_bench_sweep_bench_LDADD = $(CORE_LIBS)
+EXTRA_PROGRAMS += tests/bench/measured_bench
+tests_bench_measured_bench_SOURCES = tests/bench/measured_bench.c
+tests_bench_measured_bench_LDADD = $(CORE_LIBS)
 EXTRA_PROGRAMS += tests/bench/design_bench
 tests_bench_design_bench_SOURCES = tests/bench/design_bench.c
 tests_bench_design_bench_LDADD = $(CORE_LIBS)

@@ -28,7 +28,8 @@ usage(FILE *fp)
 "       zmptui --batch --load FILE [--variant FILE] [--set KEY=VALUE]...\n"
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
-"              [--amplitudes DEG,DEG,...] [--critical]\n"
+"              [--amplitudes DEG,DEG,...] [--critical] [--measured LOG.csv]\n"
+"              [--manoeuvre NAME] [--tip-up]\n"
 "       zmptui --batch --load FILE [--set KEY=VALUE]... [--format F] [-j N]\n"
 "              (--sensitivity [--simulated]\n"
 "               | --optimise min:METRIC|max:METRIC --free KEY=LO..HI...\n"
@@ -72,6 +73,16 @@ usage(FILE *fp)
 "                         LIST (degrees, 1,2,4,8): a family, JSON only\n"
 "      --critical         also find the steer amplitude that lifts a wheel at\n"
 "                         each frequency, by full simulations (both criteria)\n"
+"      --measured LOG     also estimate steer -> y_zmp from a measured log (CSV\n"
+"                         with units, doc/config.md §7) on the baseline's grid:\n"
+"                         Welch H1 with coherence, beside the model's sweep\n"
+"      --manoeuvre NAME   run one steer manoeuvre instead of the sweep: sis,\n"
+"                         j-turn, fishhook, sine-dwell, step or profile\n"
+"                         ([manoeuvre NAME] keys); prints its history at\n"
+"                         100 Hz and, in JSON, the first wheel lift and the\n"
+"                         ZMP margin\n"
+"      --tip-up           the fishhook at 35, 40, 45, 47.5 and 50 mph: the\n"
+"                         lowest entry speed that lifts a wheel\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "      --list-keys        print the keys --set takes for --load FILE (without:\n"
 "                         those every file has), one a line, and exit\n"
@@ -101,8 +112,8 @@ usage(FILE *fp)
 "      --band F1..F2      the gain metrics of --optimise over F1..F2 Hz only\n"
 "      --write-variant F  write the optimum (or the fit) as a variant file F\n"
 "                         that includes the baseline and sets the changed keys\n"
-"      --fit KEYS         fit KEY,KEY,... to the response --measured gives\n"
-"      --measured LOG     the measured log of --fit (not yet built)\n"
+"      --fit KEYS         fit KEY,KEY,... so the model's response matches the\n"
+"                         one --measured LOG gives (weighted by coherence)\n"
 "  -h, --help             show this help and exit\n"
 "      --version          show the version and exit\n"
 "\n"
@@ -139,7 +150,7 @@ enum { OPT_STUDY = 512, OPT_LIST, OPT_CASE, OPT_CASES, OPT_COLLECT, OPT_METRIC, 
 
 /* ---- design analyses (doc/physics.md §17, batch/design_run.h) ------- */
 enum { OPT_SENSITIVITY = 600, OPT_SIMULATED, OPT_OPTIMISE, OPT_FREE, OPT_CONSTRAINT,
-       OPT_BAND, OPT_WRITE_VARIANT, OPT_FIT, OPT_DESIGN_MEASURED, OPT_DESIGN_END };
+       OPT_BAND, OPT_WRITE_VARIANT, OPT_FIT, OPT_DESIGN_END };
 #define DESIGN_LONGOPTS \
 	{ "sensitivity", no_argument, NULL, OPT_SENSITIVITY }, \
 	{ "simulated", no_argument, NULL, OPT_SIMULATED }, \
@@ -148,8 +159,7 @@ enum { OPT_SENSITIVITY = 600, OPT_SIMULATED, OPT_OPTIMISE, OPT_FREE, OPT_CONSTRA
 	{ "constraint", required_argument, NULL, OPT_CONSTRAINT }, \
 	{ "band", required_argument, NULL, OPT_BAND }, \
 	{ "write-variant", required_argument, NULL, OPT_WRITE_VARIANT }, \
-	{ "fit", required_argument, NULL, OPT_FIT }, \
-	{ "measured", required_argument, NULL, OPT_DESIGN_MEASURED },
+	{ "fit", required_argument, NULL, OPT_FIT },
 
 struct cmdline;
 static void take_design_option(struct cmdline *c, int opt, const char *arg);
@@ -160,6 +170,10 @@ enum { OPT_VARIANT = 256, OPT_CHECK, OPT_ASCII, OPT_VERSION, OPT_TRACE, OPT_EXPO
        OPT_LIST_KEYS };
 /* the amplitude options (doc/physics.md §12), apart from the others */
 enum { OPT_AMPLITUDES = 320, OPT_CRITICAL };
+/* the measured-log option (doc/physics.md §15) */
+enum { OPT_MEASURED = 384 };
+/* the manoeuvre options (doc/physics.md §16) */
+enum { OPT_MANOEUVRE = 392, OPT_TIP_UP };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -180,6 +194,9 @@ static const struct option longopts[] = {
 	{ "list-keys", no_argument, NULL, OPT_LIST_KEYS },
 	{ "amplitudes", required_argument, NULL, OPT_AMPLITUDES },
 	{ "critical", no_argument, NULL, OPT_CRITICAL },
+	{ "measured", required_argument, NULL, OPT_MEASURED },
+	{ "manoeuvre", required_argument, NULL, OPT_MANOEUVRE },
+	{ "tip-up", no_argument, NULL, OPT_TIP_UP },
 	DESIGN_LONGOPTS
 	{ NULL, 0, NULL, 0 }
 };
@@ -297,6 +314,8 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 
 	if (take_amplitude_option(c, opt, arg, &rc))
 		return rc;
+	if (opt == OPT_MANOEUVRE || opt == OPT_TIP_UP)
+		return batch_manoeuvre_option(&c->bo, opt == OPT_TIP_UP ? NULL : arg);
 	switch (opt) {
 	case 'l': bo->load = arg; break;
 	case OPT_VARIANT: bo->variant = arg; break;
@@ -317,6 +336,7 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 	case OPT_EXPORT: bo->export_dir = arg; break;
 	case OPT_FORCE: bo->force = 1; break;
 	case OPT_LIST_KEYS: c->list_keys = 1; break;
+	case OPT_MEASURED: bo->measured = arg; break;
 	case 'h':
 		usage(stdout);
 		return 0;
@@ -379,6 +399,19 @@ check_combinations(cmdline *c)
 	if ((bo->namplitudes || bo->critical) && (!c->batch || bo->check || bo->trace)) {
 		fputs("zmptui: --amplitudes and --critical go with --batch, not with --check "
 		      "or --trace\n", stderr);
+		return 2;
+	}
+	if (bo->measured && (!c->batch || bo->check || bo->trace)) {
+		fputs("zmptui: --measured goes with --batch, not with --check or --trace (in "
+		      "the designer: :measured FILE)\n", stderr);
+		return 2;
+	}
+	if ((bo->manoeuvre || bo->tip_up) && (!c->batch || bo->check || bo->trace ||
+	                                      (bo->tip_up && bo->export_dir) ||
+	                                      bo->namplitudes || bo->critical || bo->measured)) {
+		fputs("zmptui: --manoeuvre and --tip-up go with --batch, not with --check, --trace, "
+		      "--amplitudes, --critical or --measured (--export with --manoeuvre only)\n",
+		      stderr);
 		return 2;
 	}
 	if (bo->namplitudes && bo->format != ZMP_FMT_JSON && !bo->export_dir) {
@@ -454,8 +487,7 @@ take_design_option(cmdline *c, int opt, const char *arg)
 	case OPT_CONSTRAINT: d->constraints[d->nconstraints++] = arg; break;
 	case OPT_BAND: d->band = arg; break;
 	case OPT_WRITE_VARIANT: d->write_variant = arg; break;
-	case OPT_FIT: d->fit = arg; break;
-	default: d->measured = arg; break;
+	default: d->fit = arg; break;   /* OPT_FIT (its log: --measured) */
 	}
 }
 

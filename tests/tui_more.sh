@@ -58,7 +58,7 @@ key fc Enter
 wait_for fc "/no_such_key: no such key" "a find without a match says so"
 wait_re fc '^>corner[a-z_~]*rear ' "... and keeps the selection"
 # the list is longer than the panel: the header says where the selection is
-wait_re fc '[↑↓]+ [0-9]+/44' "a scroll indicator with the position"
+wait_re fc '[↑↓]+ [0-9]+/67' "a scroll indicator with the position"
 key fc q y
 wait_dead fc
 
@@ -226,7 +226,7 @@ wait_dead mi2
 cp "$T/pristine.cfg" "$A"
 
 # ---- the help at 80 columns: generated, whole, and explains * and dim -------------
-start hl 80x84 C.UTF-8 --load "$A"   # tall enough for the whole help (76 lines)
+start hl 80x84 C.UTF-8 --load "$A"   # tall enough for the whole help
 wait_for hl "baseline: gmc2500-unladen.cfg"
 key hl "?"
 wait_for hl "zmptui - keys" "? opens the help"

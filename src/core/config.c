@@ -66,12 +66,21 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 	overlay_slots(out->v, top->v, NVKEYS);
 	overlay_slots(out->t, top->t, NTKEYS);
 	overlay_slots(out->y, top->y, NYKEYS);
+	overlay_slots(out->l, top->l, NLKEYS);
+	overlay_slots(out->m, top->m, NMKEYS);
+	if (top->m[cfg_mkey_file()].set)
+		strcpy(out->mfile, top->mfile);
+	for (i = 0; i < ZMP_MAN_N; i++)
+		if (top->msec[i].present)
+			out->msec[i] = top->msec[i];
 	if (top->vsec.present)
 		out->vsec = top->vsec;
 	if (top->tsec.present)
 		out->tsec = top->tsec;
 	if (top->ysec.present)
 		out->ysec = top->ysec;
+	if (top->lsec.present)
+		out->lsec = top->lsec;
 	for (i = 0; i < top->npay; i++) {
 		j = cfg_find_payload(out, top->pay[i].name);
 		if (j < 0) {
@@ -125,6 +134,14 @@ cfg_layer_equal(const valset *a, const valset *b)
 	for (i = 0; i < NYKEYS; i++)
 		if (!cfg_slot_equal(&a->y[i], &b->y[i]))
 			return 0;
+	for (i = 0; i < NLKEYS; i++)
+		if (!cfg_slot_equal(&a->l[i], &b->l[i]))
+			return 0;
+	for (i = 0; i < NMKEYS; i++)
+		if (!cfg_slot_equal(&a->m[i], &b->m[i]))
+			return 0;
+	if (a->m[cfg_mkey_file()].set && strcmp(a->mfile, b->mfile) != 0)
+		return 0;
 	if (a->npay != b->npay)
 		return 0;
 	for (i = 0; i < a->npay; i++) {
@@ -214,10 +231,13 @@ int
 cfg_check_set(const zmp_config *c, valset *eff, int with_origin,
           zmp_vehicle *v, zmp_test *t, zmp_err *err)
 {
+	zmp_manoeuvres m;
+
 	if (check_required(c, eff, with_origin, err) != 0)
 		return -1;
 	cfg_build_params(eff, c->defname, v, t);
-	if (config_validate(v, t, err) != 0)
+	cfg_build_manoeuvres(eff, &m);
+	if (config_validate(v, t, err) != 0 || config_validate_manoeuvres(&m, err) != 0)
 		return with_origin ? locate(c, eff, err) : -1;
 	return 0;
 }
@@ -450,7 +470,7 @@ config_include_path(const zmp_config *c)
 int
 config_nkeys(const zmp_config *c)
 {
-	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS;
+	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS + NLKEYS + NMKEYS;
 }
 
 static void
@@ -464,7 +484,8 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 	memset(out, 0, sizeof *out);
 	snprintf(out->key, sizeof out->key, "%s", key);
 	out->section = r->kind == 'v' ? "vehicle" : r->kind == 't' ? "test"
-	             : r->kind == 'y' ? "tyre" : "payload";
+	             : r->kind == 'y' ? "tyre" : r->kind == 'l' ? "measured"
+	             : r->kind == 'm' ? "manoeuvre" : "payload";
 	out->quantity = k->q;
 	out->unit = cfg_display_unit(k, s);
 	out->is_text = k->type == KT_TEXT || k->type == KT_CHOICE;
@@ -480,7 +501,9 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 	else
 		out->edited = !cfg_slot_equal(m, o)
 		              || (r->kind == 'v' && r->idx == CFG_VNAME && m->set
-		                  && strcmp(c->mine.name, c->own.name) != 0);
+		                  && strcmp(c->mine.name, c->own.name) != 0)
+		              || (r->kind == 'm' && k->type == KT_TEXT && m->set
+		                  && strcmp(c->mine.mfile, c->own.mfile) != 0);
 }
 
 int
@@ -491,7 +514,7 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 
 	if (i < 0 || i >= config_nkeys(c))
 		return -1;
-	/* vehicle, its tyre, the payloads, the test */
+	/* vehicle, its tyre, the payloads, the test, how logs are read */
 	if (i < NVKEYS) {
 		snprintf(key, sizeof key, "%s", cfg_vkeys[i].name);
 	} else if (i < NVKEYS + NYKEYS) {
@@ -499,9 +522,15 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay) {
 		int j = (i - NVKEYS - NYKEYS) / NPKEYS, k = (i - NVKEYS - NYKEYS) % NPKEYS;
 		snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[j].name, cfg_pkeys[k].name);
-	} else {
+	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS) {
 		snprintf(key, sizeof key, "%s",
 		         cfg_tkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay].name);
+	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS + NLKEYS) {
+		snprintf(key, sizeof key, "measured.%s",
+		         cfg_lkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS].name);
+	} else {   /* the manoeuvres last: they are not the sweep's */
+		snprintf(key, sizeof key, "manoeuvre.%s",
+		         cfg_mkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS - NLKEYS].name);
 	}
 	if (cfg_parse_key(key, &r) != 0)
 		return -1;
@@ -590,6 +619,8 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 	if (cfg_parse_key(key, &r) != 0 || (s = cfg_ref_slot((valset *)&c->eff, &r, NULL)) == NULL)
 		return -1;
 	k = cfg_ref_def(&r);
+	if (k->type == KT_TEXT && r.kind == 'm')   /* the profile's file: "" unset */
+		return snprintf(buf, len, "%s", s->set ? c->eff.mfile : "") < (int)len ? 0 : -1;
 	if (k->type == KT_TEXT)
 		return snprintf(buf, len, "%s", c->veh.name) < (int)len ? 0 : -1;
 	if (k->type == KT_LIST) {   /* the default is no numbers */
@@ -604,6 +635,13 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 		config_get(c, key, &si);
 		tmp.set = 1;
 		tmp.val = si / k->default_factor;
+		if (k->default_factor != 1.0) {
+			/* 1000 deg/s comes back as 1000.0000000000001: the
+			 * division's last bit is noise, not the default */
+			char nb[64];
+			snprintf(nb, sizeof nb, "%.15g", tmp.val);
+			tmp.val = strtod(nb, NULL);
+		}
 		if (k->type == KT_CHOICE)
 			tmp.val = cfg_field_get(k, &c->test);
 		s = &tmp;
@@ -633,8 +671,14 @@ config_get(const zmp_config *c, const char *key, double *si)
 		*si = cfg_field_get(k, &c->veh);
 		return 0;
 	}
-	if (r.kind == 't') {
+	if (r.kind == 't' || r.kind == 'l') {   /* [measured] is the test's */
 		*si = cfg_field_get(k, &c->test);
+		return 0;
+	}
+	if (r.kind == 'm') {
+		zmp_manoeuvres m;
+		config_manoeuvres(c, &m);
+		*si = cfg_field_get(k, &m);
 		return 0;
 	}
 	for (j = 0; j < c->veh.npayloads; j++)
@@ -645,10 +689,30 @@ config_get(const zmp_config *c, const char *key, double *si)
 	return -1;
 }
 
+void
+config_manoeuvres(const zmp_config *c, zmp_manoeuvres *out)
+{
+	const slot *s = &c->eff.m[cfg_mkey_file()];
+
+	cfg_build_manoeuvres(&c->eff, out);
+	/* a relative profile is the file's neighbour, as an include is */
+	if (s->set && out->profile.file[0] != '/' && s->file >= 0) {
+		char *dir = cfg_dir_of(cfg_file_name(c, s->file));
+		if (dir != NULL) {
+			char full[sizeof out->profile.file + 8];
+			int n = snprintf(full, sizeof full, "%s/%s", dir, out->profile.file);
+			if (n > 0 && (size_t)n < sizeof out->profile.file)
+				memcpy(out->profile.file, full, (size_t)n + 1);
+			free(dir);
+		}
+	}
+}
+
 int
 config_dirty(const zmp_config *c)
 {
 	return !cfg_layer_equal(&c->mine, &c->own)
+	    || (c->mine.m[cfg_mkey_file()].set && strcmp(c->mine.mfile, c->own.mfile) != 0)
 	    || (c->mine.v[CFG_VNAME].set && strcmp(c->mine.name, c->own.name) != 0);
 }
 

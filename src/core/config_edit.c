@@ -231,6 +231,8 @@ edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *
 		return zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
 	if (r.kind == 'v' && r.idx == CFG_VNAME)
 		strcpy(nm->name, namebuf);
+	if (r.kind == 'm' && r.idx == cfg_mkey_file())
+		strcpy(nm->mfile, namebuf);
 	return 0;
 }
 
@@ -403,6 +405,10 @@ config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err)
 	shift_files(nb->v, NVKEYS, 1);
 	shift_files(nb->t, NTKEYS, 1);
 	shift_files(nb->y, NYKEYS, 1);
+	shift_files(nb->l, NLKEYS, 1);
+	shift_files(nb->m, NMKEYS, 1);
+	for (i = 0; i < ZMP_MAN_N; i++)
+		nb->msec[i].file++;
 	for (i = 0; i < nb->npay; i++) {
 		shift_files(nb->pay[i].k, NPKEYS, 1);
 		nb->pay[i].sec.file++;
@@ -410,6 +416,7 @@ config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err)
 	nb->vsec.file++;
 	nb->tsec.file++;
 	nb->ysec.file++;
+	nb->lsec.file++;
 	if (cfg_overlay(eff, nb, &c->mine, &bad) != 0) {
 		zmp_err_set(err, ZMP_EINPUT, "payload: at most %d payloads", ZMP_MAX_PAYLOADS);
 		goto fail;

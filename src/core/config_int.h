@@ -31,7 +31,7 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 19, NYKEYS = 5 };
+enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 19, NYKEYS = 5, NLKEYS = 1, NMKEYS = 22 };
 
 /* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
  * is an enum whose values are those indexes: spacing, propagation).
@@ -56,6 +56,7 @@ typedef enum {
 	BD_TOLERANCE,     /* LO <= value <= HI, the limits written as 1e-14 and 1e-2 */
 	BD_RANGE,         /* LO <= value <= HI */
 	BD_RANGE_OPEN_LO, /* LO < value <= HI */
+	BD_RATE,          /* LO < value <= HI, an angular rate shown in deg/s */
 } boundkind;
 
 /* One key: its name, how it is written, the field it fills and what its
@@ -96,6 +97,19 @@ extern const keydef cfg_pkeys[NPKEYS];
 extern const keydef cfg_tkeys[NTKEYS];
 /* [tyre]: fields of zmp_vehicle's tyre (doc/config.md) */
 extern const keydef cfg_ykeys[NYKEYS];
+/* [measured]: fields of zmp_test's measured (how logs are read) */
+extern const keydef cfg_lkeys[NLKEYS];
+/* The [manoeuvre NAME] sections, one table for all of them: each entry is
+ * named "NAME.KEY" ("fishhook.rate"), its field in zmp_manoeuvres; the key
+ * is written KEY in the section and "manoeuvre.NAME.KEY" elsewhere. */
+extern const keydef cfg_mkeys[NMKEYS];
+/* The section (ZMP_MAN_*) of cfg_mkeys[I], and KEY after "NAME.". */
+int cfg_mkey_section(int i);
+const char *cfg_mkey_short(int i);
+/* The index in cfg_mkeys of KEY in section KIND, -1 if none. */
+int cfg_mkey_index(int kind, const char *key);
+/* cfg_mkeys' one text key, "profile.file": its value is in valset.mfile. */
+int cfg_mkey_file(void);
 
 typedef struct slot {
 	int set;
@@ -126,10 +140,14 @@ typedef struct payload_l {
 
 typedef struct valset {
 	char name[ZMP_NAME_MAX];  /* vehicle name when v[CFG_VNAME].set */
-	section vsec, tsec, ysec;
+	section vsec, tsec, ysec, lsec;
 	slot v[NVKEYS];
 	slot t[NTKEYS];
 	slot y[NYKEYS];
+	slot l[NLKEYS];
+	section msec[ZMP_MAN_N];  /* [manoeuvre NAME], by ZMP_MAN_* */
+	slot m[NMKEYS];
+	char mfile[ZMP_NAME_MAX]; /* [manoeuvre profile] file, when its slot is set */
 	int npay;
 	payload_l pay[ZMP_MAX_PAYLOADS];
 } valset;
@@ -279,10 +297,12 @@ const char *cfg_display_unit(const keydef *k, const slot *s);
 /* The parameters VS describes (DEFNAME when it names no vehicle); not
  * validated. */
 void cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test *t);
+/* The [manoeuvre NAME] parameters VS describes; not validated. */
+void cfg_build_manoeuvres(const valset *vs, zmp_manoeuvres *m);
 
 /* A key name resolved: "mass", "vehicle.mass", "payload.rack.x". */
 typedef struct keyref {
-	int kind;          /* 'v', 't', 'y' (tyre), 'p' */
+	int kind;          /* 'v', 't', 'y' (tyre), 'l' (measured logs), 'm' (manoeuvre), 'p' */
 	int idx;           /* in the key table */
 	char pname[ZMP_NAME_MAX];
 } keyref;

@@ -1,5 +1,7 @@
 #include "core/results.h"
 
+#include "core/measured.h"
+#include "core/manoeuvre.h"
 #include "core/design.h"
 
 #include <math.h>
@@ -301,6 +303,11 @@ results_free(zmp_results *r)
 	if (r->has_variant)
 		results_vehicle_free(&r->variant);
 	results_delta_free(&r->delta);
+	measured_free(r->measured);
+	free(r->measured);
+	r->measured = NULL;
+	manoeuvre_set_free(r->manoeuvre);
+	r->manoeuvre = NULL;
 	design_free(r->design);
 	r->design = NULL;
 }

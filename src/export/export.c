@@ -36,6 +36,7 @@ write_files(ex *x, const char **stems)
 	int nstems = 0;
 
 	ex_write_points(x, "baseline.dat", "baseline sweep", &r->baseline);
+	ex_write_measured(x);   /* measured.dat when a log is loaded */
 	stems[nstems++] = "gain";
 	stems[nstems++] = "phase";
 	if (r->has_variant) {
@@ -69,6 +70,12 @@ write_files(ex *x, const char **stems)
 			ex_write_trace_plot(x);
 		stems[nstems++] = "trace";
 	}
+	if (r->manoeuvre && r->manoeuvre->has_manoeuvre && !x->failed) {
+		ex_write_manoeuvre_data(x);
+		if (!x->failed)
+			ex_write_manoeuvre_plot(x);
+		stems[nstems++] = "manoeuvre";
+	}
 	if (!x->failed)
 		nstems = ex_write_design(x, stems, nstems);
 	for (int i = 0; i < 2 && !x->failed; i++)
@@ -90,7 +97,7 @@ export_write(const export_options *o, const zmp_results *r, const zmp_trace *bas
              const zmp_trace *var_trace, export_report *rep, zmp_err *err)
 {
 	char path[PATH_MAX], parent[PATH_MAX];
-	const char *stems[8];
+	const char *stems[16];   /* the plots written (write_files) */
 	int nstems;
 	locale_t cloc, oldloc = (locale_t)0;
 	ex x;

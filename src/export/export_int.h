@@ -11,6 +11,7 @@
  *   params.c     baseline.cfg, variant.cfg and the summaries' parameters
  *   render.c     running gnuplot over the scripts
  *   ampplots.c   cop.gp, family.gp/.dat, critical.gp/.dat, the tyre line
+ *   manoeuvre_export.c  a manoeuvre's data and event table
  *
  * Owns: an ex is the caller's (export_write's stack); it points at the
  * caller's results and traces and owns nothing on the heap.
@@ -25,6 +26,8 @@
 #include "core/err.h"
 #include "core/results.h"
 #include "export/export.h"
+#include "core/manoeuvre.h"
+#include "report/manoeuvre_out.h"
 #include "report/number.h"
 #include "report/results_out.h"
 
@@ -80,8 +83,20 @@ void gp_preamble(FILE *fp, const char *stem, const char *what, const char *data,
                  int h);
 void gp_epilogue(FILE *fp);
 void ex_write_bode(ex *x, int phase);
+
+/* ---- measured_files.c: a measured log (results' measured), if any -------- */
+
+void ex_write_measured(ex *x);
+/* Its series appended to a plot command of column COL (2 gain, 3 phase). */
+void ex_plot_measured(ex *x, FILE *fp, int col);
 void ex_write_delta_plot(ex *x);
 void ex_write_trace_plot(ex *x);
+void ex_write_manoeuvre_plot(ex *x);   /* manoeuvre.gp, when R has one */
+
+/* ---- manoeuvre_export.c ------------------------------------------------ */
+void ex_write_manoeuvre_data(ex *x);   /* manoeuvre.dat */
+/* The summaries' event table (nothing without a manoeuvre). */
+void ex_manoeuvre_summary(ex *x, FILE *fp, int md);
 
 /* ---- design_export.c -------------------------------------------------- */
 

@@ -9,6 +9,7 @@
  */
 #include "tui/tui_int.h"
 #include "tui/cmdparse.h"
+#include "tui/measured_view.h"
 #include "tui/designjob.h"
 
 #include <errno.h>
@@ -398,6 +399,12 @@ cmd_study(tui *t, char *args)
 	return r;
 }
 
+static tui_react
+cmd_manoeuvre(tui *t, char *args)
+{
+	return manjob_start(t, cmdparse_arg(args));
+}
+
 /* The design analyses (designjob.c): the batch options' words. */
 static tui_react
 cmd_sensitivity(tui *t, char *args)
@@ -457,6 +464,8 @@ static const struct cmd_entry {
 	                "and list them (j/k select, Enter opens a case as the variant, "
 	                "Esc the plots); without FILE, show the loaded study again; an "
 	                "edit or the next :study cancels a running one" },
+	[CMD_MEASURED] = { measured_cmd, "FILE | off", "a measured log's estimate on the plots" },
+	[CMD_MANOEUVRE] = { cmd_manoeuvre, "NAME", "the manoeuvre view (fishhook, ...)" },
 	[CMD_SENSITIVITY] = { cmd_sensitivity, "[--simulated]", "tornado of the shown "
 	                      "vehicle: metrics' change for +1 % of each key" },
 	[CMD_OPTIMISE] = { cmd_optimise, "min:M --free K=LO..HI ...", "as --optimise; "

@@ -229,6 +229,8 @@ cell_attr(const tui *t, const plot_cell *c, int *pair)
 	case PLOT_S_LIMIT: *pair = PAIR_ERR; a = A_BOLD; break;
 	case PLOT_S_MARK0: *pair = PAIR_BASE; break;
 	case PLOT_S_MARK1: *pair = PAIR_VAR; break;
+	case PLOT_S_MEASURED: *pair = PAIR_BOTH; a = A_BOLD; break;
+	case PLOT_S_MEASURED_LOW: a = A_DIM; break;
 	default:
 		if (c->style >= PLOT_S_EXTRA0 && c->style < PLOT_S_EXTRA0 + PLOT_NEXTRA) {
 			*pair = PAIR_EXTRA0 + (c->style - PLOT_S_EXTRA0);
@@ -601,6 +603,8 @@ draw_screen(const tui *t)
 		draw_design_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->study_view && t->study)
 		draw_study_view(t, 1, ew + 1, mh, cols - ew - 1);
+	else if (t->man_view)
+		draw_manoeuvre_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->amp_view && t->ses.c[SES_BASE].have_res)
 		draw_amp_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->trace_view && t->ses.c[SES_BASE].have_res)

@@ -8,6 +8,7 @@
  *   draw_study.c   the study view (':study')
  *   draw_family.c  curves composed over a render (the y_cop overlay), the
  *                  amplitude views ('a': family, critical steer)
+ *   draw_manoeuvre.c  the manoeuvre view (':manoeuvre NAME')
  *
  * Owns nothing: everything is drawn into curses' screen from struct tui
  * (tui_int.h), which every file includes first for the wide-character API.
@@ -59,6 +60,8 @@ void draw_amp_view(const tui *t, int y0, int x0, int h, int w);
 void draw_design_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_study.c */
 void draw_study_view(const tui *t, int y0, int x0, int h, int w);
+/* draw_manoeuvre.c */
+void draw_manoeuvre_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_status.c */
 void draw_status(const tui *t, int y, int w);
 void draw_cmdline(const tui *t, int y, int w, draw_cursor *cur);

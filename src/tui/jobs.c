@@ -40,6 +40,7 @@
 
 #include "export/export.h"
 #include "tui/ampjob.h"
+#include "tui/measured_view.h"
 
 /* Samples a period in the trace view: the plot is at most a few hundred
  * braille dots wide, and fewer samples mean fewer integrator steps. */
@@ -235,6 +236,7 @@ void
 jobs_fini(tui *t)
 {
 	tui_jobs *js = t->jobs;
+	manjob_fini(t);
 	if (js == NULL)
 		return;
 	/* Wait, do not abandon: an export being renamed into place must not
@@ -417,7 +419,7 @@ jobs_poll(tui *t)
 		js->export = NULL;
 		r |= TR_REDRAW | export_next(t);
 	}
-	return r | trace_want(t);
+	return r | trace_want(t) | manjob_poll(t);
 }
 
 int
@@ -487,6 +489,12 @@ jobs_export(tui *t, const char *dir, int force)
 	}
 	/* the amplitude views' family and critical steer, when computed */
 	bad = bad || ampjob_export_add(t, &j->res) != 0;
+	if (!bad)   /* the measured log drawn, if one is (results.json/.csv) */
+		bad = measured_attach(t, &j->res) != 0;
+	/* the manoeuvre view's result when it is of these parameters
+	 * (manoeuvre.gp, manoeuvre.dat, the summary's event table) */
+	if (!bad)
+		bad = manjob_copy(t, &j->res.manoeuvre) != 0;
 	/* the design analysis shown last: its plots too (doc/designer.md §3.2) */
 	if (!bad)
 		bad = designjob_results(t, &j->res.design) != 0;

@@ -196,6 +196,7 @@ key_view(tui *t, int ch, int *known)
 		return tui_message(t, 0, t->cop_overlay ? "y_cop shown over y_zmp (c hides it)"
 		                   : "y_cop hidden");
 	case 't':
+		t->man_view = 0;   /* from the manoeuvre view to the trace view */
 		t->trace_view = !t->trace_view;
 		t->amp_view = 0;
 		t->trace_top = 0;
@@ -267,6 +268,7 @@ keys_normal(tui *t, int ch)
 		return TR_CLEAR | TR_REDRAW;
 	case 27: /* Esc, out of habit: nothing to leave, so only clear */
 		t->msg[0] = '\0';
+		t->man_view = 0;   /* ...but the manoeuvre view */
 		return TR_REDRAW;
 	default:
 		break;
