@@ -153,7 +153,6 @@ mkdir "$T/full" && : >"$T/full/x"
 expect_exit 2 "$ZMPTUI" --batch -j1 --load "$U" --sensitivity --export "$T/full" &&
 	expect_quiet_failure "--export into a folder that is not empty"
 
-# ---- bad input: exit status, message, nothing on stdout, nothing written ---
 refused() {   # refused CODE PATTERN ARGS...
 	_c=$1 _p=$2
 	shift 2
@@ -164,6 +163,45 @@ refused() {   # refused CODE PATTERN ARGS...
 	}
 	check "no variant file after: $*" [ ! -e "$T/bad.cfg" ]
 }
+# ---- the fit: a noisy log of a truck with known keys, recovered -------------
+MKLOG=$top_builddir/tests/mklog
+if [ -x "$MKLOG" ]; then
+	printf 'include = %s\n[vehicle]\nroll_stiffness = 81000 N*m/rad\nroll_damping = 5200 N*m*s/rad\ncornering_stiffness_rear = 168000 N/rad\n' \
+		"$U" >"$T/truth.cfg"
+	"$MKLOG" "$T/truth.cfg" "$T/log.csv" --duration 120 --noise 1 --seed 3 --input random
+	expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --measured "$T/log.csv" --format json \
+		--fit roll_stiffness,roll_damping,cornering_stiffness_rear --write-variant "$T/fit.cfg"
+	cp "$T/out" "$T/fit.json"
+	for kv in roll_stiffness=81000 roll_damping=5200 cornering_stiffness_rear=168000; do
+		k=${kv%=*} v=${kv#*=}
+		e=$(json "$T/fit.json" "d['fit']['estimates']['$k']['value']")
+		s=$(json "$T/fit.json" "d['fit']['estimates']['$k']['stderr']")
+		check "fit: $k = $e within 2 % of $v" near "$e" "$v" 0.02
+		check "fit: $k's standard error $s covers the truth (2 sigma)" \
+			awk -v e="$e" -v s="$s" -v v="$v" 'BEGIN { d = e - v; if (d < 0) d = -d; exit !(s > 0 && d <= 2 * s) }'
+	done
+	check "fit: converged, started from the baseline" [ "$(json "$T/fit.json" "d['fit']['converged'], d['fit']['start']['roll_damping']")" = "True 6440" ]
+	check "fit: the variant sets the three keys" [ "$(grep -c '^[a-z_]* = ' "$T/fit.cfg")" = 5 ]
+	expect_exit 0 "$ZMPTUI" --batch --load "$T/fit.cfg" --check
+	check "fit: the variant's roll_stiffness is the estimate" near \
+		"$(awk '$1 == "roll_stiffness" { print $3 }' "$T/fit.cfg")" \
+		"$(json "$T/fit.json" "d['fit']['estimates']['roll_stiffness']['value']")" 1e-12
+	expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --measured "$T/log.csv" --fit roll_stiffness
+	check "fit TSV: header" [ "$(head -n 1 "$T/out")" = "$(printf 'key\tstart\tvalue\tstderr')" ]
+	# shellcheck disable=SC2086
+	{
+	refused 2 "steering_ratio does not change" --batch --load "$U" --measured "$T/log.csv" --fit roll_stiffness,steering_ratio --write-variant "$T/bad.cfg"
+	refused 2 "given twice" --batch --load "$U" --measured "$T/log.csv" --fit mass,mass --write-variant "$T/bad.cfg"
+	refused 2 "unknown key" --batch --load "$U" --measured "$T/log.csv" --fit mas --write-variant "$T/bad.cfg"
+	refused 2 "is 0 in the config" --batch --load "$U" --measured "$T/log.csv" --fit product_inertia_xz --write-variant "$T/bad.cfg"
+	printf 'time [s], steer [deg]\n0, 1\n' >"$T/short.csv"
+	refused 2 "short.csv" --batch --load "$U" --measured "$T/short.csv" --fit roll_stiffness --write-variant "$T/bad.cfg"
+	}
+else
+	echo "$me: note: tests/mklog not built, the fit's CLI checks skipped"
+fi
+
+# ---- bad input: exit status, message, nothing on stdout, nothing written ---
 O="--batch -j1 --load $U --write-variant $T/bad.cfg --optimise"
 # shellcheck disable=SC2086
 {
@@ -187,7 +225,7 @@ refused 2 "go with --batch" --load "$U" --sensitivity
 refused 2 "do not go with" --batch --load "$U" --variant "$U" --sensitivity
 refused 2 "--write-variant goes with" --batch --load "$U" --sensitivity --write-variant "$T/bad.cfg"
 refused 2 "--fit needs --measured" --batch --load "$U" --fit roll_stiffness
-refused 2 "--fit needs --measured, not yet built" --batch --load "$U" --fit roll_stiffness --measured "$T/none.csv"
+refused 2 "--measured goes with --fit" --batch --load "$U" --sensitivity --measured "$T/none.csv"
 refused 2 "--set" --batch --load "$U" --set roll_stiffness=-1 --sensitivity
 }
 # a folder that does not exist: nothing printed

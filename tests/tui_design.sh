@@ -1,6 +1,6 @@
 #!/bin/sh
 # tui_design.sh - the designer's ':sensitivity' and ':optimise' in tmux
-# (doc/designer.md §3.2): the tornado of the baseline, ranked as the batch
+# (doc/designer.md §3.3): the tornado of the baseline, ranked as the batch
 # ranks it (the order checked against --sensitivity's rows), the selected
 # row's numbers, b/v switching the vehicle; an optimisation opening the
 # optimum as the variant (its value in the variant's editor, checked
@@ -52,6 +52,20 @@ text st ":sensitivity"
 key st Enter
 wait_bottom st "sensitivity of the baseline (analytic): 22 keys" "the tornado again"
 
+# a log of the truck with another roll stiffness: the fit finds it
+MKLOG=$top_builddir/tests/mklog
+if [ -x "$MKLOG" ]; then
+	printf 'include = %s\n[vehicle]\nroll_stiffness = 81000 N*m/rad\n' "$A" >"$W/truth.cfg"
+	"$MKLOG" "$W/truth.cfg" "$W/log.csv" --duration 120 --noise 1 --seed 3 --input random
+	text st ":fit roll_stiffness --measured $W/log.csv"
+	key st Enter
+	wait_bottom st "the fitted model is the variant" ":fit opens the fitted model as the variant"
+	wait_re st "roll_stiffness: 70450 -> 8[01][0-9]{3}" "the view shows the estimate near 81000"
+	key st Escape
+	key st u   # the fit undone: no variant again
+	wait_for st "(no variant)" "u undoes the fit's variant"
+fi
+
 # ---- an optimisation opens the optimum as the variant -------------------------
 OPT="min:peak_gain_db --free roll_stiffness=40000..150000 --constraint 'roll_freq_hz <= 1.3'"
 # shellcheck disable=SC2086
@@ -77,9 +91,12 @@ wait_bottom st "needs at least one --free" ":optimise without --free"
 text st ":sensitivity --fast"
 key st Enter
 wait_bottom st "is not --simulated" ":sensitivity with a bad word"
-text st ":fit roll_stiffness --measured x.csv"
+text st ":fit roll_stiffness"
 key st Enter
-wait_bottom st "not yet built" ":fit says the measured path is missing"
+wait_bottom st "usage: :fit KEY[,KEY...] --measured LOG.csv" ":fit without its log"
+text st ":fit roll_stiffness --measured $W/none.csv"
+key st Enter
+wait_bottom st "none.csv" ":fit with a log that is not there: the log's message"
 
 # ---- a long analysis: progress, and an edit cancels it ------------------------
 text st ":drop"

@@ -55,11 +55,11 @@ design_check_options(const design_options *d, const zmp_batch_options *bo, int b
 		return refuse("--free, --constraint and --band go with --optimise");
 	if (d->optimise && d->nfrees == 0)
 		return refuse("--optimise needs at least one --free KEY=LO..HI");
-	if (d->measured && !d->fit)
-		return refuse("--measured goes with --fit");
+	if (bo->measured && !d->fit)
+		return refuse("--measured goes with --fit among the design analyses");
 	if (d->write_variant && d->sensitivity)
 		return refuse("--write-variant goes with --optimise or --fit");
-	if (d->fit && !d->measured)
+	if (d->fit && !bo->measured)
 		return refuse("--fit needs --measured LOG.csv");
 	if (bo->load == NULL)
 		return refuse("--sensitivity, --optimise and --fit need --load FILE");
@@ -120,7 +120,7 @@ how_text(char *buf, size_t len, const zmp_batch_options *bo, const design_option
 			n += (size_t)snprintf(buf + n, len - n, " --band %s", d->band);
 	}
 	if (d->fit && n < len)
-		snprintf(buf + n, len - n, "  --fit %s --measured %s", d->fit, d->measured);
+		snprintf(buf + n, len - n, "  --fit %s --measured %s", d->fit, bo->measured);
 	(void)n;
 }
 
@@ -162,6 +162,37 @@ run_optimise(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_
 	return 0;
 }
 
+static int
+run_fit(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *err)
+{
+	design_ctl ana = { 0, bo->nthreads, NULL, NULL, NULL };
+	char keybuf[1024], *keys[DESIGN_MAX_FREE + 1], *save = NULL, *k;
+	zmp_fit *fit;
+	int n = 0, i;
+
+	snprintf(keybuf, sizeof keybuf, "%s", d->fit);
+	for (k = strtok_r(keybuf, ",", &save); k && n <= DESIGN_MAX_FREE;
+	     k = strtok_r(NULL, ",", &save))
+		keys[n++] = k;
+	if (n == 0)
+		return zmp_err_set(err, ZMP_EINPUT, "--fit: expected KEY[,KEY...]");
+	fit = design_fit_log(r->base, (const char *const *)keys, n, bo->measured, &ana,
+	                     &r->best, err);
+	if (fit == NULL)
+		return -1;
+	r->res.design->fit = fit;
+	if (!fit->converged) {
+		char at[512] = "";
+		size_t len = 0;
+		for (i = 0; i < fit->nkeys && len < sizeof at; i++)
+			len += (size_t)snprintf(at + len, sizeof at - len, "%s%s=%.12g", i ? ", " : "",
+			                        fit->keys[i], fit->value[i]);
+		return zmp_err_set(err, ZMP_ECOMPUTE, "--fit: did not converge in %d iterations; "
+		                   "the last estimate: %s", fit->iterations, at);
+	}
+	return 0;
+}
+
 /* The analysis asked for, into R->d.  0 or -1 (ERR). */
 static int
 run_analysis(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *err)
@@ -177,9 +208,7 @@ run_analysis(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_
 	}
 	if (d->optimise)
 		return run_optimise(r, d, bo, err);
-	/* the measured-log path (doc/physics.md §15) is not on this branch yet */
-	return zmp_err_set(err, ZMP_EINPUT, "--fit needs --measured, not yet built: the "
-	                   "measured-log path (doc/physics.md §15) has not landed");
+	return run_fit(r, d, bo, err);
 }
 
 static int

@@ -24,8 +24,8 @@ typedef struct design_options {
 	int nconstraints;
 	const char *band;         /* --band F1..F2 */
 	const char *write_variant;/* --write-variant FILE */
-	const char *fit;          /* --fit KEY[,KEY...] */
-	const char *measured;     /* --measured LOG.csv */
+	const char *fit;          /* --fit KEY[,KEY...]; its log is --measured
+	                           * (zmp_batch_options.measured) */
 	int given;                /* any of these options was given */
 } design_options;
 

@@ -200,6 +200,14 @@ zmp_fit *design_fit(const zmp_config *c, const char *const *keys, int nkeys,
                     const zmp_frf *m, const design_ctl *ctl, zmp_config **best,
                     zmp_err *err);
 
+/* The same with the target from the measured log LOG (measured.h: Welch
+ * H1 of steer -> y_zmp on C's grid; the points where the steer has power,
+ * weighted by their coherence).  Errors of the log are its FILE:LINE
+ * messages. */
+zmp_fit *design_fit_log(const zmp_config *c, const char *const *keys, int nkeys,
+                        const char *log, const design_ctl *ctl, zmp_config **best,
+                        zmp_err *err);
+
 /* ---- the block results carry ----------------------------------------- */
 
 typedef struct zmp_design {

@@ -22,6 +22,7 @@
 #include <string.h>
 
 #include "core/design.h"
+#include "core/measured.h"
 #include "core/sweep.h"
 #include "core/sweep_int.h"
 
@@ -280,4 +281,59 @@ fail:
 		gsl_multifit_nlinear_free(w);
 	design_fit_free(r);
 	return NULL;
+}
+
+/* The log's estimate on C's grid into T (arrays in *BUF, the caller's to
+ * free): the valid points only. */
+static int
+log_target(const zmp_config *c, const char *log, zmp_frf *t, double **buf, zmp_err *err)
+{
+	design_ctl ana = { 0, 1, NULL, NULL, NULL };
+	zmp_vehicle_result g;
+	zmp_measured m;
+	double *f;
+	int i, n = 0, nf;
+
+	if (design_evaluate(c, &ana, &g, err) != 0)
+		return -1;
+	nf = g.npoints;
+	f = malloc((size_t)(nf > 0 ? nf : 1) * 4 * sizeof *f);
+	if (f == NULL) {
+		results_vehicle_free(&g);
+		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	}
+	*buf = f;
+	for (i = 0; i < nf; i++)
+		f[i] = g.points[i].freq_hz;
+	results_vehicle_free(&g);
+	memset(&m, 0, sizeof m);
+	if (measured_analyse(log, config_vehicle(c), config_test(c), f, nf, &m, err) != 0)
+		return -1;
+	for (i = 0; i < m.npoints && i < nf; i++)
+		if (m.points[i].valid) {
+			f[n] = m.points[i].freq_hz;
+			f[nf + n] = m.points[i].re;
+			f[2 * nf + n] = m.points[i].im;
+			f[3 * nf + n] = m.points[i].coherence;
+			n++;
+		}
+	measured_free(&m);
+	*t = (zmp_frf){ n, f, f + nf, f + 2 * nf, f + 3 * nf };
+	return 0;
+}
+
+zmp_fit *
+design_fit_log(const zmp_config *c, const char *const *keys, int nkeys, const char *log,
+               const design_ctl *ctl, zmp_config **best, zmp_err *err)
+{
+	double *buf = NULL;
+	zmp_fit *r = NULL;
+	zmp_frf t;
+
+	if (best)
+		*best = NULL;
+	if (log_target(c, log, &t, &buf, err) == 0)
+		r = design_fit(c, keys, nkeys, &t, ctl, best, err);
+	free(buf);
+	return r;
 }

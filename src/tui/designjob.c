@@ -50,9 +50,17 @@ worker(void *arg)
 	if (st->kind == DJ_SENS) {
 		st->sens = design_sensitivity(st->cfg, &ctl, &st->err);
 		st->rc = st->sens ? 0 : -1;
-	} else {
+	} else if (st->kind == DJ_OPT) {
 		st->opt = design_optimise(st->cfg, &st->p, &ctl, &st->best, &st->err);
 		st->rc = st->opt ? 0 : -1;
+	} else {
+		const char *keys[DESIGN_MAX_FREE];
+		for (int i = 0; i < st->nfitkeys; i++)
+			keys[i] = st->fitkeys[i];
+		ctl.simulated = 0;
+		st->fit = design_fit_log(st->cfg, keys, st->nfitkeys, st->log, &ctl, &st->best,
+		                         &st->err);
+		st->rc = st->fit ? 0 : -1;
 	}
 	atomic_store(&st->total, -1);   /* the end, for the poll */
 	poke(st);
@@ -64,6 +72,8 @@ clear_results(tui_design *st)
 {
 	design_sensitivity_free(st->sens);
 	design_optimisation_free(st->opt);
+	design_fit_free(st->fit);
+	st->fit = NULL;
 	config_free(st->best);
 	config_free(st->cfg);
 	st->sens = NULL;
@@ -219,6 +229,24 @@ parse_optimise(tui_design *st, const zmp_config *c, char **w, int n, zmp_err *er
 	return 0;
 }
 
+/* ':fit KEY[,KEY...] --measured LOG' into ST.  0 or -1 with ERR. */
+static int
+parse_fit(tui_design *st, char **w, int n, zmp_err *err)
+{
+	char *save = NULL, *k;
+
+	st->nfitkeys = 0;
+	if (n != 3 || strcmp(w[1], "--measured") != 0)
+		return zmp_err_set(err, ZMP_EINPUT, "usage: :fit KEY[,KEY...] --measured LOG.csv");
+	for (k = strtok_r(w[0], ",", &save); k; k = strtok_r(NULL, ",", &save)) {
+		if (st->nfitkeys >= DESIGN_MAX_FREE)
+			return zmp_err_set(err, ZMP_EINPUT, ":fit: at most %d keys", DESIGN_MAX_FREE);
+		snprintf(st->fitkeys[st->nfitkeys++], sizeof st->fitkeys[0], "%s", k);
+	}
+	snprintf(st->log, sizeof st->log, "%s", w[2]);
+	return 0;
+}
+
 /* Start KIND on the shown vehicle with ARGS. */
 tui_react
 designjob_start(tui *t, int kind, char *args)
@@ -232,9 +260,6 @@ designjob_start(tui *t, int kind, char *args)
 		return tui_message(t, 1, "design analyses: %s", strerror(errno));
 	snprintf(buf, sizeof buf, "%s", args);
 	n = split_words(buf, w, MAX_WORDS);
-	if (kind == DJ_FIT)
-		return tui_message(t, 1, ":fit needs --measured, not yet built: the "
-		                   "measured-log path (doc/physics.md §15) has not landed");
 	const zmp_config *c = tui_shown_config(t);
 	designjob_cancel(t);
 	int simulated = 0;
@@ -244,7 +269,7 @@ designjob_start(tui *t, int kind, char *args)
 				return tui_message(t, 1, ":sensitivity: '%s' is not --simulated", w[i]);
 			simulated = 1;
 		}
-	} else if (parse_optimise(st, c, w, n, &e) != 0) {
+	} else if (kind == DJ_OPT ? parse_optimise(st, c, w, n, &e) : parse_fit(st, w, n, &e)) {
 		return tui_message(t, 1, "%s", e.msg);
 	}
 	clear_results(st);
@@ -269,7 +294,8 @@ designjob_start(tui *t, int kind, char *args)
 	t->design_view = 1;
 	t->study_view = 0;   /* one view on the right at a time */
 	return tui_message(t, 0, "%s of the %s running (Esc: the plots; an edit cancels it)",
-	                   kind == DJ_SENS ? "sensitivity" : "optimisation",
+	                   kind == DJ_SENS ? "sensitivity" : kind == DJ_OPT ? "optimisation"
+	                   : "fit",
 	                   tui_vehicle_name(t, st->which));
 }
 
@@ -287,11 +313,12 @@ open_optimum(tui *t)
 		return tui_message(t, 0, "optimum found; the variant has unsaved edits: Enter "
 		                   "in the design view opens the optimum as the variant");
 	int rc;
-	if (st->write_variant[0]) {
+	if (st->kind == DJ_OPT && st->write_variant[0]) {
 		rc = session_load(&t->ses, SES_VAR, st->write_variant, &e);
 	} else {
 		zmp_config *c = config_dup(st->best);
-		rc = c ? session_load_config(&t->ses, SES_VAR, c, "variant: the optimum", &e) : -1;
+		rc = c ? session_load_config(&t->ses, SES_VAR, c, st->kind == DJ_FIT
+		                             ? "variant: the fit" : "variant: the optimum", &e) : -1;
 		if (c == NULL)
 			zmp_err_set(&e, ZMP_ESYSTEM, "out of memory");
 	}
@@ -318,6 +345,19 @@ finished(tui *t)
 		                   tui_vehicle_name(t, st->which),
 		                   st->simulated ? "simulated" : "analytic", st->sens->nrows,
 		                   st->seconds);
+	if (st->kind == DJ_FIT) {
+		zmp_fit *f = st->fit;
+		if (!f->converged)
+			return tui_message(t, 1, "fit: did not converge in %d iterations (the last "
+			                   "estimate shown; nothing opened)", f->iterations);
+		tui_react r = open_optimum(t);
+		if (t->msg[0] && t->msg_err)
+			return r;
+		tui_message(t, 0, "fit of %d keys in %d iterations, residual %.3g m/rad; the "
+		            "fitted model is the variant (u undoes)", f->nkeys, f->iterations,
+		            f->residual);
+		return r | tui_after_edit(t);
+	}
 	zmp_optimisation *o = st->opt;
 	if (!o->feasible)
 		return tui_message(t, 1, "optimisation infeasible: least violation %.4g after %d "
@@ -420,5 +460,6 @@ designjob_results(const tui *t, zmp_design **out)
 		return 0;
 	d.sens = st->sens;
 	d.opt = st->opt;
+	d.fit = st->fit;
 	return design_copy(&d, out);
 }

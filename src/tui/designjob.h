@@ -2,7 +2,7 @@
  * design analyses (core/design.h) of the shown vehicle on a worker thread,
  * with progress, cancelled by the next edit; the sensitivity's tornado and
  * the optimisation's history in the design view (draw_design.c,
- * doc/designer.md §3.2).
+ * doc/designer.md §3.3).
  *
  * Owns: one tui_design per designer (t->design, made by the first command,
  * freed by designjob_fini): its pipe, the copy of the config analysed and
@@ -37,6 +37,10 @@ typedef struct tui_design {
 	/* results: written by the worker, read once joined */
 	zmp_sensitivity *sens;
 	zmp_optimisation *opt;
+	zmp_fit *fit;
+	char fitkeys[DESIGN_MAX_FREE][ZMP_NAME_MAX + 32];   /* :fit's keys */
+	int nfitkeys;
+	char log[4096];           /* :fit's --measured LOG */
 	zmp_config *best;         /* the optimum's config (NULL: none) */
 	zmp_err err;
 	int rc;

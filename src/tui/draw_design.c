@@ -3,7 +3,7 @@
  * metric scaled to that metric's largest effect (right: the metric rises
  * with +1 % of the key; left: it falls), the selected row's numbers below;
  * the optimisation's result and its history, the objective after each
- * evaluation (doc/designer.md §3.2).  Reads the state (designjob.h: the
+ * evaluation (doc/designer.md §3.3).  Reads the state (designjob.h: the
  * results only once the worker is joined), never writes.
  */
 #include "tui/tui_int.h"
@@ -138,6 +138,26 @@ draw_optimum(const tui *t, const tui_design *st, int y0, int x0, int h, int w)
 	draw_history(t, o, y, x0 + 1, y0 + h - y, w - 2);
 }
 
+static void
+draw_fit(const tui *t, const tui_design *st, int y0, int x0, int h, int w)
+{
+	const zmp_fit *f = st->fit;
+	char line[512];
+	int y = y0 + 1;
+
+	snprintf(line, sizeof line, "fit to %s: %d iterations, %s, residual %.4g m/rad",
+	         base_name(st->log), f->iterations, f->converged ? "converged" : "NOT converged",
+	         f->residual);
+	put_str(t, y++, x0 + 1, w - 1, line, A_BOLD);
+	for (int i = 0; i < f->nkeys && y < y0 + h; i++) {
+		snprintf(line, sizeof line, "  %s: %.6g -> %.6g +- %.3g", f->keys[i], f->start[i],
+		         f->value[i], f->stderr_[i]);
+		put_str(t, y++, x0 + 1, w - 1, line, A_NORMAL);
+	}
+	if (!st->opened && st->best && f->converged)
+		put_str(t, y++, x0 + 1, w - 1, "Enter: open the fitted model as the variant", A_DIM);
+}
+
 void
 draw_design_view(const tui *t, int y0, int x0, int h, int w)
 {
@@ -147,7 +167,8 @@ draw_design_view(const tui *t, int y0, int x0, int h, int w)
 
 	if (designjob_progress(t, &done, &total)) {
 		snprintf(line, sizeof line, "%s of the %s: %d/%d evaluations... (an edit "
-		         "cancels)", st->kind == DJ_SENS ? "sensitivity" : "optimisation",
+		         "cancels)", st->kind == DJ_SENS ? "sensitivity"
+		         : st->kind == DJ_OPT ? "optimisation" : "fit",
 		         tui_vehicle_name(t, st->which), done, total > 0 ? total : done);
 		put_str(t, y0, x0 + 1, w - 1, line, A_BOLD);
 		return;
@@ -161,6 +182,9 @@ draw_design_view(const tui *t, int y0, int x0, int h, int w)
 	} else if (st->opt) {
 		put_str(t, y0, x0 + 1, w - 1, "optimisation: Esc the plots", A_BOLD);
 		draw_optimum(t, st, y0, x0, h, w);
+	} else if (st->fit) {
+		put_str(t, y0, x0 + 1, w - 1, "fit: Esc the plots (the curves: the variant)", A_BOLD);
+		draw_fit(t, st, y0, x0, h, w);
 	} else {
 		put_str(t, y0, x0 + 1, w - 1, st->ended && st->rc ? st->err.msg
 		        : "no design analysis yet", A_NORMAL);

@@ -495,7 +495,7 @@ jobs_export(tui *t, const char *dir, int force)
 	 * (manoeuvre.gp, manoeuvre.dat, the summary's event table) */
 	if (!bad)
 		bad = manjob_copy(t, &j->res.manoeuvre) != 0;
-	/* the design analysis shown last: its plots too (doc/designer.md §3.2) */
+	/* the design analysis shown last: its plots too (doc/designer.md §3.3) */
 	if (!bad)
 		bad = designjob_results(t, &j->res.design) != 0;
 	/* the parameters as shown, unsaved edits included and marked
