@@ -186,6 +186,10 @@ if [ -x "$MKLOG" ]; then
 	check "fit: the variant's roll_stiffness is the estimate" near \
 		"$(awk '$1 == "roll_stiffness" { print $3 }' "$T/fit.cfg")" \
 		"$(json "$T/fit.json" "d['fit']['estimates']['roll_stiffness']['value']")" 1e-12
+	ZMPTUI_GNUPLOT= "$ZMPTUI" --batch -j1 --load "$U" --measured "$T/log.csv" \
+		--fit roll_stiffness --export "$T/ex3" >/dev/null 2>&1
+	check "fit --export: fit.gp, and fit.dat a row per estimated point" \
+		[ -s "$T/ex3/fit.gp" -a "$(grep -vc '^#' "$T/ex3/fit.dat")" -ge 20 ]
 	expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --measured "$T/log.csv" --fit roll_stiffness
 	check "fit TSV: header" [ "$(head -n 1 "$T/out")" = "$(printf 'key\tstart\tvalue\tstderr')" ]
 	# shellcheck disable=SC2086

@@ -135,6 +135,9 @@ fit_plot(ex *x, const zmp_fit *f)
 	if ((fp = ex_open(x, "fit.gp")) == NULL)
 		return;
 	gp_preamble(fp, "fit", "measured vs fitted model, gain and phase", "fit.dat", 1000, 800);
+	if (f->n > 1)   /* the measured band is the x range */
+		fprintf(fp, "set xrange [%s:%s]\n", gp_n(f->freq_hz[0]).s,
+		        gp_n(f->freq_hz[f->n - 1]).s);
 	fputs("set multiplot layout 2,1 title 'Fit: measured vs model'\nset logscale x\n"
 	      "set format x '%g'\nset grid lc rgb '#d8d8d8'\nset key below\n"
 	      "set ylabel 'gain, dB'\n"
