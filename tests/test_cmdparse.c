@@ -56,7 +56,7 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 19);
+	CHECK(n == CMD_COUNT && n == 20);
 	CHECK(cmdparse_lookup("measured") == CMD_MEASURED);
 	CHECK(cmdparse_lookup("manoeuvre") == CMD_MANOEUVRE);
 	CHECK(cmdparse_lookup("study") == CMD_STUDY);
