@@ -30,7 +30,9 @@ src_core_libzmp_a_SOURCES = \
 	src/core/manoeuvre_profile.c \
 	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h \
 	src/core/chirp.c src/core/chirp.h src/core/chirp_run.c \
-	src/core/measured.c src/core/measured.h
+	src/core/measured.c src/core/measured.h \
+	src/core/design.c src/core/design.h src/core/sensitivity.c src/core/optimise.c \
+	src/core/fit.c
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
 # ---- report library: what is written for people and programs ---------------
@@ -45,7 +47,9 @@ src_report_libreport_a_SOURCES = \
 	src/report/results_out.c src/report/results_out.h \
 	src/report/manoeuvre_out.c src/report/manoeuvre_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \
-	src/report/measured_out.c src/report/measured_out.h
+	src/report/measured_out.c src/report/measured_out.h \
+	src/report/chirp_out.c src/report/chirp_out.h \
+	src/report/design_out.c src/report/design_out.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
 # ---- the designer's logic: no curses, no readline (tests/designer_lib.sh) ---
@@ -69,7 +73,8 @@ src_batch_libbatch_a_SOURCES = \
 	src/batch/traceout.c src/batch/traceout.h \
 	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
 	src/batch/measured_run.c src/batch/measured_run.h \
-	src/batch/manoeuvre_run.c
+	src/batch/manoeuvre_run.c \
+	src/batch/design_run.c src/batch/design_run.h
 src_export_libexport_a_SOURCES = \
 	src/export/study_export.c src/export/study_export.h \
 	src/export/export.c src/export/export.h src/export/export_int.h \
@@ -78,7 +83,8 @@ src_export_libexport_a_SOURCES = \
 	src/export/measured_files.c \
 	src/export/gnuplot.c src/export/gnuplot.h \
 	src/export/ampplots.c \
-	src/export/manoeuvre_export.c
+	src/export/manoeuvre_export.c \
+	src/export/design_export.c
 FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
 
 bin_PROGRAMS = zmptui
@@ -95,7 +101,8 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/keys.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
 	src/tui/draw_study.c \
 	src/tui/ampjob.c src/tui/ampjob.h src/tui/draw_family.c \
-	src/tui/measured_view.c src/tui/measured_view.h
+	src/tui/measured_view.c src/tui/measured_view.h \
+	src/tui/designjob.c src/tui/designjob.h src/tui/draw_design.c
 zmptui_designer_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS) $(READLINE_CFLAGS)
 zmptui_designer_LDADD = src/tui/libdesigner.a $(FRONT_LIBS) $(NCURSESW_LIBS) \
 	$(READLINE_LIBS)
@@ -173,6 +180,9 @@ EXTRA_PROGRAMS = tests/mklog
 check_SCRIPTS = tests/mklog$(EXEEXT)
 tests_mklog_SOURCES = tests/mklog.c
 tests_mklog_LDADD = $(CORE_LIBS)
+check_PROGRAMS += tests/test_design
+tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
+tests_test_design_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
 	tests/export.sh \
@@ -209,6 +219,7 @@ SH_TESTS += tests/no_outside_refs.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh
+SH_TESTS += tests/design.sh tests/tui_design.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 EXTRA_DIST += tests/fuzz/csvlog.dict tests/fuzz/regress-csvlog tests/fuzz/seeds-csvlog
 
@@ -283,6 +294,9 @@ tests_bench_sweep_bench_LDADD = $(CORE_LIBS)
 EXTRA_PROGRAMS += tests/bench/measured_bench
 tests_bench_measured_bench_SOURCES = tests/bench/measured_bench.c
 tests_bench_measured_bench_LDADD = $(CORE_LIBS)
+EXTRA_PROGRAMS += tests/bench/design_bench
+tests_bench_design_bench_SOURCES = tests/bench/design_bench.c
+tests_bench_design_bench_LDADD = $(CORE_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS)
 bench: all $(EXTRA_PROGRAMS)
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'

@@ -129,6 +129,8 @@ fi
 
 echo
 "$BENCHDIR/sweep_bench" "$CFG" 101 || echo "  (sweep_bench failed)"
+echo
+"$BENCHDIR/design_bench" "$CFG" 11 || echo "  (design_bench failed)"
 
 # A measured log of 180 s at 100 Hz (tests/mklog, random steer with noise):
 # in process, and the whole process against the same run without it.

@@ -56,9 +56,10 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 20);
+	CHECK(n == CMD_COUNT && n == 23);   /* 20, and the three design commands */
 	CHECK(cmdparse_lookup("measured") == CMD_MEASURED);
 	CHECK(cmdparse_lookup("manoeuvre") == CMD_MANOEUVRE);
+	CHECK(cmdparse_lookup("optimise") == CMD_OPTIMISE);
 	CHECK(cmdparse_lookup("study") == CMD_STUDY);
 	CHECK(strcmp(cmdparse_name(0), "set") == 0);
 	CHECK(strcmp(cmdparse_name(CMD_WQ), "wq") == 0);

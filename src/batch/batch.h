@@ -49,6 +49,12 @@ struct zmp_config;
 int batch_manoeuvre_option(zmp_batch_options *o, const char *name);
 int batch_manoeuvres(const struct zmp_config *base, const struct zmp_config *var,
                      const zmp_batch_options *o, zmp_results *res, zmp_err *err);
+/* --set KEY=VALUE... (ARGS, N of them) applied to C, validated together;
+ * 0 or -1 with ERR ("--set: KEY: why").  Shared with design_run.c. */
+struct zmp_config;
+struct zmp_err;
+int batch_apply_sets(struct zmp_config *c, const char *const *args, int n,
+                     struct zmp_err *err);
 
 /* --list-keys: every key --set (and the designer's :set) takes for LOAD,
  * one a line, in the designer's order ([vehicle], payload.NAME.KEY, [test]);

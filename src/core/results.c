@@ -2,6 +2,7 @@
 
 #include "core/measured.h"
 #include "core/manoeuvre.h"
+#include "core/design.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -307,6 +308,8 @@ results_free(zmp_results *r)
 	r->measured = NULL;
 	manoeuvre_set_free(r->manoeuvre);
 	r->manoeuvre = NULL;
+	design_free(r->design);
+	r->design = NULL;
 }
 
 void

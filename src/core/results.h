@@ -135,6 +135,9 @@ typedef struct zmp_results {
 	/* Manoeuvres and the tip-up sequence (core/manoeuvre.h), owned
 	 * (results_free); NULL: none asked for. */
 	struct zmp_manoeuvre_set *manoeuvre;
+	/* Design analyses of the baseline (core/design.h, doc/output.md §8),
+	 * owned (results_free); NULL: none. */
+	struct zmp_design *design;
 } zmp_results;
 
 /* A time history at one frequency (the trace view and export): how close

@@ -76,6 +76,8 @@ write_files(ex *x, const char **stems)
 			ex_write_manoeuvre_plot(x);
 		stems[nstems++] = "manoeuvre";
 	}
+	if (!x->failed)
+		nstems = ex_write_design(x, stems, nstems);
 	for (int i = 0; i < 2 && !x->failed; i++)
 		if (x->cfg[i] && (i == 0 || r->has_variant))
 			ex_write_params(x, i);

@@ -28,6 +28,7 @@
 #include "export/export.h"
 #include "core/manoeuvre.h"
 #include "report/manoeuvre_out.h"
+#include "report/number.h"
 #include "report/results_out.h"
 
 /* One export in the making. */
@@ -75,6 +76,12 @@ double ex_trace_peak(const zmp_trace *tr);
 
 /* ---- scripts.c --------------------------------------------------------- */
 
+/* What every script shares (design_export.c's too): a number (NaN for
+ * one that is not finite), the preamble choosing the terminal, the end. */
+report_numstr gp_n(double v);
+void gp_preamble(FILE *fp, const char *stem, const char *what, const char *data, int w,
+                 int h);
+void gp_epilogue(FILE *fp);
 void ex_write_bode(ex *x, int phase);
 
 /* ---- measured_files.c: a measured log (results' measured), if any -------- */
@@ -90,6 +97,13 @@ void ex_write_manoeuvre_plot(ex *x);   /* manoeuvre.gp, when R has one */
 void ex_write_manoeuvre_data(ex *x);   /* manoeuvre.dat */
 /* The summaries' event table (nothing without a manoeuvre). */
 void ex_manoeuvre_summary(ex *x, FILE *fp, int md);
+
+/* ---- design_export.c -------------------------------------------------- */
+
+/* The design analyses' scripts and data (X->r->design, if any): tornado,
+ * history, fit; their stems appended to STEMS from NSTEMS on.  Returns the
+ * new count. */
+int ex_write_design(ex *x, const char **stems, int nstems);
 
 /* ---- summary.c --------------------------------------------------------- */
 

@@ -6,6 +6,7 @@
 
 #include "report/chirp_out.h"
 #include "report/columns.h"
+#include "report/design_out.h"
 #include "report/json.h"
 #include "report/measured_out.h"
 #include "report/number.h"
@@ -262,6 +263,8 @@ json_results(FILE *fp, const zmp_results *r, int full)
 	}
 	if (full && r->measured)
 		report_measured_json(fp, r->measured);
+	if (full)
+		report_design_json(fp, r->design);
 	fputs("}\n", fp);
 }
 

@@ -20,6 +20,7 @@ static const char *const cmd_names[CMD_COUNT] = {
 	[CMD_QUIT] = "quit", [CMD_WQ] = "wq", [CMD_STUDY] = "study",
 	[CMD_MEASURED] = "measured",
 	[CMD_MANOEUVRE] = "manoeuvre",
+	[CMD_SENSITIVITY] = "sensitivity", [CMD_OPTIMISE] = "optimise", [CMD_FIT] = "fit",
 };
 
 const char *

@@ -10,6 +10,7 @@
 #include "tui/tui_int.h"
 #include "tui/cmdparse.h"
 #include "tui/measured_view.h"
+#include "tui/designjob.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -387,10 +388,12 @@ cmd_study(tui *t, char *args)
 		if (t->study == NULL)
 			return tui_message(t, 1, "usage: :study FILE (no study loaded)");
 		t->study_view = 1;
+		t->design_view = 0;
 		return tui_message(t, 0, "study view: j/k select a case, Enter opens it as "
 		                   "the variant, Esc the plots");
 	}
 	char *path = tilde_expand(arg);
+	t->design_view = 0;   /* the study's view replaces the design view */
 	tui_react r = path ? studyjob_start(t, path) : tui_message(t, 1, "out of memory");
 	free(path);
 	return r;
@@ -400,6 +403,25 @@ static tui_react
 cmd_manoeuvre(tui *t, char *args)
 {
 	return manjob_start(t, cmdparse_arg(args));
+}
+
+/* The design analyses (designjob.c): the batch options' words. */
+static tui_react
+cmd_sensitivity(tui *t, char *args)
+{
+	return designjob_start(t, DJ_SENS, args);
+}
+
+static tui_react
+cmd_optimise(tui *t, char *args)
+{
+	return designjob_start(t, DJ_OPT, args);
+}
+
+static tui_react
+cmd_fit(tui *t, char *args)
+{
+	return designjob_start(t, DJ_FIT, args);
 }
 
 /* Indexed by cmd_id (cmdparse.h, which names them): what runs and what the
@@ -444,6 +466,11 @@ static const struct cmd_entry {
 	                "edit or the next :study cancels a running one" },
 	[CMD_MEASURED] = { measured_cmd, "FILE | off", "a measured log's estimate on the plots" },
 	[CMD_MANOEUVRE] = { cmd_manoeuvre, "NAME", "the manoeuvre view (fishhook, ...)" },
+	[CMD_SENSITIVITY] = { cmd_sensitivity, "[--simulated]", "tornado of the shown "
+	                      "vehicle: metrics' change for +1 % of each key" },
+	[CMD_OPTIMISE] = { cmd_optimise, "min:M --free K=LO..HI ...", "as --optimise; "
+	                   "the optimum opens as the variant" },
+	[CMD_FIT] = { cmd_fit, "KEYS --measured LOG", "as --fit; the fit opens as the variant" },
 };
 
 tui_react

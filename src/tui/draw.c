@@ -599,7 +599,9 @@ draw_screen(const tui *t)
 	draw_editor(t, 1, 0, mh, ew, &cur);
 	for (int y = 1; y <= mh; y++)
 		put_cp(t, y, ew, box_glyph(t, 0x2502, '|'), A_DIM, 0);
-	if (t->study_view && t->study)
+	if (t->design_view && t->design)
+		draw_design_view(t, 1, ew + 1, mh, cols - ew - 1);
+	else if (t->study_view && t->study)
 		draw_study_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->man_view)
 		draw_manoeuvre_view(t, 1, ew + 1, mh, cols - ew - 1);

@@ -56,6 +56,8 @@ void draw_plots(const tui *t, int y0, int x0, int h, int w);
 void draw_composite(const tui *t, plot_spec *sp, const plot_series *extra, int nextra,
                     const uint8_t *style, const char *ascii, int y0, int x0, int w, int h);
 void draw_amp_view(const tui *t, int y0, int x0, int h, int w);
+/* draw_design.c */
+void draw_design_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_study.c */
 void draw_study_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_manoeuvre.c */

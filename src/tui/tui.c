@@ -84,6 +84,11 @@ tui_after_edit(tui *t)
 		snprintf(t->msg + n, sizeof t->msg - n, "%s(study cancelled: :study shows it)",
 		         n ? "; " : "");
 	}
+	if (designjob_cancel(t)) {   /* of the parameters before the edit too */
+		size_t n = strlen(t->msg);
+		snprintf(t->msg + n, sizeof t->msg - n, "%s(design analysis cancelled)",
+		         n ? "; " : "");
+	}
 	return TR_REDRAW;
 }
 
@@ -468,13 +473,14 @@ loop(tui *t)
 					break;
 			}
 		}
-		struct pollfd fds[6] = {
+		struct pollfd fds[7] = {
 			{ .fd = STDIN_FILENO, .events = POLLIN },
 			{ .fd = t->selfpipe[0], .events = POLLIN },
 			{ .fd = session_notify_fd(&t->ses), .events = POLLIN },
 			{ .fd = jobs_fd(t), .events = POLLIN },
 			{ .fd = studyjob_fd(t), .events = POLLIN },
 			{ .fd = ampjob_fd(t), .events = POLLIN },
+			{ .fd = designjob_fd(t), .events = POLLIN },
 		};
 		/* While a sweep runs, wake now and then even without a byte: the
 		 * last point's byte can come before the workers are done.  A
@@ -483,7 +489,7 @@ loop(tui *t)
 		int jt = jobs_timeout_ms(t);
 		if (jt >= 0 && (timeout < 0 || jt < timeout))
 			timeout = jt;
-		int n = poll(fds, 6, timeout);
+		int n = poll(fds, 7, timeout);
 		if (n < 0) {
 			if (errno == EINTR)
 				continue;
@@ -520,6 +526,8 @@ loop(tui *t)
 		tui_apply(t, ampjob_poll(t));   /* also after an edit: it cancels */
 		if (fds[4].revents & POLLIN)
 			tui_apply(t, studyjob_poll(t));
+		if (fds[6].revents & POLLIN)
+			tui_apply(t, designjob_poll(t));
 	}
 }
 
@@ -618,6 +626,7 @@ tui_run(const zmp_tui_options *o)
 	ampjob_fini(&t);
 	studyjob_fini(&t);
 	measured_fini(&t);
+	designjob_fini(&t);
 	cmdline_fini(&t);
 	prompt_drop(&t);
 	term_restore();

@@ -135,6 +135,8 @@ typedef struct tui {
 	struct tui_jobs *jobs;     /* jobs.c's own state */
 	int study_view;            /* ':study': the study's cases on the right */
 	struct tui_study *study;   /* studyjob.c's: the loaded study, or NULL */
+	int design_view;           /* ':sensitivity', ':optimise': the design view */
+	struct tui_design *design; /* designjob.c's, or NULL before the first */
 	int study_pipe[2];         /* its workers wake the main loop (-1: none yet) */
 	int amp_view;              /* 'a': AMP_VIEW_* (ampjob.h): family, critical steer */
 	int cop_overlay;           /* 'c': y_cop over y_zmp in the Bode plots */
@@ -262,6 +264,20 @@ int manjob_kind(const tui *t);
 /* A copy of the view's result for an export into *OUT (NULL when there is
  * none of the current parameters); -1: no memory. */
 int manjob_copy(const tui *t, struct zmp_manoeuvre_set **out);
+/* designjob.c (designjob.h): ':sensitivity', ':optimise', ':fit' (KIND:
+ * DJ_*) on a worker thread; designjob_cancel() stops a running one (1 if
+ * one ran); designjob_key() is the design view's keys. */
+tui_react designjob_start(tui *t, int kind, char *args);
+int designjob_running(const tui *t);
+int designjob_progress(const tui *t, int *done, int *total);
+int designjob_cancel(tui *t);
+void designjob_fini(tui *t);
+int designjob_fd(const tui *t);
+tui_react designjob_poll(tui *t);
+tui_react designjob_key(tui *t, int ch, int *known);
+/* The finished analysis's block (a copy, the caller's; NULL when none), for
+ * ':export' (its tornado, history or fit plot).  0 or -1 (no memory). */
+int designjob_results(const tui *t, struct zmp_design **out);
 
 /* keys.c */
 tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
