@@ -231,6 +231,8 @@ FUZZ_CC = clang
 FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_TIME = 60
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=8192
+# every .c of src_core_libzmp_a_SOURCES (results.c frees what the others
+# make): tests/layers.sh fails when the two lists differ
 FUZZ_CORE = \
 	$(top_srcdir)/src/core/err.c $(top_srcdir)/src/core/params.c \
 	$(top_srcdir)/src/core/units.c $(top_srcdir)/src/core/config.c \
@@ -246,7 +248,10 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
 	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
 	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c \
-	$(top_srcdir)/src/core/measured.c
+	$(top_srcdir)/src/core/measured.c $(top_srcdir)/src/core/manoeuvre.c \
+	$(top_srcdir)/src/core/manoeuvre_sim.c $(top_srcdir)/src/core/manoeuvre_profile.c \
+	$(top_srcdir)/src/core/design.c $(top_srcdir)/src/core/sensitivity.c \
+	$(top_srcdir)/src/core/optimise.c $(top_srcdir)/src/core/fit.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \

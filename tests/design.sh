@@ -105,7 +105,9 @@ check "the constraint is active and met" \
 check "converged, counted, named the variant" \
 	[ "$(json "$T/opt.json" "*[d['optimisation'][k] for k in ('converged', 'variant_file', 'band_hz')], d['optimisation']['evaluations'] > 5, d['optimisation']['start']['roll_stiffness']")" = "True $T/opt.cfg None True 70450" ]
 # the variant: includes the baseline, sets the changed key only, says how
-check "variant includes the baseline" grep -q "^include = \"$U\"" "$T/opt.cfg"
+# written as the baseline's real path (no ".." of a VPATH build's)
+Ureal=$(cd "$(dirname "$U")" && pwd -P)/$(basename "$U")
+check "variant includes the baseline" grep -q "^include = \"$Ureal\"" "$T/opt.cfg"
 check "variant says how it was made" grep -q '^# .*--optimise min:peak_gain_db' "$T/opt.cfg"
 check "variant sets roll_stiffness and the name only" \
 	[ "$(grep -c '^[a-z_]* = ' "$T/opt.cfg")" = 3 ]

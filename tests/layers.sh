@@ -65,4 +65,19 @@ plant; mkdir "$T/p/x"; echo '#include "export/e.h"' >"$T/p/x/x.c"
 echo '#include "x/x.h"' >>"$T/p/report/r.c"
 if layers "$T/p" >"$T/o"; then fail "a three-folder cycle is found"; else
 	check "... and named" grep -q "cycle through" "$T/o"; fi
+# The fuzzers build the core from its sources (Makefile.am's FUZZ_CORE, no
+# libzmp.a under clang): that list must hold every .c the library has, or
+# make fuzz stops linking when a module is added.
+AM=${top_srcdir:-$(dirname "$0")/..}/Makefile.am
+srcs_of() {   # srcs_of VAR: the src/core/*.c named in VAR's block
+	awk -v v="$1" '
+	$1 == v && $2 == "=" { on = 1 }
+	on { for (i = 1; i <= NF; i++) if ($i ~ /src\/core\/[a-z_]+\.c$/) { sub(/.*src\/core\//, "", $i); print $i } }
+	on && !/\\$/ { on = 0 }' "$AM" | sort -u
+}
+srcs_of src_core_libzmp_a_SOURCES >"$T/lib.c"
+srcs_of FUZZ_CORE >"$T/fuzz.c"
+check "FUZZ_CORE lists every source of libzmp.a ($(wc -l <"$T/lib.c") files)" \
+	cmp -s "$T/lib.c" "$T/fuzz.c"
+[ -s "$T/lib.c" ] || fail "Makefile.am's core sources are read"
 finish

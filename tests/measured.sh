@@ -253,7 +253,10 @@ if [ -x /usr/bin/time ]; then
 	size=$(wc -c <"$T/large.csv")
 	check "a $size-byte log costs no more memory than one of 1/20 its size ($small KiB, $large KiB)" \
 		test "$large" -lt $((small + 2048))
-	check "... which is less than the log" test $((large * 1024)) -lt "$size"
+	# (AddressSanitizer's shadow memory and quarantine are not the reader's)
+	if [ "${ZMP_SANITIZED:-no}" != yes ]; then
+		check "... which is less than the log" test $((large * 1024)) -lt "$size"
+	fi
 fi
 
 finish
