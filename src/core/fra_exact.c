@@ -58,7 +58,7 @@ struct extable {
 	zmp_exact_ex rot[ZMP_EXACT_GL_MAX];
 };
 #define EX_NTABLES 4
-struct exquarter {
+struct extables {
 	int n;
 	struct extable tb[EX_NTABLES];
 };
@@ -73,9 +73,9 @@ struct exc {
 	int failed;
 	zmp_err *err;
 	/* last, and not cleared per point (4 kB each): exact_point fills pt,
-	 * ex_quarter_table qt */
+	 * ex_table tabs */
 	zmp_exact_pt pt;
-	struct exquarter qt;
+	struct extables tabs;
 };
 
 static int ex_y(struct exc *c, double t, double *sn_out, double *cs_out, double *y);
@@ -149,7 +149,7 @@ ex_y(struct exc *c, double t, double *sn_out, double *cs_out, double *y)
 static const struct extable *
 ex_table(struct exc *c, double len)
 {
-	struct exquarter *q = &c->qt;
+	struct extables *q = &c->tabs;
 	struct extable *tb;
 	int i, n = exact_gl_order(c->e);
 
@@ -621,7 +621,7 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 	int q, nq = 4 * o->cycles, gw;
 
 	memset(&c, 0, offsetof(struct exc, pt));
-	c.qt.n = 0;
+	c.tabs.n = 0;
 	memset(pk, 0, sizeof pk);
 	c.e = e;
 	c.sys = sys;
