@@ -327,6 +327,34 @@ draw_trace_title(const tui *t, trace_qty q, int y0, int x0, int w, int legend, i
 	return lines_in;
 }
 
+void
+time_plot_spec(const tui *t, plot_spec *spec, double tmax, int ph, int last)
+{
+	memset(spec, 0, sizeof *spec);
+	spec->ymin = spec->ymax = NAN;
+	spec->ascii = t->ascii;
+	spec->xlinear = 1;
+	spec->no_xaxis = !last;
+	spec->xmin = 0;
+	spec->xmax = tmax;
+	/* a zero line helps a tall plot only; in two rows it hides the curve */
+	spec->zero_line = ph - (last ? 2 : 0) >= 4;
+}
+
+void
+time_plot_draw(const tui *t, const plot_spec *spec, int y0, int x0, int w, int ph, int last)
+{
+	plot_cell *cells = ph > 0 && w > 0 ? malloc((size_t)(w * ph) * sizeof *cells) : NULL;
+
+	if (cells == NULL)
+		return;
+	plot_render(spec, cells, w, ph);
+	blit(t, cells, y0 + 1, x0, w, ph);
+	free(cells);
+	if (last)
+		put_str(t, y0 + ph, x0, PLOT_YLABEL_W - 1, "  t s", A_DIM);
+}
+
 /* One of the stacked plots: a title row, then the canvas; only the LAST
  * has the time axis and its labels. */
 static void
@@ -338,15 +366,7 @@ draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int las
 
 	int ph = h - 1;
 	plot_spec spec;
-	memset(&spec, 0, sizeof spec);
-	spec.ymin = spec.ymax = NAN;
-	spec.ascii = t->ascii;
-	spec.xlinear = 1;
-	spec.no_xaxis = !last;
-	spec.xmin = 0;
-	spec.xmax = tmax;
-	/* a zero line helps a tall plot only; in two rows it hides the curve */
-	spec.zero_line = ph - (last ? 2 : 0) >= 4;
+	time_plot_spec(t, &spec, tmax, ph, last);
 	double *ys[2] = { NULL, NULL };
 	/* the variant first: where the two windows coincide (they often do),
 	 * the baseline's markers, drawn later, stay visible */
@@ -389,14 +409,7 @@ draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int las
 		spec.ymax = hi;
 		spec.zero_line = 0;   /* the lines are the reference; 0 would clutter */
 	}
-	plot_cell *cells = ph > 0 ? malloc((size_t)(w * ph) * sizeof *cells) : NULL;
-	if (cells) {
-		plot_render(&spec, cells, w, ph);
-		blit(t, cells, y0 + 1, x0, w, ph);
-		free(cells);
-		if (last)
-			put_str(t, y0 + ph, x0, PLOT_YLABEL_W - 1, "  t s", A_DIM);
-	}
+	time_plot_draw(t, &spec, y0, x0, w, ph, last);
 	free(ys[0]);
 	free(ys[1]);
 }

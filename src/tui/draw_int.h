@@ -43,6 +43,13 @@ const char *base_name(const char *path);
 /* W x H plot cells at (y0, x0), in the colours and attributes of their style. */
 void blit(const tui *t, const plot_cell *cells, int y0, int x0, int w, int h);
 
+/* The stacked time plots (trace and manoeuvre views): SPEC set up for the
+ * time axis 0..TMAX on a canvas of PH rows (LAST: the bottom one, with the
+ * axis); then drawn under its title row at Y0, with the "t s" label. */
+void time_plot_spec(const tui *t, plot_spec *spec, double tmax, int ph, int last);
+void time_plot_draw(const tui *t, const plot_spec *spec, int y0, int x0, int w, int ph,
+                    int last);
+
 /* draw_editor.c */
 int draw_editor_width(int cols);   /* the left panel's columns at COLS */
 void draw_editor(const tui *t, int y0, int x0, int h, int w, draw_cursor *cur);

@@ -42,14 +42,7 @@ man_plot(const tui *t, const zmp_manoeuvre_set *s, int col, int y0, int x0, int 
 	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
 	if (ph < 2)
 		return;
-	memset(&spec, 0, sizeof spec);
-	spec.ymin = spec.ymax = NAN;
-	spec.ascii = t->ascii;
-	spec.xlinear = 1;
-	spec.no_xaxis = !last;
-	spec.xmin = 0;
-	spec.xmax = tmax;
-	spec.zero_line = ph - (last ? 2 : 0) >= 4;
+	time_plot_spec(t, &spec, tmax, ph, last);
 	for (int k = s->nvehicles - 1; k >= 0; k--) {
 		const zmp_manoeuvre_result *r = &s->m[k];
 		if (r->n <= 0 || (ys[k] = malloc((size_t)r->n * sizeof(double))) == NULL)
@@ -78,14 +71,7 @@ man_plot(const tui *t, const zmp_manoeuvre_set *s, int col, int y0, int x0, int 
 		spec.ymax = hi;
 		spec.zero_line = 0;
 	}
-	plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
-	if (cells) {
-		plot_render(&spec, cells, w, ph);
-		blit(t, cells, y0 + 1, x0, w, ph);
-		free(cells);
-		if (last)
-			put_str(t, y0 + ph, x0, PLOT_YLABEL_W - 1, "  t s", A_DIM);
-	}
+	time_plot_draw(t, &spec, y0, x0, w, ph, last);
 	free(ys[0]);
 	free(ys[1]);
 }
