@@ -141,6 +141,9 @@ wait_re va 'var -?[0-9.]+ dB' "the cursor reads the variant off"
 grep -E -o 'var -?[0-9.]+ dB' "$T/screen" >"$T/var1"
 text va ":set cg_height 0.9 m"
 key va Enter
+# the edit first (its sweeps restart with it), then their end: a bare
+# sweep_done could read the last frame before the edit (seen under ASan)
+wait_for va "edited: cg_height" "the baseline edit is applied"
 sweep_done va
 grep -E -o 'var -?[0-9.]+ dB' "$T/screen" >"$T/var2"
 if cmp -s "$T/var1" "$T/var2"; then

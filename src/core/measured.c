@@ -172,6 +172,10 @@ check_channels(mstate *s, zmp_err *err)
 	return 0;
 }
 
+/* The most samples a Welch segment may hold (three buffers of doubles:
+ * 24 MB), doc/config.md §7. */
+#define MEASURED_SEG_MAX 1048576u
+
 /* The estimator, once the first interval is known. */
 static int
 start_welch(mstate *s, zmp_err *err)
@@ -185,6 +189,14 @@ start_welch(mstate *s, zmp_err *err)
 			return zmp_err_set(err, ZMP_EINPUT, "%s:3: sampled every %.6g s, the log "
 			                   "holds frequencies below %.6g Hz: f_max = %.6g Hz is "
 			                   "beyond them", s->path, dt, 0.5 / dt, s->freq[s->nf - 1]);
+	/* a segment is 2/f_min of samples, held while it fills: a log sampled so
+	 * finely that one would not fit in bounded memory is refused (a fuzzed
+	 * 1e-301 s interval asked for 8 GB) */
+	if (seglen > MEASURED_SEG_MAX)
+		return zmp_err_set(err, ZMP_EINPUT, "%s:3: sampled every %.6g s: a segment of "
+		                   "2/f_min = %.6g s would hold more than %u samples; resample "
+		                   "the log to at most %.6g Hz", s->path, dt, 2 / s->t->f_min,
+		                   MEASURED_SEG_MAX, MEASURED_SEG_MAX * s->t->f_min / 2);
 	s->w = welch_new(s->freq, s->nf, dt, seglen);
 	if (s->has[C_FZ_FL])
 		s->wc = welch_new(s->freq, s->nf, dt, seglen);

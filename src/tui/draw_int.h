@@ -43,7 +43,7 @@ const char *base_name(const char *path);
 /* W x H plot cells at (y0, x0), in the colours and attributes of their style. */
 void blit(const tui *t, const plot_cell *cells, int y0, int x0, int w, int h);
 
-/* The stacked time plots (trace and manoeuvre views): SPEC set up for the
+/* The stacked time plots (trace and manoeuvre views): a plot_spec set up for the
  * time axis 0..TMAX on a canvas of PH rows (LAST: the bottom one, with the
  * axis); then drawn under its title row at Y0, with the "t s" label. */
 void time_plot_spec(const tui *t, plot_spec *spec, double tmax, int ph, int last);
