@@ -92,9 +92,8 @@ trace_vehicle(zmp_sweep *s, const zmp_config *c, double f, zmp_trace *out, zmp_e
 	return 0;
 }
 
-/* The export's outcome on stderr; returns the exit status it implies. */
-static int
-report_export(const export_report *rep)
+int
+batch_report_export(const struct export_report *rep)
 {
 	if (rep->render_failed) {
 		fprintf(stderr, "zmptui: %s: scripts and data written, rendering failed: %s\n",
@@ -198,7 +197,7 @@ write_export(run *b, const zmp_batch_options *o, zmp_err *err)
 	eo.config[1] = b->var;
 	if (export_write(&eo, &b->res, &b->bt, b->var ? &b->vt : NULL, &rep, err) != 0)
 		return fail(err);
-	return report_export(&rep);
+	return batch_report_export(&rep);
 }
 
 /* What was asked for, to --output (atomically) or stdout; the exit status. */

@@ -56,6 +56,11 @@ struct zmp_err;
 int batch_apply_sets(struct zmp_config *c, const char *const *args, int n,
                      struct zmp_err *err);
 
+/* An export's outcome on stderr (a failed render, a note); returns the exit
+ * status it implies, 1 for a failed render.  Shared with design_run.c. */
+struct export_report;
+int batch_report_export(const struct export_report *rep);
+
 /* --list-keys: every key --set (and the designer's :set) takes for LOAD,
  * one a line, in the designer's order ([vehicle], payload.NAME.KEY, [test]);
  * LOAD NULL: the bundled baseline's, which are every file's (no payloads).

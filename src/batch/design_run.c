@@ -280,14 +280,7 @@ write_export(drun *r, const zmp_batch_options *bo, zmp_err *err)
 	eo.config[0] = r->base;
 	if (export_write(&eo, &r->res, NULL, NULL, &rep, err) != 0)
 		return fail(err);
-	if (rep.render_failed) {
-		fprintf(stderr, "zmptui: %s: scripts and data written, rendering failed: %s\n",
-		        rep.dir, rep.note);
-		return 1;
-	}
-	if (rep.note[0])
-		fprintf(stderr, "zmptui: %s: %s\n", rep.dir, rep.note);
-	return 0;
+	return batch_report_export(&rep);
 }
 
 static int
