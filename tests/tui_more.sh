@@ -253,7 +253,10 @@ wait_re nm '^>name +1989 GMC 2500 pickup, 784 kg rack' "a wide window shows the 
 text nm ':set name "Truck #2"'
 key nm Enter
 wait_re nm '^>name +\*? *Truck #2 *$|^>name +\*? *Truck #2 ' ":set name \"Truck #2\" drops the quotes"
-if grep -F -q '"Truck' "$T/screen"; then fail "no quotes kept in the name"; else pass; fi
+# the name's row only: the command line may still echo what was typed
+# for a frame (seen under ASan)
+if grep -E '^.name ' "$T/screen" | grep -F -q '"Truck'; then
+	fail "no quotes kept in the name"; else pass; fi
 key nm q y
 wait_dead nm
 sed 's/^name = .*/name = Lkw Größe/' "$A" >"$W/utf8.cfg"
