@@ -521,7 +521,7 @@ key un Enter
 wait_for un "(unsaved)" "an edit is unsaved"
 text un ":w"
 key un Enter
-wait_re un 'saved|wrote' ":w saves"
+wait_for un "saved gmc2500-unladen.cfg" ":w saves"   # not a regex on "saved": "(unsaved)" matches that too
 check "the file holds the edit" grep -q '^mass = 2600 kg' "$A"
 if grep -F -q "(unsaved)" "$T/screen"; then fail "clean after :w"; else pass; fi
 key un u
