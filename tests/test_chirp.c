@@ -270,6 +270,52 @@ progress_and_cancel(void)
 	sweep_free(s);
 }
 
+/* ratio's sums against the same sums taken term by term in long double,
+ * on records whose lengths leave every remainder of the four-phasor loop
+ * and its 256-sample blocks (doc/physics.md §14.3), with a large last
+ * sample so that a sample left out shows. */
+static void
+ratio_direct_sums(void)
+{
+	long lens[] = { 1, 3, 4, 5, 255, 256, 257, 258, 259, 1027, 4099 };
+	double freq[2] = { 0.37, 2.9 }, dt = 1 / 48.0;
+	size_t m;
+	int k;
+
+	for (m = 0; m < sizeof lens / sizeof lens[0]; m++) {
+		long n = lens[m], i;
+		zmp_chirp_record r;
+		zmp_chirp_est est[2];
+		zmp_err err;
+
+		CHECK(chirp_record_alloc(&r, n, dt) == 0);
+		for (i = 0; i < n; i++) {
+			r.ch[CHIRP_U][i] = sin(0.3 * i) + 0.25 * cos(1.7 * i) + 0.1;
+			r.ch[CHIRP_Y][i] = 1.5 * cos(0.2 * i) - 0.4 * sin(2.1 * i);
+		}
+		r.ch[CHIRP_U][n - 1] = 40;
+		r.ch[CHIRP_Y][n - 1] = -30;
+		CHECK(chirp_ratio(&r, CHIRP_Y, freq, 2, est, &err) == 0);
+		for (k = 0; k < 2; k++) {
+			long double ure = 0, uim = 0, yre = 0, yim = 0, uu, gre, gim, w;
+			w = 2 * M_PI * freq[k];
+			for (i = 0; i < n; i++) {
+				long double c = cosl(w * i * dt), s = -sinl(w * i * dt);
+				ure += r.ch[CHIRP_U][i] * c;
+				uim += r.ch[CHIRP_U][i] * s;
+				yre += r.ch[CHIRP_Y][i] * c;
+				yim += r.ch[CHIRP_Y][i] * s;
+			}
+			uu = ure * ure + uim * uim;
+			gre = (yre * ure + yim * uim) / uu;
+			gim = (yim * ure - yre * uim) / uu;
+			CHECK_NEAR(est[k].re, (double)gre, 0, 1e-12 * fabs((double)gre) + 1e-14);
+			CHECK_NEAR(est[k].im, (double)gim, 0, 1e-12 * fabs((double)gim) + 1e-14);
+		}
+		chirp_record_free(&r);
+	}
+}
+
 int
 main(void)
 {
@@ -277,6 +323,7 @@ main(void)
 	law(ZMP_SWEEP_LINEAR);
 	delay_record(ZMP_EST_RATIO);
 	delay_record(ZMP_EST_STFT);
+	ratio_direct_sums();
 	examples();
 	progress_and_cancel();
 	return check_done("test_chirp");

@@ -124,6 +124,57 @@ struct dft2 {
 	double ure, uim, yre, yim;
 };
 
+/* The whole record, unwindowed (the ratio estimator): DFT_LANES phasors
+ * a sample apart, each turned by DFT_LANES samples' angle, so the sums
+ * are DFT_LANES independent chains rather than one whose every step waits
+ * for the last rotation (four times the throughput: README "Speed").  As
+ * in dft_span the phasors are set afresh every 256 samples. */
+#define DFT_LANES 4
+
+static void
+dft_flat(const double *u, const double *y, double w, double dt, long n, struct dft2 *out)
+{
+	double ur[DFT_LANES] = { 0 }, ui[DFT_LANES] = { 0 };
+	double yr[DFT_LANES] = { 0 }, yi[DFT_LANES] = { 0 };
+	double pr[DFT_LANES], pi[DFT_LANES];
+	double cr = cos(w * DFT_LANES * dt), ci = -sin(w * DFT_LANES * dt);
+	long i = 0, end;
+	int j;
+
+	while (i + DFT_LANES <= n) {
+		for (j = 0; j < DFT_LANES; j++) {
+			pr[j] = cos(w * ((i + j) * dt));
+			pi[j] = -sin(w * ((i + j) * dt));
+		}
+		end = i + 256 <= n ? i + 256 : n - (n - i) % DFT_LANES;
+		for (; i < end; i += DFT_LANES)
+			for (j = 0; j < DFT_LANES; j++) {
+				double a = u[i + j], b = y[i + j], nr;
+				ur[j] += a * pr[j];
+				ui[j] += a * pi[j];
+				yr[j] += b * pr[j];
+				yi[j] += b * pi[j];
+				nr = pr[j] * cr - pi[j] * ci;
+				pi[j] = pr[j] * ci + pi[j] * cr;
+				pr[j] = nr;
+			}
+	}
+	memset(out, 0, sizeof *out);
+	for (; i < n; i++) {   /* the last few samples, each on its own */
+		double c = cos(w * (i * dt)), s = -sin(w * (i * dt));
+		out->ure += u[i] * c;
+		out->uim += u[i] * s;
+		out->yre += y[i] * c;
+		out->yim += y[i] * s;
+	}
+	for (j = 0; j < DFT_LANES; j++) {
+		out->ure += ur[j];
+		out->uim += ui[j];
+		out->yre += yr[j];
+		out->yim += yi[j];
+	}
+}
+
 static void
 dft_span(const zmp_chirp_record *r, int ch, double f, long i0, long i1, double tc,
          double half, struct dft2 *out)
@@ -138,6 +189,10 @@ dft_span(const zmp_chirp_record *r, int ch, double f, long i0, long i1, double t
 		i0 = 0;
 	if (i1 > r->n)
 		i1 = r->n;
+	if (i0 == 0 && i1 == r->n && !(half > 0)) {
+		dft_flat(u, y, w, r->dt, r->n, out);
+		return;
+	}
 	for (i = i0; i < i1; i++) {
 		double t = i * r->dt, g = 1, a, b;
 		if (((i - i0) & 255) == 0) {
