@@ -246,7 +246,7 @@ config_set_many(zmp_config *c, const char *const *keys, const char *const *texts
 	nm = malloc(sizeof *nm);
 	if (nm == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
-	*nm = c->mine;
+	cfg_valset_copy(nm, &c->mine);   /* to its last payload: config_int.h */
 	for (i = 0; i < n; i++)
 		if (edit_key(c, nm, keys[i], texts[i], err) != 0) {
 			free(nm);
@@ -289,7 +289,7 @@ config_payload_add(zmp_config *c, const char *name, const char *assignments,
 		zmp_err_set(err, ZMP_ESYSTEM, "payload %s: out of memory", name);
 		goto out;
 	}
-	*nm = c->mine;
+	cfg_valset_copy(nm, &c->mine);   /* to its last payload: config_int.h */
 	if (cfg_find_payload(nm, name) >= 0) {
 		/* Only possible for a name this file lists but the merge dropped. */
 		zmp_err_set(err, ZMP_EINPUT, "payload %s: already exists", name);
@@ -363,7 +363,7 @@ config_payload_remove(zmp_config *c, const char *name, zmp_err *err)
 	nm = malloc(sizeof *nm);
 	if (nm == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "payload %s: out of memory", name);
-	*nm = c->mine;
+	cfg_valset_copy(nm, &c->mine);   /* to its last payload: config_int.h */
 	j = cfg_find_payload(nm, name);
 	if (j >= 0) {
 		memmove(&nm->pay[j], &nm->pay[j + 1], (size_t)(nm->npay - j - 1) * sizeof nm->pay[0]);

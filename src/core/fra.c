@@ -47,15 +47,10 @@ fra_ws_new_outputs(int n, int ncorr)
 	ws->n = n;
 	ws->ncorr = ncorr;
 	ws->dim = dim;
-	/* rk8pd: at 1e-8 and a smooth periodic solution, the 8th order pays
-	 * for its 13 stages (see tests/bench.sh for the comparison). */
-	ws->step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, dim);
-	ws->step2 = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, dim);
-	ws->ctl = gsl_odeiv2_control_y_new(1e-8, 1e-8);
-	ws->evo = gsl_odeiv2_evolve_alloc(dim);
+	/* the integrator's parts come with its first run (fra_ws_integrator) */
 	ws->z = calloc(10 * (size_t)dim, sizeof(double));
 	ws->mn = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
-	if (!ws->step || !ws->step2 || !ws->ctl || !ws->evo || !ws->z || !ws->mn) {
+	if (!ws->z || !ws->mn) {
 		fra_ws_free(ws);
 		return NULL;
 	}
@@ -69,6 +64,28 @@ fra_ws_new_outputs(int n, int ncorr)
 	ws->wz1 = ws->dx + dim;
 	ws->wz2 = ws->wz1 + dim;
 	return ws;
+}
+
+/* The stepper, its twin for the peak and the controller, made on the
+ * integrator's first run: the closed-form path (fra_exact.c) never uses
+ * them, and a batch run by it need not page in GSL's stepper code (README
+ * "Speed").  0, or -1 out of memory (kept for the next call). */
+static int
+fra_ws_integrator(zmp_fra_ws *ws)
+{
+	if (ws->evo != NULL)
+		return 0;
+	/* rk8pd: at 1e-8 and a smooth periodic solution, the 8th order pays
+	 * for its 13 stages (see tests/bench.sh for the comparison). */
+	if (ws->step == NULL)
+		ws->step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, ws->dim);
+	if (ws->step2 == NULL)
+		ws->step2 = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, ws->dim);
+	if (ws->ctl == NULL)
+		ws->ctl = gsl_odeiv2_control_y_new(1e-8, 1e-8);
+	if (ws->step && ws->step2 && ws->ctl)
+		ws->evo = gsl_odeiv2_evolve_alloc(ws->dim);
+	return ws->evo != NULL ? 0 : -1;
 }
 
 void
@@ -523,6 +540,8 @@ fra_begin(struct fra_run *r, zmp_fra_ws *ws, const zmp_fra_system *sys, double f
 		                   "%d outputs, system has %d and %d", ws->n, ws->ncorr, n, nc);
 	if (sys->nwatch < 0 || nc + sys->nwatch > ZMP_FRA_MAX_OUT)
 		return zmp_err_set(err, ZMP_ECOMPUTE, "internal: too many outputs");
+	if (fra_ws_integrator(ws) != 0)
+		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 	memset(r, 0, sizeof *r);
 	r->ws = ws;
 	r->sys = sys;
