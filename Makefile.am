@@ -286,7 +286,8 @@ EXTRA_DIST += doc
 # make bench: figures, not tests (tests/bench.sh).  The yardstick is a bare
 # C + GSL rk8pd sweep of the example that shares no code with zmptui.
 EXTRA_PROGRAMS += tests/bench/yardstick tests/bench/sweep_bench tests/bench/runner \
-	tests/bench/empty tests/bench/empty_gsl
+	tests/bench/empty tests/bench/empty_gsl tests/bench/pagefault
+tests_bench_pagefault_SOURCES = tests/bench/pagefault.c
 tests_bench_empty_SOURCES = tests/bench/empty.c
 tests_bench_empty_gsl_SOURCES = tests/bench/empty.c
 tests_bench_empty_gsl_LDFLAGS = -Wl,--no-as-needed

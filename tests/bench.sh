@@ -70,7 +70,7 @@ fi
 i=1
 for n in $names; do
 	set -- $(sed -n "${i}p" "$W/times")
-	eval "W_$n=\$1 C_$n=\$2"
+	eval "W_$n=\$1 C_$n=\$2 F_$n=\$3"
 	i=$((i + 1))
 done
 
@@ -101,12 +101,19 @@ row "zmptui 300 points, exact, -j 2" "$W_exact300j2" "$C_exact300j2" \
 row "process start (zmptui --version)" "$W_start" "$C_start" \
 	"$(ratio "$W_start" "$W_exact30j1")x of the 30-point run"
 row "zmptui 30 points, yawroll-mf 1 deg, -j 1" "$W_mf30j1" "$C_mf30j1" \
-	"$(ratio "$W_mf30j1" "$W_integ30j1")x integrate, $(ratio "$W_mf30j1" "$W_exact30j1")x exact (target <= 3)"
+	"$(ratio "$W_mf30j1" "$W_integ30j1")x integrate, $(ratio "$W_mf30j1" "$W_exact30j1")x exact"
 row "zmptui 30 points, yawroll-mf 1 deg, -j 2" "$W_mf30j2" "$C_mf30j2" \
-	"$(ratio "$W_mf30j2" "$W_integ30j2")x integrate, $(ratio "$W_mf30j2" "$W_exact30j2")x exact; cpu $(ratio "$C_mf30j2" "$C_integ30j2")x, $(ratio "$C_mf30j2" "$C_exact30j2")x"
+	"$(ratio "$W_mf30j2" "$W_integ30j2")x integrate (target <= 3 at the default -j), $(ratio "$W_mf30j2" "$W_exact30j2")x exact; cpu $(ratio "$C_mf30j2" "$C_integ30j2")x, $(ratio "$C_mf30j2" "$C_exact30j2")x"
 row "an empty C program" "$W_empty" "$C_empty" "the floor of any run here"
 row "the same, linked against GSL" "$W_emptygsl" "$C_emptygsl" \
 	"$(ratio "$W_emptygsl" "$W_yardstick")x of the yardstick is start-up"
+# A short run's time beyond its computing is mostly first touches of pages
+# (README "Speed"): the faults of each, and what one costs on this machine.
+printf '  page faults a run (means): yardstick %s, exact -j 1 %s, --version %s, empty %s, empty + GSL %s\n' \
+	"$F_yardstick" "$F_exact30j1" "$F_start" "$F_empty" "$F_emptygsl"
+if [ -x "$BENCHDIR/pagefault" ] && pf=$("$BENCHDIR/pagefault" 256); then
+	printf '  one page fault here: %s us (the first write to a fresh page: tests/bench/pagefault)\n' "$pf"
+fi
 # doc/physics.md §14.5: one chirp for the band against the stepped sine
 row "chirp, ratio (20 s sweep), -j 1" "$W_chirp" "$C_chirp" \
 	"$(ratio "$W_chirp" "$W_integ30j1")x integrate (target <= 0.5), $(ratio "$W_chirp" "$W_exact30j1")x exact"

@@ -4,7 +4,9 @@
  * N times, the commands interleaved (A B C A B C ...) so that a change in
  * the machine's load hits every command alike and their ratios hold.
  * Prints per command the median wall time and the mean CPU time (user +
- * sys of the child) in ms.  Exits 1 if a run fails. */
+ * sys of the child) in ms, and the mean count of its page faults (minor
+ * and major: on a virtual machine each costs microseconds, see
+ * tests/bench/pagefault.c).  Exits 1 if a run fails. */
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,7 +41,7 @@ main(int argc, char **argv)
 {
 	int n = argc > 1 ? atoi(argv[1]) : 0, m = argc - 2, i, k;
 	char *av[MAXCMD][MAXARG];
-	double *wall, cpu[MAXCMD] = { 0 };
+	double *wall, cpu[MAXCMD] = { 0 }, flt[MAXCMD] = { 0 };
 
 	if (n < 1 || m < 1 || m > MAXCMD) {
 		fprintf(stderr, "usage: runner N CMD...  (at most %d commands)\n", MAXCMD);
@@ -73,6 +75,7 @@ main(int argc, char **argv)
 			wall[k * n + i] = now() - t0;
 			cpu[k] += ru.ru_utime.tv_sec + ru.ru_utime.tv_usec * 1e-6 +
 			          ru.ru_stime.tv_sec + ru.ru_stime.tv_usec * 1e-6;
+			flt[k] += (double)ru.ru_minflt + (double)ru.ru_majflt;
 			if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
 				fprintf(stderr, "runner: failed: %s\n", argv[2 + k]);
 				return 1;
@@ -80,7 +83,7 @@ main(int argc, char **argv)
 		}
 	for (k = 0; k < m; k++) {
 		qsort(wall + k * n, n, sizeof *wall, cmp);
-		printf("%.4f %.4f\n", wall[k * n + n / 2] * 1e3, cpu[k] / n * 1e3);
+		printf("%.4f %.4f %.1f\n", wall[k * n + n / 2] * 1e3, cpu[k] / n * 1e3, flt[k] / n);
 	}
 	free(wall);
 	return 0;
