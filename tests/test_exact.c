@@ -242,7 +242,7 @@ compare_vehicle(const char *what, const zmp_vehicle *v, const zmp_test *t)
 {
 	zmp_vehicle_result ex, in;
 	int i;
-	double dg = 0, dp = 0, dm = 0;
+	double dg = 0, dp = 0, dm = 0, dl = 0;
 
 	memset(&ex, 0, sizeof ex);
 	memset(&in, 0, sizeof in);
@@ -253,14 +253,17 @@ compare_vehicle(const char *what, const zmp_vehicle *v, const zmp_test *t)
 		dg = fmax(dg, fabs(ex.points[i].gain_db - in.points[i].gain_db));
 		dp = fmax(dp, fabs(ex.points[i].phase_deg - in.points[i].phase_deg));
 		dm = fmax(dm, fabs(ex.points[i].peak_margin / in.points[i].peak_margin - 1));
+		dl = fmax(dl, fabs(ex.points[i].peak_ltr / in.points[i].peak_ltr - 1));
 		CHECK(ex.points[i].steps == 0);
 	}
-	printf("%s: exact vs integrate at 1e-12: %.3g dB, %.3g deg, peak %.3g (relative)\n",
-	       what, dg, dp, dm);
+	printf("%s: exact vs integrate at 1e-12: %.3g dB, %.3g deg, peak %.3g, peak_ltr %.3g "
+	       "(relative)\n", what, dg, dp, dm, dl);
 	CHECK(ex.npoints == t->points && in.npoints == t->points);
 	CHECK(dg <= 1e-9);
 	CHECK(dp <= 1e-8);
 	CHECK(dm <= 1e-7);   /* the integrator refines its peak by a parabola */
+	/* y_cop's too, once a point (sampled at step ends it read up to 2 % low) */
+	CHECK(dl <= 1e-7);
 	results_vehicle_free(&ex);
 	results_vehicle_free(&in);
 }

@@ -203,6 +203,16 @@ struct fra_run {
 	int nsamp;
 	double peak;
 	double ypeak[ZMP_FRA_MAX_OUT];
+	/* The other correlated outputs' peaks (k >= 1: y_cop's, peak_ltr):
+	 * their last three samples at the same times, and the sampled local
+	 * maximum with the largest sample, refined once at the window's end
+	 * (fra_refine_more) as the closed-form path does (fra_exact.c) */
+	double yk[ZMP_FRA_MAX_OUT][3];
+	struct fra_cand {
+		int have;
+		double best, tb, tv;
+		double zb[ZMP_FRA_MAX_STATE + 2 * ZMP_FRA_MAX_OUT];
+	} cand[ZMP_FRA_MAX_OUT];
 	/* the watch: the last three step ends and their watched values */
 	fra_window win;         /* the watch's last three step ends */
 	double watch_t[ZMP_FRA_MAX_OUT], watch_max[ZMP_FRA_MAX_OUT];
@@ -391,47 +401,81 @@ fra_settle(struct fra_run *r)
 	return 0;
 }
 
-/* Peak search: sample (T, |Y|) with the state ZS there.  A local maximum of
- * the sampled |y| is refined at the parabola's vertex by one short step from
- * the sample before it, so the peak is as accurate as the states. */
+/* The vertex of the parabola through three samples (T[], Y[]) when the
+ * middle one is a local maximum of a concave fit inside them: 1 and *TV,
+ * else 0. */
 static int
-fra_peak_sample(struct fra_run *r, double t, double y, const double *zs)
+peak_vertex(const double *t, const double *y, double *tv)
+{
+	double d1, d2, s1, s2, curv;
+
+	if (!(y[1] >= y[0] && y[1] >= y[2]))
+		return 0;
+	d1 = t[1] - t[0];
+	d2 = t[2] - t[1];
+	s1 = (y[1] - y[0]) / d1;
+	s2 = (y[2] - y[1]) / d2;
+	curv = (s2 - s1) / (d1 + d2);
+	if (!(curv < 0))
+		return 0;
+	*tv = 0.5 * (t[0] + t[1]) - s1 / (2 * curv);
+	return *tv > t[0] && *tv < t[2];
+}
+
+/* Peak search: sample (T, |Y[k]|) of every correlated output with the state
+ * ZS there.  A local maximum of the sampled |y| (y_zmp's, the margin's) is
+ * refined at the parabola's vertex by one short step from the sample before
+ * it, so the peak is as accurate as the states; the other outputs keep
+ * their largest sampled maximum for fra_refine_more. */
+static int
+fra_peak_sample(struct fra_run *r, double t, const double *y, const double *zs)
 {
 	zmp_fra_ws *ws = r->ws;
-	double *ts = r->ts, *ys = r->ys, yv[ZMP_FRA_MAX_OUT];
-	int dim = ws->dim;
+	double *ts = r->ts, *ys = r->ys, yv[ZMP_FRA_MAX_OUT], tv;
+	int dim = ws->dim, k;
 
-	y = fabs(y);
-	if (y > r->peak)
-		r->peak = y;
+	for (k = 1; k < r->c.ncorr; k++)
+		if (fabs(y[k]) > r->ypeak[k])
+			r->ypeak[k] = fabs(y[k]);
+	if (fabs(y[0]) > r->peak)
+		r->peak = fabs(y[0]);
 	if (r->nsamp == 3) {
 		ts[0] = ts[1]; ys[0] = ys[1];
 		ts[1] = ts[2]; ys[1] = ys[2];
+		for (k = 1; k < r->c.ncorr; k++) {
+			r->yk[k][0] = r->yk[k][1];
+			r->yk[k][1] = r->yk[k][2];
+		}
 		r->nsamp = 2;
 	}
 	ts[r->nsamp] = t;
-	ys[r->nsamp] = y;
+	ys[r->nsamp] = fabs(y[0]);
+	for (k = 1; k < r->c.ncorr; k++)
+		r->yk[k][r->nsamp] = fabs(y[k]);
 	r->nsamp++;
-	if (r->nsamp == 3 && ys[1] >= ys[0] && ys[1] >= ys[2]) {
-		double d1 = ts[1] - ts[0], d2 = ts[2] - ts[1];
-		double s1 = (ys[1] - ys[0]) / d1, s2 = (ys[2] - ys[1]) / d2;
-		double curv = (s2 - s1) / (d1 + d2);
-		if (curv < 0) {
-			/* vertex of the parabola through the 3 samples */
-			double tv = 0.5 * (ts[0] + ts[1]) - s1 / (2 * curv);
-			const double *zb = tv < ts[1] ? ws->zprev2 : ws->zprev;
-			double tb = tv < ts[1] ? ts[0] : ts[1];
-			if (tv > ts[0] && tv < ts[2] && tv != tb) {
-				int rc = fra_substep(r, zb, tb, tv);
-				if (rc < 0)
+	if (r->nsamp == 3 && peak_vertex(ts, ys, &tv)) {
+		const double *zb = tv < ts[1] ? ws->zprev2 : ws->zprev;
+		double tb = tv < ts[1] ? ts[0] : ts[1];
+		if (tv != tb) {
+			int rc = fra_substep(r, zb, tb, tv);
+			if (rc < 0)
+				return -1;
+			if (rc == 0) {
+				if (fra_output(&r->c, tv, ws->ztmp, yv) != 0)
 					return -1;
-				if (rc == 0) {
-					if (fra_output(&r->c, tv, ws->ztmp, yv) != 0)
-						return -1;
-					if (fabs(yv[0]) > r->peak)
-						r->peak = fabs(yv[0]);
-				}
+				if (fabs(yv[0]) > r->peak)
+					r->peak = fabs(yv[0]);
 			}
+		}
+	}
+	for (k = 1; r->nsamp == 3 && k < r->c.ncorr; k++) {
+		struct fra_cand *cd = &r->cand[k];
+		if ((!cd->have || r->yk[k][1] > cd->best) && peak_vertex(ts, r->yk[k], &tv)) {
+			cd->have = 1;
+			cd->best = r->yk[k][1];
+			cd->tv = tv;
+			cd->tb = tv < ts[1] ? ts[0] : ts[1];
+			memcpy(cd->zb, tv < ts[1] ? ws->zprev2 : ws->zprev, dim * sizeof(double));
 		}
 	}
 	memcpy(ws->zprev2, ws->zprev, dim * sizeof(double));
@@ -439,15 +483,32 @@ fra_peak_sample(struct fra_run *r, double t, double y, const double *zs)
 	return 0;
 }
 
-/* The other correlated outputs' peaks, at the evaluation points. */
-static void
-fra_more_peaks(struct fra_run *r, const double *y)
+/* The other correlated outputs' peaks: each at the vertex of its largest
+ * sampled maximum, by one short step off the path (in steady state every
+ * cycle's maxima are the same, so one refinement serves; sampled at step
+ * ends, up to 16 a period, the peak read up to 2 % low). */
+static int
+fra_refine_more(struct fra_run *r)
 {
+	double yv[ZMP_FRA_MAX_OUT];
 	int k;
 
-	for (k = 1; k < r->c.ncorr; k++)
-		if (fabs(y[k]) > r->ypeak[k])
-			r->ypeak[k] = fabs(y[k]);
+	for (k = 1; k < r->c.ncorr; k++) {
+		struct fra_cand *cd = &r->cand[k];
+		int rc;
+		if (!cd->have || cd->tv == cd->tb)
+			continue;
+		rc = fra_substep(r, cd->zb, cd->tb, cd->tv);
+		if (rc < 0)
+			return -1;
+		if (rc > 0)
+			continue;
+		if (fra_output(&r->c, cd->tv, r->ws->ztmp, yv) != 0)
+			return -1;
+		if (fabs(yv[k]) > r->ypeak[k])
+			r->ypeak[k] = fabs(yv[k]);
+	}
+	return 0;
 }
 
 /* The state one period before the window's end, taken off the path from
@@ -502,9 +563,8 @@ fra_correlate(struct fra_run *r)
 		if (first) {
 			if (r->c.capture)   /* no evaluation: cannot be */
 				return zmp_err_set(r->err, ZMP_ECOMPUTE, "internal: no evaluation in a step");
-			if (fra_peak_sample(r, ta, r->c.y_captured[0], ws->zcur) != 0)
+			if (fra_peak_sample(r, ta, r->c.y_captured, ws->zcur) != 0)
 				return -1;
-			fra_more_peaks(r, r->c.y_captured);
 			first = 0;
 		}
 		if (!have_per && ta <= r->t_per && r->t >= r->t_per) {
@@ -514,12 +574,13 @@ fra_correlate(struct fra_run *r)
 		}
 		if (fra_step_outputs(r, y) != 0)
 			return -1;
-		if (fra_peak_sample(r, r->t, y[0], ws->z) != 0)
+		if (fra_peak_sample(r, r->t, y, ws->z) != 0)
 			return -1;
-		fra_more_peaks(r, y);
 		if (fra_watch(r, r->t, y, ws->z) != 0)
 			return -1;
 	}
+	if (fra_refine_more(r) != 0)
+		return -1;
 	if (have_per && isfinite(r->residual))
 		for (k = 0; k < n; k++)
 			if (fabs(ws->z[k] - zper[k]) > r->residual)
