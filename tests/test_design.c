@@ -45,7 +45,7 @@ head_index(const char *metric)
 static void
 test_sensitivity(void)
 {
-	design_ctl ctl = { 0, 1, NULL, NULL, NULL };
+	design_ctl ctl = { 0, 1, NULL, NULL, NULL, 0 };
 	zmp_err err;
 	zmp_sensitivity *s = design_sensitivity(base, &ctl, &err);
 	const design_sens_row *t, *h, *k;
@@ -95,7 +95,7 @@ test_sensitivity(void)
 static void
 test_one_sided(void)
 {
-	design_ctl ctl = { 0, 1, NULL, NULL, NULL };
+	design_ctl ctl = { 0, 1, NULL, NULL, NULL, 0 };
 	zmp_config *c = config_dup(base);
 	zmp_err err;
 	zmp_sensitivity *s;
@@ -127,7 +127,7 @@ problem(design_problem *p, const char *obj, const char *free1, const char *cons)
 static void
 test_optimise(void)
 {
-	design_ctl ctl = { 1, 1, NULL, NULL, NULL };
+	design_ctl ctl = { 1, 1, NULL, NULL, NULL, 0 };
 	design_problem p;
 	zmp_optimisation *o;
 	zmp_config *best = NULL;
@@ -219,7 +219,7 @@ test_words(void)
 static void
 test_start_outside(void)
 {
-	design_ctl ctl = { 1, 1, NULL, NULL, NULL };
+	design_ctl ctl = { 1, 1, NULL, NULL, NULL, 0 };
 	design_problem p;
 	zmp_err err;
 
@@ -252,7 +252,7 @@ test_fit(void)
 	static const char *keys[3] = { "roll_stiffness", "roll_damping",
 	                               "cornering_stiffness_rear" };
 	const double truth[3] = { 81000, 5200, 168000 };
-	design_ctl ctl = { 0, 1, NULL, NULL, NULL };
+	design_ctl ctl = { 0, 1, NULL, NULL, NULL, 0 };
 	zmp_config *t = config_dup(base), *best = NULL;
 	zmp_vehicle_result r;
 	double f[60], re[60], im[60], coh[60], scale = 0;
@@ -296,6 +296,18 @@ test_fit(void)
 	CHECK_NEAR(fit->residual, 0.01 * scale * sqrt(0.95), 0.25, 0);
 	CHECK(fit->n == n && best != NULL);
 	design_fit_free(fit);
+	config_free(best);
+	/* stopped by its iteration limit: not converged, and says so, with
+	 * the estimate it reached (the batch run's exit 1 names it) */
+	ctl.max_iter = 1;
+	fit = design_fit(base, keys, 3, &m, &ctl, &best, &err);
+	CHECK(fit != NULL);
+	if (fit != NULL) {
+		CHECK(!fit->converged && fit->iterations == 1);
+		for (i = 0; i < 3; i++)
+			CHECK(isfinite(fit->value[i]) && fit->value[i] != fit->start[i]);
+		design_fit_free(fit);
+	}
 	config_free(best);
 
 	/* bad input: a key twice, a text key, fewer points than keys */

@@ -127,7 +127,7 @@ how_text(char *buf, size_t len, const zmp_batch_options *bo, const design_option
 static int
 run_optimise(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *err)
 {
-	design_ctl ctl = { 1, bo->nthreads, NULL, NULL, NULL };
+	design_ctl ctl = { 1, bo->nthreads, NULL, NULL, NULL, 0 };
 	zmp_optimisation *o;
 	int i;
 
@@ -165,7 +165,7 @@ run_optimise(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_
 static int
 run_fit(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *err)
 {
-	design_ctl ana = { 0, bo->nthreads, NULL, NULL, NULL };
+	design_ctl ana = { 0, bo->nthreads, NULL, NULL, NULL, 0 };
 	char keybuf[1024], *keys[DESIGN_MAX_FREE + 1], *save = NULL, *k;
 	zmp_fit *fit;
 	int n = 0, i;
@@ -197,7 +197,7 @@ run_fit(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *
 static int
 run_analysis(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *err)
 {
-	design_ctl ctl = { d->simulated, bo->nthreads, NULL, NULL, NULL };
+	design_ctl ctl = { d->simulated, bo->nthreads, NULL, NULL, NULL, 0 };
 
 	r->res.design = calloc(1, sizeof *r->res.design);
 	if (r->res.design == NULL)
@@ -286,7 +286,7 @@ write_export(drun *r, const zmp_batch_options *bo, zmp_err *err)
 static int
 run_steps(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *err)
 {
-	design_ctl full = { 1, bo->nthreads, NULL, NULL, NULL };
+	design_ctl full = { 1, bo->nthreads, NULL, NULL, NULL, 0 };
 	char what[256];
 
 	r->base = config_load(bo->load, err);

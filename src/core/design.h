@@ -52,6 +52,7 @@ typedef struct design_ctl {
 	const atomic_int *cancel; /* NULL: none; checked between evaluations */
 	design_progress_fn progress;
 	void *progress_ctx;
+	int max_iter;             /* design_fit's iteration limit; <= 0: its own (200) */
 } design_ctl;
 
 /* Sweep C (analytic preview only unless CTL->simulated) into OUT (the

@@ -241,7 +241,8 @@ design_fit(const zmp_config *base, const char *const *keys, int nkeys, const zmp
 		zmp_err_set(err, ZMP_ECOMPUTE, "--fit: cannot start");
 		goto fail;
 	}
-	status = gsl_multifit_nlinear_driver(MAX_ITER, 1e-10, 1e-10, 0.0, NULL, NULL, &info, w);
+	status = gsl_multifit_nlinear_driver(ctl && ctl->max_iter > 0 ? (size_t)ctl->max_iter
+	                                     : MAX_ITER, 1e-10, 1e-10, 0.0, NULL, NULL, &info, w);
 	if (c.failed || c.cancelled) {
 		if (err)
 			*err = c.cancelled ? (zmp_err){ ZMP_ECANCEL, "cancelled" } : c.err;
@@ -288,7 +289,7 @@ fail:
 static int
 log_target(const zmp_config *c, const char *log, zmp_frf *t, double **buf, zmp_err *err)
 {
-	design_ctl ana = { 0, 1, NULL, NULL, NULL };
+	design_ctl ana = { 0, 1, NULL, NULL, NULL, 0 };
 	zmp_vehicle_result g;
 	zmp_measured m;
 	double *f;

@@ -44,7 +44,7 @@ worker(void *arg)
 {
 	tui_design *st = arg;
 	design_ctl ctl = { st->kind == DJ_SENS ? st->simulated : 1, st->nthreads,
-	                   &st->cancel, progress, st };
+	                   &st->cancel, progress, st, 0 };
 
 	st->rc = 0;
 	if (st->kind == DJ_SENS) {

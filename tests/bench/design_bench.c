@@ -41,7 +41,7 @@ main(int argc, char **argv)
 	                               "cornering_stiffness_rear" };
 	int runs = argc > 2 ? atoi(argv[2]) : 11, k, i, nrows = 0, nev = 0, nit = 0;
 	double *ms = calloc((size_t)(runs > 0 ? runs : 1), sizeof *ms);
-	design_ctl ana = { 0, 1, NULL, NULL, NULL }, full = { 1, 1, NULL, NULL, NULL };
+	design_ctl ana = { 0, 1, NULL, NULL, NULL, 0 }, full = { 1, 1, NULL, NULL, NULL, 0 };
 	double f[30], re[30], im[30], coh[30];
 	zmp_config *c, *t;
 	zmp_vehicle_result r;
