@@ -114,6 +114,8 @@ usage(FILE *fp)
 "                         that includes the baseline and sets the changed keys\n"
 "      --fit KEYS         fit KEY,KEY,... so the model's response matches the\n"
 "                         one --measured LOG gives (weighted by coherence)\n"
+"      --max-iterations N\n"
+"                         with --fit: stop after N iterations (default 200)\n"
 "  -h, --help             show this help and exit\n"
 "      --version          show the version and exit\n"
 "\n"
@@ -150,7 +152,7 @@ enum { OPT_STUDY = 512, OPT_LIST, OPT_CASE, OPT_CASES, OPT_COLLECT, OPT_METRIC, 
 
 /* ---- design analyses (doc/physics.md §17, batch/design_run.h) ------- */
 enum { OPT_SENSITIVITY = 600, OPT_SIMULATED, OPT_OPTIMISE, OPT_FREE, OPT_CONSTRAINT,
-       OPT_BAND, OPT_WRITE_VARIANT, OPT_FIT, OPT_DESIGN_END };
+       OPT_BAND, OPT_WRITE_VARIANT, OPT_FIT, OPT_MAX_ITER, OPT_DESIGN_END };
 #define DESIGN_LONGOPTS \
 	{ "sensitivity", no_argument, NULL, OPT_SENSITIVITY }, \
 	{ "simulated", no_argument, NULL, OPT_SIMULATED }, \
@@ -159,7 +161,8 @@ enum { OPT_SENSITIVITY = 600, OPT_SIMULATED, OPT_OPTIMISE, OPT_FREE, OPT_CONSTRA
 	{ "constraint", required_argument, NULL, OPT_CONSTRAINT }, \
 	{ "band", required_argument, NULL, OPT_BAND }, \
 	{ "write-variant", required_argument, NULL, OPT_WRITE_VARIANT }, \
-	{ "fit", required_argument, NULL, OPT_FIT },
+	{ "fit", required_argument, NULL, OPT_FIT }, \
+	{ "max-iterations", required_argument, NULL, OPT_MAX_ITER },
 
 struct cmdline;
 static void take_design_option(struct cmdline *c, int opt, const char *arg);
@@ -487,6 +490,7 @@ take_design_option(cmdline *c, int opt, const char *arg)
 	case OPT_CONSTRAINT: d->constraints[d->nconstraints++] = arg; break;
 	case OPT_BAND: d->band = arg; break;
 	case OPT_WRITE_VARIANT: d->write_variant = arg; break;
+	case OPT_MAX_ITER: d->max_iter = arg; break;
 	default: d->fit = arg; break;   /* OPT_FIT (its log: --measured) */
 	}
 }

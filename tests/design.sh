@@ -200,6 +200,18 @@ if [ -x "$MKLOG" ]; then
 	refused 2 "given twice" --batch --load "$U" --measured "$T/log.csv" --fit mass,mass --write-variant "$T/bad.cfg"
 	refused 2 "unknown key" --batch --load "$U" --measured "$T/log.csv" --fit mas --write-variant "$T/bad.cfg"
 	refused 2 "is 0 in the config" --batch --load "$U" --measured "$T/log.csv" --fit product_inertia_xz --write-variant "$T/bad.cfg"
+	# stopped by its iteration limit: exit 1 with the last estimate, nothing written
+	refused 1 "--fit: did not converge in 1 iteration; the last estimate: roll_stiffness=" \
+		--batch -j1 --load "$U" --measured "$T/log.csv" --fit roll_stiffness,roll_damping --max-iterations 1 --write-variant "$T/bad.cfg"
+	check "the last estimate names both keys with numbers" \
+		grep -Eq 'estimate: roll_stiffness=[0-9][0-9.e+]*, roll_damping=[0-9][0-9.e+]*$' "$T/err"
+	refused 2 "--max-iterations: expected a whole number from 1 to 100000, got '0'" --batch --load "$U" --measured "$T/log.csv" --fit roll_stiffness --max-iterations 0 --write-variant "$T/bad.cfg"
+	refused 2 "got '2x'" --batch --load "$U" --measured "$T/log.csv" --fit roll_stiffness --max-iterations 2x --write-variant "$T/bad.cfg"
+	refused 2 "got '-3'" --batch --load "$U" --measured "$T/log.csv" --fit roll_stiffness --max-iterations -3 --write-variant "$T/bad.cfg"
+	refused 2 "got '100001'" --batch --load "$U" --measured "$T/log.csv" --fit roll_stiffness --max-iterations 100001 --write-variant "$T/bad.cfg"
+	refused 2 "--max-iterations goes with --fit" --batch --load "$U" --max-iterations 3 --optimise min:peak_gain_db --free roll_stiffness=40000..150000 --write-variant "$T/bad.cfg"
+	expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --measured "$T/log.csv" --format json --fit roll_stiffness --max-iterations 100
+	check "fit --max-iterations 100: converged in fewer" [ "$(json "$T/out" "d['fit']['converged'], d['fit']['iterations'] <= 100")" = "True True" ]
 	printf 'time [s], steer [deg]\n0, 1\n' >"$T/short.csv"
 	refused 2 "short.csv" --batch --load "$U" --measured "$T/short.csv" --fit roll_stiffness --write-variant "$T/bad.cfg"
 	}

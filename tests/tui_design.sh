@@ -64,6 +64,18 @@ if [ -x "$MKLOG" ]; then
 	key st Escape
 	key st u   # the fit undone: no variant again
 	wait_for st "(no variant)" "u undoes the fit's variant"
+	# stopped by its iteration limit: said so, its estimate shown, nothing opened
+	text st ":fit roll_stiffness,roll_damping --measured $W/log.csv --max-iterations 1"
+	key st Enter
+	wait_bottom st "fit: did not converge in 1 iteration (the last estimate shown; nothing opened)" \
+		":fit --max-iterations 1 stops unconverged"
+	wait_re st "roll_damping: 6440 -> [0-9]" "the view shows the last estimate"
+	wait_for st "(no variant)" "an unconverged fit opens no variant"
+	key st Escape
+	text st ":fit roll_stiffness --measured $W/log.csv --max-iterations x"
+	key st Enter
+	wait_bottom st ":fit: --max-iterations: expected a whole number from 1 to 100000, got 'x'" \
+		":fit with a bad --max-iterations"
 fi
 
 # ---- an optimisation opens the optimum as the variant -------------------------
@@ -93,7 +105,7 @@ key st Enter
 wait_bottom st "is not --simulated" ":sensitivity with a bad word"
 text st ":fit roll_stiffness"
 key st Enter
-wait_bottom st "usage: :fit KEY[,KEY...] --measured LOG.csv" ":fit without its log"
+wait_bottom st "usage: :fit KEY[,KEY...] --measured LOG.csv [--max-iterations N]" ":fit without its log"
 text st ":fit roll_stiffness --measured $W/none.csv"
 key st Enter
 wait_bottom st "none.csv" ":fit with a log that is not there: the log's message"

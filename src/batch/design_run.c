@@ -61,6 +61,13 @@ design_check_options(const design_options *d, const zmp_batch_options *bo, int b
 		return refuse("--write-variant goes with --optimise or --fit");
 	if (d->fit && !bo->measured)
 		return refuse("--fit needs --measured LOG.csv");
+	if (d->max_iter && !d->fit)
+		return refuse("--max-iterations goes with --fit");
+	if (d->max_iter && design_parse_iterations(d->max_iter, NULL) != 0) {
+		fprintf(stderr, "zmptui: --max-iterations: expected a whole number from 1 to "
+		        "%d, got '%s'\n", DESIGN_MAX_ITER, d->max_iter);
+		return 2;
+	}
 	if (bo->load == NULL)
 		return refuse("--sensitivity, --optimise and --fit need --load FILE");
 	return -1;
@@ -176,6 +183,8 @@ run_fit(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *
 		keys[n++] = k;
 	if (n == 0)
 		return zmp_err_set(err, ZMP_EINPUT, "--fit: expected KEY[,KEY...]");
+	if (d->max_iter && design_parse_iterations(d->max_iter, &ana.max_iter) != 0)
+		return zmp_err_set(err, ZMP_EINPUT, "--max-iterations: '%s'", d->max_iter);
 	fit = design_fit_log(r->base, (const char *const *)keys, n, bo->measured, &ana,
 	                     &r->best, err);
 	if (fit == NULL)
@@ -187,8 +196,9 @@ run_fit(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err *
 		for (i = 0; i < fit->nkeys && len < sizeof at; i++)
 			len += (size_t)snprintf(at + len, sizeof at - len, "%s%s=%.12g", i ? ", " : "",
 			                        fit->keys[i], fit->value[i]);
-		return zmp_err_set(err, ZMP_ECOMPUTE, "--fit: did not converge in %d iterations; "
-		                   "the last estimate: %s", fit->iterations, at);
+		return zmp_err_set(err, ZMP_ECOMPUTE, "--fit: did not converge in %d iteration%s; "
+		                   "the last estimate: %s", fit->iterations,
+		                   fit->iterations == 1 ? "" : "s", at);
 	}
 	return 0;
 }

@@ -26,6 +26,7 @@ typedef struct design_options {
 	const char *write_variant;/* --write-variant FILE */
 	const char *fit;          /* --fit KEY[,KEY...]; its log is --measured
 	                           * (zmp_batch_options.measured) */
+	const char *max_iter;     /* --max-iterations N, as given (with --fit) */
 	int given;                /* any of these options was given */
 } design_options;
 

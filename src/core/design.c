@@ -3,6 +3,7 @@
  * variant file (design.h, doc/physics.md §17). */
 #include "core/design.h"
 
+#include <errno.h>
 #include <libgen.h>
 #include <limits.h>
 #include <math.h>
@@ -264,6 +265,22 @@ design_parse_band(design_problem *p, const char *text, zmp_err *err)
 	if (!(p->band[0] < p->band[1]) || !(p->band[0] > 0))
 		return zmp_err_set(err, ZMP_EINPUT, "--band %s: need 0 < F1 < F2", text);
 	p->has_band = 1;
+	return 0;
+}
+
+int
+design_parse_iterations(const char *text, int *n)
+{
+	char *end;
+	long v;
+
+	errno = 0;
+	v = strtol(text, &end, 10);
+	if (end == text || *end != '\0' || errno != 0 || v < 1 || v > DESIGN_MAX_ITER ||
+	    !(text[0] >= '0' && text[0] <= '9'))
+		return -1;
+	if (n != NULL)
+		*n = (int)v;
 	return 0;
 }
 

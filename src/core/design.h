@@ -143,6 +143,10 @@ int design_parse_free(design_problem *p, const zmp_config *c, const char *text,
 int design_parse_constraint(design_problem *p, const char *text, zmp_err *err);
 /* "F1..F2" (Hz, or with a frequency unit).  0 or -1. */
 int design_parse_band(design_problem *p, const char *text, zmp_err *err);
+/* A fit's iteration limit, "N" with 1 <= N <= DESIGN_MAX_ITER, into *N (may
+ * be NULL: only checked).  0 or -1. */
+#define DESIGN_MAX_ITER 100000
+int design_parse_iterations(const char *text, int *n);
 
 typedef struct zmp_optimisation {
 	char objective[64];           /* "min:peak_gain_db" */

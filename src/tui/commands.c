@@ -470,7 +470,8 @@ static const struct cmd_entry {
 	                      "vehicle: metrics' change for +1 % of each key" },
 	[CMD_OPTIMISE] = { cmd_optimise, "min:M --free K=LO..HI ...", "as --optimise; "
 	                   "the optimum opens as the variant" },
-	[CMD_FIT] = { cmd_fit, "KEYS --measured LOG", "as --fit; the fit opens as the variant" },
+	[CMD_FIT] = { cmd_fit, "KEYS --measured LOG [--max-iterations N]",
+	               "as --fit; the fit opens as the variant" },
 };
 
 tui_react

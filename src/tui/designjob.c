@@ -4,9 +4,9 @@
  * The words are the batch options' (doc/output.md §8): ':sensitivity
  * [--simulated]', ':optimise min:METRIC --free KEY=LO..HI ... [--constraint
  * 'M>=X']... [--band F1..F2] [--write-variant FILE]', ':fit KEYS --measured
- * LOG.csv'.  Cancelling (the next edit, the next analysis): the flag is
- * checked between evaluations, each of which is a sweep of milliseconds,
- * so the join is short. */
+ * LOG.csv [--max-iterations N]'.  Cancelling (the next edit, the next
+ * analysis): the flag is checked between evaluations, each of which is a
+ * sweep of milliseconds, so the join is short. */
 #include "tui/tui_int.h"
 #include "tui/designjob.h"
 
@@ -58,6 +58,7 @@ worker(void *arg)
 		for (int i = 0; i < st->nfitkeys; i++)
 			keys[i] = st->fitkeys[i];
 		ctl.simulated = 0;
+		ctl.max_iter = st->max_iter;
 		st->fit = design_fit_log(st->cfg, keys, st->nfitkeys, st->log, &ctl, &st->best,
 		                         &st->err);
 		st->rc = st->fit ? 0 : -1;
@@ -229,15 +230,22 @@ parse_optimise(tui_design *st, const zmp_config *c, char **w, int n, zmp_err *er
 	return 0;
 }
 
-/* ':fit KEY[,KEY...] --measured LOG' into ST.  0 or -1 with ERR. */
+/* ':fit KEY[,KEY...] --measured LOG [--max-iterations N]' into ST.  0 or
+ * -1 with ERR. */
 static int
 parse_fit(tui_design *st, char **w, int n, zmp_err *err)
 {
 	char *save = NULL, *k;
 
 	st->nfitkeys = 0;
-	if (n != 3 || strcmp(w[1], "--measured") != 0)
-		return zmp_err_set(err, ZMP_EINPUT, "usage: :fit KEY[,KEY...] --measured LOG.csv");
+	st->max_iter = 0;
+	if ((n != 3 && n != 5) || strcmp(w[1], "--measured") != 0 ||
+	    (n == 5 && strcmp(w[3], "--max-iterations") != 0))
+		return zmp_err_set(err, ZMP_EINPUT, "usage: :fit KEY[,KEY...] --measured LOG.csv "
+		                   "[--max-iterations N]");
+	if (n == 5 && design_parse_iterations(w[4], &st->max_iter) != 0)
+		return zmp_err_set(err, ZMP_EINPUT, ":fit: --max-iterations: expected a whole "
+		                   "number from 1 to %d, got '%s'", DESIGN_MAX_ITER, w[4]);
 	for (k = strtok_r(w[0], ",", &save); k; k = strtok_r(NULL, ",", &save)) {
 		if (st->nfitkeys >= DESIGN_MAX_FREE)
 			return zmp_err_set(err, ZMP_EINPUT, ":fit: at most %d keys", DESIGN_MAX_FREE);
@@ -348,13 +356,15 @@ finished(tui *t)
 	if (st->kind == DJ_FIT) {
 		zmp_fit *f = st->fit;
 		if (!f->converged)
-			return tui_message(t, 1, "fit: did not converge in %d iterations (the last "
-			                   "estimate shown; nothing opened)", f->iterations);
+			return tui_message(t, 1, "fit: did not converge in %d iteration%s (the last "
+			                   "estimate shown; nothing opened)", f->iterations,
+			                   f->iterations == 1 ? "" : "s");
 		tui_react r = open_optimum(t);
 		if (t->msg[0] && t->msg_err)
 			return r;
-		tui_message(t, 0, "fit of %d keys in %d iterations, residual %.3g m/rad; the "
-		            "fitted model is the variant (u undoes)", f->nkeys, f->iterations,
+		tui_message(t, 0, "fit of %d key%s in %d iteration%s, residual %.3g m/rad; the "
+		            "fitted model is the variant (u undoes)", f->nkeys,
+		            f->nkeys == 1 ? "" : "s", f->iterations, f->iterations == 1 ? "" : "s",
 		            f->residual);
 		return r | tui_after_edit(t);
 	}

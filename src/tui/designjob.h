@@ -40,6 +40,7 @@ typedef struct tui_design {
 	zmp_fit *fit;
 	char fitkeys[DESIGN_MAX_FREE][ZMP_NAME_MAX + 32];   /* :fit's keys */
 	int nfitkeys;
+	int max_iter;             /* :fit's --max-iterations N (0: the fit's own) */
 	char log[4096];           /* :fit's --measured LOG */
 	zmp_config *best;         /* the optimum's config (NULL: none) */
 	zmp_err err;

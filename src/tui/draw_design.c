@@ -145,8 +145,9 @@ draw_fit(const tui *t, const tui_design *st, int y0, int x0, int h, int w)
 	char line[512];
 	int y = y0 + 1;
 
-	snprintf(line, sizeof line, "fit to %s: %d iterations, %s, residual %.4g m/rad",
-	         base_name(st->log), f->iterations, f->converged ? "converged" : "NOT converged",
+	snprintf(line, sizeof line, "fit to %s: %d iteration%s, %s, residual %.4g m/rad",
+	         base_name(st->log), f->iterations, f->iterations == 1 ? "" : "s",
+	         f->converged ? "converged" : "NOT converged",
 	         f->residual);
 	put_str(t, y++, x0 + 1, w - 1, line, A_BOLD);
 	for (int i = 0; i < f->nkeys && y < y0 + h; i++) {
