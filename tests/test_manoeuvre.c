@@ -363,6 +363,64 @@ test_tipup(void)
 	       u.lowest < 0 ? "none" : "lifts", l.lowest < 0 ? "none" : "lifts");
 }
 
+/* A lift that only grazes: a step steer on the loaded truck whose |y_zmp|
+ * overshoot just reaches T/2.  The amplitude where the smallest margin is
+ * 0 is found by bisection; just above it the excursion past T/2 lasts far
+ * less than a 10 ms step, and the lift must still be reported (at the
+ * margin's time), just below it not: the margin and the lift agree
+ * (doc/physics.md §16.3). */
+static double
+step_margin(zmp_vehicle *v, zmp_test *t, double amp, zmp_manoeuvre_result *r)
+{
+	zmp_manoeuvres mp;
+	zmp_err err;
+
+	zmp_manoeuvre_defaults(&mp);
+	mp.step.amplitude = amp;
+	mp.step.amplitude_set = 1;
+	mp.step.hold = 3;
+	CHECK(manoeuvre_run(v, t, &mp, ZMP_MAN_STEP, NULL, r, &err) == 0);
+	return r->min_zmp_margin;
+}
+
+static void
+test_grazing_lift(void)
+{
+	zmp_vehicle v;
+	zmp_test t;
+	zmp_manoeuvre_result r;
+	double lo = 0.5 * ZMP_DEG, hi = 10 * ZMP_DEG, d[] = { -1e-3, -1e-7, 1e-9, 1e-7, 1e-5, 1e-3 };
+	int i, k;
+
+	example_vehicle(&v, &t);
+	example_rack(&v);
+	CHECK(step_margin(&v, &t, lo, &r) > 0);
+	manoeuvre_result_free(&r);
+	CHECK(step_margin(&v, &t, hi, &r) < 0);
+	manoeuvre_result_free(&r);
+	for (i = 0; i < 60; i++) {
+		double mid = 0.5 * (lo + hi), m = step_margin(&v, &t, mid, &r);
+		manoeuvre_result_free(&r);
+		if (m > 0)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	for (k = 0; k < (int)(sizeof d / sizeof d[0]); k++) {
+		double m = step_margin(&v, &t, hi * (1 + d[k]), &r);
+		int lifted = r.lift_zmp.by == ZMP_LIFT_ZMP;
+		printf("step at %.9g deg (threshold %+.0e): margin %.3g, lift %s at %.6g s "
+		       "(margin's time %.6g s)\n", hi * (1 + d[k]) / ZMP_DEG, d[k], m,
+		       lifted ? "by the ZMP" : "none", r.lift_zmp.time_s, r.min_zmp_margin_time_s);
+		CHECK(lifted == (m <= 0));
+		CHECK(d[k] < 0 ? m > 0 : m <= 0);
+		if (lifted)   /* the first crossing, just before the peak */
+			CHECK(r.lift_zmp.time_s <= r.min_zmp_margin_time_s + 1e-6 &&
+			      r.lift_zmp.time_s > r.min_zmp_margin_time_s - 0.2);
+		manoeuvre_result_free(&r);
+	}
+}
+
 int
 main(void)
 {
@@ -373,6 +431,7 @@ main(void)
 	test_fishhook_history();
 	test_sine_dwell();
 	test_lift_times();
+	test_grazing_lift();
 	test_tipup();
 	return check_done("test_manoeuvre");
 }

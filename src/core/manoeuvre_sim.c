@@ -145,8 +145,10 @@ struct track {
 	zmp_manoeuvre_result *out;
 	int keep, cap;
 	double t_ev[G_WHEEL + ZMP_NWHEELS];   /* first time of each lift event; -1 */
-	double tm[3], ym[3];                  /* the last three |y_zmp| at step ends */
-	int nm;
+	/* the last three step ends: time, state, |y_zmp| and the lift
+	 * functions, for the maxima between them (track_window) */
+	double wt[3], wx[3][ZMP_MAX_STATE], wy[3], wg[3][G_WHEEL + ZMP_NWHEELS];
+	int nw;
 	double ymax, tmax;
 	double max_ay;
 };
@@ -180,38 +182,106 @@ record(struct track *k, double t, const struct outs *o)
 	return 0;
 }
 
-/* max |y_zmp|: the step ends, and where three of them bracket a maximum,
- * the vertex of their parabola. */
-static void
-track_margin(struct track *k, double t, double y)
+/* The vertex of the parabola through (T[i], Y[i]) when the middle sample
+ * is a local maximum of a concave fit: 1 with *TV inside (T[0], T[2]) and
+ * *YV the parabola's value there, else 0. */
+static int
+vertex(const double *t, const double *y, double *tv, double *yv)
 {
-	y = fabs(y);
+	double d1, d2, c;
+
+	if (!(y[1] >= y[0] && y[1] >= y[2]))
+		return 0;
+	d1 = (y[1] - y[0]) / (t[1] - t[0]);
+	d2 = (y[2] - y[1]) / (t[2] - t[1]);
+	c = (d2 - d1) / (t[2] - t[0]);            /* second divided difference */
+	if (!(c < 0))
+		return 0;
+	*tv = 0.5 * (t[0] + t[1]) - d1 / (2 * c);
+	*yv = y[1] + (d1 + c * (t[1] - t[0])) * (*tv - t[1]) + c * (*tv - t[1]) * (*tv - t[1]);
+	return *tv > t[0] && *tv < t[2];
+}
+
+/* The outputs at TV between the window's step ends, from the step end
+ * before it: one rkck step, the integrator's own accuracy. */
+static int
+window_at(struct sim *s, const struct track *k, double tv, int *base, struct outs *o)
+{
+	double x[ZMP_MAX_STATE];
+
+	*base = tv < k->wt[1] ? 0 : 1;
+	if (state_at(s, k->wt[*base], k->wx[*base], tv, x) != 0)
+		return -1;
+	return sim_outputs(s, tv, x, o);
+}
+
+/* A lift function J that peaks at or past 0 between step ends whose values
+ * are all below it (an excursion shorter than a step): where three step
+ * ends bracket a maximum within GRAZE of 0, the function at their vertex on
+ * the state; at or past 0 there, the first crossing is bisected between
+ * the step end before and the vertex. */
+#define GRAZE 1e-2
+
+static int
+window_lift(struct sim *s, struct track *k, int j)
+{
+	double y[3], tv, gv;
+	struct outs o;
+	int i, base;
+
+	for (i = 0; i < 3; i++)
+		y[i] = k->wg[i][j];
+	if (k->t_ev[j] >= 0 || !(y[0] < 0 && y[1] < 0 && y[2] < 0) ||
+	    !vertex(k->wt, y, &tv, &gv) || gv < -GRAZE)
+		return 0;
+	if (window_at(s, k, tv, &base, &o) != 0)
+		return -1;
+	if (o.g[j] < 0)
+		return 0;
+	return locate(s, j, k->wt[base], k->wx[base], tv, &k->t_ev[j]);
+}
+
+/* Push the step end (T, X, O).  max |y_zmp|: the step ends, and where
+ * three of them bracket a maximum, |y_zmp| on the state at their
+ * parabola's vertex (so that the smallest margin and the lifts agree: a
+ * margin <= 0 is a lift found); and the lifts that graze (window_lift). */
+static int
+track_window(struct sim *s, struct track *k, double t, const double *x, const struct outs *o)
+{
+	double y = fabs(o->h[ZMP_MH_YZMP]), tv, yv;
+	int j, n = s->m->n;
+
 	if (y > k->ymax) {
 		k->ymax = y;
 		k->tmax = t;
 	}
-	if (k->nm == 3) {
-		memmove(k->tm, k->tm + 1, 2 * sizeof *k->tm);
-		memmove(k->ym, k->ym + 1, 2 * sizeof *k->ym);
-		k->nm = 2;
+	if (k->nw == 3) {
+		memmove(k->wt, k->wt + 1, 2 * sizeof k->wt[0]);
+		memmove(k->wx, k->wx + 1, 2 * sizeof k->wx[0]);
+		memmove(k->wy, k->wy + 1, 2 * sizeof k->wy[0]);
+		memmove(k->wg, k->wg + 1, 2 * sizeof k->wg[0]);
+		k->nw = 2;
 	}
-	k->tm[k->nm] = t;
-	k->ym[k->nm++] = y;
-	if (k->nm == 3 && k->ym[1] >= k->ym[0] && k->ym[1] >= k->ym[2]) {
-		double t0 = k->tm[0], t1 = k->tm[1], t2 = k->tm[2];
-		double d1 = (k->ym[1] - k->ym[0]) / (t1 - t0), d2 = (k->ym[2] - k->ym[1]) / (t2 - t1);
-		double c = (d2 - d1) / (t2 - t0);            /* second divided difference */
-		if (c < 0) {
-			double tv = 0.5 * (t0 + t1) - d1 / (2 * c), yv;
-			if (tv > t0 && tv < t2) {
-				yv = k->ym[1] + (d1 + c * (t1 - t0)) * (tv - t1) + c * (tv - t1) * (tv - t1);
-				if (yv > k->ymax) {
-					k->ymax = yv;
-					k->tmax = tv;
-				}
-			}
+	k->wt[k->nw] = t;
+	memcpy(k->wx[k->nw], x, (size_t)n * sizeof *x);
+	k->wy[k->nw] = y;
+	memcpy(k->wg[k->nw], o->g, sizeof k->wg[0]);
+	if (++k->nw < 3 || k->wt[1] <= k->wt[0] || k->wt[2] <= k->wt[1])
+		return 0;
+	if (vertex(k->wt, k->wy, &tv, &yv) && yv > k->ymax) {
+		struct outs ov;
+		int base;
+		if (window_at(s, k, tv, &base, &ov) != 0)
+			return -1;
+		if (fabs(ov.h[ZMP_MH_YZMP]) > k->ymax) {
+			k->ymax = fabs(ov.h[ZMP_MH_YZMP]);
+			k->tmax = tv;
 		}
 	}
+	for (j = 0; j < G_WHEEL + ZMP_NWHEELS; j++)
+		if (window_lift(s, k, j) != 0)
+			return -1;
+	return 0;
 }
 
 /* Lift events over the step (T0, X0, O0) -> (T1, O1). */
@@ -308,9 +378,8 @@ run_segment(struct sim *s, struct track *k, man_plan *pl, int i, double dt, long
 				*stop = 1;
 			}
 		}
-		if (track_lifts(s, k, t0, x0, &o0, *t, o) != 0)
+		if (track_lifts(s, k, t0, x0, &o0, *t, o) != 0 || track_window(s, k, *t, x, o) != 0)
 			return -1;
-		track_margin(k, *t, o->h[ZMP_MH_YZMP]);
 		k->max_ay = fmax(k->max_ay, fabs(o->h[ZMP_MH_AY]));
 		if (*t >= ts) {
 			if (record(k, *t, o) != 0)
@@ -376,7 +445,8 @@ man_simulate(const zmp_model *m, const zmp_body *b, const zmp_test *t, man_plan 
 	memcpy(x, m->x_trim, sizeof x);
 	if (sim_outputs(&s, 0, x, &ou) != 0)
 		goto out;
-	track_margin(&k, 0, ou.h[ZMP_MH_YZMP]);
+	if (track_window(&s, &k, 0, x, &ou) != 0)
+		goto out;
 	if (record(&k, 0, &ou) != 0) {
 		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 		goto out;
