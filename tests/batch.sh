@@ -66,6 +66,10 @@ for args in "--bogus" "--batch --load $U --format xml" "--batch --load $U -j 0" 
 done
 run Z --batch --load "$U" --set no_such_key=1
 grep_err no_such_key "--set unknown key"
+run Z --batch --load "$U" --set mas=2600kg
+grep_err "zmptui: --set: mas: unknown key (did you mean mass?)" "--set names the key it nearly is"
+run Z --batch --load "$U" --set tyre.frction=0.8
+grep_err "tyre.frction: unknown key (did you mean tyre.friction?)" "--set: a section's key too"
 run Z --batch --load "$U" --set mass=heavy
 grep_err mass "--set bad value"
 run Z --batch --load "$T/missing.cfg"

@@ -223,7 +223,7 @@ fi
 O="--batch -j1 --load $U --write-variant $T/bad.cfg --optimise"
 # shellcheck disable=SC2086
 {
-refused 2 "roll_stifness: unknown key" $O min:peak_gain_db --free roll_stifness=1..2
+refused 2 "roll_stifness: unknown key (did you mean roll_stiffness?)" $O min:peak_gain_db --free roll_stifness=1..2
 refused 2 "unknown metric" $O min:peak_gain --free roll_stiffness=1..2
 refused 2 "min:METRIC or max:METRIC" $O peak_gain_db --free roll_stiffness=1..2
 refused 2 "LO must be below HI" $O min:peak_gain_db --free roll_stiffness=9e4..5e4

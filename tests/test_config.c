@@ -10,6 +10,7 @@
 #include "core/config.h"
 #include "core/config_int.h"   /* the key tables, walked by test_key_table */
 #include "core/err.h"
+#include "core/suggest.h"
 #include "core/vehicle.h"
 #include "example_vehicle.h"
 
@@ -2177,6 +2178,44 @@ test_manoeuvre_sections(void)
 	          "bad.cfg:18: manoeuvre.sis.rate: duplicate key (first set at line 17)");
 }
 
+/* "did you mean": the edit distance against distances counted by hand, the
+ * cap, the nearest word, and the hint the config layer adds to an unknown
+ * key (suggest.h). */
+static void
+test_suggest(void)
+{
+	const char *keys[] = { "mass", "max", "roll_stiffness", "roll_damping" };
+	char hint[512];
+	zmp_config *c;
+	zmp_err err;
+
+	CHECK(zmp_edit_distance("kitten", "sitting", 5) == 3);   /* k->s, e->i, +g */
+	CHECK(zmp_edit_distance("roll_stifness", "roll_stiffness", 5) == 1);
+	CHECK(zmp_edit_distance("rlol", "roll", 5) == 1);        /* one swap */
+	CHECK(zmp_edit_distance("", "abc", 5) == 3);
+	CHECK(zmp_edit_distance("same", "same", 0) == 0);
+	CHECK(zmp_edit_distance("abcdef", "uvwxyz", 2) == 3);    /* past the cap: cap + 1 */
+	CHECK(zmp_edit_distance("a", "abcdefgh", 3) == 4);       /* lengths alone exceed it */
+	CHECK(zmp_suggest("mas", keys, 4) == keys[0]);           /* mass and max tie: the first */
+	CHECK(zmp_suggest("roll_damp", keys, 4) == keys[3]);     /* 3 edits, a 9-letter word */
+	CHECK(zmp_suggest("roll_da", keys, 4) == NULL);          /* 5 edits */
+	CHECK(zmp_suggest("zzzz", keys, 4) == NULL);
+	CHECK(zmp_suggest("mass", keys, 4) == NULL);             /* a key: nothing to suggest */
+	c = config_load(EXAMPLES "gmc2500-loaded.cfg", &err);
+	CHECK(c != NULL);
+	if (c == NULL)
+		return;
+	config_key_hint(c, "tyre.frction", hint, sizeof hint);
+	CHECK(strcmp(hint, " (did you mean tyre.friction?)") == 0);
+	config_key_hint(c, "payload.rack.hieght", hint, sizeof hint);
+	CHECK(strcmp(hint, " (did you mean payload.rack.height?)") == 0);
+	config_key_hint(c, "wheels", hint, sizeof hint);
+	CHECK(hint[0] == '\0');
+	CHECK(config_set(c, "mas", "2 kg", &err) == -1);
+	CHECK(strcmp(err.msg, "mas: unknown key (did you mean mass?)") == 0);
+	config_free(c);
+}
+
 int
 main(void)
 {
@@ -2189,6 +2228,7 @@ main(void)
 		return 99;
 	}
 	test_examples();
+	test_suggest();
 	test_errors();
 	test_lexical();
 	test_includes();

@@ -56,6 +56,9 @@ wait_re fc '^>corner[a-z_~]*rear ' "n finds the next"
 text fc "/no_such_key"
 key fc Enter
 wait_for fc "/no_such_key: no such key" "a find without a match says so"
+text fc ":set roll_stifness 80000"
+key fc Enter
+wait_for fc "roll_stifness: unknown key (did you mean roll_stiffness?)" ":set names the key it nearly is"
 wait_re fc '^>corner[a-z_~]*rear ' "... and keeps the selection"
 # the list is longer than the panel: the header says where the selection is
 wait_re fc '[↑↓]+ [0-9]+/67' "a scroll indicator with the position"

@@ -9,6 +9,7 @@
 #define _XOPEN_SOURCE 700
 
 #include "core/config_int.h"
+#include "core/suggest.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -536,6 +537,33 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 		return -1;
 	fill_info(c, &r, key, out);
 	return 0;
+}
+
+void
+config_key_hint(const zmp_config *c, const char *key, char *out, size_t len)
+{
+	int n = config_nkeys(c), i;
+	char (*names)[ZMP_NAME_MAX + 32] = malloc((size_t)n * sizeof *names);
+	const char **cands = malloc((size_t)n * sizeof *cands);
+	const char *near = NULL;
+
+	if (len > 0)
+		out[0] = '\0';
+	if (names != NULL && cands != NULL) {
+		for (i = 0; i < n; i++) {
+			zmp_keyinfo ki;
+			cands[i] = NULL;
+			if (config_key_at(c, i, &ki) == 0) {
+				snprintf(names[i], sizeof names[i], "%s", ki.key);
+				cands[i] = names[i];
+			}
+		}
+		near = zmp_suggest(key, cands, n);
+	}
+	if (near != NULL)
+		snprintf(out, len, " (did you mean %s?)", near);
+	free(cands);
+	free(names);
 }
 
 int

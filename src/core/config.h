@@ -94,6 +94,9 @@ typedef struct zmp_keyinfo {
 int config_nkeys(const zmp_config *c);   /* vehicle, tyre, then payloads, then test */
 int config_key_at(const zmp_config *c, int i, zmp_keyinfo *out);
 int config_key_info(const zmp_config *c, const char *key, zmp_keyinfo *out);
+/* " (did you mean roll_stiffness?)" into OUT when KEY, which C does not
+ * have, is a slip of one it has (core/suggest.h), else "". */
+void config_key_hint(const zmp_config *c, const char *key, char *out, size_t len);
 /* The value of KEY as it would be written ("2553 kg", "log", "1 deg"). */
 int config_get_text(const zmp_config *c, const char *key, char *buf, size_t len);
 /* Numeric SI value of KEY (radians for angles); -1 for the text key and

@@ -205,8 +205,11 @@ edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *
 	double si;
 	int have_si;
 
-	if (cfg_parse_key(key, &r) != 0)
-		return zmp_err_set(err, ZMP_EINPUT, "%s: unknown key", key);
+	if (cfg_parse_key(key, &r) != 0) {
+		char hint[ZMP_NAME_MAX + 64];
+		config_key_hint(c, key, hint, sizeof hint);
+		return zmp_err_set(err, ZMP_EINPUT, "%s: unknown key%s", key, hint);
+	}
 	cur = cfg_ref_slot(&c->eff, &r, NULL);
 	if (cur == NULL)
 		return zmp_err_set(err, ZMP_EINPUT, "%s: no payload named '%s'", key, r.pname);

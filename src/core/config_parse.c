@@ -5,6 +5,7 @@
  * its line and byte span so that a save can rewrite it in place.
  */
 #include "core/config_int.h"
+#include "core/suggest.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -451,6 +452,53 @@ include_line(parser *p, const char *v, int vstart, int vend)
 }
 
 /* KEY = V in the current section: its slot gets the value and where it is. */
+/* What to add to "KEY: unknown key in [SECTION]": " (it is a [test] key)"
+ * when KEY belongs to another section, " (did you mean roll_stiffness?)"
+ * when it is a slip of one of this section's keys (suggest.h), else "". */
+static void
+unknown_hint(const parser *p, const keydef *tab, int n, const char *key, char *out,
+             size_t len)
+{
+	static const struct { seckind sec; const char *name; } others[] = {
+		{ SEC_VEHICLE, "[vehicle]" }, { SEC_TEST, "[test]" }, { SEC_TYRE, "[tyre]" },
+		{ SEC_MEASURED, "[measured]" }, { SEC_PAYLOAD, "[payload NAME]" },
+	};
+	const char *cands[128], *near;
+	int i, m = 0;
+
+	out[0] = '\0';
+	for (i = 0; i < (int)(sizeof others / sizeof others[0]); i++) {
+		const keydef *t = others[i].sec == SEC_VEHICLE ? cfg_vkeys
+		                : others[i].sec == SEC_TEST ? cfg_tkeys
+		                : others[i].sec == SEC_TYRE ? cfg_ykeys
+		                : others[i].sec == SEC_MEASURED ? cfg_lkeys : cfg_pkeys;
+		int tn = others[i].sec == SEC_VEHICLE ? NVKEYS
+		       : others[i].sec == SEC_TEST ? NTKEYS
+		       : others[i].sec == SEC_TYRE ? NYKEYS
+		       : others[i].sec == SEC_MEASURED ? NLKEYS : NPKEYS;
+		if (others[i].sec != p->sec && cfg_keyindex(t, tn, key) >= 0) {
+			snprintf(out, len, " (it is a %s key)", others[i].name);
+			return;
+		}
+	}
+	for (i = 0; p->sec != SEC_MANOEUVRE && i < NMKEYS; i++)
+		if (strcmp(cfg_mkey_short(i), key) == 0) {
+			snprintf(out, len, " (it is a [manoeuvre NAME] key)");
+			return;
+		}
+	if (p->sec == SEC_MANOEUVRE) {
+		for (i = 0; i < NMKEYS && m < (int)(sizeof cands / sizeof cands[0]); i++)
+			if (cfg_mkey_section(i) == p->man)
+				cands[m++] = cfg_mkey_short(i);
+	} else {
+		for (i = 0; i < n && m < (int)(sizeof cands / sizeof cands[0]); i++)
+			cands[m++] = tab[i].name;
+	}
+	near = zmp_suggest(key, cands, m);
+	if (near != NULL)
+		snprintf(out, len, " (did you mean %s?)", near);
+}
+
 static int
 assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int cstart)
 {
@@ -491,7 +539,9 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 		                     : p->sec == SEC_TYRE ? "[tyre]"
 		                     : p->sec == SEC_MEASURED ? "[measured]"
 		                     : p->sec == SEC_MANOEUVRE ? "this [manoeuvre] section" : "[payload]";
-		return perr(p, "%s: unknown key in %s", fk, secname);
+		char hint[ZMP_NAME_MAX + 64];
+		unknown_hint(p, tab, n, key, hint, sizeof hint);
+		return perr(p, "%s: unknown key in %s%s", fk, secname, hint);
 	}
 	if (p->sec == SEC_VEHICLE) {
 		sl = &p->vs->v[idx];

@@ -114,9 +114,14 @@ shown_factor(const zmp_keyinfo *ki, double *f)
 static int
 numeric_key(const zmp_config *c, const char *key, zmp_keyinfo *ki, zmp_err *err)
 {
-	if (config_key_info(c, key, ki) != 0)
+	if (config_key_info(c, key, ki) != 0) {
+		char hint[ZMP_NAME_MAX + 64];
+		config_key_hint(c, key, hint, sizeof hint);
+		if (hint[0])
+			return zmp_err_set(err, ZMP_EINPUT, "%s: unknown key%s", key, hint);
 		return zmp_err_set(err, ZMP_EINPUT, "%s: unknown key (zmptui --list-keys "
 		                   "--load FILE lists them)", key);
+	}
 	if (ki->is_text || ki->is_integer)
 		return zmp_err_set(err, ZMP_EINPUT, "%s: not a real-valued key", key);
 	return 0;

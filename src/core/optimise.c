@@ -255,7 +255,9 @@ design_optimise(const zmp_config *base, const design_problem *p, const design_ct
 	for (i = 0; i < p->nfree; i++) {
 		const design_freekey *f = &p->free[i];
 		if (config_get(base, f->key, &o->start[i]) != 0) {
-			zmp_err_set(err, ZMP_EINPUT, "--free %s: unknown key", f->key);
+			char hint[ZMP_NAME_MAX + 64];
+			config_key_hint(base, f->key, hint, sizeof hint);
+			zmp_err_set(err, ZMP_EINPUT, "--free %s: unknown key%s", f->key, hint);
 			goto fail;
 		}
 		if (o->start[i] < f->lo || o->start[i] > f->hi) {
