@@ -7,8 +7,8 @@
 # once in chunks of 8, each collected.
 #
 # About a minute (mostly sbatch --wait polling).  Skipped (77) unless
-# slurm-wlm and munge are installed and we are root
-# (slurmd must be).  CI does not install Slurm: this runs where a site has it.
+# slurm-wlm and munge are installed and we are root (slurmd must be).  CI
+# installs them (.ci/run); the user's setup (tools/setup-debian.sh) does not.
 
 . "${top_srcdir:-$(dirname "$0")/..}/tests/lib.sh"
 
