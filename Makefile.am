@@ -14,7 +14,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/units.c src/core/units.h \
 	src/core/config.c src/core/config.h src/core/config_int.h \
 	src/core/config_parse.c src/core/config_disk.c src/core/config_keys.c \
-	src/core/suggest.h src/core/suggest.c \
+	src/core/suggest.h src/core/suggest.c src/core/vertex.h \
 	src/core/config_edit.c src/core/config_save.c \
 	src/core/vehicle.c src/core/vehicle.h \
 	src/core/model.h src/core/model.c src/core/yawroll.c src/core/yawroll_mf.c \

@@ -401,27 +401,6 @@ fra_settle(struct fra_run *r)
 	return 0;
 }
 
-/* The vertex of the parabola through three samples (T[], Y[]) when the
- * middle one is a local maximum of a concave fit inside them: 1 and *TV,
- * else 0. */
-static int
-peak_vertex(const double *t, const double *y, double *tv)
-{
-	double d1, d2, s1, s2, curv;
-
-	if (!(y[1] >= y[0] && y[1] >= y[2]))
-		return 0;
-	d1 = t[1] - t[0];
-	d2 = t[2] - t[1];
-	s1 = (y[1] - y[0]) / d1;
-	s2 = (y[2] - y[1]) / d2;
-	curv = (s2 - s1) / (d1 + d2);
-	if (!(curv < 0))
-		return 0;
-	*tv = 0.5 * (t[0] + t[1]) - s1 / (2 * curv);
-	return *tv > t[0] && *tv < t[2];
-}
-
 /* Peak search: sample (T, |Y[k]|) of every correlated output with the state
  * ZS there.  A local maximum of the sampled |y| (y_zmp's, the margin's) is
  * refined at the parabola's vertex by one short step from the sample before
@@ -453,7 +432,7 @@ fra_peak_sample(struct fra_run *r, double t, const double *y, const double *zs)
 	for (k = 1; k < r->c.ncorr; k++)
 		r->yk[k][r->nsamp] = fabs(y[k]);
 	r->nsamp++;
-	if (r->nsamp == 3 && peak_vertex(ts, ys, &tv)) {
+	if (r->nsamp == 3 && zmp_vertex3(ts, ys, &tv, NULL)) {
 		const double *zb = tv < ts[1] ? ws->zprev2 : ws->zprev;
 		double tb = tv < ts[1] ? ts[0] : ts[1];
 		if (tv != tb) {
@@ -470,7 +449,7 @@ fra_peak_sample(struct fra_run *r, double t, const double *y, const double *zs)
 	}
 	for (k = 1; r->nsamp == 3 && k < r->c.ncorr; k++) {
 		struct fra_cand *cd = &r->cand[k];
-		if ((!cd->have || r->yk[k][1] > cd->best) && peak_vertex(ts, r->yk[k], &tv)) {
+		if ((!cd->have || r->yk[k][1] > cd->best) && zmp_vertex3(ts, r->yk[k], &tv, NULL)) {
 			cd->have = 1;
 			cd->best = r->yk[k][1];
 			cd->tv = tv;

@@ -13,6 +13,7 @@
 #include <gsl/gsl_odeiv2.h>
 
 #include "core/fra.h"
+#include "core/vertex.h"
 
 struct zmp_fra_ws {
 	int n, ncorr, dim;
@@ -101,29 +102,20 @@ fra_window_prev(const fra_window *w, double *t, const double **y)
 static inline int
 fra_window_vertex(const fra_window *w, int j, double lo, double hi, double *tv)
 {
+	double tt[3], yy[3];
 	int a, b, c;
-	double y0, y1, y2, d1, d2, s1, s2, curv;
 
 	if (w->ns < 3)
 		return 0;
 	b = fra_window_slot(w, 1);
-	y1 = w->v[b][j];
-	if (!(y1 > lo && y1 < hi))
+	yy[1] = w->v[b][j];
+	if (!(yy[1] > lo && yy[1] < hi))
 		return 0;
 	a = w->head;
 	c = fra_window_slot(w, 2);
-	y0 = w->v[a][j], y2 = w->v[c][j];
-	if (!(y1 >= y0 && y1 >= y2))
-		return 0;
-	d1 = w->t[b] - w->t[a];
-	d2 = w->t[c] - w->t[b];
-	s1 = (y1 - y0) / d1;
-	s2 = (y2 - y1) / d2;
-	curv = (s2 - s1) / (d1 + d2);
-	if (!(curv < 0))
-		return 0;
-	*tv = 0.5 * (w->t[a] + w->t[b]) - s1 / (2 * curv);
-	return *tv > w->t[a] && *tv < w->t[c];
+	tt[0] = w->t[a], tt[1] = w->t[b], tt[2] = w->t[c];
+	yy[0] = w->v[a][j], yy[2] = w->v[c][j];
+	return zmp_vertex3(tt, yy, tv, NULL);
 }
 
 /* The watch's bookkeeping, both paths: outputs NC.. are the NWATCH watched

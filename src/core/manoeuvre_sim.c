@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "core/units.h"
+#include "core/vertex.h"
 
 /* Events located to this (s): well under the 1 ms the output promises. */
 #define EV_TOL 1e-7
@@ -182,26 +183,6 @@ record(struct track *k, double t, const struct outs *o)
 	return 0;
 }
 
-/* The vertex of the parabola through (T[i], Y[i]) when the middle sample
- * is a local maximum of a concave fit: 1 with *TV inside (T[0], T[2]) and
- * *YV the parabola's value there, else 0. */
-static int
-vertex(const double *t, const double *y, double *tv, double *yv)
-{
-	double d1, d2, c;
-
-	if (!(y[1] >= y[0] && y[1] >= y[2]))
-		return 0;
-	d1 = (y[1] - y[0]) / (t[1] - t[0]);
-	d2 = (y[2] - y[1]) / (t[2] - t[1]);
-	c = (d2 - d1) / (t[2] - t[0]);            /* second divided difference */
-	if (!(c < 0))
-		return 0;
-	*tv = 0.5 * (t[0] + t[1]) - d1 / (2 * c);
-	*yv = y[1] + (d1 + c * (t[1] - t[0])) * (*tv - t[1]) + c * (*tv - t[1]) * (*tv - t[1]);
-	return *tv > t[0] && *tv < t[2];
-}
-
 /* The outputs at TV between the window's step ends, from the step end
  * before it: one rkck step, the integrator's own accuracy. */
 static int
@@ -232,7 +213,7 @@ window_lift(struct sim *s, struct track *k, int j)
 	for (i = 0; i < 3; i++)
 		y[i] = k->wg[i][j];
 	if (k->t_ev[j] >= 0 || !(y[0] < 0 && y[1] < 0 && y[2] < 0) ||
-	    !vertex(k->wt, y, &tv, &gv) || gv < -GRAZE)
+	    !zmp_vertex3(k->wt, y, &tv, &gv) || gv < -GRAZE)
 		return 0;
 	if (window_at(s, k, tv, &base, &o) != 0)
 		return -1;
@@ -268,7 +249,7 @@ track_window(struct sim *s, struct track *k, double t, const double *x, const st
 	memcpy(k->wg[k->nw], o->g, sizeof k->wg[0]);
 	if (++k->nw < 3 || k->wt[1] <= k->wt[0] || k->wt[2] <= k->wt[1])
 		return 0;
-	if (vertex(k->wt, k->wy, &tv, &yv) && yv > k->ymax) {
+	if (zmp_vertex3(k->wt, k->wy, &tv, &yv) && yv > k->ymax) {
 		struct outs ov;
 		int base;
 		if (window_at(s, k, tv, &base, &ov) != 0)
