@@ -324,6 +324,11 @@ run_segment(struct sim *s, struct track *k, man_plan *pl, int i, double dt, long
 	gsl_odeiv2_step_reset(s->st);
 	if (sim_outputs(s, *t, x, o) != 0)
 		return -1;
+	/* the window starts afresh with the segment: a state between its step
+	 * ends is taken under the segment's own steer law (state_at) */
+	k->nw = 0;
+	if (track_window(s, k, *t, x, o) != 0)
+		return -1;
 	if (sg->ev != EV_NONE && o->g[G_SEG] >= 0) {   /* already there: ends at once */
 		pl->seg_end[i] = *t;
 		return 0;
@@ -425,8 +430,6 @@ man_simulate(const zmp_model *m, const zmp_body *b, const zmp_test *t, man_plan 
 	}
 	memcpy(x, m->x_trim, sizeof x);
 	if (sim_outputs(&s, 0, x, &ou) != 0)
-		goto out;
-	if (track_window(&s, &k, 0, x, &ou) != 0)
 		goto out;
 	if (record(&k, 0, &ou) != 0) {
 		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
