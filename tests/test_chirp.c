@@ -272,7 +272,7 @@ progress_and_cancel(void)
 
 /* ratio's sums against the same sums taken term by term in long double,
  * on records whose lengths leave every remainder of the four-phasor loop
- * and its 256-sample blocks (doc/physics.md §14.3), with a large last
+ * and its 256-sample blocks (doc/physics.md §14.5), with a large last
  * sample so that a sample left out shows. */
 static void
 ratio_direct_sums(void)
