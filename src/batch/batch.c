@@ -18,12 +18,14 @@
 #include "report/manoeuvre_out.h"
 #include "report/results_out.h"
 
-static int
-fail(const zmp_err *e)
+int
+batch_fail(const zmp_err *e)
 {
 	fprintf(stderr, "zmptui: %s\n", e->msg);
 	return e->cls == ZMP_ECOMPUTE ? 1 : 2;
 }
+
+#define fail batch_fail
 
 /* --set KEY=VALUE...: the value may carry a unit ("mass=2600 kg").  All
  * edits are validated together, as if they had been written in the file. */
@@ -92,8 +94,8 @@ trace_vehicle(zmp_sweep *s, const zmp_config *c, double f, zmp_trace *out, zmp_e
 	return 0;
 }
 
-int
-batch_report_export(const struct export_report *rep)
+static int
+report_export(const struct export_report *rep)
 {
 	if (rep->render_failed) {
 		fprintf(stderr, "zmptui: %s: scripts and data written, rendering failed: %s\n",
@@ -181,10 +183,10 @@ sweep_both(run *b, const zmp_batch_options *o, int simulate, zmp_err *err)
 	return 0;
 }
 
-/* The export; returns the exit status (ERR set when it is from a failure
- * that wrote nothing). */
-static int
-write_export(run *b, const zmp_batch_options *o, zmp_err *err)
+int
+batch_export(const zmp_batch_options *o, const zmp_config *base, const zmp_config *var,
+             const zmp_results *res, const zmp_trace *bt, const zmp_trace *vt,
+             zmp_err *err)
 {
 	export_options eo;
 	export_report rep;
@@ -193,25 +195,22 @@ write_export(run *b, const zmp_batch_options *o, zmp_err *err)
 	eo.dir = o->export_dir;
 	eo.force = o->force;
 	eo.render = 1;
-	eo.config[0] = b->base;   /* baseline.cfg, variant.cfg: the values used */
-	eo.config[1] = b->var;
-	if (export_write(&eo, &b->res, &b->bt, b->var ? &b->vt : NULL, &rep, err) != 0)
-		return fail(err);
-	return batch_report_export(&rep);
+	eo.config[0] = base;   /* baseline.cfg, variant.cfg: the values used */
+	eo.config[1] = var;
+	if (export_write(&eo, res, bt, vt, &rep, err) != 0)
+		return fail(err);   /* exit 1 prints nothing (doc/output.md §2) */
+	return report_export(&rep);
 }
 
-/* What was asked for, to --output (atomically) or stdout; the exit status. */
-static int
-print_results(run *b, const zmp_batch_options *o, zmp_err *err)
+int
+batch_emit(const zmp_batch_options *o, batch_print_fn print, const void *ctx, zmp_err *err)
 {
-	const zmp_trace *vt = b->var ? &b->vt : NULL;
-
 	if (o->output) {
 		atomic_file *af = atomic_open(o->output, err);
 		if (af == NULL)
 			return fail(err);
 		errno = 0;
-		if (print_to(atomic_stream(af), o, &b->res, &b->bt, vt) != 0) {
+		if (print(atomic_stream(af), o, ctx) != 0) {
 			int e = errno ? errno : EIO;   /* before abort's calls change it */
 			atomic_abort(af);
 			zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot write: %s", o->output, strerror(e));
@@ -220,12 +219,21 @@ print_results(run *b, const zmp_batch_options *o, zmp_err *err)
 		return atomic_commit(af, err) != 0 ? fail(err) : 0;
 	}
 	errno = 0;
-	if (print_to(stdout, o, &b->res, &b->bt, vt) != 0 || fflush(stdout) != 0) {
+	if (print(stdout, o, ctx) != 0 || fflush(stdout) != 0) {
 		zmp_err_set(err, ZMP_ESYSTEM, "standard output: cannot write: %s",
 		            strerror(errno ? errno : EIO));
 		return fail(err);
 	}
 	return 0;
+}
+
+/* batch_emit's printer for a run: what print_to prints of it */
+static int
+print_run(FILE *fp, const zmp_batch_options *o, const void *ctx)
+{
+	const run *b = ctx;
+
+	return print_to(fp, o, &b->res, &b->bt, b->var ? &b->vt : NULL);
 }
 
 /* The family's steers: --amplitudes, else the baseline's [test] amplitudes
@@ -293,7 +301,7 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 		return fail(err);
 	if ((o->manoeuvre || o->tip_up) && !o->export_dir)   /* no sweep (manoeuvre_run.c) */
 		return batch_manoeuvres(b->base, b->var, o, &b->res, err) != 0 ? fail(err)
-		       : print_results(b, o, err);
+		       : batch_emit(o, print_run, b, err);
 	if (sweep_both(b, o, simulate, err) != 0)
 		return fail(err);
 	if (simulate && (o->critical || o->namplitudes
@@ -316,11 +324,12 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 	if (o->manoeuvre && batch_manoeuvres(b->base, b->var, o, &b->res, err) != 0)
 		return fail(err);   /* the export's manoeuvre.gp; printed as without it */
 	if (o->export_dir) {
-		status = write_export(b, o, err);
+		status = batch_export(o, b->base, b->var, &b->res, &b->bt,
+		                      b->var ? &b->vt : NULL, err);
 		if (status != 0)
 			return status;   /* exit 1 prints nothing (doc/output.md §2) */
 	}
-	return print_results(b, o, err);
+	return batch_emit(o, print_run, b, err);
 }
 
 int

@@ -56,10 +56,25 @@ struct zmp_err;
 int batch_apply_sets(struct zmp_config *c, const char *const *args, int n,
                      struct zmp_err *err);
 
-/* An export's outcome on stderr (a failed render, a note); returns the exit
- * status it implies, 1 for a failed render.  Shared with design_run.c. */
-struct export_report;
-int batch_report_export(const struct export_report *rep);
+/* The shared ends of a batch run (design_run.c's too), each returning the
+ * exit status:
+ * - batch_fail: ERR on stderr as "zmptui: MESSAGE"; 1 for ZMP_ECOMPUTE,
+ *   else 2;
+ * - batch_emit: what PRINT writes (its CTX), to o->output atomically (all
+ *   or nothing) or to stdout, a write error named;
+ * - batch_export: --export o->export_dir of RES with BASE's (and VAR's)
+ *   config and the traces BT, VT (either may be NULL), the outcome (a
+ *   failed render, a note) said on stderr. */
+struct zmp_err;
+struct zmp_trace;
+typedef int (*batch_print_fn)(FILE *fp, const zmp_batch_options *o, const void *ctx);
+int batch_fail(const struct zmp_err *err);
+int batch_emit(const zmp_batch_options *o, batch_print_fn print, const void *ctx,
+               struct zmp_err *err);
+int batch_export(const zmp_batch_options *o, const struct zmp_config *base,
+                 const struct zmp_config *var, const zmp_results *res,
+                 const struct zmp_trace *bt, const struct zmp_trace *vt,
+                 struct zmp_err *err);
 
 /* --list-keys: every key --set (and the designer's :set) takes for LOAD,
  * one a line, in the designer's order ([vehicle], payload.NAME.KEY, [test]);

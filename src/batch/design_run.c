@@ -1,14 +1,12 @@
 /* design_run.c - see design_run.h. */
 #include "batch/design_run.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
-#include "core/atomicfile.h"
 #include "core/config.h"
 #include "core/design.h"
 #include "core/err.h"
@@ -19,12 +17,7 @@
 #include "report/results_out.h"
 #include "report/version.h"
 
-static int
-fail(const zmp_err *e)
-{
-	fprintf(stderr, "zmptui: %s\n", e->msg);
-	return e->cls == ZMP_ECOMPUTE ? 1 : 2;
-}
+#define fail batch_fail
 
 static int
 refuse(const char *msg)
@@ -243,54 +236,16 @@ write_variant(drun *r, const design_options *d, const zmp_batch_options *bo, zmp
 	return 0;
 }
 
+/* batch_emit's printer: JSON the whole results, TSV/CSV the analysis's
+ * table (CTX: the zmp_results) */
 static int
-print_to(FILE *fp, const zmp_batch_options *bo, const zmp_results *res)
+print_to(FILE *fp, const zmp_batch_options *bo, const void *ctx)
 {
+	const zmp_results *res = ctx;
+
 	if (bo->format == ZMP_FMT_JSON)
 		return report_results(fp, bo->format, res);
 	return report_design_table(fp, bo->format, res->design);
-}
-
-static int
-print_out(drun *r, const zmp_batch_options *bo, zmp_err *err)
-{
-	if (bo->output) {
-		atomic_file *af = atomic_open(bo->output, err);
-		if (af == NULL)
-			return fail(err);
-		errno = 0;
-		if (print_to(atomic_stream(af), bo, &r->res) != 0) {
-			int e = errno ? errno : EIO;
-			atomic_abort(af);
-			zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot write: %s", bo->output, strerror(e));
-			return fail(err);
-		}
-		return atomic_commit(af, err) != 0 ? fail(err) : 0;
-	}
-	if (print_to(stdout, bo, &r->res) != 0 || fflush(stdout) != 0) {
-		zmp_err_set(err, ZMP_ESYSTEM, "standard output: cannot write: %s",
-		            strerror(errno ? errno : EIO));
-		return fail(err);
-	}
-	return 0;
-}
-
-/* --export DIR: the baseline's export with the analysis's plots (tornado,
- * history, fit); the exit status (0 done). */
-static int
-write_export(drun *r, const zmp_batch_options *bo, zmp_err *err)
-{
-	export_options eo;
-	export_report rep;
-
-	memset(&eo, 0, sizeof eo);
-	eo.dir = bo->export_dir;
-	eo.force = bo->force;
-	eo.render = 1;
-	eo.config[0] = r->base;
-	if (export_write(&eo, &r->res, NULL, NULL, &rep, err) != 0)
-		return fail(err);
-	return batch_report_export(&rep);
 }
 
 static int
@@ -314,11 +269,13 @@ run_steps(drun *r, const design_options *d, const zmp_batch_options *bo, zmp_err
 	if (d->write_variant && write_variant(r, d, bo, err) != 0)
 		return fail(err);
 	if (bo->export_dir) {
-		int status = write_export(r, bo, err);
+		/* the baseline's export with the analysis's plots (tornado,
+		 * history, fit) */
+		int status = batch_export(bo, r->base, NULL, &r->res, NULL, NULL, err);
 		if (status != 0)
 			return status;
 	}
-	return print_out(r, bo, err);
+	return batch_emit(bo, print_to, &r->res, err);
 }
 
 int
