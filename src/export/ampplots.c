@@ -14,72 +14,18 @@
 #include "core/units.h"
 #include "export/gnuplot.h"
 #include "report/columns.h"
-#include "report/number.h"
 #include "report/version.h"
 
-/* The same preamble and epilogue as scripts.c's, in short: the terminal
- * from -e "term='svg'" (png by default), the output named after the stem. */
+/* scripts.c's preamble (the terminal from -e "term='svg'", png by default,
+ * the output named after the stem), then a log frequency axis with a grid */
 static void
 preamble(FILE *fp, const char *stem, const char *what, const char *data)
 {
-	fprintf(fp,
-"# %s.gp - %s, written by zmptui %s for a design review.\n"
-"#\n"
-"# Render (in this folder): gnuplot %s.gp -> %s.png;\n"
-"#   gnuplot -e \"term='svg'\" %s.gp -> %s.svg (also 'pdf'); any other gnuplot\n"
-"#   terminal name draws there.  Data: %s (columns named in the headers).\n"
-"reset\n"
-"set encoding utf8\n"
-"if (!exists('term')) term = 'png'\n"
-"if (term eq 'png') {\n"
-"    if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-"        set terminal pngcairo size 1000,760 noenhanced font 'Sans,10'\n"
-"    } else {\n"
-"        set terminal png size 1000,760 noenhanced\n"
-"    }\n"
-"    set output '%s.png'\n"
-"} else {\n"
-"    if (term eq 'svg') {\n"
-"        set terminal svg size 1000,760 dynamic noenhanced font 'Sans,10' background '#ffffff'\n"
-"        set output '%s.svg'\n"
-"    } else {\n"
-"        if (term eq 'pdf') {\n"
-"            if (strstrt(GPVAL_TERMINALS, 'pdfcairo') > 0) {\n"
-"                set terminal pdfcairo size 6.67in,5.07in noenhanced font 'Sans,9'\n"
-"            } else {\n"
-"                set terminal pdf size 6.67in,5.07in noenhanced\n"
-"            }\n"
-"            set output '%s.pdf'\n"
-"        } else {\n"
-"            eval('set terminal '.term)\n"
-"            set termoption noenhanced\n"
-"        }\n"
-"    }\n"
-"}\n"
-"set logscale x\n"
-"set format x '%%g'\n"
-"set grid xtics mxtics ytics lc rgb '#d8d8d8'\n"
-"set mxtics 10\n",
-	        stem, what, report_version(), stem, stem, stem, stem, data, stem, stem, stem);
-}
-
-static void
-epilogue(FILE *fp)
-{
-	fputs("if (term eq 'png' || term eq 'svg' || term eq 'pdf') {\n"
-	      "    set output\n"
-	      "} else {\n"
-	      "    if (term ne 'dumb') { pause mouse close }\n"
-	      "}\n", fp);
-}
-
-static const char *
-num(double v, report_numstr *n)
-{
-	*n = report_n(v);
-	if (n->s[0] == '\0')
-		snprintf(n->s, sizeof n->s, "NaN");   /* gnuplot's undefined value */
-	return n->s;
+	gp_preamble(fp, stem, what, data, 1000, 760);
+	fputs("set logscale x\n"
+	      "set format x '%g'\n"
+	      "set grid xtics mxtics ytics lc rgb '#d8d8d8'\n"
+	      "set mxtics 10\n", fp);
 }
 
 /* Okabe-Ito: blue, vermillion; sky blue and orange for y_cop. */
@@ -95,7 +41,6 @@ write_cop_data(ex *x)
 {
 	const zmp_results *r = x->r;
 	FILE *fp = ex_open(x, "cop.dat");
-	report_numstr n;
 
 	if (fp == NULL)
 		return;
@@ -109,11 +54,11 @@ write_cop_data(ex *x)
 		for (int i = 0; i < v->npoints; i++) {
 			const zmp_point *p = &v->points[i];
 			int ok = p->state != ZMP_PT_FAILED;
-			fprintf(fp, "%s\t", num(p->freq_hz, &n));
-			fprintf(fp, "%s\t", num(ok ? p->gain_db : NAN, &n));
-			fprintf(fp, "%s\t", num(ok ? p->phase_deg : NAN, &n));
-			fprintf(fp, "%s\t", num(ok ? p->cop_gain_db : NAN, &n));
-			fprintf(fp, "%s\n", num(ok ? p->cop_phase_deg : NAN, &n));
+			fprintf(fp, "%s\t", gp_n(p->freq_hz).s);
+			fprintf(fp, "%s\t", gp_n(ok ? p->gain_db : NAN).s);
+			fprintf(fp, "%s\t", gp_n(ok ? p->phase_deg : NAN).s);
+			fprintf(fp, "%s\t", gp_n(ok ? p->cop_gain_db : NAN).s);
+			fprintf(fp, "%s\n", gp_n(ok ? p->cop_phase_deg : NAN).s);
 		}
 	}
 	ex_close(x, fp, "cop.dat");
@@ -124,15 +69,14 @@ ex_write_cop_plot(ex *x)
 {
 	const zmp_results *r = x->r;
 	FILE *fp;
-	report_numstr a, b;
 	char t[1200];
 
 	write_cop_data(x);
 	if (x->failed || (fp = ex_open(x, "cop.gp")) == NULL)
 		return;
 	preamble(fp, "cop", "y_cop (the wheel loads' centre of pressure) over y_zmp", "cop.dat");
-	fprintf(fp, "set xrange [%s:", num(r->baseline.test.f_min, &a));
-	fprintf(fp, "%s]\n", num(r->baseline.test.f_max, &b));
+	fprintf(fp, "set xrange [%s:", gp_n(r->baseline.test.f_min).s);
+	fprintf(fp, "%s]\n", gp_n(r->baseline.test.f_max).s);
 	fputs("set multiplot layout 2,1 title ", fp);
 	snprintf(t, sizeof t, "y_zmp and y_cop re steer: %s%s%s", r->baseline.name,
 	         r->has_variant ? " vs " : "", r->has_variant ? r->variant.name : "");
@@ -156,7 +100,7 @@ ex_write_cop_plot(ex *x)
 		fputc('\n', fp);
 	}
 	fputs("unset multiplot\n", fp);
-	epilogue(fp);
+	gp_epilogue(fp);
 	ex_close(x, fp, "cop.gp");
 }
 
@@ -168,7 +112,6 @@ write_family_data(ex *x)
 {
 	const zmp_results *r = x->r;
 	FILE *fp = ex_open(x, "family.dat");
-	report_numstr n;
 
 	if (fp == NULL)
 		return;
@@ -180,14 +123,14 @@ write_family_data(ex *x)
 	for (int k = 0; k < r->nfamily; k++) {
 		const zmp_vehicle_result *v = &r->family[k];
 		fprintf(fp, "%s# amplitude_deg %s\n", k ? "\n\n" : "",
-		        num(v->test.steer_amplitude / ZMP_DEG, &n));
+		        gp_n(v->test.steer_amplitude / ZMP_DEG).s);
 		for (int i = 0; i < v->npoints; i++) {
 			const zmp_point *p = &v->points[i];
 			int in = results_point_included(p) && p->state != ZMP_PT_FAILED;
-			fprintf(fp, "%s\t", num(p->freq_hz, &n));
-			fprintf(fp, "%s\t", num(in ? p->gain_db : NAN, &n));
-			fprintf(fp, "%s\t", num(in ? p->phase_deg : NAN, &n));
-			fprintf(fp, "%s\t%d\n", num(in ? p->cop_gain_db : NAN, &n), (int)p->state);
+			fprintf(fp, "%s\t", gp_n(p->freq_hz).s);
+			fprintf(fp, "%s\t", gp_n(in ? p->gain_db : NAN).s);
+			fprintf(fp, "%s\t", gp_n(in ? p->phase_deg : NAN).s);
+			fprintf(fp, "%s\t%d\n", gp_n(in ? p->cop_gain_db : NAN).s, (int)p->state);
 		}
 	}
 	ex_close(x, fp, "family.dat");
@@ -198,7 +141,6 @@ ex_write_family(ex *x)
 {
 	const zmp_results *r = x->r;
 	FILE *fp;
-	report_numstr a, b;
 	char t[600];
 
 	write_family_data(x);
@@ -206,8 +148,8 @@ ex_write_family(ex *x)
 		return;
 	preamble(fp, "family", "the amplitude family: gain and phase at each steer amplitude",
 	         "family.dat");
-	fprintf(fp, "set xrange [%s:", num(r->family[0].test.f_min, &a));
-	fprintf(fp, "%s]\n", num(r->family[0].test.f_max, &b));
+	fprintf(fp, "set xrange [%s:", gp_n(r->family[0].test.f_min).s);
+	fprintf(fp, "%s]\n", gp_n(r->family[0].test.f_max).s);
 	fputs("set multiplot layout 2,1 title ", fp);
 	snprintf(t, sizeof t, "%s: y_zmp re steer at each steer amplitude", r->family[0].name);
 	gp_put_string(fp, t);
@@ -218,12 +160,12 @@ ex_write_family(ex *x)
 		for (int k = 0; k < r->nfamily; k++) {
 			fprintf(fp, "%s 'family.dat' index %d using 1:%d with linespoints lw 2 pt %d "
 			        "ps 0.6 title '%s deg'", k ? ", \\\n    " : "plot", k, ph ? 3 : 2, 4 + k % 10,
-			        num(r->family[k].test.steer_amplitude / ZMP_DEG, &a));
+			        gp_n(r->family[k].test.steer_amplitude / ZMP_DEG).s);
 		}
 		fputc('\n', fp);
 	}
 	fputs("unset multiplot\n", fp);
-	epilogue(fp);
+	gp_epilogue(fp);
 	ex_close(x, fp, "family.gp");
 }
 
@@ -236,7 +178,6 @@ write_critical_data(ex *x)
 	const zmp_results *r = x->r;
 	const zmp_vehicle_result *vs[2] = { &r->baseline, &r->variant };
 	FILE *fp = ex_open(x, "critical.dat");
-	report_numstr n;
 
 	if (fp == NULL)
 		return;
@@ -249,14 +190,14 @@ write_critical_data(ex *x)
 		const zmp_vehicle_result *v = vs[k];
 		fprintf(fp, "%s# %s, steer_limit %s deg\n# columns: 1 freq_hz  2 zmp_deg  3 load_deg  "
 		        "4 zmp_spin_deg  5 load_spin_deg\n", k ? "\n\n" : "", k ? "variant" : "baseline",
-		        num(v->test.steer_limit / ZMP_DEG, &n));
+		        gp_n(v->test.steer_limit / ZMP_DEG).s);
 		for (int i = 0; i < v->npoints; i++) {
 			const zmp_point *p = &v->points[i];
-			fprintf(fp, "%s\t", num(p->freq_hz, &n));
-			fprintf(fp, "%s\t", num(p->crit_zmp_deg, &n));
-			fprintf(fp, "%s\t", num(p->crit_load_deg, &n));
-			fprintf(fp, "%s\t", num(p->crit_zmp_spin_deg, &n));
-			fprintf(fp, "%s\n", num(p->crit_load_spin_deg, &n));
+			fprintf(fp, "%s\t", gp_n(p->freq_hz).s);
+			fprintf(fp, "%s\t", gp_n(p->crit_zmp_deg).s);
+			fprintf(fp, "%s\t", gp_n(p->crit_load_deg).s);
+			fprintf(fp, "%s\t", gp_n(p->crit_zmp_spin_deg).s);
+			fprintf(fp, "%s\n", gp_n(p->crit_load_spin_deg).s);
 		}
 	}
 	ex_close(x, fp, "critical.dat");
@@ -269,7 +210,6 @@ static int
 gap_labels(FILE *fp, const zmp_vehicle_result *v, int load, int tag, double ypos,
            const char *col)
 {
-	report_numstr a;
 	char t[160];
 	int i = 0, n = v->npoints;
 	while (i < n) {
@@ -294,13 +234,13 @@ gap_labels(FILE *fp, const zmp_vehicle_result *v, int load, int tag, double ypos
 		else
 			snprintf(t, sizeof t, "%s: no lift below %.3g deg", load ? "load" : "ZMP",
 			         v->test.steer_limit / ZMP_DEG);
-		fprintf(fp, "set arrow %d from %s, graph %g to ", tag, num(v->points[i].freq_hz, &a), ypos);
+		fprintf(fp, "set arrow %d from %s, graph %g to ", tag, gp_n(v->points[i].freq_hz).s, ypos);
 		fprintf(fp, "%s, graph %g heads size screen 0.005,90 lc rgb '%s'\n",
-		        num(v->points[j].freq_hz, &a), ypos, col);
+		        gp_n(v->points[j].freq_hz).s, ypos, col);
 		fprintf(fp, "set label %d ", tag);
 		gp_put_string(fp, t);
 		fprintf(fp, " at %s, graph %g left offset char 0.5,0.6 tc rgb '%s' front\n",
-		        num(v->points[i].freq_hz, &a), ypos, col);
+		        gp_n(v->points[i].freq_hz).s, ypos, col);
 		tag++;
 		i = j + 1;
 	}
@@ -314,7 +254,6 @@ ex_write_critical(ex *x)
 	int hv = r->has_variant && r->variant.has_critical, tag = 1;
 	double lim = r->baseline.test.steer_limit / ZMP_DEG;
 	FILE *fp;
-	report_numstr a, b;
 	char t[1200];
 
 	write_critical_data(x);
@@ -324,17 +263,17 @@ ex_write_critical(ex *x)
 	         "critical.dat");
 	if (hv && r->variant.test.steer_limit / ZMP_DEG > lim)
 		lim = r->variant.test.steer_limit / ZMP_DEG;
-	fprintf(fp, "set xrange [%s:", num(r->baseline.test.f_min, &a));
-	fprintf(fp, "%s]\n", num(r->baseline.test.f_max, &b));
-	fprintf(fp, "set yrange [0:%s]\n", num(lim * 1.12, &a));
+	fprintf(fp, "set xrange [%s:", gp_n(r->baseline.test.f_min).s);
+	fprintf(fp, "%s]\n", gp_n(r->baseline.test.f_max).s);
+	fprintf(fp, "set yrange [0:%s]\n", gp_n(lim * 1.12).s);
 	fputs("set title ", fp);
 	snprintf(t, sizeof t, "Critical steer (deg of steer that lifts a wheel): %s%s%s",
 	         r->baseline.name, hv ? " vs " : "", hv ? r->variant.name : "");
 	gp_put_string(fp, t);
 	fputs("\nset xlabel 'frequency, Hz'\nset ylabel 'steer amplitude, deg'\n"
 	      "set key below maxrows 2\n", fp);
-	fprintf(fp, "set arrow 90 from graph 0, first %s to graph 1, first ", num(lim, &a));
-	fprintf(fp, "%s nohead dt 3 lc rgb '#808080'\n", num(lim, &b));
+	fprintf(fp, "set arrow 90 from graph 0, first %s to graph 1, first ", gp_n(lim).s);
+	fprintf(fp, "%s nohead dt 3 lc rgb '#808080'\n", gp_n(lim).s);
 	for (int k = 0; k < (hv ? 2 : 1); k++) {
 		const zmp_vehicle_result *v = k ? &r->variant : &r->baseline;
 		tag = gap_labels(fp, v, 0, tag, 0.97 - 0.05 * (2 * k), k ? COL_VAR : COL_BASE);
@@ -352,7 +291,7 @@ ex_write_critical(ex *x)
 		gp_put_string(fp, t);
 	}
 	fputc('\n', fp);
-	epilogue(fp);
+	gp_epilogue(fp);
 	ex_close(x, fp, "critical.gp");
 }
 
