@@ -103,6 +103,13 @@ main(void)
 	}
 	/* The grid: log-spaced, both ends exact. */
 	CHECK(a.points[0].freq_hz == 0.1 && a.points[29].freq_hz == 3.0);
+	/* the nearest point on a log scale: beyond the ends the end, between
+	 * two points the nearer by ratio (a geometric midpoint's lower side) */
+	CHECK(results_nearest_point(&a, 0.01) == 0 && results_nearest_point(&a, 50) == 29);
+	CHECK(results_nearest_point(&a, a.points[7].freq_hz) == 7);
+	CHECK(results_nearest_point(&a, sqrt(a.points[7].freq_hz * a.points[8].freq_hz) * 0.999) == 7);
+	CHECK(results_nearest_point(&a, sqrt(a.points[7].freq_hz * a.points[8].freq_hz) * 1.001) == 8);
+	CHECK(results_nearest_point(NULL, 1) == -1);
 	CHECK_NEAR(a.points[1].freq_hz / a.points[0].freq_hz,
 	           a.points[29].freq_hz / a.points[28].freq_hz, 1e-12, 0);
 	/* Metrics from the points as doc/output.md §1 defines them. */

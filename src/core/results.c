@@ -28,6 +28,22 @@ results_point_included(const zmp_point *p)
 	return p->state != ZMP_PT_SIMULATED || (p->settled && !p->spun);
 }
 
+int
+results_nearest_point(const zmp_vehicle_result *r, double f)
+{
+	double bd = INFINITY;
+	int best = -1, i;
+
+	for (i = 0; r != NULL && i < r->npoints; i++) {
+		double d = fabs(log(r->points[i].freq_hz / f));
+		if (d < bd) {
+			bd = d;
+			best = i;
+		}
+	}
+	return best;
+}
+
 double *
 zmp_metric_ptr(zmp_metrics *m, int i)
 {

@@ -160,6 +160,10 @@ void results_trace_free(zmp_trace *tr);
 /* Deep copy (points array duplicated); -1 on no memory. */
 int results_vehicle_copy(zmp_vehicle_result *dst, const zmp_vehicle_result *src);
 void results_vehicle_free(zmp_vehicle_result *r);
+/* The index of R's point whose frequency is nearest F (Hz) on a log scale,
+ * the first of equals; -1 when R is NULL or has no points.  For cursors
+ * and readouts over a grid. */
+int results_nearest_point(const zmp_vehicle_result *r, double f);
 
 /* Unwrap the phases over the grid (starting in (-180, 180] at the lowest
  * frequency) and compute the metrics from the points as they stand. */

@@ -182,21 +182,6 @@ family_plot(const tui *t, const zmp_vehicle_result *fam, int n, int phase, int y
 	}
 }
 
-static int
-nearest(const zmp_vehicle_result *r, double f)
-{
-	int best = -1;
-	double bd = INFINITY;
-	for (int i = 0; r && i < r->npoints; i++) {
-		double d = fabs(log(r->points[i].freq_hz / f));
-		if (d < bd) {
-			bd = d;
-			best = i;
-		}
-	}
-	return best;
-}
-
 static void
 draw_family_view(const tui *t, int y0, int x0, int h, int w)
 {
@@ -225,7 +210,7 @@ draw_family_view(const tui *t, int y0, int x0, int h, int w)
 	family_plot(t, fam, n, 1, y0 + 2 + h1, x0, ph - h1, w);
 	/* the readout at the cursor: each amplitude's gain there */
 	double f = tui_cursor_freq(t);
-	int i = nearest(&fam[0], f), used;
+	int i = results_nearest_point(&fam[0], f), used;
 	if (i < 0)
 		return;
 	used = snprintf(line, sizeof line, "%s %.3g Hz:", t->ascii ? "@" : "\xe2\x96\xb8",
@@ -326,7 +311,7 @@ crit_readout(const tui *t, const zmp_vehicle_result *const *r, int y, int x0, in
 	int used = 0;
 	line[0] = '\0';
 	for (int v = 0; v < 2; v++) {
-		int i = nearest(r[v], f);
+		int i = results_nearest_point(r[v], f);
 		char a[64], b[64];
 		if (i < 0)
 			continue;

@@ -241,21 +241,6 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	free(mpts);
 }
 
-static int
-nearest_point(const zmp_vehicle_result *r, double f)
-{
-	int best = -1;
-	double bd = INFINITY;
-	for (int i = 0; i < r->npoints; i++) {
-		double d = fabs(log(r->points[i].freq_hz / f));
-		if (d < bd) {
-			bd = d;
-			best = i;
-		}
-	}
-	return best;
-}
-
 static void
 draw_readout(const tui *t, int y, int x0, int w, int nlines)
 {
@@ -280,7 +265,7 @@ draw_readout(const tui *t, int y, int x0, int w, int nlines)
 	put_str(t, y, x0 + 1, w - 1, l1, pair_attr(t, PAIR_BASE));
 	if (nlines < 2 || !v->have_res)
 		return;
-	int j = nearest_point(&v->res, p->freq_hz);
+	int j = results_nearest_point(&v->res, p->freq_hz);
 	if (j < 0)
 		return;
 	const zmp_point *q = &v->res.points[j];
