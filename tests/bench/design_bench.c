@@ -7,32 +7,12 @@
 #include <string.h>
 #include <time.h>
 
+#include "benchtime.h"
 #include "core/config.h"
 #include "core/design.h"
 
-static double
-now_ms(void)
-{
-	struct timespec ts;
 
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
 
-static int
-cmp(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
-
-static double
-median(double *v, int n)
-{
-	qsort(v, (size_t)n, sizeof *v, cmp);
-	return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
 
 int
 main(int argc, char **argv)
@@ -54,29 +34,29 @@ main(int argc, char **argv)
 		return 2;
 	}
 	for (k = 0; k < runs; k++) {
-		double t0 = now_ms();
+		double t0 = bench_now_ms();
 		zmp_sensitivity *s = design_sensitivity(c, &ana, &err);
-		ms[k] = now_ms() - t0;
+		ms[k] = bench_now_ms() - t0;
 		nrows = s ? s->nrows : -1;
 		design_sensitivity_free(s);
 	}
 	printf("  design analyses (in process, -j 1, median of %d):\n", runs);
 	printf("    analytic sensitivity, %d keys x 2 steps   %9.2f ms   (target < 50 ms)\n",
-	       nrows, median(ms, runs));
+	       nrows, bench_median(ms, runs));
 	memset(&p, 0, sizeof p);
 	if (design_parse_objective(&p, "min:peak_gain_db", &err) != 0 ||
 	    design_parse_free(&p, c, "roll_stiffness=40000..150000", &err) != 0 ||
 	    design_parse_constraint(&p, "roll_freq_hz<=1.3", &err) != 0)
 		return fprintf(stderr, "design_bench: %s\n", err.msg), 1;
 	for (k = 0; k < runs; k++) {
-		double t0 = now_ms();
+		double t0 = bench_now_ms();
 		zmp_optimisation *o = design_optimise(c, &p, &full, NULL, &err);
-		ms[k] = now_ms() - t0;
+		ms[k] = bench_now_ms() - t0;
 		nev = o ? o->evaluations : -1;
 		design_optimisation_free(o);
 	}
 	printf("    one-key optimisation, %d full sweeps       %9.2f ms   (target < 2 s)\n", nev,
-	       median(ms, runs));
+	       bench_median(ms, runs));
 	/* the fit: the model at other values is the "measured" response */
 	t = config_dup(c);
 	design_set_si(t, keys[0], 81000, &err);
@@ -92,14 +72,14 @@ main(int argc, char **argv)
 	}
 	m = (zmp_frf){ r.npoints, f, re, im, coh };
 	for (k = 0; k < runs; k++) {
-		double t0 = now_ms();
+		double t0 = bench_now_ms();
 		zmp_fit *fit = design_fit(c, keys, 3, &m, &ana, NULL, &err);
-		ms[k] = now_ms() - t0;
+		ms[k] = bench_now_ms() - t0;
 		nit = fit ? fit->iterations : -1;
 		design_fit_free(fit);
 	}
 	printf("    three-key fit, %d iterations              %9.2f ms   (target < 5 s)\n", nit,
-	       median(ms, runs));
+	       bench_median(ms, runs));
 	results_vehicle_free(&r);
 	config_free(t);
 	config_free(c);

@@ -6,26 +6,12 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "benchtime.h"
 #include "core/config.h"
 #include "core/measured.h"
 #include "core/sweep.h"
 
-static double
-now_ms(void)
-{
-	struct timespec ts;
 
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
-
-static int
-cmp(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
 
 int
 main(int argc, char **argv)
@@ -36,7 +22,7 @@ main(int argc, char **argv)
 	zmp_sweep *s;
 	zmp_vehicle_result r;
 	zmp_measured m;
-	double *ms, *f;
+	double *ms, *f, med;
 
 	if (argc < 3 || runs < 1) {
 		fputs("usage: measured_bench CFG LOG [RUNS]\n", stderr);
@@ -55,22 +41,22 @@ main(int argc, char **argv)
 	for (i = 0; i < r.npoints; i++)
 		f[i] = r.points[i].freq_hz;
 	for (k = 0; k < runs; k++) {
-		double t0 = now_ms();
+		double t0 = bench_now_ms();
 		if (measured_analyse(argv[2], config_vehicle(c), config_test(c), f, r.npoints,
 		                     &m, &err) != 0) {
 			fprintf(stderr, "measured_bench: %s\n", err.msg);
 			return 2;
 		}
-		ms[k] = now_ms() - t0;
+		ms[k] = bench_now_ms() - t0;
 		if (k + 1 < runs)
 			measured_free(&m);
 	}
-	qsort(ms, (size_t)runs, sizeof *ms, cmp);
+	med = bench_median(ms, runs);
 	printf("  measured log, in process (measured_analyse: read, eq. 3, Welch H1):\n"
 	       "    %zu samples (%.6g s at %.6g Hz), %d points, %d segments of %.6g s: "
 	       "median %.2f ms over %d runs (target < 50 ms)\n",
 	       m.samples, m.duration_s, 1 / m.dt, m.npoints, m.segments,
-	       (double)m.seglen * m.dt, ms[runs / 2], runs);
+	       (double)m.seglen * m.dt, med, runs);
 	measured_free(&m);
 	results_vehicle_free(&r);
 	sweep_free(s);

@@ -12,24 +12,11 @@
 #include <sys/mman.h>
 #include <time.h>
 
+#include "benchtime.h"
+
 #define ROUNDS 21
 
-static double
-now_us(void)
-{
-	struct timespec t;
 
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
-}
-
-static int
-cmp(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
 
 /* us a page to write one byte of each of N fresh pages */
 static double
@@ -40,13 +27,13 @@ round_us(long n)
 	double t0, t1;
 	long i;
 
-	t0 = now_us();
+	t0 = (bench_now_ms() * 1e3);
 	p = mmap(NULL, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
 	if (p == MAP_FAILED)
 		return -1;
 	for (i = 0; i < n; i++)
 		p[i * 4096] = 1;
-	t1 = now_us();
+	t1 = (bench_now_ms() * 1e3);
 	munmap((void *)p, len);
 	return (t1 - t0) / n;
 }
@@ -69,7 +56,6 @@ main(int argc, char **argv)
 			return 1;
 		}
 	}
-	qsort(touch, ROUNDS, sizeof touch[0], cmp);
-	printf("%.2f\n", touch[ROUNDS / 2]);
+	printf("%.2f\n", bench_median(touch, ROUNDS));
 	return 0;
 }

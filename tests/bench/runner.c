@@ -16,25 +16,12 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "benchtime.h"
+
 #define MAXCMD 32
 #define MAXARG 64
 
-static double
-now(void)
-{
-	struct timespec t;
 
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return t.tv_sec + t.tv_nsec * 1e-9;
-}
-
-static int
-cmp(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
 
 int
 main(int argc, char **argv)
@@ -61,7 +48,7 @@ main(int argc, char **argv)
 		for (k = 0; k < m; k++) {
 			struct rusage ru;
 			int st;
-			double t0 = now();
+			double t0 = bench_now_ms();
 			pid_t p = fork();
 			if (p == 0) {
 				int fd = open("/dev/null", O_WRONLY);
@@ -72,7 +59,7 @@ main(int argc, char **argv)
 			}
 			if (p < 0 || wait4(p, &st, 0, &ru) < 0)
 				return 1;
-			wall[k * n + i] = now() - t0;
+			wall[k * n + i] = bench_now_ms() - t0;
 			cpu[k] += ru.ru_utime.tv_sec + ru.ru_utime.tv_usec * 1e-6 +
 			          ru.ru_stime.tv_sec + ru.ru_stime.tv_usec * 1e-6;
 			flt[k] += (double)ru.ru_minflt + (double)ru.ru_majflt;
@@ -82,8 +69,8 @@ main(int argc, char **argv)
 			}
 		}
 	for (k = 0; k < m; k++) {
-		qsort(wall + k * n, n, sizeof *wall, cmp);
-		printf("%.4f %.4f %.1f\n", wall[k * n + n / 2] * 1e3, cpu[k] / n * 1e3, flt[k] / n);
+		printf("%.4f %.4f %.1f\n", bench_median(wall + k * n, n), cpu[k] / n * 1e3,
+		       flt[k] / n);
 	}
 	free(wall);
 	return 0;

@@ -8,30 +8,16 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "benchtime.h"
 #include "core/config.h"
 #include "core/sweep.h"
 
-static double
-now_ms(void)
-{
-	struct timespec ts;
 
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
-
-static int
-cmp(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
 
 static int
 one(const zmp_vehicle *v, zmp_test t, int runs, const char *label)
 {
-	double *ms = calloc(runs, sizeof *ms);
+	double *ms = calloc(runs, sizeof *ms), med;
 	long evals = 0, steps = 0;
 	int k, i, n = 0;
 
@@ -40,7 +26,7 @@ one(const zmp_vehicle *v, zmp_test t, int runs, const char *label)
 	for (k = 0; k < runs; k++) {
 		zmp_err err;
 		zmp_vehicle_result r;
-		double t0 = now_ms();
+		double t0 = bench_now_ms();
 		zmp_sweep *s = sweep_new(v, &t, NULL, &err);
 		if (s == NULL || sweep_run(s, 1, &err) != 0) {
 			fprintf(stderr, "sweep_bench: %s\n", err.msg);
@@ -48,7 +34,7 @@ one(const zmp_vehicle *v, zmp_test t, int runs, const char *label)
 			free(ms);
 			return 1;
 		}
-		ms[k] = now_ms() - t0;
+		ms[k] = bench_now_ms() - t0;
 		if (k == 0 && sweep_snapshot(s, &r) == 0) {
 			n = r.npoints;
 			for (i = 0; i < r.npoints; i++) {
@@ -59,10 +45,10 @@ one(const zmp_vehicle *v, zmp_test t, int runs, const char *label)
 		}
 		sweep_free(s);
 	}
-	qsort(ms, runs, sizeof *ms, cmp);
+	med = bench_median(ms, runs);
 	printf("  %-34s %9.3f ms median  %8.1f evals/point  %8.1f steps/point  %6.0f ns/eval\n",
-	       label, ms[runs / 2], n ? (double)evals / n : 0, n ? (double)steps / n : 0,
-	       evals ? ms[runs / 2] * 1e6 / evals : 0);
+	       label, med, n ? (double)evals / n : 0, n ? (double)steps / n : 0,
+	       evals ? med * 1e6 / evals : 0);
 	free(ms);
 	return 0;
 }
