@@ -136,7 +136,7 @@ check_PROGRAMS = \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
 	tests/test_chirp
-TEST_CORE = tests/check.h tests/example_vehicle.h
+TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
 tests_test_config_SOURCES = tests/test_config.c $(TEST_CORE)
@@ -172,14 +172,14 @@ tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 tests_test_csvlog_SOURCES = tests/test_csvlog.c tests/check.h
 tests_test_csvlog_LDADD = $(CORE_LIBS)
-tests_test_welch_SOURCES = tests/test_welch.c tests/check.h
+tests_test_welch_SOURCES = tests/test_welch.c tests/check.h tests/testrng.h
 tests_test_welch_LDADD = $(CORE_LIBS)
 # the measured-log tests' stand-in vehicle: a log made by simulating the
 # model; built by make check before the tests, but not one (TESTS runs every
 # check_PROGRAM)
 EXTRA_PROGRAMS = tests/mklog
 check_SCRIPTS = tests/mklog$(EXEEXT)
-tests_mklog_SOURCES = tests/mklog.c
+tests_mklog_SOURCES = tests/mklog.c tests/testrng.h
 tests_mklog_LDADD = $(CORE_LIBS)
 check_PROGRAMS += tests/test_design
 tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)

@@ -37,6 +37,7 @@
 #include "core/model.h"
 #include "core/vehicle.h"
 #include "core/zmp.h"
+#include "testrng.h"
 
 #define NSINES 600
 #define SUBSTEPS 4     /* RK4 steps a sample: h |lambda| < 0.03 at 100 Hz */
@@ -60,21 +61,6 @@ typedef struct steer {
 } steer;
 
 static uint64_t rng = 0x9E3779B97F4A7C15ull;
-
-static double
-uniform01(void)
-{
-	rng ^= rng >> 12;
-	rng ^= rng << 25;
-	rng ^= rng >> 27;
-	return ((double)((rng * 2685821657736338717ull) >> 11) + 0.5) / 9007199254740992.0;
-}
-
-static double
-gauss(void)
-{
-	return sqrt(-2 * log(uniform01())) * cos(2 * M_PI * uniform01());
-}
 
 /* Road-wheel steer at time T. */
 static double
@@ -223,9 +209,9 @@ sample(FILE *f, const opts *o, const zmp_model *m, const zmp_body *b, double rat
 		return -1;
 	fprintf(f, "%.6f, %.10g", t, delta * sc * (o->handwheel ? ratio : 1));
 	for (int w = 0; o->loads && w < ZMP_NWHEELS; w++)
-		fprintf(f, ", %.10g", k.Fz[w] + n * 10 * gauss());
+		fprintf(f, ", %.10g", k.Fz[w] + n * 10 * test_gauss(&rng));
 	if (o->y_zmp) {
-		fprintf(f, ", %.10g\n", (y + n * 1e-3 * gauss()) * 1e3);
+		fprintf(f, ", %.10g\n", (y + n * 1e-3 * test_gauss(&rng)) * 1e3);
 		return 0;
 	}
 	ay = k.a_Gy;
@@ -233,10 +219,10 @@ sample(FILE *f, const opts *o, const zmp_model *m, const zmp_body *b, double rat
 		double d = k.phi_r - k.phi_t;
 		ay = (ay + ZMP_G * sin(k.phi_t)) * cos(d) + (k.a_Gz + ZMP_G * cos(k.phi_t)) * sin(d);
 	}
-	ay += n * 0.01 * gauss();
-	fprintf(f, ", %.10g, %.10g, %.10g, %.10g", (k.phi_r + n * 0.01 * M_PI / 180 * gauss()) * sc,
-	        (k.p + n * 0.05 * M_PI / 180 * gauss()) * sc,
-	        (k.r + n * 0.05 * M_PI / 180 * gauss()) * sc, o->ay_in_g ? ay / ZMP_G : ay);
+	ay += n * 0.01 * test_gauss(&rng);
+	fprintf(f, ", %.10g, %.10g, %.10g, %.10g", (k.phi_r + n * 0.01 * M_PI / 180 * test_gauss(&rng)) * sc,
+	        (k.p + n * 0.05 * M_PI / 180 * test_gauss(&rng)) * sc,
+	        (k.r + n * 0.05 * M_PI / 180 * test_gauss(&rng)) * sc, o->ay_in_g ? ay / ZMP_G : ay);
 	if (o->accel)
 		fprintf(f, ", %.10g, %.10g", k.pdot * sc, k.rdot * sc);
 	fputc('\n', f);
@@ -286,8 +272,8 @@ main(int argc, char **argv)
 	s.amp = o.rms_deg * M_PI / 180 * sqrt(2.0);
 	s.a = o.rms_deg * M_PI / 180 * sqrt(2.0 / NSINES);
 	for (j = 0; j < NSINES; j++) {
-		s.f[j] = fmin + (fmax - fmin) * uniform01();
-		s.ph[j] = 2 * M_PI * uniform01();
+		s.f[j] = fmin + (fmax - fmin) * test_uniform01(&rng);
+		s.ph[j] = 2 * M_PI * test_uniform01(&rng);
 	}
 	f = fopen(o.out, "w");
 	if (f == NULL) {

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "testrng.h"
 #include "core/config.h"
 #include "core/design.h"
 
@@ -229,19 +230,6 @@ test_start_outside(void)
 	CHECK_STR_CONTAINS(err.msg, "outside the bounds");
 }
 
-/* Gaussian deviates from a fixed xorshift generator (reproducible). */
-static double
-gauss(uint64_t *s)
-{
-	double u1, u2;
-
-	*s ^= *s << 13, *s ^= *s >> 7, *s ^= *s << 17;
-	u1 = ((*s >> 11) + 0.5) / 9007199254740992.0;
-	*s ^= *s << 13, *s ^= *s >> 7, *s ^= *s << 17;
-	u2 = ((*s >> 11) + 0.5) / 9007199254740992.0;
-	return sqrt(-2 * log(u1)) * cos(2 * M_PI * u2);
-}
-
 /* The truck with known roll_stiffness, roll_damping and
  * cornering_stiffness_rear: its analytic response plus 1 % noise is the
  * "measured" one; the fit from the baseline's values recovers each within
@@ -271,8 +259,8 @@ test_fit(void)
 		scale += hypot(r.points[i].lin_re, r.points[i].lin_im) / n;
 	for (i = 0; i < n; i++) {
 		f[i] = r.points[i].freq_hz;
-		re[i] = r.points[i].lin_re + 0.01 * scale * gauss(&seed);
-		im[i] = r.points[i].lin_im + 0.01 * scale * gauss(&seed);
+		re[i] = r.points[i].lin_re + 0.01 * scale * test_gauss(&seed);
+		im[i] = r.points[i].lin_im + 0.01 * scale * test_gauss(&seed);
 		coh[i] = 0.95;
 	}
 	results_vehicle_free(&r);

@@ -8,20 +8,13 @@
 
 #include "check.h"
 #include "core/welch.h"
+#include "testrng.h"
 
 #define PI 3.14159265358979323846
 
-/* xorshift64* and Box-Muller: a reproducible white Gaussian sequence */
+/* a reproducible white Gaussian sequence (testrng.h), both Box-Muller
+ * branches */
 static uint64_t rng = 88172645463325252ull;
-
-static double
-uniform01(void)
-{
-	rng ^= rng >> 12;
-	rng ^= rng << 25;
-	rng ^= rng >> 27;
-	return ((double)((rng * 2685821657736338717ull) >> 11) + 0.5) / 9007199254740992.0;
-}
 
 static double
 gauss(void)
@@ -34,8 +27,8 @@ gauss(void)
 		have = 0;
 		return spare;
 	}
-	r = sqrt(-2 * log(uniform01()));
-	a = 2 * PI * uniform01();
+	r = sqrt(-2 * log(test_uniform01(&rng)));
+	a = 2 * PI * test_uniform01(&rng);
 	spare = r * sin(a);
 	have = 1;
 	return r * cos(a);
