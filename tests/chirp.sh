@@ -17,19 +17,6 @@ if ! have python3; then
 	exit 77
 fi
 
-pycheck() {
-	python3 - "$2" >"$T/chk" 2>"$T/chk.err" <<PYEOF
-import json, math, sys
-d = json.load(open(sys.argv[1]))
-def say(ok, what): print(("ok " if ok else "FAIL ") + what)
-$3
-PYEOF
-	if [ ! -s "$T/chk" ]; then
-		fail "$1: the checker printed nothing"; show "$T/chk.err"; return 0
-	fi
-	tally "$1" "$T/chk"
-}
-
 # ---- JSON: the test block, coherence, accuracy ---------------------------
 for cfg in "$U" "$L"; do
 	n=${cfg##*/}

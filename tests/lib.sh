@@ -163,6 +163,19 @@ tally() {
 	return 0
 }
 
+# pycheck DESC FILE PROGRAM: PROGRAM (python, JSON FILE read as d, with
+# json, math and sys imported) prints "ok ..." or "FAIL ..." lines through
+# say(OK, WHAT); each line is a check (tally).  Needs python3.
+pycheck() {
+	python3 - "$2" >"$T/chk" 2>"$T/chk.err" <<PYEOF
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+def say(ok, what): print(("ok " if ok else "FAIL ") + what)
+$3
+PYEOF
+	tally "$1" "$T/chk"
+}
+
 finish() {
 	echo "$me: $nchecks checks, $nfailed failed"
 	[ "$nfailed" -eq 0 ] || exit 1

@@ -17,23 +17,6 @@ if ! have python3; then
 	exit 77
 fi
 
-# pycheck DESC FILE PROGRAM: PROGRAM (python, reads JSON FILE as d) prints
-# "ok ..." or "FAIL ..." lines.
-pycheck() {
-	python3 - "$2" >"$T/chk" 2>"$T/chk.err" <<PYEOF
-import json, math, sys
-d = json.load(open(sys.argv[1]))
-def say(ok, what): print(("ok " if ok else "FAIL ") + what)
-$3
-PYEOF
-	if [ ! -s "$T/chk" ]; then
-		fail "$1: the checker printed nothing"; show "$T/chk.err"; return 0
-	fi
-	while IFS= read -r _l; do
-		case $_l in ok*) pass ;; *) fail "$1: ${_l#FAIL }" ;; esac
-	done <"$T/chk"
-}
-
 # 1. [tyre] keys with model = yawroll: accepted, validated, unused.
 cat >"$T/ty.cfg" <<CFG
 include = $U
