@@ -103,15 +103,20 @@ gp_epilogue(FILE *fp)
 	      "}\n", fp);
 }
 
-/* set title '<line 1>'."\n".'<line 2>' */
+/* CMD '<line 1>'."\n".'<line 2>'."\n".'<line 3>' (a title of up to three
+ * lines; L2, L3 NULL or "" for fewer) */
 static void
-gp_title(FILE *fp, const char *cmd, const char *l1, const char *l2)
+gp_title(FILE *fp, const char *cmd, const char *l1, const char *l2, const char *l3)
 {
 	fprintf(fp, "%s ", cmd);
 	gp_put_string(fp, l1);
 	if (l2 && *l2) {
 		fputs(".\"\\n\".", fp);
 		gp_put_string(fp, l2);
+	}
+	if (l3 && *l3) {
+		fputs(".\"\\n\".", fp);
+		gp_put_string(fp, l3);
 	}
 	fputc('\n', fp);
 }
@@ -224,7 +229,7 @@ ex_write_bode(ex *x, int phase)
 	        "Rollover propensity: gain of y_zmp / steer");
 	vehicles_line(l1, sizeof l1, r);
 	conditions_line(l2, sizeof l2, r);
-	gp_title(fp, "", l1, l2);
+	gp_title(fp, "", l1, l2, NULL);
 	fputs("set xlabel 'frequency, Hz'\n", fp);
 	fprintf(fp, "set ylabel '%s'\n", phase ? "phase of y_zmp re steer, deg"
 	                                     : "gain |y_zmp / steer|, dB re 1 m/rad");
@@ -306,7 +311,7 @@ ex_write_delta_plot(ex *x)
 	         d->metrics.dc_gain_db, d->metrics.notch_gain_db,
 	         r->baseline.metrics.notch_freq_hz, r->variant.metrics.notch_freq_hz);
 	fputs("set title 'Gain difference, variant - baseline'.\"\\n\".", fp);
-	gp_title(fp, "", l1, l2);
+	gp_title(fp, "", l1, l2, NULL);
 	fputs("set xlabel 'frequency, Hz'\nset ylabel 'delta gain, dB (variant - baseline)'\n", fp);
 	fprintf(fp, "set logscale x\nset xrange [%s:%s]\nset format x '%%g'\n",
 	        gp_n(d->points[0].freq_hz).s, gp_n(d->points[d->npoints - 1].freq_hz).s);
@@ -361,13 +366,8 @@ trace_title(FILE *fp, const zmp_results *r, const zmp_trace *bt, const zmp_trace
 		         100 * ex_trace_peak(vt) / vt->half_track);
 	}
 	/* fixed margins: the four panels line up whatever their keys */
-	fputs("set multiplot layout 4,1 margins 0.09,0.97,0.06,0.88 spacing 0,0.045 title ", fp);
-	gp_put_string(fp, head);
-	fputs(".\"\\n\".", fp);
-	gp_put_string(fp, l1);
-	fputs(".\"\\n\".", fp);
-	gp_put_string(fp, l2);
-	fputc('\n', fp);
+	gp_title(fp, "set multiplot layout 4,1 margins 0.09,0.97,0.06,0.88 spacing 0,0.045 title",
+	         head, l1, l2);
 }
 
 /* Panel K's key and y range: the vehicles' key once, above the panels; the
@@ -488,13 +488,8 @@ ex_write_manoeuvre_plot(ex *x)
 	snprintf(l2, sizeof l2, "vertical lines: first wheel lift (either criterion)%s",
 	         s->m[0].linear_tyres ? "; linear tyres never saturate: lift results are an "
 	                                "upper bound on severity" : "");
-	fputs("set multiplot layout 3,1 margins 0.09,0.97,0.07,0.87 spacing 0,0.05 title ", fp);
-	gp_put_string(fp, head);
-	fputs(".\"\\n\".", fp);
-	gp_put_string(fp, l1);
-	fputs(".\"\\n\".", fp);
-	gp_put_string(fp, l2);
-	fputc('\n', fp);
+	gp_title(fp, "set multiplot layout 3,1 margins 0.09,0.97,0.07,0.87 spacing 0,0.05 title",
+	         head, l1, l2);
 	fputs("set grid xtics ytics lc rgb '#d8d8d8'\n", fp);
 	fprintf(fp, "half_track = %s\n", gp_n(s->m[0].half_track).s);
 	for (v = 0; v < nv; v++)
