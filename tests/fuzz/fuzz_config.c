@@ -27,6 +27,7 @@
 #include <unistd.h>
 
 #include "core/config.h"
+#include "core/config_int.h"   /* the key tables' sizes: MAXKEYS */
 #include "core/sweep.h"
 
 #ifndef ZMP_SRCDIR
@@ -35,7 +36,9 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-#define MAXKEYS (18 + 6 * ZMP_MAX_PAYLOADS + 10)
+/* config_nkeys() at its most: every section's keys and every payload's
+ * (from the key tables, so a new key cannot outgrow it) */
+#define MAXKEYS (NVKEYS + NYKEYS + NTKEYS + NLKEYS + NMKEYS + NPKEYS * ZMP_MAX_PAYLOADS)
 
 typedef struct snap {
 	int n;
