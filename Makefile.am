@@ -186,7 +186,7 @@ tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
-	tests/export.sh \
+	tests/export.sh tests/full_disk.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
 	tests/study_parallel.sh tests/study_slurm.sh \

@@ -284,7 +284,29 @@ SH
 chmod +x "$T/badgp"
 ZMPTUI_GNUPLOT=$T/badgp expect_exit 1 Z --batch --load "$U" --export broken
 grep_err "this gnuplot is broken" "gnuplot's stderr reported"
-check "broken gnuplot: scripts still written" [ -s broken/gain.gp ]
+grep_err "broken: rendering failed, nothing written" "the message names the folder"
+check "broken gnuplot: the folder appears whole or not at all (not at all)" [ ! -e broken ]
+check "broken gnuplot: no temporary folder left" sh -c '! ls -d broken.tmp* 2>/dev/null'
 check "broken gnuplot: nothing on stdout" [ ! -s "$T/out" ]
+# ... and over an existing export with --force, the old one stays as it was
+ZMPTUI_GNUPLOT= expect_exit 0 Z --batch --load "$U" --export keep
+cksum keep/* >"$T/keep.before"
+ZMPTUI_GNUPLOT=$T/badgp expect_exit 1 Z --batch --load "$U" --variant "$L" --export keep --force
+cksum keep/* >"$T/keep.after"
+check "broken gnuplot with --force: the old export is untouched" cmp -s "$T/keep.before" "$T/keep.after"
+
+# a temporary folder a killed export left behind (no process holds its lock)
+# is removed by the next export of the same folder; a live one's is not
+mkdir stale.tmpAAAAAA && : >stale.tmpAAAAAA/.lock && : >stale.tmpAAAAAA/gain.gp
+mkdir stale.tmpBBBBBB && : >stale.tmpBBBBBB/.lock
+(exec 9>stale.tmpBBBBBB/.lock; flock 9; sleep 30) &
+holder=$!
+sleep 0.3
+ZMPTUI_GNUPLOT= expect_exit 0 Z --batch --load "$U" --export stale
+check "a killed export's temporary folder is removed by the next export" [ ! -e stale.tmpAAAAAA ]
+check "a running export's temporary folder is left alone" [ -d stale.tmpBBBBBB ]
+check "the export itself holds no lock file" [ ! -e stale/.lock ]
+kill "$holder" 2>/dev/null
+wait "$holder" 2>/dev/null
 
 finish

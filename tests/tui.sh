@@ -333,8 +333,7 @@ rm -f "$STATE"/recover-*
 # ---- 11. :export runs in the background; refusals; :export! ---------------------
 # A gnuplot that takes a second per run, so the export is still running when
 # the next key arrives: the designer must answer it meanwhile.  Without
-# gnuplot the stand-in only sleeps (rendering then fails, scripts and data
-# are written all the same).
+# gnuplot the stand-in only sleeps and fails (the export then fails whole).
 {
 	echo '#!/bin/sh'
 	echo 'sleep 1'

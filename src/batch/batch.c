@@ -97,11 +97,6 @@ trace_vehicle(zmp_sweep *s, const zmp_config *c, double f, zmp_trace *out, zmp_e
 static int
 report_export(const struct export_report *rep)
 {
-	if (rep->render_failed) {
-		fprintf(stderr, "zmptui: %s: scripts and data written, rendering failed: %s\n",
-		        rep->dir, rep->note);
-		return 1;
-	}
 	if (rep->note[0])
 		fprintf(stderr, "zmptui: %s: %s\n", rep->dir, rep->note);
 	return 0;
@@ -197,8 +192,12 @@ batch_export(const zmp_batch_options *o, const zmp_config *base, const zmp_confi
 	eo.render = 1;
 	eo.config[0] = base;   /* baseline.cfg, variant.cfg: the values used */
 	eo.config[1] = var;
-	if (export_write(&eo, res, bt, vt, &rep, err) != 0)
-		return fail(err);   /* exit 1 prints nothing (doc/output.md §2) */
+	if (export_write(&eo, res, bt, vt, &rep, err) != 0) {
+		/* a refusal is exit 2; a failure while the folder was being written
+		 * (a full disk, gnuplot) is the export's own, exit 1 (doc/output.md §2) */
+		fail(err);
+		return rep.began ? 1 : 2;
+	}
 	return report_export(&rep);
 }
 

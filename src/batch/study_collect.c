@@ -347,9 +347,9 @@ write_exports(const study_options *o, const collected *c)
 	sc.metrics = c->metrics;
 	zmp_err_clear(&err);
 	rc = study_export_write(&eo, &sc, note, sizeof note, &err);
-	if (rc < 0) {
+	if (rc != 0) {   /* refused (exit 2), or failed while written (exit 1) */
 		fprintf(stderr, "zmptui: %s\n", err.msg);
-		return 2;
+		return rc < 0 ? 2 : 1;
 	}
 	if (note[0])
 		fprintf(stderr, "zmptui: %s: %s\n", o->export_dir, note);

@@ -27,7 +27,8 @@ ex_open(ex *x, const char *name)
 	snprintf(p, sizeof p, "%s/%s", x->tmp, name);
 	fp = fopen(p, "w");
 	if (fp == NULL) {
-		zmp_err_set(&x->err, ZMP_ESYSTEM, "%s: %s", p, strerror(errno));
+		zmp_err_set(&x->err, ZMP_ESYSTEM, "%s/%s: cannot write: %s", x->dir, name,
+		            strerror(errno));
 		x->failed = 1;
 	}
 	return fp;
@@ -36,16 +37,23 @@ ex_open(ex *x, const char *name)
 void
 ex_close(ex *x, FILE *fp, const char *name)
 {
-	int bad;
+	int bad, e = 0;
 
 	if (fp == NULL)
 		return;
+	/* the first failure's errno: a full disk shows at the flush or the sync,
+	 * and what fclose does next may change errno */
+	errno = 0;
 	bad = fflush(fp) != 0 || ferror(fp) || fsync(fileno(fp)) != 0;
-	if (fclose(fp) != 0)
+	if (bad)
+		e = errno ? errno : EIO;
+	if (fclose(fp) != 0 && !bad) {
 		bad = 1;
+		e = errno ? errno : EIO;
+	}
 	if (bad && !x->failed) {
-		zmp_err_set(&x->err, ZMP_ESYSTEM, "%s/%s: write error: %s", x->tmp, name,
-		            strerror(errno));
+		zmp_err_set(&x->err, ZMP_ESYSTEM, "%s/%s: cannot write: %s", x->dir, name,
+		            strerror(e));
 		x->failed = 1;
 	}
 	if (!bad)
@@ -184,8 +192,10 @@ ex_write_results(ex *x, const char *file, zmp_format fmt)
 
 	if (fp == NULL)
 		return;
+	errno = 0;
 	if (report_results(fp, fmt, x->r) != 0 && !x->failed) {
-		zmp_err_set(&x->err, ZMP_ESYSTEM, "%s/%s: write error", x->tmp, file);
+		zmp_err_set(&x->err, ZMP_ESYSTEM, "%s/%s: cannot write: %s", x->dir, file,
+		            strerror(errno ? errno : EIO));
 		x->failed = 1;
 	}
 	ex_close(x, fp, file);

@@ -7,25 +7,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-
-/* The temporary folder beside PATH, with the permissions of any new folder. */
-static int
-make_tmp(ex *x, const char *dir, const char *path, zmp_err *err)
-{
-	mode_t um;
-
-	snprintf(x->tmp, sizeof x->tmp, "%s.tmpXXXXXX", path);
-	if (mkdtemp(x->tmp) == NULL)
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot create %s: %s", dir, x->tmp,
-		                   strerror(errno));
-	/* mkdtemp makes it 0700; the export should look like any new folder.
-	 * umask() can only be read by setting it: set it straight back. */
-	um = umask(022);
-	umask(um);
-	chmod(x->tmp, 0777 & ~um);
-	return 0;
-}
 
 /* Every file into X->tmp, stopping at the first failure; STEMS gets the
  * scripts to render.  Returns how many. */
@@ -114,8 +95,9 @@ export_write(const export_options *o, const zmp_results *r, const zmp_trace *bas
 	x.cfg[1] = o->config[1];
 	x.bt = base_trace && base_trace->n > 0 ? base_trace : NULL;
 	x.vt = x.bt && r->has_variant && var_trace && var_trace->n > 0 ? var_trace : NULL;
-	if (make_tmp(&x, o->dir, path, err) != 0)
+	if (ex_make_tmp(&x, o->dir, path, err) != 0)
 		return -1;
+	rep->began = 1;   /* from here a failure is the export's (exit 1) */
 
 	/* numbers in the C locale whatever the designer's LC_NUMERIC (the
 	 * summaries' and titles' short formats; report/number.h sees to its
@@ -131,18 +113,23 @@ export_write(const export_options *o, const zmp_results *r, const zmp_trace *bas
 	if (x.failed) {
 		if (err)
 			*err = x.err;
-		ex_rm_tree(x.tmp);
+		ex_abort_tmp(&x);
 		return -1;
 	}
-	if (o->render)
-		ex_render(o, &x, stems, nstems, rep);
-	else {
+	if (o->render) {
+		if (ex_render(o, &x, stems, nstems, rep, err) != 0) {
+			ex_abort_tmp(&x);
+			return -1;
+		}
+	} else {
 		rep->gnuplot_missing = 1;
 		ex_note_add(rep, "not rendered; ");
 		ex_how_to_render(rep, o->dir);
 	}
-	if (ex_commit(&x, o->dir, path, parent, o->force, err) != 0) {
-		ex_rm_tree(x.tmp);
+	/* on disk, then in place: the folder appears whole or not at all */
+	if (ex_seal_tmp(&x, err) != 0 ||
+	    ex_commit(&x, o->dir, path, parent, o->force, err) != 0) {
+		ex_abort_tmp(&x);
 		return -1;
 	}
 	snprintf(rep->dir, sizeof rep->dir, "%s", path);

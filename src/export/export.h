@@ -61,8 +61,7 @@
  *     if (export_write(&o, &results, &bt, has_var ? &vt : NULL, &rep, &e) < 0)
  *             show e.msg (nothing was written)
  *     else
- *             show rep.note if non-empty (rep.render_failed: as an error),
- *             else "exported to DIR (png svg pdf)"
+ *             show rep.note if non-empty, else "exported to DIR (png svg pdf)"
  * with RESULTS a snapshot of both sweeps and their delta (results_delta), and
  * the trace at the frequency the trace view shows (default: the baseline's
  * metrics.critical_freq_hz).  Points still at the analytic preview are
@@ -97,7 +96,11 @@ typedef struct export_report {
 	char dir[4096];          /* the folder written */
 	int nfiles;              /* files in it */
 	int rendered;            /* images written by gnuplot */
-	int render_failed;       /* gnuplot ran and failed: NOTE has its words */
+	int began;               /* the folder was being written when it failed: the
+	                            failure is the export's own (batch exit 1), not a
+	                            refusal (exit 2) */
+	int render_failed;       /* gnuplot ran and failed: NOTE has its words (the
+	                            export then fails: nothing is put in place) */
 	int gnuplot_missing;     /* not found (or switched off): NOTE says how to render */
 	char formats[32];        /* the image formats written: "png svg pdf" */
 	char note[4096];         /* for a person, "" when there is nothing to say */
@@ -111,10 +114,11 @@ int export_check_target(const char *dir, int force, zmp_err *err);
 
 /* Write the export of R (baseline, variant if R->has_variant, delta) and
  * the traces (BASE_TRACE may be NULL: no trace.gp; VAR_TRACE NULL: the
- * baseline's only) to O->dir.  Returns 0 when the folder is in place (REP
- * says what was rendered; a gnuplot failure is REP->render_failed, the
- * scripts and data being written all the same), -1 when nothing was written
- * (ERR says why; an existing DIR is untouched). */
+ * baseline's only) to O->dir.  Returns 0 when the folder is in place, whole
+ * (REP says what was rendered, or why nothing was: no gnuplot), -1 when
+ * nothing was put in place (ERR names the file and why; an existing DIR is
+ * untouched; REP->began tells a failure while writing, the disk full or
+ * gnuplot failing or leaving an image torn, from a refusal). */
 int export_write(const export_options *o, const zmp_results *r,
                  const zmp_trace *base_trace, const zmp_trace *var_trace,
                  export_report *rep, zmp_err *err);

@@ -34,6 +34,8 @@
 /* One export in the making. */
 typedef struct ex {
 	char tmp[PATH_MAX + 16]; /* the temporary folder everything goes into */
+	const char *dir;         /* the folder as the user named it, for messages */
+	int lockfd;              /* TMP/.lock, held (flock) while the export is made */
 	const zmp_results *r;
 	const zmp_trace *bt, *vt;
 	const struct zmp_config *cfg[2];   /* the parameters used, or NULL */
@@ -54,6 +56,16 @@ int ex_check_paths(const char *dir, const char *path, const char *parent, int fo
 /* Remove a folder this module made (or renamed aside), without following
  * symbolic links in it. */
 void ex_rm_tree(const char *path);
+/* The temporary folder PATH.tmpXXXXXX into X->tmp (X->dir = DIR for
+ * messages), with the permissions of any new folder and TMP/.lock held, so a
+ * later export of the same PATH can tell it from one a killed process left
+ * behind: those (unlocked) are removed here first.  0 or -1 (ERR). */
+int ex_make_tmp(ex *x, const char *dir, const char *path, zmp_err *err);
+/* Give up X->tmp: release its lock and remove it. */
+void ex_abort_tmp(ex *x);
+/* Every file of X->tmp to disk (fsync), the lock file gone: the folder as it
+ * will stand.  0 or -1 (ERR names the file). */
+int ex_seal_tmp(ex *x, zmp_err *err);
 /* Rename X->tmp into place as PATH (checked again: the folder may have
  * changed while we wrote).  0 or -1 (ERR; X->tmp is left to the caller). */
 int ex_commit(ex *x, const char *dir, const char *path, const char *parent, int force,
@@ -129,8 +141,13 @@ void ex_params_table(ex *x, FILE *fp, int md);
 void ex_note_add(export_report *rep, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 void ex_how_to_render(export_report *rep, const char *dir);
-/* Run gnuplot over STEMS (each STEM.gp) in X->tmp; REP says what came of it. */
-void ex_render(const export_options *o, ex *x, const char *const *stems, int nstems,
-               export_report *rep);
+/* Run gnuplot over STEMS (each STEM.gp) in X->tmp and check that every
+ * image it was to write is there and whole (PNG ends with its IEND chunk,
+ * PDF with %%EOF, SVG with </svg>).  0 when rendered or when there is
+ * nothing to render with (REP says which); -1 when gnuplot failed or left
+ * a file missing or torn (ERR names the file and why; REP->note has
+ * gnuplot's words). */
+int ex_render(const export_options *o, ex *x, const char *const *stems, int nstems,
+              export_report *rep, zmp_err *err);
 
 #endif

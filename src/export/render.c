@@ -1,10 +1,14 @@
 /* render.c - running gnuplot over the export's scripts (see export.h). */
 #include "export/export_int.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
 
 #include "export/gnuplot.h"
 
@@ -174,42 +178,114 @@ run_scripts(ex *x, const char *gp, const char *const *stems, int nstems, const c
 	}
 }
 
-/* What is there is what was rendered: count the images, list the formats
- * every script was rendered in. */
-static void
-count_images(ex *x, const char *const *stems, int nstems, const char **fmts, int nf,
-             export_report *rep)
+/* How an image of format FMT must end to be whole, trailing white space
+ * aside (a file cut short by a full disk keeps its start but not this). */
+static const char *
+image_end(const char *fmt, size_t *len)
+{
+	/* the IEND chunk: length 0, type, CRC */
+	static const char png_end[] = "\0\0\0\0IEND\xae\x42\x60\x82";
+
+	if (strcmp(fmt, "png") == 0) {
+		*len = sizeof png_end - 1;
+		return png_end;
+	}
+	*len = strcmp(fmt, "pdf") == 0 ? 5 : 6;
+	return strcmp(fmt, "pdf") == 0 ? "%%EOF" : "</svg>";
+}
+
+/* NULL if P (format FMT) is whole, else why not. */
+static const char *
+image_problem(const char *p, const char *fmt)
+{
+	char tail[64];
+	size_t elen, n;
+	const char *end = image_end(fmt, &elen);
+	struct stat st;
+	ssize_t got;
+	int fd = open(p, O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+
+	if (fd < 0)
+		return "gnuplot did not write it";
+	if (fstat(fd, &st) != 0 || st.st_size == 0) {
+		close(fd);
+		return "gnuplot left it empty";
+	}
+	n = st.st_size < (off_t)sizeof tail ? (size_t)st.st_size : sizeof tail;
+	got = pread(fd, tail, n, st.st_size - (off_t)n);
+	close(fd);
+	if (got != (ssize_t)n)
+		return "cannot read it back";
+	if (strcmp(fmt, "png") != 0)   /* text formats may end with white space */
+		while (n > 0 && (tail[n - 1] == '\n' || tail[n - 1] == '\r' ||
+		                 tail[n - 1] == ' ' || tail[n - 1] == '\t'))
+			n--;
+	if (n < elen || memcmp(tail + n - elen, end, elen) != 0)
+		return strcmp(fmt, "png") == 0 ? "cut short (no IEND chunk at its end)"
+		     : strcmp(fmt, "pdf") == 0 ? "cut short (no %%EOF at its end)"
+		                               : "cut short (no </svg> at its end)";
+	return NULL;
+}
+
+/* Is the file system of folder P (nearly) full?  A torn image is then the
+ * full disk's doing, and the message says so. */
+static int
+fs_full(const char *p)
+{
+	struct statvfs v;
+
+	return statvfs(p, &v) == 0 && (unsigned long long)v.f_bavail * v.f_frsize < 65536;
+}
+
+/* What is there is what was rendered: every image of every script, whole;
+ * the formats every script was rendered in.  0, or -1 with ERR naming the
+ * first file missing or torn. */
+static int
+check_images(ex *x, const char *const *stems, int nstems, const char **fmts, int nf,
+             export_report *rep, zmp_err *err)
 {
 	int i, k;
 
 	rep->formats[0] = '\0';
 	for (k = 0; k < nf; k++) {
-		int all = 1;
 		for (i = 0; i < nstems; i++) {
 			char p[PATH_MAX + 64];
-			struct stat st;
+			const char *why;
 			snprintf(p, sizeof p, "%s/%s.%s", x->tmp, stems[i], fmts[k]);
-			if (stat(p, &st) == 0 && st.st_size > 0) {
-				rep->rendered++;
-				x->nfiles++;
-			} else {
-				all = 0;
+			if ((why = image_problem(p, fmts[k])) != NULL) {
+				rep->render_failed = 1;
+				return zmp_err_set(err, ZMP_ESYSTEM, "%s/%s.%s: %s%s%s", x->dir,
+				                   stems[i], fmts[k], why, fs_full(x->tmp) ? ": " : "",
+				                   fs_full(x->tmp) ? strerror(ENOSPC) : "");
 			}
+			rep->rendered++;
+			x->nfiles++;
 		}
-		if (all) {
-			size_t n = strlen(rep->formats);
-			snprintf(rep->formats + n, sizeof rep->formats - n, "%s%s", n ? " " : "", fmts[k]);
-		} else if (!rep->render_failed) {
-			rep->render_failed = 1;
-			ex_note_add(rep, "%sgnuplot wrote no %s for some scripts",
-			            rep->note[0] ? "\n" : "", fmts[k]);
-		}
+		size_t n = strlen(rep->formats);
+		snprintf(rep->formats + n, sizeof rep->formats - n, "%s%s", n ? " " : "", fmts[k]);
 	}
+	return 0;
 }
 
-void
+/* gnuplot failed (REP->note has its words): ERR says so, on one line. */
+static int
+render_error(ex *x, const export_report *rep, zmp_err *err)
+{
+	char one[sizeof rep->note];
+	size_t i;
+
+	snprintf(one, sizeof one, "%s", rep->note);
+	for (i = 0; one[i]; i++)
+		if (one[i] == '\n' || one[i] == '\t')
+			one[i] = ' ';
+	return zmp_err_set(err, ZMP_ESYSTEM, "%s: rendering failed, nothing written: %s%s%s",
+	                   x->dir, one, fs_full(x->tmp) ? ": " : "",
+	                   fs_full(x->tmp) ? strerror(ENOSPC) : "");
+}
+
+int
 ex_render(const export_options *o, ex *x, const char *const *stems, int nstems,
-          export_report *rep)
+          export_report *rep, zmp_err *err)
 {
 	char gp[PATH_MAX];
 	int timeout_ms = (o->timeout_s > 0 ? o->timeout_s : EXPORT_TIMEOUT_S) * 1000;
@@ -217,7 +293,9 @@ ex_render(const export_options *o, ex *x, const char *const *stems, int nstems,
 	int nf = probe_formats(o, x, gp, sizeof gp, fmts, timeout_ms, rep);
 
 	if (nf == 0)
-		return;
+		return rep->render_failed ? render_error(x, rep, err) : 0;
 	run_scripts(x, gp, stems, nstems, fmts, nf, timeout_ms, rep);
-	count_images(x, stems, nstems, fmts, nf, rep);
+	if (rep->render_failed)
+		return render_error(x, rep, err);
+	return check_images(x, stems, nstems, fmts, nf, rep, err);
 }

@@ -276,21 +276,6 @@ write_carpet_script(ex *x, const study_collected *c, const study_export_options 
 
 /* ---- the folder ----------------------------------------------------------- */
 
-static int
-make_tmp(ex *x, const char *path, zmp_err *err)
-{
-	mode_t um;
-
-	snprintf(x->tmp, sizeof x->tmp, "%s.tmpXXXXXX", path);
-	if (mkdtemp(x->tmp) == NULL)
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot create: %s", x->tmp,
-		                   strerror(errno));
-	um = umask(022);
-	umask(um);
-	chmod(x->tmp, 0777 & ~um);
-	return 0;
-}
-
 int
 study_export_write(const study_export_options *o, const study_collected *c,
                    char *note, size_t notelen, zmp_err *err)
@@ -317,7 +302,7 @@ study_export_write(const study_export_options *o, const study_collected *c,
 	if (ex_target_paths(o->dir, path, sizeof path, parent, sizeof parent, err) != 0 ||
 	    ex_check_paths(o->dir, path, parent, o->force, err) < 0 ||
 	    study_export_effects(c, o->metric, order, effect, err) != 0 ||
-	    make_tmp(&x, path, err) != 0)
+	    ex_make_tmp(&x, o->dir, path, err) != 0)
 		goto out;
 	write_effects(&x, c, order, effect);
 	if (carpet) {
@@ -327,11 +312,15 @@ study_export_write(const study_export_options *o, const study_collected *c,
 	if (x.failed) {
 		if (err)
 			*err = x.err;
-		ex_rm_tree(x.tmp);
+		ex_abort_tmp(&x);
 		goto out;
 	}
 	if (carpet) {
-		ex_render(&eo, &x, stems, 1, &rep);
+		if (ex_render(&eo, &x, stems, 1, &rep, err) != 0) {
+			ex_abort_tmp(&x);
+			rc = 1;   /* the export's own failure, not a refusal */
+			goto out;
+		}
 		if (rep.gnuplot_missing)   /* its hint names the design-review scripts */
 			snprintf(rep.note, sizeof rep.note, "gnuplot not found or switched off "
 			         "(ZMPTUI_GNUPLOT): to render, cd %s && gnuplot carpet.gp", o->dir);
@@ -339,12 +328,14 @@ study_export_write(const study_export_options *o, const study_collected *c,
 		ex_note_add(&rep, "%s: effects.tsv only, no carpet",
 		            o->k2 < 0 ? "one varied key"
 		                      : "design = oat varies one key at a time");
-	if (ex_commit(&x, o->dir, path, parent, o->force, err) != 0) {
-		ex_rm_tree(x.tmp);
+	if (ex_seal_tmp(&x, err) != 0 ||
+	    ex_commit(&x, o->dir, path, parent, o->force, err) != 0) {
+		ex_abort_tmp(&x);
+		rc = 1;
 		goto out;
 	}
 	snprintf(note, notelen, "%s", rep.note);
-	rc = rep.render_failed ? 1 : 0;
+	rc = 0;
 out:
 	free(effect);
 	free(order);

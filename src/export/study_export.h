@@ -33,9 +33,10 @@ typedef struct study_export_options {
 	int k1, k2;               /* the carpet's keys (x, y) */
 } study_export_options;
 
-/* 0 (NOTE says what was not done: no gnuplot, no carpet for oat), 1 the
- * files are written but rendering failed (NOTE says why), -1 nothing
- * written (ERR). */
+/* 0 (NOTE says what was not done: no gnuplot, no carpet for oat); -1
+ * refused, nothing written (ERR); 1 failed while being written (a file could
+ * not be written, rendering failed or left an image torn: ERR names the file
+ * and why), nothing put in place and an existing folder untouched. */
 int study_export_write(const study_export_options *o, const study_collected *c,
                        char *note, size_t notelen, zmp_err *err);
 
