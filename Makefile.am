@@ -25,7 +25,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
-	src/core/atomicfile.c src/core/atomicfile.h \
+	src/core/atomicfile.c src/core/atomicfile.h src/core/infile.c src/core/infile.h \
 	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
 	src/core/manoeuvre.c src/core/manoeuvre.h src/core/manoeuvre_int.h src/core/manoeuvre_sim.c \
 	src/core/manoeuvre_profile.c \
@@ -186,7 +186,7 @@ tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
-	tests/export.sh tests/full_disk.sh \
+	tests/export.sh tests/full_disk.sh tests/reliability.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
 	tests/study_parallel.sh tests/study_slurm.sh \
@@ -246,7 +246,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
-	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
+	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c $(top_srcdir)/src/core/infile.c \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
 	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
 	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c \

@@ -10,6 +10,7 @@
 
 #include "core/atomicfile.h"
 #include "core/config_int.h"
+#include "core/infile.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -39,33 +40,25 @@ cfg_add_file(zmp_config *c, const char *name)
 	return c->nfiles++;
 }
 
-/* Read PATH whole; returns 0 or an errno value (EISDIR for folders, ENODEV
- * for devices, EFBIG past ZMP_CFG_FILE_MAX).  STP
+/* Read PATH whole; returns 0 or an errno value (infile_open()'s: EISDIR
+ * for folders, ENODEV for devices, ESPIPE for named pipes; EFBIG past
+ * ZMP_CFG_FILE_MAX).  STP
  * (may be NULL) receives the fstat of what was read, so the metadata and
  * the bytes are of the same file even if PATH is replaced meanwhile. */
 int
 cfg_slurp(const char *path, char **data, size_t *len, struct stat *stp)
 {
-	int fd = open(path, O_RDONLY);
 	struct stat st;
 	char *buf = NULL;
 	size_t n = 0, cap = 0;
 	int e;
+	/* folders, devices and named pipes refused by type (core/infile.h);
+	 * open pipes are fine ("--load <(generate)"): the size limit stops an
+	 * endless one */
+	int fd = infile_open(path, &st, &e);
 
 	if (fd < 0)
-		return errno;
-	if (fstat(fd, &st) != 0) {
-		e = errno;
-		close(fd);
 		return e;
-	}
-	/* A folder, or a device: /dev/zero or /dev/urandom would be read until
-	 * memory runs out, a terminal would wait for typing.  Pipes are fine
-	 * ("--load <(generate)"): the size limit stops an endless one. */
-	if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
-		close(fd);
-		return S_ISDIR(st.st_mode) ? EISDIR : ENODEV;
-	}
 	if (S_ISREG(st.st_mode) && st.st_size > ZMP_CFG_FILE_MAX) {
 		close(fd);
 		return EFBIG;
@@ -200,10 +193,10 @@ cfg_slurp_error(zmp_err *err, const char *path, int e)
 {
 	switch (e) {
 	case EISDIR:
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: it is a directory", path);
-	case ENODEV:
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: not a regular file "
-		                   "(a device?)", path);
+	case INFILE_EDEVICE:
+	case INFILE_EFIFO:
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: %s", path,
+		                   infile_strerror(e));
 	case EFBIG:
 		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: larger than %ld MiB "
 		                   "(not a configuration file?)", path, ZMP_CFG_FILE_MAX >> 20);

@@ -10,6 +10,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "core/csvlog.h"
+#include "core/infile.h"
 
 #include <errno.h>
 #include <math.h>
@@ -286,6 +287,7 @@ csvlog_open(const char *path, const csvlog_column *known, int nknown,
             unsigned options, csvlog **out, char *err, size_t errlen)
 {
 	csvlog *r = calloc(1, sizeof *r);
+	int e;
 
 	*out = NULL;
 	if (r == NULL || (r->path = strdup(path)) == NULL
@@ -299,9 +301,9 @@ csvlog_open(const char *path, const csvlog_column *known, int nknown,
 	r->nknown = nknown;
 	r->options = options;
 	r->time_col = -1;
-	r->f = fopen(path, "r");
+	r->f = infile_fopen(path, &e);   /* never waits: a named pipe is refused */
 	if (r->f == NULL) {
-		snprintf(err, errlen, "%s: %s", path, strerror(errno));
+		snprintf(err, errlen, "%s: %s", path, infile_strerror(e));
 		csvlog_close(r);
 		return -1;
 	}

@@ -7,6 +7,7 @@
  * config layer's unit rules decide what it means.
  */
 #include "core/study.h"
+#include "core/infile.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -507,13 +508,14 @@ study_load_string(const char *text, size_t len, const char *name, const char *di
 zmp_study *
 study_load(const char *path, zmp_err *err)
 {
-	FILE *fp = fopen(path, "rb");
+	int e;
+	FILE *fp = infile_fopen(path, &e);   /* never waits: a named pipe is refused */
 	char *buf = NULL, *dir, *slash;
 	size_t len = 0, cap = 0, n;
 	zmp_study *s = NULL;
 
 	if (fp == NULL) {
-		zmp_err_set(err, ZMP_EINPUT, "%s: cannot open: %s", path, strerror(errno));
+		zmp_err_set(err, ZMP_EINPUT, "%s: cannot open: %s", path, infile_strerror(e));
 		return NULL;
 	}
 	do {
