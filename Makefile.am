@@ -214,6 +214,20 @@ check_PROGRAMS += tests/test_fuzz_csvlog
 tests_test_fuzz_csvlog_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_csvlog.c
 tests_test_fuzz_csvlog_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CSVLOG
 tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
+# study files, steer profiles and the designer's command line, likewise
+check_PROGRAMS += tests/test_fuzz_study tests/test_fuzz_profile tests/test_fuzz_cmdparse
+tests_test_fuzz_study_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_study.c
+tests_test_fuzz_study_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_STUDY
+tests_test_fuzz_study_LDADD = $(CORE_LIBS)
+tests_test_fuzz_profile_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_profile.c
+tests_test_fuzz_profile_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_PROFILE
+tests_test_fuzz_profile_LDADD = $(CORE_LIBS)
+tests_test_fuzz_cmdparse_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_cmdparse.c
+tests_test_fuzz_cmdparse_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CMDPARSE
+tests_test_fuzz_cmdparse_LDADD = $(DESIGNER_LIBS)
+EXTRA_DIST += tests/fuzz/study.dict tests/fuzz/regress-study tests/fuzz/seeds-study \
+	tests/fuzz/profile.dict tests/fuzz/regress-profile tests/fuzz/seeds-profile \
+	tests/fuzz/cmdparse.dict tests/fuzz/regress-cmdparse tests/fuzz/seeds-cmdparse
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
@@ -262,7 +276,22 @@ tests/fuzz/fuzz-csvlog: $(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
 		$(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
-fuzz: tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog
+tests/fuzz/fuzz-study: $(top_srcdir)/tests/fuzz/fuzz_study.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_study.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+tests/fuzz/fuzz-profile: $(top_srcdir)/tests/fuzz/fuzz_profile.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_profile.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+tests/fuzz/fuzz-cmdparse: $(top_srcdir)/tests/fuzz/fuzz_cmdparse.c \
+		$(top_srcdir)/src/tui/cmdparse.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_cmdparse.c $(top_srcdir)/src/tui/cmdparse.c \
+		$(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+fuzz: tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog tests/fuzz/fuzz-study \
+	tests/fuzz/fuzz-profile tests/fuzz/fuzz-cmdparse
 fuzz-run: fuzz
 	@$(MKDIR_P) fuzz-corpus fuzz-artifacts
 	./tests/fuzz/fuzz-config -max_total_time=$(FUZZ_TIME) $(FUZZ_FLAGS) \
@@ -277,11 +306,21 @@ fuzz-run-csvlog: tests/fuzz/fuzz-csvlog
 		-dict=$(top_srcdir)/tests/fuzz/csvlog.dict -artifact_prefix=fuzz-artifacts/ \
 		fuzz-corpus-csvlog $(top_srcdir)/tests/fuzz/seeds-csvlog \
 		$(top_srcdir)/tests/fuzz/regress-csvlog $(top_srcdir)/tests/data/bad/log
+# the study, profile and command-line harnesses for FUZZ_SMALL_TIME seconds
+# each (make fuzz-run-NAME)
+FUZZ_SMALL_TIME = 15
+fuzz-run-study fuzz-run-profile fuzz-run-cmdparse: fuzz-run-%: tests/fuzz/fuzz-%
+	@$(MKDIR_P) fuzz-corpus-$* fuzz-artifacts
+	./tests/fuzz/fuzz-$* -max_total_time=$(FUZZ_SMALL_TIME) $(FUZZ_FLAGS) \
+		-dict=$(top_srcdir)/tests/fuzz/$*.dict -artifact_prefix=fuzz-artifacts/ \
+		fuzz-corpus-$* $(top_srcdir)/tests/fuzz/seeds-$* $(top_srcdir)/tests/fuzz/regress-$*
 clean-local: clean-fuzz
 clean-fuzz:
-	rm -rf tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog fuzz-corpus fuzz-corpus-csvlog \
-		fuzz-artifacts
-.PHONY: fuzz fuzz-run fuzz-run-csvlog clean-fuzz
+	rm -rf tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog tests/fuzz/fuzz-study \
+		tests/fuzz/fuzz-profile tests/fuzz/fuzz-cmdparse fuzz-corpus fuzz-corpus-csvlog \
+		fuzz-corpus-study fuzz-corpus-profile fuzz-corpus-cmdparse fuzz-artifacts
+.PHONY: fuzz fuzz-run fuzz-run-csvlog fuzz-run-study fuzz-run-profile fuzz-run-cmdparse \
+	clean-fuzz
 
 EXTRA_DIST += doc
 

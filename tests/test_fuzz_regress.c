@@ -3,7 +3,10 @@
  * starts from (tests/fuzz/seeds, tests/data/bad, the bundled examples), and
  * any files or folders given as arguments.  Built with ZMP_FUZZ_CSVLOG it
  * is tests/test_fuzz_csvlog: tests/fuzz/fuzz_csvlog.c over
- * tests/fuzz/regress-csvlog, tests/fuzz/seeds-csvlog and tests/data/bad/log.  Each must return cleanly: the
+ * tests/fuzz/regress-csvlog, tests/fuzz/seeds-csvlog and tests/data/bad/log;
+ * likewise ZMP_FUZZ_STUDY, ZMP_FUZZ_PROFILE and ZMP_FUZZ_CMDPARSE replay
+ * the study, steer-profile and command-line harnesses over their
+ * regress-NAME and seeds-NAME folders.  Each must return cleanly: the
  * harness abort()s on a broken promise, and a sanitizer build turns memory
  * errors and UB into failures.  make check runs it without arguments.
  */
@@ -114,14 +117,26 @@ run_dir(const char *dir, int required)
 int
 main(int argc, char **argv)
 {
-#ifndef ZMP_FUZZ_CSVLOG
+#if defined(ZMP_FUZZ_CSVLOG)
 	static const char *const dirs[] = {
-		"/tests/fuzz/regress", "/tests/fuzz/seeds", "/tests/data/bad",
-		"/tests/data/bad/inc", "/share/zmptui/examples",
+		"/tests/fuzz/regress-csvlog", "/tests/fuzz/seeds-csvlog", "/tests/data/bad/log",
+	};
+#elif defined(ZMP_FUZZ_STUDY)
+	static const char *const dirs[] = {
+		"/tests/fuzz/regress-study", "/tests/fuzz/seeds-study",
+	};
+#elif defined(ZMP_FUZZ_PROFILE)
+	static const char *const dirs[] = {
+		"/tests/fuzz/regress-profile", "/tests/fuzz/seeds-profile",
+	};
+#elif defined(ZMP_FUZZ_CMDPARSE)
+	static const char *const dirs[] = {
+		"/tests/fuzz/regress-cmdparse", "/tests/fuzz/seeds-cmdparse",
 	};
 #else
 	static const char *const dirs[] = {
-		"/tests/fuzz/regress-csvlog", "/tests/fuzz/seeds-csvlog", "/tests/data/bad/log",
+		"/tests/fuzz/regress", "/tests/fuzz/seeds", "/tests/data/bad",
+		"/tests/data/bad/inc", "/share/zmptui/examples",
 	};
 #endif
 	size_t i;

@@ -212,8 +212,20 @@ cmdparse_nudge(const char *val, int is_integer, int dir, char *out, size_t len)
 	double step = is_integer ? 1 :
 	              v != 0 ? pow(10.0, floor(log10(fabs(v) * 0.01) + 0.5)) : 1;
 	double nv = v + dir * step;
-	if (!is_integer)
+	if (!is_integer && step > 0)
 		nv = floor(nv / step + 0.5) * step;
-	snprintf(out, len, "%.12g%s", nv, sp ? sp : "");
+	/* near the double's ends (1.7e308, 5e-324) the step overflows or
+	 * vanishes, and past 2^53 an integer's step of 1 is lost: no nudge
+	 * rather than an "inf", a "nan" or a value that does not move */
+	if (!isfinite(nv) || !(step > 0) || (dir > 0 ? !(nv > v) : !(nv < v)))
+		return -1;
+	/* 12 digits read well; a step below the 12th digit of a large value
+	 * (an integer key near 1e12) needs them all, or the nudge would print
+	 * as the value itself or past it the wrong way */
+	double shown;
+	snprintf(num, sizeof num, "%.12g", nv);
+	if (units_strtod(num, &shown) < 0 || (dir > 0 ? !(shown > v) : !(shown < v)))
+		snprintf(num, sizeof num, "%.17g", nv);
+	snprintf(out, len, "%s%s", num, sp ? sp : "");
 	return 0;
 }

@@ -76,7 +76,8 @@ int cmdparse_columns(const char *buf, int point);
  * ten, the result snapped to a multiple of that step so the numbers stay
  * readable (2553 kg -> 2560 kg, 0.747 m -> 0.76 m); integers by 1; the unit
  * is kept.  The text to set goes to OUT; -1 when
- * VAL does not start with a number. */
+ * VAL does not start with a number or the nudge would not be finite (near
+ * the double's ends). */
 int cmdparse_nudge(const char *val, int is_integer, int dir, char *out, size_t len);
 
 #endif
