@@ -25,7 +25,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
-	src/core/atomicfile.c src/core/atomicfile.h \
+	src/core/atomicfile.c src/core/atomicfile.h src/core/infile.c src/core/infile.h \
 	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
 	src/core/manoeuvre.c src/core/manoeuvre.h src/core/manoeuvre_int.h src/core/manoeuvre_sim.c \
 	src/core/manoeuvre_profile.c \
@@ -186,7 +186,7 @@ tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
-	tests/export.sh \
+	tests/export.sh tests/full_disk.sh tests/reliability.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
 	tests/study_parallel.sh tests/study_slurm.sh \
@@ -214,6 +214,20 @@ check_PROGRAMS += tests/test_fuzz_csvlog
 tests_test_fuzz_csvlog_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_csvlog.c
 tests_test_fuzz_csvlog_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CSVLOG
 tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
+# study files, steer profiles and the designer's command line, likewise
+check_PROGRAMS += tests/test_fuzz_study tests/test_fuzz_profile tests/test_fuzz_cmdparse
+tests_test_fuzz_study_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_study.c
+tests_test_fuzz_study_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_STUDY
+tests_test_fuzz_study_LDADD = $(CORE_LIBS)
+tests_test_fuzz_profile_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_profile.c
+tests_test_fuzz_profile_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_PROFILE
+tests_test_fuzz_profile_LDADD = $(CORE_LIBS)
+tests_test_fuzz_cmdparse_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_cmdparse.c
+tests_test_fuzz_cmdparse_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CMDPARSE
+tests_test_fuzz_cmdparse_LDADD = $(DESIGNER_LIBS)
+EXTRA_DIST += tests/fuzz/study.dict tests/fuzz/regress-study tests/fuzz/seeds-study \
+	tests/fuzz/profile.dict tests/fuzz/regress-profile tests/fuzz/seeds-profile \
+	tests/fuzz/cmdparse.dict tests/fuzz/regress-cmdparse tests/fuzz/seeds-cmdparse
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
@@ -246,7 +260,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
 	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
-	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
+	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c $(top_srcdir)/src/core/infile.c \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
 	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
 	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c \
@@ -262,7 +276,22 @@ tests/fuzz/fuzz-csvlog: $(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
 		$(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
-fuzz: tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog
+tests/fuzz/fuzz-study: $(top_srcdir)/tests/fuzz/fuzz_study.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_study.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+tests/fuzz/fuzz-profile: $(top_srcdir)/tests/fuzz/fuzz_profile.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_profile.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+tests/fuzz/fuzz-cmdparse: $(top_srcdir)/tests/fuzz/fuzz_cmdparse.c \
+		$(top_srcdir)/src/tui/cmdparse.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_cmdparse.c $(top_srcdir)/src/tui/cmdparse.c \
+		$(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+fuzz: tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog tests/fuzz/fuzz-study \
+	tests/fuzz/fuzz-profile tests/fuzz/fuzz-cmdparse
 fuzz-run: fuzz
 	@$(MKDIR_P) fuzz-corpus fuzz-artifacts
 	./tests/fuzz/fuzz-config -max_total_time=$(FUZZ_TIME) $(FUZZ_FLAGS) \
@@ -277,11 +306,21 @@ fuzz-run-csvlog: tests/fuzz/fuzz-csvlog
 		-dict=$(top_srcdir)/tests/fuzz/csvlog.dict -artifact_prefix=fuzz-artifacts/ \
 		fuzz-corpus-csvlog $(top_srcdir)/tests/fuzz/seeds-csvlog \
 		$(top_srcdir)/tests/fuzz/regress-csvlog $(top_srcdir)/tests/data/bad/log
+# the study, profile and command-line harnesses for FUZZ_SMALL_TIME seconds
+# each (make fuzz-run-NAME)
+FUZZ_SMALL_TIME = 15
+fuzz-run-study fuzz-run-profile fuzz-run-cmdparse: fuzz-run-%: tests/fuzz/fuzz-%
+	@$(MKDIR_P) fuzz-corpus-$* fuzz-artifacts
+	./tests/fuzz/fuzz-$* -max_total_time=$(FUZZ_SMALL_TIME) $(FUZZ_FLAGS) \
+		-dict=$(top_srcdir)/tests/fuzz/$*.dict -artifact_prefix=fuzz-artifacts/ \
+		fuzz-corpus-$* $(top_srcdir)/tests/fuzz/seeds-$* $(top_srcdir)/tests/fuzz/regress-$*
 clean-local: clean-fuzz
 clean-fuzz:
-	rm -rf tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog fuzz-corpus fuzz-corpus-csvlog \
-		fuzz-artifacts
-.PHONY: fuzz fuzz-run fuzz-run-csvlog clean-fuzz
+	rm -rf tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog tests/fuzz/fuzz-study \
+		tests/fuzz/fuzz-profile tests/fuzz/fuzz-cmdparse fuzz-corpus fuzz-corpus-csvlog \
+		fuzz-corpus-study fuzz-corpus-profile fuzz-corpus-cmdparse fuzz-artifacts
+.PHONY: fuzz fuzz-run fuzz-run-csvlog fuzz-run-study fuzz-run-profile fuzz-run-cmdparse \
+	clean-fuzz
 
 EXTRA_DIST += doc
 
