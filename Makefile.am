@@ -122,7 +122,7 @@ dist_pkgdata_DATA = share/zmptui/study.sbatch
 # bash completion (configure: --with-bash-completion-dir)
 dist_bashcompletion_DATA = share/bash-completion/zmptui
 
-EXTRA_DIST = README.md LICENSE .ci/run tools/setup-debian.sh tests/lib.sh tests/bench.sh
+EXTRA_DIST = README.md LICENSE .ci/run tools/setup-debian.sh tools/readme-images.sh tests/lib.sh tests/bench.sh
 dist_noinst_DATA =
 dist_man_MANS = man/zmptui.1 man/zmptui.cfg.5
 
@@ -216,7 +216,7 @@ tests_test_fuzz_csvlog_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CSVLOG
 tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
-SH_TESTS += tests/no_outside_refs.sh
+SH_TESTS += tests/no_outside_refs.sh tests/readme.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh

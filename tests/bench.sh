@@ -11,7 +11,7 @@
 #    runner (tests/bench/runner.c) interleaves the commands, so a change in
 #    the machine's load hits all alike: read the ratios, the absolute times
 #    drift with the host.  Median wall time, mean CPU time.
-#    yawroll-mf at 1 deg beside them (README "Speed": at most 3x the yawroll
+#    yawroll-mf at 1 deg beside them (doc/benchmarks.md §1: at most 3x the yawroll
 #    sweep), and the critical steer of the loaded example, both models.
 # 2. In process (tests/bench/sweep_bench.c): sweep_new + sweep_run, -j 1,
 #    by both propagations and for yawroll-mf, with the work per point and
@@ -19,7 +19,7 @@
 # 3. Accuracy: simulated vs analytic at 1e-5 rad, exact vs integrator at
 #    1e-12, the integrator's self-convergence.
 # Figures only: no pass/fail.  The targets quoted beside them are the
-# project's (README "Speed").
+# project's (doc/benchmarks.md §1).
 
 BIN=${1:-${ZMPTUI:-./zmptui}}
 RUNS=${BENCH_RUNS:-41}
@@ -108,7 +108,7 @@ row "an empty C program" "$W_empty" "$C_empty" "the floor of any run here"
 row "the same, linked against GSL" "$W_emptygsl" "$C_emptygsl" \
 	"$(ratio "$W_emptygsl" "$W_yardstick")x of the yardstick is start-up"
 # A short run's time beyond its computing is mostly first touches of pages
-# (README "Speed"): the faults of each, and what one costs on this machine.
+# (doc/benchmarks.md §1): the faults of each, and what one costs on this machine.
 printf '  page faults a run (means): yardstick %s, exact -j 1 %s, --version %s, empty %s, empty + GSL %s\n' \
 	"$F_yardstick" "$F_exact30j1" "$F_start" "$F_empty" "$F_emptygsl"
 if [ -x "$BENCHDIR/pagefault" ] && pf=$("$BENCHDIR/pagefault" 256); then

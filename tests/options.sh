@@ -1,7 +1,7 @@
 #!/bin/sh
 # options.sh - `zmptui --help` lists exactly the options src/main.c parses,
 # each with its short form and its argument as the option table says, and
-# zmptui.1 and README.md name every one, so neither can drift from the code.
+# zmptui.1 and doc/cli.md name every one, so neither can drift from the code.
 # The table is read from src/main.c itself (longopts and getopt's option
 # string), not from the binary, so a new option without help fails here.
 # --list-keys (what the completion reads) is checked against doc/config.md
@@ -96,10 +96,10 @@ dups=$(grep -o -E -- '^  (-[A-Za-z0-9], )?--[a-z-]+|^      --[a-z-]+' "$T/help" 
 	sed 's/.*--/--/' | sort | uniq -d)
 check "--help lists each option once (twice: $dups)" test -z "$dups"
 
-# README and zmptui.1 name every option
+# doc/cli.md (the batch reference) and zmptui.1 name every option
 while read -r name arg val; do
-	if grep -q -e "--$name\\b" "$top_srcdir/README.md"; then pass; else
-		fail "README.md does not mention --$name"
+	if grep -q -e "--$name\\b" "$top_srcdir/doc/cli.md"; then pass; else
+		fail "doc/cli.md does not mention --$name"
 	fi
 done <"$T/table"
 if have groff; then

@@ -338,7 +338,7 @@ test_lift_times(void)
 }
 
 /* With saturating tyres the loaded example lifts from a lower entry speed
- * than the unladen one, or neither lifts (README, "Manoeuvres"). */
+ * than the unladen one, or neither lifts (doc/cli.md §5). */
 static void
 test_tipup(void)
 {

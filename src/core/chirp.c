@@ -127,7 +127,7 @@ struct dft2 {
 /* The whole record, unwindowed (the ratio estimator): DFT_LANES phasors
  * a sample apart, each turned by DFT_LANES samples' angle, so the sums
  * are DFT_LANES independent chains rather than one whose every step waits
- * for the last rotation (four times the throughput: README "Speed").  As
+ * for the last rotation (four times the throughput: doc/benchmarks.md §1).  As
  * in dft_span the phasors are set afresh every 256 samples. */
 #define DFT_LANES 4
 

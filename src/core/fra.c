@@ -68,8 +68,8 @@ fra_ws_new_outputs(int n, int ncorr)
 
 /* The stepper, its twin for the peak and the controller, made on the
  * integrator's first run: the closed-form path (fra_exact.c) never uses
- * them, and a batch run by it need not page in GSL's stepper code (README
- * "Speed").  0, or -1 out of memory (kept for the next call). */
+ * them, and a batch run by it need not page in GSL's stepper code
+ * (doc/benchmarks.md §1).  0, or -1 out of memory (kept for the next call). */
 static int
 fra_ws_integrator(zmp_fra_ws *ws)
 {

@@ -2,7 +2,7 @@
  * crash restore and job-control suspend.  The rest of the designer never
  * calls initscr/endwin or installs a handler; it asks this file.
  *
- * Signals (keep README "Files" and zmptui.1 SIGNALS in step).  In raw mode
+ * Signals (keep doc/designer.md §5 and zmptui.1 SIGNALS in step).  In raw mode
  * Ctrl-C, Ctrl-\ and Ctrl-Z are keys, so these come from kill or a hang-up:
  *   SIGHUP, SIGTERM, SIGINT  the handler raises a flag (term_pending());
  *            the main loop writes the recovery file, restores the terminal

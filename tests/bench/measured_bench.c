@@ -1,7 +1,7 @@
 /* measured_bench CFG LOG [RUNS] - the in-process cost of a measured log
  * (make bench): measured_analyse (read, eq. 3, Welch H1 at the config's
  * grid) of LOG, RUNS times; prints the median and the log's size.  Figures
- * only, no pass/fail (README "Speed": a 180 s log at 100 Hz in < 50 ms). */
+ * only, no pass/fail (doc/benchmarks.md §1: a 180 s log at 100 Hz in < 50 ms). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>

@@ -4,7 +4,7 @@
  * page.
  *
  * Why it is in the bench: a short batch run's time beyond its computing is
- * mostly first touches of memory and code (README "Speed"), so the cost of
+ * mostly first touches of memory and code (doc/benchmarks.md §1), so the cost of
  * a fault sets the floor of any whole-process ratio. */
 #define _DEFAULT_SOURCE 1
 #include <stdio.h>

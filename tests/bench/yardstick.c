@@ -7,7 +7,7 @@
  * extra ODE states, GSL's rk8pd driver at 1e-8, eq. 3 on a flat road.  No
  * config parser, no threads, no output formatting beyond one line a point.
  * It shares no code with zmptui (doc/architecture.md §3): the figures in
- * the README are ratios of its whole-process time to zmptui's. */
+ * doc/benchmarks.md are ratios of its whole-process time to zmptui's. */
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
