@@ -122,7 +122,7 @@ dist_pkgdata_DATA = share/zmptui/study.sbatch
 # bash completion (configure: --with-bash-completion-dir)
 dist_bashcompletion_DATA = share/bash-completion/zmptui
 
-EXTRA_DIST = README.md LICENSE .ci/run tools/setup-debian.sh tests/lib.sh tests/bench.sh
+EXTRA_DIST = README.md LICENSE .ci/run tools/setup-debian.sh tools/readme-images.sh tests/lib.sh tests/bench.sh
 dist_noinst_DATA =
 dist_man_MANS = man/zmptui.1 man/zmptui.cfg.5
 
@@ -230,7 +230,7 @@ EXTRA_DIST += tests/fuzz/study.dict tests/fuzz/regress-study tests/fuzz/seeds-st
 	tests/fuzz/cmdparse.dict tests/fuzz/regress-cmdparse tests/fuzz/seeds-cmdparse
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
-SH_TESTS += tests/no_outside_refs.sh
+SH_TESTS += tests/no_outside_refs.sh tests/readme.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh
