@@ -135,7 +135,7 @@ check_PROGRAMS = \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
-	tests/test_chirp
+	tests/test_chirp tests/test_undo
 TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -168,6 +168,8 @@ tests_test_plot_SOURCES = tests/test_plot.c tests/check.h
 tests_test_plot_LDADD = $(DESIGNER_LIBS)
 tests_test_session_SOURCES = tests/test_session.c $(TEST_CORE)
 tests_test_session_LDADD = $(DESIGNER_LIBS)
+tests_test_undo_SOURCES = tests/test_undo.c tests/check.h
+tests_test_undo_LDADD = $(DESIGNER_LIBS)
 tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
 tests_test_cmdparse_LDADD = $(DESIGNER_LIBS)
 tests_test_csvlog_SOURCES = tests/test_csvlog.c tests/check.h

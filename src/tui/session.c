@@ -73,11 +73,23 @@ curve_stop(ses_curve *c)
 }
 
 static void
-snap_free(ses_snap *p)
+step_free(ses_step *p)
 {
-	config_free(p->cfg[0]);
-	config_free(p->cfg[1]);
-	p->cfg[0] = p->cfg[1] = NULL;
+	free(p->a);
+	free(p->b);
+	if (p->has_cp) {
+		config_free(p->cp[0]);
+		config_free(p->cp[1]);
+	}
+	memset(p, 0, sizeof *p);
+}
+
+static void
+hist_clear(session *s)
+{
+	for (int i = 0; i < s->nhist; i++)
+		step_free(&s->hist[i]);
+	s->nhist = s->cur = s->nundo = s->nredo = 0;
 }
 
 void
@@ -91,11 +103,7 @@ session_fini(session *s)
 	if (s->have_delta)
 		results_delta_free(&s->delta);
 	s->have_delta = 0;
-	for (int i = 0; i < s->nundo; i++)
-		snap_free(&s->undo[i]);
-	for (int i = 0; i < s->nredo; i++)
-		snap_free(&s->redo[i]);
-	s->nundo = s->nredo = 0;
+	hist_clear(s);
 	if (s->notify[0] > 0) {
 		close(s->notify[0]);
 		close(s->notify[1]);
@@ -217,69 +225,210 @@ session_open(session *s, const char *base, const char *var, zmp_err *err)
 
 /* ---- edits ------------------------------------------------------------ */
 
-static int
-snap_take(const session *s, ses_snap *p, const char *what)
+static void
+pair_free(zmp_config *c[2])
 {
-	memset(p, 0, sizeof *p);
+	config_free(c[0]);
+	config_free(c[1]);
+	c[0] = c[1] = NULL;
+}
+
+static int
+pair_dup(zmp_config *const from[2], zmp_config *to[2])
+{
+	to[0] = to[1] = NULL;
 	for (int i = 0; i < 2; i++)
-		if (s->c[i].cfg && (p->cfg[i] = config_dup(s->c[i].cfg)) == NULL) {
-			snap_free(p);
+		if (from[i] && (to[i] = config_dup(from[i])) == NULL) {
+			pair_free(to);
 			return -1;
 		}
-	snprintf(p->what, sizeof p->what, "%s", what);
 	return 0;
 }
 
-static void
-snap_push(ses_snap *stack, int *n, ses_snap *p)
+/* An edit kept as data (ses_step) done on the configs C: the session's the
+ * first time, a copy when a state is made again - the same code both
+ * times, so the state made again is the state that was. */
+static int
+op_apply(zmp_config *c[2], const ses_step *p, zmp_err *err)
 {
-	if (*n == SES_UNDO_MAX) {
-		/* forget the oldest edit rather than refuse a new one */
-		snap_free(&stack[0]);
-		memmove(stack, stack + 1, (SES_UNDO_MAX - 1) * sizeof *stack);
-		(*n)--;
+	zmp_config *cf = c[p->which];
+	if (p->op != SES_OP_SWAP && cf == NULL)
+		return ses_no_variant(err);
+	switch (p->op) {
+	case SES_OP_SET:
+		return config_set(cf, p->a, p->b, err);
+	case SES_OP_PAYLOAD_ADD:
+		return config_payload_add(cf, p->a, p->b, err);
+	case SES_OP_PAYLOAD_RM:
+		return config_payload_remove(cf, p->a, err);
+	case SES_OP_SWAP:
+		if (c[SES_VAR] == NULL)
+			return zmp_err_set(err, ZMP_EINPUT, "swap: no variant loaded");
+		cf = c[SES_BASE];
+		c[SES_BASE] = c[SES_VAR];
+		c[SES_VAR] = cf;
+		return 0;
+	case SES_OP_NONE:
+		break;
 	}
-	stack[(*n)++] = *p;
+	return zmp_err_set(err, ZMP_EINPUT, "no such edit");
 }
 
-/* Swap the session's configs with P's (P then holds the previous ones). */
-static void
-snap_exchange(session *s, ses_snap *p)
+/* What every edit does after its change: the variant re-merged over the
+ * baseline's current values. */
+static int
+pair_rebase(zmp_config *c[2], zmp_err *err)
 {
-	/* A copy taken before a save still remembers the file as it was then:
-	 * it learns what the current state last saw on disk, or its next save
-	 * would take our own save for an outside change. */
+	if (c[SES_VAR] && c[SES_BASE] && config_rebase(c[SES_VAR], c[SES_BASE], err) < 0)
+		return zmp_err_prefix(err, "variant");
+	return 0;
+}
+
+/* State K of the history, made again into OUT (the caller's): the
+ * checkpoint at or before it, then the edits after that.  0 or -1. */
+static int
+state_make(const session *s, int k, zmp_config *out[2], zmp_err *err)
+{
+	int j = k;
+	while (j > 0 && !s->hist[j].has_cp)
+		j--;
+	if (pair_dup(s->hist[j].cp, out) < 0)
+		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	for (int i = j + 1; i <= k; i++)
+		if (op_apply(out, &s->hist[i], err) < 0 || pair_rebase(out, err) < 0) {
+			pair_free(out);
+			return -1;
+		}
+	return 0;
+}
+
+/* The configs C become the session's (the session's go to OLD, which the
+ * caller frees).  A state made from a checkpoint taken before a save still
+ * remembers the file as it was then: it learns what the current state last
+ * saw on disk, or its next save would take our own save for an outside
+ * change (and it is dirty exactly when its values differ from the file's). */
+static void
+pair_install(session *s, zmp_config *c[2], zmp_config *old[2])
+{
 	for (int i = 0; i < 2; i++)
 		for (int j = 0; j < 2; j++)
-			if (p->cfg[i] && s->c[j].cfg)
-				config_take_disk_state(p->cfg[i], s->c[j].cfg);
+			if (c[i] && s->c[j].cfg)
+				config_take_disk_state(c[i], s->c[j].cfg);
 	for (int i = 0; i < 2; i++) {
-		zmp_config *t = s->c[i].cfg;
-		s->c[i].cfg = p->cfg[i];
-		p->cfg[i] = t;
+		old[i] = s->c[i].cfg;
+		s->c[i].cfg = c[i];
 	}
 }
 
-/* The one path every edit takes (see the header): snapshot, change, rebase,
- * make the new sweeps (which refuses unstable sets), and only then commit. */
-int
-ses_mutate(session *s, int which, ses_mutate_fn fn, void *ctx, const char *what,
+static void
+hist_counts(session *s)
+{
+	s->nundo = s->cur;
+	s->nredo = s->nhist > 0 ? s->nhist - 1 - s->cur : 0;
+}
+
+/* Record the edit P just done (P's words are the history's now): the redo
+ * steps go, P follows the current state.  BEFORE (the configs before the
+ * edit, the caller's copy) becomes the first state's checkpoint when the
+ * history starts; it is freed otherwise. */
+static int
+hist_push(session *s, ses_step *p, zmp_config *before[2])
+{
+	if (s->nhist == 0) {
+		ses_step *f = &s->hist[0];
+		memset(f, 0, sizeof *f);
+		f->has_cp = 1;
+		f->cp[0] = before[0];
+		f->cp[1] = before[1];
+		before[0] = before[1] = NULL;
+		s->nhist = 1;
+		s->cur = 0;
+	}
+	pair_free(before);
+	for (int i = s->cur + 1; i < s->nhist; i++)
+		step_free(&s->hist[i]);
+	s->nhist = s->cur + 1;
+	if (s->nhist == SES_UNDO_MAX + 1) {
+		/* forget the oldest edit rather than refuse a new one: state 1
+		 * becomes the first, so it needs its checkpoint */
+		zmp_config *c1[2];
+		zmp_err e;
+		if (!s->hist[1].has_cp) {
+			if (state_make(s, 1, c1, &e) < 0)
+				return -1;
+			s->hist[1].has_cp = 1;
+			s->hist[1].cp[0] = c1[0];
+			s->hist[1].cp[1] = c1[1];
+		}
+		step_free(&s->hist[0]);
+		memmove(s->hist, s->hist + 1, SES_UNDO_MAX * sizeof *s->hist);
+		memset(&s->hist[SES_UNDO_MAX], 0, sizeof s->hist[0]);
+		s->nhist--;
+		s->cur--;
+	}
+	int k = s->nhist;
+	s->hist[k] = *p;
+	memset(p, 0, sizeof *p);
+	if (s->hist[k].op == SES_OP_NONE || k % SES_CHECKPOINT_EVERY == 0) {
+		zmp_config *now[2] = { s->c[0].cfg, s->c[1].cfg };
+		if (pair_dup(now, s->hist[k].cp) < 0) {
+			step_free(&s->hist[k]);
+			return -1;
+		}
+		s->hist[k].has_cp = 1;
+	}
+	s->nhist++;
+	s->cur = k;
+	hist_counts(s);
+	return 0;
+}
+
+size_t
+session_undo_bytes(const session *s, int *ncheckpoints)
+{
+	size_t n = 0;
+	int cp = 0;
+	for (int i = 0; i < s->nhist; i++) {
+		const ses_step *p = &s->hist[i];
+		n += sizeof *p + (p->a ? strlen(p->a) + 1 : 0) + (p->b ? strlen(p->b) + 1 : 0);
+		cp += p->has_cp;
+	}
+	if (ncheckpoints)
+		*ncheckpoints = cp;
+	return n;
+}
+
+/* The one path every edit takes (see the header): change, rebase, make the
+ * new sweeps (which refuses unstable sets), and only then commit.  OP (NULL:
+ * FN's edit is not one the history can replay) is the edit as data: its
+ * words become the history's on success.  A copy of the configs before is
+ * held while the edit runs, to put them back on failure; the history keeps
+ * it only as its first checkpoint. */
+static int
+mutate(session *s, int which, ses_mutate_fn fn, void *ctx, ses_step *op, const char *what,
        int check_sweep, zmp_err *err)
 {
-	ses_snap before;
+	zmp_config *before[2], *now[2];
 	zmp_sweep *sw[2] = { NULL, NULL };
 	char msg[2][ZMP_ERR_MAX] = { "", "" };
+	ses_step none;
 
-	if (snap_take(s, &before, what) < 0)
+	now[0] = s->c[0].cfg;
+	now[1] = s->c[1].cfg;
+	if (pair_dup(now, before) < 0)
 		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 	s->t_edit = session_now();
-	if (fn(s, which, ctx, err) < 0)
+	if (op) {
+		if (op_apply(now, op, err) < 0)
+			goto undo;
+		s->c[0].cfg = now[0];
+		s->c[1].cfg = now[1];
+	} else if (fn(s, which, ctx, err) < 0)
 		goto undo;
-	if (s->c[SES_VAR].cfg && s->c[SES_BASE].cfg &&
-	    config_rebase(s->c[SES_VAR].cfg, s->c[SES_BASE].cfg, err) < 0) {
-		zmp_err_prefix(err, "variant");
+	now[0] = s->c[0].cfg;
+	now[1] = s->c[1].cfg;
+	if (pair_rebase(now, err) < 0)
 		goto undo;
-	}
 	for (int i = 0; i < 2; i++) {
 		zmp_err e;
 		if (s->c[i].cfg == NULL)
@@ -300,10 +449,17 @@ ses_mutate(session *s, int which, ses_mutate_fn fn, void *ctx, const char *what,
 	for (int i = 0; i < 2; i++)
 		curve_install(s, &s->c[i], sw[i], msg[i]);
 	update_delta(s);
-	snap_push(s->undo, &s->nundo, &before);
-	for (int i = 0; i < s->nredo; i++)
-		snap_free(&s->redo[i]);
-	s->nredo = 0;
+	if (op == NULL) {
+		memset(&none, 0, sizeof none);
+		op = &none;
+	}
+	op->which = which;
+	snprintf(op->what, sizeof op->what, "%s", what);
+	if (hist_push(s, op, before) < 0) {
+		/* the edit stands; only its undo step is lost */
+		hist_clear(s);
+		session_log(s, "edit %s: out of memory for its undo step", what);
+	}
 	snprintf(s->last_edit, sizeof s->last_edit, "%s", what);
 	s->pending_preview = s->pending_full = 1;
 	session_log(s, "edit %s: sweeps restarted", what);
@@ -313,12 +469,38 @@ undo:
 		sweep_free(sw[i]);
 	/* Put the configs back as they were (config_set is atomic, but the
 	 * rebase or a refused sweep happen after it). */
-	snap_exchange(s, &before);
-	snap_free(&before);
+	{
+		zmp_config *old[2];
+		pair_install(s, before, old);
+		pair_free(old);
+	}
 	return -1;
 }
 
-struct set_ctx { const char *key, *text; };
+int
+ses_mutate(session *s, int which, ses_mutate_fn fn, void *ctx, const char *what,
+           int check_sweep, zmp_err *err)
+{
+	return mutate(s, which, fn, ctx, NULL, what, check_sweep, err);
+}
+
+/* An edit the history keeps as data: KIND with words A and B (copied). */
+static int
+mutate_op(session *s, int which, ses_op_kind kind, const char *a, const char *b,
+          const char *what, int check_sweep, zmp_err *err)
+{
+	ses_step op;
+	memset(&op, 0, sizeof op);
+	op.op = kind;
+	op.which = which;
+	if ((a && (op.a = strdup(a)) == NULL) || (b && (op.b = strdup(b)) == NULL)) {
+		step_free(&op);
+		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+	}
+	int rc = mutate(s, which, NULL, NULL, &op, what, check_sweep, err);
+	step_free(&op);   /* taken on success (then empty) */
+	return rc;
+}
 
 int
 ses_no_variant(zmp_err *err)
@@ -326,21 +508,11 @@ ses_no_variant(zmp_err *err)
 	return zmp_err_set(err, ZMP_EINPUT, "no variant loaded (:variant FILE)");
 }
 
-static int
-do_set(session *s, int which, void *ctx, zmp_err *err)
-{
-	struct set_ctx *c = ctx;
-	if (s->c[which].cfg == NULL)
-		return ses_no_variant(err);
-	return config_set(s->c[which].cfg, c->key, c->text, err);
-}
-
 int
 session_set(session *s, int which, const char *key, const char *text, zmp_err *err)
 {
-	struct set_ctx c = { key, text };
 	zmp_err e;
-	int rc = ses_mutate(s, which, do_set, &c, key, 1, &e);
+	int rc = mutate_op(s, which, SES_OP_SET, key, text, key, 1, &e);
 	if (rc < 0 && err) {
 		*err = e;
 		/* the engine's own messages name the key; a sweep refusal
@@ -351,43 +523,21 @@ session_set(session *s, int which, const char *key, const char *text, zmp_err *e
 	return rc;
 }
 
-struct payload_ctx { const char *name, *assign; };
-
-static int
-do_payload_add(session *s, int which, void *ctx, zmp_err *err)
-{
-	struct payload_ctx *c = ctx;
-	if (s->c[which].cfg == NULL)
-		return ses_no_variant(err);
-	return config_payload_add(s->c[which].cfg, c->name, c->assign, err);
-}
-
-static int
-do_payload_rm(session *s, int which, void *ctx, zmp_err *err)
-{
-	struct payload_ctx *c = ctx;
-	if (s->c[which].cfg == NULL)
-		return ses_no_variant(err);
-	return config_payload_remove(s->c[which].cfg, c->name, err);
-}
-
 int
 session_payload_add(session *s, int which, const char *name, const char *assign,
                     zmp_err *err)
 {
-	struct payload_ctx c = { name, assign };
 	char what[128];
 	snprintf(what, sizeof what, "payload %s added", name);
-	return ses_mutate(s, which, do_payload_add, &c, what, 1, err);
+	return mutate_op(s, which, SES_OP_PAYLOAD_ADD, name, assign, what, 1, err);
 }
 
 int
 session_payload_rm(session *s, int which, const char *name, zmp_err *err)
 {
-	struct payload_ctx c = { name, NULL };
 	char what[128];
 	snprintf(what, sizeof what, "payload %s removed", name);
-	return ses_mutate(s, which, do_payload_rm, &c, what, 1, err);
+	return mutate_op(s, which, SES_OP_PAYLOAD_RM, name, NULL, what, 1, err);
 }
 
 static int
@@ -436,41 +586,33 @@ session_load_config(session *s, int which, zmp_config *c, const char *what,
 	return rc;
 }
 
-static int
-do_swap(session *s, int which, void *ctx, zmp_err *err)
-{
-	(void)which;
-	(void)ctx;
-	if (s->c[SES_VAR].cfg == NULL)
-		return zmp_err_set(err, ZMP_EINPUT, "swap: no variant loaded");
-	zmp_config *t = s->c[SES_BASE].cfg;
-	s->c[SES_BASE].cfg = s->c[SES_VAR].cfg;
-	s->c[SES_VAR].cfg = t;
-	return 0;
-}
-
 int
 session_swap(session *s, zmp_err *err)
 {
-	return ses_mutate(s, SES_BASE, do_swap, NULL, "swap", 0, err);
+	return mutate_op(s, SES_BASE, SES_OP_SWAP, NULL, NULL, "swap", 0, err);
 }
 
+/* Undo or redo: state K made again and put in place. */
 static int
-undo_redo(session *s, ses_snap *from, int *nfrom, ses_snap *to, int *nto,
-          char *what, size_t len)
+hist_go(session *s, int k, char *what, size_t len)
 {
-	if (*nfrom == 0)
+	zmp_config *c[2], *old[2];
+	zmp_err e;
+	if (s->nhist == 0 || k < 0 || k >= s->nhist)
 		return -1;
-	ses_snap p = from[--(*nfrom)];
-	if (what)
-		snprintf(what, len, "%s", p.what);
-	/* p now receives the current state and goes onto the other stack */
-	snap_exchange(s, &p);
-	snap_push(to, nto, &p);
+	if (state_make(s, k, c, &e) < 0) {
+		session_log(s, "undo: %s", e.msg);
+		return -1;
+	}
+	if (what)   /* the edit undone, or the one redone */
+		snprintf(what, len, "%s", s->hist[k < s->cur ? s->cur : k].what);
+	pair_install(s, c, old);
+	pair_free(old);
+	s->cur = k;
+	hist_counts(s);
 	/* the edit the state now ends with (the status line's "edited: KEY"),
 	 * or none when back at the start */
-	snprintf(s->last_edit, sizeof s->last_edit, "%s",
-	         s->nundo > 0 ? s->undo[s->nundo - 1].what : "");
+	snprintf(s->last_edit, sizeof s->last_edit, "%s", k > 0 ? s->hist[k].what : "");
 	s->t_edit = session_now();
 	s->pending_preview = 1;
 	restart_all(s);
@@ -480,13 +622,13 @@ undo_redo(session *s, ses_snap *from, int *nfrom, ses_snap *to, int *nto,
 int
 session_undo(session *s, char *what, size_t len)
 {
-	return undo_redo(s, s->undo, &s->nundo, s->redo, &s->nredo, what, len);
+	return s->cur > 0 ? hist_go(s, s->cur - 1, what, len) : -1;
 }
 
 int
 session_redo(session *s, char *what, size_t len)
 {
-	return undo_redo(s, s->redo, &s->nredo, s->undo, &s->nundo, what, len);
+	return s->cur + 1 < s->nhist ? hist_go(s, s->cur + 1, what, len) : -1;
 }
 
 int

@@ -38,19 +38,37 @@ typedef struct ses_curve {
 	double t_done;            /* when it finished */
 } ses_curve;
 
-typedef struct ses_snap {
-	zmp_config *cfg[2];
-	char what[128];
-} ses_snap;
+/* Undo keeps what each edit did, not copies of the configs (doc/designer.md
+ * §4): the history is a list of states, each reached from the one before
+ * by its step's edit.  A step holds the edit as data (a key and its text, a
+ * payload's words, a swap) - a few hundred bytes - and only some steps hold
+ * a checkpoint (the configs of that state, config_dup copies): the first,
+ * every SES_CHECKPOINT_EVERY-th, and an edit that is no replayable op (a
+ * load, a study case, a recovery: its checkpoint is the edited layer it
+ * brought).  A state is made again from the checkpoint at or before it and
+ * the edits after it, replayed the way they were done the first time. */
+typedef enum { SES_OP_NONE = 0, SES_OP_SET, SES_OP_PAYLOAD_ADD, SES_OP_PAYLOAD_RM,
+               SES_OP_SWAP } ses_op_kind;
+
+typedef struct ses_step {
+	ses_op_kind op;           /* how this state came from the one before */
+	int which;                /* SES_BASE / SES_VAR */
+	char *a, *b;              /* key and text, or payload name and words (malloc'ed) */
+	int has_cp;               /* cp[] holds this state's configs */
+	zmp_config *cp[2];        /* (cp[1] NULL: no variant in this state) */
+	char what[128];           /* "mass", "payload rack added" */
+} ses_step;
 
 #define SES_UNDO_MAX 200
+#define SES_CHECKPOINT_EVERY 16
 
 typedef struct session {
 	ses_curve c[2];
 	zmp_delta delta;
 	int have_delta;
-	ses_snap undo[SES_UNDO_MAX], redo[SES_UNDO_MAX];
-	int nundo, nredo;
+	ses_step hist[SES_UNDO_MAX + 1];   /* states; hist[cur] is the shown one */
+	int nhist, cur;           /* nhist 0: no edit yet */
+	int nundo, nredo;         /* steps that can be undone / redone */
 	int nthreads;
 	int notify[2];            /* [0] non-blocking read end, [1] for the sweeps */
 	char last_edit[128];      /* "mass" - for the status line */
@@ -90,6 +108,10 @@ int session_swap(session *s, zmp_err *err);
  * -1 when there is nothing to undo/redo. */
 int session_undo(session *s, char *what, size_t len);
 int session_redo(session *s, char *what, size_t len);
+/* Bytes the undo history's edits hold (steps and their words; the
+ * checkpoints' configs are not counted), and in *NCHECKPOINTS how many
+ * states hold a checkpoint: for tests and the debug log. */
+size_t session_undo_bytes(const session *s, int *ncheckpoints);
 
 /* Save WHICH to PATH (NULL: its own file).  Over its own file, a file that
  * changed on disk since it was loaded or saved is refused with class
