@@ -60,7 +60,8 @@ noinst_LIBRARIES += src/tui/libdesigner.a
 src_tui_libdesigner_a_SOURCES = \
 	src/tui/session.c src/tui/session.h src/tui/session_int.h src/tui/recovery.c \
 	src/tui/plot.c src/tui/plot.h \
-	src/tui/cmdparse.c src/tui/cmdparse.h
+	src/tui/cmdparse.c src/tui/cmdparse.h \
+	src/tui/job.c src/tui/job.h
 DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)
 
 # ---- the programs -----------------------------------------------------------
@@ -135,7 +136,7 @@ check_PROGRAMS = \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
-	tests/test_chirp tests/test_undo
+	tests/test_chirp tests/test_undo tests/test_job
 TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -168,6 +169,8 @@ tests_test_plot_SOURCES = tests/test_plot.c tests/check.h
 tests_test_plot_LDADD = $(DESIGNER_LIBS)
 tests_test_session_SOURCES = tests/test_session.c $(TEST_CORE)
 tests_test_session_LDADD = $(DESIGNER_LIBS)
+tests_test_job_SOURCES = tests/test_job.c tests/check.h
+tests_test_job_LDADD = $(DESIGNER_LIBS)
 tests_test_undo_SOURCES = tests/test_undo.c tests/check.h
 tests_test_undo_LDADD = $(DESIGNER_LIBS)
 tests_test_cmdparse_SOURCES = tests/test_cmdparse.c tests/check.h
