@@ -3,24 +3,18 @@
  * Why a job of its own: a family is four or more whole sweeps, and the
  * critical steer some forty full simulations a frequency (doc/physics.md
  * §12) - seconds with saturating tyres.  The pattern is jobs.c's: the UI
- * thread gives the worker its own sweeps and configs' values, the worker
- * touches nothing the UI owns, raises its flag and writes a byte to the
- * pipe; the UI joins it in ampjob_poll() and takes its results.  Progress
- * comes through the same pipe (a byte per point, the pipe non-blocking:
- * a full pipe already says "something new").
+ * thread gives the job its own sweeps and configs' values, the job touches
+ * nothing the UI owns; job.c runs it, wakes the main loop at each point
+ * (progress) and hands the results to take() there.
  */
 #include "tui/ampjob.h"
 
 #include <errno.h>
-#include <fcntl.h>
-#include <pthread.h>
-#include <signal.h>
-#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "core/analysis.h"
+#include "tui/job.h"
 
 typedef struct amp_job {
 	int kind;                   /* AMP_VIEW_FAMILY or AMP_VIEW_CRITICAL */
@@ -34,20 +28,19 @@ typedef struct amp_job {
 	int namp;
 	/* critical: sweeps of both vehicles ([1] NULL without a variant) */
 	zmp_sweep *sw[2];
-	/* outputs, read after the join */
+	/* outputs, read when done */
 	zmp_vehicle_result *fam;
 	zmp_vehicle_result crit[2];
 	int have_crit[2];
 	int rc;
 	zmp_err err;
-	atomic_int cancel, done, progress, total;
-	int wfd;
-	pthread_t th;
+	atomic_int progress, total;
+	job *self;                  /* its job, for the wakes (the job's thread only) */
 } amp_job;
 
 typedef struct tui_amp {
-	int pipe[2];
-	amp_job *job;               /* running, or finished and not yet joined */
+	job *job;                   /* running (job.h), or NULL */
+	amp_job *aj;                /* its work, valid while JOB is set */
 	/* the last results taken, and the generation they are of */
 	zmp_vehicle_result *fam;
 	int nfam;
@@ -62,6 +55,14 @@ typedef struct tui_amp {
 	unsigned err_gen[2];
 } tui_amp;
 
+/* The amplitude view shown, as AMP_VIEW_* (NONE for every other view). */
+static int
+view_kind(const tui *t)
+{
+	return t->view == VIEW_FAMILY ? AMP_VIEW_FAMILY
+	     : t->view == VIEW_CRITICAL ? AMP_VIEW_CRITICAL : AMP_VIEW_NONE;
+}
+
 static void
 free_family(zmp_vehicle_result *f, int n)
 {
@@ -71,8 +72,9 @@ free_family(zmp_vehicle_result *f, int n)
 }
 
 static void
-job_free(amp_job *j)
+job_free(void *p)
 {
+	amp_job *j = p;
 	if (j == NULL)
 		return;
 	free_family(j->fam, j->namp);
@@ -86,21 +88,13 @@ job_free(amp_job *j)
 /* ---- the worker side ---------------------------------------------------- */
 
 static void
-wake(amp_job *j)
-{
-	char c = 1;
-	ssize_t r = write(j->wfd, &c, 1);
-	(void)r;   /* full: the UI has a byte to read already */
-}
-
-static void
 on_progress(void *ctx, int index, int done, int total)
 {
 	amp_job *j = ctx;
 	(void)index;
 	atomic_store(&j->progress, done);
 	atomic_store(&j->total, total);
-	wake(j);
+	job_wake(j->self);
 }
 
 /* The critical steer of both vehicles, one after the other, the progress
@@ -129,8 +123,8 @@ run_critical(amp_job *j)
 		if (j->sw[i] == NULL)
 			continue;
 		cp.before = i == 0 ? 0 : n0;
-		if (analysis_critical(j->sw[i], j->nthreads, crit_progress, &cp, &j->cancel,
-		                      &j->err) != 0)
+		if (analysis_critical(j->sw[i], j->nthreads, crit_progress, &cp,
+		                      job_cancel_flag(j->self), &j->err) != 0)
 			return zmp_err_prefix(&j->err, "%s", i == 0 ? "baseline" : "variant");
 		if (sweep_snapshot(j->sw[i], &j->crit[i]) != 0)
 			return zmp_err_set(&j->err, ZMP_ESYSTEM, "out of memory");
@@ -139,22 +133,20 @@ run_critical(amp_job *j)
 	return 0;
 }
 
-static void *
-job_main(void *arg)
+static void
+job_main(job *self, void *arg)
 {
 	amp_job *j = arg;
 
+	j->self = self;
 	if (j->kind == AMP_VIEW_FAMILY) {
 		j->fam = calloc((size_t)j->namp, sizeof *j->fam);
 		j->rc = j->fam == NULL ? zmp_err_set(&j->err, ZMP_ESYSTEM, "out of memory")
 		      : analysis_family(&j->veh, &j->test, j->file, j->amp, j->namp, j->nthreads,
-		                        on_progress, j, &j->cancel, j->fam, &j->err);
+		                        on_progress, j, job_cancel_flag(self), j->fam, &j->err);
 	} else {
 		j->rc = run_critical(j);
 	}
-	atomic_store(&j->done, 1);
-	wake(j);   /* after the flag: the UI joins only jobs whose flag is up */
-	return NULL;
 }
 
 /* ---- the UI side ------------------------------------------------------ */
@@ -165,14 +157,6 @@ ampjob_init(tui *t)
 	tui_amp *a = calloc(1, sizeof *a);
 	if (a == NULL)
 		return -1;
-	if (pipe(a->pipe) < 0) {
-		free(a);
-		return -1;
-	}
-	for (int i = 0; i < 2; i++) {
-		fcntl(a->pipe[i], F_SETFL, fcntl(a->pipe[i], F_GETFL) | O_NONBLOCK);
-		fcntl(a->pipe[i], F_SETFD, FD_CLOEXEC);
-	}
 	t->amp = a;
 	return 0;
 }
@@ -183,24 +167,12 @@ ampjob_fini(tui *t)
 	tui_amp *a = t->amp;
 	if (a == NULL)
 		return;
-	if (a->job) {
-		atomic_store(&a->job->cancel, 1);
-		pthread_join(a->job->th, NULL);
-		job_free(a->job);
-	}
+	job_cancel(a->job);   /* the runner frees its work when it ends */
 	free_family(a->fam, a->nfam);
 	for (int i = 0; i < 2; i++)
 		results_vehicle_free(&a->crit[i]);
-	close(a->pipe[0]);
-	close(a->pipe[1]);
 	free(a);
 	t->amp = NULL;
-}
-
-int
-ampjob_fd(const tui *t)
-{
-	return t->amp ? t->amp->pipe[0] : -1;
 }
 
 /* The family's steers: the baseline's [test] amplitudes, else 1, 2, 4, 8. */
@@ -230,11 +202,8 @@ make_job(tui *t, int kind, zmp_err *err)
 	j->kind = kind;
 	j->gen = t->ses.gen;
 	j->nthreads = t->ses.nthreads;
-	atomic_init(&j->cancel, 0);
-	atomic_init(&j->done, 0);
 	atomic_init(&j->progress, 0);
 	atomic_init(&j->total, 0);
-	j->wfd = t->amp->pipe[1];
 	if (kind == AMP_VIEW_FAMILY) {
 		j->veh = *config_vehicle(b);
 		j->test = *config_test(b);
@@ -259,21 +228,8 @@ make_job(tui *t, int kind, zmp_err *err)
 	return j;
 }
 
-static int
-job_start(amp_job *j, zmp_err *err)
-{
-	sigset_t all, old;
-	sigfillset(&all);
-	pthread_sigmask(SIG_SETMASK, &all, &old);   /* signals stay the main thread's */
-	int rc = pthread_create(&j->th, NULL, job_main, j);
-	pthread_sigmask(SIG_SETMASK, &old, NULL);
-	if (rc != 0)
-		return zmp_err_set(err, ZMP_ESYSTEM, "cannot start a thread: %s", strerror(rc));
-	return 0;
-}
-
-/* A joined job's results become the shown ones, when they are of the
- * current parameters (a cancelled or outdated job leaves nothing). */
+/* A finished job's results become the shown ones (job.c drops a
+ * cancelled or outdated job's: they leave nothing). */
 static void
 take(tui *t, amp_job *j)
 {
@@ -312,12 +268,29 @@ take(tui *t, amp_job *j)
 	session_log(&t->ses, "critical steer");
 }
 
+static unsigned
+job_done(void *ctx, void *arg)
+{
+	take(ctx, arg);
+	return TR_REDRAW;
+}
+
+static unsigned
+job_progress(void *ctx, void *arg)
+{
+	(void)ctx;
+	(void)arg;
+	return TR_REDRAW;   /* the view's progress */
+}
+
+static const job_fns amp_fns = { job_main, job_done, job_progress, NULL, job_free };
+
 /* Does the view need a job for the current parameters? */
 static int
 wanted(const tui *t)
 {
 	const tui_amp *a = t->amp;
-	int k = t->amp_view;
+	int k = view_kind(t);
 	if (k == AMP_VIEW_NONE || !t->ses.c[SES_BASE].have_res)
 		return 0;
 	if (a->error[k - 1][0] && a->err_gen[k - 1] == t->ses.gen)
@@ -332,35 +305,30 @@ ampjob_poll(tui *t)
 {
 	tui_amp *a = t->amp;
 	tui_react r = TR_NONE;
-	char buf[256];
 	if (a == NULL)
 		return TR_NONE;
-	while (read(a->pipe[0], buf, sizeof buf) > 0)
-		r = TR_REDRAW;   /* progress or an end: the view has news */
-	if (a->job && atomic_load(&a->job->done)) {
-		pthread_join(a->job->th, NULL);
-		take(t, a->job);
-		job_free(a->job);
-		a->job = NULL;
-		r = TR_REDRAW;
-	}
 	/* an edit since the job was made: it computes the old parameters */
-	if (a->job && (a->job->gen != t->ses.gen || a->job->kind != t->amp_view) &&
-	    !atomic_exchange(&a->job->cancel, 1))
+	if (a->job && (a->aj->gen != t->ses.gen || a->aj->kind != view_kind(t))) {
 		session_log(&t->ses, "%s job cancelled at %d of %d points: %s",
-		            a->job->kind == AMP_VIEW_FAMILY ? "family" : "critical-steer",
-		            atomic_load(&a->job->progress), atomic_load(&a->job->total),
-		            a->job->gen != t->ses.gen ? "the parameters changed" : "the view changed");
+		            a->aj->kind == AMP_VIEW_FAMILY ? "family" : "critical-steer",
+		            atomic_load(&a->aj->progress), atomic_load(&a->aj->total),
+		            a->aj->gen != t->ses.gen ? "the parameters changed" : "the view changed");
+		job_cancel(a->job);   /* forgotten: the runner frees it when it ends */
+		a->job = NULL;
+	}
 	if (a->job == NULL && wanted(t)) {
 		zmp_err e;
-		amp_job *j = make_job(t, t->amp_view, &e);
-		if (j == NULL || job_start(j, &e) != 0) {
+		int kind = view_kind(t);
+		amp_job *j = make_job(t, kind, &e);
+		if (j && job_start(t->runner, &amp_fns, j, t, &t->ses.gen, &a->job) != 0)
+			zmp_err_set(&e, ZMP_ESYSTEM, "cannot start a thread: %s", strerror(errno));
+		if (a->job == NULL) {
 			job_free(j);
-			int k = t->amp_view - 1;
+			int k = kind - 1;
 			snprintf(a->error[k], sizeof a->error[k], "%s", e.msg);
 			a->err_gen[k] = t->ses.gen;
 		} else {
-			a->job = j;
+			a->aj = j;
 		}
 		r = TR_REDRAW;
 	}
@@ -374,10 +342,10 @@ ampjob_status(const tui *t, int kind, amp_status *st)
 	memset(st, 0, sizeof *st);
 	if (a == NULL)
 		return;
-	if (a->job && a->job->kind == kind && a->job->gen == t->ses.gen) {
+	if (a->job && a->aj->kind == kind && a->aj->gen == t->ses.gen) {
 		st->running = 1;
-		st->done = atomic_load(&a->job->progress);
-		st->total = atomic_load(&a->job->total);
+		st->done = atomic_load(&a->aj->progress);
+		st->total = atomic_load(&a->aj->total);
 	}
 	st->current = kind == AMP_VIEW_FAMILY ? a->have_fam && a->fam_gen == t->ses.gen
 	            : a->have_critical && a->crit_gen == t->ses.gen;

@@ -3,13 +3,13 @@
  * vehicles, computed on worker threads (analysis.h) while the keyboard and
  * the redraws go on.
  *
- * One job runs at a time, for the view on screen (t->amp_view): the family
+ * One job runs at a time, for the view on screen (t->view): the family
  * view wants the family, the critical view the critical steer.  A job is
  * made from fresh sweeps of the current configs (as jobs.c's are), tagged
  * with the session generation; an edit (a new generation) cancels the
  * running job through its flag, and the next ampjob_poll() starts one for
- * the new parameters.  The worker reports progress and its end through a
- * pipe the main loop polls (ampjob_fd).
+ * the new parameters.  job.c runs it (progress and the end on the main
+ * loop).
  *
  * Owns: struct tui_amp (t->amp), its job and the last results it took; the
  * results are read by draw_family.c through the accessors below and live
@@ -26,10 +26,9 @@ enum { AMP_VIEW_NONE = 0, AMP_VIEW_FAMILY = 1, AMP_VIEW_CRITICAL = 2 };
 #define AMP_DEFAULT_N 4
 
 int ampjob_init(tui *t);     /* 0, or -1 with errno */
-void ampjob_fini(tui *t);    /* cancels and waits for a running job */
-int ampjob_fd(const tui *t);
-/* Take a finished job, cancel one made from older parameters, start the
- * one the view wants; TR_REDRAW when there is something new to draw. */
+void ampjob_fini(tui *t);    /* cancels a running job (the runner frees it) */
+/* Cancel a job made from older parameters (or for another view), start
+ * the one the view wants; TR_REDRAW when there is something new to draw. */
 tui_react ampjob_poll(tui *t);
 
 /* The view's state for drawing.  RUNNING: a job of the view's kind is on

@@ -387,16 +387,30 @@ cmd_study(tui *t, char *args)
 	if (*arg == '\0') {
 		if (t->study == NULL)
 			return tui_message(t, 1, "usage: :study FILE (no study loaded)");
-		t->study_view = 1;
-		t->design_view = 0;
-		return tui_message(t, 0, "study view: j/k select a case, Enter opens it as "
-		                   "the variant, Esc the plots");
+		return tui_set_view(t, VIEW_STUDY);
 	}
 	char *path = tilde_expand(arg);
-	t->design_view = 0;   /* the study's view replaces the design view */
 	tui_react r = path ? studyjob_start(t, path) : tui_message(t, 1, "out of memory");
 	free(path);
 	return r;
+}
+
+/* ':view NAME' shows the view of that row of the view table (tui_int.h);
+ * ':view' alone lists them. */
+static tui_react
+cmd_view(tui *t, char *args)
+{
+	char *arg = cmdparse_arg(args), list[512] = "";
+	size_t n = 0;
+	int v = *arg ? view_lookup(arg) : -1;
+	if (v >= 0)
+		return tui_set_view(t, (tui_view_id)v);
+	for (int i = 0; i < VIEW_COUNT && n < sizeof list; i++)
+		n += (size_t)snprintf(list + n, sizeof list - n, "%s%s%s", i ? ", " : "",
+		                      tui_views[i].name, i == (int)t->view ? " (shown)" : "");
+	if (*arg == '\0')
+		return tui_message(t, 0, "views: %s", list);
+	return tui_message(t, 1, ":view: '%s' is not one of %s", arg, list);
 }
 
 static tui_react
@@ -466,6 +480,8 @@ static const struct cmd_entry {
 	                "edit or the next :study cancels a running one" },
 	[CMD_MEASURED] = { measured_cmd, "FILE | off", "a measured log's estimate on the plots" },
 	[CMD_MANOEUVRE] = { cmd_manoeuvre, "NAME", "the manoeuvre view (fishhook, ...)" },
+	[CMD_VIEW] = { cmd_view, "[NAME]", "show the view NAME (Esc: the Bode plots); "
+	               "alone, list the views" },
 	[CMD_SENSITIVITY] = { cmd_sensitivity, "[--simulated]", "tornado of the shown "
 	                      "vehicle: metrics' change for +1 % of each key" },
 	[CMD_OPTIMISE] = { cmd_optimise, "min:M --free K=LO..HI ...", "as --optimise; "

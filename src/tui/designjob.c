@@ -11,40 +11,33 @@
 #include "tui/designjob.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <curses.h>
 
-static void
-poke(tui_design *st)
-{
-	char b = 1;
+#include "tui/job.h"
 
-	if (write(st->pipe[1], &b, 1) < 0) {
-		/* full: the main loop has bytes to wake it already */
-	}
-}
+struct wctx { tui_design *st; job *j; };
 
 static void
 progress(void *ctx, int done, int total)
 {
-	tui_design *st = ctx;
+	struct wctx *w = ctx;
 
-	atomic_store(&st->done, done);
-	atomic_store(&st->total, total);
-	poke(st);
+	atomic_store(&w->st->done, done);
+	atomic_store(&w->st->total, total);
+	job_wake(w->j);
 }
 
-static void *
-worker(void *arg)
+static void
+worker(job *j, void *arg)
 {
 	tui_design *st = arg;
+	struct wctx w = { st, j };
 	design_ctl ctl = { st->kind == DJ_SENS ? st->simulated : 1, st->nthreads,
-	                   &st->cancel, progress, st, 0 };
+	                   job_cancel_flag(j), progress, &w, 0 };
 
 	st->rc = 0;
 	if (st->kind == DJ_SENS) {
@@ -63,10 +56,21 @@ worker(void *arg)
 		                         &st->err);
 		st->rc = st->fit ? 0 : -1;
 	}
-	atomic_store(&st->total, -1);   /* the end, for the poll */
-	poke(st);
-	return NULL;
 }
+
+static unsigned finished(void *ctx, void *arg);
+
+static unsigned
+redraw(void *ctx, void *arg)
+{
+	(void)ctx;
+	(void)arg;
+	return TR_REDRAW;   /* the view's progress */
+}
+
+/* The state is t->design's, not the job's: no free function (a cancel
+ * waits for the job, so the state outlives it). */
+static const job_fns design_fns = { worker, finished, redraw, NULL, NULL };
 
 static void
 clear_results(tui_design *st)
@@ -84,21 +88,10 @@ clear_results(tui_design *st)
 	st->sel = 0;
 }
 
-static void
-join(tui_design *st)
-{
-	if (!st->running)
-		return;
-	pthread_join(st->th, NULL);
-	st->running = 0;
-	st->ended = 1;
-	st->seconds = session_now() - st->t0;
-}
-
 int
 designjob_running(const tui *t)
 {
-	return t->design && t->design->running;
+	return t->design && t->design->job;
 }
 
 int
@@ -111,13 +104,19 @@ designjob_progress(const tui *t, int *done, int *total)
 	return 1;
 }
 
+/* Stopped and waited for: each evaluation is a sweep of milliseconds, and
+ * the next analysis reuses the state. */
 int
 designjob_cancel(tui *t)
 {
+	tui_design *st = t->design;
 	if (!designjob_running(t))
 		return 0;
-	atomic_store(&t->design->cancel, 1);
-	join(t->design);
+	job_cancel(st->job);
+	job_wait(st->job);
+	st->job = NULL;
+	st->ended = 1;
+	st->seconds = session_now() - st->t0;
 	return 1;
 }
 
@@ -130,17 +129,14 @@ designjob_fini(tui *t)
 		return;
 	designjob_cancel(t);
 	clear_results(st);
-	for (int k = 0; k < 2; k++)
-		if (st->pipe[k] >= 0)
-			close(st->pipe[k]);
 	free(st);
 	t->design = NULL;
 }
 
-int
-designjob_fd(const tui *t)
+const char *
+designjob_ready(const tui *t)
 {
-	return t->design ? t->design->pipe[0] : -1;
+	return t->design ? NULL : "no design analysis yet (:sensitivity, :optimise, :fit)";
 }
 
 static tui_design *
@@ -151,14 +147,6 @@ state(tui *t)
 	tui_design *st = calloc(1, sizeof *st);
 	if (st == NULL)
 		return NULL;
-	if (pipe(st->pipe) < 0) {
-		free(st);
-		return NULL;
-	}
-	for (int k = 0; k < 2; k++) {
-		fcntl(st->pipe[k], F_SETFL, O_NONBLOCK);
-		fcntl(st->pipe[k], F_SETFD, FD_CLOEXEC);
-	}
 	t->design = st;
 	return st;
 }
@@ -288,19 +276,16 @@ designjob_start(tui *t, int kind, char *args)
 	st->which = t->ses.c[t->shown].cfg ? t->shown : SES_BASE;
 	st->simulated = simulated;
 	snprintf(st->words, sizeof st->words, "%s", args);
-	atomic_store(&st->cancel, 0);
 	atomic_store(&st->done, 0);
 	atomic_store(&st->total, 0);
 	st->nthreads = t->ses.nthreads;
 	st->ended = 0;
 	st->t0 = session_now();
-	if (pthread_create(&st->th, NULL, worker, st) != 0) {
+	if (job_start(t->runner, &design_fns, st, t, NULL, &st->job) != 0) {
 		st->ended = 1;
 		return tui_message(t, 1, "cannot start a thread");
 	}
-	st->running = 1;
-	t->design_view = 1;
-	t->study_view = 0;   /* one view on the right at a time */
+	tui_set_view(t, VIEW_DESIGN);
 	return tui_message(t, 0, "%s of the %s running (Esc: the plots; an edit cancels it)",
 	                   kind == DJ_SENS ? "sensitivity" : kind == DJ_OPT ? "optimisation"
 	                   : "fit",
@@ -338,13 +323,15 @@ open_optimum(tui *t)
 	return TR_REDRAW;
 }
 
-static tui_react
-finished(tui *t)
+static unsigned
+finished(void *ctx, void *arg)
 {
-	tui_design *st = t->design;
+	tui *t = ctx;
+	tui_design *st = arg;
 	zmp_err e;
 
-	join(st);
+	st->ended = 1;
+	st->seconds = session_now() - st->t0;
 	if (st->rc != 0)
 		return tui_message(t, st->err.cls != ZMP_ECANCEL, "%s", st->err.msg);
 	if (st->kind == DJ_SENS)
@@ -393,31 +380,13 @@ finished(tui *t)
 }
 
 tui_react
-designjob_poll(tui *t)
-{
-	tui_design *st = t->design;
-	char buf[256];
-	int got = 0;
-
-	if (st == NULL)
-		return TR_NONE;
-	while (read(st->pipe[0], buf, sizeof buf) > 0)
-		got = 1;
-	if (!got)
-		return TR_NONE;
-	if (st->running && atomic_load(&st->total) < 0)
-		return finished(t);
-	return TR_REDRAW;
-}
-
-tui_react
 designjob_key(tui *t, int ch, int *known)
 {
 	tui_design *st = t->design;
 	int nrows;
 
 	*known = 0;
-	if (!t->design_view || st == NULL)
+	if (st == NULL)
 		return TR_NONE;
 	nrows = st->ended && st->sens ? st->sens->nrows : 0;
 	*known = 1;
@@ -429,7 +398,7 @@ designjob_key(tui *t, int ch, int *known)
 		st->sel -= st->sel > 0;
 		return TR_REDRAW;
 	case 'b': case 'v': {
-		if (st->kind != DJ_SENS || st->running)
+		if (st->kind != DJ_SENS || st->job)
 			break;
 		int which = ch == 'b' ? SES_BASE : SES_VAR;
 		if (t->ses.c[which].cfg == NULL)
@@ -450,10 +419,6 @@ designjob_key(tui *t, int ch, int *known)
 			return tui_after_edit(t);
 		}
 		return TR_NONE;
-	case 27: case 't':
-		t->design_view = 0;
-		t->msg[0] = '\0';
-		return TR_REDRAW;
 	}
 	*known = 0;
 	return TR_NONE;

@@ -5,18 +5,19 @@
  * doc/designer.md §3.3).
  *
  * Owns: one tui_design per designer (t->design, made by the first command,
- * freed by designjob_fini): its pipe, the copy of the config analysed and
- * the latest results.  The worker reads only that copy and writes only the
- * result fields, which the UI thread reads after joining it (st->ended);
- * while it runs the UI reads only the atomic progress.
+ * freed by designjob_fini): the copy of the config analysed and the latest
+ * results.  The job (job.c runs it) reads only that copy and writes only
+ * the result fields, which the UI thread reads once it has ended
+ * (st->ended); while it runs the UI reads only the atomic progress.
  */
 #ifndef ZMP_TUI_DESIGNJOB_H
 #define ZMP_TUI_DESIGNJOB_H
 
-#include <pthread.h>
 #include <stdatomic.h>
 
 #include "core/design.h"
+
+struct job;
 
 enum { DJ_SENS = 0, DJ_OPT, DJ_FIT };
 
@@ -28,11 +29,9 @@ typedef struct tui_design {
 	design_problem p;
 	char write_variant[4096]; /* "" none */
 	char words[1024];         /* the command as typed, for messages */
-	atomic_int cancel, done, total;
-	pthread_t th;
-	int running;              /* started and not yet joined */
-	int ended;                /* joined; the result fields are the UI's */
-	int pipe[2];
+	atomic_int done, total;
+	struct job *job;          /* running (job.h), or NULL */
+	int ended;                /* finished; the result fields are the UI's */
 	int nthreads;
 	/* results: written by the worker, read once joined */
 	zmp_sensitivity *sens;

@@ -461,7 +461,7 @@ trace_all_fit(int h, int has_var)
 	return trace_fit(h, has_var) >= 4;
 }
 
-static void
+void
 draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
@@ -612,18 +612,18 @@ draw_screen(const tui *t)
 	draw_editor(t, 1, 0, mh, ew, &cur);
 	for (int y = 1; y <= mh; y++)
 		put_cp(t, y, ew, box_glyph(t, 0x2502, '|'), A_DIM, 0);
-	if (t->design_view && t->design)
-		draw_design_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else if (t->study_view && t->study)
-		draw_study_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else if (t->man_view)
-		draw_manoeuvre_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else if (t->amp_view && t->ses.c[SES_BASE].have_res)
-		draw_amp_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else if (t->trace_view && t->ses.c[SES_BASE].have_res)
-		draw_trace_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else
-		draw_plots(t, 1, ew + 1, mh, cols - ew - 1);
+	/* the view shown is t->view's row (tui_int.h, TUI_VIEWS), whatever
+	 * else is loaded; one that lost what it needs says so in its place */
+	const tui_view *v = &tui_views[t->view];
+	const char *why = v->ready ? v->ready(t) : NULL;
+	if (why) {
+		char head[64];
+		snprintf(head, sizeof head, "%s view", v->name);
+		put_str(t, 1, ew + 2, cols - ew - 2, head, A_BOLD);
+		put_str(t, 3, ew + 2, cols - ew - 2, why, A_BOLD | pair_attr(t, PAIR_ERR));
+		put_str(t, 4, ew + 2, cols - ew - 2, "(Esc: the Bode plots)", A_DIM);
+	} else
+		v->draw(t, 1, ew + 1, mh, cols - ew - 1);
 	draw_status(t, rows - 2, cols);
 	draw_cmdline(t, rows - 1, cols, &cur);
 	if (t->mode == MODE_HELP)

@@ -415,7 +415,7 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 void
 draw_amp_view(const tui *t, int y0, int x0, int h, int w)
 {
-	if (t->amp_view == AMP_VIEW_FAMILY)
+	if (t->view == VIEW_FAMILY)
 		draw_family_view(t, y0, x0, h, w);
 	else
 		draw_critical_view(t, y0, x0, h, w);

@@ -50,6 +50,9 @@ void time_plot_spec(const tui *t, plot_spec *spec, double tmax, int ph, int last
 void time_plot_draw(const tui *t, const plot_spec *spec, int y0, int x0, int w, int ph,
                     int last);
 
+/* the trace view (t) */
+void draw_trace_view(const tui *t, int y0, int x0, int h, int w);
+
 /* draw_editor.c */
 int draw_editor_width(int cols);   /* the left panel's columns at COLS */
 void draw_editor(const tui *t, int y0, int x0, int h, int w, draw_cursor *cur);

@@ -283,6 +283,23 @@ draw_readout(const tui *t, int y, int x0, int w, int nlines)
 	put_str(t, y + 1, x0 + 1, w - 1, l2, A_BOLD | pair_attr(t, PAIR_VAR));
 }
 
+/* three plots when each gets 9 rows: the view's height (ROWS - 3, the
+ * title, status and command rows) less the readout's */
+static int
+plots_three(const tui *t, int ph)
+{
+	const session *s = &t->ses;
+	return s->c[SES_VAR].cfg != NULL && s->c[SES_VAR].have_res && ph >= 3 * 9;
+}
+
+int
+draw_plots_three(const tui *t, int rows)
+{
+	const session *s = &t->ses;
+	int has_var = s->c[SES_VAR].cfg != NULL && s->c[SES_VAR].have_res;
+	return plots_three(t, rows - 3 - (has_var ? 2 : 1));
+}
+
 void
 draw_plots(const tui *t, int y0, int x0, int h, int w)
 {
@@ -299,7 +316,7 @@ draw_plots(const tui *t, int y0, int x0, int h, int w)
 		        A_BOLD | pair_attr(t, PAIR_ERR));
 		return;
 	}
-	if (has_var && ph >= 3 * 9) {
+	if (plots_three(t, ph)) {
 		int h1 = ph / 3 + ph % 3, h2 = ph / 3;
 		draw_one_plot(t, PLOT_GAIN, y0, x0, h1, w);
 		draw_one_plot(t, PLOT_PHASE, y0 + h1, x0, h2, w);

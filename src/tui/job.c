@@ -181,10 +181,12 @@ take(job *j)
 		}
 	r->n--;
 	int stale = j->genp && *j->genp != j->gen;
-	if (!atomic_load(&j->cancel) && !stale && j->fns.done)
-		v = j->fns.done(j->ctx, j->arg);
+	/* the handle first: done may start the next job in it, or ask
+	 * whether one is running */
 	if (j->handle && *j->handle == j)
 		*j->handle = NULL;
+	if (!atomic_load(&j->cancel) && !stale && j->fns.done)
+		v = j->fns.done(j->ctx, j->arg);
 	if (j->fns.free)
 		j->fns.free(j->arg);
 	free(j);

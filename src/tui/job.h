@@ -23,8 +23,10 @@
  * Owns: the runner owns its jobs and the pipe; a job's argument is the
  * caller's until job_start() succeeds, then the job's, freed by the free
  * function (on the main loop, or in job_runner_fini()).  *HANDLE (when
- * given) points at the job while it exists and is set to NULL just before
- * the free function runs.
+ * given) points at the job while it runs and is set to NULL when it has
+ * ended, before its done function (which may start the next job in it).
+ * A caller may also forget a cancelled job (set its handle to NULL itself):
+ * the runner then leaves the handle alone.
  */
 #ifndef ZMP_TUI_JOB_H
 #define ZMP_TUI_JOB_H

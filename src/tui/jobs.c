@@ -11,9 +11,9 @@
  * its own sweeps with sweep_new() from the current configs (it copies the
  * vehicle and test, and takes well under a millisecond) and, for an export,
  * deep copies of the result snapshots; the worker thread then touches
- * nothing the UI thread owns.  When it is done it raises its flag and writes
- * one byte to the jobs pipe, which the main loop poll()s beside the keyboard
- * and the sweeps' pipe; jobs_poll() joins it and takes its outputs.
+ * nothing the UI thread owns.  job.c runs it and hands the outputs back on
+ * the main loop (trace_done, export_done); a trace of parameters edited
+ * since is dropped by the runner's generation stamp.
  *
  * One trace and one export at most run at a time.  A trace asked for while
  * one runs waits for it (the newest request wins; older ones are dropped),
@@ -28,18 +28,14 @@
 #include "tui/tui_int.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
-#include <pthread.h>
-#include <signal.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "export/export.h"
 #include "tui/ampjob.h"
+#include "tui/job.h"
 #include "tui/measured_view.h"
 
 /* Samples a period in the trace view: the plot is at most a few hundred
@@ -48,10 +44,10 @@
 #define TRACE_DEBOUNCE_S 0.05
 #define EXPORT_QUEUE_MAX 8
 
-typedef enum { JOB_TRACE, JOB_EXPORT } job_kind;
+typedef enum { WORK_TRACE, WORK_EXPORT } work_kind;
 
-typedef struct job {
-	job_kind kind;
+typedef struct work {
+	work_kind kind;
 	/* inputs: the job's own (see the top) */
 	zmp_sweep *sw[2];          /* [1] NULL without a variant */
 	double freq_hz;
@@ -61,21 +57,18 @@ typedef struct job {
 	int nanalytic;             /* export: points still at the analytic preview */
 	char dir[PATH_MAX];
 	int force;
-	int wfd;                   /* the jobs pipe's write end */
-	/* outputs, read after the join */
+	/* outputs, read when done */
 	int rc;
 	zmp_err err;
 	zmp_trace tr[2];
 	export_report rep;
 	double t0, seconds;
-	atomic_int done;
-	pthread_t th;
-} job;
+} work;
 
 typedef struct tui_jobs {
-	int pipe[2];
-	job *trace, *export;       /* running (or finished, not yet joined) */
-	job *queue[EXPORT_QUEUE_MAX];   /* exports ready, waiting for EXPORT */
+	job *trace, *export;       /* running (job.h), or NULL */
+	work *export_work;         /* the running export's, while EXPORT is set */
+	work *queue[EXPORT_QUEUE_MAX];   /* exports ready, waiting for EXPORT */
 	int nqueue;
 	double last_start;         /* when the last trace started */
 } tui_jobs;
@@ -83,8 +76,9 @@ typedef struct tui_jobs {
 /* ---- the worker side ---------------------------------------------------- */
 
 static void
-job_free(job *j)
+work_free(void *p)
 {
+	work *j = p;
 	if (j == NULL)
 		return;
 	for (int i = 0; i < 2; i++) {
@@ -100,15 +94,15 @@ job_free(job *j)
 /* The trace view of a chirp test is its whole record (doc/designer.md §2),
  * whatever the cursor's frequency; an export's trace stays at one. */
 static int
-trace_one(job *j, int i, int samples)
+trace_one(work *j, int i, int samples)
 {
-	if (j->kind == JOB_TRACE && sweep_test(j->sw[i])->excitation == ZMP_EXC_CHIRP)
+	if (j->kind == WORK_TRACE && sweep_test(j->sw[i])->excitation == ZMP_EXC_CHIRP)
 		return sweep_chirp_trace(j->sw[i], &j->tr[i], &j->err);
 	return sweep_trace(j->sw[i], j->freq_hz, samples, &j->tr[i], &j->err);
 }
 
 static int
-trace_both(job *j, int samples)
+trace_both(work *j, int samples)
 {
 	for (int i = 0; i < 2; i++)
 		if (j->sw[i] && trace_one(j, i, samples) != 0) {
@@ -118,11 +112,12 @@ trace_both(job *j, int samples)
 	return 0;
 }
 
-static void *
-job_main(void *arg)
+static void
+work_main(job *jb, void *arg)
 {
-	job *j = arg;
-	if (j->kind == JOB_TRACE)
+	work *j = arg;
+	(void)jb;   /* a trace is short, an export must not be cut: no cancel */
+	if (j->kind == WORK_TRACE)
 		j->rc = trace_both(j, TRACE_VIEW_SAMPLES);
 	else {
 		j->rc = trace_both(j, EXPORT_TRACE_SAMPLES);
@@ -139,30 +134,21 @@ job_main(void *arg)
 		}
 	}
 	j->seconds = session_now() - j->t0;
-	atomic_store(&j->done, 1);
-	/* the flag first: the byte may wake the UI before this thread ends,
-	 * and the UI joins only jobs whose flag is up */
-	char c = 1;
-	ssize_t r = write(j->wfd, &c, 1);
-	(void)r;   /* a full pipe already says "something finished" */
-	return NULL;
 }
 
-/* Start J's thread with every signal blocked in it, so SIGWINCH, SIGHUP and
- * SIGTERM keep going to the main thread's handlers and poll(). */
+static unsigned trace_done(void *ctx, void *arg);
+static unsigned export_done(void *ctx, void *arg);
+static const job_fns trace_fns = { work_main, trace_done, NULL, NULL, work_free };
+static const job_fns export_fns = { work_main, export_done, NULL, NULL, work_free };
+
+/* Start an export's work; -1 with ERR. */
 static int
-job_start(tui *t, job *j, zmp_err *err)
+export_start(tui *t, work *j, zmp_err *err)
 {
-	sigset_t all, old;
-	sigfillset(&all);
-	j->wfd = t->jobs->pipe[1];
 	j->t0 = session_now();
-	atomic_init(&j->done, 0);
-	pthread_sigmask(SIG_SETMASK, &all, &old);
-	int rc = pthread_create(&j->th, NULL, job_main, j);
-	pthread_sigmask(SIG_SETMASK, &old, NULL);
-	if (rc != 0)
-		return zmp_err_set(err, ZMP_ESYSTEM, "cannot start a thread: %s", strerror(rc));
+	if (job_start(t->runner, &export_fns, j, t, NULL, &t->jobs->export) != 0)
+		return zmp_err_set(err, ZMP_ESYSTEM, "cannot start a thread: %s", strerror(errno));
+	t->jobs->export_work = j;
 	return 0;
 }
 
@@ -198,7 +184,7 @@ tui_cursor_freq(const tui *t)
  * the session could not sweep (a loaded file that is unstable: its error is
  * on the screen already) gets none, so the other one is still traced. */
 static int
-job_sweeps(tui *t, job *j, zmp_err *err)
+job_sweeps(tui *t, work *j, zmp_err *err)
 {
 	for (int i = 0; i < 2; i++) {
 		const zmp_config *c = t->ses.c[i].cfg;
@@ -218,45 +204,29 @@ jobs_init(tui *t)
 	tui_jobs *js = calloc(1, sizeof *js);
 	if (js == NULL)
 		return -1;
-	if (pipe(js->pipe) < 0) {
-		free(js);
-		return -1;
-	}
-	/* non-blocking both ways (drained until EAGAIN; a worker never waits
-	 * on a full pipe), and closed in gnuplot's children */
-	for (int i = 0; i < 2; i++) {
-		fcntl(js->pipe[i], F_SETFL, fcntl(js->pipe[i], F_GETFL) | O_NONBLOCK);
-		fcntl(js->pipe[i], F_SETFD, FD_CLOEXEC);
-	}
 	t->jobs = js;
 	return 0;
 }
 
 void
+jobs_cancel(tui *t)
+{
+	if (t->jobs && t->jobs->trace) {
+		job_cancel(t->jobs->trace);
+		t->jobs->trace = NULL;
+	}
+}
+
+/* After the runner's fini: it has waited for the running export, whose
+ * end started the queued ones in turn (export_done), so nothing waits. */
+void
 jobs_fini(tui *t)
 {
 	tui_jobs *js = t->jobs;
-	manjob_fini(t);
 	if (js == NULL)
 		return;
-	/* Wait, do not abandon: an export being renamed into place must not
-	 * be cut short and leave its DIR.tmpXXXXXX behind. */
-	job *jj[2] = { js->trace, js->export };
-	for (int i = 0; i < 2; i++)
-		if (jj[i]) {
-			pthread_join(jj[i]->th, NULL);
-			job_free(jj[i]);
-		}
-	/* the queued exports were asked for: run them too, one by one */
-	for (int i = 0; i < js->nqueue; i++) {
-		zmp_err e;
-		if (job_start(t, js->queue[i], &e) == 0)
-			pthread_join(js->queue[i]->th, NULL);
-		job_free(js->queue[i]);
-	}
-	js->nqueue = 0;
-	close(js->pipe[0]);
-	close(js->pipe[1]);
+	for (int i = 0; i < js->nqueue; i++)
+		work_free(js->queue[i]);
 	free(js);
 	t->jobs = NULL;
 	for (int i = 0; i < 2; i++)
@@ -264,16 +234,10 @@ jobs_fini(tui *t)
 	t->trace.have = 0;
 }
 
-int
-jobs_fd(const tui *t)
-{
-	return t->jobs ? t->jobs->pipe[0] : -1;
-}
-
 const char *
 jobs_exporting(const tui *t)
 {
-	return t->jobs && t->jobs->export ? t->jobs->export->dir : NULL;
+	return t->jobs && t->jobs->export ? t->jobs->export_work->dir : NULL;
 }
 
 int
@@ -298,13 +262,17 @@ one_line(char *s)
 			*s = ' ';
 }
 
-static void
-export_done(tui *t, job *j)
+static tui_react export_next(tui *t);
+
+static unsigned
+export_done(void *ctx, void *arg)
 {
+	tui *t = ctx;
+	work *j = arg;
 	char f[64] = "";
 	if (j->rc != 0) {
 		tui_message(t, 1, "export: %s (nothing written)", j->err.msg);
-		return;
+		return TR_REDRAW | export_next(t);
 	}
 	export_report *r = &j->rep;
 	one_line(r->note);
@@ -320,16 +288,20 @@ export_done(tui *t, job *j)
 	else
 		tui_message(t, 0, "exported to %s (%s)%s", r->dir, r->formats, f);
 	session_log(&t->ses, "export to %s: %.1f ms", r->dir, j->seconds * 1e3);
+	return TR_REDRAW | export_next(t);
 }
 
-static void
-trace_done(tui *t, job *j)
+/* A trace of the current parameters (the runner drops older ones). */
+static unsigned
+trace_done(void *ctx, void *arg)
 {
+	tui *t = ctx;
+	work *j = arg;
 	tui_trace *tv = &t->trace;
 	for (int i = 0; i < 2; i++) {
 		results_trace_free(&tv->tr[i]);
 		tv->tr[i] = j->tr[i];
-		memset(&j->tr[i], 0, sizeof j->tr[i]);   /* moved: the job frees none */
+		memset(&j->tr[i], 0, sizeof j->tr[i]);   /* moved: the work frees none */
 	}
 	tv->have = j->rc == 0;
 	tv->freq_hz = j->freq_hz;
@@ -337,6 +309,7 @@ trace_done(tui *t, job *j)
 	tv->ms = j->seconds * 1e3;
 	snprintf(tv->error, sizeof tv->error, "%s", j->rc == 0 ? "" : j->err.msg);
 	session_log(&t->ses, "trace at %g Hz: %.2f ms", j->freq_hz, tv->ms);
+	return TR_REDRAW;
 }
 
 /* The trace the view needs now, if it is not the one shown (and not on
@@ -349,15 +322,19 @@ trace_want(tui *t)
 	double f = tui_cursor_freq(t);
 	zmp_err e;
 
-	if (!t->trace_view || f <= 0 || js->trace || trace_current(t) ||
+	if (t->view != VIEW_TRACE || f <= 0 || js->trace || trace_current(t) ||
 	    session_now() < js->last_start + TRACE_DEBOUNCE_S)
 		return TR_NONE;
-	job *j = calloc(1, sizeof *j);
+	work *j = calloc(1, sizeof *j);
 	if (j == NULL)
 		return TR_NONE;
-	j->kind = JOB_TRACE;
+	j->kind = WORK_TRACE;
 	j->freq_hz = f;
-	if (job_sweeps(t, j, &e) != 0 || job_start(t, j, &e) != 0) {
+	j->t0 = session_now();
+	int rc = job_sweeps(t, j, &e);
+	if (rc == 0 && job_start(t->runner, &trace_fns, j, t, &t->ses.gen, &js->trace) != 0)
+		rc = zmp_err_set(&e, ZMP_ESYSTEM, "cannot start a thread: %s", strerror(errno));
+	if (rc != 0) {
 		/* shown as the view's error for this frequency and these
 		 * parameters (so it is not retried until they change) */
 		for (int i = 0; i < 2; i++)
@@ -366,10 +343,9 @@ trace_want(tui *t)
 		tv->freq_hz = f;
 		tv->gen = t->ses.gen;
 		tv->have = 0;
-		job_free(j);
+		work_free(j);
 		return TR_REDRAW;
 	}
-	js->trace = j;
 	js->last_start = session_now();
 	return TR_NONE;
 }
@@ -381,15 +357,14 @@ export_next(tui *t)
 	tui_jobs *js = t->jobs;
 	zmp_err e;
 	while (js->export == NULL && js->nqueue > 0) {
-		job *j = js->queue[0];
+		work *j = js->queue[0];
 		memmove(js->queue, js->queue + 1, (size_t)(js->nqueue - 1) * sizeof js->queue[0]);
 		js->nqueue--;
-		if (job_start(t, j, &e) != 0) {
+		if (export_start(t, j, &e) != 0) {
 			tui_message(t, 1, "export to %s: %s", j->dir, e.msg);
-			job_free(j);
+			work_free(j);
 			continue;
 		}
-		js->export = j;
 		return TR_REDRAW;
 	}
 	return TR_NONE;
@@ -398,28 +373,9 @@ export_next(tui *t)
 tui_react
 jobs_poll(tui *t)
 {
-	tui_jobs *js = t->jobs;
-	char buf[64];
-	tui_react r = TR_NONE;
-	if (js == NULL)
+	if (t->jobs == NULL)
 		return TR_NONE;
-	while (read(js->pipe[0], buf, sizeof buf) > 0)
-		;
-	if (js->trace && atomic_load(&js->trace->done)) {
-		pthread_join(js->trace->th, NULL);
-		trace_done(t, js->trace);
-		job_free(js->trace);
-		js->trace = NULL;
-		r |= TR_REDRAW;
-	}
-	if (js->export && atomic_load(&js->export->done)) {
-		pthread_join(js->export->th, NULL);
-		export_done(t, js->export);
-		job_free(js->export);
-		js->export = NULL;
-		r |= TR_REDRAW | export_next(t);
-	}
-	return r | trace_want(t) | manjob_poll(t);
+	return trace_want(t) | manjob_poll(t);
 }
 
 int
@@ -443,7 +399,7 @@ int
 jobs_timeout_ms(const tui *t)
 {
 	const tui_jobs *js = t->jobs;
-	if (js == NULL || !t->trace_view || js->trace || trace_current(t) ||
+	if (js == NULL || t->view != VIEW_TRACE || js->trace || trace_current(t) ||
 	    tui_cursor_freq(t) <= 0)
 		return -1;
 	double left = js->last_start + TRACE_DEBOUNCE_S - session_now();
@@ -471,12 +427,12 @@ jobs_export(tui *t, const char *dir, int force)
 			return tui_message(t, 1, "cannot export: the %s has no results: %s",
 			                   i == 0 ? "baseline" : "variant", s->c[i].error);
 	double f = tui_cursor_freq(t);
-	job *j = calloc(1, sizeof *j);
+	work *j = calloc(1, sizeof *j);
 	if (j == NULL || f <= 0) {
 		free(j);
 		return tui_message(t, 1, "cannot export: no results");
 	}
-	j->kind = JOB_EXPORT;
+	j->kind = WORK_EXPORT;
 	j->freq_hz = f;
 	j->force = force;
 	snprintf(j->dir, sizeof j->dir, "%s", dir);
@@ -504,7 +460,7 @@ jobs_export(tui *t, const char *dir, int force)
 		if (s->c[i].cfg && (j->cfg[i] = config_dup(s->c[i].cfg)) == NULL)
 			bad = 1;
 	if (bad) {
-		job_free(j);
+		work_free(j);
 		return tui_message(t, 1, "export: out of memory");
 	}
 	for (int i = 0; i < 2; i++)
@@ -512,19 +468,18 @@ jobs_export(tui *t, const char *dir, int force)
 			j->nanalytic += s->c[i].res.npoints - s->c[i].res.nsimulated -
 			                s->c[i].res.nfailed;
 	if (job_sweeps(t, j, &e) != 0) {
-		job_free(j);
+		work_free(j);
 		return tui_message(t, 1, "export: %s", e.msg);
 	}
 	if (js->export) {
 		/* made ready now, from what the screen shows now; started later */
 		js->queue[js->nqueue++] = j;
 		return tui_message(t, 0, "export to %s waits for the one to %s (%d waiting)",
-		                   dir, js->export->dir, js->nqueue);
+		                   dir, js->export_work->dir, js->nqueue);
 	}
-	if (job_start(t, j, &e) != 0) {
-		job_free(j);
+	if (export_start(t, j, &e) != 0) {
+		work_free(j);
 		return tui_message(t, 1, "export: %s", e.msg);
 	}
-	js->export = j;
 	return tui_message(t, 0, "exporting to %s ...", dir);
 }

@@ -160,10 +160,43 @@ key_unknown(tui *t, int ch)
 	return tui_message(t, 1, "%s: no such key here (? lists the keys)", name);
 }
 
+/* 'p' (and Up/Down with the plots' focus): the second of two Bode plots,
+ * phase or delta - or why there is nothing to switch. */
+static tui_react
+key_second_plot(tui *t)
+{
+	if (t->ses.c[SES_VAR].cfg == NULL || !t->ses.c[SES_VAR].have_res)
+		return tui_message(t, 1, "p: no variant, so no delta plot: the second plot is "
+		                   "the phase (:variant FILE)");
+	if (t->view == VIEW_BODE && draw_plots_three(t, LINES))
+		return tui_message(t, 1, "p: gain, phase and delta are all shown (p picks the "
+		                   "second plot when only two fit)");
+	t->lower = !t->lower;
+	t->lower_set = 1;
+	return tui_message(t, 0, "second plot: %s%s", t->lower == LOWER_DELTA ? "delta"
+	                   : "phase", t->view == VIEW_BODE ? ""
+	                   : " (in the Bode plots: Esc shows them)");
+}
+
+/* The trace view's own keys (its row in TUI_VIEWS): ] and [ scroll the
+ * plots when not all four fit. */
+tui_react
+keys_trace(tui *t, int ch, int *known)
+{
+	*known = ch == ']' || ch == '[';
+	if (!*known)
+		return TR_NONE;
+	t->trace_top += ch == ']' ? 1 : -1;
+	return TR_REDRAW;
+}
+
 static tui_react
 key_view(tui *t, int ch, int *known)
 {
+	int v = view_for_hotkey(t->view, ch);
 	*known = 1;
+	if (v >= 0)   /* 't', 'a': from the view table */
+		return tui_set_view(t, (tui_view_id)v);
 	switch (ch) {
 	case '\t':
 		t->panel = t->panel == PANEL_EDITOR ? PANEL_PLOT : PANEL_EDITOR;
@@ -177,34 +210,11 @@ key_view(tui *t, int ch, int *known)
 		return tui_message(t, 0, "showing the %s's parameters",
 		                   tui_vehicle_name(t, t->shown));
 	case 'p':
-		t->lower = !t->lower;
-		t->lower_set = 1;
-		return TR_REDRAW;
-	case 'a':   /* family, critical steer, Bode (ampjob.c computes them) */
-		t->amp_view = (t->amp_view + 1) % 3;
-		t->trace_view = 0;
-		if (t->amp_view == 1)
-			return tui_message(t, 0, "family view: the baseline at each steer of "
-			                   "[test] amplitudes; a: critical steer");
-		if (t->amp_view == 2)
-			return tui_message(t, 0, "critical-steer view: the steer that lifts a wheel; "
-			                   "a: Bode plots");
-		t->msg[0] = '\0';
-		return TR_REDRAW;
+		return key_second_plot(t);
 	case 'c':
 		t->cop_overlay = !t->cop_overlay;
 		return tui_message(t, 0, t->cop_overlay ? "y_cop shown over y_zmp (c hides it)"
 		                   : "y_cop hidden");
-	case 't':
-		t->man_view = 0;   /* from the manoeuvre view to the trace view */
-		t->trace_view = !t->trace_view;
-		t->amp_view = 0;
-		t->trace_top = 0;
-		if (t->trace_view)
-			return tui_message(t, 0, "trace view: Left/Right change the frequency, "
-			                   "t returns to the Bode plots");
-		t->msg[0] = '\0';
-		return TR_REDRAW;
 	case KEY_LEFT: case 'h':
 		return move_cursor(t, -1);
 	case KEY_RIGHT: case 'l':
@@ -226,11 +236,10 @@ keys_normal(tui *t, int ch)
 		return TR_NONE;
 	if (draw_msg_two_lines(t, COLS))
 		t->msg[0] = '\0';   /* read: the status row is the sweep's again */
-	int known;
-	tui_react r = designjob_key(t, ch, &known);
-	if (known)
-		return r;
-	r = studyjob_key(t, ch, &known);
+	int known = 0;
+	tui_react r = TR_NONE;
+	if (tui_views[t->view].key)   /* the view's own keys first */
+		r = tui_views[t->view].key(t, ch, &known);
 	if (known)
 		return r;
 	r = key_view(t, ch, &known);
@@ -266,23 +275,14 @@ keys_normal(tui *t, int ch)
 		return tui_message(t, 0, "nothing running (q quits)");
 	case 12: /* Ctrl-L */
 		return TR_CLEAR | TR_REDRAW;
-	case 27: /* Esc, out of habit: nothing to leave, so only clear */
-		t->msg[0] = '\0';
-		t->man_view = 0;   /* ...but the manoeuvre view */
-		return TR_REDRAW;
+	case 27: /* Esc: from any view back to the Bode plots; there, only clear */
+		return tui_set_view(t, VIEW_BODE);
 	default:
 		break;
 	}
-	if (t->trace_view && (ch == ']' || ch == '[')) {
-		t->trace_top += ch == ']' ? 1 : -1;
-		return TR_REDRAW;
-	}
 	if (t->panel == PANEL_PLOT) {
-		if (ch == KEY_UP || ch == KEY_DOWN || ch == 'j' || ch == 'k') {
-			t->lower = !t->lower;
-			t->lower_set = 1;
-			return TR_REDRAW;
-		}
+		if (ch == KEY_UP || ch == KEY_DOWN || ch == 'j' || ch == 'k')
+			return key_second_plot(t);
 	} else {
 		r = key_editor(t, ch, &known);
 		if (known)

@@ -7,22 +7,22 @@
  * job, so the worker touches nothing the UI owns.  A parameter change while
  * a run is going raises its cancel flag (the core checks it at every step)
  * and the next poll starts the run of the new parameters; the shown result
- * stays until the new one replaces it, so the view never blanks.  The
- * worker wakes the main loop through the self-pipe, which poll() watches
- * already; jobs_poll() calls manjob_poll() after every wake.
+ * stays until the new one replaces it, so the view never blanks.  job.c
+ * runs it and hands the result to work_done() on the main loop (a run of
+ * parameters edited since is dropped by its generation stamp);
+ * jobs_poll() calls manjob_poll() after every wake.
  *
  * Owns: struct tui_man (t->man) and the result set it shows (freed by
- * manjob_fini, which joins a running job first).
+ * manjob_fini, which cancels a running job; the runner frees its work).
  */
 #include "tui/tui_int.h"
+#include "tui/job.h"
 
-#include <pthread.h>
-#include <signal.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
+
+#include <errno.h>
 
 #include "core/manoeuvre.h"
 
@@ -32,13 +32,10 @@ typedef struct man_work {
 	zmp_vehicle v[2];
 	zmp_test tst[2];
 	zmp_manoeuvres mp[2];
-	zmp_manoeuvre_set *set;   /* the output, handed to the UI after the join */
+	zmp_manoeuvre_set *set;   /* the output, handed to the UI when done */
 	int rc;
 	zmp_err err;
 	double t0, seconds;
-	atomic_int cancel, done;
-	int wfd;
-	pthread_t th;
 } man_work;
 
 struct tui_man {
@@ -48,14 +45,15 @@ struct tui_man {
 	int set_kind;
 	char error[ZMP_ERR_MAX];  /* or why the last run failed ("" none) */
 	double ms;
-	man_work *w;              /* running (or done, not joined) */
+	job *job;                 /* running (job.h), or NULL */
+	const man_work *w;        /* its work, valid while JOB is set */
 };
 
-static void *
-work_main(void *arg)
+static void
+work_main(job *j, void *arg)
 {
 	man_work *w = arg;
-	zmp_manoeuvre_opts o = { 0, 0, &w->cancel };
+	zmp_manoeuvre_opts o = { 0, 0, job_cancel_flag(j) };
 
 	w->rc = 0;
 	for (int i = 0; i < w->n && w->rc == 0; i++) {
@@ -65,21 +63,42 @@ work_main(void *arg)
 			zmp_err_prefix(&w->err, "%s", i == 0 ? "baseline" : "variant");
 	}
 	w->seconds = session_now() - w->t0;
-	atomic_store(&w->done, 1);
-	char c = 1;
-	ssize_t r = write(w->wfd, &c, 1);   /* the flag first, then the wake */
-	(void)r;
-	return NULL;
 }
 
 static void
-work_free(man_work *w)
+work_free(void *p)
 {
+	man_work *w = p;
 	if (w == NULL)
 		return;
 	manoeuvre_set_free(w->set);
 	free(w);
 }
+
+/* A finished run of the current parameters (the runner drops stale ones). */
+static unsigned
+work_done(void *ctx, void *arg)
+{
+	tui *t = ctx;
+	tui_man *m = t->man;
+	man_work *w = arg;
+	if (w->rc == 0) {
+		manoeuvre_set_free(m->set);
+		m->set = w->set;
+		w->set = NULL;
+		m->gen = w->gen;
+		m->set_kind = w->kind;
+		m->error[0] = '\0';
+		m->ms = w->seconds * 1e3;
+	} else if (w->err.cls != ZMP_ECANCEL) {
+		snprintf(m->error, sizeof m->error, "%s", w->err.msg);
+		m->gen = w->gen;
+		m->set_kind = w->kind;
+	}
+	return TR_REDRAW;
+}
+
+static const job_fns man_fns = { work_main, work_done, NULL, NULL, work_free };
 
 static tui_man *
 man_state(tui *t)
@@ -94,8 +113,6 @@ static int
 work_start(tui *t, tui_man *m, zmp_err *err)
 {
 	man_work *w = calloc(1, sizeof *w);
-	sigset_t all, old;
-	int rc;
 
 	if (w == NULL || (w->set = calloc(1, sizeof *w->set)) == NULL) {
 		free(w);
@@ -114,17 +131,11 @@ work_start(tui *t, tui_man *m, zmp_err *err)
 	}
 	w->set->nvehicles = w->n;
 	w->set->has_manoeuvre = 1;
-	w->wfd = t->selfpipe[1];
 	w->t0 = session_now();
-	atomic_init(&w->cancel, 0);
-	atomic_init(&w->done, 0);
-	sigfillset(&all);
-	pthread_sigmask(SIG_SETMASK, &all, &old);
-	rc = pthread_create(&w->th, NULL, work_main, w);
-	pthread_sigmask(SIG_SETMASK, &old, NULL);
-	if (rc != 0) {
+	if (job_start(t->runner, &man_fns, w, t, &t->ses.gen, &m->job) != 0) {
+		int e = errno;
 		work_free(w);
-		return zmp_err_set(err, ZMP_ESYSTEM, "cannot start a thread: %s", strerror(rc));
+		return zmp_err_set(err, ZMP_ESYSTEM, "cannot start a thread: %s", strerror(e));
 	}
 	m->w = w;
 	return 0;
@@ -142,22 +153,23 @@ manjob_start(tui *t, const char *name)
 		if (m->kind < 0)
 			return tui_message(t, 1, "usage: :manoeuvre NAME (sis, j-turn, fishhook, "
 			                   "sine-dwell, step, profile)");
-		t->man_view = !t->man_view;
-		return t->man_view ? manjob_poll(t) | TR_REDRAW : TR_REDRAW;
+		/* ':manoeuvre' alone: the view again, or back to the plots */
+		return tui_set_view(t, t->view == VIEW_MANOEUVRE ? VIEW_BODE : VIEW_MANOEUVRE)
+		       | manjob_poll(t);
 	}
 	k = manoeuvre_find(name);
 	if (k < 0)
 		return tui_message(t, 1, ":manoeuvre: '%s' is not one of sis, j-turn, fishhook, "
 		                   "sine-dwell, step, profile", name);
 	m->kind = k;
-	t->man_view = 1;
-	t->trace_view = 0;
-	t->study_view = 0;
+	tui_set_view(t, VIEW_MANOEUVRE);
 	tui_message(t, 0, "manoeuvre view: %s, recomputed after every edit; Esc returns "
 	            "to the plots", name);
 	return manjob_poll(t) | TR_REDRAW;
 }
 
+/* Start the run the view needs, if it has not got it; a run of older
+ * parameters (or another manoeuvre) is cancelled and forgotten. */
 tui_react
 manjob_poll(tui *t)
 {
@@ -167,36 +179,14 @@ manjob_poll(tui *t)
 
 	if (m == NULL)
 		return TR_NONE;
-	if (m->w && atomic_load(&m->w->done)) {
-		man_work *w = m->w;
-		pthread_join(w->th, NULL);
-		m->w = NULL;
-		if (w->rc == 0) {
-			manoeuvre_set_free(m->set);
-			m->set = w->set;
-			w->set = NULL;
-			m->gen = w->gen;
-			m->set_kind = w->kind;
-			m->error[0] = '\0';
-			m->ms = w->seconds * 1e3;
-		} else if (w->err.cls != ZMP_ECANCEL) {
-			snprintf(m->error, sizeof m->error, "%s", w->err.msg);
-			m->gen = w->gen;
-			m->set_kind = w->kind;
-		}
-		work_free(w);
-		r |= TR_REDRAW;
+	if (m->job && (m->w->gen != t->ses.gen || m->w->kind != m->kind)) {
+		job_cancel(m->job);   /* its result is dropped; its thread ends soon */
+		m->job = NULL;
 	}
-	if (!t->man_view || m->kind < 0)
+	if (t->view != VIEW_MANOEUVRE || m->kind < 0 || m->job)
 		return r;
 	int stale = m->gen != t->ses.gen || m->set_kind != m->kind
 	            || (m->set == NULL && m->error[0] == '\0');
-	if (m->w) {
-		/* an edit since it started: stop it, the next poll starts anew */
-		if (m->w->gen != t->ses.gen || m->w->kind != m->kind)
-			atomic_store(&m->w->cancel, 1);
-		return r;
-	}
 	if (stale && t->ses.c[SES_BASE].cfg != NULL) {
 		if (work_start(t, m, &e) != 0) {
 			snprintf(m->error, sizeof m->error, "%s", e.msg);
@@ -215,14 +205,18 @@ manjob_fini(tui *t)
 
 	if (m == NULL)
 		return;
-	if (m->w) {
-		atomic_store(&m->w->cancel, 1);
-		pthread_join(m->w->th, NULL);
-		work_free(m->w);
-	}
+	job_cancel(m->job);   /* the runner frees its work when it ends */
 	manoeuvre_set_free(m->set);
 	free(m);
 	t->man = NULL;
+}
+
+const char *
+manjob_ready(const tui *t)
+{
+	return t->man && t->man->kind >= 0 ? NULL
+	       : "no manoeuvre chosen (:manoeuvre NAME: sis, j-turn, fishhook, sine-dwell, "
+	         "step, profile)";
 }
 
 const zmp_manoeuvre_set *
@@ -232,7 +226,7 @@ manjob_result(const tui *t, const char **error, int *current, int *running, doub
 
 	*error = m && m->error[0] ? m->error : NULL;
 	*current = m && m->gen == t->ses.gen && m->set_kind == m->kind;
-	*running = m && m->w != NULL;
+	*running = m && m->job != NULL;
 	*ms = m ? m->ms : 0;
 	return m && m->set_kind == m->kind ? m->set : NULL;
 }

@@ -2,10 +2,12 @@
  * threads, keep each case's headline metrics for the study view, open a
  * case as the variant (studyjob.h says why in memory, and who owns what).
  *
- * Cancelling (the next edit, or the next ':study'): the flag stops the
- * workers between cases, sweep_cancel() stops the cases they are in, and
- * the UI thread joins them - a case's sweep checks the flag between
- * points, so the join is short.  Cases not run are shown as cancelled.
+ * The study is one job (job.c) whose compute function starts the case
+ * workers and joins them.  Cancelling (the next edit, or the next
+ * ':study'): the flag stops the workers between cases, sweep_cancel()
+ * stops the cases they are in (the job's cancel function), and the UI
+ * thread waits for the job - a case's sweep checks the flag between
+ * points, so the wait is short.  Cases not run are shown as cancelled.
  */
 #include "tui/tui_int.h"
 #include "tui/studyjob.h"
@@ -21,6 +23,7 @@
 #include <curses.h>
 
 #include "core/results.h"
+#include "tui/job.h"
 #include "report/results_out.h"
 
 static const char *const view_metrics[STUDY_VIEW_NMETRICS] = {
@@ -97,29 +100,73 @@ worker(void *arg)
 			r->error = strdup(e.msg);
 		atomic_store(&r->status, rc == 0 ? SC_OK : SC_FAILED);
 		atomic_fetch_add(&st->finished, 1);
-		char b = 1;
-		if (write(st->wfd, &b, 1) < 0) {
-			/* full: the main loop has bytes to wake it already */
-		}
-	}
-	char b = 1;
-	if (write(st->wfd, &b, 1) < 0) {
-		/* as above */
+		job_wake(st->self);   /* the view's progress */
 	}
 	return NULL;
 }
 
+/* The job: the case workers, started and joined. */
 static void
-join_all(tui_study *st)
+study_compute(job *j, void *arg)
 {
-	for (int k = 0; k < st->nth; k++)
+	tui_study *st = arg;
+	int started = 0;
+	st->self = j;
+	for (int k = 0; k < st->nth; k++) {
+		st->warg[k].st = st;
+		st->warg[k].slot = k;
+		if (pthread_create(&st->th[k], NULL, worker, &st->warg[k]) != 0)
+			break;
+		started++;
+	}
+	if (started == 0)
+		worker(&st->warg[0]);   /* no thread to spare: this one runs them */
+	for (int k = 0; k < started; k++)
 		pthread_join(st->th[k], NULL);
-	st->nth = 0;
-	st->ended = 1;
 	st->seconds = session_now() - st->t0;
 	for (long i = 0; i < st->n; i++)
 		if (atomic_load(&st->rows[i].status) < SC_OK)
 			atomic_store(&st->rows[i].status, SC_CANCELLED);
+}
+
+/* On the main thread, while the workers run: the flag, and the cases
+ * running now stopped. */
+static void
+study_stop(void *arg)
+{
+	tui_study *st = arg;
+	atomic_store(&st->cancel, 1);
+	pthread_mutex_lock(&st->lock);
+	for (int k = 0; k < STUDY_VIEW_THREADS; k++)
+		if (st->cur[k])
+			sweep_cancel(st->cur[k]);
+	pthread_mutex_unlock(&st->lock);
+}
+
+static unsigned study_done(void *ctx, void *arg);
+
+static unsigned
+study_progress(void *ctx, void *arg)
+{
+	(void)ctx;
+	(void)arg;
+	return TR_REDRAW;
+}
+
+/* The state is t->study's: no free function (a cancel waits for the job). */
+static const job_fns study_fns = { study_compute, study_done, study_progress, study_stop,
+                                   NULL };
+
+/* Stop a running study and wait for it. */
+static void
+study_halt(tui_study *st)
+{
+	if (st == NULL || st->job == NULL)
+		return;
+	job_cancel(st->job);
+	job_wait(st->job);
+	st->job = NULL;
+	st->ended = 1;
 }
 
 static void
@@ -127,10 +174,7 @@ study_free_all(tui_study *st)
 {
 	if (st == NULL)
 		return;
-	if (st->nth) {
-		atomic_store(&st->cancel, 1);
-		join_all(st);
-	}
+	study_halt(st);
 	pthread_mutex_destroy(&st->lock);
 	for (long i = 0; st->rows && i < st->n; i++)
 		free(st->rows[i].error);
@@ -143,7 +187,7 @@ study_free_all(tui_study *st)
 int
 studyjob_running(const tui *t)
 {
-	return t->study && t->study->nth > 0;
+	return t->study && t->study->job;
 }
 
 int
@@ -159,16 +203,9 @@ studyjob_progress(const tui *t, long *done, long *total)
 int
 studyjob_cancel(tui *t)
 {
-	tui_study *st = t->study;
 	if (!studyjob_running(t))
 		return 0;
-	atomic_store(&st->cancel, 1);
-	pthread_mutex_lock(&st->lock);
-	for (int k = 0; k < STUDY_VIEW_THREADS; k++)
-		if (st->cur[k])
-			sweep_cancel(st->cur[k]);
-	pthread_mutex_unlock(&st->lock);
-	join_all(st);
+	study_halt(t->study);
 	return 1;
 }
 
@@ -177,30 +214,12 @@ studyjob_fini(tui *t)
 {
 	study_free_all(t->study);
 	t->study = NULL;
-	for (int k = 0; k < 2; k++)
-		if (t->study_pipe[k] >= 0)
-			close(t->study_pipe[k]);
-	t->study_pipe[0] = t->study_pipe[1] = -1;
 }
 
-int
-studyjob_fd(const tui *t)
+const char *
+studyjob_ready(const tui *t)
 {
-	return t->study_pipe[0];
-}
-
-static int
-make_pipe(tui *t)
-{
-	if (t->study_pipe[0] >= 0)
-		return 0;
-	if (pipe(t->study_pipe) < 0)
-		return -1;
-	for (int k = 0; k < 2; k++) {
-		fcntl(t->study_pipe[k], F_SETFL, O_NONBLOCK);
-		fcntl(t->study_pipe[k], F_SETFD, FD_CLOEXEC);
-	}
-	return 0;
+	return t->study ? NULL : "no study loaded (:study FILE)";
 }
 
 /* The study and its base, resolved: the same checks as the batch front
@@ -245,60 +264,40 @@ studyjob_start(tui *t, const char *path)
 	zmp_err e;
 	tui_study *st;
 
-	if (make_pipe(t) < 0)
-		return tui_message(t, 1, "pipe: %s", strerror(errno));
 	if ((st = study_prepare(path, &e)) == NULL)
 		return tui_message(t, 1, "%s", e.msg);
 	studyjob_cancel(t);
 	study_free_all(t->study);
 	t->study = st;
 	snprintf(st->name, sizeof st->name, "%s", path);
-	st->wfd = t->study_pipe[1];
 	st->t0 = session_now();
 	int nth = t->ses.nthreads > 0 ? t->ses.nthreads : 2;
 	if (nth > STUDY_VIEW_THREADS)
 		nth = STUDY_VIEW_THREADS;
 	if (nth > st->n)
 		nth = (int)st->n;
-	for (int k = 0; k < nth; k++) {
-		st->warg[k].st = st;
-		st->warg[k].slot = k;
-		if (pthread_create(&st->th[k], NULL, worker, &st->warg[k]) != 0)
-			break;
-		st->nth++;
-	}
-	if (st->nth == 0) {
+	st->nth = nth;
+	if (nth == 0 || job_start(t->runner, &study_fns, st, t, NULL, &st->job) != 0) {
 		st->ended = 1;
 		return tui_message(t, 1, "%s: cannot start a thread", path);
 	}
-	t->study_view = 1;
+	tui_set_view(t, VIEW_STUDY);
 	return tui_message(t, 0, "study %s: %ld cases running (j/k select, Enter opens "
 	                   "a case as the variant, Esc the plots)", path, st->n);
 }
 
-/* Collect what the workers published; the summary once all are done. */
-tui_react
-studyjob_poll(tui *t)
+/* The summary once all are done. */
+static unsigned
+study_done(void *ctx, void *arg)
 {
-	tui_study *st = t->study;
-	char buf[256];
-	int got = 0;
-
-	if (t->study_pipe[0] < 0)
-		return TR_NONE;
-	while (read(t->study_pipe[0], buf, sizeof buf) > 0)
-		got = 1;
-	if (!got || st == NULL)
-		return TR_NONE;
-	if (st->nth && atomic_load(&st->finished) >= st->n) {
-		join_all(st);
-		long failed = 0;
-		for (long i = 0; i < st->n; i++)
-			failed += atomic_load(&st->rows[i].status) == SC_FAILED;
-		return tui_message(t, failed > 0, "study %s: %ld cases done, %ld failed, "
-		                   "in %.2f s", st->name, st->n, failed, st->seconds);
-	}
-	return TR_REDRAW;
+	tui *t = ctx;
+	tui_study *st = arg;
+	long failed = 0;
+	st->ended = 1;
+	for (long i = 0; i < st->n; i++)
+		failed += atomic_load(&st->rows[i].status) == SC_FAILED;
+	return tui_message(t, failed > 0, "study %s: %ld cases done, %ld failed, "
+	                   "in %.2f s", st->name, st->n, failed, st->seconds);
 }
 
 /* ---- opening a case as the variant --------------------------------------- */
@@ -325,7 +324,7 @@ case_open_now(tui *t, case_req *q)
 		return tui_message(t, 1, "%s", e.msg);
 	if (!t->lower_set)
 		t->lower = LOWER_DELTA;
-	t->study_view = 0;
+	tui_set_view(t, VIEW_BODE);
 	if (t->ses.c[SES_VAR].error[0])
 		tui_message(t, 1, "case %ld: %s", q->i, t->ses.c[SES_VAR].error);
 	else
@@ -389,7 +388,7 @@ studyjob_key(tui *t, int ch, int *known)
 {
 	tui_study *st = t->study;
 	*known = 0;
-	if (!t->study_view || st == NULL)
+	if (st == NULL)
 		return TR_NONE;
 	*known = 1;
 	switch (ch) {
@@ -413,10 +412,6 @@ studyjob_key(tui *t, int ch, int *known)
 		return TR_REDRAW;
 	case '\n': case '\r': case KEY_ENTER:
 		return case_open(t, st->sel);
-	case 27: case 't':
-		t->study_view = 0;
-		t->msg[0] = '\0';
-		return TR_REDRAW;
 	default:
 		*known = 0;
 		return TR_NONE;

@@ -11,7 +11,8 @@
  * or the next ':study FILE'; the workers own nothing the UI thread owns -
  * they read the study and the base (never changed while they run) and
  * write only their own case's row, then publish it through the row's
- * atomic status and one byte on the study's pipe.  No drawing here:
+ * atomic status and a wake of the study's job (job.c: the study is one job
+ * whose compute function runs the case workers).  No drawing here:
  * draw_study.c reads the rows.
  */
 #ifndef ZMP_TUI_STUDYJOB_H
@@ -37,6 +38,7 @@ typedef struct study_row {
 } study_row;
 
 struct tui_study;
+struct job;
 typedef struct study_worker { struct tui_study *st; int slot; } study_worker;
 
 typedef struct tui_study {
@@ -53,9 +55,10 @@ typedef struct tui_study {
 	zmp_sweep *cur[STUDY_VIEW_THREADS];
 	pthread_t th[STUDY_VIEW_THREADS];
 	study_worker warg[STUDY_VIEW_THREADS];
-	int nth;                  /* workers started and not yet joined */
-	int wfd;                  /* the pipe's write end (tui's study pipe) */
-	int ended;                /* joined: every case done, or cancelled */
+	int nth;                  /* workers to start */
+	struct job *job;          /* the running study (job.h), or NULL */
+	struct job *self;         /* the same, for the workers' wakes */
+	int ended;                /* every case done, or cancelled */
 	double t0, seconds;
 	long sel;                 /* the view's selected case */
 } tui_study;

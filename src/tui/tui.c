@@ -21,9 +21,12 @@
  * file changed on disk, or two recovery files in a row, need no parked
  * state here.
  *
- * The trace view ('t') is not a mode: it only changes what the plot area
- * shows, and every key works the same in it.  Traces and exports run on
- * threads of their own (jobs.c) whose pipe poll() watches as well.
+ * The right-hand view (Bode, trace, family, ... : the table in tui_int.h)
+ * is not a mode: it only changes what the plot area shows and which keys
+ * are tried first; tui_set_view() below is the one place it changes.
+ * Background work (traces, exports, the amplitude views, manoeuvres,
+ * studies, design analyses) runs on job.c's runner, whose one wake pipe
+ * poll() watches as well.
  * Signals and the terminal's life cycle are term.c's.  Fatal errors the
  * program itself finds go through tui_fatal(): recovery file, endwin(),
  * then the message, status 2.
@@ -46,6 +49,7 @@
 
 #include "core/datadir.h"
 #include "tui/ampjob.h"
+#include "tui/job.h"
 
 tui_react
 tui_message(tui *t, int is_error, const char *fmt, ...)
@@ -89,6 +93,24 @@ tui_after_edit(tui *t)
 		snprintf(t->msg + n, sizeof t->msg - n, "%s(design analysis cancelled)",
 		         n ? "; " : "");
 	}
+	return TR_REDRAW;
+}
+
+tui_react
+tui_set_view(tui *t, tui_view_id v)
+{
+	if (v < 0 || v >= VIEW_COUNT)
+		return TR_NONE;
+	const tui_view *tv = &tui_views[v];
+	const char *why = tv->ready ? tv->ready(t) : NULL;
+	if (why)
+		return tui_message(t, 1, "%s view: %s", tv->name, why);
+	if (v != t->view)
+		t->trace_top = 0;
+	t->view = v;
+	if (tv->help[0])
+		return tui_message(t, 0, "%s", tv->help);
+	t->msg[0] = '\0';
 	return TR_REDRAW;
 }
 
@@ -473,14 +495,14 @@ loop(tui *t)
 					break;
 			}
 		}
-		struct pollfd fds[7] = {
-			{ .fd = STDIN_FILENO, .events = POLLIN },
-			{ .fd = t->selfpipe[0], .events = POLLIN },
-			{ .fd = session_notify_fd(&t->ses), .events = POLLIN },
-			{ .fd = jobs_fd(t), .events = POLLIN },
-			{ .fd = studyjob_fd(t), .events = POLLIN },
-			{ .fd = ampjob_fd(t), .events = POLLIN },
-			{ .fd = designjob_fd(t), .events = POLLIN },
+		/* the poll set by name: the keyboard, the signals' self-pipe, the
+		 * session's sweeps, the job runner's wake pipe */
+		enum { PFD_KEYS, PFD_SIGNALS, PFD_SWEEPS, PFD_JOBS, PFD_COUNT };
+		struct pollfd fds[PFD_COUNT] = {
+			[PFD_KEYS] = { .fd = STDIN_FILENO, .events = POLLIN },
+			[PFD_SIGNALS] = { .fd = t->selfpipe[0], .events = POLLIN },
+			[PFD_SWEEPS] = { .fd = session_notify_fd(&t->ses), .events = POLLIN },
+			[PFD_JOBS] = { .fd = job_runner_fd(t->runner), .events = POLLIN },
 		};
 		/* While a sweep runs, wake now and then even without a byte: the
 		 * last point's byte can come before the workers are done.  A
@@ -489,26 +511,26 @@ loop(tui *t)
 		int jt = jobs_timeout_ms(t);
 		if (jt >= 0 && (timeout < 0 || jt < timeout))
 			timeout = jt;
-		int n = poll(fds, 7, timeout);
+		int n = poll(fds, PFD_COUNT, timeout);
 		if (n < 0) {
 			if (errno == EINTR)
 				continue;
 			tui_fatal(t, "poll: %s", strerror(errno));
 			break;
 		}
-		if (fds[1].revents & POLLIN) {
+		if (fds[PFD_SIGNALS].revents & POLLIN) {
 			char buf[64];
 			while (read(t->selfpipe[0], buf, sizeof buf) > 0)
 				;
 		}
-		if (session_busy(&t->ses) || (fds[2].revents & POLLIN))
+		if (session_busy(&t->ses) || (fds[PFD_SWEEPS].revents & POLLIN))
 			if (session_poll(&t->ses))
 				t->dirty_screen = 1;
-		if (fds[0].revents & (POLLHUP | POLLERR | POLLNVAL)) {
+		if (fds[PFD_KEYS].revents & (POLLHUP | POLLERR | POLLNVAL)) {
 			hangup(t, SIGHUP);   /* the terminal went away */
 			break;
 		}
-		if (fds[0].revents & POLLIN) {
+		if (fds[PFD_KEYS].revents & POLLIN) {
 			int ch, got = 0;
 			while (!t->quit && (ch = getch()) != ERR) {
 				got = 1;
@@ -521,13 +543,12 @@ loop(tui *t)
 				break;
 			}
 		}
-		/* after the keys: a cursor move or an edit asks for a new trace */
+		/* finished jobs' results, then what the views want now (after
+		 * the keys: a cursor move or an edit asks for a new trace, a new
+		 * family...; an edit cancels the jobs of the old parameters) */
+		tui_apply(t, job_runner_poll(t->runner));
 		tui_apply(t, jobs_poll(t));
-		tui_apply(t, ampjob_poll(t));   /* also after an edit: it cancels */
-		if (fds[4].revents & POLLIN)
-			tui_apply(t, studyjob_poll(t));
-		if (fds[6].revents & POLLIN)
-			tui_apply(t, designjob_poll(t));
+		tui_apply(t, ampjob_poll(t));
 	}
 }
 
@@ -584,7 +605,11 @@ tui_start(tui *t, const zmp_tui_options *o)
 		return 2;
 	}
 	t->color = draw_init_colors();
-	if (jobs_init(t) < 0 || ampjob_init(t) < 0) {
+	if (job_runner_new(&t->runner) < 0 || jobs_init(t) < 0 || ampjob_init(t) < 0) {
+		ampjob_fini(t);
+		jobs_fini(t);
+		job_runner_fini(t->runner);
+		t->runner = NULL;
 		term_restore();
 		fprintf(stderr, "zmptui: pipe: %s\n", strerror(errno));
 		term_signals_uninstall(t->selfpipe);
@@ -604,7 +629,6 @@ tui_run(const zmp_tui_options *o)
 	memset(&t, 0, sizeof t);
 	t.opt = o;
 	t.selfpipe[0] = t.selfpipe[1] = -1;
-	t.study_pipe[0] = t.study_pipe[1] = -1;
 	setlocale(LC_ALL, "");
 	/* numbers are formatted and parsed C-style whatever the locale;
 	 * curses needs only LC_CTYPE */
@@ -622,11 +646,19 @@ tui_run(const zmp_tui_options *o)
 		tui_settle(&t);
 		draw_screen(&t);
 	}
-	jobs_fini(&t);
+	/* what need not finish is cancelled, its module's state freed (a
+	 * cancelled job's result is never taken); the runner then waits for
+	 * the rest - the exports, and the queued ones it starts - and frees
+	 * every job's work */
+	jobs_cancel(&t);
+	manjob_fini(&t);
 	ampjob_fini(&t);
 	studyjob_fini(&t);
-	measured_fini(&t);
 	designjob_fini(&t);
+	job_runner_fini(t.runner);
+	t.runner = NULL;
+	jobs_fini(&t);
+	measured_fini(&t);
 	cmdline_fini(&t);
 	prompt_drop(&t);
 	term_restore();

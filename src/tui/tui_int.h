@@ -10,11 +10,17 @@
  *               line (draw_int.h); they read the state and never write it
  *   cmdline.c   GNU Readline glue (callback interface), completion, history
  *   commands.c  the ':' commands, their table (dispatch and help)
- *   jobs.c      background threads: the trace view's traces, ':export'
- *   studyjob.c  ':study': a study's cases on worker threads, the study view's keys
- *   ampjob.c    the amplitude views' family and critical steer on worker threads
- *   manjob.c    ':manoeuvre NAME': the manoeuvre view's runs on a worker thread
+ *   views.c     the table of right-hand views (TUI_VIEWS below): names,
+ *               drawing, keys, help; tui_set_view() in tui.c shows one
+ *   jobs.c      the trace view's traces, ':export'
+ *   studyjob.c  ':study': a study's cases, the study view's keys
+ *   ampjob.c    the amplitude views' family and critical steer
+ *   manjob.c    ':manoeuvre NAME': the manoeuvre view's runs
+ *   designjob.c ':sensitivity', ':optimise', ':fit'
+ *               (each of these five keeps only its compute function and
+ *               how it takes the result: job.c runs them)
  * and, in libdesigner.a (no terminal code; unit-tested on their own):
+ *   job.c       the one background-job runner and its wake pipe
  *   session.c   configs, sweeps, undo/redo (recovery.c: recovery files)
  *   plot.c      the plot canvas
  *   cmdparse.c  the ':' line cut into words, what a word completes to
@@ -92,6 +98,60 @@ typedef struct tui_prompt {
 } tui_prompt;
 
 enum { PANEL_EDITOR = 0, PANEL_PLOT = 1 };
+
+struct tui;
+/* The right-hand views (doc/designer.md §2.2).  Exactly one is shown,
+ * t->view, and only tui_set_view() (tui.c) changes it: a view asked for is
+ * the view shown.  A view is one row here, in the order ':view' lists them:
+ *   ID       its enum name (VIEW_ID)
+ *   NAME     its ':view NAME'
+ *   HOTKEY   the key that shows it (0: none); the rows sharing a key are
+ *            cycled in order by it, and after the last it returns to the
+ *            Bode plots ('a': family, critical steer, Bode)
+ *   DRAW     its drawing: void DRAW(const tui *, int y0, int x0, int h, int w)
+ *   KEY      its own keys, tried first in normal mode (NULL: none):
+ *            tui_react KEY(tui *, int ch, int *known)
+ *   READY    what it needs before it can be shown (NULL: nothing):
+ *            const char *READY(const tui *) says why not, or NULL
+ *   HELP     the line the status row shows when it opens ("": clear),
+ *            also listed by ':view' and the help screen
+ * views.c holds the table made from these rows; the functions named are
+ * declared in draw_int.h, views.c or the module's header. */
+#define TUI_VIEWS(X) \
+	X(BODE, "bode", 0, draw_plots, NULL, NULL, "") \
+	X(TRACE, "trace", 't', draw_trace_view, keys_trace, view_needs_sweep, \
+	  "trace view: Left/Right change the frequency, t returns to the Bode plots") \
+	X(FAMILY, "family", 'a', draw_amp_view, NULL, view_needs_sweep, \
+	  "family view: the baseline at each steer of [test] amplitudes; a: critical steer") \
+	X(CRITICAL, "critical", 'a', draw_amp_view, NULL, view_needs_sweep, \
+	  "critical-steer view: the steer that lifts a wheel; a: Bode plots") \
+	X(MANOEUVRE, "manoeuvre", 0, draw_manoeuvre_view, NULL, manjob_ready, \
+	  "manoeuvre view: recomputed after every edit; Esc returns to the plots") \
+	X(STUDY, "study", 0, draw_study_view, studyjob_key, studyjob_ready, \
+	  "study view: j/k select a case, Enter opens it as the variant, Esc the plots") \
+	X(DESIGN, "design", 0, draw_design_view, designjob_key, designjob_ready, \
+	  "design view: j/k select, b/v the vehicle, Esc the plots")
+
+#define TUI_VIEW_ENUM(id, name, hotkey, draw, key, ready, help) VIEW_##id,
+typedef enum { TUI_VIEWS(TUI_VIEW_ENUM) VIEW_COUNT } tui_view_id;
+#undef TUI_VIEW_ENUM
+
+typedef struct tui_view {
+	const char *name;
+	int hotkey;
+	void (*draw)(const struct tui *t, int y0, int x0, int h, int w);
+	unsigned (*key)(struct tui *t, int ch, int *known);
+	const char *(*ready)(const struct tui *t);
+	const char *help;
+} tui_view;
+
+/* views.c: the table, indexed by tui_view_id */
+extern const tui_view tui_views[VIEW_COUNT];
+int view_lookup(const char *name);       /* tui_view_id, or -1 */
+/* The view HOTKEY shows from view CUR (see TUI_VIEWS), or -1: not a view key. */
+int view_for_hotkey(int cur, int hotkey);
+/* A READY function: the baseline must have been swept. */
+const char *view_needs_sweep(const struct tui *t);
 enum { LOWER_PHASE = 0, LOWER_DELTA = 1 };
 
 /* The time histories the trace view shows (jobs.c fills it, draw.c reads
@@ -129,19 +189,15 @@ typedef struct tui {
 	int lower_set;             /* the user chose it (else it follows the variant) */
 	int help_top;
 
-	int trace_view;            /* 't': time histories instead of the Bode plots */
+	tui_view_id view;          /* the right-hand view: tui.c's only (tui_set_view) */
+	struct job_runner *runner; /* job.h: every background job, one wake pipe */
 	int trace_top;             /* the first trace plot shown when not all fit */
 	tui_trace trace;
 	struct tui_jobs *jobs;     /* jobs.c's own state */
-	int study_view;            /* ':study': the study's cases on the right */
 	struct tui_study *study;   /* studyjob.c's: the loaded study, or NULL */
-	int design_view;           /* ':sensitivity', ':optimise': the design view */
 	struct tui_design *design; /* designjob.c's, or NULL before the first */
-	int study_pipe[2];         /* its workers wake the main loop (-1: none yet) */
-	int amp_view;              /* 'a': AMP_VIEW_* (ampjob.h): family, critical steer */
 	int cop_overlay;           /* 'c': y_cop over y_zmp in the Bode plots */
 	struct tui_amp *amp;       /* ampjob.c's own state */
-	int man_view;              /* ':manoeuvre NAME': its histories on the right */
 	tui_man *man;              /* manjob.c's: the runs and the shown result */
 
 	int ascii;                 /* 7-bit glyphs only */
@@ -174,6 +230,9 @@ int draw_min_ok(int rows, int cols);
  * enough to show the selection (with its group header when it fits). */
 int draw_editor_top(const tui *t, int rows, int cols);
 int draw_help_top(const tui *t, int rows, int cols);   /* T->help_top, clamped */
+/* The Bode view shows gain, phase and delta at once on ROWS lines (else
+ * two: gain and t->lower's). */
+int draw_plots_three(const tui *t, int rows);
 
 /* term.c: the terminal and the signals (see there) */
 int term_check(char *why, size_t len);   /* 0: curses can draw on $TERM */
@@ -214,12 +273,13 @@ tui_react cmd_edited(tui *t, const char *key);
 char **help_build(int w, int *n);
 void help_free(char **lines, int n);
 
-/* jobs.c: traces and exports on threads of their own, reporting through a
- * pipe the main loop polls (jobs_fd).  jobs_fini() waits for running jobs. */
+/* jobs.c: traces and exports, run by job.c.  jobs_cancel() stops the
+ * trace; the runner's fini waits for the exports (and runs the queued
+ * ones); jobs_fini() then frees what is left. */
 int jobs_init(tui *t);          /* 0, or -1 with errno */
+void jobs_cancel(tui *t);
 void jobs_fini(tui *t);
-int jobs_fd(const tui *t);
-tui_react jobs_poll(tui *t);    /* collect finished jobs, start the trace wanted */
+tui_react jobs_poll(tui *t);    /* start the trace the view wants */
 int jobs_timeout_ms(const tui *t);   /* poll() timeout the debounce needs; -1 none */
 /* An export of what the screen shows now; one runs at a time, the next
  * waits (queued) and starts when it is done.  Reports in t->msg. */
@@ -245,9 +305,8 @@ int studyjob_running(const tui *t);
 int studyjob_progress(const tui *t, long *done, long *total);
 int studyjob_cancel(tui *t);
 void studyjob_fini(tui *t);
-int studyjob_fd(const tui *t);
-tui_react studyjob_poll(tui *t);
 tui_react studyjob_key(tui *t, int ch, int *known);
+const char *studyjob_ready(const tui *t);   /* NULL, or why no study view */
 
 /* manjob.c: ':manoeuvre NAME' opens the manoeuvre view (NAME "": toggles
  * it); manjob_poll() takes a finished run and starts the one the current
@@ -258,6 +317,7 @@ struct zmp_manoeuvre_set;
 tui_react manjob_start(tui *t, const char *name);
 tui_react manjob_poll(tui *t);
 void manjob_fini(tui *t);
+const char *manjob_ready(const tui *t);     /* NULL, or why no manoeuvre view */
 const struct zmp_manoeuvre_set *manjob_result(const tui *t, const char **error, int *current,
                                              int *running, double *ms);
 int manjob_kind(const tui *t);
@@ -272,15 +332,15 @@ int designjob_running(const tui *t);
 int designjob_progress(const tui *t, int *done, int *total);
 int designjob_cancel(tui *t);
 void designjob_fini(tui *t);
-int designjob_fd(const tui *t);
-tui_react designjob_poll(tui *t);
 tui_react designjob_key(tui *t, int ch, int *known);
+const char *designjob_ready(const tui *t);  /* NULL, or why no design view */
 /* The finished analysis's block (a copy, the caller's; NULL when none), for
  * ':export' (its tornado, history or fit plot).  0 or -1 (no memory). */
 int designjob_results(const tui *t, struct zmp_design **out);
 
 /* keys.c */
 tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
+tui_react keys_trace(tui *t, int ch, int *known);   /* the trace view's ] and [ */
 /* '/': select the first key (after the selection, wrapping) whose name
  * holds TEXT; 0, or -1 when none does. */
 int keys_find(tui *t, const char *text, int from_next);
@@ -296,6 +356,11 @@ tui_react tui_ask(tui *t, const char *question, tui_answer_fn fn, void *data,
  * "zmptui: fatal: MESSAGE" on stderr; the loop ends and tui_run returns 2. */
 void tui_fatal(tui *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 tui_react tui_after_edit(tui *t);
+/* The one setter of t->view: V shown from now on (its READY refusing: the
+ * view stays and the message says why), its HELP as the message.  A view
+ * that is no longer there to show (its study closed...) is left with
+ * tui_set_view(t, VIEW_BODE). */
+tui_react tui_set_view(tui *t, tui_view_id v);
 const zmp_config *tui_shown_config(const tui *t);
 const char *tui_vehicle_name(const tui *t, int which);   /* "baseline"/"variant" */
 
