@@ -56,7 +56,8 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 23);   /* 20, and the three design commands */
+	CHECK(n == CMD_COUNT && n == 24);   /* 20, the three design commands, :view */
+	CHECK(cmdparse_lookup("view") == CMD_VIEW);
 	CHECK(cmdparse_lookup("measured") == CMD_MEASURED);
 	CHECK(cmdparse_lookup("manoeuvre") == CMD_MANOEUVRE);
 	CHECK(cmdparse_lookup("optimise") == CMD_OPTIMISE);

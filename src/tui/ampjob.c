@@ -10,6 +10,7 @@
 #include "tui/ampjob.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -175,11 +176,23 @@ ampjob_fini(tui *t)
 	t->amp = NULL;
 }
 
+static const double dflt[AMP_DEFAULT_N] = { 1, 2, 4, 8 };   /* deg */
+
+void
+ampjob_default_steers(char *buf, size_t len)
+{
+	size_t n = 0;
+	buf[0] = '\0';
+	for (int k = 0; k < AMP_DEFAULT_N && n < len; k++)
+		n += (size_t)snprintf(buf + n, len - n, "%s%g", k ? " " : "", dflt[k]);
+	if (n < len)
+		snprintf(buf + n, len - n, " deg");
+}
+
 /* The family's steers: the baseline's [test] amplitudes, else 1, 2, 4, 8. */
 static int
 family_steers(const zmp_test *te, double *amp)
 {
-	static const double dflt[AMP_DEFAULT_N] = { 1, 2, 4, 8 };
 	if (te->amplitudes.n > 0) {
 		for (int k = 0; k < te->amplitudes.n; k++)
 			amp[k] = te->amplitudes.v[k];

@@ -24,6 +24,8 @@ enum { AMP_VIEW_NONE = 0, AMP_VIEW_FAMILY = 1, AMP_VIEW_CRITICAL = 2 };
 
 /* The family's steers when the baseline's [test] amplitudes is none. */
 #define AMP_DEFAULT_N 4
+/* Those steers as the editor shows them in place of "none": "1 2 4 8 deg". */
+void ampjob_default_steers(char *buf, size_t len);
 
 int ampjob_init(tui *t);     /* 0, or -1 with errno */
 void ampjob_fini(tui *t);    /* cancels a running job (the runner frees it) */

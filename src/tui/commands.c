@@ -407,7 +407,7 @@ cmd_view(tui *t, char *args)
 		return tui_set_view(t, (tui_view_id)v);
 	for (int i = 0; i < VIEW_COUNT && n < sizeof list; i++)
 		n += (size_t)snprintf(list + n, sizeof list - n, "%s%s%s", i ? ", " : "",
-		                      tui_views[i].name, i == (int)t->view ? " (shown)" : "");
+		                      tui_views[i].name, !*arg && i == (int)t->view ? " (shown)" : "");
 	if (*arg == '\0')
 		return tui_message(t, 0, "views: %s", list);
 	return tui_message(t, 1, ":view: '%s' is not one of %s", arg, list);
@@ -537,7 +537,6 @@ static const char *const help_notes[] = {
 	"Edits go to the parameters shown (v).  A variant that includes the",
 	"baseline's file follows the baseline's values it does not set itself.",
 	"The analytic preview is drawn at once; simulated points replace it.",
-	"Gain plot: v above a peak, ^ below a notch (refined between grid points).",
 	"Metrics: a delta that worsens rollover is bold and marked '!'.",
 };
 
@@ -597,7 +596,7 @@ help_item(help_out *h, const char *left, int lw, const char *text)
 }
 
 char **
-help_build(int w, int *n)
+help_build(int w, int ascii, int *n)
 {
 	help_out h = { NULL, 0, 0, w };
 	char left[128];
@@ -605,6 +604,18 @@ help_build(int w, int *n)
 	help_add(&h, "zmptui - keys");
 	for (size_t i = 0; i < sizeof help_keys / sizeof help_keys[0]; i++)
 		help_item(&h, help_keys[i][0], 16, help_keys[i][1]);
+	help_add(&h, "");
+	/* the views, from their table (tui_int.h) */
+	help_add(&h, "views  (:view NAME shows one; Esc returns to the Bode plots)");
+	for (int v = 0; v < VIEW_COUNT; v++) {
+		const tui_view *tv = &tui_views[v];
+		if (tv->hotkey)
+			snprintf(left, sizeof left, "%s (%c)", tv->name, tv->hotkey);
+		else
+			snprintf(left, sizeof left, "%s", tv->name);
+		help_item(&h, left, 16, tv->help[0] ? tv->help : "the Bode plots: gain, then "
+		          "phase or delta (all three when tall enough)");
+	}
 	help_add(&h, "");
 	help_add(&h, "commands  (':' opens the command line; Tab completes, Up/Down history)");
 	for (int i = 0; i < CMD_COUNT; i++) {
@@ -630,6 +641,14 @@ help_build(int w, int *n)
 	help_add(&h, "");
 	for (size_t i = 0; i < sizeof help_notes / sizeof help_notes[0]; i++)
 		help_item(&h, "", 0, help_notes[i]);
+	/* the glyphs as this screen draws them (draw_plots.c, draw_editor.c) */
+	help_item(&h, "", 0, ascii ? "Gain plot: v above a peak, ^ below a notch (refined "
+	          "between grid points)." : "Gain plot: \xe2\x96\xbc above a peak, \xe2\x96\xb2 "
+	          "below a notch (refined between grid points).");
+	help_item(&h, "", 0, ascii ? "Editor header: ^ and ... mark rows above and below; "
+	          "N/M is the selected key of all; (v): v switches the vehicle." :
+	          "Editor header: \xe2\x86\x91 and \xe2\x86\x93 mark rows above and below; "
+	          "N/M is the selected key of all; (v): v switches the vehicle.");
 	*n = h.n;
 	return h.lines;
 }

@@ -285,7 +285,7 @@ designjob_start(tui *t, int kind, char *args)
 		st->ended = 1;
 		return tui_message(t, 1, "cannot start a thread");
 	}
-	tui_set_view(t, VIEW_DESIGN);
+	tui_set_view(t, VIEW_ANALYSIS);
 	return tui_message(t, 0, "%s of the %s running (Esc: the plots; an edit cancels it)",
 	                   kind == DJ_SENS ? "sensitivity" : kind == DJ_OPT ? "optimisation"
 	                   : "fit",

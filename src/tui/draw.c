@@ -272,9 +272,11 @@ trace_value(const zmp_trace *tr, trace_qty q, int i)
 
 /* A trace plot's title row: the quantity and unit (for y_zmp, the +-T/2
  * lines or, when they are off its scale, its size against T/2) and, with
- * LEGEND, the vehicles' legend.  Returns whether the +-T/2 lines go in. */
+ * *LEGEND, the vehicles' legend right-aligned - only where it leaves the
+ * title whole (*LEGEND is then cleared: the next title row may take it).
+ * Returns whether the +-T/2 lines go in. */
 static int
-draw_trace_title(const tui *t, trace_qty q, int y0, int x0, int w, int legend, int roomy)
+draw_trace_title(const tui *t, trace_qty q, int y0, int x0, int w, int *legend, int roomy)
 {
 	const zmp_trace *tr = t->trace.tr;
 	const char *pm = t->ascii ? "+-" : "\xc2\xb1";
@@ -310,18 +312,19 @@ draw_trace_title(const tui *t, trace_qty q, int y0, int x0, int w, int legend, i
 		         tr[0].half_track, tr[1].half_track);
 	else if (q == TQ_YZMP)
 		snprintf(title + tn, room, "  %s%s %sT/2 = %.3g m: wheel lift", dash, dash, pm, t2);
-	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
-	if (legend && ntr > 0) {
+	int used = put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
+	if (*legend && ntr > 0) {
 		/* the legend on the first title's row: glyph, colour and window
 		 * marker, so any one of them tells the vehicles apart */
 		const char *lb = t->ascii ? "* : baseline" : "\xe2\xa0\x92\xe2\xa0\x92\xe2\x94\x8a baseline";
 		const char *lv = t->ascii ? "o ! variant" : "\xe2\xa0\x92 \xe2\xa0\x82\xe2\x95\x8f variant";
 		int nb = 12, nv = tr[1].n > 0 ? 12 : 0;
 		int lx = x0 + w - nb - (nv ? nv + 1 : 0) - 1;
-		if (lx > x0 + 12) {
+		if (lx > x0 + 12 && lx > x0 + 1 + used + 1) {
 			put_str(t, y0, lx, nb, lb, pair_attr(t, PAIR_BASE));
 			if (nv)
 				put_str(t, y0, lx + nb + 1, nv, lv, A_BOLD | pair_attr(t, PAIR_VAR));
+			*legend = 0;
 		}
 	}
 	return lines_in;
@@ -359,7 +362,7 @@ time_plot_draw(const tui *t, const plot_spec *spec, int y0, int x0, int w, int p
  * has the time axis and its labels. */
 static void
 draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax,
-                int legend, int roomy)
+                int *legend, int roomy)
 {
 	const zmp_trace *tr = t->trace.tr;
 	int lines_in = draw_trace_title(t, q, y0, x0, w, legend, roomy);
@@ -528,8 +531,10 @@ draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 	int other = ns > 1 ? rows * 2 / (3 * ns - 1) : 0;   /* y_zmp: 2.5 shares */
 	if (nfit == 4)
 		other = rows * 2 / 9;
-	if (other < 2)
-		other = 2;
+	/* never fewer than the rows trace_fit() counted on: in three a
+	 * +-1 deg steer on a +-2 scale is one flat row (in ASCII, ####) */
+	if (other < TRACE_MIN_ROWS)
+		other = TRACE_MIN_ROWS;
 	int yz = rows - other * (ns - 1);
 	double tmax = 0;
 	for (int k = 0; k < 2; k++)
@@ -537,11 +542,11 @@ draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 			tmax = tv->tr[k].t[tv->tr[k].n - 1];
 	if (!(tmax > 0))
 		tmax = 1;
-	int y = y0 + 1;
+	int y = y0 + 1, legend = 1;
 	for (int i = 0; i < ns; i++) {
 		int ch = shown[i] == TQ_YZMP ? yz : other;
 		int last = i == ns - 1;
-		draw_trace_plot(t, shown[i], y, x0, 1 + ch + (last ? 2 : 0), w, last, tmax, i == 0,
+		draw_trace_plot(t, shown[i], y, x0, 1 + ch + (last ? 2 : 0), w, last, tmax, &legend,
 		                nfit == 4);
 		y += 1 + ch;
 	}

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "tui/draw_int.h"
+#include "tui/ampjob.h"
 #include "tui/plot.h"
 
 /* ---- parameter editor ------------------------------------------------- */
@@ -255,6 +256,11 @@ draw_key_row(const tui *t, const erow *r, int y, int x0, int w, int focus, draw_
 	if (config_key_at(c, r->key, &ki) < 0)
 		return;
 	config_get_text(c, ki.key, val, sizeof val);
+	/* no [test] amplitudes: the steers the family view uses are in force,
+	 * so they are what shows (dim, as a value not set here) */
+	int dflt = strcmp(ki.key, "amplitudes") == 0 && strcmp(val, "none") == 0;
+	if (dflt)
+		ampjob_default_steers(val, sizeof val);
 	int kw = w - 3 - 15 < 26 ? w - 3 - 15 : 26;   /* marker, key; edited mark */
 	int vw = w - 3 - kw;                          /* value column */
 	int sel = r->key == t->sel;
@@ -288,7 +294,7 @@ draw_key_row(const tui *t, const erow *r, int y, int x0, int w, int focus, draw_
 		return;
 	}
 	fit_middle(val, room, shown, sizeof shown);
-	put_str(t, y, vx, room, shown, a | (ki.from_include && !ki.edited ? A_DIM : 0));
+	put_str(t, y, vx, room, shown, a | ((ki.from_include || dflt) && !ki.edited ? A_DIM : 0));
 }
 
 void
@@ -324,8 +330,10 @@ draw_editor(const tui *t, int y0, int x0, int h, int w, draw_cursor *cur)
 	 * above and below the panel (the list is longer than 24 rows) */
 	char pos[48];
 	int above = top > 0, below = top + list_h < nrows;
+	/* in ASCII "..." for the rows below: a 'v' there read as the v key
+	 * of the "(v)" beside it */
 	snprintf(pos, sizeof pos, "%s%s %d/%d%s", above ? (t->ascii ? "^" : "\xe2\x86\x91") : " ",
-	         below ? (t->ascii ? "v" : "\xe2\x86\x93") : " ", c ? t->sel + 1 : 0,
+	         below ? (t->ascii ? "..." : "\xe2\x86\x93") : " ", c ? t->sel + 1 : 0,
 	         c ? config_nkeys(c) : 0, has_var ? " (v)" : "");
 	int pl = (int)strlen(pos) - (t->ascii ? 0 : (above ? 2 : 0) + (below ? 2 : 0));
 	put_str(t, y0, x0 + w - pl, pl, pos, A_DIM);

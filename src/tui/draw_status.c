@@ -254,7 +254,7 @@ draw_help_top(const tui *t, int rows, int cols)
 {
 	int n, x0, y0, w, h;
 	int cw = (cols - 4 < 82 ? cols - 4 : 82) - 4;
-	char **lines = help_build(cw, &n);
+	char **lines = help_build(cw, t->ascii, &n);
 	help_free(lines, n);
 	help_box(rows, cols, n, &x0, &y0, &w, &h);
 	int top = t->help_top, body = h - 3;
@@ -268,7 +268,7 @@ draw_help(const tui *t, int rows, int cols)
 {
 	int n, x0, y0, w, h;
 	int cw = (cols - 4 < 82 ? cols - 4 : 82) - 4;
-	char **lines = help_build(cw, &n);
+	char **lines = help_build(cw, t->ascii, &n);
 	help_box(rows, cols, n, &x0, &y0, &w, &h);
 	int body = h - 3, top = t->help_top;
 	for (int y = y0; y < y0 + h; y++)

@@ -129,7 +129,7 @@ struct tui;
 	  "manoeuvre view: recomputed after every edit; Esc returns to the plots") \
 	X(STUDY, "study", 0, draw_study_view, studyjob_key, studyjob_ready, \
 	  "study view: j/k select a case, Enter opens it as the variant, Esc the plots") \
-	X(DESIGN, "design", 0, draw_design_view, designjob_key, designjob_ready, \
+	X(ANALYSIS, "design", 0, draw_design_view, designjob_key, designjob_ready, \
 	  "design view: j/k select, b/v the vehicle, Esc the plots")
 
 #define TUI_VIEW_ENUM(id, name, hotkey, draw, key, ready, help) VIEW_##id,
@@ -269,8 +269,9 @@ tui_react cmd_set_value(tui *t, const char *key, const char *text);
 /* After an edit of KEY went through: the message naming the vehicle. */
 tui_react cmd_edited(tui *t, const char *key);
 /* The help screen's lines, generated from the keys and the command table
- * and wrapped at W columns: *N lines in a buffer the caller frees. */
-char **help_build(int w, int *n);
+ * and the view table, wrapped at W columns, naming the glyphs as drawn: *N
+ * lines in a buffer the caller frees. */
+char **help_build(int w, int ascii, int *n);   /* ASCII: the 7-bit glyphs */
 void help_free(char **lines, int n);
 
 /* jobs.c: traces and exports, run by job.c.  jobs_cancel() stops the
