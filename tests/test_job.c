@@ -2,7 +2,8 @@
  * terminal: a result comes back on the main loop (the thread that polls),
  * progress too; a cancelled job and a job whose generation went stale give
  * no result; every job's free function runs exactly once, whatever
- * happened, and its handle is cleared; job_wait() and job_runner_fini()
+ * happened, and its handle is cleared (a cancelled job's at once, so its
+ * owner may go before it ends); job_wait() and job_runner_fini()
  * take what is still running; a done callback may start the next job. */
 #include "tui/job.h"
 #include "check.h"
@@ -152,9 +153,11 @@ test_cancel(void)
 	job *h = NULL;
 	CHECK(job_start(r, &fns, w, NULL, NULL, &h) == 0);
 	CHECK(job_runner_poll(r) == 0);   /* nothing yet */
-	job_cancel(h);
-	job_cancel(h);                    /* twice: the hook once */
-	CHECK(job_is_cancelled(h));
+	job *j = h;
+	job_cancel(j);
+	CHECK(h == NULL);                 /* let go of at once */
+	job_cancel(j);                    /* twice: the hook once */
+	CHECK(job_is_cancelled(j));
 	CHECK(w->cancel_calls == 1);
 	run_loop(r);
 	CHECK(w->saw_cancel);
@@ -163,6 +166,18 @@ test_cancel(void)
 	CHECK(h == NULL);
 	job_runner_fini(r);
 	CHECK(w->free_calls == 1);
+	/* the owner of a cancelled job's handle may go before the job ends
+	 * (a module's state freed at quit): the runner no longer touches it
+	 * (a sanitizer build sees it if it did) */
+	CHECK(job_runner_new(&r) == 0);
+	w->spin_until_cancel = 1;
+	w->free_calls = 0;
+	job **hp = malloc(sizeof *hp);
+	CHECK(hp != NULL && job_start(r, &fns, w, NULL, NULL, hp) == 0);
+	job_cancel(*hp);
+	free(hp);
+	job_runner_fini(r);
+	CHECK(w->free_calls == 1 && w->done_calls == 0);
 	free(w);
 }
 
@@ -228,6 +243,7 @@ test_wait_and_fini(void)
 	CHECK(job_start(r, &fns, b, NULL, NULL, NULL) == 0);
 	CHECK(job_start(r, &fns, c, NULL, NULL, &hc) == 0);
 	job_cancel(hc);
+	CHECK(hc == NULL);
 	atomic_store(&b->go, 1);
 	job_runner_fini(r);
 	CHECK(b->done_calls == 1 && b->result == 15 && b->free_calls == 1);

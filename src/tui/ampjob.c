@@ -326,8 +326,7 @@ ampjob_poll(tui *t)
 		            a->aj->kind == AMP_VIEW_FAMILY ? "family" : "critical-steer",
 		            atomic_load(&a->aj->progress), atomic_load(&a->aj->total),
 		            a->aj->gen != t->ses.gen ? "the parameters changed" : "the view changed");
-		job_cancel(a->job);   /* forgotten: the runner frees it when it ends */
-		a->job = NULL;
+		job_cancel(a->job);   /* a->job cleared: the runner frees it when it ends */
 	}
 	if (a->job == NULL && wanted(t)) {
 		zmp_err e;

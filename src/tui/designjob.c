@@ -112,9 +112,9 @@ designjob_cancel(tui *t)
 	tui_design *st = t->design;
 	if (!designjob_running(t))
 		return 0;
-	job_cancel(st->job);
-	job_wait(st->job);
-	st->job = NULL;
+	job *j = st->job;
+	job_cancel(j);   /* clears st->job */
+	job_wait(j);
 	st->ended = 1;
 	st->seconds = session_now() - st->t0;
 	return 1;

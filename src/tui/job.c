@@ -135,7 +135,14 @@ job_start(job_runner *r, const job_fns *fns, void *arg, void *ctx, const unsigne
 void
 job_cancel(job *j)
 {
-	if (j == NULL || atomic_exchange(&j->cancel, 1))
+	if (j == NULL)
+		return;
+	/* the caller lets go of it now: its handle may be reused at once, or
+	 * freed with the caller's state before the thread ends */
+	if (j->handle && *j->handle == j)
+		*j->handle = NULL;
+	j->handle = NULL;
+	if (atomic_exchange(&j->cancel, 1))
 		return;
 	if (j->fns.cancel)
 		j->fns.cancel(j->arg);

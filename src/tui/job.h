@@ -24,9 +24,9 @@
  * caller's until job_start() succeeds, then the job's, freed by the free
  * function (on the main loop, or in job_runner_fini()).  *HANDLE (when
  * given) points at the job while it runs and is set to NULL when it has
- * ended, before its done function (which may start the next job in it).
- * A caller may also forget a cancelled job (set its handle to NULL itself):
- * the runner then leaves the handle alone.
+ * ended, before its done function (which may start the next job in it), or
+ * at once by job_cancel(): a cancelled job is the runner's alone, so the
+ * handle may hold the next job, or be freed with its owner, at once.
  */
 #ifndef ZMP_TUI_JOB_H
 #define ZMP_TUI_JOB_H
@@ -69,8 +69,10 @@ int job_runner_count(const job_runner *r);   /* jobs not yet freed */
  * -1 with errno (then nothing was started and ARG is still the caller's). */
 int job_start(job_runner *r, const job_fns *fns, void *arg, void *ctx, const unsigned *gen,
               job **handle);
-/* Ask J to stop: its flag, then FNS->cancel.  Its result will be dropped;
- * its free function still runs once, when the thread has ended. */
+/* Ask J to stop: its handle cleared, its flag, then FNS->cancel.  Its
+ * result will be dropped; its free function still runs once, when the
+ * thread has ended.  (To wait for it too: keep the pointer, cancel, then
+ * job_wait() it.) */
 void job_cancel(job *j);
 /* Wait for J's thread now and take it as job_runner_poll() would (done
  * unless cancelled or stale, then free); returns done's value. */

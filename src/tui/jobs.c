@@ -211,10 +211,8 @@ jobs_init(tui *t)
 void
 jobs_cancel(tui *t)
 {
-	if (t->jobs && t->jobs->trace) {
-		job_cancel(t->jobs->trace);
-		t->jobs->trace = NULL;
-	}
+	if (t->jobs)
+		job_cancel(t->jobs->trace);   /* clears the handle */
 }
 
 /* After the runner's fini: it has waited for the running export, whose

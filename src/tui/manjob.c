@@ -180,8 +180,7 @@ manjob_poll(tui *t)
 	if (m == NULL)
 		return TR_NONE;
 	if (m->job && (m->w->gen != t->ses.gen || m->w->kind != m->kind)) {
-		job_cancel(m->job);   /* its result is dropped; its thread ends soon */
-		m->job = NULL;
+		job_cancel(m->job);   /* dropped, and m->job cleared; its thread ends soon */
 	}
 	if (t->view != VIEW_MANOEUVRE || m->kind < 0 || m->job)
 		return r;

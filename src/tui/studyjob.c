@@ -163,9 +163,9 @@ study_halt(tui_study *st)
 {
 	if (st == NULL || st->job == NULL)
 		return;
-	job_cancel(st->job);
-	job_wait(st->job);
-	st->job = NULL;
+	job *j = st->job;
+	job_cancel(j);   /* clears st->job */
+	job_wait(j);
 	st->ended = 1;
 }
 
