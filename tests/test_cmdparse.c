@@ -58,6 +58,8 @@ test_names(void)
 		n++;
 	CHECK(n == CMD_COUNT && n == 24);   /* 20, the three design commands, :view */
 	CHECK(cmdparse_lookup("view") == CMD_VIEW);
+	CHECK(cmdparse_complete(":view ", 6) == COMP_VIEW);
+	CHECK(cmdparse_complete(":view family ", 13) == COMP_NONE);
 	CHECK(cmdparse_lookup("measured") == CMD_MEASURED);
 	CHECK(cmdparse_lookup("manoeuvre") == CMD_MANOEUVRE);
 	CHECK(cmdparse_lookup("optimise") == CMD_OPTIMISE);

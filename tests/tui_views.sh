@@ -95,6 +95,11 @@ shows man bode ":view study refused: the view stays"
 text man ":view nosuch"
 key man Enter
 wait_bottom man ":view: 'nosuch' is not one of bode, trace, family" ":view NOSUCH: the names"
+text man ":view fa"
+key man Tab
+wait_for man ":view family" ":view fa<Tab> completes from the view table"
+key man Escape
+wait_for man "? help  : command" "Esc drops the line"
 text man ":view"
 key man Enter
 wait_bottom man "views: bode (shown), trace, family, critical, manoeuvre, study, design" \
@@ -196,11 +201,22 @@ for how in utf8 ascii; do
 		[ "$r" = 4 ] && pass || fail "$how 80x24: '$q' gets 4 rows (doc/designer.md §1), got ${r:-none}"
 	done
 	if [ "$how" = ascii ]; then
-		# the steer (the same for both vehicles: '#') is a curve, not one
-		# flat row of #: its cells are on at least two rows
-		nrow=$(view_text | awk '/^steer deg/ { on = 1; next }
-			on && /^[a-z]/ { exit } on && /[#*o]/ { n++ } END { print n + 0 }')
-		[ "$nrow" -ge 2 ] && pass || fail "ascii: the steer is drawn on $nrow row(s): flat"
+		# steer and roll are curves, not one flat row of # (both vehicles
+		# in a cell): no canvas row is a run of 20 #, and each has cells
+		# on at least three rows
+		for q in "steer deg" "roll deg"; do
+			view_text | awk -v t="$q" '
+				index($0, t) == 1 { on = 1; next }
+				on && (/^[a-z]/ || /^ *\+\+/) { exit }
+				on { sub(/^ *[-0-9.]*[+|]/, ""); print }' >"$T/rows"
+			if grep -q '#\{20\}' "$T/rows"; then
+				fail "ascii: '$q' is a flat row of #" "$(cat "$T/rows")"
+			else
+				pass
+			fi
+			[ "$(grep -c '[#*o]' "$T/rows")" -ge 3 ] && pass ||
+				fail "ascii: '$q' drawn on fewer than three rows" "$(cat "$T/rows")"
+		done
 	fi
 	key tr "]"
 	wait_re tr "(│|\\|) y_zmp m" "$how: ] puts y_zmp first"

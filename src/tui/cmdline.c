@@ -233,6 +233,10 @@ complete_cb(const char *text, int start, int end)
 			comp_add(cmdparse_payload_key(i));
 		rl_completion_append_character = '\0';
 		break;
+	case COMP_VIEW:
+		for (int v = 0; v < VIEW_COUNT; v++)
+			comp_add(tui_views[v].name);
+		break;
 	case COMP_NONE:
 		break;
 	}

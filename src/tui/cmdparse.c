@@ -164,6 +164,8 @@ cmdparse_complete(const char *line, size_t start)
 		if (nw >= 3 && strcmp(words[1], "add") == 0)
 			return COMP_PAYLOAD_ASSIGN;
 		return COMP_NONE;
+	case CMD_VIEW:
+		return nw == 1 ? COMP_VIEW : COMP_NONE;
 	default:
 		return COMP_NONE;
 	}

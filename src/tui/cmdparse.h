@@ -61,7 +61,8 @@ typedef enum {
 	COMP_KEY,              /* a parameter key (:set KEY) */
 	COMP_PAYLOAD_VERB,     /* add / rm */
 	COMP_PAYLOAD_NAME,     /* a payload of the shown config (:payload rm) */
-	COMP_PAYLOAD_ASSIGN    /* mass= x= ... (:payload add NAME ...) */
+	COMP_PAYLOAD_ASSIGN,   /* mass= x= ... (:payload add NAME ...) */
+	COMP_VIEW              /* a view's name (:view NAME; the view table) */
 } comp_kind;
 comp_kind cmdparse_complete(const char *line, size_t start);
 

@@ -411,6 +411,19 @@ draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int las
 		spec.ymin = lo;
 		spec.ymax = hi;
 		spec.zero_line = 0;   /* the lines are the reference; 0 would clutter */
+	} else if (t->ascii) {
+		/* one dot a cell: a nice range widened past the signal (+-10 deg
+		 * for +-6) leaves a smaller curve on one row of # (both vehicles);
+		 * the range symmetric about 0 and just the signal's fills them */
+		double lo, hi;
+		if (plot_data_range(&spec, &lo, &hi) == 0) {
+			double a = fabs(lo) > fabs(hi) ? fabs(lo) : fabs(hi);
+			if (a > 0) {
+				spec.ymin = -a;
+				spec.ymax = a;
+				spec.exact_y = 1;
+			}
+		}
 	}
 	time_plot_draw(t, &spec, y0, x0, w, ph, last);
 	free(ys[0]);
@@ -626,7 +639,7 @@ draw_screen(const tui *t)
 		snprintf(head, sizeof head, "%s view", v->name);
 		put_str(t, 1, ew + 2, cols - ew - 2, head, A_BOLD);
 		put_str(t, 3, ew + 2, cols - ew - 2, why, A_BOLD | pair_attr(t, PAIR_ERR));
-		put_str(t, 4, ew + 2, cols - ew - 2, "(Esc: the Bode plots)", A_DIM);
+		put_str(t, 4, ew + 2, cols - ew - 2, "(Esc: the Bode plots; :view lists the views)", A_DIM);
 	} else
 		v->draw(t, 1, ew + 1, mh, cols - ew - 1);
 	draw_status(t, rows - 2, cols);

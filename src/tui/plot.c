@@ -312,6 +312,14 @@ setup_geom(canvas *k)
 			hi = 1;
 		}
 	}
+	if (spec->exact_y && isfinite(spec->ymin) && isfinite(spec->ymax) &&
+	    spec->ymax > spec->ymin && g->nrows > 1) {
+		k->step = (hi - lo) / (g->nrows - 1);
+		g->rows_per_step = 1;
+		g->ylo = lo;
+		g->yhi = hi;
+		return;
+	}
 	/* Every tick the same number of rows apart: the range is widened at
 	 * the top to a whole number of rows per step, so no two labels sit
 	 * closer than the others.  Of the "nice" steps for one labelled tick

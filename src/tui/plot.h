@@ -104,6 +104,9 @@ typedef struct plot_spec {
 	int no_xaxis;              /* no axis row or x labels: the canvas takes
 	                              every row (stacked plots share the last
 	                              one's time axis) */
+	int exact_y;               /* ymin..ymax as given, a tick every row (not
+	                              widened to nice steps: in a few ASCII rows
+	                              a widened range puts a signal on one row) */
 	int nhlines;
 	plot_hline hline[PLOT_MAX_LINES];
 	int nvlines;

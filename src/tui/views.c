@@ -48,5 +48,5 @@ const char *
 view_needs_sweep(const tui *t)
 {
 	return t->ses.c[SES_BASE].have_res ? NULL
-	       : "the baseline has no results to show (its error is on the plots)";
+	       : "the baseline has no results (Esc: the Bode plots say why)";
 }
