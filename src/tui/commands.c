@@ -605,18 +605,6 @@ help_build(int w, int ascii, int *n)
 	for (size_t i = 0; i < sizeof help_keys / sizeof help_keys[0]; i++)
 		help_item(&h, help_keys[i][0], 16, help_keys[i][1]);
 	help_add(&h, "");
-	/* the views, from their table (tui_int.h) */
-	help_add(&h, "views  (:view NAME shows one; Esc returns to the Bode plots)");
-	for (int v = 0; v < VIEW_COUNT; v++) {
-		const tui_view *tv = &tui_views[v];
-		if (tv->hotkey)
-			snprintf(left, sizeof left, "%s (%c)", tv->name, tv->hotkey);
-		else
-			snprintf(left, sizeof left, "%s", tv->name);
-		help_item(&h, left, 16, tv->help[0] ? tv->help : "the Bode plots: gain, then "
-		          "phase or delta (all three when tall enough)");
-	}
-	help_add(&h, "");
 	help_add(&h, "commands  (':' opens the command line; Tab completes, Up/Down history)");
 	for (int i = 0; i < CMD_COUNT; i++) {
 		if (cmd_table[i].help == NULL)
@@ -629,14 +617,30 @@ help_build(int w, int ascii, int *n)
 				k += snprintf(left + k, sizeof left - (size_t)k, ", :%s", cmdparse_name(j));
 		if (cmd_table[i].usage[0] && k > 0 && (size_t)k < sizeof left)
 			snprintf(left + k, sizeof left - (size_t)k, " %s", cmd_table[i].usage);
+		const char *text = cmd_table[i].help;
+		char views[512];
+		if (i == CMD_VIEW) {
+			/* the views by name, from their table (tui_int.h) */
+			size_t nv = (size_t)snprintf(views, sizeof views, "show a view:");
+			for (int v = 0; v < VIEW_COUNT && nv < sizeof views; v++) {
+				char key[8] = "";
+				if (tui_views[v].hotkey)
+					snprintf(key, sizeof key, " (%c)", tui_views[v].hotkey);
+				nv += (size_t)snprintf(views + nv, sizeof views - nv, "%s %s%s",
+				                       v ? "," : "", tui_views[v].name, key);
+			}
+			if (nv < sizeof views)
+				snprintf(views + nv, sizeof views - nv, "; Esc: Bode; alone, list them");
+			text = views;
+		}
 		if ((int)strlen(left) > 16) {
 			/* a long synopsis on a line of its own, its text below */
 			char line[160];
 			snprintf(line, sizeof line, "  %s", left);
 			help_add(&h, line);
-			help_item(&h, "", 16, cmd_table[i].help);
+			help_item(&h, "", 16, text);
 		} else
-			help_item(&h, left, 16, cmd_table[i].help);
+			help_item(&h, left, 16, text);
 	}
 	help_add(&h, "");
 	for (size_t i = 0; i < sizeof help_notes / sizeof help_notes[0]; i++)
@@ -645,10 +649,9 @@ help_build(int w, int ascii, int *n)
 	help_item(&h, "", 0, ascii ? "Gain plot: v above a peak, ^ below a notch (refined "
 	          "between grid points)." : "Gain plot: \xe2\x96\xbc above a peak, \xe2\x96\xb2 "
 	          "below a notch (refined between grid points).");
-	help_item(&h, "", 0, ascii ? "Editor header: ^ and ... mark rows above and below; "
-	          "N/M is the selected key of all; (v): v switches the vehicle." :
-	          "Editor header: \xe2\x86\x91 and \xe2\x86\x93 mark rows above and below; "
-	          "N/M is the selected key of all; (v): v switches the vehicle.");
+	help_item(&h, "", 0, ascii ? "Editor header: ^ / ... rows above / below; (v): v "
+	          "switches." : "Editor header: \xe2\x86\x91 / \xe2\x86\x93 rows above / "
+	          "below; (v): v switches.");
 	*n = h.n;
 	return h.lines;
 }
