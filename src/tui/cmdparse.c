@@ -21,6 +21,7 @@ static const char *const cmd_names[CMD_COUNT] = {
 	[CMD_MEASURED] = "measured",
 	[CMD_MANOEUVRE] = "manoeuvre",
 	[CMD_SENSITIVITY] = "sensitivity", [CMD_OPTIMISE] = "optimise", [CMD_FIT] = "fit",
+	[CMD_VIEW] = "view",
 };
 
 const char *
@@ -163,6 +164,8 @@ cmdparse_complete(const char *line, size_t start)
 		if (nw >= 3 && strcmp(words[1], "add") == 0)
 			return COMP_PAYLOAD_ASSIGN;
 		return COMP_NONE;
+	case CMD_VIEW:
+		return nw == 1 ? COMP_VIEW : COMP_NONE;
 	default:
 		return COMP_NONE;
 	}

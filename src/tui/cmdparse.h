@@ -20,6 +20,7 @@ typedef enum {
 	CMD_Q_FORCE, CMD_QUIT, CMD_WQ, CMD_STUDY,
 	CMD_MEASURED, CMD_MANOEUVRE,
 	CMD_SENSITIVITY, CMD_OPTIMISE, CMD_FIT,
+	CMD_VIEW,
 	CMD_COUNT
 } cmd_id;
 
@@ -60,7 +61,8 @@ typedef enum {
 	COMP_KEY,              /* a parameter key (:set KEY) */
 	COMP_PAYLOAD_VERB,     /* add / rm */
 	COMP_PAYLOAD_NAME,     /* a payload of the shown config (:payload rm) */
-	COMP_PAYLOAD_ASSIGN    /* mass= x= ... (:payload add NAME ...) */
+	COMP_PAYLOAD_ASSIGN,   /* mass= x= ... (:payload add NAME ...) */
+	COMP_VIEW              /* a view's name (:view NAME; the view table) */
 } comp_kind;
 comp_kind cmdparse_complete(const char *line, size_t start);
 

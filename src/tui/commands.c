@@ -387,16 +387,30 @@ cmd_study(tui *t, char *args)
 	if (*arg == '\0') {
 		if (t->study == NULL)
 			return tui_message(t, 1, "usage: :study FILE (no study loaded)");
-		t->study_view = 1;
-		t->design_view = 0;
-		return tui_message(t, 0, "study view: j/k select a case, Enter opens it as "
-		                   "the variant, Esc the plots");
+		return tui_set_view(t, VIEW_STUDY);
 	}
 	char *path = tilde_expand(arg);
-	t->design_view = 0;   /* the study's view replaces the design view */
 	tui_react r = path ? studyjob_start(t, path) : tui_message(t, 1, "out of memory");
 	free(path);
 	return r;
+}
+
+/* ':view NAME' shows the view of that row of the view table (tui_int.h);
+ * ':view' alone lists them. */
+static tui_react
+cmd_view(tui *t, char *args)
+{
+	char *arg = cmdparse_arg(args), list[512] = "";
+	size_t n = 0;
+	int v = *arg ? view_lookup(arg) : -1;
+	if (v >= 0)
+		return tui_set_view(t, (tui_view_id)v);
+	for (int i = 0; i < VIEW_COUNT && n < sizeof list; i++)
+		n += (size_t)snprintf(list + n, sizeof list - n, "%s%s%s", i ? ", " : "",
+		                      tui_views[i].name, !*arg && i == (int)t->view ? " (shown)" : "");
+	if (*arg == '\0')
+		return tui_message(t, 0, "views: %s", list);
+	return tui_message(t, 1, ":view: '%s' is not one of %s", arg, list);
 }
 
 static tui_react
@@ -466,6 +480,8 @@ static const struct cmd_entry {
 	                "edit or the next :study cancels a running one" },
 	[CMD_MEASURED] = { measured_cmd, "FILE | off", "a measured log's estimate on the plots" },
 	[CMD_MANOEUVRE] = { cmd_manoeuvre, "NAME", "the manoeuvre view (fishhook, ...)" },
+	[CMD_VIEW] = { cmd_view, "[NAME]", "show the view NAME (Esc: the Bode plots); "
+	               "alone, list the views" },
 	[CMD_SENSITIVITY] = { cmd_sensitivity, "[--simulated]", "tornado of the shown "
 	                      "vehicle: metrics' change for +1 % of each key" },
 	[CMD_OPTIMISE] = { cmd_optimise, "min:M --free K=LO..HI ...", "as --optimise; "
@@ -521,7 +537,6 @@ static const char *const help_notes[] = {
 	"Edits go to the parameters shown (v).  A variant that includes the",
 	"baseline's file follows the baseline's values it does not set itself.",
 	"The analytic preview is drawn at once; simulated points replace it.",
-	"Gain plot: v above a peak, ^ below a notch (refined between grid points).",
 	"Metrics: a delta that worsens rollover is bold and marked '!'.",
 };
 
@@ -581,7 +596,7 @@ help_item(help_out *h, const char *left, int lw, const char *text)
 }
 
 char **
-help_build(int w, int *n)
+help_build(int w, int ascii, int *n)
 {
 	help_out h = { NULL, 0, 0, w };
 	char left[128];
@@ -602,18 +617,41 @@ help_build(int w, int *n)
 				k += snprintf(left + k, sizeof left - (size_t)k, ", :%s", cmdparse_name(j));
 		if (cmd_table[i].usage[0] && k > 0 && (size_t)k < sizeof left)
 			snprintf(left + k, sizeof left - (size_t)k, " %s", cmd_table[i].usage);
+		const char *text = cmd_table[i].help;
+		char views[512];
+		if (i == CMD_VIEW) {
+			/* the views by name, from their table (tui_int.h) */
+			size_t nv = (size_t)snprintf(views, sizeof views, "show a view:");
+			for (int v = 0; v < VIEW_COUNT && nv < sizeof views; v++) {
+				char key[8] = "";
+				if (tui_views[v].hotkey)
+					snprintf(key, sizeof key, " (%c)", tui_views[v].hotkey);
+				nv += (size_t)snprintf(views + nv, sizeof views - nv, "%s %s%s",
+				                       v ? "," : "", tui_views[v].name, key);
+			}
+			if (nv < sizeof views)
+				snprintf(views + nv, sizeof views - nv, "; Esc: Bode; alone, list them");
+			text = views;
+		}
 		if ((int)strlen(left) > 16) {
 			/* a long synopsis on a line of its own, its text below */
 			char line[160];
 			snprintf(line, sizeof line, "  %s", left);
 			help_add(&h, line);
-			help_item(&h, "", 16, cmd_table[i].help);
+			help_item(&h, "", 16, text);
 		} else
-			help_item(&h, left, 16, cmd_table[i].help);
+			help_item(&h, left, 16, text);
 	}
 	help_add(&h, "");
 	for (size_t i = 0; i < sizeof help_notes / sizeof help_notes[0]; i++)
 		help_item(&h, "", 0, help_notes[i]);
+	/* the glyphs as this screen draws them (draw_plots.c, draw_editor.c) */
+	help_item(&h, "", 0, ascii ? "Gain plot: v above a peak, ^ below a notch (refined "
+	          "between grid points)." : "Gain plot: \xe2\x96\xbc above a peak, \xe2\x96\xb2 "
+	          "below a notch (refined between grid points).");
+	help_item(&h, "", 0, ascii ? "Editor header: ^ / ... rows above / below; (v): v "
+	          "switches." : "Editor header: \xe2\x86\x91 / \xe2\x86\x93 rows above / "
+	          "below; (v): v switches.");
 	*n = h.n;
 	return h.lines;
 }

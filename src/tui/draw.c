@@ -272,9 +272,11 @@ trace_value(const zmp_trace *tr, trace_qty q, int i)
 
 /* A trace plot's title row: the quantity and unit (for y_zmp, the +-T/2
  * lines or, when they are off its scale, its size against T/2) and, with
- * LEGEND, the vehicles' legend.  Returns whether the +-T/2 lines go in. */
+ * *LEGEND, the vehicles' legend right-aligned - only where it leaves the
+ * title whole (*LEGEND is then cleared: the next title row may take it).
+ * Returns whether the +-T/2 lines go in. */
 static int
-draw_trace_title(const tui *t, trace_qty q, int y0, int x0, int w, int legend, int roomy)
+draw_trace_title(const tui *t, trace_qty q, int y0, int x0, int w, int *legend, int roomy)
 {
 	const zmp_trace *tr = t->trace.tr;
 	const char *pm = t->ascii ? "+-" : "\xc2\xb1";
@@ -310,18 +312,19 @@ draw_trace_title(const tui *t, trace_qty q, int y0, int x0, int w, int legend, i
 		         tr[0].half_track, tr[1].half_track);
 	else if (q == TQ_YZMP)
 		snprintf(title + tn, room, "  %s%s %sT/2 = %.3g m: wheel lift", dash, dash, pm, t2);
-	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
-	if (legend && ntr > 0) {
+	int used = put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
+	if (*legend && ntr > 0) {
 		/* the legend on the first title's row: glyph, colour and window
 		 * marker, so any one of them tells the vehicles apart */
 		const char *lb = t->ascii ? "* : baseline" : "\xe2\xa0\x92\xe2\xa0\x92\xe2\x94\x8a baseline";
 		const char *lv = t->ascii ? "o ! variant" : "\xe2\xa0\x92 \xe2\xa0\x82\xe2\x95\x8f variant";
 		int nb = 12, nv = tr[1].n > 0 ? 12 : 0;
 		int lx = x0 + w - nb - (nv ? nv + 1 : 0) - 1;
-		if (lx > x0 + 12) {
+		if (lx > x0 + 12 && lx > x0 + 1 + used + 1) {
 			put_str(t, y0, lx, nb, lb, pair_attr(t, PAIR_BASE));
 			if (nv)
 				put_str(t, y0, lx + nb + 1, nv, lv, A_BOLD | pair_attr(t, PAIR_VAR));
+			*legend = 0;
 		}
 	}
 	return lines_in;
@@ -359,7 +362,7 @@ time_plot_draw(const tui *t, const plot_spec *spec, int y0, int x0, int w, int p
  * has the time axis and its labels. */
 static void
 draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int last, double tmax,
-                int legend, int roomy)
+                int *legend, int roomy)
 {
 	const zmp_trace *tr = t->trace.tr;
 	int lines_in = draw_trace_title(t, q, y0, x0, w, legend, roomy);
@@ -408,6 +411,19 @@ draw_trace_plot(const tui *t, trace_qty q, int y0, int x0, int h, int w, int las
 		spec.ymin = lo;
 		spec.ymax = hi;
 		spec.zero_line = 0;   /* the lines are the reference; 0 would clutter */
+	} else if (t->ascii) {
+		/* one dot a cell: a nice range widened past the signal (+-10 deg
+		 * for +-6) leaves a smaller curve on one row of # (both vehicles);
+		 * the range symmetric about 0 and just the signal's fills them */
+		double lo, hi;
+		if (plot_data_range(&spec, &lo, &hi) == 0) {
+			double a = fabs(lo) > fabs(hi) ? fabs(lo) : fabs(hi);
+			if (a > 0) {
+				spec.ymin = -a;
+				spec.ymax = a;
+				spec.exact_y = 1;
+			}
+		}
 	}
 	time_plot_draw(t, &spec, y0, x0, w, ph, last);
 	free(ys[0]);
@@ -461,7 +477,7 @@ trace_all_fit(int h, int has_var)
 	return trace_fit(h, has_var) >= 4;
 }
 
-static void
+void
 draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
@@ -528,8 +544,10 @@ draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 	int other = ns > 1 ? rows * 2 / (3 * ns - 1) : 0;   /* y_zmp: 2.5 shares */
 	if (nfit == 4)
 		other = rows * 2 / 9;
-	if (other < 2)
-		other = 2;
+	/* never fewer than the rows trace_fit() counted on: in three a
+	 * +-1 deg steer on a +-2 scale is one flat row (in ASCII, ####) */
+	if (other < TRACE_MIN_ROWS)
+		other = TRACE_MIN_ROWS;
 	int yz = rows - other * (ns - 1);
 	double tmax = 0;
 	for (int k = 0; k < 2; k++)
@@ -537,11 +555,11 @@ draw_trace_view(const tui *t, int y0, int x0, int h, int w)
 			tmax = tv->tr[k].t[tv->tr[k].n - 1];
 	if (!(tmax > 0))
 		tmax = 1;
-	int y = y0 + 1;
+	int y = y0 + 1, legend = 1;
 	for (int i = 0; i < ns; i++) {
 		int ch = shown[i] == TQ_YZMP ? yz : other;
 		int last = i == ns - 1;
-		draw_trace_plot(t, shown[i], y, x0, 1 + ch + (last ? 2 : 0), w, last, tmax, i == 0,
+		draw_trace_plot(t, shown[i], y, x0, 1 + ch + (last ? 2 : 0), w, last, tmax, &legend,
 		                nfit == 4);
 		y += 1 + ch;
 	}
@@ -612,18 +630,18 @@ draw_screen(const tui *t)
 	draw_editor(t, 1, 0, mh, ew, &cur);
 	for (int y = 1; y <= mh; y++)
 		put_cp(t, y, ew, box_glyph(t, 0x2502, '|'), A_DIM, 0);
-	if (t->design_view && t->design)
-		draw_design_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else if (t->study_view && t->study)
-		draw_study_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else if (t->man_view)
-		draw_manoeuvre_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else if (t->amp_view && t->ses.c[SES_BASE].have_res)
-		draw_amp_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else if (t->trace_view && t->ses.c[SES_BASE].have_res)
-		draw_trace_view(t, 1, ew + 1, mh, cols - ew - 1);
-	else
-		draw_plots(t, 1, ew + 1, mh, cols - ew - 1);
+	/* the view shown is t->view's row (tui_int.h, TUI_VIEWS), whatever
+	 * else is loaded; one that lost what it needs says so in its place */
+	const tui_view *v = &tui_views[t->view];
+	const char *why = v->ready ? v->ready(t) : NULL;
+	if (why) {
+		char head[64];
+		snprintf(head, sizeof head, "%s view", v->name);
+		put_str(t, 1, ew + 2, cols - ew - 2, head, A_BOLD);
+		put_str(t, 3, ew + 2, cols - ew - 2, why, A_BOLD | pair_attr(t, PAIR_ERR));
+		put_str(t, 4, ew + 2, cols - ew - 2, "(Esc: the Bode plots; :view lists the views)", A_DIM);
+	} else
+		v->draw(t, 1, ew + 1, mh, cols - ew - 1);
 	draw_status(t, rows - 2, cols);
 	draw_cmdline(t, rows - 1, cols, &cur);
 	if (t->mode == MODE_HELP)
