@@ -22,7 +22,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/zmp.c src/core/zmp.h \
 	src/core/fra.c src/core/fra.h src/core/fra_int.h src/core/fra_exact.c \
 	src/core/exact.c src/core/exact.h \
-	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c \
+	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c src/core/sweep_refine.c \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h \
@@ -245,7 +245,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/yawroll_mf.c $(top_srcdir)/src/core/analysis.c \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
-	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
+	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/sweep_refine.c $(top_srcdir)/src/core/results.c \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
 	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
@@ -305,6 +305,9 @@ tests_bench_measured_bench_LDADD = $(CORE_LIBS)
 EXTRA_PROGRAMS += tests/bench/design_bench
 tests_bench_design_bench_SOURCES = tests/bench/design_bench.c
 tests_bench_design_bench_LDADD = $(CORE_LIBS)
+EXTRA_PROGRAMS += tests/bench/refine_bench
+tests_bench_refine_bench_SOURCES = tests/bench/refine_bench.c
+tests_bench_refine_bench_LDADD = $(CORE_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS)
 bench: all $(EXTRA_PROGRAMS)
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'

@@ -138,6 +138,11 @@ echo
 "$BENCHDIR/sweep_bench" "$CFG" 101 || echo "  (sweep_bench failed)"
 echo
 "$BENCHDIR/design_bench" "$CFG" 11 || echo "  (design_bench failed)"
+echo
+echo "  the peak and notch between grid points (in process, -j 1, medians; doc/physics.md §4.10):"
+"$BENCHDIR/refine_bench" "$CFG" 21 || echo "  (refine_bench failed)"
+"$BENCHDIR/refine_bench" "$CFG" 5 propagation=integrate || echo "  (refine_bench failed)"
+"$BENCHDIR/refine_bench" "$LOADED-mf.cfg" 3 || echo "  (refine_bench failed)"
 
 # A measured log of 180 s at 100 Hz (tests/mklog, random steer with noise):
 # in process, and the whole process against the same run without it.

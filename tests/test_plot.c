@@ -428,23 +428,11 @@ test_hline_row_and_axis(void)
 	CHECK(b[11 * 60 + 59].ch == '3' && b[11 * 60 + 58].ch == ' ');
 }
 
-/* The refined extremum against a parabola in log10 f known in closed
- * form: y = 2 (log10 f - log10 0.7)^2 - 5 sampled at 0.5, 0.6, 0.8 Hz has
- * its vertex at 0.7 Hz, -5 dB exactly; an end point or a line has none. */
+/* A mark sits in the cell above its point and replaces nothing else (the
+ * peak and notch it marks are the core's, doc/physics.md §4.10). */
 static void
-test_vertex(void)
+test_marks(void)
 {
-	double x[3] = { 0.5, 0.6, 0.8 }, y[3], xv, yv;
-	for (int i = 0; i < 3; i++) {
-		double u = log10(x[i]) - log10(0.7);
-		y[i] = 2 * u * u - 5;
-	}
-	CHECK(plot_vertex(x, y, 3, 1, &xv, &yv) == 0);
-	CHECK(fabs(xv - 0.7) < 1e-12 && fabs(yv + 5) < 1e-12);
-	CHECK(plot_vertex(x, y, 3, 0, &xv, &yv) == -1);   /* at the band's edge */
-	CHECK(plot_vertex(x, y, 3, 2, &xv, &yv) == -1);
-	double line[3] = { 1, 2, 3 };
-	CHECK(plot_vertex(x, line, 3, 1, &xv, &yv) == -1);
 	/* a mark sits in the cell above its point and replaces nothing else */
 	static plot_cell c[40 * 12];
 	double mx[2] = { 0.1, 10 }, my[2] = { 0, 10 };
@@ -473,6 +461,6 @@ main(void)
 	test_render_edges();
 	test_render_trace();
 	test_hline_row_and_axis();
-	test_vertex();
+	test_marks();
 	return check_done("test_plot");
 }

@@ -191,7 +191,8 @@ test_columns(void)
 	}
 	CHECK_STR(report_metric_key(0), "dc_gain_db");
 	CHECK_STR(report_metric_key(9), "critical_freq_hz");
-	CHECK_STR(report_metric_key(ZMP_NMETRICS - 1), "critical_steer_lin_deg");
+	CHECK_STR(report_metric_key(13), "critical_steer_lin_deg");
+	CHECK_STR(report_metric_key(ZMP_NMETRICS - 1), "notch_freq_refined_hz");
 	/* trace columns: names, arrays, labels and shown units */
 	memset(&tr, 0, sizeof tr);
 	tr.n = 1; tr.t = tt; tr.steer = st; tr.y_zmp = yz; tr.roll = ro; tr.a_y = ay;

@@ -72,9 +72,19 @@ read_metrics(const char *json, double *m)
 		size_t n = 0;
 		snprintf(key, sizeof key, "\"%s\": ", zmp_metric_names[i]);
 		v = strstr(p, key);
-		if (v == NULL || v > end)
-			return -1;
+		if (v == NULL || v > end) {
+			/* results from before the refined peak and notch
+			 * (doc/studies.md §6): those four are null */
+			if (strstr(zmp_metric_names[i], "_refined_") == NULL)
+				return -1;
+			m[i] = NAN;
+			continue;
+		}
 		v += strlen(key);
+		if (strncmp(v, "null", 4) == 0 && strstr(zmp_metric_names[i], "_refined_") != NULL) {
+			m[i] = NAN;   /* a refined metric null where points are left out */
+			continue;
+		}
 		while (v[n] && strchr("0123456789+-.eE", v[n]) && n + 1 < sizeof num)
 			n++;
 		memcpy(num, v, n);
@@ -306,7 +316,7 @@ export_choices(const study_options *o, const zmp_study *s, study_export_options 
 {
 	const char *comma;
 
-	eo->metric = metric_index(o->metric ? o->metric : "peak_gain_db");
+	eo->metric = metric_index(o->metric ? o->metric : "peak_gain_refined_db");
 	if (eo->metric < 0) {
 		fprintf(stderr, "zmptui: --metric: '%s' is not a metric (dc_gain_db, "
 		        "peak_gain_db, ... as in the results' \"metrics\")\n", o->metric);

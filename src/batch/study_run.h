@@ -33,7 +33,7 @@ typedef struct study_options {
 	int nthreads;            /* <= 0: one per online processor */
 	zmp_format format;       /* the collected table */
 	const char *export_dir;  /* --collect DIR --export OUT: carpet and effects */
-	const char *metric;      /* --metric M (default peak_gain_db) */
+	const char *metric;      /* --metric M (default peak_gain_refined_db) */
 	const char *over;        /* --over K1,K2 (default: the first two keys) */
 } study_options;
 

@@ -15,7 +15,7 @@
 #include "core/units.h"
 
 /* The sensitivity's headline metrics (doc/physics.md §17.1), as metric-space indexes. */
-const int design_head[DESIGN_NHEAD] = { 1, 4, 5, 8, DESIGN_METRIC_SSF, 11 };
+const int design_head[DESIGN_NHEAD] = { 14, 17, 5, 8, DESIGN_METRIC_SSF, 11 };
 
 int
 design_metric_index(const char *name)
@@ -40,8 +40,9 @@ int
 design_metric_banded(int id)
 {
 	/* dc, peak gain/freq, notch gain/freq, critical steer/freq, cop dc/peak,
-	 * critical_steer_lin_deg: the ones read off grid points */
-	static const int banded[] = { 0, 1, 2, 3, 4, 8, 9, 10, 11, 13 };
+	 * critical_steer_lin_deg: the ones read off grid points; the refined
+	 * peak and notch: located from the grid's (doc/physics.md §4.10) */
+	static const int banded[] = { 0, 1, 2, 3, 4, 8, 9, 10, 11, 13, 14, 15, 16, 17 };
 	size_t i;
 
 	for (i = 0; i < sizeof banded / sizeof banded[0]; i++)
@@ -86,6 +87,13 @@ int
 design_evaluate(const zmp_config *c, const design_ctl *ctl, zmp_vehicle_result *out,
                 zmp_err *err)
 {
+	return design_evaluate_band(c, ctl, NULL, out, err);
+}
+
+int
+design_evaluate_band(const zmp_config *c, const design_ctl *ctl, const double *band,
+                     zmp_vehicle_result *out, zmp_err *err)
+{
 	zmp_sweep *s = sweep_new(config_vehicle(c), config_test(c), config_path(c), err);
 	int rc = 0;
 
@@ -94,6 +102,9 @@ design_evaluate(const zmp_config *c, const design_ctl *ctl, zmp_vehicle_result *
 		return -1;
 	if (ctl && ctl->simulated)
 		rc = sweep_run(s, ctl->nthreads, err);
+	/* the band's own peak and notch between its grid points (§4.10) */
+	if (rc == 0 && band != NULL)
+		rc = sweep_refine(s, band, err);
 	if (rc == 0 && sweep_snapshot(s, out) != 0)
 		rc = zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 	sweep_free(s);

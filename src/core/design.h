@@ -31,12 +31,14 @@
 /* Index of NAME, or -1. */
 int design_metric_index(const char *name);
 const char *design_metric_name(int id);
-/* The six headline metrics of the sensitivity, in output order. */
+/* The six headline metrics of the sensitivity, in output order: the
+ * refined peak gain and notch frequency (doc/physics.md §17.1), roll
+ * frequency, critical steer, ssf, y_cop's peak gain. */
 #define DESIGN_NHEAD 6
 extern const int design_head[DESIGN_NHEAD];
 /* 1 if a --band restricts metric ID (the gain metrics and where they are:
- * dc/peak/notch gain and frequency, cop_dc/cop_peak, the linear critical
- * steer and its frequency). */
+ * dc/peak/notch gain and frequency, grid and refined, cop_dc/cop_peak,
+ * the linear critical steer and its frequency). */
 int design_metric_banded(int id);
 /* Metric ID of R; BAND (NULL: the whole grid) restricts a banded metric to
  * the grid points with BAND[0] <= f <= BAND[1].  NAN where it has none. */
@@ -59,6 +61,11 @@ typedef struct design_ctl {
  * caller frees it with results_vehicle_free).  0 or -1 with ERR. */
 int design_evaluate(const zmp_config *c, const design_ctl *ctl, zmp_vehicle_result *out,
                     zmp_err *err);
+/* The same, with the refined peak and notch (doc/physics.md §4.10) of the
+ * grid points in BAND (NULL: none beyond the whole grid's) made too, so
+ * design_metric() over BAND has them. */
+int design_evaluate_band(const zmp_config *c, const design_ctl *ctl, const double *band,
+                         zmp_vehicle_result *out, zmp_err *err);
 
 /* A number with a unit as --set takes it ("50000", "50 kN*m/rad" is not a
  * unit; "70000 N*m/rad", "2 deg"), for key KEY of C: a bare number is in

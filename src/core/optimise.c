@@ -99,7 +99,7 @@ eval_at(opt_ctx *c, const double *xv, double *obj, double *viol, double *cm)
 			config_free(cp);
 			return 1;
 		}
-	rc = design_evaluate(cp, c->ctl, &r, &e);
+	rc = design_evaluate_band(cp, c->ctl, p->has_band ? p->band : NULL, &r, &e);
 	config_free(cp);
 	if (rc != 0) {
 		if (e.cls == ZMP_EINPUT)

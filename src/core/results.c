@@ -12,7 +12,9 @@ const char *const zmp_metric_names[ZMP_NMETRICS] = {
 	"dc_gain_db", "peak_gain_db", "peak_freq_hz", "notch_gain_db", "notch_freq_hz",
 	"roll_freq_hz", "roll_damping_ratio", "static_y_zmp_m",
 	"critical_steer_deg", "critical_freq_hz", "cop_dc_gain_db", "cop_peak_gain_db",
-	"points_left_out", "critical_steer_lin_deg"
+	"points_left_out", "critical_steer_lin_deg",
+	"peak_gain_refined_db", "peak_freq_refined_hz",
+	"notch_gain_refined_db", "notch_freq_refined_hz"
 };
 
 const char *const zmp_lift_by_words[3] = { "", "zmp", "load" };
@@ -52,7 +54,9 @@ zmp_metric_ptr(zmp_metrics *m, int i)
 		&m->notch_freq_hz, &m->roll_freq_hz, &m->roll_damping_ratio,
 		&m->static_y_zmp_m, &m->critical_steer_deg, &m->critical_freq_hz,
 		&m->cop_dc_gain_db, &m->cop_peak_gain_db, &m->points_left_out,
-		&m->critical_steer_lin_deg
+		&m->critical_steer_lin_deg,
+		&m->peak_gain_refined_db, &m->peak_freq_refined_hz,
+		&m->notch_gain_refined_db, &m->notch_freq_refined_hz
 	};
 	return i >= 0 && i < ZMP_NMETRICS ? p[i] : NULL;
 }
@@ -109,13 +113,78 @@ unwrap_next(double prev, double cur, int first)
 }
 
 void
+results_grid_extremes(const zmp_vehicle_result *r, int *ipeak, int *inotch)
+{
+	double gmax = -HUGE_VAL, gmin = HUGE_VAL;
+	int i;
+
+	*ipeak = *inotch = -1;
+	for (i = 0; i < r->npoints; i++) {
+		const zmp_point *p = &r->points[i];
+		if (!results_point_included(p))
+			continue;
+		if (p->gain_db > gmax) {
+			gmax = p->gain_db;
+			*ipeak = i;
+		}
+		if (p->gain_db < gmin) {
+			gmin = p->gain_db;
+			*inotch = i;
+		}
+	}
+}
+
+const zmp_refined *
+results_refined_find(const zmp_vehicle_result *r, int i, int peak)
+{
+	int k, sim;
+
+	if (i < 0 || i >= r->npoints)
+		return NULL;
+	sim = r->points[i].state == ZMP_PT_SIMULATED;
+	for (k = r->nrefined - 1; k >= 0; k--) {
+		const zmp_refined *rf = &r->refined[k];
+		if (rf->peak == peak && rf->simulated == sim && rf->grid_f == r->points[i].freq_hz)
+			return rf;
+	}
+	return NULL;
+}
+
+/* The refined metric of grid extreme I (doc/physics.md §4.10): the edge
+ * point's own at an end of the grid; null where a neighbour is left out
+ * or no refinement of this point in this state was made. */
+static void
+refined_metric(const zmp_vehicle_result *r, int i, int peak, double *f, double *g)
+{
+	const zmp_refined *rf;
+
+	*f = *g = NAN;
+	if (i < 0)
+		return;
+	if (i == 0 || i == r->npoints - 1) {
+		*f = r->points[i].freq_hz;
+		*g = r->points[i].gain_db;
+		return;
+	}
+	if (!results_point_included(&r->points[i - 1]) ||
+	    !results_point_included(&r->points[i + 1]))
+		return;
+	rf = results_refined_find(r, i, peak);
+	if (rf != NULL) {
+		*f = rf->f;
+		*g = rf->g;
+	}
+}
+
+void
 results_finish(zmp_vehicle_result *r)
 {
 	zmp_metrics *m = &r->metrics;
 	double prev = 0, prevl = 0, half = r->derived.T / 2;
 	double cprev = 0, cprevl = 0, cmax = -HUGE_VAL;
 	int i, first = 1, firstl = 1, best = -1, cfirst = 1, cfirstl = 1, dc = -1;
-	double gmax = -HUGE_VAL, gmin = HUGE_VAL, crit = HUGE_VAL;
+	double crit = HUGE_VAL;
+	int ipk, inot;
 
 	r->nsimulated = r->nfailed = 0;
 	m->points_left_out = 0;
@@ -170,23 +239,22 @@ results_finish(zmp_vehicle_result *r)
 			cmax = p->cop_gain_db;
 			m->cop_peak_gain_db = p->cop_gain_db;
 		}
-		if (in) {
-			if (p->gain_db > gmax) {
-				gmax = p->gain_db;
-				m->peak_gain_db = p->gain_db;
-				m->peak_freq_hz = p->freq_hz;
-			}
-			if (p->gain_db < gmin) {
-				gmin = p->gain_db;
-				m->notch_gain_db = p->gain_db;
-				m->notch_freq_hz = p->freq_hz;
-			}
-		}
 		if (lmag > 0 && (half - fabs(r->y0)) / lmag < crit) {
 			crit = (half - fabs(r->y0)) / lmag;
 			best = i;
 		}
 	}
+	results_grid_extremes(r, &ipk, &inot);
+	if (ipk >= 0) {
+		m->peak_gain_db = r->points[ipk].gain_db;
+		m->peak_freq_hz = r->points[ipk].freq_hz;
+	}
+	if (inot >= 0) {
+		m->notch_gain_db = r->points[inot].gain_db;
+		m->notch_freq_hz = r->points[inot].freq_hz;
+	}
+	refined_metric(r, ipk, 1, &m->peak_freq_refined_hz, &m->peak_gain_refined_db);
+	refined_metric(r, inot, 0, &m->notch_freq_refined_hz, &m->notch_gain_refined_db);
 	m->dc_gain_db = dc >= 0 ? r->points[dc].gain_db : NAN;
 	m->cop_dc_gain_db = dc >= 0 ? r->points[dc].cop_gain_db : NAN;
 	m->static_y_zmp_m = r->y0;

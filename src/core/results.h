@@ -82,14 +82,32 @@ typedef struct zmp_metrics {
 	 * computed, critical_steer_deg/critical_freq_hz are the simulated
 	 * minimum over the band (NAN: no lift anywhere) */
 	double critical_steer_lin_deg;
+	/* The peak and the notch located between the grid points
+	 * (doc/physics.md §4.10): the edge point's at a band edge, NAN where
+	 * points are left out or no refinement was made (chirp, mid-sweep). */
+	double peak_gain_refined_db, peak_freq_refined_hz;
+	double notch_gain_refined_db, notch_freq_refined_hz;
 } zmp_metrics;
 
 /* Metric keys in output order, with accessors, so every writer lists the
  * same keys in the same order. */
-#define ZMP_NMETRICS 14
+#define ZMP_NMETRICS 18
 extern const char *const zmp_metric_names[ZMP_NMETRICS];
 double *zmp_metric_ptr(zmp_metrics *m, int i);
 double zmp_metric_get(const zmp_metrics *m, int i);
+
+/* One grid extreme located between its neighbours (doc/physics.md §4.10),
+ * made by the sweep (sweep_refine) and read by results_finish: the
+ * refined value applies while the grid extreme is the point at GRID_F in
+ * the same state (simulated or preview). */
+typedef struct zmp_refined {
+	double grid_f;             /* Hz: the grid extreme it refines */
+	int peak;                  /* 1 the peak (largest gain), 0 the notch */
+	int simulated;             /* from simulated runs, else |G_lin(jw)| */
+	double f, g;               /* Hz, dB; NAN: a run was left out or failed */
+	int runs;                  /* evaluations it took */
+} zmp_refined;
+#define ZMP_MAX_REFINED 8
 
 typedef struct zmp_vehicle_result {
 	char name[ZMP_NAME_MAX];
@@ -108,6 +126,8 @@ typedef struct zmp_vehicle_result {
 	int npoints, nsimulated, nfailed;
 	zmp_point *points;
 	int has_critical;          /* points carry the critical steer */
+	int nrefined;              /* refinements made, oldest first */
+	zmp_refined refined[ZMP_MAX_REFINED];
 	char error[1024];          /* first failure, "" if none */
 } zmp_vehicle_result;
 
@@ -166,8 +186,15 @@ void results_vehicle_free(zmp_vehicle_result *r);
 int results_nearest_point(const zmp_vehicle_result *r, double f);
 
 /* Unwrap the phases over the grid (starting in (-180, 180] at the lowest
- * frequency) and compute the metrics from the points as they stand. */
+ * frequency) and compute the metrics from the points as they stand (the
+ * refined ones from R's refinements that still apply). */
 void results_finish(zmp_vehicle_result *r);
+/* The grid's peak and notch of finished points (results_finish): the
+ * first included point of the largest and of the smallest gain_db, -1
+ * when no point is included. */
+void results_grid_extremes(const zmp_vehicle_result *r, int *ipeak, int *inotch);
+/* The refinement of R's grid extreme I (PEAK 1: a peak), or NULL. */
+const zmp_refined *results_refined_find(const zmp_vehicle_result *r, int i, int peak);
 
 /* Baseline vs variant (doc/output.md §1): at the baseline's frequencies
  * within the overlap of the two bands, the variant interpolated linearly in

@@ -94,6 +94,9 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 	                                    : sweep_check_work(s, err) != 0)
 		goto fail;
 	results_finish(&s->res);
+	/* the preview's peak and notch between the grid points (§4.10) */
+	if (sweep_refine(s, NULL, err) != 0)
+		goto fail;
 	return s;
 fail:
 	sweep_free(s);
@@ -215,17 +218,17 @@ point_lift(const zmp_fra_result *fr, zmp_lift_by *by, double *t, int *wheel)
 	}
 }
 
-/* One point's run; a model that is not linear gets more whole periods of
+/* One run at F; a model that is not linear gets more whole periods of
  * settling until its response is periodic (doc/physics.md §11). */
-static int
-point_fra(zmp_sweep *s, zmp_fra_ws *ws, int i, zmp_fra_result *fr, zmp_err *err)
+int
+sweep_fra_settled(zmp_sweep *s, zmp_fra_ws *ws, double f, const double *xscale,
+                  double yscale, double copscale, zmp_fra_result *fr, zmp_err *err)
 {
 	struct eval_ctx ec;
 	zmp_fra_system sys;
 	zmp_fra_opts o;
-	double f = s->res.points[i].freq_hz;
 
-	sweep_fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], s->copscale[i], &sys, &o);
+	sweep_fra_setup(s, &ec, f, xscale, yscale, copscale, &sys, &o);
 	o.cancel = &s->cancel;
 	for (;;) {
 		double next;
@@ -252,7 +255,7 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 	char one = 1;
 
 	zmp_err_clear(&err);
-	rc = point_fra(s, ws, i, &fr, &err);
+	rc = sweep_fra_settled(s, ws, f, s->xscale[i], s->yscale[i], s->copscale[i], &fr, &err);
 	if (rc == 0 && fr.stopped) {
 		/* spun: the preview's numbers stand, flagged and left out */
 		fr.re = s->res.points[i].lin_re;
@@ -311,6 +314,23 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 	}
 }
 
+/* N workers have stopped; the last one, when every point was simulated,
+ * locates the peak and the notch between the grid points
+ * (doc/physics.md §4.10), and only then is the run complete
+ * (sweep_running). */
+static void
+workers_done(zmp_sweep *s, int n)
+{
+	zmp_err e;
+
+	if (atomic_fetch_sub(&s->active, n) != n)
+		return;
+	if (!atomic_load(&s->cancel) && s->fail_index < 0 &&
+	    atomic_load(&s->ndone) == s->res.npoints)
+		(void)sweep_refine_threads(s, NULL, s->refine_threads, &e);   /* none made: null */
+	atomic_store(&s->complete, 1);
+}
+
 static void *
 worker(void *arg)
 {
@@ -337,6 +357,14 @@ worker(void *arg)
 	       (k = atomic_fetch_add(&s->next, 1)) < s->res.npoints)
 		run_point(s, ws, s->order[k]);
 	fra_ws_free(ws);
+	return NULL;
+}
+
+static void *
+worker_thread(void *arg)
+{
+	worker(arg);
+	workers_done(arg, 1);
 	return NULL;
 }
 
@@ -372,8 +400,11 @@ sweep_start(zmp_sweep *s, int nthreads, zmp_err *err)
 	if (s->threads == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 	atomic_store(&s->cancel, 0);
+	atomic_store(&s->complete, 0);
+	atomic_store(&s->active, nthreads);
+	s->refine_threads = nthreads;
 	for (i = 0; i < nthreads; i++)
-		if (pthread_create(&s->threads[i], NULL, worker, s) != 0)
+		if (pthread_create(&s->threads[i], NULL, worker_thread, s) != 0)
 			break;
 	s->nthreads = i;
 	s->running = 1;
@@ -381,6 +412,8 @@ sweep_start(zmp_sweep *s, int nthreads, zmp_err *err)
 		/* no thread could be made: still do the work, here */
 		worker(s);
 	}
+	if (i < nthreads)
+		workers_done(s, nthreads - i);
 	return 0;
 }
 
@@ -418,7 +451,11 @@ sweep_run(zmp_sweep *s, int nthreads, zmp_err *err)
 		/* no thread for a serial run: the benchmark's baseline */
 		s->running = 1;
 		s->nthreads = 0;
+		atomic_store(&s->complete, 0);
+		atomic_store(&s->active, 1);
+		s->refine_threads = 1;
 		worker(s);
+		workers_done(s, 1);
 		return sweep_wait(s, err);
 	}
 	if (sweep_start(s, nthreads, err) != 0)
@@ -441,8 +478,7 @@ sweep_ndone(zmp_sweep *s)
 int
 sweep_running(zmp_sweep *s)
 {
-	return s->running && atomic_load(&s->ndone) < s->res.npoints &&
-	       !atomic_load(&s->cancel);
+	return s->running && !atomic_load(&s->complete) && !atomic_load(&s->cancel);
 }
 
 int

@@ -55,11 +55,24 @@ int sweep_wait(zmp_sweep *s, zmp_err *err);
 
 int sweep_npoints(const zmp_sweep *s);
 int sweep_ndone(zmp_sweep *s);      /* simulated or failed so far */
+/* 1 until every point is done and the refinement after them is made. */
 int sweep_running(zmp_sweep *s);
 
 /* A consistent copy of the results as they stand (phases unwrapped, metrics
  * computed; unfinished points carry the analytic preview).  0 or -1. */
 int sweep_snapshot(zmp_sweep *s, zmp_vehicle_result *out);
+
+/* Locate the peak and the notch of S's points as they stand (all
+ * simulated, else the preview) between the grid points
+ * (doc/physics.md §4.10): Brent's minimiser over the grid extreme's two
+ * neighbours, evaluating single runs at the frequencies it asks for
+ * (|G_lin(jw)| for the preview), to 1e-4 relative in frequency.  BAND
+ * (NULL: the whole grid) takes the extremes of the points with BAND[0] <=
+ * f <= BAND[1] only.  sweep_new() makes the preview's, a completed run
+ * the simulated ones; results_finish() reads them into the metrics.
+ * Blocking, not while a run is in flight.  0, or -1 with ERR (out of
+ * memory); a run that fails or is left out leaves its refinement null. */
+int sweep_refine(zmp_sweep *s, const double *band, zmp_err *err);
 
 /* Simulate one frequency F (Hz, any positive value up to 1 kHz) of S's
  * vehicle and test and record its time history, SAMPLES_PER_PERIOD samples

@@ -82,6 +82,9 @@ struct zmp_sweep {
 	char fail_msg[ZMP_ERR_MAX];
 	zmp_errclass fail_cls;
 
+	atomic_int active;          /* workers not yet stopped */
+	int refine_threads;         /* the run's threads, for its refinement */
+	atomic_int complete;        /* every worker stopped, the refinement made */
 	atomic_int next;            /* the shared queue: next index into order */
 	atomic_int ndone;
 	atomic_int cancel;
@@ -142,6 +145,15 @@ int sweep_chirp_simulate(const zmp_sweep *s, zmp_sweep *prog, const atomic_int *
                          struct zmp_chirp_record *r, zmp_chirp_stats *st, zmp_err *err);
 /* The worker's whole job for a chirp: simulate, estimate, fill every point. */
 void sweep_chirp_run(zmp_sweep *s);
+
+/* One run at F by the propagation the sweep chose, settled as a sweep
+ * point is (doc/physics.md §11), with these response amplitudes. */
+int sweep_fra_settled(zmp_sweep *s, zmp_fra_ws *ws, double f, const double *xscale,
+                      double yscale, double copscale, zmp_fra_result *fr, zmp_err *err);
+
+/* sweep_refine() with the peak's and the notch's runs on two threads
+ * when NTHREADS > 1 (sweep_refine.c). */
+int sweep_refine_threads(zmp_sweep *s, const double *band, int nthreads, zmp_err *err);
 
 /* One run by the propagation the sweep chose. */
 int sweep_fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys,

@@ -29,15 +29,17 @@ report_parse_format(const char *s, zmp_format *f)
 }
 
 /* A metric that may be null (doc/output.md §5): the simulated critical
- * steer where no wheel lifts below steer_limit, and the metrics of the
- * points when every point was left out (spun or unsettled). */
+ * steer where no wheel lifts below steer_limit, the metrics of the
+ * points when every point was left out (spun or unsettled), and the
+ * refined peak and notch where a point they rest on is (doc/output.md §1). */
 static int
 metric_nullable(int i)
 {
 	static const char *const keys[] = {
 		"critical_steer_deg", "critical_freq_hz", "dc_gain_db", "peak_gain_db",
 		"peak_freq_hz", "notch_gain_db", "notch_freq_hz", "cop_dc_gain_db",
-		"cop_peak_gain_db"
+		"cop_peak_gain_db", "peak_gain_refined_db", "peak_freq_refined_hz",
+		"notch_gain_refined_db", "notch_freq_refined_hz"
 	};
 	size_t k;
 

@@ -75,10 +75,16 @@ static void
 metric_row(info_line *l, const char *name, double b, double v, double d, const char *fmt,
            int up_is_worse)
 {
-	char cb[24], cv[24], cd[24];
-	snprintf(cb, sizeof cb, fmt, b);
-	snprintf(cv, sizeof cv, fmt, v);
-	snprintf(cd, sizeof cd, "%+.2f", d);
+	char cb[24] = "-", cv[24] = "-", cd[24] = "-";
+	/* a metric not known (yet) is "-", never nan */
+	if (isfinite(b))
+		snprintf(cb, sizeof cb, fmt, b);
+	if (isfinite(v))
+		snprintf(cv, sizeof cv, fmt, v);
+	if (isfinite(d))
+		snprintf(cd, sizeof cd, "%+.2f", d);
+	else
+		d = 0;
 	l->worse = (up_is_worse > 0 && d > 1e-9) || (up_is_worse < 0 && d < -1e-9);
 	snprintf(l->s, sizeof l->s, "%-9s%7s %7s %7s%s", name, cb, cv, cd, l->worse ? "!" : "");
 }
@@ -97,12 +103,14 @@ metrics_table(const tui *t, info_line *lines, int max)
 	snprintf(lines[n++].s, 128, "%-9s%7s %7s %7s", "", "base", "var", "delta");
 	metric_row(&lines[n++], "dc dB", mb->dc_gain_db, mv->dc_gain_db,
 	           s->delta.metrics.dc_gain_db, "%.2f", 1);
-	metric_row(&lines[n++], "peak dB", mb->peak_gain_db, mv->peak_gain_db,
-	           mv->peak_gain_db - mb->peak_gain_db, "%.2f", 1);
-	metric_row(&lines[n++], "peak Hz", mb->peak_freq_hz, mv->peak_freq_hz,
-	           mv->peak_freq_hz - mb->peak_freq_hz, "%.3f", 0);
-	metric_row(&lines[n++], "notch Hz", mb->notch_freq_hz, mv->notch_freq_hz,
-	           mv->notch_freq_hz - mb->notch_freq_hz, "%.3f", 0);
+	/* the peak and notch located between the grid points, as the plot's
+	 * marks (doc/designer.md §2) */
+	metric_row(&lines[n++], "peak dB", mb->peak_gain_refined_db, mv->peak_gain_refined_db,
+	           mv->peak_gain_refined_db - mb->peak_gain_refined_db, "%.2f", 1);
+	metric_row(&lines[n++], "peak Hz", mb->peak_freq_refined_hz, mv->peak_freq_refined_hz,
+	           mv->peak_freq_refined_hz - mb->peak_freq_refined_hz, "%.3f", 0);
+	metric_row(&lines[n++], "notch Hz", mb->notch_freq_refined_hz, mv->notch_freq_refined_hz,
+	           mv->notch_freq_refined_hz - mb->notch_freq_refined_hz, "%.3f", 0);
 	metric_row(&lines[n++], "roll zeta", mb->roll_damping_ratio, mv->roll_damping_ratio,
 	           mv->roll_damping_ratio - mb->roll_damping_ratio, "%.3f", -1);
 	metric_row(&lines[n++], "crit deg", mb->critical_steer_deg, mv->critical_steer_deg,
@@ -147,19 +155,31 @@ editor_info_lines(const tui *t, info_line *lines, int max, int w, int h)
 	if (both && h - 1 - (n + 8 + 2) >= 10 && max - n >= 9) {
 		n += metrics_table(t, lines + n, max - n);
 	} else {
-		snprintf(lines[n++].s, 128, "dc %.1f dB  peak %.1f dB @%.2g Hz", m->dc_gain_db,
-		         m->peak_gain_db, m->peak_freq_hz);
-		snprintf(lines[n++].s, 128, "notch %.1f dB @%.3g Hz", m->notch_gain_db,
-		         m->notch_freq_hz);
+		/* the refined peak and notch ("-" until the core has them) */
+		if (isfinite(m->peak_gain_refined_db))
+			snprintf(lines[n++].s, 128, "dc %.1f dB  peak %.1f dB @%.2g Hz", m->dc_gain_db,
+			         m->peak_gain_refined_db, m->peak_freq_refined_hz);
+		else
+			snprintf(lines[n++].s, 128, "dc %.1f dB  peak -", m->dc_gain_db);
+		if (isfinite(m->notch_gain_refined_db))
+			snprintf(lines[n++].s, 128, "notch %.1f dB @%.3g Hz", m->notch_gain_refined_db,
+			         m->notch_freq_refined_hz);
+		else
+			snprintf(lines[n++].s, 128, "notch -");
 		snprintf(lines[n++].s, 128, "critical steer %.2f%s @%.3g Hz", m->critical_steer_deg,
 		         deg, m->critical_freq_hz);
 		if (both && n < max) {
 			const zmp_metrics *mb = &s->c[SES_BASE].res.metrics;
 			const zmp_metrics *mv = &s->c[SES_VAR].res.metrics;
 			lines[n].worse = s->delta.metrics.dc_gain_db > 1e-9;
-			snprintf(lines[n].s, 128, "delta dc %+.1f dB%s, notch %.3g%s%.3g Hz",
-			         s->delta.metrics.dc_gain_db, lines[n].worse ? "!" : "",
-			         mb->notch_freq_hz, t->ascii ? "->" : "\xe2\x86\x92", mv->notch_freq_hz);
+			if (isfinite(mb->notch_freq_refined_hz) && isfinite(mv->notch_freq_refined_hz))
+				snprintf(lines[n].s, 128, "delta dc %+.1f dB%s, notch %.3g%s%.3g Hz",
+				         s->delta.metrics.dc_gain_db, lines[n].worse ? "!" : "",
+				         mb->notch_freq_refined_hz, t->ascii ? "->" : "\xe2\x86\x92",
+				         mv->notch_freq_refined_hz);
+			else
+				snprintf(lines[n].s, 128, "delta dc %+.1f dB%s", s->delta.metrics.dc_gain_db,
+				         lines[n].worse ? "!" : "");
 			n++;
 		} else if (s->c[SES_VAR].cfg && s->c[SES_VAR].have_res && n < max)
 			snprintf(lines[n++].s, 128, "(no delta: the bands do not overlap)");

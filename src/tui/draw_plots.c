@@ -15,39 +15,26 @@
 
 typedef enum { PLOT_GAIN, PLOT_PHASE, PLOT_DELTA } plot_kind;
 
-/* The peak and the notch of one gain curve, each refined between grid
- * points (plot_vertex) unless it sits at an end of the band. */
+/* The peak and the notch of one curve as the core located them between
+ * the grid points (the refined metrics, doc/output.md §1): NAN while they
+ * are unknown; at_edge when the extreme is a grid end's own point. */
 typedef struct gain_feature {
 	double f, g;
 	int at_edge;
 } gain_feature;
 
 static void
-gain_features(const double *x, const double *y, int n, gain_feature *peak, gain_feature *notch)
+gain_features(const zmp_vehicle_result *r, gain_feature *peak, gain_feature *notch)
 {
-	int imax = -1, imin = -1;
-	for (int i = 0; i < n; i++) {
-		if (!isfinite(y[i]))
-			continue;
-		if (imax < 0 || y[i] > y[imax])
-			imax = i;
-		if (imin < 0 || y[i] < y[imin])
-			imin = i;
-	}
+	const zmp_metrics *m = &r->metrics;
+	peak->f = m->peak_freq_refined_hz;
+	peak->g = m->peak_gain_refined_db;
+	notch->f = m->notch_freq_refined_hz;
+	notch->g = m->notch_gain_refined_db;
 	gain_feature *fs[2] = { peak, notch };
-	int is[2] = { imax, imin };
-	for (int k = 0; k < 2; k++) {
-		gain_feature *g = fs[k];
-		g->f = g->g = NAN;
-		g->at_edge = 0;
-		if (is[k] < 0)
-			continue;
-		g->f = x[is[k]];
-		g->g = y[is[k]];
-		g->at_edge = is[k] == 0 || is[k] == n - 1;
-		if (!g->at_edge && isfinite(y[is[k] - 1]) && isfinite(y[is[k] + 1]))
-			plot_vertex(x, y, n, is[k], &g->f, &g->g);
-	}
+	for (int k = 0; k < 2; k++)
+		fs[k]->at_edge = r->npoints > 0 && (fs[k]->f == r->points[0].freq_hz ||
+		                                    fs[k]->f == r->points[r->npoints - 1].freq_hz);
 }
 
 /* The gain plot's marks (peak: a down-pointing mark above it; notch: an
@@ -62,7 +49,8 @@ mark_gain(const tui *t, plot_spec *spec, int y0, int x0, int w, int used, int le
 		gain_feature pk, nt;
 		if (ps->n < 1)
 			continue;
-		gain_features(ps->x, ps->y, ps->n, &pk, &nt);
+		/* series slot k is curve k (draw_one_plot) */
+		gain_features(&t->ses.c[k].res, &pk, &nt);
 		uint8_t st = k == 0 ? PLOT_S_MARK0 : PLOT_S_MARK1;
 		if (spec->nmarks + 2 <= PLOT_MAX_LINES) {
 			spec->mark[spec->nmarks++] = (plot_mark){ pk.f, pk.g, 0x25bc, 'v', -1, st };

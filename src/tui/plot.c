@@ -605,29 +605,6 @@ draw_marks(canvas *k)
 }
 
 int
-plot_vertex(const double *x, const double *y, int n, int i, double *xv, double *yv)
-{
-	if (i <= 0 || i >= n - 1 || x[i - 1] <= 0 || x[i] <= 0 || x[i + 1] <= 0)
-		return -1;
-	double x0 = log10(x[i - 1]), x1 = log10(x[i]), x2 = log10(x[i + 1]);
-	double y0 = y[i - 1], y1 = y[i], y2 = y[i + 1];
-	double den = (x1 - x0) * (y1 - y2) - (x1 - x2) * (y1 - y0);
-	if (!isfinite(den) || fabs(den) < 1e-300)
-		return -1;
-	double v = x1 - 0.5 * ((x1 - x0) * (x1 - x0) * (y1 - y2) -
-	                       (x1 - x2) * (x1 - x2) * (y1 - y0)) / den;
-	if (!(v >= x0 && v <= x2))
-		return -1;
-	/* the parabola's value at its vertex (Lagrange form) */
-	double l0 = (v - x1) * (v - x2) / ((x0 - x1) * (x0 - x2));
-	double l1 = (v - x0) * (v - x2) / ((x1 - x0) * (x1 - x2));
-	double l2 = (v - x0) * (v - x1) / ((x2 - x0) * (x2 - x1));
-	*xv = pow(10.0, v);
-	*yv = y0 * l0 + y1 * l1 + y2 * l2;
-	return 0;
-}
-
-int
 plot_render(const plot_spec *spec, plot_cell *cells, int w, int h)
 {
 	for (int i = 0; i < w * h; i++) {

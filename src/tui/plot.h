@@ -156,12 +156,6 @@ int plot_data_range(const plot_spec *spec, double *lo, double *hi);
  * returns the cursor's cell column (-1 without a cursor). */
 int plot_render(const plot_spec *spec, plot_cell *cells, int w, int h);
 
-/* The extremum of Y[I] refined between grid points: the vertex of the
- * parabola through (log10 X, Y) at I-1, I, I+1 (a log-spaced grid's
- * natural axis).  0 with *XV, *YV; -1 when I is at an end of the N points
- * (the extremum may lie beyond the band) or the three are collinear. */
-int plot_vertex(const double *x, const double *y, int n, int i, double *xv, double *yv);
-
 /* UTF-8 encode CP into BUF (>= 5 bytes); returns the length. */
 int plot_utf8(uint32_t cp, char *buf);
 

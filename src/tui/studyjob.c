@@ -24,7 +24,7 @@
 #include "report/results_out.h"
 
 static const char *const view_metrics[STUDY_VIEW_NMETRICS] = {
-	"peak_gain_db", "peak_freq_hz", "critical_steer_deg"
+	"peak_gain_refined_db", "peak_freq_refined_hz", "critical_steer_deg"
 };
 
 /* Case I: the base with its settings, swept.  0, or -1 with ERR. */
