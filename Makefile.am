@@ -221,6 +221,11 @@ SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh
 SH_TESTS += tests/design.sh tests/tui_design.sh
+# the peak and notch between grid points (doc/physics.md §4.10)
+check_PROGRAMS += tests/test_refined
+tests_test_refined_SOURCES = tests/test_refined.c $(TEST_CORE)
+tests_test_refined_LDADD = $(CORE_LIBS)
+SH_TESTS += tests/refined.sh tests/tui_refined.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 EXTRA_DIST += tests/fuzz/csvlog.dict tests/fuzz/regress-csvlog tests/fuzz/seeds-csvlog
 
