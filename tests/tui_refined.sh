@@ -17,7 +17,7 @@ fi
 # the batch's metrics, formatted as the designer formats them
 "$ZMPTUI" --batch --load "$A" --variant "$B" --format json >"$T/r.json" ||
 	fail "the batch run for the reference"
-python3 - "$T/r.json" >"$T/want" <<'EOF'
+python3 - "$T/r.json" >"$T/want" 2>"$T/want.err" <<'EOF'
 import json, sys
 d = json.load(open(sys.argv[1]))
 b, v = d["baseline"]["metrics"], d["variant"]["metrics"]
@@ -32,6 +32,10 @@ print("%-9s%7s %7s %7s" % ("peak dB", "%.2f" % b["peak_gain_refined_db"],
 # what a grid point would have shown
 print("notch %.1f dB @%.3g Hz" % (b["notch_gain_db"], b["notch_freq_hz"]))
 EOF
+if [ "$(wc -l <"$T/want")" -ne 5 ]; then
+	fail "the reference lines from the batch's refined metrics" "$(cat "$T/want.err")"
+	finish
+fi
 INFO=$(sed -n 1p "$T/want")
 TITLE=$(sed -n 2p "$T/want")
 ROW=$(sed -n 3p "$T/want")
