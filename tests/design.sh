@@ -55,7 +55,7 @@ hand() {   # hand KEY VALUE METRIC: central difference from two --set runs
 effect() {   # effect FILE KEY METRIC
 	json "$1" "[r['effects']['$3'] for r in d['sensitivity']['rows'] if r['key'] == '$2'][0]"
 }
-for km in "roll_stiffness 70450 peak_gain_db" "cornering_stiffness_rear 150000 peak_gain_db" \
+for km in "roll_stiffness 70450 peak_gain_refined_db" "cornering_stiffness_rear 150000 peak_gain_refined_db" \
           "cg_height 0.747 critical_steer_deg" "roll_stiffness 70450 roll_freq_hz"; do
 	# shellcheck disable=SC2086
 	set -- $km
@@ -77,7 +77,7 @@ check "ranked: the first row is not a zero row" \
 # the table: a header and one row per key
 expect_exit 0 "$ZMPTUI" --batch -j1 --load "$U" --sensitivity --format csv
 check "CSV header" [ "$(head -n 1 "$T/out")" = \
-	"key,value,unit,difference,peak_gain_db,notch_freq_hz,roll_freq_hz,critical_steer_deg,ssf,cop_peak_gain_db" ]
+	"key,value,unit,difference,peak_gain_refined_db,notch_freq_refined_hz,roll_freq_hz,critical_steer_deg,ssf,cop_peak_gain_db" ]
 check "CSV rows = JSON rows" [ "$(($(wc -l <"$T/out") - 1))" = \
 	"$(json "$T/ana.json" "len(d['sensitivity']['rows'])")" ]
 

@@ -35,7 +35,7 @@ grab st
 got=$(view | sed -n '4,6p' | awk '{ printf "%s%s", sep, $1; sep = " " }')
 check "the tornado's first rows are the batch's ranking ($first3)" [ "$got" = "$first3" ]
 key st j
-wait_re st "$(echo "$first3" | cut -d' ' -f2) = .*\(central\): peak_gain_db" \
+wait_re st "$(echo "$first3" | cut -d' ' -f2) = .*\(central\): peak_gain_refined_db" \
 	"j selects the second row, its numbers below"
 # b/v: no variant yet
 key st v
