@@ -96,18 +96,12 @@ refine_store(zmp_sweep *s, const zmp_refined *rf)
 	pthread_mutex_unlock(&s->lock);
 }
 
-/* Refine V's grid extreme I (PEAK: a maximum) when it needs it: not at a
- * band edge, neighbours included and in its state, not made already.
- * 0, or -1 with ERR. */
+/* 1 if V's grid extreme I (PEAK: a maximum) is to be refined: not at a
+ * band edge, its neighbours included and in its state, not made already. */
 static int
-refine_one(struct refine_ctx *c, const zmp_vehicle_result *v, int i, int peak, zmp_err *err)
+refine_needed(const zmp_sweep *s, const zmp_vehicle_result *v, int i, int peak)
 {
 	const zmp_point *a, *m, *b;
-	gsl_min_fminimizer *mn;
-	gsl_function fn;
-	zmp_refined rf;
-	double fa, fm, fb;
-	int it, status, done = 0;
 
 	if (i <= 0 || i >= v->npoints - 1)
 		return 0;
@@ -120,8 +114,26 @@ refine_one(struct refine_ctx *c, const zmp_vehicle_result *v, int i, int peak, z
 		return 0;
 	/* a chirp's estimate is the record's, with no run at one frequency:
 	 * its refined metrics stay null (doc/physics.md §4.10) */
-	if (m->state == ZMP_PT_SIMULATED && c->s->res.test.excitation == ZMP_EXC_CHIRP)
+	return !(m->state == ZMP_PT_SIMULATED && s->res.test.excitation == ZMP_EXC_CHIRP);
+}
+
+/* Refine V's grid extreme I (PEAK: a maximum) when it needs it.  0, or -1
+ * with ERR. */
+static int
+refine_one(struct refine_ctx *c, const zmp_vehicle_result *v, int i, int peak, zmp_err *err)
+{
+	const zmp_point *a, *m, *b;
+	gsl_min_fminimizer *mn;
+	gsl_function fn;
+	zmp_refined rf;
+	double fa, fm, fb;
+	int it, status, done = 0;
+
+	if (!refine_needed(c->s, v, i, peak))
 		return 0;
+	a = &v->points[i - 1];
+	m = &v->points[i];
+	b = &v->points[i + 1];
 	c->simulated = m->state == ZMP_PT_SIMULATED;
 	c->sign = peak ? -1 : 1;
 	c->bad = 0;
@@ -232,7 +244,8 @@ sweep_refine_threads(zmp_sweep *s, const double *band, int nthreads, zmp_err *er
 	}
 	/* the peak and the notch are independent: with threads to spare,
 	 * the notch's runs go beside the peak's */
-	if (sim && nthreads > 1 && job[1].rc == 0 &&
+	if (sim && nthreads > 1 && job[1].rc == 0 && refine_needed(s, &v, ext[0], 1) &&
+	    refine_needed(s, &v, ext[1], 0) &&
 	    pthread_create(&th, NULL, refine_thread, &job[1]) == 0)
 		started = 1;
 	if (job[0].rc == 0)
