@@ -7,7 +7,8 @@
 # - the unladen example's refined notch (30 points) against the grid notch of
 #   a 3000-point sweep: 0.005 Hz and 0.05 dB; the same by the integrator;
 # - the preview's (|G_lin|) refined notch against a dense grid's lin_gain_db;
-# - a peak at the band edge is the edge point's own; a chirp's are null;
+# - a peak at the band edge is the edge point's own; a chirp's are null, and
+#   so is one whose grid neighbour spun;
 # - delta.metrics carries the refined keys as variant - baseline;
 # - --sensitivity (analytic and --simulated): roll_stiffness's notch effect
 #   non-zero and within 25 % of a finite difference over dense grids, and the
@@ -43,6 +44,9 @@ sweep u3000.json --load "$U" --set points=3000
 sweep uint.json --load "$U" --set propagation=integrate
 sweep chirp.json --load "$U" --set excitation=chirp
 sweep var.json --load "$U" --variant "$L"
+# yawroll-mf at 8 deg below 1 Hz: the low frequencies spin (left out)
+sweep spun.json --load "$EXAMPLES/gmc2500-loaded-mf.cfg" --set steer_amplitude=8 --set points=8 \
+	--set f_max=1
 for s in -1% +1%; do
 	sweep "dense$s.json" --load "$U" --set roll_stiffness=$s --set f_min=1.6 --set f_max=2.0 \
 		--set points=4001 --set spacing=linear
@@ -95,6 +99,16 @@ mc = load("chirp.json")["baseline"]["metrics"]
 say(all(mc[k] is None for k in ("notch_freq_refined_hz", "notch_gain_refined_db")),
     "a chirp's refined notch is null")
 say(mc["notch_freq_hz"] is not None, "a chirp's grid notch stays")
+# 4b. a neighbour left out: null; the notch at the band's top: that point's
+b = load("spun.json")["baseline"]
+pts, ms = b["points"], b["metrics"]
+i = [p["freq_hz"] for p in pts].index(ms["peak_freq_hz"])
+say(i > 0 and pts[i - 1]["spun"] and not pts[i]["spun"],
+    "the grid peak %.3f Hz has a spun neighbour below" % ms["peak_freq_hz"])
+say(ms["peak_freq_refined_hz"] is None and ms["peak_gain_refined_db"] is None,
+    "its refined peak is null")
+say(ms["notch_freq_hz"] == pts[-1]["freq_hz"] and ms["notch_freq_refined_hz"] == pts[-1]["freq_hz"]
+    and ms["notch_gain_refined_db"] == pts[-1]["gain_db"], "a notch at the band's top is that point's")
 # 5. keys after the grid ones, in every block; the delta is variant - baseline
 keys = ["peak_gain_refined_db", "peak_freq_refined_hz", "notch_gain_refined_db", "notch_freq_refined_hz"]
 say(list(m)[-4:] == keys, "the refined keys come last in metrics: %s" % list(m)[-4:])
