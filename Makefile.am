@@ -22,7 +22,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/zmp.c src/core/zmp.h \
 	src/core/fra.c src/core/fra.h src/core/fra_int.h src/core/fra_exact.c \
 	src/core/exact.c src/core/exact.h \
-	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c \
+	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c src/core/sweep_refine.c \
 	src/core/results.c src/core/results.h \
 	src/core/datadir.c src/core/datadir.h \
 	src/core/atomicfile.c src/core/atomicfile.h src/core/infile.c src/core/infile.h \
@@ -241,6 +241,11 @@ SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh
 SH_TESTS += tests/design.sh tests/tui_design.sh
 SH_TESTS += tests/tui_views.sh
+# the peak and notch between grid points (doc/physics.md §4.10)
+check_PROGRAMS += tests/test_refined
+tests_test_refined_SOURCES = tests/test_refined.c $(TEST_CORE)
+tests_test_refined_LDADD = $(CORE_LIBS)
+SH_TESTS += tests/refined.sh tests/tui_refined.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 EXTRA_DIST += tests/fuzz/csvlog.dict tests/fuzz/regress-csvlog tests/fuzz/seeds-csvlog
 
@@ -265,7 +270,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/yawroll_mf.c $(top_srcdir)/src/core/analysis.c \
 	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
 	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
-	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/results.c \
+	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/sweep_refine.c $(top_srcdir)/src/core/results.c \
 	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c $(top_srcdir)/src/core/infile.c \
 	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
 	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
@@ -350,6 +355,9 @@ tests_bench_measured_bench_LDADD = $(CORE_LIBS)
 EXTRA_PROGRAMS += tests/bench/design_bench
 tests_bench_design_bench_SOURCES = tests/bench/design_bench.c
 tests_bench_design_bench_LDADD = $(CORE_LIBS)
+EXTRA_PROGRAMS += tests/bench/refine_bench
+tests_bench_refine_bench_SOURCES = tests/bench/refine_bench.c
+tests_bench_refine_bench_LDADD = $(CORE_LIBS)
 CLEANFILES = $(EXTRA_PROGRAMS)
 bench: all $(EXTRA_PROGRAMS)
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'
