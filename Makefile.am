@@ -50,7 +50,8 @@ src_report_libreport_a_SOURCES = \
 	src/report/chirp_out.c src/report/chirp_out.h \
 	src/report/measured_out.c src/report/measured_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \
-	src/report/design_out.c src/report/design_out.h
+	src/report/design_out.c src/report/design_out.h \
+	src/report/study_shard.c src/report/study_shard.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
 # ---- the designer's logic: no curses, no readline (tests/designer_lib.sh) ---
@@ -73,6 +74,7 @@ src_batch_libbatch_a_SOURCES = \
 	src/batch/batch.c src/batch/batch.h \
 	src/batch/traceout.c src/batch/traceout.h \
 	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
+	src/batch/study_merge.c src/batch/study_merge.h \
 	src/batch/measured_run.c src/batch/measured_run.h \
 	src/batch/manoeuvre_run.c \
 	src/batch/design_run.c src/batch/design_run.h

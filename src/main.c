@@ -38,7 +38,7 @@ usage(FILE *fp)
 "               | --fit KEY[,KEY...] --measured LOG.csv [--write-variant FILE])\n"
 "       zmptui --list-keys [--load FILE]\n"
 "       zmptui --study S (--list | --output DIR [--case N | --cases A-B]\n"
-"              [--force] [-j N])\n"
+"              [--force] [--full] [--critical] [-j N])\n"
 "       zmptui --collect DIR [--format tsv|csv|json] [--output FILE]\n"
 "              [--export OUT [--metric M] [--over KEY1,KEY2] [--force]]\n"
 "Evaluate vehicle rollover propensity with the Zero-Moment Point in the\n"
@@ -88,8 +88,10 @@ usage(FILE *fp)
 "                         those every file has), one a line, and exit\n"
 "      --study S          a study file (many variants of one base config,\n"
 "                         doc/studies.md): --list its cases, or run them\n"
-"                         into --output DIR, one folder per case, skipping\n"
-"                         complete cases unless --force\n"
+"                         into --output DIR (a shard file of results per\n"
+"                         worker), skipping complete cases unless --force\n"
+"      --full             with --study: also a folder per case (its config,\n"
+"                         results JSON or error), e.g. --case N --full\n"
 "      --list             print the study's cases (number and settings)\n"
 "      --case N           run case N only (from 0, as Slurm array task IDs\n"
 "                         and HTCondor's $(Process) count)\n"
@@ -140,7 +142,7 @@ resolve(const char *arg, char *buf, size_t len)
 /* ---- studies (doc/studies.md §3) ------------------------------------- */
 
 enum { OPT_STUDY = 512, OPT_LIST, OPT_CASE, OPT_CASES, OPT_COLLECT, OPT_METRIC, OPT_OVER,
-       OPT_STUDY_END };
+       OPT_FULL, OPT_STUDY_END };
 #define STUDY_LONGOPTS \
 	{ "study", required_argument, NULL, OPT_STUDY }, \
 	{ "list", no_argument, NULL, OPT_LIST }, \
@@ -148,7 +150,8 @@ enum { OPT_STUDY = 512, OPT_LIST, OPT_CASE, OPT_CASES, OPT_COLLECT, OPT_METRIC, 
 	{ "cases", required_argument, NULL, OPT_CASES }, \
 	{ "collect", required_argument, NULL, OPT_COLLECT }, \
 	{ "metric", required_argument, NULL, OPT_METRIC }, \
-	{ "over", required_argument, NULL, OPT_OVER },
+	{ "over", required_argument, NULL, OPT_OVER }, \
+	{ "full", no_argument, NULL, OPT_FULL },
 
 /* ---- design analyses (doc/physics.md §17, batch/design_run.h) ------- */
 enum { OPT_SENSITIVITY = 600, OPT_SIMULATED, OPT_OPTIMISE, OPT_FREE, OPT_CONSTRAINT,
@@ -508,6 +511,7 @@ take_study_option(cmdline *c, int opt, const char *arg)
 	case OPT_COLLECT: so->collect = arg; break;
 	case OPT_METRIC: so->metric = arg; break;
 	case OPT_OVER: so->over = arg; break;
+	case OPT_FULL: so->full = 1; break;
 	default:
 		if (so->have_range || study_parse_range(arg, opt == OPT_CASES, &so->first,
 		                                        &so->last) != 0) {
@@ -549,6 +553,11 @@ run_study(cmdline *c)
 	so->format = bo->format;
 	so->nthreads = c->nthreads;
 	so->export_dir = bo->export_dir;
+	so->critical = bo->critical;
+	if ((so->full || so->critical) && (!so->study || so->list)) {
+		fputs("zmptui: --full and --critical go with --study S --output DIR\n", stderr);
+		return usage_error();
+	}
 	if (so->study && (so->list ? bo->output || so->have_range || bo->force
 	                  : !bo->output)) {
 		fputs(so->list ? "zmptui: --list prints the cases: no --output, --case or --force\n"

@@ -2,13 +2,14 @@
 # study.sh - the study front end end to end (doc/studies.md §3-§6): the
 # listing of a 2 x 3 full factorial worked out by hand, every case's results
 # equal to a plain --batch --set run of the same settings, collect's rows
-# equal to the cases' results JSON, resume (a done case is never redone, an
-# incomplete one is), --force, a case held by another process, a failed case
+# equal to the cases' results JSON (--full), resume (a complete case is
+# never redone), --force, a case held by another process, a failed case
 # that does not stop the study, a folder of another study refused, kill -9,
-# the exports, and the usage errors.
+# the exports, and the usage errors.  The shard format's own cases (torn
+# and lying records, two writers, another study's shard, split and
+# interrupted runs) are tests/study_shards.sh.
 #
-# Needs: POSIX sh, awk, python3 (JSON), flock(1) for the lock check (else
-# that check is skipped and said so).
+# Needs: POSIX sh, awk, python3 (JSON, and fcntl for the claim check).
 
 . "${top_srcdir:-$(dirname "$0")/..}/tests/lib.sh"
 
@@ -42,17 +43,32 @@ check "--list: six cases, last key fastest" cmp -s "$T/out" "$T/want"
 # ---- run every case -------------------------------------------------------
 D=$T/runs
 expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$D" -j 2
-n=0
-for k in 0 1 2 3 4 5; do
-	c=$D/case-00000$k
-	[ -f "$c/done" ] && [ -f "$c/results.json" ] && [ -f "$c/config.cfg" ] && n=$((n + 1))
-done
-check "every case folder has config.cfg, results.json and done" [ "$n" -eq 6 ]
 check "the run says what it did" grep -q 'cases 0-5: 6 run, 0 already complete, 0 failed' "$T/err"
 check "no progress bar when stderr is not a terminal" sh -c "! grep -q 'study \\[' '$T/err'"
+check "a few files, not a folder per case: study.cfg, claims, a shard per worker" \
+	[ "$(ls "$D" | grep -c -v '\.shard$')" -eq 2 ] && [ "$(ls "$D" | grep -c '\.shard$')" -le 2 ] &&
+	[ -f "$D/study.cfg" ] && [ -f "$D/claims" ]
+# records (lines after a header) per case, over every shard of folder $1
+records() { cat "$1"/*.shard | awk -F'\t' '!/^zmptui-study-shard/ { n[$1]++ }
+	END { for (k = 0; k < '"${2:-6}"'; k++) printf "%d ", n[k] + 0; print "" }'; }
+check "six records in the shards" [ "$(cat "$D"/*.shard | grep -c -v '^zmptui-study-shard')" -eq 6 ]
+
+# --full: the same cases with a folder each (config.cfg, results.json)
+DF=$T/full-runs
+expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$DF" -j 2 --full
+n=0
+for k in 0 1 2 3 4 5; do
+	c=$DF/case-00000$k
+	[ -f "$c/results.json" ] && [ -f "$c/config.cfg" ] && n=$((n + 1))
+done
+check "--full: every case folder has config.cfg and results.json" [ "$n" -eq 6 ]
 
 # Case 4 (mass 2600 kg, speed 25 m/s) against a plain batch run of those
-# settings; its resolved config loads and gives the same again.
+# settings; its resolved config loads and gives the same again.  --case 4
+# --full on the folder without case folders rebuilds case 4's alone.
+expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$D" --case 4 --full
+check "--case 4 --full rebuilds case 4's folder only" \
+	[ -f "$D/case-000004/results.json" ] && [ "$(ls -d "$D"/case-* | wc -l)" -eq 1 ]
 "$ZMPTUI" --batch --load "$U" --set mass=2600kg --set speed=25m/s --format json >"$T/b4.json"
 "$ZMPTUI" --batch --load "$D/case-000004/config.cfg" --format json >"$T/c4.json"
 python3 - "$T/b4.json" "$D/case-000004/results.json" "$T/c4.json" >"$T/chk" 2>&1 <<'EOF'
@@ -63,6 +79,8 @@ print("ok" if c["metrics"] == r["metrics"] else "FAIL case 4's config.cfg gives 
 print("ok" if r["derived"]["mass"] == 2600 and r["test"]["speed"] == 25 else "FAIL case 4's settings")
 EOF
 tally "case 4" "$T/chk"
+expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$D" --case 4 --full
+check "... and not again once it is there" [ "$(records "$D")" = "1 1 1 1 2 1 " ]
 
 # ---- collect: rows equal the cases' results JSON --------------------------
 expect_exit 0 "$ZMPTUI" --collect "$D"
@@ -70,7 +88,7 @@ cp "$T/out" "$T/table.tsv"
 expect_exit 0 "$ZMPTUI" --collect "$D" --format json --output "$T/table.json"
 expect_exit 0 "$ZMPTUI" --collect "$D" --format csv
 cp "$T/out" "$T/table.csv"
-python3 - "$D" "$T/table.tsv" "$T/table.json" "$T/table.csv" >"$T/chk" 2>&1 <<'EOF'
+python3 - "$DF" "$T/table.tsv" "$T/table.json" "$T/table.csv" >"$T/chk" 2>&1 <<'EOF'
 import json, sys, csv
 d, tsv, js, cs = sys.argv[1:5]
 rows = [l.rstrip("\n").split("\t") for l in open(tsv)]
@@ -98,50 +116,46 @@ print("ok" if c == rows else "FAIL csv differs from tsv")
 EOF
 tally "collect" "$T/chk"
 
-# ---- resume: done cases stay, an incomplete one is redone -----------------
-inode() { ls -i "$1" | awk '{ print $1 }'; }
-i1=$(inode "$D/case-000001/results.json")
-rm "$D/case-000002/done"                         # as if killed before the marker
-printf '{"half' >"$D/case-000003/results.json"   # and a torn file with no marker
-rm "$D/case-000003/done"
-echo '{"torn' >"$D/case-000003/results.json.tmpAbC123"   # a killed writer's temporary file
+# ---- resume: complete cases stay ---------------------------------------------
+check "one record a case (two for the rebuilt case 4)" [ "$(records "$D")" = "1 1 1 1 2 1 " ]
 expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$D"
-check "resume: a killed writer's temporary file is removed" [ ! -e "$D/case-000003/results.json.tmpAbC123" ]
-check "resume: 2 cases run, 4 skipped" grep -q '2 run, 4 already complete' "$T/err"
-check "resume: a done case is not rerun" [ "$(inode "$D/case-000001/results.json")" = "$i1" ]
-check "resume: the incomplete cases are complete again" \
-	[ -f "$D/case-000002/done" ] && [ -f "$D/case-000003/done" ]
-python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$D/case-000003/results.json" &&
-	pass || fail "case 3's results.json is not JSON after the resume"
+check "resume of a complete folder: nothing run" grep -q '0 run, 6 already complete' "$T/err"
+check "... and nothing written" [ "$(records "$D")" = "1 1 1 1 2 1 " ]
 expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$D" --case 1 --force
-check "--force reruns a complete case" [ "$(inode "$D/case-000001/results.json")" != "$i1" ]
+check "--force reruns a complete case" [ "$(records "$D")" = "1 2 1 1 2 1 " ]
 expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$D" --cases 4-5
 check "--cases 4-5 on a complete folder: both skipped" grep -q '0 run, 2 already complete' "$T/err"
 expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$D" --cases 3-99
 check "--cases past the last case stops at it" grep -q 'cases 3-5' "$T/err"
 expect_exit 2 "$ZMPTUI" --study "$T/s.study" --output "$D" --case 6
 check "--case past the end: says the range" grep -q 'the study has cases 0-5' "$T/err"
+expect_exit 0 "$ZMPTUI" --collect "$D"
+check "collect after --force and a rebuild: the same table" cmp -s "$T/out" "$T/table.tsv"
 
-# ---- a case another process holds is skipped, nothing torn ---------------
-if have flock; then
-	rm "$D/case-000005/done"
-	flock "$D/case-000005/.lock" "$ZMPTUI" --study "$T/s.study" --output "$D" --case 5 \
-		>"$T/out" 2>"$T/err"
-	check "a locked case is left to its holder (exit 0)" [ $? -eq 0 ]
-	check "... and says so" grep -q '1 left to another process' "$T/err"
-	check "... and writes no marker" [ ! -f "$D/case-000005/done" ]
-	expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$D" --case 5
-	check "once released, the case runs" [ -f "$D/case-000005/done" ]
-else
-	echo "$me: note: flock(1) not found, the lock check is skipped"
-fi
+# ---- a case another process holds is skipped, nothing written -------------
+# the claim is a write lock on byte N of DIR/claims (doc/studies.md §4)
+M=$T/held
+expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$M" --cases 0-4
+python3 - "$M/claims" "$ZMPTUI" --study "$T/s.study" --output "$M" --case 5 \
+	>"$T/out" 2>"$T/err" <<'EOF'
+import fcntl, os, subprocess, sys
+fd = os.open(sys.argv[1], os.O_RDWR)
+fcntl.lockf(fd, fcntl.LOCK_EX | fcntl.LOCK_NB, 1, 5, os.SEEK_SET)
+sys.exit(subprocess.call(sys.argv[2:]))
+EOF
+check "a claimed case is left to its holder (exit 0)" [ $? -eq 0 ]
+check "... and says so" grep -q '1 left to another process' "$T/err"
+check "... and writes no record" [ "$(records "$M")" = "1 1 1 1 1 0 " ]
+expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$M" --case 5
+check "once released, the case runs" [ "$(records "$M")" = "1 1 1 1 1 1 " ]
 
 # ---- collect names missing cases -----------------------------------------
-mv "$D/case-000002" "$T/case2"
-expect_exit 1 "$ZMPTUI" --collect "$D"
+G=$T/gap
+expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$G" --cases 0-1
+expect_exit 0 "$ZMPTUI" --study "$T/s.study" --output "$G" --cases 3-5
+expect_exit 1 "$ZMPTUI" --collect "$G"
 check "collect: a missing case is named" grep -q '1 of 6 cases missing: 2$' "$T/err"
 check "collect: its row says missing" grep -q '^2	2500	30	.*	missing$' "$T/out"
-mv "$T/case2" "$D/case-000002"
 
 # ---- a folder of another study is refused --------------------------------
 sed 's/2500 2600/2500 2700/' "$T/s.study" >"$T/other.study"
@@ -160,11 +174,11 @@ base = $U
 values = 5000 70450 N*m/rad
 EOF
 F=$T/fail
-expect_exit 1 "$ZMPTUI" --study "$T/f.study" --output "$F"
+expect_exit 1 "$ZMPTUI" --study "$T/f.study" --output "$F" --full
 check "the unstable case's error is written" grep -qi 'unstable' "$F/case-000000/error.txt"
-check "... with a done marker saying failed" grep -q '^failed ' "$F/case-000000/done"
 check "... and no results.json" [ ! -f "$F/case-000000/results.json" ]
-check "the other case ran" grep -q '^ok ' "$F/case-000001/done"
+check "... and a record saying failed, with the error" grep -q '^0	failed	.*unstable' "$F"/*.shard
+check "the other case ran" grep -q '^1	ok	' "$F"/*.shard
 check "the failure is on stderr" grep -q 'case 0: .*unstable' "$T/err"
 expect_exit 1 "$ZMPTUI" --study "$T/f.study" --output "$F"
 check "a failed case is not rerun (it is complete), exit still 1" grep -q '0 run, 2 already complete, 1 failed' "$T/err"
@@ -192,23 +206,20 @@ pid=$!
 sleep 0.5
 kill -9 $pid 2>/dev/null
 wait $pid 2>/dev/null
-ls "$K"/case-*/done 2>/dev/null | sort >"$T/done-before"
-nb=$(wc -l <"$T/done-before")
-for f in $(cat "$T/done-before"); do inode "${f%/done}/results.json"; done >"$T/ino-before"
+nb=$(cat "$K"/*.shard 2>/dev/null | grep -v '^zmptui-study-shard' | grep -c '	[0-9a-f]\{8\}$')
 expect_exit 0 "$ZMPTUI" --study "$T/k.study" --output "$K" -j 2
 check "after kill -9: the rerun ran the rest ($nb were done)" grep -q "$((400 - nb)) run, $nb already complete" "$T/err"
-for f in $(cat "$T/done-before"); do inode "${f%/done}/results.json"; done >"$T/ino-after"
-check "after kill -9: no finished case was redone" cmp -s "$T/ino-before" "$T/ino-after"
 expect_exit 0 "$ZMPTUI" --collect "$K"
 check "after kill -9: all 400 cases collect as ok" [ "$(grep -c '	ok$' "$T/out")" -eq 400 ]
-check "after kill -9: no temporary file is left" [ -z "$(find "$K" -name '*.tmp*')" ]
+check "after kill -9: no finished case was redone (one record each)" \
+	[ "$(records "$K" 400 | tr ' ' '\n' | grep -c '^1$')" -eq 400 ]
 
 # ---- exports: effects and the carpet ----------------------------------------
 expect_exit 0 "$ZMPTUI" --collect "$D" --export "$T/ex" --metric notch_freq_hz
 check "export: effects.tsv, carpet.dat and carpet.gp" \
 	[ -f "$T/ex/effects.tsv" ] && [ -f "$T/ex/carpet.dat" ] && [ -f "$T/ex/carpet.gp" ]
 check "export without gnuplot says how to render" grep -q 'gnuplot carpet.gp' "$T/err"
-python3 - "$D" "$T/ex" >"$T/chk" 2>&1 <<'EOF'
+python3 - "$DF" "$T/ex" >"$T/chk" 2>&1 <<'EOF'
 import json, sys
 d, ex = sys.argv[1:3]
 m = [json.load(open("%s/case-%06d/results.json" % (d, k)))["baseline"]["metrics"] for k in range(6)]
@@ -292,7 +303,7 @@ fi
 
 # ---- the bundled example: a relative base, run from elsewhere --------------
 E=$T/example
-(cd "$T" && "$ZMPTUI" --study "$EXAMPLES/gmc2500.study" --output example --case 3) \
+(cd "$T" && "$ZMPTUI" --study "$EXAMPLES/gmc2500.study" --output example --case 3 --full) \
 	>"$T/out" 2>"$T/err"
 check "example study, case 3: exit 0" [ $? -eq 0 ]
 "$ZMPTUI" --batch --load "$EXAMPLES/gmc2500-loaded.cfg" --set roll_stiffness=50000N*m/rad \

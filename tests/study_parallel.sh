@@ -47,10 +47,12 @@ check "parallel over chunks: exit 0" [ "$rc" -eq 0 ]
 expect_exit 0 "$ZMPTUI" --collect "$T/p3"
 check "parallel chunks: the same table as in process" cmp -s "$T/out" "$T/ref.tsv"
 
-# 4. the same case twice at once: one runs it, the other skips; all whole
+# 4. the same case four times at once: one runs it, the others skip it
+# (held, or complete by the time they look); one record, whole
 run parallel -j 4 -N0 "$ZMPTUI" --study "$T/s.study" --case 3 --output "$T/p4" ::: a b c d
 check "four processes on one case: all exit 0" [ "$rc" -eq 0 ]
-check "... and the case is complete" grep -q '^ok ' "$T/p4/case-000003/done"
-check "... no temporary file left" sh -c "! ls '$T/p4/case-000003' | grep -q tmp"
+check "... and the case has one record, ok" \
+	[ "$(cat "$T/p4"/*.shard | grep -c '^3	ok	')" -eq 1 ]
+check "... and nothing else in the folder" [ "$(ls "$T/p4" | grep -c -v '\.shard$')" -eq 2 ]
 
 finish

@@ -1,10 +1,11 @@
-/* study_collect.c - --collect DIR: every case folder of a study into one
- * table in case order, each case's status (ok, failed, missing), and the
- * study exports over it (doc/studies.md §5-§6).
+/* study_collect.c - --collect DIR: a study folder's shards into one table
+ * in case order, each case's status (ok, failed, missing), and the study
+ * exports over it (doc/studies.md §4-§6).
  *
  * The cases' settings come from DIR/study.cfg (the canonical study the run
- * wrote), their metrics from each case's results.json, so the table needs
- * neither the original study file nor the base config.
+ * wrote), their metrics from the shards' records (study_merge.h: streaming,
+ * so the table of a million cases takes the memory of a few), so the table
+ * needs neither the original study file nor the base config.
  */
 #include "batch/study_run.h"
 
@@ -18,231 +19,221 @@
 
 #include "core/atomicfile.h"
 #include "core/results.h"
-#include "core/units.h"
+#include "batch/study_merge.h"
 #include "export/study_export.h"
 #include "report/json.h"
 #include "report/number.h"
 #include "report/table.h"
 #include "report/version.h"
 
-enum { ST_OK, ST_FAILED, ST_MISSING };
 static const char *const status_word[] = { "ok", "failed", "missing" };
 
-typedef struct collected {
-	zmp_study *s;
-	char hash[20];
-	long n;
-	unsigned char *status, *ok;
-	double *metrics;          /* n x ZMP_NMETRICS */
-	char **error;             /* failed cases' messages */
-} collected;
+/* What one pass of the merge does with each case (study_merge.h). */
+typedef struct collect_ctx {
+	const zmp_study *s;
+	const char *dir;
+	FILE *fp;                 /* the table */
+	char sep;
+	int json, list;           /* json: a case object each; list: the indices of LIST */
+	int first;
+	int gaps;                 /* this pass counts and names the gaps */
+	long nmiss, nfail, shown, miss[20];
+	unsigned char *ok;        /* exports: every case's metrics */
+	double *metrics;
+} collect_ctx;
 
-/* A whole file, NUL-terminated (NULL if it cannot be read). */
-static char *
-slurp(const char *path)
+static void
+count_gap(collect_ctx *c, long i, int st, const shard_rec *r, const char *broken)
 {
-	FILE *fp = fopen(path, "r");
-	char *buf = NULL;
-	size_t cap = 0;
-
-	if (fp == NULL)
-		return NULL;
-	if (getdelim(&buf, &cap, '\0', fp) < 0) {
-		free(buf);
-		buf = NULL;
+	if (!c->gaps)
+		return;
+	if (st == STUDY_FAILED) {
+		c->nfail++;
+		if (c->shown++ < 20)
+			fprintf(stderr, "zmptui: %s: case %ld failed: %s\n", c->dir, i, r->error);
+	} else if (st == STUDY_MISSING) {
+		if (c->nmiss < 20) {
+			c->miss[c->nmiss] = i;
+			if (broken)   /* said, so that a case a record lies about is seen */
+				fprintf(stderr, "zmptui: case %ld: %s: counted as missing\n", i, broken);
+		}
+		c->nmiss++;
 	}
-	fclose(fp);
-	return buf;
 }
 
-/* The baseline's metrics from a results JSON (our own writer's layout,
- * doc/output.md §2): 0, or -1 if one is missing or no number. */
 static int
-read_metrics(const char *json, double *m)
+table_row(void *ctx, long i, int st, const shard_rec *r, const char *broken)
 {
-	const char *p = strstr(json, "\"baseline\""), *end;
-	char key[64], num[64];
-	int i;
+	collect_ctx *c = ctx;
+	int k, m, nk = study_nkeys(c->s);
 
-	if (p == NULL || (p = strstr(p, "\"metrics\": {")) == NULL ||
-	    (end = strchr(p, '}')) == NULL)
-		return -1;
-	for (i = 0; i < ZMP_NMETRICS; i++) {
-		const char *v;
-		size_t n = 0;
-		snprintf(key, sizeof key, "\"%s\": ", zmp_metric_names[i]);
-		v = strstr(p, key);
-		if (v == NULL || v > end)
-			return -1;
-		v += strlen(key);
-		while (v[n] && strchr("0123456789+-.eE", v[n]) && n + 1 < sizeof num)
-			n++;
-		memcpy(num, v, n);
-		num[n] = '\0';
-		if (units_strtod(num, &m[i]) != 0)
-			return -1;
+	count_gap(c, i, st, r, broken);
+	fprintf(c->fp, "%ld", i);
+	for (k = 0; k < nk; k++)
+		report_table_cell(c->fp, c->sep, 0, study_case_si(c->s, i, k));
+	for (m = 0; m < ZMP_NMETRICS; m++)
+		if (st == STUDY_OK)
+			report_table_cell(c->fp, c->sep, 0, r->metrics[m]);
+		else
+			report_table_empty(c->fp, c->sep);
+	fprintf(c->fp, "%c%s\n", c->sep, status_word[st]);
+	return ferror(c->fp) ? -1 : 0;
+}
+
+static int
+json_case(void *ctx, long i, int st, const shard_rec *r, const char *broken)
+{
+	collect_ctx *c = ctx;
+	int k, m, nk = study_nkeys(c->s), first;
+	FILE *fp = c->fp;
+
+	count_gap(c, i, st, r, broken);
+	fprintf(fp, "%s\n    {\"case\": %ld, \"status\": \"%s\", \"settings\": {",
+	        i ? "," : "", i, status_word[st]);
+	for (k = 0, first = 1; k < nk; k++) {
+		double v = study_case_si(c->s, i, k);
+		if (!isfinite(v))
+			continue;   /* oat: the key stays at the base */
+		fputs(first ? "" : ", ", fp);
+		report_json_string(fp, study_key(c->s, k));
+		fputs(": ", fp);
+		fprintf(fp, "%s", report_n(v).s);
+		first = 0;
+	}
+	fputc('}', fp);
+	if (st == STUDY_OK) {
+		fputs(", \"metrics\": {", fp);
+		for (m = 0; m < ZMP_NMETRICS; m++) {
+			fputs(m ? ", " : "", fp);
+			if (isfinite(r->metrics[m]))
+				report_json_pair(fp, report_metric_key(m), r->metrics[m]);
+			else
+				fprintf(fp, "\"%s\": null", report_metric_key(m));
+		}
+		fputc('}', fp);
+	} else if (st == STUDY_FAILED) {
+		fputs(", \"error\": ", fp);
+		report_json_string(fp, r->error);
+	}
+	fputc('}', fp);
+	return ferror(fp) ? -1 : 0;
+}
+
+static int
+json_index(void *ctx, long i, int st, const shard_rec *r, const char *broken)
+{
+	collect_ctx *c = ctx;
+
+	(void)r;
+	(void)broken;
+	if (st == c->list) {
+		fprintf(c->fp, "%s%ld", c->first ? "" : ", ", i);
+		c->first = 0;
+	}
+	return ferror(c->fp) ? -1 : 0;
+}
+
+static int
+fill_case(void *ctx, long i, int st, const shard_rec *r, const char *broken)
+{
+	collect_ctx *c = ctx;
+	int m;
+
+	count_gap(c, i, st, r, broken);
+	if (st == STUDY_OK) {
+		c->ok[i] = 1;
+		for (m = 0; m < ZMP_NMETRICS; m++)
+			c->metrics[i * ZMP_NMETRICS + m] = r->metrics[m];
 	}
 	return 0;
 }
 
-/* Case I's status, metrics or error, from its folder. */
-static void
-read_case(collected *c, const char *dir, long i)
-{
-	char cdir[PATH_MAX], path[PATH_MAX + 16], want[64];
-	char *text;
-
-	c->status[i] = ST_MISSING;
-	study_case_dir(cdir, sizeof cdir, dir, i);
-	snprintf(path, sizeof path, "%s/done", cdir);
-	if ((text = slurp(path)) == NULL)
-		return;
-	snprintf(want, sizeof want, "ok %s\n", c->hash);
-	if (strcmp(text, want) == 0) {
-		free(text);
-		snprintf(path, sizeof path, "%s/results.json", cdir);
-		text = slurp(path);
-		if (text && read_metrics(text, &c->metrics[i * ZMP_NMETRICS]) == 0)
-			c->status[i] = ST_OK, c->ok[i] = 1;
-		free(text);
-		return;
-	}
-	snprintf(want, sizeof want, "failed %s\n", c->hash);
-	if (strcmp(text, want) == 0) {
-		free(text);
-		snprintf(path, sizeof path, "%s/error.txt", cdir);
-		text = slurp(path);
-		c->status[i] = ST_FAILED;
-		if (text && *text && text[strlen(text) - 1] == '\n')
-			text[strlen(text) - 1] = '\0';
-		c->error[i] = text ? text : strdup("(no error.txt)");
-		return;
-	}
-	free(text);
-}
-
 /* ---- the table --------------------------------------------------------- */
 
-static void
-write_table(FILE *fp, const collected *c, char sep)
+static int
+merge(study_shards *sh, study_case_fn fn, collect_ctx *c)
 {
-	int k, m, nk = study_nkeys(c->s);
-	long i;
+	zmp_err err;
 
-	fputs("case", fp);
-	for (k = 0; k < nk; k++)
-		fprintf(fp, "%c%s", sep, study_key(c->s, k));
-	report_table_header(fp, sep, NULL, report_metric_key, 0, ZMP_NMETRICS, 1);
-	fprintf(fp, "%cstatus\n", sep);
-	for (i = 0; i < c->n; i++) {
-		fprintf(fp, "%ld", i);
+	zmp_err_clear(&err);
+	if (study_shards_merge(sh, fn, c, &err) == 0)
+		return 0;
+	if (err.msg[0])
+		fprintf(stderr, "zmptui: %s\n", err.msg);
+	return -1;
+}
+
+static int
+write_out(FILE *fp, study_shards *sh, collect_ctx *c, const study_options *o)
+{
+	int k, nk = study_nkeys(c->s);
+
+	c->fp = fp;
+	if (o->format != ZMP_FMT_JSON) {
+		c->sep = REPORT_SEP(o->format == ZMP_FMT_CSV);
+		fputs("case", fp);
 		for (k = 0; k < nk; k++)
-			report_table_cell(fp, sep, 0, study_case_si(c->s, i, k));
-		for (m = 0; m < ZMP_NMETRICS; m++)
-			if (c->ok[i])
-				report_table_cell(fp, sep, 0, c->metrics[i * ZMP_NMETRICS + m]);
-			else
-				report_table_empty(fp, sep);
-		fprintf(fp, "%c%s\n", sep, status_word[c->status[i]]);
-	}
-}
-
-static void
-json_list(FILE *fp, const collected *c, const char *name, int st)
-{
-	long i;
-	int first = 1;
-
-	fprintf(fp, ",\n \"%s\": [", name);
-	for (i = 0; i < c->n; i++)
-		if (c->status[i] == st) {
-			fprintf(fp, "%s%ld", first ? "" : ", ", i);
-			first = 0;
-		}
-	fputc(']', fp);
-}
-
-static void
-write_json(FILE *fp, const collected *c, const char *dir)
-{
-	int k, m, nk = study_nkeys(c->s), first;
-	long i;
-
-	fputs("{\"zmptui\": {\"version\": ", fp);
-	report_json_string(fp, report_version());
-	fputs("},\n \"study\": {\"folder\": ", fp);
-	report_json_string(fp, dir);
-	fprintf(fp, ", \"design\": \"%s\", \"cases\": %ld, \"keys\": [",
-	        study_design_name(study_get_design(c->s)), c->n);
-	for (k = 0; k < nk; k++) {
-		fputs(k ? ", " : "", fp);
-		report_json_string(fp, study_key(c->s, k));
-	}
-	fputs("]},\n \"cases\": [", fp);
-	for (i = 0; i < c->n; i++) {
-		fprintf(fp, "%s\n    {\"case\": %ld, \"status\": \"%s\", \"settings\": {",
-		        i ? "," : "", i, status_word[c->status[i]]);
-		for (k = 0, first = 1; k < nk; k++) {
-			double v = study_case_si(c->s, i, k);
-			if (!isfinite(v))
-				continue;   /* oat: the key stays at the base */
-			fputs(first ? "" : ", ", fp);
+			fprintf(fp, "%c%s", c->sep, study_key(c->s, k));
+		report_table_header(fp, c->sep, NULL, report_metric_key, 0, ZMP_NMETRICS, 1);
+		fprintf(fp, "%cstatus\n", c->sep);
+		if (merge(sh, table_row, c) != 0)
+			return -1;
+	} else {
+		fputs("{\"zmptui\": {\"version\": ", fp);
+		report_json_string(fp, report_version());
+		fputs("},\n \"study\": {\"folder\": ", fp);
+		report_json_string(fp, o->collect);
+		fprintf(fp, ", \"design\": \"%s\", \"cases\": %ld, \"keys\": [",
+		        study_design_name(study_get_design(c->s)), study_ncases(c->s));
+		for (k = 0; k < nk; k++) {
+			fputs(k ? ", " : "", fp);
 			report_json_string(fp, study_key(c->s, k));
-			fputs(": ", fp);
-			fprintf(fp, "%s", report_n(v).s);
-			first = 0;
 		}
-		fputc('}', fp);
-		if (c->ok[i]) {
-			fputs(", \"metrics\": {", fp);
-			for (m = 0; m < ZMP_NMETRICS; m++) {
-				fputs(m ? ", " : "", fp);
-				report_json_pair(fp, report_metric_key(m), c->metrics[i * ZMP_NMETRICS + m]);
-			}
-			fputc('}', fp);
-		} else if (c->error[i]) {
-			fputs(", \"error\": ", fp);
-			report_json_string(fp, c->error[i]);
-		}
-		fputc('}', fp);
+		fputs("]},\n \"cases\": [", fp);
+		if (merge(sh, json_case, c) != 0)
+			return -1;
+		fputs("]", fp);
+		/* the lists come after the cases: two more passes, not a list
+		 * as long as the study in memory */
+		c->gaps = 0;
+		fputs(",\n \"missing\": [", fp);
+		c->list = STUDY_MISSING;
+		c->first = 1;
+		if (merge(sh, json_index, c) != 0)
+			return -1;
+		fputs("],\n \"failed\": [", fp);
+		c->list = STUDY_FAILED;
+		c->first = 1;
+		if (merge(sh, json_index, c) != 0)
+			return -1;
+		fputs("]}\n", fp);
 	}
-	fputs("]", fp);
-	json_list(fp, c, "missing", ST_MISSING);
-	json_list(fp, c, "failed", ST_FAILED);
-	fputs("}\n", fp);
+	return fflush(fp) != 0 || ferror(fp) ? -2 : 0;
 }
 
 static int
-write_out(FILE *fp, const collected *c, const study_options *o)
-{
-	if (o->format == ZMP_FMT_JSON)
-		write_json(fp, c, o->collect);
-	else
-		write_table(fp, c, REPORT_SEP(o->format == ZMP_FMT_CSV));
-	return fflush(fp) != 0 || ferror(fp) ? -1 : 0;
-}
-
-static int
-print_table(const collected *c, const study_options *o)
+print_table(study_shards *sh, collect_ctx *c, const study_options *o)
 {
 	zmp_err err;
 	atomic_file *af;
+	int rc;
 
 	if (o->output == NULL) {
-		if (write_out(stdout, c, o) != 0) {
+		if ((rc = write_out(stdout, sh, c, o)) == -2) {
 			fprintf(stderr, "zmptui: standard output: cannot write: %s\n", strerror(errno));
 			return 2;
 		}
-		return 0;
+		return rc ? 2 : 0;
 	}
 	zmp_err_clear(&err);
 	if ((af = atomic_open(o->output, &err)) == NULL) {
 		fprintf(stderr, "zmptui: %s\n", err.msg);
 		return 2;
 	}
-	if (write_out(atomic_stream(af), c, o) != 0) {
+	if ((rc = write_out(atomic_stream(af), sh, c, o)) != 0) {
 		atomic_abort(af);
-		fprintf(stderr, "zmptui: %s: cannot write: %s\n", o->output, strerror(errno));
+		if (rc == -2)
+			fprintf(stderr, "zmptui: %s: cannot write: %s\n", o->output, strerror(errno));
 		return 2;
 	}
 	if (atomic_commit(af, &err) != 0) {
@@ -252,28 +243,20 @@ print_table(const collected *c, const study_options *o)
 	return 0;
 }
 
-/* Missing and failed cases named on stderr; 1 if there are any. */
+/* The missing cases named on stderr; 1 if any case is missing or failed. */
 static int
-report_gaps(const collected *c, const char *dir)
+report_gaps(const collect_ctx *c)
 {
-	long i, nmiss = 0, nfail = 0, shown = 0;
+	long k;
 
-	for (i = 0; i < c->n; i++) {
-		if (c->status[i] == ST_FAILED) {
-			nfail++;
-			if (shown++ < 20)
-				fprintf(stderr, "zmptui: %s: case %ld failed: %s\n", dir, i, c->error[i]);
-		}
-		nmiss += c->status[i] == ST_MISSING;
+	if (c->nmiss) {
+		fprintf(stderr, "zmptui: %s: %ld of %ld cases missing:", c->dir, c->nmiss,
+		        study_ncases(c->s));
+		for (k = 0; k < c->nmiss && k < 20; k++)
+			fprintf(stderr, " %ld", c->miss[k]);
+		fputs(c->nmiss > 20 ? " ...\n" : "\n", stderr);
 	}
-	if (nmiss) {
-		fprintf(stderr, "zmptui: %s: %ld of %ld cases missing:", dir, nmiss, c->n);
-		for (i = 0, shown = 0; i < c->n && shown < 20; i++)
-			if (c->status[i] == ST_MISSING)
-				fprintf(stderr, " %ld", i), shown++;
-		fputs(nmiss > 20 ? " ...\n" : "\n", stderr);
-	}
-	return nmiss || nfail ? 1 : 0;
+	return c->nmiss || c->nfail ? 1 : 0;
 }
 
 /* ---- the exports --------------------------------------------------------- */
@@ -328,7 +311,7 @@ export_choices(const study_options *o, const zmp_study *s, study_export_options 
 }
 
 static int
-write_exports(const study_options *o, const collected *c)
+write_exports(const study_options *o, const collect_ctx *c)
 {
 	study_export_options eo;
 	study_collected sc;
@@ -342,7 +325,7 @@ write_exports(const study_options *o, const collected *c)
 	eo.dir = o->export_dir;
 	eo.force = o->force;
 	sc.s = c->s;
-	sc.n = c->n;
+	sc.n = study_ncases(c->s);
 	sc.ok = c->ok;
 	sc.metrics = c->metrics;
 	zmp_err_clear(&err);
@@ -360,45 +343,52 @@ int
 study_collect(const study_options *o)
 {
 	char path[PATH_MAX + 32];
-	collected c;
+	collect_ctx c;
+	study_shards *sh = NULL;
+	zmp_study *s;
 	zmp_err err;
-	long i;
-	int status = 2, gaps;
+	size_t n;
+	int status = 2, ex = 0;
 
 	memset(&c, 0, sizeof c);
 	zmp_err_clear(&err);
 	snprintf(path, sizeof path, "%s/study.cfg", o->collect);
-	if ((c.s = study_load(path, &err)) == NULL) {
+	if ((s = study_load(path, &err)) == NULL) {
 		fprintf(stderr, "zmptui: %s%s\n", err.msg,
 		        access(path, F_OK) != 0 ? " (not a study folder?)" : "");
 		return 2;
 	}
-	c.n = study_ncases(c.s);
-	snprintf(c.hash, sizeof c.hash, "%016llx", (unsigned long long)study_hash(c.s));
-	c.status = calloc((size_t)c.n, 1);
-	c.ok = calloc((size_t)c.n, 1);
-	c.metrics = calloc((size_t)c.n * ZMP_NMETRICS, sizeof *c.metrics);
-	c.error = calloc((size_t)c.n, sizeof *c.error);
-	if (!c.status || !c.ok || !c.metrics || !c.error) {
-		fputs("zmptui: out of memory\n", stderr);
+	c.s = s;
+	c.dir = o->collect;
+	c.gaps = 1;
+	if ((sh = study_shards_open(o->collect, s, stderr, &err)) == NULL) {
+		fprintf(stderr, "zmptui: %s\n", err.msg);
 		goto out;
 	}
-	for (i = 0; i < c.n; i++)
-		read_case(&c, o->collect, i);
-	if (o->export_dir && (status = write_exports(o, &c)) == 2)
+	if (o->export_dir) {
+		/* the effects and the carpet need every case at once */
+		n = (size_t)study_ncases(s);
+		c.ok = calloc(n, 1);
+		c.metrics = calloc(n * ZMP_NMETRICS, sizeof *c.metrics);
+		if (!c.ok || !c.metrics) {
+			fputs("zmptui: out of memory\n", stderr);
+			goto out;
+		}
+		if (merge(sh, fill_case, &c) != 0)
+			goto out;
+		c.gaps = 0;
+		if ((ex = write_exports(o, &c)) == 2)
+			goto out;
+	}
+	if ((!o->export_dir || o->output) && (status = print_table(sh, &c, o)) != 0)
 		goto out;
-	gaps = report_gaps(&c, o->collect);
-	if (!o->export_dir || o->output)
-		status = print_table(&c, o);
-	if (status == 0)
-		status = gaps;
+	status = report_gaps(&c);
+	if (ex)
+		status = ex;
 out:
-	for (i = 0; c.error && i < c.n; i++)
-		free(c.error[i]);
-	free(c.error);
-	free(c.metrics);
+	study_shards_close(sh);
 	free(c.ok);
-	free(c.status);
-	study_free(c.s);
+	free(c.metrics);
+	study_free(s);
 	return status;
 }

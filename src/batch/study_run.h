@@ -1,14 +1,15 @@
 /* study_run.h - the study front end: list a study's cases, run them into
- * one folder per case, collect the folder into one table, and the study
- * exports (doc/studies.md §3-§6).
+ * one folder, collect the folder into one table, and the study exports
+ * (doc/studies.md §3-§6).
  *
  * Files are the interface, so that GNU parallel, a Slurm array or HTCondor
  * can run the cases (one process per case, or per chunk) and this machine
  * can run them all (worker threads, one case each): DIR/study.cfg (the
- * study's canonical text and hash: the folder's owner), DIR/case-NNNNNN/
- * with config.cfg, results.json or error.txt, and done written last.  A
- * lock (flock on case-NNNNNN/.lock, released by the kernel even after
- * kill -9) lets one process run a case while any other skips it.
+ * study's canonical text and hash: the folder's owner), DIR/NAME.shard (each
+ * worker's append-only records, one line a case, report/study_shard.h),
+ * DIR/claims (a byte-range lock per case, released by the kernel even
+ * after kill -9, so one process runs a case while any other skips it), and
+ * with --full a folder per case (config.cfg, results.json or error.txt).
  *
  * Owns: nothing beyond the call.  Results go to DIR, the collected table to
  * stdout or OUTPUT (atomically), messages and the progress bar to stderr.
@@ -30,6 +31,8 @@ typedef struct study_options {
 	int have_range;          /* --case N / --cases A-B given */
 	long first, last;        /* that range (last clipped to the study's last case) */
 	int force;               /* rerun complete cases */
+	int full;                /* --full: a folder per case too (or [study] keep = full) */
+	int critical;            /* --critical: each case's simulated critical steer */
 	int nthreads;            /* <= 0: one per online processor */
 	zmp_format format;       /* the collected table */
 	const char *export_dir;  /* --collect DIR --export OUT: carpet and effects */

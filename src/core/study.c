@@ -167,7 +167,7 @@ typedef struct sparser {
 	int sec;           /* 0 none, 1 [study], 2 [vary] */
 	st_key *cur;
 	int study_line;
-	int seen_base, seen_design, seen_samples, seen_seed;
+	int seen_base, seen_design, seen_samples, seen_seed, seen_keep;
 	zmp_err *err;
 } sparser;
 
@@ -299,12 +299,14 @@ study_key_line(sparser *p, const char *name, char *v)
 	int *seen = strcmp(name, "base") == 0 ? &p->seen_base
 	          : strcmp(name, "design") == 0 ? &p->seen_design
 	          : strcmp(name, "samples") == 0 ? &p->seen_samples
-	          : strcmp(name, "seed") == 0 ? &p->seen_seed : NULL;
+	          : strcmp(name, "seed") == 0 ? &p->seen_seed
+	          : strcmp(name, "keep") == 0 ? &p->seen_keep : NULL;
 	long n;
 
 	if (seen == NULL)
 		return st_err(p->err, p->file, p->line,
-		              "unknown key '%s' in [study] (base, design, samples, seed)", name);
+		              "unknown key '%s' in [study] (base, design, samples, seed, keep)",
+		              name);
 	if (*seen)
 		return st_err(p->err, p->file, p->line, "%s: given twice (line %d)", name, *seen);
 	*seen = p->line;
@@ -322,6 +324,14 @@ study_key_line(sparser *p, const char *name, char *v)
 		else
 			return st_err(p->err, p->file, p->line,
 			              "design: '%s' is not one of full, oat, lhs", v);
+	} else if (seen == &p->seen_keep) {
+		/* where the results go, not which cases: not in the canonical
+		 * text, so it does not change the folder's hash */
+		if (strcmp(v, "full") == 0)
+			s->keep_full = 1;
+		else if (strcmp(v, "results") != 0)
+			return st_err(p->err, p->file, p->line,
+			              "keep: '%s' is not one of results, full", v);
 	} else if (seen == &p->seen_samples) {
 		if (parse_count(v, 1, STUDY_MAX_CASES, &n) != 0)
 			return st_err(p->err, p->file, p->line,

@@ -60,6 +60,8 @@ const char *study_path(const zmp_study *s);
 /* The base config's path: relative bases joined to the study's folder. */
 const char *study_base_path(const zmp_study *s);
 study_design study_get_design(const zmp_study *s);
+/* [study] keep = full: a folder per case beside the shards (doc/studies.md §4). */
+int study_keep_full(const zmp_study *s);
 const char *study_design_name(study_design d);   /* "full", "oat", "lhs" */
 long study_ncases(const zmp_study *s);
 int study_nkeys(const zmp_study *s);

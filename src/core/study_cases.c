@@ -64,6 +64,7 @@ st_join_base(zmp_study *s, const char *dir, zmp_err *err)
 const char *study_path(const zmp_study *s) { return s->path; }
 const char *study_base_path(const zmp_study *s) { return s->base_path; }
 study_design study_get_design(const zmp_study *s) { return s->design; }
+int study_keep_full(const zmp_study *s) { return s->keep_full; }
 long study_ncases(const zmp_study *s) { return s->ncases; }
 int study_nkeys(const zmp_study *s) { return s->nkeys; }
 

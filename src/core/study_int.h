@@ -30,6 +30,7 @@ struct zmp_study {
 	study_design design;
 	long samples;
 	uint64_t seed;
+	int keep_full;            /* keep = full: case folders beside the shards */
 	int nkeys;
 	st_key keys[STUDY_MAX_KEYS];
 	long ncases;
