@@ -269,7 +269,20 @@ scan_one(run_ctx *x, seen_shard *sh, zmp_err *err)
 		return 0;
 	if (fseeko(fp, sh->off, SEEK_SET) != 0)
 		goto out;
-	while ((n = getline(&line, &cap, fp)) > 0 && line[n - 1] == '\n') {
+	while ((n = getline(&line, &cap, fp)) > 0) {
+		if (line[n - 1] != '\n') {
+			/* a writer's line not yet whole, or a dead one's cut short:
+			 * not read past, but said if its case is run again */
+			shard_rec r;
+			if (sh->have_hdr &&
+			    shard_check(x->s, &sh->h, line, (size_t)n, &r, why, sizeof why) != 0 &&
+			    r.index >= 0) {
+				sh->line++;
+				note_record(x, sh, r.index, 0, &r, why);
+				sh->line--;
+			}
+			break;
+		}
 		if (!sh->have_hdr) {
 			int h = shard_parse_header(line, (size_t)n, x->hash, &sh->h, why, sizeof why);
 			if (h == -2) {
