@@ -126,6 +126,14 @@ cp -r "$R" "$C"
 forge "$(ls "$C"/*.shard)" 4 'pass'
 check "a rewritten but true record still counts" same "$C"
 
+# a shard whose records are not in case order (written by hand, or
+# concatenated): the merge takes each run of increasing cases as it comes
+O=$T/order
+cp -r "$R" "$O"
+S=$(ls "$O"/*.shard)
+{ head -1 "$S"; tail -n +2 "$S" | sort -t '	' -k1,1nr; } >"$T/rev" && mv "$T/rev" "$S"
+check "records in reverse order: the reference's table" same "$O"
+
 # ---- a shard of another study is refused, named -----------------------------
 sed 's/steps = 20/steps = 21/' "$T/s.study" >"$T/o.study"
 expect_exit 0 "$ZMPTUI" --study "$T/o.study" --output "$T/other" --cases 0-1 -j 1

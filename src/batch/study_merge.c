@@ -121,7 +121,6 @@ scan_shard(study_shards *sh, int k, FILE *notes, zmp_err *err)
 	long lineno = 1, prev = -1;
 	int seq = 0, rc = 0;
 	off_t at;
-	shard_rec r;
 
 	if (fp == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read: %s", f->path, strerror(errno));
@@ -142,24 +141,29 @@ scan_shard(study_shards *sh, int k, FILE *notes, zmp_err *err)
 		rc = 1;
 		goto out;
 	}
+	at = n;   /* offsets counted, not asked (ftello is a system call) */
 	for (;;) {
-		at = ftello(fp);
+		long index;
 		if ((n = getline(&line, &cap, fp)) < 0)
 			break;
 		lineno++;
 		if (n > SHARD_LINE_MAX ||
-		    shard_check(sh->s, &f->h, line, (size_t)n, &r, why, sizeof why) != 0) {
+		    shard_frame(sh->s, line, (size_t)n, &index, why, sizeof why) != 0) {
 			if (n > SHARD_LINE_MAX)
 				snprintf(why, sizeof why, "a line of %zd bytes", n);
-			add_broken(sh, r.index, f->path, lineno, why);
+			add_broken(sh, index, f->path, lineno, why);
+			at += n;
 			continue;
 		}
-		if ((prev < 0 || r.index <= prev) && add_run(sh, k, at, lineno, seq++) != 0) {
+		/* the runs, from the framing alone: a record whose content is
+		 * wrong is found (and named) by the merge's full check */
+		if ((prev < 0 || index <= prev) && add_run(sh, k, at, lineno, seq++) != 0) {
 			rc = zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 			goto out;
 		}
-		prev = r.index;
-		sh->run[sh->nrun - 1].end = ftello(fp);
+		prev = index;
+		at += n;
+		sh->run[sh->nrun - 1].end = at;
 	}
 	if (ferror(fp))
 		rc = zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read: %s", f->path, strerror(errno));
@@ -287,25 +291,38 @@ typedef struct cursor {
 	char *line;
 	size_t cap;
 	long lineno;
+	off_t pos;                /* of the next line */
 	shard_rec r;              /* the current record; its error is in LINE */
 } cursor;
 
-/* The cursor's next complete record: 1, or 0 at the end of its run. */
+/* Records the merge's check found broken, ahead of the case being
+ * written (each cursor finds them in case order), to name a missing case's. */
+typedef struct ahead {
+	broken_rec b[BROKEN_KEEP];
+	int n;
+} ahead;
+
+/* The cursor's next complete record: 1, or 0 at the end of its run.  A
+ * broken one on the way is remembered in A (to name it). */
 static int
-advance(const study_shards *sh, cursor *c)
+advance(const study_shards *sh, cursor *c, ahead *a)
 {
 	char why[256];
 
 	for (;;) {
-		if (ftello(c->fp) >= c->run->end)
+		if (c->pos >= c->run->end)
 			return 0;
 		ssize_t n = getline(&c->line, &c->cap, c->fp);
 		if (n < 0)
 			return 0;
+		c->pos += n;
 		c->lineno++;
 		if (n <= SHARD_LINE_MAX &&
 		    shard_check(sh->s, &c->f->h, c->line, (size_t)n, &c->r, why, sizeof why) == 0)
 			return 1;
+		if (c->r.index >= 0 && a->n < BROKEN_KEEP &&
+		    asprintf(&a->b[a->n].what, "%s:%ld: %s", c->f->path, c->lineno, why) >= 0)
+			a->b[a->n++].index = c->r.index;
 	}
 }
 
@@ -345,10 +362,11 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 	cursor **heap = calloc((size_t)(sh->nrun ? sh->nrun : 1), sizeof *heap);
 	char *err_copy = NULL;
 	size_t err_cap = 0;
+	ahead *a = calloc(1, sizeof *a);
 	long i, n = study_ncases(sh->s);
 	int k, nh = 0, rc = -1, b = 0;
 
-	if (cur == NULL || heap == NULL) {
+	if (cur == NULL || heap == NULL || a == NULL) {
 		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 		goto out;
 	}
@@ -357,13 +375,14 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 		c->run = &sh->run[k];
 		c->f = &sh->f[c->run->shard];
 		c->lineno = c->run->line - 1;
+		c->pos = c->run->start;
 		if ((c->fp = fopen(c->f->path, "r")) == NULL ||
 		    fseeko(c->fp, c->run->start, SEEK_SET) != 0) {
 			zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read: %s", c->f->path,
 			            strerror(errno));
 			goto out;
 		}
-		if (advance(sh, c))
+		if (advance(sh, c, a))
 			heap[nh++] = c;
 	}
 	for (k = nh / 2 - 1; k >= 0; k--)
@@ -394,7 +413,7 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 				}
 				have = 1;
 			}
-			if (advance(sh, c))
+			if (advance(sh, c, a))
 				sift_down(heap, nh, 0);
 			else {
 				heap[0] = heap[--nh];
@@ -405,6 +424,19 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 			b++;
 		if (!have && b < sh->nbrk && sh->brk[b].index == i)
 			broken = sh->brk[b].what;
+		for (k = 0; !have && !broken && k < a->n; k++)
+			if (a->b[k].index == i)
+				broken = a->b[k].what;
+		if (a->n && (i & 1023) == 0) {
+			/* forget what is behind us, so A has room for what is ahead */
+			int w = 0;
+			for (k = 0; k < a->n; k++)
+				if (a->b[k].index < i)
+					free(a->b[k].what);
+				else
+					a->b[w++] = a->b[k];
+			a->n = w;
+		}
 		st = !have ? STUDY_MISSING : best.failed ? STUDY_FAILED : STUDY_OK;
 		if (fn(ctx, i, st, have ? &best : NULL, broken) != 0)
 			goto out;
@@ -416,6 +448,9 @@ out:
 			fclose(cur[k].fp);
 		free(cur[k].line);
 	}
+	for (k = 0; a && k < a->n; k++)
+		free(a->b[k].what);
+	free(a);
 	free(err_copy);
 	free(cur);
 	free(heap);

@@ -85,25 +85,49 @@ end_line(shard_buf *b, size_t start)
 	puts_(b, tail);
 }
 
+/* Slicing by 8 (eight tables, eight bytes a step): --collect checks every
+ * record, a million of them in a few hundred MB, twice. */
+static uint32_t crc_table[8][256];
+static int crc_ready;   /* filled once; every thread writes the same words */
+
+static void
+crc_init(void)
+{
+	uint32_t n, v;
+	int k;
+
+	for (n = 0; n < 256; n++) {
+		v = n;
+		for (k = 0; k < 8; k++)
+			v = v & 1 ? 0xedb88320u ^ (v >> 1) : v >> 1;
+		__atomic_store_n(&crc_table[0][n], v, __ATOMIC_RELAXED);
+	}
+	for (n = 0; n < 256; n++)
+		for (k = 1; k < 8; k++) {
+			v = crc_table[k - 1][n];
+			__atomic_store_n(&crc_table[k][n], (v >> 8) ^ crc_table[0][v & 0xff],
+			                 __ATOMIC_RELAXED);
+		}
+	__atomic_store_n(&crc_ready, 1, __ATOMIC_RELEASE);
+}
+
 uint32_t
 shard_crc32(const char *p, size_t len)
 {
-	static uint32_t table[256];
-	static int ready;   /* filled once; every thread writes the same words */
+	const unsigned char *q = (const unsigned char *)p;
 	uint32_t c = 0xffffffffu;
-	size_t i;
 
-	if (!__atomic_load_n(&ready, __ATOMIC_ACQUIRE)) {
-		for (uint32_t n = 0; n < 256; n++) {
-			uint32_t v = n;
-			for (int k = 0; k < 8; k++)
-				v = v & 1 ? 0xedb88320u ^ (v >> 1) : v >> 1;
-			__atomic_store_n(&table[n], v, __ATOMIC_RELAXED);
-		}
-		__atomic_store_n(&ready, 1, __ATOMIC_RELEASE);
+	if (!__atomic_load_n(&crc_ready, __ATOMIC_ACQUIRE))
+		crc_init();
+	for (; len >= 8; len -= 8, q += 8) {
+		uint32_t lo = c ^ ((uint32_t)q[0] | (uint32_t)q[1] << 8 | (uint32_t)q[2] << 16 |
+		                   (uint32_t)q[3] << 24);
+		c = crc_table[7][lo & 0xff] ^ crc_table[6][(lo >> 8) & 0xff] ^
+		    crc_table[5][(lo >> 16) & 0xff] ^ crc_table[4][lo >> 24] ^
+		    crc_table[3][q[4]] ^ crc_table[2][q[5]] ^ crc_table[1][q[6]] ^ crc_table[0][q[7]];
 	}
-	for (i = 0; i < len; i++)
-		c = table[(c ^ (unsigned char)p[i]) & 0xff] ^ (c >> 8);
+	for (; len; len--, q++)
+		c = crc_table[0][(c ^ *q) & 0xff] ^ (c >> 8);
 	return c ^ 0xffffffffu;
 }
 
@@ -316,6 +340,47 @@ out:
 	return rc;
 }
 
+/* The case number a line starts with (-1: none of S's). */
+static long
+line_index(const zmp_study *s, const char *line, size_t len)
+{
+	char *end;
+	long i;
+
+	if (len == 0 || line[0] < '0' || line[0] > '9')
+		return -1;
+	i = strtol(line, &end, 10);
+	return *end == '\t' && i >= 0 && i < study_ncases(s) ? i : -1;
+}
+
+int
+shard_frame(const zmp_study *s, const char *line, size_t len, long *index, char *why,
+            size_t whylen)
+{
+	const char *tab;
+	size_t k;
+	uint32_t want = 0;
+
+	*index = line_index(s, line, len);
+	if (len == 0 || line[len - 1] != '\n')
+		return why_(why, whylen, "cut short (no end of line)");
+	if (memchr(line, '\0', len) != NULL)
+		return why_(why, whylen, "holds a NUL byte");
+	if (len < 10 || *(tab = line + len - 10) != '\t')
+		return why_(why, whylen, "no checksum");
+	for (k = 1; k <= 8; k++) {
+		int c = tab[k], d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+		if (d < 0)
+			return why_(why, whylen, "no checksum");
+		want = want << 4 | (uint32_t)d;
+	}
+	if (want != shard_crc32(line, (size_t)(tab - line)))
+		return why_(why, whylen, "its checksum does not match");
+	if (*index < 0)
+		return why_(why, whylen, "not a case of the study (0-%ld)", study_ncases(s) - 1);
+	return 0;
+}
+
 int
 shard_check(const zmp_study *s, const shard_hdr *h, char *line, size_t len,
             shard_rec *r, char *why, size_t whylen)
@@ -325,21 +390,23 @@ shard_check(const zmp_study *s, const shard_hdr *h, char *line, size_t len,
 	shard_buf want = { 0 };
 	int n, k, m, same;
 
-	r->index = -1;
 	r->failed = 0;
 	r->error = NULL;
-	if (len > 0 && line[0] >= '0' && line[0] <= '9') {
-		long i = strtol(line, &end, 10);
-		if (*end == '\t' && i >= 0 && i < study_ncases(s))
-			r->index = i;   /* for the message, even when the rest is broken */
-	}
-	if ((n = split_checked(line, len, f, 8, why, whylen)) < 0)
+	if (shard_frame(s, line, len, &r->index, why, whylen) != 0)
 		return -1;
+	/* framed: the fields, without the checksum */
+	line[len - 10] = '\0';
+	n = 0;
+	for (p = line;; p = end + 1) {
+		if (n == 8)
+			return why_(why, whylen, "more fields than a record has");
+		f[n++] = p;
+		if ((end = strchr(p, '\t')) == NULL)
+			break;
+		*end = '\0';
+	}
 	if (n != 6)
 		return why_(why, whylen, "%d fields, not 6 and the checksum", n);
-	if (r->index < 0)
-		return why_(why, whylen, "'%s' is not a case of the study (0-%ld)", f[0],
-		            study_ncases(s) - 1);
 	if (strcmp(f[1], "ok") == 0)
 		r->failed = 0;
 	else if (strcmp(f[1], "failed") == 0)

@@ -75,6 +75,13 @@ typedef struct shard_rec {
 	const char *error;       /* failed: the message, in the line */
 } shard_rec;
 
+/* The framing alone: LINE ends in '\n' and its checksum, and starts with a
+ * case of S (*INDEX, -1 when not even that is readable).  0, or -1 with
+ * WHY.  shard_check() begins with it; --collect's first pass, which only
+ * looks for the runs of case numbers, needs no more. */
+int shard_frame(const zmp_study *s, const char *line, size_t len, long *index, char *why,
+                size_t whylen);
+
 /* The one check (doc/studies.md §4): is LINE (LEN bytes, with its '\n' if
  * it has one) a complete record of a case of S?  Its framing (the end of
  * line, the checksum), the case number (a case of S), the status, the
