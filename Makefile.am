@@ -51,7 +51,8 @@ src_report_libreport_a_SOURCES = \
 	src/report/measured_out.c src/report/measured_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \
 	src/report/design_out.c src/report/design_out.h \
-	src/report/study_shard.c src/report/study_shard.h
+	src/report/study_shard.c src/report/study_shard.h \
+	src/report/study_merge.c src/report/study_merge.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
 # ---- the designer's logic: no curses, no readline (tests/designer_lib.sh) ---
@@ -74,7 +75,6 @@ src_batch_libbatch_a_SOURCES = \
 	src/batch/batch.c src/batch/batch.h \
 	src/batch/traceout.c src/batch/traceout.h \
 	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
-	src/batch/study_merge.c src/batch/study_merge.h \
 	src/batch/measured_run.c src/batch/measured_run.h \
 	src/batch/manoeuvre_run.c \
 	src/batch/design_run.c src/batch/design_run.h
@@ -188,6 +188,7 @@ tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
+	tests/tui_study_folder.sh \
 	tests/export.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \

@@ -19,7 +19,7 @@
 
 #include "core/atomicfile.h"
 #include "core/results.h"
-#include "batch/study_merge.h"
+#include "report/study_merge.h"
 #include "export/study_export.h"
 #include "report/json.h"
 #include "report/number.h"

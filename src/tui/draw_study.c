@@ -16,7 +16,7 @@ static const char *const metric_head[STUDY_VIEW_NMETRICS] = {
 	"peak dB", "f_peak Hz", "crit deg"
 };
 static const char *const status_word[] = {
-	"waiting", "running", "ok", "FAILED", "cancelled"
+	"waiting", "running", "ok", "FAILED", "cancelled", "missing"
 };
 
 #define COLW_MIN 9
@@ -87,9 +87,9 @@ draw_study_view(const tui *t, int y0, int x0, int h, int w)
 	n = snprintf(line, sizeof line, "study %s (%s, %ld cases): ", base_name(st->name),
 	             study_design_name(study_get_design(st->s)), st->n);
 	if (n > 0 && (size_t)n < sizeof line)
-		snprintf(line + n, sizeof line - (size_t)n, st->ended && done < st->n
-		         ? "cancelled at %ld/%ld" : st->ended ? "%ld/%ld done" : "%ld/%ld running",
-		         done, st->n);
+		snprintf(line + n, sizeof line - (size_t)n, st->folder ? "%ld/%ld in the folder"
+		         : st->ended && done < st->n ? "cancelled at %ld/%ld"
+		         : st->ended ? "%ld/%ld done" : "%ld/%ld running", done, st->n);
 	put_str(t, y0, x0 + 1, w - 1, line, A_BOLD);
 	put_str(t, y0 + 1, x0 + 1, w - 1, "j/k select, Enter: case as the variant, Esc: plots",
 	        A_DIM);

@@ -20,8 +20,11 @@
 
 #include <curses.h>
 
+#include <sys/stat.h>
+
 #include "core/results.h"
 #include "report/results_out.h"
+#include "report/study_merge.h"
 
 static const char *const view_metrics[STUDY_VIEW_NMETRICS] = {
 	"peak_gain_db", "peak_freq_hz", "critical_steer_deg"
@@ -239,11 +242,74 @@ fail:
 	return NULL;
 }
 
+/* One case of a folder's shards into its row (study_merge.h). */
+static int
+folder_row(void *ctx, long i, int status, const shard_rec *r, const char *broken)
+{
+	tui_study *st = ctx;
+	study_row *row = &st->rows[i];
+
+	(void)broken;
+	if (status == STUDY_OK)
+		for (int m = 0; m < STUDY_VIEW_NMETRICS; m++)
+			row->m[m] = st->metric[m] >= 0 ? r->metrics[st->metric[m]] : NAN;
+	if (status == STUDY_FAILED)
+		row->error = strdup(r->error);
+	atomic_store(&row->status, status == STUDY_OK ? SC_OK
+	             : status == STUDY_FAILED ? SC_FAILED : SC_MISSING);
+	if (status != STUDY_MISSING)
+		atomic_fetch_add(&st->finished, 1);
+	return 0;
+}
+
+/* ':study DIR' on a study folder: its study.cfg, and its cases as the
+ * shards hold them (what --collect DIR shows); nothing is run. */
+static tui_react
+study_open_folder(tui *t, const char *dir)
+{
+	char path[4096];
+	zmp_err e;
+	tui_study *st;
+	study_shards *sh;
+
+	snprintf(path, sizeof path, "%s/study.cfg", dir);
+	if (access(path, F_OK) != 0)
+		return tui_message(t, 1, "%s: a folder, but not a study folder (no study.cfg)", dir);
+	if ((st = study_prepare(path, &e)) == NULL)
+		return tui_message(t, 1, "%s", e.msg);
+	if ((sh = study_shards_open(dir, st->s, NULL, &e)) == NULL ||
+	    study_shards_merge(sh, folder_row, st, &e) != 0) {
+		study_shards_close(sh);
+		study_free_all(st);
+		return tui_message(t, 1, "%s", e.msg);
+	}
+	study_shards_close(sh);
+	studyjob_cancel(t);
+	study_free_all(t->study);
+	t->study = st;
+	snprintf(st->name, sizeof st->name, "%s", dir);
+	st->folder = st->ended = 1;
+	t->study_view = 1;
+	long failed = 0, missing = 0;
+	for (long i = 0; i < st->n; i++) {
+		int s = atomic_load(&st->rows[i].status);
+		failed += s == SC_FAILED;
+		missing += s == SC_MISSING;
+	}
+	return tui_message(t, failed + missing > 0, "study folder %s: %ld cases, %ld failed, "
+	                   "%ld missing (j/k select, Enter opens a case as the variant)",
+	                   dir, st->n, failed, missing);
+}
+
 tui_react
 studyjob_start(tui *t, const char *path)
 {
 	zmp_err e;
 	tui_study *st;
+	struct stat sb;
+
+	if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
+		return study_open_folder(t, path);
 
 	if (make_pipe(t) < 0)
 		return tui_message(t, 1, "pipe: %s", strerror(errno));

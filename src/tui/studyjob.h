@@ -3,8 +3,10 @@
  * view (doc/designer.md §3, doc/studies.md).
  *
  * Why in memory: the designer shows the collected table and opens a case as
- * the variant; it writes no case folders (the batch front end does, for the
- * schedulers).  Each case is the same computation as a batch case: the base
+ * the variant; it writes no shards (the batch front end does, for the
+ * schedulers).  ':study DIR' on a folder a batch run wrote reads its shards
+ * instead (report/study_merge.h, the records --collect reads) and runs
+ * nothing: its cases are ok, failed or missing.  Each case is the same computation as a batch case: the base
  * config with study_apply()'s settings, swept (core/study.h, core/sweep.h).
  *
  * Owns: a tui_study per loaded study (t->study), freed by studyjob_fini()
@@ -28,7 +30,7 @@
  * are found by name when the study is loaded). */
 #define STUDY_VIEW_NMETRICS 3
 
-enum { SC_WAITING = 0, SC_RUNNING, SC_OK, SC_FAILED, SC_CANCELLED };
+enum { SC_WAITING = 0, SC_RUNNING, SC_OK, SC_FAILED, SC_CANCELLED, SC_MISSING };
 
 typedef struct study_row {
 	atomic_int status;        /* SC_*: the workers' only publication */
@@ -58,6 +60,7 @@ typedef struct tui_study {
 	int ended;                /* joined: every case done, or cancelled */
 	double t0, seconds;
 	long sel;                 /* the view's selected case */
+	int folder;               /* read from a study folder's shards, not run */
 } tui_study;
 
 #endif

@@ -2,7 +2,7 @@
  * study_merge.h): the first pass (headers, runs, broken records), then a
  * k-way merge of the runs on a binary heap.
  */
-#include "batch/study_merge.h"
+#include "report/study_merge.h"
 
 #include <dirent.h>
 #include <errno.h>
