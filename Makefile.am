@@ -135,7 +135,7 @@ check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
-	tests/test_cmdparse tests/test_tyre tests/test_study \
+	tests/test_cmdparse tests/test_tyre tests/test_study tests/test_shard \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
 	tests/test_chirp
 TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
@@ -163,6 +163,8 @@ tests_test_manoeuvre_SOURCES = tests/test_manoeuvre.c $(TEST_CORE)
 tests_test_manoeuvre_LDADD = $(CORE_LIBS)
 tests_test_study_SOURCES = tests/test_study.c tests/check.h
 tests_test_study_LDADD = $(CORE_LIBS)
+tests_test_shard_SOURCES = tests/test_shard.c tests/check.h
+tests_test_shard_LDADD = $(REPORT_LIBS)
 tests_test_report_SOURCES = tests/test_report.c tests/check.h
 tests_test_report_LDADD = $(REPORT_LIBS)
 # the designer's logic is curses-free: its tests link no terminal library
@@ -312,3 +314,8 @@ CLEANFILES = $(EXTRA_PROGRAMS)
 bench: all $(EXTRA_PROGRAMS)
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'
 .PHONY: bench
+# studies at scale (doc/studies.md §7): minutes, and a few hundred MB in TMPDIR
+bench-study: all
+	$(SHELL) $(top_srcdir)/tests/bench/study_bench.sh '$(abs_top_builddir)/zmptui'
+.PHONY: bench-study
+EXTRA_DIST += tests/bench/study_bench.sh
