@@ -40,12 +40,14 @@ check "parallel with {#} - 1: exit 0" [ "$rc" -eq 0 ]
 expect_exit 0 "$ZMPTUI" --collect "$T/p2"
 check "parallel {#} - 1: the same table as in process" cmp -s "$T/out" "$T/ref.tsv"
 
-# 3. chunks of 5 (--cases A-B), the last one short
-run parallel -j 2 "$ZMPTUI" --study "$T/s.study" --cases '{}-{= $_ = $_ + 4 =}' \
-	--output "$T/p3" ::: 0 5 10
+# 3. chunks of 5 (--cases A-B), the last one short: doc/studies.md §5's line
+# with C = 5, one core each
+run parallel -j 2 "$ZMPTUI" --study "$T/s.study" --cases {}-'{= $_ += 4 =}' \
+	--output "$T/p3" -j 1 ::: $(seq 0 5 $((N - 1)))
 check "parallel over chunks: exit 0" [ "$rc" -eq 0 ]
 expect_exit 0 "$ZMPTUI" --collect "$T/p3"
 check "parallel chunks: the same table as in process" cmp -s "$T/out" "$T/ref.tsv"
+check "... one shard per chunk" [ "$(ls "$T/p3" | grep -c '\.shard$')" -eq 3 ]
 
 # 4. the same case four times at once: one runs it, the others skip it
 # (held, or complete by the time they look); one record, whole

@@ -72,10 +72,15 @@ table_row(void *ctx, long i, int st, const shard_rec *r, const char *broken)
 	for (k = 0; k < nk; k++)
 		report_table_cell(c->fp, c->sep, 0, study_case_si(c->s, i, k));
 	for (m = 0; m < ZMP_NMETRICS; m++)
-		if (st == STUDY_OK)
-			report_table_cell(c->fp, c->sep, 0, r->metrics[m]);
-		else
+		if (st != STUDY_OK || !isfinite(r->metrics[m]))
 			report_table_empty(c->fp, c->sep);
+		else if (r->text[m]) {
+			/* the record's text is report_num's of the same number:
+			 * copied, not parsed and printed again */
+			fputc(c->sep, c->fp);
+			fputs(r->text[m], c->fp);
+		} else
+			report_table_cell(c->fp, c->sep, 0, r->metrics[m]);
 	fprintf(c->fp, "%c%s\n", c->sep, status_word[st]);
 	return ferror(c->fp) ? -1 : 0;
 }
@@ -105,7 +110,9 @@ json_case(void *ctx, long i, int st, const shard_rec *r, const char *broken)
 		fputs(", \"metrics\": {", fp);
 		for (m = 0; m < ZMP_NMETRICS; m++) {
 			fputs(m ? ", " : "", fp);
-			if (isfinite(r->metrics[m]))
+			if (isfinite(r->metrics[m]) && r->text[m])
+				fprintf(fp, "\"%s\": %s", report_metric_key(m), r->text[m]);
+			else if (isfinite(r->metrics[m]))
 				report_json_pair(fp, report_metric_key(m), r->metrics[m]);
 			else
 				fprintf(fp, "\"%s\": null", report_metric_key(m));
@@ -365,6 +372,11 @@ study_collect(const study_options *o)
 		fprintf(stderr, "zmptui: %s\n", err.msg);
 		goto out;
 	}
+	snprintf(path, sizeof path, "%s/case-000000/done", o->collect);
+	if (study_shards_count(sh) == 0 && access(path, F_OK) == 0)
+		fprintf(stderr, "zmptui: %s: its case folders (done markers) are an earlier "
+		        "zmptui's and are not read: run the study into the folder again to record "
+		        "its cases (doc/studies.md §4)\n", o->collect);
 	if (o->export_dir) {
 		/* the effects and the carpet need every case at once */
 		n = (size_t)study_ncases(s);

@@ -362,6 +362,7 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 	cursor **heap = calloc((size_t)(sh->nrun ? sh->nrun : 1), sizeof *heap);
 	char *err_copy = NULL;
 	size_t err_cap = 0;
+	char texts[ZMP_NMETRICS][48];
 	ahead *a = calloc(1, sizeof *a);
 	long i, n = study_ncases(sh->s);
 	int k, nh = 0, rc = -1, b = 0;
@@ -397,6 +398,14 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 			cursor *c = heap[0];
 			if (!have && c->r.index == i) {
 				best = c->r;
+				/* the texts live in the cursor's line, which moves on */
+				for (int m = 0; m < ZMP_NMETRICS; m++) {
+					best.text[m] = NULL;
+					if (c->r.text[m] && strlen(c->r.text[m]) < sizeof texts[m]) {
+						strcpy(texts[m], c->r.text[m]);
+						best.text[m] = texts[m];
+					}
+				}
 				if (best.error) {
 					size_t len = strlen(best.error) + 1;
 					if (len > err_cap) {

@@ -387,6 +387,7 @@ shard_check(const zmp_study *s, const shard_hdr *h, char *line, size_t len,
 {
 	char *f[8], *end, *p;
 	double item[ZMP_NMETRICS * 2];
+	const char *itext[ZMP_NMETRICS * 2];
 	shard_buf want = { 0 };
 	int n, k, m, same;
 
@@ -420,8 +421,10 @@ shard_check(const zmp_study *s, const shard_hdr *h, char *line, size_t len,
 	shard_buf_free(&want);
 	if (!same)
 		return why_(why, whylen, "its settings are not case %ld's", r->index);
-	for (m = 0; m < ZMP_NMETRICS; m++)
+	for (m = 0; m < ZMP_NMETRICS; m++) {
 		r->metrics[m] = NAN;
+		r->text[m] = NULL;
+	}
 	if (r->failed) {
 		if (*f[4])
 			return why_(why, whylen, "a failed case with metrics");
@@ -440,6 +443,7 @@ shard_check(const zmp_study *s, const shard_hdr *h, char *line, size_t len,
 		if (p == (char *)-1 || k >= h->nitems || k >= (int)(sizeof item / sizeof item[0]))
 			return why_(why, whylen, "more metrics than its shard's header names");
 		item[k] = NAN;
+		itext[k] = *v ? v : NULL;
 		if (*v && (units_strtod(v, &item[k]) != 0 || !isfinite(item[k])))
 			return why_(why, whylen, "metric %d '%s' is not a number", k + 1, v);
 	}
@@ -447,7 +451,9 @@ shard_check(const zmp_study *s, const shard_hdr *h, char *line, size_t len,
 		return why_(why, whylen, "%d metrics, not the %d its shard's header names", k,
 		            h->nitems);
 	for (m = 0; m < ZMP_NMETRICS; m++)
-		if (h->map[m] >= 0)
+		if (h->map[m] >= 0) {
 			r->metrics[m] = item[h->map[m]];
+			r->text[m] = itext[h->map[m]];
+		}
 	return 0;
 }

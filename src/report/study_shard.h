@@ -72,6 +72,9 @@ typedef struct shard_rec {
 	long index;              /* -1: not even the case number is readable */
 	int failed;
 	double metrics[ZMP_NMETRICS];   /* NaN: none (null in results JSON) */
+	const char *text[ZMP_NMETRICS]; /* each as written (report/number.h's format,
+	                                 * so a table copies it): in the line; NULL:
+	                                 * none (or, from the merge, too long to keep) */
 	const char *error;       /* failed: the message, in the line */
 } shard_rec;
 
