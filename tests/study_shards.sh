@@ -133,6 +133,9 @@ cp -r "$R" "$O"
 S=$(ls "$O"/*.shard)
 { head -1 "$S"; tail -n +2 "$S" | sort -t '	' -k1,1nr; } >"$T/rev" && mv "$T/rev" "$S"
 check "records in reverse order: the reference's table" same "$O"
+# sixty runs, more than the files a process may hold open here: the merge
+# opens a shard for each read instead of one for each run
+check "... with ulimit -n 30 too" sh -c "ulimit -n 30 && $(command -v "$ZMPTUI") --collect '$O' | cmp -s - '$T/ref.tsv'"
 
 # ---- a shard of another study is refused, named -----------------------------
 sed 's/steps = 20/steps = 21/' "$T/s.study" >"$T/o.study"

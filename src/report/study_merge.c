@@ -10,7 +10,10 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/types.h>
+#include <unistd.h>
 
 #define BROKEN_KEEP 1000   /* broken records remembered, to name them */
 
@@ -285,15 +288,74 @@ fail:
 /* ---- the merge ------------------------------------------------------------ */
 
 typedef struct cursor {
-	FILE *fp;
+	int fd;                   /* -1: closed (with many runs, open for a read only) */
+	int keep_open;
 	const run_span *run;
 	const shard_file *f;
-	char *line;
-	size_t cap;
+	char *buf;                /* bytes [at, have) read and not yet taken */
+	size_t cap, have, at;
+	off_t next;               /* the file offset of buf[have] */
 	long lineno;
-	off_t pos;                /* of the next line */
-	shard_rec r;              /* the current record; its error is in LINE */
+	shard_rec r;              /* the current record; its error is in BUF */
 } cursor;
+
+/* The cursor's next line (with its end of line, unless the run ends in a
+ * torn one) at *LINE: its length, 0 at the end of the run, -1 (errno) for
+ * a read error.  Reads its own buffer with pread, never past the run, so a
+ * folder of thousands of shards needs no file open for each. */
+static ssize_t
+next_line(cursor *c, char **line)
+{
+	for (;;) {
+		char *nl = memchr(c->buf + c->at, '\n', c->have - c->at);
+		size_t want;
+		ssize_t n;
+
+		if (nl != NULL) {
+			*line = c->buf + c->at;
+			n = nl - *line + 1;
+			c->at += (size_t)n;
+			return n;
+		}
+		memmove(c->buf, c->buf + c->at, c->have - c->at);
+		c->have -= c->at;
+		c->at = 0;
+		if (c->have == c->cap) {
+			if (c->cap > (size_t)SHARD_LINE_MAX) {
+				*line = c->buf;   /* too long to be ours: the check says so */
+				c->at = c->have;
+				return (ssize_t)c->have;
+			}
+			char *p = realloc(c->buf, 2 * c->cap);
+			if (p == NULL)
+				return -1;
+			c->buf = p;
+			c->cap *= 2;
+		}
+		want = c->cap - c->have;
+		if ((off_t)want > c->run->end - c->next)
+			want = (size_t)(c->run->end - c->next);
+		n = 0;
+		if (want > 0) {
+			if (c->fd < 0 && (c->fd = open(c->f->path, O_RDONLY | O_CLOEXEC)) < 0)
+				return -1;
+			n = pread(c->fd, c->buf + c->have, want, c->next);
+			if (!c->keep_open) {
+				close(c->fd);
+				c->fd = -1;
+			}
+			if (n < 0)
+				return -1;
+		}
+		if (n == 0) {
+			*line = c->buf;
+			c->at = c->have;
+			return (ssize_t)c->have;   /* the run's end (0), or a torn last line */
+		}
+		c->have += (size_t)n;
+		c->next += n;
+	}
+}
 
 /* Records the merge's check found broken, ahead of the case being
  * written (each cursor finds them in case order), to name a missing case's. */
@@ -305,20 +367,19 @@ typedef struct ahead {
 /* The cursor's next complete record: 1, or 0 at the end of its run.  A
  * broken one on the way is remembered in A (to name it). */
 static int
-advance(const study_shards *sh, cursor *c, ahead *a)
+advance(const study_shards *sh, cursor *c, ahead *a, int *bad)
 {
-	char why[256];
+	char why[256], *line;
 
 	for (;;) {
-		if (c->pos >= c->run->end)
+		ssize_t n = next_line(c, &line);
+		if (n <= 0) {
+			*bad |= n < 0;
 			return 0;
-		ssize_t n = getline(&c->line, &c->cap, c->fp);
-		if (n < 0)
-			return 0;
-		c->pos += n;
+		}
 		c->lineno++;
 		if (n <= SHARD_LINE_MAX &&
-		    shard_check(sh->s, &c->f->h, c->line, (size_t)n, &c->r, why, sizeof why) == 0)
+		    shard_check(sh->s, &c->f->h, line, (size_t)n, &c->r, why, sizeof why) == 0)
 			return 1;
 		if (c->r.index >= 0 && a->n < BROKEN_KEEP &&
 		    asprintf(&a->b[a->n].what, "%s:%ld: %s", c->f->path, c->lineno, why) >= 0)
@@ -365,8 +426,16 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 	char texts[ZMP_NMETRICS][48];
 	ahead *a = calloc(1, sizeof *a);
 	long i, n = study_ncases(sh->s);
-	int k, nh = 0, rc = -1, b = 0;
+	int k, nh = 0, rc = -1, b = 0, bad = 0, keep_open;
+	struct rlimit rl;
 
+	/* a file open for each run while they fit well under the limit, else
+	 * opened for each read (a Slurm array's thousands of shards) */
+	keep_open = getrlimit(RLIMIT_NOFILE, &rl) == 0 &&
+	            (rl.rlim_cur == RLIM_INFINITY || (rlim_t)sh->nrun + 64 < rl.rlim_cur);
+
+	for (k = 0; cur && k < sh->nrun; k++)
+		cur[k].fd = -1;
 	if (cur == NULL || heap == NULL || a == NULL) {
 		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 		goto out;
@@ -376,15 +445,21 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 		c->run = &sh->run[k];
 		c->f = &sh->f[c->run->shard];
 		c->lineno = c->run->line - 1;
-		c->pos = c->run->start;
-		if ((c->fp = fopen(c->f->path, "r")) == NULL ||
-		    fseeko(c->fp, c->run->start, SEEK_SET) != 0) {
+		c->next = c->run->start;
+		c->fd = -1;
+		c->keep_open = keep_open;
+		c->cap = sh->nrun <= 64 ? 65536 : 8192;
+		if ((c->buf = malloc(c->cap)) == NULL) {
+			zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+			goto out;
+		}
+		if (advance(sh, c, a, &bad))
+			heap[nh++] = c;
+		if (bad) {
 			zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read: %s", c->f->path,
 			            strerror(errno));
 			goto out;
 		}
-		if (advance(sh, c, a))
-			heap[nh++] = c;
 	}
 	for (k = nh / 2 - 1; k >= 0; k--)
 		sift_down(heap, nh, k);
@@ -422,11 +497,16 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 				}
 				have = 1;
 			}
-			if (advance(sh, c, a))
+			if (advance(sh, c, a, &bad))
 				sift_down(heap, nh, 0);
 			else {
 				heap[0] = heap[--nh];
 				sift_down(heap, nh, 0);
+			}
+			if (bad) {
+				zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read: %s", c->f->path,
+				            strerror(errno));
+				goto out;
 			}
 		}
 		while (b < sh->nbrk && sh->brk[b].index < i)
@@ -453,9 +533,9 @@ study_shards_merge(study_shards *sh, study_case_fn fn, void *ctx, zmp_err *err)
 	rc = 0;
 out:
 	for (k = 0; cur && k < sh->nrun; k++) {
-		if (cur[k].fp)
-			fclose(cur[k].fp);
-		free(cur[k].line);
+		if (cur[k].fd >= 0)
+			close(cur[k].fd);
+		free(cur[k].buf);
 	}
 	for (k = 0; a && k < a->n; k++)
 		free(a->b[k].what);
