@@ -266,15 +266,18 @@ study_shards_open(const char *dir, const zmp_study *s, FILE *notes, zmp_err *err
 		shard_file *sorted = malloc((size_t)(sh->nf ? sh->nf : 1) * sizeof *sorted);
 		if (sorted == NULL)
 			goto nomem;
-		memcpy(sorted, sh->f, (size_t)sh->nf * sizeof *sorted);
-		qsort(sorted, (size_t)sh->nf, sizeof *sorted, by_created);
+		if (sh->nf > 0) {   /* sh->f is NULL in a folder without shards */
+			memcpy(sorted, sh->f, (size_t)sh->nf * sizeof *sorted);
+			qsort(sorted, (size_t)sh->nf, sizeof *sorted, by_created);
+		}
 		for (k = 0; k < sh->nf; k++)
 			for (int j = 0; j < sh->nf; j++)
 				if (sorted[j].path == sh->f[k].path)
 					sh->f[k].rank = j;
 		free(sorted);
 	}
-	qsort(sh->brk, (size_t)sh->nbrk, sizeof *sh->brk, by_index);
+	if (sh->nbrk > 0)
+		qsort(sh->brk, (size_t)sh->nbrk, sizeof *sh->brk, by_index);
 	return sh;
 nomem:
 	zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
