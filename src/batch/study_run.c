@@ -306,6 +306,12 @@ scan_one(run_ctx *x, seen_shard *sh, zmp_err *err)
 		}
 		sh->line++;
 		sh->off += n;
+		/* a case outside the range is another job's: not even checked
+		 * (a chunk of a big array reads every shard of the folder) */
+		char *end;
+		long i = strtol(line, &end, 10);
+		if (line[0] >= '0' && line[0] <= '9' && *end == '\t' && (i < x->first || i > x->last))
+			continue;
 		shard_rec r;
 		int ok = n <= SHARD_LINE_MAX &&
 		         shard_check(x->s, &sh->h, line, (size_t)n, &r, why, sizeof why) == 0;
