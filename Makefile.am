@@ -50,7 +50,9 @@ src_report_libreport_a_SOURCES = \
 	src/report/chirp_out.c src/report/chirp_out.h \
 	src/report/measured_out.c src/report/measured_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \
-	src/report/design_out.c src/report/design_out.h
+	src/report/design_out.c src/report/design_out.h \
+	src/report/study_shard.c src/report/study_shard.h \
+	src/report/study_merge.c src/report/study_merge.h
 REPORT_LIBS = src/report/libreport.a $(CORE_LIBS)
 
 # ---- the designer's logic: no curses, no readline (tests/designer_lib.sh) ---
@@ -134,7 +136,7 @@ check_PROGRAMS = \
 	tests/test_units tests/test_config tests/test_vehicle \
 	tests/test_zmp tests/test_model tests/test_fra tests/test_sweep \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
-	tests/test_cmdparse tests/test_tyre tests/test_study \
+	tests/test_cmdparse tests/test_tyre tests/test_study tests/test_shard \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
 	tests/test_chirp tests/test_undo tests/test_job
 TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
@@ -162,6 +164,8 @@ tests_test_manoeuvre_SOURCES = tests/test_manoeuvre.c $(TEST_CORE)
 tests_test_manoeuvre_LDADD = $(CORE_LIBS)
 tests_test_study_SOURCES = tests/test_study.c tests/check.h
 tests_test_study_LDADD = $(CORE_LIBS)
+tests_test_shard_SOURCES = tests/test_shard.c tests/check.h
+tests_test_shard_LDADD = $(REPORT_LIBS)
 tests_test_report_SOURCES = tests/test_report.c tests/check.h
 tests_test_report_LDADD = $(REPORT_LIBS)
 # the designer's logic is curses-free: its tests link no terminal library
@@ -191,10 +195,11 @@ tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
+	tests/tui_study_folder.sh \
 	tests/export.sh tests/full_disk.sh tests/reliability.sh \
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
-	tests/study_parallel.sh tests/study_slurm.sh \
+	tests/study_parallel.sh tests/study_slurm.sh tests/study_shards.sh tests/study_full_disk.sh \
 	tests/tui_amp.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh
@@ -362,3 +367,8 @@ CLEANFILES = $(EXTRA_PROGRAMS)
 bench: all $(EXTRA_PROGRAMS)
 	$(SHELL) $(top_srcdir)/tests/bench.sh '$(abs_top_builddir)/zmptui'
 .PHONY: bench
+# studies at scale (doc/studies.md §7): minutes, and a few hundred MB in TMPDIR
+bench-study: all
+	$(SHELL) $(top_srcdir)/tests/bench/study_bench.sh '$(abs_top_builddir)/zmptui'
+.PHONY: bench-study
+EXTRA_DIST += tests/bench/study_bench.sh
