@@ -159,9 +159,10 @@ sed "s|^base = .*|base = $L|" "$EXAMPLES/gmc2500.study" >"$S"
 run "$ZMPTUI" --study "$S" --output "$T/ref/study" -j 2
 run "$ZMPTUI" --collect "$T/ref/study"
 cp "$T/out" "$T/ref.table"
-squeeze 24
+squeeze 0
 run "$ZMPTUI" --study "$S" --output "$M/study" -j 2
 check "a study on a full disk stops with an error" [ "$rc" -ne 0 ]
+grep_err "No space left on device" "a study on a full disk says why"
 roomy
 run "$ZMPTUI" --study "$S" --output "$M/study" -j 2
 check "the study resumes once there is room" [ "$rc" -eq 0 ]

@@ -308,13 +308,13 @@ study_open_folder(tui *t, const char *dir)
 	t->study = st;
 	snprintf(st->name, sizeof st->name, "%s", dir);
 	st->folder = st->ended = 1;
-	t->study_view = 1;
 	long failed = 0, missing = 0;
 	for (long i = 0; i < st->n; i++) {
 		int s = atomic_load(&st->rows[i].status);
 		failed += s == SC_FAILED;
 		missing += s == SC_MISSING;
 	}
+	tui_set_view(t, VIEW_STUDY);
 	return tui_message(t, failed + missing > 0, "study folder %s: %ld cases, %ld failed, "
 	                   "%ld missing (j/k select, Enter opens a case as the variant)",
 	                   dir, st->n, failed, missing);
