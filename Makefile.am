@@ -17,6 +17,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/suggest.h src/core/suggest.c src/core/vertex.h \
 	src/core/config_edit.c src/core/config_save.c \
 	src/core/vehicle.c src/core/vehicle.h \
+	src/core/tir.c src/core/tir.h src/core/config_tyre.c src/core/tyrecurve.c src/core/tyrecurve.h \
 	src/core/model.h src/core/model.c src/core/yawroll.c src/core/yawroll_mf.c \
 	src/core/analysis.h src/core/analysis.c \
 	src/core/zmp.c src/core/zmp.h \
@@ -41,6 +42,7 @@ CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 noinst_LIBRARIES += src/report/libreport.a
 src_report_libreport_a_SOURCES = \
 	src/report/number.c src/report/number.h \
+	src/report/tyre_out.c src/report/tyre_out.h \
 	src/report/version.c src/report/version.h \
 	src/report/json.c src/report/json.h \
 	src/report/table.c src/report/table.h \
@@ -70,7 +72,7 @@ DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)
 # built from the same main.c; the front ends' code is in two libraries.
 noinst_LIBRARIES += src/batch/libbatch.a src/export/libexport.a
 src_batch_libbatch_a_SOURCES = \
-	src/batch/batch.c src/batch/batch.h \
+	src/batch/batch.c src/batch/batch.h src/batch/tyre_run.c \
 	src/batch/traceout.c src/batch/traceout.h \
 	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
 	src/batch/measured_run.c src/batch/measured_run.h \

@@ -17,6 +17,7 @@
 #include "core/sweep.h"
 #include "report/results_out.h"
 #include "report/version.h"
+#include "core/tyrecurve.h"
 #include "tui/tui.h"
 
 
@@ -30,6 +31,8 @@ usage(FILE *fp)
 "              [--trace FREQ] [--export DIR [--force]]\n"
 "              [--amplitudes DEG,DEG,...] [--critical] [--measured LOG.csv]\n"
 "              [--manoeuvre NAME] [--tip-up]\n"
+"       zmptui --batch --load FILE --tyre-curve [--fz N,N,...]\n"
+"              [--camber DEG,DEG,...] [--format tsv|csv|json] [--output FILE]\n"
 "       zmptui --batch --load FILE [--set KEY=VALUE]... [--format F] [-j N]\n"
 "              (--sensitivity [--simulated]\n"
 "               | --optimise min:METRIC|max:METRIC --free KEY=LO..HI...\n"
@@ -83,6 +86,11 @@ usage(FILE *fp)
 "                         ZMP margin\n"
 "      --tip-up           the fishhook at 35, 40, 45, 47.5 and 50 mph: the\n"
 "                         lowest entry speed that lifts a wheel\n"
+"      --tyre-curve       print each axle's tyre force over slip (-20 to 20\n"
+"                         deg) in its .tir file's ISO-W axes instead of the\n"
+"                         sweep, at 0.5, 1, 1.5 x the static wheel load\n"
+"      --fz LIST          with --tyre-curve: the loads (N, or with a unit)\n"
+"      --camber LIST      with --tyre-curve: the cambers (deg, ISO-W; default 0)\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "      --list-keys        print the keys --set takes for --load FILE (without:\n"
 "                         those every file has), one a line, and exit\n"
@@ -177,6 +185,8 @@ enum { OPT_AMPLITUDES = 320, OPT_CRITICAL };
 enum { OPT_MEASURED = 384 };
 /* the manoeuvre options (doc/physics.md §16) */
 enum { OPT_MANOEUVRE = 392, OPT_TIP_UP };
+/* the tyre-curve options (doc/output.md §9) */
+enum { OPT_TYRE_CURVE = 400, OPT_FZ, OPT_CAMBER };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -200,6 +210,9 @@ static const struct option longopts[] = {
 	{ "measured", required_argument, NULL, OPT_MEASURED },
 	{ "manoeuvre", required_argument, NULL, OPT_MANOEUVRE },
 	{ "tip-up", no_argument, NULL, OPT_TIP_UP },
+	{ "tyre-curve", no_argument, NULL, OPT_TYRE_CURVE },
+	{ "fz", required_argument, NULL, OPT_FZ },
+	{ "camber", required_argument, NULL, OPT_CAMBER },
 	DESIGN_LONGOPTS
 	{ NULL, 0, NULL, 0 }
 };
@@ -210,6 +223,7 @@ typedef struct cmdline {
 	zmp_batch_options bo;
 	int batch, ascii, nthreads, format_given, jobs_given, list_keys;
 	double amplitudes[ZMP_MAX_AMPLITUDES];   /* --amplitudes, rad */
+	double fz[ZMP_TC_LIST_MAX], camber[ZMP_TC_LIST_MAX];   /* --fz N, --camber rad */
 	study_options so;        /* --study, --collect and what only they take */
 	int study_mode;
 	design_options dz;       /* --sensitivity, --optimise, --fit and theirs */
@@ -319,6 +333,24 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 		return rc;
 	if (opt == OPT_MANOEUVRE || opt == OPT_TIP_UP)
 		return batch_manoeuvre_option(&c->bo, opt == OPT_TIP_UP ? NULL : arg);
+	if (opt == OPT_TYRE_CURVE) {
+		c->bo.tyre_curve = 1;
+		return -1;
+	}
+	if (opt == OPT_FZ || opt == OPT_CAMBER) {
+		int n = batch_tyre_list(opt == OPT_FZ ? "fz" : "camber", arg,
+		                        opt == OPT_FZ ? c->fz : c->camber, ZMP_TC_LIST_MAX);
+		if (n < 0)
+			return 2;
+		if (opt == OPT_FZ) {
+			c->bo.fz = c->fz;
+			c->bo.nfz = n;
+		} else {
+			c->bo.camber = c->camber;
+			c->bo.ncamber = n;
+		}
+		return -1;
+	}
 	switch (opt) {
 	case 'l': bo->load = arg; break;
 	case OPT_VARIANT: bo->variant = arg; break;
@@ -422,6 +454,17 @@ check_combinations(cmdline *c)
 		      "exported (--export DIR)\n", stderr);
 		return 2;
 	}
+	if ((bo->nfz || bo->ncamber) && !bo->tyre_curve) {
+		fputs("zmptui: --fz and --camber go with --tyre-curve\n", stderr);
+		return 2;
+	}
+	if (bo->tyre_curve && (!c->batch || bo->check || bo->trace || bo->export_dir ||
+	                       bo->variant || bo->namplitudes || bo->critical ||
+	                       bo->measured || bo->manoeuvre || bo->tip_up || c->dz.given)) {
+		fputs("zmptui: --tyre-curve goes with --batch --load FILE (and --set, --fz, "
+		      "--camber, --format, --output) only (in the designer: :view tyre)\n", stderr);
+		return 2;
+	}
 	if (bo->check && (bo->trace || bo->export_dir)) {
 		fputs("zmptui: --check does not go with --trace or --export\n", stderr);
 		return 2;
@@ -462,6 +505,8 @@ run_front_end(cmdline *c)
 		c->bo.nthreads = c->nthreads;
 		return design_batch(&c->dz, &c->bo);
 	}
+	if (c->batch && c->bo.tyre_curve)
+		return batch_tyre_curve(&c->bo);
 	if (c->batch) {
 		c->bo.nthreads = c->nthreads;
 		return batch_run(&c->bo);

@@ -36,9 +36,20 @@ typedef struct zmp_batch_options {
 	const char *measured;    /* --measured LOG: a measured log beside the baseline */
 	int manoeuvre;           /* --manoeuvre NAME: ZMP_MAN_* + 1; 0 none */
 	int tip_up;              /* --tip-up */
+	int tyre_curve;          /* --tyre-curve: the tyres over slip instead */
+	const double *fz;        /* --fz: its loads (N), nfz of them; 0: the defaults */
+	int nfz;
+	const double *camber;    /* --camber: its cambers (rad) */
+	int ncamber;
 } zmp_batch_options;
 
 int batch_run(const zmp_batch_options *o);
+
+/* --tyre-curve (tyre_run.c): the curves of doc/output.md §9; the exit
+ * status.  batch_tyre_list() reads one --fz / --camber list (OPT "fz" or
+ * "camber") into OUT (SI, at most MAX): the count, or -1 said on stderr. */
+int batch_tyre_curve(const zmp_batch_options *o);
+int batch_tyre_list(const char *opt, const char *arg, double *out, int max);
 
 /* --manoeuvre NAME, --tip-up (manoeuvre_run.c): both vehicles' runs into
  * RES->manoeuvre (and their names into RES's vehicles), no sweep.  0 or -1

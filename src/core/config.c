@@ -71,6 +71,9 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 	overlay_slots(out->m, top->m, NMKEYS);
 	if (top->m[cfg_mkey_file()].set)
 		strcpy(out->mfile, top->mfile);
+	for (i = 0; i < CFG_NYTEXT; i++)
+		if (top->y[CFG_YTEXT0 + i].set)
+			strcpy(out->ytext[i], top->ytext[i]);
 	for (i = 0; i < ZMP_MAN_N; i++)
 		if (top->msec[i].present)
 			out->msec[i] = top->msec[i];
@@ -143,6 +146,9 @@ cfg_layer_equal(const valset *a, const valset *b)
 			return 0;
 	if (a->m[cfg_mkey_file()].set && strcmp(a->mfile, b->mfile) != 0)
 		return 0;
+	for (i = 0; i < CFG_NYTEXT; i++)
+		if (a->y[CFG_YTEXT0 + i].set && strcmp(a->ytext[i], b->ytext[i]) != 0)
+			return 0;
 	if (a->npay != b->npay)
 		return 0;
 	for (i = 0; i < a->npay; i++) {
@@ -202,6 +208,12 @@ check_required(const zmp_config *c, const valset *vs, int with_origin, zmp_err *
 	for (i = 0; i < NVKEYS; i++) {
 		if (!cfg_vkeys[i].required || vs->v[i].set)
 			continue;
+		/* an axle with a tyre file has the file's (config_tyre.c) */
+		if ((strcmp(cfg_vkeys[i].name, "cornering_stiffness_front") == 0
+		     && cfg_axle_file(vs, 0) >= 0)
+		    || (strcmp(cfg_vkeys[i].name, "cornering_stiffness_rear") == 0
+		        && cfg_axle_file(vs, 1) >= 0))
+			continue;
 		if (with_origin)
 			snprintf(where, sizeof where, "%s:%d: ",
 			         vs->vsec.present ? cfg_file_name(c, vs->vsec.file) : c->files[0],
@@ -238,7 +250,10 @@ cfg_check_set(const zmp_config *c, valset *eff, int with_origin,
 		return -1;
 	cfg_build_params(eff, c->defname, v, t);
 	cfg_build_manoeuvres(eff, &m);
-	if (config_validate(v, t, err) != 0 || config_validate_manoeuvres(&m, err) != 0)
+	if (cfg_tyre_files(c, eff, with_origin, v, err) != 0)
+		return -1;
+	if (cfg_tyre_stiffness(c, eff, with_origin, v, err) != 0
+	    || config_validate(v, t, err) != 0 || config_validate_manoeuvres(&m, err) != 0)
 		return with_origin ? locate(c, eff, err) : -1;
 	return 0;
 }
@@ -504,7 +519,10 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 		              || (r->kind == 'v' && r->idx == CFG_VNAME && m->set
 		                  && strcmp(c->mine.name, c->own.name) != 0)
 		              || (r->kind == 'm' && k->type == KT_TEXT && m->set
-		                  && strcmp(c->mine.mfile, c->own.mfile) != 0);
+		                  && strcmp(c->mine.mfile, c->own.mfile) != 0)
+		              || (r->kind == 'y' && CFG_IS_YTEXT(r->idx) && m->set
+		                  && strcmp(c->mine.ytext[r->idx - CFG_YTEXT0],
+		                            c->own.ytext[r->idx - CFG_YTEXT0]) != 0);
 }
 
 int
@@ -649,6 +667,9 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 	k = cfg_ref_def(&r);
 	if (k->type == KT_TEXT && r.kind == 'm')   /* the profile's file: "" unset */
 		return snprintf(buf, len, "%s", s->set ? c->eff.mfile : "") < (int)len ? 0 : -1;
+	if (k->type == KT_TEXT && r.kind == 'y')   /* a tyre file: "" unset */
+		return snprintf(buf, len, "%s", s->set ? c->eff.ytext[r.idx - CFG_YTEXT0] : "")
+		       < (int)len ? 0 : -1;
 	if (k->type == KT_TEXT)
 		return snprintf(buf, len, "%s", c->veh.name) < (int)len ? 0 : -1;
 	if (k->type == KT_LIST) {   /* the default is no numbers */

@@ -236,6 +236,8 @@ edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *
 		strcpy(nm->name, namebuf);
 	if (r.kind == 'm' && r.idx == cfg_mkey_file())
 		strcpy(nm->mfile, namebuf);
+	if (r.kind == 'y' && CFG_IS_YTEXT(r.idx))
+		strcpy(nm->ytext[r.idx - CFG_YTEXT0], namebuf);
 	return 0;
 }
 

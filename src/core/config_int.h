@@ -31,7 +31,7 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 20, NPKEYS = 6, NTKEYS = 19, NYKEYS = 5, NLKEYS = 1, NMKEYS = 22 };
+enum { NVKEYS = 24, NPKEYS = 6, NTKEYS = 19, NYKEYS = 9, NLKEYS = 1, NMKEYS = 22 };
 
 /* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
  * is an enum whose values are those indexes: spacing, propagation).
@@ -97,6 +97,11 @@ extern const keydef cfg_pkeys[NPKEYS];
 extern const keydef cfg_tkeys[NTKEYS];
 /* [tyre]: fields of zmp_vehicle's tyre (doc/config.md) */
 extern const keydef cfg_ykeys[NYKEYS];
+/* cfg_ykeys' text keys, the tyre files (file, file_front, file_rear, in
+ * this order from CFG_YTEXT0): their values are in valset.ytext. */
+#define CFG_YTEXT0 5
+#define CFG_NYTEXT 3
+#define CFG_IS_YTEXT(i) ((i) >= CFG_YTEXT0 && (i) < CFG_YTEXT0 + CFG_NYTEXT)
 /* [measured]: fields of zmp_test's measured (how logs are read) */
 extern const keydef cfg_lkeys[NLKEYS];
 /* The [manoeuvre NAME] sections, one table for all of them: each entry is
@@ -148,6 +153,7 @@ typedef struct valset {
 	section msec[ZMP_MAN_N];  /* [manoeuvre NAME], by ZMP_MAN_* */
 	slot m[NMKEYS];
 	char mfile[ZMP_NAME_MAX]; /* [manoeuvre profile] file, when its slot is set */
+	char ytext[CFG_NYTEXT][ZMP_NAME_MAX]; /* [tyre] files, when their slots are set */
 	int npay;
 	payload_l pay[ZMP_MAX_PAYLOADS];
 } valset;
@@ -311,6 +317,20 @@ int cfg_parse_key(const char *key, keyref *r);
 const keydef *cfg_ref_def(const keyref *r);
 /* The slot (and section) for R in VS; NULL if the payload does not exist. */
 slot *cfg_ref_slot(valset *vs, const keyref *r, section **sec);
+
+/* ---- config_tyre.c: the [tyre] files ------------------------------------------ */
+
+/* The slot index in cfg_ykeys of the file axle AX (0 front, 1 rear) uses:
+ * file_front / file_rear, else file; -1 for the built-in tyre. */
+int cfg_axle_file(const valset *vs, int axle);
+/* Refuse built-in tyre keys beside files on both axles, then read each
+ * axle's file into V->tyre (messages name FILE.tir:LINE and the key). */
+int cfg_tyre_files(const zmp_config *c, const valset *eff, int with_origin, zmp_vehicle *v,
+                   zmp_err *err);
+/* An axle with a file and no cornering_stiffness_* key: twice the file's
+ * cornering stiffness at the axle's static wheel load (doc/config.md §9). */
+int cfg_tyre_stiffness(const zmp_config *c, const valset *eff, int with_origin,
+                       zmp_vehicle *v, zmp_err *err);
 
 /* ---- config.c: layers and whole-set checks -------------------------------------- */
 

@@ -51,6 +51,16 @@ const keydef cfg_vkeys[NVKEYS] = {
 	/* handwheel angles (manoeuvres, logs) over road-wheel angles */
 	{ "steering_ratio", ZMP_Q_NONE, KT_NUM, 0, 1.0,
 	  offsetof(zmp_vehicle, steering_ratio), BD_RANGE_OPEN_LO, 0, 100, NULL, NULL },
+	/* wheel camber (doc/physics.md §18.2): ISO inclination per roll angle,
+	 * and the static camber, degrees without a unit, top outward positive */
+	{ "camber_gain_front", ZMP_Q_NONE, KT_NUM, 0, 1.0,
+	  offsetof(zmp_vehicle, camber_gain_front), BD_RANGE, -5, 5, NULL, NULL },
+	{ "camber_gain_rear", ZMP_Q_NONE, KT_NUM, 0, 1.0,
+	  offsetof(zmp_vehicle, camber_gain_rear), BD_RANGE, -5, 5, NULL, NULL },
+	{ "static_camber_front", ZMP_Q_ANGLE, KT_NUM, 0, ZMP_DEG,
+	  offsetof(zmp_vehicle, static_camber_front), BD_ANGLE_ABS, 0, 15 * ZMP_DEG, NULL, NULL },
+	{ "static_camber_rear", ZMP_Q_ANGLE, KT_NUM, 0, ZMP_DEG,
+	  offsetof(zmp_vehicle, static_camber_rear), BD_ANGLE_ABS, 0, 15 * ZMP_DEG, NULL, NULL },
 };
 
 #define YNUM(n, field, bd, lo, hi) \
@@ -63,6 +73,17 @@ const keydef cfg_ykeys[NYKEYS] = {
 	YNUM("shape_factor", shape_factor, BD_RANGE, 1, 2),
 	YNUM("curvature_factor", curvature_factor, BD_RANGE, -10, 1),
 	YNUM("stiffness_peak_load", stiffness_peak_load, BD_RANGE_OPEN_LO, 0, 100),
+	/* Magic Formula property files (doc/config.md §9), at CFG_YTEXT0: the
+	 * paths are in valset.ytext, the files read into tyre.tir */
+	{ "file", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, tyre.file), BD_NONE, 0, 0,
+	  NULL, NULL },
+	{ "file_front", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, tyre.file), BD_NONE,
+	  0, 0, NULL, NULL },
+	{ "file_rear", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, tyre.file), BD_NONE,
+	  0, 0, NULL, NULL },
+	/* 0: each file's INFLPRES */
+	{ "inflation_pressure", ZMP_Q_PRESSURE, KT_NUM, 0, 1.0,
+	  offsetof(zmp_vehicle, tyre.inflation_pressure), BD_RANGE, 0, 1e7, NULL, NULL },
 };
 
 /* doc/config.md §8.  Rates are handwheel angles per second, degrees per

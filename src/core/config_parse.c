@@ -551,6 +551,8 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 		sl = &p->vs->t[idx];
 	} else if (p->sec == SEC_TYRE) {
 		sl = &p->vs->y[idx];
+		if (CFG_IS_YTEXT(idx))
+			textval = p->vs->ytext[idx - CFG_YTEXT0];
 	} else if (p->sec == SEC_MEASURED) {
 		sl = &p->vs->l[idx];
 	} else if (p->sec == SEC_MANOEUVRE) {

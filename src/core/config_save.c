@@ -301,19 +301,23 @@ plan_section_keys(plan *p, const zmp_config *c, int kind)
 	                   : lg ? "[measured]" : "[tyre]";
 
 	for (i = 0; i < nkeys; i++) {
+		/* the text: the vehicle's name, or a [tyre] file */
+		int yt = kind == 'y' && CFG_IS_YTEXT(i);
+		const char *otext = yt ? o->ytext[i - CFG_YTEXT0] : o->name;
+		const char *mtext = yt ? m->ytext[i - CFG_YTEXT0] : m->name;
 		int differs = !cfg_slot_equal(&os[i], &ms[i])   /* a list's numbers too */
 		    || (tab[i].type == KT_TEXT && ms[i].set
-		        && strcmp(o->name, m->name) != 0);
+		        && strcmp(otext, mtext) != 0);
 		if (!differs || !ms[i].set)
 			continue;
 		if (os[i].set) {
-			plan_rewrite(p, c, &tab[i], &os[i], &ms[i], m->name);
+			plan_rewrite(p, c, &tab[i], &os[i], &ms[i], mtext);
 		} else if (sec->present) {
-			plan_add_key(p, &p->after[sec->last - 1], &tab[i], &ms[i], m->name);
+			plan_add_key(p, &p->after[sec->last - 1], &tab[i], &ms[i], mtext);
 		} else {
 			if (ns->n == 0)
 				sb_line(ns, header, p->crlf);
-			plan_add_key(p, ns, &tab[i], &ms[i], m->name);
+			plan_add_key(p, ns, &tab[i], &ms[i], mtext);
 		}
 	}
 }

@@ -8,6 +8,8 @@
 #ifndef ZMP_PARAMS_H
 #define ZMP_PARAMS_H
 
+#include "core/tir.h"
+
 #define ZMP_MAX_PAYLOADS 64
 #define ZMP_NAME_MAX 256
 
@@ -30,6 +32,13 @@ typedef struct zmp_tyre {
 	double shape_factor;              /* C */
 	double curvature_factor;          /* E */
 	double stiffness_peak_load;       /* k_2: K_y peaks at k_2 x nominal load */
+	/* A Magic Formula property file per axle (doc/physics.md §18): tir[0]
+	 * front, tir[1] rear, each .loaded or not; file[] the path it was read
+	 * from (the config's folder joined).  With a file the five numbers
+	 * above are not used. */
+	zmp_tir tir[2];
+	char file[2][ZMP_NAME_MAX];
+	double inflation_pressure;        /* Pa; 0: each file's INFLPRES */
 } zmp_tyre;
 
 typedef struct zmp_vehicle {
@@ -53,6 +62,12 @@ typedef struct zmp_vehicle {
 	double roll_damping;         /* C_phi, N m s/rad */
 	double roll_stiffness_front_share; /* s_f, 0..1: front axle's share of K_phi, C_phi */
 	double steering_ratio;             /* handwheel angle per road-wheel angle */
+	/* Wheel camber (doc/physics.md §18.2): the change of each wheel's
+	 * ISO inclination per suspension roll angle (rad/rad; 1: the wheels
+	 * lean with the body), and the static camber (rad, positive: the
+	 * wheel's top outward). */
+	double camber_gain_front, camber_gain_rear;
+	double static_camber_front, static_camber_rear;
 	zmp_tyre tyre;
 	int npayloads;
 	zmp_payload payloads[ZMP_MAX_PAYLOADS];

@@ -65,6 +65,10 @@ static const unit_def unit_table[] = {
 	{ ZMP_Q_FORCE, "N", 1.0 },
 	{ ZMP_Q_FORCE, "kN", 1e3 },
 	{ ZMP_Q_FORCE, "lbf", LB * ZMP_G0 },      /* exact by definition */
+	{ ZMP_Q_PRESSURE, "Pa", 1.0 },
+	{ ZMP_Q_PRESSURE, "kPa", 1e3 },
+	{ ZMP_Q_PRESSURE, "bar", 1e5 },
+	{ ZMP_Q_PRESSURE, "psi", LB * ZMP_G0 / (0.0254 * 0.0254) },  /* lbf/in^2 */
 };
 #define NUNITS (sizeof unit_table / sizeof unit_table[0])
 
@@ -118,6 +122,7 @@ static const char *const kind_names[] = {
 	[ZMP_Q_ANGULAR_ACCEL] = "an angular acceleration",
 	[ZMP_Q_ACCEL] = "an acceleration",
 	[ZMP_Q_FORCE] = "a force",
+	[ZMP_Q_PRESSURE] = "a pressure",
 };
 
 const char *

@@ -32,7 +32,8 @@ typedef enum {
 	ZMP_Q_ANGULAR_RATE,  /* rad/s, deg/s */
 	ZMP_Q_ANGULAR_ACCEL, /* rad/s^2, deg/s^2 */
 	ZMP_Q_ACCEL,         /* m/s^2, g (standard gravity) */
-	ZMP_Q_FORCE          /* N, kN, lbf */
+	ZMP_Q_FORCE,         /* N, kN, lbf */
+	ZMP_Q_PRESSURE       /* Pa, kPa, bar, psi: tyre inflation */
 } zmp_quantity;
 
 /* The SI unit's spelling for a quantity ("kg", "m", "rad", ...; "" for NONE). */

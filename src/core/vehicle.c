@@ -70,6 +70,10 @@ vehicle_derive(const zmp_vehicle *v, zmp_derived *d, zmp_err *err)
 	d->b0 = v->cg_to_rear_axle;
 	d->sf = v->roll_stiffness_front_share;
 	d->tyre = v->tyre;
+	d->camber_gain[0] = v->camber_gain_front;
+	d->camber_gain[1] = v->camber_gain_rear;
+	d->static_camber[0] = v->static_camber_front;
+	d->static_camber[1] = v->static_camber_rear;
 
 	if (!(d->hs > 0))
 		return zmp_err_set(err, ZMP_EINPUT,

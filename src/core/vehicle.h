@@ -32,6 +32,9 @@ typedef struct zmp_derived {
 	 * and the axles' unsprung masses, which payloads do not move. */
 	double m0, mu0, a0, b0;
 	double sf;            /* front axle's share of K_phi and C_phi */
+	/* per axle (front, rear): ISO inclination per roll angle, static
+	 * camber (rad, top outward), doc/physics.md §18.2 */
+	double camber_gain[2], static_camber[2];
 	zmp_tyre tyre;
 } zmp_derived;
 

@@ -260,6 +260,26 @@ mf_force(const zmp_model *mo, int ax, double alpha, double fz, double *df, int *
 	return D * sn;
 }
 
+/* Wheel W's lateral force at the model's slip ALPHA, load FZ and roll PHI,
+ * and in *DF its derivative by the load: the axle's property file when it
+ * has one (doc/physics.md §18.2: ISO-W slip -ALPHA, the wheel's camber,
+ * the file mirrored for the other side), else the built-in tyre. */
+static double
+wheel_force(const zmp_model *mo, int w, double alpha, double fz, double phi, double *df,
+            int *mu_low)
+{
+	const zmp_derived *d = &mo->d;
+	int ax = w >= ZMP_WHEEL_RL, left = w == ZMP_WHEEL_FL || w == ZMP_WHEEL_RL;
+	const zmp_tir *t = &d->tyre.tir[ax];
+	double gamma, p;
+
+	if (!t->loaded)
+		return mf_force(mo, ax, alpha, fz, df, mu_low);
+	gamma = (left ? -d->static_camber[ax] : d->static_camber[ax]) + d->camber_gain[ax] * phi;
+	p = d->tyre.inflation_pressure > 0 ? d->tyre.inflation_pressure : t->inflpres;
+	return tir_fy_side(t, left ? ZMP_TIR_LEFT : ZMP_TIR_RIGHT, -alpha, fz, gamma, p, df);
+}
+
 /* dx/dt for given axle forces: M^-1 times the right-hand side of doc/physics.md §2's
  * equations of motion with F_yf, F_yr left free. */
 static void
@@ -341,10 +361,10 @@ mf_rhs(const zmp_model *mo, const double *x, double delta, double *dxdt,
 		double n[2], g[ZMP_NWHEELS], r0, r1, a00, a01, a10, a11, det;
 		for (w = 0; w < ZMP_NWHEELS; w++)
 			Fz[w] = z0[w] + J[2 * w] * f[0] + J[2 * w + 1] * f[1];
-		n[0] = mf_force(mo, 0, af, Fz[ZMP_WHEEL_FL], &g[ZMP_WHEEL_FL], &low)
-		       + mf_force(mo, 0, af, Fz[ZMP_WHEEL_FR], &g[ZMP_WHEEL_FR], &low);
-		n[1] = mf_force(mo, 1, ar, Fz[ZMP_WHEEL_RL], &g[ZMP_WHEEL_RL], &low)
-		       + mf_force(mo, 1, ar, Fz[ZMP_WHEEL_RR], &g[ZMP_WHEEL_RR], &low);
+		n[0] = wheel_force(mo, ZMP_WHEEL_FL, af, Fz[ZMP_WHEEL_FL], x[2], &g[ZMP_WHEEL_FL], &low)
+		       + wheel_force(mo, ZMP_WHEEL_FR, af, Fz[ZMP_WHEEL_FR], x[2], &g[ZMP_WHEEL_FR], &low);
+		n[1] = wheel_force(mo, ZMP_WHEEL_RL, ar, Fz[ZMP_WHEEL_RL], x[2], &g[ZMP_WHEEL_RL], &low)
+		       + wheel_force(mo, ZMP_WHEEL_RR, ar, Fz[ZMP_WHEEL_RR], x[2], &g[ZMP_WHEEL_RR], &low);
 		if (low)
 			return mu_low_error(mo, Fz, err);
 		r0 = n[0] - f[0];
