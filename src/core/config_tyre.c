@@ -53,8 +53,7 @@ refuse_builtin(const zmp_config *c, const valset *eff, int with_origin, zmp_err 
 		origin(c, &eff->y[f], with_origin, fat, sizeof fat);
 		return zmp_err_set(err, ZMP_EINPUT, "%styre.%s: the built-in tyre's keys do not "
 		    "apply with a tyre file (tyre.%s = %s%s): remove one of the two", at,
-		    cfg_ykeys[i].name, cfg_ykeys[f].name, eff->ytext[f - CFG_YTEXT0],
-		    fat[0] ? fat + 2 : "");
+		    cfg_ykeys[i].name, cfg_ykeys[f].name, eff->ytext[f - CFG_YTEXT0], fat);
 	}
 	return 0;
 }

@@ -28,7 +28,8 @@ derived_rows(const zmp_vehicle_result *b, const zmp_vehicle_result *v, row *rw)
 	int k, n = 0;
 
 	for (k = 0; k < REPORT_NDERIVED; k++)
-		if (report_derived_in_summary(k))
+		if (report_derived_in_summary(k)
+		    && (report_derived_applies(b, k) || (v != NULL && report_derived_applies(v, k))))
 			rw[n++] = (row){ report_derived_key(k), report_derived_unit(k),
 			                 report_derived_value(b, k), report_derived_value(v ? v : b, k) };
 	return n;

@@ -49,12 +49,15 @@ const char *report_metric_key(int i);
 const char *report_metric_unit(int i);
 
 /* ---- derived values of a vehicle (payloads folded in) ----------------- */
-#define REPORT_NDERIVED 16
+#define REPORT_NDERIVED 18
 const char *report_derived_key(int k);
 const char *report_derived_unit(int k);
 /* 1 if the export's summaries list it (the batch output lists all). */
 int report_derived_in_summary(int k);
 double report_derived_value(const zmp_vehicle_result *r, int k);
+/* 0 when derived value K does not belong in R's output: the axles'
+ * cornering stiffnesses appear with a tyre file only (doc/output.md §2). */
+int report_derived_applies(const zmp_vehicle_result *r, int k);
 
 /* ---- test conditions (the numbers of [test]; spacing is text) --------- */
 #define REPORT_NTEST 9

@@ -198,9 +198,13 @@ json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp,
 		report_json_string(fp, r->propagation_note);
 	}
 	fputs(", \"derived\": ", fp);
-	for (i = 0; i < REPORT_NDERIVED; i++)
-		kv[i] = (report_kv){ report_derived_key(i), report_derived_value(r, i) };
-	report_json_object(fp, kv, REPORT_NDERIVED);
+	{
+		int n = 0;
+		for (i = 0; i < REPORT_NDERIVED; i++)
+			if (report_derived_applies(r, i))
+				kv[n++] = (report_kv){ report_derived_key(i), report_derived_value(r, i) };
+		report_json_object(fp, kv, n);
+	}
 	fputs(", \"eigenvalues\": [", fp);
 	for (i = 0; i < r->neig; i++)
 		fprintf(fp, "%s[%s, %s]", i ? ", " : "", report_n(r->eig_re[i]).s,
@@ -410,8 +414,9 @@ table_check(FILE *fp, char sep, const zmp_results *r)
 		fprintf(fp, "%cvariant", sep);
 	fputc('\n', fp);
 	for (i = 0; i < REPORT_NDERIVED; i++)
-		check_row(fp, sep, report_derived_key(i), report_derived_value(b, i), hv,
-		          hv ? report_derived_value(v, i) : 0);
+		if (report_derived_applies(b, i) || (hv && report_derived_applies(v, i)))
+			check_row(fp, sep, report_derived_key(i), report_derived_value(b, i), hv,
+			          hv ? report_derived_value(v, i) : 0);
 	for (i = 0; i < b->neig; i++) {
 		int vh = hv && i < v->neig;
 		snprintf(key, sizeof key, "eigenvalue_%d_re", i + 1);
