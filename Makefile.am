@@ -116,7 +116,8 @@ dist_examples_DATA = \
 	share/zmptui/examples/gmc2500-unladen.cfg \
 	share/zmptui/examples/gmc2500-loaded.cfg \
 	share/zmptui/examples/gmc2500-loaded-mf.cfg \
-	share/zmptui/examples/gmc2500.study
+	share/zmptui/examples/gmc2500.study \
+	share/zmptui/examples/gmc2500-tir.cfg share/zmptui/examples/lt245-75r16.tir
 
 # the Slurm job-array script of doc/studies.md §5
 dist_pkgdata_DATA = share/zmptui/study.sbatch
@@ -217,7 +218,7 @@ tests_test_fuzz_csvlog_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_csvlo
 tests_test_fuzz_csvlog_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CSVLOG
 tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
-SH_TESTS += tests/docs.sh tests/tyre.sh
+SH_TESTS += tests/docs.sh tests/tyre.sh tests/tir.sh
 SH_TESTS += tests/no_outside_refs.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
