@@ -217,6 +217,11 @@ check_PROGRAMS += tests/test_fuzz_csvlog
 tests_test_fuzz_csvlog_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_csvlog.c
 tests_test_fuzz_csvlog_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CSVLOG
 tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
+# the .tir reader's harness, the same replay over its own corpus
+check_PROGRAMS += tests/test_fuzz_tir
+tests_test_fuzz_tir_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_tir.c
+tests_test_fuzz_tir_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_TIR
+tests_test_fuzz_tir_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh tests/tir.sh
 SH_TESTS += tests/no_outside_refs.sh
@@ -226,6 +231,7 @@ SH_TESTS += tests/measured.sh tests/tui_measured.sh
 SH_TESTS += tests/design.sh tests/tui_design.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 EXTRA_DIST += tests/fuzz/csvlog.dict tests/fuzz/regress-csvlog tests/fuzz/seeds-csvlog
+EXTRA_DIST += tests/fuzz/tir.dict tests/fuzz/regress-tir
 
 # make fuzz: the libFuzzer harness, built by clang straight from the core's
 # sources (the normal build does not need clang).  make fuzz-run FUZZ_TIME=S
@@ -240,6 +246,8 @@ FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=8192
 FUZZ_CORE = \
 	$(top_srcdir)/src/core/err.c $(top_srcdir)/src/core/params.c \
 	$(top_srcdir)/src/core/units.c $(top_srcdir)/src/core/config.c \
+	$(top_srcdir)/src/core/tir.c $(top_srcdir)/src/core/config_tyre.c \
+	$(top_srcdir)/src/core/tyrecurve.c \
 	$(top_srcdir)/src/core/config_parse.c $(top_srcdir)/src/core/config_disk.c \
 	$(top_srcdir)/src/core/suggest.c \
 	$(top_srcdir)/src/core/config_keys.c $(top_srcdir)/src/core/config_edit.c \
@@ -265,7 +273,11 @@ tests/fuzz/fuzz-csvlog: $(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
 		$(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
-fuzz: tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog
+tests/fuzz/fuzz-tir: $(top_srcdir)/tests/fuzz/fuzz_tir.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_tir.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+fuzz: tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog tests/fuzz/fuzz-tir
 fuzz-run: fuzz
 	@$(MKDIR_P) fuzz-corpus fuzz-artifacts
 	./tests/fuzz/fuzz-config -max_total_time=$(FUZZ_TIME) $(FUZZ_FLAGS) \
@@ -280,11 +292,19 @@ fuzz-run-csvlog: tests/fuzz/fuzz-csvlog
 		-dict=$(top_srcdir)/tests/fuzz/csvlog.dict -artifact_prefix=fuzz-artifacts/ \
 		fuzz-corpus-csvlog $(top_srcdir)/tests/fuzz/seeds-csvlog \
 		$(top_srcdir)/tests/fuzz/regress-csvlog $(top_srcdir)/tests/data/bad/log
+# the .tir reader for FUZZ_TIR_TIME seconds
+FUZZ_TIR_TIME = 20
+fuzz-run-tir: tests/fuzz/fuzz-tir
+	@$(MKDIR_P) fuzz-corpus-tir fuzz-artifacts
+	./tests/fuzz/fuzz-tir -max_total_time=$(FUZZ_TIR_TIME) $(FUZZ_FLAGS) \
+		-dict=$(top_srcdir)/tests/fuzz/tir.dict -artifact_prefix=fuzz-artifacts/ \
+		fuzz-corpus-tir $(top_srcdir)/tests/fuzz/regress-tir $(top_srcdir)/tests/data/tir \
+		$(top_srcdir)/tests/data/bad/tir
 clean-local: clean-fuzz
 clean-fuzz:
-	rm -rf tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog fuzz-corpus fuzz-corpus-csvlog \
-		fuzz-artifacts
-.PHONY: fuzz fuzz-run fuzz-run-csvlog clean-fuzz
+	rm -rf tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog tests/fuzz/fuzz-tir fuzz-corpus \
+		fuzz-corpus-csvlog fuzz-corpus-tir fuzz-artifacts
+.PHONY: fuzz fuzz-run fuzz-run-csvlog fuzz-run-tir clean-fuzz
 
 EXTRA_DIST += doc
 

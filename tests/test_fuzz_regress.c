@@ -3,7 +3,9 @@
  * starts from (tests/fuzz/seeds, tests/data/bad, the bundled examples), and
  * any files or folders given as arguments.  Built with ZMP_FUZZ_CSVLOG it
  * is tests/test_fuzz_csvlog: tests/fuzz/fuzz_csvlog.c over
- * tests/fuzz/regress-csvlog, tests/fuzz/seeds-csvlog and tests/data/bad/log.  Each must return cleanly: the
+ * tests/fuzz/regress-csvlog, tests/fuzz/seeds-csvlog and tests/data/bad/log; with
+ * ZMP_FUZZ_TIR, tests/test_fuzz_tir: tests/fuzz/fuzz_tir.c over
+ * tests/fuzz/regress-tir, tests/data/tir, tests/data/bad/tir and the examples.  Each must return cleanly: the
  * harness abort()s on a broken promise, and a sanitizer build turns memory
  * errors and UB into failures.  make check runs it without arguments.
  */
@@ -114,10 +116,15 @@ run_dir(const char *dir, int required)
 int
 main(int argc, char **argv)
 {
-#ifndef ZMP_FUZZ_CSVLOG
+#if !defined ZMP_FUZZ_CSVLOG && !defined ZMP_FUZZ_TIR
 	static const char *const dirs[] = {
 		"/tests/fuzz/regress", "/tests/fuzz/seeds", "/tests/data/bad",
 		"/tests/data/bad/inc", "/share/zmptui/examples",
+	};
+#elif defined ZMP_FUZZ_TIR
+	static const char *const dirs[] = {
+		"/tests/fuzz/regress-tir", "/tests/data/tir", "/tests/data/bad/tir",
+		"/share/zmptui/examples",
 	};
 #else
 	static const char *const dirs[] = {

@@ -285,7 +285,8 @@ pick_form(const seen *sn, const char *fname, zmp_tir *t, zmp_err *err)
 		double f;
 		if (number_of(sn, K_FITTYP, fname, &f, err) != 0)
 			return -1;
-		t->fittyp = (int)f;
+		/* the version's number is compared before it is made an int:
+		 * FITTYP = 1e308 must be refused, not converted */
 		if (f == 5 || f == 6 || f == 21 || f == 52)
 			t->form = ZMP_TIR_MF52;
 		else if (f == 61 || f == 62)
@@ -294,6 +295,7 @@ pick_form(const seen *sn, const char *fname, zmp_tir *t, zmp_err *err)
 			return zmp_err_set(err, ZMP_EINPUT, "%s:%d: FITTYP: %s is not a Magic "
 			    "Formula version zmptui reads (5, 6, 21, 52: MF 5.2; 61, 62: MF 6.1, 6.2)",
 			    fname, sn->line[K_FITTYP], sn->text[K_FITTYP]);
+		t->fittyp = (int)f;
 		return 0;
 	}
 	if (sn->line[K_FORMAT] != 0) {
