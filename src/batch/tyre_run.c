@@ -1,6 +1,7 @@
 /* tyre_run.c - --tyre-curve: each axle's tyre over slip (doc/output.md §9).
  * No sweep: the config is loaded (with --set), its tyres evaluated by the
  * core (tyrecurve.h) and the curves printed through report/tyre_out.h. */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -33,6 +34,22 @@ batch_tyre_curve(const zmp_batch_options *o)
 	                   o->ncamber ? o->camber : NULL, o->ncamber, &tc, &err) != 0) {
 		config_free(c);
 		return batch_fail(&err);
+	}
+	{
+		/* a curve the formula cannot evaluate (a file whose numbers
+		 * overflow it) is a failed computation, not a write error */
+		int i, k;
+		for (i = 0; i < tc.n; i++)
+			for (k = 0; k < ZMP_TC_NPTS; k++)
+				if (!isfinite(tc.c[i].fy[k])) {
+					zmp_err_set(&err, ZMP_ECOMPUTE, "--tyre-curve: the %s tyre's "
+					    "force is not finite at %.6g N, %g deg of slip",
+					    report_axle_name(tc.c[i].axle), tc.c[i].fz,
+					    tc.c[i].slip[k] / ZMP_DEG);
+					tyre_curves_free(&tc);
+					config_free(c);
+					return batch_fail(&err);
+				}
 	}
 	status = batch_emit(o, print_curves, &tc, &err);
 	tyre_curves_free(&tc);
