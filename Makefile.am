@@ -85,7 +85,7 @@ src_export_libexport_a_SOURCES = \
 	src/export/summary.c src/export/params.c src/export/render.c \
 	src/export/measured_files.c \
 	src/export/gnuplot.c src/export/gnuplot.h \
-	src/export/ampplots.c \
+	src/export/ampplots.c src/export/tyre_export.c \
 	src/export/manoeuvre_export.c \
 	src/export/design_export.c
 FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
@@ -100,7 +100,7 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
-	src/tui/manjob.c src/tui/draw_manoeuvre.c \
+	src/tui/manjob.c src/tui/draw_manoeuvre.c src/tui/draw_tyre.c \
 	src/tui/keys.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
 	src/tui/draw_study.c \
 	src/tui/ampjob.c src/tui/ampjob.h src/tui/draw_family.c \
@@ -225,7 +225,7 @@ tests_test_fuzz_tir_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_tir.c
 tests_test_fuzz_tir_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_TIR
 tests_test_fuzz_tir_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
-SH_TESTS += tests/docs.sh tests/tyre.sh tests/tir.sh
+SH_TESTS += tests/docs.sh tests/tyre.sh tests/tir.sh tests/tui_tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh

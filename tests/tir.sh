@@ -231,4 +231,23 @@ pycheck "the example's curves" "$T/out" '
 c = d["tyre_curve"]
 say(len(c) == 6 and c[0]["file"].endswith("lt245-75r16.tir"), "6 curves of the example file")'
 
+# 11. --export: tyre.gp and tyre.dat with a tyre file, the static-load curves of
+# --tyre-curve; none without one.
+expect_exit 0 env ZMPTUI_GNUPLOT= "$ZMPTUI" --batch --load "$T/ns.cfg" --export "$T/ex"
+check "the export has tyre.gp" test -s "$T/ex/tyre.gp"
+check "tyre.gp plots tyre.dat's four blocks" sh -c "grep -c \"'tyre.dat' index\" '$T/ex/tyre.gp' | grep -qx 2"
+expect_exit 0 Z --batch --load "$T/ns.cfg" --tyre-curve --fz "$FZF,$FZR" --format json
+cp "$T/out" "$T/static.json"
+pycheck "tyre.dat holds the curves at the static loads" "$T/static.json" "
+blocks = [b for b in open('$T/ex/tyre.dat').read().split('\n\n\n')]
+rows = [[tuple(map(float, l.split('\t'))) for l in b.splitlines() if l and l[0] != '#'] for b in blocks]
+c = d['tyre_curve']
+want = [c[0], c[3]]   # front at FZF, rear at FZR
+say(len(rows) == 2 and all(len(r) == 81 for r in rows), 'two blocks of 81 (no variant)')
+w = max(abs(r[1] - q['fy_n']) for rr, cc in zip(rows, want) for r, q in zip(rr, cc['points']))
+say(w < 1e-6, 'same forces (worst %g N)' % w)
+"
+expect_exit 0 env ZMPTUI_GNUPLOT= "$ZMPTUI" --batch --load "$T/bi.cfg" --export "$T/ex2"
+check "no tyre.gp without a tyre file" test ! -e "$T/ex2/tyre.gp"
+
 finish

@@ -106,4 +106,5 @@ def main():
               % ('ok' if ok else 'FAIL', sys.argv[1].split('/')[-1], c['axle'], fz,
                  c['camber_deg'], n, worst))
 
-main()
+if __name__ == '__main__':
+    main()

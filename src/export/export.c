@@ -56,6 +56,10 @@ write_files(ex *x, const char **stems)
 		ex_write_cop_plot(x);
 		stems[nstems++] = "cop";
 	}
+	if (!x->failed && ex_has_tyre_file(x)) {   /* doc/config.md §9 */
+		ex_write_tyre_plot(x);
+		stems[nstems++] = "tyre";
+	}
 	if (r->nfamily > 0 && !x->failed) {
 		ex_write_family(x);
 		stems[nstems++] = "family";

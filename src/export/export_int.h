@@ -98,6 +98,10 @@ void ex_write_manoeuvre_data(ex *x);   /* manoeuvre.dat */
 /* The summaries' event table (nothing without a manoeuvre). */
 void ex_manoeuvre_summary(ex *x, FILE *fp, int md);
 
+/* ---- tyre_export.c: tyre.gp, tyre.dat when a vehicle has a tyre file ---- */
+int ex_has_tyre_file(const ex *x);
+void ex_write_tyre_plot(ex *x);
+
 /* ---- design_export.c -------------------------------------------------- */
 
 /* The design analyses' scripts and data (X->r->design, if any): tornado,

@@ -21,6 +21,7 @@ static const char *const cmd_names[CMD_COUNT] = {
 	[CMD_MEASURED] = "measured",
 	[CMD_MANOEUVRE] = "manoeuvre",
 	[CMD_SENSITIVITY] = "sensitivity", [CMD_OPTIMISE] = "optimise", [CMD_FIT] = "fit",
+	[CMD_TYRE] = "tyre",
 };
 
 const char *

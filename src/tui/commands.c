@@ -424,6 +424,21 @@ cmd_fit(tui *t, char *args)
 	return designjob_start(t, DJ_FIT, args);
 }
 
+/* ':tyre': the tyre view (draw_tyre.c) on or off; it is drawn from the
+ * configs, so there is nothing to start. */
+static tui_react
+cmd_tyre(tui *t, char *args)
+{
+	(void)args;
+	t->tyre_view = !t->tyre_view;
+	if (!t->tyre_view) {
+		t->msg[0] = '\0';
+		return TR_REDRAW;
+	}
+	return tui_message(t, 0, "tyre view: each axle's tyre at its static load; :tyre or "
+	                   "Esc returns");
+}
+
 /* Indexed by cmd_id (cmdparse.h, which names them): what runs and what the
  * help says, so help cannot drift from dispatch.  USAGE is shown as
  * ":NAME USAGE"; an alias (same function) with HELP NULL is listed on its
@@ -472,6 +487,8 @@ static const struct cmd_entry {
 	                   "the optimum opens as the variant" },
 	[CMD_FIT] = { cmd_fit, "KEYS --measured LOG [--max-iterations N]",
 	               "as --fit; the fit opens as the variant" },
+	[CMD_TYRE] = { cmd_tyre, "", "the tyre view: each axle's tyre force over slip at its "
+	               "static load, cornering stiffness and peak friction (again: back)" },
 };
 
 tui_react

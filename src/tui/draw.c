@@ -612,7 +612,9 @@ draw_screen(const tui *t)
 	draw_editor(t, 1, 0, mh, ew, &cur);
 	for (int y = 1; y <= mh; y++)
 		put_cp(t, y, ew, box_glyph(t, 0x2502, '|'), A_DIM, 0);
-	if (t->design_view && t->design)
+	if (t->tyre_view)
+		draw_tyre_view(t, 1, ew + 1, mh, cols - ew - 1);
+	else if (t->design_view && t->design)
 		draw_design_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->study_view && t->study)
 		draw_study_view(t, 1, ew + 1, mh, cols - ew - 1);

@@ -9,6 +9,7 @@
  *   draw_family.c  curves composed over a render (the y_cop overlay), the
  *                  amplitude views ('a': family, critical steer)
  *   draw_manoeuvre.c  the manoeuvre view (':manoeuvre NAME')
+ *   draw_tyre.c    the tyre view (':tyre')
  *
  * Owns nothing: everything is drawn into curses' screen from struct tui
  * (tui_int.h), which every file includes first for the wide-character API.
@@ -69,6 +70,8 @@ void draw_design_view(const tui *t, int y0, int x0, int h, int w);
 void draw_study_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_manoeuvre.c */
 void draw_manoeuvre_view(const tui *t, int y0, int x0, int h, int w);
+/* draw_tyre.c: the tyre view (':tyre') */
+void draw_tyre_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_status.c */
 void draw_status(const tui *t, int y, int w);
 void draw_cmdline(const tui *t, int y, int w, draw_cursor *cur);

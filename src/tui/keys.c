@@ -183,6 +183,7 @@ key_view(tui *t, int ch, int *known)
 	case 'a':   /* family, critical steer, Bode (ampjob.c computes them) */
 		t->amp_view = (t->amp_view + 1) % 3;
 		t->trace_view = 0;
+		t->tyre_view = 0;
 		if (t->amp_view == 1)
 			return tui_message(t, 0, "family view: the baseline at each steer of "
 			                   "[test] amplitudes; a: critical steer");
@@ -197,6 +198,7 @@ key_view(tui *t, int ch, int *known)
 		                   : "y_cop hidden");
 	case 't':
 		t->man_view = 0;   /* from the manoeuvre view to the trace view */
+		t->tyre_view = 0;
 		t->trace_view = !t->trace_view;
 		t->amp_view = 0;
 		t->trace_top = 0;
@@ -269,6 +271,7 @@ keys_normal(tui *t, int ch)
 	case 27: /* Esc, out of habit: nothing to leave, so only clear */
 		t->msg[0] = '\0';
 		t->man_view = 0;   /* ...but the manoeuvre view */
+		t->tyre_view = 0;  /* ...and the tyre view */
 		return TR_REDRAW;
 	default:
 		break;

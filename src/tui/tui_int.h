@@ -143,6 +143,7 @@ typedef struct tui {
 	struct tui_amp *amp;       /* ampjob.c's own state */
 	int man_view;              /* ':manoeuvre NAME': its histories on the right */
 	tui_man *man;              /* manjob.c's: the runs and the shown result */
+	int tyre_view;             /* ':tyre': the tyres' curves (draw_tyre.c) */
 
 	int ascii;                 /* 7-bit glyphs only */
 	int color;
