@@ -197,7 +197,7 @@ SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh 
 	tests/study_parallel.sh tests/study_slurm.sh \
 	tests/tui_amp.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
-EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh
+EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh tests/tir_fy0.py
 
 # ---- hardening: faults, fuzzing, sanitizers, valgrind -----------------------
 # Sanitizer builds (./configure --enable-sanitizers) run the same make check;

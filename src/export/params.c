@@ -5,6 +5,7 @@
 #include "export/export_int.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "core/config.h"
@@ -72,6 +73,26 @@ ex_write_params(ex *x, int which)
 		if (strcmp(s, sec) != 0) {
 			fprintf(fp, "\n%s\n", s);
 			snprintf(sec, sizeof sec, "%s", s);
+		}
+		/* the tyre files (doc/config.md §9) as the paths that were read,
+		 * absolute, one per axle, so the copy reads them from the export;
+		 * the built-in tyre's keys only where an axle has no file */
+		if (strcmp(ki.section, "tyre") == 0) {
+			const zmp_vehicle *veh = config_vehicle(c);
+			int both = veh->tyre.tir[0].loaded && veh->tyre.tir[1].loaded;
+			int ax = strcmp(name, "file_front") == 0 ? 0 : strcmp(name, "file_rear") == 0 ? 1 : -1;
+			if (ax < 0 && strncmp(name, "file", 4) == 0)
+				continue;
+			if (ax >= 0) {
+				char *abs;
+				if (!veh->tyre.tir[ax].loaded)
+					continue;
+				abs = realpath(veh->tyre.file[ax], NULL);
+				snprintf(v, sizeof v, "%s", abs ? abs : veh->tyre.file[ax]);
+				free(abs);
+			} else if (both && strcmp(name, "inflation_pressure") != 0) {
+				continue;
+			}
 		}
 		cfg_value(q, sizeof q, v);
 		/* a manoeuvre key left out means something no number says
