@@ -152,9 +152,11 @@ offers "--trace: a frequency, nothing to offer" "$Z" --trace ""
 	     /^[a-z_]+ *=/ { sub(/ *=.*/, ""); print p $0 "=" }' "$EXAMPLES/gmc2500-unladen.cfg"
 	printf '%s=\n' propagation model spin_sideslip steer_limit amplitudes excitation sweep \
 		sweep_time estimator measured.ay_kind
+	printf '%s=\n' camber_gain_front camber_gain_rear static_camber_front static_camber_rear \
+		tyre.file tyre.file_front tyre.file_rear tyre.inflation_pressure
 	printf '%s=\n' manoeuvre.sis.speed manoeuvre.sis.rate manoeuvre.sis.lateral_acceleration manoeuvre.sis.max_time manoeuvre.j-turn.rate manoeuvre.j-turn.scale manoeuvre.j-turn.hold manoeuvre.fishhook.rate manoeuvre.fishhook.scale manoeuvre.fishhook.roll_rate manoeuvre.fishhook.dwell manoeuvre.fishhook.hold manoeuvre.fishhook.return_time manoeuvre.fishhook.max_dwell manoeuvre.sine-dwell.frequency manoeuvre.sine-dwell.scale manoeuvre.sine-dwell.dwell manoeuvre.sine-dwell.after manoeuvre.step.rate manoeuvre.step.amplitude manoeuvre.step.hold manoeuvre.profile.file
 } >"$T/common"
-check "the example's keys: 20 + 5 + 19 + 1 + 22" test "$(wc -l <"$T/common")" -eq 67
+check "the example's keys: 24 + 9 + 19 + 1 + 22" test "$(wc -l <"$T/common")" -eq 75
 cp "$T/common" "$T/want"
 offers "--set without --load: every file's keys" "$Z" --batch --set ""
 offers "--set with a file without payloads" "$Z" --batch --load base.cfg --set ""

@@ -122,7 +122,7 @@ fi
 run "$ZMPTUI" --list-keys --load "$EXAMPLES/gmc2500-loaded.cfg"
 check "--list-keys --load loaded: exit 0" test "$rc" -eq 0
 cp "$T/out" "$T/keys-loaded"
-check "--list-keys --load loaded: 20 + 6 + 5 + 19 + 1 + 22 keys" test "$(wc -l <"$T/keys-loaded")" -eq 73
+check "--list-keys --load loaded: 24 + 6 + 9 + 19 + 1 + 22 keys" test "$(wc -l <"$T/keys-loaded")" -eq 81
 check "--list-keys: one key a line, no blanks" test "$(grep -c -v -E '^[a-z_.A-Za-z0-9-]+$' "$T/keys-loaded")" -eq 0
 dups=$(sort "$T/keys-loaded" | uniq -d)
 check "--list-keys: no key twice ($dups)" test -z "$dups"
@@ -157,8 +157,8 @@ done <"$T/keys-loaded"
 
 run "$ZMPTUI" --list-keys
 check "--list-keys without --load: exit 0" test "$rc" -eq 0
-check "--list-keys without --load: 20 + 5 + 19 + 1 + 22 keys, no payload" \
-	test "$(wc -l <"$T/out")" -eq 67 -a "$(grep -c '^payload\.' "$T/out")" -eq 0
+check "--list-keys without --load: 24 + 9 + 19 + 1 + 22 keys, no payload" \
+	test "$(wc -l <"$T/out")" -eq 75 -a "$(grep -c '^payload\.' "$T/out")" -eq 0
 grep -v '^payload\.' "$T/keys-loaded" >"$T/keys-common"
 check "--list-keys without --load: the same keys in the same order" cmp -s "$T/out" "$T/keys-common"
 # a bundled example by its bare name, from another folder

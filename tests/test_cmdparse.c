@@ -56,7 +56,7 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 23);   /* 20, and the three design commands */
+	CHECK(n == CMD_COUNT && n == 24);   /* 20, and the three design commands */
 	CHECK(cmdparse_lookup("measured") == CMD_MEASURED);
 	CHECK(cmdparse_lookup("manoeuvre") == CMD_MANOEUVRE);
 	CHECK(cmdparse_lookup("optimise") == CMD_OPTIMISE);

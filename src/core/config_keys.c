@@ -75,12 +75,12 @@ const keydef cfg_ykeys[NYKEYS] = {
 	YNUM("stiffness_peak_load", stiffness_peak_load, BD_RANGE_OPEN_LO, 0, 100),
 	/* Magic Formula property files (doc/config.md §9), at CFG_YTEXT0: the
 	 * paths are in valset.ytext, the files read into tyre.tir */
-	{ "file", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, tyre.file), BD_NONE, 0, 0,
-	  NULL, NULL },
-	{ "file_front", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, tyre.file), BD_NONE,
+	{ "file", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, tyre.given[0]), BD_NONE,
 	  0, 0, NULL, NULL },
-	{ "file_rear", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, tyre.file), BD_NONE,
-	  0, 0, NULL, NULL },
+	{ "file_front", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, tyre.given[1]),
+	  BD_NONE, 0, 0, NULL, NULL },
+	{ "file_rear", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, tyre.given[2]),
+	  BD_NONE, 0, 0, NULL, NULL },
 	/* 0: each file's INFLPRES */
 	{ "inflation_pressure", ZMP_Q_PRESSURE, KT_NUM, 0, 1.0,
 	  offsetof(zmp_vehicle, tyre.inflation_pressure), BD_RANGE, 0, 1e7, NULL, NULL },

@@ -86,6 +86,9 @@ cfg_tyre_files(const zmp_config *c, const valset *eff, int with_origin, zmp_vehi
 
 	if (refuse_builtin(c, eff, with_origin, err) != 0)
 		return -1;
+	for (ax = 0; ax < CFG_NYTEXT; ax++)
+		snprintf(v->tyre.given[ax], sizeof v->tyre.given[ax], "%s",
+		         eff->y[CFG_YTEXT0 + ax].set ? eff->ytext[ax] : "");
 	for (ax = 0; ax < 2; ax++) {
 		int idx = cfg_axle_file(eff, ax);
 		char path[ZMP_NAME_MAX * 2 + 8], at[ZMP_NAME_MAX + 32];

@@ -38,6 +38,7 @@ typedef struct zmp_tyre {
 	 * above are not used. */
 	zmp_tir tir[2];
 	char file[2][ZMP_NAME_MAX];
+	char given[3][ZMP_NAME_MAX];      /* file, file_front, file_rear as written */
 	double inflation_pressure;        /* Pa; 0: each file's INFLPRES */
 } zmp_tyre;
 

@@ -142,17 +142,18 @@ static const struct { const char *key, *unit; int summary; } derived[REPORT_NDER
 	{ "track_width", "m", 1 },
 	{ "product_inertia_yz", "kg*m^2", 0 },
 	{ "sprung_cg_height", "m", 1 },
-	{ "trim_steer", "rad", 0 },
 	/* axles' cornering stiffnesses, shown with a tyre file only
 	 * (report_derived_applies): there they may be the file's */
 	{ "cornering_stiffness_front", "N/rad", 1 },
 	{ "cornering_stiffness_rear", "N/rad", 1 },
+	{ "trim_steer", "rad", 0 },
 };
+#define DERIVED_CF 15   /* the first of the two */
 
 int
 report_derived_applies(const zmp_vehicle_result *r, int k)
 {
-	if (k < REPORT_NDERIVED - 2)
+	if (k != DERIVED_CF && k != DERIVED_CF + 1)
 		return 1;
 	return r->derived.tyre.tir[0].loaded || r->derived.tyre.tir[1].loaded;
 }
@@ -181,7 +182,7 @@ report_derived_value(const zmp_vehicle_result *r, int k)
 	const zmp_derived *d = &r->derived;
 	const double v[REPORT_NDERIVED] = {
 		d->m, d->ms, d->h, d->hs, d->Ixx, d->IxxR, d->Iyy, d->Izz, d->Ixz,
-		d->a, d->b, d->ssf, d->T, d->Iyz, d->zs, r->delta_trim, d->Cf, d->Cr
+		d->a, d->b, d->ssf, d->T, d->Iyz, d->zs, d->Cf, d->Cr, r->delta_trim
 	};
 	return v[k];
 }
