@@ -138,7 +138,7 @@ check_PROGRAMS = \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
-	tests/test_chirp tests/test_tir
+	tests/test_chirp tests/test_tir tests/test_config_tyre
 TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -158,6 +158,8 @@ tests_test_chirp_SOURCES = tests/test_chirp.c $(TEST_CORE)
 tests_test_chirp_LDADD = $(CORE_LIBS)
 tests_test_tir_SOURCES = tests/test_tir.c $(TEST_CORE)
 tests_test_tir_LDADD = $(CORE_LIBS)
+tests_test_config_tyre_SOURCES = tests/test_config_tyre.c $(TEST_CORE)
+tests_test_config_tyre_LDADD = $(CORE_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
