@@ -59,4 +59,10 @@ wait_for ty "front: Fy N over slip deg" ":tyre brings the view back"
 text ty ":tyre"
 key ty Enter
 wait_for ty "gain dB re 1 m/rad" ":tyre again returns"
+text ty ":tyre"
+key ty Enter
+wait_for ty "front: Fy N over slip deg" "the tyre view once more"
+text ty ":manoeuvre step"
+key ty Enter
+wait_for ty "step at " "another view's command leaves the tyre view"
 finish

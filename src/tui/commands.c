@@ -500,6 +500,10 @@ cmd_execute(tui *t, const char *line)
 	if (name == NULL)
 		return TR_NONE;
 	int id = cmdparse_lookup(name);
+	/* a command that opens another view leaves the tyre view */
+	if (id == CMD_MANOEUVRE || id == CMD_STUDY || id == CMD_SENSITIVITY
+	    || id == CMD_OPTIMISE || id == CMD_FIT)
+		t->tyre_view = 0;
 	if (id >= 0)
 		return cmd_table[id].fn(t, args);
 	return tui_message(t, 1, "%s: unknown command (:help lists them)", name);
