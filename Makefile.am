@@ -17,6 +17,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/suggest.h src/core/suggest.c src/core/vertex.h \
 	src/core/config_edit.c src/core/config_save.c \
 	src/core/vehicle.c src/core/vehicle.h \
+	src/core/tir.c src/core/tir.h src/core/config_tyre.c src/core/tyrecurve.c src/core/tyrecurve.h \
 	src/core/model.h src/core/model.c src/core/yawroll.c src/core/yawroll_mf.c \
 	src/core/analysis.h src/core/analysis.c \
 	src/core/zmp.c src/core/zmp.h \
@@ -41,6 +42,7 @@ CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 noinst_LIBRARIES += src/report/libreport.a
 src_report_libreport_a_SOURCES = \
 	src/report/number.c src/report/number.h \
+	src/report/tyre_out.c src/report/tyre_out.h \
 	src/report/version.c src/report/version.h \
 	src/report/json.c src/report/json.h \
 	src/report/table.c src/report/table.h \
@@ -73,7 +75,7 @@ DESIGNER_LIBS = src/tui/libdesigner.a $(CORE_LIBS)
 # built from the same main.c; the front ends' code is in two libraries.
 noinst_LIBRARIES += src/batch/libbatch.a src/export/libexport.a
 src_batch_libbatch_a_SOURCES = \
-	src/batch/batch.c src/batch/batch.h \
+	src/batch/batch.c src/batch/batch.h src/batch/tyre_run.c \
 	src/batch/traceout.c src/batch/traceout.h \
 	src/batch/study_run.c src/batch/study_run.h src/batch/study_collect.c \
 	src/batch/measured_run.c src/batch/measured_run.h \
@@ -86,7 +88,7 @@ src_export_libexport_a_SOURCES = \
 	src/export/summary.c src/export/params.c src/export/render.c \
 	src/export/measured_files.c \
 	src/export/gnuplot.c src/export/gnuplot.h \
-	src/export/ampplots.c \
+	src/export/ampplots.c src/export/tyre_export.c \
 	src/export/manoeuvre_export.c \
 	src/export/design_export.c
 FRONT_LIBS = src/batch/libbatch.a src/export/libexport.a $(REPORT_LIBS)
@@ -101,7 +103,7 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
-	src/tui/manjob.c src/tui/draw_manoeuvre.c \
+	src/tui/manjob.c src/tui/draw_manoeuvre.c src/tui/draw_tyre.c \
 	src/tui/keys.c src/tui/views.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
 	src/tui/draw_study.c \
 	src/tui/ampjob.c src/tui/ampjob.h src/tui/draw_family.c \
@@ -117,7 +119,8 @@ dist_examples_DATA = \
 	share/zmptui/examples/gmc2500-unladen.cfg \
 	share/zmptui/examples/gmc2500-loaded.cfg \
 	share/zmptui/examples/gmc2500-loaded-mf.cfg \
-	share/zmptui/examples/gmc2500.study
+	share/zmptui/examples/gmc2500.study \
+	share/zmptui/examples/gmc2500-tir.cfg share/zmptui/examples/lt245-75r16.tir
 
 # the Slurm job-array script of doc/studies.md §5
 dist_pkgdata_DATA = share/zmptui/study.sbatch
@@ -138,7 +141,7 @@ check_PROGRAMS = \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study tests/test_shard \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
-	tests/test_chirp tests/test_undo tests/test_job
+	tests/test_chirp tests/test_undo tests/test_job tests/test_tir tests/test_config_tyre
 TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -156,6 +159,10 @@ tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
 tests_test_chirp_SOURCES = tests/test_chirp.c $(TEST_CORE)
 tests_test_chirp_LDADD = $(CORE_LIBS)
+tests_test_tir_SOURCES = tests/test_tir.c $(TEST_CORE)
+tests_test_tir_LDADD = $(CORE_LIBS)
+tests_test_config_tyre_SOURCES = tests/test_config_tyre.c $(TEST_CORE)
+tests_test_config_tyre_LDADD = $(CORE_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
 tests_test_sweep_LDADD = $(CORE_LIBS)
 tests_test_exact_SOURCES = tests/test_exact.c $(TEST_CORE)
@@ -202,7 +209,7 @@ SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh 
 	tests/study_parallel.sh tests/study_slurm.sh tests/study_shards.sh tests/study_full_disk.sh \
 	tests/tui_amp.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
-EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh
+EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh tests/tir_fy0.py
 
 # ---- hardening: faults, fuzzing, sanitizers, valgrind -----------------------
 # Sanitizer builds (./configure --enable-sanitizers) run the same make check;
@@ -224,6 +231,11 @@ check_PROGRAMS += tests/test_fuzz_csvlog
 tests_test_fuzz_csvlog_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_csvlog.c
 tests_test_fuzz_csvlog_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CSVLOG
 tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
+# the .tir reader's harness, the same replay over its own corpus
+check_PROGRAMS += tests/test_fuzz_tir
+tests_test_fuzz_tir_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_tir.c
+tests_test_fuzz_tir_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_TIR
+tests_test_fuzz_tir_LDADD = $(CORE_LIBS)
 # study files, steer profiles and the designer's command line, likewise
 check_PROGRAMS += tests/test_fuzz_study tests/test_fuzz_profile tests/test_fuzz_cmdparse
 tests_test_fuzz_study_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_study.c
@@ -239,7 +251,7 @@ EXTRA_DIST += tests/fuzz/study.dict tests/fuzz/regress-study tests/fuzz/seeds-st
 	tests/fuzz/profile.dict tests/fuzz/regress-profile tests/fuzz/seeds-profile \
 	tests/fuzz/cmdparse.dict tests/fuzz/regress-cmdparse tests/fuzz/seeds-cmdparse
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
-SH_TESTS += tests/docs.sh tests/tyre.sh
+SH_TESTS += tests/docs.sh tests/tyre.sh tests/tir.sh tests/tui_tyre.sh
 SH_TESTS += tests/no_outside_refs.sh tests/readme.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
@@ -253,6 +265,7 @@ tests_test_refined_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/refined.sh tests/tui_refined.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 EXTRA_DIST += tests/fuzz/csvlog.dict tests/fuzz/regress-csvlog tests/fuzz/seeds-csvlog
+EXTRA_DIST += tests/fuzz/tir.dict tests/fuzz/regress-tir
 
 # make fuzz: the libFuzzer harness, built by clang straight from the core's
 # sources (the normal build does not need clang).  make fuzz-run FUZZ_TIME=S
@@ -267,6 +280,8 @@ FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=8192
 FUZZ_CORE = \
 	$(top_srcdir)/src/core/err.c $(top_srcdir)/src/core/params.c \
 	$(top_srcdir)/src/core/units.c $(top_srcdir)/src/core/config.c \
+	$(top_srcdir)/src/core/tir.c $(top_srcdir)/src/core/config_tyre.c \
+	$(top_srcdir)/src/core/tyrecurve.c \
 	$(top_srcdir)/src/core/config_parse.c $(top_srcdir)/src/core/config_disk.c \
 	$(top_srcdir)/src/core/suggest.c \
 	$(top_srcdir)/src/core/config_keys.c $(top_srcdir)/src/core/config_edit.c \
@@ -292,6 +307,10 @@ tests/fuzz/fuzz-csvlog: $(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
 		$(top_srcdir)/tests/fuzz/fuzz_csvlog.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
+tests/fuzz/fuzz-tir: $(top_srcdir)/tests/fuzz/fuzz_tir.c $(FUZZ_CORE)
+	@$(MKDIR_P) tests/fuzz
+	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
+		$(top_srcdir)/tests/fuzz/fuzz_tir.c $(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
 tests/fuzz/fuzz-study: $(top_srcdir)/tests/fuzz/fuzz_study.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
@@ -307,7 +326,7 @@ tests/fuzz/fuzz-cmdparse: $(top_srcdir)/tests/fuzz/fuzz_cmdparse.c \
 		$(top_srcdir)/tests/fuzz/fuzz_cmdparse.c $(top_srcdir)/src/tui/cmdparse.c \
 		$(FUZZ_CORE) $(GSL_LIBS) $(LIBS) -o $@
 fuzz: tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog tests/fuzz/fuzz-study \
-	tests/fuzz/fuzz-profile tests/fuzz/fuzz-cmdparse
+	tests/fuzz/fuzz-profile tests/fuzz/fuzz-cmdparse tests/fuzz/fuzz-tir
 fuzz-run: fuzz
 	@$(MKDIR_P) fuzz-corpus fuzz-artifacts
 	./tests/fuzz/fuzz-config -max_total_time=$(FUZZ_TIME) $(FUZZ_FLAGS) \
@@ -322,6 +341,14 @@ fuzz-run-csvlog: tests/fuzz/fuzz-csvlog
 		-dict=$(top_srcdir)/tests/fuzz/csvlog.dict -artifact_prefix=fuzz-artifacts/ \
 		fuzz-corpus-csvlog $(top_srcdir)/tests/fuzz/seeds-csvlog \
 		$(top_srcdir)/tests/fuzz/regress-csvlog $(top_srcdir)/tests/data/bad/log
+# the .tir reader for FUZZ_TIR_TIME seconds
+FUZZ_TIR_TIME = 20
+fuzz-run-tir: tests/fuzz/fuzz-tir
+	@$(MKDIR_P) fuzz-corpus-tir fuzz-artifacts
+	./tests/fuzz/fuzz-tir -max_total_time=$(FUZZ_TIR_TIME) $(FUZZ_FLAGS) \
+		-dict=$(top_srcdir)/tests/fuzz/tir.dict -artifact_prefix=fuzz-artifacts/ \
+		fuzz-corpus-tir $(top_srcdir)/tests/fuzz/regress-tir $(top_srcdir)/tests/data/tir \
+		$(top_srcdir)/tests/data/bad/tir
 # the study, profile and command-line harnesses for FUZZ_SMALL_TIME seconds
 # each (make fuzz-run-NAME)
 FUZZ_SMALL_TIME = 15
@@ -333,10 +360,11 @@ fuzz-run-study fuzz-run-profile fuzz-run-cmdparse: fuzz-run-%: tests/fuzz/fuzz-%
 clean-local: clean-fuzz
 clean-fuzz:
 	rm -rf tests/fuzz/fuzz-config tests/fuzz/fuzz-csvlog tests/fuzz/fuzz-study \
-		tests/fuzz/fuzz-profile tests/fuzz/fuzz-cmdparse fuzz-corpus fuzz-corpus-csvlog \
-		fuzz-corpus-study fuzz-corpus-profile fuzz-corpus-cmdparse fuzz-artifacts
+		tests/fuzz/fuzz-profile tests/fuzz/fuzz-cmdparse tests/fuzz/fuzz-tir fuzz-corpus \
+		fuzz-corpus-csvlog fuzz-corpus-study fuzz-corpus-profile fuzz-corpus-cmdparse \
+		fuzz-corpus-tir fuzz-artifacts
 .PHONY: fuzz fuzz-run fuzz-run-csvlog fuzz-run-study fuzz-run-profile fuzz-run-cmdparse \
-	clean-fuzz
+	fuzz-run-tir clean-fuzz
 
 EXTRA_DIST += doc
 

@@ -56,7 +56,7 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 24);   /* 20, the three design commands, :view */
+	CHECK(n == CMD_COUNT && n == 25);   /* 20, the three design commands, :view, :tyre */
 	CHECK(cmdparse_lookup("view") == CMD_VIEW);
 	CHECK(cmdparse_complete(":view ", 6) == COMP_VIEW);
 	CHECK(cmdparse_complete(":view family ", 13) == COMP_NONE);

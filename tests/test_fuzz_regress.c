@@ -6,7 +6,9 @@
  * tests/fuzz/regress-csvlog, tests/fuzz/seeds-csvlog and tests/data/bad/log;
  * likewise ZMP_FUZZ_STUDY, ZMP_FUZZ_PROFILE and ZMP_FUZZ_CMDPARSE replay
  * the study, steer-profile and command-line harnesses over their
- * regress-NAME and seeds-NAME folders.  Each must return cleanly: the
+ * regress-NAME and seeds-NAME folders, and ZMP_FUZZ_TIR (tests/test_fuzz_tir)
+ * tests/fuzz/fuzz_tir.c over tests/fuzz/regress-tir, tests/data/tir,
+ * tests/data/bad/tir and the examples.  Each must return cleanly: the
  * harness abort()s on a broken promise, and a sanitizer build turns memory
  * errors and UB into failures.  make check runs it without arguments.
  */
@@ -132,6 +134,11 @@ main(int argc, char **argv)
 #elif defined(ZMP_FUZZ_CMDPARSE)
 	static const char *const dirs[] = {
 		"/tests/fuzz/regress-cmdparse", "/tests/fuzz/seeds-cmdparse",
+	};
+#elif defined ZMP_FUZZ_TIR
+	static const char *const dirs[] = {
+		"/tests/fuzz/regress-tir", "/tests/data/tir", "/tests/data/bad/tir",
+		"/share/zmptui/examples",
 	};
 #else
 	static const char *const dirs[] = {

@@ -22,6 +22,7 @@ static const char *const cmd_names[CMD_COUNT] = {
 	[CMD_MANOEUVRE] = "manoeuvre",
 	[CMD_SENSITIVITY] = "sensitivity", [CMD_OPTIMISE] = "optimise", [CMD_FIT] = "fit",
 	[CMD_VIEW] = "view",
+	[CMD_TYRE] = "tyre",
 };
 
 const char *

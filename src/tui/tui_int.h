@@ -130,7 +130,9 @@ struct tui;
 	X(STUDY, "study", 0, draw_study_view, studyjob_key, studyjob_ready, \
 	  "study view: j/k select a case, Enter opens it as the variant, Esc the plots") \
 	X(ANALYSIS, "design", 0, draw_design_view, designjob_key, designjob_ready, \
-	  "design view: j/k select, b/v the vehicle, Esc the plots")
+	  "design view: j/k select, b/v the vehicle, Esc the plots") \
+	X(TYRE, "tyre", 0, draw_tyre_view, NULL, NULL, \
+	  "tyre view: each axle's tyre at its static load; :tyre or Esc returns")
 
 #define TUI_VIEW_ENUM(id, name, hotkey, draw, key, ready, help) VIEW_##id,
 typedef enum { TUI_VIEWS(TUI_VIEW_ENUM) VIEW_COUNT } tui_view_id;
