@@ -218,6 +218,7 @@ SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh
 SH_TESTS += tests/no_outside_refs.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
+SH_TESTS += tests/profile_bounds.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh
 SH_TESTS += tests/design.sh tests/tui_design.sh

@@ -363,7 +363,8 @@ run_profile(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
 		                   "file = PATH (a CSV of time and steer or handwheel)");
 	if (man_model(v, t, o && o->speed > 0 ? o->speed : t->speed, &m, &b, err) != 0)
 		return -1;
-	if (man_profile_plan(mp->profile.file, v->steering_ratio, &pl, &peak, err) != 0)
+	if (man_profile_plan(mp->profile.file, v->steering_ratio, t->steer_limit, &pl, &peak,
+	                     err) != 0)
 		return -1;
 	rc = man_simulate(&m, &b, t, &pl, o, 1, out, err);
 	man_plan_free(&pl);

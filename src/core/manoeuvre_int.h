@@ -44,10 +44,12 @@ typedef struct man_plan {
 
 /* The plan of a steer profile (doc/physics.md §16.1): the CSV FILE read
  * with csvlog.h, a ramp between every two samples; RATIO turns a handwheel
- * column into road wheel.  0, or -1 with ERR (ZMP_EINPUT: the file's
- * FILE:LINE:COLUMN message). */
-int man_profile_plan(const char *file, double ratio, man_plan *pl, double *peak,
-                     zmp_err *err);
+ * column into road wheel; a road-wheel steer past LIMIT ([test]
+ * steer_limit), not finite, or a ramp whose slope is not finite is
+ * refused.  0, or -1 with ERR (ZMP_EINPUT: the file's FILE:LINE[:COLUMN]
+ * message). */
+int man_profile_plan(const char *file, double ratio, double limit, man_plan *pl,
+                     double *peak, zmp_err *err);
 void man_plan_free(man_plan *pl);
 
 void man_build_plan(zmp_manoeuvre_kind kind, const zmp_manoeuvres *mp, double ratio,

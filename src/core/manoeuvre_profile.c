@@ -33,8 +33,54 @@ man_plan_free(man_plan *pl)
 	pl->n = 0;
 }
 
+/* Sample I of D (column COL, road wheel after RATIO) is within LIMIT and
+ * its ramp to the next has a finite slope; else ERR names FILE:LINE (the
+ * header is line 1 and the reader refuses blank lines, so sample I is on
+ * line I + 2).  Checked before anything runs, so an overflowing steer
+ * never reaches the integrator (doc/physics.md §16.1). */
+static int
+profile_sample_ok(const char *file, const csvlog_data *d, size_t i, int col, double ratio,
+                  double limit, zmp_err *err)
+{
+	double s = d->v[i * PC_N + col] / (col == PC_HANDWHEEL ? ratio : 1.0), slope;
+	const char *what = col == PC_HANDWHEEL ? "handwheel" : "steer";
+
+	if (!isfinite(s) || fabs(s) > limit) {
+		/* the file's value in degrees, or in radians where degrees overflow */
+		double raw = d->v[i * PC_N + col], rd = raw / ZMP_DEG;
+		const char *u = isfinite(rd) ? "deg" : "rad";
+		if (!isfinite(rd))
+			rd = raw;
+		if (!isfinite(s))
+			return zmp_err_set(err, ZMP_EINPUT, "profile: %s:%zu: %s %.6g %s is not a "
+			                   "finite road-wheel angle (steering_ratio %.6g)", file, i + 2,
+			                   what, rd, u, ratio);
+		if (col == PC_HANDWHEEL) {
+			int deg = isfinite(s / ZMP_DEG);
+			return zmp_err_set(err, ZMP_EINPUT, "profile: %s:%zu: handwheel %.6g %s is "
+			                   "%.6g %s of road-wheel steer (steering_ratio %.6g), past "
+			                   "steer_limit %.6g deg", file, i + 2, rd, u,
+			                   deg ? s / ZMP_DEG : s, deg ? "deg" : "rad", ratio,
+			                   limit / ZMP_DEG);
+		}
+		return zmp_err_set(err, ZMP_EINPUT, "profile: %s:%zu: steer %.6g %s is past "
+		                   "steer_limit %.6g deg", file, i + 2, rd, u, limit / ZMP_DEG);
+	}
+	if (i + 1 < d->n) {
+		double s1 = d->v[(i + 1) * PC_N + col] / (col == PC_HANDWHEEL ? ratio : 1.0);
+		double dt = d->v[(i + 1) * PC_N] - d->v[i * PC_N];
+		slope = (s1 - s) / dt;
+		if (isfinite(s1) && !isfinite(slope))
+			return zmp_err_set(err, ZMP_EINPUT, "profile: %s:%zu: the %s's rate from "
+			                   "line %zu is not finite (%.6g s between the samples)", file,
+			                   i + 3, what, i + 2, dt);
+	}
+	return 0;
+}
+
 int
-man_profile_plan(const char *file, double ratio, man_plan *pl, double *peak, zmp_err *err)
+man_profile_plan(const char *file, double ratio, double limit, man_plan *pl, double *peak,
+                 zmp_err *err)
 {
 	csvlog_data d;
 	char msg[ZMP_ERR_MAX - 64];
@@ -64,6 +110,11 @@ man_profile_plan(const char *file, double ratio, man_plan *pl, double *peak, zmp
 		                         "%g s", file, span, PROFILE_MAX_S);
 	}
 	col = d.has[PC_STEER] ? PC_STEER : PC_HANDWHEEL;
+	for (i = 0; i < d.n; i++)
+		if (profile_sample_ok(file, &d, i, col, ratio, limit, err) != 0) {
+			csvlog_data_free(&d);
+			return -1;
+		}
 	pl->seg = calloc(d.n - 1, sizeof *pl->seg);
 	pl->seg_end = calloc(d.n - 1, sizeof *pl->seg_end);
 	if (pl->seg == NULL || pl->seg_end == NULL) {
