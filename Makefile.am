@@ -20,6 +20,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/model.h src/core/model.c src/core/yawroll.c src/core/yawroll_mf.c \
 	src/core/analysis.h src/core/analysis.c \
 	src/core/zmp.c src/core/zmp.h \
+	src/core/standards.c src/core/standards.h src/core/manoeuvre_std.c \
 	src/core/fra.c src/core/fra.h src/core/fra_int.h src/core/fra_exact.c \
 	src/core/exact.c src/core/exact.h \
 	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c \
@@ -253,6 +254,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c \
 	$(top_srcdir)/src/core/measured.c $(top_srcdir)/src/core/manoeuvre.c \
 	$(top_srcdir)/src/core/manoeuvre_sim.c $(top_srcdir)/src/core/manoeuvre_profile.c \
+	$(top_srcdir)/src/core/standards.c $(top_srcdir)/src/core/manoeuvre_std.c \
 	$(top_srcdir)/src/core/design.c $(top_srcdir)/src/core/sensitivity.c \
 	$(top_srcdir)/src/core/optimise.c $(top_srcdir)/src/core/fit.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)

@@ -12,7 +12,10 @@ const char *const zmp_metric_names[ZMP_NMETRICS] = {
 	"dc_gain_db", "peak_gain_db", "peak_freq_hz", "notch_gain_db", "notch_freq_hz",
 	"roll_freq_hz", "roll_damping_ratio", "static_y_zmp_m",
 	"critical_steer_deg", "critical_freq_hz", "cop_dc_gain_db", "cop_peak_gain_db",
-	"points_left_out", "critical_steer_lin_deg"
+	"points_left_out", "critical_steer_lin_deg",
+	"understeer_gradient_deg_per_g", "roll_gradient_deg_per_g",
+	"sideslip_gradient_deg_per_g", "yaw_rate_gain_1_s", "characteristic_speed_m_s",
+	"critical_speed_m_s", "srt_g", "srt_load_g"
 };
 
 const char *const zmp_lift_by_words[3] = { "", "zmp", "load" };
@@ -52,7 +55,10 @@ zmp_metric_ptr(zmp_metrics *m, int i)
 		&m->notch_freq_hz, &m->roll_freq_hz, &m->roll_damping_ratio,
 		&m->static_y_zmp_m, &m->critical_steer_deg, &m->critical_freq_hz,
 		&m->cop_dc_gain_db, &m->cop_peak_gain_db, &m->points_left_out,
-		&m->critical_steer_lin_deg
+		&m->critical_steer_lin_deg,
+		&m->understeer_gradient_deg_per_g, &m->roll_gradient_deg_per_g,
+		&m->sideslip_gradient_deg_per_g, &m->yaw_rate_gain_1_s,
+		&m->characteristic_speed_m_s, &m->critical_speed_m_s, &m->srt_g, &m->srt_load_g
 	};
 	return i >= 0 && i < ZMP_NMETRICS ? p[i] : NULL;
 }

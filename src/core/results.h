@@ -82,11 +82,17 @@ typedef struct zmp_metrics {
 	 * computed, critical_steer_deg/critical_freq_hz are the simulated
 	 * minimum over the band (NAN: no lift anywhere) */
 	double critical_steer_lin_deg;
+	/* ISO 4138's steady-state quantities and the static rollover
+	 * threshold (core/standards.h, doc/physics.md §18.1-§18.2) */
+	double understeer_gradient_deg_per_g, roll_gradient_deg_per_g;
+	double sideslip_gradient_deg_per_g, yaw_rate_gain_1_s;
+	double characteristic_speed_m_s, critical_speed_m_s;   /* one is NAN */
+	double srt_g, srt_load_g;                              /* NAN: slides first */
 } zmp_metrics;
 
 /* Metric keys in output order, with accessors, so every writer lists the
  * same keys in the same order. */
-#define ZMP_NMETRICS 14
+#define ZMP_NMETRICS 22
 extern const char *const zmp_metric_names[ZMP_NMETRICS];
 double *zmp_metric_ptr(zmp_metrics *m, int i);
 double zmp_metric_get(const zmp_metrics *m, int i);
@@ -108,6 +114,7 @@ typedef struct zmp_vehicle_result {
 	int npoints, nsimulated, nfailed;
 	zmp_point *points;
 	int has_critical;          /* points carry the critical steer */
+	double slides_g;           /* srt_g is NAN: the tyres saturate at this a_Gy (g) */
 	char error[1024];          /* first failure, "" if none */
 } zmp_vehicle_result;
 

@@ -16,6 +16,7 @@
 #include "core/model.h"
 #include "core/vehicle.h"
 #include "core/zmp.h"
+#include "core/standards.h"
 #include "core/sweep_int.h"
 
 void
@@ -30,6 +31,29 @@ zmp_ncpus(void)
 	long n = sysconf(_SC_NPROCESSORS_ONLN);
 
 	return n >= 1 ? (int)n : 1;
+}
+
+/* ISO 4138's quantities and the static rollover thresholds into the
+ * metrics, once: results_finish() leaves them as they are (doc/physics.md
+ * §18.1-§18.2). */
+static int
+sweep_steady(zmp_sweep *s, zmp_err *err)
+{
+	zmp_steady st;
+	zmp_metrics *m = &s->res.metrics;
+
+	if (standards_steady(&s->model, &s->body, s->res.test.steer_limit, &st, err) != 0)
+		return -1;
+	m->understeer_gradient_deg_per_g = st.understeer_deg_per_g;
+	m->roll_gradient_deg_per_g = st.roll_deg_per_g;
+	m->sideslip_gradient_deg_per_g = st.sideslip_deg_per_g;
+	m->yaw_rate_gain_1_s = st.yaw_rate_gain_1_s;
+	m->characteristic_speed_m_s = st.characteristic_speed_m_s;
+	m->critical_speed_m_s = st.critical_speed_m_s;
+	m->srt_g = st.srt_g;
+	m->srt_load_g = st.srt_load_g;
+	s->res.slides_g = st.slides_g;
+	return 0;
 }
 
 zmp_sweep *
@@ -77,6 +101,8 @@ sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file, zmp_err *er
 		goto fail;
 	s->res.neig = n;
 	if (sweep_check_modes(s, share, err) != 0)
+		goto fail;
+	if (sweep_steady(s, err) != 0)
 		goto fail;
 	sweep_choose_propagation(s);
 

@@ -110,7 +110,8 @@ report_delta_value(const zmp_delta_point *p, int k)
 
 /* in the order of zmp_metric_names */
 static const char *const metric_units[ZMP_NMETRICS] = {
-	"dB", "dB", "Hz", "dB", "Hz", "Hz", "-", "m", "deg", "Hz", "dB", "dB", "-", "deg"
+	"dB", "dB", "Hz", "dB", "Hz", "Hz", "-", "m", "deg", "Hz", "dB", "dB", "-", "deg",
+	"deg/g", "deg/g", "deg/g", "1/s", "m/s", "m/s", "g", "g"
 };
 
 const char *

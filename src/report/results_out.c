@@ -37,7 +37,8 @@ metric_nullable(int i)
 	static const char *const keys[] = {
 		"critical_steer_deg", "critical_freq_hz", "dc_gain_db", "peak_gain_db",
 		"peak_freq_hz", "notch_gain_db", "notch_freq_hz", "cop_dc_gain_db",
-		"cop_peak_gain_db"
+		"cop_peak_gain_db", "characteristic_speed_m_s", "critical_speed_m_s", "srt_g",
+		"srt_load_g"
 	};
 	size_t k;
 
@@ -47,8 +48,11 @@ metric_nullable(int i)
 	return 0;
 }
 
+/* SLIDES_G: where srt_g is null because the tyres saturate first, the
+ * a_Gy (g) they slide at, said as "srt_note" (doc/output.md §5); NAN:
+ * nothing to say (a delta, or a threshold found). */
 static void
-json_metrics(FILE *fp, const zmp_metrics *m)
+json_metrics(FILE *fp, const zmp_metrics *m, double slides_g)
 {
 	int i;
 
@@ -61,6 +65,12 @@ json_metrics(FILE *fp, const zmp_metrics *m)
 			fprintf(fp, "\"%s\": null", report_metric_key(i));
 		else
 			report_json_pair(fp, report_metric_key(i), v);
+	}
+	if (isnan(m->srt_g) && isfinite(slides_g)) {
+		char note[64];
+		snprintf(note, sizeof note, "slides at %.3g g", slides_g);
+		fputs(", \"srt_note\": ", fp);
+		report_json_string(fp, note);
 	}
 	fputc('}', fp);
 }
@@ -208,7 +218,7 @@ json_vehicle_amp(FILE *fp, const zmp_vehicle_result *r, int full, int with_amp,
 	fputc(']', fp);
 	if (full) {
 		fputs(", \"metrics\": ", fp);
-		json_metrics(fp, &r->metrics);
+		json_metrics(fp, &r->metrics, r->slides_g);
 		json_points(fp, r);
 	}
 	report_manoeuvre_vehicle_keys(fp, ms, idx);
@@ -229,7 +239,7 @@ json_delta(FILE *fp, const zmp_delta *d)
 		report_json_object(fp, kv, REPORT_NDELTA);
 	}
 	fputs("], \"metrics\": ", fp);
-	json_metrics(fp, &d->metrics);
+	json_metrics(fp, &d->metrics, NAN);
 	fputc('}', fp);
 }
 

@@ -1,0 +1,2 @@
+/* manoeuvre_std.c - placeholder */
+#include "core/standards.h"
