@@ -48,6 +48,7 @@ src_report_libreport_a_SOURCES = \
 	src/report/columns.c src/report/columns.h \
 	src/report/results_out.c src/report/results_out.h \
 	src/report/manoeuvre_out.c src/report/manoeuvre_out.h \
+	src/report/standards_out.c src/report/standards_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \
 	src/report/measured_out.c src/report/measured_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \

@@ -29,7 +29,7 @@ usage(FILE *fp)
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
 "              [--amplitudes DEG,DEG,...] [--critical] [--measured LOG.csv]\n"
-"              [--manoeuvre NAME] [--tip-up]\n"
+"              [--manoeuvre NAME] [--tip-up] [--fmvss126]\n"
 "       zmptui --batch --load FILE [--set KEY=VALUE]... [--format F] [-j N]\n"
 "              (--sensitivity [--simulated]\n"
 "               | --optimise min:METRIC|max:METRIC --free KEY=LO..HI...\n"
@@ -83,6 +83,9 @@ usage(FILE *fp)
 "                         ZMP margin\n"
 "      --tip-up           the fishhook at 35, 40, 45, 47.5 and 50 mph: the\n"
 "                         lowest entry speed that lifts a wheel\n"
+"      --fmvss126         FMVSS 126's sine-with-dwell series from 1.5 A (A: the\n"
+"                         handwheel angle of 0.3 g in sis): yaw-rate ratios,\n"
+"                         lateral displacement, pass/fail (the model has no ESC)\n"
 "      --ascii            no braille or other non-ASCII glyphs in the designer\n"
 "      --list-keys        print the keys --set takes for --load FILE (without:\n"
 "                         those every file has), one a line, and exit\n"
@@ -176,7 +179,7 @@ enum { OPT_AMPLITUDES = 320, OPT_CRITICAL };
 /* the measured-log option (doc/physics.md §15) */
 enum { OPT_MEASURED = 384 };
 /* the manoeuvre options (doc/physics.md §16) */
-enum { OPT_MANOEUVRE = 392, OPT_TIP_UP };
+enum { OPT_MANOEUVRE = 392, OPT_TIP_UP, OPT_FMVSS126 };
 
 static const struct option longopts[] = {
 	{ "load", required_argument, NULL, 'l' },
@@ -200,6 +203,7 @@ static const struct option longopts[] = {
 	{ "measured", required_argument, NULL, OPT_MEASURED },
 	{ "manoeuvre", required_argument, NULL, OPT_MANOEUVRE },
 	{ "tip-up", no_argument, NULL, OPT_TIP_UP },
+	{ "fmvss126", no_argument, NULL, OPT_FMVSS126 },
 	DESIGN_LONGOPTS
 	{ NULL, 0, NULL, 0 }
 };
@@ -317,6 +321,10 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 
 	if (take_amplitude_option(c, opt, arg, &rc))
 		return rc;
+	if (opt == OPT_FMVSS126) {
+		bo->fmvss126 = 1;
+		return -1;
+	}
 	if (opt == OPT_MANOEUVRE || opt == OPT_TIP_UP)
 		return batch_manoeuvre_option(&c->bo, opt == OPT_TIP_UP ? NULL : arg);
 	switch (opt) {
@@ -409,10 +417,16 @@ check_combinations(cmdline *c)
 		      "the designer: :measured FILE)\n", stderr);
 		return 2;
 	}
-	if ((bo->manoeuvre || bo->tip_up) && (!c->batch || bo->check || bo->trace ||
+	if (bo->fmvss126 && (bo->manoeuvre || bo->tip_up || bo->export_dir)) {
+		fputs("zmptui: --fmvss126 runs its own series of sine-dwell runs: not with "
+		      "--manoeuvre, --tip-up or --export\n", stderr);
+		return 2;
+	}
+	if ((bo->manoeuvre || bo->tip_up || bo->fmvss126) && (!c->batch || bo->check || bo->trace ||
 	                                      (bo->tip_up && bo->export_dir) ||
 	                                      bo->namplitudes || bo->critical || bo->measured)) {
-		fputs("zmptui: --manoeuvre and --tip-up go with --batch, not with --check, --trace, "
+		fputs("zmptui: --manoeuvre, --tip-up and --fmvss126 go with --batch, not with "
+		      "--check, --trace, "
 		      "--amplitudes, --critical or --measured (--export with --manoeuvre only)\n",
 		      stderr);
 		return 2;

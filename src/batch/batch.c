@@ -116,7 +116,7 @@ print_to(FILE *fp, const zmp_batch_options *o, const zmp_results *res,
 		return report_check(fp, o->format, res);
 	if (o->trace)
 		return traceout_write(fp, o->format, res, bt, vt);
-	if (o->manoeuvre || o->tip_up)
+	if (o->manoeuvre || o->tip_up || o->fmvss126)
 		return report_manoeuvre(fp, o->format, res);
 	return report_results(fp, o->format, res);
 }
@@ -299,7 +299,7 @@ run_steps(run *b, const zmp_batch_options *o, zmp_err *err)
 
 	if (load_configs(b, o, err) != 0)
 		return fail(err);
-	if ((o->manoeuvre || o->tip_up) && !o->export_dir)   /* no sweep (manoeuvre_run.c) */
+	if ((o->manoeuvre || o->tip_up || o->fmvss126) && !o->export_dir)   /* no sweep (manoeuvre_run.c) */
 		return batch_manoeuvres(b->base, b->var, o, &b->res, err) != 0 ? fail(err)
 		       : batch_emit(o, print_run, b, err);
 	if (sweep_both(b, o, simulate, err) != 0)

@@ -36,6 +36,7 @@ typedef struct zmp_batch_options {
 	const char *measured;    /* --measured LOG: a measured log beside the baseline */
 	int manoeuvre;           /* --manoeuvre NAME: ZMP_MAN_* + 1; 0 none */
 	int tip_up;              /* --tip-up */
+	int fmvss126;            /* --fmvss126: the FMVSS 126 series */
 } zmp_batch_options;
 
 int batch_run(const zmp_batch_options *o);

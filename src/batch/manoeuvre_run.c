@@ -19,6 +19,7 @@ struct job {
 	const zmp_batch_options *o;
 	zmp_manoeuvre_result *m;
 	zmp_tipup_result *tip;
+	zmp_fmvss126 *fm;
 	int rc;
 	zmp_err err;
 };
@@ -37,6 +38,9 @@ run_job(void *arg)
 	if (j->rc == 0 && j->o->tip_up)
 		j->rc = manoeuvre_tipup(config_vehicle(j->c), config_test(j->c), &mp, NULL, j->tip,
 		                        &j->err);
+	if (j->rc == 0 && j->o->fmvss126)
+		j->rc = manoeuvre_fmvss126(config_vehicle(j->c), config_test(j->c), &mp, NULL, j->fm,
+		                           &j->err);
 	if (j->rc != 0)
 		zmp_err_prefix(&j->err, "%s", config_path(j->c));
 	return NULL;
@@ -67,6 +71,7 @@ batch_manoeuvres(const zmp_config *base, const zmp_config *var, const zmp_batch_
 	s->nvehicles = n;
 	s->has_manoeuvre = o->manoeuvre != 0;
 	s->has_tipup = o->tip_up;
+	s->has_fmvss126 = o->fmvss126;
 	res->has_variant = var != NULL;
 	name_vehicle(&res->baseline, base);
 	if (var)
@@ -77,6 +82,7 @@ batch_manoeuvres(const zmp_config *base, const zmp_config *var, const zmp_batch_
 		jobs[i].o = o;
 		jobs[i].m = &s->m[i];
 		jobs[i].tip = &s->tip[i];
+		jobs[i].fm = &s->fmvss126[i];
 	}
 	/* the variant beside the baseline: two cores, half the wait */
 	if (n == 2 && o->nthreads != 1)

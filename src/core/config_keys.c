@@ -51,6 +51,8 @@ const keydef cfg_vkeys[NVKEYS] = {
 	/* handwheel angles (manoeuvres, logs) over road-wheel angles */
 	{ "steering_ratio", ZMP_Q_NONE, KT_NUM, 0, 1.0,
 	  offsetof(zmp_vehicle, steering_ratio), BD_RANGE_OPEN_LO, 0, 100, NULL, NULL },
+	/* FMVSS 126's rating (doc/physics.md §18.4); 0 or not set: the folded mass */
+	VNUM("gvwr", ZMP_Q_MASS, 0, gvwr, BD_NONNEG),
 };
 
 #define YNUM(n, field, bd, lo, hi) \

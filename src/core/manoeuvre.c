@@ -37,7 +37,7 @@ manoeuvre_result_free(zmp_manoeuvre_result *r)
 	if (r == NULL)
 		return;
 	free(r->t);
-	for (j = 0; j < ZMP_MH_N; j++)
+	for (j = 0; j < ZMP_MH_NALL; j++)
 		free(r->h[j]);
 	r->t = NULL;
 	memset(r->h, 0, sizeof r->h);
@@ -75,7 +75,7 @@ manoeuvre_set_copy(const zmp_manoeuvre_set *s)
 		bad |= (r->t = malloc(nb)) == NULL;
 		if (!bad)
 			memcpy(r->t, s->m[i].t, nb);
-		for (j = 0; j < ZMP_MH_N && !bad; j++) {
+		for (j = 0; j < ZMP_MH_NALL && !bad; j++) {
 			bad |= (r->h[j] = malloc(nb)) == NULL;
 			if (!bad)
 				memcpy(r->h[j], s->m[i].h[j], nb);
@@ -415,6 +415,78 @@ manoeuvre_run(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
 	out->kind = kind;
 	out->delta_03g = d03;
 	out->amplitude = A;
+	out->fmvss126_a_deg = NAN;
+	if (kind == ZMP_MAN_STEP)
+		man_iso7401(out, A, mp->step.rate / v->steering_ratio, v->steering_ratio,
+		            &out->iso7401);
+	if (kind == ZMP_MAN_SINE_DWELL) {
+		double gvwr, lim = man_fmvss126_limit(v, m.d.m, &gvwr);
+		out->fmvss126_a_deg = d03 * v->steering_ratio / ZMP_DEG;
+		if (man_fmvss126_run(out, mp, v->steering_ratio, A, out->fmvss126_a_deg, lim,
+		                     m.d.ms / m.d.m * m.d.hs, &out->fmvss126) != 0) {
+			manoeuvre_result_free(out);
+			return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+		}
+	}
+	return 0;
+}
+
+double
+man_fmvss126_limit(const zmp_vehicle *v, double m, double *gvwr)
+{
+	*gvwr = v->gvwr > 0 ? v->gvwr : m;
+	return *gvwr <= ZMP_FMVSS126_GVWR_SPLIT ? ZMP_FMVSS126_LIMIT_LIGHT
+	                                        : ZMP_FMVSS126_LIMIT_HEAVY;
+}
+
+int
+manoeuvre_fmvss126(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
+                   const atomic_int *cancel, zmp_fmvss126 *out, zmp_err *err)
+{
+	char why[512] = "";
+	double d03, amp[ZMP_FMVSS126_MAX_RUNS];
+	int i, n;
+
+	memset(out, 0, sizeof *out);
+	if (find_delta_03g(v, t, mp, cancel, &d03, why, sizeof why, err) != 0)
+		return zmp_err_prefix(err, "--fmvss126");
+	if (!(d03 > 0))
+		return zmp_err_set(err, ZMP_ECOMPUTE, "--fmvss126: sine-dwell refused: %s", why);
+	out->a_deg = d03 * v->steering_ratio / ZMP_DEG;
+	n = standards_fmvss126_amplitudes(out->a_deg, amp, ZMP_FMVSS126_MAX_RUNS);
+	out->pass_stability = out->pass_responsiveness = 1;
+	for (i = 0; i < n; i++) {
+		zmp_manoeuvre_result r;
+		zmp_manoeuvre_opts o = { 0, 0, cancel };
+		zmp_model m;
+		zmp_body b;
+		man_plan pl;
+		double A = amp[i] * ZMP_DEG / v->steering_ratio;
+		zmp_fmvss126_run *run = &out->runs[i];
+		int rc;
+
+		memset(&r, 0, sizeof r);
+		if (man_model(v, t, t->speed, &m, &b, err) != 0)
+			return zmp_err_prefix(err, "--fmvss126");
+		out->limit_m = man_fmvss126_limit(v, m.d.m, &out->gvwr_kg);
+		man_build_plan(ZMP_MAN_SINE_DWELL, mp, v->steering_ratio, A, t->steer_limit, &pl);
+		if (man_simulate(&m, &b, t, &pl, &o, 1, &r, err) != 0)
+			return zmp_err_prefix(err, "--fmvss126: sine-dwell at %.4g deg handwheel", amp[i]);
+		rc = man_fmvss126_run(&r, mp, v->steering_ratio, A, out->a_deg, out->limit_m,
+		                      m.d.ms / m.d.m * m.d.hs, run);
+		manoeuvre_result_free(&r);
+		if (rc != 0)
+			return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+		out->nruns = i + 1;
+		out->pass_stability &= run->pass_stability;
+		if (run->judged_responsiveness) {
+			out->judged++;
+			out->pass_responsiveness &= run->pass_responsiveness;
+		}
+	}
+	if (out->judged == 0)
+		out->pass_responsiveness = 0;
+	out->pass = out->pass_stability && out->pass_responsiveness;
 	return 0;
 }
 

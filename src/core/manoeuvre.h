@@ -24,6 +24,7 @@
 #include "core/err.h"
 #include "core/params.h"
 #include "core/results.h"
+#include "core/standards.h"
 
 /* The history's sampling rate (doc/output.md §7). */
 #define ZMP_MAN_SAMPLE_HZ 100
@@ -42,7 +43,10 @@ enum {
 	ZMP_MH_YAW_RATE,   /* rad/s */
 	ZMP_MH_AY,         /* a_Gy, m/s^2 */
 	ZMP_MH_FZ,         /* four wheel loads from here, ZMP_WHEEL_* order, N */
-	ZMP_MH_N = ZMP_MH_FZ + ZMP_NWHEELS
+	ZMP_MH_N = ZMP_MH_FZ + ZMP_NWHEELS,   /* the channels the history shows */
+	/* kept for the standards' numbers (core/standards.h), not shown */
+	ZMP_MH_V = ZMP_MH_N, /* lateral velocity state v (yawing frame), m/s */
+	ZMP_MH_NALL
 };
 
 /* A first lift by one criterion (or both: the earlier). */
@@ -75,7 +79,11 @@ typedef struct zmp_manoeuvre_result {
 	double min_zmp_margin_time_s;
 	int n;                   /* samples */
 	double *t;               /* s */
-	double *h[ZMP_MH_N];
+	double *h[ZMP_MH_NALL];
+	/* the standards' blocks (doc/physics.md §18): step, sine-dwell */
+	zmp_iso7401 iso7401;
+	zmp_fmvss126_run fmvss126;
+	double fmvss126_a_deg;   /* A of the run (handwheel deg at 0.3 g); NAN */
 	char refused[512];       /* "" or why it did not run (sis) */
 } zmp_manoeuvre_result;
 
@@ -95,9 +103,10 @@ typedef struct zmp_tipup_result {
 /* What a batch run or the designer computed, baseline [0] and variant [1];
  * zmp_results points at one (results.h). */
 typedef struct zmp_manoeuvre_set {
-	int has_manoeuvre, has_tipup, nvehicles;
+	int has_manoeuvre, has_tipup, has_fmvss126, nvehicles;
 	zmp_manoeuvre_result m[2];
 	zmp_tipup_result tip[2];
+	zmp_fmvss126 fmvss126[2];
 } zmp_manoeuvre_set;
 
 /* Options of one run beyond the config: SAMPLE_HZ (0: ZMP_MAN_SAMPLE_HZ;
@@ -126,6 +135,13 @@ int manoeuvre_run(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres 
  * zmp_tipup_speeds_mph, no histories kept. */
 int manoeuvre_tipup(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
                     const atomic_int *cancel, zmp_tipup_result *out, zmp_err *err);
+
+/* FMVSS 126's series (doc/physics.md §18.4): A from sis (delta_03g times
+ * steering_ratio), then sine-dwell at each of the series' handwheel
+ * amplitudes, no histories kept; GVWR ([vehicle] gvwr, else the folded
+ * mass) picks the displacement limit. */
+int manoeuvre_fmvss126(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
+                       const atomic_int *cancel, zmp_fmvss126 *out, zmp_err *err);
 
 /* 0.3 g's road-wheel angle over a linear model's steady lateral gain at
  * speed U: delta_03g for "yawroll" (rad above the trim); -1 with ERR if the

@@ -58,6 +58,22 @@ double man_seg_steer(const man_seg *s, double tau);
 int man_model(const zmp_vehicle *v, const zmp_test *t, double U, zmp_model *m, zmp_body *b,
               zmp_err *err);
 
+/* ISO 7401's block of the step R (amplitude A rad above the trim, reached
+ * at road-wheel RATE rad/s; RATIO: handwheel per road wheel) into O
+ * (doc/physics.md §18.3). */
+void man_iso7401(const zmp_manoeuvre_result *r, double A, double rate, double ratio,
+                 zmp_iso7401 *o);
+/* FMVSS 126's checks of the sine-dwell R of road-wheel amplitude A (rad)
+ * under MP (doc/physics.md §18.4): A_DEG the series' A (handwheel deg at
+ * 0.3 g; NAN: responsiveness not judged), LIMIT_M the displacement limit,
+ * C = (m_s/m) h_s (the CG's sway over the roll angle).  0, or -1 (no
+ * memory). */
+int man_fmvss126_run(const zmp_manoeuvre_result *r, const zmp_manoeuvres *mp, double ratio,
+                     double A, double a_deg, double limit_m, double c, zmp_fmvss126_run *o);
+/* The displacement limit of FMVSS 126 for V (its gvwr, else its folded
+ * mass M, kg), and the GVWR taken, in *GVWR. */
+double man_fmvss126_limit(const zmp_vehicle *v, double m, double *gvwr);
+
 /* Simulate PL from M's trim; OUT gets the events, the margin and, with
  * KEEP, the history at O's sample rate.  0, or -1 with ERR (a failed
  * evaluation, a tipped-over ZMP denominator, cancel). */

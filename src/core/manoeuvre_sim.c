@@ -44,7 +44,7 @@ struct sim {
 
 /* The outputs at one state: the channels and the watched functions. */
 struct outs {
-	double h[ZMP_MH_N];
+	double h[ZMP_MH_NALL];
 	double g[G_N];
 };
 
@@ -85,6 +85,7 @@ sim_outputs(struct sim *s, double t, const double *x, struct outs *o)
 	o->h[ZMP_MH_ROLL_RATE] = kin.p;
 	o->h[ZMP_MH_YAW_RATE] = kin.r;
 	o->h[ZMP_MH_AY] = kin.a_Gy;
+	o->h[ZMP_MH_V] = x[0];
 	for (i = 0; i < ZMP_NWHEELS; i++) {
 		o->h[ZMP_MH_FZ + i] = kin.Fz[i];
 		o->g[G_WHEEL + i] = -kin.Fz[i] / s->fz0[i];
@@ -168,7 +169,7 @@ record(struct track *k, double t, const struct outs *o)
 		if (p == NULL)
 			return -1;
 		r->t = p;
-		for (j = 0; j < ZMP_MH_N; j++) {
+		for (j = 0; j < ZMP_MH_NALL; j++) {
 			p = realloc(r->h[j], (size_t)cap * sizeof *p);
 			if (p == NULL)
 				return -1;
@@ -177,7 +178,7 @@ record(struct track *k, double t, const struct outs *o)
 		k->cap = cap;
 	}
 	r->t[r->n] = t;
-	for (j = 0; j < ZMP_MH_N; j++)
+	for (j = 0; j < ZMP_MH_NALL; j++)
 		r->h[j][r->n] = o->h[j];
 	r->n++;
 	return 0;

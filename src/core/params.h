@@ -53,6 +53,7 @@ typedef struct zmp_vehicle {
 	double roll_damping;         /* C_phi, N m s/rad */
 	double roll_stiffness_front_share; /* s_f, 0..1: front axle's share of K_phi, C_phi */
 	double steering_ratio;             /* handwheel angle per road-wheel angle */
+	double gvwr;                       /* kg; 0: the folded mass (FMVSS 126) */
 	zmp_tyre tyre;
 	int npayloads;
 	zmp_payload payloads[ZMP_MAX_PAYLOADS];

@@ -5,6 +5,7 @@
 
 #include "report/json.h"
 #include "report/number.h"
+#include "report/standards_out.h"
 #include "report/table.h"
 #include "report/version.h"
 
@@ -119,6 +120,7 @@ report_manoeuvre_json(FILE *fp, const zmp_manoeuvre_result *m, int with_history)
 	if (m->spin_s >= 0)
 		fprintf(fp, ", \"spun_time_s\": %s", report_n(m->spin_s).s);
 	fprintf(fp, ", \"sample_hz\": %d, \"samples\": %d", ZMP_MAN_SAMPLE_HZ, m->n);
+	report_standards_manoeuvre_keys(fp, m);
 	if (with_history)
 		json_history(fp, m);
 	fputc('}', fp);
@@ -178,6 +180,10 @@ report_manoeuvre_vehicle_keys(FILE *fp, const zmp_manoeuvre_set *s, int i)
 	if (s->has_tipup) {
 		fputs(",\n  \"tip_up\": ", fp);
 		report_tipup_json(fp, &s->tip[i]);
+	}
+	if (s->has_fmvss126) {
+		fputs(",\n  \"fmvss126\": ", fp);
+		report_fmvss126_json(fp, &s->fmvss126[i]);
 	}
 }
 
@@ -282,6 +288,9 @@ report_manoeuvre(FILE *fp, zmp_format fmt, const zmp_results *r)
 		fputs("}\n", fp);
 	} else if (s->has_manoeuvre) {
 		table_history(fp, REPORT_SEP(fmt == ZMP_FMT_CSV), s);
+	} else if (s->has_fmvss126) {
+		report_fmvss126_table(fp, REPORT_SEP(fmt == ZMP_FMT_CSV), &s->fmvss126[0],
+		                      s->nvehicles > 1 ? &s->fmvss126[1] : NULL);
 	} else {
 		table_tipup(fp, REPORT_SEP(fmt == ZMP_FMT_CSV), s);
 	}
