@@ -184,6 +184,9 @@ check_SCRIPTS = tests/mklog$(EXEEXT)
 tests_mklog_SOURCES = tests/mklog.c tests/testrng.h
 tests_mklog_LDADD = $(CORE_LIBS)
 check_PROGRAMS += tests/test_design
+check_PROGRAMS += tests/test_standards
+tests_test_standards_SOURCES = tests/test_standards.c $(TEST_CORE)
+tests_test_standards_LDADD = $(CORE_LIBS)
 tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
 
