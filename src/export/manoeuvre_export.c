@@ -8,6 +8,7 @@
 
 #include "export/gnuplot.h"
 #include "report/number.h"
+#include "report/standards_out.h"
 #include "report/version.h"
 
 static void
@@ -58,6 +59,60 @@ lift_cell(char *buf, size_t len, const zmp_man_lift *l)
 		snprintf(buf, len, "%.4f s, %s", l->time_s, zmp_lift_wheel_words[l->wheel]);
 }
 
+static void
+num_cell(char *buf, size_t len, double v)
+{
+	if (isfinite(v))
+		snprintf(buf, len, "%.4g", v);
+	else
+		snprintf(buf, len, "-");
+}
+
+/* ISO 7401's table of a step, FMVSS 126's line of a sine-dwell
+ * (doc/output.md §7.1). */
+static void
+standards_summary(const zmp_manoeuvre_set *s, FILE *fp, int md)
+{
+	char a[32], b[32], c[32], e[32];
+	int v, k;
+
+	if (s->m[0].kind == ZMP_MAN_STEP) {
+		fputs(md ? "\nISO 7401 (times from the 50 % point of the steer ramp):\n\n"
+		           "| vehicle | channel | steady | gain per deg | response time, s "
+		           "| peak time, s | overshoot |\n|---|---|---|---|---|---|---|\n"
+		         : "  ISO 7401 (times from the 50 % point of the steer ramp):\n"
+		           "    vehicle   channel              unit       steady   gain/deg   resp s"
+		           "   peak s overshoot\n", fp);
+		for (v = 0; v < s->nvehicles; v++)
+			for (k = 0; k < ZMP_ISO_N; k++) {
+				const zmp_iso_channel *ch = &s->m[v].iso7401.ch[k];
+				const report_iso_col *col = &report_iso_cols[k];
+				num_cell(a, sizeof a, ch->steady * col->scale);
+				num_cell(b, sizeof b, ch->steady * col->scale /
+				                      (s->m[v].iso7401.steer * 180 / M_PI));
+				num_cell(c, sizeof c, ch->response_time_s);
+				num_cell(e, sizeof e, ch->peak_response_time_s);
+				fprintf(fp, md ? "| %s | %s (%s) | %s | %s | %s | %s | %.4f |\n"
+				               : "    %-9s %-20s %-6s %10s %10s %8s %8s %8.4f\n",
+				        v ? "variant" : "baseline", col->name, col->unit, a, b, c, e,
+				        isfinite(ch->overshoot) ? ch->overshoot : 0);
+			}
+	}
+	if (s->m[0].kind == ZMP_MAN_SINE_DWELL)
+		for (v = 0; v < s->nvehicles; v++) {
+			const zmp_fmvss126_run *r = &s->m[v].fmvss126;
+			num_cell(a, sizeof a, r->yaw_rate_ratio_1s);
+			num_cell(b, sizeof b, r->yaw_rate_ratio_1_75s);
+			num_cell(c, sizeof c, r->lateral_displacement_m);
+			fprintf(fp, md ? "\n%s FMVSS 126 at %.4g deg handwheel: yaw-rate ratios %s, %s; "
+			                 "lateral displacement %s m; stability %s (%s).\n"
+			               : "  %s FMVSS 126 at %.4g deg handwheel: yaw-rate ratios %s, %s; "
+			                 "lateral displacement %s m; stability %s (%s).\n",
+			        v ? "variant" : "baseline", r->handwheel_amplitude_deg, a, b, c,
+			        r->pass_stability ? "pass" : "fail", report_fmvss126_note);
+		}
+}
+
 void
 ex_manoeuvre_summary(ex *x, FILE *fp, int md)
 {
@@ -81,9 +136,12 @@ ex_manoeuvre_summary(ex *x, FILE *fp, int md)
 		lift_cell(a, sizeof a, &m->lift);
 		lift_cell(b, sizeof b, &m->lift_zmp);
 		lift_cell(c, sizeof c, &m->lift_load);
-		fprintf(fp, md ? "| %s | %.4g | %s | %s | %s | %.4f | %.3f |\n"
-		               : "  %-9s %10.4g  %-22s %-22s %-24s %8.4f %8.3f\n",
-		        v ? "variant" : "baseline", m->delta_03g * 180 / M_PI, a, b, c,
+		char d03[32];
+		lift_cell(a, sizeof a, &m->lift);
+		num_cell(d03, sizeof d03, m->delta_03g * 180 / M_PI);   /* step: none, "-" */
+		fprintf(fp, md ? "| %s | %s | %s | %s | %s | %.4f | %.3f |\n"
+		               : "  %-9s %10s  %-22s %-22s %-24s %8.4f %8.3f\n",
+		        v ? "variant" : "baseline", d03, a, b, c,
 		        m->min_zmp_margin, m->min_zmp_margin_time_s);
 	}
 	for (v = 0; v < s->nvehicles; v++)
@@ -91,4 +149,5 @@ ex_manoeuvre_summary(ex *x, FILE *fp, int md)
 			fprintf(fp, md ? "\n%s: %s.\n" : "  %s: %s.\n", v ? "variant" : "baseline",
 			        report_linear_tyre_note);
 		}
+	standards_summary(s, fp, md);
 }
