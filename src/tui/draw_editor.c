@@ -76,9 +76,10 @@ metric_row(info_line *l, const char *name, double b, double v, double d, const c
            int up_is_worse)
 {
 	char cb[24], cv[24], cd[24];
-	snprintf(cb, sizeof cb, fmt, b);
-	snprintf(cv, sizeof cv, fmt, v);
-	snprintf(cd, sizeof cd, "%+.2f", d);
+	/* a value that does not exist (srt with sliding tyres) is "-" */
+	snprintf(cb, sizeof cb, isfinite(b) ? fmt : "-", b);
+	snprintf(cv, sizeof cv, isfinite(v) ? fmt : "-", v);
+	snprintf(cd, sizeof cd, isfinite(d) ? "%+.2f" : "-", d);
 	l->worse = (up_is_worse > 0 && d > 1e-9) || (up_is_worse < 0 && d < -1e-9);
 	snprintf(l->s, sizeof l->s, "%-9s%7s %7s %7s%s", name, cb, cv, cd, l->worse ? "!" : "");
 }
@@ -92,7 +93,7 @@ metrics_table(const tui *t, info_line *lines, int max)
 	const zmp_metrics *mb = &s->c[SES_BASE].res.metrics, *mv = &s->c[SES_VAR].res.metrics;
 	const zmp_derived *db = &s->c[SES_BASE].res.derived, *dv = &s->c[SES_VAR].res.derived;
 	int n = 0;
-	if (max < 8)
+	if (max < 9)
 		return 0;
 	snprintf(lines[n++].s, 128, "%-9s%7s %7s %7s", "", "base", "var", "delta");
 	metric_row(&lines[n++], "dc dB", mb->dc_gain_db, mv->dc_gain_db,
@@ -108,6 +109,8 @@ metrics_table(const tui *t, info_line *lines, int max)
 	metric_row(&lines[n++], "crit deg", mb->critical_steer_deg, mv->critical_steer_deg,
 	           mv->critical_steer_deg - mb->critical_steer_deg, "%.2f", -1);
 	metric_row(&lines[n++], "SSF", db->ssf, dv->ssf, dv->ssf - db->ssf, "%.3f", -1);
+	/* the static rollover threshold beside it (doc/physics.md §18.2) */
+	metric_row(&lines[n++], "SRT g", mb->srt_g, mv->srt_g, mv->srt_g - mb->srt_g, "%.3f", -1);
 	return n;
 }
 
@@ -144,7 +147,7 @@ editor_info_lines(const tui *t, info_line *lines, int max, int w, int h)
 	snprintf(lines[n++].s, 128, "roll mode %.2f Hz  zeta %.2f", m->roll_freq_hz,
 	         m->roll_damping_ratio);
 	/* the table only where the list keeps ten rows beside it */
-	if (both && h - 1 - (n + 8 + 2) >= 10 && max - n >= 9) {
+	if (both && h - 1 - (n + 9 + 2) >= 10 && max - n >= 10) {
 		n += metrics_table(t, lines + n, max - n);
 	} else {
 		snprintf(lines[n++].s, 128, "dc %.1f dB  peak %.1f dB @%.2g Hz", m->dc_gain_db,
