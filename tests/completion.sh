@@ -73,7 +73,7 @@ cp "$T/w/base.cfg" "$T/home/base.cfg"
 Z=$ZMPTUI
 
 # ---- options: exactly src/main.c's table ----------------------------------
-sed -n 's/^[[:space:]]*{ "\([a-z-]*\)", [a-z_]*, NULL, [^ ]* },.*/--\1/p' \
+sed -n 's/^[[:space:]]*{ "\([a-z0-9-]*\)", [a-z_]*, NULL, [^ ]* },.*/--\1/p' \
 	"$top_srcdir/src/main.c" >"$T/want"
 check "src/main.c's option table reads" test "$(wc -l <"$T/want")" -ge 15
 cp "$T/want" "$T/longs"
@@ -142,19 +142,19 @@ offers "--jobs" "$Z" --jobs ""
 offers "--trace: a frequency, nothing to offer" "$Z" --trace ""
 
 # ---- keys for --set --------------------------------------------------------
-# doc/config.md §2 and §6: 20 [vehicle] keys, 6 a payload, 5 [tyre] keys
+# doc/config.md §2 and §6: 21 [vehicle] keys, 6 a payload, 5 [tyre] keys
 # (tyre.KEY), 19 [test] keys, 1 [measured] key (measured.KEY); the example
-# files write them out but for the nine [test] keys and the [measured] key
-# they leave to their defaults.  doc/config.md §8: the 22 keys of the
+# files write them out but for gvwr, the nine [test] keys and the [measured]
+# key they leave to their defaults.  doc/config.md §8: the 23 keys of the
 # [manoeuvre NAME] sections (manoeuvre.NAME.KEY), all defaults.
 {
 	awk '/^\[tyre\]/ { p = "tyre." } /^\[/ && !/^\[tyre\]/ { p = "" }
 	     /^[a-z_]+ *=/ { sub(/ *=.*/, ""); print p $0 "=" }' "$EXAMPLES/gmc2500-unladen.cfg"
-	printf '%s=\n' propagation model spin_sideslip steer_limit amplitudes excitation sweep \
-		sweep_time estimator measured.ay_kind
-	printf '%s=\n' manoeuvre.sis.speed manoeuvre.sis.rate manoeuvre.sis.lateral_acceleration manoeuvre.sis.max_time manoeuvre.j-turn.rate manoeuvre.j-turn.scale manoeuvre.j-turn.hold manoeuvre.fishhook.rate manoeuvre.fishhook.scale manoeuvre.fishhook.roll_rate manoeuvre.fishhook.dwell manoeuvre.fishhook.hold manoeuvre.fishhook.return_time manoeuvre.fishhook.max_dwell manoeuvre.sine-dwell.frequency manoeuvre.sine-dwell.scale manoeuvre.sine-dwell.dwell manoeuvre.sine-dwell.after manoeuvre.step.rate manoeuvre.step.amplitude manoeuvre.step.hold manoeuvre.profile.file
+	printf '%s=\n' gvwr propagation model spin_sideslip steer_limit amplitudes excitation \
+		sweep sweep_time estimator measured.ay_kind
+	printf '%s=\n' manoeuvre.sis.speed manoeuvre.sis.rate manoeuvre.sis.lateral_acceleration manoeuvre.sis.max_time manoeuvre.j-turn.rate manoeuvre.j-turn.scale manoeuvre.j-turn.hold manoeuvre.fishhook.rate manoeuvre.fishhook.scale manoeuvre.fishhook.roll_rate manoeuvre.fishhook.dwell manoeuvre.fishhook.hold manoeuvre.fishhook.return_time manoeuvre.fishhook.max_dwell manoeuvre.sine-dwell.frequency manoeuvre.sine-dwell.scale manoeuvre.sine-dwell.dwell manoeuvre.sine-dwell.after manoeuvre.sine-dwell.speed manoeuvre.step.rate manoeuvre.step.amplitude manoeuvre.step.hold manoeuvre.profile.file
 } >"$T/common"
-check "the example's keys: 20 + 5 + 19 + 1 + 22" test "$(wc -l <"$T/common")" -eq 67
+check "the example's keys: 21 + 5 + 19 + 1 + 23" test "$(wc -l <"$T/common")" -eq 69
 cp "$T/common" "$T/want"
 offers "--set without --load: every file's keys" "$Z" --batch --set ""
 offers "--set with a file without payloads" "$Z" --batch --load base.cfg --set ""

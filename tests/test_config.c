@@ -690,24 +690,24 @@ test_includes(void)
 	CHECK(config_key_info(c, "cycles", &ki) == 0 && !ki.is_set && ki.is_integer);
 	CHECK(config_key_info(c, "payload.nope.x", &ki) == -1);
 	CHECK(config_key_info(c, "nope", &ki) == -1);
-	CHECK(config_nkeys(c) == 20 + 3 * 6 + 19 + 5 + 1 + 22);
+	CHECK(config_nkeys(c) == 21 + 3 * 6 + 19 + 5 + 1 + 23);
 	CHECK(config_key_at(c, 0, &ki) == 0 && strcmp(ki.key, "name") == 0 && ki.is_text);
-	CHECK(config_key_at(c, 20, &ki) == 0 && strcmp(ki.key, "tyre.friction") == 0
+	CHECK(config_key_at(c, 21, &ki) == 0 && strcmp(ki.key, "tyre.friction") == 0
 	      && strcmp(ki.section, "tyre") == 0 && !ki.is_set);
-	CHECK(config_key_at(c, 20 + 5, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
-	CHECK(config_key_at(c, 20 + 5 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 29, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 28, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 27, &ki) == 0 && strcmp(ki.key, "excitation") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 24, &ki) == 0 && strcmp(ki.key, "estimator") == 0);
-	CHECK(config_key_at(c, config_nkeys(c) - 23, &ki) == 0
+	CHECK(config_key_at(c, 21 + 5, &ki) == 0 && strcmp(ki.key, "payload.rack.mass") == 0);
+	CHECK(config_key_at(c, 21 + 5 + 18, &ki) == 0 && strcmp(ki.key, "speed") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 30, &ki) == 0 && strcmp(ki.key, "steer_limit") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 29, &ki) == 0 && strcmp(ki.key, "propagation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 28, &ki) == 0 && strcmp(ki.key, "excitation") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 25, &ki) == 0 && strcmp(ki.key, "estimator") == 0);
+	CHECK(config_key_at(c, config_nkeys(c) - 24, &ki) == 0
 	      && strcmp(ki.key, "measured.ay_kind") == 0 && strcmp(ki.section, "measured") == 0
 	      && ki.choices == zmp_ay_kind_words && !ki.is_set);
 	/* the list follows steer_amplitude, whose bound each of its numbers has */
-	CHECK(config_key_at(c, 20 + 5 + 18 + 2, &ki) == 0 && strcmp(ki.key, "amplitudes") == 0
+	CHECK(config_key_at(c, 21 + 5 + 18 + 2, &ki) == 0 && strcmp(ki.key, "amplitudes") == 0
 	      && ki.is_list && !ki.is_text && !ki.is_set && strcmp(ki.unit, "deg") == 0);
 	/* the manoeuvres last (doc/config.md §8) */
-	CHECK(config_key_at(c, config_nkeys(c) - 22, &ki) == 0
+	CHECK(config_key_at(c, config_nkeys(c) - 23, &ki) == 0
 	      && strcmp(ki.key, "manoeuvre.sis.speed") == 0 && strcmp(ki.section, "manoeuvre") == 0);
 	CHECK(config_key_at(c, config_nkeys(c) - 2, &ki) == 0
 	      && strcmp(ki.key, "manoeuvre.step.hold") == 0 && strcmp(ki.unit, "s") == 0);

@@ -475,7 +475,7 @@ test_fmvss126_series(void)
 	example_vehicle(&v, &t);
 	CHECK(vehicle_derive(&v, &d, &err) == 0);
 	zmp_manoeuvre_defaults(&mp);
-	CHECK(manoeuvre_fmvss126(&v, &t, &mp, NULL, &f, &err) == 0);
+	CHECK(manoeuvre_fmvss126(&v, &t, &mp, NULL, &f, NULL, &err) == 0);
 	L = d.a + d.b;
 	K = d.m / L * (d.b / d.Cf - d.a / d.Cr);
 	U = 50 * 0.44704;
@@ -497,7 +497,7 @@ test_fmvss126_series(void)
 	CHECK(f.pass == (stab && resp));
 	/* over 3500 kg the limit is 1.52 m */
 	v.gvwr = 4000;
-	CHECK(manoeuvre_fmvss126(&v, &t, &mp, NULL, &f, &err) == 0);
+	CHECK(manoeuvre_fmvss126(&v, &t, &mp, NULL, &f, NULL, &err) == 0);
 	CHECK(f.limit_m == 1.52 && f.gvwr_kg == 4000);
 }
 

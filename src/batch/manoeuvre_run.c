@@ -39,7 +39,7 @@ run_job(void *arg)
 		j->rc = manoeuvre_tipup(config_vehicle(j->c), config_test(j->c), &mp, NULL, j->tip,
 		                        &j->err);
 	if (j->rc == 0 && j->o->fmvss126)
-		j->rc = manoeuvre_fmvss126(config_vehicle(j->c), config_test(j->c), &mp, NULL, j->fm,
+		j->rc = manoeuvre_fmvss126(config_vehicle(j->c), config_test(j->c), &mp, NULL, j->fm, NULL,
 		                           &j->err);
 	if (j->rc != 0)
 		zmp_err_prefix(&j->err, "%s", config_path(j->c));

@@ -31,7 +31,7 @@
 
 #include "core/config.h"
 
-enum { NVKEYS = 21, NPKEYS = 6, NTKEYS = 19, NYKEYS = 5, NLKEYS = 1, NMKEYS = 22 };
+enum { NVKEYS = 21, NPKEYS = 6, NTKEYS = 19, NYKEYS = 5, NLKEYS = 1, NMKEYS = 23 };
 
 /* KT_CHOICE: one word of the entry's CHOICES, kept as its index (the field
  * is an enum whose values are those indexes: spacing, propagation).

@@ -98,6 +98,8 @@ const keydef cfg_mkeys[NMKEYS] = {
 	MSCALE("sine-dwell.scale", sine_dwell.scale),
 	MTIME("sine-dwell.dwell", sine_dwell.dwell, BD_RANGE),
 	MTIME("sine-dwell.after", sine_dwell.after, BD_RANGE),
+	/* FMVSS 126's entry speed (80 km/h, 50 mph in NHTSA's procedure) */
+	MKEY("sine-dwell.speed", ZMP_Q_SPEED, 1.0, sine_dwell.speed, BD_POSITIVE, 0, 0),
 	MRATE("step.rate", step.rate),
 	MKEY("step.amplitude", ZMP_Q_ANGLE, ZMP_DEG, step.amplitude, BD_ANGLE_OPEN, 0,
 	     90 * ZMP_DEG),

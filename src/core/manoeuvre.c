@@ -407,6 +407,8 @@ manoeuvre_run(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
 		A = mp->step.amplitude_set ? mp->step.amplitude : t->steer_amplitude;
 	}
 	U = o && o->speed > 0 ? o->speed : t->speed;
+	if (kind == ZMP_MAN_SINE_DWELL && !(o && o->speed > 0))
+		U = mp->sine_dwell.speed;   /* FMVSS 126's entry speed, its own key */
 	if (man_model(v, t, U, &m, &b, err) != 0)
 		return -1;
 	man_build_plan(kind, mp, v->steering_ratio, A, t->steer_limit, &pl);
@@ -441,13 +443,16 @@ man_fmvss126_limit(const zmp_vehicle *v, double m, double *gvwr)
 
 int
 manoeuvre_fmvss126(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
-                   const atomic_int *cancel, zmp_fmvss126 *out, zmp_err *err)
+                   const atomic_int *cancel, zmp_fmvss126 *out, zmp_manoeuvre_result *last,
+                   zmp_err *err)
 {
 	char why[512] = "";
 	double d03, amp[ZMP_FMVSS126_MAX_RUNS];
 	int i, n;
 
 	memset(out, 0, sizeof *out);
+	if (last != NULL)
+		memset(last, 0, sizeof *last);
 	if (find_delta_03g(v, t, mp, cancel, &d03, why, sizeof why, err) != 0)
 		return zmp_err_prefix(err, "--fmvss126");
 	if (!(d03 > 0))
@@ -466,7 +471,7 @@ manoeuvre_fmvss126(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres
 		int rc;
 
 		memset(&r, 0, sizeof r);
-		if (man_model(v, t, t->speed, &m, &b, err) != 0)
+		if (man_model(v, t, mp->sine_dwell.speed, &m, &b, err) != 0)
 			return zmp_err_prefix(err, "--fmvss126");
 		out->limit_m = man_fmvss126_limit(v, m.d.m, &out->gvwr_kg);
 		man_build_plan(ZMP_MAN_SINE_DWELL, mp, v->steering_ratio, A, t->steer_limit, &pl);
@@ -474,7 +479,16 @@ manoeuvre_fmvss126(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres
 			return zmp_err_prefix(err, "--fmvss126: sine-dwell at %.4g deg handwheel", amp[i]);
 		rc = man_fmvss126_run(&r, mp, v->steering_ratio, A, out->a_deg, out->limit_m,
 		                      m.d.ms / m.d.m * m.d.hs, run);
-		manoeuvre_result_free(&r);
+		if (rc == 0 && last != NULL && i == n - 1) {
+			r.kind = ZMP_MAN_SINE_DWELL;
+			r.delta_03g = d03;
+			r.amplitude = A;
+			r.fmvss126 = *run;
+			r.fmvss126_a_deg = out->a_deg;
+			*last = r;   /* the arrays go with it */
+		} else {
+			manoeuvre_result_free(&r);
+		}
 		if (rc != 0)
 			return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 		out->nruns = i + 1;

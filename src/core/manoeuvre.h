@@ -138,10 +138,13 @@ int manoeuvre_tipup(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvre
 
 /* FMVSS 126's series (doc/physics.md §18.4): A from sis (delta_03g times
  * steering_ratio), then sine-dwell at each of the series' handwheel
- * amplitudes, no histories kept; GVWR ([vehicle] gvwr, else the folded
- * mass) picks the displacement limit. */
+ * amplitudes; GVWR ([vehicle] gvwr, else the folded mass) picks the
+ * displacement limit.  LAST (may be NULL) receives the final run with its
+ * history (the caller frees it with manoeuvre_result_free); no other
+ * history is kept. */
 int manoeuvre_fmvss126(const zmp_vehicle *v, const zmp_test *t, const zmp_manoeuvres *mp,
-                       const atomic_int *cancel, zmp_fmvss126 *out, zmp_err *err);
+                       const atomic_int *cancel, zmp_fmvss126 *out,
+                       zmp_manoeuvre_result *last, zmp_err *err);
 
 /* 0.3 g's road-wheel angle over a linear model's steady lateral gain at
  * speed U: delta_03g for "yawroll" (rad above the trim); -1 with ERR if the

@@ -97,6 +97,7 @@ zmp_manoeuvre_defaults(zmp_manoeuvres *m)
 	m->sine_dwell.scale = 1.5;
 	m->sine_dwell.dwell = 0.5;
 	m->sine_dwell.after = 3;
+	m->sine_dwell.speed = 50 * 0.44704;
 	m->step.rate = 500 * ZMP_DEG;
 	m->step.amplitude = 1 * ZMP_DEG;
 	m->step.hold = 4;

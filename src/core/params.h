@@ -145,7 +145,7 @@ typedef struct zmp_manoeuvres {
 		double rate, scale, roll_rate, dwell, hold, return_time, max_dwell;
 		int dwell_set;       /* a fixed dwell instead of the roll-rate trigger */
 	} fishhook;
-	struct { double frequency, scale, dwell, after; } sine_dwell;
+	struct { double frequency, scale, dwell, after, speed; } sine_dwell;
 	struct {
 		double rate, amplitude, hold;   /* amplitude: road wheel, rad */
 		int amplitude_set;   /* else [test] steer_amplitude */
