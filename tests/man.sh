@@ -38,7 +38,7 @@ done
 # groff's escapes such as \- do not hide it)
 run "$ZMPTUI" --help
 check "--help exits 0" [ "$rc" -eq 0 ]
-opts=$(grep -o -- '--[a-z][a-z-]*' "$T/out" | sort -u)
+opts=$(grep -o -- '--[a-z][a-z0-9-]*' "$T/out" | sort -u)
 [ -n "$opts" ] || fail "--help lists no long options"
 for o in $opts; do
 	if grep -q -e "$o\\b" "$T/z1.txt"; then

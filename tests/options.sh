@@ -11,11 +11,11 @@
 MAIN=$top_srcdir/src/main.c
 
 # The option table: "NAME ARG VAL" per entry (ARG: 1 = required_argument).
-sed -n 's/^[[:space:]]*{ "\([a-z-]*\)", \([a-z_]*\), NULL, \([^ ]*\) },.*/\1 \2 \3/p' "$MAIN" |
+sed -n 's/^[[:space:]]*{ "\([a-z0-9-]*\)", \([a-z_]*\), NULL, \([^ ]*\) },.*/\1 \2 \3/p' "$MAIN" |
 	sed 's/ required_argument / 1 /; s/ no_argument / 0 /' >"$T/table"
 n=$(wc -l <"$T/table")
 check "src/main.c: the option table reads ($n entries)" test "$n" -ge 15
-if grep -v -E '^[a-z-]+ [01] ' "$T/table" >"$T/odd"; then
+if grep -v -E '^[a-z0-9-]+ [01] ' "$T/table" >"$T/odd"; then
 	fail "src/main.c: option entries not understood" "$(cat "$T/odd")"
 fi
 # getopt's short options, e.g. ":l:bs:f:o:j:h"
@@ -80,7 +80,7 @@ for c in $(printf '%s' "$short" | tr -d ':' | sed 's/./& /g'); do
 done
 
 # nothing in --help that the table lacks (a removed option, a typo)
-for o in $(grep -o -E -- '--[a-z][a-z-]*' "$T/help" | sort -u); do
+for o in $(grep -o -E -- '--[a-z][a-z0-9-]*' "$T/help" | sort -u); do
 	if grep -q "^${o#--} " "$T/table"; then pass; else
 		fail "--help mentions $o, which src/main.c does not parse"
 	fi
@@ -92,7 +92,7 @@ for o in $(grep -o -E -- '(^|[ [])-[A-Za-z0-9]( |,)' "$T/help" | tr -d ' [,' | s
 	fi
 done
 # each option line once
-dups=$(grep -o -E -- '^  (-[A-Za-z0-9], )?--[a-z-]+|^      --[a-z-]+' "$T/help" |
+dups=$(grep -o -E -- '^  (-[A-Za-z0-9], )?--[a-z0-9-]+|^      --[a-z0-9-]+' "$T/help" |
 	sed 's/.*--/--/' | sort | uniq -d)
 check "--help lists each option once (twice: $dups)" test -z "$dups"
 
@@ -122,7 +122,7 @@ fi
 run "$ZMPTUI" --list-keys --load "$EXAMPLES/gmc2500-loaded.cfg"
 check "--list-keys --load loaded: exit 0" test "$rc" -eq 0
 cp "$T/out" "$T/keys-loaded"
-check "--list-keys --load loaded: 20 + 6 + 5 + 19 + 1 + 22 keys" test "$(wc -l <"$T/keys-loaded")" -eq 73
+check "--list-keys --load loaded: 21 + 6 + 5 + 19 + 1 + 23 keys" test "$(wc -l <"$T/keys-loaded")" -eq 75
 check "--list-keys: one key a line, no blanks" test "$(grep -c -v -E '^[a-z_.A-Za-z0-9-]+$' "$T/keys-loaded")" -eq 0
 dups=$(sort "$T/keys-loaded" | uniq -d)
 check "--list-keys: no key twice ($dups)" test -z "$dups"
@@ -157,8 +157,8 @@ done <"$T/keys-loaded"
 
 run "$ZMPTUI" --list-keys
 check "--list-keys without --load: exit 0" test "$rc" -eq 0
-check "--list-keys without --load: 20 + 5 + 19 + 1 + 22 keys, no payload" \
-	test "$(wc -l <"$T/out")" -eq 67 -a "$(grep -c '^payload\.' "$T/out")" -eq 0
+check "--list-keys without --load: 21 + 5 + 19 + 1 + 23 keys, no payload" \
+	test "$(wc -l <"$T/out")" -eq 69 -a "$(grep -c '^payload\.' "$T/out")" -eq 0
 grep -v '^payload\.' "$T/keys-loaded" >"$T/keys-common"
 check "--list-keys without --load: the same keys in the same order" cmp -s "$T/out" "$T/keys-common"
 # a bundled example by its bare name, from another folder

@@ -86,7 +86,7 @@ for k in range(6):
     r = dict(zip(hdr, rows[k + 1]))
     good = r["case"] == str(k) and r["status"] == "ok" and \
         float(r["mass"]) == mass[k // 3] and float(r["speed"]) == speed[k % 3] and \
-        all(float(r[n]) == m[n] for n in names)
+        all((r[n] == "" and m[n] is None) or (r[n] != "" and float(r[n]) == m[n]) for n in names)
     print("ok" if good else "FAIL tsv row %d: %s" % (k, rows[k + 1]))
     c = J["cases"][k]
     good = c["case"] == k and c["status"] == "ok" and c["metrics"] == m and \
@@ -212,9 +212,11 @@ python3 - "$D" "$T/ex" >"$T/chk" 2>&1 <<'EOF'
 import json, sys
 d, ex = sys.argv[1:3]
 m = [json.load(open("%s/case-%06d/results.json" % (d, k)))["baseline"]["metrics"] for k in range(6)]
-mean = lambda ks, n: sum(m[k][n] for k in ks) / len(ks)
-eff = {"mass": lambda n: mean([3, 4, 5], n) - mean([0, 1, 2], n),
-       "speed": lambda n: mean([2, 5], n) - mean([0, 3], n)}
+# a null metric (critical_speed_m_s of an understeering truck) has no effect
+mean = lambda ks, n: None if any(m[k][n] is None for k in ks) else sum(m[k][n] for k in ks) / len(ks)
+sub = lambda a, b: None if a is None or b is None else a - b
+eff = {"mass": lambda n: sub(mean([3, 4, 5], n), mean([0, 1, 2], n)),
+       "speed": lambda n: sub(mean([2, 5], n), mean([0, 3], n))}
 rows = [l.rstrip("\n").split("\t") for l in open(ex + "/effects.tsv")]
 hdr = rows[0]
 keys = [r[1] for r in rows[1:]]
@@ -223,7 +225,7 @@ print("ok" if keys == want else "FAIL ranking %s, want %s" % (keys, want))
 for r in rows[1:]:
     for n, v in zip(hdr[2:], r[2:]):
         w = eff[r[1]](n)
-        good = abs(float(v) - w) <= 1e-9 * (1 + abs(w))
+        good = (v == "" and w is None) or (w is not None and v != "" and abs(float(v) - w) <= 1e-9 * (1 + abs(w)))
         if not good:
             print("FAIL effect of %s on %s: %s, want %r" % (r[1], n, v, w))
 print("ok effects")

@@ -56,7 +56,8 @@ slurp(const char *path)
 }
 
 /* The baseline's metrics from a results JSON (our own writer's layout,
- * doc/output.md §2): 0, or -1 if one is missing or no number. */
+ * doc/output.md §2): 0, or -1 if one is missing or no number (null is
+ * NAN: a nullable metric, doc/output.md §5). */
 static int
 read_metrics(const char *json, double *m)
 {
@@ -75,6 +76,10 @@ read_metrics(const char *json, double *m)
 		if (v == NULL || v > end)
 			return -1;
 		v += strlen(key);
+		if (strncmp(v, "null", 4) == 0) {   /* a metric that does not exist there */
+			m[i] = NAN;
+			continue;
+		}
 		while (v[n] && strchr("0123456789+-.eE", v[n]) && n + 1 < sizeof num)
 			n++;
 		memcpy(num, v, n);
@@ -197,7 +202,11 @@ write_json(FILE *fp, const collected *c, const char *dir)
 			fputs(", \"metrics\": {", fp);
 			for (m = 0; m < ZMP_NMETRICS; m++) {
 				fputs(m ? ", " : "", fp);
-				report_json_pair(fp, report_metric_key(m), c->metrics[i * ZMP_NMETRICS + m]);
+				double x = c->metrics[i * ZMP_NMETRICS + m];
+				if (isfinite(x))
+					report_json_pair(fp, report_metric_key(m), x);
+				else   /* a nullable metric (doc/output.md §5) */
+					fprintf(fp, "\"%s\": null", report_metric_key(m));
 			}
 			fputc('}', fp);
 		} else if (c->error[i]) {
