@@ -99,13 +99,13 @@ check "Ctrl-C does not quit" alive ed
 wait_re ed 'mass +2553 kg' "Ctrl-C dropped the command line unapplied"
 
 # a word key: + steps through its words (propagation: exact <-> integrate),
-# and the sweep runs again by the other method.  G is the last key; the 22
+# and the sweep runs again by the other method.  G is the last key; the 23
 # manoeuvre keys (doc/config.md §8) come after [measured]'s one, which
 # follows [test]'s last, estimator; propagation is 4 above that.
 key ed G
 wait_re ed '^>manoeuvre\.~ofile\.file|^>manoeuvre\.profile\.file' "G selects the last key, manoeuvre.profile.file"
-key ed k k k k k k k k k k k k k k k k k k k k k k k k k k k
-wait_re ed '^>propagation +exact' "27 up from it: propagation"
+key ed k k k k k k k k k k k k k k k k k k k k k k k k k k k k
+wait_re ed '^>propagation +exact' "28 up from it: propagation"
 key ed +
 wait_re ed '^>propagation +\*? *integrate' "+ steps a word key to its next word"
 sweep_done ed "the integrator's sweep completes"
@@ -154,8 +154,8 @@ fi
 key va v
 wait_for va "[Variant]" "v shows the variant's parameters"
 wait_re va 'cg_height +0\.9 m' "the variant inherits the baseline's unsaved value"
-# G is the last key; 21 manoeuvre keys, [measured]'s 1, the 19 [test] keys and the payload's 6 above it
-key va G k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k
+# G is the last key; 23 manoeuvre keys, [measured]'s 1, the 19 [test] keys and the payload's 6 above it
+key va G k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k k
 wait_for va "[payload rack]" "the variant's payload is listed"
 wait_re va '^> +mass +784 kg' "with its values"
 key va v

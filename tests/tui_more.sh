@@ -61,7 +61,7 @@ key fc Enter
 wait_for fc "roll_stifness: unknown key (did you mean roll_stiffness?)" ":set names the key it nearly is"
 wait_re fc '^>corner[a-z_~]*rear ' "... and keeps the selection"
 # the list is longer than the panel: the header says where the selection is
-wait_re fc '[↑↓]+ [0-9]+/67' "a scroll indicator with the position"
+wait_re fc '[↑↓]+ [0-9]+/69' "a scroll indicator with the position"
 key fc q y
 wait_dead fc
 
