@@ -100,7 +100,7 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
-	src/tui/manjob.c src/tui/draw_manoeuvre.c \
+	src/tui/manjob.c src/tui/draw_manoeuvre.c src/tui/draw_fmvss.c \
 	src/tui/keys.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
 	src/tui/draw_study.c \
 	src/tui/ampjob.c src/tui/ampjob.h src/tui/draw_family.c \

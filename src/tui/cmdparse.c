@@ -19,7 +19,7 @@ static const char *const cmd_names[CMD_COUNT] = {
 	[CMD_HELP] = "help", [CMD_Q] = "q", [CMD_Q_FORCE] = "q!",
 	[CMD_QUIT] = "quit", [CMD_WQ] = "wq", [CMD_STUDY] = "study",
 	[CMD_MEASURED] = "measured",
-	[CMD_MANOEUVRE] = "manoeuvre",
+	[CMD_MANOEUVRE] = "manoeuvre", [CMD_FMVSS126] = "fmvss126",
 	[CMD_SENSITIVITY] = "sensitivity", [CMD_OPTIMISE] = "optimise", [CMD_FIT] = "fit",
 };
 

@@ -405,6 +405,13 @@ cmd_manoeuvre(tui *t, char *args)
 	return manjob_start(t, cmdparse_arg(args));
 }
 
+static tui_react
+cmd_fmvss126(tui *t, char *args)
+{
+	(void)args;
+	return manjob_fmvss126(t);
+}
+
 /* The design analyses (designjob.c): the batch options' words. */
 static tui_react
 cmd_sensitivity(tui *t, char *args)
@@ -466,6 +473,8 @@ static const struct cmd_entry {
 	                "edit or the next :study cancels a running one" },
 	[CMD_MEASURED] = { measured_cmd, "FILE | off", "a measured log's estimate on the plots" },
 	[CMD_MANOEUVRE] = { cmd_manoeuvre, "NAME", "the manoeuvre view (fishhook, ...)" },
+	[CMD_FMVSS126] = { cmd_fmvss126, "", "FMVSS 126's sine-with-dwell series: yaw rates, "
+	                   "ratios, displacement, pass/fail (no ESC in the model)" },
 	[CMD_SENSITIVITY] = { cmd_sensitivity, "[--simulated]", "tornado of the shown "
 	                      "vehicle: metrics' change for +1 % of each key" },
 	[CMD_OPTIMISE] = { cmd_optimise, "min:M --free K=LO..HI ...", "as --optimise; "

@@ -616,6 +616,8 @@ draw_screen(const tui *t)
 		draw_design_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->study_view && t->study)
 		draw_study_view(t, 1, ew + 1, mh, cols - ew - 1);
+	else if (t->man_view && manjob_kind(t) == MANJOB_FMVSS126)
+		draw_fmvss126_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->man_view)
 		draw_manoeuvre_view(t, 1, ew + 1, mh, cols - ew - 1);
 	else if (t->amp_view && t->ses.c[SES_BASE].have_res)

@@ -59,8 +59,12 @@ work_main(void *arg)
 
 	w->rc = 0;
 	for (int i = 0; i < w->n && w->rc == 0; i++) {
-		w->rc = manoeuvre_run(&w->v[i], &w->tst[i], &w->mp[i], (zmp_manoeuvre_kind)w->kind,
-		                      &o, &w->set->m[i], &w->err);
+		if (w->kind == MANJOB_FMVSS126)   /* the series, its final run kept */
+			w->rc = manoeuvre_fmvss126(&w->v[i], &w->tst[i], &w->mp[i], &w->cancel,
+			                           &w->set->fmvss126[i], &w->set->m[i], &w->err);
+		else
+			w->rc = manoeuvre_run(&w->v[i], &w->tst[i], &w->mp[i],
+			                      (zmp_manoeuvre_kind)w->kind, &o, &w->set->m[i], &w->err);
 		if (w->rc != 0)
 			zmp_err_prefix(&w->err, "%s", i == 0 ? "baseline" : "variant");
 	}
@@ -113,7 +117,8 @@ work_start(tui *t, tui_man *m, zmp_err *err)
 		w->n++;
 	}
 	w->set->nvehicles = w->n;
-	w->set->has_manoeuvre = 1;
+	w->set->has_manoeuvre = w->kind != MANJOB_FMVSS126;
+	w->set->has_fmvss126 = w->kind == MANJOB_FMVSS126;
 	w->wfd = t->selfpipe[1];
 	w->t0 = session_now();
 	atomic_init(&w->cancel, 0);
@@ -155,6 +160,22 @@ manjob_start(tui *t, const char *name)
 	t->study_view = 0;
 	tui_message(t, 0, "manoeuvre view: %s, recomputed after every edit; Esc returns "
 	            "to the plots", name);
+	return manjob_poll(t) | TR_REDRAW;
+}
+
+tui_react
+manjob_fmvss126(tui *t)
+{
+	tui_man *m = man_state(t);
+
+	if (m == NULL)
+		return tui_message(t, 1, "out of memory");
+	m->kind = MANJOB_FMVSS126;
+	t->man_view = 1;
+	t->trace_view = 0;
+	t->study_view = 0;
+	tui_message(t, 0, "FMVSS 126 view: the sine-with-dwell series, recomputed after every "
+	            "edit; Esc returns to the plots");
 	return manjob_poll(t) | TR_REDRAW;
 }
 
@@ -249,7 +270,9 @@ manjob_copy(const tui *t, zmp_manoeuvre_set **out)
 	const tui_man *m = t->man;
 
 	*out = NULL;
-	if (m == NULL || m->set == NULL || m->gen != t->ses.gen || m->set_kind != m->kind)
+	/* the series is not exported (its runs keep no histories but the last) */
+	if (m == NULL || m->set == NULL || m->gen != t->ses.gen || m->set_kind != m->kind ||
+	    m->kind == MANJOB_FMVSS126)
 		return 0;
 	*out = manoeuvre_set_copy(m->set);
 	return *out == NULL ? -1 : 0;

@@ -261,6 +261,12 @@ void manjob_fini(tui *t);
 const struct zmp_manoeuvre_set *manjob_result(const tui *t, const char **error, int *current,
                                              int *running, double *ms);
 int manjob_kind(const tui *t);
+/* ':fmvss126': the same view's job running FMVSS 126's series instead of
+ * one manoeuvre (manjob_kind() is then MANJOB_FMVSS126); draw_fmvss.c
+ * draws it. */
+#define MANJOB_FMVSS126 ZMP_MAN_N
+tui_react manjob_fmvss126(tui *t);
+void draw_fmvss126_view(const tui *t, int y0, int x0, int h, int w);
 /* A copy of the view's result for an export into *OUT (NULL when there is
  * none of the current parameters); -1: no memory. */
 int manjob_copy(const tui *t, struct zmp_manoeuvre_set **out);
