@@ -56,9 +56,10 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 23);   /* 20, and the three design commands */
+	CHECK(n == CMD_COUNT && n == 24);   /* 20, :fmvss126, the three design commands */
 	CHECK(cmdparse_lookup("measured") == CMD_MEASURED);
 	CHECK(cmdparse_lookup("manoeuvre") == CMD_MANOEUVRE);
+	CHECK(cmdparse_lookup("fmvss126") == CMD_FMVSS126);
 	CHECK(cmdparse_lookup("optimise") == CMD_OPTIMISE);
 	CHECK(cmdparse_lookup("study") == CMD_STUDY);
 	CHECK(strcmp(cmdparse_name(0), "set") == 0);
