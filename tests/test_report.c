@@ -143,6 +143,7 @@ unit_matches_key(const char *key, const char *unit)
 	size_t n = strlen(key);
 	static const struct { const char *suffix, *unit; } rule[] = {
 		{ "_db", "dB" }, { "_hz", "Hz" }, { "_deg", "deg" }, { "_m", "m" },
+		{ "_deg_per_g", "deg/g" }, { "_1_s", "1/s" }, { "_m_s", "m/s" }, { "_g", "g" },
 	};
 	size_t i;
 
@@ -191,7 +192,8 @@ test_columns(void)
 	}
 	CHECK_STR(report_metric_key(0), "dc_gain_db");
 	CHECK_STR(report_metric_key(9), "critical_freq_hz");
-	CHECK_STR(report_metric_key(ZMP_NMETRICS - 1), "critical_steer_lin_deg");
+	CHECK_STR(report_metric_key(13), "critical_steer_lin_deg");
+	CHECK_STR(report_metric_key(ZMP_NMETRICS - 1), "srt_load_g");
 	/* trace columns: names, arrays, labels and shown units */
 	memset(&tr, 0, sizeof tr);
 	tr.n = 1; tr.t = tt; tr.steer = st; tr.y_zmp = yz; tr.roll = ro; tr.a_y = ay;

@@ -216,7 +216,7 @@ thresholds(const zmp_model *m, const zmp_body *b, double gain, double steer_limi
 		dprev = d;
 		memcpy(xprev, x, sizeof xprev);
 	}
-	if (!zdone || !ldone)
+	if ((!zdone || !ldone) && !m->ops->linear)   /* linear tyres never slide */
 		*slides = amax / ZMP_G;
 }
 
