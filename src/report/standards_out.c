@@ -189,14 +189,3 @@ report_fmvss126_table(FILE *fp, char sep, const zmp_fmvss126 *b, const zmp_fmvss
 		fputc('\n', fp);
 	}
 }
-
-int
-report_standards_finite(const zmp_manoeuvre_result *m)
-{
-	const zmp_fmvss126_run *r = &m->fmvss126;
-
-	if (m->kind == ZMP_MAN_SINE_DWELL)
-		return isfinite(r->handwheel_amplitude_deg) && isfinite(r->t_bos_s) &&
-		       isfinite(r->t_cos_s);
-	return 1;
-}

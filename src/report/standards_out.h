@@ -33,8 +33,5 @@ void report_fmvss126_json(FILE *fp, const zmp_fmvss126 *f);
 /* The series as rows (one per run; a variant's runs beside the baseline's
  * with the prefix "variant_"). */
 void report_fmvss126_table(FILE *fp, char sep, const zmp_fmvss126 *b, const zmp_fmvss126 *v);
-/* 1 if every number the series or the run's blocks would print that is
- * not allowed to be null is finite. */
-int report_standards_finite(const zmp_manoeuvre_result *m);
 
 #endif
