@@ -41,6 +41,8 @@ solve_n(const double *J, int stride, int n, const double *b, double *x)
 	return st == 0 ? 0 : -1;
 }
 
+#define NEWTON_MAX 30
+
 /* The steady turn at steer D above the trim: the state X with dx/dt = 0
  * (from X's value as the first guess: Newton on the model's rhs with a
  * finite-difference Jacobian), its kinematics in KIN.  Exact at once for
@@ -51,8 +53,11 @@ steady_turn(const zmp_model *m, double d, double *x, zmp_kin *kin)
 	double f[ZMP_MAX_STATE], f2[ZMP_MAX_STATE], J[ZMP_MAX_STATE * ZMP_MAX_STATE];
 	double dx[ZMP_MAX_STATE], xp[ZMP_MAX_STATE];
 	int n = m->n, it, i, j;
+	double prev = HUGE_VAL;
 
-	for (it = 0; it < 30; it++) {
+	/* Newton converges in a few steps where a steady turn exists; near a
+	 * fold it stalls or grows: give up there (the callers bisect) */
+	for (it = 0; it < NEWTON_MAX; it++) {
 		double nf = 0, ns = 0;
 		if (m->ops->rhs(m, x, m->delta_trim + d, f, NULL, NULL) != 0)
 			return -1;
@@ -76,8 +81,11 @@ steady_turn(const zmp_model *m, double d, double *x, zmp_kin *kin)
 		}
 		if (m->ops->linear || nf <= 1e-13 * fmax(ns, 1e-3))
 			break;
+		if (it >= 6 && nf > prev)
+			return -1;   /* growing: no turn here */
+		prev = nf;
 	}
-	if (it == 30)
+	if (it == NEWTON_MAX)
 		return -1;
 	if (m->ops->rhs(m, x, m->delta_trim + d, f, kin, NULL) != 0)
 		return -1;
@@ -114,7 +122,7 @@ bisect(const zmp_model *m, const zmp_body *b, const double *fz0, int which, int 
 	zmp_kin k;
 
 	memcpy(xl, x0, sizeof xl);
-	while (hi - lo > 1e-12 * fmax(1, hi)) {
+	while (hi - lo > (m->ops->linear ? 1e-12 : 1e-10) * fmax(1, hi)) {
 		double mid = 0.5 * (lo + hi);
 		memcpy(x, xl, sizeof x);
 		if (steady_turn(m, side * mid, x, &k) != 0)
@@ -260,10 +268,14 @@ standards_steady(const zmp_model *m, const zmp_body *b, double steer_limit, zmp_
 		out->characteristic_speed_m_s = sqrt(L / K);
 	else if (K * ZMP_G / ZMP_DEG < -1e-9)
 		out->critical_speed_m_s = sqrt(-L / K);
-	/* both directions (a bank makes them differ): the lower threshold */
+	/* both directions (a bank makes them differ): the lower threshold; on
+	 * a flat road the vehicle is symmetric and one side is both */
 	for (side = 0; side < 2; side++)
-		thresholds(m, b, ay, steer_limit, side ? -1 : 1, &s[side][0], &s[side][1],
-		           &s[side][2]);
+		if (side == 1 && m->phi_t == 0)
+			memcpy(s[1], s[0], sizeof s[1]);
+		else
+			thresholds(m, b, ay, steer_limit, side ? -1 : 1, &s[side][0], &s[side][1],
+			           &s[side][2]);
 	out->srt_g = fmin(s[0][0], s[1][0]);
 	out->srt_load_g = fmin(s[0][1], s[1][1]);
 	if (isnan(s[0][0]) || isnan(s[1][0]))
