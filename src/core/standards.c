@@ -55,6 +55,23 @@ steady_turn(const zmp_model *m, double d, double *x, zmp_kin *kin)
 	int n = m->n, it, i, j;
 	double prev = HUGE_VAL;
 
+	if (m->ops->linear) {
+		/* M dx/dt = A x + B delta + E exactly: one step of x -= A^-1 M f */
+		double r[ZMP_MAX_STATE];
+		if (m->ops->rhs(m, x, m->delta_trim + d, f, NULL, NULL) != 0)
+			return -1;
+		for (i = 0; i < n; i++) {
+			r[i] = 0;
+			for (j = 0; j < n; j++)
+				r[i] += m->M[i * ZMP_MAX_STATE + j] * f[j];
+		}
+		if (solve_n(m->A, ZMP_MAX_STATE, n, r, dx) != 0)
+			return -1;
+		for (i = 0; i < n; i++)
+			x[i] -= dx[i];
+		return m->ops->rhs(m, x, m->delta_trim + d, f, kin, NULL) == 0 ? 0 : -1;
+	}
+
 	/* Newton converges in a few steps where a steady turn exists; near a
 	 * fold it stalls or grows: give up there (the callers bisect) */
 	for (it = 0; it < NEWTON_MAX; it++) {
@@ -171,7 +188,9 @@ thresholds(const zmp_model *m, const zmp_body *b, double gain, double steer_limi
            double *srt, double *srt_load, double *slides)
 {
 	double fz0[ZMP_NWHEELS], x[ZMP_MAX_STATE], xprev[ZMP_MAX_STATE], d, dprev = 0;
-	double step = 0.01 * ZMP_G / fabs(gain), aprev = 0, amax = 0, ay0, gz, gl, a = 0, g;
+	/* a linear model's thresholds are smooth in the steer: coarser steps */
+	double step = (m->ops->linear ? 0.05 : 0.01) * ZMP_G / fabs(gain);
+	double aprev = 0, amax = 0, ay0, gz, gl, a = 0, g;
 	double limit = m->ops->linear ? 10 * ZMP_G / fabs(gain) : steer_limit;
 	zmp_kin k;
 	int zdone = 0, ldone = 0, last = 0;
