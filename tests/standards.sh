@@ -28,6 +28,14 @@ expect_exit 2 "$ZMPTUI" --batch --load "$U" --fmvss126 --check
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --set gvwr=-1 --fmvss126
 grep_err "gvwr" "a negative gvwr"
 
+# a series whose sis never reaches 0.3 g: exit 1, said, nothing on stdout
+expect_exit 1 "$ZMPTUI" --batch --load "$LMF" --set steer_limit=0.5 --fmvss126
+expect_quiet_failure "--fmvss126 without delta_03g"
+grep_err "--fmvss126: sine-dwell refused: sis: |a_Gy| never reaches 0.3 g below steer_limit 0.5 deg" \
+	"--fmvss126 without delta_03g"
+expect_exit 2 "$ZMPTUI" --batch --load "$U" --set manoeuvre.sine-dwell.speed=0 --fmvss126
+grep_err "manoeuvre.sine-dwell.speed: must be > 0" "the entry speed 0"
+
 # ---- TSV and CSV: one row a run ----------------------------------------------
 expect_exit 0 "$ZMPTUI" --batch --load "$U" --variant "$L" --fmvss126
 head -1 "$T/out" | tr '\t' '\n' >"$T/cols"
@@ -133,6 +141,18 @@ say(abs(f["handwheel_amplitude_deg"] - 1.5 * f["a_deg"]) < 1e-9 * f["a_deg"], "1
 say(f["pass_responsiveness"] is None, "responsiveness not judged below 5 A")
 say("no ESC" in f["note"], "the note")
 say(f["peak_yaw_rate_deg_s"] < 0, "the peak of the second lobe is negative (left first)")
+'
+# a hold shorter than the averaging window: no ISO 7401 numbers, all null
+expect_exit 0 "$ZMPTUI" --batch --load "$L" --manoeuvre step --set manoeuvre.step.hold=0.2 --format json
+pycheck "step: a short hold" "$T/out" '
+i = d["baseline"]["manoeuvre"]["iso7401"]
+say(i["valid"] is False and i["steady_window_s"] is None, "not valid, no window")
+say(all(v is None for k, v in i.items() if k.startswith(("yaw_rate", "lateral", "roll"))), "every number null")
+'
+# the entry speed is the sine-dwell key: at 80 km/h the run says so
+expect_exit 0 "$ZMPTUI" --batch --load "$U" --manoeuvre sine-dwell --set manoeuvre.sine-dwell.speed=80km/h --format json
+pycheck "sine-dwell: its own speed" "$T/out" '
+say(abs(d["baseline"]["manoeuvre"]["speed_mph"] - 80 / 1.609344) < 1e-9, "80 km/h")
 '
 expect_exit 0 "$ZMPTUI" --batch --load "$U" --manoeuvre fishhook --format json
 pycheck "fishhook: neither block" "$T/out" '

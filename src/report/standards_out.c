@@ -39,8 +39,11 @@ iso_json(FILE *fp, const zmp_iso7401 *o)
 	pair(fp, "handwheel_deg", o->steer_hw * DEG);
 	pair(fp, "t50_s", o->t50_s);
 	pair(fp, "ramp_end_s", o->ramp_end_s);
-	fprintf(fp, ", \"steady_window_s\": [%s, %s]", report_n(o->steady_from_s).s,
-	        report_n(o->steady_to_s).s);
+	if (o->valid)
+		fprintf(fp, ", \"steady_window_s\": [%s, %s]", report_n(o->steady_from_s).s,
+		        report_n(o->steady_to_s).s);
+	else
+		fputs(", \"steady_window_s\": null", fp);
 	for (c = 0; c < ZMP_ISO_N; c++) {
 		const report_iso_col *k = &report_iso_cols[c];
 		const zmp_iso_channel *ch = &o->ch[c];
