@@ -449,8 +449,10 @@ test_fmvss126_run(void)
 			mp.sine_dwell.scale = sc[k];
 			memset(&r, 0, sizeof r);
 			CHECK(manoeuvre_run(&v, &t, &mp, ZMP_MAN_SINE_DWELL, NULL, &r, &err) == 0);
-			if (model && k > 0 && r.spin_s >= 0)
+			if (model && k > 0 && r.spin_s >= 0) {
+				manoeuvre_result_free(&r);
 				continue;   /* spun before the check times: nothing to compare */
+			}
 			check_run_history(&r, &d, mp.sine_dwell.frequency, mp.sine_dwell.dwell,
 			                  v.steering_ratio);
 			manoeuvre_result_free(&r);
