@@ -21,6 +21,7 @@ src_core_libzmp_a_SOURCES = \
 	src/core/model.h src/core/model.c src/core/yawroll.c src/core/yawroll_mf.c \
 	src/core/analysis.h src/core/analysis.c \
 	src/core/zmp.c src/core/zmp.h \
+	src/core/standards.c src/core/standards.h src/core/manoeuvre_std.c \
 	src/core/fra.c src/core/fra.h src/core/fra_int.h src/core/fra_exact.c \
 	src/core/exact.c src/core/exact.h \
 	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c src/core/sweep_refine.c \
@@ -49,6 +50,7 @@ src_report_libreport_a_SOURCES = \
 	src/report/columns.c src/report/columns.h \
 	src/report/results_out.c src/report/results_out.h \
 	src/report/manoeuvre_out.c src/report/manoeuvre_out.h \
+	src/report/standards_out.c src/report/standards_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \
 	src/report/measured_out.c src/report/measured_out.h \
 	src/report/chirp_out.c src/report/chirp_out.h \
@@ -103,7 +105,7 @@ zmptui_designer_SOURCES = src/main.c \
 	src/tui/tui.c src/tui/tui.h src/tui/tui_int.h \
 	src/tui/draw.c src/tui/draw_int.h src/tui/draw_editor.c src/tui/draw_plots.c \
 	src/tui/draw_status.c src/tui/cmdline.c src/tui/commands.c src/tui/jobs.c \
-	src/tui/manjob.c src/tui/draw_manoeuvre.c src/tui/draw_tyre.c \
+	src/tui/manjob.c src/tui/draw_manoeuvre.c src/tui/draw_tyre.c src/tui/draw_fmvss.c \
 	src/tui/keys.c src/tui/views.c src/tui/term.c src/tui/studyjob.c src/tui/studyjob.h \
 	src/tui/draw_study.c \
 	src/tui/ampjob.c src/tui/ampjob.h src/tui/draw_family.c \
@@ -198,6 +200,9 @@ check_SCRIPTS = tests/mklog$(EXEEXT)
 tests_mklog_SOURCES = tests/mklog.c tests/testrng.h
 tests_mklog_LDADD = $(CORE_LIBS)
 check_PROGRAMS += tests/test_design
+check_PROGRAMS += tests/test_standards
+tests_test_standards_SOURCES = tests/test_standards.c $(TEST_CORE)
+tests_test_standards_LDADD = $(CORE_LIBS)
 tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
 
@@ -254,6 +259,7 @@ SH_TESTS += tests/hardening.sh tests/valgrind.sh
 SH_TESTS += tests/docs.sh tests/tyre.sh tests/tir.sh tests/tui_tyre.sh
 SH_TESTS += tests/no_outside_refs.sh tests/readme.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
+SH_TESTS += tests/profile_bounds.sh tests/standards.sh tests/tui_standards.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
 SH_TESTS += tests/measured.sh tests/tui_measured.sh
 SH_TESTS += tests/design.sh tests/tui_design.sh
@@ -297,6 +303,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c \
 	$(top_srcdir)/src/core/measured.c $(top_srcdir)/src/core/manoeuvre.c \
 	$(top_srcdir)/src/core/manoeuvre_sim.c $(top_srcdir)/src/core/manoeuvre_profile.c \
+	$(top_srcdir)/src/core/standards.c $(top_srcdir)/src/core/manoeuvre_std.c \
 	$(top_srcdir)/src/core/design.c $(top_srcdir)/src/core/sensitivity.c \
 	$(top_srcdir)/src/core/optimise.c $(top_srcdir)/src/core/fit.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)

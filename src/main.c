@@ -30,7 +30,7 @@ usage(FILE *fp)
 "              [--format tsv|csv|json] [--output FILE] [-j N] [--check]\n"
 "              [--trace FREQ] [--export DIR [--force]]\n"
 "              [--amplitudes DEG,DEG,...] [--critical] [--measured LOG.csv]\n"
-"              [--manoeuvre NAME] [--tip-up]\n"
+"              [--manoeuvre NAME] [--tip-up] [--fmvss126]\n"
 "       zmptui --batch --load FILE --tyre-curve [--fz N,N,...]\n"
 "              [--camber DEG,DEG,...] [--format tsv|csv|json] [--output FILE]\n"
 "       zmptui --batch --load FILE [--set KEY=VALUE]... [--format F] [-j N]\n"
@@ -87,6 +87,9 @@ usage(FILE *fp)
 "                         ZMP margin\n"
 "      --tip-up           the fishhook at 35, 40, 45, 47.5 and 50 mph: the\n"
 "                         lowest entry speed that lifts a wheel\n"
+"      --fmvss126         FMVSS 126's sine-with-dwell series from 1.5 A (A: the\n"
+"                         handwheel angle of 0.3 g in sis): yaw-rate ratios,\n"
+"                         lateral displacement, pass/fail (the model has no ESC)\n"
 "      --tyre-curve       print each axle's tyre force over slip (-20 to 20\n"
 "                         deg) in its .tir file's ISO-W axes instead of the\n"
 "                         sweep, at 0.5, 1, 1.5 x the static wheel load\n"
@@ -189,7 +192,7 @@ enum { OPT_AMPLITUDES = 320, OPT_CRITICAL };
 /* the measured-log option (doc/physics.md §15) */
 enum { OPT_MEASURED = 384 };
 /* the manoeuvre options (doc/physics.md §16) */
-enum { OPT_MANOEUVRE = 392, OPT_TIP_UP };
+enum { OPT_MANOEUVRE = 392, OPT_TIP_UP, OPT_FMVSS126 };
 /* the tyre-curve options (doc/output.md §10) */
 enum { OPT_TYRE_CURVE = 400, OPT_FZ, OPT_CAMBER };
 
@@ -215,6 +218,7 @@ static const struct option longopts[] = {
 	{ "measured", required_argument, NULL, OPT_MEASURED },
 	{ "manoeuvre", required_argument, NULL, OPT_MANOEUVRE },
 	{ "tip-up", no_argument, NULL, OPT_TIP_UP },
+	{ "fmvss126", no_argument, NULL, OPT_FMVSS126 },
 	{ "tyre-curve", no_argument, NULL, OPT_TYRE_CURVE },
 	{ "fz", required_argument, NULL, OPT_FZ },
 	{ "camber", required_argument, NULL, OPT_CAMBER },
@@ -336,6 +340,10 @@ take_option(cmdline *c, int opt, const char *arg, char **argv)
 
 	if (take_amplitude_option(c, opt, arg, &rc))
 		return rc;
+	if (opt == OPT_FMVSS126) {
+		bo->fmvss126 = 1;
+		return -1;
+	}
 	if (opt == OPT_MANOEUVRE || opt == OPT_TIP_UP)
 		return batch_manoeuvre_option(&c->bo, opt == OPT_TIP_UP ? NULL : arg);
 	if (opt == OPT_TYRE_CURVE) {
@@ -446,10 +454,16 @@ check_combinations(cmdline *c)
 		      "the designer: :measured FILE)\n", stderr);
 		return 2;
 	}
-	if ((bo->manoeuvre || bo->tip_up) && (!c->batch || bo->check || bo->trace ||
+	if (bo->fmvss126 && (bo->manoeuvre || bo->tip_up || bo->export_dir)) {
+		fputs("zmptui: --fmvss126 runs its own series of sine-dwell runs: not with "
+		      "--manoeuvre, --tip-up or --export\n", stderr);
+		return 2;
+	}
+	if ((bo->manoeuvre || bo->tip_up || bo->fmvss126) && (!c->batch || bo->check || bo->trace ||
 	                                      (bo->tip_up && bo->export_dir) ||
 	                                      bo->namplitudes || bo->critical || bo->measured)) {
-		fputs("zmptui: --manoeuvre and --tip-up go with --batch, not with --check, --trace, "
+		fputs("zmptui: --manoeuvre, --tip-up and --fmvss126 go with --batch, not with "
+		      "--check, --trace, "
 		      "--amplitudes, --critical or --measured (--export with --manoeuvre only)\n",
 		      stderr);
 		return 2;

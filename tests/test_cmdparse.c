@@ -56,12 +56,13 @@ test_names(void)
 	int n = 0;
 	while (cmdparse_name(n))
 		n++;
-	CHECK(n == CMD_COUNT && n == 25);   /* 20, the three design commands, :view, :tyre */
+	CHECK(n == CMD_COUNT && n == 26);   /* 20, :fmvss126, the three design commands, :view, :tyre */
 	CHECK(cmdparse_lookup("view") == CMD_VIEW);
 	CHECK(cmdparse_complete(":view ", 6) == COMP_VIEW);
 	CHECK(cmdparse_complete(":view family ", 13) == COMP_NONE);
 	CHECK(cmdparse_lookup("measured") == CMD_MEASURED);
 	CHECK(cmdparse_lookup("manoeuvre") == CMD_MANOEUVRE);
+	CHECK(cmdparse_lookup("fmvss126") == CMD_FMVSS126);
 	CHECK(cmdparse_lookup("optimise") == CMD_OPTIMISE);
 	CHECK(cmdparse_lookup("study") == CMD_STUDY);
 	CHECK(strcmp(cmdparse_name(0), "set") == 0);

@@ -41,6 +41,7 @@ typedef struct zmp_batch_options {
 	int nfz;
 	const double *camber;    /* --camber: its cambers (rad) */
 	int ncamber;
+	int fmvss126;            /* --fmvss126: the FMVSS 126 series */
 } zmp_batch_options;
 
 int batch_run(const zmp_batch_options *o);

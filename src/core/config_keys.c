@@ -61,6 +61,8 @@ const keydef cfg_vkeys[NVKEYS] = {
 	  offsetof(zmp_vehicle, static_camber_front), BD_ANGLE_ABS, 0, 15 * ZMP_DEG, NULL, NULL },
 	{ "static_camber_rear", ZMP_Q_ANGLE, KT_NUM, 0, ZMP_DEG,
 	  offsetof(zmp_vehicle, static_camber_rear), BD_ANGLE_ABS, 0, 15 * ZMP_DEG, NULL, NULL },
+	/* FMVSS 126's rating (doc/physics.md §19.4); 0 or not set: the folded mass */
+	VNUM("gvwr", ZMP_Q_MASS, 0, gvwr, BD_NONNEG),
 };
 
 #define YNUM(n, field, bd, lo, hi) \
@@ -117,6 +119,8 @@ const keydef cfg_mkeys[NMKEYS] = {
 	MSCALE("sine-dwell.scale", sine_dwell.scale),
 	MTIME("sine-dwell.dwell", sine_dwell.dwell, BD_RANGE),
 	MTIME("sine-dwell.after", sine_dwell.after, BD_RANGE),
+	/* FMVSS 126's entry speed (80 km/h, 50 mph in NHTSA's procedure) */
+	MKEY("sine-dwell.speed", ZMP_Q_SPEED, 1.0, sine_dwell.speed, BD_POSITIVE, 0, 0),
 	MRATE("step.rate", step.rate),
 	MKEY("step.amplitude", ZMP_Q_ANGLE, ZMP_DEG, step.amplitude, BD_ANGLE_OPEN, 0,
 	     90 * ZMP_DEG),

@@ -44,10 +44,12 @@ typedef struct man_plan {
 
 /* The plan of a steer profile (doc/physics.md §16.1): the CSV FILE read
  * with csvlog.h, a ramp between every two samples; RATIO turns a handwheel
- * column into road wheel.  0, or -1 with ERR (ZMP_EINPUT: the file's
- * FILE:LINE:COLUMN message). */
-int man_profile_plan(const char *file, double ratio, man_plan *pl, double *peak,
-                     zmp_err *err);
+ * column into road wheel; a road-wheel steer past LIMIT ([test]
+ * steer_limit), not finite, or a ramp whose slope is not finite is
+ * refused.  0, or -1 with ERR (ZMP_EINPUT: the file's FILE:LINE[:COLUMN]
+ * message). */
+int man_profile_plan(const char *file, double ratio, double limit, man_plan *pl,
+                     double *peak, zmp_err *err);
 void man_plan_free(man_plan *pl);
 
 void man_build_plan(zmp_manoeuvre_kind kind, const zmp_manoeuvres *mp, double ratio,
@@ -55,6 +57,22 @@ void man_build_plan(zmp_manoeuvre_kind kind, const zmp_manoeuvres *mp, double ra
 double man_seg_steer(const man_seg *s, double tau);
 int man_model(const zmp_vehicle *v, const zmp_test *t, double U, zmp_model *m, zmp_body *b,
               zmp_err *err);
+
+/* ISO 7401's block of the step R (amplitude A rad above the trim, reached
+ * at road-wheel RATE rad/s; RATIO: handwheel per road wheel) into O
+ * (doc/physics.md §19.3). */
+void man_iso7401(const zmp_manoeuvre_result *r, double A, double rate, double ratio,
+                 zmp_iso7401 *o);
+/* FMVSS 126's checks of the sine-dwell R of road-wheel amplitude A (rad)
+ * under MP (doc/physics.md §19.4): A_DEG the series' A (handwheel deg at
+ * 0.3 g; NAN: responsiveness not judged), LIMIT_M the displacement limit,
+ * C = (m_s/m) h_s (the CG's sway over the roll angle).  0, or -1 (no
+ * memory). */
+int man_fmvss126_run(const zmp_manoeuvre_result *r, const zmp_manoeuvres *mp, double ratio,
+                     double A, double a_deg, double limit_m, double c, zmp_fmvss126_run *o);
+/* The displacement limit of FMVSS 126 for V (its gvwr, else its folded
+ * mass M, kg), and the GVWR taken, in *GVWR. */
+double man_fmvss126_limit(const zmp_vehicle *v, double m, double *gvwr);
 
 /* Simulate PL from M's trim; OUT gets the events, the margin and, with
  * KEEP, the history at O's sample rate.  0, or -1 with ERR (a failed

@@ -69,6 +69,7 @@ typedef struct zmp_vehicle {
 	 * wheel's top outward). */
 	double camber_gain_front, camber_gain_rear;
 	double static_camber_front, static_camber_rear;
+	double gvwr;                       /* kg; 0: the folded mass (FMVSS 126) */
 	zmp_tyre tyre;
 	int npayloads;
 	zmp_payload payloads[ZMP_MAX_PAYLOADS];
@@ -160,7 +161,7 @@ typedef struct zmp_manoeuvres {
 		double rate, scale, roll_rate, dwell, hold, return_time, max_dwell;
 		int dwell_set;       /* a fixed dwell instead of the roll-rate trigger */
 	} fishhook;
-	struct { double frequency, scale, dwell, after; } sine_dwell;
+	struct { double frequency, scale, dwell, after, speed; } sine_dwell;
 	struct {
 		double rate, amplitude, hold;   /* amplitude: road wheel, rad */
 		int amplitude_set;   /* else [test] steer_amplitude */

@@ -14,7 +14,10 @@ const char *const zmp_metric_names[ZMP_NMETRICS] = {
 	"critical_steer_deg", "critical_freq_hz", "cop_dc_gain_db", "cop_peak_gain_db",
 	"points_left_out", "critical_steer_lin_deg",
 	"peak_gain_refined_db", "peak_freq_refined_hz",
-	"notch_gain_refined_db", "notch_freq_refined_hz"
+	"notch_gain_refined_db", "notch_freq_refined_hz",
+	"understeer_gradient_deg_per_g", "roll_gradient_deg_per_g",
+	"sideslip_gradient_deg_per_g", "yaw_rate_gain_1_s", "characteristic_speed_m_s",
+	"critical_speed_m_s", "srt_g", "srt_load_g"
 };
 
 const char *const zmp_lift_by_words[3] = { "", "zmp", "load" };
@@ -56,7 +59,10 @@ zmp_metric_ptr(zmp_metrics *m, int i)
 		&m->cop_dc_gain_db, &m->cop_peak_gain_db, &m->points_left_out,
 		&m->critical_steer_lin_deg,
 		&m->peak_gain_refined_db, &m->peak_freq_refined_hz,
-		&m->notch_gain_refined_db, &m->notch_freq_refined_hz
+		&m->notch_gain_refined_db, &m->notch_freq_refined_hz,
+		&m->understeer_gradient_deg_per_g, &m->roll_gradient_deg_per_g,
+		&m->sideslip_gradient_deg_per_g, &m->yaw_rate_gain_1_s,
+		&m->characteristic_speed_m_s, &m->critical_speed_m_s, &m->srt_g, &m->srt_load_g
 	};
 	return i >= 0 && i < ZMP_NMETRICS ? p[i] : NULL;
 }

@@ -87,11 +87,17 @@ typedef struct zmp_metrics {
 	 * points are left out or no refinement was made (chirp, mid-sweep). */
 	double peak_gain_refined_db, peak_freq_refined_hz;
 	double notch_gain_refined_db, notch_freq_refined_hz;
+	/* ISO 4138's steady-state quantities and the static rollover
+	 * threshold (core/standards.h, doc/physics.md §19.1-§18.2) */
+	double understeer_gradient_deg_per_g, roll_gradient_deg_per_g;
+	double sideslip_gradient_deg_per_g, yaw_rate_gain_1_s;
+	double characteristic_speed_m_s, critical_speed_m_s;   /* one is NAN */
+	double srt_g, srt_load_g;                              /* NAN: slides first */
 } zmp_metrics;
 
 /* Metric keys in output order, with accessors, so every writer lists the
  * same keys in the same order. */
-#define ZMP_NMETRICS 18
+#define ZMP_NMETRICS 26
 extern const char *const zmp_metric_names[ZMP_NMETRICS];
 double *zmp_metric_ptr(zmp_metrics *m, int i);
 double zmp_metric_get(const zmp_metrics *m, int i);
@@ -128,6 +134,7 @@ typedef struct zmp_vehicle_result {
 	int has_critical;          /* points carry the critical steer */
 	int nrefined;              /* refinements made, oldest first */
 	zmp_refined refined[ZMP_MAX_REFINED];
+	double slides_g;           /* srt_g is NAN: the tyres saturate at this a_Gy (g) */
 	char error[1024];          /* first failure, "" if none */
 } zmp_vehicle_result;
 

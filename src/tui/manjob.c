@@ -57,8 +57,12 @@ work_main(job *j, void *arg)
 
 	w->rc = 0;
 	for (int i = 0; i < w->n && w->rc == 0; i++) {
-		w->rc = manoeuvre_run(&w->v[i], &w->tst[i], &w->mp[i], (zmp_manoeuvre_kind)w->kind,
-		                      &o, &w->set->m[i], &w->err);
+		if (w->kind == MANJOB_FMVSS126)   /* the series, its final run kept */
+			w->rc = manoeuvre_fmvss126(&w->v[i], &w->tst[i], &w->mp[i], &w->cancel,
+			                           &w->set->fmvss126[i], &w->set->m[i], &w->err);
+		else
+			w->rc = manoeuvre_run(&w->v[i], &w->tst[i], &w->mp[i],
+			                      (zmp_manoeuvre_kind)w->kind, &o, &w->set->m[i], &w->err);
 		if (w->rc != 0)
 			zmp_err_prefix(&w->err, "%s", i == 0 ? "baseline" : "variant");
 	}
@@ -130,7 +134,8 @@ work_start(tui *t, tui_man *m, zmp_err *err)
 		w->n++;
 	}
 	w->set->nvehicles = w->n;
-	w->set->has_manoeuvre = 1;
+	w->set->has_manoeuvre = w->kind != MANJOB_FMVSS126;
+	w->set->has_fmvss126 = w->kind == MANJOB_FMVSS126;
 	w->t0 = session_now();
 	if (job_start(t->runner, &man_fns, w, t, &t->ses.gen, &m->job) != 0) {
 		int e = errno;
@@ -171,6 +176,20 @@ manjob_start(tui *t, const char *name)
 /* Start the run the view needs, if it has not got it; a run of older
  * parameters (or another manoeuvre) is cancelled and forgotten. */
 tui_react
+manjob_fmvss126(tui *t)
+{
+	tui_man *m = man_state(t);
+
+	if (m == NULL)
+		return tui_message(t, 1, "out of memory");
+	m->kind = MANJOB_FMVSS126;
+	tui_set_view(t, VIEW_FMVSS126);
+	tui_message(t, 0, "FMVSS 126 view: the sine-with-dwell series, recomputed after every "
+	            "edit; Esc returns to the plots");
+	return manjob_poll(t) | TR_REDRAW;
+}
+
+tui_react
 manjob_poll(tui *t)
 {
 	tui_man *m = t->man;
@@ -182,7 +201,7 @@ manjob_poll(tui *t)
 	if (m->job && (m->w->gen != t->ses.gen || m->w->kind != m->kind)) {
 		job_cancel(m->job);   /* dropped, and m->job cleared; its thread ends soon */
 	}
-	if (t->view != VIEW_MANOEUVRE || m->kind < 0 || m->job)
+	if ((t->view != VIEW_MANOEUVRE && t->view != VIEW_FMVSS126) || m->kind < 0 || m->job)
 		return r;
 	int stale = m->gen != t->ses.gen || m->set_kind != m->kind
 	            || (m->set == NULL && m->error[0] == '\0');
@@ -213,9 +232,16 @@ manjob_fini(tui *t)
 const char *
 manjob_ready(const tui *t)
 {
-	return t->man && t->man->kind >= 0 ? NULL
+	return t->man && t->man->kind >= 0 && t->man->kind != MANJOB_FMVSS126 ? NULL
 	       : "no manoeuvre chosen (:manoeuvre NAME: sis, j-turn, fishhook, sine-dwell, "
 	         "step, profile)";
+}
+
+const char *
+manjob_ready_fmvss126(const tui *t)
+{
+	return t->man && t->man->kind == MANJOB_FMVSS126 ? NULL
+	       : "no series run yet (:fmvss126 runs it)";
 }
 
 const zmp_manoeuvre_set *
@@ -242,7 +268,9 @@ manjob_copy(const tui *t, zmp_manoeuvre_set **out)
 	const tui_man *m = t->man;
 
 	*out = NULL;
-	if (m == NULL || m->set == NULL || m->gen != t->ses.gen || m->set_kind != m->kind)
+	/* the series is not exported (its runs keep no histories but the last) */
+	if (m == NULL || m->set == NULL || m->gen != t->ses.gen || m->set_kind != m->kind ||
+	    m->kind == MANJOB_FMVSS126)
 		return 0;
 	*out = manoeuvre_set_copy(m->set);
 	return *out == NULL ? -1 : 0;

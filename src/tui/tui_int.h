@@ -131,6 +131,8 @@ struct tui;
 	  "study view: j/k select a case, Enter opens it as the variant, Esc the plots") \
 	X(ANALYSIS, "design", 0, draw_design_view, designjob_key, designjob_ready, \
 	  "design view: j/k select, b/v the vehicle, Esc the plots") \
+	X(FMVSS126, "fmvss126", 0, draw_fmvss126_view, NULL, manjob_ready_fmvss126, \
+	  "FMVSS 126 view: the sine-with-dwell series, recomputed after every edit; Esc returns to the plots") \
 	X(TYRE, "tyre", 0, draw_tyre_view, NULL, NULL, \
 	  "tyre view: each axle's tyre at its static load; :tyre or Esc returns")
 
@@ -321,9 +323,16 @@ tui_react manjob_start(tui *t, const char *name);
 tui_react manjob_poll(tui *t);
 void manjob_fini(tui *t);
 const char *manjob_ready(const tui *t);     /* NULL, or why no manoeuvre view */
+const char *manjob_ready_fmvss126(const tui *t);   /* NULL, or why no FMVSS 126 view */
 const struct zmp_manoeuvre_set *manjob_result(const tui *t, const char **error, int *current,
                                              int *running, double *ms);
 int manjob_kind(const tui *t);
+/* ':fmvss126': the same job running FMVSS 126's series instead of one
+ * manoeuvre (manjob_kind() is then MANJOB_FMVSS126), shown by the view of
+ * its own (VIEW_FMVSS126) that draw_fmvss.c draws. */
+#define MANJOB_FMVSS126 ZMP_MAN_N
+tui_react manjob_fmvss126(tui *t);
+void draw_fmvss126_view(const tui *t, int y0, int x0, int h, int w);
 /* A copy of the view's result for an export into *OUT (NULL when there is
  * none of the current parameters); -1: no memory. */
 int manjob_copy(const tui *t, struct zmp_manoeuvre_set **out);
