@@ -58,7 +58,7 @@ work_main(job *j, void *arg)
 	w->rc = 0;
 	for (int i = 0; i < w->n && w->rc == 0; i++) {
 		if (w->kind == MANJOB_FMVSS126)   /* the series, its final run kept */
-			w->rc = manoeuvre_fmvss126(&w->v[i], &w->tst[i], &w->mp[i], &w->cancel,
+			w->rc = manoeuvre_fmvss126(&w->v[i], &w->tst[i], &w->mp[i], job_cancel_flag(j),
 			                           &w->set->fmvss126[i], &w->set->m[i], &w->err);
 		else
 			w->rc = manoeuvre_run(&w->v[i], &w->tst[i], &w->mp[i],
