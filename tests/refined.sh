@@ -111,7 +111,8 @@ say(ms["notch_freq_hz"] == pts[-1]["freq_hz"] and ms["notch_freq_refined_hz"] ==
     and ms["notch_gain_refined_db"] == pts[-1]["gain_db"], "a notch at the band's top is that point's")
 # 5. keys after the grid ones, in every block; the delta is variant - baseline
 keys = ["peak_gain_refined_db", "peak_freq_refined_hz", "notch_gain_refined_db", "notch_freq_refined_hz"]
-say(list(m)[-4:] == keys, "the refined keys come last in metrics: %s" % list(m)[-4:])
+at = list(m).index("critical_steer_lin_deg") + 1
+say(list(m)[at:at + 4] == keys, "the refined keys follow critical_steer_lin_deg in metrics: %s" % list(m)[at:at + 4])
 d = load("var.json")
 for k in keys:
     want = d["variant"]["metrics"][k] - d["baseline"]["metrics"][k]

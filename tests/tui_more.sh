@@ -228,8 +228,8 @@ key mi2 q y
 wait_dead mi2
 cp "$T/pristine.cfg" "$A"
 
-# ---- the help at 80 columns: generated, whole, and explains * and dim (84 rows hold it) ----
-start hl 80x84 C.UTF-8 --load "$A"
+# ---- the help at 80 columns: generated, whole, and explains * and dim (100 rows hold it) ----
+start hl 80x100 C.UTF-8 --load "$A"
 wait_for hl "baseline: gmc2500-unladen.cfg"
 key hl "?"
 wait_for hl "zmptui - keys" "? opens the help"

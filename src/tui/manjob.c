@@ -158,9 +158,10 @@ manjob_start(tui *t, const char *name)
 		if (m->kind < 0)
 			return tui_message(t, 1, "usage: :manoeuvre NAME (sis, j-turn, fishhook, "
 			                   "sine-dwell, step, profile)");
-		/* ':manoeuvre' alone: the view again, or back to the plots */
-		return tui_set_view(t, t->view == VIEW_MANOEUVRE ? VIEW_BODE : VIEW_MANOEUVRE)
-		       | manjob_poll(t);
+		/* ':manoeuvre' alone: the view again (the series' after
+		 * ':fmvss126'), or back to the plots */
+		tui_view_id mv = m->kind == MANJOB_FMVSS126 ? VIEW_FMVSS126 : VIEW_MANOEUVRE;
+		return tui_set_view(t, t->view == mv ? VIEW_BODE : mv) | manjob_poll(t);
 	}
 	k = manoeuvre_find(name);
 	if (k < 0)
