@@ -458,6 +458,66 @@ test_relative_edit(void)
 	session_fini(&s);
 }
 
+static char *
+slurp(const char *path)
+{
+	FILE *fp = fopen(path, "rb");
+	char *b = calloc(1, 1 << 16);
+	if (fp && b)
+		fread(b, 1, (1 << 16) - 1, fp);
+	if (fp)
+		fclose(fp);
+	return b;
+}
+
+/* A variant made in memory from the baseline's copy (the designer's
+ * optimum, fit or study case) is never written into the baseline's file:
+ * ':w' without FILE refuses it, the file keeps its bytes, and ':w FILE'
+ * writes it elsewhere.  Hand value: 70450 N*m/rad in the example file. */
+static void
+test_copy_not_saved_over_base(void)
+{
+	session s;
+	zmp_err e;
+	char other[400], *before, *after;
+
+	CHECK(session_init(&s, 1, &e) == 0);
+	CHECK(session_open(&s, base_path, NULL, &e) == 0);
+	before = slurp(base_path);
+	/* bound to the baseline's file, as config_dup leaves it */
+	zmp_config *c = config_dup(s.c[SES_BASE].cfg);
+	CHECK(c && config_set(c, "roll_stiffness", "90554.77", &e) == 0);
+	CHECK(session_load_config(&s, SES_VAR, c, "variant: the optimum", &e) == 0);
+	CHECK(session_save(&s, SES_VAR, NULL, 0, &e) < 0);
+	CHECK_STR_CONTAINS(e.msg, ":w FILE");
+	after = slurp(base_path);
+	CHECK(before && after && strcmp(before, after) == 0);
+	free(after);
+	/* detached, as the designer opens an optimum */
+	c = config_dup(s.c[SES_BASE].cfg);
+	CHECK(c && config_set(c, "roll_stiffness", "90554.77", &e) == 0);
+	CHECK(config_detach(c, "optimum of gmc2500-unladen.cfg", &e) == 0);
+	CHECK(!config_has_file(c) && config_has_file(s.c[SES_BASE].cfg));
+	CHECK(session_load_config(&s, SES_VAR, c, "variant: the optimum", &e) == 0);
+	CHECK(session_dirty(&s));
+	CHECK(session_save(&s, SES_VAR, NULL, 0, &e) < 0);
+	CHECK_STR_CONTAINS(e.msg, "optimum of gmc2500-unladen.cfg has no file of its own");
+	after = slurp(base_path);
+	CHECK(before && after && strcmp(before, after) == 0);
+	free(after);
+	snprintf(other, sizeof other, "%s/optimum.cfg", dir);
+	CHECK(session_save(&s, SES_VAR, other, 0, &e) == 0);
+	after = slurp(other);
+	CHECK(after && strstr(after, "roll_stiffness = 90554.77 N*m/rad") != NULL);
+	free(after);
+	after = slurp(base_path);
+	CHECK(before && after && strcmp(before, after) == 0);
+	CHECK(strcmp(text(&s, SES_BASE, "roll_stiffness"), "70450 N*m/rad") == 0);
+	free(after);
+	free(before);
+	session_fini(&s);
+}
+
 int
 main(void)
 {
@@ -470,6 +530,7 @@ main(void)
 	test_sweeps_and_edits();
 	test_no_variant();
 	test_relative_edit();
+	test_copy_not_saved_over_base();
 	teardown();
 	return check_done("test_session");
 }

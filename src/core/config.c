@@ -469,6 +469,28 @@ config_include_path(const zmp_config *c)
 }
 
 int
+config_has_file(const zmp_config *c)
+{
+	return c->real != NULL;
+}
+
+int
+config_detach(zmp_config *c, const char *name, zmp_err *err)
+{
+	char *p = cfg_strdup(name);
+
+	if (p == NULL)
+		return zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", name);
+	free(c->path);
+	c->path = p;
+	free(c->real);
+	c->real = NULL;
+	/* nothing on disk to compare with: config_changed_on_disk says 0 */
+	memset(&c->disk, 0, sizeof c->disk);
+	return 0;
+}
+
+int
 config_nkeys(const zmp_config *c)
 {
 	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS + NLKEYS + NMKEYS;

@@ -73,6 +73,15 @@ const zmp_vehicle *config_vehicle(const zmp_config *c);
 const zmp_test *config_test(const zmp_config *c);
 const char *config_path(const zmp_config *c);       /* as given to config_load */
 const char *config_include_path(const zmp_config *c); /* resolved, or NULL */
+/* 1 when C is bound to a file of its own (config_load), 0 when it came from
+ * memory (config_load_string) or was detached. */
+int config_has_file(const zmp_config *c);
+/* C forgets its own file, as if config_load_string had made it under NAME
+ * (messages, titles): its values, layout and include are kept, it no longer
+ * saves over the file it was read from (saving needs a PATH) and its edits
+ * count as unsaved.  For a copy that is no longer that file's (an optimum
+ * made from the baseline's copy).  0, or -1 with ERR (C unchanged). */
+int config_detach(zmp_config *c, const char *name, zmp_err *err);
 
 /* One editable key, for editors and listings. */
 typedef struct zmp_keyinfo {

@@ -341,6 +341,11 @@ config_payload_add(zmp_config *c, const char *name, const char *assignments,
 				zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
 				goto out;
 			}
+			/* A number without a unit is in the key's default unit; a new
+			 * line says so, as the file's other lines do (doc/config.md §5) */
+			if (cfg_pkeys[idx].type == KT_NUM && p->k[idx].unit[0] == '\0')
+				snprintf(p->k[idx].unit, sizeof p->k[idx].unit, "%s",
+				         cfg_display_unit(&cfg_pkeys[idx], &none));
 		}
 		(void)lastk;
 	}

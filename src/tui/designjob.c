@@ -12,6 +12,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -307,6 +308,46 @@ designjob_start(tui *t, int kind, char *args)
 	                   tui_vehicle_name(t, st->which));
 }
 
+/* A copy of the optimum (or the fit) in memory: a copy of the analysed
+ * config, detached from that config's file so that ':w' never writes it
+ * there (':w FILE' does), titled "optimum of FILE". NULL with E. */
+static zmp_config *
+optimum_copy(const tui_design *st, zmp_err *e)
+{
+	char name[600];
+	const char *p = config_path(st->cfg), *b = strrchr(p, '/');
+	zmp_config *c = config_dup(st->best);
+
+	if (c == NULL) {
+		zmp_err_set(e, ZMP_ESYSTEM, "out of memory");
+		return NULL;
+	}
+	snprintf(name, sizeof name, "%s of %.500s", st->kind == DJ_FIT ? "fit" : "optimum",
+	         b ? b + 1 : p);
+	/* the free keys to 6 significant digits, the precision that means
+	 * something (90554.8, not 90554.76905022634), in the unit they show */
+	int n = st->kind == DJ_FIT ? st->fit->nkeys : st->opt->nfree;
+	for (int i = 0; i < n; i++) {
+		const char *key = st->kind == DJ_FIT ? st->fit->keys[i] : st->opt->free[i].key;
+		char text[128], num[160], *end;
+		if (config_get_text(c, key, text, sizeof text) != 0)
+			continue;
+		double v = strtod(text, &end);
+		if (end == text || !isfinite(v))
+			continue;
+		snprintf(num, sizeof num, "%.6g%s", v, end);
+		if (config_set(c, key, num, e) != 0) {
+			config_free(c);
+			return NULL;
+		}
+	}
+	if (config_detach(c, name, e) != 0) {
+		config_free(c);
+		return NULL;
+	}
+	return c;
+}
+
 /* The optimum as the variant: from the variant file when one was written
  * (so :w saves there), else the config in memory. */
 static tui_react
@@ -324,11 +365,9 @@ open_optimum(tui *t)
 	if (st->kind == DJ_OPT && st->write_variant[0]) {
 		rc = session_load(&t->ses, SES_VAR, st->write_variant, &e);
 	} else {
-		zmp_config *c = config_dup(st->best);
+		zmp_config *c = optimum_copy(st, &e);
 		rc = c ? session_load_config(&t->ses, SES_VAR, c, st->kind == DJ_FIT
 		                             ? "variant: the fit" : "variant: the optimum", &e) : -1;
-		if (c == NULL)
-			zmp_err_set(&e, ZMP_ESYSTEM, "out of memory");
 	}
 	if (rc < 0)
 		return tui_message(t, 1, "%s", e.msg);
@@ -442,10 +481,11 @@ designjob_key(tui *t, int ch, int *known)
 	case '\n': case '\r': case KEY_ENTER:
 		if (st->ended && st->best && !st->opened) {
 			zmp_err e;
-			zmp_config *c = config_dup(st->best);
-			if (c == NULL || session_load_config(&t->ses, SES_VAR, c, "variant: the optimum",
-			                                     &e) < 0)
-				return tui_message(t, 1, "%s", c ? e.msg : "out of memory");
+			zmp_config *c = optimum_copy(st, &e);
+			if (c == NULL || session_load_config(&t->ses, SES_VAR, c, st->kind == DJ_FIT
+			                                     ? "variant: the fit"
+			                                     : "variant: the optimum", &e) < 0)
+				return tui_message(t, 1, "%s", e.msg);
 			st->opened = 1;
 			return tui_after_edit(t);
 		}

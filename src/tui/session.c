@@ -489,12 +489,32 @@ session_redo(session *s, char *what, size_t len)
 	return undo_redo(s, s->redo, &s->nredo, s->undo, &s->nundo, what, len);
 }
 
+/* A and B name one file (the same device and inode). */
+static int
+same_file(const char *a, const char *b)
+{
+	struct stat sa, sb;
+	return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev
+	       && sa.st_ino == sb.st_ino;
+}
+
 int
 session_save(session *s, int which, const char *path, int force, zmp_err *err)
 {
 	zmp_config *c = s->c[which].cfg;
 	if (c == NULL)
 		return ses_no_variant(err);
+	/* An optimum, a fit or a study case lives in memory: it has no file of
+	 * its own, and must never be written into the file it was copied from
+	 * or includes (doc/designer.md §4, "Saving"). */
+	if (path == NULL && !config_has_file(c))
+		return zmp_err_set(err, ZMP_EINPUT, "%s has no file of its own: :w FILE saves "
+		                   "it", config_path(c));
+	if (path == NULL && which == SES_VAR && s->c[SES_BASE].cfg
+	    && config_has_file(s->c[SES_BASE].cfg)
+	    && same_file(config_path(c), config_path(s->c[SES_BASE].cfg)))
+		return zmp_err_set(err, ZMP_EINPUT, "the variant is bound to the baseline's file "
+		                   "%s: not saved there; :w FILE saves it", config_path(c));
 	if ((force ? config_save_force(c, path, err) : config_save(c, path, err)) < 0)
 		return -1;
 	/* A saved own file makes its recovery copy stale. */

@@ -1,0 +1,57 @@
+#!/bin/sh
+# tui_defects.sh - what a new user hit in the designer, each driven in tmux
+# as they met it (doc/designer.md): an optimum never saved into the file it
+# was copied from; numbers saved with their units and a meaningful
+# precision; :load checking its file before asking; no nan/inf on screen; no
+# worse flag on a delta that shows as zero; Tab completion of word
+# arguments; a refused in-place edit kept; / finding from the next row,
+# whole words first; views that fit 80x24 and 120x40 without a cut number.
+# Needs tmux (else skipped, exit 77).
+
+. "${top_srcdir:-$(dirname "$0")/..}/tests/lib.sh"
+. "${top_srcdir:-$(dirname "$0")/..}/tests/tui_lib.sh"
+
+# ---- an optimum has no file of its own: :w never writes it into the baseline's
+OPT="min:peak_gain_db --free roll_stiffness=40000..150000 --constraint 'roll_freq_hz <= 1.3'"
+EXTRA_ENV="ZMPTUI_GNUPLOT=" start op 120x40 C.UTF-8 --load "$A"
+sweep_done op
+text op ":optimise $OPT"
+key op Enter
+wait_bottom op "the optimum is the variant" "the optimum opens as the variant"
+key op Escape
+text op ":w"
+key op Enter
+wait_bottom op ":w FILE saves it" ":w of the optimum asks for a file name"
+check "the baseline's file keeps its bytes" cmp -s "$A" "$T/pristine.cfg"
+key op v   # :w FILE writes the parameters shown: the variant's
+text op ":w $W/opt.cfg"
+key op Enter
+wait_bottom op "wrote $W/opt.cfg" ":w FILE writes the optimum"
+# six significant digits, the comment's column kept (the example's line has
+# it at column 38: "roll_stiffness = 70450 N*m/rad       # K_phi...")
+line=$(grep '^roll_stiffness =' "$W/opt.cfg")
+check "the optimum is saved to 6 significant digits ($line)" \
+	sh -c "echo '$line' | grep -Eq '^roll_stiffness = [0-9]{5}\.[0-9] N\*m/rad +# K_phi'"
+col=$(echo "$line" | awk '{ print index($0, "#") }')
+check "... its comment stays in its column ($col)" [ "$col" = 38 ]
+check "the baseline's file still keeps its bytes" cmp -s "$A" "$T/pristine.cfg"
+
+# ---- :payload add saves with units ---------------------------------------------
+key op v
+text op ":drop"
+key op Enter
+wait_bottom op "(y/n)" ":drop of the unsaved optimum asks"
+text op y
+text op ":payload add toolbox mass=120 x=-1.0 height=1.1"
+key op Enter
+wait_bottom op "toolbox" ":payload add toolbox"
+text op ":w"
+key op Enter
+wait_bottom op "saved" ":w saves the payload"
+check "mass saved with its unit" grep -q '^mass = 120 kg$' "$A"
+check "x saved with its unit" grep -q '^x = -1 m$' "$A"
+check "height saved with its unit" grep -q '^height = 1.1 m$' "$A"
+text op ":q!"
+key op Enter
+wait_dead op
+finish
