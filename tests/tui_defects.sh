@@ -54,4 +54,51 @@ check "height saved with its unit" grep -q '^height = 1.1 m$' "$A"
 text op ":q!"
 key op Enter
 wait_dead op
+
+# ---- an export with every plot renders every script it writes ------------------
+# A stand-in gnuplot: it lists png and svg, and writes STEM.FMT for each
+# "-e term='FMT' STEM.gp" it is given (what the exporter counts).
+cat >"$T/fakegp" <<'SH'
+#!/bin/sh
+if [ "$2" = "print GPVAL_TERMINALS" ]; then echo "png svg"; exit 0; fi
+while [ $# -gt 0 ]; do
+	case $1 in
+	-e) f=${2#term=\'}; f=${f%\'}; echo x >"${3%.gp}.$f"; shift 3 ;;
+	*) shift ;;
+	esac
+done
+SH
+chmod +x "$T/fakegp"
+EXTRA_ENV="ZMPTUI_GNUPLOT=$T/fakegp" start ex 120x40 C.UTF-8 --load "$A" --variant "$B"
+sweep_done ex
+text ex ":set points 12"
+key ex Enter
+sweep_done ex
+key ex a
+wait_for ex "(a: next view)" "the family is computed"
+key ex a
+wait_for ex "critical steer (deg to lift a wheel)" "the critical-steer view"
+wait_for ex "(a: next view)" "the critical steer is computed"
+text ex ":manoeuvre fishhook"
+key ex Enter
+wait_re ex "base +lift zmp" "the manoeuvre is run"
+text ex ":sensitivity"
+key ex Enter
+wait_bottom ex "keys in" "the tornado is computed"
+text ex ":export $W/all"
+key ex Enter
+wait_bottom ex "exported to" "the export with every plot"
+ngp=$(ls "$W/all" | grep -c '\.gp$')
+npng=$(ls "$W/all" | grep -c '\.png$')
+nsvg=$(ls "$W/all" | grep -c '\.svg$')
+check "the export writes 9 or more scripts ($ngp)" [ "$ngp" -ge 9 ]
+check "every script is rendered to PNG ($npng of $ngp)" [ "$npng" = "$ngp" ]
+check "... and to SVG ($nsvg of $ngp)" [ "$nsvg" = "$ngp" ]
+check "the tornado is among them" [ -s "$W/all/tornado.png" ]
+grab ex
+if grep -q "gnuplot" "$T/screen"; then fail "the export reports no gnuplot failure"; else pass; fi
+text ex ":q!"
+key ex Enter
+wait_dead ex
+
 finish

@@ -97,7 +97,7 @@ export_write(const export_options *o, const zmp_results *r, const zmp_trace *bas
              const zmp_trace *var_trace, export_report *rep, zmp_err *err)
 {
 	char path[PATH_MAX], parent[PATH_MAX];
-	const char *stems[16];   /* the plots written (write_files) */
+	const char *stems[EX_MAX_PLOTS];   /* the plots written (write_files) */
 	int nstems;
 	locale_t cloc, oldloc = (locale_t)0;
 	ex x;

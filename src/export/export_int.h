@@ -31,6 +31,11 @@
 #include "report/number.h"
 #include "report/results_out.h"
 
+/* The most gnuplot scripts one export writes (gain, phase, delta, cop,
+ * family, critical, trace, manoeuvre, tornado, history, fit: 11), with
+ * room; render.c renders every one of them. */
+#define EX_MAX_PLOTS 16
+
 /* One export in the making. */
 typedef struct ex {
 	char tmp[PATH_MAX + 16]; /* the temporary folder everything goes into */

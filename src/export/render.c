@@ -122,32 +122,36 @@ probe_formats(const export_options *o, ex *x, char *gp, size_t gplen, const char
 	return nf;
 }
 
-/* One gnuplot per script, all at once; each renders every format in turn
+/* One gnuplot per script, RENDER_AT_ONCE at a time (a wave is waited for
+ * before the next starts); each renders every format in turn
  * ("-e term='png' gain.gp -e term='svg' gain.gp ..."); their failures and
- * warnings go into REP. */
+ * warnings go into REP.  Every script written is rendered. */
+#define RENDER_AT_ONCE 8
+
 static void
-run_scripts(ex *x, const char *gp, const char *const *stems, int nstems, const char **fmts,
-            int nf, int timeout_ms, export_report *rep)
+run_wave(ex *x, const char *gp, const char *const *stems, int first, int nstems,
+         const char **fmts, int nf, int timeout_ms, export_report *rep)
 {
-	gp_child kids[8];
-	int kid_stem[8];
-	char args[8][16][32];
-	char *argv[8][16];
-	int i, k, nk = 0;
+	gp_child kids[RENDER_AT_ONCE];
+	int kid_stem[RENDER_AT_ONCE];
+	char args[RENDER_AT_ONCE][6][96];
+	char *argv[RENDER_AT_ONCE][1 + 3 * 3 + 1];
+	int i, j, k, nk = 0;
 	zmp_err e;
 
-	for (i = 0; i < nstems && i < 8; i++) {
+	for (j = 0; j < RENDER_AT_ONCE && first + j < nstems; j++) {
 		int a = 0;
-		argv[i][a++] = (char *)gp;
+		i = first + j;
+		argv[j][a++] = (char *)gp;
 		for (k = 0; k < nf; k++) {
-			snprintf(args[i][2 * k], sizeof args[i][0], "term='%s'", fmts[k]);
-			snprintf(args[i][2 * k + 1], sizeof args[i][0], "%s.gp", stems[i]);
-			argv[i][a++] = "-e";
-			argv[i][a++] = args[i][2 * k];
-			argv[i][a++] = args[i][2 * k + 1];
+			snprintf(args[j][2 * k], sizeof args[j][0], "term='%s'", fmts[k]);
+			snprintf(args[j][2 * k + 1], sizeof args[j][0], "%s.gp", stems[i]);
+			argv[j][a++] = "-e";
+			argv[j][a++] = args[j][2 * k];
+			argv[j][a++] = args[j][2 * k + 1];
 		}
-		argv[i][a] = NULL;
-		if (gp_spawn(&kids[nk], gp, argv[i], x->tmp, &e) != 0) {
+		argv[j][a] = NULL;
+		if (gp_spawn(&kids[nk], gp, argv[j], x->tmp, &e) != 0) {
 			rep->render_failed = 1;
 			ex_note_add(rep, "%s%s.gp: %s", rep->note[0] ? "\n" : "", stems[i], e.msg);
 			continue;
@@ -172,6 +176,14 @@ run_scripts(ex *x, const char *gp, const char *const *stems, int nstems, const c
 			note_output(rep, &kids[k]);
 		}
 	}
+}
+
+static void
+run_scripts(ex *x, const char *gp, const char *const *stems, int nstems, const char **fmts,
+            int nf, int timeout_ms, export_report *rep)
+{
+	for (int first = 0; first < nstems; first += RENDER_AT_ONCE)
+		run_wave(x, gp, stems, first, nstems, fmts, nf, timeout_ms, rep);
 }
 
 /* What is there is what was rendered: count the images, list the formats
