@@ -101,4 +101,45 @@ text ex ":q!"
 key ex Enter
 wait_dead ex
 
+# ---- a delta that shows as zero is no worsening; no nan on screen ---------------
+# 6439 against 6440 N*m*s/rad: the roll damping ratio falls by about 0.016 %
+# (0.41 * 1.6e-4 = 7e-5), the peak rises as little: every delta is 0 at the
+# shown precision, so none is marked worse.
+printf 'include = gmc2500-unladen.cfg\n[vehicle]\nroll_damping = 6439 N*m*s/rad\n' >"$W/damp.cfg"
+start dz 120x40 C.UTF-8 --load "$A" --variant "$W/damp.cfg"
+sweep_done dz
+wait_re dz "roll zeta +0\.[0-9]{3} +0\.[0-9]{3} +[-+]0\.000" "the zeta delta shows as zero at 3 decimals"
+grab dz
+if sed -n '/ base  *var  *delta/,/SSF/p' "$T/screen" | grep -q '!'; then
+	fail "no delta that shows as zero is marked worse:"
+	sed -n '/ base  *var  *delta/,/SSF/p' "$T/screen" | sed 's/^/        |/'
+else
+	pass
+fi
+
+# ---- :load checks the file before asking about unsaved edits ----------------------
+text dz ":set mass 2600"
+key dz Enter
+wait_bottom dz "mass = 2600 kg" "an unsaved edit"
+text dz ":load $W/none.cfg"
+key dz Enter
+wait_bottom dz "none.cfg" ":load of a missing file says so"
+grab dz
+if tail -2 "$T/screen" | grep -q "(y/n)"; then fail ":load of a missing file does not ask"; else pass; fi
+printf '[vehicle]\nmass = heavy\n' >"$W/bad.cfg"
+text dz ":load $W/bad.cfg"
+key dz Enter
+wait_bottom dz "bad.cfg:2" ":load of a bad file names its line"
+grab dz
+if tail -2 "$T/screen" | grep -q "(y/n)"; then fail ":load of a bad file does not ask"; else pass; fi
+text dz ":load $B"
+key dz Enter
+wait_bottom dz "Drop them and load gmc2500-loaded.cfg? (y/n)" ":load of a good file asks"
+text dz n
+wait_bottom dz "not loaded (your edits are kept)" "n keeps the edits"
+wait_for dz "2600 kg" "the edit is still there"
+text dz ":q!"
+key dz Enter
+wait_dead dz
+
 finish

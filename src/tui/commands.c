@@ -137,6 +137,17 @@ load_request(tui *t, int which, const char *path, const char *verb)
 		free(lr);
 		return r;
 	}
+	/* Ask only when the load can succeed: a FILE that is not there or does
+	 * not parse is refused now, and the edits were never in question. */
+	if (path[0] != '\0') {
+		zmp_err e;
+		zmp_config *probe = config_load(path, &e);
+		if (probe == NULL) {
+			free(lr);
+			return tui_message(t, 1, "%s (nothing loaded; your edits are kept)", e.msg);
+		}
+		config_free(probe);
+	}
 	char q[1024];
 	const zmp_config *c = t->ses.c[which].cfg;
 	if (path[0] == '\0')

@@ -68,18 +68,41 @@ typedef struct info_line {
 	int worse;        /* a delta that worsens rollover: bold and '!' */
 } info_line;
 
-/* A metric beside the other vehicle's and their difference.  UP_IS_WORSE:
- * a larger value brings rollover closer (+1), a smaller one does (-1), or
- * neither is plainly worse (0). */
+/* TEXT (a number as printed) shows a digit other than zero. */
+static int
+shows_nonzero(const char *text)
+{
+	for (; *text; text++)
+		if (*text >= '1' && *text <= '9')
+			return 1;
+	return 0;
+}
+
+/* V in FMT, or "-" when it is not a number (no nan on screen). */
+static void
+num_or_dash(char *buf, size_t len, const char *fmt, double v)
+{
+	if (isfinite(v))
+		snprintf(buf, len, fmt, v);
+	else
+		snprintf(buf, len, "-");
+}
+
+/* A metric beside the other vehicle's and their difference, the delta at
+ * the values' precision.  UP_IS_WORSE: a larger value brings rollover
+ * closer (+1), a smaller one does (-1), or neither is plainly worse (0); a
+ * delta that shows as zero at that precision is no worsening. */
 static void
 metric_row(info_line *l, const char *name, double b, double v, double d, const char *fmt,
            int up_is_worse)
 {
-	char cb[24], cv[24], cd[24];
-	snprintf(cb, sizeof cb, fmt, b);
-	snprintf(cv, sizeof cv, fmt, v);
-	snprintf(cd, sizeof cd, "%+.2f", d);
-	l->worse = (up_is_worse > 0 && d > 1e-9) || (up_is_worse < 0 && d < -1e-9);
+	char cb[24], cv[24], cd[24], dfmt[16];
+	snprintf(dfmt, sizeof dfmt, "%%+%s", fmt + 1);   /* "%.3f" -> "%+.3f" */
+	num_or_dash(cb, sizeof cb, fmt, b);
+	num_or_dash(cv, sizeof cv, fmt, v);
+	num_or_dash(cd, sizeof cd, dfmt, d);
+	l->worse = isfinite(d) && shows_nonzero(cd)
+	           && ((up_is_worse > 0 && d > 0) || (up_is_worse < 0 && d < 0));
 	snprintf(l->s, sizeof l->s, "%-9s%7s %7s %7s%s", name, cb, cv, cd, l->worse ? "!" : "");
 }
 
@@ -151,15 +174,28 @@ editor_info_lines(const tui *t, info_line *lines, int max, int w, int h)
 		         m->peak_gain_db, m->peak_freq_hz);
 		snprintf(lines[n++].s, 128, "notch %.1f dB @%.3g Hz", m->notch_gain_db,
 		         m->notch_freq_hz);
-		snprintf(lines[n++].s, 128, "critical steer %.2f%s @%.3g Hz", m->critical_steer_deg,
-		         deg, m->critical_freq_hz);
+		if (isfinite(m->critical_steer_deg))
+			snprintf(lines[n++].s, 128, "critical steer %.2f%s @%.3g Hz",
+			         m->critical_steer_deg, deg, m->critical_freq_hz);
+		else
+			snprintf(lines[n++].s, 128, "critical steer n/a");
 		if (both && n < max) {
 			const zmp_metrics *mb = &s->c[SES_BASE].res.metrics;
 			const zmp_metrics *mv = &s->c[SES_VAR].res.metrics;
-			lines[n].worse = s->delta.metrics.dc_gain_db > 1e-9;
-			snprintf(lines[n].s, 128, "delta dc %+.1f dB%s, notch %.3g%s%.3g Hz",
-			         s->delta.metrics.dc_gain_db, lines[n].worse ? "!" : "",
-			         mb->notch_freq_hz, t->ascii ? "->" : "\xe2\x86\x92", mv->notch_freq_hz);
+			char dd[24];
+			num_or_dash(dd, sizeof dd, "%+.1f", s->delta.metrics.dc_gain_db);
+			lines[n].worse = s->delta.metrics.dc_gain_db > 0 && shows_nonzero(dd);
+			char notch[64];
+			snprintf(notch, sizeof notch, "notch %.3g%s%.3g Hz", mb->notch_freq_hz,
+			         t->ascii ? "->" : "\xe2\x86\x92", mv->notch_freq_hz);
+			snprintf(lines[n].s, 128, "delta dc %s dB%s, %s", dd,
+			         lines[n].worse ? "!" : "", notch);
+			/* too wide for the panel (80 columns): the notch on a line of
+			 * its own, rather than cut */
+			if ((int)strlen(lines[n].s) - (t->ascii ? 0 : 2) > cw && n + 1 < max) {
+				snprintf(lines[n].s, 128, "delta dc %s dB%s", dd, lines[n].worse ? "!" : "");
+				snprintf(lines[++n].s, 128, "delta %s", notch);
+			}
 			n++;
 		} else if (s->c[SES_VAR].cfg && s->c[SES_VAR].have_res && n < max)
 			snprintf(lines[n++].s, 128, "(no delta: the bands do not overlap)");

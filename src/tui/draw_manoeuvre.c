@@ -91,9 +91,13 @@ man_readout(const tui *t, const zmp_manoeuvre_result *r, int k, int y, int x0, i
 	char l[512], a[96], b[96];
 	lift_text(a, sizeof a, "zmp", &r->lift_zmp);
 	lift_text(b, sizeof b, "load", &r->lift_load);
-	snprintf(l, sizeof l, "%s  lift %s, %s; min margin %.3f at %.2f s%s", k ? "var " : "base",
-	         a, b, r->min_zmp_margin, r->min_zmp_margin_time_s,
-	         r->spin_s >= 0 ? "; spun" : "");
+	char m[96] = "";
+	/* a number on screen is right or absent: no nan */
+	if (isfinite(r->min_zmp_margin) && isfinite(r->min_zmp_margin_time_s))
+		snprintf(m, sizeof m, "; min margin %.3f at %.2f s", r->min_zmp_margin,
+		         r->min_zmp_margin_time_s);
+	snprintf(l, sizeof l, "%s  lift %s, %s%s%s", k ? "var " : "base",
+	         a, b, m, r->spin_s >= 0 ? "; spun" : "");
 	put_str(t, y, x0 + 1, w - 1, l, (k ? A_BOLD : 0) | pair_attr(t, k ? PAIR_VAR : PAIR_BASE));
 }
 
@@ -111,9 +115,16 @@ draw_manoeuvre_view(const tui *t, int y0, int x0, int h, int w)
 		put_str(t, y0, x0 + w - 1, 1, "*", A_BOLD);
 	if (s) {
 		linear = s->m[0].linear_tyres || (s->nvehicles > 1 && s->m[1].linear_tyres);
-		snprintf(head, sizeof head, "%s at %.4g mph, %s: delta_03g %.3g deg%s",
+		/* delta_03g is n/a where the manoeuvre does not scale by it (a
+		 * step or a profile gives its steer): said so, never "nan" */
+		char d03[48];
+		if (isfinite(s->m[0].delta_03g))
+			snprintf(d03, sizeof d03, "%.3g deg", s->m[0].delta_03g * 180 / M_PI);
+		else
+			snprintf(d03, sizeof d03, "n/a");
+		snprintf(head, sizeof head, "%s at %.4g mph, %s: delta_03g %s%s",
 		         kind >= 0 ? zmp_manoeuvre_words[kind] : "", s->m[0].speed / 0.44704,
-		         s->m[0].model, s->m[0].delta_03g * 180 / M_PI,
+		         s->m[0].model, d03,
 		         running ? "  (recomputing)" : current ? "" : "  (stale)");
 	} else {
 		snprintf(head, sizeof head, "%s: %s", kind >= 0 ? zmp_manoeuvre_words[kind] : "",
