@@ -104,12 +104,27 @@ test_complete(void)
 	COMPLETES("  ", COMP_COMMAND);
 	COMPLETES("set ", COMP_KEY);
 	COMPLETES(":set ", COMP_KEY);
-	COMPLETES("set mass ", COMP_NONE);
+	COMPLETES("set mass ", COMP_VALUE);
+	COMPLETES("set mass 2 ", COMP_NONE);
+	COMPLETES("manoeuvre ", COMP_MANOEUVRE);
+	COMPLETES("manoeuvre fishhook ", COMP_NONE);
+	COMPLETES("sensitivity ", COMP_SENS_OPTION);
+	COMPLETES("optimise ", COMP_OBJECTIVE);
+	COMPLETES("optimise min:peak_gain_db ", COMP_OPT_OPTION);
+	COMPLETES("optimise min:peak_gain_db --free ", COMP_FREE_KEY);
+	COMPLETES("optimise min:peak_gain_db --free mass=", COMP_NONE);
+	COMPLETES("optimise min:peak_gain_db --free mass=1..2 --band 1..2 --write-variant ",
+	          COMP_FILE);
+	COMPLETES("optimise min:peak_gain_db --constraint ", COMP_NONE);
+	COMPLETES("fit ", COMP_FIT_KEY);
+	COMPLETES("fit mass ", COMP_FIT_OPTION);
+	COMPLETES("fit mass --measured ", COMP_FILE);
+	COMPLETES("fit mass --measured a.csv --max-iterations ", COMP_NONE);
 	COMPLETES("load ", COMP_FILE);
 	COMPLETES("variant ", COMP_FILE);
 	COMPLETES("w ", COMP_FILE);
 	COMPLETES("study ", COMP_FILE);
-	COMPLETES("measured ", COMP_FILE);
+	COMPLETES("measured ", COMP_MEASURED);
 	COMPLETES("export ", COMP_DIR);
 	COMPLETES("export! ", COMP_DIR);
 	COMPLETES("payload ", COMP_PAYLOAD_VERB);
@@ -122,6 +137,11 @@ test_complete(void)
 	/* only the first START bytes count: the word under the cursor is not */
 	CHECK(cmdparse_complete("set mass", 4) == COMP_KEY);
 	CHECK(cmdparse_complete("se", 0) == COMP_COMMAND);
+	char word[64];
+	cmdparse_word("set model yawr", 10, 1, word, sizeof word);
+	CHECK(strcmp(word, "model") == 0);
+	cmdparse_word("set model yawr", 10, 2, word, sizeof word);
+	CHECK(strcmp(word, "") == 0);
 	int n = 0;
 	while (cmdparse_payload_key(n))
 		n++;

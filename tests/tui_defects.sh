@@ -142,4 +142,45 @@ text dz ":q!"
 key dz Enter
 wait_dead dz
 
+# ---- Tab completes word arguments from the parser's tables -----------------------
+start tc 100x30 C.UTF-8 --load "$A"
+sweep_done tc
+text tc ":manoeuvre fi"
+key tc Tab
+wait_bottom tc ":manoeuvre fishhook" ":manoeuvre fi<Tab> completes fishhook"
+key tc C-u
+text tc ":set model "
+key tc Tab
+wait_bottom tc ":set model yawroll" ":set model <Tab> completes the models' common part"
+key tc Tab
+key tc Tab
+wait_bottom tc "yawroll  yawroll-mf" "... and Tab again lists both models"
+key tc C-u
+text tc ":set spacing li"
+key tc Tab
+wait_bottom tc ":set spacing linear" ":set spacing li<Tab> completes linear"
+key tc C-u
+text tc ":optimise min:roll_d"
+key tc Tab
+wait_bottom tc ":optimise min:roll_damping_ratio" ":optimise completes the metric"
+text tc "--f"
+key tc Tab
+wait_bottom tc "min:roll_damping_ratio --free " "... and its options"
+text tc "roll_stiffness_f"
+key tc Tab
+wait_bottom tc "--free roll_stiffness_front_share=" "... and the key after --free, with its ="
+key tc C-u
+text tc ":measured of"
+key tc Tab
+wait_bottom tc ":measured off" ":measured o<Tab> completes off"
+key tc C-u
+text tc ":sensitivity --s"
+key tc Tab
+wait_bottom tc ":sensitivity --simulated" ":sensitivity completes --simulated"
+key tc C-u
+key tc Escape
+text tc ":q!"
+key tc Enter
+wait_dead tc
+
 finish

@@ -13,6 +13,8 @@
  */
 #include "tui/tui_int.h"
 #include "tui/cmdparse.h"
+#include "core/design.h"
+#include "core/params.h"
 
 #include <curses.h>
 #include <errno.h>
@@ -190,6 +192,25 @@ dir_gen(const char *text, int state)
 	return NULL;
 }
 
+/* ':measured WORD': "off" when it matches, then readline's file names. */
+static char *
+measured_gen(const char *text, int state)
+{
+	static int off_done, files_state;
+	if (state == 0) {
+		off_done = 0;
+		files_state = 0;
+	}
+	if (!off_done) {
+		off_done = 1;
+		if (strncmp("off", text, strlen(text)) == 0)
+			return strdup("off");
+	}
+	char *m = rl_filename_completion_function(text, files_state);
+	files_state = 1;
+	return m;
+}
+
 static char **
 complete_cb(const char *text, int start, int end)
 {
@@ -200,7 +221,8 @@ complete_cb(const char *text, int start, int end)
 
 	comp_reset();
 	const zmp_config *c = tui_shown_config(rl_tui);
-	switch (cmdparse_complete(rl_line_buffer, start > 0 ? (size_t)start : 0)) {
+	comp_kind kind = cmdparse_complete(rl_line_buffer, start > 0 ? (size_t)start : 0);
+	switch (kind) {
 	case COMP_COMMAND:
 		for (int i = 0; cmdparse_name(i); i++)
 			comp_add(cmdparse_name(i));
@@ -232,6 +254,59 @@ complete_cb(const char *text, int start, int end)
 		for (int i = 0; cmdparse_payload_key(i); i++)
 			comp_add(cmdparse_payload_key(i));
 		rl_completion_append_character = '\0';
+		break;
+	case COMP_VALUE: {
+		/* the words the config takes for that key (its own table) */
+		char key[256];
+		zmp_keyinfo ki;
+		cmdparse_word(rl_line_buffer, start > 0 ? (size_t)start : 0, 1, key, sizeof key);
+		if (c && config_key_info(c, key, &ki) == 0 && ki.choices)
+			for (int i = 0; ki.choices[i]; i++)
+				comp_add(ki.choices[i]);
+		break;
+	}
+	case COMP_MANOEUVRE:
+		for (int i = 0; zmp_manoeuvre_words[i]; i++)
+			comp_add(zmp_manoeuvre_words[i]);
+		break;
+	case COMP_MEASURED:
+		/* 'off', then the log's file names */
+		rl_filename_completion_desired = 1;
+		return rl_completion_matches(text, measured_gen);
+	case COMP_SENS_OPTION:
+		comp_add("--simulated");
+		break;
+	case COMP_OBJECTIVE:
+		for (int i = 0; i < DESIGN_NMETRICS; i++) {
+			char w[96];
+			snprintf(w, sizeof w, "min:%s", design_metric_name(i));
+			comp_add(w);
+			snprintf(w, sizeof w, "max:%s", design_metric_name(i));
+			comp_add(w);
+		}
+		break;
+	case COMP_OPT_OPTION:
+		comp_add("--free");
+		comp_add("--constraint");
+		comp_add("--band");
+		comp_add("--write-variant");
+		break;
+	case COMP_FREE_KEY:
+	case COMP_FIT_KEY:
+		for (int i = 0; c && i < config_nkeys(c); i++) {
+			zmp_keyinfo ki;
+			if (config_key_at(c, i, &ki) == 0 && !ki.is_text && !ki.is_list) {
+				char w[300];
+				snprintf(w, sizeof w, "%s%s", ki.key, kind == COMP_FREE_KEY ? "=" : "");
+				comp_add(w);
+			}
+		}
+		if (kind == COMP_FREE_KEY)
+			rl_completion_append_character = '\0';
+		break;
+	case COMP_FIT_OPTION:
+		comp_add("--measured");
+		comp_add("--max-iterations");
 		break;
 	case COMP_NONE:
 		break;

@@ -136,9 +136,9 @@ cmdparse_complete(const char *line, size_t start)
 	size_t n = start < sizeof before - 1 ? start : sizeof before - 1;
 	memcpy(before, line, n);
 	before[n] = '\0';
-	char *words[4] = { NULL, NULL, NULL, NULL }, *p = before, *w;
+	char *words[4] = { NULL, NULL, NULL, NULL }, *p = before, *w, *last = NULL;
 	int nw = 0;
-	while ((w = cmdparse_next_word(&p)) != NULL)
+	while ((w = cmdparse_next_word(&p)) != NULL && (last = w) != NULL)
 		if (nw < 4)
 			words[nw++] = w;
 		else
@@ -147,14 +147,49 @@ cmdparse_complete(const char *line, size_t start)
 		return COMP_COMMAND;
 	while (*words[0] == ':')
 		words[0]++;
+	/* the word before the one completed, for the options that take one */
+	const char *prev = last;
 	switch (cmdparse_lookup(words[0])) {
 	case CMD_LOAD: case CMD_VARIANT: case CMD_SAVE: case CMD_W: case CMD_STUDY:
-	case CMD_MEASURED:
 		return COMP_FILE;
+	case CMD_MEASURED:
+		return nw == 1 ? COMP_MEASURED : COMP_NONE;
 	case CMD_EXPORT: case CMD_EXPORT_FORCE:
 		return COMP_DIR;
 	case CMD_SET:
-		return nw == 1 ? COMP_KEY : COMP_NONE;
+		return nw == 1 ? COMP_KEY : nw == 2 ? COMP_VALUE : COMP_NONE;
+	case CMD_MANOEUVRE:
+		return nw == 1 ? COMP_MANOEUVRE : COMP_NONE;
+	case CMD_SENSITIVITY:
+		return COMP_SENS_OPTION;
+	case CMD_OPTIMISE: case CMD_FIT:
+		/* inside a word ("KEY=" then Tab, readline breaks at '='): no
+		 * option names there */
+		if (start > 0 && !isspace((unsigned char)line[start - 1]))
+			return COMP_NONE;
+		break;
+	default:
+		break;
+	}
+	switch (cmdparse_lookup(words[0])) {
+	case CMD_OPTIMISE:
+		if (nw == 1)
+			return COMP_OBJECTIVE;
+		if (strcmp(prev, "--free") == 0)
+			return COMP_FREE_KEY;
+		if (strcmp(prev, "--write-variant") == 0)
+			return COMP_FILE;
+		if (strcmp(prev, "--constraint") == 0 || strcmp(prev, "--band") == 0)
+			return COMP_NONE;
+		return COMP_OPT_OPTION;
+	case CMD_FIT:
+		if (nw == 1)
+			return COMP_FIT_KEY;
+		if (strcmp(prev, "--measured") == 0)
+			return COMP_FILE;
+		if (strcmp(prev, "--max-iterations") == 0)
+			return COMP_NONE;
+		return COMP_FIT_OPTION;
 	case CMD_PAYLOAD:
 		if (nw == 1)
 			return COMP_PAYLOAD_VERB;
@@ -166,6 +201,19 @@ cmdparse_complete(const char *line, size_t start)
 	default:
 		return COMP_NONE;
 	}
+}
+
+void
+cmdparse_word(const char *line, size_t start, int n, char *buf, size_t len)
+{
+	char before[1024], *p = before, *w = NULL;
+	size_t k = start < sizeof before - 1 ? start : sizeof before - 1;
+
+	memcpy(before, line, k);
+	before[k] = '\0';
+	for (int i = 0; i <= n && (w = cmdparse_next_word(&p)) != NULL; i++)
+		;
+	snprintf(buf, len, "%s", w ? w : "");
 }
 
 const char *

@@ -60,9 +60,21 @@ typedef enum {
 	COMP_KEY,              /* a parameter key (:set KEY) */
 	COMP_PAYLOAD_VERB,     /* add / rm */
 	COMP_PAYLOAD_NAME,     /* a payload of the shown config (:payload rm) */
-	COMP_PAYLOAD_ASSIGN    /* mass= x= ... (:payload add NAME ...) */
+	COMP_PAYLOAD_ASSIGN,   /* mass= x= ... (:payload add NAME ...) */
+	COMP_VALUE,            /* a word key's word (:set model yawroll-mf) */
+	COMP_MANOEUVRE,        /* a manoeuvre's name (:manoeuvre fishhook) */
+	COMP_MEASURED,         /* 'off' or a log's file name (:measured) */
+	COMP_SENS_OPTION,      /* --simulated (:sensitivity) */
+	COMP_OBJECTIVE,        /* min:METRIC / max:METRIC (:optimise) */
+	COMP_OPT_OPTION,       /* --free --constraint --band --write-variant */
+	COMP_FREE_KEY,         /* KEY= after --free */
+	COMP_FIT_KEY,          /* the keys to fit (:fit KEY) */
+	COMP_FIT_OPTION        /* --measured --max-iterations (:fit) */
 } comp_kind;
 comp_kind cmdparse_complete(const char *line, size_t start);
+/* Word N (0: the command) of LINE's first START bytes into BUF ("" when
+ * there are fewer); what COMP_VALUE completes needs the key, word 1. */
+void cmdparse_word(const char *line, size_t start, int n, char *buf, size_t len);
 
 /* The six assignments ':payload add' takes, for completion. */
 const char *cmdparse_payload_key(int i);   /* NULL past the end */
