@@ -183,4 +183,30 @@ text tc ":q!"
 key tc Enter
 wait_dead tc
 
+# ---- a refused in-place edit keeps the typed text -------------------------------
+start ed 100x30 C.UTF-8 --load "$A"
+sweep_done ed
+key ed Down
+key ed Enter
+key ed C-u
+text ed "26OO kg"
+key ed Enter
+wait_bottom ed "unknown unit 'OO kg'" "the refused edit's message"
+wait_re ed '^>mass +26OO kg' "the typed text stays in the field"
+key ed BSpace BSpace BSpace BSpace BSpace   # "OO kg"
+text ed "00 kg"
+key ed Enter
+wait_bottom ed "mass = 2600 kg" "corrected in the same field, the edit goes through"
+key ed Enter
+key ed C-u
+text ed "-5"
+key ed Enter
+wait_re ed '^>mass +\*-5 ' "refused again: the text is kept"
+key ed Escape
+wait_bottom ed "mass: unchanged" "Esc leaves the field as before"
+wait_re ed '^>mass +\*2600 kg' "... with the value that was accepted"
+text ed ":q!"
+key ed Enter
+wait_dead ed
+
 finish

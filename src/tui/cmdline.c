@@ -96,6 +96,10 @@ rl_matches_cb(char **matches, int num, int max_len)
 	tui_message(rl_tui, 0, "%s", m);
 }
 
+/* The text of an in-place edit the engine refused, for the field that
+ * opens again at once (cmdline_begin); "" otherwise. */
+static char edit_retry[512];
+
 static void
 line_cb(char *line)
 {
@@ -118,6 +122,12 @@ line_cb(char *line)
 		snprintf(hist, sizeof hist, "set %s %s", t->edit_key, line);
 		cmdline_history_add(hist);
 		line_react |= cmd_set_value(t, t->edit_key, line);
+		/* refused: the field opens again with what was typed, beside the
+		 * message, so it can be corrected rather than typed anew */
+		if (t->msg_err && strlen(line) < sizeof edit_retry) {
+			snprintf(edit_retry, sizeof edit_retry, "%s", line);
+			line_react |= TR_EDIT;
+		}
 	} else if (line_mode == MODE_FIND) {
 		if (*line == '\0')
 			line_react |= keys_find(t, t->find_last, 1) < 0 && t->find_last[0]
@@ -388,12 +398,15 @@ void
 cmdline_begin(tui_mode mode, const char *prefill)
 {
 	line_mode = mode;
+	if (mode == MODE_EDIT && edit_retry[0])
+		prefill = edit_retry;   /* a refused edit's text (line_cb) */
 	rl_callback_handler_install(mode == MODE_COMMAND ? ":" : mode == MODE_FIND ? "/" : "",
 	                            line_cb);
 	if (prefill && *prefill) {
 		rl_insert_text(prefill);
 		rl_point = rl_end;
 	}
+	edit_retry[0] = '\0';
 }
 
 void
