@@ -209,4 +209,24 @@ text ed ":q!"
 key ed Enter
 wait_dead ed
 
+# ---- / finds from the next row, whole words first ------------------------------
+start fd 100x30 C.UTF-8 --load "$A" --variant "$B"
+sweep_done fd
+key fd v
+wait_for fd "[Variant]" "v shows the variant's keys"
+text fd "/track_width"
+key fd Enter
+wait_re fd '^>track_width ' "/track_width selects it"
+text fd "/track_width"
+key fd Enter
+wait_bottom fd "/track_width (n: next)" "a find from the selection itself wraps round to it"
+text fd "/rack"
+key fd Enter
+wait_re fd '^>[ *]*(payload\.)?rack\.mass|^>[ *]*mass .*784' "/rack goes to the rack's keys, not t-rack_width"
+grab fd
+if grep -q '^>track_width' "$T/screen"; then fail "/rack leaves track_width"; else pass; fi
+text fd ":q!"
+key fd Enter
+wait_dead fd
+
 finish

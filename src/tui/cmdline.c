@@ -134,7 +134,7 @@ line_cb(char *line)
 			              ? tui_message(t, 1, "/%s: no such key", t->find_last) : TR_NONE;
 		else {
 			snprintf(t->find_last, sizeof t->find_last, "%s", line);
-			if (keys_find(t, line, 0) < 0)
+			if (keys_find(t, line, 1) < 0)   /* from the next row */
 				line_react |= tui_message(t, 1, "/%s: no such key (n repeats a find)", line);
 			else
 				line_react |= tui_message(t, 0, "/%s (n: next)", line);

@@ -60,6 +60,24 @@ nudge(tui *t, int dir)
 	return cmd_edited(t, ki.key);
 }
 
+/* KEY holds TEXT; with WHOLE, as a word of it (between the key's start or
+ * end, '_' and '.': "rack" in "payload.rack.mass", "mass" in
+ * "sprung_mass"). */
+static int
+key_matches(const char *key, const char *text, int whole)
+{
+	size_t n = strlen(text);
+	for (const char *p = strstr(key, text); p; p = strstr(p + 1, text)) {
+		if (!whole)
+			return 1;
+		int before = p == key || p[-1] == '_' || p[-1] == '.';
+		int after = p[n] == '\0' || p[n] == '_' || p[n] == '.';
+		if (before && after)
+			return 1;
+	}
+	return 0;
+}
+
 int
 keys_find(tui *t, const char *text, int from_next)
 {
@@ -67,14 +85,17 @@ keys_find(tui *t, const char *text, int from_next)
 	int n = key_count(t);
 	if (c == NULL || text == NULL || *text == '\0' || n == 0)
 		return -1;
-	for (int k = 0; k < n; k++) {
-		int i = (t->sel + k + (from_next ? 1 : 0)) % n;
-		zmp_keyinfo ki;
-		if (config_key_at(c, i, &ki) == 0 && strstr(ki.key, text) != NULL) {
-			t->sel = i;
-			return 0;
+	/* whole-word matches first ("rack" is payload.rack.mass, not
+	 * track_width), then any; each pass from the row after the selection */
+	for (int whole = 1; whole >= 0; whole--)
+		for (int k = 0; k < n; k++) {
+			int i = (t->sel + k + (from_next ? 1 : 0)) % n;
+			zmp_keyinfo ki;
+			if (config_key_at(c, i, &ki) == 0 && key_matches(ki.key, text, whole)) {
+				t->sel = i;
+				return 0;
+			}
 		}
-	}
 	return -1;
 }
 

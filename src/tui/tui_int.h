@@ -281,8 +281,9 @@ int designjob_results(const tui *t, struct zmp_design **out);
 
 /* keys.c */
 tui_react keys_normal(tui *t, int ch);   /* a key in MODE_NORMAL */
-/* '/': select the first key (after the selection, wrapping) whose name
- * holds TEXT; 0, or -1 when none does. */
+/* '/': select the first key (from the row after the selection, wrapping)
+ * that holds TEXT as a whole word ('_' and '.' part words), else the first
+ * that holds it at all; 0, or -1 when none does. */
 int keys_find(tui *t, const char *text, int from_next);
 
 /* tui.c */
