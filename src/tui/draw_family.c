@@ -113,18 +113,35 @@ status_line(const tui *t, int kind, int y, int x0, int w, const char *title)
 	amp_status st;
 	char line[ZMP_ERR_MAX + 200];
 	ampjob_status(t, kind, &st);
-	int used = put_str(t, y, x0 + 1, w - 1, title, A_BOLD);
-	if (st.error[0])
-		snprintf(line, sizeof line, "  %s", st.error);
-	else if (st.running)
-		snprintf(line, sizeof line, "  computing: %d of %d points%s", st.done, st.total,
-		         st.current ? "" : " (shown: the last parameters')");
-	else if (!st.current)
-		snprintf(line, sizeof line, "  waiting to start");
+	/* the long form, else a short one: the progress's numbers never cut
+	 * (80 columns); the title gives way to its first words */
+	for (int pass = 0; pass < 3; pass++) {
+		if (st.error[0])
+			snprintf(line, sizeof line, "  %s", st.error);
+		else if (st.running && pass < 2)
+			snprintf(line, sizeof line, "  computing: %d of %d points%s", st.done, st.total,
+			         st.current || pass == 1 ? "" : " (shown: the last parameters')");
+		else if (st.running)
+			snprintf(line, sizeof line, "  %d/%d points", st.done, st.total);
+		else if (!st.current)
+			snprintf(line, sizeof line, "  waiting to start");
+		else
+			snprintf(line, sizeof line, pass == 0 ? "  (a: next view)" : "  (a: next)");
+		if ((int)(strlen(title) + strlen(line)) <= w - 2)
+			break;
+	}
+	char tshort[128];
+	snprintf(tshort, sizeof tshort, "%s", title);
+	if ((int)(strlen(tshort) + strlen(line)) > w - 2) {
+		char *paren = strchr(tshort, '(');
+		if (paren && paren > tshort)
+			paren[-1] = '\0';   /* "critical steer (deg to lift a wheel)" -> "critical steer" */
+	}
+	int used = put_str(t, y, x0 + 1, w - 1, tshort, A_BOLD);
+	if (st.error[0])   /* a message: wrapped would take the plot's rows; the title row has it */
+		put_str(t, y, x0 + 1 + used, w - 1 - used, line, A_BOLD | pair_attr(t, PAIR_ERR));
 	else
-		snprintf(line, sizeof line, "  (a: next view)");
-	put_str(t, y, x0 + 1 + used, w - 1 - used, line,
-	        st.error[0] ? (attr_t)(A_BOLD | pair_attr(t, PAIR_ERR)) : (attr_t)A_DIM);
+		put_str(t, y, x0 + 1 + used, w - 1 - used, line, A_DIM);
 }
 
 /* One of the family's plots: gain (PHASE 0) or phase of every amplitude. */
@@ -195,38 +212,51 @@ draw_family_view(const tui *t, int y0, int x0, int h, int w)
 		put_str(t, y0 + 2, x0 + 2, w - 2, "(no family yet)", A_DIM);
 		return;
 	}
-	/* the legend: each steer in its curve's colour (and glyph) */
-	int x = x0 + 1;
-	x += put_str(t, y0 + 1, x, w - 1, "steer:", A_DIM);
-	for (int k = 0; k < n && x < x0 + w - 8; k++) {
+	/* the legend: each steer in its curve's colour (and glyph); short
+	 * ("deg: 1 2 4 8") where the long one does not fit, never cut */
+	int longw = 6;
+	for (int k = 0; k < n; k++)
+		longw += t->ascii ? snprintf(line, sizeof line, " %c=%.3g deg", fam_glyph(k), deg[k])
+		                  : snprintf(line, sizeof line, " %.3g deg", deg[k]);
+	int shortl = longw > w - 2;
+	int x = x0 + 1, ly = y0 + 1;
+	x += put_str(t, ly, x, w - 1, shortl ? "deg:" : "steer:", A_DIM);
+	for (int k = 0; k < n; k++) {
 		if (t->ascii)
-			snprintf(line, sizeof line, " %c=%.3g deg", fam_glyph(k), deg[k]);
+			snprintf(line, sizeof line, shortl ? " %c=%.3g" : " %c=%.3g deg", fam_glyph(k),
+			         deg[k]);
 		else
-			snprintf(line, sizeof line, " %.3g deg", deg[k]);
-		x += put_str(t, y0 + 1, x, x0 + w - x, line, A_BOLD | pair_attr(t, fam_pair(k)));
+			snprintf(line, sizeof line, shortl ? " %.3g" : " %.3g deg", deg[k]);
+		if (x + (int)strlen(line) > x0 + w - 1)
+			break;   /* more steers than fit a row: the readout names them all */
+		x += put_str(t, ly, x, x0 + w - x, line, A_BOLD | pair_attr(t, fam_pair(k)));
 	}
-	int ph = h - 3, h1 = ph / 2;
+	/* the readout at the cursor: each amplitude's gain there, wrapped to as
+	 * many rows as it takes (80 columns: two) */
+	double f = tui_cursor_freq(t);
+	int i = results_nearest_point(&fam[0], f), used, nr = 0;
+	line[0] = '\0';
+	if (i >= 0) {
+		used = snprintf(line, sizeof line, "%s %.3g Hz:", t->ascii ? "@" : "\xe2\x96\xb8",
+		                fam[0].points[i].freq_hz);
+		for (int k = 0; k < n && used > 0 && (size_t)used < sizeof line; k++) {
+			const zmp_point *p = i < fam[k].npoints ? &fam[k].points[i] : NULL;
+			if (p == NULL)
+				continue;
+			if (!results_point_included(p))
+				used += snprintf(line + used, sizeof line - (size_t)used, "  %.3g deg %s",
+				                 deg[k], p->spun ? "spun" : "unsettled");
+			else
+				used += snprintf(line + used, sizeof line - (size_t)used,
+				                 "  %.3g deg %.2f dB", deg[k], p->gain_db);
+		}
+		nr = draw_wrap_rows(line, w - 2);
+	}
+	int ph = h - 2 - (nr > 0 ? nr : 1), h1 = ph / 2;
 	family_plot(t, fam, n, 0, y0 + 2, x0, h1, w);
 	family_plot(t, fam, n, 1, y0 + 2 + h1, x0, ph - h1, w);
-	/* the readout at the cursor: each amplitude's gain there */
-	double f = tui_cursor_freq(t);
-	int i = results_nearest_point(&fam[0], f), used;
-	if (i < 0)
-		return;
-	used = snprintf(line, sizeof line, "%s %.3g Hz:", t->ascii ? "@" : "\xe2\x96\xb8",
-	                fam[0].points[i].freq_hz);
-	for (int k = 0; k < n && used > 0 && (size_t)used < sizeof line; k++) {
-		const zmp_point *p = i < fam[k].npoints ? &fam[k].points[i] : NULL;
-		if (p == NULL)
-			continue;
-		if (!results_point_included(p))
-			used += snprintf(line + used, sizeof line - (size_t)used, "  %.3g deg %s",
-			                 deg[k], p->spun ? "spun" : "unsettled");
-		else
-			used += snprintf(line + used, sizeof line - (size_t)used, "  %.3g deg %.2f dB",
-			                 deg[k], p->gain_db);
-	}
-	put_str(t, y0 + h - 1, x0 + 1, w - 1, line, A_NORMAL);
+	if (nr > 0)
+		draw_wrap(t, y0 + h - nr, x0 + 1, w - 2, nr, line, A_NORMAL);
 }
 
 /* ---- the critical-steer view ----------------------------------------------- */
@@ -285,46 +315,65 @@ crit_value(const zmp_vehicle_result *r, const zmp_point *p, int load, char *buf,
 		snprintf(buf, len, "no lift below %.3g deg", r->test.steer_limit / ZMP_DEG);
 }
 
-/* The critical-steer view's legend row: glyph and colour per curve. */
-static void
+/* The critical-steer view's legend: glyph and colour per curve, a segment
+ * at a time, onto a second row when the first is full (80 columns); Y < 0
+ * only counts.  Returns the rows it takes. */
+static int
 crit_legend(const tui *t, int y, int x0, int w, int has_var)
 {
-	char line[128];
-	snprintf(line, sizeof line, "%s ZMP at T/2", t->ascii ? "*" : "\xe2\xa0\x92");
-	int x = x0 + 1 + put_str(t, y, x0 + 1, w - 1, line, pair_attr(t, PAIR_BASE));
-	snprintf(line, sizeof line, "  %s wheel load 0 (baseline)", t->ascii ? "l" : "\xe2\xa0\x92");
-	x += put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0));
-	if (has_var) {
-		snprintf(line, sizeof line, "  %s ZMP", t->ascii ? "o" : "\xe2\xa0\x92");
-		x += put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_VAR));
-		snprintf(line, sizeof line, "  %s load (variant)", t->ascii ? "L" : "\xe2\xa0\x92");
-		put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0 + 1));
+	char seg[4][64];
+	const int pair[4] = { PAIR_BASE, PAIR_EXTRA0, PAIR_VAR, PAIR_EXTRA0 + 1 };
+	const attr_t bold[4] = { 0, A_BOLD, A_BOLD, A_BOLD };
+	const char *g = "\xe2\xa0\x92";
+	snprintf(seg[0], sizeof seg[0], "%s ZMP at T/2", t->ascii ? "*" : g);
+	snprintf(seg[1], sizeof seg[1], "%s wheel load 0 (baseline)", t->ascii ? "l" : g);
+	snprintf(seg[2], sizeof seg[2], "%s ZMP", t->ascii ? "o" : g);
+	snprintf(seg[3], sizeof seg[3], "%s load (variant)", t->ascii ? "L" : g);
+	if (has_var && 2 + 4 * 2 + 9 + 22 + 3 + 14 > w - 2) {
+		/* narrow: the short names, on one row */
+		snprintf(seg[0], sizeof seg[0], "%s ZMP", t->ascii ? "*" : g);
+		snprintf(seg[1], sizeof seg[1], "%s load (base)", t->ascii ? "l" : g);
+		snprintf(seg[3], sizeof seg[3], "%s load (var)", t->ascii ? "L" : g);
 	}
+	int rows = 1, x = 0, nseg = has_var ? 4 : 2;
+	for (int k = 0; k < nseg; k++) {
+		int len = (int)strlen(seg[k]) - (t->ascii ? 0 : 2) + (x > 0 ? 2 : 0);
+		if (x > 0 && x + len > w - 2) {
+			rows++;
+			x = 0;
+			len -= 2;
+		}
+		if (y >= 0)
+			put_str(t, y + rows - 1, x0 + 1 + x + (x > 0 ? 2 : 0), w - 1 - x - (x > 0 ? 2 : 0),
+			        seg[k], bold[k] | pair_attr(t, pair[k]));
+		x += len;
+	}
+	return rows;
 }
 
-/* The cursor's frequency: both criteria of both vehicles, on row Y. */
-static void
+/* The cursor's frequency: both criteria of each vehicle, a vehicle a line
+ * (wrapped when narrow), from row Y; Y < 0 only counts.  The rows. */
+static int
 crit_readout(const tui *t, const zmp_vehicle_result *const *r, int y, int x0, int w)
 {
-	char line[1024];
+	char line[512];
 	double f = tui_cursor_freq(t);
-	int used = 0;
-	line[0] = '\0';
+	int rows = 0;
 	for (int v = 0; v < 2; v++) {
-		int i = results_nearest_point(r[v], f);
+		int i = r[v] ? results_nearest_point(r[v], f) : -1;
 		char a[64], b[64];
 		if (i < 0)
 			continue;
 		crit_value(r[v], &r[v]->points[i], 0, a, sizeof a);
 		crit_value(r[v], &r[v]->points[i], 1, b, sizeof b);
-		int n = snprintf(line + used, sizeof line - (size_t)used, "%s%s %.3g Hz: ZMP %s, load %s",
-		                 v ? "  |  " : (t->ascii ? "@ " : "\xe2\x96\xb8 "),
-		                 v ? "var" : "base", r[v]->points[i].freq_hz, a, b);
-		if (n < 0 || (size_t)(used + n) >= sizeof line)
-			break;
-		used += n;
+		snprintf(line, sizeof line, "%s%s %.3g Hz: ZMP %s, load %s",
+		         v ? "  " : (t->ascii ? "@ " : "\xe2\x96\xb8 "),
+		         v ? "var" : "base", r[v]->points[i].freq_hz, a, b);
+		if (y >= 0)
+			draw_wrap(t, y + rows, x0 + 1, w - 2, 8, line, A_NORMAL);
+		rows += draw_wrap_rows(line, w - 2);
 	}
-	put_str(t, y, x0 + 1, w - 1, line, A_NORMAL);
+	return rows;
 }
 
 static void
@@ -339,14 +388,13 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 	double *buf[4][2] = { { NULL, NULL } };
 	int have[4] = { 0 }, nrows = 0;
 	double lo = INFINITY, hi = -INFINITY, lim = 0;
-	char line[1024];
 
 	status_line(t, AMP_VIEW_CRITICAL, y0, x0, w, "critical steer (deg to lift a wheel)");
 	if (r[0] == NULL) {
 		put_str(t, y0 + 2, x0 + 2, w - 2, "(no critical steer yet)", A_DIM);
 		return;
 	}
-	crit_legend(t, y0 + 1, x0, w, r[1] != NULL);
+	int nleg = crit_legend(t, y0 + 1, x0, w, r[1] != NULL);
 	/* series: 0 base ZMP, 1 var ZMP, 2 base load, 3 var load */
 	for (int s = 0; s < 4; s++) {
 		const zmp_vehicle_result *v = r[s % 2];
@@ -367,13 +415,29 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 		have[s] = 1;
 	}
 	/* below the plot: each vehicle's gaps, said in words, then the cursor */
-	char gaps[4][512];
+	char gaps[4][600], g[4][512];
 	for (int s = 0; s < 4; s++) {
-		gaps[s][0] = '\0';
-		if (have[s] && gaps_text(r[s % 2], s >= 2, gaps[s], sizeof gaps[s]) > 0)
-			nrows++;
+		g[s][0] = gaps[s][0] = '\0';
+		if (have[s])
+			gaps_text(r[s % 2], s >= 2, g[s], sizeof g[s]);
 	}
-	int ph = h - 2 - nrows - 1;
+	for (int s = 0; s < 4; s++) {
+		if (!g[s][0] || (s >= 2 && strcmp(g[s], g[s - 2]) == 0))
+			continue;   /* none, or said with the ZMP's */
+		int both = s < 2 && strcmp(g[s], g[s + 2]) == 0;
+		snprintf(gaps[s], sizeof gaps[s], "%s, %s: %.500s", who[s % 2],
+		         both ? "ZMP and load" : s < 2 ? "ZMP" : "load", g[s]);
+		nrows += draw_wrap_rows(gaps[s], w - 2);
+	}
+	int nread = crit_readout(t, r, -1, x0, w);
+	/* the plot keeps 8 rows: the words that do not fit then end in a
+	 * note, not in a cut number */
+	int room = h - 1 - nleg - nread - 8, more = 0;
+	if (nrows > room) {
+		nrows = room > 1 ? room : 1;
+		more = 1;
+	}
+	int ph = h - 1 - nleg - nrows - nread;
 	if (ph >= 4 && have[0]) {
 		plot_spec spec;
 		plot_series extra[3];
@@ -396,16 +460,21 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 				xa[ne] = asc[s - 1];
 				ne++;
 			}
-		draw_composite(t, &spec, extra, ne, xs, xa, y0 + 2, x0, w, ph);
+		draw_composite(t, &spec, extra, ne, xs, xa, y0 + 1 + nleg, x0, w, ph);
 	}
-	int y = y0 + 2 + (ph > 0 ? ph : 0);
+	/* the gaps in words, wrapped (never cut), then the cursor's readout */
+	int y = y0 + 1 + nleg + (ph > 0 ? ph : 0), yend = y + nrows - more;
 	for (int s = 0; s < 4; s++)
-		if (gaps[s][0]) {
-			snprintf(line, sizeof line, "%s, %s: %.500s", who[s % 2], s < 2 ? "ZMP" : "load",
-			         gaps[s]);
-			put_str(t, y++, x0 + 1, w - 1, line, A_DIM);
+		if (gaps[s][0] && y < yend) {
+			if (draw_wrap_rows(gaps[s], w - 2) > yend - y) {
+				more = 1;
+				break;
+			}
+			y += draw_wrap(t, y, x0 + 1, w - 2, yend - y, gaps[s], A_DIM);
 		}
-	crit_readout(t, r, y0 + h - 1, x0, w);
+	if (more)
+		put_str(t, y, x0 + 1, w - 2, "(more about the gaps in a taller window)", A_DIM);
+	crit_readout(t, r, y0 + h - nread, x0, w);
 	for (int s = 0; s < 4; s++) {
 		free(buf[s][0]);
 		free(buf[s][1]);

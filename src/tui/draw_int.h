@@ -78,6 +78,10 @@ int draw_field(const tui *t, int y, int x, int w, const char *prompt, attr_t att
 /* A long text over the status row and the bottom row: where its second
  * line starts (0: it fits on one line of W). */
 size_t draw_split(const char *msg, int w);
+/* TEXT wrapped at its spaces to W columns, at most ROWS lines from (y, x):
+ * the lines drawn.  draw_wrap_rows: how many lines it takes in W. */
+int draw_wrap(const tui *t, int y, int x, int w, int rows, const char *text, attr_t attr);
+int draw_wrap_rows(const char *text, int w);
 void draw_help(const tui *t, int rows, int cols);
 
 #endif

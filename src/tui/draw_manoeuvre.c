@@ -34,10 +34,14 @@ man_plot(const tui *t, const zmp_manoeuvre_set *s, int col, int y0, int x0, int 
 	plot_spec spec;
 	int ph = h - 1;
 
-	if (col == 2)
+	if (col == 2) {
 		snprintf(title, sizeof title, "%s  %sT/2 = %.3g m: wheel lift; | first lift",
 		         c->label, pm, s->m[0].half_track);
-	else
+		/* narrow: the marks' legend goes before the number is cut */
+		if ((int)strlen(title) - (t->ascii ? 0 : 1) > w - 1)
+			snprintf(title, sizeof title, "%s  %sT/2 = %.3g m: lift", c->label, pm,
+			         s->m[0].half_track);
+	} else
 		snprintf(title, sizeof title, "%s", c->label);
 	put_str(t, y0, x0 + 1, w - 1, title, A_BOLD);
 	if (ph < 2)
@@ -84,9 +88,11 @@ lift_text(char *buf, size_t len, const char *what, const zmp_man_lift *l)
 	return snprintf(buf, len, "%s %.3f s %s", what, l->time_s, zmp_lift_wheel_words[l->wheel]);
 }
 
-/* One vehicle's events on a row of its colour. */
-static void
-man_readout(const tui *t, const zmp_manoeuvre_result *r, int k, int y, int x0, int w)
+/* One vehicle's events in its colour, wrapped to W (ROWS at most; Y < 0:
+ * only count them); returns the rows it takes. */
+static int
+man_readout(const tui *t, const zmp_manoeuvre_result *r, int k, int y, int x0, int w,
+            int rows)
 {
 	char l[512], a[96], b[96];
 	lift_text(a, sizeof a, "zmp", &r->lift_zmp);
@@ -98,7 +104,10 @@ man_readout(const tui *t, const zmp_manoeuvre_result *r, int k, int y, int x0, i
 		         r->min_zmp_margin_time_s);
 	snprintf(l, sizeof l, "%s  lift %s, %s%s%s", k ? "var " : "base",
 	         a, b, m, r->spin_s >= 0 ? "; spun" : "");
-	put_str(t, y, x0 + 1, w - 1, l, (k ? A_BOLD : 0) | pair_attr(t, k ? PAIR_VAR : PAIR_BASE));
+	if (y < 0)
+		return draw_wrap_rows(l, w - 2);
+	return draw_wrap(t, y, x0 + 1, w - 2, rows, l,
+	                 (k ? A_BOLD : 0) | pair_attr(t, k ? PAIR_VAR : PAIR_BASE));
 }
 
 void
@@ -132,16 +141,20 @@ draw_manoeuvre_view(const tui *t, int y0, int x0, int h, int w)
 	}
 	put_str(t, y0, x0 + 1, w - 2, head, A_BOLD);
 	if (error && current && !running) {
-		put_str(t, y0 + 1, x0 + 1, w - 1, error, A_BOLD | pair_attr(t, PAIR_ERR));
+		draw_wrap(t, y0 + 1, x0 + 1, w - 2, h - 1, error, A_BOLD | pair_attr(t, PAIR_ERR));
 		return;
 	}
 	if (s == NULL)
 		return;
-	nread = s->nvehicles + (linear ? 1 : 0);
+	/* the readouts and the note wrapped, never cut (80 columns) */
+	int rr[2] = { 0, 0 }, nnote = linear ? draw_wrap_rows(report_linear_tyre_note, w - 2) : 0;
+	nread = nnote;
+	for (int k = 0; k < s->nvehicles && k < 2; k++)
+		nread += rr[k] = man_readout(t, &s->m[k], k, -1, x0, w, 0);
 	if (linear)
-		put_str(t, y0 + h - 1, x0 + 1, w - 1, report_linear_tyre_note, A_DIM);
-	for (int k = 0; k < s->nvehicles; k++)
-		man_readout(t, &s->m[k], k, y0 + h - nread + k, x0, w);
+		draw_wrap(t, y0 + h - nnote, x0 + 1, w - 2, nnote, report_linear_tyre_note, A_DIM);
+	for (int k = 0, y = y0 + h - nread; k < s->nvehicles && k < 2; y += rr[k], k++)
+		man_readout(t, &s->m[k], k, y, x0, w, rr[k]);
 
 	int ph = h - 1 - nread, each = ph / NPLOTS;
 	if (each < 3) {

@@ -36,6 +36,70 @@ draw_split(const char *msg, int w)
 	return cut;
 }
 
+/* Where the first line of TEXT ends in W columns: after the last space that
+ * lets it fit, else at W characters (never inside a UTF-8 character); *NEXT
+ * where the next line starts (its leading spaces skipped). */
+static size_t
+wrap_cut(const char *text, int w, size_t *next)
+{
+	size_t n = strlen(text), cut = 0, sp = 0;
+	int cols = 0;
+
+	while (cut < n) {
+		size_t k = cut + 1;
+		while (k < n && (text[k] & 0xC0) == 0x80)
+			k++;
+		if (cols + 1 > w)
+			break;
+		cols++;
+		if (text[cut] == ' ')
+			sp = cut;
+		cut = k;
+	}
+	if (cut < n && sp > 0 && text[cut] != ' ')
+		cut = sp;
+	*next = cut;
+	while (text[*next] == ' ')
+		(*next)++;
+	return cut;
+}
+
+int
+draw_wrap_rows(const char *text, int w)
+{
+	int rows = 0;
+	size_t next;
+
+	if (w < 1)
+		return 0;
+	while (*text) {
+		wrap_cut(text, w, &next);
+		text += next > 0 ? next : 1;
+		rows++;
+	}
+	return rows;
+}
+
+int
+draw_wrap(const tui *t, int y, int x, int w, int rows, const char *text, attr_t attr)
+{
+	char line[1024];
+	int r = 0;
+	size_t next;
+
+	while (*text && r < rows && w > 0) {
+		size_t cut = wrap_cut(text, w, &next);
+		if (cut >= sizeof line)
+			cut = sizeof line - 1;
+		memcpy(line, text, cut);
+		line[cut] = '\0';
+		put_str(t, y + r, x, w, line, attr);
+		text += next > 0 ? next : 1;
+		r++;
+	}
+	return r;
+}
+
 int
 draw_msg_two_lines(const tui *t, int w)
 {
