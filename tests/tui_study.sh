@@ -44,8 +44,10 @@ check "case 7's row: roll_stiffness 70450, height 1.6, ok" \
 	grep -E -q '^ *7 +70450 +1\.6 +[0-9.]+ +[0-9.]+ +[0-9.]+ +ok' "$T/view"
 check "case 14's row: roll_stiffness 90000, height 2, ok" \
 	grep -E -q '^ *14 +90000 +2 +[0-9.]+ +[0-9.]+ +[0-9.]+ +ok' "$T/view"
-check "the settings' units in the header" \
-	grep -F -q 'roll_stiffness (N*m/rad)  height (m)' "$T/view"
+check "the settings' keys in the header" \
+	grep -F -q 'roll_stiffness  height' "$T/view"
+check "... their units below them" \
+	grep -E -q '\(N\*m/rad\) +\(m\)' "$T/view"
 n=$(grep -E -c '^ *[0-9]+ +[0-9]+ +[0-9.]+ .* ok$' "$T/view")
 [ "$n" = 15 ] && pass || fail "15 rows ok, not $n"
 
@@ -90,7 +92,8 @@ printf '[study]\nbase = gmc2500-unladen.cfg\n[vary roll_stiffness]\nvalues = 500
 text st ":study $W/f.study"
 key st Enter
 wait_bottom st "2 cases done, 1 failed" "the summary counts the failed case"
-wait_re st '│ +0 +5000 .*FAILED: unstable' "case 0 FAILED, its error shown"
+wait_re st '│ +0 +5000 .*FAILED' "case 0 FAILED"
+wait_for st "case 0 FAILED: unstable" "... its error shown whole below the rows (selected)"
 wait_re st '│ +1 +70450 +[0-9.]+ +[0-9.]+ +[0-9.]+ +ok' "case 1 ran"
 
 # ---- a long study shows progress; the next edit cancels it --------------------

@@ -411,6 +411,13 @@ studyjob_key(tui *t, int ch, int *known)
 	case 'G': case KEY_END:
 		st->sel = st->n - 1;
 		return TR_REDRAW;
+	case '>': case '.':   /* the columns that do not fit: one on */
+		if (st->hcol + 1 < study_nkeys(st->s) + STUDY_VIEW_NMETRICS + 1)
+			st->hcol++;
+		return TR_REDRAW;
+	case '<': case ',':
+		st->hcol -= st->hcol > 0;
+		return TR_REDRAW;
 	case '\n': case '\r': case KEY_ENTER:
 		return case_open(t, st->sel);
 	case 27: case 't':

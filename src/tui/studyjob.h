@@ -58,6 +58,7 @@ typedef struct tui_study {
 	int ended;                /* joined: every case done, or cancelled */
 	double t0, seconds;
 	long sel;                 /* the view's selected case */
+	int hcol;                 /* the first column shown after the case's ('<'/'>') */
 } tui_study;
 
 #endif
