@@ -229,4 +229,129 @@ text fd ":q!"
 key fd Enter
 wait_dead fd
 
+# ---- every view at 80x24 and 120x40, UTF-8, --ascii and NO_COLOR -----------------
+# no nan or inf on any screen; the numbers that were cut are there whole
+# (each value checked is a number the view prints, matched as a pattern).
+# (the patterns hold UTF-8: read the screens as UTF-8)
+LC_ALL=C.UTF-8
+export LC_ALL
+cp "$T/pristine.cfg" "$A"   # the example as shipped, for the numbers below
+view() {   # right of the editor's separator
+	sed 's/^[^│|]*[│|]//' "$T/screen"
+}
+joined() {   # the view's rows as one line (a wrapped text read across rows)
+	view | sed 's/ *$//' | tr '\n' ' ' | tr -s ' '
+}
+no_nan() {
+	grab "$1"
+	if grep -E -q -i '(^|[^a-z_])(nan|inf)([^a-z_]|$)' "$T/screen"; then
+		fail "$2: no nan or inf on screen:"
+		sed 's/^/        |/' "$T/screen"
+	else
+		pass
+	fi
+}
+sweep_views() {   # NAME SIZE LOCALE ARGS...: every view once
+	_n=$1
+	_sz=$2
+	_loc=$3
+	shift 3
+	start "$_n" "$_sz" "$_loc" "$@" --load "$A" --variant "$B"
+	sweep_done "$_n"
+	no_nan "$_n" "$_n: the plots"
+	# the y_cop overlay: both curves named, the markers kept, the readout
+	key "$_n" c
+	wait_for "$_n" "y_cop base" "$_n: c names the baseline's y_cop"
+	wait_for "$_n" "y_cop var" "$_n: ... and the variant's"
+	wait_re "$_n" "y_cop base -?[0-9]+\.[0-9]+ dB" "$_n: the cursor readout gives y_cop"
+	grab "$_n"
+	if [ "$_loc" = C ]; then
+		view | sed -n '3,20p' | grep -q 'v' && pass || fail "$_n: c keeps the peak marks"
+		view | sed -n '4,20p' | grep -q 'C' && pass || fail "$_n: the variant's y_cop is drawn (C)"
+	else
+		view | grep -q '▼' && pass || fail "$_n: c keeps the peak marks"
+		view | grep -q '▲' && pass || fail "$_n: c keeps the notch marks"
+		view | sed -n '4,20p' | grep -q '•' && pass || fail "$_n: the baseline's y_cop is drawn (•)"
+		view | sed -n '4,20p' | grep -q '×' && pass || fail "$_n: the variant's y_cop is drawn (×)"
+	fi
+	no_nan "$_n" "$_n: y_cop"
+	key "$_n" c
+	# family: every amplitude in the readout
+	key "$_n" a
+	wait_for "$_n" "(a: next" "$_n: the family is computed"
+	wait_re "$_n" "" "$_n: family"
+	grab "$_n"
+	joined | grep -E -q '8 deg -?[0-9]+\.[0-9]+ dB' && pass ||
+		fail "$_n: the family readout reaches 8 deg: $(joined | grep -o 'Hz: .*' | cut -c1-120)"
+	no_nan "$_n" "$_n: family"
+	# critical steer: both vehicles read at the cursor
+	key "$_n" a
+	wait_for "$_n" "critical steer" "$_n: the critical-steer view"
+	wait_re "$_n" "var [0-9.]+ Hz: ZMP [0-9.]+ deg, load [0-9.]+ deg" \
+		"$_n: the variant's readout whole"
+	no_nan "$_n" "$_n: critical"
+	key "$_n" a
+	# sensitivity: titles with a legend where abbreviated, the effects whole
+	text "$_n" ":sensitivity"
+	key "$_n" Enter
+	wait_bottom "$_n" "keys in" "$_n: the tornado"
+	grab "$_n"
+	joined | grep -E -q 'cop_peak_gain_db [-+][0-9.e-]+ ' && pass ||
+		fail "$_n: the selected row's last effect is whole"
+	if view | grep -E -q ' pk +nt +rl +cr +ss +cp'; then
+		joined | grep -q 'pk peak_gain_db, nt notch_freq_hz' && pass ||
+			fail "$_n: abbreviated titles have a legend"
+	else
+		view | grep -q 'peak dB' && pass || fail "$_n: whole titles"
+	fi
+	no_nan "$_n" "$_n: sensitivity"
+	key "$_n" Escape
+	# the optimisation's history: a labelled objective axis, the evaluations
+	text "$_n" ":optimise min:peak_gain_db --free roll_stiffness=60000..90000"
+	key "$_n" Enter
+	wait_bottom "$_n" "evaluations" "$_n: the optimisation"
+	grab "$_n"
+	view | grep -E -q '^ *1[0-9]\.[0-9]+(┤|\+)' && pass || fail "$_n: the objective axis has values"
+	view | grep -E -q '^ +1 +evaluation +[0-9]+ *$' && pass ||
+		fail "$_n: the evaluations axis runs from 1 to N"
+	no_nan "$_n" "$_n: optimisation"
+	key "$_n" Escape
+	key "$_n" u
+	# manoeuvres: delta_03g n/a where it does not apply; the error whole
+	text "$_n" ":manoeuvre step"
+	key "$_n" Enter
+	wait_for "$_n" "delta_03g n/a" "$_n: step: delta_03g n/a"
+	grab "$_n"
+	joined | grep -E -q "min margin -?[0-9]+\.[0-9]+ at [0-9.]+ s" && pass ||
+		fail "$_n: step: the margin whole"
+	no_nan "$_n" "$_n: manoeuvre step"
+	text "$_n" ":manoeuvre profile"
+	key "$_n" Enter
+	wait_for "$_n" "baseline: profile: no file" "$_n: profile without a file"
+	grab "$_n"
+	joined | grep -q 'a CSV of time and steer or handwheel)' && pass ||
+		fail "$_n: the profile's message whole"
+	no_nan "$_n" "$_n: manoeuvre profile"
+	key "$_n" Escape
+	# the study: every column reachable with >, numbers whole
+	text "$_n" ":study $EXAMPLES/gmc2500.study"
+	key "$_n" Enter
+	wait_for "$_n" "15/15" "$_n: the study"
+	key "$_n" G '>' '>' '>' '>' '>'
+	wait_for "$_n" "status" "$_n: > scrolls to the status column"
+	grab "$_n"
+	view | grep -E -q '^ +14 .* ok *$' && pass || fail "$_n: case 14's status shown"
+	key "$_n" g '<' '<' '<' '<' '<'
+	wait_re "$_n" '(│|\|) +0 +50000 +1\.2 ' "$_n: < scrolls back to the settings"
+	no_nan "$_n" "$_n: study"
+	text "$_n" ":q!"
+	key "$_n" Enter
+	wait_dead "$_n"
+}
+sweep_views u80 80x24 C.UTF-8
+sweep_views a80 80x24 C --ascii
+EXTRA_ENV="NO_COLOR=1" sweep_views n80 80x24 C.UTF-8
+sweep_views u120 120x40 C.UTF-8
+EXTRA_ENV="NO_COLOR=1" sweep_views n120 120x40 C --ascii
+
 finish

@@ -22,6 +22,14 @@ void
 draw_composite(const tui *t, plot_spec *spec, const plot_series *extra, int nextra,
                const uint8_t *style, const char *ascii, int y0, int x0, int w, int h)
 {
+	draw_composite_glyphs(t, spec, extra, nextra, style, ascii, NULL, y0, x0, w, h);
+}
+
+void
+draw_composite_glyphs(const tui *t, plot_spec *spec, const plot_series *extra, int nextra,
+                      const uint8_t *style, const char *ascii, const uint32_t *glyph,
+                      int y0, int x0, int w, int h)
+{
 	if (w < PLOT_YLABEL_W + 4 || h < 4)
 		return;
 	/* one y range for all, so every render has the same axes */
@@ -66,12 +74,22 @@ draw_composite(const tui *t, plot_spec *spec, const plot_series *extra, int next
 		plot_render(&one, tmp, w, h);
 		for (size_t i = 0; i < n; i++) {
 			uint8_t st = cells[i].style;
-			int free_cell = st == PLOT_S_NONE || st == PLOT_S_AXIS || st == PLOT_S_CURSOR ||
-			                st == PLOT_S_LIMIT || st == PLOT_S_MARK0 || st == PLOT_S_MARK1;
-			if (tmp[i].style != PLOT_S_SERIES0 || !free_cell)
+			/* a peak or notch marker of the plot's own stays (doc/designer.md §1) */
+			int marker = (st == PLOT_S_MARK0 || st == PLOT_S_MARK1) && cells[i].ch != ' ';
+			int free_cell = (st == PLOT_S_NONE || st == PLOT_S_AXIS || st == PLOT_S_CURSOR ||
+			                 st == PLOT_S_LIMIT || st == PLOT_S_MARK0 || st == PLOT_S_MARK1)
+			                && !(marker && spec->nmarks > 0);
+			/* curves drawn as glyphs (the y_cop overlay) share the plot's
+			 * own curves' cells: curve k takes every fourth column from
+			 * 2k, so one lying on another still shows, and the plot's own
+			 * keep every other column */
+			int curve = st == PLOT_S_SERIES0 || st == PLOT_S_SERIES1 || st == PLOT_S_BOTH;
+			int share = glyph && curve && (int)(i % (size_t)w) % 4 == 2 * (k % 2);
+			if (tmp[i].style != PLOT_S_SERIES0 || !(free_cell || share))
 				continue;
 			/* the axis row and the labels are the same in both renders */
-			cells[i].ch = spec->ascii ? (uint32_t)(unsigned char)ascii[k] : tmp[i].ch;
+			cells[i].ch = spec->ascii ? (uint32_t)(unsigned char)ascii[k]
+			            : glyph ? glyph[k] : tmp[i].ch;
 			cells[i].style = style[k];
 		}
 	}

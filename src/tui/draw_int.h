@@ -62,6 +62,11 @@ void draw_plots(const tui *t, int y0, int x0, int h, int w);
  * render left a cell blank or a guide, so the plot's own curves stay on top. */
 void draw_composite(const tui *t, plot_spec *sp, const plot_series *extra, int nextra,
                     const uint8_t *style, const char *ascii, int y0, int x0, int w, int h);
+/* The same with curve k drawn as GLYPH[k] in each of its cells (not in
+ * braille) outside ASCII mode too: glyphs tell curves apart without colour. */
+void draw_composite_glyphs(const tui *t, plot_spec *sp, const plot_series *extra, int nextra,
+                           const uint8_t *style, const char *ascii, const uint32_t *glyph,
+                           int y0, int x0, int w, int h);
 void draw_amp_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_design.c */
 void draw_design_view(const tui *t, int y0, int x0, int h, int w);

@@ -101,16 +101,40 @@ gain_legend(const tui *t, int y0, int x0, int w)
 	return lx;
 }
 
+/* The y_cop curves' looks: one glyph a cell, not braille, so that neither
+ * colour nor the y_zmp curves' solid and dashed lines are the only
+ * difference (NO_COLOR): the baseline's a bullet, the variant's a cross
+ * ('c' and 'C' in ASCII). */
+static const uint32_t cop_glyph[2] = { 0x2022, 0x00d7 };
+static const char cop_ascii[2] = { 'c', 'C' };
+
+/* The y_cop key: both curves named, in their colours and glyphs, on row Y
+ * from column X (at most W columns).  Y < 0: only its width. */
+static int
+cop_key(const tui *t, int y, int x, int w, int has_var)
+{
+	char a[32], b[32];
+	snprintf(a, sizeof a, "%s y_cop base", t->ascii ? "c" : "\xe2\x80\xa2");
+	snprintf(b, sizeof b, "  %s y_cop var", t->ascii ? "C" : "\xc3\x97");
+	int n = 12 + (has_var ? 13 : 0);
+	if (y < 0 || n > w)
+		return n;
+	put_str(t, y, x, w, a, A_BOLD | pair_attr(t, PAIR_EXTRA0));
+	if (has_var)
+		put_str(t, y, x + 12, w - 12, b, A_BOLD | pair_attr(t, PAIR_EXTRA0 + 1));
+	return n;
+}
+
 /* 'c': the plot's y_zmp curves with each vehicle's y_cop (gain, or PHASE)
- * composed over them (draw_family.c), and their key on the title row. */
+ * composed over them (draw_family.c); the peak and notch marks stay. */
 static void
-cop_overlay(const tui *t, plot_spec *spec, int phase, int kx, int y0, int x0, int w, int ph)
+cop_overlay(const tui *t, plot_spec *spec, int phase, int y0, int x0, int w, int ph)
 {
 	static const uint8_t sty[2] = { PLOT_S_EXTRA0, PLOT_S_EXTRA1 };
-	static const char asc[2] = { 'c', 'C' };
 	plot_series ex[2];
 	uint8_t st[2];
 	char as[2];
+	uint32_t gl[2];
 	double *ys[2] = { NULL, NULL };
 	int n = 0;
 	for (int k = 0; k < 2; k++) {
@@ -127,15 +151,11 @@ cop_overlay(const tui *t, plot_spec *spec, int phase, int kx, int y0, int x0, in
 		}
 		ex[n] = (plot_series){ spec->series[k].x, ys[k], c->res.npoints };
 		st[n] = sty[k];
-		as[n] = asc[k];
+		as[n] = cop_ascii[k];
+		gl[n] = cop_glyph[k];
 		n++;
 	}
-	/* the key at KX: left of the gain plot's legend, or of the edge */
-	const char *key = t->ascii ? (n > 1 ? "c C y_cop" : "c y_cop")
-	                           : (n > 1 ? "\xe2\xa0\x92\xe2\xa0\x92 y_cop" : "\xe2\xa0\x92 y_cop");
-	if (kx > x0 + 22)
-		put_str(t, y0, kx, 11, key, A_BOLD | pair_attr(t, PAIR_EXTRA0));
-	draw_composite(t, spec, ex, n, st, as, y0 + 1, x0, w, ph);
+	draw_composite_glyphs(t, spec, ex, n, st, as, gl, y0, x0, w, ph);
 	for (int k = 0; k < 2; k++)
 		free(ys[k]);
 }
@@ -150,13 +170,23 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	};
 	int used = put_str(t, y0, x0 + 1, w - 1, titles[kind], A_BOLD);
 	int legend_x = kind == PLOT_GAIN ? gain_legend(t, y0, x0, w) : 0;
-	int cop_x = 0;   /* the y_cop key's column, left of the legend */
+	int ph = h - 1, top = y0 + 1;
 	if (t->cop_overlay && kind != PLOT_DELTA) {
-		cop_x = (legend_x > 0 ? legend_x : x0 + w) - 12;
-		if (legend_x > 0)
-			legend_x = cop_x;   /* the gain notes stop before it */
+		/* the y_cop key left of the legend when it fits there, else on a
+		 * row of its own below the title (80 columns) */
+		int has_var = v->have_res;
+		int kw = cop_key(t, -1, 0, 0, has_var);
+		int right = legend_x > 0 ? legend_x : x0 + w;
+		if (right - 2 - kw >= x0 + 1 + used + 1) {
+			cop_key(t, y0, right - 2 - kw, kw, has_var);
+			if (legend_x > 0)
+				legend_x = right - 2 - kw;   /* the gain notes stop before it */
+		} else {
+			cop_key(t, y0 + 1, x0 + 1, w - 1, has_var);
+			ph--;
+			top++;
+		}
 	}
-	int ph = h - 1;
 	if (ph < 4 || w < PLOT_YLABEL_W + 4)
 		return;
 
@@ -225,7 +255,7 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 		mark_gain(t, &spec, y0, x0, w, used, legend_x);
 
 	if (t->cop_overlay && kind != PLOT_DELTA) {
-		cop_overlay(t, &spec, kind == PLOT_PHASE, cop_x, y0, x0, w, ph);
+		cop_overlay(t, &spec, kind == PLOT_PHASE, top, x0, w, ph);
 	} else {
 		plot_cell *cells = malloc((size_t)(w * ph) * sizeof *cells);
 		if (cells) {
@@ -283,13 +313,48 @@ draw_readout(const tui *t, int y, int x0, int w, int nlines)
 	put_str(t, y + 1, x0 + 1, w - 1, l2, A_BOLD | pair_attr(t, PAIR_VAR));
 }
 
+/* With the y_cop overlay: each vehicle's y_cop at the cursor (gain and
+ * phase), wrapped below the y_zmp readout; Y < 0 only counts the rows. */
+static int
+cop_readout(const tui *t, int y, int x0, int w)
+{
+	const session *s = &t->ses;
+	const char *deg = t->ascii ? " deg" : "\xc2\xb0";
+	char l[256];
+	int n = 0;
+	if (!t->cop_overlay || !s->c[SES_BASE].have_res || s->c[SES_BASE].res.npoints == 0)
+		return 0;
+	double f = s->c[SES_BASE].res.points[tui_cursor_index(t)].freq_hz;
+	l[0] = '\0';
+	for (int k = 0; k < 2; k++) {
+		const ses_curve *c = &s->c[k];
+		int i = c->cfg && c->have_res ? results_nearest_point(&c->res, f) : -1;
+		if (i < 0)
+			continue;
+		const zmp_point *p = &c->res.points[i];
+		if (p->state == ZMP_PT_FAILED || !isfinite(p->cop_gain_db))
+			n += snprintf(l + n, sizeof l - (size_t)n, "%s%s n/a", k ? "  " : "  y_cop ",
+			              k ? "var" : "base");
+		else
+			n += snprintf(l + n, sizeof l - (size_t)n, "%s%s %.2f dB %.1f%s",
+			              k ? "  " : "  y_cop ", k ? "var" : "base", p->cop_gain_db,
+			              p->cop_phase_deg, deg);
+		if (n < 0 || (size_t)n >= sizeof l)
+			break;
+	}
+	if (y < 0)
+		return draw_wrap_rows(l, w - 2);
+	return draw_wrap(t, y, x0 + 1, w - 2, 3, l, A_BOLD | pair_attr(t, PAIR_EXTRA0));
+}
+
 void
 draw_plots(const tui *t, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
 	int has_var = s->c[SES_VAR].cfg != NULL && s->c[SES_VAR].have_res;
+	int ncop = cop_readout(t, -1, x0, w);
 	int nread = has_var ? 2 : 1;
-	int ph = h - nread;
+	int ph = h - nread - ncop;
 
 	if (t->panel == PANEL_PLOT && t->mode != MODE_HELP)
 		put_str(t, y0, x0 + w - 1, 1, "*", A_BOLD);
@@ -311,4 +376,6 @@ draw_plots(const tui *t, int y0, int x0, int h, int w)
 		draw_one_plot(t, lower, y0 + h1, x0, ph - h1, w);
 	}
 	draw_readout(t, y0 + ph, x0, w, nread);
+	if (ncop)
+		cop_readout(t, y0 + ph + nread, x0, w);
 }
