@@ -77,7 +77,9 @@ key ed g j Enter C-u
 text ed "abc"
 key ed Enter
 wait_for ed "mass: bad number" "a bad value typed in the editor is refused"
-wait_re ed '^>mass +2553 kg' "... and the old value stays"
+wait_re ed '^>mass +abc' "... the text typed stays in the field, to be corrected"
+key ed Escape
+wait_re ed '^>mass +2553 kg' "... and Esc leaves the old value"
 text ed ":set roll_stiffness 1000"
 key ed Enter
 wait_for ed "unstable" "an unstable set is refused with the engine's reason"

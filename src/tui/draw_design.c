@@ -267,7 +267,7 @@ draw_design_view(const tui *t, int y0, int x0, int h, int w)
 		         "cancels)", st->kind == DJ_SENS ? "sensitivity"
 		         : st->kind == DJ_OPT ? "optimisation" : "fit",
 		         tui_vehicle_name(t, st->which), done, total > 0 ? total : done);
-		put_str(t, y0, x0 + 1, w - 1, line, A_BOLD);
+		draw_wrap(t, y0, x0 + 1, w - 2, h, line, A_BOLD);
 		return;
 	}
 	if (st->sens) {
@@ -286,7 +286,7 @@ draw_design_view(const tui *t, int y0, int x0, int h, int w)
 		put_str(t, y0, x0 + 1, w - 1, "fit: Esc the plots (the curves: the variant)", A_BOLD);
 		draw_fit(t, st, y0, x0, h, w);
 	} else {
-		put_str(t, y0, x0 + 1, w - 1, st->ended && st->rc ? st->err.msg
-		        : "no design analysis yet", A_NORMAL);
+		draw_wrap(t, y0, x0 + 1, w - 2, h, st->ended && st->rc ? st->err.msg
+		          : "no design analysis yet", A_NORMAL);
 	}
 }

@@ -271,46 +271,71 @@ draw_one_plot(const tui *t, plot_kind kind, int y0, int x0, int h, int w)
 	free(mpts);
 }
 
+/* The cursor's readout: the baseline's line (L1, with a measured log's
+ * and a chirp's additions) and the variant's (L2, "" without one). */
 static void
-draw_readout(const tui *t, int y, int x0, int w, int nlines)
+readout_text(const tui *t, char *l1, size_t n1, char *l2, size_t n2)
 {
 	const session *s = &t->ses;
 	const ses_curve *b = &s->c[SES_BASE], *v = &s->c[SES_VAR];
 	const char *deg = t->ascii ? " deg" : "\xc2\xb0";
-	char l1[256], l2[256];
+
+	l1[0] = l2[0] = '\0';
+	if (!b->have_res || b->res.npoints == 0)
+		return;
+	const zmp_point *p = &b->res.points[tui_cursor_index(t)];
+	snprintf(l1, n1, "%s %.3g Hz  base %.2f dB %.1f%s %s", t->ascii ? "@" : "\xe2\x96\xb8",
+	         p->freq_hz, p->gain_db, p->phase_deg, deg,
+	         p->state == ZMP_PT_SIMULATED ? "(sim)" : p->state == ZMP_PT_FAILED ?
+	         "(failed)" : "(analytic)");
+	if (b->res.test.excitation == ZMP_EXC_CHIRP && p->state == ZMP_PT_SIMULATED)
+		snprintf(l1 + strlen(l1), n1 - strlen(l1), "  coherence %.3f", p->coherence);
+	measured_readout(t, p->freq_hz, l1, n1);
+	if (!v->have_res)
+		return;
+	int j = results_nearest_point(&v->res, p->freq_hz);
+	if (j < 0)
+		return;
+	const zmp_point *q = &v->res.points[j];
+	int n = snprintf(l2, n2, "  var %.2f dB %.1f%s", q->gain_db, q->phase_deg, deg);
+	if (fabs(log(q->freq_hz / p->freq_hz)) > 1e-6 && n > 0)
+		n += snprintf(l2 + n, n2 - (size_t)n, " (%.3g Hz)", q->freq_hz);
+	if (s->have_delta) {
+		for (int i = 0; i < s->delta.npoints; i++)
+			if (fabs(s->delta.points[i].freq_hz - p->freq_hz) <= 1e-9 * p->freq_hz) {
+				snprintf(l2 + n, n2 - (size_t)n, "  delta %+.2f dB",
+				         s->delta.points[i].delta_gain_db);
+				break;
+			}
+	}
+}
+
+/* The readout's rows at W: each line wrapped (a measured log's additions
+ * take a second row at 80 columns rather than be cut). */
+static int
+readout_rows(const tui *t, int w, int *r1)
+{
+	char l1[512], l2[256];
+	readout_text(t, l1, sizeof l1, l2, sizeof l2);
+	*r1 = l1[0] ? draw_wrap_rows(l1, w - 2) : 1;
+	return *r1 + (l2[0] ? draw_wrap_rows(l2, w - 2) : 0);
+}
+
+static void
+draw_readout(const tui *t, int y, int x0, int w)
+{
+	const ses_curve *b = &t->ses.c[SES_BASE];
+	char l1[512], l2[256];
 
 	if (!b->have_res || b->res.npoints == 0) {
 		put_str(t, y, x0 + 1, w - 1, b->error[0] ? b->error : "(no results)",
 		        A_BOLD | pair_attr(t, PAIR_ERR));
 		return;
 	}
-	const zmp_point *p = &b->res.points[tui_cursor_index(t)];
-	snprintf(l1, sizeof l1, "%s %.3g Hz  base %.2f dB %.1f%s %s", t->ascii ? "@" : "\xe2\x96\xb8",
-	         p->freq_hz, p->gain_db, p->phase_deg, deg,
-	         p->state == ZMP_PT_SIMULATED ? "(sim)" : p->state == ZMP_PT_FAILED ?
-	         "(failed)" : "(analytic)");
-	if (b->res.test.excitation == ZMP_EXC_CHIRP && p->state == ZMP_PT_SIMULATED)
-		snprintf(l1 + strlen(l1), sizeof l1 - strlen(l1), "  coherence %.3f", p->coherence);
-	measured_readout(t, p->freq_hz, l1, sizeof l1);
-	put_str(t, y, x0 + 1, w - 1, l1, pair_attr(t, PAIR_BASE));
-	if (nlines < 2 || !v->have_res)
-		return;
-	int j = results_nearest_point(&v->res, p->freq_hz);
-	if (j < 0)
-		return;
-	const zmp_point *q = &v->res.points[j];
-	int n = snprintf(l2, sizeof l2, "  var %.2f dB %.1f%s", q->gain_db, q->phase_deg, deg);
-	if (fabs(log(q->freq_hz / p->freq_hz)) > 1e-6 && n > 0)
-		n += snprintf(l2 + n, sizeof l2 - (size_t)n, " (%.3g Hz)", q->freq_hz);
-	if (s->have_delta) {
-		for (int i = 0; i < s->delta.npoints; i++)
-			if (fabs(s->delta.points[i].freq_hz - p->freq_hz) <= 1e-9 * p->freq_hz) {
-				snprintf(l2 + n, sizeof l2 - (size_t)n, "  delta %+.2f dB",
-				         s->delta.points[i].delta_gain_db);
-				break;
-			}
-	}
-	put_str(t, y + 1, x0 + 1, w - 1, l2, A_BOLD | pair_attr(t, PAIR_VAR));
+	readout_text(t, l1, sizeof l1, l2, sizeof l2);
+	y += draw_wrap(t, y, x0 + 1, w - 2, 4, l1, pair_attr(t, PAIR_BASE));
+	if (l2[0])
+		draw_wrap(t, y, x0 + 1, w - 2, 4, l2, A_BOLD | pair_attr(t, PAIR_VAR));
 }
 
 /* With the y_cop overlay: each vehicle's y_cop at the cursor (gain and
@@ -352,8 +377,8 @@ draw_plots(const tui *t, int y0, int x0, int h, int w)
 {
 	const session *s = &t->ses;
 	int has_var = s->c[SES_VAR].cfg != NULL && s->c[SES_VAR].have_res;
-	int ncop = cop_readout(t, -1, x0, w);
-	int nread = has_var ? 2 : 1;
+	int ncop = cop_readout(t, -1, x0, w), r1;
+	int nread = readout_rows(t, w, &r1);
 	int ph = h - nread - ncop;
 
 	if (t->panel == PANEL_PLOT && t->mode != MODE_HELP)
@@ -375,7 +400,7 @@ draw_plots(const tui *t, int y0, int x0, int h, int w)
 		draw_one_plot(t, PLOT_GAIN, y0, x0, h1, w);
 		draw_one_plot(t, lower, y0 + h1, x0, ph - h1, w);
 	}
-	draw_readout(t, y0 + ph, x0, w, nread);
+	draw_readout(t, y0 + ph, x0, w);
 	if (ncop)
 		cop_readout(t, y0 + ph + nread, x0, w);
 }
