@@ -73,8 +73,9 @@ cell(const tui_study *st, long i, const study_col *c, char *buf, size_t len)
 		snprintf(buf, len, "%s", status_word[status]);
 }
 
-/* The columns, each as wide as its titles and its widest cell (the cases'
- * settings looked at up to 4096 cases; metrics are %.5g: 11 at most). */
+/* The columns, each as wide as its titles and its widest cell (looked at in
+ * the first 512 cases, so a frame stays cheap for a large study; a wider
+ * cell after them widens its row rather than being cut). */
 static int
 columns(const tui_study *st, study_col *col)
 {
@@ -85,7 +86,7 @@ columns(const tui_study *st, study_col *col)
 		col[n].idx = k;
 		key_label(st, k, &col[n]);
 		col[n].w = 1;
-		for (long i = 0; i < st->n && i < 4096; i++) {
+		for (long i = 0; i < st->n && i < 512; i++) {
 			key_cell(st, i, k, text, sizeof text);
 			if ((int)strlen(text) > col[n].w)
 				col[n].w = (int)strlen(text);
@@ -97,7 +98,7 @@ columns(const tui_study *st, study_col *col)
 		snprintf(col[n].head[0], sizeof col[n].head[0], "%s", metric_head[m][0]);
 		snprintf(col[n].head[1], sizeof col[n].head[1], "%s", metric_head[m][1]);
 		col[n].w = 7;
-		for (long i = 0; i < st->n && i < 4096; i++) {
+		for (long i = 0; i < st->n && i < 512; i++) {
 			cell(st, i, &col[n], text, sizeof text);
 			if ((int)strlen(text) > col[n].w)
 				col[n].w = (int)strlen(text);
