@@ -67,7 +67,7 @@ wait_re fam '0\.581 Hz  base [0-9.]+ dB' "the Bode readout at the cursor"
 bode=$(grep -o '0\.581 Hz  base [0-9.]* dB' "$T/screen" | sed 's/.*base //; s/ dB//')
 key fam a
 wait_for fam "family view: the baseline at each steer" "a opens the family view"
-wait_for fam "1=0.1 deg 2=0.3 deg" "the legend lists [test] amplitudes, one glyph each"
+wait_for fam "*=0.1 deg 2=0.3 deg" "the legend lists [test] amplitudes, one glyph each (the first the plot's own *)"
 wait_re fam "0\\.581 Hz:  0\\.1 deg [0-9.]+ dB  0\\.3 deg $bode dB" \
 	"the 0.3 deg curve reads the Bode gain at 0.3 deg ($bode dB) at the cursor"
 g01=$(grep -o '0\.1 deg [0-9.]* dB' "$T/screen" | sed 's/0\.1 deg //; s/ dB//')
@@ -134,7 +134,7 @@ wait_re mf 'computing: [0-9]+ of 40 points|\(a: next view\)' \
 	"the edit cancels it: the family restarts for 4 x 10 points"
 wait_for mf "(a: next view)" "... and finishes"
 grab mf
-grep -q "1=1 deg 2=2 deg 3=4 deg 4=8 deg" "$T/screen" && pass ||
+grep -q "\*=1 deg 2=2 deg 3=4 deg 4=8 deg" "$T/screen" && pass ||
 	fail "the example's [test] amplitudes: the steers 1 2 4 8 deg"
 # where the curves part, each is drawn in its own glyph
 canvas | grep -q '3' && pass || fail "the 4 deg curve ('3') is drawn"

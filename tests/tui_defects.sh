@@ -283,6 +283,14 @@ sweep_views() {   # NAME SIZE LOCALE ARGS...: every view once
 	grab "$_n"
 	joined | grep -E -q '8 deg -?[0-9]+\.[0-9]+ dB' && pass ||
 		fail "$_n: the family readout reaches 8 deg: $(joined | grep -o 'Hz: .*' | cut -c1-120)"
+	case ${EXTRA_ENV:-} in *NO_COLOR*|'')
+		if [ -n "${EXTRA_ENV:-}" ] || [ "$_loc" = C ]; then
+			# no colour: each curve after the first is its digit
+			view | grep -q '2=2 deg' && pass || fail "$_n: no colour: the family's legend gives glyphs"
+			view | sed -n '4,12p' | grep -q '[234]' && pass ||
+				fail "$_n: no colour: the family's curves are drawn as digits"
+		fi ;;
+	esac
 	no_nan "$_n" "$_n: family"
 	# critical steer: both vehicles read at the cursor
 	key "$_n" a

@@ -22,13 +22,13 @@ void
 draw_composite(const tui *t, plot_spec *spec, const plot_series *extra, int nextra,
                const uint8_t *style, const char *ascii, int y0, int x0, int w, int h)
 {
-	draw_composite_glyphs(t, spec, extra, nextra, style, ascii, NULL, y0, x0, w, h);
+	draw_composite_glyphs(t, spec, extra, nextra, style, ascii, NULL, 0, y0, x0, w, h);
 }
 
 void
 draw_composite_glyphs(const tui *t, plot_spec *spec, const plot_series *extra, int nextra,
                       const uint8_t *style, const char *ascii, const uint32_t *glyph,
-                      int y0, int x0, int w, int h)
+                      int share_cells, int y0, int x0, int w, int h)
 {
 	if (w < PLOT_YLABEL_W + 4 || h < 4)
 		return;
@@ -84,7 +84,7 @@ draw_composite_glyphs(const tui *t, plot_spec *spec, const plot_series *extra, i
 			 * 2k, so one lying on another still shows, and the plot's own
 			 * keep every other column */
 			int curve = st == PLOT_S_SERIES0 || st == PLOT_S_SERIES1 || st == PLOT_S_BOTH;
-			int share = glyph && curve && (int)(i % (size_t)w) % 4 == 2 * (k % 2);
+			int share = share_cells && curve && (int)(i % (size_t)w) % 4 == 2 * (k % 2);
 			if (tmp[i].style != PLOT_S_SERIES0 || !(free_cell || share))
 				continue;
 			/* the axis row and the labels are the same in both renders */
@@ -209,7 +209,13 @@ family_plot(const tui *t, const zmp_vehicle_result *fam, int n, int phase, int y
 		spec.cursor_x = tui_cursor_freq(t);
 		spec.nseries = 1;
 		spec.series[0] = ser[0];
-		draw_composite(t, &spec, ser + 1, m - 1, sty + 1, asc + 1, y0 + 1, x0, w, h - 1);
+		/* without colour (NO_COLOR) the curves after the first are their
+		 * digits, as in ASCII: colour is never the only difference */
+		uint32_t gl[64];
+		for (int k = 1; k < m && k < 64; k++)
+			gl[k - 1] = (uint32_t)(unsigned char)asc[k];
+		draw_composite_glyphs(t, &spec, ser + 1, m - 1, sty + 1, asc + 1,
+		                      t->color || t->ascii ? NULL : gl, 0, y0 + 1, x0, w, h - 1);
 	}
 	for (int k = 0; k < m; k++) {
 		free(buf[k][0]);
@@ -232,15 +238,19 @@ draw_family_view(const tui *t, int y0, int x0, int h, int w)
 	}
 	/* the legend: each steer in its curve's colour (and glyph); short
 	 * ("deg: 1 2 4 8") where the long one does not fit, never cut */
+	int glyphs = t->ascii || !t->color;   /* the curves told apart by glyph */
 	int longw = 6;
 	for (int k = 0; k < n; k++)
-		longw += t->ascii ? snprintf(line, sizeof line, " %c=%.3g deg", fam_glyph(k), deg[k])
-		                  : snprintf(line, sizeof line, " %.3g deg", deg[k]);
+		longw += glyphs ? snprintf(line, sizeof line, " %c=%.3g deg", fam_glyph(k), deg[k])
+		                : snprintf(line, sizeof line, " %.3g deg", deg[k]);
 	int shortl = longw > w - 2;
 	int x = x0 + 1, ly = y0 + 1;
 	x += put_str(t, ly, x, w - 1, shortl ? "deg:" : "steer:", A_DIM);
 	for (int k = 0; k < n; k++) {
-		if (t->ascii)
+		if (glyphs && k == 0)   /* the first curve is the plot's own: '*' or a line */
+			snprintf(line, sizeof line, shortl ? " %s=%.3g" : " %s=%.3g deg",
+			         t->ascii ? "*" : "\xe2\xa0\x92", deg[k]);
+		else if (glyphs)
 			snprintf(line, sizeof line, shortl ? " %c=%.3g" : " %c=%.3g deg", fam_glyph(k),
 			         deg[k]);
 		else
@@ -343,19 +353,21 @@ crit_legend(const tui *t, int y, int x0, int w, int has_var)
 	const int pair[4] = { PAIR_BASE, PAIR_EXTRA0, PAIR_VAR, PAIR_EXTRA0 + 1 };
 	const attr_t bold[4] = { 0, A_BOLD, A_BOLD, A_BOLD };
 	const char *g = "\xe2\xa0\x92";
+	int gl = t->ascii || !t->color;   /* no colour: the curves' letters */
 	snprintf(seg[0], sizeof seg[0], "%s ZMP at T/2", t->ascii ? "*" : g);
-	snprintf(seg[1], sizeof seg[1], "%s wheel load 0 (baseline)", t->ascii ? "l" : g);
-	snprintf(seg[2], sizeof seg[2], "%s ZMP", t->ascii ? "o" : g);
-	snprintf(seg[3], sizeof seg[3], "%s load (variant)", t->ascii ? "L" : g);
+	snprintf(seg[1], sizeof seg[1], "%s wheel load 0 (baseline)", gl ? "l" : g);
+	snprintf(seg[2], sizeof seg[2], "%s ZMP", gl ? "o" : g);
+	snprintf(seg[3], sizeof seg[3], "%s load (variant)", gl ? "L" : g);
 	if (has_var && 2 + 4 * 2 + 9 + 22 + 3 + 14 > w - 2) {
 		/* narrow: the short names, on one row */
 		snprintf(seg[0], sizeof seg[0], "%s ZMP", t->ascii ? "*" : g);
-		snprintf(seg[1], sizeof seg[1], "%s load (base)", t->ascii ? "l" : g);
-		snprintf(seg[3], sizeof seg[3], "%s load (var)", t->ascii ? "L" : g);
+		snprintf(seg[1], sizeof seg[1], "%s load (base)", gl ? "l" : g);
+		snprintf(seg[3], sizeof seg[3], "%s load (var)", gl ? "L" : g);
 	}
 	int rows = 1, x = 0, nseg = has_var ? 4 : 2;
 	for (int k = 0; k < nseg; k++) {
-		int len = (int)strlen(seg[k]) - (t->ascii ? 0 : 2) + (x > 0 ? 2 : 0);
+		int len = (int)strlen(seg[k]) - ((unsigned char)seg[k][0] >= 0x80 ? 2 : 0)
+		          + (x > 0 ? 2 : 0);
 		if (x > 0 && x + len > w - 2) {
 			rows++;
 			x = 0;
@@ -478,7 +490,11 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 				xa[ne] = asc[s - 1];
 				ne++;
 			}
-		draw_composite(t, &spec, extra, ne, xs, xa, y0 + 1 + nleg, x0, w, ph);
+		uint32_t xg[3];
+		for (int k = 0; k < ne; k++)
+			xg[k] = (uint32_t)(unsigned char)xa[k];
+		draw_composite_glyphs(t, &spec, extra, ne, xs, xa, t->color || t->ascii ? NULL : xg,
+		                      0, y0 + 1 + nleg, x0, w, ph);
 	}
 	/* the gaps in words, wrapped (never cut), then the cursor's readout */
 	int y = y0 + 1 + nleg + (ph > 0 ? ph : 0), yend = y + nrows - more;

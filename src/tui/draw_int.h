@@ -63,10 +63,12 @@ void draw_plots(const tui *t, int y0, int x0, int h, int w);
 void draw_composite(const tui *t, plot_spec *sp, const plot_series *extra, int nextra,
                     const uint8_t *style, const char *ascii, int y0, int x0, int w, int h);
 /* The same with curve k drawn as GLYPH[k] in each of its cells (not in
- * braille) outside ASCII mode too: glyphs tell curves apart without colour. */
+ * braille; NULL: braille) outside ASCII mode too: glyphs tell curves apart
+ * without colour.  SHARE_CELLS: curve k also takes every fourth column
+ * (from 2k) of the cells the plot's own curves hold, so both show. */
 void draw_composite_glyphs(const tui *t, plot_spec *sp, const plot_series *extra, int nextra,
                            const uint8_t *style, const char *ascii, const uint32_t *glyph,
-                           int y0, int x0, int w, int h);
+                           int share_cells, int y0, int x0, int w, int h);
 void draw_amp_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_design.c */
 void draw_design_view(const tui *t, int y0, int x0, int h, int w);

@@ -155,7 +155,7 @@ cop_overlay(const tui *t, plot_spec *spec, int phase, int y0, int x0, int w, int
 		gl[n] = cop_glyph[k];
 		n++;
 	}
-	draw_composite_glyphs(t, spec, ex, n, st, as, gl, y0, x0, w, ph);
+	draw_composite_glyphs(t, spec, ex, n, st, as, gl, 1, y0, x0, w, ph);
 	for (int k = 0; k < 2; k++)
 		free(ys[k]);
 }
