@@ -505,8 +505,10 @@ cmd_execute(tui *t, const char *line)
 static const char *const help_keys[][2] = {
 	{ "Up/Down, j/k", "select a parameter" },
 	{ "PgUp/PgDn, g/G", "page; first/last parameter" },
-	{ "/ TEXT, n", "find a parameter whose name holds TEXT; n finds the next" },
-	{ "Enter", "edit the value in place (Esc or Ctrl-C cancels)" },
+	{ "/ TEXT, n", "find the next parameter holding TEXT, whole words first; n finds "
+	  "the next" },
+	{ "Enter", "edit the value in place (Esc or Ctrl-C cancels; a refused value stays "
+	  "in the field)" },
 	{ "+ / -", "nudge the value (about 1 %; integers by 1; words step)" },
 	{ "Left/Right, h/l", "move the frequency cursor (Home/End, 0/$: first/last)" },
 	{ "Tab", "focus: the editor (keys select) or the plots (Up/Down switch the "
@@ -516,7 +518,8 @@ static const char *const help_keys[][2] = {
 	{ "t", "trace view: time histories at the cursor's frequency (steer, y_zmp "
 	  "against +-T/2, roll, a_y); t again: Bode; ] and [ show the other plots "
 	  "when not all four fit (80x24)" },
-	{ "c", "y_cop over y_zmp in the Bode plots; c again hides it" },
+	{ "c", "y_cop over y_zmp in the Bode plots (the baseline's as bullets, the "
+	  "variant's as crosses; c and C in ASCII) and in the readout; c again hides it" },
 	{ "a", "views in turn: amplitude family, critical steer, Bode" },
 	{ "u / Ctrl-R", "undo / redo" },
 	{ "Ctrl-C", "cancel the running sweep (does not quit; :run restarts it)" },
