@@ -510,6 +510,16 @@ test_copy_not_saved_over_base(void)
 	after = slurp(other);
 	CHECK(after && strstr(after, "roll_stiffness = 90554.77 N*m/rad") != NULL);
 	free(after);
+	/* ... and is that file's from then on: bound to it, nothing unsaved */
+	CHECK(config_has_file(s.c[SES_VAR].cfg));
+	CHECK(strcmp(config_path(s.c[SES_VAR].cfg), other) == 0);
+	CHECK(!session_dirty(&s));
+	CHECK(strcmp(text(&s, SES_VAR, "roll_stiffness"), "90554.77 N*m/rad") == 0);
+	CHECK(session_set(&s, SES_VAR, "roll_stiffness", "90000", &e) == 0);
+	CHECK(session_save(&s, SES_VAR, NULL, 0, &e) == 0);
+	after = slurp(other);
+	CHECK(after && strstr(after, "roll_stiffness = 90000 N*m/rad") != NULL);
+	free(after);
 	after = slurp(base_path);
 	CHECK(before && after && strcmp(before, after) == 0);
 	CHECK(strcmp(text(&s, SES_BASE, "roll_stiffness"), "70450 N*m/rad") == 0);

@@ -37,11 +37,13 @@ check "... its comment stays in its column ($col)" [ "$col" = 38 ]
 check "the baseline's file still keeps its bytes" cmp -s "$A" "$T/pristine.cfg"
 
 # ---- :payload add saves with units ---------------------------------------------
+wait_for op "variant: opt.cfg" "the optimum is opt.cfg's from then on"
+grab op
+if grep -q 'variant: opt.cfg \[+\]' "$T/screen"; then fail "... with nothing unsaved"; else pass; fi
 key op v
 text op ":drop"
 key op Enter
-wait_bottom op "(y/n)" ":drop of the unsaved optimum asks"
-text op y
+wait_bottom op "variant dropped" ":drop of the saved optimum does not ask"
 text op ":payload add toolbox mass=120 x=-1.0 height=1.1"
 key op Enter
 wait_bottom op "toolbox" ":payload add toolbox"

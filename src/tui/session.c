@@ -517,6 +517,19 @@ session_save(session *s, int which, const char *path, int force, zmp_err *err)
 		                   "%s: not saved there; :w FILE saves it", config_path(c));
 	if ((force ? config_save_force(c, path, err) : config_save(c, path, err)) < 0)
 		return -1;
+	/* A config with no file of its own becomes the file it was saved to
+	 * (its values as written, which config_save checked read back the
+	 * same): the next ':w' saves there, and nothing is left unsaved. */
+	if (!config_has_file(c) && path) {
+		zmp_config *n = config_load(path, NULL);
+		if (n && (which != SES_VAR || s->c[SES_BASE].cfg == NULL
+		          || config_rebase(n, s->c[SES_BASE].cfg, NULL) >= 0)) {
+			config_free(c);
+			s->c[which].cfg = c = n;
+		} else {
+			config_free(n);
+		}
+	}
 	/* A saved own file makes its recovery copy stale. */
 	char rec[PATH_MAX + 64];
 	if (!config_dirty(c) && session_recovery_path(config_path(c), rec, sizeof rec) == 0)
