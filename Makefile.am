@@ -269,6 +269,7 @@ check_PROGRAMS += tests/test_refined
 tests_test_refined_SOURCES = tests/test_refined.c $(TEST_CORE)
 tests_test_refined_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/refined.sh tests/tui_refined.sh
+SH_TESTS += tests/tui_defects.sh
 EXTRA_DIST += tests/lsan.supp tests/fuzz/config.dict tests/fuzz/regress tests/fuzz/seeds
 EXTRA_DIST += tests/fuzz/csvlog.dict tests/fuzz/regress-csvlog tests/fuzz/seeds-csvlog
 EXTRA_DIST += tests/fuzz/tir.dict tests/fuzz/regress-tir

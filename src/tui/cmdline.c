@@ -13,6 +13,8 @@
  */
 #include "tui/tui_int.h"
 #include "tui/cmdparse.h"
+#include "core/design.h"
+#include "core/params.h"
 
 #include <curses.h>
 #include <errno.h>
@@ -94,6 +96,10 @@ rl_matches_cb(char **matches, int num, int max_len)
 	tui_message(rl_tui, 0, "%s", m);
 }
 
+/* The text of an in-place edit the engine refused, for the field that
+ * opens again at once (cmdline_begin); "" otherwise. */
+static char edit_retry[512];
+
 static void
 line_cb(char *line)
 {
@@ -116,13 +122,19 @@ line_cb(char *line)
 		snprintf(hist, sizeof hist, "set %s %s", t->edit_key, line);
 		cmdline_history_add(hist);
 		line_react |= cmd_set_value(t, t->edit_key, line);
+		/* refused: the field opens again with what was typed, beside the
+		 * message, so it can be corrected rather than typed anew */
+		if (t->msg_err && strlen(line) < sizeof edit_retry) {
+			snprintf(edit_retry, sizeof edit_retry, "%s", line);
+			line_react |= TR_EDIT;
+		}
 	} else if (line_mode == MODE_FIND) {
 		if (*line == '\0')
 			line_react |= keys_find(t, t->find_last, 1) < 0 && t->find_last[0]
 			              ? tui_message(t, 1, "/%s: no such key", t->find_last) : TR_NONE;
 		else {
 			snprintf(t->find_last, sizeof t->find_last, "%s", line);
-			if (keys_find(t, line, 0) < 0)
+			if (keys_find(t, line, 1) < 0)   /* from the next row */
 				line_react |= tui_message(t, 1, "/%s: no such key (n repeats a find)", line);
 			else
 				line_react |= tui_message(t, 0, "/%s (n: next)", line);
@@ -190,6 +202,25 @@ dir_gen(const char *text, int state)
 	return NULL;
 }
 
+/* ':measured WORD': "off" when it matches, then readline's file names. */
+static char *
+measured_gen(const char *text, int state)
+{
+	static int off_done, files_state;
+	if (state == 0) {
+		off_done = 0;
+		files_state = 0;
+	}
+	if (!off_done) {
+		off_done = 1;
+		if (strncmp("off", text, strlen(text)) == 0)
+			return strdup("off");
+	}
+	char *m = rl_filename_completion_function(text, files_state);
+	files_state = 1;
+	return m;
+}
+
 static char **
 complete_cb(const char *text, int start, int end)
 {
@@ -200,7 +231,8 @@ complete_cb(const char *text, int start, int end)
 
 	comp_reset();
 	const zmp_config *c = tui_shown_config(rl_tui);
-	switch (cmdparse_complete(rl_line_buffer, start > 0 ? (size_t)start : 0)) {
+	comp_kind kind = cmdparse_complete(rl_line_buffer, start > 0 ? (size_t)start : 0);
+	switch (kind) {
 	case COMP_COMMAND:
 		for (int i = 0; cmdparse_name(i); i++)
 			comp_add(cmdparse_name(i));
@@ -236,6 +268,59 @@ complete_cb(const char *text, int start, int end)
 	case COMP_VIEW:
 		for (int v = 0; v < VIEW_COUNT; v++)
 			comp_add(tui_views[v].name);
+		break;
+	case COMP_VALUE: {
+		/* the words the config takes for that key (its own table) */
+		char key[256];
+		zmp_keyinfo ki;
+		cmdparse_word(rl_line_buffer, start > 0 ? (size_t)start : 0, 1, key, sizeof key);
+		if (c && config_key_info(c, key, &ki) == 0 && ki.choices)
+			for (int i = 0; ki.choices[i]; i++)
+				comp_add(ki.choices[i]);
+		break;
+	}
+	case COMP_MANOEUVRE:
+		for (int i = 0; zmp_manoeuvre_words[i]; i++)
+			comp_add(zmp_manoeuvre_words[i]);
+		break;
+	case COMP_MEASURED:
+		/* 'off', then the log's file names */
+		rl_filename_completion_desired = 1;
+		return rl_completion_matches(text, measured_gen);
+	case COMP_SENS_OPTION:
+		comp_add("--simulated");
+		break;
+	case COMP_OBJECTIVE:
+		for (int i = 0; i < DESIGN_NMETRICS; i++) {
+			char w[96];
+			snprintf(w, sizeof w, "min:%s", design_metric_name(i));
+			comp_add(w);
+			snprintf(w, sizeof w, "max:%s", design_metric_name(i));
+			comp_add(w);
+		}
+		break;
+	case COMP_OPT_OPTION:
+		comp_add("--free");
+		comp_add("--constraint");
+		comp_add("--band");
+		comp_add("--write-variant");
+		break;
+	case COMP_FREE_KEY:
+	case COMP_FIT_KEY:
+		for (int i = 0; c && i < config_nkeys(c); i++) {
+			zmp_keyinfo ki;
+			if (config_key_at(c, i, &ki) == 0 && !ki.is_text && !ki.is_list) {
+				char w[300];
+				snprintf(w, sizeof w, "%s%s", ki.key, kind == COMP_FREE_KEY ? "=" : "");
+				comp_add(w);
+			}
+		}
+		if (kind == COMP_FREE_KEY)
+			rl_completion_append_character = '\0';
+		break;
+	case COMP_FIT_OPTION:
+		comp_add("--measured");
+		comp_add("--max-iterations");
 		break;
 	case COMP_NONE:
 		break;
@@ -317,12 +402,15 @@ void
 cmdline_begin(tui_mode mode, const char *prefill)
 {
 	line_mode = mode;
+	if (mode == MODE_EDIT && edit_retry[0])
+		prefill = edit_retry;   /* a refused edit's text (line_cb) */
 	rl_callback_handler_install(mode == MODE_COMMAND ? ":" : mode == MODE_FIND ? "/" : "",
 	                            line_cb);
 	if (prefill && *prefill) {
 		rl_insert_text(prefill);
 		rl_point = rl_end;
 	}
+	edit_retry[0] = '\0';
 }
 
 void

@@ -137,6 +137,17 @@ load_request(tui *t, int which, const char *path, const char *verb)
 		free(lr);
 		return r;
 	}
+	/* Ask only when the load can succeed: a FILE that is not there or does
+	 * not parse is refused now, and the edits were never in question. */
+	if (path[0] != '\0') {
+		zmp_err e;
+		zmp_config *probe = config_load(path, &e);
+		if (probe == NULL) {
+			free(lr);
+			return tui_message(t, 1, "%s (nothing loaded; your edits are kept)", e.msg);
+		}
+		config_free(probe);
+	}
 	char q[1024];
 	const zmp_config *c = t->ses.c[which].cfg;
 	if (path[0] == '\0')
@@ -530,8 +541,10 @@ cmd_execute(tui *t, const char *line)
 static const char *const help_keys[][2] = {
 	{ "Up/Down, j/k", "select a parameter" },
 	{ "PgUp/PgDn, g/G", "page; first/last parameter" },
-	{ "/ TEXT, n", "find a parameter whose name holds TEXT; n finds the next" },
-	{ "Enter", "edit the value in place (Esc or Ctrl-C cancels)" },
+	{ "/ TEXT, n", "find the next parameter holding TEXT, whole words first; n finds "
+	  "the next" },
+	{ "Enter", "edit the value in place (Esc or Ctrl-C cancels; a refused value stays "
+	  "in the field)" },
 	{ "+ / -", "nudge the value (about 1 %; integers by 1; words step)" },
 	{ "Left/Right, h/l", "move the frequency cursor (Home/End, 0/$: first/last)" },
 	{ "Tab", "focus: the editor (keys select) or the plots (Up/Down switch the "
@@ -541,7 +554,8 @@ static const char *const help_keys[][2] = {
 	{ "t", "trace view: time histories at the cursor's frequency (steer, y_zmp "
 	  "against +-T/2, roll, a_y); t again: Bode; ] and [ show the other plots "
 	  "when not all four fit (80x24)" },
-	{ "c", "y_cop over y_zmp in the Bode plots; c again hides it" },
+	{ "c", "y_cop over y_zmp in the Bode plots (the baseline's as bullets, the "
+	  "variant's as crosses; c and C in ASCII) and in the readout; c again hides it" },
 	{ "a", "views in turn: amplitude family, critical steer, Bode" },
 	{ "u / Ctrl-R", "undo / redo" },
 	{ "Ctrl-C", "cancel the running sweep (does not quit; :run restarts it)" },

@@ -66,6 +66,13 @@ void draw_plots(const tui *t, int y0, int x0, int h, int w);
  * render left a cell blank or a guide, so the plot's own curves stay on top. */
 void draw_composite(const tui *t, plot_spec *sp, const plot_series *extra, int nextra,
                     const uint8_t *style, const char *ascii, int y0, int x0, int w, int h);
+/* The same with curve k drawn as GLYPH[k] in each of its cells (not in
+ * braille; NULL: braille) outside ASCII mode too: glyphs tell curves apart
+ * without colour.  SHARE_CELLS: curve k also takes every fourth column
+ * (from 2k) of the cells the plot's own curves hold, so both show. */
+void draw_composite_glyphs(const tui *t, plot_spec *sp, const plot_series *extra, int nextra,
+                           const uint8_t *style, const char *ascii, const uint32_t *glyph,
+                           int share_cells, int y0, int x0, int w, int h);
 void draw_amp_view(const tui *t, int y0, int x0, int h, int w);
 /* draw_design.c */
 void draw_design_view(const tui *t, int y0, int x0, int h, int w);
@@ -84,6 +91,10 @@ int draw_field(const tui *t, int y, int x, int w, const char *prompt, attr_t att
 /* A long text over the status row and the bottom row: where its second
  * line starts (0: it fits on one line of W). */
 size_t draw_split(const char *msg, int w);
+/* TEXT wrapped at its spaces to W columns, at most ROWS lines from (y, x):
+ * the lines drawn.  draw_wrap_rows: how many lines it takes in W. */
+int draw_wrap(const tui *t, int y, int x, int w, int rows, const char *text, attr_t attr);
+int draw_wrap_rows(const char *text, int w);
 void draw_help(const tui *t, int rows, int cols);
 
 #endif

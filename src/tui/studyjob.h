@@ -64,6 +64,7 @@ typedef struct tui_study {
 	double t0, seconds;
 	long sel;                 /* the view's selected case */
 	int folder;               /* read from a study folder's shards, not run */
+	int hcol;                 /* the first column shown after the case's ('<'/'>') */
 } tui_study;
 
 #endif
