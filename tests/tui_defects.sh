@@ -59,13 +59,20 @@ wait_dead op
 
 # ---- an export with every plot renders every script it writes ------------------
 # A stand-in gnuplot: it lists png and svg, and writes STEM.FMT for each
-# "-e term='FMT' STEM.gp" it is given (what the exporter counts).
+# "-e term='FMT' STEM.gp" it is given (what the exporter counts), ending as
+# the format must for the exporter's wholeness check (PNG's IEND chunk, SVG's
+# closing tag).
 cat >"$T/fakegp" <<'SH'
 #!/bin/sh
 if [ "$2" = "print GPVAL_TERMINALS" ]; then echo "png svg"; exit 0; fi
 while [ $# -gt 0 ]; do
 	case $1 in
-	-e) f=${2#term=\'}; f=${f%\'}; echo x >"${3%.gp}.$f"; shift 3 ;;
+	-e) f=${2#term=\'}; f=${f%\'}
+		case $f in
+		png) printf '\211PNG\r\n\032\n\0\0\0\0IEND\256\102\140\202' >"${3%.gp}.$f" ;;
+		*) printf '<svg>\n</svg>\n' >"${3%.gp}.$f" ;;
+		esac
+		shift 3 ;;
 	*) shift ;;
 	esac
 done
@@ -309,7 +316,7 @@ sweep_views() {   # NAME SIZE LOCALE ARGS...: every view once
 	joined | grep -E -q 'cop_peak_gain_db [-+][0-9.e-]+ ' && pass ||
 		fail "$_n: the selected row's last effect is whole"
 	if view | grep -E -q ' pk +nt +rl +cr +ss +cp'; then
-		joined | grep -q 'pk peak_gain_db, nt notch_freq_hz' && pass ||
+		joined | grep -q 'pk peak_gain_refined_db, nt notch_freq_refined_hz' && pass ||
 			fail "$_n: abbreviated titles have a legend"
 	else
 		view | grep -q 'peak dB' && pass || fail "$_n: whole titles"

@@ -25,7 +25,7 @@ print("notch %.1f dB @%.3g Hz" % (b["notch_gain_refined_db"], b["notch_freq_refi
 print("  notch %.3g Hz, peak at the band edge" % b["notch_freq_refined_hz"])
 print("%-9s%7s %7s %7s" % ("notch Hz", "%.3f" % b["notch_freq_refined_hz"],
       "%.3f" % v["notch_freq_refined_hz"],
-      "%+.2f" % (v["notch_freq_refined_hz"] - b["notch_freq_refined_hz"])))
+      "%+.3f" % (v["notch_freq_refined_hz"] - b["notch_freq_refined_hz"])))
 print("%-9s%7s %7s %7s" % ("peak dB", "%.2f" % b["peak_gain_refined_db"],
       "%.2f" % v["peak_gain_refined_db"],
       "%+.2f" % (v["peak_gain_refined_db"] - b["peak_gain_refined_db"])))

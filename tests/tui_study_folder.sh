@@ -36,7 +36,8 @@ key st Enter
 wait_bottom st "study folder $D: 4 cases, 1 failed, 1 missing" \
 	"the folder's cases: read, not run"
 wait_for st "(full, 4 cases): 3/4 in the folder" "the view's header says where they come from"
-wait_re st '│ +0 +5000 .*FAILED: .*unstable' "case 0: FAILED with its recorded error"
+wait_re st '│ +0 +5000 .*FAILED' "case 0: FAILED"
+wait_re st 'case 0 FAILED: .*unstable' "... with its recorded error below the rows (it is selected)"
 wait_re st "│ +2 +70450 +$want +[0-9.]+ +[0-9.]+ +ok" "case 2: its record's peak gain ($want dB)"
 wait_re st '│ +3 +80000 +missing' "case 3: missing (never run)"
 

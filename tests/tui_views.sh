@@ -24,7 +24,7 @@ header() {
 	bode) echo "gain dB re 1 m/rad  " ;;
 	trace) echo "time history" ;;
 	family) echo "amplitude family (baseline)" ;;
-	critical) echo "critical steer (deg to lift a wheel)" ;;
+	critical) echo "critical steer" ;;   # "(deg to lift a wheel)" where it fits
 	manoeuvre) echo "fishhook at 50 mph" ;;
 	study) echo "study gmc2500.study" ;;
 	design) echo "sensitivity of the baseline" ;;

@@ -323,6 +323,7 @@ complete_cb(const char *text, int start, int end)
 		comp_add("--max-iterations");
 		break;
 	case COMP_NONE:
+	case COMP_KINDS:
 		break;
 	}
 	if (comp_n == 0)

@@ -71,7 +71,8 @@ typedef enum {
 	COMP_OPT_OPTION,       /* --free --constraint --band --write-variant */
 	COMP_FREE_KEY,         /* KEY= after --free */
 	COMP_FIT_KEY,          /* the keys to fit (:fit KEY) */
-	COMP_FIT_OPTION        /* --measured --max-iterations (:fit) */
+	COMP_FIT_OPTION,       /* --measured --max-iterations (:fit) */
+	COMP_KINDS             /* how many kinds there are (not a kind) */
 } comp_kind;
 comp_kind cmdparse_complete(const char *line, size_t start);
 /* Word N (0: the command) of LINE's first START bytes into BUF ("" when

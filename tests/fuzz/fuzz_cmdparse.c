@@ -97,7 +97,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	/* completion and columns on the line as typed */
 	for (i = 0; i <= len; i++) {
 		comp_kind k = cmdparse_complete(line, i);
-		if (k < COMP_NONE || k > COMP_PAYLOAD_ASSIGN)
+		if (k < COMP_NONE || k >= COMP_KINDS)
 			die("a completion kind out of range", NULL);
 	}
 	for (prev = 0, i = 0; i <= len; i++) {
