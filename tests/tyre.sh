@@ -86,13 +86,18 @@ pycheck "at the critical steer" "$T/out" 'say(d["baseline"]["points"][0]["lift"]
 expect_exit 0 Z --batch --load "$U" --set steer_amplitude="$lo" --set points=2 --set f_max=0.2 --format json
 pycheck "below the critical steer" "$T/out" 'say(d["baseline"]["points"][0]["lift"] is False, "no lift 0.02 deg below")'
 
-# 4. yawroll-mf on the loaded truck: the tyres spin it before it lifts at low
-# frequency, nothing lifts at high frequency: null with the reason.
+# 4. yawroll-mf on the loaded truck: at low frequency the runs spin before a
+# wheel unloads, and a larger steer unloads one before the spin (the spin is
+# noted, the scan goes on); nothing lifts at high frequency: null with the
+# reason.
 expect_exit 0 Z --batch --load "$L" --set model=yawroll-mf --set points=4 --critical --format json
 pycheck "critical yawroll-mf" "$T/out" '
 pts = d["baseline"]["points"]
 notes = [p.get("critical_load_note") for p in pts]
-say(any(n and n.startswith("spins from ") for n in notes), "a spin noted: %s" % notes)
+p0 = pts[0]
+say(p0["critical_spin_deg"] is not None and p0["critical_steer_load_deg"] is not None
+    and p0["critical_spin_deg"] < p0["critical_steer_load_deg"],
+    "0.1 Hz: spins from %s deg, unloads a wheel at %s deg" % (p0["critical_spin_deg"], p0["critical_steer_load_deg"]))
 say(pts[-1]["critical_steer_deg"] is None and pts[-1]["critical_note"] == "no lift below steer_limit", "3 Hz: no lift below steer_limit")
 say(all((p["critical_steer_deg"] is None) == ("critical_note" in p) for p in pts), "a note exactly where null")
 '

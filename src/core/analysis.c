@@ -107,7 +107,8 @@ struct crit {
 	zmp_err err;           /* the first failure */
 };
 
-/* Did a run lift by criterion C (ZMP_PROBE_*) before any spin? */
+/* Did a run lift by criterion C (ZMP_PROBE_*) before any spin?  A run
+ * that spins before it lifts counts as no lift (doc/physics.md §12). */
 static int
 lifted(const zmp_probe *p, unsigned c)
 {
@@ -116,67 +117,71 @@ lifted(const zmp_probe *p, unsigned c)
 	return t >= 0 && !(p->t_spin >= 0 && p->t_spin < t);
 }
 
-/* Bisect criterion C between LO (no lift) and HI (lift), degrees, to
- * BISECT_DEG; the upper end. */
-static int
-bisect(struct crit *c, zmp_fra_ws *ws, int i, unsigned crit, double lo, double hi,
-       double *out, zmp_err *err)
-{
-	while (hi - lo > BISECT_DEG) {
-		double mid = 0.5 * (lo + hi);
-		zmp_probe p;
-		if (sweep_probe(c->s, ws, i, mid * ZMP_DEG, crit, c->cancel, &p, err) != 0)
-			return -1;
-		if (lifted(&p, crit))
-			hi = mid;
-		else
-			lo = mid;
-	}
-	*out = hi;
-	return 0;
-}
-
-/* One frequency: the shared scan, then a bisection per criterion. */
+/* One frequency, by doc/physics.md §12: the scan, its runs shared by the
+ * criteria still without a bracket and each ending once they have all
+ * lifted (or at a spin), until both have one or the next amplitude passes
+ * steer_limit; then each bracket bisected to BISECT_DEG, one run serving
+ * both while their brackets are the same. */
 static int
 crit_point(struct crit *c, zmp_fra_ws *ws, int i, zmp_err *err)
 {
 	const unsigned cr[2] = { ZMP_PROBE_ZMP, ZMP_PROBE_LOAD };
-	double limit = sweep_test(c->s)->steer_limit / ZMP_DEG, prev = 0, amp;
-	double lo[2] = { 0, 0 }, hi[2] = { NAN, NAN }, spin[2] = { NAN, NAN }, res[2];
-	int k, j, open = 2;
+	double limit = sweep_test(c->s)->steer_limit / ZMP_DEG, prev = 0;
+	zmp_critical res = { { 0, 0 }, { NAN, NAN }, NAN };
+	zmp_probe p;
+	int k, j;
 
-	for (k = 0; open > 0; k++) {
-		zmp_probe p;
-		amp = SCAN_START_DEG * pow(SCAN_RATIO, k);
+	for (k = 0;; k++) {
+		double amp = SCAN_START_DEG * pow(SCAN_RATIO, k);
+		unsigned ask = 0;
 		if (amp > limit * (1 + 1e-12))
 			break;
-		/* a spin always stops a run; with one criterion left open the run
-		 * may stop at its lift too (the other's answer is known) */
-		unsigned stop = 0;
-		if (open == 1)
-			stop = !isnan(hi[0]) || !isnan(spin[0]) ? cr[1] : cr[0];
-		if (sweep_probe(c->s, ws, i, amp * ZMP_DEG, stop, c->cancel, &p, err) != 0)
+		for (j = 0; j < 2; j++)
+			if (isnan(res.hi[j]))
+				ask |= cr[j];
+		if (ask == 0)
+			break;
+		if (sweep_probe(c->s, ws, i, amp * ZMP_DEG, ask, c->cancel, &p, err) != 0)
 			return -1;
-		for (j = 0; j < 2; j++) {
-			if (!isnan(hi[j]) || !isnan(spin[j]))
-				continue;
-			if (lifted(&p, cr[j])) {
-				lo[j] = prev;
-				hi[j] = amp;
-				open--;
-			} else if (p.t_spin >= 0) {
-				spin[j] = amp;   /* spins before it lifts: no lift from here */
-				open--;
+		if (p.t_spin >= 0 && isnan(res.spin))
+			res.spin = amp;   /* kept as information; the scan goes on */
+		for (j = 0; j < 2; j++)
+			if ((ask & cr[j]) && lifted(&p, cr[j])) {
+				res.lo[j] = prev;
+				res.hi[j] = amp;
 			}
-		}
 		prev = amp;
 	}
-	for (j = 0; j < 2; j++) {
-		res[j] = NAN;
-		if (!isnan(hi[j]) && bisect(c, ws, i, cr[j], lo[j], hi[j], &res[j], err) != 0)
+	for (;;) {
+		int open[2];
+		unsigned ask = 0;
+		double mid = NAN;
+		for (j = 0; j < 2; j++)
+			open[j] = !isnan(res.hi[j]) && res.hi[j] - res.lo[j] > BISECT_DEG;
+		for (j = 0; j < 2; j++) {
+			if (!open[j])
+				continue;
+			if (ask == 0) {
+				mid = 0.5 * (res.lo[j] + res.hi[j]);
+				ask = cr[j];
+			} else if (res.lo[j] == res.lo[0] && res.hi[j] == res.hi[0]) {
+				ask |= cr[j];   /* the same bracket: one run for both */
+			}
+		}
+		if (ask == 0)
+			break;
+		if (sweep_probe(c->s, ws, i, mid * ZMP_DEG, ask, c->cancel, &p, err) != 0)
 			return -1;
+		for (j = 0; j < 2; j++) {
+			if (!(ask & cr[j]))
+				continue;
+			if (lifted(&p, cr[j]))
+				res.hi[j] = mid;
+			else
+				res.lo[j] = mid;
+		}
 	}
-	sweep_set_critical(c->s, i, res[0], res[1], spin[0], spin[1]);
+	sweep_set_critical(c->s, i, &res);
 	return 0;
 }
 

@@ -429,6 +429,8 @@ fill_points(zmp_sweep *s, const zmp_chirp_est *ey, const zmp_chirp_est *ec,
 		p->lift_by = i == lp ? st->lift_by : ZMP_LIFT_NONE;
 		p->lift_time_s = i == lp ? st->lift_t : -1;
 		p->lift_wheel = i == lp ? st->lift_wheel : -1;
+		p->lift_zmp_s = i == lp && st->lift_by == ZMP_LIFT_ZMP ? st->lift_t : -1;
+		p->lift_load_s = i == lp && st->lift_by == ZMP_LIFT_LOAD ? st->lift_t : -1;
 		p->spun = 0;
 		p->spin_time_s = -1;
 		p->settle_residual = st->residual;

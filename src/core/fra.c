@@ -177,6 +177,38 @@ fra_sample(struct fra_ctx *c, const zmp_fra_opts *o, double t, const double *z)
 	o->sample(o->sample_ctx, t, x, s->u0 + s->u_amp * sin(c->w * t));
 }
 
+int
+fra_opts_stop_any(const zmp_fra_opts *o)
+{
+	int g;
+
+	for (g = 0; g < ZMP_FRA_STOP_ALL; g++)
+		if (o->stop_all[g])
+			return 1;
+	return o->stop_watch != 0;
+}
+
+int
+fra_stop_now(const zmp_fra_opts *o, const double *first, int nwatch)
+{
+	int k, g, groups = 0;
+
+	for (k = 0; k < nwatch; k++)
+		if ((o->stop_watch >> k & 1u) && first[k] >= 0)
+			return 1;
+	for (g = 0; g < ZMP_FRA_STOP_ALL; g++) {
+		int hit = 0;
+		if (o->stop_all[g] == 0)
+			continue;
+		for (k = 0; k < nwatch && !hit; k++)
+			hit = (o->stop_all[g] >> k & 1u) && first[k] >= 0;
+		if (!hit)
+			return 0;
+		groups++;
+	}
+	return groups > 0;
+}
+
 double
 fra_settle_start(double f, int settle, double settle_time)
 {
@@ -354,9 +386,8 @@ fra_watch(struct fra_run *r, double t, const double *y, const double *zs)
 	}
 	memcpy(ws->wz2, ws->wz1, dim * sizeof(double));
 	memcpy(ws->wz1, zs, dim * sizeof(double));
-	for (k = 0; k < s->nwatch; k++)
-		if ((r->o->stop_watch >> k & 1u) && r->watch_t[k] >= 0)
-			r->stopped = 1;
+	if (fra_stop_now(r->o, r->watch_t, s->nwatch))
+		r->stopped = 1;
 	return 0;
 }
 

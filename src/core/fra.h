@@ -28,6 +28,7 @@
 
 #define ZMP_FRA_MAX_STATE 16
 #define ZMP_FRA_MAX_OUT 10     /* correlated + watched outputs */
+#define ZMP_FRA_STOP_ALL 2     /* masks in zmp_fra_opts.stop_all */
 
 /* dx/dt at (t, x) with input u; y[0 .. ncorr + nwatch - 1] (when Y is
  * non-NULL) the outputs.  Returns 0, or -1 with the reason in ERR. */
@@ -76,6 +77,11 @@ typedef struct zmp_fra_opts {
 	 * (out->watch_t tells when; out->stopped says so): a spin, or a
 	 * question that only asks whether a run lifts a wheel. */
 	unsigned stop_watch;
+	/* Stop the run once every nonzero mask here has at least one crossed
+	 * watch (each mask one question, such as one lift criterion's
+	 * watches): a run asked about two criteria ends when both have an
+	 * answer.  Zero masks are ignored; all zero: never. */
+	unsigned stop_all[ZMP_FRA_STOP_ALL];
 } zmp_fra_opts;
 
 typedef struct zmp_fra_result {
@@ -107,6 +113,11 @@ void fra_ws_free(zmp_fra_ws *ws);
  * The message does not name the frequency: the caller prefixes it. */
 int fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
             const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err);
+
+/* Whether O asks a run to stop at a watched crossing at all, and whether
+ * the crossings so far (FIRST[k] >= 0: watch k has crossed) end it. */
+int fra_opts_stop_any(const zmp_fra_opts *o);
+int fra_stop_now(const zmp_fra_opts *o, const double *first, int nwatch);
 
 /* The settle rule of doc/physics.md §4.2: start of the correlation window
  * for F. */

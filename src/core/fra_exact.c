@@ -507,7 +507,6 @@ ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o,
 {
 	double y[ZMP_FRA_MAX_OUT];
 	long k, nk = (long)ceil(t_s / (T / 16) - 1e-9);
-	int j;
 
 	if (c->sys->nwatch <= 0)
 		return 0;
@@ -519,9 +518,8 @@ ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o,
 			break;
 		if (ex_y(c, k * (T / 16), NULL, NULL, y) != 0 || exw_add(c, k * (T / 16), y) != 0)
 			return -1;
-		for (j = 0; j < c->sys->nwatch; j++)
-			if ((o->stop_watch >> j & 1u) && c->wa.first[j] >= 0)
-				return 1;
+		if (fra_stop_now(o, c->wa.first, c->sys->nwatch))
+			return 1;
 	}
 	return 0;
 }
@@ -645,7 +643,7 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
 	/* A watch that may stop the run looks at the settling first; else the
 	 * window goes first (ex_watch_late) */
-	ws_rc = o->stop_watch ? ex_watch_settle(&c, T, t_s, o, 0) : 0;
+	ws_rc = fra_opts_stop_any(o) ? ex_watch_settle(&c, T, t_s, o, 0) : 0;
 	if (ws_rc < 0) {
 		if (err && err->cls == ZMP_OK)
 			zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated");
@@ -709,7 +707,7 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		peak_add(&pk[k], t_e, y[k]);
 		peak_finish(&pk[k]);
 	}
-	if (c.failed || (!o->stop_watch && ex_watch_late(&c, T, t_s, o) != 0))
+	if (c.failed || (!fra_opts_stop_any(o) && ex_watch_late(&c, T, t_s, o) != 0))
 		goto fail;
 
 	ex_result(&c, pk, R, Im, t_s, T, TN, out);

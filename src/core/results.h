@@ -55,11 +55,20 @@ typedef struct zmp_point {
 	int settled, spun;
 	double settle_residual;
 	double spin_time_s;   /* -1 unless spun */
+	/* The first lift by each criterion on its own (s from the trim, -1:
+	 * none before the run ended); lift_* above is the first of the two.
+	 * No writer prints them: they let a caller (and the tests) ask
+	 * whether a run lifts by one criterion (doc/physics.md §12). */
+	double lift_zmp_s, lift_load_s;
 	/* The critical steer (doc/physics.md §12), when asked for: the
-	 * smallest amplitude (deg) whose run lifts a wheel by each criterion,
-	 * NAN where none below steer_limit; then *_spin_deg is the amplitude
-	 * from which the runs spin first (NAN: they never spin either). */
+	 * upper end (deg) of each criterion's bisection, NAN where nothing
+	 * lifts below steer_limit; *_lo_deg the lower end (NAN with it).
+	 * crit_spin_deg: the smallest scan amplitude whose run spun (NAN:
+	 * none); *_spin_deg: the same where that criterion has no value
+	 * (its note's "spins from X deg"), NAN where it has one. */
 	double crit_zmp_deg, crit_load_deg;
+	double crit_zmp_lo_deg, crit_load_lo_deg;
+	double crit_spin_deg;
 	double crit_zmp_spin_deg, crit_load_spin_deg;
 	/* A chirp's estimate only (doc/physics.md §14.3): 0..1 */
 	double coherence;

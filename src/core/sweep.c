@@ -215,8 +215,51 @@ point_lift(const zmp_fra_result *fr, zmp_lift_by *by, double *t, int *wheel)
 	}
 }
 
-/* One point's run; a model that is not linear gets more whole periods of
- * settling until its response is periodic (doc/physics.md §11). */
+/* The first lift by each criterion on its own (-1: none). */
+static void
+point_lift_each(const zmp_fra_result *fr, double *t_zmp, double *t_load)
+{
+	int k;
+
+	*t_zmp = *t_load = -1;
+	for (k = 0; k < W_SPIN; k++) {
+		double *t = k < W_WHEEL ? t_zmp : t_load;
+		if (fr->watch_t[k] >= 0 && (*t < 0 || fr->watch_t[k] < *t))
+			*t = fr->watch_t[k];
+	}
+}
+
+/* The one definition of a run (doc/physics.md §11, §12): from the trim at
+ * F with SYS and O as sweep_fra_setup made them, and for a model that is
+ * not linear, while the run neither stopped (a spin, or O's own stops)
+ * nor settled, again from the trim with twice the settle time (whole
+ * periods) until it settles or the settle time would pass SETTLE_LIMIT_S.
+ * Sweep points, lift probes and traces all run this, so they agree on the
+ * window and on every lift and spin.  RESTART (may be NULL) is called with
+ * RCTX before each run after the first (a trace drops its samples). */
+int
+sweep_run_extended(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys,
+                   double f, zmp_fra_opts *o, void (*restart)(void *), void *rctx,
+                   zmp_fra_result *fr, zmp_err *err)
+{
+	for (;;) {
+		double next;
+		if (sweep_fra_any(s, ws, sys, f, o, fr, err) != 0)
+			return -1;
+		if (fr->stopped || fr->residual <= SETTLED_RESIDUAL || s->model.ops->linear)
+			return 0;
+		next = 2 * fmax(fr->t_start, o->settle_time);
+		if (next > SETTLE_LIMIT_S)
+			return 0;
+		o->settle_time = next;
+		o->decay_rate = 0;      /* the decay estimate is the linearisation's */
+		o->max_steps = o->max_steps * 2;
+		if (restart)
+			restart(rctx);
+	}
+}
+
+/* One point's run. */
 static int
 point_fra(zmp_sweep *s, zmp_fra_ws *ws, int i, zmp_fra_result *fr, zmp_err *err)
 {
@@ -227,19 +270,7 @@ point_fra(zmp_sweep *s, zmp_fra_ws *ws, int i, zmp_fra_result *fr, zmp_err *err)
 
 	sweep_fra_setup(s, &ec, f, s->xscale[i], s->yscale[i], s->copscale[i], &sys, &o);
 	o.cancel = &s->cancel;
-	for (;;) {
-		double next;
-		if (sweep_fra_any(s, ws, &sys, f, &o, fr, err) != 0)
-			return -1;
-		if (fr->stopped || fr->residual <= SETTLED_RESIDUAL || s->model.ops->linear)
-			return 0;
-		next = 2 * fmax(fr->t_start, o.settle_time);
-		if (next > SETTLE_LIMIT_S)
-			return 0;
-		o.settle_time = next;
-		o.decay_rate = 0;      /* the decay estimate is the linearisation's */
-		o.max_steps = o.max_steps * 2;
-	}
+	return sweep_run_extended(s, ws, &sys, f, &o, NULL, NULL, fr, err);
 }
 
 static void
@@ -279,6 +310,7 @@ run_point(zmp_sweep *s, zmp_fra_ws *ws, int i)
 		p->cop_im = fr.yim[OUT_COP];
 		p->peak_ltr = 2 * fr.ypeak[OUT_COP] / s->res.derived.T;
 		point_lift(&fr, &p->lift_by, &p->lift_time_s, &p->lift_wheel);
+		point_lift_each(&fr, &p->lift_zmp_s, &p->lift_load_s);
 		p->spun = fr.stopped;
 		p->spin_time_s = fr.stopped ? fr.watch_t[W_SPIN] : -1;
 		p->settle_residual = isfinite(fr.residual) ? fr.residual : 1e300;

@@ -87,15 +87,23 @@ enum { ZMP_PROBE_ZMP = 1, ZMP_PROBE_LOAD = 2 };
 struct zmp_fra_ws;
 /* A workspace for sweep_probe (one per thread; fra_ws_free frees it). */
 struct zmp_fra_ws *sweep_probe_ws(const zmp_sweep *s);
-/* Run grid point I of S at steer amplitude AMP (rad) from the trim to the
- * end of its correlated cycles, or to the first lift by a criterion in
- * STOP (ZMP_PROBE_*), or to a spin (models that are not linear).
- * CANCEL may be NULL.  Returns 0, or -1 with ERR. */
-int sweep_probe(zmp_sweep *s, struct zmp_fra_ws *ws, int i, double amp, unsigned stop,
+/* Run grid point I of S at steer amplitude AMP (rad): the run a sweep of
+ * S's vehicle at that amplitude makes at that frequency (the window with
+ * its settle extension, the lift and spin watches), except that it ends
+ * once every criterion in ASK (ZMP_PROBE_*, 0: none) has lifted, or at a
+ * spin (models that are not linear).  CANCEL may be NULL.  Returns 0, or
+ * -1 with ERR. */
+int sweep_probe(zmp_sweep *s, struct zmp_fra_ws *ws, int i, double amp, unsigned ask,
                 const atomic_int *cancel, zmp_probe *out, zmp_err *err);
-/* Record point I's critical steer (zmp_point.crit_*; NAN: none). */
-void sweep_set_critical(zmp_sweep *s, int i, double zmp_deg, double load_deg,
-                        double zmp_spin_deg, double load_spin_deg);
+/* Point I's critical steer as analysis_critical found it (deg; NAN:
+ * none): each criterion's bracket [LO, HI] (HI the value), and SPIN, the
+ * smallest scan amplitude whose run spun. */
+typedef struct zmp_critical {
+	double lo[2], hi[2];   /* [0] the ZMP criterion, [1] the load one */
+	double spin;
+} zmp_critical;
+/* Record point I's critical steer (zmp_point.crit_*). */
+void sweep_set_critical(zmp_sweep *s, int i, const zmp_critical *c);
 /* S's test conditions, as it runs them. */
 const zmp_test *sweep_test(const zmp_sweep *s);
 

@@ -146,5 +146,12 @@ void sweep_chirp_run(zmp_sweep *s);
 /* One run by the propagation the sweep chose. */
 int sweep_fra_any(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys,
                   double f, const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err);
+/* The run every point, probe and trace makes (sweep.c): sweep_fra_any,
+ * then the settle extension of a model that is not linear
+ * (doc/physics.md §11).  O's settle time, decay rate and step limit are
+ * updated as it extends; RESTART(RCTX) (may be NULL) before each rerun. */
+int sweep_run_extended(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys,
+                       double f, zmp_fra_opts *o, void (*restart)(void *), void *rctx,
+                       zmp_fra_result *fr, zmp_err *err);
 
 #endif

@@ -24,7 +24,7 @@ sweep_test(const zmp_sweep *s)
 }
 
 int
-sweep_probe(zmp_sweep *s, zmp_fra_ws *ws, int i, double amp, unsigned stop,
+sweep_probe(zmp_sweep *s, zmp_fra_ws *ws, int i, double amp, unsigned ask,
             const atomic_int *cancel, zmp_probe *out, zmp_err *err)
 {
 	struct eval_ctx ec;
@@ -32,23 +32,27 @@ sweep_probe(zmp_sweep *s, zmp_fra_ws *ws, int i, double amp, unsigned stop,
 	zmp_fra_opts o;
 	zmp_fra_result fr;
 	double xs[ZMP_MAX_STATE], k = amp / s->res.test.steer_amplitude, f;
-	int j;
+	int j, g = 0;
 
 	if (i < 0 || i >= s->res.npoints || !(amp > 0))
 		return zmp_err_set(err, ZMP_EINPUT, "internal: probe out of range");
 	f = s->res.points[i].freq_hz;
-	/* the response amplitudes scale with the input's */
+	/* the response amplitudes scale with the input's: the scales a sweep
+	 * at AMP has (sweep_preview) */
 	for (j = 0; j < s->model.n; j++)
 		xs[j] = s->xscale[i][j] * k;
 	sweep_fra_setup(s, &ec, f, xs, s->yscale[i] * k, s->copscale[i] * k, &sys, &o);
 	sys.u_amp = amp;
 	o.cancel = cancel;
-	if (stop & ZMP_PROBE_ZMP)
-		o.stop_watch |= 1u << W_ZMP_LEFT | 1u << W_ZMP_RIGHT;
-	if (stop & ZMP_PROBE_LOAD)
+	/* one mask per criterion asked: the run ends when each has lifted */
+	if (ask & ZMP_PROBE_ZMP)
+		o.stop_all[g++] = 1u << W_ZMP_LEFT | 1u << W_ZMP_RIGHT;
+	if (ask & ZMP_PROBE_LOAD) {
 		for (j = 0; j < ZMP_NWHEELS; j++)
-			o.stop_watch |= 1u << (W_WHEEL + j);
-	if (sweep_fra_any(s, ws, &sys, f, &o, &fr, err) != 0)
+			o.stop_all[g] |= 1u << (W_WHEEL + j);
+		g++;
+	}
+	if (sweep_run_extended(s, ws, &sys, f, &o, NULL, NULL, &fr, err) != 0)
 		return zmp_err_prefix(err, "f = %.6g Hz, %.4g deg", f, amp * 180 / M_PI);
 	out->t_zmp = out->t_load = -1;
 	for (j = 0; j < W_SPIN; j++) {
@@ -61,16 +65,18 @@ sweep_probe(zmp_sweep *s, zmp_fra_ws *ws, int i, double amp, unsigned stop,
 }
 
 void
-sweep_set_critical(zmp_sweep *s, int i, double zmp_deg, double load_deg,
-                   double zmp_spin_deg, double load_spin_deg)
+sweep_set_critical(zmp_sweep *s, int i, const zmp_critical *c)
 {
 	pthread_mutex_lock(&s->lock);
 	if (i >= 0 && i < s->res.npoints) {
 		zmp_point *p = &s->res.points[i];
-		p->crit_zmp_deg = zmp_deg;
-		p->crit_load_deg = load_deg;
-		p->crit_zmp_spin_deg = zmp_spin_deg;
-		p->crit_load_spin_deg = load_spin_deg;
+		p->crit_zmp_deg = c->hi[0];
+		p->crit_load_deg = c->hi[1];
+		p->crit_zmp_lo_deg = isnan(c->hi[0]) ? NAN : c->lo[0];
+		p->crit_load_lo_deg = isnan(c->hi[1]) ? NAN : c->lo[1];
+		p->crit_spin_deg = c->spin;
+		p->crit_zmp_spin_deg = isnan(c->hi[0]) ? c->spin : NAN;
+		p->crit_load_spin_deg = isnan(c->hi[1]) ? c->spin : NAN;
 		s->res.has_critical = 1;
 	}
 	pthread_mutex_unlock(&s->lock);
@@ -96,6 +102,12 @@ trace_sample(void *ctx, double t, const double *x, double u)
 
 	if (b->failed)
 		return;
+	if (tr->n >= TRACE_MAX_SAMPLES) {   /* a settle extension ran long */
+		b->failed = 1;
+		zmp_err_set(&b->err, ZMP_EINPUT, "trace: more than %ld samples (the response "
+		            "settles late): use fewer samples a period", TRACE_MAX_SAMPLES);
+		return;
+	}
 	if (tr->n == b->cap) {
 		int cap = b->cap ? 2 * b->cap : 1024;
 		double **arr[] = { &tr->t, &tr->steer, &tr->y_zmp, &tr->roll, &tr->a_y };
@@ -122,6 +134,15 @@ trace_sample(void *ctx, double t, const double *x, double u)
 	tr->roll[tr->n] = x[b->s->model.phi_index];
 	tr->a_y[tr->n] = kin.a_Gy;
 	tr->n++;
+}
+
+/* A rerun with a longer settle time records its samples afresh. */
+static void
+trace_restart(void *ctx)
+{
+	struct trace_buf *b = ctx;
+
+	b->tr->n = 0;
 }
 
 int
@@ -176,7 +197,8 @@ sweep_trace(zmp_sweep *s, double f, int samples_per_period, zmp_trace *out,
 	b.tr = out;
 	o.sample_ctx = &b;
 
-	rc = sweep_fra_any(s, ws, &sys, f, &o, &fr, err);
+	/* the sweep's own run: the same window and settle extension */
+	rc = sweep_run_extended(s, ws, &sys, f, &o, trace_restart, &b, &fr, err);
 	fra_ws_free(ws);
 	if (rc == 0 && b.failed) {
 		if (err)

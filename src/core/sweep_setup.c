@@ -426,6 +426,7 @@ sweep_preview(zmp_sweep *s, zmp_err *err)
 		p->lift_by = ZMP_LIFT_NONE;
 		p->lift_time_s = -1;
 		p->lift_wheel = -1;
+		p->lift_zmp_s = p->lift_load_s = -1;
 		p->spin_time_s = -1;
 		s->copscale[i] = fmax(cabs(C) * t->steer_amplitude, 1e-12);
 		p->state = ZMP_PT_ANALYTIC;

@@ -65,7 +65,8 @@ json_metrics(FILE *fp, const zmp_metrics *m)
 	fputc('}', fp);
 }
 
-/* "KEY": the critical steer in degrees, or null with NOTE_KEY saying why. */
+/* "KEY": the critical steer in degrees, or null with NOTE_KEY saying why
+ * (doc/output.md §5a). */
 static void
 json_critical(FILE *fp, const char *key, const char *note_key, double deg, double spin)
 {
@@ -76,12 +77,46 @@ json_critical(FILE *fp, const char *key, const char *note_key, double deg, doubl
 	}
 	fprintf(fp, ", \"%s\": null, \"%s\": ", key, note_key);
 	if (isfinite(spin)) {
-		char buf[64];
-		snprintf(buf, sizeof buf, "spins from %.4g deg", spin);   /* a scan amplitude */
+		char buf[80];
+		snprintf(buf, sizeof buf, "no lift below steer_limit; spins from %.4g deg",
+		         spin);   /* a scan amplitude */
 		report_json_string(fp, buf);
 	} else {
 		report_json_string(fp, "no lift below steer_limit");
 	}
+}
+
+/* "KEY": [lower, upper] of a criterion's bisection, or null. */
+static void
+json_bracket(FILE *fp, const char *key, double lo, double hi)
+{
+	fprintf(fp, ", \"%s\": ", key);
+	if (!isfinite(lo) || !isfinite(hi)) {
+		fputs("null", fp);
+		return;
+	}
+	fputc('[', fp);
+	report_num(fp, lo);
+	fputs(", ", fp);
+	report_num(fp, hi);
+	fputc(']', fp);
+}
+
+/* A point's critical-steer keys, after its others. */
+static void
+json_point_critical(FILE *fp, const zmp_point *p)
+{
+	json_critical(fp, "critical_steer_deg", "critical_note", p->crit_zmp_deg,
+	              p->crit_zmp_spin_deg);
+	json_critical(fp, "critical_steer_load_deg", "critical_load_note",
+	              p->crit_load_deg, p->crit_load_spin_deg);
+	fputs(", \"critical_spin_deg\": ", fp);
+	if (isfinite(p->crit_spin_deg))
+		report_num(fp, p->crit_spin_deg);
+	else
+		fputs("null", fp);
+	json_bracket(fp, "critical_bracket_deg", p->crit_zmp_lo_deg, p->crit_zmp_deg);
+	json_bracket(fp, "critical_load_bracket_deg", p->crit_load_lo_deg, p->crit_load_deg);
 }
 
 /* "test": every number, then the words: spacing, propagation (as asked) */
@@ -146,12 +181,8 @@ json_points(FILE *fp, const zmp_vehicle_result *r)
 		json_tyre_keys(fp, p);
 		if (report_chirp_has(r))
 			report_chirp_point_json(fp, p);
-		if (r->has_critical) {
-			json_critical(fp, "critical_steer_deg", "critical_note", p->crit_zmp_deg,
-			              p->crit_zmp_spin_deg);
-			json_critical(fp, "critical_steer_load_deg", "critical_load_note",
-			              p->crit_load_deg, p->crit_load_spin_deg);
-		}
+		if (r->has_critical)
+			json_point_critical(fp, p);
 		fputc('}', fp);
 	}
 	fputc(']', fp);
