@@ -168,7 +168,8 @@ main(void)
 		bad.roll_stiffness = d.ms * g * d.hs * (1 + 1e-7);
 		s = sweep_new(&bad, &t, "bad.cfg", &err);
 		CHECK(s == NULL);
-		CHECK_STR_CONTAINS(err.msg, "too lightly damped");
+		CHECK_STR_CONTAINS(err.msg, "is over-damped: a creep");
+		CHECK_STR_CONTAINS(err.msg, "check roll_damping and roll_stiffness");
 
 		s = sweep_new(&v, &t, "ok.cfg", &err);
 		CHECK(s != NULL);

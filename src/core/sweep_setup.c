@@ -178,6 +178,44 @@ fmt_eig(char *buf, size_t len, double re, double im)
 		snprintf(buf, len, "%.4g %c %.4gi 1/s", re, im < 0 ? '-' : '+', fabs(im));
 }
 
+/* The slowest mode IMIN needs more than SETTLE_LIMIT_S to settle: say
+ * what is wrong with it - a real eigenvalue (over-damped: a creep), an
+ * oscillation with almost no damping, or just a slow mode - and name the
+ * keys that drive it (doc/physics.md §4.2).  ROLL: it is a roll mode. */
+static int
+slow_mode_error(const zmp_sweep *s, int imin, int roll, zmp_err *err)
+{
+	const zmp_vehicle_result *r = &s->res;
+	double re = r->eig_re[imin], im = fabs(r->eig_im[imin]);
+	double wn = hypot(re, im), zeta = wn > 0 ? -re / wn : 0;
+	const zmp_derived *d = &s->model.d;
+	char eb[96], what[160], keys[192];
+
+	fmt_eig(eb, sizeof eb, r->eig_re[imin], r->eig_im[imin]);
+	if (im == 0)
+		snprintf(what, sizeof what, "is over-damped: a creep with time constant %.4g s",
+		         1 / -re);
+	else if (zeta < 0.05)
+		snprintf(what, sizeof what, "is too lightly damped: damping ratio %.3g at %.4g Hz",
+		         zeta, im / (2 * M_PI));
+	else
+		snprintf(what, sizeof what, "is too slow: %.4g Hz, damping ratio %.3g",
+		         im / (2 * M_PI), zeta);
+	if (roll && im == 0)   /* the creep's rate is about (K_phi - m_s g h_s) / C_phi */
+		snprintf(keys, sizeof keys, "roll_damping and roll_stiffness ((K_phi - m_s g h_s)"
+		         " / C_phi = %.4g 1/s)", (d->Kphi - d->ms * ZMP_G * d->hs) / d->Cphi);
+	else if (roll)
+		snprintf(keys, sizeof keys, "roll_damping, roll_stiffness and roll_inertia");
+	else
+		snprintf(keys, sizeof keys, "yaw_inertia, mass, cornering_stiffness_front, "
+		         "cornering_stiffness_rear and speed");
+	return zmp_err_set(err, ZMP_EINPUT,
+	    "the slowest mode (%s, eigenvalue %s) %s; it needs %.4g s of simulated "
+	    "time to settle to tolerance %g (limit %g s): check %s",
+	    roll ? "roll" : "yaw/lateral", eb, what, s->settle_time, r->test.tolerance,
+	    SETTLE_LIMIT_S, keys);
+}
+
 /* Refuse parameter sets the FRA cannot settle, saying which mode and why. */
 int
 sweep_check_modes(zmp_sweep *s, const double *phi_share, zmp_err *err)
@@ -243,13 +281,8 @@ sweep_check_modes(zmp_sweep *s, const double *phi_share, zmp_err *err)
 	}
 	s->decay_rate = sigma_min;
 	s->settle_time = log(1 / r->test.tolerance) / sigma_min;
-	if (s->settle_time > SETTLE_LIMIT_S) {
-		fmt_eig(eb, sizeof eb, r->eig_re[imin], r->eig_im[imin]);
-		return zmp_err_set(err, ZMP_EINPUT,
-		    "too lightly damped: the slowest mode (eigenvalue %s) needs %.4g s "
-		    "of simulated time to settle to tolerance %g (limit %g s)",
-		    eb, s->settle_time, r->test.tolerance, SETTLE_LIMIT_S);
-	}
+	if (s->settle_time > SETTLE_LIMIT_S)
+		return slow_mode_error(s, imin, phi_share[imin] >= 0.5 * shmax, err);
 	return 0;
 }
 
