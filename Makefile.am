@@ -135,7 +135,7 @@ check_PROGRAMS = \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
-	tests/test_chirp
+	tests/test_chirp tests/test_critical
 TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -151,6 +151,8 @@ tests_test_model_SOURCES = tests/test_model.c $(TEST_CORE)
 tests_test_model_LDADD = $(CORE_LIBS)
 tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
+tests_test_critical_SOURCES = tests/test_critical.c $(TEST_CORE)
+tests_test_critical_LDADD = $(CORE_LIBS)
 tests_test_chirp_SOURCES = tests/test_chirp.c $(TEST_CORE)
 tests_test_chirp_LDADD = $(CORE_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_CORE)
@@ -215,7 +217,7 @@ tests_test_fuzz_csvlog_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_csvlo
 tests_test_fuzz_csvlog_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CSVLOG
 tests_test_fuzz_csvlog_LDADD = $(CORE_LIBS)
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
-SH_TESTS += tests/docs.sh tests/tyre.sh
+SH_TESTS += tests/docs.sh tests/tyre.sh tests/critical.sh
 SH_TESTS += tests/no_outside_refs.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/tui_chirp.sh tests/chirp.sh
