@@ -93,8 +93,11 @@ k = math.log(f1 / f0)
 def law(x):
     th = 2 * math.pi * f0 * T / k * math.expm1(k * x / T)
     the = 2 * math.pi * f0 * T / k * (f1 / f0 - 1)
+    # the first taper ends where f reaches f_min / sqrt 2 (doc/physics.md
+    # 14.1): its phase 2 pi T (f - f0) / ln k; the last is a whole cycle
+    ta = min(2 * math.pi, 2 * math.pi * T * (0.1 / math.sqrt(2) - f0) / k)
     w = 1.0
-    if th < 2 * math.pi: w = 0.5 * (1 - math.cos(th / 2))
+    if th < ta: w = 0.5 * (1 - math.cos(math.pi * th / ta))
     elif the - th < 2 * math.pi: w = 0.5 * (1 - math.cos((the - th) / 2))
     return A * w * math.sin(th) if 0 < x < T else 0.0
 err = max(abs(u[i] - law(t[i])) for i in range(len(t)))

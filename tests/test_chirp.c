@@ -57,20 +57,34 @@ law(zmp_sweep_law kind)
 	CHECK_NEAR(chirp_rate(&c, 7), (chirp_freq(&c, 7 + 1e-4) - chirp_freq(&c, 7 - 1e-4)) / 2e-4,
 	           1e-6, 0);
 	CHECK_NEAR(chirp_time_at(&c, chirp_freq(&c, 13.25)), 13.25, 1e-12, 0);
-	/* from rest to rest; the raised cosine at half the first cycle is 1/2 */
+	/* from rest to rest; the first taper ends where the frequency reaches
+	 * f_min / sqrt 2 = 0.0707 Hz (a whole cycle would reach 0.29 Hz, past
+	 * f_min, at 20 s): its phase there in closed form, log 2 pi T (f - f0)
+	 * / ln k, linear 2 pi (f^2 - f0^2) T / (2 (f1 - f0)); the raised
+	 * cosine is 1/2 at half of it, and the input whole from there on */
 	CHECK(chirp_input(&c, 0) == 0 && chirp_input(&c, -1) == 0);
 	CHECK(chirp_input(&c, T) == 0 && chirp_input(&c, T + 1) == 0);
 	{
-		double th, tq = 0, lo = 0, hi = T;
-		for (i = 0; i < 100; i++) {   /* theta(tq) = pi, by bisection */
+		double fa = 0.1 / sqrt(2), th, tq = 0, lo = 0, hi = T;
+		double ta = kind == ZMP_SWEEP_LOG ? 2 * M_PI * 20 * (fa - 0.05) / log(120)
+		                                  : 2 * M_PI * (fa * fa - 0.05 * 0.05) * 20 / (2 * 5.95);
+		CHECK_NEAR(c.taper_in, ta, 1e-12, 0);
+		CHECK(ta < 2 * M_PI);
+		/* the last taper: a whole cycle, which starts above sqrt 2 f_max */
+		CHECK(c.taper_out == 2 * M_PI);
+		CHECK(chirp_freq(&c, chirp_time_at(&c, 6) - 1 / 6.0) > 3 * sqrt(2));
+		for (i = 0; i < 100; i++) {   /* theta(tq) = ta / 2, by bisection */
 			tq = (lo + hi) / 2;
-			if (chirp_theta(&c, tq) < M_PI)
+			if (chirp_theta(&c, tq) < ta / 2)
 				lo = tq;
 			else
 				hi = tq;
 		}
 		th = chirp_theta(&c, tq);
 		CHECK_NEAR(chirp_input(&c, tq), c.amp * 0.5 * sin(th), 1e-9, 1e-15);
+		/* at f_min, the whole steer */
+		tq = chirp_time_at(&c, 0.1);
+		CHECK_NEAR(chirp_input(&c, tq), c.amp * sin(chirp_theta(&c, tq)), 1e-12, 0);
 		/* mid-sweep, no taper */
 		th = chirp_theta(&c, T / 2);
 		CHECK_NEAR(chirp_input(&c, T / 2), c.amp * sin(th), 1e-12, 0);

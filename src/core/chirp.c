@@ -19,6 +19,15 @@ chirp_init(zmp_chirp *c, const zmp_test *t)
 	c->linear = t->sweep == ZMP_SWEEP_LINEAR;
 	c->lnk = log(c->f1 / c->f0);
 	c->theta_end = chirp_theta(c, c->T);
+	/* A taper scales the input: the band (f_min .. f_max) must see the
+	 * whole steer, or a model that is not linear answers a smaller one
+	 * there.  So the first taper ends by the time the frequency reaches
+	 * f_min / sqrt 2 and the last starts after it passes sqrt 2 f_max
+	 * (half an octave clear of the band), a whole cycle where that fits
+	 * (doc/physics.md §14.1). */
+	c->taper_in = fmin(2 * M_PI, chirp_theta(c, chirp_time_at(c, t->f_min / M_SQRT2)));
+	c->taper_out = fmin(2 * M_PI, c->theta_end
+	                    - chirp_theta(c, chirp_time_at(c, t->f_max * M_SQRT2)));
 }
 
 double
@@ -77,12 +86,12 @@ chirp_input(const zmp_chirp *c, double t)
 	if (!(t > 0) || !(t < c->T))
 		return 0;
 	th = chirp_theta(c, t);
-	/* raised cosine over the first and the last whole cycle: the input and
+	/* raised cosines over the tapers' phase (chirp_init): the input and
 	 * its rate start and end at zero */
-	if (th < 2 * M_PI)
-		w = 0.5 * (1 - cos(th / 2));
-	else if (c->theta_end - th < 2 * M_PI)
-		w = 0.5 * (1 - cos((c->theta_end - th) / 2));
+	if (th < c->taper_in)
+		w = 0.5 * (1 - cos(M_PI * th / c->taper_in));
+	else if (c->theta_end - th < c->taper_out)
+		w = 0.5 * (1 - cos(M_PI * (c->theta_end - th) / c->taper_out));
 	return c->amp * w * sin(th);
 }
 

@@ -5,8 +5,10 @@
  * the instantaneous frequency theta'(t) / 2 pi going from f_min / 2 to
  * 2 f_max over sweep_time (exponentially for `log`, linearly for `linear`,
  * theta in closed form), w(t) a raised cosine over the first and the last
- * cycle (in phase, so each taper is one whole cycle whatever the law), then
- * zero input while the modes decay (the settle rule of §4.2).
+ * cycle (in phase, so each taper is one whole cycle whatever the law), cut
+ * short so that the first ends half an octave below f_min and the last
+ * starts half an octave above f_max, then zero input while the modes decay
+ * (the settle rule of §4.2).
  *
  * The record is the whole run sampled uniformly: the input's and the
  * outputs' deviations from the trim.  The estimators here are pure
@@ -30,6 +32,9 @@ typedef struct zmp_chirp {
 	int linear;           /* 1: linear law, 0: exponential */
 	double lnk;           /* ln(f1 / f0) */
 	double theta_end;     /* rad: theta(T) */
+	/* rad: the phase the first and the last taper span: a whole cycle, or
+	 * less where that would reach into the band (doc/physics.md §14.1) */
+	double taper_in, taper_out;
 } zmp_chirp;
 
 /* The law of test T (excitation aside). */
