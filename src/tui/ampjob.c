@@ -421,6 +421,9 @@ merge_critical(zmp_vehicle_result *dst, const zmp_vehicle_result *crit)
 		p->crit_load_deg = q->crit_load_deg;
 		p->crit_zmp_spin_deg = q->crit_zmp_spin_deg;
 		p->crit_load_spin_deg = q->crit_load_spin_deg;
+		p->crit_zmp_lo_deg = q->crit_zmp_lo_deg;
+		p->crit_load_lo_deg = q->crit_load_lo_deg;
+		p->crit_spin_deg = q->crit_spin_deg;
 	}
 	dst->has_critical = 1;
 }

@@ -270,19 +270,38 @@ gaps_text(const zmp_vehicle_result *r, int load, char *buf, size_t len)
 	return used;
 }
 
-/* A criterion's value at point P as text: "2.81 deg", "spins from 2.91",
- * "no lift < 30". */
+/* A criterion's value at point P as text: "2.81 deg", "no lift below 30
+ * deg" (the spin is said apart, crit_readout). */
 static void
 crit_value(const zmp_vehicle_result *r, const zmp_point *p, int load, char *buf, size_t len)
 {
 	double v = load ? p->crit_load_deg : p->crit_zmp_deg;
-	double sp = load ? p->crit_load_spin_deg : p->crit_zmp_spin_deg;
 	if (!isnan(v))
 		snprintf(buf, len, "%.3g deg", v);
-	else if (!isnan(sp))
-		snprintf(buf, len, "spins from %.3g deg", sp);
 	else
 		snprintf(buf, len, "no lift below %.3g deg", r->test.steer_limit / ZMP_DEG);
+}
+
+/* "spins from 2.91 deg at 0.1-0.734 Hz": the smallest scan amplitude whose
+ * run spun, over the frequencies where one did (0: none did). */
+static int
+spin_text(const zmp_vehicle_result *r, char *buf, size_t len)
+{
+	double lo = INFINITY, f0 = NAN, f1 = NAN;
+	for (int i = 0; i < r->npoints; i++) {
+		double sp = r->points[i].crit_spin_deg;
+		if (isnan(sp))
+			continue;
+		lo = fmin(lo, sp);
+		if (isnan(f0))
+			f0 = r->points[i].freq_hz;
+		f1 = r->points[i].freq_hz;
+	}
+	buf[0] = '\0';
+	if (isnan(f0))
+		return 0;
+	return snprintf(buf, len, "runs spin from %.3g deg (the spin curve) at %.3g-%.3g Hz",
+	                lo, f0, f1);
 }
 
 /* The critical-steer view's legend row: glyph and colour per curve. */
@@ -294,11 +313,15 @@ crit_legend(const tui *t, int y, int x0, int w, int has_var)
 	int x = x0 + 1 + put_str(t, y, x0 + 1, w - 1, line, pair_attr(t, PAIR_BASE));
 	snprintf(line, sizeof line, "  %s wheel load 0 (baseline)", t->ascii ? "l" : "\xe2\xa0\x92");
 	x += put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0));
+	snprintf(line, sizeof line, "  %s spins", t->ascii ? "s" : "\xe2\xa0\x92");
+	x += put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0 + 2));
 	if (has_var) {
 		snprintf(line, sizeof line, "  %s ZMP", t->ascii ? "o" : "\xe2\xa0\x92");
 		x += put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_VAR));
-		snprintf(line, sizeof line, "  %s load (variant)", t->ascii ? "L" : "\xe2\xa0\x92");
-		put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0 + 1));
+		snprintf(line, sizeof line, "  %s load", t->ascii ? "L" : "\xe2\xa0\x92");
+		x += put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0 + 1));
+		snprintf(line, sizeof line, "  %s spins (variant)", t->ascii ? "S" : "\xe2\xa0\x92");
+		put_str(t, y, x, x0 + w - x, line, A_BOLD | pair_attr(t, PAIR_EXTRA0 + 3));
 	}
 }
 
@@ -315,11 +338,14 @@ crit_readout(const tui *t, const zmp_vehicle_result *const *r, int y, int x0, in
 		char a[64], b[64];
 		if (i < 0)
 			continue;
+		char c[64] = "";
 		crit_value(r[v], &r[v]->points[i], 0, a, sizeof a);
 		crit_value(r[v], &r[v]->points[i], 1, b, sizeof b);
-		int n = snprintf(line + used, sizeof line - (size_t)used, "%s%s %.3g Hz: ZMP %s, load %s",
+		if (!isnan(r[v]->points[i].crit_spin_deg))
+			snprintf(c, sizeof c, ", spins from %.3g deg", r[v]->points[i].crit_spin_deg);
+		int n = snprintf(line + used, sizeof line - (size_t)used, "%s%s %.3g Hz: ZMP %s, load %s%s",
 		                 v ? "  |  " : (t->ascii ? "@ " : "\xe2\x96\xb8 "),
-		                 v ? "var" : "base", r[v]->points[i].freq_hz, a, b);
+		                 v ? "var" : "base", r[v]->points[i].freq_hz, a, b, c);
 		if (n < 0 || (size_t)(used + n) >= sizeof line)
 			break;
 		used += n;
@@ -332,12 +358,16 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 {
 	static const char *const who[2] = { "baseline", "variant" };
 	const zmp_vehicle_result *r[2] = { ampjob_critical(t, SES_BASE), ampjob_critical(t, SES_VAR) };
-	/* baseline ZMP, variant ZMP (the render's two), then the load criterion */
-	const uint8_t sty[3] = { PLOT_S_SERIES1, PLOT_S_EXTRA0, PLOT_S_EXTRA1 };
-	const char asc[3] = { 'o', 'l', 'L' };
-	plot_series ser[4];
-	double *buf[4][2] = { { NULL, NULL } };
-	int have[4] = { 0 }, nrows = 0;
+	/* baseline ZMP, variant ZMP (the render's two), then the load
+	 * criterion, then the smallest scan amplitude that spun */
+	enum { NS = 6 };
+	const uint8_t sty[NS - 1] = { PLOT_S_SERIES1, PLOT_S_EXTRA0, PLOT_S_EXTRA1,
+	                              PLOT_S_EXTRA2, PLOT_S_EXTRA3 };
+	const char asc[NS - 1] = { 'o', 'l', 'L', 's', 'S' };
+	plot_series ser[NS];
+	double *buf[NS][2] = { { NULL, NULL } };
+	int have[NS] = { 0 }, nrows = 0;
+	char spins[2][160];
 	double lo = INFINITY, hi = -INFINITY, lim = 0;
 	char line[1024];
 
@@ -347,8 +377,9 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 		return;
 	}
 	crit_legend(t, y0 + 1, x0, w, r[1] != NULL);
-	/* series: 0 base ZMP, 1 var ZMP, 2 base load, 3 var load */
-	for (int s = 0; s < 4; s++) {
+	/* series: 0 base ZMP, 1 var ZMP, 2 base load, 3 var load, 4 base
+	 * spin, 5 var spin */
+	for (int s = 0; s < NS; s++) {
 		const zmp_vehicle_result *v = r[s % 2];
 		if (v == NULL || v->npoints == 0)
 			continue;
@@ -358,7 +389,8 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 			continue;
 		for (int i = 0; i < v->npoints; i++) {
 			buf[s][0][i] = v->points[i].freq_hz;
-			buf[s][1][i] = s < 2 ? v->points[i].crit_zmp_deg : v->points[i].crit_load_deg;
+			buf[s][1][i] = s < 2 ? v->points[i].crit_zmp_deg
+			               : s < 4 ? v->points[i].crit_load_deg : v->points[i].crit_spin_deg;
 		}
 		lo = fmin(lo, buf[s][0][0]);
 		hi = fmax(hi, buf[s][0][v->npoints - 1]);
@@ -373,12 +405,17 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 		if (have[s] && gaps_text(r[s % 2], s >= 2, gaps[s], sizeof gaps[s]) > 0)
 			nrows++;
 	}
+	for (int v = 0; v < 2; v++) {
+		spins[v][0] = '\0';
+		if (have[v] && spin_text(r[v], spins[v], sizeof spins[v]) > 0)
+			nrows++;
+	}
 	int ph = h - 2 - nrows - 1;
 	if (ph >= 4 && have[0]) {
 		plot_spec spec;
-		plot_series extra[3];
-		uint8_t xs[3];
-		char xa[3];
+		plot_series extra[NS - 1];
+		uint8_t xs[NS - 1];
+		char xa[NS - 1];
 		int ne = 0;
 		memset(&spec, 0, sizeof spec);
 		spec.ascii = t->ascii;
@@ -389,7 +426,7 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 		spec.cursor_x = tui_cursor_freq(t);
 		spec.nseries = 1;
 		spec.series[0] = ser[0];
-		for (int s = 1; s < 4; s++)
+		for (int s = 1; s < NS; s++)
 			if (have[s]) {
 				extra[ne] = ser[s];
 				xs[ne] = sty[s - 1];
@@ -405,8 +442,13 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 			         gaps[s]);
 			put_str(t, y++, x0 + 1, w - 1, line, A_DIM);
 		}
+	for (int v = 0; v < 2; v++)
+		if (spins[v][0]) {
+			snprintf(line, sizeof line, "%s: %s", who[v], spins[v]);
+			put_str(t, y++, x0 + 1, w - 1, line, A_DIM);
+		}
 	crit_readout(t, r, y0 + h - 1, x0, w);
-	for (int s = 0; s < 4; s++) {
+	for (int s = 0; s < NS; s++) {
 		free(buf[s][0]);
 		free(buf[s][1]);
 	}
