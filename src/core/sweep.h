@@ -63,7 +63,10 @@ int sweep_snapshot(zmp_sweep *s, zmp_vehicle_result *out);
 
 /* Simulate one frequency F (Hz, any positive value up to 1 kHz) of S's
  * vehicle and test and record its time history, SAMPLES_PER_PERIOD samples
- * a period (8..1024), from the trim to the end of the correlation window.
+ * a period (8..1024), from the trim to the end of the correlation window
+ * (the sweep's own run: for a model that is not linear the settle time
+ * extended until it settles, doc/physics.md §11; the samples make the
+ * integrator stop at them, so its steps are not the sweep's).
  * Blocking, independent of any sweep in flight (its own workspace).
  * Returns 0, or -1 with ERR naming the frequency; OUT is the caller's to
  * free with results_trace_free. */
