@@ -135,7 +135,7 @@ check_PROGRAMS = \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
-	tests/test_chirp tests/test_critical
+	tests/test_chirp tests/test_critical tests/test_fra_extend
 TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -151,6 +151,8 @@ tests_test_model_SOURCES = tests/test_model.c $(TEST_CORE)
 tests_test_model_LDADD = $(CORE_LIBS)
 tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
+tests_test_fra_extend_SOURCES = tests/test_fra_extend.c tests/check.h
+tests_test_fra_extend_LDADD = $(CORE_LIBS)
 tests_test_critical_SOURCES = tests/test_critical.c $(TEST_CORE)
 tests_test_critical_LDADD = $(CORE_LIBS)
 tests_test_chirp_SOURCES = tests/test_chirp.c $(TEST_CORE)

@@ -104,6 +104,7 @@ fra_ws_free(zmp_fra_ws *ws)
 	if (ws->mn)
 		gsl_min_fminimizer_free(ws->mn);
 	free(ws->kt);
+	free(ws->ck);
 	free(ws->z);
 	free(ws);
 }
@@ -252,7 +253,111 @@ struct fra_run {
 	double t_per;          /* t_end - 1/f, for the residual */
 	double residual;
 	zmp_err *err;
+	int saved;             /* this run's state is in ws->ck */
 };
+
+/* A run's state on its way through the settling (zmp_fra_opts.extend):
+ * the run's moving parts, the workspace's arrays that carry over from step
+ * to step (the state, the watch's last two states) and the evolver's
+ * (GSL's public struct: it hands a step's final derivative to the next as
+ * its first, and counts its steps).  rk8pd's stages are scratch and the
+ * controller holds its tolerances only. */
+struct fra_ckpt {
+	int valid;
+	double w;              /* the run's angular frequency */
+	struct fra_run r;
+	double z[3][ZMP_FRA_MAX_STATE + 2 * ZMP_FRA_MAX_OUT];
+	double evo[4][ZMP_FRA_MAX_STATE + 2 * ZMP_FRA_MAX_OUT];
+	double last_step;
+	unsigned long count, failed_steps;
+};
+
+/* Copy the evolver's state to or from CK (TO_CK: 1 save, 0 restore). */
+static void
+fra_ckpt_evolve(gsl_odeiv2_evolve *e, struct fra_ckpt *ck, size_t bytes, int to_ck)
+{
+	double *a[4] = { e->y0, e->yerr, e->dydt_in, e->dydt_out };
+	int k;
+
+	for (k = 0; k < 4; k++)
+		memcpy(to_ck ? ck->evo[k] : a[k], to_ck ? a[k] : ck->evo[k], bytes);
+	if (to_ck) {
+		ck->last_step = e->last_step;
+		ck->count = e->count;
+		ck->failed_steps = e->failed_steps;
+	} else {
+		e->last_step = ck->last_step;
+		e->count = ck->count;
+		e->failed_steps = ck->failed_steps;
+	}
+}
+
+static int
+fra_can_save(const zmp_fra_opts *o)
+{
+	return o->decay_rate == 0 && !o->sample;
+}
+
+/* Save R's state before the step from r->t (fra_settle). */
+static void
+fra_ckpt_save(struct fra_run *r)
+{
+	zmp_fra_ws *ws = r->ws;
+	size_t dim = (size_t)ws->dim * sizeof(double);
+
+	if (ws->ck == NULL && (ws->ck = malloc(sizeof *ws->ck)) == NULL)
+		return;   /* no memory: the next extension runs from the trim */
+	ws->ck->r = *r;
+	ws->ck->w = r->c.w;
+	memcpy(ws->ck->z[0], ws->z, dim);
+	memcpy(ws->ck->z[1], ws->wz1, dim);
+	memcpy(ws->ck->z[2], ws->wz2, dim);
+	fra_ckpt_evolve(ws->evo, ws->ck, dim, 1);
+	ws->ck->valid = 1;
+	r->saved = 1;
+}
+
+/* Start R (fra_begin's) from the saved state where O asks for it
+ * and the saved one is before R's window; else forget what is saved
+ * unless O extends a run that may still save. */
+static void
+fra_ckpt_resume(struct fra_run *r)
+{
+	zmp_fra_ws *ws = r->ws;
+	const zmp_fra_opts *o = r->o;
+	struct fra_run now = *r;
+	size_t dim = (size_t)ws->dim * sizeof(double);
+
+	if (ws->ck == NULL)
+		return;
+	if (!o->extend || !fra_can_save(o) || !ws->ck->valid || ws->ck->w != r->c.w
+	    || !(ws->ck->r.t < r->t_start)) {
+		ws->ck->valid = 0;
+		return;
+	}
+	*r = ws->ck->r;
+	/* this run's own window, bounds and pointers */
+	r->ws = now.ws;
+	r->sys = now.sys;
+	r->o = now.o;
+	r->err = now.err;
+	r->c.sys = now.c.sys;
+	r->c.err = now.c.err;
+	r->c.x = now.c.x;
+	r->c.dx = now.c.dx;
+	r->gs = now.gs;
+	r->gs.params = &r->c;
+	r->t_start = now.t_start;
+	r->t_end = now.t_end;
+	r->t_per = now.t_per;
+	r->max_steps = now.max_steps;
+	r->saved = 0;
+	memcpy(ws->z, ws->ck->z[0], dim);
+	memcpy(ws->wz1, ws->ck->z[1], dim);
+	memcpy(ws->wz2, ws->ck->z[2], dim);
+	fra_ckpt_evolve(ws->evo, ws->ck, dim, 0);
+	ws->ck->valid = 0;   /* this run saves its own */
+}
 
 /* One step of the evolver towards T1, with every check a step needs. */
 static int
@@ -413,6 +518,10 @@ fra_settle(struct fra_run *r)
 
 	while (r->t < r->t_start && !r->stopped) {
 		double t1 = fra_next_stop(r, HUGE_VAL, r->t_start);
+		/* the first step that t_start may cut short: up to here a run
+		 * with a later window is this one (zmp_fra_opts.extend) */
+		if (!r->saved && fra_can_save(o) && r->t + r->h >= r->t_start)
+			fra_ckpt_save(r);
 		if (o->decay_rate > 0) {
 			/* An error made while settling decays with the system's
 			 * slowest mode before the window opens: only the state at
@@ -671,8 +780,8 @@ fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
 	int n = sys->n, k;
 	double TN = o->cycles / f;
 
-	if (fra_begin(&r, ws, sys, f, o, err) != 0 || fra_settle(&r) != 0
-	    || fra_correlate(&r) != 0) {
+	if (fra_begin(&r, ws, sys, f, o, err) != 0 || (fra_ckpt_resume(&r), 0)
+	    || fra_settle(&r) != 0 || fra_correlate(&r) != 0) {
 		if (err && err->cls == ZMP_OK)
 			zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated at t = %.6g s",
 			            r.t);

@@ -82,6 +82,16 @@ typedef struct zmp_fra_opts {
 	 * watches): a run asked about two criteria ends when both have an
 	 * answer.  Zero masks are ignored; all zero: never. */
 	unsigned stop_all[ZMP_FRA_STOP_ALL];
+	/* Nonzero: this run is the previous run on the same workspace again
+	 * (the same system, frequency and options) with only a longer settle
+	 * time - the settle extension (sweep.c) - and may start from the
+	 * state that run saved on its way instead of from the trim.  A run
+	 * with decay_rate 0 and no samples saves its state just before the
+	 * first step of its settling that the window's start could cut short:
+	 * up to there a run with a later window takes the very same steps, so
+	 * the resumed run is bit for bit the run from the trim.  Any other
+	 * run forgets the saved state. */
+	int extend;
 } zmp_fra_opts;
 
 typedef struct zmp_fra_result {

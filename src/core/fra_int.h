@@ -27,6 +27,9 @@ struct zmp_fra_ws {
 	gsl_min_fminimizer *mn;
 	double *kt;
 	int ktcap;
+	/* fra.c: a run's state saved for its settle extension
+	 * (zmp_fra_opts.extend), made on first use */
+	struct fra_ckpt *ck;
 };
 
 /* The last three samples of every output, for the watch: both paths refine

@@ -254,6 +254,9 @@ sweep_run_extended(const zmp_sweep *s, zmp_fra_ws *ws, const zmp_fra_system *sys
 		o->settle_time = next;
 		o->decay_rate = 0;      /* the decay estimate is the linearisation's */
 		o->max_steps = o->max_steps * 2;
+		/* the same run with a later window: it may start where the
+		 * last one saved its state (fra.h, zmp_fra_opts.extend) */
+		o->extend = 1;
 		if (restart)
 			restart(rctx);
 	}
