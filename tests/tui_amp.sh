@@ -144,7 +144,10 @@ g1=$(echo "$l" | sed -n 's/.* 1 deg \([-0-9.]*\) dB.*/\1/p')
 g8=$(echo "$l" | sed -n 's/.* 4 deg \([-0-9.]*\) dB.*/\1/p')
 [ -n "$g1" ] && [ -n "$g8" ] && [ "$g1" != "$g8" ] && pass ||
 	fail "saturating tyres: 1 and 4 deg differ (readout: $l)"
-# the critical-steer view: where nothing lifts it says so
+# the critical-steer view: where nothing lifts it says so (every run is
+# the sweep's own, settle extensions included: some seconds of CPU at 10
+# points, longer on a loaded machine)
+DEADLINE=240
 key mf a
 wait_for mf "critical-steer view" "a again: the critical-steer view"
 wait_for mf "no lift below 30 deg" "the tyres slide first: 'no lift below 30 deg' in words"

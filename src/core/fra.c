@@ -179,17 +179,6 @@ fra_sample(struct fra_ctx *c, const zmp_fra_opts *o, double t, const double *z)
 }
 
 int
-fra_opts_stop_any(const zmp_fra_opts *o)
-{
-	int g;
-
-	for (g = 0; g < ZMP_FRA_STOP_ALL; g++)
-		if (o->stop_all[g])
-			return 1;
-	return o->stop_watch != 0;
-}
-
-int
 fra_stop_now(const zmp_fra_opts *o, const double *first, int nwatch)
 {
 	int k, g, groups = 0;

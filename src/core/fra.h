@@ -124,9 +124,8 @@ void fra_ws_free(zmp_fra_ws *ws);
 int fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
             const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err);
 
-/* Whether O asks a run to stop at a watched crossing at all, and whether
- * the crossings so far (FIRST[k] >= 0: watch k has crossed) end it. */
-int fra_opts_stop_any(const zmp_fra_opts *o);
+/* Whether the crossings so far (FIRST[k] >= 0: watch k has crossed) end a
+ * run under O (stop_watch, stop_all). */
 int fra_stop_now(const zmp_fra_opts *o, const double *first, int nwatch);
 
 /* The settle rule of doc/physics.md §4.2: start of the correlation window

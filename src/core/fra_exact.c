@@ -641,9 +641,12 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		ex_samples(&c, o, t_e);
 	if (o->cancel && atomic_load_explicit(o->cancel, memory_order_relaxed))
 		return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
-	/* A watch that may stop the run looks at the settling first; else the
-	 * window goes first (ex_watch_late) */
-	ws_rc = fra_opts_stop_any(o) ? ex_watch_settle(&c, T, t_s, o, 0) : 0;
+	/* A watch that stops the run at its first crossing looks at the
+	 * settling first; else the window goes first (ex_watch_late: a run
+	 * asked only for several crossings, stop_all, is not cut short here -
+	 * the closed form is cheap, and the late watch's first crossings are
+	 * the same) */
+	ws_rc = o->stop_watch ? ex_watch_settle(&c, T, t_s, o, 0) : 0;
 	if (ws_rc < 0) {
 		if (err && err->cls == ZMP_OK)
 			zmp_err_set(err, ZMP_ECOMPUTE, "the model could not be evaluated");
@@ -707,7 +710,7 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		peak_add(&pk[k], t_e, y[k]);
 		peak_finish(&pk[k]);
 	}
-	if (c.failed || (!fra_opts_stop_any(o) && ex_watch_late(&c, T, t_s, o) != 0))
+	if (c.failed || (!o->stop_watch && ex_watch_late(&c, T, t_s, o) != 0))
 		goto fail;
 
 	ex_result(&c, pk, R, Im, t_s, T, TN, out);

@@ -44,13 +44,18 @@ sweep_probe(zmp_sweep *s, zmp_fra_ws *ws, int i, double amp, unsigned ask,
 	sweep_fra_setup(s, &ec, f, xs, s->yscale[i] * k, s->copscale[i] * k, &sys, &o);
 	sys.u_amp = amp;
 	o.cancel = cancel;
-	/* one mask per criterion asked: the run ends when each has lifted */
+	/* one mask per criterion asked: the run ends when each has lifted;
+	 * one criterion alone ends it at its first crossing (stop_watch) */
 	if (ask & ZMP_PROBE_ZMP)
 		o.stop_all[g++] = 1u << W_ZMP_LEFT | 1u << W_ZMP_RIGHT;
 	if (ask & ZMP_PROBE_LOAD) {
 		for (j = 0; j < ZMP_NWHEELS; j++)
 			o.stop_all[g] |= 1u << (W_WHEEL + j);
 		g++;
+	}
+	if (g == 1) {
+		o.stop_watch |= o.stop_all[0];
+		o.stop_all[0] = 0;
 	}
 	if (sweep_run_extended(s, ws, &sys, f, &o, NULL, NULL, &fr, err) != 0)
 		return zmp_err_prefix(err, "f = %.6g Hz, %.4g deg", f, amp * 180 / M_PI);
