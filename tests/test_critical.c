@@ -7,8 +7,8 @@
  * frequency), not the search's probes; per criterion their points say
  * when each criterion first lifted (zmp_point.lift_zmp_s, lift_load_s).
  *
- * The grid is the example's band at 10 points (the 30 of the file cost a
- * minute of one core: the runs that do not settle extend to ~2400 s). */
+ * The grid is the example's own (30 points; some 20 s of one core: runs
+ * that do not settle extend to ~2400 s of simulated time). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -66,7 +66,6 @@ main(void)
 	if (c == NULL)
 		return check_done("test_critical");
 	t = *config_test(c);
-	t.points = 10;
 	s = sweep_new(config_vehicle(c), &t, NULL, &err);
 	CHECK(s != NULL);
 	if (s == NULL)

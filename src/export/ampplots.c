@@ -170,8 +170,9 @@ ex_write_family(ex *x)
 }
 
 /* critical.dat: per frequency, each vehicle's critical steer by both
- * criteria (NaN: none), and the steer from which its runs spin (NaN:
- * they do not, so NaN in both says "no lift below steer_limit"). */
+ * criteria (NaN: none), and where a criterion has none the smallest scan
+ * steer whose run spun (NaN: none spun, so NaN in both says "no lift
+ * below steer_limit"). */
 static void
 write_critical_data(ex *x)
 {
@@ -183,9 +184,9 @@ write_critical_data(ex *x)
 		return;
 	fprintf(fp, "# zmptui %s - the critical steer (doc/physics.md §12): the smallest steer\n"
 	        "# amplitude whose run lifts a wheel, by the ZMP criterion (|y_zmp| = T/2) and the\n"
-	        "# wheel-load criterion (a load at 0), deg; NaN where none does; *_spin_deg: the\n"
-	        "# steer from which the runs spin first (NaN with no value: no lift below\n"
-	        "# steer_limit)\n", report_version());
+	        "# wheel-load criterion (a load at 0), deg; NaN where none does; *_spin_deg: where\n"
+	        "# that criterion has none, the smallest scan steer whose run spun (a spin is no\n"
+	        "# lift; NaN: none spun either)\n", report_version());
 	for (int k = 0; k < (r->has_variant && r->variant.has_critical ? 2 : 1); k++) {
 		const zmp_vehicle_result *v = vs[k];
 		fprintf(fp, "%s# %s, steer_limit %s deg\n# columns: 1 freq_hz  2 zmp_deg  3 load_deg  "
@@ -230,7 +231,8 @@ gap_labels(FILE *fp, const zmp_vehicle_result *v, int load, int tag, double ypos
 			j++;
 		}
 		if (spin)
-			snprintf(t, sizeof t, "%s: spins from %.3g deg", load ? "load" : "ZMP", sp);
+			snprintf(t, sizeof t, "%s: no lift below %.3g deg; spins from %.3g deg",
+			         load ? "load" : "ZMP", v->test.steer_limit / ZMP_DEG, sp);
 		else
 			snprintf(t, sizeof t, "%s: no lift below %.3g deg", load ? "load" : "ZMP",
 			         v->test.steer_limit / ZMP_DEG);
