@@ -143,7 +143,8 @@ check_PROGRAMS = \
 	tests/test_plot tests/test_report tests/test_exact tests/test_session \
 	tests/test_cmdparse tests/test_tyre tests/test_study tests/test_shard \
 	tests/test_manoeuvre tests/test_csvlog tests/test_welch \
-	tests/test_chirp tests/test_undo tests/test_job tests/test_tir tests/test_config_tyre
+	tests/test_chirp tests/test_undo tests/test_job tests/test_tir tests/test_config_tyre \
+	tests/test_critical tests/test_fra_extend
 TEST_CORE = tests/check.h tests/example_vehicle.h tests/testrng.h
 tests_test_units_SOURCES = tests/test_units.c $(TEST_CORE)
 tests_test_units_LDADD = $(CORE_LIBS)
@@ -159,6 +160,10 @@ tests_test_model_SOURCES = tests/test_model.c $(TEST_CORE)
 tests_test_model_LDADD = $(CORE_LIBS)
 tests_test_fra_SOURCES = tests/test_fra.c $(TEST_CORE)
 tests_test_fra_LDADD = $(CORE_LIBS)
+tests_test_fra_extend_SOURCES = tests/test_fra_extend.c tests/check.h
+tests_test_fra_extend_LDADD = $(CORE_LIBS)
+tests_test_critical_SOURCES = tests/test_critical.c $(TEST_CORE)
+tests_test_critical_LDADD = $(CORE_LIBS)
 tests_test_chirp_SOURCES = tests/test_chirp.c $(TEST_CORE)
 tests_test_chirp_LDADD = $(CORE_LIBS)
 tests_test_tir_SOURCES = tests/test_tir.c $(TEST_CORE)
@@ -212,7 +217,7 @@ SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh 
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
 	tests/study_parallel.sh tests/study_slurm.sh tests/study_shards.sh tests/study_full_disk.sh \
-	tests/tui_amp.sh
+	tests/tui_amp.sh tests/tui_critical.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh tests/tir_fy0.py
 
@@ -256,7 +261,7 @@ EXTRA_DIST += tests/fuzz/study.dict tests/fuzz/regress-study tests/fuzz/seeds-st
 	tests/fuzz/profile.dict tests/fuzz/regress-profile tests/fuzz/seeds-profile \
 	tests/fuzz/cmdparse.dict tests/fuzz/regress-cmdparse tests/fuzz/seeds-cmdparse
 SH_TESTS += tests/hardening.sh tests/valgrind.sh
-SH_TESTS += tests/docs.sh tests/tyre.sh tests/tir.sh tests/tui_tyre.sh
+SH_TESTS += tests/docs.sh tests/tyre.sh tests/tir.sh tests/tui_tyre.sh tests/critical.sh
 SH_TESTS += tests/no_outside_refs.sh tests/readme.sh
 SH_TESTS += tests/manoeuvre.sh tests/tui_manoeuvre.sh
 SH_TESTS += tests/profile_bounds.sh tests/standards.sh tests/tui_standards.sh

@@ -28,6 +28,7 @@
 
 #define ZMP_FRA_MAX_STATE 16
 #define ZMP_FRA_MAX_OUT 10     /* correlated + watched outputs */
+#define ZMP_FRA_STOP_ALL 2     /* masks in zmp_fra_opts.stop_all */
 
 /* dx/dt at (t, x) with input u; y[0 .. ncorr + nwatch - 1] (when Y is
  * non-NULL) the outputs.  Returns 0, or -1 with the reason in ERR. */
@@ -76,6 +77,21 @@ typedef struct zmp_fra_opts {
 	 * (out->watch_t tells when; out->stopped says so): a spin, or a
 	 * question that only asks whether a run lifts a wheel. */
 	unsigned stop_watch;
+	/* Stop the run once every nonzero mask here has at least one crossed
+	 * watch (each mask one question, such as one lift criterion's
+	 * watches): a run asked about two criteria ends when both have an
+	 * answer.  Zero masks are ignored; all zero: never. */
+	unsigned stop_all[ZMP_FRA_STOP_ALL];
+	/* Nonzero: this run is the previous run on the same workspace again
+	 * (the same system, frequency and options) with only a longer settle
+	 * time - the settle extension (sweep.c) - and may start from the
+	 * state that run saved on its way instead of from the trim.  A run
+	 * with decay_rate 0 and no samples saves its state just before the
+	 * first step of its settling that the window's start could cut short:
+	 * up to there a run with a later window takes the very same steps, so
+	 * the resumed run is bit for bit the run from the trim.  Any other
+	 * run forgets the saved state. */
+	int extend;
 } zmp_fra_opts;
 
 typedef struct zmp_fra_result {
@@ -107,6 +123,10 @@ void fra_ws_free(zmp_fra_ws *ws);
  * The message does not name the frequency: the caller prefixes it. */
 int fra_run(zmp_fra_ws *ws, const zmp_fra_system *sys, double f,
             const zmp_fra_opts *o, zmp_fra_result *out, zmp_err *err);
+
+/* Whether the crossings so far (FIRST[k] >= 0: watch k has crossed) end a
+ * run under O (stop_watch, stop_all). */
+int fra_stop_now(const zmp_fra_opts *o, const double *first, int nwatch);
 
 /* The settle rule of doc/physics.md §4.2: start of the correlation window
  * for F. */

@@ -507,7 +507,6 @@ ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o,
 {
 	double y[ZMP_FRA_MAX_OUT];
 	long k, nk = (long)ceil(t_s / (T / 16) - 1e-9);
-	int j;
 
 	if (c->sys->nwatch <= 0)
 		return 0;
@@ -519,9 +518,8 @@ ex_watch_settle(struct exc *c, double T, double t_s, const zmp_fra_opts *o,
 			break;
 		if (ex_y(c, k * (T / 16), NULL, NULL, y) != 0 || exw_add(c, k * (T / 16), y) != 0)
 			return -1;
-		for (j = 0; j < c->sys->nwatch; j++)
-			if ((o->stop_watch >> j & 1u) && c->wa.first[j] >= 0)
-				return 1;
+		if (fra_stop_now(o, c->wa.first, c->sys->nwatch))
+			return 1;
 	}
 	return 0;
 }
@@ -643,8 +641,11 @@ fra_run_exact(zmp_fra_ws *ws, const zmp_exact *e, const zmp_fra_system *sys,
 		ex_samples(&c, o, t_e);
 	if (o->cancel && atomic_load_explicit(o->cancel, memory_order_relaxed))
 		return zmp_err_set(err, ZMP_ECANCEL, "cancelled");
-	/* A watch that may stop the run looks at the settling first; else the
-	 * window goes first (ex_watch_late) */
+	/* A watch that stops the run at its first crossing looks at the
+	 * settling first; else the window goes first (ex_watch_late: a run
+	 * asked only for several crossings, stop_all, is not cut short here -
+	 * the closed form is cheap, and the late watch's first crossings are
+	 * the same) */
 	ws_rc = o->stop_watch ? ex_watch_settle(&c, T, t_s, o, 0) : 0;
 	if (ws_rc < 0) {
 		if (err && err->cls == ZMP_OK)

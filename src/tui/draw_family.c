@@ -328,19 +328,39 @@ gaps_text(const zmp_vehicle_result *r, int load, char *buf, size_t len)
 	return used;
 }
 
-/* A criterion's value at point P as text: "2.81 deg", "spins from 2.91",
- * "no lift < 30". */
+/* A criterion's value at point P as text: "2.81 deg", "no lift below 30
+ * deg" (the spin is said apart, crit_readout). */
 static void
 crit_value(const zmp_vehicle_result *r, const zmp_point *p, int load, char *buf, size_t len)
 {
 	double v = load ? p->crit_load_deg : p->crit_zmp_deg;
-	double sp = load ? p->crit_load_spin_deg : p->crit_zmp_spin_deg;
 	if (!isnan(v))
 		snprintf(buf, len, "%.3g deg", v);
-	else if (!isnan(sp))
-		snprintf(buf, len, "spins from %.3g deg", sp);
 	else
 		snprintf(buf, len, "no lift below %.3g deg", r->test.steer_limit / ZMP_DEG);
+}
+
+/* "runs spin from 2.91 deg (the spin curve) at 0.1-0.734 Hz": the smallest
+ * scan amplitude whose run spun, over the frequencies where one did (0:
+ * none did). */
+static int
+spin_text(const zmp_vehicle_result *r, char *buf, size_t len)
+{
+	double lo = INFINITY, f0 = NAN, f1 = NAN;
+	for (int i = 0; i < r->npoints; i++) {
+		double sp = r->points[i].crit_spin_deg;
+		if (isnan(sp))
+			continue;
+		lo = fmin(lo, sp);
+		if (isnan(f0))
+			f0 = r->points[i].freq_hz;
+		f1 = r->points[i].freq_hz;
+	}
+	buf[0] = '\0';
+	if (isnan(f0))
+		return 0;
+	return snprintf(buf, len, "runs spin from %.3g deg (the spin curve) at %.3g-%.3g Hz",
+	                lo, f0, f1);
 }
 
 /* The critical-steer view's legend: glyph and colour per curve, a segment
@@ -349,22 +369,27 @@ crit_value(const zmp_vehicle_result *r, const zmp_point *p, int load, char *buf,
 static int
 crit_legend(const tui *t, int y, int x0, int w, int has_var)
 {
-	char seg[4][64];
-	const int pair[4] = { PAIR_BASE, PAIR_EXTRA0, PAIR_VAR, PAIR_EXTRA0 + 1 };
-	const attr_t bold[4] = { 0, A_BOLD, A_BOLD, A_BOLD };
+	char seg[6][64];
+	/* baseline ZMP, baseline load, baseline spin, variant ZMP, load, spin */
+	const int pair[6] = { PAIR_BASE, PAIR_EXTRA0, PAIR_EXTRA0 + 2, PAIR_VAR, PAIR_EXTRA0 + 1,
+	                      PAIR_EXTRA0 + 3 };
+	const attr_t bold[6] = { 0, A_BOLD, A_BOLD, A_BOLD, A_BOLD, A_BOLD };
 	const char *g = "\xe2\xa0\x92";
 	int gl = t->ascii || !t->color;   /* no colour: the curves' letters */
 	snprintf(seg[0], sizeof seg[0], "%s ZMP at T/2", t->ascii ? "*" : g);
-	snprintf(seg[1], sizeof seg[1], "%s wheel load 0 (baseline)", gl ? "l" : g);
-	snprintf(seg[2], sizeof seg[2], "%s ZMP", gl ? "o" : g);
-	snprintf(seg[3], sizeof seg[3], "%s load (variant)", gl ? "L" : g);
-	if (has_var && 2 + 4 * 2 + 9 + 22 + 3 + 14 > w - 2) {
-		/* narrow: the short names, on one row */
+	snprintf(seg[1], sizeof seg[1], "%s wheel load 0", gl ? "l" : g);
+	snprintf(seg[2], sizeof seg[2], "%s spins (baseline)", gl ? "s" : g);
+	snprintf(seg[3], sizeof seg[3], "%s ZMP", gl ? "o" : g);
+	snprintf(seg[4], sizeof seg[4], "%s load", gl ? "L" : g);
+	snprintf(seg[5], sizeof seg[5], "%s spins (variant)", gl ? "S" : g);
+	if (has_var && 2 + 6 * 2 + 9 + 15 + 18 + 5 + 6 + 17 > w - 2) {
+		/* narrow: the short names */
 		snprintf(seg[0], sizeof seg[0], "%s ZMP", t->ascii ? "*" : g);
-		snprintf(seg[1], sizeof seg[1], "%s load (base)", gl ? "l" : g);
-		snprintf(seg[3], sizeof seg[3], "%s load (var)", gl ? "L" : g);
+		snprintf(seg[1], sizeof seg[1], "%s load", gl ? "l" : g);
+		snprintf(seg[2], sizeof seg[2], "%s spin (base)", gl ? "s" : g);
+		snprintf(seg[5], sizeof seg[5], "%s spin (var)", gl ? "S" : g);
 	}
-	int rows = 1, x = 0, nseg = has_var ? 4 : 2;
+	int rows = 1, x = 0, nseg = has_var ? 6 : 3;
 	for (int k = 0; k < nseg; k++) {
 		int len = (int)strlen(seg[k]) - ((unsigned char)seg[k][0] >= 0x80 ? 2 : 0)
 		          + (x > 0 ? 2 : 0);
@@ -394,11 +419,14 @@ crit_readout(const tui *t, const zmp_vehicle_result *const *r, int y, int x0, in
 		char a[64], b[64];
 		if (i < 0)
 			continue;
+		char c[64] = "";
 		crit_value(r[v], &r[v]->points[i], 0, a, sizeof a);
 		crit_value(r[v], &r[v]->points[i], 1, b, sizeof b);
-		snprintf(line, sizeof line, "%s%s %.3g Hz: ZMP %s, load %s",
+		if (!isnan(r[v]->points[i].crit_spin_deg))
+			snprintf(c, sizeof c, ", spins from %.3g deg", r[v]->points[i].crit_spin_deg);
+		snprintf(line, sizeof line, "%s%s %.3g Hz: ZMP %s, load %s%s",
 		         v ? "  " : (t->ascii ? "@ " : "\xe2\x96\xb8 "),
-		         v ? "var" : "base", r[v]->points[i].freq_hz, a, b);
+		         v ? "var" : "base", r[v]->points[i].freq_hz, a, b, c);
 		if (y >= 0)
 			draw_wrap(t, y + rows, x0 + 1, w - 2, 8, line, A_NORMAL);
 		rows += draw_wrap_rows(line, w - 2);
@@ -411,12 +439,16 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 {
 	static const char *const who[2] = { "baseline", "variant" };
 	const zmp_vehicle_result *r[2] = { ampjob_critical(t, SES_BASE), ampjob_critical(t, SES_VAR) };
-	/* baseline ZMP, variant ZMP (the render's two), then the load criterion */
-	const uint8_t sty[3] = { PLOT_S_SERIES1, PLOT_S_EXTRA0, PLOT_S_EXTRA1 };
-	const char asc[3] = { 'o', 'l', 'L' };
-	plot_series ser[4];
-	double *buf[4][2] = { { NULL, NULL } };
-	int have[4] = { 0 }, nrows = 0;
+	/* baseline ZMP, variant ZMP (the render's two), then the load
+	 * criterion, then the smallest scan amplitude that spun */
+	enum { NS = 6 };
+	const uint8_t sty[NS - 1] = { PLOT_S_SERIES1, PLOT_S_EXTRA0, PLOT_S_EXTRA1,
+	                              PLOT_S_EXTRA2, PLOT_S_EXTRA3 };
+	const char asc[NS - 1] = { 'o', 'l', 'L', 's', 'S' };
+	plot_series ser[NS];
+	double *buf[NS][2] = { { NULL, NULL } };
+	int have[NS] = { 0 }, nrows = 0;
+	char spins[2][200];
 	double lo = INFINITY, hi = -INFINITY, lim = 0;
 
 	status_line(t, AMP_VIEW_CRITICAL, y0, x0, w, "critical steer (deg to lift a wheel)");
@@ -425,8 +457,9 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 		return;
 	}
 	int nleg = crit_legend(t, y0 + 1, x0, w, r[1] != NULL);
-	/* series: 0 base ZMP, 1 var ZMP, 2 base load, 3 var load */
-	for (int s = 0; s < 4; s++) {
+	/* series: 0 base ZMP, 1 var ZMP, 2 base load, 3 var load, 4 base
+	 * spin, 5 var spin */
+	for (int s = 0; s < NS; s++) {
 		const zmp_vehicle_result *v = r[s % 2];
 		if (v == NULL || v->npoints == 0)
 			continue;
@@ -436,7 +469,8 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 			continue;
 		for (int i = 0; i < v->npoints; i++) {
 			buf[s][0][i] = v->points[i].freq_hz;
-			buf[s][1][i] = s < 2 ? v->points[i].crit_zmp_deg : v->points[i].crit_load_deg;
+			buf[s][1][i] = s < 2 ? v->points[i].crit_zmp_deg
+			               : s < 4 ? v->points[i].crit_load_deg : v->points[i].crit_spin_deg;
 		}
 		lo = fmin(lo, buf[s][0][0]);
 		hi = fmax(hi, buf[s][0][v->npoints - 1]);
@@ -459,6 +493,15 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 		         both ? "ZMP and load" : s < 2 ? "ZMP" : "load", g[s]);
 		nrows += draw_wrap_rows(gaps[s], w - 2);
 	}
+	/* where runs spin, a line a vehicle (the spin curve's words) */
+	for (int v = 0; v < 2; v++) {
+		char sp[160];
+		spins[v][0] = '\0';
+		if (have[v] && spin_text(r[v], sp, sizeof sp) > 0) {
+			snprintf(spins[v], sizeof spins[v], "%s: %s", who[v], sp);
+			nrows += draw_wrap_rows(spins[v], w - 2);
+		}
+	}
 	int nread = crit_readout(t, r, -1, x0, w);
 	/* the plot keeps 8 rows: the words that do not fit then end in a
 	 * note, not in a cut number */
@@ -470,9 +513,9 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 	int ph = h - 1 - nleg - nrows - nread;
 	if (ph >= 4 && have[0]) {
 		plot_spec spec;
-		plot_series extra[3];
-		uint8_t xs[3];
-		char xa[3];
+		plot_series extra[NS - 1];
+		uint8_t xs[NS - 1];
+		char xa[NS - 1];
 		int ne = 0;
 		memset(&spec, 0, sizeof spec);
 		spec.ascii = t->ascii;
@@ -483,14 +526,14 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 		spec.cursor_x = tui_cursor_freq(t);
 		spec.nseries = 1;
 		spec.series[0] = ser[0];
-		for (int s = 1; s < 4; s++)
+		for (int s = 1; s < NS; s++)
 			if (have[s]) {
 				extra[ne] = ser[s];
 				xs[ne] = sty[s - 1];
 				xa[ne] = asc[s - 1];
 				ne++;
 			}
-		uint32_t xg[3];
+		uint32_t xg[NS - 1];
 		for (int k = 0; k < ne; k++)
 			xg[k] = (uint32_t)(unsigned char)xa[k];
 		draw_composite_glyphs(t, &spec, extra, ne, xs, xa, t->color || t->ascii ? NULL : xg,
@@ -506,10 +549,18 @@ draw_critical_view(const tui *t, int y0, int x0, int h, int w)
 			}
 			y += draw_wrap(t, y, x0 + 1, w - 2, yend - y, gaps[s], A_DIM);
 		}
+	for (int v = 0; v < 2 && !more; v++)
+		if (spins[v][0] && y < yend) {
+			if (draw_wrap_rows(spins[v], w - 2) > yend - y) {
+				more = 1;
+				break;
+			}
+			y += draw_wrap(t, y, x0 + 1, w - 2, yend - y, spins[v], A_DIM);
+		}
 	if (more)
 		put_str(t, y, x0 + 1, w - 2, "(more about the gaps in a taller window)", A_DIM);
 	crit_readout(t, r, y0 + h - nread, x0, w);
-	for (int s = 0; s < 4; s++) {
+	for (int s = 0; s < NS; s++) {
 		free(buf[s][0]);
 		free(buf[s][1]);
 	}
