@@ -184,6 +184,9 @@ tests_mklog_LDADD = $(CORE_LIBS)
 check_PROGRAMS += tests/test_design
 tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
+check_PROGRAMS += tests/test_config_store
+tests_test_config_store_SOURCES = tests/test_config_store.c tests/check.h
+tests_test_config_store_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
 	tests/export.sh \

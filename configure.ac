@@ -44,9 +44,11 @@ AC_ARG_ENABLE([sanitizers],
 dnl -fno-sanitize-recover: a UBSan finding aborts, so it fails the test that
 dnl met it instead of scrolling past in a log.  Checked by linking, since a
 dnl compiler without the runtime (libasan, libubsan) accepts the flags but
-dnl cannot link.
+dnl cannot link.  float-cast-overflow is named: gcc's "undefined" leaves it
+dnl out, and a double too large for an int is the undefined behaviour a
+dnl config's numbers can reach.
 AS_IF([test "x$enable_sanitizers" = "xyes"],
-  [SAN_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  [SAN_CFLAGS="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
    AC_MSG_CHECKING([whether $CC links with $SAN_CFLAGS])
    save_CFLAGS=$CFLAGS
    save_LDFLAGS=$LDFLAGS

@@ -324,7 +324,7 @@ sweep_chirp_simulate(const zmp_sweep *s, zmp_sweep *prog, const atomic_int *canc
 
 	memset(st, 0, sizeof *st);
 	if (n > CHIRP_MAX_SAMPLES)
-		return zmp_err_set(err, ZMP_EINPUT, "sweep_time: the record needs %ld samples "
+		return zmp_err_key(err, ZMP_EINPUT, "sweep_time", "the record needs %ld samples "
 		                   "(limit %ld): shorten sweep_time or lower f_max", n,
 		                   CHIRP_MAX_SAMPLES);
 	crun_init(&c, s, err);
@@ -535,11 +535,11 @@ sweep_chirp_setup(zmp_sweep *s, zmp_err *err)
 		         "a chirp is one integrated simulation of its whole record");
 	r->propagation = ZMP_PROP_INTEGRATE;
 	if (n > CHIRP_MAX_SAMPLES)
-		return zmp_err_set(err, ZMP_EINPUT, "sweep_time: the record needs %.3g samples "
+		return zmp_err_key(err, ZMP_EINPUT, "sweep_time", "the record needs %.3g samples "
 		                   "(limit %ld): shorten sweep_time or lower f_max", n,
 		                   CHIRP_MAX_SAMPLES);
 	if (work > SWEEP_STEP_BUDGET)
-		return zmp_err_set(err, ZMP_EINPUT, "sweep_time: too much work: about %.3g "
+		return zmp_err_key(err, ZMP_EINPUT, "sweep_time", "too much work: about %.3g "
 		                   "integrator steps for the chirp (limit %g); shorten sweep_time "
 		                   "or lower f_max", work, SWEEP_STEP_BUDGET);
 	return 0;

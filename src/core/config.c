@@ -16,17 +16,167 @@
 #include <string.h>
 #include <sys/stat.h>
 
-/* ---- small helpers ------------------------------------------------------ */
+/* ---- layers ------------------------------------------------------------- */
 
-char *
-cfg_strdup(const char *s)
+int
+cfg_slot_copy(slot *d, const slot *s)
 {
-	size_t n = strlen(s) + 1;
-	char *d = malloc(n);
+	double *l = NULL;
+	size_t n;
 
-	if (d != NULL)
-		memcpy(d, s, n);
-	return d;
+	if (d == s)
+		return 0;
+	if (s->list != NULL && s->val > 0) {
+		n = (size_t)s->val;   /* a list's count: at most ZMP_LIST_MAX */
+		l = malloc(n * sizeof *l);
+		if (l == NULL)
+			return -1;
+		memcpy(l, s->list, n * sizeof *l);
+	}
+	free(d->list);
+	*d = *s;
+	d->list = l;
+	return 0;
+}
+
+void
+cfg_slot_free(slot *s)
+{
+	free(s->list);
+	memset(s, 0, sizeof *s);
+}
+
+/* Every slot array of a layer outside its payloads, as (slots, count). */
+static void
+free_slots(slot *s, int n)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		cfg_slot_free(&s[i]);
+}
+
+/* Replace the list pointers of N slots D (shallow copies of S) by copies of
+ * S's: -1 out of memory, the lists not yet copied left NULL. */
+static int
+dup_lists(slot *d, const slot *s, int n)
+{
+	int i, bad = 0;
+
+	for (i = 0; i < n; i++) {
+		d[i].list = NULL;
+		if (!bad && s[i].list != NULL && cfg_slot_copy(&d[i], &s[i]) != 0)
+			bad = 1;
+	}
+	return bad ? -1 : 0;
+}
+
+void
+cfg_valset_free(valset *vs)
+{
+	int i;
+
+	for (i = 0; i < CFG_NSEC; i++)
+		if (cfg_sections[i].kind != CFG_SEC_PAYLOAD)
+			free_slots(cfg_sec_slots(vs, &cfg_sections[i]), cfg_sections[i].nkeys);
+	for (i = 0; i < vs->npay; i++)
+		free_slots(vs->pay[i].k, NPKEYS);
+	free(vs->pay);
+	memset(vs, 0, sizeof *vs);
+}
+
+int
+cfg_valset_copy(valset *d, const valset *s)
+{
+	valset t;
+	int i, bad = 0;
+
+	if (d == s)
+		return 0;
+	memcpy(&t, s, sizeof t);
+	t.pay = NULL;
+	t.npay = t.paycap = 0;
+	for (i = 0; i < CFG_NSEC; i++) {
+		const cfg_sectiondef *sd = &cfg_sections[i];
+		if (sd->kind != CFG_SEC_PAYLOAD)
+			bad |= dup_lists(cfg_sec_slots(&t, sd), cfg_sec_cslots(s, sd), sd->nkeys);
+	}
+	if (!bad && s->npay > 0) {
+		t.pay = malloc((size_t)s->npay * sizeof *t.pay);
+		bad |= t.pay == NULL;
+		for (i = 0; t.pay != NULL && i < s->npay; i++, t.npay++) {
+			t.pay[i] = s->pay[i];
+			bad |= dup_lists(t.pay[i].k, s->pay[i].k, NPKEYS);
+		}
+		t.paycap = s->npay;
+	}
+	if (bad) {
+		cfg_valset_free(&t);
+		return -1;
+	}
+	cfg_valset_free(d);
+	*d = t;
+	return 0;
+}
+
+int
+cfg_valset_add_payload(valset *vs, const char *name)
+{
+	payload_l *p;
+
+	if (vs->npay >= ZMP_MAX_PAYLOADS || strlen(name) >= ZMP_NAME_MAX)
+		return -1;
+	if (vs->npay == vs->paycap) {
+		int cap = vs->paycap ? 2 * vs->paycap : 4;
+		if (cap > ZMP_MAX_PAYLOADS)
+			cap = ZMP_MAX_PAYLOADS;
+		p = realloc(vs->pay, (size_t)cap * sizeof *p);
+		if (p == NULL)
+			return -1;
+		vs->pay = p;
+		vs->paycap = cap;
+	}
+	p = &vs->pay[vs->npay];
+	memset(p, 0, sizeof *p);
+	strcpy(p->name, name);
+	return vs->npay++;
+}
+
+void
+cfg_valset_remove_payload(valset *vs, int j)
+{
+	if (j < 0 || j >= vs->npay)
+		return;
+	free_slots(vs->pay[j].k, NPKEYS);
+	memmove(&vs->pay[j], &vs->pay[j + 1], (size_t)(vs->npay - j - 1) * sizeof vs->pay[0]);
+	vs->npay--;
+}
+
+/* The heap bytes N slots hold (their lists). */
+static size_t
+slots_bytes(const slot *s, int n)
+{
+	size_t b = 0;
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (s[i].list != NULL)
+			b += (size_t)s[i].val * sizeof s[i].list[0];
+	return b;
+}
+
+size_t
+cfg_valset_bytes(const valset *vs)
+{
+	size_t b = (size_t)vs->paycap * sizeof vs->pay[0];
+	int i;
+
+	for (i = 0; i < CFG_NSEC; i++)
+		if (cfg_sections[i].kind != CFG_SEC_PAYLOAD)
+			b += slots_bytes(cfg_sec_cslots(vs, &cfg_sections[i]), cfg_sections[i].nkeys);
+	for (i = 0; i < vs->npay; i++)
+		b += slots_bytes(vs->pay[i].k, NPKEYS);
+	return b;
 }
 
 int
@@ -43,45 +193,41 @@ cfg_find_payload(const valset *vs, const char *name)
 
 /* ---- merging ------------------------------------------------------------ */
 
-static void
+/* The slots of TOP that are set, over DST's: -1 out of memory. */
+static int
 overlay_slots(slot *dst, const slot *src, int n)
 {
 	int i;
 
 	for (i = 0; i < n; i++)
-		if (src[i].set)
-			dst[i] = src[i];
+		if (src[i].set && cfg_slot_copy(&dst[i], &src[i]) != 0)
+			return -1;
+	return 0;
 }
 
-/* OUT = BASE with TOP's keys over it.  Returns -1 with *bad set to TOP's
- * payload index when the merge would exceed the payload limit. */
+/* OUT = BASE with TOP's keys over it.  -1 with *bad set to TOP's payload
+ * index when the merge would exceed the payload limit; -2 out of memory. */
 int
 cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 {
-	int i, j;
+	int i, j, h;
 
-	if (out != base)
-		cfg_valset_copy(out, base);
-	if (top->v[CFG_VNAME].set)
-		strcpy(out->name, top->name);
-	overlay_slots(out->v, top->v, NVKEYS);
-	overlay_slots(out->t, top->t, NTKEYS);
-	overlay_slots(out->y, top->y, NYKEYS);
-	overlay_slots(out->l, top->l, NLKEYS);
-	overlay_slots(out->m, top->m, NMKEYS);
-	if (top->m[cfg_mkey_file()].set)
-		strcpy(out->mfile, top->mfile);
-	for (i = 0; i < ZMP_MAN_N; i++)
-		if (top->msec[i].present)
-			out->msec[i] = top->msec[i];
-	if (top->vsec.present)
-		out->vsec = top->vsec;
-	if (top->tsec.present)
-		out->tsec = top->tsec;
-	if (top->ysec.present)
-		out->ysec = top->ysec;
-	if (top->lsec.present)
-		out->lsec = top->lsec;
+	if (out != base && cfg_valset_copy(out, base) != 0)
+		return -2;
+	for (i = 0; i < CFG_NSEC; i++) {
+		const cfg_sectiondef *d = &cfg_sections[i];
+		const section *th;
+		if (d->kind == CFG_SEC_PAYLOAD)
+			continue;
+		if (overlay_slots(cfg_sec_slots(out, d), cfg_sec_cslots(top, d), d->nkeys) != 0)
+			return -2;
+		if (d->has_text && cfg_sec_cslots(top, d)[cfg_sec_textkey(d)].set)
+			strcpy(cfg_sec_text(out, d), (const char *)top + d->text);
+		th = (const section *)(const void *)((const char *)top + d->sec);
+		for (h = 0; h < d->nsec; h++)
+			if (th[h].present)
+				cfg_sec_headers(out, d)[h] = th[h];
+	}
 	for (i = 0; i < top->npay; i++) {
 		j = cfg_find_payload(out, top->pay[i].name);
 		if (j < 0) {
@@ -90,13 +236,13 @@ cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
 					*bad = i;
 				return -1;
 			}
-			j = out->npay++;
-			memset(&out->pay[j], 0, sizeof out->pay[j]);
-			strcpy(out->pay[j].name, top->pay[i].name);
+			if ((j = cfg_valset_add_payload(out, top->pay[i].name)) < 0)
+				return -2;
 		}
 		if (top->pay[i].sec.present)
 			out->pay[j].sec = top->pay[i].sec;
-		overlay_slots(out->pay[j].k, top->pay[i].k, NPKEYS);
+		if (overlay_slots(out->pay[j].k, top->pay[i].k, NPKEYS) != 0)
+			return -2;
 	}
 	return 0;
 }
@@ -112,8 +258,11 @@ cfg_slot_equal(const slot *a, const slot *b)
 		return 1;
 	if (a->val != b->val || strcmp(a->unit, b->unit) != 0)
 		return 0;
-	/* a list's numbers (val is their count; other slots keep list zero) */
-	for (j = 0; j < (int)a->val && j < ZMP_LIST_MAX; j++)
+	/* a list's numbers: val is their count, and only a list has them (any
+	 * other slot's val may be any number, so it is never made an index) */
+	if ((a->list == NULL) != (b->list == NULL))
+		return 0;
+	for (j = 0; a->list != NULL && j < ZMP_LIST_MAX && j < a->val; j++)
 		if (a->list[j] != b->list[j])
 			return 0;
 	return 1;
@@ -124,25 +273,21 @@ cfg_layer_equal(const valset *a, const valset *b)
 {
 	int i, j, k;
 
-	if (a->v[CFG_VNAME].set != b->v[CFG_VNAME].set || (a->v[CFG_VNAME].set && strcmp(a->name, b->name) != 0))
-		return 0;
-	for (i = 0; i < NVKEYS; i++)
-		if (i != CFG_VNAME && !cfg_slot_equal(&a->v[i], &b->v[i]))
+	for (i = 0; i < CFG_NSEC; i++) {
+		const cfg_sectiondef *d = &cfg_sections[i];
+		const slot *sa, *sb;
+		if (d->kind == CFG_SEC_PAYLOAD)
+			continue;
+		sa = cfg_sec_cslots(a, d);
+		sb = cfg_sec_cslots(b, d);
+		for (k = 0; k < d->nkeys; k++)
+			if (!cfg_slot_equal(&sa[k], &sb[k]))
+				return 0;
+		/* a text key's slot holds no value: compare the text */
+		if (d->has_text && sa[cfg_sec_textkey(d)].set
+		    && strcmp((const char *)a + d->text, (const char *)b + d->text) != 0)
 			return 0;
-	for (i = 0; i < NTKEYS; i++)
-		if (!cfg_slot_equal(&a->t[i], &b->t[i]))
-			return 0;
-	for (i = 0; i < NYKEYS; i++)
-		if (!cfg_slot_equal(&a->y[i], &b->y[i]))
-			return 0;
-	for (i = 0; i < NLKEYS; i++)
-		if (!cfg_slot_equal(&a->l[i], &b->l[i]))
-			return 0;
-	for (i = 0; i < NMKEYS; i++)
-		if (!cfg_slot_equal(&a->m[i], &b->m[i]))
-			return 0;
-	if (a->m[cfg_mkey_file()].set && strcmp(a->mfile, b->mfile) != 0)
-		return 0;
+	}
 	if (a->npay != b->npay)
 		return 0;
 	for (i = 0; i < a->npay; i++) {
@@ -164,63 +309,55 @@ cfg_file_name(const zmp_config *c, int idx)
 	return (idx >= 0 && idx < c->nfiles) ? c->files[idx] : c->files[0];
 }
 
-/* Prefix ERR's "KEY: message" with the FILE:LINE the key came from. */
-static int
-locate(const zmp_config *c, valset *eff, zmp_err *err)
+/* ERR's key (the field, set where the error was raised) located: at the
+ * line that set it, else its section's header, else the file's first
+ * line. */
+int
+cfg_locate(const zmp_config *c, valset *eff, zmp_err *err)
 {
-	char key[ZMP_NAME_MAX + 64];
-	const char *colon;
 	keyref r;
 	slot *s = NULL;
 	section *sec = NULL;
-	size_t n;
 
 	if (err == NULL)
 		return -1;
-	colon = strstr(err->msg, ": ");
-	n = colon ? (size_t)(colon - err->msg) : 0;
-	if (n > 0 && n < sizeof key) {
-		memcpy(key, err->msg, n);
-		key[n] = '\0';
-		if (cfg_parse_key(key, &r) == 0)
-			s = cfg_ref_slot(eff, &r, &sec);
-	}
+	if (err->key[0] != '\0' && cfg_parse_key(err->key, &r) == 0)
+		s = cfg_ref_slot(eff, &r, &sec);
 	if (s != NULL && s->set && s->line > 0)
-		return zmp_err_prefix(err, "%s:%d", cfg_file_name(c, s->file), s->line);
+		return zmp_err_at(err, cfg_file_name(c, s->file), s->line);
 	if (sec != NULL && sec->present)
-		return zmp_err_prefix(err, "%s:%d", cfg_file_name(c, sec->file), sec->line);
-	return zmp_err_prefix(err, "%s:1", c->files[0]);
+		return zmp_err_at(err, cfg_file_name(c, sec->file), sec->line);
+	return zmp_err_at(err, c->files[0], 1);
 }
 
-/* Required keys present?  Message "KEY: required key missing ..." */
+/* Required keys present?  "KEY: required key missing ...", at the section's
+ * header when WITH_ORIGIN. */
 static int
 check_required(const zmp_config *c, const valset *vs, int with_origin, zmp_err *err)
 {
+	char key[ZMP_NAME_MAX + 64];
 	int i, j;
-	char where[ZMP_NAME_MAX + 64] = "";
 
 	for (i = 0; i < NVKEYS; i++) {
 		if (!cfg_vkeys[i].required || vs->v[i].set)
 			continue;
-		if (with_origin)
-			snprintf(where, sizeof where, "%s:%d: ",
-			         vs->vsec.present ? cfg_file_name(c, vs->vsec.file) : c->files[0],
-			         vs->vsec.present ? vs->vsec.line : 1);
-		return zmp_err_set(err, ZMP_EINPUT, "%s%s: required key missing in [vehicle]%s",
-		                   where, cfg_vkeys[i].name,
-		                   vs->vsec.present ? "" : " (there is no [vehicle] section)");
+		zmp_err_key(err, ZMP_EINPUT, cfg_vkeys[i].name, "required key missing in [vehicle]%s",
+		            vs->vsec.present ? "" : " (there is no [vehicle] section)");
+		if (!with_origin)
+			return -1;
+		return zmp_err_at(err, vs->vsec.present ? cfg_file_name(c, vs->vsec.file) : c->files[0],
+		                  vs->vsec.present ? vs->vsec.line : 1);
 	}
 	for (j = 0; j < vs->npay; j++) {
 		const payload_l *p = &vs->pay[j];
 		for (i = 0; i < NPKEYS; i++) {
 			if (!cfg_pkeys[i].required || p->k[i].set)
 				continue;
+			snprintf(key, sizeof key, "payload.%s.%s", p->name, cfg_pkeys[i].name);
+			zmp_err_key(err, ZMP_EINPUT, key, "required key missing in [payload %s]", p->name);
 			if (with_origin && p->sec.present)
-				snprintf(where, sizeof where, "%s:%d: ",
-				         cfg_file_name(c, p->sec.file), p->sec.line);
-			return zmp_err_set(err, ZMP_EINPUT,
-			                   "%spayload.%s.%s: required key missing in [payload %s]",
-			                   where, p->name, cfg_pkeys[i].name, p->name);
+				return zmp_err_at(err, cfg_file_name(c, p->sec.file), p->sec.line);
+			return -1;
 		}
 	}
 	return 0;
@@ -239,7 +376,7 @@ cfg_check_set(const zmp_config *c, valset *eff, int with_origin,
 	cfg_build_params(eff, c->defname, v, t);
 	cfg_build_manoeuvres(eff, &m);
 	if (config_validate(v, t, err) != 0 || config_validate_manoeuvres(&m, err) != 0)
-		return with_origin ? locate(c, eff, err) : -1;
+		return with_origin ? cfg_locate(c, eff, err) : -1;
 	return 0;
 }
 
@@ -267,15 +404,15 @@ load_common(const char *text, size_t len, const char *path, const char *dir,
             const char *real, zmp_err *err)
 {
 	zmp_config *c = calloc(1, sizeof *c);
-	int bad = 0;
+	int bad = 0, rc;
 
 	if (c == NULL) {
 		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
 		return NULL;
 	}
-	c->path = cfg_strdup(path);
-	c->dir = dir ? cfg_strdup(dir) : cfg_dir_of(path);
-	c->real = real ? cfg_strdup(real) : NULL;
+	c->path = strdup(path);
+	c->dir = dir ? strdup(dir) : cfg_dir_of(path);
+	c->real = real ? strdup(real) : NULL;
 	if (c->path == NULL || c->dir == NULL || (real && c->real == NULL)
 	    || cfg_add_file(c, path) != 0) {
 		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
@@ -289,8 +426,12 @@ load_common(const char *text, size_t len, const char *path, const char *dir,
 	    && cfg_load_include(c, c->real, &c->inc, path, c->dir, &c->base, &c->inc_path,
 	                        &c->inc_real, err) != 0)
 		goto fail;
-	cfg_valset_copy(&c->mine, &c->own);
-	if (cfg_overlay(&c->eff, &c->base, &c->mine, &bad) != 0) {
+	if (cfg_valset_copy(&c->mine, &c->own) != 0
+	    || (rc = cfg_overlay(&c->eff, &c->base, &c->mine, &bad)) == -2) {
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
+		goto fail;
+	}
+	if (rc != 0) {
 		zmp_err_set(err, ZMP_EINPUT, "%s:%d: [payload %s]: more than %d payloads",
 		            path, c->own.pay[bad].sec.line, c->own.pay[bad].name,
 		            ZMP_MAX_PAYLOADS);
@@ -352,6 +493,10 @@ config_free(zmp_config *c)
 	for (i = 0; i < c->nfiles; i++)
 		free(c->files[i]);
 	free(c->files);
+	cfg_valset_free(&c->own);
+	cfg_valset_free(&c->mine);
+	cfg_valset_free(&c->base);
+	cfg_valset_free(&c->eff);
 	free(c);
 }
 
@@ -361,7 +506,7 @@ dup_str(char **dst, const char *src)
 	*dst = NULL;
 	if (src == NULL)
 		return 0;
-	*dst = cfg_strdup(src);
+	*dst = strdup(src);
 	return *dst == NULL ? -1 : 0;
 }
 
@@ -377,6 +522,14 @@ config_dup(const zmp_config *c)
 	d->lines = NULL;
 	d->files = NULL;
 	d->nlines = d->nfiles = 0;
+	memset(&d->own, 0, sizeof d->own);
+	memset(&d->mine, 0, sizeof d->mine);
+	memset(&d->base, 0, sizeof d->base);
+	memset(&d->eff, 0, sizeof d->eff);
+	bad |= cfg_valset_copy(&d->own, &c->own);
+	bad |= cfg_valset_copy(&d->mine, &c->mine);
+	bad |= cfg_valset_copy(&d->base, &c->base);
+	bad |= cfg_valset_copy(&d->eff, &c->eff);
 	bad |= dup_str(&d->path, c->path);
 	bad |= dup_str(&d->real, c->real);
 	bad |= dup_str(&d->dir, c->dir);
@@ -400,15 +553,42 @@ config_dup(const zmp_config *c)
 	return d;
 }
 
+/* The heap block of a string (its bytes and the NUL). */
+static size_t
+str_bytes(const char *s)
+{
+	return s ? strlen(s) + 1 : 0;
+}
+
+size_t
+config_bytes(const zmp_config *c)
+{
+	size_t b = sizeof *c;
+	int i;
+
+	b += cfg_valset_bytes(&c->own) + cfg_valset_bytes(&c->mine)
+	   + cfg_valset_bytes(&c->base) + cfg_valset_bytes(&c->eff);
+	b += str_bytes(c->path) + str_bytes(c->real) + str_bytes(c->dir)
+	   + str_bytes(c->inc.value) + str_bytes(c->inc_path) + str_bytes(c->inc_real);
+	b += (size_t)c->nlines * sizeof *c->lines + (size_t)c->nfiles * sizeof *c->files;
+	for (i = 0; i < c->nlines; i++)
+		b += str_bytes(c->lines[i]);
+	for (i = 0; i < c->nfiles; i++)
+		b += str_bytes(c->files[i]);
+	return b;
+}
+
 void
 config_take_disk_state(zmp_config *to, const zmp_config *from)
 {
 	char **lines = NULL, *incv = NULL;
+	valset own;
 	int i, n = 0, bad = 0;
 
 	if (to == from || to->real == NULL || from->real == NULL ||
 	    strcmp(to->real, from->real) != 0)
 		return;
+	memset(&own, 0, sizeof own);
 	/* The file as FROM last read or wrote it: its bytes' fingerprint, its
 	 * lines, the own layer that indexes them, and the include line.  TO
 	 * keeps its own values (mine), so config_dirty(TO) compares them with
@@ -420,12 +600,14 @@ config_take_disk_state(zmp_config *to, const zmp_config *from)
 			bad |= dup_str(&lines[i], from->lines[i]);
 	}
 	bad |= dup_str(&incv, from->inc.value);
+	bad |= cfg_valset_copy(&own, &from->own);
 	if (bad) {
 		/* Out of memory: keep TO whole; it only misjudges its dirtiness. */
 		for (i = 0; i < n; i++)
 			free(lines[i]);
 		free(lines);
 		free(incv);
+		cfg_valset_free(&own);
 		return;
 	}
 	for (i = 0; i < to->nlines; i++)
@@ -438,7 +620,8 @@ config_take_disk_state(zmp_config *to, const zmp_config *from)
 	free(to->inc.value);
 	to->inc = from->inc;
 	to->inc.value = incv;
-	cfg_valset_copy(&to->own, &from->own);
+	cfg_valset_free(&to->own);
+	to->own = own;
 	to->disk = from->disk;
 }
 
@@ -468,10 +651,22 @@ config_include_path(const zmp_config *c)
 	return c->inc_path;
 }
 
+/* The order config_key_at lists the sections in: the vehicle, its tyre,
+ * the payloads, the test, how logs are read, the manoeuvres last (they are
+ * not the sweep's). */
+static const cfg_seckind listing[CFG_NSEC] = {
+	CFG_SEC_VEHICLE, CFG_SEC_TYRE, CFG_SEC_PAYLOAD, CFG_SEC_TEST, CFG_SEC_MEASURED,
+	CFG_SEC_MANOEUVRE
+};
+
 int
 config_nkeys(const zmp_config *c)
 {
-	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS + NLKEYS + NMKEYS;
+	int i, n = 0;
+
+	for (i = 0; i < CFG_NSEC; i++)
+		n += cfg_sections[i].nkeys * (cfg_sections[i].kind == CFG_SEC_PAYLOAD ? c->eff.npay : 1);
+	return n;
 }
 
 static void
@@ -484,9 +679,7 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 
 	memset(out, 0, sizeof *out);
 	snprintf(out->key, sizeof out->key, "%s", key);
-	out->section = r->kind == 'v' ? "vehicle" : r->kind == 't' ? "test"
-	             : r->kind == 'y' ? "tyre" : r->kind == 'l' ? "measured"
-	             : r->kind == 'm' ? "manoeuvre" : "payload";
+	out->section = cfg_sections[r->kind].label;
 	out->quantity = k->q;
 	out->unit = cfg_display_unit(k, s);
 	out->is_text = k->type == KT_TEXT || k->type == KT_CHOICE;
@@ -501,10 +694,9 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 		out->edited = m != NULL && m->set;
 	else
 		out->edited = !cfg_slot_equal(m, o)
-		              || (r->kind == 'v' && r->idx == CFG_VNAME && m->set
-		                  && strcmp(c->mine.name, c->own.name) != 0)
-		              || (r->kind == 'm' && k->type == KT_TEXT && m->set
-		                  && strcmp(c->mine.mfile, c->own.mfile) != 0);
+		              || (k->type == KT_TEXT && m->set
+		                  && strcmp(cfg_sec_text((valset *)&c->mine, &cfg_sections[r->kind]),
+		                            cfg_sec_text((valset *)&c->own, &cfg_sections[r->kind])) != 0);
 }
 
 int
@@ -513,25 +705,24 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 	char key[ZMP_NAME_MAX + 64];
 	keyref r;
 
+	int j, n;
+
 	if (i < 0 || i >= config_nkeys(c))
 		return -1;
-	/* vehicle, its tyre, the payloads, the test, how logs are read */
-	if (i < NVKEYS) {
-		snprintf(key, sizeof key, "%s", cfg_vkeys[i].name);
-	} else if (i < NVKEYS + NYKEYS) {
-		snprintf(key, sizeof key, "tyre.%s", cfg_ykeys[i - NVKEYS].name);
-	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay) {
-		int j = (i - NVKEYS - NYKEYS) / NPKEYS, k = (i - NVKEYS - NYKEYS) % NPKEYS;
-		snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[j].name, cfg_pkeys[k].name);
-	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS) {
-		snprintf(key, sizeof key, "%s",
-		         cfg_tkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay].name);
-	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS + NLKEYS) {
-		snprintf(key, sizeof key, "measured.%s",
-		         cfg_lkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS].name);
-	} else {   /* the manoeuvres last: they are not the sweep's */
-		snprintf(key, sizeof key, "manoeuvre.%s",
-		         cfg_mkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS - NLKEYS].name);
+	for (j = 0; j < CFG_NSEC; j++) {
+		const cfg_sectiondef *d = &cfg_sections[listing[j]];
+		n = d->nkeys * (d->kind == CFG_SEC_PAYLOAD ? c->eff.npay : 1);
+		if (i >= n) {
+			i -= n;
+			continue;
+		}
+		if (d->kind == CFG_SEC_PAYLOAD)
+			snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[i / d->nkeys].name,
+			         d->keys[i % d->nkeys].name);
+		else   /* [vehicle] and [test] keys bare, as --set takes them */
+			snprintf(key, sizeof key, "%s%s", d->bare && d->kind <= CFG_SEC_TEST ? "" : d->prefix,
+			         d->keys[i].name);
+		break;
 	}
 	if (cfg_parse_key(key, &r) != 0)
 		return -1;
@@ -647,7 +838,7 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 	if (cfg_parse_key(key, &r) != 0 || (s = cfg_ref_slot((valset *)&c->eff, &r, NULL)) == NULL)
 		return -1;
 	k = cfg_ref_def(&r);
-	if (k->type == KT_TEXT && r.kind == 'm')   /* the profile's file: "" unset */
+	if (k->type == KT_TEXT && r.kind == CFG_SEC_MANOEUVRE)   /* the profile's file: "" unset */
 		return snprintf(buf, len, "%s", s->set ? c->eff.mfile : "") < (int)len ? 0 : -1;
 	if (k->type == KT_TEXT)
 		return snprintf(buf, len, "%s", c->veh.name) < (int)len ? 0 : -1;
@@ -695,19 +886,21 @@ config_get(const zmp_config *c, const char *key, double *si)
 	k = cfg_ref_def(&r);
 	if (k->type == KT_TEXT || k->type == KT_LIST)   /* not one number */
 		return -1;
-	if (r.kind == 'v' || r.kind == 'y') {   /* the tyre is the vehicle's */
+	switch (cfg_sections[r.kind].rec) {
+	case CFG_REC_VEHICLE:   /* the tyre is the vehicle's */
 		*si = cfg_field_get(k, &c->veh);
 		return 0;
-	}
-	if (r.kind == 't' || r.kind == 'l') {   /* [measured] is the test's */
+	case CFG_REC_TEST:      /* [measured] is the test's */
 		*si = cfg_field_get(k, &c->test);
 		return 0;
-	}
-	if (r.kind == 'm') {
+	case CFG_REC_MANOEUVRES: {
 		zmp_manoeuvres m;
 		config_manoeuvres(c, &m);
 		*si = cfg_field_get(k, &m);
 		return 0;
+	}
+	case CFG_REC_PAYLOAD:
+		break;
 	}
 	for (j = 0; j < c->veh.npayloads; j++)
 		if (strcmp(c->veh.payloads[j].name, r.pname) == 0) {

@@ -67,6 +67,11 @@ zmp_config *config_load_string(const char *text, size_t len, const char *name,
                                const char *dir, zmp_err *err);
 zmp_config *config_dup(const zmp_config *c);
 void config_free(zmp_config *c);
+/* The bytes C holds: its own struct and everything it owns on the heap
+ * (the layers' payloads and lists, the file's lines, the names).  A copy
+ * (config_dup) takes this many: a config holding no payloads is small,
+ * and each payload adds its entries in the layers that hold it. */
+size_t config_bytes(const zmp_config *c);
 
 /* Effective (merged, validated) values. */
 const zmp_vehicle *config_vehicle(const zmp_config *c);

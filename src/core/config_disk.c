@@ -14,6 +14,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,7 +35,7 @@ cfg_add_file(zmp_config *c, const char *name)
 	if (nf == NULL)
 		return -1;
 	c->files = nf;
-	if ((c->files[c->nfiles] = cfg_strdup(name)) == NULL)
+	if ((c->files[c->nfiles] = strdup(name)) == NULL)
 		return -1;
 	return c->nfiles++;
 }
@@ -200,16 +201,20 @@ cfg_slurp_error(zmp_err *err, const char *path, int e)
 {
 	switch (e) {
 	case EISDIR:
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: it is a directory", path);
+		zmp_err_set(err, ZMP_ESYSTEM, "cannot read it: it is a directory");
+		break;
 	case ENODEV:
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: not a regular file "
-		                   "(a device?)", path);
+		zmp_err_set(err, ZMP_ESYSTEM, "cannot read it: not a regular file (a device?)");
+		break;
 	case EFBIG:
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot read it: larger than %ld MiB "
-		                   "(not a configuration file?)", path, ZMP_CFG_FILE_MAX >> 20);
+		zmp_err_set(err, ZMP_ESYSTEM, "cannot read it: larger than %ld MiB "
+		            "(not a configuration file?)", ZMP_CFG_FILE_MAX >> 20);
+		break;
 	default:
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s: cannot open it: %s", path, strerror(e));
+		zmp_err_set(err, ZMP_ESYSTEM, "cannot open it: %s", strerror(e));
+		break;
 	}
+	return zmp_err_at(err, path, 0);   /* the file as a whole */
 }
 
 char *
@@ -219,9 +224,9 @@ cfg_dir_of(const char *path)
 	char *d;
 
 	if (slash == NULL)
-		return cfg_strdup(".");
+		return strdup(".");
 	if (slash == path)
-		return cfg_strdup("/");
+		return strdup("/");
 	d = malloc((size_t)(slash - path) + 1);
 	if (d != NULL) {
 		memcpy(d, path, (size_t)(slash - path));
@@ -237,7 +242,7 @@ join_path(const char *dir, const char *rel)
 	char *p;
 
 	if (rel[0] == '/' || dir == NULL || dir[0] == '\0' || strcmp(dir, ".") == 0)
-		return cfg_strdup(rel);
+		return strdup(rel);
 	a = strlen(dir);
 	b = strlen(rel);
 	p = malloc(a + b + 2);
@@ -251,6 +256,23 @@ join_path(const char *dir, const char *rel)
 
 static int load_chain(loadctx *lc, const char *path, valset *out, zmp_err *err);
 
+static int inc_err(zmp_err *err, zmp_errclass cls, const char *fname, int line,
+                   const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+
+/* "FNAME:LINE: include: " + the message, the key and place as data. */
+static int
+inc_err(zmp_err *err, zmp_errclass cls, const char *fname, int line, const char *fmt, ...)
+{
+	char what[ZMP_ERR_MAX];
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(what, sizeof what, fmt, ap);
+	va_end(ap);
+	zmp_err_key(err, cls, "include", "%s", what);
+	return zmp_err_at(err, fname, line);
+}
+
 /* Follow INC of file FNAME (folder DIR) into BASE.  PATH_OUT/REAL_OUT, when
  * non-NULL, receive the opened and the real path. */
 static int
@@ -261,25 +283,22 @@ load_include(loadctx *lc, const incinfo *inc, const char *fname, const char *dir
 	int i, rc;
 
 	if (lc->depth + 1 > ZMP_CFG_INCLUDE_DEPTH)
-		return zmp_err_set(err, ZMP_EINPUT,
-		    "%s:%d: include: includes nested deeper than %d files",
-		    fname, inc->line, ZMP_CFG_INCLUDE_DEPTH);
+		return inc_err(err, ZMP_EINPUT, fname, inc->line,
+		    "includes nested deeper than %d files", ZMP_CFG_INCLUDE_DEPTH);
 	path = join_path(dir, inc->value);
 	if (path == NULL)
-		return zmp_err_set(err, ZMP_ESYSTEM, "%s:%d: include: out of memory",
-		                   fname, inc->line);
+		return inc_err(err, ZMP_ESYSTEM, fname, inc->line, "out of memory");
 	real = realpath(path, NULL);
 	if (real == NULL) {
-		rc = zmp_err_set(err, ZMP_ESYSTEM, "%s:%d: include: cannot open '%s': %s",
-		                 fname, inc->line, path, strerror(errno));
+		rc = inc_err(err, ZMP_ESYSTEM, fname, inc->line, "cannot open '%s': %s", path,
+		             strerror(errno));
 		free(path);
 		return rc;
 	}
 	for (i = 0; i <= lc->depth; i++) {
 		if (lc->stack[i] != NULL && strcmp(lc->stack[i], real) == 0) {
-			rc = zmp_err_set(err, ZMP_EINPUT,
-			    "%s:%d: include: include cycle: '%s' is already being read",
-			    fname, inc->line, path);
+			rc = inc_err(err, ZMP_EINPUT, fname, inc->line,
+			    "include cycle: '%s' is already being read", path);
 			free(path);
 			free(real);
 			return rc;
@@ -288,13 +307,13 @@ load_include(loadctx *lc, const incinfo *inc, const char *fname, const char *dir
 	lc->depth++;
 	lc->stack[lc->depth] = real;
 	rc = load_chain(lc, path, base, err);
-	if (rc != 0 && err != NULL && err->cls == ZMP_ESYSTEM
-	    && strncmp(err->msg, path, strlen(path)) == 0
-	    && strncmp(err->msg + strlen(path), ": cannot", 8) == 0) {
-		/* The included file itself could not be read: blame the include line. */
-		char old[ZMP_ERR_MAX];
-		memcpy(old, err->msg, sizeof old);
-		zmp_err_set(err, ZMP_ESYSTEM, "%s:%d: include: %s", fname, inc->line, old);
+	if (rc != 0 && err != NULL && err->cls == ZMP_ESYSTEM && err->line == 0
+	    && strcmp(err->file, path) == 0) {
+		/* The included file itself could not be read (the error is about
+		 * the file as a whole, cfg_slurp_error): blame the include line. */
+		zmp_err_prefix(err, "include");
+		snprintf(err->key, sizeof err->key, "include");
+		zmp_err_at(err, fname, inc->line);
 	}
 	lc->stack[lc->depth] = NULL;
 	lc->depth--;
@@ -323,7 +342,7 @@ load_chain(loadctx *lc, const char *path, valset *out, zmp_err *err)
 	if (e != 0)
 		return cfg_slurp_error(err, path, e);
 	idx = cfg_add_file(lc->c, path);
-	layer = malloc(sizeof *layer);
+	layer = calloc(1, sizeof *layer);
 	base = calloc(1, sizeof *base);
 	dir = cfg_dir_of(path);
 	if (idx < 0 || layer == NULL || base == NULL || dir == NULL) {
@@ -334,17 +353,22 @@ load_chain(loadctx *lc, const char *path, valset *out, zmp_err *err)
 		goto out;
 	if (inc.present && load_include(lc, &inc, path, dir, base, NULL, NULL, err) != 0)
 		goto out;
-	if (cfg_overlay(out, base, layer, &bad) != 0) {
+	rc = cfg_overlay(out, base, layer, &bad);
+	if (rc == -2)
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
+	else if (rc != 0)
 		zmp_err_set(err, ZMP_EINPUT, "%s:%d: [payload %s]: more than %d payloads",
 		            path, layer->pay[bad].sec.line, layer->pay[bad].name,
 		            ZMP_MAX_PAYLOADS);
-		goto out;
-	}
-	rc = 0;
+	rc = rc == 0 ? 0 : -1;
 out:
 	free(inc.value);
 	free(data);
 	free(dir);
+	if (layer != NULL)
+		cfg_valset_free(layer);
+	if (base != NULL)
+		cfg_valset_free(base);
 	free(layer);
 	free(base);
 	return rc;

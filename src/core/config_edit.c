@@ -14,32 +14,40 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Make NEWMINE the layer in force if the merged set is valid. */
+/* Make NEWMINE the layer in force if the merged set is valid: NEWMINE's
+ * storage becomes C's (NEWMINE is left empty either way). */
 static int
 commit_mine(zmp_config *c, valset *newmine, zmp_err *err)
 {
-	valset *eff = malloc(sizeof *eff);
+	valset eff;
 	zmp_vehicle v;
 	zmp_test t;
-	int bad = 0;
+	int bad = 0, rc;
 
-	if (eff == NULL)
-		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
-	if (cfg_overlay(eff, &c->base, newmine, &bad) != 0) {
-		free(eff);
-		return zmp_err_set(err, ZMP_EINPUT, "payload: at most %d payloads",
-		                   ZMP_MAX_PAYLOADS);
+	memset(&eff, 0, sizeof eff);
+	rc = cfg_overlay(&eff, &c->base, newmine, &bad);
+	if (rc == -2) {
+		zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
+		goto fail;
 	}
-	if (cfg_check_set(c, eff, 0, &v, &t, err) != 0) {
-		free(eff);
-		return -1;
+	if (rc != 0) {
+		zmp_err_set(err, ZMP_EINPUT, "payload: at most %d payloads", ZMP_MAX_PAYLOADS);
+		goto fail;
 	}
-	cfg_valset_copy(&c->mine, newmine);
-	cfg_valset_copy(&c->eff, eff);
-	cfg_vehicle_copy(&c->veh, &v);
+	if (cfg_check_set(c, &eff, 0, &v, &t, err) != 0)
+		goto fail;
+	cfg_valset_free(&c->mine);
+	c->mine = *newmine;
+	memset(newmine, 0, sizeof *newmine);
+	cfg_valset_free(&c->eff);
+	c->eff = eff;
+	c->veh = v;
 	c->test = t;
-	free(eff);
 	return 0;
+fail:
+	cfg_valset_free(&eff);
+	cfg_valset_free(newmine);
+	return -1;
 }
 
 /* A change by a share of the value (doc/config.md §2.1): TEXT "+10%" on a
@@ -163,6 +171,7 @@ edit_slot(const keydef *k, const slot *cur, const double *cur_si, const char *te
 		         "change by a share of it such as +10%%", buf, buf + 1);
 		return -1;
 	}
+	tmp.list = NULL;   /* a list's new numbers are tmp's own */
 	if (cfg_parse_value(k, r ? rel : buf, &tmp, textval, msg, msglen) != 0)
 		return -1;
 	if (k->type == KT_NUM || (k->type == KT_LIST && tmp.val > 0)) {
@@ -178,21 +187,21 @@ edit_slot(const keydef *k, const slot *cur, const double *cur_si, const char *te
 		tmp.file = -1;
 		tmp.line = 0;
 	}
+	free(s->list);
 	*s = tmp;
 	return 0;
 }
 
-/* "KEY: message", unless the message already starts with KEY. */
+/* "KEY: message", unless the error is already KEY's (its key field); the
+ * error is KEY's then. */
 static int
 blame(zmp_err *err, const char *key)
 {
-	size_t n = strlen(key);
-
-	if (err == NULL)
+	if (err == NULL || strcmp(err->key, key) == 0)
 		return -1;
-	if (strncmp(err->msg, key, n) == 0 && err->msg[n] == ':')
-		return -1;
-	return zmp_err_prefix(err, "%s", key);
+	zmp_err_prefix(err, "%s", key);
+	snprintf(err->key, sizeof err->key, "%s", key);
+	return -1;
 }
 
 /* Apply one KEY = TEXT edit to the layer NM (not yet validated as a whole). */
@@ -208,22 +217,21 @@ edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *
 	if (cfg_parse_key(key, &r) != 0) {
 		char hint[ZMP_NAME_MAX + 64];
 		config_key_hint(c, key, hint, sizeof hint);
-		return zmp_err_set(err, ZMP_EINPUT, "%s: unknown key%s", key, hint);
+		return zmp_err_key(err, ZMP_EINPUT, key, "unknown key%s", hint);
 	}
 	cur = cfg_ref_slot(&c->eff, &r, NULL);
 	if (cur == NULL)
-		return zmp_err_set(err, ZMP_EINPUT, "%s: no payload named '%s'", key, r.pname);
+		return zmp_err_key(err, ZMP_EINPUT, key, "no payload named '%s'", r.pname);
 	s = cfg_ref_slot(nm, &r, NULL);
 	if (s == NULL) {
 		/* An included payload edited here: an override entry in this layer. */
-		payload_l *p;
+		int j;
 		if (nm->npay >= ZMP_MAX_PAYLOADS)
-			return zmp_err_set(err, ZMP_EINPUT, "%s: at most %d payloads", key,
+			return zmp_err_key(err, ZMP_EINPUT, key, "at most %d payloads",
 			                   ZMP_MAX_PAYLOADS);
-		p = &nm->pay[nm->npay++];
-		memset(p, 0, sizeof *p);
-		strcpy(p->name, r.pname);
-		s = &p->k[r.idx];
+		if ((j = cfg_valset_add_payload(nm, r.pname)) < 0)
+			return zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", key);
+		s = &nm->pay[j].k[r.idx];
 	} else if (s->set) {
 		cur = s;   /* an earlier edit of the same batch decides the unit */
 	}
@@ -231,11 +239,9 @@ edit_key(zmp_config *c, valset *nm, const char *key, const char *text, zmp_err *
 	have_si = config_get(c, key, &si) == 0;
 	if (edit_slot(cfg_ref_def(&r), cur, have_si ? &si : NULL, text, s, namebuf,
 	              msg, sizeof msg) != 0)
-		return zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
-	if (r.kind == 'v' && r.idx == CFG_VNAME)
-		strcpy(nm->name, namebuf);
-	if (r.kind == 'm' && r.idx == cfg_mkey_file())
-		strcpy(nm->mfile, namebuf);
+		return zmp_err_key(err, ZMP_EINPUT, key, "%s", msg);
+	if (cfg_ref_def(&r)->type == KT_TEXT)   /* the name, the profile's file */
+		strcpy(cfg_sec_text(nm, &cfg_sections[r.kind]), namebuf);
 	return 0;
 }
 
@@ -243,20 +249,18 @@ int
 config_set_many(zmp_config *c, const char *const *keys, const char *const *texts,
                 int n, zmp_err *err)
 {
-	valset *nm;
+	valset nm;
 	int i, rc;
 
-	nm = malloc(sizeof *nm);
-	if (nm == NULL)
+	memset(&nm, 0, sizeof nm);
+	if (cfg_valset_copy(&nm, &c->mine) != 0)
 		return zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
-	cfg_valset_copy(nm, &c->mine);   /* to its last payload: config_int.h */
 	for (i = 0; i < n; i++)
-		if (edit_key(c, nm, keys[i], texts[i], err) != 0) {
-			free(nm);
+		if (edit_key(c, &nm, keys[i], texts[i], err) != 0) {
+			cfg_valset_free(&nm);
 			return -1;
 		}
-	rc = commit_mine(c, nm, err);
-	free(nm);
+	rc = commit_mine(c, &nm, err);
 	/* one key edited: blame it; several: the message names the key at fault */
 	return rc == 0 ? 0 : (n == 1 ? blame(err, keys[0]) : -1);
 }
@@ -271,10 +275,10 @@ int
 config_payload_add(zmp_config *c, const char *name, const char *assignments,
                    zmp_err *err)
 {
-	valset *nm;
+	valset nm;
 	payload_l *p;
 	char *buf, *tok, *save = NULL, *eq;
-	char key[ZMP_NAME_MAX + 64], msg[ZMP_ERR_MAX];
+	char key[ZMP_ERR_MAX], msg[ZMP_ERR_MAX];
 	int idx, rc = -1;
 	slot none;
 
@@ -286,21 +290,22 @@ config_payload_add(zmp_config *c, const char *name, const char *assignments,
 	if (c->eff.npay >= ZMP_MAX_PAYLOADS)
 		return zmp_err_set(err, ZMP_EINPUT, "payload %s: at most %d payloads",
 		                   name, ZMP_MAX_PAYLOADS);
-	nm = malloc(sizeof *nm);
-	buf = cfg_strdup(assignments ? assignments : "");
-	if (nm == NULL || buf == NULL) {
+	memset(&nm, 0, sizeof nm);
+	buf = strdup(assignments ? assignments : "");
+	if (buf == NULL || cfg_valset_copy(&nm, &c->mine) != 0) {
 		zmp_err_set(err, ZMP_ESYSTEM, "payload %s: out of memory", name);
 		goto out;
 	}
-	cfg_valset_copy(nm, &c->mine);   /* to its last payload: config_int.h */
-	if (cfg_find_payload(nm, name) >= 0) {
+	if (cfg_find_payload(&nm, name) >= 0) {
 		/* Only possible for a name this file lists but the merge dropped. */
 		zmp_err_set(err, ZMP_EINPUT, "payload %s: already exists", name);
 		goto out;
 	}
-	p = &nm->pay[nm->npay++];
-	memset(p, 0, sizeof *p);
-	strcpy(p->name, name);
+	if ((idx = cfg_valset_add_payload(&nm, name)) < 0) {
+		zmp_err_set(err, ZMP_ESYSTEM, "payload %s: out of memory", name);
+		goto out;
+	}
+	p = &nm.pay[idx];
 	memset(&none, 0, sizeof none);
 
 	/* "mass=784kg x=-1.524 m": a word without '=' continues the value before. */
@@ -321,13 +326,14 @@ config_payload_add(zmp_config *c, const char *name, const char *assignments,
 				continue;
 			}
 			*eq = '\0';
+			snprintf(key, sizeof key, "payload.%s.%s", name, tok);
 			lastk = cfg_keyindex(cfg_pkeys, NPKEYS, tok);
 			if (lastk < 0) {
-				zmp_err_set(err, ZMP_EINPUT, "payload.%s.%s: unknown payload key", name, tok);
+				zmp_err_key(err, ZMP_EINPUT, key, "unknown payload key");
 				goto out;
 			}
 			if (vals[lastk] != NULL) {
-				zmp_err_set(err, ZMP_EINPUT, "payload.%s.%s: given twice", name, tok);
+				zmp_err_key(err, ZMP_EINPUT, key, "given twice");
 				goto out;
 			}
 			vals[lastk] = lastv = eq + 1;
@@ -338,15 +344,15 @@ config_payload_add(zmp_config *c, const char *name, const char *assignments,
 			snprintf(key, sizeof key, "payload.%s.%s", name, cfg_pkeys[idx].name);
 			if (edit_slot(&cfg_pkeys[idx], &none, NULL, vals[idx], &p->k[idx], NULL,
 			              msg, sizeof msg) != 0) {
-				zmp_err_set(err, ZMP_EINPUT, "%s: %s", key, msg);
+				zmp_err_key(err, ZMP_EINPUT, key, "%s", msg);
 				goto out;
 			}
 		}
 		(void)lastk;
 	}
-	rc = commit_mine(c, nm, err);
+	rc = commit_mine(c, &nm, err);
 out:
-	free(nm);
+	cfg_valset_free(&nm);
 	free(buf);
 	return rc;
 }
@@ -354,7 +360,7 @@ out:
 int
 config_payload_remove(zmp_config *c, const char *name, zmp_err *err)
 {
-	valset *nm;
+	valset nm;
 	int j, rc;
 
 	if (cfg_find_payload(&c->eff, name) < 0)
@@ -363,17 +369,12 @@ config_payload_remove(zmp_config *c, const char *name, zmp_err *err)
 		return zmp_err_set(err, ZMP_EINPUT,
 		    "payload %s: it comes from the included file %s and cannot be removed "
 		    "here; remove it there", name, c->inc_path ? c->inc_path : "(included)");
-	nm = malloc(sizeof *nm);
-	if (nm == NULL)
+	memset(&nm, 0, sizeof nm);
+	if (cfg_valset_copy(&nm, &c->mine) != 0)
 		return zmp_err_set(err, ZMP_ESYSTEM, "payload %s: out of memory", name);
-	cfg_valset_copy(nm, &c->mine);   /* to its last payload: config_int.h */
-	j = cfg_find_payload(nm, name);
-	if (j >= 0) {
-		memmove(&nm->pay[j], &nm->pay[j + 1], (size_t)(nm->npay - j - 1) * sizeof nm->pay[0]);
-		nm->npay--;
-	}
-	rc = commit_mine(c, nm, err);
-	free(nm);
+	j = cfg_find_payload(&nm, name);
+	cfg_valset_remove_payload(&nm, j);
+	rc = commit_mine(c, &nm, err);
 	return rc;
 }
 
@@ -390,46 +391,45 @@ shift_files(slot *s, int n, int by)
 int
 config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err)
 {
-	valset *nb, *eff;
+	valset nb, eff;
 	char **files;
 	zmp_vehicle v;
 	zmp_test t;
-	int i, bad = 0, n;
+	int i, h, bad = 0, n, rc;
 
 	if (c->inc_real == NULL || base->real == NULL || strcmp(c->inc_real, base->real) != 0)
 		return 0;
-	nb = malloc(sizeof *nb);
-	eff = malloc(sizeof *eff);
+	memset(&nb, 0, sizeof nb);
+	memset(&eff, 0, sizeof eff);
 	files = calloc((size_t)base->nfiles + 1, sizeof *files);
-	if (nb == NULL || eff == NULL || files == NULL)
+	if (files == NULL || cfg_valset_copy(&nb, &base->eff) != 0)
 		goto nomem;
 	/* The baseline's origins keep their names: files[0] stays ours. */
-	*nb = base->eff;
-	shift_files(nb->v, NVKEYS, 1);
-	shift_files(nb->t, NTKEYS, 1);
-	shift_files(nb->y, NYKEYS, 1);
-	shift_files(nb->l, NLKEYS, 1);
-	shift_files(nb->m, NMKEYS, 1);
-	for (i = 0; i < ZMP_MAN_N; i++)
-		nb->msec[i].file++;
-	for (i = 0; i < nb->npay; i++) {
-		shift_files(nb->pay[i].k, NPKEYS, 1);
-		nb->pay[i].sec.file++;
+	for (i = 0; i < CFG_NSEC; i++) {
+		const cfg_sectiondef *d = &cfg_sections[i];
+		if (d->kind == CFG_SEC_PAYLOAD)
+			continue;
+		shift_files(cfg_sec_slots(&nb, d), d->nkeys, 1);
+		for (h = 0; h < d->nsec; h++)
+			cfg_sec_headers(&nb, d)[h].file++;
 	}
-	nb->vsec.file++;
-	nb->tsec.file++;
-	nb->ysec.file++;
-	nb->lsec.file++;
-	if (cfg_overlay(eff, nb, &c->mine, &bad) != 0) {
+	for (i = 0; i < nb.npay; i++) {
+		shift_files(nb.pay[i].k, NPKEYS, 1);
+		nb.pay[i].sec.file++;
+	}
+	rc = cfg_overlay(&eff, &nb, &c->mine, &bad);
+	if (rc == -2)
+		goto nomem;
+	if (rc != 0) {
 		zmp_err_set(err, ZMP_EINPUT, "payload: at most %d payloads", ZMP_MAX_PAYLOADS);
 		goto fail;
 	}
-	if (cfg_check_set(c, eff, 0, &v, &t, err) != 0)
+	if (cfg_check_set(c, &eff, 0, &v, &t, err) != 0)
 		goto fail;
 	n = 1;
-	files[0] = cfg_strdup(c->files[0]);
+	files[0] = strdup(c->files[0]);
 	for (i = 0; i < base->nfiles; i++, n++)
-		files[n] = cfg_strdup(base->files[i]);
+		files[n] = strdup(base->files[i]);
 	for (i = 0; i < n; i++)
 		if (files[i] == NULL) {
 			for (i = 0; i < n; i++)
@@ -443,18 +443,18 @@ config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err)
 	free(c->files);
 	c->files = files;
 	c->nfiles = n;
-	cfg_valset_copy(&c->base, nb);
-	cfg_valset_copy(&c->eff, eff);
-	cfg_vehicle_copy(&c->veh, &v);
+	cfg_valset_free(&c->base);
+	c->base = nb;
+	cfg_valset_free(&c->eff);
+	c->eff = eff;
+	c->veh = v;
 	c->test = t;
-	free(nb);
-	free(eff);
 	return 1;
 nomem:
 	zmp_err_set(err, ZMP_ESYSTEM, "out of memory");
 fail:
-	free(nb);
-	free(eff);
+	cfg_valset_free(&nb);
+	cfg_valset_free(&eff);
 	free(files);
 	return -1;
 }

@@ -89,20 +89,24 @@ const char *cfg_choice_word(const keydef *k, int i);
 int cfg_choice_index(const keydef *k, const char *word);
 void cfg_choice_list(const keydef *k, char *buf, size_t len);
 
-extern const keydef cfg_vkeys[NVKEYS];
+/* The key tables, one per section.  Each is an array defined in
+ * config_keys.c; its N*KEYS above sizes the layers' slot arrays, and
+ * config_keys.c checks with _Static_assert that the two agree (add a key:
+ * one entry in its table, one more in its count). */
+extern const keydef cfg_vkeys[];
 /* cfg_vkeys' "name", the one text key: its slot says whether it is set, its
  * value is in valset.name. */
 #define CFG_VNAME 0
-extern const keydef cfg_pkeys[NPKEYS];
-extern const keydef cfg_tkeys[NTKEYS];
+extern const keydef cfg_pkeys[];
+extern const keydef cfg_tkeys[];
 /* [tyre]: fields of zmp_vehicle's tyre (doc/config.md) */
-extern const keydef cfg_ykeys[NYKEYS];
+extern const keydef cfg_ykeys[];
 /* [measured]: fields of zmp_test's measured (how logs are read) */
-extern const keydef cfg_lkeys[NLKEYS];
+extern const keydef cfg_lkeys[];
 /* The [manoeuvre NAME] sections, one table for all of them: each entry is
  * named "NAME.KEY" ("fishhook.rate"), its field in zmp_manoeuvres; the key
  * is written KEY in the section and "manoeuvre.NAME.KEY" elsewhere. */
-extern const keydef cfg_mkeys[NMKEYS];
+extern const keydef cfg_mkeys[];
 /* The section (ZMP_MAN_*) of cfg_mkeys[I], and KEY after "NAME.". */
 int cfg_mkey_section(int i);
 const char *cfg_mkey_short(int i);
@@ -111,6 +115,41 @@ int cfg_mkey_index(int kind, const char *key);
 /* cfg_mkeys' one text key, "profile.file": its value is in valset.mfile. */
 int cfg_mkey_file(void);
 
+/* The kinds of section a file has (doc/config.md §1). */
+typedef enum {
+	CFG_SEC_VEHICLE, CFG_SEC_TEST, CFG_SEC_TYRE, CFG_SEC_MEASURED,
+	CFG_SEC_MANOEUVRE, CFG_SEC_PAYLOAD, CFG_NSEC
+} cfg_seckind;
+
+/* A record a section's keys fill (keydef.off is into it). */
+typedef enum { CFG_REC_VEHICLE, CFG_REC_TEST, CFG_REC_MANOEUVRES, CFG_REC_PAYLOAD } cfg_reckind;
+
+/* One kind of section: what every loop over the sections needs, so no
+ * function writes a branch per section (cfg_sections[], config_keys.c, in
+ * cfg_seckind order, which is also the order bare keys are looked up in). */
+typedef struct cfg_sectiondef {
+	cfg_seckind kind;
+	const char *label;        /* "vehicle": the header's word, config_key_at's section */
+	const char *prefix;       /* a full key name's prefix: "vehicle.", "tyre.",
+	                           * "manoeuvre." (then NAME.KEY), "payload." (then NAME.KEY) */
+	int bare;                 /* a key of it may be written without the prefix */
+	const keydef *keys;
+	int nkeys;
+	cfg_reckind rec;
+	/* Where its slots and its headers live: offsetof into valset, except
+	 * for payloads, whose are offsetof into payload_l (one per payload).
+	 * NSEC headers at SEC: 1, or ZMP_MAN_N for the manoeuvres (msec[], by
+	 * ZMP_MAN_*). */
+	size_t slots, sec;
+	int nsec;
+	/* HAS_TEXT: it has one KT_TEXT key (vehicle name, profile file), whose
+	 * value is a char[ZMP_NAME_MAX] at offsetof TEXT in valset. */
+	int has_text;
+	size_t text;
+} cfg_sectiondef;
+
+extern const cfg_sectiondef cfg_sections[CFG_NSEC];
+
 typedef struct slot {
 	int set;
 	double val;               /* the number as written, in UNIT (a choice: its
@@ -118,11 +157,10 @@ typedef struct slot {
 	char unit[ZMP_UNIT_MAX];  /* as written; "" = none (SI, or deg for angles) */
 	int file, line;           /* origin: index into files[] and 1-based line; -1/0 none */
 	int vstart, vend, cstart; /* own layer: value bytes [vstart, vend), comment at cstart or -1 */
-	/* KT_LIST: the numbers as written, in UNIT; val of them.  Kept in the
-	 * slot so that every path that copies, overlays or compares slots
-	 * carries lists unchanged (a slot grows by 128 bytes; the copies stop
-	 * at the last payload in use, so a load touches a few pages more). */
-	double list[ZMP_LIST_MAX];
+	/* KT_LIST: the numbers as written, in UNIT, val of them; NULL for no
+	 * numbers and for every other key.  Heap, owned by the layer the slot
+	 * is in: copy a slot with cfg_slot_copy, never by assignment. */
+	double *list;
 } slot;
 
 typedef struct section {
@@ -138,6 +176,10 @@ typedef struct payload_l {
 	slot k[NPKEYS];
 } payload_l;
 
+/* One layer.  It owns its payload array (NPAY entries in use of PAYCAP) and
+ * its slots' lists: a layer starts zeroed (an empty layer), is copied with
+ * cfg_valset_copy and freed with cfg_valset_free, so a copy costs what the
+ * layer holds. */
 typedef struct valset {
 	char name[ZMP_NAME_MAX];  /* vehicle name when v[CFG_VNAME].set */
 	section vsec, tsec, ysec, lsec;
@@ -148,34 +190,64 @@ typedef struct valset {
 	section msec[ZMP_MAN_N];  /* [manoeuvre NAME], by ZMP_MAN_* */
 	slot m[NMKEYS];
 	char mfile[ZMP_NAME_MAX]; /* [manoeuvre profile] file, when its slot is set */
-	int npay;
-	payload_l pay[ZMP_MAX_PAYLOADS];
+	int npay, paycap;
+	payload_l *pay;           /* heap, NULL while paycap is 0 */
 } valset;
 
-/* Copies of a layer and of a vehicle that stop at their last payload in
- * use.  A layer or vehicle is sized for ZMP_MAX_PAYLOADS (about 45 KB and
- * 20 KB); copying it whole touched every page of a config on each edit and
- * load: a third of a batch run's page faults.  A layer's entries past npay
- * are never read (every new one is cleared where it is added).  The
- * vehicle a config hands out (config_vehicle) keeps its unused entries
- * zero, as callers may compare it whole: D must be initialised (it is the
- * config's own, calloc'ed), and entries a shorter S leaves are cleared. */
-static inline void
-cfg_valset_copy(valset *d, const valset *s)
+/* S into D, its list copied (D's own list freed): 0, or -1 out of memory
+ * (D unchanged). */
+int cfg_slot_copy(slot *d, const slot *s);
+/* Free what slot S owns (its list); S is left unset. */
+void cfg_slot_free(slot *s);
+/* S into D (an initialised layer: zeroed or a layer), deep: 0, or -1 out of
+ * memory (D unchanged). */
+int cfg_valset_copy(valset *d, const valset *s);
+/* Free what VS owns; VS is left an empty layer. */
+void cfg_valset_free(valset *vs);
+/* A new, cleared payload entry named NAME at the end of VS: its index, or
+ * -1 (out of memory, or ZMP_MAX_PAYLOADS in use). */
+int cfg_valset_add_payload(valset *vs, const char *name);
+/* Remove payload J of VS, keeping the others' order. */
+void cfg_valset_remove_payload(valset *vs, int j);
+/* The heap bytes VS holds beyond its own struct. */
+size_t cfg_valset_bytes(const valset *vs);
+
+/* Section D's slots in VS (not for payloads: see cfg_ref_slot). */
+static inline slot *
+cfg_sec_slots(valset *vs, const cfg_sectiondef *d)
 {
-	memmove(d, s, offsetof(valset, pay) + (size_t)s->npay * sizeof s->pay[0]);
+	return (slot *)(void *)((char *)vs + d->slots);
 }
 
-static inline void
-cfg_vehicle_copy(zmp_vehicle *d, const zmp_vehicle *s)
+static inline const slot *
+cfg_sec_cslots(const valset *vs, const cfg_sectiondef *d)
 {
-	int old = d->npayloads;
+	return (const slot *)(const void *)((const char *)vs + d->slots);
+}
 
-	memmove(d, s, offsetof(zmp_vehicle, payloads)
-	              + (size_t)s->npayloads * sizeof s->payloads[0]);
-	if (old > s->npayloads && old <= ZMP_MAX_PAYLOADS)
-		memset(&d->payloads[s->npayloads], 0,
-		       (size_t)(old - s->npayloads) * sizeof d->payloads[0]);
+/* Section D's headers in VS (D->nsec of them; not for payloads). */
+static inline section *
+cfg_sec_headers(valset *vs, const cfg_sectiondef *d)
+{
+	return (section *)(void *)((char *)vs + d->sec);
+}
+
+/* The index of section D's KT_TEXT key in its table (D->has_text). */
+static inline int
+cfg_sec_textkey(const cfg_sectiondef *d)
+{
+	int i;
+
+	for (i = 0; i < d->nkeys && d->keys[i].type != KT_TEXT; i++)
+		;
+	return i;
+}
+
+/* Section D's text value in VS; NULL when it has no text key. */
+static inline char *
+cfg_sec_text(valset *vs, const cfg_sectiondef *d)
+{
+	return d->has_text ? (char *)vs + d->text : NULL;
 }
 
 /* The include line of a file. */
@@ -302,7 +374,7 @@ void cfg_build_manoeuvres(const valset *vs, zmp_manoeuvres *m);
 
 /* A key name resolved: "mass", "vehicle.mass", "payload.rack.x". */
 typedef struct keyref {
-	int kind;          /* 'v', 't', 'y' (tyre), 'l' (measured logs), 'm' (manoeuvre), 'p' */
+	cfg_seckind kind;
 	int idx;           /* in the key table */
 	char pname[ZMP_NAME_MAX];
 } keyref;
@@ -313,9 +385,6 @@ const keydef *cfg_ref_def(const keyref *r);
 slot *cfg_ref_slot(valset *vs, const keyref *r, section **sec);
 
 /* ---- config.c: layers and whole-set checks -------------------------------------- */
-
-/* strdup that may fail (NULL). */
-char *cfg_strdup(const char *s);
 
 int cfg_find_payload(const valset *vs, const char *name);
 
@@ -328,6 +397,11 @@ int cfg_layer_equal(const valset *a, const valset *b);
 /* OUT = BASE with TOP's keys over it (OUT may be BASE).  Returns -1 with
  * *BAD set to TOP's payload index when the payload limit would be passed. */
 int cfg_overlay(valset *out, const valset *base, const valset *top, int *bad);
+
+/* Locate ERR, whose key field names the key at fault, in C: the FILE:LINE
+ * that set the key in EFF (or its section's header, or the file's first
+ * line) put into ERR's fields and message.  Returns -1. */
+int cfg_locate(const zmp_config *c, valset *eff, zmp_err *err);
 
 /* The name of origin file IDX (files[0] when out of range). */
 const char *cfg_file_name(const zmp_config *c, int idx);

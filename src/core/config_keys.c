@@ -23,7 +23,7 @@ static int sweep_holds_cycles(const void *rec, zmp_err *err);
 #define VNUM(n, q, req, field, bd) \
 	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_vehicle, field), bd, 0, 0, NULL, NULL }
 
-const keydef cfg_vkeys[NVKEYS] = {
+const keydef cfg_vkeys[] = {
 	{ "name", ZMP_Q_NONE, KT_TEXT, 0, 1.0, offsetof(zmp_vehicle, name), BD_NONE, 0, 0, NULL, NULL },
 	VNUM("mass", ZMP_Q_MASS, 1, mass, BD_POSITIVE),
 	{ "sprung_mass", ZMP_Q_MASS, KT_NUM, 1, 1.0, offsetof(zmp_vehicle, sprung_mass),
@@ -57,7 +57,7 @@ const keydef cfg_vkeys[NVKEYS] = {
 	{ n, ZMP_Q_NONE, KT_NUM, 0, 1.0, offsetof(zmp_vehicle, tyre.field), bd, lo, hi, NULL, NULL }
 
 /* doc/config.md §6: the ranges where the Magic Formula stays a tyre. */
-const keydef cfg_ykeys[NYKEYS] = {
+const keydef cfg_ykeys[] = {
 	YNUM("friction", friction, BD_RANGE_OPEN_LO, 0, 3),
 	YNUM("friction_load_sensitivity", friction_load_sensitivity, BD_RANGE, -0.25, 0.25),
 	YNUM("shape_factor", shape_factor, BD_RANGE, 1, 2),
@@ -75,7 +75,7 @@ const keydef cfg_ykeys[NYKEYS] = {
 #define MTIME(n, field, bd) MKEY(n, ZMP_Q_TIME, 1.0, field, bd, 0, 600)
 #define MSCALE(n, field) MKEY(n, ZMP_Q_NONE, 1.0, field, BD_RANGE_OPEN_LO, 0, 20)
 
-const keydef cfg_mkeys[NMKEYS] = {
+const keydef cfg_mkeys[] = {
 	MKEY("sis.speed", ZMP_Q_SPEED, 1.0, sis.speed, BD_POSITIVE, 0, 0),
 	MRATE("sis.rate", sis.rate),
 	MKEY("sis.lateral_acceleration", ZMP_Q_ACCEL, 1.0, sis.lateral_acceleration,
@@ -148,7 +148,7 @@ cfg_mkey_index(int kind, const char *key)
 #define PNUM(n, q, req, field, bd) \
 	{ n, q, KT_NUM, req, 1.0, offsetof(zmp_payload, field), bd, 0, 0, NULL, NULL }
 
-const keydef cfg_pkeys[NPKEYS] = {
+const keydef cfg_pkeys[] = {
 	PNUM("mass", ZMP_Q_MASS, 1, mass, BD_POSITIVE),
 	/* any value: vehicle_derive keeps the laden CG between the axles */
 	PNUM("x", ZMP_Q_LENGTH, 1, x, BD_NONE),
@@ -166,7 +166,7 @@ const keydef cfg_pkeys[NPKEYS] = {
 	  words }
 
 
-const keydef cfg_tkeys[NTKEYS] = {
+const keydef cfg_tkeys[] = {
 	TKEY("speed", ZMP_Q_SPEED, KT_NUM, 1.0, speed, BD_POSITIVE, 0, 0, NULL),
 	TKEY("steer_amplitude", ZMP_Q_ANGLE, KT_NUM, ZMP_DEG, steer_amplitude,
 	     BD_ANGLE_OPEN, 0, 90 * ZMP_DEG, NULL),
@@ -200,9 +200,37 @@ const keydef cfg_tkeys[NTKEYS] = {
 };
 
 /* doc/config.md §7: how a measured log is read */
-const keydef cfg_lkeys[NLKEYS] = {
+const keydef cfg_lkeys[] = {
 	{ "ay_kind", ZMP_Q_NONE, KT_CHOICE, 0, 1.0, offsetof(zmp_test, measured.ay_kind),
 	  BD_CHOICE, 0, 0, NULL, zmp_ay_kind_words },
+};
+
+#define COUNT(a) ((int)(sizeof a / sizeof a[0]))
+_Static_assert(COUNT(cfg_vkeys) == NVKEYS, "NVKEYS is cfg_vkeys' size");
+_Static_assert(COUNT(cfg_pkeys) == NPKEYS, "NPKEYS is cfg_pkeys' size");
+_Static_assert(COUNT(cfg_tkeys) == NTKEYS, "NTKEYS is cfg_tkeys' size");
+_Static_assert(COUNT(cfg_ykeys) == NYKEYS, "NYKEYS is cfg_ykeys' size");
+_Static_assert(COUNT(cfg_lkeys) == NLKEYS, "NLKEYS is cfg_lkeys' size");
+_Static_assert(COUNT(cfg_mkeys) == NMKEYS, "NMKEYS is cfg_mkeys' size");
+
+#define SEC(kind, label, prefix, bare, keys, rec, slots, sec, nsec) \
+	{ kind, label, prefix, bare, keys, COUNT(keys), rec, offsetof(valset, slots), \
+	  offsetof(valset, sec), nsec, 0, 0 }
+#define SEC_TEXT(kind, label, prefix, bare, keys, rec, slots, sec, nsec, text) \
+	{ kind, label, prefix, bare, keys, COUNT(keys), rec, offsetof(valset, slots), \
+	  offsetof(valset, sec), nsec, 1, offsetof(valset, text) }
+
+const cfg_sectiondef cfg_sections[CFG_NSEC] = {
+	SEC_TEXT(CFG_SEC_VEHICLE, "vehicle", "vehicle.", 1, cfg_vkeys, CFG_REC_VEHICLE, v, vsec,
+	         1, name),
+	SEC(CFG_SEC_TEST, "test", "test.", 1, cfg_tkeys, CFG_REC_TEST, t, tsec, 1),
+	SEC(CFG_SEC_TYRE, "tyre", "tyre.", 1, cfg_ykeys, CFG_REC_VEHICLE, y, ysec, 1),
+	SEC(CFG_SEC_MEASURED, "measured", "measured.", 1, cfg_lkeys, CFG_REC_TEST, l, lsec, 1),
+	SEC_TEXT(CFG_SEC_MANOEUVRE, "manoeuvre", "manoeuvre.", 0, cfg_mkeys, CFG_REC_MANOEUVRES,
+	         m, msec, ZMP_MAN_N, mfile),
+	/* one per payload: its slots and header are in its payload_l */
+	{ CFG_SEC_PAYLOAD, "payload", "payload.", 0, cfg_pkeys, COUNT(cfg_pkeys),
+	  CFG_REC_PAYLOAD, offsetof(payload_l, k), offsetof(payload_l, sec), 1, 0, 0 },
 };
 
 const char *
@@ -254,7 +282,7 @@ sprung_within_mass(const void *rec, zmp_err *err)
 
 	if (v->sprung_mass <= v->mass)
 		return 0;
-	return zmp_err_set(err, ZMP_EINPUT, "sprung_mass: must not exceed mass (%.6g kg > %.6g kg)",
+	return zmp_err_key(err, ZMP_EINPUT, "sprung_mass", "must not exceed mass (%.6g kg > %.6g kg)",
 	                   v->sprung_mass, v->mass);
 }
 
@@ -265,7 +293,7 @@ band_in_order(const void *rec, zmp_err *err)
 
 	if (t->f_min < t->f_max)
 		return 0;
-	return zmp_err_set(err, ZMP_EINPUT, "f_min: must be below f_max (%.6g Hz >= %.6g Hz)",
+	return zmp_err_key(err, ZMP_EINPUT, "f_min", "must be below f_max (%.6g Hz >= %.6g Hz)",
 	                   t->f_min, t->f_max);
 }
 
@@ -282,14 +310,14 @@ sweep_holds_cycles(const void *rec, zmp_err *err)
 		return 0;
 	n = chirp_cycles(t);
 	if (n < CHIRP_MIN_CYCLES)
-		return zmp_err_set(err, ZMP_EINPUT, "sweep_time: too short: the sweep from %.6g Hz "
+		return zmp_err_key(err, ZMP_EINPUT, "sweep_time", "too short: the sweep from %.6g Hz "
 		                   "to %.6g Hz holds %.3g cycles in %.6g s, at least %d needed",
 		                   t->f_min / 2, 2 * t->f_max, n, t->sweep_time, CHIRP_MIN_CYCLES);
 	/* the record is kept whole: the sweep alone must fit (the decay after
 	 * it is the model's, checked by the sweep) */
 	n = t->sweep_time * chirp_sample_rate(t);
 	if (n > CHIRP_MAX_SAMPLES)
-		return zmp_err_set(err, ZMP_EINPUT, "sweep_time: too long for f_max: %.3g samples "
+		return zmp_err_key(err, ZMP_EINPUT, "sweep_time", "too long for f_max: %.3g samples "
 		                   "at %.6g Hz (limit %ld); shorten sweep_time or lower f_max", n,
 		                   chirp_sample_rate(t), CHIRP_MAX_SAMPLES);
 	return 0;
@@ -413,14 +441,13 @@ cfg_build_params(const valset *vs, const char *defname, zmp_vehicle *v, zmp_test
 {
 	int j;
 
-	memset(v, 0, offsetof(zmp_vehicle, payloads));   /* the used payloads below */
+	memset(v, 0, sizeof *v);   /* unused payloads too: callers compare records whole */
 	snprintf(v->name, sizeof v->name, "%s", vs->v[CFG_VNAME].set ? vs->name : defname);
 	zmp_vehicle_defaults(v);
 	fill_record(cfg_vkeys, NVKEYS, vs->v, v);
 	fill_record(cfg_ykeys, NYKEYS, vs->y, v);
 	v->npayloads = vs->npay;
 	for (j = 0; j < vs->npay; j++) {
-		memset(&v->payloads[j], 0, sizeof v->payloads[j]);
 		strcpy(v->payloads[j].name, vs->pay[j].name);
 		fill_record(cfg_pkeys, NPKEYS, vs->pay[j].k, &v->payloads[j]);
 	}
@@ -463,15 +490,18 @@ check_list(const keydef *k, const char *key, const void *rec, zmp_err *err,
 	int j;
 
 	if (!(l->n >= 0 && l->n <= ZMP_LIST_MAX))
-		return zmp_err_set(err, ZMP_EINPUT, "%s: at most %d numbers (is %d)", key,
+		return zmp_err_key(err, ZMP_EINPUT, key, "at most %d numbers (is %d)",
 		                   ZMP_LIST_MAX, l->n);
 	one.type = KT_NUM;
 	one.off = 0;
 	one.relation = NULL;
 	for (j = 0; j < l->n; j++) {
 		snprintf(name, sizeof name, "%s: number %d of %d", key, j + 1, l->n);
-		if (check(&one, name, &l->v[j], err) != 0)
+		if (check(&one, name, &l->v[j], err) != 0) {
+			if (err != NULL)   /* the key is the list's; NAME only words it */
+				snprintf(err->key, sizeof err->key, "%s", key);
 			return -1;
+		}
 	}
 	return k->relation != NULL ? k->relation(rec, err) : 0;
 }
@@ -492,8 +522,8 @@ check_magnitude(const keydef *k, const char *key, const void *rec, zmp_err *err)
 	x = cfg_field_get(k, rec);
 	if (isfinite(x) && fabs(x) <= ZMP_CFG_MAGNITUDE_MAX)
 		return 0;
-	return zmp_err_set(err, ZMP_EINPUT, "%s: out of range: at most %g %s in magnitude (is %.6g %s)",
-	                   key, ZMP_CFG_MAGNITUDE_MAX, units_si_name(k->q), x,
+	return zmp_err_key(err, ZMP_EINPUT, key, "out of range: at most %g %s in magnitude "
+	                   "(is %.6g %s)", ZMP_CFG_MAGNITUDE_MAX, units_si_name(k->q), x,
 	                   units_si_name(k->q));
 }
 
@@ -510,67 +540,65 @@ check_bound(const keydef *k, const char *key, const void *rec, zmp_err *err)
 		break;
 	case BD_POSITIVE:
 		if (!(x > 0))
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be > 0 (is %.6g %s)", key, x,
+			return zmp_err_key(err, ZMP_EINPUT, key, "must be > 0 (is %.6g %s)", x,
 			                   units_si_name(k->q));
 		break;
 	case BD_NONNEG:
 		if (!(x >= 0))
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be >= 0 (is %.6g %s)", key, x,
+			return zmp_err_key(err, ZMP_EINPUT, key, "must be >= 0 (is %.6g %s)", x,
 			                   units_si_name(k->q));
 		break;
 	case BD_NONNEG_TERSE:
 		if (!(x >= 0))
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be >= 0", key);
+			return zmp_err_key(err, ZMP_EINPUT, key, "must be >= 0");
 		break;
 	case BD_ANGLE_OPEN:
 		if (!(x > k->lo && x < k->hi))
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be > %g and < %g deg (is %.6g deg)",
-			                   key, DEG(k->lo), DEG(k->hi), DEG(x));
+			return zmp_err_key(err, ZMP_EINPUT, key, "must be > %g and < %g deg (is %.6g deg)",
+			                   DEG(k->lo), DEG(k->hi), DEG(x));
 		break;
 	case BD_ANGLE_ABS:
 		if (!(fabs(x) < k->hi))
-			return zmp_err_set(err, ZMP_EINPUT,
-			                   "%s: must lie between %g and %g deg (is %.6g deg)",
-			                   key, -DEG(k->hi), DEG(k->hi), DEG(x));
+			return zmp_err_key(err, ZMP_EINPUT, key,
+			                   "must lie between %g and %g deg (is %.6g deg)", -DEG(k->hi), DEG(k->hi), DEG(x));
 		break;
 	case BD_AT_MOST:
 		if (!(x <= k->hi))
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be at most %g %s (is %.6g %s)",
-			                   key, k->hi, units_si_name(k->q), x, units_si_name(k->q));
+			return zmp_err_key(err, ZMP_EINPUT, key, "must be at most %g %s (is %.6g %s)",
+			                   k->hi, units_si_name(k->q), x, units_si_name(k->q));
 		break;
 	case BD_INT_RANGE:
 		if (!(x >= k->lo && x <= k->hi))
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be between %d and %d (is %d)",
-			                   key, (int)k->lo, (int)k->hi, (int)x);
+			return zmp_err_key(err, ZMP_EINPUT, key, "must be between %d and %d (is %d)",
+			                   (int)k->lo, (int)k->hi, (int)x);
 		break;
 	case BD_CHOICE:
 		if (cfg_choice_word(k, (int)x)[0] == '\0' || x != (int)x) {
 			char words[256];
 			cfg_choice_list(k, words, sizeof words);
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be %s", key, words);
+			return zmp_err_key(err, ZMP_EINPUT, key, "must be %s", words);
 		}
 		break;
 	case BD_TOLERANCE:
 		/* The limits as the man page writes them, not as %g would. */
 		if (!(x >= k->lo && x <= k->hi))
-			return zmp_err_set(err, ZMP_EINPUT,
-			                   "%s: must be between 1e-14 and 1e-2 (is %.3g)", key, x);
+			return zmp_err_key(err, ZMP_EINPUT, key,
+			                   "must be between 1e-14 and 1e-2 (is %.3g)", x);
 		break;
 	case BD_RANGE:
 		if (!(x >= k->lo && x <= k->hi))
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be between %g and %g (is %.6g)",
-			                   key, k->lo, k->hi, x);
+			return zmp_err_key(err, ZMP_EINPUT, key, "must be between %g and %g (is %.6g)",
+			                   k->lo, k->hi, x);
 		break;
 	case BD_RANGE_OPEN_LO:
 		if (!(x > k->lo && x <= k->hi))
-			return zmp_err_set(err, ZMP_EINPUT, "%s: must be > %g and at most %g (is %.6g)",
-			                   key, k->lo, k->hi, x);
+			return zmp_err_key(err, ZMP_EINPUT, key, "must be > %g and at most %g (is %.6g)",
+			                   k->lo, k->hi, x);
 		break;
 	case BD_RATE:
 		if (!(x > k->lo && x <= k->hi))
-			return zmp_err_set(err, ZMP_EINPUT,
-			                   "%s: must be > %g and at most %g deg/s (is %.6g deg/s)",
-			                   key, DEG(k->lo), DEG(k->hi), DEG(x));
+			return zmp_err_key(err, ZMP_EINPUT, key,
+			                   "must be > %g and at most %g deg/s (is %.6g deg/s)", DEG(k->lo), DEG(k->hi), DEG(x));
 		break;
 	}
 	return k->relation != NULL ? k->relation(rec, err) : 0;
@@ -598,26 +626,13 @@ walk(const keydef *tab, int n, const char *pname, const void *rec, keycheck chec
 	return 0;
 }
 
-/* vehicle_derive blames "payload x" collectively; name the payload that moves
- * the CG most, so the message leads to a key. */
+/* vehicle_derive's message names the key at fault (its error's key). */
 static int
 derive(const zmp_vehicle *v, zmp_err *err)
 {
 	zmp_derived d;
-	zmp_err e2;
-	int k, worst = 0;
 
-	if (vehicle_derive(v, &d, &e2) == 0)
-		return 0;
-	if (strncmp(e2.msg, "payload x:", 10) == 0 && v->npayloads > 0) {
-		for (k = 1; k < v->npayloads; k++)
-			if (fabs(v->payloads[k].mass * v->payloads[k].x)
-			    > fabs(v->payloads[worst].mass * v->payloads[worst].x))
-				worst = k;
-		return zmp_err_set(err, ZMP_EINPUT, "payload.%s.x:%s",
-		                   v->payloads[worst].name, e2.msg + 10);
-	}
-	return zmp_err_set(err, e2.cls, "%s", e2.msg);
+	return vehicle_derive(v, &d, err);
 }
 
 int
@@ -667,42 +682,35 @@ config_validate_manoeuvres(const zmp_manoeuvres *m, zmp_err *err)
 int
 cfg_parse_key(const char *key, keyref *r)
 {
-	const char *dot;
+	const cfg_sectiondef *d;
+	const char *dot, *rest;
+	int i;
 
 	memset(r, 0, sizeof *r);
-	if (strncmp(key, "payload.", 8) == 0) {
-		dot = strrchr(key + 8, '.');
-		if (dot == NULL || dot == key + 8 || (size_t)(dot - (key + 8)) >= ZMP_NAME_MAX)
-			return -1;
-		memcpy(r->pname, key + 8, (size_t)(dot - (key + 8)));
-		r->pname[dot - (key + 8)] = '\0';
-		r->kind = 'p';
-		r->idx = cfg_keyindex(cfg_pkeys, NPKEYS, dot + 1);
+	for (i = 0; i < CFG_NSEC; i++) {
+		d = &cfg_sections[i];
+		if (strncmp(key, d->prefix, strlen(d->prefix)) != 0)
+			continue;
+		rest = key + strlen(d->prefix);
+		r->kind = d->kind;
+		if (d->kind == CFG_SEC_PAYLOAD) {   /* payload.NAME.KEY */
+			dot = strrchr(rest, '.');
+			if (dot == NULL || dot == rest || (size_t)(dot - rest) >= ZMP_NAME_MAX)
+				return -1;
+			memcpy(r->pname, rest, (size_t)(dot - rest));
+			r->pname[dot - rest] = '\0';
+			rest = dot + 1;
+		}
+		r->idx = cfg_keyindex(d->keys, d->nkeys, rest);
 		return r->idx < 0 ? -1 : 0;
 	}
-	if (strncmp(key, "manoeuvre.", 10) == 0) {   /* never bare: names repeat */
-		r->kind = 'm';
-		r->idx = cfg_keyindex(cfg_mkeys, NMKEYS, key + 10);
-		return r->idx < 0 ? -1 : 0;
-	}
-	{
-		/* "SECTION.KEY", or a bare KEY looked up in this order */
-		static const struct { const char *prefix; char kind; const keydef *tab; int n; }
-		secs[] = { { "vehicle.", 'v', cfg_vkeys, NVKEYS }, { "test.", 't', cfg_tkeys, NTKEYS },
-		           { "tyre.", 'y', cfg_ykeys, NYKEYS },
-		           { "measured.", 'l', cfg_lkeys, NLKEYS } };
-		size_t i, n = sizeof secs / sizeof secs[0];
-		for (i = 0; i < n; i++)
-			if (strncmp(key, secs[i].prefix, strlen(secs[i].prefix)) == 0) {
-				r->kind = secs[i].kind;
-				r->idx = cfg_keyindex(secs[i].tab, secs[i].n, key + strlen(secs[i].prefix));
-				return r->idx < 0 ? -1 : 0;
-			}
-		for (i = 0; i < n; i++)
-			if ((r->idx = cfg_keyindex(secs[i].tab, secs[i].n, key)) >= 0) {
-				r->kind = secs[i].kind;
-				return 0;
-			}
+	/* a bare KEY, looked up in the sections' order */
+	for (i = 0; i < CFG_NSEC; i++) {
+		d = &cfg_sections[i];
+		if (d->bare && (r->idx = cfg_keyindex(d->keys, d->nkeys, key)) >= 0) {
+			r->kind = d->kind;
+			return 0;
+		}
 	}
 	return -1;
 }
@@ -710,47 +718,24 @@ cfg_parse_key(const char *key, keyref *r)
 const keydef *
 cfg_ref_def(const keyref *r)
 {
-	return r->kind == 'v' ? &cfg_vkeys[r->idx]
-	     : r->kind == 't' ? &cfg_tkeys[r->idx]
-	     : r->kind == 'y' ? &cfg_ykeys[r->idx]
-	     : r->kind == 'l' ? &cfg_lkeys[r->idx] : r->kind == 'm' ? &cfg_mkeys[r->idx]
-	     : &cfg_pkeys[r->idx];
+	return &cfg_sections[r->kind].keys[r->idx];
 }
 
 slot *
 cfg_ref_slot(valset *vs, const keyref *r, section **sec)
 {
+	const cfg_sectiondef *d = &cfg_sections[r->kind];
+	char *base = (char *)vs;
 	int j;
 
-	if (r->kind == 'v') {
-		if (sec)
-			*sec = &vs->vsec;
-		return &vs->v[r->idx];
+	if (d->kind == CFG_SEC_PAYLOAD) {   /* its slots are its payload's */
+		j = cfg_find_payload(vs, r->pname);
+		if (j < 0)
+			return NULL;
+		base = (char *)&vs->pay[j];
 	}
-	if (r->kind == 't') {
-		if (sec)
-			*sec = &vs->tsec;
-		return &vs->t[r->idx];
-	}
-	if (r->kind == 'y') {
-		if (sec)
-			*sec = &vs->ysec;
-		return &vs->y[r->idx];
-	}
-	if (r->kind == 'l') {
-		if (sec)
-			*sec = &vs->lsec;
-		return &vs->l[r->idx];
-	}
-	if (r->kind == 'm') {
-		if (sec)
-			*sec = &vs->msec[cfg_mkey_section(r->idx)];
-		return &vs->m[r->idx];
-	}
-	j = cfg_find_payload(vs, r->pname);
-	if (j < 0)
-		return NULL;
 	if (sec)
-		*sec = &vs->pay[j].sec;
-	return &vs->pay[j].k[r->idx];
+		*sec = (section *)(void *)(base + d->sec)
+		       + (d->kind == CFG_SEC_MANOEUVRE ? cfg_mkey_section(r->idx) : 0);
+	return (slot *)(void *)(base + d->slots) + r->idx;
 }

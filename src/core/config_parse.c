@@ -4,6 +4,8 @@
  * no include is followed here (config_disk.c does that).  Every value keeps
  * its line and byte span so that a save can rewrite it in place.
  */
+#define _XOPEN_SOURCE 700
+
 #include "core/config_int.h"
 #include "core/suggest.h"
 
@@ -87,24 +89,47 @@ typedef struct parser {
 } parser;
 
 static int perr(parser *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static int perr_key(parser *p, const char *key, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+/* P's error at its file and line: the fields set and the message prefixed
+ * "FILE:LINE: " from them (err.h). */
+static int
+perr_at(parser *p)
+{
+	return zmp_err_at(p->err, p->fname, p->lineno);
+}
 
 /* "FILE:LINE: " + the message: every parse error names where it is. */
 static int
 perr(parser *p, const char *fmt, ...)
 {
+	char what[ZMP_ERR_MAX];
 	va_list ap;
-	int n;
 
 	if (p->err == NULL)
 		return -1;
-	p->err->cls = ZMP_EINPUT;
-	n = snprintf(p->err->msg, sizeof p->err->msg, "%s:%d: ", p->fname, p->lineno);
-	if (n > 0 && (size_t)n < sizeof p->err->msg) {
-		va_start(ap, fmt);
-		vsnprintf(p->err->msg + n, sizeof p->err->msg - (size_t)n, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
+	va_start(ap, fmt);
+	vsnprintf(what, sizeof what, fmt, ap);
+	va_end(ap);
+	zmp_err_set(p->err, ZMP_EINPUT, "%s", what);
+	return perr_at(p);
+}
+
+/* The same about KEY: "FILE:LINE: KEY: " + the message. */
+static int
+perr_key(parser *p, const char *key, const char *fmt, ...)
+{
+	char what[ZMP_ERR_MAX];
+	va_list ap;
+
+	if (p->err == NULL)
+		return -1;
+	va_start(ap, fmt);
+	vsnprintf(what, sizeof what, fmt, ap);
+	va_end(ap);
+	zmp_err_key(p->err, ZMP_EINPUT, key, "%s", what);
+	return perr_at(p);
 }
 
 static void
@@ -178,9 +203,8 @@ open_section(parser *p, char *s)
 		}
 		if (p->vs->npay >= ZMP_MAX_PAYLOADS)
 			return perr(p, "%s: more than 64 payloads", label);
-		i = p->vs->npay++;
-		memset(&p->vs->pay[i], 0, sizeof p->vs->pay[i]);
-		strcpy(p->vs->pay[i].name, name);
+		if ((i = cfg_valset_add_payload(p->vs, name)) < 0)
+			return zmp_err_set(p->err, ZMP_ESYSTEM, "%s: out of memory", p->fname);
 		p->sec = SEC_PAYLOAD;
 		p->pay = i;
 		sec = &p->vs->pay[i].sec;
@@ -236,11 +260,12 @@ static int
 parse_list(const keydef *k, const char *text, slot *s, char *msg, size_t msglen)
 {
 	const char *p = text;
-	double f = k->default_factor;
+	double f = k->default_factor, list[ZMP_LIST_MAX];
 	int n = 0, j;
 
 	s->val = 0;
 	s->unit[0] = '\0';
+	s->list = NULL;
 	if (strcmp(text, "none") == 0)
 		return 0;
 	while (*p) {
@@ -283,7 +308,7 @@ parse_list(const keydef *k, const char *text, slot *s, char *msg, size_t msglen)
 			snprintf(msg, msglen, "at most %d numbers", ZMP_LIST_MAX);
 			return -1;
 		}
-		s->list[n++] = x;
+		list[n++] = x;
 	}
 	if (n == 0) {
 		snprintf(msg, msglen, "no numbers (write \"none\" for none)");
@@ -292,10 +317,17 @@ parse_list(const keydef *k, const char *text, slot *s, char *msg, size_t msglen)
 	if (s->unit[0] != '\0')
 		units_factor(k->q, s->unit, &f, NULL);
 	for (j = 0; j < n; j++)
-		if (!isfinite(s->list[j]) || !isfinite(s->list[j] * f)) {
+		if (!isfinite(list[j]) || !isfinite(list[j] * f)) {
 			snprintf(msg, msglen, "number %d: out of range", j + 1);
 			return -1;
 		}
+	/* the slot's own copy (S->list is not S's to free: see config_int.h) */
+	s->list = malloc((size_t)n * sizeof *s->list);
+	if (s->list == NULL) {
+		snprintf(msg, msglen, "out of memory");
+		return -1;
+	}
+	memcpy(s->list, list, (size_t)n * sizeof *s->list);
 	s->val = n;
 	return 0;
 }
@@ -395,13 +427,13 @@ read_value(parser *p, char *line, const char *key, int vstart, int *vend, int *c
 		*vend = (int)(r - line);
 		*r = '\0';
 		if (*v == '\0')
-			return perr(p, "%s: missing value", key);
+			return perr_key(p, key, "missing value");
 		return 0;
 	}
 	r = v + 1;
 	for (;;) {
 		if (*r == '\0' || *r == '\r')
-			return perr(p, "%s: missing closing '\"'", key);
+			return perr_key(p, key, "missing closing '\"'");
 		if (*r == '"')
 			break;
 		if (*r == '\\') {
@@ -410,7 +442,7 @@ read_value(parser *p, char *line, const char *key, int vstart, int *vend, int *c
 				r += 2;
 				continue;
 			}
-			return perr(p, "%s: unknown escape in quotes (only \\\" and \\\\)", key);
+			return perr_key(p, key, "unknown escape in quotes (only \\\" and \\\\)");
 		}
 		*out++ = *r++;
 	}
@@ -419,7 +451,7 @@ read_value(parser *p, char *line, const char *key, int vstart, int *vend, int *c
 	while (cfg_is_ws(*r))
 		r++;
 	if (*r != '\0' && *r != '#' && *r != ';')
-		return perr(p, "%s: text after the closing '\"'", key);
+		return perr_key(p, key, "text after the closing '\"'");
 	if (*r != '\0')
 		*cstart = (int)(r - line);
 	*out = '\0';
@@ -431,16 +463,16 @@ static int
 include_line(parser *p, const char *v, int vstart, int vend)
 {
 	if (p->seen_section)
-		return perr(p, "include: must come before any section");
+		return perr_key(p, "include", "must come before any section");
 	if (p->inc->present) {
 		char first_at[32];
 		snprintf(first_at, sizeof first_at, "%d", p->inc->line);
-		return perr(p, "include: only one include per file (first at line %s)",
-		            first_at);
+		return perr_key(p, "include", "only one include per file (first at line %s)",
+		                first_at);
 	}
 	if (*v == '\0')
-		return perr(p, "include: empty file name");
-	p->inc->value = cfg_strdup(v);
+		return perr_key(p, "include", "empty file name");
+	p->inc->value = strdup(v);
 	if (p->inc->value == NULL)
 		return zmp_err_set(p->err, ZMP_ESYSTEM, "%s:%d: out of memory",
 		                   p->fname, p->lineno);
@@ -510,8 +542,8 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 
 	switch (p->sec) {
 	case SEC_NONE:
-		return perr(p, "%s: outside any section (put it under [vehicle], [test] "
-		            "or [payload NAME])", key);
+		return perr_key(p, key, "outside any section (put it under [vehicle], [test] "
+		                "or [payload NAME])");
 	case SEC_VEHICLE:
 		tab = cfg_vkeys, n = NVKEYS;
 		break;
@@ -541,7 +573,7 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 		                     : p->sec == SEC_MANOEUVRE ? "this [manoeuvre] section" : "[payload]";
 		char hint[ZMP_NAME_MAX + 64];
 		unknown_hint(p, tab, n, key, hint, sizeof hint);
-		return perr(p, "%s: unknown key in %s%s", fk, secname, hint);
+		return perr_key(p, fk, "unknown key in %s%s", secname, hint);
 	}
 	if (p->sec == SEC_VEHICLE) {
 		sl = &p->vs->v[idx];
@@ -563,11 +595,11 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 	if (sl->set) {
 		char first_at[32];
 		snprintf(first_at, sizeof first_at, "%d", sl->line);
-		return perr(p, "%s: duplicate key (first set at line %s)", fk, first_at);
+		return perr_key(p, fk, "duplicate key (first set at line %s)", first_at);
 	}
 	memset(&tmp, 0, sizeof tmp);
 	if (cfg_parse_value(&tab[idx], v, &tmp, namebuf, msg, sizeof msg) != 0)
-		return perr(p, "%s: %s", fk, msg);
+		return perr_key(p, fk, "%s", msg);
 	if (textval != NULL)
 		strcpy(textval, namebuf);
 	*sl = tmp;
@@ -596,9 +628,7 @@ key_line(parser *p, char *line, int off)
 	while (cfg_is_ws(s[i]))
 		i++;
 	if (klen == 0 || s[i] != '=' || klen >= (int)sizeof key)
-		return zmp_err_set(p->err, ZMP_EINPUT,
-		    "%s:%d: expected 'key = value', '[section]' or a comment",
-		    p->fname, p->lineno);
+		return perr(p, "expected 'key = value', '[section]' or a comment");
 	memcpy(key, s, (size_t)klen);
 	key[klen] = '\0';
 	i++;
@@ -633,16 +663,13 @@ check_line_text(parser *p, const unsigned char *u, size_t n)
 	int l;
 
 	if (n > ZMP_CFG_LINE_MAX)
-		return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: line longer than 64 KiB",
-		                   p->fname, p->lineno);
+		return perr(p, "line longer than 64 KiB");
 	for (j = 0; j < n; j += (size_t)l) {
 		if (u[j] == 0)
-			return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: NUL byte in the file "
-			                   "(not a text file?)", p->fname, p->lineno);
+			return perr(p, "NUL byte in the file (not a text file?)");
 		l = cfg_utf8_len(u + j, n - j);
 		if (l == 0)
-			return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: invalid UTF-8 (byte %zu "
-			                   "of the line)", p->fname, p->lineno, j + 1);
+			return perr(p, "invalid UTF-8 (byte %zu of the line)", j + 1);
 	}
 	return 0;
 }
@@ -664,7 +691,7 @@ keep_line(parser *p, linevec *lv, const char *text)
 		lv->v = nv;
 		lv->cap = ncap;
 	}
-	lv->v[lv->n] = cfg_strdup(text);
+	lv->v[lv->n] = strdup(text);
 	if (lv->v[lv->n] == NULL)
 		return zmp_err_set(p->err, ZMP_ESYSTEM, "%s: out of memory", p->fname);
 	lv->n++;
@@ -678,14 +705,12 @@ header_line(parser *p, char *s)
 	char *close = strchr(s, ']'), *r;
 
 	if (close == NULL)
-		return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: section header without ']'",
-		                   p->fname, p->lineno);
+		return perr(p, "section header without ']'");
 	r = close + 1;
 	while (cfg_is_ws(*r))
 		r++;
 	if (*r != '\0' && *r != '#' && *r != ';')
-		return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: text after the section header",
-		                   p->fname, p->lineno);
+		return perr(p, "text after the section header");
 	*close = '\0';
 	return open_section(p, s + 1);
 }
@@ -719,7 +744,7 @@ cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
 	size_t pos = 0;
 	int rc = 0;
 
-	memset(layer, 0, offsetof(valset, pay));   /* npay = 0: the rest is unused */
+	cfg_valset_free(layer);
 	memset(inc, 0, sizeof *inc);
 	memset(&p, 0, sizeof p);
 	p.fname = fname;
@@ -760,6 +785,7 @@ cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
 	free(buf);
 	if (rc != 0) {
 		cfg_free_lines(lv.v, lv.n);
+		cfg_valset_free(layer);
 		free(inc->value);
 		inc->value = NULL;
 		return -1;

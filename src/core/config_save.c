@@ -280,40 +280,36 @@ plan_rewrite(plan *p, const zmp_config *c, const keydef *k, const slot *os,
 	free(val);
 }
 
-/* The [vehicle] ('v'), [test] ('t'), [tyre] ('y') or [measured] ('l') keys
- * (KIND) the session
- * set differently from the file: rewritten in place, added after the
- * section's last key (keys of the included file overridden here), or in a
- * new section at the end. */
+/* The keys of section D ([vehicle], [test], [tyre] or [measured]) the
+ * session set differently from the file: rewritten in place, added after
+ * the section's last key (keys of the included file overridden here), or
+ * in a new section NS at the end. */
 static void
-plan_section_keys(plan *p, const zmp_config *c, int kind)
+plan_section_keys(plan *p, const zmp_config *c, const cfg_sectiondef *d, sbuf *ns)
 {
 	const valset *o = &c->own, *m = &c->mine;
-	int vehicle = kind == 'v';
-	int lg = kind == 'l';
-	const keydef *tab = vehicle ? cfg_vkeys : kind == 't' ? cfg_tkeys : lg ? cfg_lkeys : cfg_ykeys;
-	int i, nkeys = vehicle ? NVKEYS : kind == 't' ? NTKEYS : lg ? NLKEYS : NYKEYS;
-	const slot *os = vehicle ? o->v : kind == 't' ? o->t : lg ? o->l : o->y;
-	const slot *ms = vehicle ? m->v : kind == 't' ? m->t : lg ? m->l : m->y;
-	const section *sec = vehicle ? &o->vsec : kind == 't' ? &o->tsec : lg ? &o->lsec : &o->ysec;
-	sbuf *ns = vehicle ? &p->vsec : kind == 't' ? &p->tsec : lg ? &p->lsec : &p->ysec;
-	const char *header = vehicle ? "[vehicle]" : kind == 't' ? "[test]"
-	                   : lg ? "[measured]" : "[tyre]";
+	const keydef *tab = d->keys;
+	const slot *os = cfg_sec_cslots(o, d), *ms = cfg_sec_cslots(m, d);
+	const section *sec = (const section *)(const void *)((const char *)o + d->sec);
+	const char *otext = d->has_text ? (const char *)o + d->text : "";
+	const char *mtext = d->has_text ? (const char *)m + d->text : NULL;
+	char header[64];
+	int i;
 
-	for (i = 0; i < nkeys; i++) {
+	snprintf(header, sizeof header, "[%s]", d->label);
+	for (i = 0; i < d->nkeys; i++) {
 		int differs = !cfg_slot_equal(&os[i], &ms[i])   /* a list's numbers too */
-		    || (tab[i].type == KT_TEXT && ms[i].set
-		        && strcmp(o->name, m->name) != 0);
+		    || (tab[i].type == KT_TEXT && ms[i].set && strcmp(otext, mtext) != 0);
 		if (!differs || !ms[i].set)
 			continue;
 		if (os[i].set) {
-			plan_rewrite(p, c, &tab[i], &os[i], &ms[i], m->name);
+			plan_rewrite(p, c, &tab[i], &os[i], &ms[i], mtext);
 		} else if (sec->present) {
-			plan_add_key(p, &p->after[sec->last - 1], &tab[i], &ms[i], m->name);
+			plan_add_key(p, &p->after[sec->last - 1], &tab[i], &ms[i], mtext);
 		} else {
 			if (ns->n == 0)
 				sb_line(ns, header, p->crlf);
-			plan_add_key(p, ns, &tab[i], &ms[i], m->name);
+			plan_add_key(p, ns, &tab[i], &ms[i], mtext);
 		}
 	}
 }
@@ -565,9 +561,21 @@ adopt(zmp_config *c, readback *rb, const char *target, const sbuf *out)
 	free(c->inc.value);
 	c->inc = rb->inc;
 	rb->inc.value = NULL;
-	cfg_valset_copy(&c->own, rb->own);
-	cfg_valset_copy(&c->mine, rb->own);
-	cfg_overlay(&c->eff, &c->base, &c->mine, &bad);
+	/* Out of memory here keeps the old mine and eff: read_back found them
+	 * equal in value to what was written. */
+	if (cfg_valset_copy(&c->mine, rb->own) == 0) {
+		valset eff;
+		memset(&eff, 0, sizeof eff);
+		if (cfg_overlay(&eff, &c->base, &c->mine, &bad) == 0) {
+			cfg_valset_free(&c->eff);
+			c->eff = eff;
+		} else {
+			cfg_valset_free(&eff);
+		}
+	}
+	cfg_valset_free(&c->own);
+	c->own = *rb->own;
+	memset(rb->own, 0, sizeof *rb->own);
 	cfg_disk_written(&c->disk, target, out->s ? out->s : "", out->n);
 }
 
@@ -582,15 +590,15 @@ write_plan(zmp_config *c, const char *target, const char *treal, int same, int f
 	int rc = -1;
 
 	memset(&rb, 0, sizeof rb);
-	rb.own = malloc(sizeof *rb.own);
+	rb.own = calloc(1, sizeof *rb.own);
 	if (plan_init(&p, c) != 0 || rb.own == NULL) {
 		nomem(err, target);
 		goto out;
 	}
-	plan_section_keys(&p, c, 'v');
-	plan_section_keys(&p, c, 't');
-	plan_section_keys(&p, c, 'y');
-	plan_section_keys(&p, c, 'l');
+	plan_section_keys(&p, c, &cfg_sections[CFG_SEC_VEHICLE], &p.vsec);
+	plan_section_keys(&p, c, &cfg_sections[CFG_SEC_TEST], &p.tsec);
+	plan_section_keys(&p, c, &cfg_sections[CFG_SEC_TYRE], &p.ysec);
+	plan_section_keys(&p, c, &cfg_sections[CFG_SEC_MEASURED], &p.lsec);
 	plan_manoeuvre_keys(&p, c);
 	plan_payloads(&p, c);
 	if (!same && plan_include(&p, c, target, treal, err) != 0)
@@ -619,6 +627,8 @@ write_plan(zmp_config *c, const char *target, const char *treal, int same, int f
 out:
 	cfg_free_lines(rb.lines, rb.n);
 	free(rb.inc.value);
+	if (rb.own != NULL)
+		cfg_valset_free(rb.own);
 	free(rb.own);
 	free(out.s);
 	plan_free(&p);

@@ -221,7 +221,7 @@ design_fit(const zmp_config *base, const char *const *keys, int nkeys, const zmp
 	if (check_input(base, keys, nkeys, m, r->start, err) != 0)
 		goto fail;
 	memset(&c, 0, sizeof c);
-	c = (fit_ctx){ base, keys, nkeys, r->start, m, ctl, 0, 0, { 0, "" } };
+	c = (fit_ctx){ base, keys, nkeys, r->start, m, ctl, 0, 0, { 0 } };
 	r->nkeys = nkeys;
 	for (i = 0; i < nkeys; i++)
 		snprintf(r->keys[i], sizeof r->keys[i], "%s", keys[i]);
@@ -244,8 +244,10 @@ design_fit(const zmp_config *base, const char *const *keys, int nkeys, const zmp
 	status = gsl_multifit_nlinear_driver(ctl && ctl->max_iter > 0 ? (size_t)ctl->max_iter
 	                                     : MAX_ITER, 1e-10, 1e-10, 0.0, NULL, NULL, &info, w);
 	if (c.failed || c.cancelled) {
-		if (err)
-			*err = c.cancelled ? (zmp_err){ ZMP_ECANCEL, "cancelled" } : c.err;
+		if (c.cancelled)
+			zmp_err_set(err, ZMP_ECANCEL, "cancelled");
+		else if (err)
+			*err = c.err;
 		goto fail;
 	}
 	if ((i = unidentifiable(w, nkeys)) >= 0) {

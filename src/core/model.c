@@ -172,7 +172,7 @@ model_init(zmp_model *m, const zmp_model_ops *ops, const zmp_derived *d,
 	m->sin_phi_t = sin(m->phi_t);
 	m->cos_phi_t = cos(m->phi_t);
 	if (!(m->U > 0))
-		return zmp_err_set(err, ZMP_EINPUT, "speed: must be > 0");
+		return zmp_err_key(err, ZMP_EINPUT, "speed", "must be > 0");
 	if (ops->init(m, err) != 0)
 		return -1;
 	return cop_linearise(m, err);

@@ -280,8 +280,10 @@ design_optimise(const zmp_config *base, const design_problem *p, const design_ct
 	if (simplex(&c, maxev, err) != 0)
 		goto fail;
 	if (c.failed || c.cancelled) {
-		if (err)
-			*err = c.cancelled ? (zmp_err){ ZMP_ECANCEL, "cancelled" } : c.err;
+		if (c.cancelled)
+			zmp_err_set(err, ZMP_ECANCEL, "cancelled");
+		else if (err)
+			*err = c.err;
 		goto fail;
 	}
 	o->feasible = c.best_f < HUGE_VAL;

@@ -1,6 +1,28 @@
 #include "core/vehicle.h"
 
 #include <math.h>
+#include <stdio.h>
+
+/* The laden CG is not between the axles: blame the payload that moves it
+ * most (the largest |mass x|), so the message leads to a key; without
+ * payloads (validation keeps the unladen CG between the axles) "payload x". */
+static int
+off_axles(const zmp_vehicle *v, const zmp_derived *d, zmp_err *err)
+{
+	char key[ZMP_NAME_MAX + 16];
+	int k, worst = 0;
+
+	for (k = 1; k < v->npayloads; k++)
+		if (fabs(v->payloads[k].mass * v->payloads[k].x)
+		    > fabs(v->payloads[worst].mass * v->payloads[worst].x))
+			worst = k;
+	if (v->npayloads > 0)
+		snprintf(key, sizeof key, "payload.%s.x", v->payloads[worst].name);
+	else
+		snprintf(key, sizeof key, "payload x");
+	return zmp_err_key(err, ZMP_EINPUT, key, "the laden CG must lie between the axles "
+	                   "(a' = %.4g m, b' = %.4g m)", d->a, d->b);
+}
 
 int
 vehicle_derive(const zmp_vehicle *v, zmp_derived *d, zmp_err *err)
@@ -11,7 +33,7 @@ vehicle_derive(const zmp_vehicle *v, zmp_derived *d, zmp_err *err)
 	int k;
 
 	if (!(ms > 0))
-		return zmp_err_set(err, ZMP_EINPUT, "sprung_mass: must be > 0");
+		return zmp_err_key(err, ZMP_EINPUT, "sprung_mass", "must be > 0");
 	/* Sprung CG from the whole-vehicle CG and the unsprung CG
 	 * (doc/physics.md §2). */
 	zs = (m * h - mu * v->unsprung_cg_height) / ms;
@@ -72,19 +94,17 @@ vehicle_derive(const zmp_vehicle *v, zmp_derived *d, zmp_err *err)
 	d->tyre = v->tyre;
 
 	if (!(d->hs > 0))
-		return zmp_err_set(err, ZMP_EINPUT,
-		    "cg_height: the sprung CG (%.4g m above ground) must lie above "
+		return zmp_err_key(err, ZMP_EINPUT, "cg_height",
+		    "the sprung CG (%.4g m above ground) must lie above "
 		    "roll_axis_height (%.4g m): h_s = %.4g m <= 0",
 		    d->zs, d->hR, d->hs);
 	if (!(d->a > 0) || !(d->b > 0))
-		return zmp_err_set(err, ZMP_EINPUT,
-		    "payload x: the laden CG must lie between the axles "
-		    "(a' = %.4g m, b' = %.4g m)", d->a, d->b);
+		return off_axles(v, d, err);
 	if (!(d->h > 0))
-		return zmp_err_set(err, ZMP_EINPUT, "cg_height: the laden CG height must be > 0");
+		return zmp_err_key(err, ZMP_EINPUT, "cg_height", "the laden CG height must be > 0");
 	if (!(d->Ixx > 0))
-		return zmp_err_set(err, ZMP_EINPUT, "roll_inertia: must be > 0");
+		return zmp_err_key(err, ZMP_EINPUT, "roll_inertia", "must be > 0");
 	if (!(d->Izz > 0))
-		return zmp_err_set(err, ZMP_EINPUT, "yaw_inertia: must be > 0");
+		return zmp_err_key(err, ZMP_EINPUT, "yaw_inertia", "must be > 0");
 	return 0;
 }

@@ -505,7 +505,7 @@ mf_init(zmp_model *mo, zmp_err *err)
 			status = gsl_linalg_LU_invert(&mv.matrix, perm, &iv.matrix);
 		gsl_permutation_free(perm);
 		if (status != 0)
-			return zmp_err_set(err, ZMP_EINPUT, "product_inertia_xz: the mass "
+			return zmp_err_key(err, ZMP_EINPUT, "product_inertia_xz", "the mass "
 			                   "matrix is singular");
 	}
 	memset(mo->priv, 0, sizeof mo->priv);
@@ -543,7 +543,7 @@ mf_init(zmp_model *mo, zmp_err *err)
 	}
 	if (!(d->tyre.friction > 0) || !(d->tyre.stiffness_peak_load > 0)
 	    || !(d->tyre.shape_factor > 0))
-		return zmp_err_set(err, ZMP_EINPUT, "friction: the [tyre] values are not usable");
+		return zmp_err_key(err, ZMP_EINPUT, "friction", "the [tyre] values are not usable");
 
 	mo->priv[P_TAB_OK] = shape_build(&d->tyre, mo->tyre_tab);
 	if (mf_trim(mo, err) != 0)

@@ -260,6 +260,17 @@ snap_exchange(session *s, ses_snap *p)
 	}
 }
 
+/* ERR is the variant's, met while editing the baseline: said so, and no
+ * longer about a key of the config being edited (session_set names the
+ * edit then). */
+static void
+variant_error(zmp_err *err)
+{
+	zmp_err_prefix(err, "variant");
+	if (err != NULL)
+		err->key[0] = '\0';
+}
+
 /* The one path every edit takes (see the header): snapshot, change, rebase,
  * make the new sweeps (which refuses unstable sets), and only then commit. */
 int
@@ -277,7 +288,7 @@ ses_mutate(session *s, int which, ses_mutate_fn fn, void *ctx, const char *what,
 		goto undo;
 	if (s->c[SES_VAR].cfg && s->c[SES_BASE].cfg &&
 	    config_rebase(s->c[SES_VAR].cfg, s->c[SES_BASE].cfg, err) < 0) {
-		zmp_err_prefix(err, "variant");
+		variant_error(err);
 		goto undo;
 	}
 	for (int i = 0; i < 2; i++) {
@@ -290,7 +301,7 @@ ses_mutate(session *s, int which, ses_mutate_fn fn, void *ctx, const char *what,
 				if (err) {
 					*err = e;
 					if (i == SES_VAR && which == SES_BASE)
-						zmp_err_prefix(err, "variant");
+						variant_error(err);
 				}
 				goto undo;
 			}
@@ -343,10 +354,13 @@ session_set(session *s, int which, const char *key, const char *text, zmp_err *e
 	int rc = ses_mutate(s, which, do_set, &c, key, 1, &e);
 	if (rc < 0 && err) {
 		*err = e;
-		/* the engine's own messages name the key; a sweep refusal
-		 * (unstable, unsettleable) names the mode, so say which edit */
-		if (strncmp(e.msg, key, strlen(key)) != 0)
+		/* the engine's own errors are the key's (their key field); a
+		 * sweep refusal (unstable, unsettleable) names the mode, so say
+		 * which edit */
+		if (strcmp(e.key, key) != 0) {
 			zmp_err_prefix(err, "%s", key);
+			snprintf(err->key, sizeof err->key, "%s", key);
+		}
 	}
 	return rc;
 }
