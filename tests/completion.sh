@@ -73,12 +73,12 @@ cp "$T/w/base.cfg" "$T/home/base.cfg"
 Z=$ZMPTUI
 
 # ---- options: exactly src/main.c's table ----------------------------------
-sed -n 's/^[[:space:]]*{ "\([a-z-]*\)", [a-z_]*, NULL, [^ ]* },.*/--\1/p' \
+sed -n 's/^[[:space:]]*\[O_[A-Z_]*\] = { "\([a-z-]*\)",.*/--\1/p' \
 	"$top_srcdir/src/main.c" >"$T/want"
 check "src/main.c's option table reads" test "$(wc -l <"$T/want")" -ge 15
 cp "$T/want" "$T/longs"
 offers "every long option" "$Z" --
-sed -n "s/^[[:space:]]*{ \"[a-z-]*\", [a-z_]*, NULL, '\\(.\\)' },.*/-\\1/p" \
+sed -n "s/^[[:space:]]*\\[O_[A-Z_]*\\] = { \"[a-z-]*\", '\\(.\\)',.*/-\\1/p" \
 	"$top_srcdir/src/main.c" >"$T/want"
 cat "$T/longs" >>"$T/want"
 offers "every option, short ones too" "$Z" -

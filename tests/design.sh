@@ -236,14 +236,14 @@ refused 2 "--band" $O min:peak_gain_db --free roll_stiffness=5e4..9e4 --band 3..
 refused 2 "not a real-valued key" $O min:peak_gain_db --free name=1..2
 refused 2 "needs at least one --free" $O min:peak_gain_db
 refused 1 "infeasible" $O min:peak_gain_db --free roll_stiffness=5e4..9e4 --constraint 'roll_freq_hz>=3'
-refused 2 "go with --optimise" --batch --load "$U" --sensitivity --free roll_stiffness=1..2
+refused 2 "--free goes with --optimise, not with --sensitivity" --batch --load "$U" --sensitivity --free roll_stiffness=1..2
 refused 2 "--simulated goes with --sensitivity" $O min:peak_gain_db --free roll_stiffness=5e4..9e4 --simulated
-refused 2 "give one of" --batch --load "$U" --sensitivity --optimise min:ssf --free track_width=1..2
-refused 2 "go with --batch" --load "$U" --sensitivity
-refused 2 "do not go with" --batch --load "$U" --variant "$U" --sensitivity
-refused 2 "--write-variant goes with" --batch --load "$U" --sensitivity --write-variant "$T/bad.cfg"
+refused 2 "--optimise does not go with --sensitivity" --batch --load "$U" --sensitivity --optimise min:ssf --free track_width=1..2
+refused 2 "--sensitivity goes with --batch" --load "$U" --sensitivity
+refused 2 "--variant does not go with --sensitivity" --batch --load "$U" --variant "$U" --sensitivity
+refused 2 "--write-variant does not go with --sensitivity" --batch --load "$U" --sensitivity --write-variant "$T/bad.cfg"
 refused 2 "--fit needs --measured" --batch --load "$U" --fit roll_stiffness
-refused 2 "--measured goes with --fit" --batch --load "$U" --sensitivity --measured "$T/none.csv"
+refused 2 "--measured does not go with --sensitivity" --batch --load "$U" --sensitivity --measured "$T/none.csv"
 refused 2 "--set" --batch --load "$U" --set roll_stiffness=-1 --sensitivity
 }
 # a folder that does not exist: nothing printed

@@ -24,7 +24,7 @@ fi
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --manoeuvre bogus && expect_quiet_failure "bogus name"
 grep_err "--manoeuvre: 'bogus' is not one of sis, j-turn, fishhook, sine-dwell, step" "bogus name"
 expect_exit 2 "$ZMPTUI" --load "$U" --manoeuvre fishhook && expect_quiet_failure "no --batch"
-grep_err "go with --batch" "no --batch"
+grep_err "--manoeuvre goes with --batch" "no --batch"
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --manoeuvre fishhook --check
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --tip-up --trace 1
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --manoeuvre sis --critical

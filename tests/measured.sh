@@ -236,7 +236,7 @@ check "a log that is not there: exit 2" test "$rc" -eq 2 -a ! -s "$T/out"
 check "... and named" grep -q "absent.csv: No such file or directory" "$T/err"
 run "$ZMPTUI" --batch --load "$UNL" --check --measured "$T/ref.csv"
 check "--measured with --check: usage error" test "$rc" -eq 2
-check "... said" grep -q -e "--measured goes with --batch" "$T/err"
+check "... said" grep -q -e "--measured does not go with --check" "$T/err"
 run "$ZMPTUI" --batch --load "$UNL" --trace 1 --measured "$T/ref.csv"
 check "--measured with --trace: usage error" test "$rc" -eq 2
 

@@ -10,17 +10,18 @@
 
 MAIN=$top_srcdir/src/main.c
 
-# The option table: "NAME ARG VAL" per entry (ARG: 1 = required_argument).
-sed -n 's/^[[:space:]]*{ "\([a-z-]*\)", \([a-z_]*\), NULL, \([^ ]*\) },.*/\1 \2 \3/p' "$MAIN" |
-	sed 's/ required_argument / 1 /; s/ no_argument / 0 /' >"$T/table"
+# The option table, opts[]: "NAME ARG VAL" per row (ARG: 1 = it takes an
+# argument; VAL: 'c' for a short form -c, else -).
+sed -n "s/^[[:space:]]*\[O_[A-Z_]*\] = { \"\([a-z-]*\)\", \([^,]*\), \(\"[^\"]*\"\|NULL\),.*/\1 \3 \2/p" "$MAIN" |
+	sed 's/ NULL / 0 /; s/ "[^"]*" / 1 /; s/ 0$/ -/' >"$T/table"
 n=$(wc -l <"$T/table")
 check "src/main.c: the option table reads ($n entries)" test "$n" -ge 15
-if grep -v -E '^[a-z-]+ [01] ' "$T/table" >"$T/odd"; then
+if grep -v -E "^[a-z-]+ [01] ('.'|-)\$" "$T/table" >"$T/odd"; then
 	fail "src/main.c: option entries not understood" "$(cat "$T/odd")"
 fi
-# getopt's short options, e.g. ":l:bs:f:o:j:h"
-short=$(sed -n 's/.*getopt_long(argc, argv, "\([^"]*\)".*/\1/p' "$MAIN")
-check "src/main.c: getopt's option string reads ('$short')" test -n "$short"
+# getopt's short options, as main.c makes them from the table
+short=:$(awk '$3 != "-" { c = $3; gsub("\047", "", c); printf "%s%s", c, ($2 == 1 ? ":" : "") }' "$T/table")
+check "src/main.c: short options read ('$short')" test "$short" != ":"
 
 run "$ZMPTUI" --help
 check "--help exits 0" test "$rc" -eq 0
@@ -110,6 +111,13 @@ if have groff; then
 			fail "zmptui.1 does not document --$name"
 		fi
 	done <"$T/table"
+	# and names no option the table lacks (sbatch's --array is Slurm's)
+	for o in $(grep -o -E -- '--[a-z][a-z-]*' "$T/z1.txt" | sort -u); do
+		[ "$o" = --array ] && continue
+		if grep -q "^${o#--} " "$T/table"; then pass; else
+			fail "zmptui.1 documents $o, which src/main.c does not parse"
+		fi
+	done
 else
 	echo "$me: note: groff not found, zmptui.1 not checked here"
 fi
@@ -177,7 +185,16 @@ for extra in --batch --check "--variant $EXAMPLES/gmc2500-loaded.cfg" "--set mas
 	# shellcheck disable=SC2086 # word splitting wanted: no path has spaces
 	expect_exit 2 "$ZMPTUI" --list-keys $extra
 	expect_quiet_failure "--list-keys $extra"
-	grep_err "--list-keys goes with --load FILE only" "--list-keys $extra: says why"
+	grep_err "does not go with --list-keys" "--list-keys $extra: says why"
+done
+# nor any option --list-keys does not use (each named with it)
+for extra in --critical "--measured $T/m.csv" "--manoeuvre fishhook" --tip-up \
+	"--amplitudes 1,2" --sensitivity "--fit mass" "--study $T/s" "--collect $T/c" --force; do
+	# shellcheck disable=SC2086
+	expect_exit 2 "$ZMPTUI" --list-keys --load "$EXAMPLES/gmc2500-loaded.cfg" $extra
+	expect_quiet_failure "--list-keys $extra"
+	o=${extra%% *}
+	grep_err "$o does not go with --list-keys" "--list-keys $extra: names both"
 done
 
 finish

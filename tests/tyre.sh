@@ -123,7 +123,7 @@ check "--amplitudes: a bad number" grep -q 'amplitudes: bad number' "$T/err"
 expect_exit 2 Z --batch --load "$U" --amplitudes 0 --format json
 check "--amplitudes: 0 deg refused" grep -q 'is not > 0 and < 90 deg' "$T/err"
 expect_exit 2 Z --load "$U" --critical
-check "--critical goes with --batch" grep -q 'go with --batch' "$T/err"
+check "--critical goes with --batch" grep -q -e '--critical goes with --batch' "$T/err"
 
 # 6. [test] amplitudes: the family from the file, --amplitudes over it
 cat >"$T/fam.cfg" <<CFG

@@ -27,42 +27,19 @@ refuse(const char *msg)
 }
 
 int
-design_check_options(const design_options *d, const zmp_batch_options *bo, int batch)
+design_check_options(const design_options *d, const zmp_batch_options *bo)
 {
-	int n = d->sensitivity + (d->optimise != NULL) + (d->fit != NULL);
-
 	if (!d->given)
 		return -1;
-	if (n != 1)
-		return refuse("give one of --sensitivity, --optimise or --fit");
-	if (!batch && !bo->check)
-		return refuse("--sensitivity, --optimise and --fit go with --batch (in the "
-		              "designer: :sensitivity, :optimise, :fit)");
-	if (bo->check || bo->variant || bo->trace || bo->namplitudes || bo->critical)
-		return refuse("--sensitivity, --optimise and --fit do not go with --check, "
-		              "--variant, --trace, --amplitudes or --critical");
-	if (d->simulated && !d->sensitivity)
-		return refuse("--simulated goes with --sensitivity (--optimise always runs "
-		              "the full sweep)");
-	if ((d->nfrees || d->nconstraints || d->band) && !d->optimise)
-		return refuse("--free, --constraint and --band go with --optimise");
 	if (d->optimise && d->nfrees == 0)
 		return refuse("--optimise needs at least one --free KEY=LO..HI");
-	if (bo->measured && !d->fit)
-		return refuse("--measured goes with --fit among the design analyses");
-	if (d->write_variant && d->sensitivity)
-		return refuse("--write-variant goes with --optimise or --fit");
 	if (d->fit && !bo->measured)
 		return refuse("--fit needs --measured LOG.csv");
-	if (d->max_iter && !d->fit)
-		return refuse("--max-iterations goes with --fit");
 	if (d->max_iter && design_parse_iterations(d->max_iter, NULL) != 0) {
 		fprintf(stderr, "zmptui: --max-iterations: expected a whole number from 1 to "
 		        "%d, got '%s'\n", DESIGN_MAX_ITER, d->max_iter);
 		return 2;
 	}
-	if (bo->load == NULL)
-		return refuse("--sensitivity, --optimise and --fit need --load FILE");
 	return -1;
 }
 

@@ -30,9 +30,10 @@ typedef struct design_options {
 	int given;                /* any of these options was given */
 } design_options;
 
-/* The options that go with BO (the ordinary batch options); returns 2
- * with a message when they do not go together, else -1. */
-int design_check_options(const design_options *d, const zmp_batch_options *bo, int batch);
+/* What an analysis needs beyond the modes main.c's option table checks
+ * (--optimise a --free key, --fit a --measured log, a whole --max-iterations);
+ * returns 2 with a message when it is missing, else -1. */
+int design_check_options(const design_options *d, const zmp_batch_options *bo);
 
 /* Run the analysis; the exit status. */
 int design_batch(const design_options *d, const zmp_batch_options *bo);
