@@ -8,11 +8,16 @@
 #include <malloc.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "check.h"
 #include "core/config.h"
 #include "core/config_int.h"   /* slots, layers, cfg_sections */
 #include "core/err.h"
+
+#ifndef ZMP_SRCDIR
+#define ZMP_SRCDIR "."
+#endif
 
 static const char VEH[] =
 	"[vehicle]\n"
@@ -315,6 +320,66 @@ test_errors_as_data(void)
 	CHECK_STR_CONTAINS(e.msg, "inc.cfg:2: include: ");
 }
 
+/* The hostile-name catalogue (tests/data/hostile-names.txt) through a save
+ * over the file itself, as the designer's :w does: each name set by an edit,
+ * saved, and read back as itself (doc/config.md §1, quoting).  Names with
+ * blanks at an end are left to tests/names.sh: an edit trims them. */
+static void
+test_names_saved(void)
+{
+	char path[] = "/tmp/zmp-store-XXXXXX", line[1024];
+	FILE *cat = fopen(ZMP_SRCDIR "/tests/data/hostile-names.txt", "r");
+	int fd = mkstemp(path), n = 0;
+
+	CHECK(cat != NULL && fd >= 0);
+	if (cat == NULL || fd < 0) {
+		if (cat)
+			fclose(cat);
+		return;
+	}
+	close(fd);
+	while (fgets(line, sizeof line, cat) != NULL) {
+		size_t len = strlen(line);
+		FILE *fp;
+		zmp_config *c;
+		zmp_err e;
+		if (len > 0 && line[len - 1] == '\n')
+			line[--len] = '\0';
+		if (len == 0 || line[0] == ' ' || line[0] == '\t' || line[len - 1] == ' ')
+			continue;
+		fp = fopen(path, "w");
+		CHECK(fp != NULL);
+		if (fp == NULL)
+			break;
+		fprintf(fp, "[vehicle]\nname = plain\n%s", strchr(VEH, '\n') + 1);
+		fclose(fp);
+		c = config_load(path, &e);
+		CHECK(c != NULL);
+		if (c == NULL)
+			continue;
+		CHECK(config_set(c, "name", line, &e) == 0);
+		CHECK(strcmp(config_vehicle(c)->name, line) == 0);
+		CHECK(config_save(c, NULL, &e) == 0);
+		config_free(c);
+		c = config_load(path, &e);
+		CHECK(c != NULL);
+		if (c != NULL) {
+			if (strcmp(config_vehicle(c)->name, line) != 0)
+				fprintf(stderr, "saved name '%s' reads back as '%s'\n", line,
+				        config_vehicle(c)->name);
+			CHECK(strcmp(config_vehicle(c)->name, line) == 0);
+			CHECK(!config_dirty(c));
+			config_free(c);
+		} else {
+			fprintf(stderr, "saved name '%s': %s\n", line, e.msg);
+		}
+		n++;
+	}
+	fclose(cat);
+	unlink(path);
+	CHECK(n >= 10);
+}
+
 int
 main(void)
 {
@@ -324,5 +389,6 @@ main(void)
 	test_huge_values_compare();
 	test_sections();
 	test_errors_as_data();
+	test_names_saved();
 	return check_done("test_config_store");
 }

@@ -139,6 +139,13 @@ int config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err);
 
 int config_dirty(const zmp_config *c);
 
+/* TEXT as a config file writes a text value (doc/config.md §1, quoting):
+ * bare when it reads back as itself, else in double quotes with '"' and
+ * '\\' escaped; ALWAYS: in quotes in any case.  The one rule of the writers
+ * (saving, variant files, an export's BASELINE.cfg) and the parser's
+ * reading of quotes.  0, or -1 when BUF (LEN bytes) is too short. */
+int config_quote_value(const char *text, int always, char *buf, size_t len);
+
 /* Write to PATH (NULL: the file it was loaded from) as doc/config.md §5 says:
  * layout and comments kept, edited values rewritten in place in their line's
  * unit (a trailing comment keeps its column while there is room), edits of

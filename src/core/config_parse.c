@@ -458,6 +458,44 @@ read_value(parser *p, char *line, const char *key, int vstart, int *vend, int *c
 	return 0;
 }
 
+/* Whether read_value would read TEXT, written bare, as other than itself:
+ * empty, blanks at an end (trimmed), a leading quote (a quoted value), or a
+ * '#' or ';' (a comment after a blank; never written bare, so a value need
+ * not be looked at for the blank).  A '\\' or '"' elsewhere reads as
+ * itself, but is quoted all the same, as a save always has. */
+static int
+needs_quotes(const char *s)
+{
+	size_t n = strlen(s);
+
+	if (n == 0 || cfg_is_ws(s[0]) || cfg_is_ws(s[n - 1]))
+		return 1;
+	return strpbrk(s, "#;\"\\") != NULL;
+}
+
+int
+config_quote_value(const char *text, int always, char *buf, size_t len)
+{
+	size_t o = 0;
+	const char *s;
+
+	if (!always && !needs_quotes(text))
+		return snprintf(buf, len, "%s", text) < (int)len ? 0 : -1;
+	if (len < 3)
+		return -1;
+	buf[o++] = '"';
+	for (s = text; *s; s++) {
+		if (o + 4 > len)   /* room for an escape, the closing quote, the NUL */
+			return -1;
+		if (*s == '"' || *s == '\\')
+			buf[o++] = '\\';
+		buf[o++] = *s;
+	}
+	buf[o++] = '"';
+	buf[o] = '\0';
+	return 0;
+}
+
 /* "include = FILE" (doc/config.md section 3): one, before any section. */
 static int
 include_line(parser *p, const char *v, int vstart, int vend)

@@ -64,41 +64,17 @@ sb_line(sbuf *b, const char *s, int crlf)
 
 /* ---- value text ------------------------------------------------------------ */
 
-static int
-needs_quotes(const char *s)
-{
-	size_t n = strlen(s);
-
-	if (n == 0 || s[0] == ' ' || s[0] == '\t' || s[n - 1] == ' ' || s[n - 1] == '\t')
-		return 1;
-	return strpbrk(s, "#;\"\\") != NULL;
-}
-
-static void
-quote_into(sbuf *b, const char *s)
-{
-	sb_add(b, "\"");
-	for (; *s; s++) {
-		if (*s == '"' || *s == '\\')
-			sb_add(b, "\\");
-		sb_addn(b, s, 1);
-	}
-	sb_add(b, "\"");
-}
-
 /* The value of a slot as it goes into the file (quoted when it must be). */
 static char *
 value_for_file(const keydef *k, const slot *s, const char *name)
 {
-	char buf[ZMP_NAME_MAX + 64];
+	char buf[ZMP_NAME_MAX + 64], q[2 * (ZMP_NAME_MAX + 64) + 3];
 	sbuf b = { 0 };
 
-	if (cfg_value_text(k, s, name, buf, sizeof buf) != 0)
+	if (cfg_value_text(k, s, name, buf, sizeof buf) != 0
+	    || config_quote_value(buf, 0, q, sizeof q) != 0)
 		return NULL;
-	if (k->type == KT_TEXT && needs_quotes(buf))
-		quote_into(&b, buf);
-	else
-		sb_add(&b, buf);
+	sb_add(&b, k->type == KT_TEXT ? q : buf);
 	if (b.oom) {
 		free(b.s);
 		return NULL;
@@ -468,11 +444,11 @@ plan_include(plan *p, const zmp_config *c, const char *target, const char *treal
 	if (newinc == NULL)
 		return nomem(err, target);
 	if (strcmp(newinc, c->inc.value) != 0) {
-		if (needs_quotes(newinc))
-			quote_into(&q, newinc);
-		else
-			sb_add(&q, newinc);
-		if (q.oom) {
+		size_t qlen = 2 * strlen(newinc) + 3;
+		q.s = malloc(qlen);
+		if (q.s != NULL && config_quote_value(newinc, 0, q.s, qlen) != 0)
+			q.oom = 1;
+		if (q.s == NULL || q.oom) {
 			free(q.s);
 			free(newinc);
 			return nomem(err, target);

@@ -432,17 +432,29 @@ key_section(const char *key, char *sec, size_t len, const char **bare)
 	}
 }
 
-/* S in double quotes, '"' and '\\' escaped (doc/config.md §1). */
+/* S in double quotes, '"' and '\\' escaped: config_quote_value's rule
+ * (doc/config.md §1), always quoted as a variant file has always written
+ * them. */
 static void
 put_quoted(FILE *fp, const char *s)
 {
-	fputc('"', fp);
-	for (; *s; s++) {
-		if (*s == '"' || *s == '\\')
-			fputc('\\', fp);
-		fputc(*s, fp);
-	}
-	fputc('"', fp);
+	size_t len = 2 * strlen(s) + 3;
+	char *q = malloc(len);
+
+	if (q != NULL && config_quote_value(s, 1, q, len) == 0)
+		fputs(q, fp);
+	else
+		fputs("\"\"", fp);   /* out of memory: the file fails its read-back */
+	free(q);
+}
+
+/* The variant's name: the baseline's, saying it is a variant while there
+ * is room for that. */
+static void
+variant_name(const zmp_config *base, char *buf, size_t len)
+{
+	snprintf(buf, len, "%s%s", config_vehicle(base)->name,
+	         strlen(config_vehicle(base)->name) + 10 < ZMP_NAME_MAX ? " (variant)" : "");
 }
 
 /* The variant's text into a new buffer. */
@@ -450,7 +462,7 @@ static char *
 variant_text(const zmp_config *base, const zmp_config *val, const char *const *keys,
              int nkeys, const char *how, const char *inc)
 {
-	char *text = NULL, sec[ZMP_NAME_MAX + 16], cur[ZMP_NAME_MAX + 16] = "", v[256];
+	char *text = NULL, sec[ZMP_NAME_MAX + 16], cur[ZMP_NAME_MAX + 16] = "", v[2 * 256 + 3];
 	char name[ZMP_NAME_MAX + 16];
 	size_t len = 0;
 	FILE *fp = open_memstream(&text, &len);
@@ -468,17 +480,20 @@ variant_text(const zmp_config *base, const zmp_config *val, const char *const *k
 	fputs("include = ", fp);
 	put_quoted(fp, inc);
 	fputs("\n\n[vehicle]\nname = ", fp);
-	/* the name says it is a variant while there is room for that */
-	snprintf(name, sizeof name, "%s%s", config_vehicle(base)->name,
-	         strlen(config_vehicle(base)->name) + 10 < ZMP_NAME_MAX ? " (variant)" : "");
+	variant_name(base, name, sizeof name);
 	put_quoted(fp, name);
 	fputc('\n', fp);
 	/* [vehicle] and [test] keys first under their headers, then the rest */
 	for (pass = 0; pass < 3; pass++)
 		for (i = 0; i < nkeys; i++) {
 			zmp_keyinfo ki;
+			char raw[256];
 			if (config_key_info(val, keys[i], &ki) != 0 ||
-			    config_get_text(val, keys[i], v, sizeof v) != 0)
+			    config_get_text(val, keys[i], raw, sizeof raw) != 0 ||
+			    config_quote_value(raw, 0, v, sizeof v) != 0)
+				continue;
+			/* the name is written above, once (a --set name= too) */
+			if (ki.is_text && ki.choices == NULL && strcmp(ki.section, "vehicle") == 0)
 				continue;
 			if (pass == 0 && strcmp(ki.section, "vehicle") == 0) {
 				fprintf(fp, "%s = %s\n", keys[i], v);
@@ -508,7 +523,7 @@ design_write_variant(const zmp_config *base, const zmp_config *val,
                      const char *const *keys, int nkeys, const char *how,
                      const char *path, zmp_err *err)
 {
-	char inc[PATH_MAX], dir[PATH_MAX], tmp[PATH_MAX];
+	char inc[PATH_MAX], dir[PATH_MAX], tmp[PATH_MAX], name[ZMP_NAME_MAX + 16];
 	char *text;
 	zmp_config *c;
 	int i, rc;
@@ -526,9 +541,20 @@ design_write_variant(const zmp_config *base, const zmp_config *val,
 	free(text);
 	if (c == NULL)
 		return zmp_err_prefix(err, "%s: the variant does not load", path);
-	/* loaded back, it must hold the values it was written for */
+	/* loaded back, it must hold the values it was written for, and the
+	 * name (whatever its quotes) */
+	variant_name(base, name, sizeof name);
+	if (strcmp(config_vehicle(c)->name, name) != 0) {
+		config_free(c);
+		return zmp_err_set(err, ZMP_ECOMPUTE, "%s: the name does not read back as written",
+		                   path);
+	}
 	for (i = 0; i < nkeys; i++) {
 		double a, b;
+		zmp_keyinfo ki;
+		if (config_key_info(val, keys[i], &ki) == 0 && ki.is_text && ki.choices == NULL
+		    && strcmp(ki.section, "vehicle") == 0)
+			continue;   /* the name: checked above */
 		if (config_get(c, keys[i], &a) != 0 || config_get(val, keys[i], &b) != 0 ||
 		    fabs(a - b) > 1e-12 * fabs(b)) {
 			config_free(c);

@@ -9,19 +9,13 @@
 
 #include "core/config.h"
 
-/* The value as a .cfg line takes it: quoted when a '#' or ';' (comment),
- * a quote or blanks at an end would change its meaning. */
+/* The value as a .cfg line takes it: the config files' one quoting rule
+ * (config_quote_value, doc/config.md §1), so the file reads back to it. */
 static void
 cfg_value(char *out, size_t len, const char *v)
 {
-	size_t n = strlen(v);
-	int q = strpbrk(v, "#;\"'") != NULL || (n > 0 && (v[0] == ' ' || v[n - 1] == ' '));
-	if (!q)
-		snprintf(out, len, "%s", v);
-	else if (strchr(v, '"') == NULL)
-		snprintf(out, len, "\"%s\"", v);
-	else
-		snprintf(out, len, "'%s'", v);
+	if (config_quote_value(v, 0, out, len) != 0)
+		snprintf(out, len, "\"\"");   /* cannot happen: OUT holds any V quoted */
 }
 
 /* "[payload rack]" for payload.rack.mass, "[vehicle]" for mass, "[tyre]"
@@ -51,7 +45,7 @@ ex_write_params(ex *x, int which)
 {
 	const zmp_config *c = x->cfg[which];
 	const char *file = which ? "variant.cfg" : "baseline.cfg";
-	char sec[ZMP_NAME_MAX + 48] = "", s[ZMP_NAME_MAX + 48], v[1200], q[1300];
+	char sec[ZMP_NAME_MAX + 48] = "", s[ZMP_NAME_MAX + 48], v[1200], q[2 * 1200 + 3];
 	if (c == NULL)
 		return;
 	FILE *fp = ex_open(x, file);
