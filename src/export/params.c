@@ -72,7 +72,8 @@ ex_write_params(ex *x, int which)
 		 * (fishhook.dwell: the roll-rate trigger; step.amplitude: [test]
 		 * steer_amplitude): its default is shown, not set */
 		if (strcmp(ki.section, "manoeuvre") == 0 && !ki.is_set) {
-			fprintf(fp, "# %s = %s   (default, not set)\n", name, q);
+			/* a comment: the value as shown, never read back */
+			fprintf(fp, "# %s = %s   (default, not set)\n", name, v);
 			continue;
 		}
 		fprintf(fp, "%s = %s%s\n", name, q, ki.edited ? "   # unsaved edit" : "");
