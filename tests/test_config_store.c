@@ -380,6 +380,40 @@ test_names_saved(void)
 	CHECK(n >= 10);
 }
 
+/* A file with CR-only line endings is said to be one, at its line 1, not
+ * read as one long line (a comment, say) whose keys then seem missing; a CR
+ * inside a line of an LF file is said as such; CRLF is read as before. */
+static void
+test_cr_line_endings(void)
+{
+	static const char cr_only[] = "# a comment\r[vehicle]\rmass = 2553 kg\r";
+	static const char cr_inside[] = "[vehicle]\nname = a\rb\n";
+	char text[2 * sizeof VEH];
+	zmp_config *c;
+	zmp_err e;
+	size_t i, n = 0;
+
+	c = config_load_string(cr_only, sizeof cr_only - 1, "mac.cfg", ".", &e);
+	CHECK(c == NULL && e.line == 1 && strcmp(e.file, "mac.cfg") == 0);
+	CHECK_STR_CONTAINS(e.msg, "mac.cfg:1: the file has CR-only line endings");
+	CHECK(strstr(e.msg, "required key missing") == NULL);
+	config_free(c);
+	c = config_load_string(cr_inside, sizeof cr_inside - 1, "lf.cfg", ".", &e);
+	CHECK(c == NULL && e.line == 2);
+	CHECK_STR_CONTAINS(e.msg, "lf.cfg:2: a carriage return inside the line (byte 9)");
+	config_free(c);
+	for (i = 0; VEH[i]; i++) {   /* VEH with CRLF line endings loads */
+		if (VEH[i] == '\n')
+			text[n++] = '\r';
+		text[n++] = VEH[i];
+	}
+	c = config_load_string(text, n, "dos.cfg", ".", &e);
+	CHECK(c != NULL);
+	if (c != NULL)
+		CHECK(config_vehicle(c)->mass == 2553);
+	config_free(c);
+}
+
 int
 main(void)
 {
@@ -390,5 +424,6 @@ main(void)
 	test_sections();
 	test_errors_as_data();
 	test_names_saved();
+	test_cr_line_endings();
 	return check_done("test_config_store");
 }

@@ -692,14 +692,26 @@ cfg_free_lines(char **lines, int n)
 	free(lines);
 }
 
-/* The text of line P->lineno (N bytes at U) may be stored: not too long, no
- * NUL byte, valid UTF-8. */
+/* The text of line P->lineno (N bytes at U; WHOLE_FILE: the text has no
+ * line feed) may be stored: no carriage return but one ending it (CRLF),
+ * not too long, no NUL byte, valid UTF-8.  A CR inside the only line is a
+ * file with CR-only line endings (classic Mac OS, some exports): said as
+ * such, not left to read as one long line whose keys then seem missing
+ * (doc/config.md §1). */
 static int
-check_line_text(parser *p, const unsigned char *u, size_t n)
+check_line_text(parser *p, const unsigned char *u, size_t n, int whole_file)
 {
+	const unsigned char *cr = n > 1 ? memchr(u, '\r', n - 1) : NULL;
 	size_t j;
 	int l;
 
+	if (cr != NULL && whole_file)   /* not one line feed in the file */
+		return perr(p, "the file has CR-only line endings (a carriage return at byte "
+		            "%zu, no line feed): save it with LF or CRLF line endings",
+		            (size_t)(cr - u) + 1);
+	if (cr != NULL)
+		return perr(p, "a carriage return inside the line (byte %zu): lines end in LF "
+		            "or CRLF, not in CR alone", (size_t)(cr - u) + 1);
 	if (n > ZMP_CFG_LINE_MAX)
 		return perr(p, "line longer than 64 KiB");
 	for (j = 0; j < n; j += (size_t)l) {
@@ -801,7 +813,8 @@ cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
 		size_t n = nl ? (size_t)(nl - (text + pos)) : len - pos;
 
 		p.lineno++;
-		if (check_line_text(&p, (const unsigned char *)text + pos, n) != 0) {
+		if (check_line_text(&p, (const unsigned char *)text + pos, n,
+		                    pos == 0 && nl == NULL) != 0) {
 			rc = -1;
 			break;
 		}
