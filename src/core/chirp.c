@@ -260,14 +260,6 @@ ridge(const zmp_chirp_record *r, const zmp_chirp *c, int ch, double f, double *g
 	return 0;
 }
 
-double
-chirp_ridge_coherence(const zmp_chirp_record *r, const zmp_chirp *c, int ch, double f)
-{
-	double coh;
-
-	return ridge(r, c, ch, f, NULL, NULL, &coh) == 0 ? coh : 0;
-}
-
 int
 chirp_ratio(const zmp_chirp_record *r, int ch, const double *freq,
             int nf, zmp_chirp_est *out, zmp_err *err)

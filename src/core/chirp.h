@@ -95,9 +95,4 @@ int chirp_stft(const zmp_chirp_record *r, const zmp_chirp *c, int ch,
 int chirp_h1(const zmp_chirp_record *r, const zmp_test *t, int ch, const double *freq,
              int nf, zmp_chirp_est *out, zmp_err *err);
 
-/* The coherence of the STFT frames on the ridge at F (as chirp_stft): how
- * much of the output near F is the input's linear response. */
-double chirp_ridge_coherence(const zmp_chirp_record *r, const zmp_chirp *c, int ch,
-                             double f);
-
 #endif

@@ -384,12 +384,6 @@ exact_state(const zmp_exact *e, const zmp_exact_pt *pt, double t, double sn,
 	exact_state_ex(pt, sn, cs, &ex, z);
 }
 
-double complex
-exact_mode_lambda(const zmp_exact *e, const zmp_exact_pt *pt, int m)
-{
-	return e->lam[pt->mode[m]];
-}
-
 double
 exact_transient_share(const zmp_exact *e, const zmp_exact_pt *pt, double t)
 {

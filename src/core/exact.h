@@ -87,9 +87,6 @@ void exact_modes_shift(const zmp_exact_pt *pt, const zmp_exact_ex *at_t,
 void exact_state_ex(const zmp_exact_pt *pt, double sn, double cs,
                     const zmp_exact_ex *ex, double *z);
 
-/* The eigenvalue of a point's mode M (pt->mode order). */
-double complex exact_mode_lambda(const zmp_exact *e, const zmp_exact_pt *pt, int m);
-
 /* A bound on the transient's share of the response at T: the largest, over
  * the states, of sum_k |c_k v_k,i| e^{Re lambda_k t} over the state's
  * periodic amplitude.  It falls from about 1 at the trim to 0. */

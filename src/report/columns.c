@@ -46,20 +46,11 @@ static const char *const tyre_keys[REPORT_NTYRE] = {
 	"cop_gain_db", "cop_phase_deg", "lin_cop_gain_db", "lin_cop_phase_deg",
 	"peak_ltr", "lift_time_s", "settled", "settle_residual", "spun"
 };
-static const char *const tyre_units[REPORT_NTYRE] = {
-	"dB", "deg", "dB", "deg", "-", "s", "-", "-", "-"
-};
 
 const char *
 report_tyre_key(int k)
 {
 	return tyre_keys[k];
-}
-
-const char *
-report_tyre_unit(int k)
-{
-	return tyre_units[k];
 }
 
 double
@@ -194,12 +185,6 @@ report_test_key(int k)
 }
 
 const char *
-report_test_unit(int k)
-{
-	return tests[k].unit;
-}
-
-const char *
 report_test_shown_unit(int k)
 {
 	return tests[k].shown;
@@ -304,18 +289,11 @@ report_trace_label(char *buf, size_t len, int k)
 static const char *const measured_keys[REPORT_NMEASURED] = {
 	"freq_hz", "gain_db", "phase_deg", "coherence", "low_coherence"
 };
-static const char *const measured_units[REPORT_NMEASURED] = { "Hz", "dB", "deg", "-", "-" };
 
 const char *
 report_measured_key(int k)
 {
 	return measured_keys[k];
-}
-
-const char *
-report_measured_unit(int k)
-{
-	return measured_units[k];
 }
 
 double

@@ -29,7 +29,6 @@ double report_point_value(const zmp_point *p, int k);
  * (an empty cell) when no wheel lifted; settled and spun are 1 or 0. ----- */
 #define REPORT_NTYRE 9
 const char *report_tyre_key(int k);
-const char *report_tyre_unit(int k);
 double report_tyre_value(const zmp_point *p, int k);
 #define REPORT_TYRE_LIFT_TIME 5   /* the index of lift_time_s */
 #define REPORT_TYRE_SETTLED 6
@@ -59,7 +58,6 @@ double report_derived_value(const zmp_vehicle_result *r, int k);
 /* ---- test conditions (the numbers of [test]; spacing is text) --------- */
 #define REPORT_NTEST 9
 const char *report_test_key(int k);
-const char *report_test_unit(int k);         /* SI, as in JSON */
 const char *report_test_shown_unit(int k);   /* as the summaries show it */
 double report_test_value(const zmp_test *t, int k);
 double report_test_shown(const zmp_test *t, int k);
@@ -97,7 +95,6 @@ void report_trace_label(char *buf, size_t len, int k);
  * cell) where the steer has no power; low_coherence is 1 or 0. ------- */
 #define REPORT_NMEASURED 5
 const char *report_measured_key(int k);  /* freq_hz gain_db phase_deg coherence low_coherence */
-const char *report_measured_unit(int k);
 double report_measured_value(const zmp_measured_point *p, int k);
 #define REPORT_MEASURED_LOW 4   /* the index of low_coherence (a boolean) */
 /* ... and with the log's wheel loads (zmp_measured.has_cop), after them:
