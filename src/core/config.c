@@ -18,7 +18,9 @@
 
 /* ---- layers ------------------------------------------------------------- */
 
-int
+/* S into D, its list copied (D's own list freed): 0, or -1 out of memory
+ * (D unchanged). */
+static int
 cfg_slot_copy(slot *d, const slot *s)
 {
 	double *l = NULL;
@@ -39,7 +41,8 @@ cfg_slot_copy(slot *d, const slot *s)
 	return 0;
 }
 
-void
+/* Free what slot S owns (its list); S is left unset. */
+static void
 cfg_slot_free(slot *s)
 {
 	free(s->list);
@@ -165,7 +168,8 @@ slots_bytes(const slot *s, int n)
 	return b;
 }
 
-size_t
+/* The heap bytes VS holds beyond its own struct. */
+static size_t
 cfg_valset_bytes(const valset *vs)
 {
 	size_t b = (size_t)vs->paycap * sizeof vs->pay[0];
@@ -303,7 +307,8 @@ cfg_layer_equal(const valset *a, const valset *b)
 
 /* ---- whole-set checks with origins --------------------------------------- */
 
-const char *
+/* The name of origin file IDX (files[0] when out of range). */
+static const char *
 cfg_file_name(const zmp_config *c, int idx)
 {
 	return (idx >= 0 && idx < c->nfiles) ? c->files[idx] : c->files[0];

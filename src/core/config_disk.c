@@ -113,7 +113,8 @@ cfg_slurp(const char *path, char **data, size_t *len, struct stat *stp)
 
 /* ---- what is on disk ---------------------------------------------------------- */
 
-uint64_t
+/* 64-bit FNV-1a of LEN bytes: change detection, not security. */
+static uint64_t
 cfg_hash(const char *p, size_t len)
 {
 	uint64_t h = 1469598103934665603ull;

@@ -159,7 +159,8 @@ typedef struct slot {
 	int vstart, vend, cstart; /* own layer: value bytes [vstart, vend), comment at cstart or -1 */
 	/* KT_LIST: the numbers as written, in UNIT, val of them; NULL for no
 	 * numbers and for every other key.  Heap, owned by the layer the slot
-	 * is in: copy a slot with cfg_slot_copy, never by assignment. */
+	 * is in: a slot is copied by the layer functions below (config.c),
+	 * never by assignment. */
 	double *list;
 } slot;
 
@@ -194,11 +195,6 @@ typedef struct valset {
 	payload_l *pay;           /* heap, NULL while paycap is 0 */
 } valset;
 
-/* S into D, its list copied (D's own list freed): 0, or -1 out of memory
- * (D unchanged). */
-int cfg_slot_copy(slot *d, const slot *s);
-/* Free what slot S owns (its list); S is left unset. */
-void cfg_slot_free(slot *s);
 /* S into D (an initialised layer: zeroed or a layer), deep: 0, or -1 out of
  * memory (D unchanged). */
 int cfg_valset_copy(valset *d, const valset *s);
@@ -209,8 +205,6 @@ void cfg_valset_free(valset *vs);
 int cfg_valset_add_payload(valset *vs, const char *name);
 /* Remove payload J of VS, keeping the others' order. */
 void cfg_valset_remove_payload(valset *vs, int j);
-/* The heap bytes VS holds beyond its own struct. */
-size_t cfg_valset_bytes(const valset *vs);
 
 /* Section D's slots in VS (not for payloads: see cfg_ref_slot). */
 static inline slot *
@@ -333,8 +327,6 @@ int cfg_load_include(zmp_config *c, const char *stack0, const incinfo *inc,
 /* The folder part of PATH ("." when none), malloc'ed (NULL: no memory). */
 char *cfg_dir_of(const char *path);
 
-/* 64-bit FNV-1a of LEN bytes: change detection, not security. */
-uint64_t cfg_hash(const char *p, size_t len);
 /* Record in DS the file ST describes, whose bytes TEXT (LEN) were read. */
 void cfg_disk_record(cfg_diskstate *ds, const struct stat *st, const char *text, size_t len);
 /* Record in DS that PATH (just written with TEXT, LEN bytes) is what is on
@@ -358,8 +350,7 @@ int cfg_keyindex(const keydef *tab, int n, const char *name);
  * double; 0 for the text key. */
 double cfg_field_get(const keydef *k, const void *rec);
 
-/* The SI value of slot S of key K; a slot's number clamped to int. */
-double cfg_slot_si(const keydef *k, const slot *s);
+/* A slot's number clamped to int. */
 int cfg_slot_int(const slot *s);
 
 /* The unit a key shows: S's own, else "deg" for angles, the SI unit, or ""
@@ -403,8 +394,6 @@ int cfg_overlay(valset *out, const valset *base, const valset *top, int *bad);
  * line) put into ERR's fields and message.  Returns -1. */
 int cfg_locate(const zmp_config *c, valset *eff, zmp_err *err);
 
-/* The name of origin file IDX (files[0] when out of range). */
-const char *cfg_file_name(const zmp_config *c, int idx);
 /* Check EFF fully (required keys, config_validate) and build its parameters
  * into V and T; messages with FILE:LINE when WITH_ORIGIN (loading), bare
  * "KEY: message" otherwise (edits). */

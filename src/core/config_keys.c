@@ -361,7 +361,8 @@ cfg_field_get(const keydef *k, const void *rec)
 	}
 }
 
-double
+/* The SI value of slot S of key K. */
+static double
 cfg_slot_si(const keydef *k, const slot *s)
 {
 	double f = k->default_factor;

@@ -45,7 +45,8 @@ in_build_tree(void)
 #endif
 }
 
-int
+/* The data folder (…/share/zmptui); 0 or -1 if none exists. */
+static int
 zmp_datadir(char *buf, size_t len)
 {
 	const char *env = getenv("ZMPTUI_DATADIR");

@@ -9,8 +9,6 @@
 
 #include <stddef.h>
 
-/* The data folder (…/share/zmptui); 0 or -1 if none exists. */
-int zmp_datadir(char *buf, size_t len);
 
 /* Path of the bundled example NAME ("gmc2500-unladen.cfg"); 0 or -1. */
 int zmp_example_path(const char *name, char *buf, size_t len);

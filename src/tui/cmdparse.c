@@ -38,7 +38,7 @@ cmdparse_lookup(const char *name)
 	return -1;
 }
 
-char *
+static char *
 cmdparse_skip_ws(char *s)
 {
 	while (*s && isspace((unsigned char)*s))
@@ -46,7 +46,7 @@ cmdparse_skip_ws(char *s)
 	return s;
 }
 
-void
+static void
 cmdparse_trim_end(char *s)
 {
 	size_t n = strlen(s);
@@ -54,7 +54,8 @@ cmdparse_trim_end(char *s)
 		s[--n] = '\0';
 }
 
-char *
+/* Cut the first word off *S (returns it, NUL-terminated, or NULL). */
+static char *
 cmdparse_next_word(char **s)
 {
 	char *p = cmdparse_skip_ws(*s), *w = p;

@@ -26,10 +26,6 @@ typedef enum {
 const char *cmdparse_name(int i);          /* NULL past the end */
 int cmdparse_lookup(const char *name);     /* cmd_id, or -1 */
 
-char *cmdparse_skip_ws(char *s);
-void cmdparse_trim_end(char *s);
-/* Cut the first word off *S (returns it, NUL-terminated, or NULL). */
-char *cmdparse_next_word(char **s);
 
 /* LINE (modified): leading blanks and ':'s dropped, the command word cut
  * off into *NAME (NULL: an empty line) and *ARGS left at the rest. */
