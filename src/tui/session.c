@@ -43,15 +43,11 @@ session_init(session *s, int nthreads, zmp_err *err)
 	memset(s, 0, sizeof *s);
 	s->nthreads = nthreads;
 	s->t0 = session_now();
-	if (pipe(s->notify) < 0)
-		return zmp_err_set(err, ZMP_ESYSTEM, "pipe: %s", strerror(errno));
 	/* The read end is drained in a loop until EAGAIN; the write end must
 	 * not block a worker when a burst of points fills the pipe (one
 	 * unread byte already says "something finished"). */
-	for (int i = 0; i < 2; i++) {
-		fcntl(s->notify[i], F_SETFL, fcntl(s->notify[i], F_GETFL) | O_NONBLOCK);
-		fcntl(s->notify[i], F_SETFD, FD_CLOEXEC);
-	}
+	if (pipe2(s->notify, O_NONBLOCK | O_CLOEXEC) < 0)
+		return zmp_err_set(err, ZMP_ESYSTEM, "pipe: %s", strerror(errno));
 	const char *log = getenv("ZMPTUI_DEBUG_LOG");
 	if (log && *log) {
 		s->log = fopen(log, "a");

@@ -232,12 +232,8 @@ term_suspend(void)
 int
 term_signals_install(int selfpipe[2])
 {
-	if (pipe(selfpipe) < 0)
+	if (pipe2(selfpipe, O_NONBLOCK | O_CLOEXEC) < 0)
 		return -1;
-	for (int i = 0; i < 2; i++) {
-		fcntl(selfpipe[i], F_SETFL, fcntl(selfpipe[i], F_GETFL) | O_NONBLOCK);
-		fcntl(selfpipe[i], F_SETFD, FD_CLOEXEC);
-	}
 	sig_pipe_wr = selfpipe[1];
 	struct sigaction sa;
 	memset(&sa, 0, sizeof sa);
