@@ -12,7 +12,8 @@ src_core_libzmp_a_SOURCES = \
 	src/core/err.c src/core/err.h \
 	src/core/params.h src/core/params.c \
 	src/core/units.c src/core/units.h \
-	src/core/config.c src/core/config.h src/core/config_int.h \
+	src/core/config.c src/core/config.h src/core/config_int.h src/core/config_layer.c \
+	src/core/config_value.c \
 	src/core/config_parse.c src/core/config_disk.c src/core/config_keys.c \
 	src/core/suggest.h src/core/suggest.c src/core/vertex.h \
 	src/core/config_edit.c src/core/config_save.c \
@@ -240,6 +241,7 @@ FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=8192
 FUZZ_CORE = \
 	$(top_srcdir)/src/core/err.c $(top_srcdir)/src/core/params.c \
 	$(top_srcdir)/src/core/units.c $(top_srcdir)/src/core/config.c \
+	$(top_srcdir)/src/core/config_layer.c $(top_srcdir)/src/core/config_value.c \
 	$(top_srcdir)/src/core/config_parse.c $(top_srcdir)/src/core/config_disk.c \
 	$(top_srcdir)/src/core/suggest.c \
 	$(top_srcdir)/src/core/config_keys.c $(top_srcdir)/src/core/config_edit.c \

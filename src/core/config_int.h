@@ -3,7 +3,11 @@
  *
  * The module, by seam:
  *   config.c        loading, copies, accessors, whole-set checks with origins
- *   config_parse.c  one file's text: lines, sections, quoting, numbers with units
+ *   config_layer.c  layers: copy, free, payloads, merge, compare (below the
+ *                   others: it calls none of them)
+ *   config_parse.c  one file's text: lines, sections, comments, reading quotes
+ *   config_value.c  one value as written: numbers with units, lists, words,
+ *                   the quoting rule of the writers
  *   config_disk.c   reading files, includes (resolution, depth, cycles), what
  *                   is on disk (changed-on-disk detection), atomic writes
  *   config_keys.c   the key tables, slots to parameters, validation
@@ -205,6 +209,8 @@ void cfg_valset_free(valset *vs);
 int cfg_valset_add_payload(valset *vs, const char *name);
 /* Remove payload J of VS, keeping the others' order. */
 void cfg_valset_remove_payload(valset *vs, int j);
+/* The heap bytes VS holds beyond its own struct. */
+size_t cfg_valset_bytes(const valset *vs);
 
 /* Section D's slots in VS (not for payloads: see cfg_ref_slot). */
 static inline slot *
@@ -295,8 +301,12 @@ int cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
                    int *final_nl, int *crlf, zmp_err *err);
 void cfg_free_lines(char **lines, int n);
 
+/* ---- config_value.c: one value as written ------------------------------------ */
+
 /* One value as written, quotes removed, into slot S of key K (TEXTVAL, of
- * ZMP_NAME_MAX bytes, receives a text key's value); -1 with MSG filled. */
+ * ZMP_NAME_MAX bytes, receives a text key's value); -1 with MSG filled.  A
+ * list's numbers go into a new S->list (whatever S->list held is not freed:
+ * the caller's slot is a copy). */
 int cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
                     char *msg, size_t msglen);
 /* White space within a line (' ', '\t', '\r'). */
@@ -375,7 +385,7 @@ const keydef *cfg_ref_def(const keyref *r);
 /* The slot (and section) for R in VS; NULL if the payload does not exist. */
 slot *cfg_ref_slot(valset *vs, const keyref *r, section **sec);
 
-/* ---- config.c: layers and whole-set checks -------------------------------------- */
+/* ---- config_layer.c and config.c: layers and whole-set checks ------------------- */
 
 int cfg_find_payload(const valset *vs, const char *name);
 

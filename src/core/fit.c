@@ -24,7 +24,6 @@
 #include "core/design.h"
 #include "core/measured.h"
 #include "core/sweep.h"
-#include "core/sweep_int.h"
 
 #define REFUSED_RESIDUAL 1e6
 #define MAX_ITER 200

@@ -2,9 +2,9 @@
  *
  * A model is a parameter set, a state vector, a trim and a right-hand side
  * that also returns the kinematic quantities the ZMP formula needs.  The FRA
- * and the sweep only see this interface, so a second model (the planned
- * nonlinear-tyre yaw-roll model) plugs in beside "yawroll" without touching
- * them.
+ * and the sweep only see this interface, so the second model
+ * ("yawroll-mf", yawroll_mf.c: Magic-Formula tyres, doc/physics.md §8) plugs
+ * in beside "yawroll" without touching them.
  *
  * Owns: a zmp_model is a plain value (fixed-size arrays, no heap); the caller
  * keeps it, model_init() fills it, nothing to free.  It is read-only after
@@ -103,14 +103,14 @@ double model_y_cop(const zmp_model *m, const zmp_kin *kin);
 /* The static wheel load F_z0,i / 2 of each wheel (N), for lift margins. */
 void model_static_loads(const zmp_model *m, double fz0[ZMP_NWHEELS]);
 
-/* Lateral load transfer of doc/physics.md §9.1 for both models: the wheel
- * loads at state X with derivatives DXDT and axle forces FYF, FYR. */
 /* The ZMP inputs of a yaw-roll model (states [v, r, phi, p], doc/physics.md
  * §2) from the state X, its derivative DXDT and the axle forces FYF, FYR
  * (for the wheel loads); MSHS_M is (m_s/m) h_s, for a_Gy.  Both models
  * share it. */
 void model_yawroll_kin(const zmp_model *m, const double *x, const double *dxdt,
                        double mshs_m, double fyf, double fyr, zmp_kin *kin);
+/* Lateral load transfer of doc/physics.md §9.1 for both models: the wheel
+ * loads at state X with derivatives DXDT and axle forces FYF, FYR. */
 void model_wheel_loads(const zmp_model *m, const double *x, const double *dxdt,
                        double fyf, double fyr, double Fz[ZMP_NWHEELS]);
 

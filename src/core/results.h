@@ -169,14 +169,14 @@ int results_nearest_point(const zmp_vehicle_result *r, double f);
  * frequency) and compute the metrics from the points as they stand. */
 void results_finish(zmp_vehicle_result *r);
 
-/* Baseline vs variant (doc/output.md §1): at the baseline's frequencies
- * within the overlap of the two bands, the variant interpolated linearly in
- * log-frequency.  Returns 0 or -1 (no memory). */
 /* V's response at frequency F inside its band: a grid point, or every
  * quantity interpolated linearly in log-frequency between the two around F.
  * Returns 0, or -1 when F lies outside V's band. */
 int results_point_at(const zmp_vehicle_result *v, double f, zmp_point *out);
 
+/* Baseline vs variant (doc/output.md §1): at the baseline's frequencies
+ * within the overlap of the two bands, the variant interpolated linearly in
+ * log-frequency.  Returns 0 or -1 (no memory). */
 int results_delta(const zmp_vehicle_result *base, const zmp_vehicle_result *var,
                   zmp_delta *d);
 void results_delta_free(zmp_delta *d);

@@ -21,9 +21,11 @@
 #ifndef ZMP_SWEEP_H
 #define ZMP_SWEEP_H
 
+#include <complex.h>
 #include <stdatomic.h>
 
 #include "core/err.h"
+#include "core/model.h"   /* ZMP_MAX_STATE */
 #include "core/params.h"
 #include "core/results.h"
 
@@ -36,6 +38,13 @@ typedef void (*zmp_progress_fn)(void *ctx, int index, int done, int total);
  * policy, such as ignoring SIGXFSZ, is the program's (main.c), not the
  * library's. */
 void zmp_core_init(void);
+
+/* The analytic response of S's linearised model at w (rad/s): the states X
+ * (per rad of steer), y_zmp and (COP, may be NULL)
+ * y_cop.  0 or -1 (singular or not finite).  The fit's model response
+ * (fit.c) and the sweep's analytic columns. */
+int sweep_analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
+                   double complex *Y, double complex *COP);
 
 /* FILE is recorded in the results only (may be NULL). */
 zmp_sweep *sweep_new(const zmp_vehicle *v, const zmp_test *t, const char *file,

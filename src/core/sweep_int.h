@@ -102,10 +102,6 @@ struct eval_ctx {
 	double spin;            /* spin_sideslip, rad */
 };
 
-/* The analytic response at w: states X (per rad of steer), y_zmp and
- * (COP, may be NULL) y_cop.  0 or -1 (singular or not finite). */
-int sweep_analytic(const zmp_sweep *s, double w, double complex X[ZMP_MAX_STATE],
-                   double complex *Y, double complex *COP);
 /* Integrator steps one point at F takes, estimated (*STIFF, may be NULL:
  * the stiffness term). */
 double sweep_point_work(const zmp_sweep *s, double f, double *stiff);
