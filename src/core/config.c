@@ -437,7 +437,7 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 			snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[i / d->nkeys].name,
 			         d->keys[i % d->nkeys].name);
 		else   /* [vehicle] and [test] keys bare, as --set takes them */
-			snprintf(key, sizeof key, "%s%s", d->bare && d->kind <= CFG_SEC_TEST ? "" : d->prefix,
+			snprintf(key, sizeof key, "%s%s", cfg_sec_named_bare(d) ? "" : d->prefix,
 			         d->keys[i].name);
 		break;
 	}

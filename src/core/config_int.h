@@ -243,6 +243,14 @@ cfg_sec_textkey(const cfg_sectiondef *d)
 	return i;
 }
 
+/* Whether section D's keys are named without their prefix in messages and
+ * key lists ([vehicle] and [test]: "mass", "speed"; "tyre.friction"). */
+static inline int
+cfg_sec_named_bare(const cfg_sectiondef *d)
+{
+	return d->kind == CFG_SEC_VEHICLE || d->kind == CFG_SEC_TEST;
+}
+
 /* Section D's text value in VS; NULL when it has no text key. */
 static inline char *
 cfg_sec_text(valset *vs, const cfg_sectiondef *d)

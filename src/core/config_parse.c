@@ -19,8 +19,6 @@
 
 /* ---- parsing one file --------------------------------------------------- */
 
-typedef enum { SEC_NONE, SEC_VEHICLE, SEC_TEST, SEC_PAYLOAD, SEC_TYRE, SEC_MEASURED,
-               SEC_MANOEUVRE } seckind;
 
 typedef struct parser {
 	const char *fname;
@@ -28,7 +26,7 @@ typedef struct parser {
 	int lineno;
 	valset *vs;
 	incinfo *inc;
-	seckind sec;
+	const cfg_sectiondef *sec;   /* the current section's kind; NULL: none yet */
 	int pay;          /* current payload index in vs */
 	int man;          /* current manoeuvre (ZMP_MAN_*) */
 	section *cursec;
@@ -95,7 +93,7 @@ open_section(parser *p, char *s)
 	char *name;
 	size_t n = strlen(s);
 	section *sec;
-	int i;
+	int i, k;
 
 	while (n > 0 && cfg_is_ws(s[n - 1]))
 		s[--n] = '\0';
@@ -113,28 +111,22 @@ open_section(parser *p, char *s)
 		name++;
 	close_section(p, p->lineno - 1);
 
-	if (strcmp(s, "vehicle") == 0) {
-		p->sec = SEC_VEHICLE;
-		sec = &p->vs->vsec;
-	} else if (strcmp(s, "test") == 0) {
-		p->sec = SEC_TEST;
-		sec = &p->vs->tsec;
-	} else if (strcmp(s, "tyre") == 0) {
-		p->sec = SEC_TYRE;
-		sec = &p->vs->ysec;
-	} else if (strcmp(s, "measured") == 0) {
-		p->sec = SEC_MEASURED;
-		sec = &p->vs->lsec;
+	for (k = 0; k < CFG_NSEC; k++)   /* "[vehicle]", "[test]", "[tyre]", "[measured]" */
+		if (cfg_sections[k].kind != CFG_SEC_MANOEUVRE && cfg_sections[k].kind != CFG_SEC_PAYLOAD
+		    && strcmp(s, cfg_sections[k].label) == 0)
+			break;
+	if (k < CFG_NSEC) {
+		p->sec = &cfg_sections[k];
+		sec = cfg_sec_headers(p->vs, p->sec);
 	} else if (strcmp(first, "manoeuvre") == 0) {
-		int k;
 		for (k = 0; k < ZMP_MAN_N && strcmp(zmp_manoeuvre_words[k], name) != 0; k++)
 			;
 		if (k == ZMP_MAN_N || !cfg_is_ws(s[i]))
 			return perr(p, "%s: expected [manoeuvre NAME], NAME one of sis, j-turn, "
 			            "fishhook, sine-dwell, step, profile", label);
-		p->sec = SEC_MANOEUVRE;
+		p->sec = &cfg_sections[CFG_SEC_MANOEUVRE];
 		p->man = k;
-		sec = &p->vs->msec[k];
+		sec = &cfg_sec_headers(p->vs, p->sec)[k];
 	} else if (strcmp(first, "payload") == 0 && s[i] == '\0') {
 		return perr(p, "%s: a payload section needs a name: [payload NAME]", label);
 	} else if (strcmp(first, "payload") == 0 && cfg_is_ws(s[i])) {
@@ -153,7 +145,7 @@ open_section(parser *p, char *s)
 			return perr(p, "%s: more than 64 payloads", label);
 		if ((i = cfg_valset_add_payload(p->vs, name)) < 0)
 			return zmp_err_set(p->err, ZMP_ESYSTEM, "%s: out of memory", p->fname);
-		p->sec = SEC_PAYLOAD;
+		p->sec = &cfg_sections[CFG_SEC_PAYLOAD];
 		p->pay = i;
 		sec = &p->vs->pay[i].sec;
 	} else {
@@ -176,20 +168,18 @@ open_section(parser *p, char *s)
 	return 0;
 }
 
-/* Full key name for messages: payload keys as payload.NAME.KEY. */
+/* Full key name for messages: payload keys as payload.NAME.KEY, manoeuvre
+ * keys as manoeuvre.NAME.KEY, [tyre] and [measured] keys with their prefix,
+ * [vehicle] and [test] keys bare. */
 static void
 full_key(parser *p, const char *key, char *buf, size_t len)
 {
-	if (p->sec == SEC_PAYLOAD)
+	if (p->sec->kind == CFG_SEC_PAYLOAD)
 		snprintf(buf, len, "payload.%s.%s", p->vs->pay[p->pay].name, key);
-	else if (p->sec == SEC_TYRE)
-		snprintf(buf, len, "tyre.%s", key);
-	else if (p->sec == SEC_MEASURED)
-		snprintf(buf, len, "measured.%s", key);
-	else if (p->sec == SEC_MANOEUVRE)
+	else if (p->sec->kind == CFG_SEC_MANOEUVRE)
 		snprintf(buf, len, "manoeuvre.%s.%s", zmp_manoeuvre_words[p->man], key);
 	else
-		snprintf(buf, len, "%s", key);
+		snprintf(buf, len, "%s%s", cfg_sec_named_bare(p->sec) ? "" : p->sec->prefix, key);
 }
 
 /* The value of a key line, starting at byte VSTART of LINE: unquoted in place
@@ -279,34 +269,25 @@ static void
 unknown_hint(const parser *p, const keydef *tab, int n, const char *key, char *out,
              size_t len)
 {
-	static const struct { seckind sec; const char *name; } others[] = {
-		{ SEC_VEHICLE, "[vehicle]" }, { SEC_TEST, "[test]" }, { SEC_TYRE, "[tyre]" },
-		{ SEC_MEASURED, "[measured]" }, { SEC_PAYLOAD, "[payload NAME]" },
-	};
 	const char *cands[128], *near;
 	int i, m = 0;
 
 	out[0] = '\0';
-	for (i = 0; i < (int)(sizeof others / sizeof others[0]); i++) {
-		const keydef *t = others[i].sec == SEC_VEHICLE ? cfg_vkeys
-		                : others[i].sec == SEC_TEST ? cfg_tkeys
-		                : others[i].sec == SEC_TYRE ? cfg_ykeys
-		                : others[i].sec == SEC_MEASURED ? cfg_lkeys : cfg_pkeys;
-		int tn = others[i].sec == SEC_VEHICLE ? NVKEYS
-		       : others[i].sec == SEC_TEST ? NTKEYS
-		       : others[i].sec == SEC_TYRE ? NYKEYS
-		       : others[i].sec == SEC_MEASURED ? NLKEYS : NPKEYS;
-		if (others[i].sec != p->sec && cfg_keyindex(t, tn, key) >= 0) {
-			snprintf(out, len, " (it is a %s key)", others[i].name);
-			return;
-		}
+	for (i = 0; i < CFG_NSEC; i++) {
+		const cfg_sectiondef *d = &cfg_sections[i];
+		if (d->kind == CFG_SEC_MANOEUVRE || d == p->sec
+		    || cfg_keyindex(d->keys, d->nkeys, key) < 0)
+			continue;
+		snprintf(out, len, " (it is a [%s%s] key)", d->label,
+		         d->kind == CFG_SEC_PAYLOAD ? " NAME" : "");
+		return;
 	}
-	for (i = 0; p->sec != SEC_MANOEUVRE && i < NMKEYS; i++)
+	for (i = 0; p->sec->kind != CFG_SEC_MANOEUVRE && i < NMKEYS; i++)
 		if (strcmp(cfg_mkey_short(i), key) == 0) {
 			snprintf(out, len, " (it is a [manoeuvre NAME] key)");
 			return;
 		}
-	if (p->sec == SEC_MANOEUVRE) {
+	if (p->sec->kind == CFG_SEC_MANOEUVRE) {
 		for (i = 0; i < NMKEYS && m < (int)(sizeof cands / sizeof cands[0]); i++)
 			if (cfg_mkey_section(i) == p->man)
 				cands[m++] = cfg_mkey_short(i);
@@ -328,58 +309,29 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 	slot *sl, tmp;
 	int idx, n;
 
-	switch (p->sec) {
-	case SEC_NONE:
+	if (p->sec == NULL)
 		return perr_key(p, key, "outside any section (put it under [vehicle], [test] "
 		                "or [payload NAME])");
-	case SEC_VEHICLE:
-		tab = cfg_vkeys, n = NVKEYS;
-		break;
-	case SEC_TEST:
-		tab = cfg_tkeys, n = NTKEYS;
-		break;
-	case SEC_TYRE:
-		tab = cfg_ykeys, n = NYKEYS;
-		break;
-	case SEC_MEASURED:
-		tab = cfg_lkeys, n = NLKEYS;
-		break;
-	case SEC_MANOEUVRE:
-		tab = cfg_mkeys, n = NMKEYS;
-		break;
-	default:
-		tab = cfg_pkeys, n = NPKEYS;
-		break;
-	}
+	tab = p->sec->keys;
+	n = p->sec->nkeys;
 	full_key(p, key, fk, sizeof fk);
-	idx = p->sec == SEC_MANOEUVRE ? cfg_mkey_index(p->man, key) : cfg_keyindex(tab, n, key);
+	idx = p->sec->kind == CFG_SEC_MANOEUVRE ? cfg_mkey_index(p->man, key)
+	                                        : cfg_keyindex(tab, n, key);
 	if (idx < 0) {
-		const char *secname = p->sec == SEC_VEHICLE ? "[vehicle]"
-		                     : p->sec == SEC_TEST ? "[test]"
-		                     : p->sec == SEC_TYRE ? "[tyre]"
-		                     : p->sec == SEC_MEASURED ? "[measured]"
-		                     : p->sec == SEC_MANOEUVRE ? "this [manoeuvre] section" : "[payload]";
-		char hint[ZMP_NAME_MAX + 64];
+		char secname[64], hint[ZMP_NAME_MAX + 64];
+		if (p->sec->kind == CFG_SEC_MANOEUVRE)
+			snprintf(secname, sizeof secname, "this [manoeuvre] section");
+		else
+			snprintf(secname, sizeof secname, "[%s]", p->sec->label);
 		unknown_hint(p, tab, n, key, hint, sizeof hint);
 		return perr_key(p, fk, "unknown key in %s%s", secname, hint);
 	}
-	if (p->sec == SEC_VEHICLE) {
-		sl = &p->vs->v[idx];
-		if (tab[idx].type == KT_TEXT)
-			textval = p->vs->name;
-	} else if (p->sec == SEC_TEST) {
-		sl = &p->vs->t[idx];
-	} else if (p->sec == SEC_TYRE) {
-		sl = &p->vs->y[idx];
-	} else if (p->sec == SEC_MEASURED) {
-		sl = &p->vs->l[idx];
-	} else if (p->sec == SEC_MANOEUVRE) {
-		sl = &p->vs->m[idx];
-		if (tab[idx].type == KT_TEXT)
-			textval = p->vs->mfile;
-	} else {
+	if (p->sec->kind == CFG_SEC_PAYLOAD)
 		sl = &p->vs->pay[p->pay].k[idx];
-	}
+	else
+		sl = &cfg_sec_slots(p->vs, p->sec)[idx];
+	if (tab[idx].type == KT_TEXT)   /* the vehicle's name, the profile's file */
+		textval = cfg_sec_text(p->vs, p->sec);
 	if (sl->set) {
 		char first_at[32];
 		snprintf(first_at, sizeof first_at, "%d", sl->line);
