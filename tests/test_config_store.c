@@ -102,6 +102,16 @@ test_copy_cost(void)
 	b64 = dup_cost(c64, &k64);
 	printf("copy: %ld bytes without payloads, %ld with 32, %ld with 64 (config_bytes %zu, %zu, %zu; a layer entry %zu)\n",
 	       b0, b32, b64, k0, k32, k64, sizeof(payload_l));
+	if (b0 <= 0) {
+		/* the allocator is not glibc's (valgrind, a sanitizer build):
+		 * mallinfo2 says nothing, so config_bytes' own account is checked
+		 * against the same bounds */
+		printf("copy: the allocator does not count (valgrind or a sanitizer): "
+		       "config_bytes checked alone\n");
+		b0 = (long)k0;
+		b32 = (long)k32;
+		b64 = (long)k64;
+	}
 	/* Small without payloads: four layers of about 5 KB and the vehicle
 	 * record (64 fixed payload entries of 304 bytes), where one copy was
 	 * 441,520 bytes. */
