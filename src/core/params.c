@@ -52,6 +52,10 @@ zmp_test_defaults(zmp_test *t)
 	t->sweep = ZMP_SWEEP_LOG;
 	t->estimator = ZMP_EST_RATIO;
 	t->sweep_time = zmp_sweep_time_default(t->estimator);
+	/* no amplitude family; logs' a_y kinematic (doc/config.md §2, §7): set
+	 * here too, for a record not cleared first */
+	memset(&t->amplitudes, 0, sizeof t->amplitudes);
+	t->measured.ay_kind = ZMP_AY_KINEMATIC;
 }
 
 void
