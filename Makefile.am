@@ -194,7 +194,7 @@ SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh 
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
 	tests/study_parallel.sh tests/study_slurm.sh \
-	tests/tui_amp.sh tests/option_modes.sh tests/names.sh
+	tests/tui_amp.sh tests/option_modes.sh tests/names.sh tests/tui_names.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh
 

@@ -4,8 +4,8 @@
 # gnuplot metacharacters, UTF-8) reads back as itself through every writer
 # of config files: an export's baseline.cfg and variant.cfg (--export),
 # --write-variant, and a save (:w, config_save; tests/test_config_store.c
-# saves the same catalogue through the library, and the designer's :w once
-# below when tmux is there).  doc/config.md §1 gives the quoting rule the
+# saves the same catalogue through the library, tests/tui_names.sh three of
+# them through the designer's :w).  doc/config.md §1 gives the quoting rule the
 # writers and the parser share.
 #
 # Each name is put in a config file here with the rule written out again in
