@@ -23,19 +23,20 @@
 int
 st_err(zmp_err *err, const char *file, int line, const char *fmt, ...)
 {
+	char what[ZMP_ERR_MAX];
 	va_list ap;
-	int n;
 
 	if (err == NULL)
 		return -1;
-	err->cls = ZMP_EINPUT;
-	n = snprintf(err->msg, sizeof err->msg, "%s:%d: ", file, line);
-	if (n > 0 && (size_t)n < sizeof err->msg) {
-		va_start(ap, fmt);
-		vsnprintf(err->msg + n, sizeof err->msg - (size_t)n, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
+	va_start(ap, fmt);
+	vsnprintf(what, sizeof what, fmt, ap);
+	va_end(ap);
+	/* the place as data too (err.h), the message "FILE:LINE: what" */
+	zmp_err_set(err, ZMP_EINPUT, "%s", what);
+	if (line > 0)
+		return zmp_err_at(err, file, line);
+	snprintf(err->file, sizeof err->file, "%s", file);
+	return zmp_err_prefix(err, "%s:%d", file, line);   /* as it always read */
 }
 
 static int
