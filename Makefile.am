@@ -12,7 +12,8 @@ src_core_libzmp_a_SOURCES = \
 	src/core/err.c src/core/err.h \
 	src/core/params.h src/core/params.c \
 	src/core/units.c src/core/units.h \
-	src/core/config.c src/core/config.h src/core/config_int.h \
+	src/core/config.c src/core/config.h src/core/config_int.h src/core/config_layer.c \
+	src/core/config_value.c \
 	src/core/config_parse.c src/core/config_disk.c src/core/config_keys.c \
 	src/core/suggest.h src/core/suggest.c src/core/vertex.h \
 	src/core/config_edit.c src/core/config_save.c \
@@ -210,6 +211,9 @@ tests_test_standards_SOURCES = tests/test_standards.c $(TEST_CORE)
 tests_test_standards_LDADD = $(CORE_LIBS)
 tests_test_design_SOURCES = tests/test_design.c $(TEST_CORE)
 tests_test_design_LDADD = $(CORE_LIBS)
+check_PROGRAMS += tests/test_config_store
+tests_test_config_store_SOURCES = tests/test_config_store.c tests/check.h
+tests_test_config_store_LDADD = $(CORE_LIBS)
 
 SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh tests/tui_study.sh \
 	tests/tui_study_folder.sh \
@@ -217,7 +221,7 @@ SH_TESTS = tests/batch.sh tests/config_errors.sh tests/tui.sh tests/tui_more.sh 
 	tests/man.sh tests/layers.sh tests/designer_lib.sh tests/launch.sh \
 	tests/options.sh tests/completion.sh tests/study.sh \
 	tests/study_parallel.sh tests/study_slurm.sh tests/study_shards.sh tests/study_full_disk.sh \
-	tests/tui_amp.sh tests/tui_critical.sh
+	tests/tui_amp.sh tests/tui_critical.sh tests/option_modes.sh tests/names.sh tests/tui_names.sh
 TESTS = $(check_PROGRAMS) $(SH_TESTS)
 EXTRA_DIST += $(SH_TESTS) tests/data tests/tui_lib.sh tests/tir_fy0.py
 
@@ -294,6 +298,7 @@ FUZZ_CORE = \
 	$(top_srcdir)/src/core/units.c $(top_srcdir)/src/core/config.c \
 	$(top_srcdir)/src/core/tir.c $(top_srcdir)/src/core/config_tyre.c \
 	$(top_srcdir)/src/core/tyrecurve.c \
+	$(top_srcdir)/src/core/config_layer.c $(top_srcdir)/src/core/config_value.c \
 	$(top_srcdir)/src/core/config_parse.c $(top_srcdir)/src/core/config_disk.c \
 	$(top_srcdir)/src/core/suggest.c \
 	$(top_srcdir)/src/core/config_keys.c $(top_srcdir)/src/core/config_edit.c \

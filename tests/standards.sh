@@ -17,13 +17,12 @@ LMF=$EXAMPLES/gmc2500-loaded-mf.cfg
 # ---- usage ------------------------------------------------------------------
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --fmvss126 --manoeuvre step
 expect_quiet_failure "--fmvss126 with --manoeuvre"
-grep_err "--fmvss126 runs its own series of sine-dwell runs: not with --manoeuvre, --tip-up or --export" \
-	"--fmvss126 with --manoeuvre"
+grep_err "--manoeuvre does not go with --fmvss126" "--fmvss126 with --manoeuvre"
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --fmvss126 --tip-up
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --fmvss126 --export "$T/ex"
 check "--fmvss126 --export leaves no folder" test ! -e "$T/ex"
 expect_exit 2 "$ZMPTUI" --load "$U" --fmvss126
-grep_err "go with --batch" "--fmvss126 without --batch"
+grep_err "--fmvss126 goes with --batch" "--fmvss126 without --batch"
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --fmvss126 --check
 expect_exit 2 "$ZMPTUI" --batch --load "$U" --set gvwr=-1 --fmvss126
 grep_err "gvwr" "a negative gvwr"

@@ -209,7 +209,7 @@ check "CSV: built-in has an empty file cell" grep -q '^rear,,3000,0,20,' "$T/out
 
 # 9. Option errors.
 expect_exit 2 Z --batch --load "$T/mf61.cfg" --fz 3000
-check "--fz without --tyre-curve" grep -q -- '--fz and --camber go with --tyre-curve' "$T/err"
+check "--fz without --tyre-curve" grep -q -- '--fz goes with --tyre-curve' "$T/err"
 expect_exit 2 Z --batch --load "$T/mf61.cfg" --tyre-curve --fz 0
 check "--fz 0 refused" grep -q -- "--fz: '0' is not a load" "$T/err"
 expect_exit 2 Z --batch --load "$T/mf61.cfg" --tyre-curve --camber 45
@@ -217,7 +217,7 @@ check "--camber 45 refused" grep -q -- "--camber: '45' is not a camber from -30 
 expect_exit 2 Z --batch --load "$T/mf61.cfg" --tyre-curve --camber 1,
 check "--camber 1, refused" grep -q -- "ends with a comma" "$T/err"
 expect_exit 2 Z --batch --load "$T/mf61.cfg" --tyre-curve --check
-check "--tyre-curve with --check refused" grep -q -- '--tyre-curve goes with --batch' "$T/err"
+check "--tyre-curve with --check refused" grep -q -- '--check does not go with --tyre-curve' "$T/err"
 expect_exit 2 Z --load "$T/mf61.cfg" --tyre-curve
 check "--tyre-curve without --batch refused" grep -q -- '--tyre-curve goes with --batch' "$T/err"
 expect_exit 0 Z --batch --load "$T/mf61.cfg" --tyre-curve --fz 1kN,2000N --format json

@@ -1,9 +1,10 @@
 /* config.c - a configuration as a whole: loading, copies, the merged layers
  * and what the designer reads of them.
  *
- * The other seams: the text of one file (config_parse.c), files and includes
- * on disk (config_disk.c), the key tables and validation (config_keys.c),
- * edits and rebase (config_edit.c), saving (config_save.c).  The layer model
+ * The other seams: the layers themselves (config_layer.c), the text of one
+ * file (config_parse.c) and of one value (config_value.c), files and includes on disk (config_disk.c), the key
+ * tables and validation (config_keys.c), edits and rebase (config_edit.c),
+ * saving (config_save.c).  The layer model
  * is described in config_int.h.
  */
 #define _XOPEN_SOURCE 700
@@ -16,194 +17,44 @@
 #include <string.h>
 #include <sys/stat.h>
 
-/* ---- small helpers ------------------------------------------------------ */
-
-char *
-cfg_strdup(const char *s)
-{
-	size_t n = strlen(s) + 1;
-	char *d = malloc(n);
-
-	if (d != NULL)
-		memcpy(d, s, n);
-	return d;
-}
-
-int
-cfg_find_payload(const valset *vs, const char *name)
-{
-	int i;
-
-	for (i = 0; i < vs->npay; i++)
-		if (strcmp(vs->pay[i].name, name) == 0)
-			return i;
-	return -1;
-}
-
-
-/* ---- merging ------------------------------------------------------------ */
-
-static void
-overlay_slots(slot *dst, const slot *src, int n)
-{
-	int i;
-
-	for (i = 0; i < n; i++)
-		if (src[i].set)
-			dst[i] = src[i];
-}
-
-/* OUT = BASE with TOP's keys over it.  Returns -1 with *bad set to TOP's
- * payload index when the merge would exceed the payload limit. */
-int
-cfg_overlay(valset *out, const valset *base, const valset *top, int *bad)
-{
-	int i, j;
-
-	if (out != base)
-		cfg_valset_copy(out, base);
-	if (top->v[CFG_VNAME].set)
-		strcpy(out->name, top->name);
-	overlay_slots(out->v, top->v, NVKEYS);
-	overlay_slots(out->t, top->t, NTKEYS);
-	overlay_slots(out->y, top->y, NYKEYS);
-	overlay_slots(out->l, top->l, NLKEYS);
-	overlay_slots(out->m, top->m, NMKEYS);
-	if (top->m[cfg_mkey_file()].set)
-		strcpy(out->mfile, top->mfile);
-	for (i = 0; i < CFG_NYTEXT; i++)
-		if (top->y[CFG_YTEXT0 + i].set)
-			strcpy(out->ytext[i], top->ytext[i]);
-	for (i = 0; i < ZMP_MAN_N; i++)
-		if (top->msec[i].present)
-			out->msec[i] = top->msec[i];
-	if (top->vsec.present)
-		out->vsec = top->vsec;
-	if (top->tsec.present)
-		out->tsec = top->tsec;
-	if (top->ysec.present)
-		out->ysec = top->ysec;
-	if (top->lsec.present)
-		out->lsec = top->lsec;
-	for (i = 0; i < top->npay; i++) {
-		j = cfg_find_payload(out, top->pay[i].name);
-		if (j < 0) {
-			if (out->npay >= ZMP_MAX_PAYLOADS) {
-				if (bad)
-					*bad = i;
-				return -1;
-			}
-			j = out->npay++;
-			memset(&out->pay[j], 0, sizeof out->pay[j]);
-			strcpy(out->pay[j].name, top->pay[i].name);
-		}
-		if (top->pay[i].sec.present)
-			out->pay[j].sec = top->pay[i].sec;
-		overlay_slots(out->pay[j].k, top->pay[i].k, NPKEYS);
-	}
-	return 0;
-}
-
-int
-cfg_slot_equal(const slot *a, const slot *b)
-{
-	int j;
-
-	if (a->set != b->set)
-		return 0;
-	if (!a->set)
-		return 1;
-	if (a->val != b->val || strcmp(a->unit, b->unit) != 0)
-		return 0;
-	/* a list's numbers (val is their count; other slots keep list zero) */
-	for (j = 0; j < (int)a->val && j < ZMP_LIST_MAX; j++)
-		if (a->list[j] != b->list[j])
-			return 0;
-	return 1;
-}
-
-int
-cfg_layer_equal(const valset *a, const valset *b)
-{
-	int i, j, k;
-
-	if (a->v[CFG_VNAME].set != b->v[CFG_VNAME].set || (a->v[CFG_VNAME].set && strcmp(a->name, b->name) != 0))
-		return 0;
-	for (i = 0; i < NVKEYS; i++)
-		if (i != CFG_VNAME && !cfg_slot_equal(&a->v[i], &b->v[i]))
-			return 0;
-	for (i = 0; i < NTKEYS; i++)
-		if (!cfg_slot_equal(&a->t[i], &b->t[i]))
-			return 0;
-	for (i = 0; i < NYKEYS; i++)
-		if (!cfg_slot_equal(&a->y[i], &b->y[i]))
-			return 0;
-	for (i = 0; i < NLKEYS; i++)
-		if (!cfg_slot_equal(&a->l[i], &b->l[i]))
-			return 0;
-	for (i = 0; i < NMKEYS; i++)
-		if (!cfg_slot_equal(&a->m[i], &b->m[i]))
-			return 0;
-	if (a->m[cfg_mkey_file()].set && strcmp(a->mfile, b->mfile) != 0)
-		return 0;
-	for (i = 0; i < CFG_NYTEXT; i++)
-		if (a->y[CFG_YTEXT0 + i].set && strcmp(a->ytext[i], b->ytext[i]) != 0)
-			return 0;
-	if (a->npay != b->npay)
-		return 0;
-	for (i = 0; i < a->npay; i++) {
-		j = cfg_find_payload(b, a->pay[i].name);
-		if (j < 0)
-			return 0;
-		for (k = 0; k < NPKEYS; k++)
-			if (!cfg_slot_equal(&a->pay[i].k[k], &b->pay[j].k[k]))
-				return 0;
-	}
-	return 1;
-}
-
 /* ---- whole-set checks with origins --------------------------------------- */
 
+/* The name of origin file IDX (files[0] when out of range); config_tyre.c
+ * names a tyre file's key by it too. */
 const char *
 cfg_file_name(const zmp_config *c, int idx)
 {
 	return (idx >= 0 && idx < c->nfiles) ? c->files[idx] : c->files[0];
 }
 
-/* Prefix ERR's "KEY: message" with the FILE:LINE the key came from. */
-static int
-locate(const zmp_config *c, valset *eff, zmp_err *err)
+/* ERR's key (the field, set where the error was raised) located: at the
+ * line that set it, else its section's header, else the file's first
+ * line. */
+int
+cfg_locate(const zmp_config *c, valset *eff, zmp_err *err)
 {
-	char key[ZMP_NAME_MAX + 64];
-	const char *colon;
 	keyref r;
 	slot *s = NULL;
 	section *sec = NULL;
-	size_t n;
 
 	if (err == NULL)
 		return -1;
-	colon = strstr(err->msg, ": ");
-	n = colon ? (size_t)(colon - err->msg) : 0;
-	if (n > 0 && n < sizeof key) {
-		memcpy(key, err->msg, n);
-		key[n] = '\0';
-		if (cfg_parse_key(key, &r) == 0)
-			s = cfg_ref_slot(eff, &r, &sec);
-	}
+	if (err->key[0] != '\0' && cfg_parse_key(err->key, &r) == 0)
+		s = cfg_ref_slot(eff, &r, &sec);
 	if (s != NULL && s->set && s->line > 0)
-		return zmp_err_prefix(err, "%s:%d", cfg_file_name(c, s->file), s->line);
+		return zmp_err_at(err, cfg_file_name(c, s->file), s->line);
 	if (sec != NULL && sec->present)
-		return zmp_err_prefix(err, "%s:%d", cfg_file_name(c, sec->file), sec->line);
-	return zmp_err_prefix(err, "%s:1", c->files[0]);
+		return zmp_err_at(err, cfg_file_name(c, sec->file), sec->line);
+	return zmp_err_at(err, c->files[0], 1);
 }
 
-/* Required keys present?  Message "KEY: required key missing ..." */
+/* Required keys present?  "KEY: required key missing ...", at the section's
+ * header when WITH_ORIGIN. */
 static int
 check_required(const zmp_config *c, const valset *vs, int with_origin, zmp_err *err)
 {
+	char key[ZMP_NAME_MAX + 64];
 	int i, j;
-	char where[ZMP_NAME_MAX + 64] = "";
 
 	for (i = 0; i < NVKEYS; i++) {
 		if (!cfg_vkeys[i].required || vs->v[i].set)
@@ -214,25 +65,23 @@ check_required(const zmp_config *c, const valset *vs, int with_origin, zmp_err *
 		    || (strcmp(cfg_vkeys[i].name, "cornering_stiffness_rear") == 0
 		        && cfg_axle_file(vs, 1) >= 0))
 			continue;
-		if (with_origin)
-			snprintf(where, sizeof where, "%s:%d: ",
-			         vs->vsec.present ? cfg_file_name(c, vs->vsec.file) : c->files[0],
-			         vs->vsec.present ? vs->vsec.line : 1);
-		return zmp_err_set(err, ZMP_EINPUT, "%s%s: required key missing in [vehicle]%s",
-		                   where, cfg_vkeys[i].name,
-		                   vs->vsec.present ? "" : " (there is no [vehicle] section)");
+		zmp_err_key(err, ZMP_EINPUT, cfg_vkeys[i].name, "required key missing in [vehicle]%s",
+		            vs->vsec.present ? "" : " (there is no [vehicle] section)");
+		if (!with_origin)
+			return -1;
+		return zmp_err_at(err, vs->vsec.present ? cfg_file_name(c, vs->vsec.file) : c->files[0],
+		                  vs->vsec.present ? vs->vsec.line : 1);
 	}
 	for (j = 0; j < vs->npay; j++) {
 		const payload_l *p = &vs->pay[j];
 		for (i = 0; i < NPKEYS; i++) {
 			if (!cfg_pkeys[i].required || p->k[i].set)
 				continue;
+			snprintf(key, sizeof key, "payload.%s.%s", p->name, cfg_pkeys[i].name);
+			zmp_err_key(err, ZMP_EINPUT, key, "required key missing in [payload %s]", p->name);
 			if (with_origin && p->sec.present)
-				snprintf(where, sizeof where, "%s:%d: ",
-				         cfg_file_name(c, p->sec.file), p->sec.line);
-			return zmp_err_set(err, ZMP_EINPUT,
-			                   "%spayload.%s.%s: required key missing in [payload %s]",
-			                   where, p->name, cfg_pkeys[i].name, p->name);
+				return zmp_err_at(err, cfg_file_name(c, p->sec.file), p->sec.line);
+			return -1;
 		}
 	}
 	return 0;
@@ -254,7 +103,7 @@ cfg_check_set(const zmp_config *c, valset *eff, int with_origin,
 		return -1;
 	if (cfg_tyre_stiffness(c, eff, with_origin, v, err) != 0
 	    || config_validate(v, t, err) != 0 || config_validate_manoeuvres(&m, err) != 0)
-		return with_origin ? locate(c, eff, err) : -1;
+		return with_origin ? cfg_locate(c, eff, err) : -1;
 	return 0;
 }
 
@@ -282,15 +131,15 @@ load_common(const char *text, size_t len, const char *path, const char *dir,
             const char *real, zmp_err *err)
 {
 	zmp_config *c = calloc(1, sizeof *c);
-	int bad = 0;
+	int bad = 0, rc;
 
 	if (c == NULL) {
 		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
 		return NULL;
 	}
-	c->path = cfg_strdup(path);
-	c->dir = dir ? cfg_strdup(dir) : cfg_dir_of(path);
-	c->real = real ? cfg_strdup(real) : NULL;
+	c->path = strdup(path);
+	c->dir = dir ? strdup(dir) : cfg_dir_of(path);
+	c->real = real ? strdup(real) : NULL;
 	if (c->path == NULL || c->dir == NULL || (real && c->real == NULL)
 	    || cfg_add_file(c, path) != 0) {
 		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
@@ -304,8 +153,12 @@ load_common(const char *text, size_t len, const char *path, const char *dir,
 	    && cfg_load_include(c, c->real, &c->inc, path, c->dir, &c->base, &c->inc_path,
 	                        &c->inc_real, err) != 0)
 		goto fail;
-	cfg_valset_copy(&c->mine, &c->own);
-	if (cfg_overlay(&c->eff, &c->base, &c->mine, &bad) != 0) {
+	if (cfg_valset_copy(&c->mine, &c->own) != 0
+	    || (rc = cfg_overlay(&c->eff, &c->base, &c->mine, &bad)) == -2) {
+		zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", path);
+		goto fail;
+	}
+	if (rc != 0) {
 		zmp_err_set(err, ZMP_EINPUT, "%s:%d: [payload %s]: more than %d payloads",
 		            path, c->own.pay[bad].sec.line, c->own.pay[bad].name,
 		            ZMP_MAX_PAYLOADS);
@@ -367,6 +220,10 @@ config_free(zmp_config *c)
 	for (i = 0; i < c->nfiles; i++)
 		free(c->files[i]);
 	free(c->files);
+	cfg_valset_free(&c->own);
+	cfg_valset_free(&c->mine);
+	cfg_valset_free(&c->base);
+	cfg_valset_free(&c->eff);
 	free(c);
 }
 
@@ -376,7 +233,7 @@ dup_str(char **dst, const char *src)
 	*dst = NULL;
 	if (src == NULL)
 		return 0;
-	*dst = cfg_strdup(src);
+	*dst = strdup(src);
 	return *dst == NULL ? -1 : 0;
 }
 
@@ -392,6 +249,14 @@ config_dup(const zmp_config *c)
 	d->lines = NULL;
 	d->files = NULL;
 	d->nlines = d->nfiles = 0;
+	memset(&d->own, 0, sizeof d->own);
+	memset(&d->mine, 0, sizeof d->mine);
+	memset(&d->base, 0, sizeof d->base);
+	memset(&d->eff, 0, sizeof d->eff);
+	bad |= cfg_valset_copy(&d->own, &c->own);
+	bad |= cfg_valset_copy(&d->mine, &c->mine);
+	bad |= cfg_valset_copy(&d->base, &c->base);
+	bad |= cfg_valset_copy(&d->eff, &c->eff);
 	bad |= dup_str(&d->path, c->path);
 	bad |= dup_str(&d->real, c->real);
 	bad |= dup_str(&d->dir, c->dir);
@@ -415,15 +280,42 @@ config_dup(const zmp_config *c)
 	return d;
 }
 
+/* The heap block of a string (its bytes and the NUL). */
+static size_t
+str_bytes(const char *s)
+{
+	return s ? strlen(s) + 1 : 0;
+}
+
+size_t
+config_bytes(const zmp_config *c)
+{
+	size_t b = sizeof *c;
+	int i;
+
+	b += cfg_valset_bytes(&c->own) + cfg_valset_bytes(&c->mine)
+	   + cfg_valset_bytes(&c->base) + cfg_valset_bytes(&c->eff);
+	b += str_bytes(c->path) + str_bytes(c->real) + str_bytes(c->dir)
+	   + str_bytes(c->inc.value) + str_bytes(c->inc_path) + str_bytes(c->inc_real);
+	b += (size_t)c->nlines * sizeof *c->lines + (size_t)c->nfiles * sizeof *c->files;
+	for (i = 0; i < c->nlines; i++)
+		b += str_bytes(c->lines[i]);
+	for (i = 0; i < c->nfiles; i++)
+		b += str_bytes(c->files[i]);
+	return b;
+}
+
 void
 config_take_disk_state(zmp_config *to, const zmp_config *from)
 {
 	char **lines = NULL, *incv = NULL;
+	valset own;
 	int i, n = 0, bad = 0;
 
 	if (to == from || to->real == NULL || from->real == NULL ||
 	    strcmp(to->real, from->real) != 0)
 		return;
+	memset(&own, 0, sizeof own);
 	/* The file as FROM last read or wrote it: its bytes' fingerprint, its
 	 * lines, the own layer that indexes them, and the include line.  TO
 	 * keeps its own values (mine), so config_dirty(TO) compares them with
@@ -435,12 +327,14 @@ config_take_disk_state(zmp_config *to, const zmp_config *from)
 			bad |= dup_str(&lines[i], from->lines[i]);
 	}
 	bad |= dup_str(&incv, from->inc.value);
+	bad |= cfg_valset_copy(&own, &from->own);
 	if (bad) {
 		/* Out of memory: keep TO whole; it only misjudges its dirtiness. */
 		for (i = 0; i < n; i++)
 			free(lines[i]);
 		free(lines);
 		free(incv);
+		cfg_valset_free(&own);
 		return;
 	}
 	for (i = 0; i < to->nlines; i++)
@@ -453,7 +347,8 @@ config_take_disk_state(zmp_config *to, const zmp_config *from)
 	free(to->inc.value);
 	to->inc = from->inc;
 	to->inc.value = incv;
-	cfg_valset_copy(&to->own, &from->own);
+	cfg_valset_free(&to->own);
+	to->own = own;
 	to->disk = from->disk;
 }
 
@@ -483,6 +378,14 @@ config_include_path(const zmp_config *c)
 	return c->inc_path;
 }
 
+/* The order config_key_at lists the sections in: the vehicle, its tyre,
+ * the payloads, the test, how logs are read, the manoeuvres last (they are
+ * not the sweep's). */
+static const cfg_seckind listing[CFG_NSEC] = {
+	CFG_SEC_VEHICLE, CFG_SEC_TYRE, CFG_SEC_PAYLOAD, CFG_SEC_TEST, CFG_SEC_MEASURED,
+	CFG_SEC_MANOEUVRE
+};
+
 int
 config_has_file(const zmp_config *c)
 {
@@ -492,7 +395,7 @@ config_has_file(const zmp_config *c)
 int
 config_detach(zmp_config *c, const char *name, zmp_err *err)
 {
-	char *p = cfg_strdup(name);
+	char *p = strdup(name);
 
 	if (p == NULL)
 		return zmp_err_set(err, ZMP_ESYSTEM, "%s: out of memory", name);
@@ -508,7 +411,11 @@ config_detach(zmp_config *c, const char *name, zmp_err *err)
 int
 config_nkeys(const zmp_config *c)
 {
-	return NVKEYS + NPKEYS * c->eff.npay + NTKEYS + NYKEYS + NLKEYS + NMKEYS;
+	int i, n = 0;
+
+	for (i = 0; i < CFG_NSEC; i++)
+		n += cfg_sections[i].nkeys * (cfg_sections[i].kind == CFG_SEC_PAYLOAD ? c->eff.npay : 1);
+	return n;
 }
 
 static void
@@ -521,9 +428,7 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 
 	memset(out, 0, sizeof *out);
 	snprintf(out->key, sizeof out->key, "%s", key);
-	out->section = r->kind == 'v' ? "vehicle" : r->kind == 't' ? "test"
-	             : r->kind == 'y' ? "tyre" : r->kind == 'l' ? "measured"
-	             : r->kind == 'm' ? "manoeuvre" : "payload";
+	out->section = cfg_sections[r->kind].label;
 	out->quantity = k->q;
 	out->unit = cfg_display_unit(k, s);
 	out->is_text = k->type == KT_TEXT || k->type == KT_CHOICE;
@@ -538,13 +443,9 @@ fill_info(const zmp_config *c, const keyref *r, const char *key, zmp_keyinfo *ou
 		out->edited = m != NULL && m->set;
 	else
 		out->edited = !cfg_slot_equal(m, o)
-		              || (r->kind == 'v' && r->idx == CFG_VNAME && m->set
-		                  && strcmp(c->mine.name, c->own.name) != 0)
-		              || (r->kind == 'm' && k->type == KT_TEXT && m->set
-		                  && strcmp(c->mine.mfile, c->own.mfile) != 0)
-		              || (r->kind == 'y' && CFG_IS_YTEXT(r->idx) && m->set
-		                  && strcmp(c->mine.ytext[r->idx - CFG_YTEXT0],
-		                            c->own.ytext[r->idx - CFG_YTEXT0]) != 0);
+		              || (k->type == KT_TEXT && m->set
+		                  && strcmp(cfg_key_text((valset *)&c->mine, &cfg_sections[r->kind], r->idx),
+		                            cfg_key_text((valset *)&c->own, &cfg_sections[r->kind], r->idx)) != 0);
 }
 
 int
@@ -553,25 +454,24 @@ config_key_at(const zmp_config *c, int i, zmp_keyinfo *out)
 	char key[ZMP_NAME_MAX + 64];
 	keyref r;
 
+	int j, n;
+
 	if (i < 0 || i >= config_nkeys(c))
 		return -1;
-	/* vehicle, its tyre, the payloads, the test, how logs are read */
-	if (i < NVKEYS) {
-		snprintf(key, sizeof key, "%s", cfg_vkeys[i].name);
-	} else if (i < NVKEYS + NYKEYS) {
-		snprintf(key, sizeof key, "tyre.%s", cfg_ykeys[i - NVKEYS].name);
-	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay) {
-		int j = (i - NVKEYS - NYKEYS) / NPKEYS, k = (i - NVKEYS - NYKEYS) % NPKEYS;
-		snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[j].name, cfg_pkeys[k].name);
-	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS) {
-		snprintf(key, sizeof key, "%s",
-		         cfg_tkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay].name);
-	} else if (i < NVKEYS + NYKEYS + NPKEYS * c->eff.npay + NTKEYS + NLKEYS) {
-		snprintf(key, sizeof key, "measured.%s",
-		         cfg_lkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS].name);
-	} else {   /* the manoeuvres last: they are not the sweep's */
-		snprintf(key, sizeof key, "manoeuvre.%s",
-		         cfg_mkeys[i - NVKEYS - NYKEYS - NPKEYS * c->eff.npay - NTKEYS - NLKEYS].name);
+	for (j = 0; j < CFG_NSEC; j++) {
+		const cfg_sectiondef *d = &cfg_sections[listing[j]];
+		n = d->nkeys * (d->kind == CFG_SEC_PAYLOAD ? c->eff.npay : 1);
+		if (i >= n) {
+			i -= n;
+			continue;
+		}
+		if (d->kind == CFG_SEC_PAYLOAD)
+			snprintf(key, sizeof key, "payload.%s.%s", c->eff.pay[i / d->nkeys].name,
+			         d->keys[i % d->nkeys].name);
+		else   /* [vehicle] and [test] keys bare, as --set takes them */
+			snprintf(key, sizeof key, "%s%s", cfg_sec_named_bare(d) ? "" : d->prefix,
+			         d->keys[i].name);
+		break;
 	}
 	if (cfg_parse_key(key, &r) != 0)
 		return -1;
@@ -687,11 +587,10 @@ config_get_text(const zmp_config *c, const char *key, char *buf, size_t len)
 	if (cfg_parse_key(key, &r) != 0 || (s = cfg_ref_slot((valset *)&c->eff, &r, NULL)) == NULL)
 		return -1;
 	k = cfg_ref_def(&r);
-	if (k->type == KT_TEXT && r.kind == 'm')   /* the profile's file: "" unset */
-		return snprintf(buf, len, "%s", s->set ? c->eff.mfile : "") < (int)len ? 0 : -1;
-	if (k->type == KT_TEXT && r.kind == 'y')   /* a tyre file: "" unset */
-		return snprintf(buf, len, "%s", s->set ? c->eff.ytext[r.idx - CFG_YTEXT0] : "")
-		       < (int)len ? 0 : -1;
+	if (k->type == KT_TEXT && (r.kind == CFG_SEC_MANOEUVRE || r.kind == CFG_SEC_TYRE))
+		/* the profile's file, a tyre file: "" unset */
+		return snprintf(buf, len, "%s", s->set ? cfg_key_text((valset *)&c->eff,
+		                &cfg_sections[r.kind], r.idx) : "") < (int)len ? 0 : -1;
 	if (k->type == KT_TEXT)
 		return snprintf(buf, len, "%s", c->veh.name) < (int)len ? 0 : -1;
 	if (k->type == KT_LIST) {   /* the default is no numbers */
@@ -738,19 +637,21 @@ config_get(const zmp_config *c, const char *key, double *si)
 	k = cfg_ref_def(&r);
 	if (k->type == KT_TEXT || k->type == KT_LIST)   /* not one number */
 		return -1;
-	if (r.kind == 'v' || r.kind == 'y') {   /* the tyre is the vehicle's */
+	switch (cfg_sections[r.kind].rec) {
+	case CFG_REC_VEHICLE:   /* the tyre is the vehicle's */
 		*si = cfg_field_get(k, &c->veh);
 		return 0;
-	}
-	if (r.kind == 't' || r.kind == 'l') {   /* [measured] is the test's */
+	case CFG_REC_TEST:      /* [measured] is the test's */
 		*si = cfg_field_get(k, &c->test);
 		return 0;
-	}
-	if (r.kind == 'm') {
+	case CFG_REC_MANOEUVRES: {
 		zmp_manoeuvres m;
 		config_manoeuvres(c, &m);
 		*si = cfg_field_get(k, &m);
 		return 0;
+	}
+	case CFG_REC_PAYLOAD:
+		break;
 	}
 	for (j = 0; j < c->veh.npayloads; j++)
 		if (strcmp(c->veh.payloads[j].name, r.pname) == 0) {

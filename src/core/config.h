@@ -67,6 +67,11 @@ zmp_config *config_load_string(const char *text, size_t len, const char *name,
                                const char *dir, zmp_err *err);
 zmp_config *config_dup(const zmp_config *c);
 void config_free(zmp_config *c);
+/* The bytes C holds: its own struct and everything it owns on the heap
+ * (the layers' payloads and lists, the file's lines, the names).  A copy
+ * (config_dup) takes this many: a config holding no payloads is small,
+ * and each payload adds its entries in the layers that hold it. */
+size_t config_bytes(const zmp_config *c);
 
 /* Effective (merged, validated) values. */
 const zmp_vehicle *config_vehicle(const zmp_config *c);
@@ -142,6 +147,13 @@ int config_payload_remove(zmp_config *c, const char *name, zmp_err *err);
 int config_rebase(zmp_config *c, const zmp_config *base, zmp_err *err);
 
 int config_dirty(const zmp_config *c);
+
+/* TEXT as a config file writes a text value (doc/config.md §1, quoting):
+ * bare when it reads back as itself, else in double quotes with '"' and
+ * '\\' escaped; ALWAYS: in quotes in any case.  The one rule of the writers
+ * (saving, variant files, an export's BASELINE.cfg) and the parser's
+ * reading of quotes.  0, or -1 when BUF (LEN bytes) is too short. */
+int config_quote_value(const char *text, int always, char *buf, size_t len);
 
 /* Write to PATH (NULL: the file it was loaded from) as doc/config.md §5 says:
  * layout and comments kept, edited values rewritten in place in their line's

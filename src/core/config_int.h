@@ -3,7 +3,11 @@
  *
  * The module, by seam:
  *   config.c        loading, copies, accessors, whole-set checks with origins
- *   config_parse.c  one file's text: lines, sections, quoting, numbers with units
+ *   config_layer.c  layers: copy, free, payloads, merge, compare (below the
+ *                   others: it calls none of them)
+ *   config_parse.c  one file's text: lines, sections, comments, reading quotes
+ *   config_value.c  one value as written: numbers with units, lists, words,
+ *                   the quoting rule of the writers
  *   config_disk.c   reading files, includes (resolution, depth, cycles), what
  *                   is on disk (changed-on-disk detection), atomic writes
  *   config_keys.c   the key tables, slots to parameters, validation
@@ -89,25 +93,29 @@ const char *cfg_choice_word(const keydef *k, int i);
 int cfg_choice_index(const keydef *k, const char *word);
 void cfg_choice_list(const keydef *k, char *buf, size_t len);
 
-extern const keydef cfg_vkeys[NVKEYS];
+/* The key tables, one per section.  Each is an array defined in
+ * config_keys.c; its N*KEYS above sizes the layers' slot arrays, and
+ * config_keys.c checks with _Static_assert that the two agree (add a key:
+ * one entry in its table, one more in its count). */
+extern const keydef cfg_vkeys[];
 /* cfg_vkeys' "name", the one text key: its slot says whether it is set, its
  * value is in valset.name. */
 #define CFG_VNAME 0
-extern const keydef cfg_pkeys[NPKEYS];
-extern const keydef cfg_tkeys[NTKEYS];
+extern const keydef cfg_pkeys[];
+extern const keydef cfg_tkeys[];
 /* [tyre]: fields of zmp_vehicle's tyre (doc/config.md) */
-extern const keydef cfg_ykeys[NYKEYS];
+extern const keydef cfg_ykeys[];
 /* cfg_ykeys' text keys, the tyre files (file, file_front, file_rear, in
  * this order from CFG_YTEXT0): their values are in valset.ytext. */
 #define CFG_YTEXT0 5
 #define CFG_NYTEXT 3
 #define CFG_IS_YTEXT(i) ((i) >= CFG_YTEXT0 && (i) < CFG_YTEXT0 + CFG_NYTEXT)
 /* [measured]: fields of zmp_test's measured (how logs are read) */
-extern const keydef cfg_lkeys[NLKEYS];
+extern const keydef cfg_lkeys[];
 /* The [manoeuvre NAME] sections, one table for all of them: each entry is
  * named "NAME.KEY" ("fishhook.rate"), its field in zmp_manoeuvres; the key
  * is written KEY in the section and "manoeuvre.NAME.KEY" elsewhere. */
-extern const keydef cfg_mkeys[NMKEYS];
+extern const keydef cfg_mkeys[];
 /* The section (ZMP_MAN_*) of cfg_mkeys[I], and KEY after "NAME.". */
 int cfg_mkey_section(int i);
 const char *cfg_mkey_short(int i);
@@ -116,6 +124,42 @@ int cfg_mkey_index(int kind, const char *key);
 /* cfg_mkeys' one text key, "profile.file": its value is in valset.mfile. */
 int cfg_mkey_file(void);
 
+/* The kinds of section a file has (doc/config.md §1). */
+typedef enum {
+	CFG_SEC_VEHICLE, CFG_SEC_TEST, CFG_SEC_TYRE, CFG_SEC_MEASURED,
+	CFG_SEC_MANOEUVRE, CFG_SEC_PAYLOAD, CFG_NSEC
+} cfg_seckind;
+
+/* A record a section's keys fill (keydef.off is into it). */
+typedef enum { CFG_REC_VEHICLE, CFG_REC_TEST, CFG_REC_MANOEUVRES, CFG_REC_PAYLOAD } cfg_reckind;
+
+/* One kind of section: what every loop over the sections needs, so no
+ * function writes a branch per section (cfg_sections[], config_keys.c, in
+ * cfg_seckind order, which is also the order bare keys are looked up in). */
+typedef struct cfg_sectiondef {
+	cfg_seckind kind;
+	const char *label;        /* "vehicle": the header's word, config_key_at's section */
+	const char *prefix;       /* a full key name's prefix: "vehicle.", "tyre.",
+	                           * "manoeuvre." (then NAME.KEY), "payload." (then NAME.KEY) */
+	int bare;                 /* a key of it may be written without the prefix */
+	const keydef *keys;
+	int nkeys;
+	cfg_reckind rec;
+	/* Where its slots and its headers live: offsetof into valset, except
+	 * for payloads, whose are offsetof into payload_l (one per payload).
+	 * NSEC headers at SEC: 1, or ZMP_MAN_N for the manoeuvres (msec[], by
+	 * ZMP_MAN_*). */
+	size_t slots, sec;
+	int nsec;
+	/* HAS_TEXT: it has KT_TEXT keys (vehicle name, profile file, the tyre
+	 * files), whose values are char[ZMP_NAME_MAX] one after another from
+	 * offsetof TEXT in valset (cfg_key_text). */
+	int has_text;
+	size_t text;
+} cfg_sectiondef;
+
+extern const cfg_sectiondef cfg_sections[CFG_NSEC];
+
 typedef struct slot {
 	int set;
 	double val;               /* the number as written, in UNIT (a choice: its
@@ -123,11 +167,11 @@ typedef struct slot {
 	char unit[ZMP_UNIT_MAX];  /* as written; "" = none (SI, or deg for angles) */
 	int file, line;           /* origin: index into files[] and 1-based line; -1/0 none */
 	int vstart, vend, cstart; /* own layer: value bytes [vstart, vend), comment at cstart or -1 */
-	/* KT_LIST: the numbers as written, in UNIT; val of them.  Kept in the
-	 * slot so that every path that copies, overlays or compares slots
-	 * carries lists unchanged (a slot grows by 128 bytes; the copies stop
-	 * at the last payload in use, so a load touches a few pages more). */
-	double list[ZMP_LIST_MAX];
+	/* KT_LIST: the numbers as written, in UNIT, val of them; NULL for no
+	 * numbers and for every other key.  Heap, owned by the layer the slot
+	 * is in: a slot is copied by the layer functions below (config.c),
+	 * never by assignment. */
+	double *list;
 } slot;
 
 typedef struct section {
@@ -143,6 +187,10 @@ typedef struct payload_l {
 	slot k[NPKEYS];
 } payload_l;
 
+/* One layer.  It owns its payload array (NPAY entries in use of PAYCAP) and
+ * its slots' lists: a layer starts zeroed (an empty layer), is copied with
+ * cfg_valset_copy and freed with cfg_valset_free, so a copy costs what the
+ * layer holds. */
 typedef struct valset {
 	char name[ZMP_NAME_MAX];  /* vehicle name when v[CFG_VNAME].set */
 	section vsec, tsec, ysec, lsec;
@@ -154,34 +202,65 @@ typedef struct valset {
 	slot m[NMKEYS];
 	char mfile[ZMP_NAME_MAX]; /* [manoeuvre profile] file, when its slot is set */
 	char ytext[CFG_NYTEXT][ZMP_NAME_MAX]; /* [tyre] files, when their slots are set */
-	int npay;
-	payload_l pay[ZMP_MAX_PAYLOADS];
+	int npay, paycap;
+	payload_l *pay;           /* heap, NULL while paycap is 0 */
 } valset;
 
-/* Copies of a layer and of a vehicle that stop at their last payload in
- * use.  A layer or vehicle is sized for ZMP_MAX_PAYLOADS (about 45 KB and
- * 20 KB); copying it whole touched every page of a config on each edit and
- * load: a third of a batch run's page faults.  A layer's entries past npay
- * are never read (every new one is cleared where it is added).  The
- * vehicle a config hands out (config_vehicle) keeps its unused entries
- * zero, as callers may compare it whole: D must be initialised (it is the
- * config's own, calloc'ed), and entries a shorter S leaves are cleared. */
-static inline void
-cfg_valset_copy(valset *d, const valset *s)
+/* S into D (an initialised layer: zeroed or a layer), deep: 0, or -1 out of
+ * memory (D unchanged). */
+int cfg_valset_copy(valset *d, const valset *s);
+/* Free what VS owns; VS is left an empty layer. */
+void cfg_valset_free(valset *vs);
+/* A new, cleared payload entry named NAME at the end of VS: its index, or
+ * -1 (out of memory, or ZMP_MAX_PAYLOADS in use). */
+int cfg_valset_add_payload(valset *vs, const char *name);
+/* Remove payload J of VS, keeping the others' order. */
+void cfg_valset_remove_payload(valset *vs, int j);
+/* The heap bytes VS holds beyond its own struct. */
+size_t cfg_valset_bytes(const valset *vs);
+
+/* Section D's slots in VS (not for payloads: see cfg_ref_slot). */
+static inline slot *
+cfg_sec_slots(valset *vs, const cfg_sectiondef *d)
 {
-	memmove(d, s, offsetof(valset, pay) + (size_t)s->npay * sizeof s->pay[0]);
+	return (slot *)(void *)((char *)vs + d->slots);
 }
 
-static inline void
-cfg_vehicle_copy(zmp_vehicle *d, const zmp_vehicle *s)
+static inline const slot *
+cfg_sec_cslots(const valset *vs, const cfg_sectiondef *d)
 {
-	int old = d->npayloads;
+	return (const slot *)(const void *)((const char *)vs + d->slots);
+}
 
-	memmove(d, s, offsetof(zmp_vehicle, payloads)
-	              + (size_t)s->npayloads * sizeof s->payloads[0]);
-	if (old > s->npayloads && old <= ZMP_MAX_PAYLOADS)
-		memset(&d->payloads[s->npayloads], 0,
-		       (size_t)(old - s->npayloads) * sizeof d->payloads[0]);
+/* Section D's headers in VS (D->nsec of them; not for payloads). */
+static inline section *
+cfg_sec_headers(valset *vs, const cfg_sectiondef *d)
+{
+	return (section *)(void *)((char *)vs + d->sec);
+}
+
+/* Whether section D's keys are named without their prefix in messages and
+ * key lists ([vehicle] and [test]: "mass", "speed"; "tyre.friction"). */
+static inline int
+cfg_sec_named_bare(const cfg_sectiondef *d)
+{
+	return d->kind == CFG_SEC_VEHICLE || d->kind == CFG_SEC_TEST;
+}
+
+/* The text value of key IDX (a KT_TEXT key) of section D in VS: the
+ * section's text keys' values lie one after another from D->text
+ * (char[ZMP_NAME_MAX] each: the vehicle's name, the profile's file, the
+ * three [tyre] files); NULL for a key that is not text. */
+static inline char *
+cfg_key_text(valset *vs, const cfg_sectiondef *d, int idx)
+{
+	int i, k = 0;
+
+	if (!d->has_text || idx < 0 || idx >= d->nkeys || d->keys[idx].type != KT_TEXT)
+		return NULL;
+	for (i = 0; i < idx; i++)
+		k += d->keys[i].type == KT_TEXT;
+	return (char *)vs + d->text + (size_t)k * ZMP_NAME_MAX;
 }
 
 /* The include line of a file. */
@@ -235,8 +314,12 @@ int cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
                    int *final_nl, int *crlf, zmp_err *err);
 void cfg_free_lines(char **lines, int n);
 
+/* ---- config_value.c: one value as written ------------------------------------ */
+
 /* One value as written, quotes removed, into slot S of key K (TEXTVAL, of
- * ZMP_NAME_MAX bytes, receives a text key's value); -1 with MSG filled. */
+ * ZMP_NAME_MAX bytes, receives a text key's value); -1 with MSG filled.  A
+ * list's numbers go into a new S->list (whatever S->list held is not freed:
+ * the caller's slot is a copy). */
 int cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
                     char *msg, size_t msglen);
 /* White space within a line (' ', '\t', '\r'). */
@@ -267,8 +350,6 @@ int cfg_load_include(zmp_config *c, const char *stack0, const incinfo *inc,
 /* The folder part of PATH ("." when none), malloc'ed (NULL: no memory). */
 char *cfg_dir_of(const char *path);
 
-/* 64-bit FNV-1a of LEN bytes: change detection, not security. */
-uint64_t cfg_hash(const char *p, size_t len);
 /* Record in DS the file ST describes, whose bytes TEXT (LEN) were read. */
 void cfg_disk_record(cfg_diskstate *ds, const struct stat *st, const char *text, size_t len);
 /* Record in DS that PATH (just written with TEXT, LEN bytes) is what is on
@@ -292,8 +373,7 @@ int cfg_keyindex(const keydef *tab, int n, const char *name);
  * double; 0 for the text key. */
 double cfg_field_get(const keydef *k, const void *rec);
 
-/* The SI value of slot S of key K; a slot's number clamped to int. */
-double cfg_slot_si(const keydef *k, const slot *s);
+/* A slot's number clamped to int. */
 int cfg_slot_int(const slot *s);
 
 /* The unit a key shows: S's own, else "deg" for angles, the SI unit, or ""
@@ -308,7 +388,7 @@ void cfg_build_manoeuvres(const valset *vs, zmp_manoeuvres *m);
 
 /* A key name resolved: "mass", "vehicle.mass", "payload.rack.x". */
 typedef struct keyref {
-	int kind;          /* 'v', 't', 'y' (tyre), 'l' (measured logs), 'm' (manoeuvre), 'p' */
+	cfg_seckind kind;
 	int idx;           /* in the key table */
 	char pname[ZMP_NAME_MAX];
 } keyref;
@@ -332,10 +412,7 @@ int cfg_tyre_files(const zmp_config *c, const valset *eff, int with_origin, zmp_
 int cfg_tyre_stiffness(const zmp_config *c, const valset *eff, int with_origin,
                        zmp_vehicle *v, zmp_err *err);
 
-/* ---- config.c: layers and whole-set checks -------------------------------------- */
-
-/* strdup that may fail (NULL). */
-char *cfg_strdup(const char *s);
+/* ---- config_layer.c and config.c: layers and whole-set checks ------------------- */
 
 int cfg_find_payload(const valset *vs, const char *name);
 
@@ -349,8 +426,13 @@ int cfg_layer_equal(const valset *a, const valset *b);
  * *BAD set to TOP's payload index when the payload limit would be passed. */
 int cfg_overlay(valset *out, const valset *base, const valset *top, int *bad);
 
-/* The name of origin file IDX (files[0] when out of range). */
+/* Locate ERR, whose key field names the key at fault, in C: the FILE:LINE
+ * that set the key in EFF (or its section's header, or the file's first
+ * line) put into ERR's fields and message.  Returns -1. */
+int cfg_locate(const zmp_config *c, valset *eff, zmp_err *err);
+/* The name of origin file IDX of C (files[0] when out of range). */
 const char *cfg_file_name(const zmp_config *c, int idx);
+
 /* Check EFF fully (required keys, config_validate) and build its parameters
  * into V and T; messages with FILE:LINE when WITH_ORIGIN (loading), bare
  * "KEY: message" otherwise (edits). */

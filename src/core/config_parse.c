@@ -4,6 +4,8 @@
  * no include is followed here (config_disk.c does that).  Every value keeps
  * its line and byte span so that a save can rewrite it in place.
  */
+#define _XOPEN_SOURCE 700
+
 #include "core/config_int.h"
 #include "core/suggest.h"
 
@@ -15,62 +17,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ---- small helpers ------------------------------------------------------ */
-
-int
-cfg_is_ws(char c)
-{
-	return c == ' ' || c == '\t' || c == '\r';
-}
-
-int
-cfg_valid_payload_name(const char *s)
-{
-	if (*s == '\0')
-		return 0;
-	for (; *s; s++)
-		if (!((*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z')
-		      || (*s >= '0' && *s <= '9') || *s == '_' || *s == '-'))
-			return 0;
-	return 1;
-}
-
-/* Length of a valid UTF-8 sequence at S (N bytes left), 0 if invalid:
- * overlongs, surrogates and code points past U+10FFFF are refused too. */
-int
-cfg_utf8_len(const unsigned char *s, size_t n)
-{
-	unsigned c = s[0];
-	int len, i;
-	unsigned cp;
-
-	if (c < 0x80)
-		return 1;
-	if (c >= 0xC2 && c <= 0xDF)
-		len = 2, cp = c & 0x1F;
-	else if (c >= 0xE0 && c <= 0xEF)
-		len = 3, cp = c & 0x0F;
-	else if (c >= 0xF0 && c <= 0xF4)
-		len = 4, cp = c & 0x07;
-	else
-		return 0;
-	if ((size_t)len > n)
-		return 0;
-	for (i = 1; i < len; i++) {
-		if ((s[i] & 0xC0) != 0x80)
-			return 0;
-		cp = (cp << 6) | (s[i] & 0x3F);
-	}
-	if ((len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF
-	    || (cp >= 0xD800 && cp <= 0xDFFF))
-		return 0;
-	return len;
-}
-
 /* ---- parsing one file --------------------------------------------------- */
 
-typedef enum { SEC_NONE, SEC_VEHICLE, SEC_TEST, SEC_PAYLOAD, SEC_TYRE, SEC_MEASURED,
-               SEC_MANOEUVRE } seckind;
 
 typedef struct parser {
 	const char *fname;
@@ -78,7 +26,7 @@ typedef struct parser {
 	int lineno;
 	valset *vs;
 	incinfo *inc;
-	seckind sec;
+	const cfg_sectiondef *sec;   /* the current section's kind; NULL: none yet */
 	int pay;          /* current payload index in vs */
 	int man;          /* current manoeuvre (ZMP_MAN_*) */
 	section *cursec;
@@ -87,24 +35,47 @@ typedef struct parser {
 } parser;
 
 static int perr(parser *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static int perr_key(parser *p, const char *key, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+/* P's error at its file and line: the fields set and the message prefixed
+ * "FILE:LINE: " from them (err.h). */
+static int
+perr_at(parser *p)
+{
+	return zmp_err_at(p->err, p->fname, p->lineno);
+}
 
 /* "FILE:LINE: " + the message: every parse error names where it is. */
 static int
 perr(parser *p, const char *fmt, ...)
 {
+	char what[ZMP_ERR_MAX];
 	va_list ap;
-	int n;
 
 	if (p->err == NULL)
 		return -1;
-	p->err->cls = ZMP_EINPUT;
-	n = snprintf(p->err->msg, sizeof p->err->msg, "%s:%d: ", p->fname, p->lineno);
-	if (n > 0 && (size_t)n < sizeof p->err->msg) {
-		va_start(ap, fmt);
-		vsnprintf(p->err->msg + n, sizeof p->err->msg - (size_t)n, fmt, ap);
-		va_end(ap);
-	}
-	return -1;
+	va_start(ap, fmt);
+	vsnprintf(what, sizeof what, fmt, ap);
+	va_end(ap);
+	zmp_err_set(p->err, ZMP_EINPUT, "%s", what);
+	return perr_at(p);
+}
+
+/* The same about KEY: "FILE:LINE: KEY: " + the message. */
+static int
+perr_key(parser *p, const char *key, const char *fmt, ...)
+{
+	char what[ZMP_ERR_MAX];
+	va_list ap;
+
+	if (p->err == NULL)
+		return -1;
+	va_start(ap, fmt);
+	vsnprintf(what, sizeof what, fmt, ap);
+	va_end(ap);
+	zmp_err_key(p->err, ZMP_EINPUT, key, "%s", what);
+	return perr_at(p);
 }
 
 static void
@@ -122,7 +93,7 @@ open_section(parser *p, char *s)
 	char *name;
 	size_t n = strlen(s);
 	section *sec;
-	int i;
+	int i, k;
 
 	while (n > 0 && cfg_is_ws(s[n - 1]))
 		s[--n] = '\0';
@@ -140,28 +111,22 @@ open_section(parser *p, char *s)
 		name++;
 	close_section(p, p->lineno - 1);
 
-	if (strcmp(s, "vehicle") == 0) {
-		p->sec = SEC_VEHICLE;
-		sec = &p->vs->vsec;
-	} else if (strcmp(s, "test") == 0) {
-		p->sec = SEC_TEST;
-		sec = &p->vs->tsec;
-	} else if (strcmp(s, "tyre") == 0) {
-		p->sec = SEC_TYRE;
-		sec = &p->vs->ysec;
-	} else if (strcmp(s, "measured") == 0) {
-		p->sec = SEC_MEASURED;
-		sec = &p->vs->lsec;
+	for (k = 0; k < CFG_NSEC; k++)   /* "[vehicle]", "[test]", "[tyre]", "[measured]" */
+		if (cfg_sections[k].kind != CFG_SEC_MANOEUVRE && cfg_sections[k].kind != CFG_SEC_PAYLOAD
+		    && strcmp(s, cfg_sections[k].label) == 0)
+			break;
+	if (k < CFG_NSEC) {
+		p->sec = &cfg_sections[k];
+		sec = cfg_sec_headers(p->vs, p->sec);
 	} else if (strcmp(first, "manoeuvre") == 0) {
-		int k;
 		for (k = 0; k < ZMP_MAN_N && strcmp(zmp_manoeuvre_words[k], name) != 0; k++)
 			;
 		if (k == ZMP_MAN_N || !cfg_is_ws(s[i]))
 			return perr(p, "%s: expected [manoeuvre NAME], NAME one of sis, j-turn, "
 			            "fishhook, sine-dwell, step, profile", label);
-		p->sec = SEC_MANOEUVRE;
+		p->sec = &cfg_sections[CFG_SEC_MANOEUVRE];
 		p->man = k;
-		sec = &p->vs->msec[k];
+		sec = &cfg_sec_headers(p->vs, p->sec)[k];
 	} else if (strcmp(first, "payload") == 0 && s[i] == '\0') {
 		return perr(p, "%s: a payload section needs a name: [payload NAME]", label);
 	} else if (strcmp(first, "payload") == 0 && cfg_is_ws(s[i])) {
@@ -178,10 +143,9 @@ open_section(parser *p, char *s)
 		}
 		if (p->vs->npay >= ZMP_MAX_PAYLOADS)
 			return perr(p, "%s: more than 64 payloads", label);
-		i = p->vs->npay++;
-		memset(&p->vs->pay[i], 0, sizeof p->vs->pay[i]);
-		strcpy(p->vs->pay[i].name, name);
-		p->sec = SEC_PAYLOAD;
+		if ((i = cfg_valset_add_payload(p->vs, name)) < 0)
+			return zmp_err_set(p->err, ZMP_ESYSTEM, "%s: out of memory", p->fname);
+		p->sec = &cfg_sections[CFG_SEC_PAYLOAD];
 		p->pay = i;
 		sec = &p->vs->pay[i].sec;
 	} else {
@@ -204,172 +168,18 @@ open_section(parser *p, char *s)
 	return 0;
 }
 
-/* Full key name for messages: payload keys as payload.NAME.KEY. */
+/* Full key name for messages: payload keys as payload.NAME.KEY, manoeuvre
+ * keys as manoeuvre.NAME.KEY, [tyre] and [measured] keys with their prefix,
+ * [vehicle] and [test] keys bare. */
 static void
 full_key(parser *p, const char *key, char *buf, size_t len)
 {
-	if (p->sec == SEC_PAYLOAD)
+	if (p->sec->kind == CFG_SEC_PAYLOAD)
 		snprintf(buf, len, "payload.%s.%s", p->vs->pay[p->pay].name, key);
-	else if (p->sec == SEC_TYRE)
-		snprintf(buf, len, "tyre.%s", key);
-	else if (p->sec == SEC_MEASURED)
-		snprintf(buf, len, "measured.%s", key);
-	else if (p->sec == SEC_MANOEUVRE)
+	else if (p->sec->kind == CFG_SEC_MANOEUVRE)
 		snprintf(buf, len, "manoeuvre.%s.%s", zmp_manoeuvre_words[p->man], key);
 	else
-		snprintf(buf, len, "%s", key);
-}
-
-/* Nothing but separators from P on. */
-static int
-last_token(const char *p)
-{
-	while (*p == ',' || cfg_is_ws(*p))
-		p++;
-	return *p == '\0';
-}
-
-/* A KT_LIST value: numbers separated by white space or commas, one unit
- * after the last that applies to all ("1 2 4 8 deg", "0.02, 0.04 rad"),
- * or "none".  Into S->list, as written; S->val is the count. */
-static int
-parse_list(const keydef *k, const char *text, slot *s, char *msg, size_t msglen)
-{
-	const char *p = text;
-	double f = k->default_factor;
-	int n = 0, j;
-
-	s->val = 0;
-	s->unit[0] = '\0';
-	if (strcmp(text, "none") == 0)
-		return 0;
-	while (*p) {
-		const char *tok;
-		char *end;
-		size_t len;
-		double x;
-		while (*p == ',' || cfg_is_ws(*p))
-			p++;
-		if (*p == '\0')
-			break;
-		tok = p;
-		while (*p && *p != ',' && !cfg_is_ws(*p))
-			p++;
-		len = (size_t)(p - tok);
-		errno = 0;
-		x = strtod(tok, &end);
-		if (end == tok && n > 0 && last_token(p)) {   /* the unit of them all */
-			char tmp[ZMP_UNIT_MAX + 8];
-			double one;
-			if (len >= ZMP_UNIT_MAX) {
-				snprintf(msg, msglen, "unknown unit '%.*s'", (int)len, tok);
-				return -1;
-			}
-			snprintf(tmp, sizeof tmp, "1 %.*s", (int)len, tok);
-			if (units_parse_number(tmp, k->q, &one, s->unit, sizeof s->unit, msg, msglen) != 0)
-				return -1;
-			continue;
-		}
-		if (errno == ERANGE && end == p) {
-			snprintf(msg, msglen, "number %d: out of range '%.*s'", n + 1, (int)len, tok);
-			return -1;
-		}
-		if (end != p || end == tok) {
-			snprintf(msg, msglen, "number %d: '%.*s' is not a number (write \"1 2 4 8 "
-			         "deg\": one unit after the last)", n + 1, (int)len, tok);
-			return -1;
-		}
-		if (n == ZMP_LIST_MAX) {
-			snprintf(msg, msglen, "at most %d numbers", ZMP_LIST_MAX);
-			return -1;
-		}
-		s->list[n++] = x;
-	}
-	if (n == 0) {
-		snprintf(msg, msglen, "no numbers (write \"none\" for none)");
-		return -1;
-	}
-	if (s->unit[0] != '\0')
-		units_factor(k->q, s->unit, &f, NULL);
-	for (j = 0; j < n; j++)
-		if (!isfinite(s->list[j]) || !isfinite(s->list[j] * f)) {
-			snprintf(msg, msglen, "number %d: out of range", j + 1);
-			return -1;
-		}
-	s->val = n;
-	return 0;
-}
-
-/* Parse TEXT (a value as written, quotes removed) for key K into slot S. */
-int
-cfg_parse_value(const keydef *k, const char *text, slot *s, char *textval,
-                char *msg, size_t msglen)
-{
-	const char *t;
-
-	switch (k->type) {
-	case KT_TEXT:
-		if (text[0] == '\0') {
-			snprintf(msg, msglen, "empty value");
-			return -1;
-		}
-		if (strlen(text) >= ZMP_NAME_MAX) {
-			snprintf(msg, msglen, "longer than %d bytes", ZMP_NAME_MAX - 1);
-			return -1;
-		}
-		strcpy(textval, text);
-		s->val = 0;
-		s->unit[0] = '\0';
-		return 0;
-	case KT_CHOICE:
-		if (cfg_choice_index(k, text) < 0) {
-			char words[256];
-			cfg_choice_list(k, words, sizeof words);
-			snprintf(msg, msglen, "must be %s, not '%s'", words, text);
-			return -1;
-		}
-		s->val = cfg_choice_index(k, text);
-		s->unit[0] = '\0';
-		return 0;
-	case KT_LIST:
-		return parse_list(k, text, s, msg, msglen);
-	case KT_INT:
-		t = text;
-		if (*t == '+' || *t == '-')
-			t++;
-		if (*t == '\0')
-			goto notint;
-		for (; *t; t++)
-			if (*t < '0' || *t > '9')
-				goto notint;
-		errno = 0;
-		{
-			long v = strtol(text, NULL, 10);
-			if (errno == ERANGE || v > INT_MAX || v < INT_MIN)
-				v = v < 0 ? INT_MIN : INT_MAX;
-			s->val = (double)v;
-		}
-		s->unit[0] = '\0';
-		return 0;
-	notint:
-		snprintf(msg, msglen, "must be a whole number without a unit, not '%s'", text);
-		return -1;
-	case KT_NUM: {
-		double f = k->default_factor;
-		if (units_parse_number(text, k->q, &s->val, s->unit, sizeof s->unit,
-		                       msg, msglen) != 0)
-			return -1;
-		/* "1e308 t" is a finite number in a unit whose SI value is not. */
-		if (s->unit[0] != '\0')
-			units_factor(k->q, s->unit, &f, NULL);
-		if (!isfinite(s->val * f)) {
-			snprintf(msg, msglen, "number out of range '%s'", text);
-			return -1;
-		}
-		return 0;
-	}
-	}
-	return -1;
+		snprintf(buf, len, "%s%s", cfg_sec_named_bare(p->sec) ? "" : p->sec->prefix, key);
 }
 
 /* The value of a key line, starting at byte VSTART of LINE: unquoted in place
@@ -395,13 +205,13 @@ read_value(parser *p, char *line, const char *key, int vstart, int *vend, int *c
 		*vend = (int)(r - line);
 		*r = '\0';
 		if (*v == '\0')
-			return perr(p, "%s: missing value", key);
+			return perr_key(p, key, "missing value");
 		return 0;
 	}
 	r = v + 1;
 	for (;;) {
 		if (*r == '\0' || *r == '\r')
-			return perr(p, "%s: missing closing '\"'", key);
+			return perr_key(p, key, "missing closing '\"'");
 		if (*r == '"')
 			break;
 		if (*r == '\\') {
@@ -410,7 +220,7 @@ read_value(parser *p, char *line, const char *key, int vstart, int *vend, int *c
 				r += 2;
 				continue;
 			}
-			return perr(p, "%s: unknown escape in quotes (only \\\" and \\\\)", key);
+			return perr_key(p, key, "unknown escape in quotes (only \\\" and \\\\)");
 		}
 		*out++ = *r++;
 	}
@@ -419,7 +229,7 @@ read_value(parser *p, char *line, const char *key, int vstart, int *vend, int *c
 	while (cfg_is_ws(*r))
 		r++;
 	if (*r != '\0' && *r != '#' && *r != ';')
-		return perr(p, "%s: text after the closing '\"'", key);
+		return perr_key(p, key, "text after the closing '\"'");
 	if (*r != '\0')
 		*cstart = (int)(r - line);
 	*out = '\0';
@@ -431,16 +241,16 @@ static int
 include_line(parser *p, const char *v, int vstart, int vend)
 {
 	if (p->seen_section)
-		return perr(p, "include: must come before any section");
+		return perr_key(p, "include", "must come before any section");
 	if (p->inc->present) {
 		char first_at[32];
 		snprintf(first_at, sizeof first_at, "%d", p->inc->line);
-		return perr(p, "include: only one include per file (first at line %s)",
-		            first_at);
+		return perr_key(p, "include", "only one include per file (first at line %s)",
+		                first_at);
 	}
 	if (*v == '\0')
-		return perr(p, "include: empty file name");
-	p->inc->value = cfg_strdup(v);
+		return perr_key(p, "include", "empty file name");
+	p->inc->value = strdup(v);
 	if (p->inc->value == NULL)
 		return zmp_err_set(p->err, ZMP_ESYSTEM, "%s:%d: out of memory",
 		                   p->fname, p->lineno);
@@ -459,34 +269,25 @@ static void
 unknown_hint(const parser *p, const keydef *tab, int n, const char *key, char *out,
              size_t len)
 {
-	static const struct { seckind sec; const char *name; } others[] = {
-		{ SEC_VEHICLE, "[vehicle]" }, { SEC_TEST, "[test]" }, { SEC_TYRE, "[tyre]" },
-		{ SEC_MEASURED, "[measured]" }, { SEC_PAYLOAD, "[payload NAME]" },
-	};
 	const char *cands[128], *near;
 	int i, m = 0;
 
 	out[0] = '\0';
-	for (i = 0; i < (int)(sizeof others / sizeof others[0]); i++) {
-		const keydef *t = others[i].sec == SEC_VEHICLE ? cfg_vkeys
-		                : others[i].sec == SEC_TEST ? cfg_tkeys
-		                : others[i].sec == SEC_TYRE ? cfg_ykeys
-		                : others[i].sec == SEC_MEASURED ? cfg_lkeys : cfg_pkeys;
-		int tn = others[i].sec == SEC_VEHICLE ? NVKEYS
-		       : others[i].sec == SEC_TEST ? NTKEYS
-		       : others[i].sec == SEC_TYRE ? NYKEYS
-		       : others[i].sec == SEC_MEASURED ? NLKEYS : NPKEYS;
-		if (others[i].sec != p->sec && cfg_keyindex(t, tn, key) >= 0) {
-			snprintf(out, len, " (it is a %s key)", others[i].name);
-			return;
-		}
+	for (i = 0; i < CFG_NSEC; i++) {
+		const cfg_sectiondef *d = &cfg_sections[i];
+		if (d->kind == CFG_SEC_MANOEUVRE || d == p->sec
+		    || cfg_keyindex(d->keys, d->nkeys, key) < 0)
+			continue;
+		snprintf(out, len, " (it is a [%s%s] key)", d->label,
+		         d->kind == CFG_SEC_PAYLOAD ? " NAME" : "");
+		return;
 	}
-	for (i = 0; p->sec != SEC_MANOEUVRE && i < NMKEYS; i++)
+	for (i = 0; p->sec->kind != CFG_SEC_MANOEUVRE && i < NMKEYS; i++)
 		if (strcmp(cfg_mkey_short(i), key) == 0) {
 			snprintf(out, len, " (it is a [manoeuvre NAME] key)");
 			return;
 		}
-	if (p->sec == SEC_MANOEUVRE) {
+	if (p->sec->kind == CFG_SEC_MANOEUVRE) {
 		for (i = 0; i < NMKEYS && m < (int)(sizeof cands / sizeof cands[0]); i++)
 			if (cfg_mkey_section(i) == p->man)
 				cands[m++] = cfg_mkey_short(i);
@@ -508,68 +309,37 @@ assign_key(parser *p, const char *key, const char *v, int vstart, int vend, int 
 	slot *sl, tmp;
 	int idx, n;
 
-	switch (p->sec) {
-	case SEC_NONE:
-		return perr(p, "%s: outside any section (put it under [vehicle], [test] "
-		            "or [payload NAME])", key);
-	case SEC_VEHICLE:
-		tab = cfg_vkeys, n = NVKEYS;
-		break;
-	case SEC_TEST:
-		tab = cfg_tkeys, n = NTKEYS;
-		break;
-	case SEC_TYRE:
-		tab = cfg_ykeys, n = NYKEYS;
-		break;
-	case SEC_MEASURED:
-		tab = cfg_lkeys, n = NLKEYS;
-		break;
-	case SEC_MANOEUVRE:
-		tab = cfg_mkeys, n = NMKEYS;
-		break;
-	default:
-		tab = cfg_pkeys, n = NPKEYS;
-		break;
-	}
+	if (p->sec == NULL)
+		return perr_key(p, key, "outside any section (put it under [vehicle], [test] "
+		                "or [payload NAME])");
+	tab = p->sec->keys;
+	n = p->sec->nkeys;
 	full_key(p, key, fk, sizeof fk);
-	idx = p->sec == SEC_MANOEUVRE ? cfg_mkey_index(p->man, key) : cfg_keyindex(tab, n, key);
+	idx = p->sec->kind == CFG_SEC_MANOEUVRE ? cfg_mkey_index(p->man, key)
+	                                        : cfg_keyindex(tab, n, key);
 	if (idx < 0) {
-		const char *secname = p->sec == SEC_VEHICLE ? "[vehicle]"
-		                     : p->sec == SEC_TEST ? "[test]"
-		                     : p->sec == SEC_TYRE ? "[tyre]"
-		                     : p->sec == SEC_MEASURED ? "[measured]"
-		                     : p->sec == SEC_MANOEUVRE ? "this [manoeuvre] section" : "[payload]";
-		char hint[ZMP_NAME_MAX + 64];
+		char secname[64], hint[ZMP_NAME_MAX + 64];
+		if (p->sec->kind == CFG_SEC_MANOEUVRE)
+			snprintf(secname, sizeof secname, "this [manoeuvre] section");
+		else
+			snprintf(secname, sizeof secname, "[%s]", p->sec->label);
 		unknown_hint(p, tab, n, key, hint, sizeof hint);
-		return perr(p, "%s: unknown key in %s%s", fk, secname, hint);
+		return perr_key(p, fk, "unknown key in %s%s", secname, hint);
 	}
-	if (p->sec == SEC_VEHICLE) {
-		sl = &p->vs->v[idx];
-		if (tab[idx].type == KT_TEXT)
-			textval = p->vs->name;
-	} else if (p->sec == SEC_TEST) {
-		sl = &p->vs->t[idx];
-	} else if (p->sec == SEC_TYRE) {
-		sl = &p->vs->y[idx];
-		if (CFG_IS_YTEXT(idx))
-			textval = p->vs->ytext[idx - CFG_YTEXT0];
-	} else if (p->sec == SEC_MEASURED) {
-		sl = &p->vs->l[idx];
-	} else if (p->sec == SEC_MANOEUVRE) {
-		sl = &p->vs->m[idx];
-		if (tab[idx].type == KT_TEXT)
-			textval = p->vs->mfile;
-	} else {
+	if (p->sec->kind == CFG_SEC_PAYLOAD)
 		sl = &p->vs->pay[p->pay].k[idx];
-	}
+	else
+		sl = &cfg_sec_slots(p->vs, p->sec)[idx];
+	if (tab[idx].type == KT_TEXT)   /* the name, the profile's file, a tyre file */
+		textval = cfg_key_text(p->vs, p->sec, idx);
 	if (sl->set) {
 		char first_at[32];
 		snprintf(first_at, sizeof first_at, "%d", sl->line);
-		return perr(p, "%s: duplicate key (first set at line %s)", fk, first_at);
+		return perr_key(p, fk, "duplicate key (first set at line %s)", first_at);
 	}
 	memset(&tmp, 0, sizeof tmp);
 	if (cfg_parse_value(&tab[idx], v, &tmp, namebuf, msg, sizeof msg) != 0)
-		return perr(p, "%s: %s", fk, msg);
+		return perr_key(p, fk, "%s", msg);
 	if (textval != NULL)
 		strcpy(textval, namebuf);
 	*sl = tmp;
@@ -598,9 +368,7 @@ key_line(parser *p, char *line, int off)
 	while (cfg_is_ws(s[i]))
 		i++;
 	if (klen == 0 || s[i] != '=' || klen >= (int)sizeof key)
-		return zmp_err_set(p->err, ZMP_EINPUT,
-		    "%s:%d: expected 'key = value', '[section]' or a comment",
-		    p->fname, p->lineno);
+		return perr(p, "expected 'key = value', '[section]' or a comment");
 	memcpy(key, s, (size_t)klen);
 	key[klen] = '\0';
 	i++;
@@ -626,25 +394,34 @@ cfg_free_lines(char **lines, int n)
 	free(lines);
 }
 
-/* The text of line P->lineno (N bytes at U) may be stored: not too long, no
- * NUL byte, valid UTF-8. */
+/* The text of line P->lineno (N bytes at U; WHOLE_FILE: the text has no
+ * line feed) may be stored: no carriage return but one ending it (CRLF),
+ * not too long, no NUL byte, valid UTF-8.  A CR inside the only line is a
+ * file with CR-only line endings (classic Mac OS, some exports): said as
+ * such, not left to read as one long line whose keys then seem missing
+ * (doc/config.md §1). */
 static int
-check_line_text(parser *p, const unsigned char *u, size_t n)
+check_line_text(parser *p, const unsigned char *u, size_t n, int whole_file)
 {
+	const unsigned char *cr = n > 1 ? memchr(u, '\r', n - 1) : NULL;
 	size_t j;
 	int l;
 
+	if (cr != NULL && whole_file)   /* not one line feed in the file */
+		return perr(p, "the file has CR-only line endings (a carriage return at byte "
+		            "%zu, no line feed): save it with LF or CRLF line endings",
+		            (size_t)(cr - u) + 1);
+	if (cr != NULL)
+		return perr(p, "a carriage return inside the line (byte %zu): lines end in LF "
+		            "or CRLF, not in CR alone", (size_t)(cr - u) + 1);
 	if (n > ZMP_CFG_LINE_MAX)
-		return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: line longer than 64 KiB",
-		                   p->fname, p->lineno);
+		return perr(p, "line longer than 64 KiB");
 	for (j = 0; j < n; j += (size_t)l) {
 		if (u[j] == 0)
-			return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: NUL byte in the file "
-			                   "(not a text file?)", p->fname, p->lineno);
+			return perr(p, "NUL byte in the file (not a text file?)");
 		l = cfg_utf8_len(u + j, n - j);
 		if (l == 0)
-			return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: invalid UTF-8 (byte %zu "
-			                   "of the line)", p->fname, p->lineno, j + 1);
+			return perr(p, "invalid UTF-8 (byte %zu of the line)", j + 1);
 	}
 	return 0;
 }
@@ -666,7 +443,7 @@ keep_line(parser *p, linevec *lv, const char *text)
 		lv->v = nv;
 		lv->cap = ncap;
 	}
-	lv->v[lv->n] = cfg_strdup(text);
+	lv->v[lv->n] = strdup(text);
 	if (lv->v[lv->n] == NULL)
 		return zmp_err_set(p->err, ZMP_ESYSTEM, "%s: out of memory", p->fname);
 	lv->n++;
@@ -680,14 +457,12 @@ header_line(parser *p, char *s)
 	char *close = strchr(s, ']'), *r;
 
 	if (close == NULL)
-		return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: section header without ']'",
-		                   p->fname, p->lineno);
+		return perr(p, "section header without ']'");
 	r = close + 1;
 	while (cfg_is_ws(*r))
 		r++;
 	if (*r != '\0' && *r != '#' && *r != ';')
-		return zmp_err_set(p->err, ZMP_EINPUT, "%s:%d: text after the section header",
-		                   p->fname, p->lineno);
+		return perr(p, "text after the section header");
 	*close = '\0';
 	return open_section(p, s + 1);
 }
@@ -721,7 +496,7 @@ cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
 	size_t pos = 0;
 	int rc = 0;
 
-	memset(layer, 0, offsetof(valset, pay));   /* npay = 0: the rest is unused */
+	cfg_valset_free(layer);
 	memset(inc, 0, sizeof *inc);
 	memset(&p, 0, sizeof p);
 	p.fname = fname;
@@ -740,7 +515,8 @@ cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
 		size_t n = nl ? (size_t)(nl - (text + pos)) : len - pos;
 
 		p.lineno++;
-		if (check_line_text(&p, (const unsigned char *)text + pos, n) != 0) {
+		if (check_line_text(&p, (const unsigned char *)text + pos, n,
+		                    pos == 0 && nl == NULL) != 0) {
 			rc = -1;
 			break;
 		}
@@ -762,6 +538,7 @@ cfg_parse_text(const char *text, size_t len, const char *fname, int fileidx,
 	free(buf);
 	if (rc != 0) {
 		cfg_free_lines(lv.v, lv.n);
+		cfg_valset_free(layer);
 		free(inc->value);
 		inc->value = NULL;
 		return -1;

@@ -43,15 +43,11 @@ session_init(session *s, int nthreads, zmp_err *err)
 	memset(s, 0, sizeof *s);
 	s->nthreads = nthreads;
 	s->t0 = session_now();
-	if (pipe(s->notify) < 0)
-		return zmp_err_set(err, ZMP_ESYSTEM, "pipe: %s", strerror(errno));
 	/* The read end is drained in a loop until EAGAIN; the write end must
 	 * not block a worker when a burst of points fills the pipe (one
 	 * unread byte already says "something finished"). */
-	for (int i = 0; i < 2; i++) {
-		fcntl(s->notify[i], F_SETFL, fcntl(s->notify[i], F_GETFL) | O_NONBLOCK);
-		fcntl(s->notify[i], F_SETFD, FD_CLOEXEC);
-	}
+	if (pipe2(s->notify, O_NONBLOCK | O_CLOEXEC) < 0)
+		return zmp_err_set(err, ZMP_ESYSTEM, "pipe: %s", strerror(errno));
 	const char *log = getenv("ZMPTUI_DEBUG_LOG");
 	if (log && *log) {
 		s->log = fopen(log, "a");
@@ -274,13 +270,26 @@ op_apply(zmp_config *c[2], const ses_step *p, zmp_err *err)
 	return zmp_err_set(err, ZMP_EINPUT, "no such edit");
 }
 
+/* ERR is the variant's, met while editing the baseline: said so, and no
+ * longer about a key of the config being edited (session_set names the
+ * edit then). */
+static void
+variant_error(zmp_err *err)
+{
+	zmp_err_prefix(err, "variant");
+	if (err != NULL)
+		err->key[0] = '\0';
+}
+
 /* What every edit does after its change: the variant re-merged over the
  * baseline's current values. */
 static int
 pair_rebase(zmp_config *c[2], zmp_err *err)
 {
-	if (c[SES_VAR] && c[SES_BASE] && config_rebase(c[SES_VAR], c[SES_BASE], err) < 0)
-		return zmp_err_prefix(err, "variant");
+	if (c[SES_VAR] && c[SES_BASE] && config_rebase(c[SES_VAR], c[SES_BASE], err) < 0) {
+		variant_error(err);
+		return -1;
+	}
 	return 0;
 }
 
@@ -439,7 +448,7 @@ mutate(session *s, int which, ses_mutate_fn fn, void *ctx, ses_step *op, const c
 				if (err) {
 					*err = e;
 					if (i == SES_VAR && which == SES_BASE)
-						zmp_err_prefix(err, "variant");
+						variant_error(err);
 				}
 				goto undo;
 			}
@@ -515,10 +524,13 @@ session_set(session *s, int which, const char *key, const char *text, zmp_err *e
 	int rc = mutate_op(s, which, SES_OP_SET, key, text, key, 1, &e);
 	if (rc < 0 && err) {
 		*err = e;
-		/* the engine's own messages name the key; a sweep refusal
-		 * (unstable, unsettleable) names the mode, so say which edit */
-		if (strncmp(e.msg, key, strlen(key)) != 0)
+		/* the engine's own errors are the key's (their key field); a
+		 * sweep refusal (unstable, unsettleable) names the mode, so say
+		 * which edit */
+		if (strcmp(e.key, key) != 0) {
 			zmp_err_prefix(err, "%s", key);
+			snprintf(err->key, sizeof err->key, "%s", key);
+		}
 	}
 	return rc;
 }

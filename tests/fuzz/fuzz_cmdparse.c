@@ -81,7 +81,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	static int ready;
 	char line[LINE_MAX_BYTES + 1], buf[LINE_MAX_BYTES + 1];
-	char *name, *args, *key, *value, *pname, *assign, *s, *w;
+	char *name, *args, *key, *value, *pname, *assign;
 	size_t len, i;
 	int cmd, prev;
 
@@ -141,10 +141,6 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		inside(cmdparse_arg(a), a, al, "arg");
 		memcpy(a, args, al + 1);
 		inside(cmdparse_unquote(a), a, al, "unquote");
-		memcpy(a, args, al + 1);
-		s = a;
-		while ((w = cmdparse_next_word(&s)) != NULL)
-			inside(w, a, al, "word");
 	}
 	return 0;
 }
