@@ -288,7 +288,13 @@ key mem Enter
 wait_for mem "baseline: name = edited" "201 edits made"
 sweep_done mem "the last edit's sweep"
 rss=$(awk '/^VmRSS:/ { print $2 }' "/proc/$(pid_of mem)/status" 2>/dev/null)
-if [ -z "$rss" ]; then
+if [ "${ZMP_SANITIZED:-no}" = yes ]; then
+	# ASan's shadow memory and quarantine hold several times what the
+	# program does: the bound is the plain build's (and test_undo's heap
+	# count holds under every build)
+	echo "note: sanitizer build: the 40 MB bound is not checked (VmRSS $rss kB)"
+	pass
+elif [ -z "$rss" ]; then
 	fail "VmRSS of the designer (pid $(pid_of mem))"
 elif [ "$rss" -lt 40960 ]; then
 	pass
