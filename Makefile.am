@@ -9,34 +9,34 @@ AM_LDFLAGS = $(SAN_CFLAGS)
 # ---- core library: no terminal code in here --------------------------------
 noinst_LIBRARIES = src/core/libzmp.a
 src_core_libzmp_a_SOURCES = \
-	src/core/err.c src/core/err.h \
-	src/core/params.h src/core/params.c \
-	src/core/units.c src/core/units.h \
-	src/core/config.c src/core/config.h src/core/config_int.h src/core/config_layer.c \
-	src/core/config_value.c \
-	src/core/config_parse.c src/core/config_disk.c src/core/config_keys.c \
-	src/core/suggest.h src/core/suggest.c src/core/vertex.h \
-	src/core/config_edit.c src/core/config_save.c \
-	src/core/vehicle.c src/core/vehicle.h \
-	src/core/tir.c src/core/tir.h src/core/config_tyre.c src/core/tyrecurve.c src/core/tyrecurve.h \
-	src/core/model.h src/core/model.c src/core/yawroll.c src/core/yawroll_mf.c \
-	src/core/analysis.h src/core/analysis.c \
-	src/core/zmp.c src/core/zmp.h \
-	src/core/standards.c src/core/standards.h src/core/manoeuvre_std.c \
-	src/core/fra.c src/core/fra.h src/core/fra_int.h src/core/fra_exact.c \
-	src/core/exact.c src/core/exact.h \
-	src/core/sweep.c src/core/sweep.h src/core/sweep_setup.c src/core/sweep_int.h src/core/sweep_probe.c src/core/sweep_refine.c \
-	src/core/results.c src/core/results.h \
-	src/core/datadir.c src/core/datadir.h \
-	src/core/atomicfile.c src/core/atomicfile.h src/core/infile.c src/core/infile.h \
-	src/core/study.c src/core/study.h src/core/study_int.h src/core/study_cases.c \
-	src/core/manoeuvre.c src/core/manoeuvre.h src/core/manoeuvre_int.h src/core/manoeuvre_sim.c \
-	src/core/manoeuvre_profile.c \
-	src/core/csvlog.c src/core/csvlog.h src/core/welch.c src/core/welch.h \
-	src/core/chirp.c src/core/chirp.h src/core/chirp_run.c \
-	src/core/measured.c src/core/measured.h \
-	src/core/design.c src/core/design.h src/core/sensitivity.c src/core/optimise.c \
-	src/core/fit.c
+	src/core/base/err.c src/core/base/err.h \
+	src/core/model/params.h src/core/model/params.c \
+	src/core/base/units.c src/core/base/units.h \
+	src/core/config/config.c src/core/config/config.h src/core/config/config_int.h src/core/config/config_layer.c \
+	src/core/config/config_value.c \
+	src/core/config/config_parse.c src/core/config/config_disk.c src/core/config/config_keys.c \
+	src/core/base/suggest.h src/core/base/suggest.c src/core/base/vertex.h \
+	src/core/config/config_edit.c src/core/config/config_save.c \
+	src/core/model/vehicle.c src/core/model/vehicle.h \
+	src/core/model/tir.c src/core/model/tir.h src/core/config/config_tyre.c src/core/model/tyrecurve.c src/core/model/tyrecurve.h \
+	src/core/model/model.h src/core/model/model.c src/core/model/yawroll.c src/core/model/yawroll_mf.c \
+	src/core/analysis/analysis.h src/core/analysis/analysis.c \
+	src/core/model/zmp.c src/core/model/zmp.h \
+	src/core/analysis/standards.c src/core/analysis/standards.h src/core/analysis/manoeuvre_std.c \
+	src/core/response/fra.c src/core/response/fra.h src/core/response/fra_int.h src/core/response/fra_exact.c \
+	src/core/response/exact.c src/core/response/exact.h \
+	src/core/analysis/sweep.c src/core/analysis/sweep.h src/core/analysis/sweep_setup.c src/core/analysis/sweep_int.h src/core/analysis/sweep_probe.c src/core/analysis/sweep_refine.c \
+	src/core/analysis/results.c src/core/analysis/results.h \
+	src/core/base/datadir.c src/core/base/datadir.h \
+	src/core/base/atomicfile.c src/core/base/atomicfile.h src/core/base/infile.c src/core/base/infile.h \
+	src/core/study/study.c src/core/study/study.h src/core/study/study_int.h src/core/study/study_cases.c \
+	src/core/analysis/manoeuvre.c src/core/analysis/manoeuvre.h src/core/analysis/manoeuvre_int.h src/core/analysis/manoeuvre_sim.c \
+	src/core/analysis/manoeuvre_profile.c \
+	src/core/measured/csvlog.c src/core/measured/csvlog.h src/core/response/welch.c src/core/response/welch.h \
+	src/core/response/chirp.c src/core/response/chirp.h src/core/analysis/chirp_run.c \
+	src/core/measured/measured.c src/core/measured/measured.h \
+	src/core/analysis/design.c src/core/analysis/design.h src/core/analysis/sensitivity.c src/core/analysis/optimise.c \
+	src/core/analysis/fit.c
 CORE_LIBS = src/core/libzmp.a $(GSL_LIBS) $(LIBS)
 
 # ---- report library: what is written for people and programs ---------------
@@ -294,29 +294,29 @@ FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=8192
 # every .c of src_core_libzmp_a_SOURCES (results.c frees what the others
 # make): tests/layers.sh fails when the two lists differ
 FUZZ_CORE = \
-	$(top_srcdir)/src/core/err.c $(top_srcdir)/src/core/params.c \
-	$(top_srcdir)/src/core/units.c $(top_srcdir)/src/core/config.c \
-	$(top_srcdir)/src/core/tir.c $(top_srcdir)/src/core/config_tyre.c \
-	$(top_srcdir)/src/core/tyrecurve.c \
-	$(top_srcdir)/src/core/config_layer.c $(top_srcdir)/src/core/config_value.c \
-	$(top_srcdir)/src/core/config_parse.c $(top_srcdir)/src/core/config_disk.c \
-	$(top_srcdir)/src/core/suggest.c \
-	$(top_srcdir)/src/core/config_keys.c $(top_srcdir)/src/core/config_edit.c \
-	$(top_srcdir)/src/core/config_save.c $(top_srcdir)/src/core/vehicle.c \
-	$(top_srcdir)/src/core/model.c $(top_srcdir)/src/core/yawroll.c \
-	$(top_srcdir)/src/core/yawroll_mf.c $(top_srcdir)/src/core/analysis.c \
-	$(top_srcdir)/src/core/zmp.c $(top_srcdir)/src/core/fra.c \
-	$(top_srcdir)/src/core/fra_exact.c $(top_srcdir)/src/core/exact.c \
-	$(top_srcdir)/src/core/sweep.c $(top_srcdir)/src/core/sweep_setup.c $(top_srcdir)/src/core/sweep_probe.c $(top_srcdir)/src/core/sweep_refine.c $(top_srcdir)/src/core/results.c \
-	$(top_srcdir)/src/core/datadir.c $(top_srcdir)/src/core/atomicfile.c $(top_srcdir)/src/core/infile.c \
-	$(top_srcdir)/src/core/study.c $(top_srcdir)/src/core/study_cases.c \
-	$(top_srcdir)/src/core/csvlog.c $(top_srcdir)/src/core/welch.c \
-	$(top_srcdir)/src/core/chirp.c $(top_srcdir)/src/core/chirp_run.c \
-	$(top_srcdir)/src/core/measured.c $(top_srcdir)/src/core/manoeuvre.c \
-	$(top_srcdir)/src/core/manoeuvre_sim.c $(top_srcdir)/src/core/manoeuvre_profile.c \
-	$(top_srcdir)/src/core/standards.c $(top_srcdir)/src/core/manoeuvre_std.c \
-	$(top_srcdir)/src/core/design.c $(top_srcdir)/src/core/sensitivity.c \
-	$(top_srcdir)/src/core/optimise.c $(top_srcdir)/src/core/fit.c
+	$(top_srcdir)/src/core/base/err.c $(top_srcdir)/src/core/model/params.c \
+	$(top_srcdir)/src/core/base/units.c $(top_srcdir)/src/core/config/config.c \
+	$(top_srcdir)/src/core/model/tir.c $(top_srcdir)/src/core/config/config_tyre.c \
+	$(top_srcdir)/src/core/model/tyrecurve.c \
+	$(top_srcdir)/src/core/config/config_layer.c $(top_srcdir)/src/core/config/config_value.c \
+	$(top_srcdir)/src/core/config/config_parse.c $(top_srcdir)/src/core/config/config_disk.c \
+	$(top_srcdir)/src/core/base/suggest.c \
+	$(top_srcdir)/src/core/config/config_keys.c $(top_srcdir)/src/core/config/config_edit.c \
+	$(top_srcdir)/src/core/config/config_save.c $(top_srcdir)/src/core/model/vehicle.c \
+	$(top_srcdir)/src/core/model/model.c $(top_srcdir)/src/core/model/yawroll.c \
+	$(top_srcdir)/src/core/model/yawroll_mf.c $(top_srcdir)/src/core/analysis/analysis.c \
+	$(top_srcdir)/src/core/model/zmp.c $(top_srcdir)/src/core/response/fra.c \
+	$(top_srcdir)/src/core/response/fra_exact.c $(top_srcdir)/src/core/response/exact.c \
+	$(top_srcdir)/src/core/analysis/sweep.c $(top_srcdir)/src/core/analysis/sweep_setup.c $(top_srcdir)/src/core/analysis/sweep_probe.c $(top_srcdir)/src/core/analysis/sweep_refine.c $(top_srcdir)/src/core/analysis/results.c \
+	$(top_srcdir)/src/core/base/datadir.c $(top_srcdir)/src/core/base/atomicfile.c $(top_srcdir)/src/core/base/infile.c \
+	$(top_srcdir)/src/core/study/study.c $(top_srcdir)/src/core/study/study_cases.c \
+	$(top_srcdir)/src/core/measured/csvlog.c $(top_srcdir)/src/core/response/welch.c \
+	$(top_srcdir)/src/core/response/chirp.c $(top_srcdir)/src/core/analysis/chirp_run.c \
+	$(top_srcdir)/src/core/measured/measured.c $(top_srcdir)/src/core/analysis/manoeuvre.c \
+	$(top_srcdir)/src/core/analysis/manoeuvre_sim.c $(top_srcdir)/src/core/analysis/manoeuvre_profile.c \
+	$(top_srcdir)/src/core/analysis/standards.c $(top_srcdir)/src/core/analysis/manoeuvre_std.c \
+	$(top_srcdir)/src/core/analysis/design.c $(top_srcdir)/src/core/analysis/sensitivity.c \
+	$(top_srcdir)/src/core/analysis/optimise.c $(top_srcdir)/src/core/analysis/fit.c
 tests/fuzz/fuzz-config: $(top_srcdir)/tests/fuzz/fuzz_config.c $(FUZZ_CORE)
 	@$(MKDIR_P) tests/fuzz
 	$(AM_V_CC)$(FUZZ_CC) $(FUZZ_CFLAGS) -std=c11 $(DEFS) $(AM_CPPFLAGS) $(GSL_CFLAGS) \
@@ -385,6 +385,10 @@ clean-fuzz:
 	fuzz-run-tir clean-fuzz
 
 EXTRA_DIST += doc
+# what each of the core's sub-folders owns (doc/architecture.md §2.1)
+EXTRA_DIST += src/core/base/README src/core/model/README src/core/response/README \
+	src/core/config/README src/core/measured/README src/core/analysis/README \
+	src/core/study/README
 
 # make bench: figures, not tests (tests/bench.sh).  The yardstick is a bare
 # C + GSL rk8pd sweep of the example that shares no code with zmptui.

@@ -5,7 +5,7 @@
 
 #include <string.h>
 
-#include "core/params.h"
+#include "core/model/params.h"
 
 static inline void
 example_vehicle(zmp_vehicle *v, zmp_test *t)

@@ -33,10 +33,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/config.h"
-#include "core/model.h"
-#include "core/vehicle.h"
-#include "core/zmp.h"
+#include "core/config/config.h"
+#include "core/model/model.h"
+#include "core/model/vehicle.h"
+#include "core/model/zmp.h"
 #include "testrng.h"
 
 #define NSINES 600

@@ -11,8 +11,8 @@
 
 #include "check.h"
 #include "example_vehicle.h"
-#include "core/chirp.h"
-#include "core/sweep.h"
+#include "core/response/chirp.h"
+#include "core/analysis/sweep.h"
 
 static void
 chirp_test(zmp_test *t, zmp_estimator e, zmp_sweep_law law, double sweep_time)

@@ -7,11 +7,11 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "core/config.h"
-#include "core/config_int.h"   /* the key tables, walked by test_key_table */
-#include "core/err.h"
-#include "core/suggest.h"
-#include "core/vehicle.h"
+#include "core/config/config.h"
+#include "core/config/config_int.h"   /* the key tables, walked by test_key_table */
+#include "core/base/err.h"
+#include "core/base/suggest.h"
+#include "core/model/vehicle.h"
 #include "example_vehicle.h"
 
 #ifndef ZMP_SRCDIR

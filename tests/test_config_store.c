@@ -11,9 +11,9 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "core/config.h"
-#include "core/config_int.h"   /* slots, layers, cfg_sections */
-#include "core/err.h"
+#include "core/config/config.h"
+#include "core/config/config_int.h"   /* slots, layers, cfg_sections */
+#include "core/base/err.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."

@@ -9,8 +9,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "core/config.h"
-#include "core/tir.h"
+#include "core/config/config.h"
+#include "core/model/tir.h"
 #include "check.h"
 
 #ifndef ZMP_SRCDIR

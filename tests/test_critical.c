@@ -14,9 +14,9 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "core/analysis.h"
-#include "core/config.h"
-#include "core/sweep.h"
+#include "core/analysis/analysis.h"
+#include "core/config/config.h"
+#include "core/analysis/sweep.h"
 
 #define EXAMPLES ZMP_SRCDIR "/share/zmptui/examples/"
 

@@ -6,7 +6,7 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "core/csvlog.h"
+#include "core/measured/csvlog.h"
 
 #define PI 3.14159265358979323846
 

@@ -12,8 +12,8 @@
 
 #include "check.h"
 #include "testrng.h"
-#include "core/config.h"
-#include "core/design.h"
+#include "core/config/config.h"
+#include "core/analysis/design.h"
 
 #define EX ZMP_SRCDIR "/share/zmptui/examples/"
 

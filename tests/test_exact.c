@@ -10,9 +10,9 @@
 
 #include "check.h"
 #include "example_vehicle.h"
-#include "core/exact.h"
-#include "core/fra.h"
-#include "core/sweep.h"
+#include "core/response/exact.h"
+#include "core/response/fra.h"
+#include "core/analysis/sweep.h"
 
 /* 1. The scalar system dz/dt = -a z + b u0 sin(w t), z(0) = 0, by hand:
  *    z(t) = b u0 / (a^2 + w^2) (a sin wt - w cos wt + w e^{-a t}). */

@@ -15,9 +15,9 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "core/atomicfile.h"
-#include "core/config.h"
-#include "core/sweep.h"
+#include "core/base/atomicfile.h"
+#include "core/config/config.h"
+#include "core/analysis/sweep.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "core/fra.h"
+#include "core/response/fra.h"
 
 /* x'' + 2 zeta wn x' + wn^2 x = wn^2 u,  y = x (+ a constant offset). */
 struct osc { double wn, zeta, yoff; int fail_after; long calls; };

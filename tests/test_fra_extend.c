@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "core/fra.h"
+#include "core/response/fra.h"
 
 static int
 duff_eval(void *ctx, double t, const double *x, double u, double *dxdt, double *y,

@@ -12,10 +12,10 @@
 
 #include "check.h"
 #include "example_vehicle.h"
-#include "core/manoeuvre.h"
-#include "core/sweep.h"
-#include "core/units.h"
-#include "core/vehicle.h"
+#include "core/analysis/manoeuvre.h"
+#include "core/analysis/sweep.h"
+#include "core/base/units.h"
+#include "core/model/vehicle.h"
 
 #define MPH 0.44704
 

@@ -8,9 +8,9 @@
 
 #include "check.h"
 #include "example_vehicle.h"
-#include "core/model.h"
-#include "core/sweep.h"
-#include "core/vehicle.h"
+#include "core/model/model.h"
+#include "core/analysis/sweep.h"
+#include "core/model/vehicle.h"
 
 static const double g = 9.80665;
 

@@ -9,8 +9,8 @@
 
 #include "check.h"
 #include "example_vehicle.h"
-#include "core/design.h"
-#include "core/sweep.h"
+#include "core/analysis/design.h"
+#include "core/analysis/sweep.h"
 
 /* Five simulated points at 1..5 Hz with these gains (dB), settled. */
 static void

@@ -13,8 +13,8 @@
 #include <string.h>
 
 #include "check.h"
-#include "core/config.h"
-#include "core/study.h"
+#include "core/config/config.h"
+#include "core/study/study.h"
 #include "report/study_shard.h"
 
 #define EX ZMP_SRCDIR "/share/zmptui/examples/"

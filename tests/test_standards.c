@@ -13,13 +13,13 @@
 
 #include "check.h"
 #include "example_vehicle.h"
-#include "core/manoeuvre.h"
-#include "core/model.h"
-#include "core/standards.h"
-#include "core/sweep.h"
-#include "core/units.h"
-#include "core/vehicle.h"
-#include "core/zmp.h"
+#include "core/analysis/manoeuvre.h"
+#include "core/model/model.h"
+#include "core/analysis/standards.h"
+#include "core/analysis/sweep.h"
+#include "core/base/units.h"
+#include "core/model/vehicle.h"
+#include "core/model/zmp.h"
 
 static const double G = 9.80665;
 

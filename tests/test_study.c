@@ -8,8 +8,8 @@
 #include <string.h>
 
 #include "check.h"
-#include "core/config.h"
-#include "core/study.h"
+#include "core/config/config.h"
+#include "core/study/study.h"
 
 #define EX ZMP_SRCDIR "/share/zmptui/examples/"
 

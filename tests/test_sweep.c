@@ -10,7 +10,7 @@
 
 #include "check.h"
 #include "example_vehicle.h"
-#include "core/sweep.h"
+#include "core/analysis/sweep.h"
 
 static atomic_int progress_calls;
 

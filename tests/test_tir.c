@@ -5,7 +5,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/tir.h"
+#include "core/model/tir.h"
 #include "check.h"
 
 static const char mf6[] =

@@ -8,11 +8,11 @@
 #include "check.h"
 #include "example_vehicle.h"
 
-#include "core/model.h"
-#include "core/params.h"
-#include "core/sweep.h"
-#include "core/units.h"
-#include "core/vehicle.h"
+#include "core/model/model.h"
+#include "core/model/params.h"
+#include "core/analysis/sweep.h"
+#include "core/base/units.h"
+#include "core/model/vehicle.h"
 
 static const zmp_model_ops *
 mf(void)

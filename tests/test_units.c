@@ -4,7 +4,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "core/units.h"
+#include "core/base/units.h"
 
 #define PI 3.14159265358979323846
 

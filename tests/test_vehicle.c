@@ -3,7 +3,7 @@
  * folding formulas with the small round numbers below, so they are written
  * as fractions. */
 #include "check.h"
-#include "core/vehicle.h"
+#include "core/model/vehicle.h"
 
 static void
 base_vehicle(zmp_vehicle *v)

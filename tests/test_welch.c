@@ -7,7 +7,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "core/welch.h"
+#include "core/response/welch.h"
 #include "testrng.h"
 
 #define PI 3.14159265358979323846

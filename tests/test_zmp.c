@@ -4,7 +4,7 @@
  * SAE mapping done by hand: r, rdot, q, theta, a_Gy, a_Gz and I_xz flip
  * sign; phi, p, pdot and I_yz keep it; y(ISO) = -y(SAE). */
 #include "check.h"
-#include "core/zmp.h"
+#include "core/model/zmp.h"
 
 static const double g = 9.80665;
 

@@ -7,11 +7,11 @@
 #include <string.h>
 #include <time.h>
 
-#include "core/config.h"
-#include "core/design.h"
-#include "core/err.h"
-#include "core/results.h"
-#include "core/sweep.h"
+#include "core/config/config.h"
+#include "core/analysis/design.h"
+#include "core/base/err.h"
+#include "core/analysis/results.h"
+#include "core/analysis/sweep.h"
 #include "export/export.h"
 #include "report/design_out.h"
 #include "report/results_out.h"

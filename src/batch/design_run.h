@@ -2,7 +2,7 @@
  * --sensitivity, --optimise, --fit (doc/output.md §8, doc/physics.md §17).
  *
  * Owns: nothing beyond the call.  Parses the words, runs the core's
- * analysis (core/design.h) on the baseline (--set applied), writes the
+ * analysis (core/analysis/design.h) on the baseline (--set applied), writes the
  * variant file when asked and prints the results with the analysis's block
  * (report/design_out.h).  Nothing is printed or written unless the whole
  * analysis succeeded.  Exit status: 0 done; 1 a computation failed, an

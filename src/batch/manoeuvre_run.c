@@ -1,7 +1,7 @@
 /* manoeuvre_run.c - --manoeuvre NAME and --tip-up in batch (doc/output.md
  * §7): each vehicle's runs, on a thread of their own when there are two,
  * into the results' manoeuvre set.  The physics is the core's
- * (core/manoeuvre.h); the printing is report/manoeuvre_out.c's. */
+ * (core/analysis/manoeuvre.h); the printing is report/manoeuvre_out.c's. */
 #include "batch/batch.h"
 
 #include <pthread.h>
@@ -9,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/config.h"
-#include "core/manoeuvre.h"
+#include "core/config/config.h"
+#include "core/analysis/manoeuvre.h"
 #include "report/manoeuvre_out.h"
 
 /* One vehicle's share of the work. */

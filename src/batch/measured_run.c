@@ -3,7 +3,7 @@
 
 #include <stdlib.h>
 
-#include "core/measured.h"
+#include "core/measured/measured.h"
 
 int
 batch_measured(zmp_results *res, const zmp_config *c, const char *log, zmp_err *err)

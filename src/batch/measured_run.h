@@ -7,8 +7,8 @@
 #ifndef ZMP_BATCH_MEASURED_RUN_H
 #define ZMP_BATCH_MEASURED_RUN_H
 
-#include "core/config.h"
-#include "core/results.h"
+#include "core/config/config.h"
+#include "core/analysis/results.h"
 
 /* Analyse LOG for config C (the baseline's, --set applied) on the
  * baseline's grid in RES.  0, or -1 with ERR (the log's FILE:LINE:COLUMN

@@ -17,8 +17,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "core/atomicfile.h"
-#include "core/results.h"
+#include "core/base/atomicfile.h"
+#include "core/analysis/results.h"
 #include "report/study_merge.h"
 #include "export/study_export.h"
 #include "report/json.h"

@@ -19,11 +19,11 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "core/analysis.h"
-#include "core/atomicfile.h"
-#include "core/config.h"
-#include "core/results.h"
-#include "core/sweep.h"
+#include "core/analysis/analysis.h"
+#include "core/base/atomicfile.h"
+#include "core/config/config.h"
+#include "core/analysis/results.h"
+#include "core/analysis/sweep.h"
 #include "report/study_shard.h"
 
 static int

@@ -20,7 +20,7 @@
 #ifndef ZMP_STUDY_RUN_H
 #define ZMP_STUDY_RUN_H
 
-#include "core/study.h"
+#include "core/study/study.h"
 #include "report/results_out.h"
 
 typedef struct study_options {

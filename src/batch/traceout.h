@@ -18,7 +18,7 @@
 
 #include <stdio.h>
 
-#include "core/results.h"
+#include "core/analysis/results.h"
 #include "report/results_out.h"
 
 int traceout_write(FILE *fp, zmp_format fmt, const zmp_results *r,

@@ -6,9 +6,9 @@
 #include <string.h>
 
 #include "batch/batch.h"
-#include "core/config.h"
-#include "core/tyrecurve.h"
-#include "core/units.h"
+#include "core/config/config.h"
+#include "core/model/tyrecurve.h"
+#include "core/base/units.h"
 #include "report/tyre_out.h"
 
 static int

@@ -11,7 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/units.h"
+#include "core/base/units.h"
 #include "export/gnuplot.h"
 #include "report/columns.h"
 #include "report/version.h"

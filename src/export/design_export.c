@@ -9,7 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/design.h"
+#include "core/analysis/design.h"
 #include "export/gnuplot.h"
 #include "report/version.h"
 

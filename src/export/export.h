@@ -70,8 +70,8 @@
 #ifndef ZMP_EXPORT_H
 #define ZMP_EXPORT_H
 
-#include "core/err.h"
-#include "core/results.h"
+#include "core/base/err.h"
+#include "core/analysis/results.h"
 
 /* Samples a period for sweep_trace() in exports and --trace. */
 #define EXPORT_TRACE_SAMPLES 128

@@ -23,10 +23,10 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "core/err.h"
-#include "core/results.h"
+#include "core/base/err.h"
+#include "core/analysis/results.h"
 #include "export/export.h"
-#include "core/manoeuvre.h"
+#include "core/analysis/manoeuvre.h"
 #include "report/manoeuvre_out.h"
 #include "report/number.h"
 #include "report/results_out.h"

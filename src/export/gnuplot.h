@@ -32,7 +32,7 @@
 #include <stdio.h>
 #include <sys/types.h>
 
-#include "core/err.h"
+#include "core/base/err.h"
 
 #define GP_OUTPUT_MAX 8192
 

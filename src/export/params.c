@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/config.h"
+#include "core/config/config.h"
 
 /* The value as a .cfg line takes it: the config files' one quoting rule
  * (config_quote_value, doc/config.md §1), so the file reads back to it. */

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/units.h"
+#include "core/base/units.h"
 #include "export/gnuplot.h"
 #include "report/number.h"
 #include "report/version.h"

@@ -15,8 +15,8 @@
 
 #include <stddef.h>
 
-#include "core/results.h"
-#include "core/study.h"
+#include "core/analysis/results.h"
+#include "core/study/study.h"
 
 /* A study's collected metrics, as --collect read them. */
 typedef struct study_collected {

@@ -2,7 +2,7 @@
  * export.h). */
 #include "export/export_int.h"
 
-#include "core/config.h"
+#include "core/config/config.h"
 
 #include <math.h>
 #include <stdio.h>

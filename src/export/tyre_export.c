@@ -8,8 +8,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/config.h"
-#include "core/tyrecurve.h"
+#include "core/config/config.h"
+#include "core/model/tyrecurve.h"
 #include "export/gnuplot.h"
 #include "report/tyre_out.h"
 #include "report/version.h"

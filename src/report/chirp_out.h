@@ -11,7 +11,7 @@
 
 #include <stdio.h>
 
-#include "core/results.h"
+#include "core/analysis/results.h"
 
 /* 1 if R's test is a chirp (its points carry coherence). */
 int report_chirp_has(const zmp_vehicle_result *r);

@@ -5,7 +5,7 @@
 
 #include <math.h>
 
-#include "core/units.h"
+#include "core/base/units.h"
 
 static const char *const point_keys[REPORT_NPOINT] = {
 	"freq_hz", "gain_db", "phase_deg", "lin_gain_db", "lin_phase_deg",

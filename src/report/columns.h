@@ -12,8 +12,8 @@
 #ifndef ZMP_REPORT_COLUMNS_H
 #define ZMP_REPORT_COLUMNS_H
 
-#include "core/measured.h"
-#include "core/results.h"
+#include "core/measured/measured.h"
+#include "core/analysis/results.h"
 
 /* Name of column K of a list, for report_table_header(). */
 typedef const char *(*report_name_fn)(int k);

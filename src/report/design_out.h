@@ -10,7 +10,7 @@
 
 #include <stdio.h>
 
-#include "core/design.h"
+#include "core/analysis/design.h"
 #include "report/results_out.h"
 
 /* The blocks D holds, each as ",\n \"NAME\": {...}" (json_results calls it

@@ -11,8 +11,8 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "core/manoeuvre.h"
-#include "core/results.h"
+#include "core/analysis/manoeuvre.h"
+#include "core/analysis/results.h"
 #include "report/results_out.h"
 
 /* The history's columns: "time_s", then one a ZMP_MH_* channel, each a

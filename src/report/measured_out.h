@@ -10,7 +10,7 @@
 
 #include <stdio.h>
 
-#include "core/measured.h"
+#include "core/measured/measured.h"
 
 /* ',\n "measured": {...}' (the separator first: it follows another block). */
 void report_measured_json(FILE *fp, const zmp_measured *m);

@@ -12,7 +12,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "core/results.h"
+#include "core/analysis/results.h"
 
 typedef enum { ZMP_FMT_TSV, ZMP_FMT_CSV, ZMP_FMT_JSON } zmp_format;
 

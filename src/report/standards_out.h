@@ -11,8 +11,8 @@
 
 #include <stdio.h>
 
-#include "core/manoeuvre.h"
-#include "core/standards.h"
+#include "core/analysis/manoeuvre.h"
+#include "core/analysis/standards.h"
 
 /* The output's sentence that the verdict is the bare vehicle's. */
 extern const char report_fmvss126_note[];

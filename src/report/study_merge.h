@@ -20,8 +20,8 @@
 
 #include <stdio.h>
 
-#include "core/err.h"
-#include "core/study.h"
+#include "core/base/err.h"
+#include "core/study/study.h"
 #include "report/study_shard.h"
 
 enum { STUDY_OK, STUDY_FAILED, STUDY_MISSING };

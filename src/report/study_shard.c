@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/units.h"
+#include "core/base/units.h"
 #include "report/number.h"
 
 /* ---- the text being written ----------------------------------------------- */

@@ -19,9 +19,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "core/config.h"
-#include "core/results.h"
-#include "core/study.h"
+#include "core/config/config.h"
+#include "core/analysis/results.h"
+#include "core/study/study.h"
 
 #define SHARD_SUFFIX ".shard"
 #define SHARD_MAGIC "zmptui-study-shard"

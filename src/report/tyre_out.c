@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/units.h"
+#include "core/base/units.h"
 #include "report/json.h"
 #include "report/number.h"
 

@@ -8,7 +8,7 @@
 
 #include <stdio.h>
 
-#include "core/tyrecurve.h"
+#include "core/model/tyrecurve.h"
 #include "report/results_out.h"
 
 /* 0, or -1 when a number is not finite (nothing sensible was written). */

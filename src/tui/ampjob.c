@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/analysis.h"
+#include "core/analysis/analysis.h"
 #include "tui/job.h"
 
 typedef struct amp_job {

@@ -13,8 +13,8 @@
  */
 #include "tui/tui_int.h"
 #include "tui/cmdparse.h"
-#include "core/design.h"
-#include "core/params.h"
+#include "core/analysis/design.h"
+#include "core/model/params.h"
 
 #include <curses.h>
 #include <errno.h>

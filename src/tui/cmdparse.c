@@ -7,7 +7,7 @@
 #include <string.h>
 #include <wchar.h>
 
-#include "core/units.h"
+#include "core/base/units.h"
 
 /* One table: help, completion and dispatch (commands.c indexes its
  * functions by cmd_id) cannot drift apart. */

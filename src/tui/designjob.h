@@ -1,5 +1,5 @@
 /* designjob.h - ':sensitivity', ':optimise' and ':fit' in the designer: the
- * design analyses (core/design.h) of the shown vehicle on a worker thread,
+ * design analyses (core/analysis/design.h) of the shown vehicle on a worker thread,
  * with progress, cancelled by the next edit; the sensitivity's tornado and
  * the optimisation's history in the design view (draw_design.c,
  * doc/designer.md §3.3).
@@ -15,7 +15,7 @@
 
 #include <stdatomic.h>
 
-#include "core/design.h"
+#include "core/analysis/design.h"
 
 struct job;
 

@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/analysis.h"
+#include "core/analysis/analysis.h"
 #include "tui/ampjob.h"
 #include "tui/draw_int.h"
 #include "tui/plot.h"

@@ -15,7 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/manoeuvre.h"
+#include "core/analysis/manoeuvre.h"
 #include "report/standards_out.h"
 #include "tui/draw_int.h"
 #include "tui/plot.h"

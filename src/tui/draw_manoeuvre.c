@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/manoeuvre.h"
+#include "core/analysis/manoeuvre.h"
 #include "report/manoeuvre_out.h"
 #include "tui/draw_int.h"
 #include "tui/plot.h"

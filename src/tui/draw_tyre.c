@@ -14,9 +14,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/config.h"
-#include "core/tyrecurve.h"
-#include "core/units.h"
+#include "core/config/config.h"
+#include "core/model/tyrecurve.h"
+#include "core/base/units.h"
 #include "report/tyre_out.h"
 #include "tui/draw_int.h"
 #include "tui/plot.h"

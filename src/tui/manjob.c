@@ -24,7 +24,7 @@
 
 #include <errno.h>
 
-#include "core/manoeuvre.h"
+#include "core/analysis/manoeuvre.h"
 
 typedef struct man_work {
 	int kind, n;

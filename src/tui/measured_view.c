@@ -8,7 +8,7 @@
 
 #include <readline/tilde.h>
 
-#include "core/measured.h"
+#include "core/measured/measured.h"
 #include "tui/cmdparse.h"
 
 struct tui_measured {

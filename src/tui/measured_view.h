@@ -1,5 +1,5 @@
 /* measured_view.h - ':measured FILE' in the designer: a measured log's
- * estimate (core/measured.h) drawn with the baseline's curves (gain and
+ * estimate (core/measured/measured.h) drawn with the baseline's curves (gain and
  * phase, each point one glyph; low coherence a dimmer, other glyph) and in
  * the cursor's readout.
  *
@@ -16,7 +16,7 @@
 
 #include <stddef.h>
 
-#include "core/measured.h"
+#include "core/measured/measured.h"
 #include "tui/plot.h"
 #include "tui/tui_int.h"
 

@@ -18,10 +18,10 @@
 
 #include <stdio.h>
 
-#include "core/config.h"
-#include "core/err.h"
-#include "core/results.h"
-#include "core/sweep.h"
+#include "core/config/config.h"
+#include "core/base/err.h"
+#include "core/analysis/results.h"
+#include "core/analysis/sweep.h"
 
 enum { SES_BASE = 0, SES_VAR = 1 };
 

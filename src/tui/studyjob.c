@@ -24,7 +24,7 @@
 
 #include <sys/stat.h>
 
-#include "core/results.h"
+#include "core/analysis/results.h"
 #include "tui/job.h"
 #include "report/results_out.h"
 #include "report/study_merge.h"

@@ -7,7 +7,7 @@
  * schedulers).  ':study DIR' on a folder a batch run wrote reads its shards
  * instead (report/study_merge.h, the records --collect reads) and runs
  * nothing: its cases are ok, failed or missing.  Each case is the same computation as a batch case: the base
- * config with study_apply()'s settings, swept (core/study.h, core/sweep.h).
+ * config with study_apply()'s settings, swept (core/study/study.h, core/analysis/sweep.h).
  *
  * Owns: a tui_study per loaded study (t->study), freed by studyjob_fini()
  * or the next ':study FILE'; the workers own nothing the UI thread owns -
@@ -23,8 +23,8 @@
 #include <pthread.h>
 #include <stdatomic.h>
 
-#include "core/study.h"
-#include "core/sweep.h"
+#include "core/study/study.h"
+#include "core/analysis/sweep.h"
 
 #define STUDY_VIEW_THREADS 4
 /* The metrics the study view shows per case (indices of zmp_metric_names

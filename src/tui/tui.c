@@ -47,7 +47,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "core/datadir.h"
+#include "core/base/datadir.h"
 #include "tui/ampjob.h"
 #include "tui/job.h"
 

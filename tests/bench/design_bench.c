@@ -8,8 +8,8 @@
 #include <time.h>
 
 #include "benchtime.h"
-#include "core/config.h"
-#include "core/design.h"
+#include "core/config/config.h"
+#include "core/analysis/design.h"
 
 
 

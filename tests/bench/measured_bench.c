@@ -7,9 +7,9 @@
 #include <time.h>
 
 #include "benchtime.h"
-#include "core/config.h"
-#include "core/measured.h"
-#include "core/sweep.h"
+#include "core/config/config.h"
+#include "core/measured/measured.h"
+#include "core/analysis/sweep.h"
 
 
 

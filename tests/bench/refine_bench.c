@@ -8,10 +8,10 @@
 #include <string.h>
 
 #include "benchtime.h"
-#include "core/config.h"
-#include "core/sweep.h"
+#include "core/config/config.h"
+#include "core/analysis/sweep.h"
 /* to forget the refinements made, so they are made again and timed */
-#include "core/sweep_int.h"
+#include "core/analysis/sweep_int.h"
 
 int
 main(int argc, char **argv)

@@ -9,8 +9,8 @@
 #include <time.h>
 
 #include "benchtime.h"
-#include "core/config.h"
-#include "core/sweep.h"
+#include "core/config/config.h"
+#include "core/analysis/sweep.h"
 
 
 

@@ -26,7 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/units.h"
+#include "core/base/units.h"
 #include "tui/cmdparse.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

@@ -26,9 +26,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "core/config.h"
-#include "core/config_int.h"   /* the key tables' sizes: MAXKEYS */
-#include "core/sweep.h"
+#include "core/config/config.h"
+#include "core/config/config_int.h"   /* the key tables' sizes: MAXKEYS */
+#include "core/analysis/sweep.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."

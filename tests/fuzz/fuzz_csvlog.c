@@ -29,10 +29,10 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "core/config.h"
-#include "core/csvlog.h"
-#include "core/measured.h"
-#include "core/sweep.h"
+#include "core/config/config.h"
+#include "core/measured/csvlog.h"
+#include "core/measured/measured.h"
+#include "core/analysis/sweep.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."
@@ -40,7 +40,7 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-/* The measured path's columns (src/core/measured.c), in its order. */
+/* The measured path's columns (src/core/measured/measured.c), in its order. */
 static const csvlog_column cols[] = {
 	{ "time", ZMP_Q_TIME, 1.0 }, { "steer", ZMP_Q_ANGLE, ZMP_DEG },
 	{ "handwheel", ZMP_Q_ANGLE, ZMP_DEG }, { "y_zmp", ZMP_Q_LENGTH, 1.0 },

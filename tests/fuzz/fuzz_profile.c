@@ -24,9 +24,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "core/config.h"
-#include "core/manoeuvre.h"
-#include "core/sweep.h"
+#include "core/config/config.h"
+#include "core/analysis/manoeuvre.h"
+#include "core/analysis/sweep.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."

@@ -1,4 +1,4 @@
-/* fuzz_study.c - libFuzzer harness for study files (core/study.h).
+/* fuzz_study.c - libFuzzer harness for study files (core/study/study.h).
  *
  * Input: the bytes of a study file, parsed by study_load_string() with the
  * bundled examples' folder as its own (so "base = gmc2500-loaded.cfg"
@@ -33,9 +33,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/config.h"
-#include "core/study.h"
-#include "core/sweep.h"
+#include "core/config/config.h"
+#include "core/study/study.h"
+#include "core/analysis/sweep.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."

@@ -22,7 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/tir.h"
+#include "core/model/tir.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
