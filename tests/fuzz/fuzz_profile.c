@@ -28,27 +28,14 @@
 #include "core/analysis/manoeuvre.h"
 #include "core/analysis/sweep.h"
 
+#include "nonfinite.h"
+
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."
 #endif
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-/* Does the input itself say "nan" or "inf" (any case)?  A message may then
- * give it back (a unit, a section name); a NaN or inf in a message is the
- * program's own only when the input never said one. */
-static int
-mentions_nonfinite(const uint8_t *d, size_t n)
-{
-	size_t i;
-
-	for (i = 0; i + 3 <= n; i++) {
-		char a = (char)(d[i] | 0x20), b = (char)(d[i + 1] | 0x20), c = (char)(d[i + 2] | 0x20);
-		if ((a == 'n' && b == 'a' && c == 'n') || (a == 'i' && b == 'n' && c == 'f'))
-			return 1;
-	}
-	return 0;
-}
 
 static char path[4096];
 static zmp_config *cfg;
