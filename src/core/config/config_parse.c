@@ -46,36 +46,45 @@ perr_at(parser *p)
 	return zmp_err_at(p->err, p->fname, p->lineno);
 }
 
-/* "FILE:LINE: " + the message: every parse error names where it is. */
+/* "FILE:LINE: " + the message (KEY NULL), or "FILE:LINE: KEY: " + it:
+ * every parse error names where it is, and the key when there is one. */
 static int
-perr(parser *p, const char *fmt, ...)
+perr_va(parser *p, const char *key, const char *fmt, va_list ap)
 {
 	char what[ZMP_ERR_MAX];
-	va_list ap;
 
 	if (p->err == NULL)
 		return -1;
-	va_start(ap, fmt);
 	vsnprintf(what, sizeof what, fmt, ap);
-	va_end(ap);
-	zmp_err_set(p->err, ZMP_EINPUT, "%s", what);
+	if (key)
+		zmp_err_key(p->err, ZMP_EINPUT, key, "%s", what);
+	else
+		zmp_err_set(p->err, ZMP_EINPUT, "%s", what);
 	return perr_at(p);
 }
 
-/* The same about KEY: "FILE:LINE: KEY: " + the message. */
+static int
+perr(parser *p, const char *fmt, ...)
+{
+	va_list ap;
+	int rc;
+
+	va_start(ap, fmt);
+	rc = perr_va(p, NULL, fmt, ap);
+	va_end(ap);
+	return rc;
+}
+
 static int
 perr_key(parser *p, const char *key, const char *fmt, ...)
 {
-	char what[ZMP_ERR_MAX];
 	va_list ap;
+	int rc;
 
-	if (p->err == NULL)
-		return -1;
 	va_start(ap, fmt);
-	vsnprintf(what, sizeof what, fmt, ap);
+	rc = perr_va(p, key, fmt, ap);
 	va_end(ap);
-	zmp_err_key(p->err, ZMP_EINPUT, key, "%s", what);
-	return perr_at(p);
+	return rc;
 }
 
 static void
