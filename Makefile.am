@@ -261,7 +261,7 @@ tests_test_fuzz_profile_LDADD = $(CORE_LIBS)
 tests_test_fuzz_cmdparse_SOURCES = tests/test_fuzz_regress.c tests/fuzz/fuzz_cmdparse.c
 tests_test_fuzz_cmdparse_CPPFLAGS = $(AM_CPPFLAGS) -DZMP_FUZZ_CMDPARSE
 tests_test_fuzz_cmdparse_LDADD = $(DESIGNER_LIBS)
-EXTRA_DIST += tests/fuzz/nonfinite.h tests/fuzz/study.dict tests/fuzz/regress-study tests/fuzz/seeds-study \
+EXTRA_DIST += tests/fuzz/fuzz_common.h tests/fuzz/study.dict tests/fuzz/regress-study tests/fuzz/seeds-study \
 	tests/fuzz/profile.dict tests/fuzz/regress-profile tests/fuzz/seeds-profile \
 	tests/fuzz/cmdparse.dict tests/fuzz/regress-cmdparse tests/fuzz/seeds-cmdparse
 SH_TESTS += tests/hardening.sh tests/valgrind.sh

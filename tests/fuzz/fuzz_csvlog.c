@@ -34,6 +34,8 @@
 #include "core/measured/measured.h"
 #include "core/analysis/sweep.h"
 
+#include "fuzz_common.h"
+
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."
 #endif
@@ -202,26 +204,17 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	static int ready;
 	double *v;
 	size_t n;
-	FILE *fp;
 	int rc, k;
 
 	if (!ready) {
-		const char *t = getenv("TMPDIR");
 		zmp_err err;
-		int fd;
-		snprintf(path, sizeof path, "%s/fuzz-csvlog-XXXXXX", t && *t ? t : "/tmp");
-		fd = mkstemp(path);
-		if (fd < 0)
-			abort();
-		close(fd);
+		fuzz_tmpfile(path, sizeof path, "csvlog");
 		atexit(cleanup);
 		zmp_core_init();
 		cfg = config_load(ZMP_SRCDIR "/share/zmptui/examples/gmc2500-unladen.cfg", &err);
 		ready = 1;
 	}
-	fp = fopen(path, "wb");
-	if (fp == NULL || (size && fwrite(data, 1, size, fp) != size) || fclose(fp) != 0)
-		abort();
+	fuzz_put(path, data, size);
 	for (k = 0; k < 2; k++) {
 		unsigned opts = k ? CSVLOG_UNIFORM : 0;
 		rc = stream(opts, &v, &n);

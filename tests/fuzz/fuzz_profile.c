@@ -28,7 +28,7 @@
 #include "core/analysis/manoeuvre.h"
 #include "core/analysis/sweep.h"
 
-#include "nonfinite.h"
+#include "fuzz_common.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."
@@ -84,17 +84,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	zmp_manoeuvre_result r;
 	zmp_manoeuvres mp;
 	zmp_err e;
-	FILE *fp;
 	int k, i;
 
 	if (!ready) {
-		const char *t = getenv("TMPDIR");
-		int fd;
-		snprintf(path, sizeof path, "%s/fuzz-profile-XXXXXX", t && *t ? t : "/tmp");
-		fd = mkstemp(path);
-		if (fd < 0)
-			abort();
-		close(fd);
+		fuzz_tmpfile(path, sizeof path, "profile");
 		zmp_core_init();
 		cfg = config_load(ZMP_SRCDIR "/share/zmptui/examples/gmc2500-unladen.cfg", &e);
 		if (cfg == NULL)
@@ -102,9 +95,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		atexit(cleanup);
 		ready = 1;
 	}
-	fp = fopen(path, "wb");
-	if (fp == NULL || (size && fwrite(data, 1, size, fp) != size) || fclose(fp) != 0)
-		abort();
+	fuzz_put(path, data, size);
 	config_manoeuvres(cfg, &mp);
 	snprintf(mp.profile.file, sizeof mp.profile.file, "%s", path);
 	memset(&r, 0, sizeof r);

@@ -37,7 +37,7 @@
 #include "core/study/study.h"
 #include "core/analysis/sweep.h"
 
-#include "nonfinite.h"
+#include "fuzz_common.h"
 
 #ifndef ZMP_SRCDIR
 #define ZMP_SRCDIR "."
